@@ -1,0 +1,46 @@
+# One place that decides how every verve target is compiled: warnings, -Werror in CI,
+# sanitizers. No -ffast-math anywhere: our results are compared against references.
+include_guard(GLOBAL)
+
+if(VERVE_SANITIZE)
+  # Applied to every target (and so to every translation unit a sanitized test links).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# verve_target_defaults(<target>): warnings (and -Werror when VERVE_WERROR) for one of our targets.
+function(verve_target_defaults target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wshadow -Wpedantic -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Woverloaded-virtual -Wimplicit-fallthrough)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    # GCC 12 reports false -Wrestrict positives inside std::string's operator+ at -O2
+    # (GCC bug 105329, fixed in 13); they are not in our code.
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
+  if(VERVE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# verve_add_library(<name> <alias> SOURCES ... [PUBLIC_LIBS ...] [PRIVATE_LIBS ...]):
+# a static library of ours, with its public include/ folder and the verve:: alias.
+function(verve_add_library name alias)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  add_library(verve::${alias} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  verve_target_defaults(${name})
+endfunction()
+
+# verve_add_tool(<name> SOURCES ... LIBS ...): a thin command-line front end over a library.
+function(verve_add_tool name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  verve_target_defaults(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()

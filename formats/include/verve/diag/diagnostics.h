@@ -1,0 +1,62 @@
+// Diagnostics shared by every tool: what went wrong, how bad, where, and in words.
+//
+// A diagnostic carries a stable code (glTF-Validator's code where one exists, such as
+// ACCESSOR_INDEX_OOB; ours otherwise, such as BadTexIndex), a severity, the file, a location (a
+// JSON pointer into a glTF document or a byte offset into a binary file) and a message. Printed:
+//
+//   model.gltf: error[BadTexIndex]: /materials/2/normalTexture/index is 7, but the asset has 3 textures
+//   model.vmesh: error[BadChecksum]: byte 1184: chunk VTXD checksum does not match
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "verve/formats/error.h"
+
+namespace verve::diag {
+
+// Numeric values as in glTF-Validator's reports.
+enum class Severity : std::uint8_t { Error = 0, Warning = 1, Info = 2, Hint = 3 };
+std::string_view severity_name(Severity s);  // "error", "warning", "info", "hint"
+
+struct Diagnostic {
+    std::string code;
+    Severity severity = Severity::Error;
+    std::string file;                    // as the user named it; never made absolute
+    std::string pointer;                 // JSON pointer ("" when the location is a byte offset)
+    std::optional<std::uint64_t> offset; // byte offset, when the location is in a binary file
+    std::string message;
+};
+
+// "file: severity[code]: <location> message" (see the file comment).
+std::string format(const Diagnostic& d);
+
+// A diagnostic from a format reader's error.
+Diagnostic from_format_error(const fmt::FormatError& error, std::string file);
+
+// Escapes one reference token for a JSON pointer (RFC 6901: '~' -> "~0", '/' -> "~1").
+std::string pointer_token(std::string_view token);
+
+// Collects the diagnostics of one run. Not thread-safe: give each worker its own.
+class Reporter {
+public:
+    void add(Diagnostic d);
+    void error(std::string code, std::string file, std::string pointer, std::string message);
+    void warning(std::string code, std::string file, std::string pointer, std::string message);
+
+    const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+    std::size_t count(Severity s) const;
+    bool has_errors() const { return count(Severity::Error) > 0; }
+
+    // Prints every diagnostic, one per line, in the order they were added.
+    void print(std::ostream& out) const;
+
+private:
+    std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace verve::diag

@@ -1,0 +1,198 @@
+// .vmesh: compiled geometry, materials and GPU-ready textures for the verve.gl renderer.
+// The byte layout is specified in docs/formats/vmesh.md; this header is its in-memory model.
+//
+// Everything is in world space after node baking. Vertex attributes are stored per submesh as
+// tightly packed float32 streams (a WebGL2 runtime makes Float32Array views of them without
+// copying); indices as u16 or u32; textures as RGBA8 mip chains; morph deltas as a 2D atlas.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "verve/formats/container.h"
+#include "verve/formats/error.h"
+
+namespace verve::vmesh {
+
+inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
+inline constexpr fmt::FormatVersion kVersion{1, 0};
+
+// Shader-variant bits of a submesh (the seed's P9). `pbr` is always set; the others only where
+// the submesh needs them, so the runtime builds the leanest program per submesh.
+enum VariantBit : std::uint32_t {
+    kVariantPbr = 1u << 0,
+    kVariantNormalMap = 1u << 1,
+    kVariantEmissive = 1u << 2,
+    kVariantInstanced = 1u << 3,
+    kVariantMorph = 1u << 4,
+};
+inline constexpr std::uint32_t kKnownVariantBits = 0x1f;
+// Names in bit order: "pbr", "normal_map", "emissive", "instanced", "morph".
+std::vector<std::string> variant_names(std::uint32_t bits);
+
+enum class Attribute : std::uint32_t { Position, Normal, Tangent, Uv0, Uv1, Color, Count };
+inline constexpr std::size_t kAttributeCount = static_cast<std::size_t>(Attribute::Count);
+// float32 components per vertex: position 3, normal 3, tangent 4 (w = handedness +-1), uv 2, color 4.
+inline constexpr std::array<std::uint32_t, kAttributeCount> kAttributeComponents{3, 3, 4, 2, 2, 4};
+// "position", "normal", "tangent", "uv0", "uv1", "color".
+std::string_view attribute_name(Attribute a);
+
+enum class TextureSlot : std::uint32_t { Base, MetallicRoughness, Normal, Emissive, Occlusion, Count };
+inline constexpr std::size_t kTextureSlotCount = static_cast<std::size_t>(TextureSlot::Count);
+// "base", "metallic_roughness", "normal", "emissive", "occlusion".
+std::string_view texture_slot_name(TextureSlot s);
+inline constexpr std::int32_t kNoTexture = -1;  // the "missing map" sentinel
+
+enum class IndexType : std::uint32_t { U16 = 2, U32 = 4 };
+enum class AlphaMode : std::uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
+
+struct Node {
+    std::string name;  // for picking; may be empty
+    std::array<float, 3> aabb_min{};  // world space, after baking, over all instances
+    std::array<float, 3> aabb_max{};
+    std::uint32_t first_submesh = 0;
+    std::uint32_t submesh_count = 0;
+    std::uint32_t first_instance = 0;  // into Mesh::instances
+    std::uint32_t instance_count = 0;  // 0: drawn once, not instanced
+};
+
+struct Submesh {
+    std::uint32_t node = 0;
+    std::uint32_t material = 0;
+    std::uint32_t variant_bits = kVariantPbr;
+    std::uint32_t vertex_count = 0;
+    // One stream per attribute, vertex_count * kAttributeComponents[a] floats; empty = absent.
+    // Position is required; tangent is present exactly when the normal_map bit is set.
+    std::array<std::vector<float>, kAttributeCount> attributes;
+    IndexType index_type = IndexType::U32;
+    std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
+    // Texture index per slot into Mesh::textures, or kNoTexture.
+    std::array<std::int32_t, kTextureSlotCount> textures{kNoTexture, kNoTexture, kNoTexture, kNoTexture,
+                                                         kNoTexture};
+    // Morph targets of this submesh: Mesh::morph.targets[first, first + count).
+    std::uint32_t morph_first_target = 0;
+    std::uint32_t morph_target_count = 0;
+    // Atlas addressing (docs/formats/vmesh.md, "Morph atlas"): the delta k (0 position, 1 normal,
+    // 2 tangent) of vertex v in target t is texel
+    //   morph_base_texel + (t * vertex_count + v) * morph_texels_per_vertex + k.
+    std::uint32_t morph_base_texel = 0;
+    std::uint32_t morph_texels_per_vertex = 0;  // 2 (position, normal) or 3 (+ tangent); 0 without morphs
+};
+
+struct TextureTransform {  // KHR_texture_transform kept per slot, as a 2x3 affine matrix
+    std::uint32_t texcoord = 0;  // 0: uv0, 1: uv1
+    // uv' = (m[0] m[2] m[4]; m[1] m[3] m[5]) * (u, v, 1): column-major like GLSL mat3x2.
+    std::array<float, 6> matrix{1, 0, 0, 1, 0, 0};
+};
+
+struct Material {
+    std::array<float, 4> base_color_factor{1, 1, 1, 1};  // linear
+    std::array<float, 3> emissive_factor{0, 0, 0};       // linear
+    float emissive_strength = 1.0f;                      // KHR_materials_emissive_strength
+    float metallic_factor = 1.0f;
+    float roughness_factor = 1.0f;
+    float normal_scale = 1.0f;
+    float occlusion_strength = 1.0f;
+    float alpha_cutoff = 0.5f;
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    bool double_sided = false;
+    std::array<TextureTransform, kTextureSlotCount> slots{};
+};
+
+enum class TextureEncoding : std::uint32_t { Rgba8 = 1 };
+// "rgba8".
+std::string_view texture_encoding_name(TextureEncoding e);
+
+struct Sampler {  // OpenGL ES enums, as WebGL2 takes them
+    std::uint32_t mag_filter = 0x2601;  // GL_LINEAR
+    std::uint32_t min_filter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
+    std::uint32_t wrap_s = 0x2901;      // GL_REPEAT
+    std::uint32_t wrap_t = 0x2901;
+};
+
+struct Texture {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    TextureEncoding encoding = TextureEncoding::Rgba8;
+    bool srgb = false;  // sample through an sRGB format (base colour, emissive)
+    Sampler sampler;
+    // Level i is max(1, width >> i) x max(1, height >> i) texels, 4 bytes each, rows top first.
+    std::vector<std::vector<std::uint8_t>> mips;
+};
+
+enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2 };
+// "rgba16f", "rgba32f".
+std::string_view morph_encoding_name(MorphEncoding e);
+
+struct MorphTarget {
+    std::string name;           // mesh.extras.targetNames, or empty
+    float default_weight = 0;   // node.weights, else mesh.weights, else 0
+    float max_error = 0;        // largest quantisation error of this target's deltas (model units)
+};
+
+struct MorphAtlas {
+    std::uint32_t width = 0;   // texels; 0 when the mesh has no morph targets
+    std::uint32_t height = 0;
+    MorphEncoding encoding = MorphEncoding::Rgba16f;
+    std::vector<MorphTarget> targets;
+    // width * height texels of 4 components: 8 bytes each for Rgba16f, 16 for Rgba32f.
+    std::vector<std::uint8_t> texels;
+};
+
+inline constexpr std::uint32_t kInstanceStride = 80;
+enum InstanceFlag : std::uint32_t {
+    kInstanceMirrored = 1u << 0,  // det(world) < 0: front faces are clockwise for this instance
+};
+struct Instance {
+    std::array<float, 16> world{};  // column-major mat4, as glUniformMatrix4fv / WebGL take it
+    std::uint32_t source_node = 0;  // glTF node index, for picking and reports
+    std::uint32_t flags = 0;        // InstanceFlag bits
+};
+
+struct Provenance {
+    std::string generator;          // e.g. "gl_asset_gen"
+    std::string generator_version;  // e.g. "0.1.0"
+    std::uint64_t options_hash = 0; // hash of the options that change the output
+};
+
+struct Mesh {
+    Provenance provenance;
+    std::vector<Node> nodes;
+    std::vector<Submesh> submeshes;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    MorphAtlas morph;                // empty when no submesh has morph targets
+    std::vector<Instance> instances; // empty when nothing is instanced
+};
+
+// Serialises `mesh`. Fails with BadValue/BadReference when the model breaks an invariant the
+// reader enforces (so a writer can never produce a file its reader rejects).
+fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh);
+
+// Parses and validates a whole .vmesh file: structure, checksums and every invariant of the spec
+// (counts, ranges, index bounds, variant bits consistent with the texture slots, finite floats).
+fmt::Result<Mesh> read(std::span<const std::uint8_t> file);
+
+// Checks the invariants of the model (what read() checks after decoding).
+fmt::Result<void> validate(const Mesh& mesh);
+
+// The variant bits a submesh must have, derived from its slots and data (the seed's
+// submeshVariant): pbr | normal_map if a normal map | emissive if an emissive map |
+// instanced if its node has instances | morph if it has targets.
+std::uint32_t derive_variant(const Mesh& mesh, const Submesh& submesh);
+
+// Byte sizes of the fixed records, also listed in docs/formats/vmesh.md (a test checks both agree).
+inline constexpr std::size_t kNodeRecordSize = 48;
+inline constexpr std::size_t kSubmeshRecordSize = 128;
+inline constexpr std::size_t kMaterialRecordSize = 224;
+inline constexpr std::size_t kTextureRecordSize = 48;
+inline constexpr std::size_t kMorphTargetRecordSize = 16;
+inline constexpr std::size_t kProvenanceRecordSize = 32;
+inline constexpr std::size_t kMorphHeaderSize = 16;
+inline constexpr std::uint32_t kMaxTextureSize = 16384;  // texture and atlas edge limit
+
+}  // namespace verve::vmesh

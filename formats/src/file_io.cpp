@@ -1,0 +1,95 @@
+#include "verve/formats/file_io.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
+#include <string>
+
+namespace verve::fmt {
+
+namespace {
+
+FormatError io_error(const std::filesystem::path& path, const std::string& what) {
+    return make_error(ErrorCode::IoError, 0, what + " '" + path.string() + "': " + std::strerror(errno));
+}
+
+// Closes a descriptor on every path out of a function.
+struct Fd {
+    int fd = -1;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+}  // namespace
+
+Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
+    Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    if (file.fd < 0) return io_error(path, "cannot open");
+    std::vector<std::uint8_t> bytes;
+    // Read in blocks instead of trusting st_size: pipes and /proc files report 0, devices lie.
+    constexpr std::size_t kBlock = 1 << 20;
+    for (;;) {
+        const std::size_t at = bytes.size();
+        if (at >= max_bytes + 1)
+            return make_error(ErrorCode::IoError, at,
+                              "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) +
+                                  " bytes");
+        bytes.resize(at + kBlock);
+        const ssize_t n = ::read(file.fd, bytes.data() + at, kBlock);
+        if (n < 0) {
+            if (errno == EINTR) {
+                bytes.resize(at);
+                continue;
+            }
+            return io_error(path, "cannot read");
+        }
+        bytes.resize(at + static_cast<std::size_t>(n));
+        if (n == 0) break;
+    }
+    if (bytes.size() > max_bytes)
+        return make_error(ErrorCode::IoError, max_bytes,
+                          "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) +
+                              " bytes");
+    bytes.shrink_to_fit();
+    return bytes;
+}
+
+Result<void> write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+    const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    // A unique name beside the target, so the final rename stays within one file system.
+    std::random_device rd;
+    const std::string suffix = ".tmp." + std::to_string(::getpid()) + "." + std::to_string(rd());
+    const std::filesystem::path tmp = dir / (path.filename().string() + suffix);
+
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) return io_error(tmp, "cannot create");
+    auto fail = [&](const std::string& what) -> Result<void> {
+        FormatError e = io_error(tmp, what);
+        if (fd >= 0) ::close(fd);
+        ::unlink(tmp.c_str());
+        return e;
+    };
+    std::size_t written = 0;
+    while (written < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return fail("cannot write");
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0) return fail("cannot flush");
+    if (::close(fd) != 0) {
+        fd = -1;
+        return fail("cannot close");
+    }
+    fd = -1;
+    if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot rename into place");
+    return {};
+}
+
+}  // namespace verve::fmt

@@ -1,0 +1,225 @@
+// .venv reader and writer (docs/formats/venv.md).
+#include "verve/formats/venv.h"
+
+#include <cmath>
+#include <string>
+
+#include "chunk_rules.h"
+#include "verve/formats/bytes.h"
+#include "verve/formats/half.h"
+
+namespace verve::venv {
+
+namespace {
+
+using fmt::ErrorCode;
+using fmt::make_error;
+
+constexpr fmt::FourCC kEnvh = fmt::fourcc("ENVH"), kLvls = fmt::fourcc("LVLS"), kSpec = fmt::fourcc("SPEC"),
+                      kShir = fmt::fourcc("SHIR"), kDfgl = fmt::fourcc("DFGL");
+constexpr std::array<fmt::ChunkRule, 5> kRules{{
+    {kEnvh, true}, {kLvls, true}, {kSpec, true}, {kShir, true}, {kDfgl, false}}};
+
+constexpr std::uint32_t kFlagFast = 1;
+
+std::uint32_t max_levels(std::uint32_t face) {
+    std::uint32_t n = 1;
+    for (; face > 1; face >>= 1) ++n;
+    return n;
+}
+
+// Error offsets for validate(): where each part lives in the file (0 for a model not yet written).
+struct Where {
+    std::uint64_t header = 0, levels = 0, spec = 0, sh = 0, dfg = 0;
+};
+
+fmt::Result<void> validate_at(const Environment& env, const Where& at) {
+    if (env.face_size == 0 || env.face_size > kMaxFaceSize)
+        return make_error(ErrorCode::BadValue, at.header, "face size " + std::to_string(env.face_size) +
+                                                              " is outside 1.." + std::to_string(kMaxFaceSize));
+    if (env.mapping != RoughnessMapping::Linear)
+        return make_error(ErrorCode::BadValue, at.header + 12, "unknown roughness mapping");
+    if (env.sh_convention != ShConvention::LambertRadiance)
+        return make_error(ErrorCode::BadValue, at.header + 16, "unknown SH convention");
+    if (!std::isfinite(env.sh_window) || env.sh_window < 0)
+        return make_error(ErrorCode::BadValue, at.header + 20, "SH window is negative or not finite");
+    const SourceStats& s = env.source;
+    if (!std::isfinite(s.max_luminance) || !std::isfinite(s.mean_luminance) || !std::isfinite(s.clamp_luminance) ||
+        s.max_luminance < 0 || s.mean_luminance < 0 || s.clamp_luminance < 0)
+        return make_error(ErrorCode::BadValue, at.header + 44, "source statistics are negative or not finite");
+    const std::size_t n = env.levels.size();
+    if (n == 0 || n > max_levels(env.face_size))
+        return make_error(ErrorCode::BadValue, at.header + 4, std::to_string(n) + " levels for face size " +
+                                                                  std::to_string(env.face_size));
+    std::uint64_t texel_at = at.spec;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Level& level = env.levels[i];
+        const std::uint64_t rec = at.levels + i * kLevelRecordSize;
+        const std::string who = "level " + std::to_string(i);
+        if (level.size != std::max(1u, env.face_size >> i))
+            return make_error(ErrorCode::BadValue, rec, who + " has size " + std::to_string(level.size) +
+                                                            ", expected " + std::to_string(std::max(1u, env.face_size >> i)));
+        const float want = n == 1 ? 0.0f : static_cast<float>(i) / static_cast<float>(n - 1);
+        if (!(std::fabs(level.roughness - want) <= 1e-6f))
+            return make_error(ErrorCode::BadValue, rec + 4, who + " roughness " + std::to_string(level.roughness) +
+                                                                " does not follow the linear mapping (" +
+                                                                std::to_string(want) + ")");
+        const std::uint64_t count = kFaceCount * std::uint64_t{level.size} * level.size * 4;
+        if (level.texels.size() != count)
+            return make_error(ErrorCode::BadValue, rec, who + " holds " + std::to_string(level.texels.size()) +
+                                                            " halves, expected " + std::to_string(count));
+        for (std::size_t k = 0; k < level.texels.size(); ++k) {
+            const std::uint16_t h = level.texels[k];
+            // Radiance is finite and non-negative (-0 is allowed: it is zero).
+            if (!fmt::half_is_finite(h) || ((h & 0x8000) && (h & 0x7fff)))
+                return make_error(ErrorCode::BadValue, texel_at + 2 * k,
+                                  who + " holds a negative, infinite or NaN texel");
+        }
+        texel_at += count * 2;
+    }
+    for (std::size_t i = 0; i < 9; ++i)
+        for (float c : env.sh[i])
+            if (!std::isfinite(c))
+                return make_error(ErrorCode::BadValue, at.sh + 12 * i, "SH coefficient " + std::to_string(i) +
+                                                                           " is not finite");
+    if (env.dfg.size > 1024)
+        return make_error(ErrorCode::BadValue, at.header, "DFG table size is larger than 1024");
+    if (env.dfg.texels.size() != std::uint64_t{env.dfg.size} * env.dfg.size * 2)
+        return make_error(ErrorCode::BadValue, at.dfg, "DFG table has the wrong number of texels");
+    for (std::size_t k = 0; k < env.dfg.texels.size(); ++k)
+        if (!fmt::half_is_finite(env.dfg.texels[k]))
+            return make_error(ErrorCode::BadValue, at.dfg + 2 * k, "DFG table holds Inf or NaN");
+    return {};
+}
+
+}  // namespace
+
+std::string_view roughness_mapping_name(RoughnessMapping m) { return m == RoughnessMapping::Linear ? "linear" : "unknown"; }
+std::string_view sh_convention_name(ShConvention c) {
+    return c == ShConvention::LambertRadiance ? "lambert_radiance" : "unknown";
+}
+
+fmt::Result<void> validate(const Environment& env) { return validate_at(env, Where{}); }
+
+fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
+    if (auto ok = validate(env); !ok) return ok.error();
+    fmt::ContainerWriter file(kMagic, kVersion);
+    fmt::ByteWriter h;
+    h.u32(env.face_size);
+    h.u32(static_cast<std::uint32_t>(env.levels.size()));
+    h.u32(env.fast ? kFlagFast : 0);
+    h.u32(static_cast<std::uint32_t>(env.mapping));
+    h.u32(static_cast<std::uint32_t>(env.sh_convention));
+    h.f32(env.sh_window);
+    h.u32(env.source.width);
+    h.u32(env.source.height);
+    h.u32(env.source.nan_count);
+    h.u32(env.source.inf_count);
+    h.u32(env.source.negative_count);
+    h.f32(env.source.max_luminance);
+    h.f32(env.source.mean_luminance);
+    h.f32(env.source.clamp_luminance);
+    h.u32(env.dfg.size);
+    h.u32(0);
+    file.add(kEnvh, h.take());
+
+    fmt::ByteWriter lv, spec;
+    for (const Level& level : env.levels) {
+        lv.u32(level.size);
+        lv.f32(level.roughness);
+        lv.u32(level.samples);
+        lv.u32(0);
+        for (std::uint16_t t : level.texels) spec.u16(t);
+    }
+    file.add(kLvls, lv.take());
+    file.add(kSpec, spec.take());
+    fmt::ByteWriter sh;
+    for (const auto& c : env.sh) sh.f32s(c);
+    file.add(kShir, sh.take());
+    if (env.dfg.size > 0) {
+        fmt::ByteWriter dfg;
+        for (std::uint16_t t : env.dfg.texels) dfg.u16(t);
+        file.add(kDfgl, dfg.take());
+    }
+    return file.finish();
+}
+
+fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
+    auto parsed = fmt::parse_container(bytes, kMagic, kVersion.major);
+    if (!parsed) return parsed.error();
+    if (auto ok = fmt::check_chunk_rules(*parsed, kRules, kVersion.minor); !ok) return ok.error();
+    const fmt::ChunkView& envh = *parsed->find(kEnvh);
+    const fmt::ChunkView& lvls = *parsed->find(kLvls);
+    const fmt::ChunkView& spec = *parsed->find(kSpec);
+    const fmt::ChunkView& shir = *parsed->find(kShir);
+    const fmt::ChunkView* dfgl = parsed->find(kDfgl);
+    Where where{envh.offset, lvls.offset, spec.offset, shir.offset, dfgl ? dfgl->offset : 0};
+
+    if (envh.payload.size() != kHeaderRecordSize)
+        return make_error(ErrorCode::BadLayout, envh.offset, "ENVH must be " + std::to_string(kHeaderRecordSize) + " bytes");
+    Environment env;
+    fmt::ByteReader h(envh.payload);
+    env.face_size = h.u32();
+    const std::uint32_t level_count = h.u32();
+    const std::uint32_t flags = h.u32();
+    env.mapping = static_cast<RoughnessMapping>(h.u32());
+    env.sh_convention = static_cast<ShConvention>(h.u32());
+    env.sh_window = h.f32();
+    env.source.width = h.u32();
+    env.source.height = h.u32();
+    env.source.nan_count = h.u32();
+    env.source.inf_count = h.u32();
+    env.source.negative_count = h.u32();
+    env.source.max_luminance = h.f32();
+    env.source.mean_luminance = h.f32();
+    env.source.clamp_luminance = h.f32();
+    env.dfg.size = h.u32();
+    if (h.u32() != 0) return make_error(ErrorCode::BadValue, envh.offset + 60, "ENVH reserved field is not zero");
+    if ((flags & ~kFlagFast) != 0) return make_error(ErrorCode::BadValue, envh.offset + 8, "unknown ENVH flags");
+    env.fast = (flags & kFlagFast) != 0;
+    if (env.face_size == 0 || env.face_size > kMaxFaceSize || level_count == 0 || level_count > max_levels(env.face_size))
+        return make_error(ErrorCode::BadValue, envh.offset, "face size " + std::to_string(env.face_size) + " with " +
+                                                                std::to_string(level_count) + " levels");
+    if (lvls.payload.size() != std::uint64_t{level_count} * kLevelRecordSize)
+        return make_error(ErrorCode::BadLayout, lvls.offset, "LVLS does not hold one record per level");
+    fmt::ByteReader lr(lvls.payload);
+    std::uint64_t spec_halves = 0;
+    for (std::uint32_t i = 0; i < level_count; ++i) {
+        Level level;
+        level.size = lr.u32();
+        level.roughness = lr.f32();
+        level.samples = lr.u32();
+        if (lr.u32() != 0)
+            return make_error(ErrorCode::BadValue, lvls.offset + i * kLevelRecordSize + 12, "level reserved field is not zero");
+        if (level.size != std::max(1u, env.face_size >> i))
+            return make_error(ErrorCode::BadValue, lvls.offset + i * kLevelRecordSize,
+                              "level " + std::to_string(i) + " has size " + std::to_string(level.size));
+        spec_halves += kFaceCount * std::uint64_t{level.size} * level.size * 4;
+        env.levels.push_back(level);
+    }
+    if (spec.payload.size() != spec_halves * 2)
+        return make_error(ErrorCode::BadLayout, spec.offset, "SPEC is " + std::to_string(spec.payload.size()) +
+                                                                 " bytes, the levels need " + std::to_string(spec_halves * 2));
+    fmt::ByteReader sr(spec.payload);
+    for (Level& level : env.levels) {
+        level.texels.resize(kFaceCount * std::size_t{level.size} * level.size * 4);
+        for (auto& t : level.texels) t = sr.u16();
+    }
+    if (shir.payload.size() != kShRecordSize)
+        return make_error(ErrorCode::BadLayout, shir.offset, "SHIR must be " + std::to_string(kShRecordSize) + " bytes");
+    fmt::ByteReader shr(shir.payload);
+    for (auto& c : env.sh) c = shr.f32s<3>();
+    if ((env.dfg.size == 0) != (dfgl == nullptr))
+        return make_error(ErrorCode::MissingChunk, envh.offset + 56, "DFG size and the DFGL chunk disagree");
+    if (dfgl) {
+        if (env.dfg.size > 1024 || dfgl->payload.size() != std::uint64_t{env.dfg.size} * env.dfg.size * 4)
+            return make_error(ErrorCode::BadLayout, dfgl->offset, "DFGL size does not match the DFG table size");
+        fmt::ByteReader dr(dfgl->payload);
+        env.dfg.texels.resize(std::size_t{env.dfg.size} * env.dfg.size * 2);
+        for (auto& t : env.dfg.texels) t = dr.u16();
+    }
+    if (auto ok = validate_at(env, where); !ok) return ok.error();
+    return env;
+}
+
+}  // namespace verve::venv

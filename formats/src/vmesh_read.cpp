@@ -1,0 +1,374 @@
+// .vmesh reader: bytes -> validated model (docs/formats/vmesh.md). Every count, offset and size
+// is checked before use; the layout must be exactly the canonical one the writer produces.
+#include <bit>
+#include <string>
+
+#include "string_table.h"
+#include "verve/formats/bytes.h"
+#include "vmesh_layout.h"
+#include "vmesh_locate.h"
+
+namespace verve::vmesh {
+
+namespace {
+
+using fmt::ErrorCode;
+using fmt::make_error;
+
+// Reads string references in file order and checks they tile the string table exactly.
+class StringCursor {
+public:
+    explicit StringCursor(const fmt::ChunkView& chunk) : chunk_(chunk) {}
+
+    fmt::Result<std::string> next(fmt::ByteReader& r, std::uint64_t field_offset) {
+        const std::uint32_t offset = r.u32();
+        const std::uint32_t length = r.u32();
+        if (offset != cursor_ || std::uint64_t{offset} + length > chunk_.payload.size())
+            return make_error(ErrorCode::BadLayout, field_offset,
+                              "string reference (" + std::to_string(offset) + ", " + std::to_string(length) +
+                                  ") does not continue the string table at " + std::to_string(cursor_));
+        const auto bytes = chunk_.payload.subspan(offset, length);
+        if (!fmt::is_valid_utf8(bytes))
+            return make_error(ErrorCode::BadValue, chunk_.offset + offset, "string is not valid UTF-8");
+        cursor_ += length;
+        return std::string(bytes.begin(), bytes.end());
+    }
+
+    fmt::Result<void> finish() const {
+        if (cursor_ != chunk_.payload.size())
+            return make_error(ErrorCode::BadLayout, chunk_.offset + cursor_, "string table has unreferenced bytes");
+        return {};
+    }
+
+private:
+    const fmt::ChunkView& chunk_;
+    std::uint32_t cursor_ = 0;
+};
+
+fmt::Result<void> expect_zero(std::uint32_t v, std::uint64_t offset, const char* what) {
+    if (v != 0) return make_error(ErrorCode::BadValue, offset, std::string(what) + " is reserved and must be zero");
+    return {};
+}
+
+fmt::Result<bool> read_bool(std::uint32_t v, std::uint64_t offset, const char* what) {
+    if (v > 1) return make_error(ErrorCode::BadValue, offset, std::string(what) + " must be 0 or 1");
+    return v == 1;
+}
+
+// Checks that the bytes of `blob` between the regions the layout assigns are zero.
+struct Region {
+    std::uint64_t begin, end;
+};
+fmt::Result<void> check_gaps_zero(const fmt::ChunkView& blob, std::vector<Region> regions) {
+    std::uint64_t cursor = 0;
+    for (const Region& r : regions) {
+        for (std::uint64_t p = cursor; p < r.begin; ++p)
+            if (blob.payload[p] != 0)
+                return make_error(ErrorCode::BadLayout, blob.offset + p, "padding byte is not zero");
+        cursor = r.end;
+    }
+    return {};
+}
+
+}  // namespace
+
+#define VERVE_TRY(expr)                      \
+    do {                                     \
+        if (auto r_ = (expr); !r_) return r_.error(); \
+    } while (0)
+
+fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
+    auto parsed = fmt::parse_container(bytes, kMagic, kVersion.major);
+    if (!parsed) return parsed.error();
+    const fmt::ParsedContainer& file = *parsed;
+    VERVE_TRY(fmt::check_chunk_rules(file, kChunkRules, kVersion.minor));
+    for (const auto& [a, b] : {std::pair{kTexr, kTexd}, std::pair{kMrph, kMrpd}})
+        if ((file.find(a) == nullptr) != (file.find(b) == nullptr))
+            return make_error(ErrorCode::MissingChunk, 8,
+                              "chunks " + fmt::fourcc_string(a) + " and " + fmt::fourcc_string(b) +
+                                  " come together");
+
+    const fmt::ChunkView& prov_chunk = *file.find(kProv);
+    const fmt::ChunkView& strs_chunk = *file.find(kStrs);
+    const fmt::ChunkView& node_chunk = *file.find(kNode);
+    const fmt::ChunkView& subm_chunk = *file.find(kSubm);
+    const fmt::ChunkView& matl_chunk = *file.find(kMatl);
+    const fmt::ChunkView& vtxd_chunk = *file.find(kVtxd);
+    const fmt::ChunkView& indx_chunk = *file.find(kIndx);
+    const fmt::ChunkView* texr_chunk = file.find(kTexr);
+    const fmt::ChunkView* texd_chunk = file.find(kTexd);
+    const fmt::ChunkView* mrph_chunk = file.find(kMrph);
+    const fmt::ChunkView* mrpd_chunk = file.find(kMrpd);
+    const fmt::ChunkView* inst_chunk = file.find(kInst);
+
+    Mesh mesh;
+    StringCursor strings(strs_chunk);
+
+    // PROV
+    if (prov_chunk.payload.size() != kProvenanceRecordSize)
+        return make_error(ErrorCode::BadLayout, prov_chunk.offset, "PROV chunk must be " +
+                                                                       std::to_string(kProvenanceRecordSize) + " bytes");
+    {
+        fmt::ByteReader r(prov_chunk.payload);
+        auto gen = strings.next(r, prov_chunk.offset);
+        if (!gen) return gen.error();
+        auto ver = strings.next(r, prov_chunk.offset + 8);
+        if (!ver) return ver.error();
+        mesh.provenance.generator = std::move(*gen);
+        mesh.provenance.generator_version = std::move(*ver);
+        mesh.provenance.options_hash = r.u64();
+        if (r.u64() != 0) return make_error(ErrorCode::BadValue, prov_chunk.offset + 24, "PROV reserved field is not zero");
+    }
+
+    // NODE
+    auto node_count = fmt::record_count(node_chunk, kNodeRecordSize);
+    if (!node_count) return node_count.error();
+    {
+        fmt::ByteReader r(node_chunk.payload);
+        for (std::size_t i = 0; i < *node_count; ++i) {
+            Node n;
+            auto name = strings.next(r, node_chunk.offset + i * kNodeRecordSize);
+            if (!name) return name.error();
+            n.name = std::move(*name);
+            n.aabb_min = r.f32s<3>();
+            n.aabb_max = r.f32s<3>();
+            n.first_submesh = r.u32();
+            n.submesh_count = r.u32();
+            n.first_instance = r.u32();
+            n.instance_count = r.u32();
+            mesh.nodes.push_back(std::move(n));
+        }
+    }
+
+    // SUBM: records first, then the blobs they point into.
+    auto submesh_count = fmt::record_count(subm_chunk, kSubmeshRecordSize);
+    if (!submesh_count) return submesh_count.error();
+    std::vector<SubmeshShape> shapes;
+    std::vector<std::array<std::uint32_t, kAttributeCount>> stored_attribute_offsets;
+    std::vector<std::uint32_t> stored_index_offsets;
+    {
+        fmt::ByteReader r(subm_chunk.payload);
+        for (std::size_t i = 0; i < *submesh_count; ++i) {
+            const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
+            Submesh s;
+            s.node = r.u32();
+            s.material = r.u32();
+            s.variant_bits = r.u32();
+            s.vertex_count = r.u32();
+            const std::uint32_t index_size = r.u32();
+            const std::uint32_t index_count = r.u32();
+            stored_index_offsets.push_back(r.u32());
+            s.morph_first_target = r.u32();
+            s.morph_target_count = r.u32();
+            s.morph_base_texel = r.u32();
+            s.morph_texels_per_vertex = r.u32();
+            for (auto& t : s.textures) t = r.i32();
+            std::array<std::uint32_t, kAttributeCount> offsets{};
+            for (auto& o : offsets) o = r.u32();
+            for (std::size_t k = r.position() % kSubmeshRecordSize; k < kSubmeshRecordSize; k += 4)
+                VERVE_TRY(expect_zero(r.u32(), at + k, "submesh padding"));
+            if (index_size != 2 && index_size != 4)
+                return make_error(ErrorCode::BadValue, at + 16, "index size " + std::to_string(index_size) +
+                                                                    " is neither 2 nor 4");
+            s.index_type = static_cast<IndexType>(index_size);
+            SubmeshShape shape;
+            shape.vertex_count = s.vertex_count;
+            for (std::size_t a = 0; a < kAttributeCount; ++a) shape.present[a] = offsets[a] != kAbsent;
+            shape.index_count = index_count;
+            shape.index_size = index_size;
+            shapes.push_back(shape);
+            stored_attribute_offsets.push_back(offsets);
+            mesh.submeshes.push_back(std::move(s));
+        }
+    }
+    const BlobLayout blobs = layout_blobs(shapes);
+    if (blobs.vertex_bytes != vtxd_chunk.payload.size())
+        return make_error(ErrorCode::BadLayout, vtxd_chunk.offset,
+                          "VTXD is " + std::to_string(vtxd_chunk.payload.size()) + " bytes, the submeshes need " +
+                              std::to_string(blobs.vertex_bytes));
+    if (blobs.index_bytes != indx_chunk.payload.size())
+        return make_error(ErrorCode::BadLayout, indx_chunk.offset,
+                          "INDX is " + std::to_string(indx_chunk.payload.size()) + " bytes, the submeshes need " +
+                              std::to_string(blobs.index_bytes));
+    std::vector<Region> vertex_regions, index_regions;
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        Submesh& s = mesh.submeshes[i];
+        const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
+        for (std::size_t a = 0; a < kAttributeCount; ++a) {
+            const std::uint32_t off = stored_attribute_offsets[i][a];
+            if (off != blobs.attribute_offsets[i][a])
+                return make_error(ErrorCode::BadLayout, at + 64 + 4 * a,
+                                  "submesh " + std::to_string(i) + ": " + std::string(attribute_name(Attribute(a))) +
+                                      " stream offset is not the canonical one");
+            if (off == kAbsent) continue;
+            const std::uint64_t n = std::uint64_t{s.vertex_count} * kAttributeComponents[a];
+            fmt::ByteReader r(vtxd_chunk.payload.subspan(off, n * 4));
+            s.attributes[a].resize(n);
+            for (float& v : s.attributes[a]) v = r.f32();
+            vertex_regions.push_back({off, off + n * 4});
+        }
+        if (stored_index_offsets[i] != blobs.index_offsets[i])
+            return make_error(ErrorCode::BadLayout, at + 24,
+                              "submesh " + std::to_string(i) + ": index offset is not the canonical one");
+        const std::uint64_t off = blobs.index_offsets[i];
+        const std::uint64_t size = std::uint64_t{shapes[i].index_count} * shapes[i].index_size;
+        fmt::ByteReader r(indx_chunk.payload.subspan(off, size));
+        s.indices.resize(shapes[i].index_count);
+        for (auto& ix : s.indices) ix = s.index_type == IndexType::U16 ? r.u16() : r.u32();
+        index_regions.push_back({off, off + size});
+    }
+    VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));
+    VERVE_TRY(check_gaps_zero(indx_chunk, index_regions));
+
+    // MATL
+    auto material_count = fmt::record_count(matl_chunk, kMaterialRecordSize);
+    if (!material_count) return material_count.error();
+    {
+        fmt::ByteReader r(matl_chunk.payload);
+        for (std::size_t i = 0; i < *material_count; ++i) {
+            const std::uint64_t at = matl_chunk.offset + i * kMaterialRecordSize;
+            Material m;
+            m.base_color_factor = r.f32s<4>();
+            m.emissive_factor = r.f32s<3>();
+            m.emissive_strength = r.f32();
+            m.metallic_factor = r.f32();
+            m.roughness_factor = r.f32();
+            m.normal_scale = r.f32();
+            m.occlusion_strength = r.f32();
+            m.alpha_cutoff = r.f32();
+            m.alpha_mode = static_cast<AlphaMode>(r.u32());
+            auto ds = read_bool(r.u32(), at + 56, "double_sided");
+            if (!ds) return ds.error();
+            m.double_sided = *ds;
+            VERVE_TRY(expect_zero(r.u32(), at + 60, "material padding"));
+            for (std::size_t t = 0; t < kTextureSlotCount; ++t) {
+                m.slots[t].texcoord = r.u32();
+                m.slots[t].matrix = r.f32s<6>();
+                VERVE_TRY(expect_zero(r.u32(), at + 64 + 32 * t + 28, "texture slot padding"));
+            }
+            mesh.materials.push_back(m);
+        }
+    }
+
+    // TEXR + TEXD
+    if (texr_chunk) {
+        auto texture_count = fmt::record_count(*texr_chunk, kTextureRecordSize);
+        if (!texture_count) return texture_count.error();
+        if (*texture_count == 0)
+            return make_error(ErrorCode::BadLayout, texr_chunk->offset, "TEXR is present but empty");
+        fmt::ByteReader r(texr_chunk->payload);
+        std::uint64_t cursor = 0;
+        std::vector<Region> regions;
+        for (std::size_t i = 0; i < *texture_count; ++i) {
+            const std::uint64_t at = texr_chunk->offset + i * kTextureRecordSize;
+            Texture t;
+            t.width = r.u32();
+            t.height = r.u32();
+            const std::uint32_t mip_count = r.u32();
+            t.encoding = static_cast<TextureEncoding>(r.u32());
+            auto srgb = read_bool(r.u32(), at + 16, "texture flags");
+            if (!srgb) return srgb.error();
+            t.srgb = *srgb;
+            t.sampler.mag_filter = r.u32();
+            t.sampler.min_filter = r.u32();
+            t.sampler.wrap_s = r.u32();
+            t.sampler.wrap_t = r.u32();
+            const std::uint32_t data_offset = r.u32();
+            const std::uint32_t data_size = r.u32();
+            VERVE_TRY(expect_zero(r.u32(), at + 44, "texture padding"));
+            if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize || mip_count == 0 ||
+                mip_count > 15)
+                return make_error(ErrorCode::BadValue, at, "texture " + std::to_string(i) + " has size " +
+                                                               std::to_string(t.width) + "x" + std::to_string(t.height) +
+                                                               " with " + std::to_string(mip_count) + " mips");
+            cursor = fmt::align16(cursor);
+            std::vector<std::uint64_t> mip_offsets;
+            const std::uint64_t end = layout_mips(cursor, t.width, t.height, mip_count, &mip_offsets);
+            if (data_offset != cursor || data_size != end - cursor)
+                return make_error(ErrorCode::BadLayout, at + 36,
+                                  "texture " + std::to_string(i) + ": data range is not the canonical one");
+            if (end > texd_chunk->payload.size())
+                return make_error(ErrorCode::BadLayout, at + 36,
+                                  "texture " + std::to_string(i) + ": data run past TEXD");
+            for (std::uint32_t l = 0; l < mip_count; ++l) {
+                const std::uint64_t w = std::max(1u, t.width >> l), h = std::max(1u, t.height >> l);
+                const auto level = texd_chunk->payload.subspan(mip_offsets[l], w * h * 4);
+                t.mips.emplace_back(level.begin(), level.end());
+                regions.push_back({mip_offsets[l], mip_offsets[l] + w * h * 4});
+            }
+            cursor = end;
+            mesh.textures.push_back(std::move(t));
+        }
+        if (cursor != texd_chunk->payload.size())
+            return make_error(ErrorCode::BadLayout, texd_chunk->offset, "TEXD has bytes no texture uses");
+        VERVE_TRY(check_gaps_zero(*texd_chunk, regions));
+    }
+
+    // MRPH + MRPD
+    if (mrph_chunk) {
+        if (mrph_chunk->payload.size() < kMorphHeaderSize ||
+            (mrph_chunk->payload.size() - kMorphHeaderSize) % kMorphTargetRecordSize != 0)
+            return make_error(ErrorCode::BadLayout, mrph_chunk->offset, "MRPH size is not a header plus whole targets");
+        fmt::ByteReader r(mrph_chunk->payload);
+        mesh.morph.width = r.u32();
+        mesh.morph.height = r.u32();
+        mesh.morph.encoding = static_cast<MorphEncoding>(r.u32());
+        const std::uint32_t target_count = r.u32();
+        if (target_count == 0 ||
+            target_count != (mrph_chunk->payload.size() - kMorphHeaderSize) / kMorphTargetRecordSize)
+            return make_error(ErrorCode::BadLayout, mrph_chunk->offset + 12,
+                              "MRPH target count does not match its size");
+        for (std::uint32_t t = 0; t < target_count; ++t) {
+            MorphTarget target;
+            auto name = strings.next(r, mrph_chunk->offset + kMorphHeaderSize + t * kMorphTargetRecordSize);
+            if (!name) return name.error();
+            target.name = std::move(*name);
+            target.default_weight = r.f32();
+            target.max_error = r.f32();
+            mesh.morph.targets.push_back(std::move(target));
+        }
+        if (mesh.morph.width > kMaxTextureSize || mesh.morph.height > kMaxTextureSize)
+            return make_error(ErrorCode::BadValue, mrph_chunk->offset, "morph atlas is larger than " +
+                                                                           std::to_string(kMaxTextureSize));
+        mesh.morph.texels.assign(mrpd_chunk->payload.begin(), mrpd_chunk->payload.end());
+    }
+    VERVE_TRY(strings.finish());
+
+    // INST
+    if (inst_chunk) {
+        auto count = fmt::record_count(*inst_chunk, kInstanceStride);
+        if (!count) return count.error();
+        if (*count == 0) return make_error(ErrorCode::BadLayout, inst_chunk->offset, "INST is present but empty");
+        fmt::ByteReader r(inst_chunk->payload);
+        for (std::size_t i = 0; i < *count; ++i) {
+            const std::uint64_t at = inst_chunk->offset + i * kInstanceStride;
+            Instance k;
+            k.world = r.f32s<16>();
+            k.source_node = r.u32();
+            k.flags = r.u32();
+            VERVE_TRY(expect_zero(r.u32(), at + 72, "instance padding"));
+            VERVE_TRY(expect_zero(r.u32(), at + 76, "instance padding"));
+            mesh.instances.push_back(k);
+        }
+    }
+
+    // Semantic invariants, with errors located at the offending record.
+    const Locator locate = [&](Table table, std::size_t index) -> std::uint64_t {
+        switch (table) {
+            case Table::Node: return node_chunk.offset + index * kNodeRecordSize;
+            case Table::Submesh: return subm_chunk.offset + index * kSubmeshRecordSize;
+            case Table::Material: return matl_chunk.offset + index * kMaterialRecordSize;
+            case Table::Texture: return texr_chunk ? texr_chunk->offset + index * kTextureRecordSize : 0;
+            case Table::Morph: return mrph_chunk ? mrph_chunk->offset : 0;
+            case Table::MorphTarget:
+                return mrph_chunk ? mrph_chunk->offset + kMorphHeaderSize + index * kMorphTargetRecordSize : 0;
+            case Table::MorphData: return mrpd_chunk ? mrpd_chunk->offset + index : 0;
+            case Table::Instance: return inst_chunk ? inst_chunk->offset + index * kInstanceStride : 0;
+        }
+        return 0;
+    };
+    VERVE_TRY(validate(mesh, locate));
+    return mesh;
+}
+
+}  // namespace verve::vmesh

@@ -1,0 +1,180 @@
+// .vmesh writer: the model -> canonical bytes (docs/formats/vmesh.md).
+#include <bit>
+#include <limits>
+
+#include "string_table.h"
+#include "verve/formats/bytes.h"
+#include "vmesh_layout.h"
+#include "vmesh_locate.h"
+
+namespace verve::vmesh {
+
+namespace {
+
+void put_string(fmt::ByteWriter& w, fmt::StringTableWriter& strings, const std::string& s) {
+    const fmt::StringRef ref = strings.add(s);
+    w.u32(ref.offset);
+    w.u32(ref.length);
+}
+
+std::vector<SubmeshShape> shapes_of(const Mesh& mesh) {
+    std::vector<SubmeshShape> shapes;
+    for (const Submesh& s : mesh.submeshes) {
+        SubmeshShape shape;
+        shape.vertex_count = s.vertex_count;
+        for (std::size_t a = 0; a < kAttributeCount; ++a) shape.present[a] = !s.attributes[a].empty();
+        shape.index_count = static_cast<std::uint32_t>(s.indices.size());
+        shape.index_size = static_cast<std::uint32_t>(s.index_type);
+        shapes.push_back(shape);
+    }
+    return shapes;
+}
+
+}  // namespace
+
+fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
+    if (auto ok = validate(mesh); !ok) return ok.error();
+    constexpr auto kU32Max = std::numeric_limits<std::uint32_t>::max();
+    if (mesh.nodes.size() > kU32Max || mesh.submeshes.size() > kU32Max || mesh.textures.size() > kU32Max)
+        return fmt::make_error(fmt::ErrorCode::BadValue, 0, "too many records for 32-bit counts");
+
+    fmt::StringTableWriter strings;
+    fmt::ContainerWriter file(kMagic, kVersion);
+
+    fmt::ByteWriter prov;
+    put_string(prov, strings, mesh.provenance.generator);
+    put_string(prov, strings, mesh.provenance.generator_version);
+    prov.u64(mesh.provenance.options_hash);
+    prov.u64(0);
+
+    fmt::ByteWriter nodes;
+    for (const Node& n : mesh.nodes) {
+        put_string(nodes, strings, n.name);
+        nodes.f32s(n.aabb_min);
+        nodes.f32s(n.aabb_max);
+        nodes.u32(n.first_submesh);
+        nodes.u32(n.submesh_count);
+        nodes.u32(n.first_instance);
+        nodes.u32(n.instance_count);
+    }
+
+    const BlobLayout blobs = layout_blobs(shapes_of(mesh));
+    if (blobs.vertex_bytes > kU32Max || blobs.index_bytes > kU32Max)
+        return fmt::make_error(fmt::ErrorCode::BadValue, 0, "vertex or index data exceed 4 GiB");
+    fmt::ByteWriter subm, vtxd, indx;
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        const Submesh& s = mesh.submeshes[i];
+        subm.u32(s.node);
+        subm.u32(s.material);
+        subm.u32(s.variant_bits);
+        subm.u32(s.vertex_count);
+        subm.u32(static_cast<std::uint32_t>(s.index_type));
+        subm.u32(static_cast<std::uint32_t>(s.indices.size()));
+        subm.u32(blobs.index_offsets[i]);
+        subm.u32(s.morph_first_target);
+        subm.u32(s.morph_target_count);
+        subm.u32(s.morph_base_texel);
+        subm.u32(s.morph_texels_per_vertex);
+        for (std::int32_t t : s.textures) subm.i32(t);
+        for (std::uint32_t off : blobs.attribute_offsets[i]) subm.u32(off);
+        subm.zeros(kSubmeshRecordSize - (11 * 4 + kTextureSlotCount * 4 + kAttributeCount * 4));
+
+        for (const auto& stream : s.attributes) {
+            if (stream.empty()) continue;
+            vtxd.align(16);
+            for (float v : stream) vtxd.f32(v);
+        }
+        indx.align(16);
+        for (std::uint32_t ix : s.indices) {
+            if (s.index_type == IndexType::U16)
+                indx.u16(static_cast<std::uint16_t>(ix));
+            else
+                indx.u32(ix);
+        }
+    }
+
+    fmt::ByteWriter matl;
+    for (const Material& m : mesh.materials) {
+        matl.f32s(m.base_color_factor);
+        matl.f32s(m.emissive_factor);
+        matl.f32(m.emissive_strength);
+        matl.f32(m.metallic_factor);
+        matl.f32(m.roughness_factor);
+        matl.f32(m.normal_scale);
+        matl.f32(m.occlusion_strength);
+        matl.f32(m.alpha_cutoff);
+        matl.u32(static_cast<std::uint32_t>(m.alpha_mode));
+        matl.u32(m.double_sided ? 1 : 0);
+        matl.u32(0);
+        for (const TextureTransform& slot : m.slots) {
+            matl.u32(slot.texcoord);
+            matl.f32s(slot.matrix);
+            matl.u32(0);
+        }
+    }
+
+    fmt::ByteWriter texr, texd;
+    for (const Texture& t : mesh.textures) {
+        texd.align(16);
+        const std::uint64_t start = texd.size();
+        for (const auto& mip : t.mips) {
+            texd.align(16);
+            texd.raw(mip);
+        }
+        if (texd.size() > kU32Max) return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
+        texr.u32(t.width);
+        texr.u32(t.height);
+        texr.u32(static_cast<std::uint32_t>(t.mips.size()));
+        texr.u32(static_cast<std::uint32_t>(t.encoding));
+        texr.u32(t.srgb ? 1 : 0);
+        texr.u32(t.sampler.mag_filter);
+        texr.u32(t.sampler.min_filter);
+        texr.u32(t.sampler.wrap_s);
+        texr.u32(t.sampler.wrap_t);
+        texr.u32(static_cast<std::uint32_t>(start));
+        texr.u32(static_cast<std::uint32_t>(texd.size() - start));
+        texr.u32(0);
+    }
+
+    file.add(kProv, prov.take());
+    // Strings are complete once every record that names one is written.
+    fmt::ByteWriter mrph;
+    if (!mesh.morph.targets.empty()) {
+        mrph.u32(mesh.morph.width);
+        mrph.u32(mesh.morph.height);
+        mrph.u32(static_cast<std::uint32_t>(mesh.morph.encoding));
+        mrph.u32(static_cast<std::uint32_t>(mesh.morph.targets.size()));
+        for (const MorphTarget& t : mesh.morph.targets) {
+            put_string(mrph, strings, t.name);
+            mrph.f32(t.default_weight);
+            mrph.f32(t.max_error);
+        }
+    }
+    file.add(kStrs, strings.take());
+    file.add(kNode, nodes.take());
+    file.add(kSubm, subm.take());
+    file.add(kMatl, matl.take());
+    if (!mesh.textures.empty()) {
+        file.add(kTexr, texr.take());
+        file.add(kTexd, texd.take());
+    }
+    file.add(kVtxd, vtxd.take());
+    file.add(kIndx, indx.take());
+    if (!mesh.morph.targets.empty()) {
+        file.add(kMrph, mrph.take());
+        file.add(kMrpd, mesh.morph.texels);
+    }
+    if (!mesh.instances.empty()) {
+        fmt::ByteWriter inst;
+        for (const Instance& k : mesh.instances) {
+            inst.f32s(k.world);
+            inst.u32(k.source_node);
+            inst.u32(k.flags);
+            inst.zeros(kInstanceStride - 16 * 4 - 8);
+        }
+        file.add(kInst, inst.take());
+    }
+    return file.finish();
+}
+
+}  // namespace verve::vmesh

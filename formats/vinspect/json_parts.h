@@ -1,0 +1,19 @@
+// Per-format JSON builders of vinspect (private).
+#pragma once
+
+#include "verve/formats/ltc.h"
+#include "verve/formats/venv.h"
+#include "verve/formats/vmesh.h"
+#include "verve/inspect/inspect.h"
+
+namespace verve::inspect {
+
+Json vmesh_json(const vmesh::Mesh& mesh, const Options& options);
+Json venv_json(const venv::Environment& env, const Options& options);
+Json ltc_json(const ltc::Tables& tables, const Options& options);
+
+std::string vmesh_summary(const vmesh::Mesh& mesh);
+std::string venv_summary(const venv::Environment& env);
+std::string ltc_summary(const ltc::Tables& tables);
+
+}  // namespace verve::inspect

@@ -1,0 +1,72 @@
+// vinspect: summarise, verify or dump any .vmesh, .venv or ltc.bin file.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "verve/diag/diagnostics.h"
+#include "verve/diag/exit_code.h"
+#include "verve/formats/file_io.h"
+#include "verve/inspect/inspect.h"
+
+namespace {
+
+using verve::diag::ExitCode;
+
+int run(int argc, char** argv) {
+    CLI::App app{"vinspect: summarise, verify or dump a .vmesh, .venv or ltc.bin file.", "vinspect"};
+    std::string path;
+    bool verify = false, json = false, data = false, compact = false;
+    app.add_option("FILE", path, "the file to inspect (its kind is read from its magic)")->required();
+    app.add_flag("--verify", verify, "only check the file: exit 0 when valid, 1 when not");
+    app.add_flag("--json", json, "print every header field and table as JSON");
+    app.add_flag("--data", data, "with --json: add the arrays (vertex streams, indices, LTC tables, cube faces)");
+    app.add_flag("--compact", compact, "with --json: print the JSON on one line");
+    app.footer(verve::diag::kExitCodeHelp);
+    try {
+        app.parse(argc, argv);
+        if (data && !json) throw CLI::ValidationError("--data", "needs --json");
+        if (verify && json) throw CLI::ValidationError("--verify", "cannot be combined with --json");
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
+    }
+
+    auto bytes = verve::fmt::read_file(path);
+    if (!bytes) {
+        std::cerr << verve::diag::format(verve::diag::from_format_error(bytes.error(), path)) << "\n";
+        return verve::diag::to_int(ExitCode::Io);
+    }
+    auto fail = [&](const verve::fmt::FormatError& e) {
+        std::cerr << verve::diag::format(verve::diag::from_format_error(e, path)) << "\n";
+        return verve::diag::to_int(ExitCode::InvalidInput);
+    };
+    if (verify) {
+        auto ok = verve::inspect::verify(*bytes);
+        if (!ok) return fail(ok.error());
+        std::cout << path << ": valid " << verve::inspect::kind_name(verve::inspect::detect(*bytes)) << "\n";
+        return 0;
+    }
+    if (json) {
+        auto j = verve::inspect::to_json(*bytes, {data});
+        if (!j) return fail(j.error());
+        std::cout << (compact ? j->dump() : j->dump(2)) << "\n";
+        return 0;
+    }
+    auto text = verve::inspect::summary(*bytes);
+    if (!text) return fail(text.error());
+    std::cout << path << ": " << *text;
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "vinspect: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "vinspect: internal error\n";
+    }
+    return verve::diag::to_int(ExitCode::Internal);
+}

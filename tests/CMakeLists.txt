@@ -1,0 +1,41 @@
+# Catch2 v2 tests run by ctest. Labels: unit (fast, self-contained), conformance (third-party
+# data under ../shared/corpus, skipped with a message when absent), golden (reference outputs
+# compared with a tolerance).
+include(Catch)
+
+# One compiled Catch2 main for every test executable (it is the slow part to compile).
+add_library(verve_catch_main OBJECT catch_main.cpp)
+target_link_libraries(verve_catch_main PUBLIC Catch2::Catch2)
+
+# Paths the tests read: our sources (docs, sample inputs) and the shared corpus, if present.
+set(VERVE_CORPUS_DIR "${PROJECT_SOURCE_DIR}/../shared/corpus" CACHE PATH "Third-party test corpus")
+add_library(verve_test_support INTERFACE)
+target_include_directories(verve_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(verve_test_support INTERFACE
+  VERVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VERVE_CORPUS_DIR="${VERVE_CORPUS_DIR}"
+  VERVE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# verve_add_catch_test(<name> LABEL <label> SOURCES ... [LIBS ...]):
+# a test executable whose Catch2 test cases each become a ctest test with that label.
+function(verve_add_catch_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE verve_catch_main verve_test_support Catch2::Catch2 ${ARG_LIBS})
+  verve_target_defaults(${name})
+  catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+if(VERVE_BUILD_TESTS)
+  add_subdirectory(formats)
+  foreach(part IN LISTS VERVE_TOOLS)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+      add_subdirectory(${part})
+    endif()
+  endforeach()
+endif()
+
+if(VERVE_FUZZ)
+  add_subdirectory(fuzz)
+endif()

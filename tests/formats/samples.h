@@ -1,0 +1,21 @@
+// Small but complete models of each format, exercising every chunk and record kind. Used by the
+// format tests and to seed the fuzzers.
+#pragma once
+
+#include "verve/formats/ltc.h"
+#include "verve/formats/venv.h"
+#include "verve/formats/vmesh.h"
+
+namespace verve::samples {
+
+// Two nodes (one instanced 3 times, one mirrored), three submeshes: full PBR with normal map
+// and tangents, base colour only with u16 indices, and a morphed one; two textures with mips.
+vmesh::Mesh sample_mesh();
+
+// An 8^2 cube with 4 levels, SH and a 4^2 DFG table.
+venv::Environment sample_environment();
+
+// A 4 x 4 table with statistics, in the given encoding.
+ltc::Tables sample_ltc(ltc::Encoding encoding = ltc::Encoding::Float32);
+
+}  // namespace verve::samples
