@@ -2,6 +2,16 @@
 # sanitizers. No -ffast-math anywhere: our results are compared against references.
 include_guard(GLOBAL)
 
+if(VERVE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "VERVE_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ "
+                        "(Debian packages 'clang' and 'libclang-rt-14-dev')")
+  endif()
+  # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(VERVE_SANITIZE)
   # Applied to every target (and so to every translation unit a sanitized test links).
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -42,5 +52,7 @@ function(verve_add_tool name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   verve_target_defaults(${name})
+  # All tools side by side in <build>/bin, where scripts/demo and the tests find them.
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   install(TARGETS ${name} RUNTIME DESTINATION bin)
 endfunction()

@@ -6,34 +6,50 @@
 #include <functional>
 #include <random>
 
+#include "repair_checksums.h"
 #include "samples.h"
 
 using namespace verve;
 
 namespace {
 
+// Reads `bytes`; on success also writes the model back and reports whether that reproduced the
+// input exactly (what a reader accepts must be canonical).
+using ReadFn = std::function<bool(std::span<const std::uint8_t>, fmt::ErrorCode*, bool* canonical)>;
+
 struct Format {
     const char* name;
     std::vector<std::uint8_t> file;
-    std::function<bool(std::span<const std::uint8_t>, fmt::ErrorCode*)> read;
+    ReadFn read_checked;
+    bool read(std::span<const std::uint8_t> bytes, fmt::ErrorCode* code) const {
+        bool canonical = false;
+        return read_checked(bytes, code, &canonical);
+    }
 };
 
-template <class Reader>
-std::function<bool(std::span<const std::uint8_t>, fmt::ErrorCode*)> reader(Reader r) {
-    return [r](std::span<const std::uint8_t> bytes, fmt::ErrorCode* code) {
+template <class Reader, class Writer>
+ReadFn reader(Reader r, Writer w) {
+    return [r, w](std::span<const std::uint8_t> bytes, fmt::ErrorCode* code, bool* canonical) {
         auto result = r(bytes);
-        if (!result.ok()) *code = result.error().code;
-        return result.ok();
+        if (!result.ok()) {
+            *code = result.error().code;
+            return false;
+        }
+        auto again = w(*result);
+        *canonical = again.ok() && std::equal(again->begin(), again->end(), bytes.begin(), bytes.end());
+        return true;
     };
 }
 
 std::vector<Format> formats() {
     std::vector<Format> out;
-    out.push_back({"vmesh", *vmesh::write(samples::sample_mesh()), reader([](auto b) { return vmesh::read(b); })});
-    out.push_back({"venv", *venv::write(samples::sample_environment()), reader([](auto b) { return venv::read(b); })});
-    out.push_back({"ltc", *ltc::write(samples::sample_ltc()), reader([](auto b) { return ltc::read(b); })});
-    out.push_back({"ltc-half", *ltc::write(samples::sample_ltc(ltc::Encoding::Float16)),
-                   reader([](auto b) { return ltc::read(b); })});
+    auto vmesh_io = reader([](auto b) { return vmesh::read(b); }, [](const auto& m) { return vmesh::write(m); });
+    auto venv_io = reader([](auto b) { return venv::read(b); }, [](const auto& e) { return venv::write(e); });
+    auto ltc_io = reader([](auto b) { return ltc::read(b); }, [](const auto& t) { return ltc::write(t); });
+    out.push_back({"vmesh", *vmesh::write(samples::sample_mesh()), vmesh_io});
+    out.push_back({"venv", *venv::write(samples::sample_environment()), venv_io});
+    out.push_back({"ltc", *ltc::write(samples::sample_ltc()), ltc_io});
+    out.push_back({"ltc-half", *ltc::write(samples::sample_ltc(ltc::Encoding::Float16)), ltc_io});
     return out;
 }
 
@@ -94,4 +110,34 @@ TEST_CASE("corruption: another format's file is rejected by magic", "[corruption
     fmt::ErrorCode code{};
     REQUIRE_FALSE(all[0].read(all[1].file, &code));
     CHECK(code == fmt::ErrorCode::BadMagic);
+}
+
+TEST_CASE("corruption: with checksums repaired, changed files are rejected or accepted as canonical", "[corruption]") {
+    // Past the checksums, the structural and semantic checks must hold on their own: every change
+    // is either rejected with a typed error or yields a model that writes back to the same bytes.
+    static_assert(vmesh::kVersion.minor == 0 && venv::kVersion.minor == 0 && ltc::kVersion.minor == 0);
+    for (const Format& f : formats()) {
+        INFO(f.name);
+        std::mt19937 rng(7);
+        std::uniform_int_distribution<std::size_t> where(0, f.file.size() - 1);
+        std::uniform_int_distribution<int> flip(1, 255);
+        int rejected = 0;
+        for (int i = 0; i < 1000; ++i) {
+            auto bytes = f.file;
+            const std::size_t at = where(rng);
+            bytes[at] = static_cast<std::uint8_t>(bytes[at] ^ flip(rng));
+            samples::repair_checksums(bytes);
+            INFO("byte " << at);
+            fmt::ErrorCode code{};
+            bool canonical = false;
+            if (f.read_checked(bytes, &code, &canonical)) {
+                // A newer minor version is read (its unknown chunks skipped) and written as ours.
+                const bool newer_minor = (bytes[6] | (bytes[7] << 8)) != 0;
+                REQUIRE((canonical || newer_minor));
+            } else {
+                ++rejected;
+            }
+        }
+        CHECK(rejected > 0);
+    }
 }

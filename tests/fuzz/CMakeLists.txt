@@ -1,0 +1,16 @@
+# libFuzzer targets, one per reader (clang, -DVERVE_FUZZ=ON). scripts/fuzz builds and runs them
+# from seeds written by write_fuzz_seeds (valid sample files of each format).
+add_library(verve_fuzz_samples STATIC ../formats/samples.cpp)
+target_include_directories(verve_fuzz_samples PUBLIC ../formats)
+target_link_libraries(verve_fuzz_samples PUBLIC verve::formats)
+
+add_executable(write_fuzz_seeds ../formats/write_samples_main.cpp)
+target_link_libraries(write_fuzz_seeds PRIVATE verve_fuzz_samples)
+
+foreach(reader vmesh venv ltc)
+  add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+  target_link_libraries(fuzz_${reader} PRIVATE verve::inspect)
+  target_include_directories(fuzz_${reader} PRIVATE ../formats)
+  target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+  verve_target_defaults(fuzz_${reader})
+endforeach()

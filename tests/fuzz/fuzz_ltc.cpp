@@ -1,0 +1,38 @@
+// libFuzzer target for the .ltc reader. Properties checked on every input:
+//  - the reader never crashes, hangs or reads out of bounds (ASan/UBSan);
+//  - what the reader accepts is canonical: writing the decoded model gives back the same bytes;
+//  - vinspect can describe whatever the reader accepts.
+// Each input is tried as is and with its checksums repaired, so that mutations reach the
+// structural and semantic checks behind the checksums.
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+#include <vector>
+
+#include "repair_checksums.h"
+
+#include "verve/formats/ltc.h"
+#include "verve/inspect/inspect.h"
+
+namespace {
+
+void check(std::span<const std::uint8_t> bytes) {
+    auto model = verve::ltc::read(bytes);
+    if (!model.ok()) return;
+    auto again = verve::ltc::write(*model);
+    // A newer minor version is read (its unknown chunks skipped) and written as ours.
+    const bool own_minor = (bytes[6] | (bytes[7] << 8)) == verve::ltc::kVersion.minor;
+    if (!again.ok() || (own_minor && !std::equal(again->begin(), again->end(), bytes.begin(), bytes.end())))
+        std::abort();
+    if (!verve::inspect::to_json(bytes, {true}).ok()) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    check({data, size});
+    std::vector<std::uint8_t> repaired(data, data + size);
+    verve::samples::repair_checksums(repaired);
+    check(repaired);
+    return 0;
+}
