@@ -1,0 +1,27 @@
+// Stage 9, optimize: meshoptimizer passes on one submesh (zeux/meshoptimizer, 0.18).
+//
+// 1. Vertices identical in every stream are merged (meshopt_generateVertexRemapMulti).
+// 2. Triangles with a repeated index (zero area by construction) are dropped and counted; every
+//    other triangle is kept, including positionally degenerate ones.
+// 3. Vertex-cache order (meshopt_optimizeVertexCache, Forsyth-style with a 16-entry FIFO model),
+//    overdraw (meshopt_optimizeOverdraw, threshold 1.05: at most 5% worse cache efficiency) and
+//    vertex-fetch order (meshopt_optimizeVertexFetchRemap), which also drops unreferenced vertices.
+#pragma once
+
+#include <cstdint>
+
+#include "verve/gl_asset_gen/geometry.h"
+
+namespace verve::gl_asset_gen {
+
+struct OptimizeStats {
+    std::uint64_t vertices_merged = 0;
+    std::uint64_t degenerate_triangles_dropped = 0;
+};
+
+// Steps 1 and 2 (always run: merging changes nothing a renderer can see).
+void weld_and_drop_degenerate(Geometry& g, OptimizeStats& stats);
+// Step 3 (skipped with --no-optimize).
+void optimize_order(Geometry& g);
+
+}  // namespace verve::gl_asset_gen

@@ -1,0 +1,22 @@
+// The options of one gl_asset_gen compilation: an immutable value passed down every stage.
+#pragma once
+
+#include <cstdint>
+
+namespace verve::gl_asset_gen {
+
+struct Options {
+    // Largest stored texture edge in texels; a larger image is downscaled (aspect ratio kept, each
+    // edge at least 1). 0 means no limit. The command line accepts 1..16384.
+    std::uint32_t max_texture_size = 0;
+    // Run meshoptimizer's vertex-cache, overdraw and vertex-fetch passes on every submesh.
+    bool optimize = true;
+    // A mesh referenced by several nodes is baked into one copy per node. Until GPU instancing
+    // lands (issue 4) this is what always happens; the flag only silences the warning.
+    bool flatten_instances = false;
+};
+
+// A stable hash of the options that change the output bytes (stored as provenance).
+std::uint64_t options_hash(const Options& options);
+
+}  // namespace verve::gl_asset_gen

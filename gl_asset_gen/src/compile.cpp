@@ -1,0 +1,257 @@
+// The pipeline (see compile.h): one function per step, the stages in their own files.
+#include "verve/gl_asset_gen/compile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "verve/formats/file_io.h"
+#include "verve/gl_asset_gen/bake_transforms.h"
+#include "verve/gl_asset_gen/materials.h"
+#include "verve/gl_asset_gen/report.h"
+#include "verve/gl_asset_gen/tangents.h"
+#include "verve/gl_asset_gen/validate.h"
+#include "verve/gl_asset_gen/variants.h"
+
+namespace verve::gl_asset_gen {
+namespace {
+
+using vmesh::Attribute;
+using vmesh::TextureSlot;
+
+constexpr const char* kInternal = "InternalError";
+
+struct Builder {
+    Builder(const Document& d, const Options& o, diag::Reporter& r) : doc(d), options(o), reporter(r), textures(d, o) {}
+
+    const Document& doc;
+    const Options& options;
+    diag::Reporter& reporter;
+    Compiled out;
+    TextureBaker textures;
+    std::map<int, MaterialPlan> plans;     // glTF material (-1: default) -> plan
+    std::map<int, std::uint32_t> material_index;  // glTF material -> vmesh material
+    bool failed = false;
+
+    const MaterialPlan& plan(int material) {
+        auto it = plans.find(material);
+        if (it == plans.end()) it = plans.emplace(material, plan_material(doc, material, reporter)).first;
+        return it->second;
+    }
+
+    std::uint32_t vmesh_material(int material) {
+        const auto it = material_index.find(material);
+        if (it != material_index.end()) return it->second;
+        const auto index = static_cast<std::uint32_t>(out.mesh.materials.size());
+        out.mesh.materials.push_back(plan(material).material);
+        material_index.emplace(material, index);
+        return index;
+    }
+
+    // One primitive placed by `xf` into a submesh of vmesh node `node`; false when skipped.
+    bool add_primitive(int mesh, int p, const BakeTransform& xf, std::uint32_t node) {
+        auto read = read_primitive(doc, mesh, p, reporter, out.stats.primitives);
+        if (!read) {
+            reporter.add(read.error());
+            failed = true;
+            return false;
+        }
+        if (!read->has_value()) return false;
+        Geometry g = std::move(**read);
+        const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
+        const std::string ptr = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
+        if (!prim.targets.empty()) {
+            reporter.warning("MorphTargetsIgnored", doc.file, ptr + "/targets",
+                             "morph targets are not compiled yet (issue 4); the base shape is kept");
+        }
+        out.stats.triangles_in += g.indices.size() / 3;
+
+        const MaterialPlan& mp = plan(prim.material);
+        if (mp.baked_transform) {
+            auto& uv = mp.baked_texcoord == 0 ? g.uv0 : g.uv1;
+            apply_uv_transform(uv, *mp.baked_transform);
+            ++out.stats.uv_transforms_baked;
+        }
+        vmesh::Submesh s;
+        s.node = node;
+        s.material = vmesh_material(prim.material);
+        for (std::size_t slot = 0; slot < vmesh::kTextureSlotCount; ++slot) {
+            if (mp.texture[slot] < 0) continue;
+            s.textures[slot] = textures.use(mp.texture[slot], role_of(static_cast<TextureSlot>(slot)), mp.pointer[slot]);
+        }
+        const StreamNeeds needs = stream_needs(s.textures, mp.material);
+        if (needs.tangent) {
+            if (g.tangent.empty()) {
+                const auto set = mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord;
+                generate_tangents(g, set == 0 ? g.uv0 : g.uv1);
+                ++out.stats.tangents_generated;
+            } else {
+                ++out.stats.tangents_kept;
+            }
+        }
+        prune_streams(g, needs);
+        bake(g, xf);
+        weld_and_drop_degenerate(g, out.stats.optimize);
+        if (g.indices.empty()) {
+            reporter.warning("EmptyPrimitive", doc.file, ptr, "the primitive has no triangle left and is skipped");
+            return false;
+        }
+        if (options.optimize) optimize_order(g);
+
+        s.vertex_count = g.vertex_count;
+        s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
+        s.attributes[static_cast<std::size_t>(Attribute::Normal)] = std::move(g.normal);
+        s.attributes[static_cast<std::size_t>(Attribute::Tangent)] = std::move(g.tangent);
+        s.attributes[static_cast<std::size_t>(Attribute::Uv0)] = std::move(g.uv0);
+        s.attributes[static_cast<std::size_t>(Attribute::Uv1)] = std::move(g.uv1);
+        s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
+        s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
+        s.indices = std::move(g.indices);
+        s.variant_bits = variant_bits(s.textures, false, false);
+        out.stats.triangles_out += s.indices.size() / 3;
+        out.stats.vertices_out += s.vertex_count;
+        out.mesh.submeshes.push_back(std::move(s));
+        return true;
+    }
+
+    void add_node(const Placement& pl, std::map<int, std::uint32_t>& uses) {
+        const auto& n = doc.model.nodes[static_cast<std::size_t>(pl.node)];
+        if (n.mesh < 0) return;
+        const std::string ptr = "/nodes/" + std::to_string(pl.node);
+        if (n.skin >= 0) {
+            reporter.warning("SkinIgnored", doc.file, ptr + "/skin",
+                             "skinning is not compiled yet (issue 4); the mesh is placed by its node");
+        }
+        const BakeTransform xf = make_bake_transform(pl.world);
+        if (xf.degenerate) {
+            ++out.stats.degenerate_nodes;
+            reporter.warning("DegenerateTransform", doc.file, ptr,
+                             "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
+        }
+        if (xf.mirrored) ++out.stats.mirrored_nodes;
+        if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
+
+        vmesh::Node node;
+        node.name = n.name.empty() ? doc.model.meshes[static_cast<std::size_t>(n.mesh)].name : n.name;
+        node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
+        const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
+        const auto& mesh = doc.model.meshes[static_cast<std::size_t>(n.mesh)];
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) add_primitive(n.mesh, static_cast<int>(p), xf, index);
+        node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
+        if (node.submesh_count == 0) return;
+        std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+        for (std::uint32_t s = node.first_submesh; s < node.first_submesh + node.submesh_count; ++s) {
+            const auto& pos = out.mesh.submeshes[s].attributes[static_cast<std::size_t>(Attribute::Position)];
+            for (std::size_t i = 0; i < pos.size(); i += 3) {
+                for (std::size_t c = 0; c < 3; ++c) {
+                    lo[c] = std::min(lo[c], pos[i + c]);
+                    hi[c] = std::max(hi[c], pos[i + c]);
+                }
+            }
+        }
+        node.aabb_min = lo;
+        node.aabb_max = hi;
+        out.mesh.nodes.push_back(std::move(node));
+    }
+};
+
+}  // namespace
+
+std::uint64_t options_hash(const Options& o) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](std::uint64_t v) {
+        for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
+    };
+    mix(o.max_texture_size);
+    mix(o.optimize ? 1 : 0);
+    mix(o.flatten_instances ? 1 : 0);
+    return h;
+}
+
+std::optional<Compiled> compile(const Document& doc, const Options& options, diag::Reporter& reporter) {
+    validate(doc, reporter);
+    if (reporter.has_errors()) return std::nullopt;
+
+    Builder b(doc, options, reporter);
+    b.out.stats.source_bytes = doc.source_bytes;
+    if (chosen_scene(doc.model) < 0 && !doc.model.nodes.empty()) {
+        reporter.warning("NoScene", doc.file, "", "the asset has no scene; every root node is compiled");
+    }
+    std::map<int, std::uint32_t> uses;
+    for (const Placement& pl : scene_placements(doc.model)) b.add_node(pl, uses);
+    if (b.failed) return std::nullopt;
+    if (b.out.stats.flattened_copies > 0 && !options.flatten_instances) {
+        for (const auto& [mesh, count] : uses) {
+            if (count < 2) continue;
+            reporter.warning("InstancesFlattened", doc.file, "/meshes/" + std::to_string(mesh),
+                             "the mesh is used by " + std::to_string(count) +
+                                 " nodes and is baked into one copy per node (GPU instancing is issue 4; "
+                                 "--flatten-instances silences this)");
+        }
+    }
+    if (!b.textures.bake(reporter)) return std::nullopt;
+    b.out.mesh.textures = std::move(b.textures.textures());
+    b.out.stats.textures = b.textures.stats();
+
+    auto& mesh = b.out.mesh;
+    mesh.provenance = {kGeneratorName, kGeneratorVersion, options_hash(options)};
+    b.out.stats.nodes = static_cast<std::uint32_t>(mesh.nodes.size());
+    b.out.stats.submeshes = static_cast<std::uint32_t>(mesh.submeshes.size());
+    b.out.stats.materials = static_cast<std::uint32_t>(mesh.materials.size());
+    for (const auto& s : mesh.submeshes) {
+        if (s.variant_bits != vmesh::derive_variant(mesh, s)) {
+            reporter.error(kInternal, doc.file, "", "variant bits disagree with vmesh::derive_variant");
+            return std::nullopt;
+        }
+    }
+    if (auto ok = vmesh::validate(mesh); !ok) {
+        reporter.error(kInternal, doc.file, "", "the compiled model breaks a vmesh invariant: " + ok.error().message);
+        return std::nullopt;
+    }
+    return std::move(b.out);
+}
+
+RunResult run(const std::filesystem::path& input, const std::filesystem::path& output, const Options& options,
+              const std::optional<std::filesystem::path>& report, diag::Reporter& reporter) {
+    RunResult result;
+    auto finish = [&](diag::ExitCode exit) {
+        result.exit = exit;
+        if (report) {
+            const std::string json = report_json(input.filename().string(), output.filename().string(), exit,
+                                                 result.stats, reporter);
+            const std::vector<std::uint8_t> bytes(json.begin(), json.end());
+            if (auto w = fmt::write_file_atomic(*report, bytes); !w) {
+                reporter.error("IoError", report->string(), "", w.error().message);
+                if (result.exit == diag::ExitCode::Ok) result.exit = diag::ExitCode::Io;
+            }
+        }
+        return result;
+    };
+    LoadFailure failure;
+    auto doc = load(input, reporter, failure);
+    if (!doc) return finish(failure.exit);
+    auto compiled = compile(*doc, options, reporter);
+    if (!compiled) {
+        for (const auto& d : reporter.diagnostics()) {
+            if (d.code == kInternal) return finish(diag::ExitCode::Internal);
+        }
+        for (const auto& d : reporter.diagnostics()) {
+            if (d.code == "IoError" && d.severity == diag::Severity::Error) return finish(diag::ExitCode::Io);
+        }
+        return finish(diag::ExitCode::InvalidInput);
+    }
+    result.stats = compiled->stats;
+    auto bytes = vmesh::write(compiled->mesh);
+    if (!bytes) {
+        reporter.error(kInternal, output.string(), "", "vmesh::write refused the model: " + bytes.error().message);
+        return finish(diag::ExitCode::Internal);
+    }
+    if (auto w = fmt::write_file_atomic(output, *bytes); !w) {
+        reporter.error("IoError", output.string(), "", w.error().message);
+        return finish(diag::ExitCode::Io);
+    }
+    result.stats.output_bytes = bytes->size();
+    return finish(diag::ExitCode::Ok);
+}
+
+}  // namespace verve::gl_asset_gen

@@ -1,0 +1,52 @@
+#include "verve/gl_asset_gen/report.h"
+
+#include <nlohmann/json.hpp>
+
+namespace verve::gl_asset_gen {
+
+std::string report_json(const std::string& input, const std::string& output, diag::ExitCode exit,
+                        const CompileStats& s, const diag::Reporter& reporter) {
+    nlohmann::ordered_json j;
+    j["generator"] = kGeneratorName;
+    j["version"] = kGeneratorVersion;
+    j["input"] = input;
+    j["output"] = output;
+    j["exit_code"] = diag::to_int(exit);
+    j["stats"] = {{"source_bytes", s.source_bytes},
+                  {"output_bytes", s.output_bytes},
+                  {"nodes", s.nodes},
+                  {"submeshes", s.submeshes},
+                  {"materials", s.materials},
+                  {"triangles_in", s.triangles_in},
+                  {"triangles_out", s.triangles_out},
+                  {"zero_area_triangles_dropped", s.optimize.degenerate_triangles_dropped},
+                  {"vertices_out", s.vertices_out},
+                  {"vertices_merged", s.optimize.vertices_merged},
+                  {"tangents_generated", s.tangents_generated},
+                  {"tangents_kept", s.tangents_kept},
+                  {"flat_normals_generated", s.primitives.flat_normals_generated},
+                  {"strips_and_fans_converted", s.primitives.strips_and_fans},
+                  {"mirrored_nodes", s.mirrored_nodes},
+                  {"degenerate_nodes", s.degenerate_nodes},
+                  {"flattened_copies", s.flattened_copies},
+                  {"uv_transforms_baked", s.uv_transforms_baked}};
+    j["textures"] = {{"stored", s.textures.textures},
+                     {"source_bytes", s.textures.source_bytes},
+                     {"stored_bytes", s.textures.stored_bytes},
+                     {"deduplicated_uses", s.textures.deduplicated},
+                     {"images_left_out", s.textures.images_unused}};
+    auto diags = nlohmann::ordered_json::array();
+    auto unsupported = nlohmann::ordered_json::array();
+    for (const auto& d : reporter.diagnostics()) {
+        diags.push_back({{"code", d.code},
+                         {"severity", std::string(diag::severity_name(d.severity))},
+                         {"pointer", d.pointer},
+                         {"message", d.message}});
+        if (d.code == "UNSUPPORTED_EXTENSION") unsupported.push_back(d.message.substr(0, d.message.find(' ')));
+    }
+    j["diagnostics"] = diags;
+    j["unsupported_extensions"] = unsupported;
+    return j.dump(2) + "\n";
+}
+
+}  // namespace verve::gl_asset_gen

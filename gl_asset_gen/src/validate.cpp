@@ -1,0 +1,270 @@
+// The validation pass (see validate.h).
+#include "verve/gl_asset_gen/validate.h"
+
+#include <cmath>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include "verve/gl_asset_gen/materials.h"
+
+namespace verve::gl_asset_gen {
+namespace {
+
+std::string idx(std::size_t i) { return std::to_string(i); }
+
+struct Checker {
+    const Document& doc;
+    diag::Reporter& r;
+
+    void error(const char* code, const std::string& pointer, const std::string& message) {
+        r.error(code, doc.file, pointer, message);
+    }
+
+    void texture_ref(int index, const std::string& info_pointer) {
+        const std::size_t n = doc.model.textures.size();
+        if (index < 0 || static_cast<std::size_t>(index) >= n) {
+            error("BadTexIndex", info_pointer + "/index",
+                  "is " + std::to_string(index) + ", but the asset has " + idx(n) + (n == 1 ? " texture" : " textures"));
+        }
+    }
+
+    void textures() {
+        const auto& m = doc.model;
+        for (std::size_t i = 0; i < m.images.size(); ++i) {
+            const auto& im = m.images[i];
+            if (im.bufferView < 0 && !im.uri.empty() && im.uri.rfind("data:", 0) != 0 && doc.image_bytes[i].empty()) {
+                error("IoError", "/images/" + idx(i) + "/uri", "cannot read the image file \"" + im.uri + "\"");
+            }
+        }
+        for (std::size_t i = 0; i < m.textures.size(); ++i) {
+            const auto& t = m.textures[i];
+            const std::string p = "/textures/" + idx(i);
+            if (t.source >= 0 && static_cast<std::size_t>(t.source) >= m.images.size()) {
+                error("BadTexIndex", p + "/source",
+                      "is " + std::to_string(t.source) + ", but the asset has " + idx(m.images.size()) + " images");
+            }
+            if (t.sampler >= 0 && static_cast<std::size_t>(t.sampler) >= m.samplers.size()) {
+                error("BadTexIndex", p + "/sampler",
+                      "is " + std::to_string(t.sampler) + ", but the asset has " + idx(m.samplers.size()) + " samplers");
+            }
+        }
+    }
+
+    void materials() {
+        const auto& m = doc.model;
+        for (std::size_t i = 0; i < m.materials.size(); ++i) {
+            const auto& mat = m.materials[i];
+            const std::string p = "/materials/" + idx(i);
+            struct Info {
+                int index;
+                int texcoord;
+                std::string pointer;
+            };
+            const Info infos[] = {
+                {mat.pbrMetallicRoughness.baseColorTexture.index, mat.pbrMetallicRoughness.baseColorTexture.texCoord,
+                 p + "/pbrMetallicRoughness/baseColorTexture"},
+                {mat.pbrMetallicRoughness.metallicRoughnessTexture.index,
+                 mat.pbrMetallicRoughness.metallicRoughnessTexture.texCoord, p + "/pbrMetallicRoughness/metallicRoughnessTexture"},
+                {mat.normalTexture.index, mat.normalTexture.texCoord, p + "/normalTexture"},
+                {mat.occlusionTexture.index, mat.occlusionTexture.texCoord, p + "/occlusionTexture"},
+                {mat.emissiveTexture.index, mat.emissiveTexture.texCoord, p + "/emissiveTexture"},
+            };
+            // tinygltf keeps -1 for an absent textureInfo; a present one with a negative index
+            // cannot be told apart, and the schema's minimum of 0 makes it invalid anyway.
+            for (const auto& info : infos) {
+                if (info.index == -1) continue;
+                texture_ref(info.index, info.pointer);
+                if (info.texcoord > 1) {
+                    error("UnsupportedTexCoord", info.pointer + "/texCoord",
+                          "is " + std::to_string(info.texcoord) + ", but vmesh stores TEXCOORD_0 and TEXCOORD_1 only");
+                }
+            }
+        }
+    }
+
+    void extensions() {
+        const auto& m = doc.model;
+        for (std::size_t i = 0; i < m.extensionsRequired.size(); ++i) {
+            if (!extension_supported(m.extensionsRequired[i])) {
+                error("UNSUPPORTED_EXTENSION", "/extensionsRequired/" + idx(i),
+                      m.extensionsRequired[i] + " is required by the asset, but gl_asset_gen does not support it yet");
+            }
+        }
+        for (std::size_t i = 0; i < m.extensionsUsed.size(); ++i) {
+            if (!extension_supported(m.extensionsUsed[i])) {
+                r.warning("UNSUPPORTED_EXTENSION", doc.file, "/extensionsUsed/" + idx(i),
+                          m.extensionsUsed[i] + " is not supported and is ignored (the asset renders without it)");
+            }
+        }
+    }
+
+    static bool all_finite(const std::vector<double>& v) {
+        for (double d : v) {
+            if (!std::isfinite(d)) return false;
+        }
+        return true;
+    }
+
+    void nodes() {
+        const auto& m = doc.model;
+        std::vector<int> parent(m.nodes.size(), -1);
+        for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+            const auto& n = m.nodes[i];
+            const std::string p = "/nodes/" + idx(i);
+            if (n.mesh >= 0 && static_cast<std::size_t>(n.mesh) >= m.meshes.size()) {
+                error("UNRESOLVED_REFERENCE", p + "/mesh",
+                      "is " + std::to_string(n.mesh) + ", but the asset has " + idx(m.meshes.size()) + " meshes");
+            }
+            if (!all_finite(n.matrix) || !all_finite(n.translation) || !all_finite(n.rotation) || !all_finite(n.scale)) {
+                error("NonFiniteTransform", p, "the node's transform holds NaN or infinity");
+            }
+            if (n.matrix.size() == 16 && (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty())) {
+                r.warning("NODE_MATRIX_TRS", doc.file, p, "has both matrix and TRS properties; the matrix is used");
+            }
+            for (std::size_t k = 0; k < n.children.size(); ++k) {
+                const int c = n.children[k];
+                if (c < 0 || static_cast<std::size_t>(c) >= m.nodes.size()) {
+                    error("UNRESOLVED_REFERENCE", p + "/children/" + idx(k),
+                          "is " + std::to_string(c) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                } else if (parent[static_cast<std::size_t>(c)] != -1) {
+                    error("NODE_PARENT_OVERRIDE", p + "/children/" + idx(k),
+                          "node " + std::to_string(c) + " already has parent " + std::to_string(parent[static_cast<std::size_t>(c)]));
+                } else {
+                    parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
+                }
+            }
+        }
+        // A loop: walking up from any node comes back to it.
+        for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+            int cur = parent[i];
+            std::size_t steps = 0;
+            while (cur != -1 && steps <= m.nodes.size()) {
+                if (static_cast<std::size_t>(cur) == i) {
+                    error("NODE_LOOP", "/nodes/" + idx(i), "the node is its own ancestor");
+                    break;
+                }
+                cur = parent[static_cast<std::size_t>(cur)];
+                ++steps;
+            }
+        }
+        for (std::size_t s = 0; s < m.scenes.size(); ++s) {
+            for (std::size_t k = 0; k < m.scenes[s].nodes.size(); ++k) {
+                const int n = m.scenes[s].nodes[k];
+                const std::string p = "/scenes/" + idx(s) + "/nodes/" + idx(k);
+                if (n < 0 || static_cast<std::size_t>(n) >= m.nodes.size()) {
+                    error("UNRESOLVED_REFERENCE", p, "is " + std::to_string(n) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                } else if (parent[static_cast<std::size_t>(n)] != -1) {
+                    error("SCENE_NON_ROOT_NODE", p, "node " + std::to_string(n) + " is not a root node");
+                }
+            }
+        }
+        if (m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) >= m.scenes.size()) {
+            error("UNRESOLVED_REFERENCE", "/scene",
+                  "is " + std::to_string(m.defaultScene) + ", but the asset has " + idx(m.scenes.size()) + " scenes");
+        }
+    }
+
+    void meshes() {
+        const auto& m = doc.model;
+        for (std::size_t i = 0; i < m.meshes.size(); ++i) {
+            for (std::size_t k = 0; k < m.meshes[i].primitives.size(); ++k) {
+                const auto& prim = m.meshes[i].primitives[k];
+                const std::string p = "/meshes/" + idx(i) + "/primitives/" + idx(k);
+                if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= m.materials.size()) {
+                    error("UNRESOLVED_REFERENCE", p + "/material",
+                          "is " + std::to_string(prim.material) + ", but the asset has " + idx(m.materials.size()) + " materials");
+                    continue;
+                }
+                if (prim.material < 0) continue;
+                diag::Reporter quiet;
+                const MaterialPlan plan = plan_material(doc, prim.material, quiet);
+                for (std::size_t s = 0; s < vmesh::kTextureSlotCount; ++s) {
+                    if (plan.texture[s] < 0) continue;
+                    const std::uint32_t set = plan.material.slots[s].texcoord;
+                    if (set > 1) continue;  // UnsupportedTexCoord, reported with the material
+                    const std::string attr = "TEXCOORD_" + std::to_string(set);
+                    if (prim.attributes.find(attr) == prim.attributes.end()) {
+                        error("MissingTexCoord", p + "/attributes",
+                              "material " + std::to_string(prim.material) + " samples " + attr + " (" +
+                                  plan.pointer[s] + "), which the primitive lacks");
+                    }
+                }
+            }
+        }
+    }
+};
+
+}  // namespace
+
+bool extension_supported(std::string_view name) {
+    return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
+           name == "KHR_materials_emissive_strength";
+}
+
+bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const std::string& file,
+                                   diag::Reporter& reporter) {
+    std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    if (bytes.size() >= 20 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
+        std::uint32_t length = 0;
+        std::memcpy(&length, bytes.data() + 12, 4);
+        if (length > bytes.size() - 20) return true;  // the parser reports the broken GLB
+        json = json.substr(20, length);
+    }
+    const auto j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
+    if (j.is_discarded() || !j.is_object()) return true;
+    bool ok = true;
+    // Draco declared optional but with no uncompressed fallback: the accessors have no bufferView,
+    // so the asset cannot be compiled without decoding Draco (issue 4).
+    const auto meshes = j.find("meshes");
+    const auto accessors = j.find("accessors");
+    if (meshes != j.end() && meshes->is_array() && accessors != j.end() && accessors->is_array()) {
+        for (std::size_t m = 0; m < meshes->size(); ++m) {
+            const nlohmann::json& mesh = (*meshes)[m];
+            if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+            const nlohmann::json& prims = mesh["primitives"];
+            for (std::size_t p = 0; p < prims.size(); ++p) {
+                const nlohmann::json& prim = prims[p];
+                if (!prim.is_object() || !prim.contains("extensions") || !prim.contains("attributes")) continue;
+                if (!prim["extensions"].is_object() || !prim["extensions"].contains("KHR_draco_mesh_compression")) continue;
+                if (!prim["attributes"].is_object()) continue;
+                bool fallback = true;
+                for (const auto& acc : prim["attributes"]) {
+                    if (acc.is_number_unsigned() && acc.get<std::size_t>() < accessors->size() &&
+                        !(*accessors)[acc.get<std::size_t>()].contains("bufferView")) {
+                        fallback = false;
+                    }
+                }
+                if (!fallback) {
+                    reporter.error("UNSUPPORTED_EXTENSION", file,
+                                   "/meshes/" + idx(m) + "/primitives/" + idx(p) + "/extensions/KHR_draco_mesh_compression",
+                                   "KHR_draco_mesh_compression data without an uncompressed fallback; gl_asset_gen does "
+                                   "not decode Draco yet");
+                    ok = false;
+                }
+            }
+        }
+    }
+    const auto it = j.find("extensionsRequired");
+    if (it == j.end() || !it->is_array()) return ok;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+        const auto& name = (*it)[i];
+        if (name.is_string() && !extension_supported(name.get<std::string>())) {
+            reporter.error("UNSUPPORTED_EXTENSION", file, "/extensionsRequired/" + idx(i),
+                           name.get<std::string>() + " is required by the asset, but gl_asset_gen does not support it yet");
+            ok = false;
+        }
+    }
+    return ok;
+}
+
+void validate(const Document& doc, diag::Reporter& reporter) {
+    Checker c{doc, reporter};
+    c.extensions();
+    c.textures();
+    c.materials();
+    c.nodes();
+    c.meshes();
+}
+
+}  // namespace verve::gl_asset_gen
