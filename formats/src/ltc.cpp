@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "chunk_rules.h"
+#include "ltc_layout.h"
 #include "verve/formats/bytes.h"
 #include "verve/formats/half.h"
 
@@ -14,10 +14,6 @@ namespace {
 
 using fmt::ErrorCode;
 using fmt::make_error;
-
-constexpr fmt::FourCC kLtch = fmt::fourcc("LTCH"), kLtc1 = fmt::fourcc("LTC1"), kLtc2 = fmt::fourcc("LTC2"),
-                      kLtcs = fmt::fourcc("LTCS");
-constexpr std::array<fmt::ChunkRule, 4> kRules{{{kLtch, true}, {kLtc1, true}, {kLtc2, true}, {kLtcs, false}}};
 
 struct Where {
     std::uint64_t header = 0, ltc1 = 0, ltc2 = 0, stats = 0;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "chunk_rules.h"
+#include "venv_layout.h"
 #include "verve/formats/bytes.h"
 #include "verve/formats/half.h"
 
@@ -14,11 +14,6 @@ namespace {
 
 using fmt::ErrorCode;
 using fmt::make_error;
-
-constexpr fmt::FourCC kEnvh = fmt::fourcc("ENVH"), kLvls = fmt::fourcc("LVLS"), kSpec = fmt::fourcc("SPEC"),
-                      kShir = fmt::fourcc("SHIR"), kDfgl = fmt::fourcc("DFGL");
-constexpr std::array<fmt::ChunkRule, 5> kRules{{
-    {kEnvh, true}, {kLvls, true}, {kSpec, true}, {kShir, true}, {kDfgl, false}}};
 
 constexpr std::uint32_t kFlagFast = 1;
 

@@ -16,7 +16,7 @@ inline constexpr fmt::FourCC kProv = fmt::fourcc("PROV"), kStrs = fmt::fourcc("S
                              kTexd = fmt::fourcc("TEXD"), kVtxd = fmt::fourcc("VTXD"), kIndx = fmt::fourcc("INDX"),
                              kMrph = fmt::fourcc("MRPH"), kMrpd = fmt::fourcc("MRPD"), kInst = fmt::fourcc("INST");
 
-inline constexpr std::array<fmt::ChunkRule, 12> kChunkRules{{
+inline constexpr std::array<fmt::ChunkRule, 12> kRules{{
     {kProv, true}, {kStrs, true}, {kNode, true}, {kSubm, true}, {kMatl, true}, {kTexr, false},
     {kTexd, false}, {kVtxd, true}, {kIndx, true}, {kMrph, false}, {kMrpd, false}, {kInst, false},
 }};

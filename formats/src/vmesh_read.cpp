@@ -81,7 +81,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     auto parsed = fmt::parse_container(bytes, kMagic, kVersion.major);
     if (!parsed) return parsed.error();
     const fmt::ParsedContainer& file = *parsed;
-    VERVE_TRY(fmt::check_chunk_rules(file, kChunkRules, kVersion.minor));
+    VERVE_TRY(fmt::check_chunk_rules(file, kRules, kVersion.minor));
     for (const auto& [a, b] : {std::pair{kTexr, kTexd}, std::pair{kMrph, kMrpd}})
         if ((file.find(a) == nullptr) != (file.find(b) == nullptr))
             return make_error(ErrorCode::MissingChunk, 8,
