@@ -1,0 +1,128 @@
+// The ltc_fit command; see tool.h.
+#include "verve/ltc_fit/tool.h"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <ostream>
+#include <span>
+#include <string>
+
+#include "verve/diag/diagnostics.h"
+#include "verve/formats/file_io.h"
+#include "verve/formats/ltc.h"
+#include "verve/ltc_fit/report.h"
+#include "verve/ltc_fit/tables.h"
+
+namespace verve::ltc_fit {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void print_error(std::ostream& err, const fmt::FormatError& e, const std::filesystem::path& file) {
+    err << diag::format(diag::from_format_error(e, file.string())) << "\n";
+}
+
+std::span<const std::uint8_t> as_bytes(const std::string& s) {
+    return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
+}
+
+}  // namespace
+
+diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const TableFit fit = fit_table(o.table);
+    const double fit_seconds = seconds_since(t0);
+
+    std::vector<CellQuality> quality, quality_float;
+    double stats_seconds = 0;
+    ltc::Tables tables = make_tables(fit, o.table, o.half);
+    if (o.report) {
+        const auto t1 = std::chrono::steady_clock::now();
+        StatsSettings stats = o.stats;
+        stats.jobs = o.table.jobs;
+        quality = evaluate_cells(stored_params(tables), stored_magnitudes(tables), o.table, stats);
+        if (o.half) {
+            const ltc::Tables exact = make_tables(fit, o.table, false);
+            quality_float = evaluate_cells(stored_params(exact), stored_magnitudes(exact), o.table, stats);
+        }
+        stats_seconds = seconds_since(t1);
+        tables.stats.clear();
+        tables = make_tables(fit, o.table, o.half, quality);
+    }
+
+    if (auto v = ltc::validate(tables); !v) {
+        err << "ltc_fit: error[Internal]: the fitted tables fail validation: " << v.error().message << "\n";
+        return diag::ExitCode::Internal;
+    }
+    auto bytes = ltc::write(tables);
+    if (!bytes) {
+        print_error(err, bytes.error(), o.output);
+        return diag::ExitCode::Internal;
+    }
+    if (auto w = fmt::write_file_atomic(o.output, *bytes); !w) {
+        print_error(err, w.error(), o.output);
+        return diag::ExitCode::Io;
+    }
+    if (o.report) {
+        ReportInput in;
+        in.settings = &o.table;
+        in.stats = &o.stats;
+        in.fit = &fit;
+        in.tables = &tables;
+        in.quality = quality;
+        in.quality_float = quality_float;
+        in.fit_seconds = fit_seconds;
+        in.stats_seconds = stats_seconds;
+        const std::string json = report_json(in);
+        if (auto w = fmt::write_file_atomic(*o.report, as_bytes(json)); !w) {
+            print_error(err, w.error(), *o.report);
+            return diag::ExitCode::Io;
+        }
+    }
+    out << "ltc_fit: wrote " << o.output.string() << " (" << o.table.size << "x" << o.table.size << ", "
+        << (o.half ? "float16" : "float32") << "), fit in " << fit_seconds << " s";
+    if (o.report) out << ", report " << o.report->string() << " in " << stats_seconds << " s";
+    out << "\n";
+    return diag::ExitCode::Ok;
+}
+
+int main_with_args(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+    Options o;
+    std::string output, report;
+    CLI::App app{"ltc_fit: fits the GGX Linearly Transformed Cosine tables (ltc.bin) of the verve.gl area lights",
+                 "ltc_fit"};
+    app.footer(diag::kExitCodeHelp);
+    app.add_option("-o,--output", output, "the ltc.bin to write")->required();
+    app.add_option("--size", o.table.size, "table size N (N x N cells)")
+        ->check(CLI::Range(std::uint32_t{2}, ltc::kMaxSize))
+        ->capture_default_str();
+    app.add_option("--jobs", o.table.jobs, "worker threads (default: one per hardware thread)")
+        ->check(CLI::Range(1, 1024));
+    app.add_option("--report", report, "write a JSON report of the fit's quality and timings");
+    app.add_flag("--half", o.half, "store float16 instead of float32");
+    app.add_option("--samples", o.table.fit.samples, "error-integral samples per technique in the fit")
+        ->check(CLI::Range(16, 1 << 20))
+        ->capture_default_str();
+    app.add_option("--max-evals", o.table.fit.max_evals, "objective evaluations per cell")
+        ->check(CLI::Range(10, 1 << 20))
+        ->capture_default_str();
+    app.add_option("--report-samples", o.stats.samples, "reference error-integral samples per technique")
+        ->check(CLI::Range(64, 1 << 22))
+        ->capture_default_str();
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        out << app.help();
+        return diag::to_int(diag::ExitCode::Ok);
+    } catch (const CLI::ParseError& e) {
+        err << "ltc_fit: error[CommandLine]: " << e.what() << "\n";
+        return diag::to_int(diag::ExitCode::CommandLine);
+    }
+    o.output = output;
+    if (!report.empty()) o.report = report;
+    return diag::to_int(run(o, out, err));
+}
+
+}  // namespace verve::ltc_fit

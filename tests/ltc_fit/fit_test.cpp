@@ -1,0 +1,70 @@
+// One cell's fit: the small-alpha limit, normal incidence, and the stiff corners.
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cmath>
+
+#include "verve/ltc_fit/fit.h"
+#include "verve/ltc_fit/lobe_error.h"
+
+using namespace verve::ltc_fit;
+
+namespace {
+
+Vec3 view(double theta_deg) {
+    const double t = theta_deg * kPi / 180.0;
+    return {std::sin(t), 0.0, std::cos(t)};
+}
+
+bool finite(const LtcParams& p) {
+    return std::isfinite(p.m00) && std::isfinite(p.m20) && std::isfinite(p.m02) && std::isfinite(p.m22);
+}
+
+}  // namespace
+
+TEST_CASE("the small-alpha guess maps the cosine's axis to the mirror direction", "[ltc_fit][fit]") {
+    for (double theta : {0.0, 30.0, 70.0, 89.5}) {
+        const Vec3 v = view(theta);
+        const Ltc ltc(small_alpha_guess(0.01, v));
+        const Vec3 axis = normalize(ltc.apply({0, 0, 1}));
+        CHECK(axis.x == Approx(-v.x).margin(1e-12));
+        CHECK(axis.z == Approx(v.z).margin(1e-12));
+    }
+}
+
+TEST_CASE("at N.V = 1 the fitted m22 is about 2 alpha for small alpha", "[ltc_fit][fit]") {
+    const FitSettings settings;
+    for (double alpha : {1e-4, 1e-3, 0.01, 0.04}) {
+        const LtcParams start{1, 0, 0, alpha};  // deliberately off by 2x
+        const CellFit f = fit_cell(alpha, {0, 0, 1}, std::span<const LtcParams>(&start, 1), true, settings);
+        INFO("alpha " << alpha << " m22 " << f.params.m22);
+        CHECK(f.params.m00 == 1.0);
+        CHECK(f.params.m20 == 0.0);
+        CHECK(f.params.m02 == 0.0);
+        CHECK(f.params.m22 / (2.0 * alpha) == Approx(1.0).margin(0.1));
+        CHECK(f.error < 0.01);
+        CHECK(f.magnitude == Approx(1.0).margin(0.01));  // G2 -> 1 for smooth surfaces
+    }
+}
+
+TEST_CASE("the fit improves on its start and stays a valid LTC in the stiff corners", "[ltc_fit][fit]") {
+    const FitSettings settings;
+    struct Case {
+        double alpha, theta;
+    };
+    for (const Case c : {Case{1e-4, 45.0}, Case{1e-4, 89.5}, Case{1.0, 0.0}, Case{1.0, 89.5}, Case{0.09, 75.0}}) {
+        const Vec3 v = view(c.theta);
+        const std::array<LtcParams, 2> starts{LtcParams{}, small_alpha_guess(c.alpha, v)};
+        const CellFit f = fit_cell(c.alpha, v, starts, c.theta == 0.0, settings);
+        INFO("alpha " << c.alpha << " theta " << c.theta << " error " << f.error);
+        CHECK(finite(f.params));
+        CHECK(Ltc::det(f.params) > 0);
+        CHECK(std::isfinite(f.magnitude));
+        CHECK(f.magnitude > 0);
+        CHECK(f.magnitude <= 1.0);
+        const GgxLobe lobe(c.alpha, v);
+        const LobeError err(lobe, f.magnitude, settings.samples);
+        CHECK(f.error <= std::min(err(starts[0]), err(starts[1])) + 1e-12);
+        CHECK(f.error < 2.0);
+    }
+}

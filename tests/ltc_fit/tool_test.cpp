@@ -1,0 +1,110 @@
+// The ltc_fit command: exit codes, the file it writes, the report, determinism across --jobs.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "verve/formats/file_io.h"
+#include "verve/formats/ltc.h"
+#include "verve/ltc_fit/tool.h"
+
+using namespace verve;
+namespace fs = std::filesystem;
+
+namespace {
+
+int run_tool(std::vector<std::string> args, std::string* out_text = nullptr, std::string* err_text = nullptr) {
+    args.insert(args.begin(), "ltc_fit");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    const int rc = ltc_fit::main_with_args(static_cast<int>(argv.size()), argv.data(), out, err);
+    if (out_text) *out_text = out.str();
+    if (err_text) *err_text = err.str();
+    return rc;
+}
+
+fs::path scratch_dir() {
+    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "tests" / "ltc_fit_scratch";
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::vector<std::uint8_t> slurp(const fs::path& p) {
+    auto r = fmt::read_file(p);
+    REQUIRE(r.ok());
+    return *r;
+}
+
+}  // namespace
+
+TEST_CASE("ltc_fit rejects bad command lines with exit code 2", "[ltc_fit][tool]") {
+    const std::string out = (scratch_dir() / "never.bin").string();
+    std::string err;
+    CHECK(run_tool({}, nullptr, &err) == 2);  // -o is required
+    CHECK(err.find("error[CommandLine]") != std::string::npos);
+    CHECK(run_tool({"-o", out, "--size", "1"}) == 2);
+    CHECK(run_tool({"-o", out, "--size", "5000"}) == 2);
+    CHECK(run_tool({"-o", out, "--jobs", "0"}) == 2);
+    CHECK(run_tool({"-o", out, "--size", "abc"}) == 2);
+    CHECK(run_tool({"-o", out, "--no-such-flag"}) == 2);
+    CHECK(!fs::exists(out));
+    std::string help;
+    CHECK(run_tool({"--help"}, &help) == 0);
+    CHECK(help.find("Exit codes") != std::string::npos);
+}
+
+TEST_CASE("ltc_fit writes a valid ltc.bin, the same bytes whatever --jobs", "[ltc_fit][tool]") {
+    const fs::path a = scratch_dir() / "a.bin", b = scratch_dir() / "b.bin";
+    REQUIRE(run_tool({"-o", a.string(), "--size", "8", "--jobs", "1"}) == 0);
+    REQUIRE(run_tool({"-o", b.string(), "--size", "8", "--jobs", "2"}) == 0);
+    const auto bytes = slurp(a);
+    CHECK(bytes == slurp(b));
+    auto tables = ltc::read(bytes);
+    REQUIRE(tables.ok());
+    CHECK(tables->size == 8);
+    CHECK(tables->encoding == ltc::Encoding::Float32);
+    CHECK(tables->stats.empty());
+    CHECK(tables->min_alpha == Approx(1e-4));
+    CHECK(tables->max_theta_deg == Approx(89.5));
+    CHECK(ltc::validate(*tables).ok());
+    // Normal incidence, alpha = 1: isotropic, and the albedo 1 - ln 2 (ggx_test.cpp).
+    CHECK(tables->ltc1[7][0] == 1.0f);
+    CHECK(tables->ltc1[7][1] == 0.0f);
+    CHECK(tables->ltc2[7][0] == Approx(1.0 - std::log(2.0)).epsilon(0.005));
+}
+
+TEST_CASE("ltc_fit stores float16 with --half and writes the report and per-cell statistics with --report", "[ltc_fit][tool]") {
+    const fs::path bin = scratch_dir() / "half.bin", report = scratch_dir() / "half.json";
+    REQUIRE(run_tool({"-o", bin.string(), "--size", "6", "--half", "--report", report.string(), "--report-samples",
+                      "256"}) == 0);
+    auto tables = ltc::read(slurp(bin));
+    REQUIRE(tables.ok());
+    CHECK(tables->encoding == ltc::Encoding::Float16);
+    REQUIRE(tables->stats.size() == 36);
+    std::ifstream in(report);
+    const auto j = nlohmann::json::parse(in);
+    CHECK(j["format"] == "verve-ltc-fit-report");
+    CHECK(j["settings"]["size"] == 6);
+    CHECK(j["settings"]["encoding"] == "float16");
+    CHECK(j["cells"].size() == 36);
+    CHECK(j["summary"]["bands"].size() == 12);
+    CHECK(j["summary"].contains("bands_float32"));
+    for (const auto& c : j["cells"]) {
+        CHECK(c["lobe_error_node"].get<double>() >= 0);
+        CHECK(c["lobe_error_node"].get<double>() <= 2);
+        CHECK(c.contains("fit_ms"));
+    }
+}
+
+TEST_CASE("ltc_fit reports an unwritable output with exit code 3", "[ltc_fit][tool]") {
+    std::string err;
+    CHECK(run_tool({"-o", (scratch_dir() / "no" / "such" / "dir" / "x.bin").string(), "--size", "4"}, nullptr, &err) ==
+          3);
+    CHECK(err.find("error[") != std::string::npos);
+}
