@@ -133,7 +133,12 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
                                         : std::string("the image is neither PNG nor JPEG; gl_asset_gen decodes only those"));
     }
     OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    auto in = OIIO::ImageInput::open(png ? "image.png" : "image.jpg", nullptr, &reader);
+    // glTF colours are straight (unassociated) alpha: ask OpenImageIO not to premultiply.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    OIIO::Filesystem::IOProxy* proxy = &reader;  // with a config, OpenImageIO takes the proxy from it
+    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+    auto in = OIIO::ImageInput::open(png ? "image.png" : "image.jpg", &config, &reader);
     if (!in) return make_error("ImageDecodeError", file, pointer, "OpenImageIO cannot open the image: " + OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 || spec.height > 65536) {

@@ -1,0 +1,155 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "test_gltf.h"
+#include "verve/formats/file_io.h"
+#include "verve/gl_asset_gen/compile.h"
+
+using namespace verve::gl_asset_gen;
+namespace vm = verve::vmesh;
+
+namespace {
+
+Compiled compile_json(const nlohmann::json& j, verve::diag::Reporter& r, Options o = {}) {
+    auto doc = test::load_json(j, r);
+    REQUIRE(doc);
+    auto c = compile(*doc, o, r);
+    if (!c) r.print(std::cerr);
+    REQUIRE(c);
+    return std::move(*c);
+}
+
+nlohmann::json with_normal_map(nlohmann::json j) {
+    j["materials"] = {{{"normalTexture", {{"index", 0}}}}};
+    j["images"] = {{{"uri", test::kPngDataUri}}};
+    j["textures"] = {{{"source", 0}}};
+    return j;
+}
+
+std::filesystem::path temp_dir() {
+    auto d = std::filesystem::path(VERVE_BINARY_DIR) / "gl_asset_gen_test_tmp";
+    std::filesystem::create_directories(d);
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("a normal-mapped quad gets MikkTSpace tangents and the normal_map variant", "[compile]") {
+    verve::diag::Reporter r;
+    const auto c = compile_json(with_normal_map(test::quad_document({}, 0)), r);
+    REQUIRE(c.mesh.submeshes.size() == 1);
+    const auto& s = c.mesh.submeshes[0];
+    CHECK(s.variant_bits == (vm::kVariantPbr | vm::kVariantNormalMap));
+    CHECK(s.index_type == vm::IndexType::U16);
+    const auto& t = s.attributes[static_cast<std::size_t>(vm::Attribute::Tangent)];
+    REQUIRE(t.size() == 4 * s.vertex_count);
+    CHECK(t[0] == Approx(1));
+    CHECK(t[3] == 1.0f);
+    CHECK(c.stats.tangents_generated == 1);
+    CHECK(c.mesh.textures.size() == 1);
+    CHECK_FALSE(c.mesh.textures[0].srgb);
+}
+
+TEST_CASE("without a normal map there are no tangents and no uv0", "[compile]") {
+    verve::diag::Reporter r;
+    const auto c = compile_json(test::quad_document(), r);
+    const auto& s = c.mesh.submeshes[0];
+    CHECK(s.variant_bits == vm::kVariantPbr);
+    CHECK(s.attributes[static_cast<std::size_t>(vm::Attribute::Tangent)].empty());
+    CHECK(s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)].empty());
+    CHECK(c.mesh.nodes.size() == 1);
+    CHECK(c.mesh.nodes[0].aabb_max == std::array<float, 3>{1, 1, 0});
+}
+
+TEST_CASE("a mirrored node: world positions, flipped winding, flipped handedness", "[compile]") {
+    verve::diag::Reporter r;
+    const auto c = compile_json(with_normal_map(test::quad_document({{"scale", {-1, 1, 1}}}, 0)), r, Options{0, false, false});
+    const auto& s = c.mesh.submeshes[0];
+    const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
+    const auto& n = s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)];
+    const auto& t = s.attributes[static_cast<std::size_t>(vm::Attribute::Tangent)];
+    for (std::size_t k = 0; k < s.indices.size(); k += 3) {
+        const float* a = &p[s.indices[k] * 3];
+        const float* b = &p[s.indices[k + 1] * 3];
+        const float* d = &p[s.indices[k + 2] * 3];
+        const double cz = (b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]);
+        CHECK(cz * n[s.indices[k] * 3 + 2] > 0);  // front-facing along the baked normal
+    }
+    for (std::size_t v = 0; v < s.vertex_count; ++v) {
+        CHECK(p[v * 3] <= 0);
+        CHECK(t[v * 4] == Approx(-1));
+        CHECK(t[v * 4 + 3] == -1.0f);
+    }
+    CHECK(c.stats.mirrored_nodes == 1);
+}
+
+TEST_CASE("a mesh used by two nodes is baked twice, with a warning", "[compile]") {
+    auto j = test::quad_document();
+    j["nodes"] = {{{"mesh", 0}, {"name", "a"}}, {{"mesh", 0}, {"name", "b"}, {"translation", {5, 0, 0}}}};
+    j["scenes"] = {{{"nodes", {0, 1}}}};
+    verve::diag::Reporter r;
+    const auto c = compile_json(j, r);
+    CHECK(c.mesh.nodes.size() == 2);
+    CHECK(c.mesh.nodes[1].name == "b");
+    CHECK(c.mesh.nodes[1].aabb_min[0] == 5.0f);
+    bool warned = false;
+    for (const auto& d : r.diagnostics()) warned = warned || d.code == "InstancesFlattened";
+    CHECK(warned);
+    verve::diag::Reporter quiet;
+    (void)compile_json(j, quiet, Options{0, true, true});
+    for (const auto& d : quiet.diagnostics()) CHECK(d.code != "InstancesFlattened");
+}
+
+TEST_CASE("zero scale compiles with a warning and finite data", "[compile]") {
+    verve::diag::Reporter r;
+    const auto c = compile_json(test::quad_document({{"scale", {0, 0, 0}}}), r);
+    bool warned = false;
+    for (const auto& d : r.diagnostics()) warned = warned || d.code == "DegenerateTransform";
+    CHECK(warned);
+    CHECK(c.stats.degenerate_nodes == 1);
+}
+
+TEST_CASE("run: exit codes, atomic output, report", "[compile]") {
+    const auto dir = temp_dir();
+    const auto out = dir / "out.vmesh";
+    const auto report = dir / "report.json";
+    std::filesystem::remove(out);
+    verve::diag::Reporter r1;
+    CHECK(run(dir / "missing.gltf", out, {}, std::nullopt, r1).exit == verve::diag::ExitCode::Io);
+    CHECK_FALSE(std::filesystem::exists(out));
+
+    const auto good = dir / "good.gltf";
+    std::ofstream(good) << test::quad_document().dump();
+    verve::diag::Reporter r2;
+    const auto ok = run(good, out, {}, report, r2);
+    CHECK(ok.exit == verve::diag::ExitCode::Ok);
+    REQUIRE(std::filesystem::exists(out));
+    const auto bytes = verve::fmt::read_file(out);
+    REQUIRE(bytes);
+    auto back = vm::read(*bytes);
+    REQUIRE(back);
+    CHECK(back->submeshes.size() == 1);
+    CHECK(back->provenance.generator == "gl_asset_gen");
+    const auto rep = nlohmann::json::parse(std::ifstream(report));
+    CHECK(rep["exit_code"] == 0);
+    CHECK(rep["input"] == "good.gltf");
+    CHECK(rep["stats"]["triangles_out"] == 2);
+
+    // An invalid input leaves the previous output untouched.
+    auto bad_json = test::quad_document({}, 0);
+    bad_json["materials"] = {{{"emissiveTexture", {{"index", 3}}}}};
+    const auto bad = dir / "bad.gltf";
+    std::ofstream(bad) << bad_json.dump();
+    verve::diag::Reporter r3;
+    CHECK(run(bad, out, {}, report, r3).exit == verve::diag::ExitCode::InvalidInput);
+    const auto after = verve::fmt::read_file(out);
+    REQUIRE(after);
+    CHECK(*after == *bytes);
+    const auto rep3 = nlohmann::json::parse(std::ifstream(report));
+    CHECK(rep3["exit_code"] == 1);
+    CHECK(rep3["diagnostics"][0]["code"] == "BadTexIndex");
+    CHECK(rep3["diagnostics"][0]["pointer"] == "/materials/0/emissiveTexture/index");
+}

@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include "test_gltf.h"
+#include "verve/gl_asset_gen/textures.h"
+
+using namespace verve::gl_asset_gen;
+
+namespace {
+
+Image two_texels(std::array<float, 4> a, std::array<float, 4> b) {
+    Image img;
+    img.width = 2;
+    img.height = 1;
+    img.rgba = {a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]};
+    return img;
+}
+
+}  // namespace
+
+TEST_CASE("mip chains go down to 1x1 with the vmesh sizes", "[textures]") {
+    Image img;
+    img.width = 5;
+    img.height = 3;
+    img.rgba.assign(5 * 3 * 4, 0.5f);
+    const auto t = build_texture(img, ColorRole::Linear, 0);
+    REQUIRE(t.mips.size() == 3);  // 5x3, 2x1, 1x1
+    CHECK(t.mips[0].size() == 5 * 3 * 4);
+    CHECK(t.mips[1].size() == 2 * 1 * 4);
+    CHECK(t.mips[2].size() == 4);
+    for (const auto& m : t.mips) {
+        for (auto v : m) CHECK(v == 128);  // a constant image stays constant at every level
+    }
+}
+
+TEST_CASE("sRGB textures are filtered in linear light", "[textures]") {
+    const auto t = build_texture(two_texels({0, 0, 0, 0}, {1, 1, 1, 1}), ColorRole::Srgb, 0);
+    CHECK(t.srgb);
+    REQUIRE(t.mips.size() == 2);
+    // Linear average 0.5 encodes to sRGB 0.7354 -> 188 (a gamma-space average would give 128).
+    CHECK(int{t.mips[1][0]} == 188);
+    CHECK(int{t.mips[1][3]} == 128);  // alpha is linear
+    // Level 0 keeps the source texels exactly.
+    CHECK(t.mips[0] == std::vector<std::uint8_t>{0, 0, 0, 0, 255, 255, 255, 255});
+}
+
+TEST_CASE("normal-map mips are renormalised", "[textures]") {
+    // +X and +Z encoded as (n + 1) / 2.
+    const auto t = build_texture(two_texels({1, 0.5f, 0.5f, 1}, {0.5f, 0.5f, 1, 1}), ColorRole::Normal, 0);
+    REQUIRE(t.mips.size() == 2);
+    CHECK_FALSE(t.srgb);
+    // Average (0.5, 0, 0.5) renormalised to (0.7071, 0, 0.7071) -> 0.8536 -> 218.
+    CHECK(int{t.mips[1][0]} == 218);
+    CHECK(int{t.mips[1][1]} == 128);
+    CHECK(int{t.mips[1][2]} == 218);
+}
+
+TEST_CASE("--max-texture-size downscales with the aspect ratio kept", "[textures]") {
+    Image img;
+    img.width = 64;
+    img.height = 16;
+    img.rgba.assign(64 * 16 * 4, 1.0f);
+    const auto t = build_texture(img, ColorRole::Linear, 16);
+    CHECK(t.width == 16);
+    CHECK(t.height == 4);
+    CHECK(t.mips.size() == 5);  // 16x4, 8x2, 4x1, 2x1, 1x1
+}
+
+TEST_CASE("PNG decoding through OpenImageIO; other formats are refused", "[textures]") {
+    const std::string uri = test::kPngDataUri;
+    const std::string b64 = uri.substr(uri.find(',') + 1);
+    // Decode the base64 back to bytes (small local decoder).
+    std::vector<std::uint8_t> bytes;
+    const std::string tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::uint32_t acc = 0;
+    int bits = 0;
+    for (char c : b64) {
+        if (c == '=') break;
+        acc = (acc << 6) | static_cast<std::uint32_t>(tbl.find(c));
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            bytes.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xff));
+        }
+    }
+    auto img = decode_image(bytes, "t.gltf", "/images/0");
+    REQUIRE(img);
+    CHECK(img->width == 1);
+    CHECK(img->rgba[0] == 1.0f);
+    CHECK(img->rgba[1] == 0.0f);
+    CHECK(img->rgba[3] == Approx(127.0 / 255.0));
+    auto bad = decode_image({'G', 'I', 'F', '8', '9', 'a'}, "t.gltf", "/images/3");
+    REQUIRE_FALSE(bad);
+    CHECK(bad.error().code == "UnsupportedImage");
+    CHECK(bad.error().pointer == "/images/3");
+}
