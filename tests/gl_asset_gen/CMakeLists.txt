@@ -4,3 +4,11 @@ verve_add_catch_test(gl_asset_gen_unit_tests LABEL unit
   SOURCES accessors_test.cpp primitives_test.cpp bake_transforms_test.cpp tangents_test.cpp
           materials_test.cpp validate_test.cpp textures_test.cpp compile_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+
+verve_add_catch_test(gl_asset_gen_conformance_tests LABEL conformance
+  SOURCES conformance_test.cpp baking_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+if(TARGET vinspect)
+  target_compile_definitions(gl_asset_gen_conformance_tests PRIVATE VINSPECT_EXE="$<TARGET_FILE:vinspect>")
+  add_dependencies(gl_asset_gen_conformance_tests vinspect)
+endif()

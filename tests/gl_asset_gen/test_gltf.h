@@ -42,6 +42,29 @@ inline std::string base64(const std::vector<std::uint8_t>& in) {
 inline const char* kPngDataUri =
     "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
 
+inline std::vector<std::uint8_t> unbase64(const std::string& b64) {
+    const std::string tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::vector<std::uint8_t> bytes;
+    std::uint32_t acc = 0;
+    int bits = 0;
+    for (char c : b64) {
+        if (c == '=') break;
+        acc = (acc << 6) | static_cast<std::uint32_t>(tbl.find(c));
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            bytes.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xff));
+        }
+    }
+    return bytes;
+}
+
+// The bytes of kPngDataUri.
+inline std::vector<std::uint8_t> png_bytes() {
+    const std::string uri = kPngDataUri;
+    return unbase64(uri.substr(uri.find(',') + 1));
+}
+
 // A growing binary buffer; append() returns the byte offset (4-byte aligned).
 struct Bin {
     std::vector<std::uint8_t> bytes;

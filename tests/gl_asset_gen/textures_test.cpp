@@ -66,22 +66,7 @@ TEST_CASE("--max-texture-size downscales with the aspect ratio kept", "[textures
 }
 
 TEST_CASE("PNG decoding through OpenImageIO; other formats are refused", "[textures]") {
-    const std::string uri = test::kPngDataUri;
-    const std::string b64 = uri.substr(uri.find(',') + 1);
-    // Decode the base64 back to bytes (small local decoder).
-    std::vector<std::uint8_t> bytes;
-    const std::string tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::uint32_t acc = 0;
-    int bits = 0;
-    for (char c : b64) {
-        if (c == '=') break;
-        acc = (acc << 6) | static_cast<std::uint32_t>(tbl.find(c));
-        bits += 6;
-        if (bits >= 8) {
-            bits -= 8;
-            bytes.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xff));
-        }
-    }
+    const auto bytes = test::png_bytes();
     auto img = decode_image(bytes, "t.gltf", "/images/0");
     REQUIRE(img);
     CHECK(img->width == 1);
