@@ -12,3 +12,7 @@ if(TARGET vinspect)
   target_compile_definitions(gl_asset_gen_conformance_tests PRIVATE VINSPECT_EXE="$<TARGET_FILE:vinspect>")
   add_dependencies(gl_asset_gen_conformance_tests vinspect)
 endif()
+
+verve_add_catch_test(gl_asset_gen_golden_tests LABEL golden
+  SOURCES tangents_reference_test.cpp
+  LIBS verve::gl_asset_gen)
