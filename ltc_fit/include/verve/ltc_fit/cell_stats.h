@@ -14,7 +14,7 @@ namespace verve::ltc_fit {
 
 struct StatsSettings {
     std::uint32_t samples = 4096;          // lobe-error samples per technique
-    std::uint32_t moment_samples = 65536;  // reference magnitude samples
+    std::uint32_t moment_samples = 16384;  // reference magnitude samples
     std::uint32_t jobs = 0;                // 0: one per hardware thread
 };
 

@@ -1,7 +1,8 @@
-// The horizon-clipped form factor of a sphere, the third channel of the second table (used by
-// the shader to clip a polygon's vector form factor against the horizon without clipping the
-// polygon: [HDHN16]'s 2017 follow-up by Hill and Heitz, "Real-Time Area Lighting: a Journey
-// from Research to Production", SIGGRAPH 2016 course, section on horizon clipping).
+// The horizon-clipped form factor of a sphere, the third channel of the second table. A shader
+// can approximate the horizon clipping of a polygon by that of the sphere with the polygon's
+// vector form factor (the approach of the LTC authors' later material), instead of clipping the
+// polygon itself. The integral is the classic cosine-weighted integral over a spherical cap cut
+// by a great circle.
 //
 // A sphere seen under the half-angle s, centred at the direction of elevation cosine z (the
 // z of the normalised vector form factor F), has the unclipped vector form factor length
