@@ -6,10 +6,11 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
+
+#include "verve/expected.h"
 
 namespace verve::fmt {
 
@@ -37,45 +38,9 @@ struct FormatError {
     std::string message;
 };
 
-// A minimal expected<T, FormatError> (C++20 has no std::expected).
+// What every format reader and writer returns.
 template <class T>
-class [[nodiscard]] Result {
-public:
-    Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
-    Result(FormatError error) : error_(std::move(error)) {}  // NOLINT
-
-    bool ok() const { return value_.has_value(); }
-    explicit operator bool() const { return ok(); }
-
-    T& value() & { return *value_; }
-    const T& value() const& { return *value_; }
-    T&& value() && { return std::move(*value_); }
-    T* operator->() { return &*value_; }
-    const T* operator->() const { return &*value_; }
-    T& operator*() { return *value_; }
-    const T& operator*() const { return *value_; }
-
-    // Only valid when !ok().
-    const FormatError& error() const { return *error_; }
-
-private:
-    std::optional<T> value_;
-    std::optional<FormatError> error_;
-};
-
-template <>
-class [[nodiscard]] Result<void> {
-public:
-    Result() = default;
-    Result(FormatError error) : error_(std::move(error)) {}  // NOLINT
-
-    bool ok() const { return !error_.has_value(); }
-    explicit operator bool() const { return ok(); }
-    const FormatError& error() const { return *error_; }
-
-private:
-    std::optional<FormatError> error_;
-};
+using Result = Expected<T, FormatError>;
 
 inline FormatError make_error(ErrorCode code, std::uint64_t offset, std::string message) {
     return FormatError{code, offset, std::move(message)};

@@ -1,27 +1,32 @@
-// libFuzzer target for the .ltc reader. Properties checked on every input:
+// libFuzzer target of one format reader, compiled once per format with VERVE_FUZZ_FORMAT set to
+// vmesh, venv or ltc (see CMakeLists.txt). Properties checked on every input:
 //  - the reader never crashes, hangs or reads out of bounds (ASan/UBSan);
-//  - what the reader accepts is canonical: writing the decoded model gives back the same bytes;
+//  - what the reader accepts is canonical: writing the decoded model gives back the same bytes
+//    (unless the file has a newer minor version, whose unknown chunks the reader skips);
 //  - vinspect can describe whatever the reader accepts.
 // Each input is tried as is and with its checksums repaired, so that mutations reach the
 // structural and semantic checks behind the checksums.
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <span>
 #include <vector>
 
 #include "repair_checksums.h"
-
 #include "verve/formats/ltc.h"
+#include "verve/formats/venv.h"
+#include "verve/formats/vmesh.h"
 #include "verve/inspect/inspect.h"
+
+namespace format = verve::VERVE_FUZZ_FORMAT;
 
 namespace {
 
 void check(std::span<const std::uint8_t> bytes) {
-    auto model = verve::ltc::read(bytes);
+    auto model = format::read(bytes);
     if (!model.ok()) return;
-    auto again = verve::ltc::write(*model);
-    // A newer minor version is read (its unknown chunks skipped) and written as ours.
-    const bool own_minor = (bytes[6] | (bytes[7] << 8)) == verve::ltc::kVersion.minor;
+    auto again = format::write(*model);
+    const bool own_minor = (bytes[6] | (bytes[7] << 8)) == format::kVersion.minor;
     if (!again.ok() || (own_minor && !std::equal(again->begin(), again->end(), bytes.begin(), bytes.end())))
         std::abort();
     if (!verve::inspect::to_json(bytes, {true}).ok()) std::abort();
