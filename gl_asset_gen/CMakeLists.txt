@@ -23,9 +23,20 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/compile.cpp
     src/report.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
-  PRIVATE_LIBS meshoptimizer::meshoptimizer PkgConfig::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS meshoptimizer::meshoptimizer TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
+
+# OpenImageIO lives in a module loaded on the first image decode (src/image_module.h says why).
+add_library(verve_gl_asset_gen_oiio MODULE src/image_module_oiio.cpp)
+target_link_libraries(verve_gl_asset_gen_oiio PRIVATE PkgConfig::OpenImageIO)
+set_target_properties(verve_gl_asset_gen_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME verve_gl_asset_gen_oiio
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
+verve_target_defaults(verve_gl_asset_gen_oiio)
+install(TARGETS verve_gl_asset_gen_oiio LIBRARY DESTINATION lib/verve-assets)
+add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_oiio)
+target_compile_definitions(verve_gl_asset_gen PRIVATE
+  VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_oiio>")
 
 verve_add_tool(gl_asset_gen SOURCES main.cpp LIBS verve::gl_asset_gen CLI11::CLI11)

@@ -5,9 +5,12 @@
 #include <cmath>
 #include <cstring>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <tbb/parallel_for.h>
+
+#include "image_module.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -111,6 +114,50 @@ std::vector<std::uint8_t> encode(const std::vector<float>& working, ColorRole ro
     return out;
 }
 
+struct ImageModule {
+    VerveDecodeImageFn decode = nullptr;
+    VerveFreeImageFn release = nullptr;
+    std::string error;
+};
+
+// The OpenImageIO module, loaded once (thread-safe static initialisation). Searched at
+// $VERVE_GL_ASSET_GEN_IMAGE_MODULE, beside the executable, in ../lib/verve-assets/ from it, then at
+// its build-tree path.
+const ImageModule& image_module() {
+    static const ImageModule module = [] {
+        ImageModule m;
+        std::vector<std::string> candidates;
+        if (const char* env = std::getenv("VERVE_GL_ASSET_GEN_IMAGE_MODULE")) candidates.emplace_back(env);
+        char exe[4096] = {0};
+        const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+        if (n > 0) {
+            std::string dir(exe, static_cast<std::size_t>(n));
+            dir = dir.substr(0, dir.rfind('/'));
+            candidates.push_back(dir + "/" + kVerveImageModuleName);
+            candidates.push_back(dir + "/../lib/verve-assets/" + kVerveImageModuleName);
+        }
+#ifdef VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH
+        candidates.emplace_back(VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH);
+#endif
+        std::string errors;
+        for (const auto& path : candidates) {
+            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+            if (handle == nullptr) {
+                errors += std::string(" ") + dlerror() + ";";
+                continue;
+            }
+            m.decode = reinterpret_cast<VerveDecodeImageFn>(dlsym(handle, kVerveDecodeImageSymbol));
+            m.release = reinterpret_cast<VerveFreeImageFn>(dlsym(handle, kVerveFreeImageSymbol));
+            if (m.decode != nullptr && m.release != nullptr) return m;
+            m.decode = nullptr;
+            errors += " " + path + " lacks the decoder symbols;";
+        }
+        m.error = "cannot load the OpenImageIO image module (" + std::string(kVerveImageModuleName) + "):" + errors;
+        return m;
+    }();
+    return module;
+}
+
 std::uint32_t filter_or(int gl, std::uint32_t fallback) { return gl > 0 ? static_cast<std::uint32_t>(gl) : fallback; }
 
 }  // namespace
@@ -132,38 +179,18 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
                           bytes.empty() ? std::string("the image could not be loaded (missing file or empty data)")
                                         : std::string("the image is neither PNG nor JPEG; gl_asset_gen decodes only those"));
     }
-    OIIO::Filesystem::IOMemReader reader(bytes.data(), bytes.size());
-    // glTF colours are straight (unassociated) alpha: ask OpenImageIO not to premultiply.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    OIIO::Filesystem::IOProxy* proxy = &reader;  // with a config, OpenImageIO takes the proxy from it
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open(png ? "image.png" : "image.jpg", &config, &reader);
-    if (!in) return make_error("ImageDecodeError", file, pointer, "OpenImageIO cannot open the image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 || spec.height > 65536) {
-        return make_error("ImageDecodeError", file, pointer, "the image has an invalid size");
-    }
-    const auto w = static_cast<std::uint32_t>(spec.width), h = static_cast<std::uint32_t>(spec.height);
-    const int nch = std::min(spec.nchannels, 4);
-    std::vector<float> raw(std::size_t{w} * h * static_cast<std::size_t>(nch));
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, raw.data())) {
-        return make_error("ImageDecodeError", file, pointer, "OpenImageIO cannot decode the image: " + in->geterror());
+    const ImageModule& module = image_module();
+    if (module.decode == nullptr) return make_error("ImageDecodeError", file, pointer, module.error);
+    VerveDecodedImage out{0, 0, nullptr};
+    char error[512] = {0};
+    if (module.decode(bytes.data(), bytes.size(), png ? 1 : 0, &out, error, sizeof error) != 0) {
+        return make_error("ImageDecodeError", file, pointer, error);
     }
     Image img;
-    img.width = w;
-    img.height = h;
-    img.rgba.resize(std::size_t{w} * h * 4);
-    for (std::size_t p = 0; p < std::size_t{w} * h; ++p) {
-        const float* s = &raw[p * static_cast<std::size_t>(nch)];
-        float* d = &img.rgba[p * 4];
-        switch (nch) {
-            case 1: d[0] = d[1] = d[2] = s[0]; d[3] = 1; break;
-            case 2: d[0] = d[1] = d[2] = s[0]; d[3] = s[1]; break;
-            case 3: d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = 1; break;
-            default: d[0] = s[0]; d[1] = s[1]; d[2] = s[2]; d[3] = s[3]; break;
-        }
-    }
+    img.width = out.width;
+    img.height = out.height;
+    img.rgba.assign(out.rgba, out.rgba + std::size_t{out.width} * out.height * 4);
+    module.release(&out);
     return img;
 }
 
