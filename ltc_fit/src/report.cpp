@@ -122,7 +122,8 @@ std::string report_json(const ReportInput& in) {
                     {"magnitude_max_abs_error_from_78deg", mag[1]},
                     {"objective_evaluations", evals},
                     {"fit_seconds", in.fit_seconds},
-                    {"fit_cpu_seconds", sum_cells},
+                    {"fit_cpu_seconds", in.fit_cpu_seconds},
+                    {"fit_cells_seconds", sum_cells},
                     {"stats_seconds", in.stats_seconds}};
     if (!in.quality_float.empty()) j["summary"]["bands_float32"] = bands_json(in.quality_float, n);
     nlohmann::json cells = nlohmann::json::array();

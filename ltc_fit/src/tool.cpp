@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <ctime>
 #include <ostream>
 #include <span>
 #include <string>
@@ -32,8 +33,12 @@ std::span<const std::uint8_t> as_bytes(const std::string& s) {
 
 diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     const TableFit fit = fit_table(o.table);
     const double fit_seconds = seconds_since(t0);
+    // std::clock() is the process's CPU time over all its threads (POSIX): on a shared machine a
+    // steadier measure of the work than the wall time.
+    const double fit_cpu_seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 
     std::vector<CellQuality> quality, quality_float;
     double stats_seconds = 0;
@@ -48,7 +53,6 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
             quality_float = evaluate_cells(stored_params(exact), stored_magnitudes(exact), o.table, stats);
         }
         stats_seconds = seconds_since(t1);
-        tables.stats.clear();
         tables = make_tables(fit, o.table, o.half, quality);
     }
 
@@ -74,6 +78,7 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
         in.quality = quality;
         in.quality_float = quality_float;
         in.fit_seconds = fit_seconds;
+        in.fit_cpu_seconds = fit_cpu_seconds;
         in.stats_seconds = stats_seconds;
         const std::string json = report_json(in);
         if (auto w = fmt::write_file_atomic(*o.report, as_bytes(json)); !w) {
@@ -82,7 +87,8 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
         }
     }
     out << "ltc_fit: wrote " << o.output.string() << " (" << o.table.size << "x" << o.table.size << ", "
-        << (o.half ? "float16" : "float32") << "), fit in " << fit_seconds << " s";
+        << (o.half ? "float16" : "float32") << "), fit in " << fit_seconds << " s (" << fit_cpu_seconds
+        << " s of CPU)";
     if (o.report) out << ", report " << o.report->string() << " in " << stats_seconds << " s";
     out << "\n";
     return diag::ExitCode::Ok;

@@ -10,11 +10,12 @@
 //   - max_theta_deg = 89.5: at theta = 90 the view lies in the horizon (v.z = 0) and the GGX
 //     terms 1/v.z are 0/0; 89.5 degrees is past the last-but-one node for N <= 128.
 //
-// Order and warm starts: row t = 0 (normal incidence) is fitted with the isotropic 1-entry
-// fit from m22 = 2 alpha (the small-alpha limit, docs/ltc.md); each column a then walks up in t,
-// every cell starting from the result of the cell below. Columns are independent, so they run
-// in parallel; every cell's result depends only on its own column's earlier cells, hence the
-// table is the same whatever the number of threads.
+// Order and warm starts: row t = 0 (normal incidence) is fitted with the isotropic 1-entry fit
+// from m22 = 2 alpha (the small-alpha limit, fit.h); every other cell starts from the better of
+// its fitted neighbours below (a, t-1) and to the left (a-1, t) and small_alpha_guess(). Cells
+// run as a wavefront over the anti-diagonals a + t = d: the cells of one diagonal depend only on
+// the previous diagonal, so they run in parallel, and the table is the same whatever the number
+// of threads.
 #pragma once
 
 #include <cstdint>

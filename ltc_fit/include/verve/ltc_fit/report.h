@@ -38,7 +38,7 @@ struct ReportInput {
     const ltc::Tables* tables = nullptr;
     std::span<const CellQuality> quality;        // of the stored values
     std::span<const CellQuality> quality_float;  // of the unrounded values, with --half only
-    double fit_seconds = 0, stats_seconds = 0;
+    double fit_seconds = 0, fit_cpu_seconds = 0, stats_seconds = 0;  // wall, process CPU, wall
 };
 
 // The report as pretty-printed JSON. Deterministic except the keys named *seconds* and
