@@ -1,0 +1,30 @@
+// Reading environment images through OpenImageIO: Radiance .hdr, OpenEXR (scanline or tiled, half
+// or float, any compression OpenEXR decodes, DWAA/DWAB included) and anything else OpenImageIO
+// reads. The first three channels (R, G, B when named so) are read as float; a one- or
+// two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "verve/gen_demo_hdr/colorspace.h"
+#include "verve/gen_demo_hdr/image.h"
+#include "verve/gen_demo_hdr/result.h"
+
+namespace verve::ibl {
+
+struct LoadedImage {
+    Image image;                               // as stored: not yet sanitised nor converted
+    std::string format;                        // OpenImageIO's format name ("hdr", "openexr", ...)
+    std::string compression;                   // as the file declares it ("" when none)
+    std::optional<ColorSpace> metadata_space;  // from the file's metadata, when it says
+};
+
+// Reads the whole first subimage. Error messages do not repeat the path (diagnostics add it).
+// Errors: Io (cannot open or read), InvalidInput (no pixels, zero size).
+Result<LoadedImage> load_image(const std::filesystem::path& path);
+
+// Writes an RGB float image (OpenEXR when the extension is .exr, else whatever OpenImageIO infers).
+Result<bool> save_image(const std::filesystem::path& path, const Image& image);
+
+}  // namespace verve::ibl

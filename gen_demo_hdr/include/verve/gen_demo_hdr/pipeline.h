@@ -1,0 +1,114 @@
+// gen_demo_hdr as one library call: input (a file or the built-in studio) -> venv::Environment,
+// with the diagnostics and the per-stage report. The command line, the tests and the benchmark
+// all call `build_environment`.
+//
+// Stages: load (OpenImageIO) -> colour space (OpenColorIO, colorspace.h) -> sanitise (NaN, Inf,
+// negatives, counted) -> optional luminance clamp -> range ceiling -> cube (equirect resampling or a cube
+// layout, projection.h) -> source mips -> each level (prefilter.h) -> RGBA16F -> SH (sh.h) -> DFG (dfg.h)
+// -> optional reference comparison (reference.h).
+//
+// RGBA16F never holds an Inf, and overflow does not lose energy: a texel whose largest channel
+// exceeds 65504 (kHalfMax) is scaled down to 65504 (all channels by one factor, chromaticity
+// kept) and the excess energy (radiance x solid angle) is spread over its in-face neighbours,
+// repeatedly, until no texel exceeds 65504; a 1e6 one-texel sun becomes a ~4 x 4 block at level
+// 0 (the mirror image of the sun grows, its energy stays). Only what cannot be spread (a 1 x 1
+// face above 65504) is clipped; the energy error of the level shows it. The report counts the
+// texels that overflowed. Inputs beyond 64 x 65504 (~4.2e6) are first compressed by luminance to
+// that ceiling (counted, with an OutOfRange warning): no level could hold their energy nearby.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "verve/diag/diagnostics.h"
+#include "verve/formats/venv.h"
+#include "verve/gen_demo_hdr/image.h"
+#include "verve/gen_demo_hdr/prefilter.h"
+#include "verve/gen_demo_hdr/procedural.h"
+#include "verve/gen_demo_hdr/result.h"
+
+namespace verve::ibl {
+
+// Immutable options of one run.
+struct Options {
+    std::optional<std::filesystem::path> input;  // none: the built-in studio
+    std::string input_display;                   // the input path as the user typed it
+    std::uint32_t face_size = 256;               // level 0 face size, a power of two, 1..8192
+    bool fast = false;                           // the fast IBL sample counts
+    std::string input_colorspace;                // "" : from the file's metadata, else lin_rec709
+    float clamp_luminance = 0;                   // > 0: compress texels above this luminance
+    StudioOptions studio;                        // for the built-in studio
+    std::uint32_t studio_height = 512;           // studio equirect resolution (2h x h)
+    bool compare_reference = false;              // fill LevelReport's error fields (slow)
+    std::uint32_t reference_texels = 1024;       // texels per level compared (see reference.h)
+    std::optional<Quality> quality;              // overrides full/fast (benchmarks)
+    bool keep_source = false;                    // keep the prefilter source in Built (benchmarks)
+};
+
+struct LevelReport {
+    std::uint32_t size = 0;
+    float roughness = 0;
+    Method method = Method::Copy;
+    std::uint32_t samples = 0;
+    std::uint32_t brute_source = 0;
+    double seconds = 0;
+    double energy_error = 0;          // (E_level - E_source) / E_source, luminance, as stored
+    std::uint64_t half_overflow = 0;  // texels above 65504 whose excess was spread
+    bool has_error = false;           // the reference fields below are filled
+    double rel_rmse = 0;
+    double p999_stops = 0;
+    std::uint32_t texels_compared = 0;
+    std::uint32_t reference_source_size = 0;
+    double reference_seconds = 0;
+};
+
+struct Stage {
+    std::string name;
+    double seconds;
+};
+
+struct Report {
+    std::string input;  // display name or "studio"
+    std::string layout;
+    std::string colorspace;  // the space converted from
+    std::uint32_t width = 0, height = 0;
+    std::uint32_t source_face_size = 0;
+    SanitizeCounts sanitized;
+    std::uint64_t clamped = 0;           // texels compressed by --clamp
+    std::uint64_t range_compressed = 0;  // texels compressed to the range ceiling (64 x 65504)
+    double source_energy = 0;            // luminance integral of the source cube (after sanitising)
+    double resample_energy_error = 0;    // equirect inputs: cube vs exact equirect integral
+    bool fast = false;
+    float sh_window = 0;
+    std::vector<Stage> stages;
+    std::vector<LevelReport> levels;
+    double total_seconds = 0;
+};
+
+struct Built {
+    venv::Environment env;
+    Report report;
+    std::vector<diag::Diagnostic> diagnostics;                // warnings (sanitised texels, clamping, ...)
+    Image source;                                             // the equirect or layout image after sanitising
+    std::shared_ptr<const PrefilterSource> prefilter_source;  // with options.keep_source
+};
+
+// Runs every stage. Errors: Io (unreadable input), InvalidInput (a shape that is neither an
+// equirect nor a cube layout), CommandLine (bad options: face size, colour space, clamp),
+// Internal. Deterministic: the environment does not depend on the thread count (the caller may
+// run it inside a tbb::task_arena to limit threads).
+Result<Built> build_environment(const Options& options);
+
+// The quality a run uses: options.quality, else fast_quality() or full_quality().
+Quality quality_of(const Options& options);
+
+// Float -> RGBA16F texels of one level, never Inf (see the file comment). Returns the count of
+// texels that exceeded 65504.
+std::uint64_t encode_level(const CubeMap& level, std::vector<std::uint16_t>& texels);
+CubeMap decode_level(const venv::Level& level);
+
+}  // namespace verve::ibl

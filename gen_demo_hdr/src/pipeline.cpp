@@ -1,0 +1,347 @@
+// build_environment: every stage of gen_demo_hdr in order (see pipeline.h).
+#include "verve/gen_demo_hdr/pipeline.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "verve/formats/half.h"
+#include "verve/gen_demo_hdr/colorspace.h"
+#include "verve/gen_demo_hdr/dfg.h"
+#include "verve/gen_demo_hdr/load.h"
+#include "verve/gen_demo_hdr/projection.h"
+#include "verve/gen_demo_hdr/reference.h"
+#include "verve/gen_demo_hdr/sh.h"
+
+namespace verve::ibl {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double lum3(const std::array<double, 3>& e) {
+    return 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
+}
+
+constexpr float kInputCeiling = 64.0f * fmt::kHalfMax;
+
+bool is_pow2(std::uint32_t v) {
+    return v != 0 && (v & (v - 1)) == 0;
+}
+
+// Cube -> cube of another size by k x k solid-angle-weighted bilinear lookups per texel.
+CubeMap resample_cube(const CubeMap& in, std::uint32_t size) {
+    const CubeSampler s(std::vector<CubeMap>{in});
+    const int k = std::clamp(int(std::ceil(2.0 * in.size / size)), 2, 8);
+    CubeMap out(size);
+    for (int f = 0; f < kFaces; ++f)
+        for (std::uint32_t y = 0; y < size; ++y)
+            for (std::uint32_t x = 0; x < size; ++x) {
+                double acc[3] = {0, 0, 0}, wsum = 0;
+                for (int j = 0; j < k; ++j)
+                    for (int i = 0; i < k; ++i) {
+                        const float a = 2.0f * (float(x) + (float(i) + 0.5f) / float(k)) / float(size) - 1.0f;
+                        const float b = 2.0f * (float(y) + (float(j) + 0.5f) / float(k)) / float(size) - 1.0f;
+                        const double r2 = 1.0 + double(a) * a + double(b) * b;
+                        const double w = 1.0 / (r2 * std::sqrt(r2));
+                        const Vec3 v = s.bilinear(face_direction(f, a, b), 0);
+                        for (int c = 0; c < 3; ++c) acc[c] += w * v[std::size_t(c)];
+                        wsum += w;
+                    }
+                float* q = &out.rgb[out.texel_index(f, x, y)];
+                for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
+            }
+    return out;
+}
+
+std::uint32_t saturate32(std::uint64_t v) {
+    return std::uint32_t(std::min<std::uint64_t>(v, 0xffffffffu));
+}
+
+}  // namespace
+
+Quality quality_of(const Options& options) {
+    if (options.quality) return *options.quality;
+    return options.fast ? fast_quality() : full_quality();
+}
+
+namespace {
+
+// Spreads the part of every texel above kHalfMax (scaled by its largest channel, chromaticity
+// kept) onto its in-face neighbours, weighted by solid angle, until nothing exceeds it (the
+// energy is kept; a 1e6 one-texel sun becomes a ~4 x 4 block of 65504). Returns the texels that
+// overflowed. Deterministic: passes over the texels in a fixed order.
+std::uint64_t diffuse_overflow(CubeMap& level) {
+    const std::uint32_t n = level.size;
+    const std::vector<float> omega = face_solid_angles(n);
+    const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
+    std::uint64_t touched = 0;
+    for (std::size_t i = 0; i < level.texel_count(); ++i)
+        touched += std::max({level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]}) > limit;
+    // Hopeless when the mean radiance is itself near the limit (nowhere to spread): clip instead.
+    const auto e = cube_integral(level);
+    if (touched == 0 || n == 1 || std::max({e[0], e[1], e[2]}) / (4.0 * std::numbers::pi) > 0.25 * limit)
+        return touched;
+    for (int pass = 0; pass < 64; ++pass) {
+        bool any = false;
+        for (std::size_t i = 0; i < level.texel_count(); ++i) {
+            float* p = &level.rgb[i * 3];
+            const float m = std::max({p[0], p[1], p[2]});
+            if (!(m > limit)) continue;
+            any = true;
+            const int f = int(i / (std::size_t(n) * n));
+            const auto y = std::int64_t((i / n) % n), x = std::int64_t(i % n);
+            std::size_t nb[8];
+            int count = 0;
+            double nb_omega = 0;
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+                for (std::int64_t dx = -1; dx <= 1; ++dx) {
+                    if ((dx == 0 && dy == 0) || x + dx < 0 || y + dy < 0 || x + dx >= n || y + dy >= n)
+                        continue;
+                    const std::size_t j =
+                        level.texel_index(f, std::uint32_t(x + dx), std::uint32_t(y + dy)) / 3;
+                    nb[count++] = j;
+                    nb_omega += omega[j % (std::size_t(n) * n)];
+                }
+            const double keep = limit / m;
+            const double o = omega[i % (std::size_t(n) * n)];
+            for (int c = 0; c < 3; ++c) {
+                const double excess_energy = double(p[c]) * (1.0 - keep) * o;
+                p[c] = float(double(p[c]) * keep);
+                for (int k = 0; k < count; ++k)
+                    level.rgb[nb[k] * 3 + std::size_t(c)] += float(excess_energy / nb_omega);
+            }
+        }
+        if (!any) break;
+    }
+    return touched;
+}
+
+}  // namespace
+
+std::uint64_t encode_level(const CubeMap& input, std::vector<std::uint16_t>& texels) {
+    CubeMap level = input;
+    const std::uint64_t overflowed = diffuse_overflow(level);
+    texels.resize(level.texel_count() * 4);
+    const std::uint16_t one = fmt::float_to_half(1.0f);
+    for (std::size_t i = 0; i < level.texel_count(); ++i) {
+        float rgb[3] = {level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]};
+        // What diffusion could not place (1 x 1 faces, or a whole face above 65504): scale by
+        // the largest channel so every channel is at most 65504 and rounds to a finite half.
+        const float m = std::max({rgb[0], rgb[1], rgb[2]});
+        if (m > fmt::kHalfMax) {
+            const float s = fmt::kHalfMax / m;
+            for (float& c : rgb) c = std::min(c * s, fmt::kHalfMax);
+        }
+        for (int c = 0; c < 3; ++c)
+            texels[i * 4 + std::size_t(c)] = fmt::float_to_half(std::max(0.0f, rgb[c]));
+        texels[i * 4 + 3] = one;
+    }
+    return overflowed;
+}
+
+CubeMap decode_level(const venv::Level& level) {
+    CubeMap out(level.size);
+    for (std::size_t i = 0; i < out.texel_count(); ++i)
+        for (int c = 0; c < 3; ++c)
+            out.rgb[i * 3 + std::size_t(c)] = fmt::half_to_float(level.texels[i * 4 + std::size_t(c)]);
+    return out;
+}
+
+Result<Built> build_environment(const Options& options) {
+    const auto t_start = Clock::now();
+    Built built;
+    Report& rep = built.report;
+    const std::string who = options.input ? options.input_display : std::string("studio");
+    rep.input = who;
+    if (!is_pow2(options.face_size) || options.face_size > venv::kMaxFaceSize)
+        return Error{diag::ExitCode::CommandLine, "BadFaceSize",
+                     "--size " + std::to_string(options.face_size) + " is not a power of two in 1..8192"};
+    if (!(options.clamp_luminance >= 0) || !std::isfinite(options.clamp_luminance))
+        return Error{diag::ExitCode::CommandLine, "BadClamp", "--clamp must be a positive luminance"};
+    std::optional<ColorSpace> forced;
+    if (!options.input_colorspace.empty()) {
+        forced = color_space_by_name(options.input_colorspace);
+        if (!forced)
+            return Error{diag::ExitCode::CommandLine, "UnknownColorSpace",
+                         "--input-colorspace '" + options.input_colorspace +
+                             "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
+    }
+
+    // Load.
+    auto t = Clock::now();
+    Image image;
+    ColorSpace space = *color_space_by_name("lin_rec709");
+    if (options.input) {
+        auto loaded = load_image(*options.input);
+        if (!loaded) return loaded.error();
+        image = std::move(loaded->image);
+        if (forced)
+            space = *forced;
+        else if (loaded->metadata_space)
+            space = *loaded->metadata_space;
+    } else {
+        image = render_studio(options.studio_height, options.studio);
+    }
+    rep.width = image.width;
+    rep.height = image.height;
+    rep.colorspace = space.name;
+    rep.stages.push_back({"load", seconds_since(t)});
+    const std::optional<Layout> layout = detect_layout(image.width, image.height);
+    if (!layout) return Error{diag::ExitCode::InvalidInput, "EmptyImage", "the image has no pixels"};
+    rep.layout = std::string(layout_name(*layout));
+    if (*layout == Layout::Equirect && image.width != 2 * image.height &&
+        !(image.width == 1 && image.height == 1))
+        built.diagnostics.push_back(
+            {"NonStandardAspect", diag::Severity::Warning, who, "", std::nullopt,
+             "a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                 " image is neither 2:1 nor a cube strip (6:1, 1:6) or cross (4:3, 3:4);"
+                 " it is read as an equirect stretched over the whole sphere"});
+
+    // Sanitise first (NaN would poison the colour matrix), convert, sanitise what the matrix made
+    // negative (out-of-gamut colours), clamp.
+    t = Clock::now();
+    rep.sanitized = sanitize(image);
+    if (auto conv = convert_to_working_space(image, space); !conv) return conv.error();
+    const SanitizeCounts gamut = sanitize(image);
+    rep.stages.push_back({"colorspace_sanitize", seconds_since(t)});
+    if (rep.sanitized.total() > 0)
+        built.diagnostics.push_back({"SanitizedTexels", diag::Severity::Warning, who, "", std::nullopt,
+                                     std::to_string(rep.sanitized.total()) +
+                                         " texels sanitised to 0: " + std::to_string(rep.sanitized.nan) +
+                                         " with NaN, " + std::to_string(rep.sanitized.inf) + " with +-Inf, " +
+                                         std::to_string(rep.sanitized.negative) + " with negative channels"});
+    if (gamut.total() > 0)
+        built.diagnostics.push_back({"OutOfGamut", diag::Severity::Warning, who, "", std::nullopt,
+                                     std::to_string(gamut.total()) +
+                                         " texels fell outside linear Rec.709 after the " + space.name +
+                                         " conversion; their negative channels were set to 0"});
+    if (options.clamp_luminance > 0) {
+        rep.clamped = clamp_luminance(image, options.clamp_luminance);
+        if (rep.clamped > 0)
+            built.diagnostics.push_back({"ClampedTexels", diag::Severity::Warning, who, "", std::nullopt,
+                                         std::to_string(rep.clamped) + " texels compressed to luminance " +
+                                             std::to_string(options.clamp_luminance) + " (--clamp)"});
+    }
+    // The range ceiling: beyond 64 x 65504 no RGBA16F level can hold a texel's energy near it,
+    // and float sums of kernel x radiance x solid angle would approach overflow.
+    rep.range_compressed = clamp_luminance(image, kInputCeiling);
+    if (rep.range_compressed > 0)
+        built.diagnostics.push_back({"OutOfRange", diag::Severity::Warning, who, "", std::nullopt,
+                                     std::to_string(rep.range_compressed) + " texels above luminance " +
+                                         std::to_string(kInputCeiling) +
+                                         " (64 x the RGBA16F maximum) were compressed to it, hue kept"});
+    float max_lum = 0;
+    for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+        max_lum = std::max(max_lum, luminance(image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]));
+
+    // Cube.
+    t = Clock::now();
+    CubeMap cube;
+    if (*layout == Layout::Equirect) {
+        std::uint32_t src = options.face_size;
+        while (src * 2 <= image.width / 4 && src < 2 * options.face_size) src *= 2;
+        cube = equirect_to_cube(image, src);
+        const double exact = lum3(equirect_integral(image));
+        const double got = lum3(cube_integral(cube));
+        rep.resample_energy_error = exact > 0 ? (got - exact) / exact : 0.0;
+    } else {
+        cube = layout_to_cube(image, *layout);
+        if (!is_pow2(cube.size) || cube.size < options.face_size)
+            cube = resample_cube(cube, options.face_size);
+        while (cube.size > 2 * options.face_size) cube = downsample(cube);
+    }
+    rep.source_face_size = cube.size;
+    rep.source_energy = lum3(cube_integral(cube));
+    rep.stages.push_back({"cube", seconds_since(t)});
+
+    t = Clock::now();
+    const Quality quality = quality_of(options);
+    auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max);
+    const PrefilterSource& source = *source_ptr;
+    rep.stages.push_back({"source_mips", seconds_since(t)});
+
+    venv::Environment& env = built.env;
+    env.face_size = options.face_size;
+    env.fast = options.fast;
+    env.mapping = venv::RoughnessMapping::Linear;
+    rep.fast = options.fast;
+    const std::vector<LevelPlan> plan = plan_levels(options.face_size, source.mips().front().size, quality);
+    std::uint64_t compressed_total = 0;
+    for (const LevelPlan& p : plan) {
+        t = Clock::now();
+        const CubeMap filtered = prefilter_level(source, p, quality.lod_bias);
+        venv::Level level;
+        level.size = p.size;
+        level.roughness = p.roughness;
+        level.samples = p.method == Method::Importance ? p.samples : 0;
+        LevelReport lr;
+        lr.half_overflow = encode_level(filtered, level.texels);
+        lr.seconds = seconds_since(t);
+        compressed_total += lr.half_overflow;
+        lr.size = p.size;
+        lr.roughness = p.roughness;
+        lr.method = p.method;
+        lr.samples = p.samples;
+        lr.brute_source = p.brute_source;
+        const CubeMap stored = decode_level(level);
+        const double e = lum3(cube_integral(stored));
+        lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
+        rep.stages.push_back({"level_" + std::to_string(rep.levels.size()), lr.seconds});
+        if (options.compare_reference) {
+            const auto tr = Clock::now();
+            const LevelReference ref = make_reference(source, p.size, p.roughness, options.reference_texels);
+            const LevelError err =
+                compare_to_reference(ref, stored, rep.source_energy / (4.0 * std::numbers::pi));
+            lr.has_error = true;
+            lr.rel_rmse = err.rel_rmse;
+            lr.p999_stops = err.p999_stops;
+            lr.texels_compared = err.texels_compared;
+            lr.reference_source_size = ref.source_size;
+            lr.reference_seconds = seconds_since(tr);
+        }
+        rep.levels.push_back(lr);
+        env.levels.push_back(std::move(level));
+    }
+    if (compressed_total > 0)
+        built.diagnostics.push_back(
+            {"HalfOverflow", diag::Severity::Warning, who, "", std::nullopt,
+             std::to_string(compressed_total) +
+                 " prefiltered texels exceeded 65504 (the RGBA16F maximum); their excess was spread"
+                 " onto their neighbours"});
+
+    t = Clock::now();
+    // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2.
+    const WindowedSh sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
+    env.sh = sh.sh;
+    env.sh_window = sh.strength;
+    env.sh_convention = venv::ShConvention::LambertRadiance;
+    rep.sh_window = sh.strength;
+    rep.stages.push_back({"sh", seconds_since(t)});
+
+    t = Clock::now();
+    const std::vector<float> dfg = compute_dfg(kDfgSize, kDfgSamples);
+    env.dfg.size = kDfgSize;
+    env.dfg.texels.resize(dfg.size());
+    for (std::size_t i = 0; i < dfg.size(); ++i) env.dfg.texels[i] = fmt::float_to_half(dfg[i]);
+    rep.stages.push_back({"dfg", seconds_since(t)});
+
+    env.source.width = image.width;
+    env.source.height = image.height;
+    env.source.nan_count = saturate32(rep.sanitized.nan);
+    env.source.inf_count = saturate32(rep.sanitized.inf);
+    env.source.negative_count = saturate32(rep.sanitized.negative);
+    env.source.max_luminance = std::isfinite(max_lum) ? max_lum : 0.0f;
+    env.source.mean_luminance = float(rep.source_energy / (4.0 * std::numbers::pi));
+    env.source.clamp_luminance = options.clamp_luminance;
+    built.source = std::move(image);
+    if (options.keep_source) built.prefilter_source = std::move(source_ptr);
+    rep.total_seconds = seconds_since(t_start);
+    return built;
+}
+
+}  // namespace verve::ibl

@@ -1,0 +1,392 @@
+// GGX prefilter methods: copy, filtered importance sampling, brute force (see prefilter.h).
+#include "verve/gen_demo_hdr/prefilter.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "verve/gen_demo_hdr/ggx.h"
+#include "verve/gen_demo_hdr/image.h"
+
+namespace verve::ibl {
+
+std::string_view method_name(Method m) {
+    switch (m) {
+        case Method::Copy:
+            return "copy";
+        case Method::Importance:
+            return "importance";
+        case Method::Brute:
+            return "brute";
+    }
+    return "unknown";
+}
+
+Quality full_quality() {
+    return Quality{};
+}
+
+Quality fast_quality() {
+    Quality q;
+    q.level1_samples = 16;
+    q.growth = 1.0f;
+    q.max_samples = 16;
+    q.lod_bias = 1.0f;
+    q.brute_max_size = 8;
+    q.brute_oversample = 1;
+    q.brute_min_source = 16;
+    q.split_max = 256;
+    return q;
+}
+
+std::uint32_t brute_source_for(std::uint32_t size, float roughness, const Quality& q) {
+    const double alpha = alpha_from_roughness(roughness);
+    const double fwhm = 4.0 * std::atan(alpha * std::sqrt(std::sqrt(2.0) - 1.0));
+    std::uint32_t src = std::max(q.brute_min_source, size * q.brute_oversample);
+    // A face-centre texel spans 2 / src radians.
+    while (2.0 / src > fwhm / q.brute_texels_per_fwhm) src *= 2;
+    return src;
+}
+
+std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t source_size, const Quality& q) {
+    std::uint32_t levels = 1;
+    while ((face_size >> (levels - 1)) > 1) ++levels;
+    std::vector<LevelPlan> plan;
+    double samples = q.level1_samples;
+    for (std::uint32_t i = 0; i < levels; ++i) {
+        LevelPlan p;
+        p.size = std::max(1u, face_size >> i);
+        p.roughness = levels == 1 ? 0.0f : float(i) / float(levels - 1);
+        if (i == 0) {
+            p.method = Method::Copy;
+        } else if (p.size <= q.brute_max_size &&
+                   brute_source_for(p.size, p.roughness, q) <= q.brute_max_source) {
+            p.method = Method::Brute;
+            p.brute_source = std::min(source_size, brute_source_for(p.size, p.roughness, q));
+        } else {
+            p.method = Method::Importance;
+            p.samples = std::min(q.max_samples, std::uint32_t(std::lround(samples)));
+            samples *= q.growth;
+        }
+        plan.push_back(p);
+    }
+    return plan;
+}
+
+namespace {
+
+constexpr double kSplitOverMean = 16.0;
+
+}  // namespace
+
+PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
+    : mips_(build_mip_chain(std::move(source))), sampler_(mips_) {
+    const std::size_t kMaxSplit = split_max;
+    const CubeMap& base = mips_.front();
+    const std::uint32_t n = base.size;
+    const std::vector<float> omega = face_solid_angles(n);
+    const auto e = cube_integral(base);
+    const double mean = (0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2]) / (4.0 * std::numbers::pi);
+    std::vector<float> lum(base.texel_count());
+    for (std::size_t i = 0; i < lum.size(); ++i)
+        lum[i] = luminance(base.rgb[i * 3], base.rgb[i * 3 + 1], base.rgb[i * 3 + 2]);
+    double t = kSplitOverMean * mean;
+    if (lum.size() > kMaxSplit) {
+        std::vector<float> sorted = lum;
+        std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(kMaxSplit), sorted.end(),
+                         std::greater<float>());
+        t = std::max(t, double(sorted[kMaxSplit]));
+    }
+    threshold_ = float(t);
+    if (!(t > 0)) return;
+    CubeMap clipped = base;
+    bool any = false;
+    for (std::size_t i = 0; i < lum.size(); ++i) {
+        if (!(lum[i] > threshold_)) continue;
+        const float keep = threshold_ / lum[i];
+        const int f = int(i / (std::size_t(n) * n));
+        const auto y = std::uint32_t((i / n) % n), x = std::uint32_t(i % n);
+        const float o = omega[i % (std::size_t(n) * n)];
+        Vec3 excess;
+        for (int c = 0; c < 3; ++c) {
+            const float v = base.rgb[i * 3 + std::size_t(c)];
+            clipped.rgb[i * 3 + std::size_t(c)] = v * keep;
+            excess[std::size_t(c)] = (v - v * keep) * o;
+        }
+        split_dirs_.push_back(texel_direction(f, n, x, y));
+        split_energy_.push_back(excess);
+        any = true;
+    }
+    if (any) sampler_ = CubeSampler(build_mip_chain(std::move(clipped)));
+}
+
+const CubeMap& PrefilterSource::mip(std::uint32_t size) const {
+    for (const CubeMap& m : mips_)
+        if (m.size == size) return m;
+    assert(false && "no mip of that size");
+    return mips_.back();
+}
+
+std::vector<Vec3> PrefilterSource::centroids(std::uint32_t size) const {
+    const CubeMap& base = mips_.front();
+    const std::uint32_t n = base.size;
+    const std::uint32_t ratio = n / size;
+    std::vector<double> lum(std::size_t(6) * size * size * 3, 0.0);
+    std::vector<double> geo(lum.size(), 0.0);
+    const std::vector<float> omega = face_solid_angles(n);
+    for (int f = 0; f < kFaces; ++f)
+        for (std::uint32_t y = 0; y < n; ++y)
+            for (std::uint32_t x = 0; x < n; ++x) {
+                const Vec3 d = texel_direction(f, n, x, y);
+                const float* p = &base.rgb[base.texel_index(f, x, y)];
+                const double o = omega[std::size_t(y) * n + x];
+                const double wy = double(luminance(p[0], p[1], p[2])) * o;
+                const std::size_t t = ((std::size_t(f) * size + y / ratio) * size + x / ratio) * 3;
+                for (int c = 0; c < 3; ++c) {
+                    lum[t + std::size_t(c)] += wy * d[std::size_t(c)];
+                    geo[t + std::size_t(c)] += o * d[std::size_t(c)];
+                }
+            }
+    std::vector<Vec3> out(std::size_t(6) * size * size);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const double* m = &lum[i * 3];
+        double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+        if (!(len > 1e-30)) {
+            m = &geo[i * 3];
+            len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+        }
+        out[i] = {float(m[0] / len), float(m[1] / len), float(m[2] / len)};
+    }
+    return out;
+}
+
+namespace {
+
+constexpr std::size_t kLanes = 8;
+
+// Structure-of-arrays copy of one source mip for the brute-force sums.
+struct BruteTable {
+    std::vector<float> dx, dy, dz, lr, lg, lb, w;  // direction, radiance * solid angle, solid angle
+    std::size_t count = 0;                         // real entries (the rest is zero padding)
+};
+
+BruteTable make_brute_table(const PrefilterSource& source, std::uint32_t size) {
+    const CubeMap& m = source.mip(size);
+    const std::vector<Vec3> dirs = source.centroids(size);
+    const std::vector<float> omega = face_solid_angles(size);
+    BruteTable t;
+    const std::size_t count = m.texel_count();
+    const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.w}) v->assign(padded, 0.0f);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float o = omega[i % (std::size_t(size) * size)];
+        t.dx[i] = dirs[i][0], t.dy[i] = dirs[i][1], t.dz[i] = dirs[i][2];
+        t.lr[i] = m.rgb[i * 3] * o, t.lg[i] = m.rgb[i * 3 + 1] * o, t.lb[i] = m.rgb[i * 3 + 2] * o;
+        t.w[i] = o;
+    }
+    return t;
+}
+
+Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
+    // kLanes independent partial sums per quantity (the table is padded to a multiple of
+    // kLanes with zero-weight texels): a fixed summation order that compilers vectorise without
+    // -ffast-math. Blocks of 512 texels are summed in float, then accumulated in double.
+    double r = 0, g = 0, b = 0, w = 0;
+    const std::size_t count = t.w.size();
+    constexpr std::size_t kBlock = 512;
+    const float am1 = alpha2 - 1.0f;
+    for (std::size_t start = 0; start < count; start += kBlock) {
+        const std::size_t end = std::min(count, start + kBlock);
+        float br[kLanes] = {}, bg[kLanes] = {}, bb[kLanes] = {}, bw[kLanes] = {};
+        for (std::size_t j = start; j < end; j += kLanes)
+            for (std::size_t l = 0; l < kLanes; ++l) {
+                const float c = std::max(0.0f, n[0] * t.dx[j + l] + n[1] * t.dy[j + l] + n[2] * t.dz[j + l]);
+                // prefilter_kernel (ggx.h), branch-free: K(0) = 0.
+                const float den = 0.5f * (1.0f + c) * am1 + 1.0f;
+                const float k = c / (den * den);
+                br[l] += k * t.lr[j + l];
+                bg[l] += k * t.lg[j + l];
+                bb[l] += k * t.lb[j + l];
+                bw[l] += k * t.w[j + l];
+            }
+        for (std::size_t l = 0; l < kLanes; ++l) r += br[l], g += bg[l], b += bb[l], w += bw[l];
+    }
+    if (!(w > 0)) return {0, 0, 0};
+    return {float(r / w), float(g / w), float(b / w)};
+}
+
+// The split-off texels as a table (w unused).
+BruteTable make_split_table(const PrefilterSource& source) {
+    BruteTable t;
+    const auto& d = source.split_directions();
+    const auto& e = source.split_energy();
+    t.count = d.size();
+    const std::size_t padded = (d.size() + kLanes - 1) / kLanes * kLanes;
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.w}) v->assign(padded, 0.0f);
+    for (std::size_t i = 0; i < d.size(); ++i) {
+        t.dx[i] = d[i][0], t.dy[i] = d[i][1], t.dz[i] = d[i][2];
+        t.lr[i] = e[i][0], t.lg[i] = e[i][1], t.lb[i] = e[i][2];
+    }
+    return t;
+}
+
+// sum_j K(n.d_j) E_j (unnormalised), in kLanes float lanes, then double.
+Vec3 kernel_sums(const BruteTable& t, const Vec3& n, float alpha2) {
+    float br[kLanes] = {}, bg[kLanes] = {}, bb[kLanes] = {};
+    const float am1 = alpha2 - 1.0f;
+    for (std::size_t j = 0; j < t.dx.size(); j += kLanes)
+        for (std::size_t l = 0; l < kLanes; ++l) {
+            const float c = std::max(0.0f, n[0] * t.dx[j + l] + n[1] * t.dy[j + l] + n[2] * t.dz[j + l]);
+            const float den = 0.5f * (1.0f + c) * am1 + 1.0f;
+            const float k = c / (den * den);
+            br[l] += k * t.lr[j + l];
+            bg[l] += k * t.lg[j + l];
+            bb[l] += k * t.lb[j + l];
+        }
+    double r = 0, g = 0, b = 0;
+    for (std::size_t l = 0; l < kLanes; ++l) r += br[l], g += bg[l], b += bb[l];
+    return {float(r), float(g), float(b)};
+}
+
+}  // namespace
+
+std::vector<Vec3> brute_force_directions(const PrefilterSource& source, std::uint32_t source_size,
+                                         float roughness, const std::vector<Vec3>& directions) {
+    const BruteTable table = make_brute_table(source, source_size);
+    const float alpha = alpha_from_roughness(roughness);
+    const float alpha2 = alpha * alpha;
+    std::vector<Vec3> out(directions.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, directions.size(), 4), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i)
+            out[i] = brute_one(table, directions[i], alpha2);
+    });
+    return out;
+}
+
+namespace {
+
+CubeMap copy_level(const PrefilterSource& source, std::uint32_t size) {
+    return source.mip(size);
+}
+
+// Brute levels smaller than this are evaluated on a finer grid and box filtered (see header).
+std::uint32_t brute_eval_size(std::uint32_t size) {
+    return size >= 32 ? size : std::max(16u, 2 * size);
+}
+
+CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan) {
+    const BruteTable table = make_brute_table(source, plan.brute_source);
+    const float alpha = alpha_from_roughness(plan.roughness);
+    const float alpha2 = alpha * alpha;
+    const std::uint32_t n = brute_eval_size(plan.size);
+    CubeMap fine(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n * n, 8), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const int f = int(i / (std::size_t(n) * n));
+            const auto y = std::uint32_t((i / n) % n);
+            const auto x = std::uint32_t(i % n);
+            const Vec3 v = brute_one(table, texel_direction(f, n, x, y), alpha2);
+            for (int c = 0; c < 3; ++c) fine.rgb[i * 3 + std::size_t(c)] = v[std::size_t(c)];
+        }
+    });
+    while (fine.size > plan.size) fine = downsample(fine);
+    return fine;
+}
+
+constexpr std::uint32_t kGrid = 4;
+constexpr std::uint32_t kStrata = kGrid * kGrid;
+
+CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, float lod_bias) {
+    const float alpha = alpha_from_roughness(plan.roughness);
+    const std::vector<LocalSample> samples = ggx_local_samples(alpha, plan.samples);
+    const CubeSampler& sampler = source.sampler();
+    const BruteTable split = make_split_table(source);
+    const float alpha2 = alpha * alpha;
+    const double z = prefilter_kernel_integral(double(alpha2));
+    // log2 of the base texel's solid angle in unit direction l: (2 / n0)^2 |ma|^3, since the
+    // area element of a face is dA / (1 + a^2 + b^2)^(3/2) and 1 + a^2 + b^2 = 1 / ma^2.
+    const float log2_texel = 2.0f * std::log2(2.0f / float(sampler.base_size()));
+    CubeMap out(plan.size);
+    const std::uint32_t n = plan.size;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n), [&](const auto& range) {
+        std::array<Vec3, kStrata> normals, tangents, bitangents;
+        std::array<float, kStrata> area;
+        for (std::size_t row = range.begin(); row != range.end(); ++row) {
+            const int f = int(row / n);
+            const auto y = std::uint32_t(row % n);
+            for (std::uint32_t x = 0; x < n; ++x) {
+                // The texel is the mean over its footprint: sample k is taken for the normal at
+                // sub-position k mod 16 of a 4 x 4 grid, weighted by that sub-cell's solid angle.
+                for (std::uint32_t k = 0; k < kStrata; ++k) {
+                    const float a = 2.0f * (float(x) + (float(k % kGrid) + 0.5f) / kGrid) / float(n) - 1.0f;
+                    const float b = 2.0f * (float(y) + (float(k / kGrid) + 0.5f) / kGrid) / float(n) - 1.0f;
+                    const float r2 = 1.0f + a * a + b * b;
+                    area[k] = 1.0f / (r2 * std::sqrt(r2));
+                    normals[k] = face_direction(f, a, b);
+                    orthonormal_basis(normals[k], tangents[k], bitangents[k]);
+                }
+                double acc[3] = {0, 0, 0};
+                double wsum = 0;
+                for (std::size_t k = 0; k < samples.size(); ++k) {
+                    const LocalSample& s = samples[k];
+                    // Sample k = 16 q + r: r picks the coarse azimuth (the radical inverse's top
+                    // bits) and q the polar angle, so (q + r) mod 16 gives every sub-position
+                    // samples from every azimuth and polar angle.
+                    const std::size_t j = (k / kStrata + k) % kStrata;
+                    const Vec3& nd = normals[j];
+                    const Vec3& t = tangents[j];
+                    const Vec3& b = bitangents[j];
+                    const Vec3 l = {t[0] * s.l[0] + b[0] * s.l[1] + nd[0] * s.l[2],
+                                    t[1] * s.l[0] + b[1] * s.l[1] + nd[1] * s.l[2],
+                                    t[2] * s.l[0] + b[2] * s.l[1] + nd[2] * s.l[2]};
+                    const float ma = std::max({std::fabs(l[0]), std::fabs(l[1]), std::fabs(l[2])});
+                    const float log2_omega_p = log2_texel + 3.0f * std::log2(ma);
+                    const float lod = std::max(0.0f, 0.5f * (s.log2_solid_angle - log2_omega_p) + lod_bias);
+                    const Vec3 v = sampler.trilinear(l, lod);
+                    const double w = double(s.weight) * area[j];
+                    for (int c = 0; c < 3; ++c) acc[c] += double(v[std::size_t(c)]) * w;
+                    wsum += w;
+                }
+                float* q = &out.rgb[out.texel_index(f, x, y)];
+                for (int c = 0; c < 3; ++c) q[c] = wsum > 0 ? float(acc[c] / wsum) : 0.0f;
+                if (split.count > 0) {
+                    // The split-off bright texels, exactly, averaged over 2 x 2 sub-positions.
+                    double sp[3] = {0, 0, 0}, sw = 0;
+                    for (std::uint32_t k = 0; k < 4; ++k) {
+                        const float a = 2.0f * (float(x) + (float(k % 2) + 0.5f) / 2.0f) / float(n) - 1.0f;
+                        const float b = 2.0f * (float(y) + (float(k / 2) + 0.5f) / 2.0f) / float(n) - 1.0f;
+                        const float r2 = 1.0f + a * a + b * b;
+                        const double wa = 1.0 / (r2 * std::sqrt(r2));
+                        const Vec3 sums = kernel_sums(split, face_direction(f, a, b), alpha2);
+                        for (int c = 0; c < 3; ++c) sp[c] += wa * sums[std::size_t(c)];
+                        sw += wa;
+                    }
+                    for (int c = 0; c < 3; ++c) q[c] += float(sp[c] / (sw * z));
+                }
+            }
+        }
+    });
+    return out;
+}
+
+}  // namespace
+
+CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, float lod_bias) {
+    switch (plan.method) {
+        case Method::Copy:
+            return copy_level(source, plan.size);
+        case Method::Brute:
+            return brute_level(source, plan);
+        case Method::Importance:
+            return importance_level(source, plan, lod_bias);
+    }
+    return {};
+}
+
+}  // namespace verve::ibl

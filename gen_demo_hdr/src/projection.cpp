@@ -1,0 +1,184 @@
+// Equirect and cube-layout conversions (conventions in projection.h).
+#include "verve/gen_demo_hdr/projection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+namespace verve::ibl {
+
+std::string_view layout_name(Layout l) {
+    switch (l) {
+        case Layout::Equirect:
+            return "equirect";
+        case Layout::StripHorizontal:
+            return "strip_horizontal";
+        case Layout::StripVertical:
+            return "strip_vertical";
+        case Layout::CrossHorizontal:
+            return "cross_horizontal";
+        case Layout::CrossVertical:
+            return "cross_vertical";
+    }
+    return "unknown";
+}
+
+std::optional<Layout> detect_layout(std::uint32_t w, std::uint32_t h) {
+    if (w == 0 || h == 0) return std::nullopt;
+    if (w == 1 && h == 1) return Layout::Equirect;
+    if (w == 2 * h) return Layout::Equirect;
+    if (w == 6 * h) return Layout::StripHorizontal;
+    if (h == 6 * w) return Layout::StripVertical;
+    if (w % 4 == 0 && 3 * w == 4 * h) return Layout::CrossHorizontal;
+    if (w % 3 == 0 && 4 * w == 3 * h) return Layout::CrossVertical;
+    return Layout::Equirect;
+}
+
+Vec3 equirect_direction(float u, float v) {
+    const double phi = (double(u) - 0.5) * 2.0 * std::numbers::pi;
+    const double theta = double(v) * std::numbers::pi;
+    const double st = std::sin(theta);
+    return {float(st * std::sin(phi)), float(std::cos(theta)), float(-st * std::cos(phi))};
+}
+
+void direction_to_equirect(const Vec3& d, float& u, float& v) {
+    const float len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    u = float(0.5 + std::atan2(double(d[0]), double(-d[2])) / (2.0 * std::numbers::pi));
+    v = float(std::acos(std::clamp(double(d[1] / len), -1.0, 1.0)) / std::numbers::pi);
+}
+
+std::array<double, 3> equirect_integral(const Image& image) {
+    std::array<double, 3> sum{0, 0, 0};
+    const double dphi = 2.0 * std::numbers::pi / image.width;
+    for (std::uint32_t y = 0; y < image.height; ++y) {
+        // Row y spans theta in [y, y + 1] * pi / h: solid angle dphi (cos theta0 - cos theta1).
+        const double t0 = double(y) * std::numbers::pi / image.height;
+        const double t1 = double(y + 1) * std::numbers::pi / image.height;
+        const double omega = dphi * (std::cos(t0) - std::cos(t1));
+        std::array<double, 3> row{0, 0, 0};
+        for (std::uint32_t x = 0; x < image.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                row[std::size_t(c)] += image.rgb[(std::size_t(y) * image.width + x) * 3 + std::size_t(c)];
+        for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += row[std::size_t(c)] * omega;
+    }
+    return sum;
+}
+
+namespace {
+
+void equirect_bilinear(const Image& im, float u, float v, float out[3]) {
+    const float px = u * float(im.width) - 0.5f;
+    const float py = std::clamp(v * float(im.height) - 0.5f, 0.0f, float(im.height - 1));
+    const float fx0 = std::floor(px);
+    const float fy0 = std::floor(py);
+    const float fx = px - fx0;
+    const float fy = py - fy0;
+    const auto w = std::int64_t(im.width);
+    const std::int64_t x0 = ((std::int64_t(fx0) % w) + w) % w;
+    const std::int64_t x1 = (x0 + 1) % w;
+    const auto y0 = std::uint32_t(fy0);
+    const std::uint32_t y1 = std::min(y0 + 1, im.height - 1);
+    const float* r0 = &im.rgb[std::size_t(y0) * im.width * 3];
+    const float* r1 = &im.rgb[std::size_t(y1) * im.width * 3];
+    for (int c = 0; c < 3; ++c) {
+        const float top = r0[x0 * 3 + c] + (r0[x1 * 3 + c] - r0[x0 * 3 + c]) * fx;
+        const float bot = r1[x0 * 3 + c] + (r1[x1 * 3 + c] - r1[x0 * 3 + c]) * fx;
+        out[c] = top + (bot - top) * fy;
+    }
+}
+
+}  // namespace
+
+CubeMap equirect_to_cube(const Image& image, std::uint32_t size) {
+    CubeMap cube(size);
+    // Input texels per output texel along a face at its centre: (w / 2 pi) / (n / 2).
+    const double ratio = double(image.width) / (std::numbers::pi * size);
+    const int k = std::clamp(int(std::ceil(1.5 * ratio)), 2, 8);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * size), [&](const auto& rows) {
+        for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
+            const int f = int(row / size);
+            const auto y = std::uint32_t(row % size);
+            for (std::uint32_t x = 0; x < size; ++x) {
+                double acc[3] = {0, 0, 0};
+                double wsum = 0;
+                for (int j = 0; j < k; ++j)
+                    for (int i = 0; i < k; ++i) {
+                        const float a = 2.0f * (float(x) + (float(i) + 0.5f) / float(k)) / float(size) - 1.0f;
+                        const float b = 2.0f * (float(y) + (float(j) + 0.5f) / float(k)) / float(size) - 1.0f;
+                        // Solid-angle weight of the sub-sample: dA / (1 + a^2 + b^2)^(3/2).
+                        const double r2 = 1.0 + double(a) * a + double(b) * b;
+                        const double w = 1.0 / (r2 * std::sqrt(r2));
+                        float u, v, rgb[3];
+                        direction_to_equirect(face_direction(f, a, b), u, v);
+                        equirect_bilinear(image, u, v, rgb);
+                        for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
+                        wsum += w;
+                    }
+                float* q = &cube.rgb[cube.texel_index(f, x, y)];
+                for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
+            }
+        }
+    });
+    return cube;
+}
+
+namespace {
+
+struct Cell {
+    std::uint32_t col, row;
+    int kind;  // which net formula (see projection.h): 0..5 GL face as is, 6 = -Z turned 180 degrees
+};
+
+Vec3 cell_direction(int kind, float a, float b) {
+    if (kind == 6) return face_direction(5, -a, -b);
+    return face_direction(kind, a, b);
+}
+
+}  // namespace
+
+CubeMap layout_to_cube(const Image& image, Layout layout) {
+    std::uint32_t n = 0;
+    std::vector<Cell> cells;
+    switch (layout) {
+        case Layout::StripHorizontal:
+            n = image.height;
+            for (int f = 0; f < 6; ++f) cells.push_back({std::uint32_t(f), 0, f});
+            break;
+        case Layout::StripVertical:
+            n = image.width;
+            for (int f = 0; f < 6; ++f) cells.push_back({0, std::uint32_t(f), f});
+            break;
+        case Layout::CrossHorizontal:
+            n = image.width / 4;
+            cells = {{1, 0, 2}, {0, 1, 1}, {1, 1, 4}, {2, 1, 0}, {3, 1, 5}, {1, 2, 3}};
+            break;
+        case Layout::CrossVertical:
+            n = image.width / 3;
+            cells = {{1, 0, 2}, {0, 1, 1}, {1, 1, 4}, {2, 1, 0}, {1, 2, 3}, {1, 3, 6}};
+            break;
+        case Layout::Equirect:
+            return {};
+    }
+    CubeMap cube(n);
+    for (const Cell& cell : cells)
+        for (std::uint32_t y = 0; y < n; ++y)
+            for (std::uint32_t x = 0; x < n; ++x) {
+                const float a = 2.0f * (float(x) + 0.5f) / float(n) - 1.0f;
+                const float b = 2.0f * (float(y) + 0.5f) / float(n) - 1.0f;
+                // A texel centre maps onto a texel centre of the GL face: an exact permutation.
+                const FaceCoord fc = direction_to_face(cell_direction(cell.kind, a, b));
+                const auto tx =
+                    std::uint32_t(std::clamp(int((fc.a + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                const auto ty =
+                    std::uint32_t(std::clamp(int((fc.b + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                const std::size_t src = (std::size_t(cell.row * n + y) * image.width + cell.col * n + x) * 3;
+                float* dst = &cube.rgb[cube.texel_index(fc.face, tx, ty)];
+                for (int c = 0; c < 3; ++c) dst[c] = image.rgb[src + std::size_t(c)];
+            }
+    return cube;
+}
+
+}  // namespace verve::ibl

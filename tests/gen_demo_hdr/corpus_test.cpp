@@ -1,0 +1,79 @@
+// The ../shared/corpus/hdr inputs, read in place: every file gives a valid, finite .venv, the
+// poisoned ones a warning with counts; royal_esplanade and rooitou_park meet the error budget
+// (relative RMSE against the brute-force reference at most 1% full, 3% fast) at a reduced size.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "verve/formats/half.h"
+#include "verve/formats/venv.h"
+#include "verve/gen_demo_hdr/pipeline.h"
+
+using namespace verve::ibl;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path corpus_hdr() {
+    return fs::path(VERVE_CORPUS_DIR) / "hdr";
+}
+
+bool have_corpus() {
+    if (fs::is_directory(corpus_hdr())) return true;
+    WARN("skipped: the corpus is not at " << corpus_hdr().string());
+    return false;
+}
+
+Built build(const std::string& name, std::uint32_t size, bool fast, bool reference) {
+    Options o;
+    o.input = corpus_hdr() / name;
+    o.input_display = name;
+    o.face_size = size;
+    o.fast = fast;
+    o.compare_reference = reference;
+    o.reference_texels = 384;
+    auto b = build_environment(o);
+    INFO(name << ": " << (b.ok() ? std::string() : b.error().message));
+    REQUIRE(b.ok());
+    return std::move(b.value());
+}
+
+}  // namespace
+
+TEST_CASE("every corpus HDR/EXR gives a finite, valid environment", "[corpus]") {
+    if (!have_corpus()) return;
+    for (const auto& entry : fs::directory_iterator(corpus_hdr())) {
+        const std::string name = entry.path().filename().string();
+        INFO(name);
+        const Built b = build(name, 32, false, false);
+        CHECK(verve::venv::validate(b.env).ok());
+        for (const auto& l : b.env.levels)
+            for (std::uint16_t h : l.texels) REQUIRE(verve::fmt::half_is_finite(h));
+        // Energy is kept unless the input itself exceeds what RGBA16F can hold (WideFloatRange:
+        // a fifth of the sphere above 4e6, compressed with an OutOfRange warning).
+        if (b.report.range_compressed == 0)
+            for (const auto& l : b.report.levels) CHECK(std::fabs(l.energy_error) < 0.01);
+        else
+            CHECK(!b.diagnostics.empty());
+        const bool poisoned = b.report.sanitized.total() > 0;
+        if (poisoned) {
+            bool warned = false;
+            for (const auto& d : b.diagnostics) warned = warned || d.code == "SanitizedTexels";
+            CHECK(warned);
+        }
+        if (name == "BrightRingsNanInf.exr") CHECK(b.report.sanitized.nan + b.report.sanitized.inf > 0);
+    }
+}
+
+TEST_CASE("royal_esplanade and rooitou_park meet the error budget", "[corpus][error]") {
+    if (!have_corpus()) return;
+    for (const char* name : {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr"})
+        for (const bool fast : {false, true}) {
+            const Built b = build(name, 64, fast, true);
+            for (const LevelReport& l : b.report.levels) {
+                INFO(name << (fast ? " fast" : " full") << " level size " << l.size << " rmse "
+                          << l.rel_rmse);
+                CHECK(l.rel_rmse <= (fast ? 0.03 : 0.01));
+            }
+        }
+}
