@@ -241,6 +241,7 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
         return finish(diag::ExitCode::InvalidInput);
     }
     result.stats = compiled->stats;
+    doc.reset();  // the glTF's buffers are no longer needed: free them before the file is assembled
     auto bytes = vmesh::write(compiled->mesh);
     if (!bytes) {
         reporter.error(kInternal, output.string(), "", "vmesh::write refused the model: " + bytes.error().message);
