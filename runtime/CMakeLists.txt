@@ -1,0 +1,29 @@
+# runtime/: loads .vmesh/.venv/ltc.bin, builds the draw-command stream and replays it on headless
+# OpenGL ES 3.0 (Mesa EGL, surfaceless platform). Library verve::runtime, thin main vpreview.
+# CMake 3.25's FindOpenGL has no GLES3 component: EGL and GLESv2 come through pkg-config.
+verve_require_pkgconfig(EGL egl libegl-dev)
+verve_require_pkgconfig(GLESv2 glesv2 libgles-dev)
+# OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4.
+verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
+
+verve_add_library(verve_runtime runtime
+  SOURCES
+    src/camera.cpp
+    src/cull.cpp
+    src/lights.cpp
+    src/scene.cpp
+    src/dfg.cpp
+    src/draw_stream.cpp
+    src/shader_variant.cpp
+    src/shaders_vertex.cpp
+    src/shaders_pbr.cpp
+    src/egl_context.cpp
+    src/gl_program.cpp
+    src/gl_scene.cpp
+    src/renderer.cpp
+    src/image.cpp
+    src/preview.cpp
+  PUBLIC_LIBS verve::formats
+  PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2 PkgConfig::OpenImageIO)
+
+verve_add_tool(vpreview SOURCES main.cpp LIBS verve::runtime CLI11::CLI11)

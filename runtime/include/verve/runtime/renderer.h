@@ -1,0 +1,76 @@
+// Replays draw-command streams on an OpenGL ES 3.0 context with GLSL ES 3.00 programs, using
+// only what WebGL2 offers (no extensions): Cook-Torrance GGX with height-correlated Smith and
+// Schlick Fresnel, image-based lighting from the venv (prefiltered specular cube by roughness, SH
+// irradiance, split-sum DFG with multiple-scattering energy compensation), a directional light
+// with a shadow map and 3x3 PCF, point and spot lights, a single-sided rect light through LTC,
+// sRGB texture formats, ACES tonemapping and an sRGB framebuffer.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "verve/runtime/camera.h"
+#include "verve/runtime/draw_stream.h"
+#include "verve/runtime/error.h"
+#include "verve/runtime/image.h"
+#include "verve/runtime/lights.h"
+#include "verve/runtime/scene.h"
+
+namespace verve::runtime {
+
+// What one frame shows. Immutable input of render().
+struct FrameOptions {
+    std::uint32_t width = 128;  // pixels, 1..8192
+    std::uint32_t height = 128;
+    Camera camera;
+    std::vector<Light> lights = default_lights();
+    // Weight per morph target of Mesh::morph.targets (missing entries: the target's default
+    // weight). Per draw the 8 largest |weight| of the submesh's targets are active.
+    std::vector<float> morph_weights;
+    bool tonemap = true;      // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
+    float exposure = 1.0f;    // multiplies radiance before the tonemap
+    bool background = true;   // draw the environment behind the scene
+    std::uint32_t shadow_map_size = 1024;
+    bool cull = true;         // per-node frustum culling
+};
+
+struct FrameStats {
+    std::size_t draws = 0;
+    std::size_t programs = 0;
+    std::size_t culled_nodes = 0;
+};
+
+class Renderer {
+public:
+    // Creates its own headless context and uploads the scene (buffers, textures, cube, SH, DFG
+    // table, LTC tables when present). `scene` must outlive the renderer. Errors: see GlContext,
+    // and GlError when an upload fails.
+    static Result<std::unique_ptr<Renderer>> create(const Scene& scene);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // The stream a frame replays (the same function render() uses).
+    Stream stream(const FrameOptions& frame) const;
+
+    // Renders one frame. Errors: BadOption (size, an area light without LTC tables: MissingLtc),
+    // ShaderCompile/ShaderLink (with the GLSL log), GlError (glGetError after a pass).
+    Result<Image> render(const FrameOptions& frame);
+
+    // The node under pixel (x, y) (x right, y down from the top-left), or -1 for the background.
+    Result<int> pick(const FrameOptions& frame, std::uint32_t x, std::uint32_t y);
+
+    FrameStats last_stats() const;
+    std::string gl_renderer() const;
+
+    struct Impl;
+
+private:
+    explicit Renderer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace verve::runtime

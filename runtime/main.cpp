@@ -1,0 +1,101 @@
+// vpreview: render a verification preview of a .vmesh through headless OpenGL ES 3.0 (Mesa EGL).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "verve/diag/exit_code.h"
+#include "verve/runtime/preview.h"
+
+namespace {
+
+using verve::diag::ExitCode;
+namespace rt = verve::runtime;
+
+int fail(const rt::Error& e) {
+    std::cerr << "vpreview: error[" << e.code << "]: " << e.message << "\n";
+    return verve::diag::to_int(e.exit);
+}
+
+int run(int argc, char** argv) {
+    CLI::App app{"vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
+                 "vpreview"};
+    rt::PreviewOptions o;
+    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick;
+    std::vector<std::string> lights;
+    app.add_option("MODEL", model, "the .vmesh to render")->required();
+    app.add_option("--env", env, "prefiltered environment (.venv); default: uniform radiance 0.5");
+    app.add_option("--ltc", ltc, "LTC tables (ltc.bin), read only when a rect light is given");
+    app.add_option("--camera", camera, "auto, or YAW,PITCH,DISTANCE (degrees, degrees, model units)");
+    app.add_option("--size", size, "image size WxH (1..8192 each)");
+    app.add_option("--light", lights,
+                   "a light (repeatable; replaces the default key light; 'none' for IBL only): "
+                   "dir:DX,DY,DZ,I | point:X,Y,Z,I[,RANGE] | spot:X,Y,Z,DX,DY,DZ,I,INNER,OUTER[,RANGE] | "
+                   "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally @R,G,B");
+    app.add_option("--morph", morph, "morph target weights w0,w1,... (missing: the targets' defaults)");
+    app.add_option("--turntable", o.turntable, "write a contact sheet of N views around the model")
+        ->check(CLI::Range(1u, 64u));
+    app.add_flag("--stream", o.print_stream, "print the draw-command stream, one command per line");
+    app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
+    app.add_option("-o,--output", output, "the PNG to write");
+    app.footer(verve::diag::kExitCodeHelp);
+    try {
+        app.parse(argc, argv);
+        if (output.empty() && !o.print_stream && pick.empty())
+            throw CLI::ValidationError("-o", "nothing to do: give -o OUT.png, --stream or --pick");
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
+    }
+    o.model = model;
+    if (!env.empty()) o.environment = env;
+    if (!ltc.empty()) o.ltc = ltc;
+    o.output = output;
+    auto cam = rt::parse_camera(camera);
+    if (!cam) return fail(cam.error());
+    o.camera = *cam;
+    auto wh = rt::parse_size(size);
+    if (!wh) return fail(wh.error());
+    o.width = wh->first;
+    o.height = wh->second;
+    if (!lights.empty()) {
+        o.lights.emplace();
+        for (const std::string& l : lights) {
+            if (l == "none") continue;
+            auto parsed = rt::parse_light(l);
+            if (!parsed) return fail(parsed.error());
+            o.lights->push_back(*parsed);
+        }
+    }
+    if (!morph.empty()) {
+        auto w = rt::parse_floats(morph);
+        if (!w) return fail(w.error());
+        o.morph_weights = *w;
+    }
+    if (!pick.empty()) {
+        auto p = rt::parse_pixel(pick);
+        if (!p) return fail(p.error());
+        o.pick = *p;
+    }
+    auto report = rt::run_preview(o);
+    if (!report) return fail(report.error());
+    if (o.print_stream) std::cout << report->stream_text;
+    if (o.pick) {
+        if (report->picked) std::cout << "pick " << o.pick->first << "," << o.pick->second << ": node "
+                                      << report->picked_node << " \"" << *report->picked << "\"\n";
+        else std::cout << "pick " << o.pick->first << "," << o.pick->second << ": none\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "vpreview: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "vpreview: internal error\n";
+    }
+    return verve::diag::to_int(ExitCode::Internal);
+}

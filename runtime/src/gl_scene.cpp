@@ -1,0 +1,212 @@
+#include "gl_scene.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+#include "verve/formats/half.h"
+#include "verve/runtime/dfg.h"
+#include "verve/runtime/shader_variant.h"
+
+namespace verve::runtime::detail {
+
+namespace {
+
+std::uint16_t half(float v) { return fmt::float_to_half(std::clamp(v, -fmt::kHalfMax, fmt::kHalfMax)); }
+
+void set_sampling(GLenum target, GLint min_filter, GLint mag_filter, GLint wrap_s, GLint wrap_t) {
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, min_filter);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, mag_filter);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap_s);
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap_t);
+}
+
+GLuint upload_texture(const vmesh::Texture& t) {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // sRGB maps through SRGB8_ALPHA8, so the sampler returns linear values (no pow in the shader).
+    const GLenum internal = t.srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+    for (std::size_t l = 0; l < t.mips.size(); ++l) {
+        const auto w = static_cast<GLsizei>(std::max(1u, t.width >> l));
+        const auto h = static_cast<GLsizei>(std::max(1u, t.height >> l));
+        glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), static_cast<GLint>(internal), w, h, 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, t.mips[l].data());
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t.mips.size()) - 1);
+    set_sampling(GL_TEXTURE_2D, static_cast<GLint>(t.sampler.min_filter), static_cast<GLint>(t.sampler.mag_filter),
+                 static_cast<GLint>(t.sampler.wrap_s), static_cast<GLint>(t.sampler.wrap_t));
+    return id;
+}
+
+GLuint upload_rgba16f(std::uint32_t width, std::uint32_t height, const std::vector<std::uint16_t>& texels, GLint filter) {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0, GL_RGBA,
+                 GL_HALF_FLOAT, texels.data());
+    set_sampling(GL_TEXTURE_2D, filter, filter, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    return id;
+}
+
+void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, GpuSubmesh& g) {
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    for (std::size_t a = 0; a < vmesh::kAttributeCount; ++a) {
+        const std::vector<float>& stream = s.attributes[a];
+        const auto loc = static_cast<GLuint>(a);  // kLocPosition.. kLocColor follow vmesh's order
+        if (stream.empty()) {
+            glDisableVertexAttribArray(loc);
+            continue;
+        }
+        glGenBuffers(1, &g.vbo[a]);
+        glBindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream.size() * sizeof(float)), stream.data(), GL_STATIC_DRAW);
+        glEnableVertexAttribArray(loc);
+        glVertexAttribPointer(loc, static_cast<GLint>(vmesh::kAttributeComponents[a]), GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    g.has_normals = !s.attributes[static_cast<std::size_t>(vmesh::Attribute::Normal)].empty();
+    const vmesh::Node& node = mesh.nodes[s.node];
+    if (node.instance_count > 0) {
+        glBindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+        for (GLuint c = 0; c < 4; ++c) {
+            const std::size_t offset = std::size_t{node.first_instance} * vmesh::kInstanceStride + c * 16;
+            glEnableVertexAttribArray(kLocInstance0 + c);
+            glVertexAttribPointer(kLocInstance0 + c, 4, GL_FLOAT, GL_FALSE, vmesh::kInstanceStride,
+                                  reinterpret_cast<const void*>(offset));
+            glVertexAttribDivisor(kLocInstance0 + c, 1);
+        }
+    }
+    glGenBuffers(1, &g.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    if (s.index_type == vmesh::IndexType::U16) {
+        std::vector<std::uint16_t> small(s.indices.begin(), s.indices.end());
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(small.size() * 2), small.data(), GL_STATIC_DRAW);
+        g.index_type = GL_UNSIGNED_SHORT;
+    } else {
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(s.indices.size() * 4), s.indices.data(), GL_STATIC_DRAW);
+        g.index_type = GL_UNSIGNED_INT;
+    }
+    glBindVertexArray(0);
+}
+
+}  // namespace
+
+Result<void> check_gl(const char* where) {
+    std::ostringstream codes;
+    bool any = false;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+        codes << (any ? ", " : "") << "0x" << std::hex << e;
+        any = true;
+    }
+    if (any) return make_error("GlError", std::string(where) + ": glGetError " + codes.str(), diag::ExitCode::Internal);
+    return {};
+}
+
+GpuScene::~GpuScene() {
+    for (GpuSubmesh& s : submeshes) {
+        glDeleteVertexArrays(1, &s.vao);
+        for (GLuint b : s.vbo)
+            if (b) glDeleteBuffers(1, &b);
+        glDeleteBuffers(1, &s.ibo);
+    }
+    if (!textures.empty()) glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    for (GLuint t : {white, morph_atlas, env_cube, dfg, ltc1, ltc2})
+        if (t) glDeleteTextures(1, &t);
+    if (instance_buffer) glDeleteBuffers(1, &instance_buffer);
+}
+
+Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
+    const vmesh::Mesh& mesh = scene.mesh;
+    if (!mesh.instances.empty()) {
+        // The 80-byte records exactly as the INST chunk stores them.
+        std::vector<std::uint8_t> bytes(mesh.instances.size() * vmesh::kInstanceStride, 0);
+        for (std::size_t i = 0; i < mesh.instances.size(); ++i) {
+            std::uint8_t* r = &bytes[i * vmesh::kInstanceStride];
+            std::memcpy(r, mesh.instances[i].world.data(), 64);
+            std::memcpy(r + 64, &mesh.instances[i].source_node, 4);
+            std::memcpy(r + 68, &mesh.instances[i].flags, 4);
+        }
+        glGenBuffers(1, &gpu.instance_buffer);
+        glBindBuffer(GL_ARRAY_BUFFER, gpu.instance_buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_STATIC_DRAW);
+    }
+    gpu.submeshes.resize(mesh.submeshes.size());
+    for (std::size_t s = 0; s < mesh.submeshes.size(); ++s)
+        upload_submesh(mesh.submeshes[s], mesh, gpu.instance_buffer, gpu.submeshes[s]);
+
+    for (const vmesh::Texture& t : mesh.textures) gpu.textures.push_back(upload_texture(t));
+    {
+        const std::uint8_t white[4] = {255, 255, 255, 255};
+        glGenTextures(1, &gpu.white);
+        glBindTexture(GL_TEXTURE_2D, gpu.white);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+        set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+
+    if (mesh.morph.width > 0) {
+        glGenTextures(1, &gpu.morph_atlas);
+        glBindTexture(GL_TEXTURE_2D, gpu.morph_atlas);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        const bool half_texels = mesh.morph.encoding == vmesh::MorphEncoding::Rgba16f;
+        glTexImage2D(GL_TEXTURE_2D, 0, half_texels ? GL_RGBA16F : GL_RGBA32F, static_cast<GLsizei>(mesh.morph.width),
+                     static_cast<GLsizei>(mesh.morph.height), 0, GL_RGBA, half_texels ? GL_HALF_FLOAT : GL_FLOAT,
+                     mesh.morph.texels.data());
+        set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+
+    const venv::Environment& env = scene.environment;
+    glGenTextures(1, &gpu.env_cube);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (std::size_t l = 0; l < env.levels.size(); ++l) {
+        const venv::Level& level = env.levels[l];
+        const std::size_t face = std::size_t{level.size} * level.size * 4;
+        for (std::size_t f = 0; f < venv::kFaceCount; ++f)
+            glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), static_cast<GLint>(l), GL_RGBA16F,
+                         static_cast<GLsizei>(level.size), static_cast<GLsizei>(level.size), 0, GL_RGBA, GL_HALF_FLOAT,
+                         level.texels.data() + f * face);
+    }
+    gpu.env_levels = static_cast<std::uint32_t>(env.levels.size());
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(env.levels.size()) - 1);
+    set_sampling(GL_TEXTURE_CUBE_MAP, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+
+    // DFG: RG16F; the venv's table when stored, else integrated here.
+    {
+        std::uint32_t size = env.dfg.size;
+        std::vector<std::uint16_t> rg = env.dfg.texels;
+        if (size == 0) {
+            size = 32;
+            for (const auto& e : make_dfg_table(size, 512)) {
+                rg.push_back(half(e[0]));
+                rg.push_back(half(e[1]));
+            }
+        }
+        glGenTextures(1, &gpu.dfg);
+        glBindTexture(GL_TEXTURE_2D, gpu.dfg);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, static_cast<GLsizei>(size), static_cast<GLsizei>(size), 0, GL_RG,
+                     GL_HALF_FLOAT, rg.data());
+        set_sampling(GL_TEXTURE_2D, GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    }
+
+    if (scene.ltc) {
+        // RGBA16F: float32 textures are not filterable in WebGL2 without OES_texture_float_linear.
+        const ltc::Tables& t = *scene.ltc;
+        std::vector<std::uint16_t> a, b;
+        for (std::size_t i = 0; i < t.ltc1.size(); ++i)
+            for (int c = 0; c < 4; ++c) {
+                a.push_back(half(t.ltc1[i][static_cast<std::size_t>(c)]));
+                b.push_back(half(t.ltc2[i][static_cast<std::size_t>(c)]));
+            }
+        gpu.ltc1 = upload_rgba16f(t.size, t.size, a, GL_LINEAR);
+        gpu.ltc2 = upload_rgba16f(t.size, t.size, b, GL_LINEAR);
+        gpu.ltc_size = t.size;
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return check_gl("uploading the scene");
+}
+
+}  // namespace verve::runtime::detail

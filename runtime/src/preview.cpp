@@ -1,0 +1,136 @@
+#include "verve/runtime/preview.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "parse_numbers.h"
+#include "verve/runtime/renderer.h"
+#include "verve/runtime/scene.h"
+
+namespace verve::runtime {
+
+namespace {
+
+Error bad(std::string what) { return make_error("BadOption", std::move(what), diag::ExitCode::CommandLine); }
+
+std::optional<std::uint32_t> parse_uint(std::string_view s) {
+    std::uint32_t v = 0;
+    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc{} || ptr != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
+Result<std::pair<std::uint32_t, std::uint32_t>> parse_pair(std::string_view text, char sep, const char* what) {
+    const std::size_t at = text.find(sep);
+    if (at == std::string_view::npos) return bad(std::string(what) + ": expected two integers separated by '" + sep + "'");
+    const auto a = parse_uint(text.substr(0, at)), b = parse_uint(text.substr(at + 1));
+    if (!a || !b) return bad(std::string(what) + " '" + std::string(text) + "': not two non-negative integers");
+    return std::pair{*a, *b};
+}
+
+}  // namespace
+
+Result<std::optional<Camera>> parse_camera(std::string_view text) {
+    if (text == "auto") return std::optional<Camera>{};
+    const auto v = detail::split_floats(text);
+    if (!v || v->size() != 3 || (*v)[2] <= 0)
+        return bad("--camera '" + std::string(text) + "': expected auto or YAW,PITCH,DISTANCE with DISTANCE > 0");
+    if (std::abs((*v)[1]) >= 90) return bad("--camera: pitch must lie strictly between -90 and 90 degrees");
+    Camera c;
+    c.yaw_deg = (*v)[0];
+    c.pitch_deg = (*v)[1];
+    c.distance = (*v)[2];
+    return std::optional<Camera>{c};
+}
+
+Result<std::pair<std::uint32_t, std::uint32_t>> parse_size(std::string_view text) {
+    auto p = parse_pair(text, 'x', "--size");
+    if (!p) return p;
+    if (p->first < 1 || p->first > 8192 || p->second < 1 || p->second > 8192)
+        return bad("--size '" + std::string(text) + "': each side must be 1..8192");
+    return p;
+}
+
+Result<std::pair<std::uint32_t, std::uint32_t>> parse_pixel(std::string_view text) {
+    return parse_pair(text, ',', "--pick");
+}
+
+Result<std::vector<float>> parse_floats(std::string_view text) {
+    const auto v = detail::split_floats(text);
+    if (!v || v->empty()) return bad("'" + std::string(text) + "': expected finite numbers separated by commas");
+    return *v;
+}
+
+Result<PreviewReport> run_preview(const PreviewOptions& o) {
+    Scene scene;
+    auto mesh = load_mesh(o.model);
+    if (!mesh) return mesh.error();
+    scene.mesh = std::move(*mesh);
+    if (o.environment) {
+        auto env = load_environment(*o.environment);
+        if (!env) return env.error();
+        scene.environment = std::move(*env);
+        scene.environment_from_file = true;
+    } else {
+        scene.environment = constant_environment(0.5f);
+    }
+    FrameOptions frame;
+    frame.width = o.width;
+    frame.height = o.height;
+    if (o.lights) frame.lights = *o.lights;
+    frame.morph_weights = o.morph_weights;
+    if (o.morph_weights.size() > scene.mesh.morph.targets.size())
+        return bad("--morph has " + std::to_string(o.morph_weights.size()) + " weights but the mesh has " +
+                   std::to_string(scene.mesh.morph.targets.size()) + " morph targets");
+    // The LTC tables are read only when an area light needs them.
+    if (has_area_light(frame.lights)) {
+        if (!o.ltc) return make_error("MissingLtc", "a rect light needs --ltc ltc.bin", diag::ExitCode::CommandLine);
+        auto t = load_ltc(*o.ltc);
+        if (!t) return t.error();
+        scene.ltc = std::move(*t);
+    }
+    const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+    frame.camera = o.camera ? *o.camera : auto_camera(scene_bounds(scene.mesh), aspect);
+    if (o.camera) {
+        // An explicit orbit looks at the scene's centre; clip planes follow the distance.
+        const Bounds b = scene_bounds(scene.mesh);
+        if (!b.empty()) frame.camera.target = b.center();
+        const float r = b.empty() ? 1.0f : std::max(b.radius(), 1e-3f);
+        frame.camera.near = std::max(0.01f * r, frame.camera.distance - 2 * r);
+        frame.camera.far = frame.camera.distance + 2 * r;
+    }
+
+    auto renderer = Renderer::create(scene);
+    if (!renderer) return renderer.error();
+    PreviewReport report;
+    report.gl_renderer = (*renderer)->gl_renderer();
+    if (o.print_stream) report.stream_text = dump((*renderer)->stream(frame), scene.mesh);
+    if (o.pick) {
+        auto id = (*renderer)->pick(frame, o.pick->first, o.pick->second);
+        if (!id) return id.error();
+        report.picked_node = *id;
+        if (*id >= 0) report.picked = scene.mesh.nodes[static_cast<std::size_t>(*id)].name;
+    }
+    if (o.output.empty()) return report;
+    Image out;
+    if (o.turntable > 0) {
+        std::vector<Image> tiles;
+        for (std::uint32_t i = 0; i < o.turntable; ++i) {
+            FrameOptions f = frame;
+            f.camera = rotated(frame.camera, 360.0f * static_cast<float>(i) / static_cast<float>(o.turntable));
+            auto img = (*renderer)->render(f);
+            if (!img) return img.error();
+            tiles.push_back(std::move(*img));
+        }
+        const auto columns = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
+        out = contact_sheet(tiles, columns);
+    } else {
+        auto img = (*renderer)->render(frame);
+        if (!img) return img.error();
+        out = std::move(*img);
+    }
+    if (auto w = write_png(o.output, out); !w) return w.error();
+    return report;
+}
+
+}  // namespace verve::runtime

@@ -1,0 +1,564 @@
+// The GL side: replays a draw-command stream (draw_stream.h) with the variant programs.
+#include "verve/runtime/renderer.h"
+
+#include <GLES3/gl3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "gl_program.h"
+#include "gl_scene.h"
+#include "verve/runtime/gl_context.h"
+#include "verve/runtime/shader_variant.h"
+
+namespace verve::runtime {
+
+using detail::Program;
+
+namespace {
+
+// Texture units, fixed for every program.
+enum Unit : GLint {
+    kUnitBase = 0, kUnitMr, kUnitNormal, kUnitEmissive, kUnitOcclusion,
+    kUnitEnv, kUnitDfg, kUnitShadow, kUnitLtc1, kUnitLtc2, kUnitMorph,
+};
+
+constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
+
+Mat4 inverse(const Mat4& m) {
+    // Cofactor expansion (as in MESA's gluInvertMatrix); m is invertible for our cameras.
+    Mat4 inv{};
+    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
+    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
+    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
+    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
+    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
+    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
+    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
+    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
+    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
+    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
+    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
+    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
+    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
+    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
+    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
+    const float det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
+    for (float& v : inv) v /= det;
+    return inv;
+}
+
+// The key light's shadow camera: an orthographic box around the scene's bounding sphere.
+Mat4 sun_view_projection(const Light& sun, const Bounds& bounds) {
+    const Vec3 c = bounds.empty() ? Vec3{} : bounds.center();
+    const float r = std::max(bounds.empty() ? 1.0f : bounds.radius(), 1e-3f) * 1.05f;
+    const Vec3 eye = c - sun.direction * (2 * r);
+    const Vec3 up = std::abs(sun.direction.y) > 0.99f ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+    return multiply(orthographic(-r, r, -r, r, r * 0.5f, r * 3.5f), look_at(eye, c, up));
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+    std::unique_ptr<GlContext> context;
+    const Scene* scene = nullptr;
+    detail::GpuScene gpu;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, Program> pbr_programs;  // (bits, features)
+    std::map<std::uint32_t, Program> shadow_programs, pick_programs;
+    Program background;
+    GLuint fbo = 0, color_rb = 0, depth_rb = 0;
+    std::uint32_t fbo_w = 0, fbo_h = 0;
+    GLenum fbo_format = 0;
+    GLuint shadow_fbo = 0, shadow_tex = 0;
+    std::uint32_t shadow_size = 0;
+    FrameStats stats;
+
+    ~Impl() {
+        context->make_current();
+        pbr_programs.clear();
+        shadow_programs.clear();
+        pick_programs.clear();
+        background = Program();
+        if (fbo) glDeleteFramebuffers(1, &fbo);
+        if (color_rb) glDeleteRenderbuffers(1, &color_rb);
+        if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
+        if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
+        if (shadow_tex) glDeleteTextures(1, &shadow_tex);
+    }
+
+    Result<Program*> get(std::map<std::uint32_t, Program>& cache, std::uint32_t key, const ShaderSource& src) {
+        auto it = cache.find(key);
+        if (it == cache.end()) {
+            auto p = Program::build(src);
+            if (!p) return p.error();
+            it = cache.emplace(key, std::move(*p)).first;
+        }
+        return &it->second;
+    }
+
+    Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
+        const std::pair<std::uint32_t, std::uint32_t> key{bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u)};
+        auto it = pbr_programs.find(key);
+        if (it == pbr_programs.end()) {
+            auto p = Program::build(pbr_shader(bits, f));
+            if (!p) return p.error();
+            it = pbr_programs.emplace(key, std::move(*p)).first;
+        }
+        return &it->second;
+    }
+
+    Result<void> target(std::uint32_t w, std::uint32_t h, GLenum format) {
+        if (fbo && fbo_w == w && fbo_h == h && fbo_format == format) {
+            glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+            return {};
+        }
+        if (!fbo) {
+            glGenFramebuffers(1, &fbo);
+            glGenRenderbuffers(1, &color_rb);
+            glGenRenderbuffers(1, &depth_rb);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+        glRenderbufferStorage(GL_RENDERBUFFER, format, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+        glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            return make_error("GlError", "the colour framebuffer is incomplete", diag::ExitCode::Internal);
+        fbo_w = w;
+        fbo_h = h;
+        fbo_format = format;
+        return {};
+    }
+
+    Result<void> shadow_target(std::uint32_t size) {
+        if (shadow_fbo && shadow_size == size) {
+            glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+            return {};
+        }
+        if (!shadow_fbo) {
+            glGenFramebuffers(1, &shadow_fbo);
+            glGenTextures(1, &shadow_tex);
+        }
+        glBindTexture(GL_TEXTURE_2D, shadow_tex);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(size), static_cast<GLsizei>(size), 0,
+                     GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
+        const GLenum none = GL_NONE;
+        glDrawBuffers(1, &none);
+        glReadBuffer(GL_NONE);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+            return make_error("GlError", "the shadow framebuffer is incomplete", diag::ExitCode::Internal);
+        shadow_size = size;
+        return {};
+    }
+
+    void set_morph(Program& p, const vmesh::Submesh& s, const FrameOptions& frame) {
+        if (!(s.variant_bits & vmesh::kVariantMorph)) return;
+        const vmesh::MorphAtlas& atlas = scene->mesh.morph;
+        std::vector<std::pair<float, int>> active;
+        for (std::uint32_t t = 0; t < s.morph_target_count; ++t) {
+            const std::uint32_t global = s.morph_first_target + t;
+            const float w = global < frame.morph_weights.size() ? frame.morph_weights[global] : atlas.targets[global].default_weight;
+            if (w != 0) active.emplace_back(w, static_cast<int>(t));
+        }
+        // Up to 8 influences: the largest |weight| (ties: the lower target index, stable).
+        std::stable_sort(active.begin(), active.end(),
+                         [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+        if (active.size() > kMaxMorphInfluences) active.resize(kMaxMorphInfluences);
+        GLint targets[kMaxMorphInfluences] = {};
+        GLfloat weights[kMaxMorphInfluences] = {};
+        for (std::size_t k = 0; k < active.size(); ++k) {
+            targets[k] = active[k].second;
+            weights[k] = active[k].first;
+        }
+        glUniform1i(p.uniform("u_morph_count"), static_cast<GLint>(active.size()));
+        glUniform1iv(p.uniform("u_morph_target"), kMaxMorphInfluences, targets);
+        glUniform1fv(p.uniform("u_morph_weight"), kMaxMorphInfluences, weights);
+        glUniform1i(p.uniform("u_morph_base"), static_cast<GLint>(s.morph_base_texel));
+        glUniform1i(p.uniform("u_morph_tpv"), static_cast<GLint>(s.morph_texels_per_vertex));
+        glUniform1i(p.uniform("u_vertex_count"), static_cast<GLint>(s.vertex_count));
+        glUniform1i(p.uniform("u_morph_atlas"), kUnitMorph);
+        glActiveTexture(GL_TEXTURE0 + kUnitMorph);
+        glBindTexture(GL_TEXTURE_2D, gpu.morph_atlas);
+    }
+
+    void draw_elements(const Command& c) {
+        const detail::GpuSubmesh& g = gpu.submeshes[c.submesh];
+        glBindVertexArray(g.vao);
+        if (c.op == Op::DrawPbrInstanced)
+            glDrawElementsInstanced(GL_TRIANGLES, static_cast<GLsizei>(c.index_count), g.index_type, nullptr,
+                                    static_cast<GLsizei>(c.instance_count));
+        else
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(c.index_count), g.index_type, nullptr);
+        ++stats.draws;
+    }
+
+    void set_default_attributes(const vmesh::Submesh& s) {
+        // Absent streams read the generic attribute value instead.
+        using vmesh::Attribute;
+        if (s.attributes[static_cast<int>(Attribute::Color)].empty()) glVertexAttrib4f(kLocColor, 1, 1, 1, 1);
+        if (s.attributes[static_cast<int>(Attribute::Uv0)].empty()) glVertexAttrib4f(kLocUv0, 0, 0, 0, 1);
+        if (s.attributes[static_cast<int>(Attribute::Uv1)].empty()) glVertexAttrib4f(kLocUv1, 0, 0, 0, 1);
+        if (s.attributes[static_cast<int>(Attribute::Normal)].empty()) glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
+    }
+
+    void bind_map(Program& p, const char* name, GLint unit, std::int32_t texture) {
+        glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+        glBindTexture(GL_TEXTURE_2D, texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
+        glUniform1i(p.uniform(name), unit);
+    }
+
+    void set_material(Program& p, const vmesh::Submesh& s) {
+        const vmesh::Material& m = scene->mesh.materials[s.material];
+        using vmesh::TextureSlot;
+        bind_map(p, "u_base_map", kUnitBase, s.textures[static_cast<int>(TextureSlot::Base)]);
+        bind_map(p, "u_mr_map", kUnitMr, s.textures[static_cast<int>(TextureSlot::MetallicRoughness)]);
+        bind_map(p, "u_occlusion_map", kUnitOcclusion, s.textures[static_cast<int>(TextureSlot::Occlusion)]);
+        if (s.variant_bits & vmesh::kVariantNormalMap) {
+            bind_map(p, "u_normal_map", kUnitNormal, s.textures[static_cast<int>(TextureSlot::Normal)]);
+            glUniform1f(p.uniform("u_normal_scale"), m.normal_scale);
+        }
+        if (s.variant_bits & vmesh::kVariantEmissive)
+            bind_map(p, "u_emissive_map", kUnitEmissive, s.textures[static_cast<int>(TextureSlot::Emissive)]);
+        const float es = m.emissive_strength;
+        glUniform3f(p.uniform("u_emissive"), m.emissive_factor[0] * es, m.emissive_factor[1] * es, m.emissive_factor[2] * es);
+        glUniform4fv(p.uniform("u_base_factor"), 1, m.base_color_factor.data());
+        glUniform2f(p.uniform("u_metal_rough"), m.metallic_factor, m.roughness_factor);
+        glUniform1f(p.uniform("u_occlusion_strength"),
+                    s.textures[static_cast<int>(TextureSlot::Occlusion)] >= 0 ? m.occlusion_strength : 0.0f);
+        glUniform1f(p.uniform("u_alpha_cutoff"), m.alpha_cutoff);
+        glUniform1i(p.uniform("u_alpha_mode"), static_cast<GLint>(m.alpha_mode));
+        glUniform1i(p.uniform("u_has_normals"),
+                    s.attributes[static_cast<int>(vmesh::Attribute::Normal)].empty() ? 0 : 1);
+        float matrices[30];
+        GLint sets[5];
+        for (int k = 0; k < 5; ++k) {
+            std::copy(m.slots[static_cast<std::size_t>(k)].matrix.begin(), m.slots[static_cast<std::size_t>(k)].matrix.end(), matrices + 6 * k);
+            sets[k] = static_cast<GLint>(m.slots[static_cast<std::size_t>(k)].texcoord);
+        }
+        glUniformMatrix3x2fv(p.uniform("u_uv_matrix"), 5, GL_FALSE, matrices);
+        glUniform1iv(p.uniform("u_uv_set"), 5, sets);
+        // Face culling: single-sided meshes cull back faces, except instanced draws, whose mirrored
+        // instances wind clockwise (the shader flips facing by the matrix's determinant).
+        if (m.double_sided || (s.variant_bits & vmesh::kVariantInstanced)) glDisable(GL_CULL_FACE);
+        else glEnable(GL_CULL_FACE);
+        if (m.alpha_mode == vmesh::AlphaMode::Blend) {
+            glEnable(GL_BLEND);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+            glDepthMask(GL_FALSE);
+        } else {
+            glDisable(GL_BLEND);
+            glDepthMask(GL_TRUE);
+        }
+    }
+
+    void set_lights(Program& p, const std::vector<Light>& lights) {
+        bool sun = false;
+        int count = 0;
+        GLfloat pos[16] = {}, color[16] = {}, dir[12] = {}, cone[8] = {};
+        for (const Light& l : lights) {
+            const Vec3 c = l.color * l.intensity;
+            if (l.kind == LightKind::Directional && !sun) {
+                sun = true;
+                glUniform3f(p.uniform("u_sun_dir"), l.direction.x, l.direction.y, l.direction.z);
+                glUniform3f(p.uniform("u_sun_color"), c.x, c.y, c.z);
+                continue;
+            }
+            if (l.kind == LightKind::Rect) {
+                glUniform3f(p.uniform("u_rect_pos"), l.position.x, l.position.y, l.position.z);
+                glUniform3f(p.uniform("u_rect_ex"), l.ex.x, l.ex.y, l.ex.z);
+                glUniform3f(p.uniform("u_rect_ey"), l.ey.x, l.ey.y, l.ey.z);
+                glUniform3f(p.uniform("u_rect_color"), c.x, c.y, c.z);
+                continue;
+            }
+            if (count >= kMaxPunctualLights) continue;
+            const int k = count++;
+            pos[4 * k] = l.position.x;
+            pos[4 * k + 1] = l.position.y;
+            pos[4 * k + 2] = l.position.z;
+            pos[4 * k + 3] = l.range;
+            color[4 * k] = c.x;
+            color[4 * k + 1] = c.y;
+            color[4 * k + 2] = c.z;
+            color[4 * k + 3] = l.kind == LightKind::Point ? 0.0f : l.kind == LightKind::Spot ? 1.0f : 2.0f;
+            dir[3 * k] = l.direction.x;
+            dir[3 * k + 1] = l.direction.y;
+            dir[3 * k + 2] = l.direction.z;
+            constexpr float kDeg = 3.14159265f / 180.0f;
+            cone[2 * k] = std::cos(l.inner_deg * kDeg);
+            cone[2 * k + 1] = std::cos(l.outer_deg * kDeg);
+        }
+        glUniform1i(p.uniform("u_has_sun"), sun ? 1 : 0);
+        glUniform1i(p.uniform("u_light_count"), count);
+        glUniform4fv(p.uniform("u_light_pos"), kMaxPunctualLights, pos);
+        glUniform4fv(p.uniform("u_light_color"), kMaxPunctualLights, color);
+        glUniform3fv(p.uniform("u_light_dir"), kMaxPunctualLights, dir);
+        glUniform2fv(p.uniform("u_light_cone"), kMaxPunctualLights, cone);
+    }
+
+    void bind_ibl(Program& p, const Stream& stream, const Mat4& shadow_matrix) {
+        glActiveTexture(GL_TEXTURE0 + kUnitEnv);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
+        glUniform1i(p.uniform("u_env"), kUnitEnv);
+        glUniform1f(p.uniform("u_env_max_lod"), static_cast<float>(std::max(1u, gpu.env_levels) - 1));
+        GLfloat sh[27];
+        for (int i = 0; i < 9; ++i)
+            for (int c = 0; c < 3; ++c) sh[3 * i + c] = scene->environment.sh[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+        glUniform3fv(p.uniform("u_sh"), 9, sh);
+        glActiveTexture(GL_TEXTURE0 + kUnitDfg);
+        glBindTexture(GL_TEXTURE_2D, gpu.dfg);
+        glUniform1i(p.uniform("u_dfg"), kUnitDfg);
+        if (stream.features.shadow) {
+            glActiveTexture(GL_TEXTURE0 + kUnitShadow);
+            glBindTexture(GL_TEXTURE_2D, shadow_tex);
+            glUniform1i(p.uniform("u_shadow_map"), kUnitShadow);
+            glUniformMatrix4fv(p.uniform("u_shadow_matrix"), 1, GL_FALSE, shadow_matrix.data());
+            glUniform1f(p.uniform("u_shadow_texel"), 1.0f / static_cast<float>(shadow_size));
+        }
+        if (stream.features.area_light) {
+            glActiveTexture(GL_TEXTURE0 + kUnitLtc1);
+            glBindTexture(GL_TEXTURE_2D, gpu.ltc1);
+            glActiveTexture(GL_TEXTURE0 + kUnitLtc2);
+            glBindTexture(GL_TEXTURE_2D, gpu.ltc2);
+            glUniform1i(p.uniform("u_ltc1"), kUnitLtc1);
+            glUniform1i(p.uniform("u_ltc2"), kUnitLtc2);
+            glUniform1f(p.uniform("u_ltc_size"), static_cast<float>(gpu.ltc_size));
+        }
+    }
+
+    Result<void> shadow_pass(const Stream& stream, const Mat4& light_vp, std::uint32_t size) {
+        if (auto t = shadow_target(size); !t) return t;
+        glViewport(0, 0, static_cast<GLsizei>(size), static_cast<GLsizei>(size));
+        glEnable(GL_DEPTH_TEST);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+        glDisable(GL_CULL_FACE);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(1.5f, 2.0f);
+        // Every opaque submesh casts, culled or not by the camera (it may shadow what is in view).
+        const vmesh::Mesh& mesh = scene->mesh;
+        FrameOptions defaults;
+        for (std::uint32_t s = 0; s < mesh.submeshes.size(); ++s) {
+            const vmesh::Submesh& sub = mesh.submeshes[s];
+            if (mesh.materials[sub.material].alpha_mode == vmesh::AlphaMode::Blend) continue;
+            const std::uint32_t key = sub.variant_bits & kGeometryBits;
+            auto p = get(shadow_programs, key, shadow_shader(key));
+            if (!p) return p.error();
+            glUseProgram((*p)->id());
+            glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, light_vp.data());
+            set_morph(**p, sub, current_frame ? *current_frame : defaults);
+            set_default_attributes(sub);
+            const vmesh::Node& node = mesh.nodes[sub.node];
+            Command c;
+            c.op = node.instance_count > 0 ? Op::DrawPbrInstanced : Op::DrawPbr;
+            c.submesh = s;
+            c.index_count = static_cast<std::uint32_t>(sub.indices.size());
+            c.instance_count = node.instance_count;
+            draw_elements(c);
+        }
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        (void)stream;
+        return detail::check_gl("shadow pass");
+    }
+
+    const FrameOptions* current_frame = nullptr;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+
+Result<std::unique_ptr<Renderer>> Renderer::create(const Scene& scene) {
+    auto context = GlContext::create();
+    if (!context) return context.error();
+    auto impl = std::make_unique<Impl>();
+    impl->context = std::move(*context);
+    impl->scene = &scene;
+    if (auto up = detail::upload_scene(scene, impl->gpu); !up) return up.error();
+    return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+Stream Renderer::stream(const FrameOptions& frame) const {
+    const float aspect = static_cast<float>(frame.width) / static_cast<float>(std::max(1u, frame.height));
+    StreamInput in;
+    in.mesh = &impl_->scene->mesh;
+    in.view_projection = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
+    in.lights = frame.lights;
+    in.ibl_levels = impl_->gpu.env_levels;
+    in.cull = frame.cull;
+    return build_stream(in);
+}
+
+namespace {
+
+Result<void> check_frame(const FrameOptions& frame, bool has_ltc) {
+    if (frame.width < 1 || frame.width > 8192 || frame.height < 1 || frame.height > 8192)
+        return make_error("BadOption", "the frame size must be 1..8192 on each side", diag::ExitCode::CommandLine);
+    if (frame.shadow_map_size < 16 || frame.shadow_map_size > 4096)
+        return make_error("BadOption", "the shadow map size must be 16..4096", diag::ExitCode::CommandLine);
+    if (has_area_light(frame.lights) && !has_ltc)
+        return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)", diag::ExitCode::CommandLine);
+    return {};
+}
+
+Image read_back(std::uint32_t w, std::uint32_t h) {
+    Image image;
+    image.width = w;
+    image.height = h;
+    image.rgba.resize(std::size_t{w} * h * 4);
+    std::vector<std::uint8_t> rows(image.rgba.size());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    // GL's row 0 is the bottom; images are stored top first.
+    for (std::uint32_t y = 0; y < h; ++y)
+        std::copy_n(&rows[std::size_t{h - 1 - y} * w * 4], std::size_t{w} * 4, &image.rgba[std::size_t{y} * w * 4]);
+    return image;
+}
+
+}  // namespace
+
+Result<Image> Renderer::render(const FrameOptions& frame) {
+    Impl& m = *impl_;
+    if (auto ok = check_frame(frame, m.gpu.ltc_size > 0); !ok) return ok.error();
+    m.context->make_current();
+    m.stats = {};
+    m.current_frame = &frame;
+    const Stream s = stream(frame);
+    const float aspect = static_cast<float>(frame.width) / static_cast<float>(frame.height);
+    const Mat4 view_proj = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
+    const Vec3 eye = eye_position(frame.camera);
+
+    Mat4 shadow_matrix = identity();
+    if (s.features.shadow) {
+        const auto sun = std::find_if(frame.lights.begin(), frame.lights.end(),
+                                      [](const Light& l) { return l.kind == LightKind::Directional; });
+        const Mat4 light_vp = sun_view_projection(*sun, scene_bounds(m.scene->mesh));
+        // Clip space [-1, 1] to texture space [0, 1].
+        const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
+        shadow_matrix = multiply(bias, light_vp);
+        if (auto sp = m.shadow_pass(s, light_vp, frame.shadow_map_size); !sp) return sp.error();
+        m.stats.draws = 0;  // the stats count the main pass
+    }
+
+    if (auto t = m.target(frame.width, frame.height, GL_SRGB8_ALPHA8); !t) return t.error();
+    glViewport(0, 0, static_cast<GLsizei>(frame.width), static_cast<GLsizei>(frame.height));
+    glClearColor(0, 0, 0, 1);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_BLEND);
+    if (frame.background) {
+        ShaderSource bg = background_shader();
+        if (!m.background.id()) {
+            auto p = Program::build(bg);
+            if (!p) return p.error();
+            m.background = std::move(*p);
+        }
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_CULL_FACE);
+        glUseProgram(m.background.id());
+        const Mat4 inv = inverse(view_proj);
+        glUniformMatrix4fv(m.background.uniform("u_inverse_view_proj"), 1, GL_FALSE, inv.data());
+        glActiveTexture(GL_TEXTURE0 + kUnitEnv);
+        glBindTexture(GL_TEXTURE_CUBE_MAP, m.gpu.env_cube);
+        glUniform1i(m.background.uniform("u_env"), kUnitEnv);
+        glUniform1f(m.background.uniform("u_exposure"), frame.exposure);
+        glUniform1i(m.background.uniform("u_tonemap"), frame.tonemap ? 1 : 0);
+        glBindVertexArray(0);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+
+    Program* program = nullptr;
+    for (const Command& c : s.commands) {
+        switch (c.op) {
+            case Op::SetPipeline: {
+                auto p = m.pbr(c.variant_bits, s.features);
+                if (!p) return p.error();
+                program = *p;
+                glUseProgram(program->id());
+                glUniformMatrix4fv(program->uniform("u_view_proj"), 1, GL_FALSE, view_proj.data());
+                glUniform3f(program->uniform("u_camera_pos"), eye.x, eye.y, eye.z);
+                glUniform1f(program->uniform("u_exposure"), frame.exposure);
+                glUniform1i(program->uniform("u_tonemap"), frame.tonemap ? 1 : 0);
+                ++m.stats.programs;
+                break;
+            }
+            case Op::SetLights: m.set_lights(*program, s.lights); break;
+            case Op::BindIbl: m.bind_ibl(*program, s, shadow_matrix); break;
+            case Op::DrawPbr:
+            case Op::DrawPbrInstanced: {
+                const vmesh::Submesh& sub = m.scene->mesh.submeshes[c.submesh];
+                m.set_material(*program, sub);
+                m.set_morph(*program, sub, frame);
+                m.set_default_attributes(sub);
+                m.draw_elements(c);
+                break;
+            }
+        }
+    }
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    if (auto e = detail::check_gl("main pass"); !e) return e.error();
+    m.stats.culled_nodes = s.culled_nodes;
+    Image image = read_back(frame.width, frame.height);
+    m.current_frame = nullptr;
+    if (auto e = detail::check_gl("read back"); !e) return e.error();
+    return image;
+}
+
+Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint32_t y) {
+    Impl& m = *impl_;
+    if (x >= frame.width || y >= frame.height)
+        return make_error("BadOption", "the pick pixel lies outside the frame", diag::ExitCode::CommandLine);
+    FrameOptions f = frame;
+    if (auto ok = check_frame(f, true); !ok) return ok.error();
+    m.context->make_current();
+    const Stream s = stream(f);
+    const float aspect = static_cast<float>(f.width) / static_cast<float>(f.height);
+    const Mat4 view_proj = multiply(projection_matrix(f.camera, aspect), view_matrix(f.camera));
+    if (auto t = m.target(f.width, f.height, GL_RGBA8); !t) return t.error();
+    glViewport(0, 0, static_cast<GLsizei>(f.width), static_cast<GLsizei>(f.height));
+    glClearColor(0, 0, 0, 0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    for (const Command& c : s.commands) {
+        if (c.op != Op::DrawPbr && c.op != Op::DrawPbrInstanced) continue;
+        const vmesh::Submesh& sub = m.scene->mesh.submeshes[c.submesh];
+        const std::uint32_t key = sub.variant_bits & kGeometryBits;
+        auto p = m.get(m.pick_programs, key, pick_shader(key));
+        if (!p) return p.error();
+        glUseProgram((*p)->id());
+        glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, view_proj.data());
+        glUniform1i((*p)->uniform("u_pick_id"), static_cast<GLint>(c.node) + 1);
+        m.set_morph(**p, sub, f);
+        m.set_default_attributes(sub);
+        m.draw_elements(c);
+    }
+    std::uint8_t px[4] = {};
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(static_cast<GLint>(x), static_cast<GLint>(f.height - 1 - y), 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    if (auto e = detail::check_gl("pick pass"); !e) return e.error();
+    const int id = px[0] | (px[1] << 8) | (px[2] << 16);
+    return id - 1;
+}
+
+FrameStats Renderer::last_stats() const { return impl_->stats; }
+std::string Renderer::gl_renderer() const { return impl_->context->renderer(); }
+
+}  // namespace verve::runtime

@@ -1,0 +1,93 @@
+// The vertex stage shared by every program (PBR, shadow, pick): instancing, morph targets.
+#include "shaders.h"
+
+namespace verve::runtime::detail {
+
+const char* const kVertexShader = R"GLSL(
+precision highp float;
+precision highp int;
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+#ifdef HAS_NORMAL_MAP
+layout(location = 2) in vec4 a_tangent;
+#endif
+layout(location = 3) in vec2 a_uv0;
+layout(location = 4) in vec2 a_uv1;
+layout(location = 5) in vec4 a_color;
+#ifdef HAS_INSTANCING
+// The 80-byte instance record: four vec4 columns of the world matrix (divisor 1), then 16 bytes.
+layout(location = 6) in vec4 a_instance0;
+layout(location = 7) in vec4 a_instance1;
+layout(location = 8) in vec4 a_instance2;
+layout(location = 9) in vec4 a_instance3;
+#endif
+
+uniform mat4 u_view_proj;
+
+#ifdef HAS_MORPH
+// Atlas addressing of docs/formats/vmesh.md: delta k of vertex v in target t is texel
+// base + (t * vertex_count + v) * texels_per_vertex + k, at (i % width, i / width).
+uniform highp sampler2D u_morph_atlas;
+uniform int u_morph_count;      // active influences, <= 8
+uniform int u_morph_target[8];  // target index within the submesh
+uniform float u_morph_weight[8];
+uniform int u_morph_base;
+uniform int u_morph_tpv;
+uniform int u_vertex_count;
+
+vec3 morph_delta(int i) {
+    int w = textureSize(u_morph_atlas, 0).x;
+    return texelFetch(u_morph_atlas, ivec2(i % w, i / w), 0).xyz;
+}
+#endif
+
+out vec3 v_world;
+out vec3 v_normal;
+#ifdef HAS_NORMAL_MAP
+out vec4 v_tangent;
+#endif
+out vec2 v_uv0;
+out vec2 v_uv1;
+out vec4 v_color;
+flat out float v_mirrored;
+
+void main() {
+    vec3 position = a_position;
+    vec3 normal = a_normal;
+#ifdef HAS_NORMAL_MAP
+    vec3 tangent = a_tangent.xyz;
+#endif
+#ifdef HAS_MORPH
+    for (int k = 0; k < 8; ++k) {
+        if (k >= u_morph_count) break;
+        int i = u_morph_base + (u_morph_target[k] * u_vertex_count + gl_VertexID) * u_morph_tpv;
+        position += u_morph_weight[k] * morph_delta(i);
+        normal += u_morph_weight[k] * morph_delta(i + 1);
+#ifdef HAS_NORMAL_MAP
+        if (u_morph_tpv == 3) tangent += u_morph_weight[k] * morph_delta(i + 2);
+#endif
+    }
+#endif
+    mat4 model = mat4(1.0);
+#ifdef HAS_INSTANCING
+    model = mat4(a_instance0, a_instance1, a_instance2, a_instance3);
+#endif
+    mat3 linear_part = mat3(model);
+    // Normals by the inverse transpose (the instance matrix may scale non-uniformly).
+    mat3 normal_matrix = transpose(inverse(linear_part));
+    vec4 world = model * vec4(position, 1.0);
+    v_world = world.xyz;
+    v_normal = normal_matrix * normal;
+#ifdef HAS_NORMAL_MAP
+    v_tangent = vec4(linear_part * tangent, a_tangent.w);
+#endif
+    v_uv0 = a_uv0;
+    v_uv1 = a_uv1;
+    v_color = a_color;
+    v_mirrored = determinant(linear_part) < 0.0 ? 1.0 : 0.0;
+    gl_Position = u_view_proj * world;
+}
+)GLSL";
+
+}  // namespace verve::runtime::detail

@@ -1,0 +1,23 @@
+# Tests of runtime/: the stream, variants, culling and parsing without GL (unit), the GL replay
+# on Mesa's surfaceless EGL at 128x128 or less (physics and goldens), the corpus (conformance).
+add_library(verve_runtime_test_scenes STATIC test_scenes.cpp)
+target_link_libraries(verve_runtime_test_scenes PUBLIC verve::formats)
+verve_target_defaults(verve_runtime_test_scenes)
+
+verve_add_catch_test(runtime_unit_tests LABEL unit
+  SOURCES stream_test.cpp shader_variant_test.cpp cull_test.cpp options_test.cpp dfg_test.cpp scene_test.cpp
+  LIBS verve::runtime verve_runtime_test_scenes)
+
+verve_add_catch_test(runtime_render_tests LABEL unit
+  SOURCES render_test.cpp furnace_test.cpp area_light_test.cpp
+  LIBS verve::runtime verve_runtime_test_scenes)
+
+verve_add_catch_test(runtime_golden_tests LABEL golden
+  SOURCES golden_test.cpp
+  LIBS verve::runtime verve_runtime_test_scenes)
+
+verve_add_catch_test(runtime_corpus_tests LABEL conformance
+  SOURCES corpus_test.cpp
+  LIBS verve::runtime)
+target_compile_definitions(runtime_corpus_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
+add_dependencies(runtime_corpus_tests vpreview)

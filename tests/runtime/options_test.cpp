@@ -1,0 +1,59 @@
+// Command-line values: strict parsing, rejected (never clamped) when invalid.
+#include <catch2/catch.hpp>
+
+#include "verve/runtime/lights.h"
+#include "verve/runtime/preview.h"
+
+using namespace verve::runtime;
+
+TEST_CASE("lights parse and reject bad values", "[options]") {
+    auto d = parse_light("dir:0,-2,0,3");
+    REQUIRE(d.ok());
+    CHECK(d->kind == LightKind::Directional);
+    CHECK(d->direction.y == Approx(-1));
+    CHECK(d->intensity == 3);
+    auto s = parse_light("spot:0,3,0,0,-1,0,10,15,25,8@1,0.5,0.25");
+    REQUIRE(s.ok());
+    CHECK(s->kind == LightKind::Spot);
+    CHECK(s->range == 8);
+    CHECK(s->color.y == 0.5f);
+    auto r = parse_light("rect:0,2,0,0.5,0,0,0,0,0.5,4");
+    REQUIRE(r.ok());
+    CHECK(r->kind == LightKind::Rect);
+    CHECK(parse_light("point:1,2,3,4").ok());
+    for (const char* bad : {"dir:0,0,0,1", "dir:0,-1,0", "sun:0,-1,0,1", "point:1,2,3,-4", "point:1,2,x,4",
+                            "spot:0,3,0,0,-1,0,10,30,20", "rect:0,0,0,1,0,0,2,0,0,1", "dir:0,-1,0,1@1,1",
+                            "dir:0,-1,0,nan", "point:1,,3,4", "dir"}) {
+        auto e = parse_light(bad);
+        CHECK_FALSE(e.ok());
+        if (!e.ok()) CHECK(e.error().code == "BadOption");
+    }
+}
+
+TEST_CASE("camera, size, pixel and weights parse strictly", "[options]") {
+    auto a = parse_camera("auto");
+    REQUIRE(a.ok());
+    CHECK_FALSE(a->has_value());
+    auto c = parse_camera("45,-30,5");
+    REQUIRE(c.ok());
+    REQUIRE(c->has_value());
+    CHECK((*c)->distance == 5);
+    CHECK_FALSE(parse_camera("45,-30,0").ok());
+    CHECK_FALSE(parse_camera("45,-95,3").ok());
+    CHECK_FALSE(parse_camera("45,-30").ok());
+    auto sz = parse_size("640x480");
+    REQUIRE(sz.ok());
+    CHECK(sz->first == 640);
+    CHECK(sz->second == 480);
+    CHECK_FALSE(parse_size("0x10").ok());
+    CHECK_FALSE(parse_size("10x99999").ok());
+    CHECK_FALSE(parse_size("10X10").ok());
+    CHECK_FALSE(parse_size("10x-1").ok());
+    CHECK(parse_pixel("3,4").ok());
+    CHECK_FALSE(parse_pixel("3;4").ok());
+    auto w = parse_floats("0,1,0.5");
+    REQUIRE(w.ok());
+    CHECK(w->size() == 3);
+    CHECK_FALSE(parse_floats("").ok());
+    CHECK_FALSE(parse_floats("1,inf").ok());
+}

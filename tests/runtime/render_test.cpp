@@ -1,0 +1,163 @@
+// The GL replay on Mesa's surfaceless EGL: streams replayed without GL errors, shadows, morphs,
+// instancing, picking, determinism. 128x128 or smaller.
+#include <catch2/catch.hpp>
+
+#include "render_support.h"
+#include "test_scenes.h"
+#include "verve/runtime/gl_context.h"
+
+using namespace verve;
+using namespace verve::runtime;
+using test::project;
+
+namespace {
+
+FrameOptions frame_at(float yaw, float pitch, float distance, Vec3 target) {
+    FrameOptions f;
+    f.width = f.height = 128;
+    f.camera.yaw_deg = yaw;
+    f.camera.pitch_deg = pitch;
+    f.camera.distance = distance;
+    f.camera.target = target;
+    f.shadow_map_size = 512;
+    return f;
+}
+
+}  // namespace
+
+TEST_CASE("the context is OpenGL ES 3.x through EGL", "[gl]") {
+    auto ctx = GlContext::create();
+    REQUIRE(ctx.ok());
+    CHECK((*ctx)->version().rfind("OpenGL ES 3.", 0) == 0);
+}
+
+TEST_CASE("mixed materials: two programs, two draws, no GL error", "[gl]") {
+    const Scene scene = test::scene_of(test::mixed_materials());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    const FrameOptions f = frame_at(20, -25, 4.5f, {0, 0.6f, 0});
+    auto img = (*r)->render(f);
+    if (!img.ok()) FAIL(img.error().code << ": " << img.error().message);
+    CHECK((*r)->last_stats().programs == 2);
+    CHECK((*r)->last_stats().draws == 2);
+    // Both cubes are drawn: their centres are not the background grey.
+    const Image& im = *img;
+    const auto bg = im.pixel(0, 0);
+    for (const Vec3 c : {Vec3{-1, 0.6f, 0.6f}, Vec3{1, 0.6f, 0.6f}}) {
+        const auto [x, y] = project(f, c);
+        const auto p = im.pixel(x, y);
+        CHECK((p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2]));
+    }
+}
+
+TEST_CASE("picking names the node under a pixel", "[gl][pick]") {
+    const Scene scene = test::scene_of(test::mixed_materials());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    const FrameOptions f = frame_at(0, -20, 5, {0, 0.6f, 0});
+    const auto [lx, ly] = project(f, {-1, 0.6f, 0.6f});
+    const auto [rx, ry] = project(f, {1, 0.6f, 0.6f});
+    auto left = (*r)->pick(f, lx, ly), right = (*r)->pick(f, rx, ry), corner = (*r)->pick(f, 0, 0);
+    REQUIRE(left.ok());
+    REQUIRE(right.ok());
+    REQUIRE(corner.ok());
+    CHECK(*left == 0);
+    CHECK(*right == 1);
+    CHECK(*corner == -1);
+    CHECK_FALSE((*r)->pick(f, 128, 0).ok());
+}
+
+TEST_CASE("the directional light's shadow map darkens the floor behind the cube", "[gl][shadow]") {
+    const Scene scene = test::scene_of(test::cube_on_floor());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f = frame_at(30, -35, 6, {0, 0.5f, 0});
+    auto sun = parse_light("dir:-0.3,-1,0.6,3");
+    REQUIRE(sun.ok());
+    f.lights = {*sun};
+    auto img = (*r)->render(f);
+    REQUIRE(img.ok());
+    // (-0.27, 0, 0.84) is in the cube's shadow along the light; (1.5, 0, 0.84) is not.
+    const auto [sx, sy] = project(f, {-0.27f, 0, 0.84f});
+    const auto [lx, ly] = project(f, {1.5f, 0, 0.84f});
+    const float shadowed = test::luminance(*img, sx, sy), lit = test::luminance(*img, lx, ly);
+    INFO("shadowed " << shadowed << " lit " << lit);
+    CHECK(shadowed < 0.6f * lit);
+}
+
+TEST_CASE("16x16 grid renders in one instanced draw", "[gl][instancing]") {
+    const Scene scene = test::scene_of(test::instanced_grid());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f = frame_at(30, -40, 24, {0, 0, 0});
+    auto img = (*r)->render(f);
+    REQUIRE(img.ok());
+    CHECK((*r)->last_stats().draws == 1);
+    // Instances at both far corners of the grid are drawn.
+    for (const Vec3 c : {Vec3{-7.5f, 0.3f, -7.5f}, Vec3{7.5f, 0.3f, 7.5f}}) {
+        const auto [x, y] = project(f, c);
+        auto id = (*r)->pick(f, x, y);
+        REQUIRE(id.ok());
+        CHECK(*id == 0);
+    }
+}
+
+TEST_CASE("morph weights 0 and 1 differ where the target moves", "[gl][morph]") {
+    const Scene scene = test::scene_of(test::morph_cube());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f = frame_at(30, -20, 4, {0, 0.7f, 0});
+    f.morph_weights = {0};
+    auto rest = (*r)->render(f);
+    f.morph_weights = {1};
+    auto lifted = (*r)->render(f);
+    REQUIRE(rest.ok());
+    REQUIRE(lifted.ok());
+    CHECK(differing_pixels(*rest, *lifted) > 200);
+    // Between the rest top (y = 1) and the lifted top (y = 1.5): background at 0, cube at 1.
+    const auto [x, y] = project(f, {0, 1.3f, 0.5f});
+    f.morph_weights = {0};
+    auto id_rest = (*r)->pick(f, x, y);
+    f.morph_weights = {1};
+    auto id_lifted = (*r)->pick(f, x, y);
+    REQUIRE(id_rest.ok());
+    REQUIRE(id_lifted.ok());
+    CHECK(*id_rest == -1);
+    CHECK(*id_lifted == 0);
+}
+
+TEST_CASE("renders are deterministic across runs and renderers", "[gl]") {
+    const Scene scene = test::scene_of(test::mixed_materials());
+    auto a = Renderer::create(scene);
+    REQUIRE(a.ok());
+    const FrameOptions f = frame_at(20, -25, 4.5f, {0, 0.6f, 0});
+    auto first = (*a)->render(f);
+    auto second = (*a)->render(f);
+    a->reset();
+    auto b = Renderer::create(scene);
+    REQUIRE(b.ok());
+    auto third = (*b)->render(f);
+    REQUIRE(first.ok());
+    REQUIRE(second.ok());
+    REQUIRE(third.ok());
+    CHECK(first->rgba == second->rgba);
+    CHECK(first->rgba == third->rgba);
+}
+
+TEST_CASE("bad frames are refused with codes", "[gl]") {
+    const Scene scene = test::scene_of(test::cube_on_floor());
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f;
+    f.width = 0;
+    auto e = (*r)->render(f);
+    REQUIRE_FALSE(e.ok());
+    CHECK(e.error().code == "BadOption");
+    FrameOptions g;
+    Light rect;
+    rect.kind = LightKind::Rect;
+    g.lights = {rect};
+    auto m = (*r)->render(g);
+    REQUIRE_FALSE(m.ok());
+    CHECK(m.error().code == "MissingLtc");
+}
