@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -194,12 +195,25 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
     }
     const Layout layout = layout_of(a.type, csize);
     components_out = comps;
-    std::vector<T> out(a.count * comps, T{});
+    std::vector<T> out;
     if (a.bufferView >= 0) {
         auto view = resolve_view(doc, a.bufferView, a.byteOffset, a.count, layout.element_size, true, ptr,
                                  ptr + "/bufferView");
         if (!view) return view.error();
-        read_elements(*view, layout, a.componentType, a.normalized, a.count, out.data());
+        // Tightly packed values of the output type, suitably aligned: one copy, no zero-fill first.
+        const bool same_type = (std::is_same_v<T, float> && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) ||
+                               (std::is_same_v<T, std::uint32_t> && a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+        const bool packed = layout.columns == 1 && view->stride == layout.element_size;
+        const bool aligned = reinterpret_cast<std::uintptr_t>(view->base) % alignof(T) == 0;
+        if (same_type && packed && aligned && !a.normalized) {
+            const T* first = reinterpret_cast<const T*>(view->base);
+            out.assign(first, first + a.count * comps);
+        } else {
+            out.resize(a.count * comps);
+            read_elements(*view, layout, a.componentType, a.normalized, a.count, out.data());
+        }
+    } else {
+        out.assign(a.count * comps, T{});
     }
     if (a.sparse.isSparse) {
         const std::string sp = ptr + "/sparse";

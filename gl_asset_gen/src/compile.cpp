@@ -91,12 +91,11 @@ struct Builder {
         }
         prune_streams(g, needs);
         bake(g, xf);
-        weld_and_drop_degenerate(g, out.stats.optimize);
+        optimize(g, options.optimize, out.stats.optimize);
         if (g.indices.empty()) {
             reporter.warning("EmptyPrimitive", doc.file, ptr, "the primitive has no triangle left and is skipped");
             return false;
         }
-        if (options.optimize) optimize_order(g);
 
         s.vertex_count = g.vertex_count;
         s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
@@ -168,7 +167,10 @@ std::uint64_t options_hash(const Options& o) {
     return h;
 }
 
-std::optional<Compiled> compile(const Document& doc, const Options& options, diag::Reporter& reporter) {
+// The pipeline; `check_model` runs vmesh::validate at the end (run() leaves that to vmesh::write,
+// which runs the same checks).
+static std::optional<Compiled> compile_impl(const Document& doc, const Options& options, diag::Reporter& reporter,
+                                     bool check_model) {
     validate(doc, reporter);
     if (reporter.has_errors()) return std::nullopt;
 
@@ -204,11 +206,17 @@ std::optional<Compiled> compile(const Document& doc, const Options& options, dia
             return std::nullopt;
         }
     }
-    if (auto ok = vmesh::validate(mesh); !ok) {
-        reporter.error(kInternal, doc.file, "", "the compiled model breaks a vmesh invariant: " + ok.error().message);
-        return std::nullopt;
+    if (check_model) {
+        if (auto ok = vmesh::validate(mesh); !ok) {
+            reporter.error(kInternal, doc.file, "", "the compiled model breaks a vmesh invariant: " + ok.error().message);
+            return std::nullopt;
+        }
     }
     return std::move(b.out);
+}
+
+std::optional<Compiled> compile(const Document& doc, const Options& options, diag::Reporter& reporter) {
+    return compile_impl(doc, options, reporter, true);
 }
 
 RunResult run(const std::filesystem::path& input, const std::filesystem::path& output, const Options& options,
@@ -230,7 +238,7 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
     LoadFailure failure;
     auto doc = load(input, reporter, failure);
     if (!doc) return finish(failure.exit);
-    auto compiled = compile(*doc, options, reporter);
+    auto compiled = compile_impl(*doc, options, reporter, false);
     if (!compiled) {
         for (const auto& d : reporter.diagnostics()) {
             if (d.code == kInternal) return finish(diag::ExitCode::Internal);
@@ -244,9 +252,10 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
     doc.reset();  // the glTF's buffers are no longer needed: free them before the file is assembled
     auto bytes = vmesh::write(compiled->mesh);
     if (!bytes) {
-        reporter.error(kInternal, output.string(), "", "vmesh::write refused the model: " + bytes.error().message);
+        reporter.error(kInternal, output.string(), "", "the compiled model breaks a vmesh invariant: " + bytes.error().message);
         return finish(diag::ExitCode::Internal);
     }
+    compiled.reset();
     if (auto w = fmt::write_file_atomic(output, *bytes); !w) {
         reporter.error("IoError", output.string(), "", w.error().message);
         return finish(diag::ExitCode::Io);

@@ -19,9 +19,8 @@ struct OptimizeStats {
     std::uint64_t degenerate_triangles_dropped = 0;
 };
 
-// Steps 1 and 2 (always run: merging changes nothing a renderer can see).
-void weld_and_drop_degenerate(Geometry& g, OptimizeStats& stats);
-// Step 3 (skipped with --no-optimize).
-void optimize_order(Geometry& g);
+// Steps 1 to 3 (3 only when `reorder`; 1 and 2 always: merging changes nothing a renderer can
+// see). The vertex streams are gathered once, after the last pass has decided their order.
+void optimize(Geometry& g, bool reorder, OptimizeStats& stats);
 
 }  // namespace verve::gl_asset_gen
