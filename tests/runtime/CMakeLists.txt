@@ -21,3 +21,9 @@ verve_add_catch_test(runtime_corpus_tests LABEL conformance
   LIBS verve::runtime)
 target_compile_definitions(runtime_corpus_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
 add_dependencies(runtime_corpus_tests vpreview)
+
+verve_add_catch_test(runtime_vpreview_tests LABEL unit
+  SOURCES vpreview_test.cpp
+  LIBS verve::runtime verve_runtime_test_scenes)
+target_compile_definitions(runtime_vpreview_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
+add_dependencies(runtime_vpreview_tests vpreview)

@@ -12,12 +12,13 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path find_model(const std::string& name) {
-    const fs::path root = fs::path(VERVE_CORPUS_DIR) / "models" / name;
-    if (!fs::exists(root)) return {};
-    for (const auto& e : fs::recursive_directory_iterator(root))
-        if (e.path().extension() == ".gltf" && e.path().string().find("glTF/") != std::string::npos) return e.path();
-    for (const auto& e : fs::recursive_directory_iterator(root))
-        if (e.path().extension() == ".gltf" || e.path().extension() == ".glb") return e.path();
+    // The plain glTF variant of the model (models/<collection>/<Name>/glTF/<Name>.gltf).
+    const fs::path models = fs::path(VERVE_CORPUS_DIR) / "models";
+    if (!fs::exists(models)) return {};
+    for (const auto& collection : fs::directory_iterator(models)) {
+        const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
+        if (fs::exists(candidate)) return candidate;
+    }
     return {};
 }
 

@@ -1,0 +1,124 @@
+// vpreview end to end: exit codes, --stream, --pick, --turntable, --morph, the LTC rule.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_scenes.h"
+#include "verve/formats/file_io.h"
+#include "verve/runtime/image.h"
+
+namespace fs = std::filesystem;
+using namespace verve;
+
+namespace {
+
+struct Run {
+    int rc = -1;
+    std::string out;
+};
+
+const fs::path& dir() {
+    static const fs::path d = [] {
+        fs::path p = fs::path(VERVE_BINARY_DIR) / "runtime_vpreview_test";
+        fs::create_directories(p);
+        return p;
+    }();
+    return d;
+}
+
+fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
+    const fs::path p = dir() / (name + ".vmesh");
+    auto bytes = vmesh::write(mesh);
+    REQUIRE(bytes.ok());
+    REQUIRE(fmt::write_file_atomic(p, *bytes).ok());
+    return p;
+}
+
+Run vpreview(const std::string& args) {
+    const fs::path log = dir() / "out.txt";
+    const std::string cmd = std::string("\"") + VPREVIEW_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
+    Run r;
+    const int status = std::system(cmd.c_str());
+    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(log);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    r.out = ss.str();
+    return r;
+}
+
+}  // namespace
+
+TEST_CASE("vpreview --stream prints the stream of the mixed-materials pair", "[vpreview]") {
+    const fs::path m = write_mesh("mixed", runtime::test::mixed_materials());
+    const Run r = vpreview("\"" + m.string() + "\" --stream --size 64x64");
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    std::size_t pipelines = 0;
+    for (std::size_t at = r.out.find("SET_PIPELINE"); at != std::string::npos; at = r.out.find("SET_PIPELINE", at + 1))
+        ++pipelines;
+    CHECK(pipelines == 2);
+    CHECK(r.out.find("DRAW_PBR node=1 name=\"BaseOnly\"") != std::string::npos);
+}
+
+TEST_CASE("vpreview writes a PNG, a turntable sheet and picks nodes", "[vpreview]") {
+    const fs::path m = write_mesh("floor", runtime::test::cube_on_floor());
+    const fs::path png = dir() / "floor.png", sheet = dir() / "sheet.png";
+    Run r = vpreview("\"" + m.string() + "\" --size 64x48 -o \"" + png.string() + "\"");
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    auto img = runtime::read_png(png);
+    REQUIRE(img.ok());
+    CHECK(img->width == 64);
+    CHECK(img->height == 48);
+    r = vpreview("\"" + m.string() + "\" --size 32x32 --turntable 4 -o \"" + sheet.string() + "\"");
+    REQUIRE(r.rc == 0);
+    auto s = runtime::read_png(sheet);
+    REQUIRE(s.ok());
+    CHECK(s->width == 64);
+    CHECK(s->height == 64);
+    // The auto camera frames the scene: the centre pixel is the cube, a corner is background.
+    r = vpreview("\"" + m.string() + "\" --size 64x64 --pick 32,30");
+    REQUIRE(r.rc == 0);
+    CHECK(r.out.find("\"Cube\"") != std::string::npos);
+    r = vpreview("\"" + m.string() + "\" --size 64x64 --pick 0,0");
+    REQUIRE(r.rc == 0);
+    CHECK(r.out.find("none") != std::string::npos);
+}
+
+TEST_CASE("vpreview exit codes: command line 2, invalid input 1, I/O 3", "[vpreview]") {
+    const fs::path m = write_mesh("floor2", runtime::test::cube_on_floor());
+    const std::string q = "\"" + m.string() + "\"";
+    CHECK(vpreview(q + " --size 0x10 --stream").rc == 2);
+    CHECK(vpreview(q + " --camera 1,2 --stream").rc == 2);
+    CHECK(vpreview(q + " --light sun:1,2,3 --stream").rc == 2);
+    CHECK(vpreview(q + " --pick 999,0").rc == 2);
+    CHECK(vpreview(q + " --morph 1 --stream").rc == 2);  // the mesh has no morph targets
+    CHECK(vpreview(q).rc == 2);                          // nothing to do
+    // A rect light needs --ltc; the tables are not read otherwise (a bogus path is fine).
+    CHECK(vpreview(q + " --light rect:0,2,0,0.5,0,0,0,0,0.5,4 --stream").rc == 2);
+    CHECK(vpreview(q + " --ltc /nonexistent/ltc.bin --stream").rc == 0);
+    CHECK(vpreview(q + " --ltc /nonexistent/ltc.bin --light rect:0,2,0,0.5,0,0,0,0,0.5,4 --stream").rc == 3);
+    CHECK(vpreview("/nonexistent/model.vmesh --stream").rc == 3);
+    CHECK(vpreview(q + " --env " + q + " --stream").rc == 1);  // a vmesh is not a venv
+    const fs::path bad = dir() / "bad.vmesh";
+    {
+        std::ofstream f(bad, std::ios::binary);
+        f << "not a vmesh";
+    }
+    CHECK(vpreview("\"" + bad.string() + "\" --stream").rc == 1);
+}
+
+TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][morph]") {
+    const fs::path m = write_mesh("morph", runtime::test::morph_cube());
+    const fs::path a = dir() / "m0.png", b = dir() / "m1.png";
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 0 -o \"" + a.string() + "\"").rc == 0);
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 1 -o \"" + b.string() + "\"").rc == 0);
+    auto i0 = runtime::read_png(a), i1 = runtime::read_png(b);
+    REQUIRE(i0.ok());
+    REQUIRE(i1.ok());
+    CHECK(runtime::differing_pixels(*i0, *i1) > 50);
+}
