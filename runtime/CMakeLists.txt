@@ -27,3 +27,9 @@ verve_add_library(verve_runtime runtime
   PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2 PkgConfig::OpenImageIO)
 
 verve_add_tool(vpreview SOURCES main.cpp LIBS verve::runtime CLI11::CLI11)
+
+# Frame timings for scripts/bench/runtime (not run by ctest).
+add_executable(vpreview_bench bench_main.cpp)
+target_link_libraries(vpreview_bench PRIVATE verve::runtime CLI11::CLI11)
+verve_target_defaults(vpreview_bench)
+set_target_properties(vpreview_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -27,3 +27,8 @@ verve_add_catch_test(runtime_vpreview_tests LABEL unit
   LIBS verve::runtime verve_runtime_test_scenes)
 target_compile_definitions(runtime_vpreview_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
 add_dependencies(runtime_vpreview_tests vpreview)
+
+# Writes the test scenes as files (scripts/bench/runtime, hand inspection): write_runtime_scenes OUT_DIR
+add_executable(write_runtime_scenes write_scenes_main.cpp)
+target_link_libraries(write_runtime_scenes PRIVATE verve_runtime_test_scenes)
+verve_target_defaults(write_runtime_scenes)
