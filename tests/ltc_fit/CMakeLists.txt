@@ -5,3 +5,6 @@ verve_add_catch_test(ltc_fit_math_test LABEL unit
 verve_add_catch_test(ltc_fit_tool_test LABEL unit
   SOURCES tool_test.cpp
   LIBS verve::ltc_fit nlohmann_json::nlohmann_json)
+verve_add_catch_test(ltc_fit_golden_test LABEL golden
+  SOURCES golden_test.cpp
+  LIBS verve::ltc_fit_math nlohmann_json::nlohmann_json)
