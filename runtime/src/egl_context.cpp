@@ -4,6 +4,7 @@
 #include <EGL/eglext.h>
 #include <GLES3/gl3.h>
 
+#include <cstdlib>
 #include <sstream>
 
 namespace verve::runtime {
@@ -16,21 +17,48 @@ std::string egl_error_text() {
     return s.str();
 }
 
+// The display: Mesa's surfaceless platform, else (a GPU driver without it, e.g. NVIDIA's EGL)
+// the first EGL device through EGL_EXT_platform_device. VERVE_EGL_PLATFORM=device asks for the
+// device platform first.
+EGLDisplay open_display(std::string& tried) {
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    const std::string_view ext = client ? client : "";
+    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!get_display) {
+        tried = "eglGetPlatformDisplayEXT is missing";
+        return EGL_NO_DISPLAY;
+    }
+    auto surfaceless = [&]() -> EGLDisplay {
+        if (ext.find("EGL_MESA_platform_surfaceless") == std::string_view::npos) return EGL_NO_DISPLAY;
+        return get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    };
+    auto device = [&]() -> EGLDisplay {
+        if (ext.find("EGL_EXT_platform_device") == std::string_view::npos) return EGL_NO_DISPLAY;
+        auto query = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+        EGLDeviceEXT devices[8];
+        EGLint count = 0;
+        if (!query || !query(8, devices, &count) || count < 1) return EGL_NO_DISPLAY;
+        return get_display(EGL_PLATFORM_DEVICE_EXT, devices[0], nullptr);
+    };
+    const char* pref = std::getenv("VERVE_EGL_PLATFORM");
+    const bool device_first = pref && std::string_view(pref) == "device";
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        const bool use_device = (attempt == 0) == device_first;
+        EGLDisplay d = use_device ? device() : surfaceless();
+        EGLint major = 0, minor = 0;
+        if (d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor)) return d;
+        tried += std::string(tried.empty() ? "" : "; ") + (use_device ? "device" : "surfaceless") + " platform unavailable";
+    }
+    tried += " (install libegl-mesa0 for EGL_MESA_platform_surfaceless)";
+    return EGL_NO_DISPLAY;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<GlContext>> GlContext::create() {
-    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    if (!client || std::string_view(client).find("EGL_MESA_platform_surfaceless") == std::string_view::npos)
-        return make_error("EglUnavailable", "EGL has no EGL_MESA_platform_surfaceless (install libegl-mesa0)",
-                          diag::ExitCode::Internal);
-    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (!get_display)
-        return make_error("EglUnavailable", "eglGetPlatformDisplayEXT is missing", diag::ExitCode::Internal);
-    EGLDisplay display = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    EGLint major = 0, minor = 0;
-    if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor))
-        return make_error("EglUnavailable", "cannot initialise the surfaceless display: " + egl_error_text(),
-                          diag::ExitCode::Internal);
+    std::string tried;
+    EGLDisplay display = open_display(tried);
+    if (display == EGL_NO_DISPLAY) return make_error("EglUnavailable", tried, diag::ExitCode::Internal);
     if (!eglBindAPI(EGL_OPENGL_ES_API))
         return make_error("GlContext", "eglBindAPI(EGL_OPENGL_ES_API): " + egl_error_text(), diag::ExitCode::Internal);
     // ES 3.0 exactly: the WebGL2 level. Mesa may give a higher compatible version; we use only 3.0.
