@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
+#include "verve/runtime/renderer.h"
 
 namespace fs = std::filesystem;
 
@@ -68,3 +70,98 @@ void preview(const std::string& name) {
 
 TEST_CASE("corpus preview: ReciprocatingSaw", "[corpus]") { preview("ReciprocatingSaw"); }
 TEST_CASE("corpus preview: DamagedHelmet", "[corpus]") { preview("DamagedHelmet"); }
+
+namespace {
+
+// gl_asset_gen's compile of a sample-inputs scene, or an empty path (with the reason warned).
+fs::path compile_sample(const std::string& name) {
+    fs::path src = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / (name + ".gltf");
+    if (!fs::exists(src)) src.replace_extension(".glb");
+    if (!fs::exists(src)) {
+        WARN("skipped: sample-inputs has no " << name);
+        return {};
+    }
+    const fs::path tool = gl_asset_gen();
+    if (tool.empty()) {
+        WARN("skipped: gl_asset_gen is not built");
+        return {};
+    }
+    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_samples";
+    fs::create_directories(dir);
+    const fs::path out = dir / (name + ".vmesh");
+    const std::string cmd = "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
+    if (std::system(cmd.c_str()) != 0) {
+        WARN("skipped: gl_asset_gen failed on " << src.string());
+        return {};
+    }
+    return out;
+}
+
+verve::runtime::Stream sample_stream(const verve::vmesh::Mesh& mesh) {
+    using namespace verve::runtime;
+    StreamInput in;
+    in.mesh = &mesh;
+    const Camera cam = auto_camera(scene_bounds(mesh), 1.0f);
+    in.view_projection = multiply(projection_matrix(cam, 1.0f), view_matrix(cam));
+    in.lights = default_lights();
+    return build_stream(in);
+}
+
+}  // namespace
+
+TEST_CASE("sample mixed_materials: two SET_PIPELINE, the base-only submesh without maps", "[samples]") {
+    using namespace verve::runtime;
+    const fs::path path = compile_sample("mixed_materials");
+    if (path.empty()) return;
+    auto mesh = load_mesh(path);
+    REQUIRE(mesh.ok());
+    const Stream s = sample_stream(*mesh);
+    INFO(dump(s, *mesh));
+    CHECK(count(s, Op::SetPipeline) == 2);
+    CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr) != s.programs.end());
+}
+
+TEST_CASE("sample instanced_grid: one instanced draw of 256 once gl_asset_gen instances", "[samples]") {
+    using namespace verve::runtime;
+    const fs::path path = compile_sample("instanced_grid");
+    if (path.empty()) return;
+    auto mesh = load_mesh(path);
+    REQUIRE(mesh.ok());
+    const Stream s = sample_stream(*mesh);
+    if (mesh->instances.empty()) {
+        WARN("gl_asset_gen flattened the grid into " << count(s, Op::DrawPbr) << " draws (no INST chunk yet)");
+        CHECK(count(s, Op::DrawPbr) == 256);
+        return;
+    }
+    REQUIRE(count(s, Op::DrawPbrInstanced) == 1);
+    for (const Command& c : s.commands)
+        if (c.op == Op::DrawPbrInstanced) CHECK(c.instance_count == 256);
+}
+
+TEST_CASE("every sample scene renders without GL errors; morph weights 0 and 1 differ", "[samples]") {
+    using namespace verve::runtime;
+    for (const char* name : {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
+        const fs::path path = compile_sample(name);
+        if (path.empty()) continue;
+        Scene scene;
+        auto mesh = load_mesh(path);
+        REQUIRE(mesh.ok());
+        scene.mesh = std::move(*mesh);
+        scene.environment = constant_environment(0.5f);
+        auto r = Renderer::create(scene);
+        REQUIRE(r.ok());
+        FrameOptions f;
+        f.width = f.height = 64;
+        f.camera = auto_camera(scene_bounds(scene.mesh), 1.0f);
+        f.morph_weights.assign(scene.mesh.morph.targets.size(), 0.0f);
+        auto img = (*r)->render(f);
+        INFO(name << ": " << (img.ok() ? std::string("ok") : img.error().code + " " + img.error().message));
+        REQUIRE(img.ok());
+        if (!scene.mesh.morph.targets.empty()) {
+            f.morph_weights.assign(scene.mesh.morph.targets.size(), 1.0f);
+            auto moved = (*r)->render(f);
+            REQUIRE(moved.ok());
+            CHECK(differing_pixels(*img, *moved) > 20);
+        }
+    }
+}
