@@ -1,4 +1,6 @@
 // gl_asset_gen: the thin command line over verve::gl_asset_gen::run (see docs/gl_asset_gen.md).
+#include <malloc.h>
+
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -7,6 +9,11 @@
 #include "verve/gl_asset_gen/compile.h"
 
 int main(int argc, char** argv) {
+    // Large temporary buffers come and go per stage; keeping freed memory in the heap instead of
+    // returning it to the kernel (and faulting fresh zeroed pages in again) saves ~15% CPU on a
+    // 2M-triangle mesh for ~10% more peak memory (docs/benchmarks.md).
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
 

@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <memory>
+
+#include <tbb/parallel_for.h>
 
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/bake_transforms.h"
@@ -48,72 +52,164 @@ struct Builder {
         return index;
     }
 
-    // One primitive placed by `xf` into a submesh of vmesh node `node`; false when skipped.
-    bool add_primitive(int mesh, int p, const BakeTransform& xf, std::uint32_t node) {
-        auto read = read_primitive(doc, mesh, p, reporter, out.stats.primitives);
-        if (!read) {
-            reporter.add(read.error());
-            failed = true;
-            return false;
-        }
-        if (!read->has_value()) return false;
-        Geometry g = std::move(**read);
-        const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
-        const std::string ptr = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
-        if (!prim.targets.empty()) {
-            reporter.warning("MorphTargetsIgnored", doc.file, ptr + "/targets",
-                             "morph targets are not compiled yet (issue 4); the base shape is kept");
-        }
-        out.stats.triangles_in += g.indices.size() / 3;
+    // A mesh primitive is read, given tangents, welded and ordered once, in local space (a
+    // `Local`); each node placing it gets a baked copy (a `Placement`). Phase 1 gathers both in
+    // order, phase 2 processes them in parallel, phase 3 assembles in order, so the output does
+    // not depend on the thread count. Vertex-cache and fetch order do not depend on the transform;
+    // the overdraw order is computed in local space.
+    struct Local {
+        Geometry g;
+        vmesh::Submesh s;      // material and texture slots
+        int tangent_set = -1;  // generate tangents from uv0 (0) or uv1 (1); -1: none
+        std::string pointer;
+        OptimizeStats stats;
+        std::size_t last_use = 0;  // the last placed copy, which takes the geometry instead of copying it
+    };
+    struct Placed {
+        std::size_t local = 0;
+        const BakeTransform* xf = nullptr;
+        Geometry g;
+    };
+    struct PendingNode {
+        vmesh::Node node;
+        std::size_t first = 0;  // into placed
+        std::size_t count = 0;
+    };
+    std::vector<Local> locals;
+    std::map<std::pair<int, int>, std::size_t> local_index;  // (mesh, primitive) -> locals
+    std::vector<Placed> placed;
+    std::vector<PendingNode> pending_nodes;
+    std::vector<std::unique_ptr<BakeTransform>> transforms;
 
-        const MaterialPlan& mp = plan(prim.material);
-        if (mp.baked_transform) {
-            auto& uv = mp.baked_texcoord == 0 ? g.uv0 : g.uv1;
-            apply_uv_transform(uv, *mp.baked_transform);
-            ++out.stats.uv_transforms_baked;
-        }
-        vmesh::Submesh s;
-        s.node = node;
-        s.material = vmesh_material(prim.material);
-        for (std::size_t slot = 0; slot < vmesh::kTextureSlotCount; ++slot) {
-            if (mp.texture[slot] < 0) continue;
-            s.textures[slot] = textures.use(mp.texture[slot], role_of(static_cast<TextureSlot>(slot)), mp.pointer[slot]);
-        }
-        const StreamNeeds needs = stream_needs(s.textures, mp.material);
-        if (needs.tangent) {
-            if (g.tangent.empty()) {
-                const auto set = mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord;
-                generate_tangents(g, set == 0 ? g.uv0 : g.uv1);
-                ++out.stats.tangents_generated;
-            } else {
-                ++out.stats.tangents_kept;
+    // Phase 1 for one primitive: read, material, textures, which streams stay (once per primitive).
+    void gather_primitive(int mesh, int p, const BakeTransform& xf) {
+        const auto key = std::make_pair(mesh, p);
+        auto found = local_index.find(key);
+        if (found == local_index.end()) {
+            auto read = read_primitive(doc, mesh, p, reporter, out.stats.primitives);
+            if (!read) {
+                reporter.add(read.error());
+                failed = true;
+                return;
             }
+            if (!read->has_value()) {
+                local_index.emplace(key, SIZE_MAX);  // skipped, with a warning already
+                return;
+            }
+            Local item;
+            item.g = std::move(**read);
+            const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
+            item.pointer = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
+            if (!prim.targets.empty()) {
+                reporter.warning("MorphTargetsIgnored", doc.file, item.pointer + "/targets",
+                                 "morph targets are not compiled yet (issue 4); the base shape is kept");
+            }
+            const MaterialPlan& mp = plan(prim.material);
+            if (mp.baked_transform) {
+                auto& uv = mp.baked_texcoord == 0 ? item.g.uv0 : item.g.uv1;
+                apply_uv_transform(uv, *mp.baked_transform);
+                ++out.stats.uv_transforms_baked;
+            }
+            vmesh::Submesh& s = item.s;
+            s.material = vmesh_material(prim.material);
+            for (std::size_t slot = 0; slot < vmesh::kTextureSlotCount; ++slot) {
+                if (mp.texture[slot] < 0) continue;
+                s.textures[slot] = textures.use(mp.texture[slot], role_of(static_cast<TextureSlot>(slot)), mp.pointer[slot]);
+            }
+            const StreamNeeds needs = stream_needs(s.textures, mp.material);
+            if (needs.tangent) {
+                if (item.g.tangent.empty()) {
+                    item.tangent_set =
+                        static_cast<int>(mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord);
+                    ++out.stats.tangents_generated;
+                } else {
+                    ++out.stats.tangents_kept;
+                }
+            }
+            prune_streams(item.g, needs);
+            found = local_index.emplace(key, locals.size()).first;
+            locals.push_back(std::move(item));
         }
-        prune_streams(g, needs);
-        bake(g, xf);
-        optimize(g, options.optimize, out.stats.optimize);
-        if (g.indices.empty()) {
-            reporter.warning("EmptyPrimitive", doc.file, ptr, "the primitive has no triangle left and is skipped");
-            return false;
-        }
-
-        s.vertex_count = g.vertex_count;
-        s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
-        s.attributes[static_cast<std::size_t>(Attribute::Normal)] = std::move(g.normal);
-        s.attributes[static_cast<std::size_t>(Attribute::Tangent)] = std::move(g.tangent);
-        s.attributes[static_cast<std::size_t>(Attribute::Uv0)] = std::move(g.uv0);
-        s.attributes[static_cast<std::size_t>(Attribute::Uv1)] = std::move(g.uv1);
-        s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
-        s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
-        s.indices = std::move(g.indices);
-        s.variant_bits = variant_bits(s.textures, false, false);
-        out.stats.triangles_out += s.indices.size() / 3;
-        out.stats.vertices_out += s.vertex_count;
-        out.mesh.submeshes.push_back(std::move(s));
-        return true;
+        if (found->second == SIZE_MAX) return;
+        Local& local = locals[found->second];
+        out.stats.triangles_in += local.g.indices.size() / 3;
+        local.last_use = placed.size();
+        placed.push_back(Placed{found->second, &xf, {}});
     }
 
-    void add_node(const Placement& pl, std::map<int, std::uint32_t>& uses) {
+    void process_all() {
+        // Phase 2a: each primitive once, in local space.
+        tbb::parallel_for(std::size_t{0}, locals.size(), [this](std::size_t i) {
+            Local& l = locals[i];
+            if (l.tangent_set >= 0) generate_tangents(l.g, l.tangent_set == 0 ? l.g.uv0 : l.g.uv1);
+            optimize(l.g, options.optimize, l.stats);
+        });
+        // Phase 2b: the placed copies (every copy before the moves that empty a Local), then baking.
+        tbb::parallel_for(std::size_t{0}, placed.size(), [this](std::size_t i) {
+            if (locals[placed[i].local].last_use != i) placed[i].g = locals[placed[i].local].g;
+        });
+        tbb::parallel_for(std::size_t{0}, placed.size(), [this](std::size_t i) {
+            if (locals[placed[i].local].last_use == i) placed[i].g = std::move(locals[placed[i].local].g);
+            bake(placed[i].g, *placed[i].xf);
+        });
+    }
+
+    // Phase 3: nodes and submeshes in order, with world AABBs; empty submeshes dropped.
+    void assemble() {
+        for (const Local& l : locals) {
+            out.stats.optimize.vertices_merged += l.stats.vertices_merged;
+            out.stats.optimize.degenerate_triangles_dropped += l.stats.degenerate_triangles_dropped;
+        }
+        std::vector<bool> warned(locals.size(), false);
+        for (auto& pn : pending_nodes) {
+            vmesh::Node node = std::move(pn.node);
+            const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
+            node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
+            std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+            for (std::size_t i = pn.first; i < pn.first + pn.count; ++i) {
+                Placed& item = placed[i];
+                Geometry& g = item.g;
+                if (g.indices.empty()) {
+                    if (!warned[item.local]) {
+                        reporter.warning("EmptyPrimitive", doc.file, locals[item.local].pointer,
+                                         "the primitive has no triangle left and is skipped");
+                    }
+                    warned[item.local] = true;
+                    continue;
+                }
+                for (std::size_t k = 0; k < g.position.size(); k += 3) {
+                    for (std::size_t c = 0; c < 3; ++c) {
+                        lo[c] = std::min(lo[c], g.position[k + c]);
+                        hi[c] = std::max(hi[c], g.position[k + c]);
+                    }
+                }
+                vmesh::Submesh s = locals[item.local].s;
+                s.node = index;
+                s.vertex_count = g.vertex_count;
+                s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
+                s.attributes[static_cast<std::size_t>(Attribute::Normal)] = std::move(g.normal);
+                s.attributes[static_cast<std::size_t>(Attribute::Tangent)] = std::move(g.tangent);
+                s.attributes[static_cast<std::size_t>(Attribute::Uv0)] = std::move(g.uv0);
+                s.attributes[static_cast<std::size_t>(Attribute::Uv1)] = std::move(g.uv1);
+                s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
+                s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
+                s.indices = std::move(g.indices);
+                s.variant_bits = variant_bits(s.textures, false, false);
+                out.stats.triangles_out += s.indices.size() / 3;
+                out.stats.vertices_out += s.vertex_count;
+                out.mesh.submeshes.push_back(std::move(s));
+            }
+            node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
+            if (node.submesh_count == 0) continue;
+            node.aabb_min = lo;
+            node.aabb_max = hi;
+            out.mesh.nodes.push_back(std::move(node));
+        }
+        placed.clear();
+        locals.clear();
+    }
+
+    void gather_node(const Placement& pl, std::map<int, std::uint32_t>& uses) {
         const auto& n = doc.model.nodes[static_cast<std::size_t>(pl.node)];
         if (n.mesh < 0) return;
         const std::string ptr = "/nodes/" + std::to_string(pl.node);
@@ -121,7 +217,8 @@ struct Builder {
             reporter.warning("SkinIgnored", doc.file, ptr + "/skin",
                              "skinning is not compiled yet (issue 4); the mesh is placed by its node");
         }
-        const BakeTransform xf = make_bake_transform(pl.world);
+        transforms.push_back(std::make_unique<BakeTransform>(make_bake_transform(pl.world)));
+        const BakeTransform& xf = *transforms.back();
         if (xf.degenerate) {
             ++out.stats.degenerate_nodes;
             reporter.warning("DegenerateTransform", doc.file, ptr,
@@ -130,27 +227,13 @@ struct Builder {
         if (xf.mirrored) ++out.stats.mirrored_nodes;
         if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
 
-        vmesh::Node node;
-        node.name = n.name.empty() ? doc.model.meshes[static_cast<std::size_t>(n.mesh)].name : n.name;
-        node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
-        const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
+        PendingNode pn;
+        pn.node.name = n.name.empty() ? doc.model.meshes[static_cast<std::size_t>(n.mesh)].name : n.name;
+        pn.first = placed.size();
         const auto& mesh = doc.model.meshes[static_cast<std::size_t>(n.mesh)];
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) add_primitive(n.mesh, static_cast<int>(p), xf, index);
-        node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
-        if (node.submesh_count == 0) return;
-        std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-        for (std::uint32_t s = node.first_submesh; s < node.first_submesh + node.submesh_count; ++s) {
-            const auto& pos = out.mesh.submeshes[s].attributes[static_cast<std::size_t>(Attribute::Position)];
-            for (std::size_t i = 0; i < pos.size(); i += 3) {
-                for (std::size_t c = 0; c < 3; ++c) {
-                    lo[c] = std::min(lo[c], pos[i + c]);
-                    hi[c] = std::max(hi[c], pos[i + c]);
-                }
-            }
-        }
-        node.aabb_min = lo;
-        node.aabb_max = hi;
-        out.mesh.nodes.push_back(std::move(node));
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) gather_primitive(n.mesh, static_cast<int>(p), xf);
+        pn.count = placed.size() - pn.first;
+        if (pn.count > 0) pending_nodes.push_back(std::move(pn));
     }
 };
 
@@ -180,8 +263,10 @@ static std::optional<Compiled> compile_impl(const Document& doc, const Options& 
         reporter.warning("NoScene", doc.file, "", "the asset has no scene; every root node is compiled");
     }
     std::map<int, std::uint32_t> uses;
-    for (const Placement& pl : scene_placements(doc.model)) b.add_node(pl, uses);
+    for (const Placement& pl : scene_placements(doc.model)) b.gather_node(pl, uses);
     if (b.failed) return std::nullopt;
+    b.process_all();
+    b.assemble();
     if (b.out.stats.flattened_copies > 0 && !options.flatten_instances) {
         for (const auto& [mesh, count] : uses) {
             if (count < 2) continue;
