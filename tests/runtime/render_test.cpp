@@ -161,3 +161,30 @@ TEST_CASE("bad frames are refused with codes", "[gl]") {
     REQUIRE_FALSE(m.ok());
     CHECK(m.error().code == "MissingLtc");
 }
+
+TEST_CASE("sRGB maps are decoded by the sampler: sRGB 188 renders like linear 128", "[gl][srgb]") {
+    // Both encode a linear base colour of about 0.502; a missing decode would render the sRGB
+    // map as 188/255 = 0.737 instead.
+    auto render_with = [](std::uint8_t value, bool srgb) {
+        vmesh::Mesh mesh = test::mixed_materials();
+        vmesh::Texture t;
+        t.width = t.height = 1;
+        t.srgb = srgb;
+        t.mips = {{value, value, value, 255}};
+        mesh.textures[0] = t;
+        mesh.materials[1].base_color_factor = {1, 1, 1, 1};
+        Scene scene = test::scene_of(std::move(mesh));
+        auto r = Renderer::create(scene);
+        REQUIRE(r.ok());
+        FrameOptions f = frame_at(0, -20, 5, {0, 0.6f, 0});
+        f.tonemap = false;
+        auto img = (*r)->render(f);
+        REQUIRE(img.ok());
+        const auto [x, y] = project(f, {1, 0.6f, 0.6f});  // the base-only cube's front face
+        return srgb_to_linear(img->pixel(x, y)[1]);
+    };
+    const float srgb = render_with(188, true), linear = render_with(128, false), wrong = render_with(188, false);
+    INFO("sRGB map " << srgb << ", linear map " << linear << ", sRGB bytes read as linear " << wrong);
+    CHECK(std::abs(srgb - linear) < 0.01f);
+    CHECK(wrong > linear * 1.2f);
+}
