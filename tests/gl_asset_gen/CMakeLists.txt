@@ -16,3 +16,9 @@ endif()
 verve_add_catch_test(gl_asset_gen_golden_tests LABEL golden
   SOURCES tangents_reference_test.cpp
   LIBS verve::gl_asset_gen)
+
+verve_add_catch_test(gl_asset_gen_cli_tests LABEL unit
+  SOURCES cli_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+target_compile_definitions(gl_asset_gen_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_cli_tests gl_asset_gen)
