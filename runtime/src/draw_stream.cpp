@@ -46,6 +46,22 @@ Stream build_stream(const StreamInput& input) {
         if (sub.node < visible.size() && visible[sub.node]) groups[sub.variant_bits].push_back(s);
     }
 
+    // Inside a group: opaque first (file order), blended last, farthest first.
+    auto distance2 = [&](std::uint32_t s) {
+        const vmesh::Node& n = mesh.nodes[mesh.submeshes[s].node];
+        const Vec3 c{(n.aabb_min[0] + n.aabb_max[0]) / 2, (n.aabb_min[1] + n.aabb_max[1]) / 2,
+                     (n.aabb_min[2] + n.aabb_max[2]) / 2};
+        return dot(c - input.eye, c - input.eye);
+    };
+    auto blended = [&](std::uint32_t s) {
+        return mesh.materials[mesh.submeshes[s].material].alpha_mode == vmesh::AlphaMode::Blend;
+    };
+    for (auto& [bits, submeshes] : groups)
+        std::stable_sort(submeshes.begin(), submeshes.end(), [&](std::uint32_t a, std::uint32_t b) {
+            if (blended(a) != blended(b)) return !blended(a);
+            return blended(a) && distance2(a) > distance2(b);
+        });
+
     for (const auto& [bits, submeshes] : groups) {
         Command pipeline;
         pipeline.op = Op::SetPipeline;

@@ -395,6 +395,7 @@ Stream Renderer::stream(const FrameOptions& frame) const {
     StreamInput in;
     in.mesh = &impl_->scene->mesh;
     in.view_projection = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
+    in.eye = eye_position(frame.camera);
     in.lights = frame.lights;
     in.ibl_levels = impl_->gpu.env_levels;
     in.cull = frame.cull;

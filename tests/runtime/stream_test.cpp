@@ -142,3 +142,27 @@ TEST_CASE("the stream is deterministic", "[stream]") {
     const vmesh::Mesh mesh = test::mixed_materials();
     CHECK(dump(auto_stream(mesh), mesh) == dump(auto_stream(mesh), mesh));
 }
+
+TEST_CASE("blended submeshes come after the opaque ones of their group, farthest first", "[stream]") {
+    vmesh::Mesh mesh = test::near_and_far();
+    // Three submeshes of one variant: blended near, opaque, blended far.
+    vmesh::Material glass;
+    glass.alpha_mode = vmesh::AlphaMode::Blend;
+    mesh.materials.push_back(glass);
+    mesh.submeshes[0].material = 1;
+    vmesh::Submesh far_glass = mesh.submeshes[1];
+    far_glass.material = 1;
+    mesh.submeshes.push_back(far_glass);
+    mesh.nodes[1].submesh_count = 2;
+    REQUIRE(vmesh::validate(mesh).ok());
+    StreamInput in;
+    in.mesh = &mesh;
+    in.cull = false;
+    in.eye = {-10, 0, 0};
+    const Stream s = build_stream(in);
+    std::vector<std::uint32_t> order;
+    for (const Command& c : s.commands)
+        if (c.op == Op::DrawPbr) order.push_back(c.submesh);
+    CHECK(order == std::vector<std::uint32_t>{1, 2, 0});
+    CHECK(count(s, Op::SetPipeline) == 1);
+}

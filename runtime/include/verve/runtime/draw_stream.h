@@ -3,7 +3,8 @@
 //
 // Order rule: commands come in variant groups, in increasing variant bits; each group starts with
 // SET_PIPELINE for its variant, followed by SET_LIGHTS and BIND_IBL (re-emitted after every
-// pipeline switch, the stream-order rule), then the group's draws in submesh order. One program
+// pipeline switch, the stream-order rule), then the group's draws: opaque and masked submeshes in
+// submesh order, then blended ones back to front (by node box centre from `eye`). One program
 // per distinct variant used, so a variant appears in at most one SET_PIPELINE. Nodes outside the
 // frustum emit nothing; an instanced submesh is one DRAW_PBR_INSTANCED for all its instances.
 #pragma once
@@ -46,6 +47,7 @@ struct Stream {
 struct StreamInput {
     const vmesh::Mesh* mesh = nullptr;  // required, not owned
     Mat4 view_projection = identity();  // for culling
+    Vec3 eye{};                         // camera position, for ordering blended draws
     std::vector<Light> lights;
     std::uint32_t ibl_levels = 0;
     bool cull = true;
