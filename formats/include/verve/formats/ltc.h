@@ -4,7 +4,8 @@
 //   x axis: perceptual roughness r = a / (N - 1) (GGX alpha = r^2)
 //   y axis: sqrt(1 - cos(theta_v)) = t / (N - 1)
 // ltc1 holds the inverse LTC matrix entries (m00, m20, m02, m22) normalised by m11, ltc2 holds
-// (magnitude, fresnel, form factor of the horizon-clipped sphere, 0).
+// (magnitude, fresnel, form factor of the horizon-clipped sphere, 0); the form factor channel is
+// indexed by its own axes (F.z / |F| * 0.5 + 0.5, |F|), not by the table axes (see docs/ltc.md).
 #pragma once
 
 #include <array>
@@ -38,7 +39,7 @@ std::array<std::string_view, 4> ltc2_channel_names(Ltc2Layout l);  // "magnitude
 struct CellStats {
     float lobe_error_node = 0;  // relative L1 lobe error at the node
     float lobe_error_mid = 0;   // the same at the cell midpoint (bilinear, as the GPU samples); 0 on the last row/column
-    float magnitude_error = 0;  // relative error of the magnitude against a high-sample reference
+    float magnitude_error = 0;  // absolute relative error of the magnitude against a high-sample reference
     float horizon_energy = 0;   // fraction of the fitted lobe below the horizon
 };
 
