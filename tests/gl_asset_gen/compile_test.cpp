@@ -153,3 +153,77 @@ TEST_CASE("run: exit codes, atomic output, report", "[compile]") {
     CHECK(rep3["diagnostics"][0]["code"] == "BadTexIndex");
     CHECK(rep3["diagnostics"][0]["pointer"] == "/materials/0/emissiveTexture/index");
 }
+
+TEST_CASE("KHR_mesh_quantization: integer positions, normalized byte normals and texcoords", "[compile]") {
+    test::Bin bin;
+    const auto op = bin.append(std::vector<std::int16_t>{0, 0, 0, 0, 100, 0, 0, 0, 100, 100, 0, 0, 0, 100, 0, 0});
+    const auto on = bin.append(std::vector<std::int8_t>{0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0});
+    const auto ou = bin.append(std::vector<std::uint8_t>{0, 255, 255, 255, 255, 0, 0, 0});
+    const auto oi = bin.append(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3});
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["extensionsUsed"] = {"KHR_mesh_quantization"};
+    j["extensionsRequired"] = {"KHR_mesh_quantization"};
+    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
+    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", op}, {"byteLength", 32}, {"byteStride", 8}},
+                        {{"buffer", 0}, {"byteOffset", on}, {"byteLength", 16}, {"byteStride", 4}},
+                        {{"buffer", 0}, {"byteOffset", ou}, {"byteLength", 8}},
+                        {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", 6}}};
+    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5122}, {"count", 4}, {"type", "VEC3"}},
+                      {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 4}, {"type", "VEC3"}},
+                      {{"bufferView", 2}, {"componentType", 5121}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
+                      {{"bufferView", 3}, {"componentType", 5121}, {"count", 6}, {"type", "SCALAR"}}};
+    j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}, {"material", 0}}}}}};
+    j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    j["images"] = {{{"uri", test::kPngDataUri}}};
+    j["textures"] = {{{"source", 0}}};
+    j["nodes"] = {{{"mesh", 0}, {"scale", {0.01, 0.01, 0.01}}}};  // the dequantisation transform
+    j["scenes"] = {{{"nodes", {0}}}};
+    verve::diag::Reporter r;
+    const auto c = compile_json(j, r);
+    const auto& s = c.mesh.submeshes[0];
+    CHECK(c.mesh.nodes[0].aabb_max == std::array<float, 3>{1, 1, 0});
+    for (float v : s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)]) CHECK((v == 0.0f || v == 1.0f));
+    const auto& uv = s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)];
+    for (float v : uv) CHECK((v == 0.0f || v == 1.0f));
+}
+
+TEST_CASE("a shared KHR_texture_transform is baked into the UVs", "[compile]") {
+    auto j = test::quad_document({}, 0);
+    j["extensionsUsed"] = {"KHR_texture_transform"};
+    nlohmann::json tt = {{"offset", {0.5, 0.25}}, {"scale", {2, 2}}};
+    nlohmann::json info = {{"index", 0}};
+    info["extensions"]["KHR_texture_transform"] = tt;
+    nlohmann::json mat;
+    mat["pbrMetallicRoughness"]["baseColorTexture"] = info;
+    j["materials"] = nlohmann::json::array({mat});
+    j["images"] = {{{"uri", test::kPngDataUri}}};
+    j["textures"] = {{{"source", 0}}};
+    verve::diag::Reporter r;
+    const auto c = compile_json(j, r, Options{0, false, false});
+    const auto& s = c.mesh.submeshes[0];
+    const auto& uv = s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)];
+    const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
+    for (std::size_t v = 0; v < s.vertex_count; ++v) {
+        // Source uv = (x, 1 - y); baked: 2 uv + (0.5, 0.25).
+        CHECK(uv[v * 2] == Approx(2 * p[v * 3] + 0.5));
+        CHECK(uv[v * 2 + 1] == Approx(2 * (1 - p[v * 3 + 1]) + 0.25));
+    }
+    CHECK(c.mesh.materials[0].slots[0].matrix == std::array<float, 6>{1, 0, 0, 1, 0, 0});
+    CHECK(c.stats.uv_transforms_baked == 1);
+}
+
+TEST_CASE("the same input gives the same bytes", "[compile]") {
+    auto j = with_normal_map(test::quad_document({{"rotation", {0, 0.3826834, 0, 0.9238795}}}, 0));
+    j["nodes"].push_back({{"mesh", 0}, {"translation", {2, 0, 0}}});
+    j["scenes"][0]["nodes"].push_back(1);
+    std::vector<std::uint8_t> first;
+    for (int run = 0; run < 3; ++run) {
+        verve::diag::Reporter r;
+        const auto c = compile_json(j, r);
+        auto bytes = vm::write(c.mesh);
+        REQUIRE(bytes);
+        if (run == 0) first = *bytes;
+        CHECK(*bytes == first);
+    }
+}
