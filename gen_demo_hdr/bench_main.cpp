@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
     std::string scales_text = "0.25,0.5,1,2";
     bool no_error = false;
     float lod_bias = -100;
-    std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0;
+    std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, split_grid = 0,
+                  footprint_grid = 0;
     std::string modes = "full,fast";
     app.add_option("INPUT", input, "an HDR/EXR file or 'studio'")->required();
     app.add_option("--size", size, "face size");
@@ -51,6 +52,8 @@ int main(int argc, char** argv) {
     app.add_option("--max-samples", max_samples, "override max_samples (before scaling)");
     app.add_option("--modes", modes, "full,fast");
     app.add_option("--split-max", split_max, "override split_max");
+    app.add_option("--split-grid", split_grid, "override split_grid");
+    app.add_option("--footprint-grid", footprint_grid, "override footprint_grid");
     CLI11_PARSE(app, argc, argv);
     std::vector<double> scales;
     std::stringstream ss(scales_text);
@@ -68,8 +71,8 @@ int main(int argc, char** argv) {
     const PrefilterSource& source = *first->prefilter_source;
     const double mean = first->report.source_energy / (4.0 * std::numbers::pi);
     std::vector<LevelReference> refs;
-    std::cout
-        << "kind,mode,scale,level,size,roughness,method,samples,seconds,rel_rmse,p999_stops,energy_error\n";
+    std::cout << "kind,mode,scale,level,size,roughness,method,samples,seconds,cpu_seconds,rel_rmse,p999_"
+                 "stops,energy_error\n";
     if (!no_error) {
         for (const LevelReport& l : first->report.levels) {
             const auto t = std::chrono::steady_clock::now();
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
                         verve::fmt::float_to_half(refs.back().values[i][std::size_t(c)]));
             const LevelError e = compare_to_reference(refs.back(), q, mean);
             std::cout << "floor,,," << refs.size() - 1 << "," << l.size << "," << l.roughness
-                      << ",reference,0," << secs << "," << e.rel_rmse << "," << e.p999_stops << ",0\n";
+                      << ",reference,0," << secs << ",," << e.rel_rmse << "," << e.p999_stops << ",0\n";
         }
     }
     for (const bool fast : {false, true})
@@ -98,12 +101,14 @@ int main(int argc, char** argv) {
             if (level1) q.level1_samples = level1;
             if (max_samples) q.max_samples = max_samples;
             if (split_max) q.split_max = split_max;
+            if (split_grid) q.split_grid = split_grid;
+            if (footprint_grid) q.footprint_grid = footprint_grid;
             o.quality = scaled(q, s);
             std::optional<Built> best;
-            for (std::uint32_t r = 0; r < repeat; ++r) {
+            for (std::uint32_t r = 0; r < repeat; ++r) {  // keep the run of least CPU time
                 auto b = build_environment(o);
                 if (!b) return 4;
-                if (!best || b->report.total_seconds < best->report.total_seconds)
+                if (!best || b->report.total_cpu_seconds < best->report.total_cpu_seconds)
                     best = std::move(b.value());
             }
             const char* mode = fast ? "fast" : "full";
@@ -113,9 +118,11 @@ int main(int argc, char** argv) {
                 if (!no_error) e = compare_to_reference(refs[i], decode_level(best->env.levels[i]), mean);
                 std::cout << "level," << mode << "," << s << "," << i << "," << l.size << "," << l.roughness
                           << "," << method_name(l.method) << "," << l.samples << "," << l.seconds << ","
-                          << e.rel_rmse << "," << e.p999_stops << "," << l.energy_error << "\n";
+                          << l.cpu_seconds << "," << e.rel_rmse << "," << e.p999_stops << ","
+                          << l.energy_error << "\n";
             }
-            std::cout << "total," << mode << "," << s << ",,,,,," << best->report.total_seconds << ",,,\n";
+            std::cout << "total," << mode << "," << s << ",,,,,," << best->report.total_seconds << ","
+                      << best->report.total_cpu_seconds << ",,,\n";
         }
     return 0;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <numbers>
 
 #include "verve/formats/half.h"
@@ -18,6 +19,20 @@ namespace verve::ibl {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// A point in wall-clock and process CPU time (all threads).
+struct Mark {
+    Clock::time_point wall = Clock::now();
+    std::clock_t cpu = std::clock();
+};
+
+double cpu_since(const Mark& m) {
+    return double(std::clock() - m.cpu) / CLOCKS_PER_SEC;
+}
+
+double seconds_since(const Mark& m) {
+    return std::chrono::duration<double>(Clock::now() - m.wall).count();
+}
 
 double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
@@ -153,7 +168,8 @@ CubeMap decode_level(const venv::Level& level) {
 }
 
 Result<Built> build_environment(const Options& options) {
-    const auto t_start = Clock::now();
+    const Mark start;
+    const Quality quality = quality_of(options);
     Built built;
     Report& rep = built.report;
     const std::string who = options.input ? options.input_display : std::string("studio");
@@ -173,7 +189,7 @@ Result<Built> build_environment(const Options& options) {
     }
 
     // Load.
-    auto t = Clock::now();
+    Mark t;
     Image image;
     ColorSpace space = *color_space_by_name("lin_rec709");
     if (options.input) {
@@ -190,7 +206,7 @@ Result<Built> build_environment(const Options& options) {
     rep.width = image.width;
     rep.height = image.height;
     rep.colorspace = space.name;
-    rep.stages.push_back({"load", seconds_since(t)});
+    rep.stages.push_back({"load", seconds_since(t), cpu_since(t)});
     const std::optional<Layout> layout = detect_layout(image.width, image.height);
     if (!layout) return Error{diag::ExitCode::InvalidInput, "EmptyImage", "the image has no pixels"};
     rep.layout = std::string(layout_name(*layout));
@@ -204,11 +220,11 @@ Result<Built> build_environment(const Options& options) {
 
     // Sanitise first (NaN would poison the colour matrix), convert, sanitise what the matrix made
     // negative (out-of-gamut colours), clamp.
-    t = Clock::now();
+    t = Mark{};
     rep.sanitized = sanitize(image);
     if (auto conv = convert_to_working_space(image, space); !conv) return conv.error();
     const SanitizeCounts gamut = sanitize(image);
-    rep.stages.push_back({"colorspace_sanitize", seconds_since(t)});
+    rep.stages.push_back({"colorspace_sanitize", seconds_since(t), cpu_since(t)});
     if (rep.sanitized.total() > 0)
         built.diagnostics.push_back({"SanitizedTexels", diag::Severity::Warning, who, "", std::nullopt,
                                      std::to_string(rep.sanitized.total()) +
@@ -240,12 +256,12 @@ Result<Built> build_environment(const Options& options) {
         max_lum = std::max(max_lum, luminance(image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]));
 
     // Cube.
-    t = Clock::now();
+    t = Mark{};
     CubeMap cube;
     if (*layout == Layout::Equirect) {
         std::uint32_t src = options.face_size;
         while (src * 2 <= image.width / 4 && src < 2 * options.face_size) src *= 2;
-        cube = equirect_to_cube(image, src);
+        cube = equirect_to_cube(image, src, quality.resample_density);
         const double exact = lum3(equirect_integral(image));
         const double got = lum3(cube_integral(cube));
         rep.resample_energy_error = exact > 0 ? (got - exact) / exact : 0.0;
@@ -257,13 +273,12 @@ Result<Built> build_environment(const Options& options) {
     }
     rep.source_face_size = cube.size;
     rep.source_energy = lum3(cube_integral(cube));
-    rep.stages.push_back({"cube", seconds_since(t)});
+    rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
-    t = Clock::now();
-    const Quality quality = quality_of(options);
+    t = Mark{};
     auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max);
     const PrefilterSource& source = *source_ptr;
-    rep.stages.push_back({"source_mips", seconds_since(t)});
+    rep.stages.push_back({"source_mips", seconds_since(t), cpu_since(t)});
 
     venv::Environment& env = built.env;
     env.face_size = options.face_size;
@@ -273,8 +288,8 @@ Result<Built> build_environment(const Options& options) {
     const std::vector<LevelPlan> plan = plan_levels(options.face_size, source.mips().front().size, quality);
     std::uint64_t compressed_total = 0;
     for (const LevelPlan& p : plan) {
-        t = Clock::now();
-        const CubeMap filtered = prefilter_level(source, p, quality.lod_bias);
+        t = Mark{};
+        const CubeMap filtered = prefilter_level(source, p, quality);
         venv::Level level;
         level.size = p.size;
         level.roughness = p.roughness;
@@ -282,6 +297,7 @@ Result<Built> build_environment(const Options& options) {
         LevelReport lr;
         lr.half_overflow = encode_level(filtered, level.texels);
         lr.seconds = seconds_since(t);
+        lr.cpu_seconds = cpu_since(t);
         compressed_total += lr.half_overflow;
         lr.size = p.size;
         lr.roughness = p.roughness;
@@ -291,7 +307,7 @@ Result<Built> build_environment(const Options& options) {
         const CubeMap stored = decode_level(level);
         const double e = lum3(cube_integral(stored));
         lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
-        rep.stages.push_back({"level_" + std::to_string(rep.levels.size()), lr.seconds});
+        rep.stages.push_back({"level_" + std::to_string(rep.levels.size()), lr.seconds, lr.cpu_seconds});
         if (options.compare_reference) {
             const auto tr = Clock::now();
             const LevelReference ref = make_reference(source, p.size, p.roughness, options.reference_texels);
@@ -314,21 +330,21 @@ Result<Built> build_environment(const Options& options) {
                  " prefiltered texels exceeded 65504 (the RGBA16F maximum); their excess was spread"
                  " onto their neighbours"});
 
-    t = Clock::now();
+    t = Mark{};
     // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2.
     const WindowedSh sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
     env.sh = sh.sh;
     env.sh_window = sh.strength;
     env.sh_convention = venv::ShConvention::LambertRadiance;
     rep.sh_window = sh.strength;
-    rep.stages.push_back({"sh", seconds_since(t)});
+    rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
 
-    t = Clock::now();
+    t = Mark{};
     const std::vector<float> dfg = compute_dfg(kDfgSize, kDfgSamples);
     env.dfg.size = kDfgSize;
     env.dfg.texels.resize(dfg.size());
     for (std::size_t i = 0; i < dfg.size(); ++i) env.dfg.texels[i] = fmt::float_to_half(dfg[i]);
-    rep.stages.push_back({"dfg", seconds_since(t)});
+    rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
 
     env.source.width = image.width;
     env.source.height = image.height;
@@ -340,7 +356,8 @@ Result<Built> build_environment(const Options& options) {
     env.source.clamp_luminance = options.clamp_luminance;
     built.source = std::move(image);
     if (options.keep_source) built.prefilter_source = std::move(source_ptr);
-    rep.total_seconds = seconds_since(t_start);
+    rep.total_seconds = seconds_since(start);
+    rep.total_cpu_seconds = cpu_since(start);
     return built;
 }
 

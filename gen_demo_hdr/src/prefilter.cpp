@@ -34,14 +34,16 @@ Quality full_quality() {
 
 Quality fast_quality() {
     Quality q;
-    q.level1_samples = 16;
-    q.growth = 1.0f;
-    q.max_samples = 16;
-    q.lod_bias = 1.0f;
+    q.level1_samples = 12;
+    q.growth = 1.5f;
+    q.max_samples = 64;
+    q.lod_bias = 0.5f;
     q.brute_max_size = 8;
     q.brute_oversample = 1;
     q.brute_min_source = 16;
-    q.split_max = 256;
+    q.split_max = 128;
+    q.footprint_grid = 2;
+    q.split_grid = 2;
     return q;
 }
 
@@ -104,10 +106,9 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
         t = std::max(t, double(sorted[kMaxSplit]));
     }
     threshold_ = float(t);
-    if (!(t > 0)) return;
     CubeMap clipped = base;
     bool any = false;
-    for (std::size_t i = 0; i < lum.size(); ++i) {
+    for (std::size_t i = 0; i < lum.size() && t > 0; ++i) {
         if (!(lum[i] > threshold_)) continue;
         const float keep = threshold_ / lum[i];
         const int f = int(i / (std::size_t(n) * n));
@@ -124,6 +125,10 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
         any = true;
     }
     if (any) sampler_ = CubeSampler(build_mip_chain(std::move(clipped)));
+    for (std::uint32_t size = 16; size <= 64 && size <= n; size *= 2) {
+        centroid_sizes_.push_back(size);
+        centroid_cache_.push_back(compute_centroids(size));
+    }
 }
 
 const CubeMap& PrefilterSource::mip(std::uint32_t size) const {
@@ -134,6 +139,12 @@ const CubeMap& PrefilterSource::mip(std::uint32_t size) const {
 }
 
 std::vector<Vec3> PrefilterSource::centroids(std::uint32_t size) const {
+    for (std::size_t i = 0; i < centroid_sizes_.size(); ++i)
+        if (centroid_sizes_[i] == size) return centroid_cache_[i];
+    return compute_centroids(size);
+}
+
+std::vector<Vec3> PrefilterSource::compute_centroids(std::uint32_t size) const {
     const CubeMap& base = mips_.front();
     const std::uint32_t n = base.size;
     const std::uint32_t ratio = n / size;
@@ -299,10 +310,13 @@ CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan) {
     return fine;
 }
 
-constexpr std::uint32_t kGrid = 4;
-constexpr std::uint32_t kStrata = kGrid * kGrid;
+constexpr std::uint32_t kMaxStrata = 16;
 
-CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, float lod_bias) {
+CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, const Quality& quality) {
+    const float lod_bias = quality.lod_bias;
+    const std::uint32_t grid = std::clamp(quality.footprint_grid, 1u, 4u);
+    const std::uint32_t strata = grid * grid;
+    const std::uint32_t split_grid = std::clamp(quality.split_grid, 1u, 4u);
     const float alpha = alpha_from_roughness(plan.roughness);
     const std::vector<LocalSample> samples = ggx_local_samples(alpha, plan.samples);
     const CubeSampler& sampler = source.sampler();
@@ -315,17 +329,19 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, f
     CubeMap out(plan.size);
     const std::uint32_t n = plan.size;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n), [&](const auto& range) {
-        std::array<Vec3, kStrata> normals, tangents, bitangents;
-        std::array<float, kStrata> area;
+        std::array<Vec3, kMaxStrata> normals, tangents, bitangents;
+        std::array<float, kMaxStrata> area;
         for (std::size_t row = range.begin(); row != range.end(); ++row) {
             const int f = int(row / n);
             const auto y = std::uint32_t(row % n);
             for (std::uint32_t x = 0; x < n; ++x) {
                 // The texel is the mean over its footprint: sample k is taken for the normal at
-                // sub-position k mod 16 of a 4 x 4 grid, weighted by that sub-cell's solid angle.
-                for (std::uint32_t k = 0; k < kStrata; ++k) {
-                    const float a = 2.0f * (float(x) + (float(k % kGrid) + 0.5f) / kGrid) / float(n) - 1.0f;
-                    const float b = 2.0f * (float(y) + (float(k / kGrid) + 0.5f) / kGrid) / float(n) - 1.0f;
+                // one sub-position of a grid x grid grid, weighted by that sub-cell's solid angle.
+                for (std::uint32_t k = 0; k < strata; ++k) {
+                    const float a =
+                        2.0f * (float(x) + (float(k % grid) + 0.5f) / float(grid)) / float(n) - 1.0f;
+                    const float b =
+                        2.0f * (float(y) + (float(k / grid) + 0.5f) / float(grid)) / float(n) - 1.0f;
                     const float r2 = 1.0f + a * a + b * b;
                     area[k] = 1.0f / (r2 * std::sqrt(r2));
                     normals[k] = face_direction(f, a, b);
@@ -335,10 +351,10 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, f
                 double wsum = 0;
                 for (std::size_t k = 0; k < samples.size(); ++k) {
                     const LocalSample& s = samples[k];
-                    // Sample k = 16 q + r: r picks the coarse azimuth (the radical inverse's top
-                    // bits) and q the polar angle, so (q + r) mod 16 gives every sub-position
-                    // samples from every azimuth and polar angle.
-                    const std::size_t j = (k / kStrata + k) % kStrata;
+                    // Sample k = S q + r (S = strata, a power of two): r picks the coarse azimuth
+                    // (the radical inverse's top bits) and q the polar angle, so (q + r) mod S
+                    // gives every sub-position samples from every azimuth and polar angle.
+                    const std::size_t j = (k / strata + k) % strata;
                     const Vec3& nd = normals[j];
                     const Vec3& t = tangents[j];
                     const Vec3& b = bitangents[j];
@@ -356,11 +372,17 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, f
                 float* q = &out.rgb[out.texel_index(f, x, y)];
                 for (int c = 0; c < 3; ++c) q[c] = wsum > 0 ? float(acc[c] / wsum) : 0.0f;
                 if (split.count > 0) {
-                    // The split-off bright texels, exactly, averaged over 2 x 2 sub-positions.
+                    // The split-off bright texels, exactly, averaged over sub-positions.
                     double sp[3] = {0, 0, 0}, sw = 0;
-                    for (std::uint32_t k = 0; k < 4; ++k) {
-                        const float a = 2.0f * (float(x) + (float(k % 2) + 0.5f) / 2.0f) / float(n) - 1.0f;
-                        const float b = 2.0f * (float(y) + (float(k / 2) + 0.5f) / 2.0f) / float(n) - 1.0f;
+                    for (std::uint32_t k = 0; k < split_grid * split_grid; ++k) {
+                        const float a = 2.0f *
+                                            (float(x) + (float(k % split_grid) + 0.5f) / float(split_grid)) /
+                                            float(n) -
+                                        1.0f;
+                        const float b = 2.0f *
+                                            (float(y) + (float(k / split_grid) + 0.5f) / float(split_grid)) /
+                                            float(n) -
+                                        1.0f;
                         const float r2 = 1.0f + a * a + b * b;
                         const double wa = 1.0 / (r2 * std::sqrt(r2));
                         const Vec3 sums = kernel_sums(split, face_direction(f, a, b), alpha2);
@@ -377,14 +399,14 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, f
 
 }  // namespace
 
-CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, float lod_bias) {
+CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, const Quality& quality) {
     switch (plan.method) {
         case Method::Copy:
             return copy_level(source, plan.size);
         case Method::Brute:
             return brute_level(source, plan);
         case Method::Importance:
-            return importance_level(source, plan, lod_bias);
+            return importance_level(source, plan, quality);
     }
     return {};
 }

@@ -46,8 +46,11 @@ Vec3 equirect_direction(float u, float v) {
 
 void direction_to_equirect(const Vec3& d, float& u, float& v) {
     const float len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    u = float(0.5 + std::atan2(double(d[0]), double(-d[2])) / (2.0 * std::numbers::pi));
-    v = float(std::acos(std::clamp(double(d[1] / len), -1.0, 1.0)) / std::numbers::pi);
+    // Float atan2 / acos: their ~1e-7 rad error is far below any input texel.
+    constexpr float kInv2Pi = float(0.5 / std::numbers::pi);
+    constexpr float kInvPi = float(1.0 / std::numbers::pi);
+    u = 0.5f + std::atan2(d[0], -d[2]) * kInv2Pi;
+    v = std::acos(std::clamp(d[1] / len, -1.0f, 1.0f)) * kInvPi;
 }
 
 std::array<double, 3> equirect_integral(const Image& image) {
@@ -92,11 +95,11 @@ void equirect_bilinear(const Image& im, float u, float v, float out[3]) {
 
 }  // namespace
 
-CubeMap equirect_to_cube(const Image& image, std::uint32_t size) {
+CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) {
     CubeMap cube(size);
     // Input texels per output texel along a face at its centre: (w / 2 pi) / (n / 2).
     const double ratio = double(image.width) / (std::numbers::pi * size);
-    const int k = std::clamp(int(std::ceil(1.5 * ratio)), 2, 8);
+    const int k = std::clamp(int(std::ceil(double(density) * ratio)), 1, 8);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * size), [&](const auto& rows) {
         for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
             const int f = int(row / size);

@@ -29,6 +29,7 @@ std::string report_json(const Report& r) {
         e["samples"] = l.samples;
         e["brute_source"] = l.brute_source;
         e["seconds"] = l.seconds;
+        e["cpu_seconds"] = l.cpu_seconds;
         e["energy_error"] = l.energy_error;
         e["half_overflow"] = l.half_overflow;
         if (l.has_error) {
@@ -42,9 +43,10 @@ std::string report_json(const Report& r) {
     }
     j["levels"] = levels;
     nlohmann::ordered_json stages = nlohmann::ordered_json::object();
-    for (const Stage& s : r.stages) stages[s.name] = s.seconds;
+    for (const Stage& s : r.stages) stages[s.name] = {{"seconds", s.seconds}, {"cpu_seconds", s.cpu_seconds}};
     j["stages"] = stages;
     j["total_seconds"] = r.total_seconds;
+    j["total_cpu_seconds"] = r.total_cpu_seconds;
     return j.dump(2) + "\n";
 }
 

@@ -18,7 +18,7 @@
 namespace verve::ibl {
 
 inline constexpr std::uint32_t kDfgSize = 64;
-inline constexpr std::uint32_t kDfgSamples = 256;
+inline constexpr std::uint32_t kDfgSamples = 128;
 
 // size * size (A, B) pairs, rows of constant roughness; multi-threaded, deterministic.
 std::vector<float> compute_dfg(std::uint32_t size, std::uint32_t samples);

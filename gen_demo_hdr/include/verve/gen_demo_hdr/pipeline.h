@@ -56,6 +56,7 @@ struct LevelReport {
     std::uint32_t samples = 0;
     std::uint32_t brute_source = 0;
     double seconds = 0;
+    double cpu_seconds = 0;
     double energy_error = 0;          // (E_level - E_source) / E_source, luminance, as stored
     std::uint64_t half_overflow = 0;  // texels above 65504 whose excess was spread
     bool has_error = false;           // the reference fields below are filled
@@ -68,7 +69,8 @@ struct LevelReport {
 
 struct Stage {
     std::string name;
-    double seconds;
+    double seconds;      // wall clock
+    double cpu_seconds;  // process CPU time, all threads (what a loaded machine does not inflate)
 };
 
 struct Report {
@@ -87,6 +89,7 @@ struct Report {
     std::vector<Stage> stages;
     std::vector<LevelReport> levels;
     double total_seconds = 0;
+    double total_cpu_seconds = 0;
 };
 
 struct Built {

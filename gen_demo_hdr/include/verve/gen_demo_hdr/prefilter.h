@@ -15,14 +15,14 @@
 //                 lod = max(0, 1/2 log2(Omega_s / Omega_p) + lod_bias),
 //               Omega_s = 1 / (N pdf(l)) the sample's solid angle, Omega_p the base texel's exact
 //               solid angle in direction l, with trilinear, seamless lookups. Sample k is taken
-//               for the normal at sub-position k mod 16 of a 4 x 4 grid over the texel, so the
-//               footprint mean costs no extra samples.
+//               for the normal at one sub-position of a footprint_grid^2 grid over the texel
+//               (4 x 4 full, 2 x 2 fast), so the footprint mean costs no extra samples.
 //               Bright texels are split off first (a control-variate style splitting that
 //               removes the firefly source instead of blurring it): every texel of luminance
 //               Y > T is clipped to T (chromaticity kept) in the mips the samples read, and the
 //               clipped-off excess is added exactly, as a sum over those texels at their
 //               positions, K(n.l_j) dE_j / Z with Z = int K (closed form, ggx.h), averaged over
-//               2 x 2 sub-positions of the texel. T = max(16 x the mean luminance, the
+//               split_grid^2 sub-positions of the texel (2 x 2). T = max(16 x the mean luminance, the
 //               luminance of the split_max-th brightest texel), so at most split_max (Quality) texels
 //               are split off.
 //   Brute       the integral as a sum over every texel of the source mip of size `brute_source`
@@ -55,9 +55,9 @@ struct LevelPlan {
 
 // Sample-count policy. The defaults are the full quality; `fast_quality()` the fast IBL build.
 struct Quality {
-    std::uint32_t level1_samples = 64;  // Importance samples of level 1
-    float growth = 2.0f;                // each further level multiplies the count by this
-    std::uint32_t max_samples = 256;
+    std::uint32_t level1_samples = 128;  // Importance samples of level 1
+    float growth = 1.5f;                 // each further level multiplies the count by this
+    std::uint32_t max_samples = 512;
     float lod_bias = 0.5f;                // added to the filtered-importance-sampling lod
     std::uint32_t brute_max_size = 16;    // levels with a face this small or smaller use Brute
     std::uint32_t brute_oversample = 2;   // ... summed over the source mip this many times larger
@@ -65,6 +65,10 @@ struct Quality {
     float brute_texels_per_fwhm = 6;      // ... and fine enough to resolve the lobe this well
     std::uint32_t brute_max_source = 64;  // Importance instead where that source would be larger
     std::uint32_t split_max = 1024;       // at most this many bright texels are split off
+    std::uint32_t footprint_grid = 4;     // Importance: samples spread over grid^2 sub-positions
+    std::uint32_t split_grid = 2;         // Importance: split-off sum at grid^2 sub-positions
+    float resample_density = 1.5f;        // equirect -> cube lookups per input texel (projection.h);
+                                          // the same in both modes: the reference is built from it
 };
 Quality full_quality();
 Quality fast_quality();
@@ -98,7 +102,11 @@ class PrefilterSource {
     std::vector<Vec3> centroids(std::uint32_t size) const;
 
   private:
+    std::vector<Vec3> compute_centroids(std::uint32_t size) const;
+
     std::vector<CubeMap> mips_;
+    std::vector<std::uint32_t> centroid_sizes_;  // cached at construction: 16, 32, 64
+    std::vector<std::vector<Vec3>> centroid_cache_;
     float threshold_ = 0;
     std::vector<Vec3> split_dirs_, split_energy_;
     CubeSampler sampler_;
@@ -107,7 +115,7 @@ class PrefilterSource {
 // Filters one level as planned. Multi-threaded through TBB (in the caller's task arena); the
 // result does not depend on the number of threads: every texel is computed by one task, in a
 // fixed order.
-CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, float lod_bias);
+CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, const Quality& quality);
 
 // Brute-force prefilter in the given unit directions for `roughness`, summing over the source
 // mip of face size `source_size` at its centroids (the Brute method, point-evaluated). Used by the

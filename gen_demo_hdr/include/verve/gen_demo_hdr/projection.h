@@ -40,10 +40,10 @@ void direction_to_equirect(const Vec3& d, float& u, float& v);
 std::array<double, 3> equirect_integral(const Image& image);
 
 // Resamples an equirect image into a cube of face size `size`: each cube texel is the
-// solid-angle-weighted mean of k x k bilinear lookups (wrapping in u, clamped in v), with k
-// chosen from the ratio of input to output resolution (2 to 8). Multi-threaded (TBB), each texel
+// solid-angle-weighted mean of k x k bilinear lookups (wrapping in u, clamped in v), with
+// k = clamp(ceil(density x input texels per output texel), 1, 8). Multi-threaded (TBB), each texel
 // computed by one task: the result does not depend on the thread count.
-CubeMap equirect_to_cube(const Image& image, std::uint32_t size);
+CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density = 1.5f);
 
 // Rearranges a strip or cross image into a cube (exact, no resampling). `layout` must not be
 // Equirect and the image must have that layout's shape.
