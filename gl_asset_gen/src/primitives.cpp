@@ -70,9 +70,9 @@ void generate_flat_normals(Geometry& g) {
         const float* p2 = p0 + 6;
         const double e1[3] = {double{p1[0]} - p0[0], double{p1[1]} - p0[1], double{p1[2]} - p0[2]};
         const double e2[3] = {double{p2[0]} - p0[0], double{p2[1]} - p0[1], double{p2[2]} - p0[2]};
-        float n[3] = {static_cast<float>(e1[1] * e2[2] - e1[2] * e2[1]), static_cast<float>(e1[2] * e2[0] - e1[0] * e2[2]),
-                      static_cast<float>(e1[0] * e2[1] - e1[1] * e2[0])};
-        // Normalise in double from the double cross product (the float copy may underflow).
+        // The cross product and its normalisation in double (a float cross product of a small
+        // triangle may underflow).
+        float n[3] = {0, 0, 1};
         const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
                      cz = e1[0] * e2[1] - e1[1] * e2[0];
         const double len = std::sqrt(cx * cx + cy * cy + cz * cz);
@@ -80,10 +80,6 @@ void generate_flat_normals(Geometry& g) {
             n[0] = static_cast<float>(cx / len);
             n[1] = static_cast<float>(cy / len);
             n[2] = static_cast<float>(cz / len);
-        } else {
-            n[0] = 0;
-            n[1] = 0;
-            n[2] = 1;
         }
         for (std::size_t k = 0; k < 3; ++k) {
             for (std::size_t c = 0; c < 3; ++c) g.normal[(t + k) * 3 + c] = n[c];

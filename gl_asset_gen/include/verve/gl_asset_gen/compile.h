@@ -1,10 +1,12 @@
 // gl_asset_gen: glTF 2.0 -> .vmesh. The library entry points that the thin main, the tests and
 // the benchmarks all call (like gltfpack's gltfpack(input, output, report, settings)).
 //
-// Pipeline: load -> validate -> per placed mesh node and primitive: primitives (read, strips and
-// fans to lists, flat normals) -> UV transform baking -> tangents (MikkTSpace, only where a normal
-// map is bound and TANGENT is absent) -> bake_transforms (world space) -> variants (streams the
-// variant needs) -> optimize -> textures -> assemble, vmesh::validate, write atomically.
+// Pipeline: load -> validate -> once per mesh primitive, in local space: primitives (read, strips
+// and fans to lists, flat normals) -> UV transform baking -> variants (the streams the variant
+// needs) -> tangents (MikkTSpace, only where a normal map is bound and TANGENT is absent) ->
+// optimize (weld, zero-area triangles, meshoptimizer order) -> once per node placing it:
+// bake_transforms (world space, winding) -> textures -> assemble, validate, write atomically.
+// The per-primitive and per-node work runs in parallel; the output does not depend on it.
 #pragma once
 
 #include <cstdint>

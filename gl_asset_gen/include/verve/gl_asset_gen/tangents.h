@@ -23,8 +23,7 @@ namespace verve::gl_asset_gen {
 
 // Per-corner MikkTSpace tangents: 4 floats (xyz, w = +-1, glTF convention) for each entry of
 // `indices` (3 per triangle), in order. `position` and `normal` hold 3 floats per vertex, `uv` 2.
-// Contract: every index < vertex_count; normals unit length. Not thread-safe per call? It is:
-// no shared state, so distinct calls may run concurrently.
+// Contract: every index < vertex_count. No shared state: distinct calls may run concurrently.
 std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position, const std::vector<float>& normal,
                                               const std::vector<float>& uv, const std::vector<std::uint32_t>& indices);
 
