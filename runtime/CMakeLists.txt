@@ -14,6 +14,7 @@ verve_add_library(verve_runtime runtime
     src/scene.cpp
     src/dfg.cpp
     src/draw_stream.cpp
+    src/morph.cpp
     src/shader_variant.cpp
     src/shaders_vertex.cpp
     src/shaders_pbr.cpp

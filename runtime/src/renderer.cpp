@@ -11,6 +11,7 @@
 #include "gl_program.h"
 #include "gl_scene.h"
 #include "verve/runtime/gl_context.h"
+#include "verve/runtime/morph.h"
 #include "verve/runtime/shader_variant.h"
 
 namespace verve::runtime {
@@ -166,22 +167,12 @@ struct Renderer::Impl {
 
     void set_morph(Program& p, const vmesh::Submesh& s, const FrameOptions& frame) {
         if (!(s.variant_bits & vmesh::kVariantMorph)) return;
-        const vmesh::MorphAtlas& atlas = scene->mesh.morph;
-        std::vector<std::pair<float, int>> active;
-        for (std::uint32_t t = 0; t < s.morph_target_count; ++t) {
-            const std::uint32_t global = s.morph_first_target + t;
-            const float w = global < frame.morph_weights.size() ? frame.morph_weights[global] : atlas.targets[global].default_weight;
-            if (w != 0) active.emplace_back(w, static_cast<int>(t));
-        }
-        // Up to 8 influences: the largest |weight| (ties: the lower target index, stable).
-        std::stable_sort(active.begin(), active.end(),
-                         [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
-        if (active.size() > kMaxMorphInfluences) active.resize(kMaxMorphInfluences);
+        const std::vector<MorphInfluence> active = active_influences(scene->mesh, s, frame.morph_weights);
         GLint targets[kMaxMorphInfluences] = {};
         GLfloat weights[kMaxMorphInfluences] = {};
         for (std::size_t k = 0; k < active.size(); ++k) {
-            targets[k] = active[k].second;
-            weights[k] = active[k].first;
+            targets[k] = static_cast<GLint>(active[k].target);
+            weights[k] = active[k].weight;
         }
         glUniform1i(p.uniform("u_morph_count"), static_cast<GLint>(active.size()));
         glUniform1iv(p.uniform("u_morph_target"), kMaxMorphInfluences, targets);
