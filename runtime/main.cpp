@@ -30,7 +30,9 @@ int run(int argc, char** argv) {
     app.add_option("--light", lights,
                    "a light (repeatable; replaces the default key light; 'none' for IBL only): "
                    "dir:DX,DY,DZ,I | point:X,Y,Z,I[,RANGE] | spot:X,Y,Z,DX,DY,DZ,I,INNER,OUTER[,RANGE] | "
-                   "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally @R,G,B");
+                   "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally @R,G,B")
+        ->allow_extra_args(false)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_option("--morph", morph, "morph target weights w0,w1,... (missing: the targets' defaults)");
     app.add_option("--turntable", o.turntable, "write a contact sheet of N views around the model")
         ->check(CLI::Range(1u, 64u));

@@ -62,6 +62,13 @@ TEST_CASE("vpreview --stream prints the stream of the mixed-materials pair", "[v
         ++pipelines;
     CHECK(pipelines == 2);
     CHECK(r.out.find("DRAW_PBR node=1 name=\"BaseOnly\"") != std::string::npos);
+    // Repeated --light options, one value each, before the model.
+    const Run l = vpreview("--light dir:0,-1,0,2 --light point:0,2,0,3 \"" + m.string() + "\" --stream");
+    REQUIRE(l.rc == 0);
+    CHECK(l.out.find("SET_LIGHTS count=2 kinds=directional,point shadow=1 area=0") != std::string::npos);
+    const Run none = vpreview("--light none \"" + m.string() + "\" --stream");
+    REQUIRE(none.rc == 0);
+    CHECK(none.out.find("SET_LIGHTS count=0 kinds=none shadow=0 area=0") != std::string::npos);
 }
 
 TEST_CASE("vpreview writes a PNG, a turntable sheet and picks nodes", "[vpreview]") {
