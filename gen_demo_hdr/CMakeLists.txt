@@ -18,16 +18,27 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/projection.cpp
     src/procedural.cpp
     src/prefilter.cpp
-  PUBLIC_LIBS verve::formats TBB::tbb)  # public: callers limit threads with tbb::task_arena
-target_sources(verve_gen_demo_hdr PRIVATE
     src/colorspace.cpp
+    src/io_loader.cpp
     src/load.cpp
     src/dfg.cpp
     src/reference.cpp
     src/pipeline.cpp
     src/report.cpp
-    src/tool.cpp)
-target_link_libraries(verve_gen_demo_hdr PRIVATE PkgConfig::OpenImageIO PkgConfig::OpenColorIO nlohmann_json::nlohmann_json)
+    src/tool.cpp
+  PUBLIC_LIBS verve::formats TBB::tbb  # public: callers limit threads with tbb::task_arena
+  PRIVATE_LIBS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# OpenImageIO and OpenColorIO live in a module loaded on first use (src/io_module.h says why).
+add_library(verve_gen_demo_hdr_io MODULE src/io_module_oiio.cpp)
+target_link_libraries(verve_gen_demo_hdr_io PRIVATE PkgConfig::OpenImageIO PkgConfig::OpenColorIO)
+set_target_properties(verve_gen_demo_hdr_io PROPERTIES PREFIX "lib" OUTPUT_NAME verve_gen_demo_hdr_io
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
+verve_target_defaults(verve_gen_demo_hdr_io)
+install(TARGETS verve_gen_demo_hdr_io LIBRARY DESTINATION lib/verve-assets)
+add_dependencies(verve_gen_demo_hdr verve_gen_demo_hdr_io)
+target_compile_definitions(verve_gen_demo_hdr PRIVATE
+  VERVE_GEN_DEMO_HDR_IO_MODULE_PATH="$<TARGET_FILE:verve_gen_demo_hdr_io>")
 
 verve_add_tool(gen_demo_hdr SOURCES main.cpp LIBS verve::gen_demo_hdr CLI11::CLI11)
 if(GL_IBL_FAST)

@@ -5,17 +5,27 @@
 // once rounded to RGBA16F (the quantisation floor no prefilter can beat).
 //
 //   gen_demo_hdr_bench INPUT|studio [--size N] [--scales 0.25,0.5,1,2] [--repeat R] [--no-error]
+//   gen_demo_hdr_bench --stress CORPUS_DIR [--size N]   (the stress table of docs/ibl.md)
+//
+// --stress runs the full quality with the reference on every file of CORPUS_DIR and on
+// synthetic inputs (suns of 1e3..1e6 on a face centre, an edge, a corner and the pole; 1x1,
+// 64x32, all-black, constant, 8k), one CSV row each: worst level relative RMSE, worst 99.9th
+// percentile error in stops, worst |energy error|, finite, warnings.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <sstream>
 
 #include "verve/formats/half.h"
+#include "verve/formats/venv.h"
+#include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/pipeline.h"
+#include "verve/gen_demo_hdr/projection.h"
 #include "verve/gen_demo_hdr/reference.h"
 
 using namespace verve::ibl;
@@ -26,6 +36,97 @@ Quality scaled(Quality q, double s) {
     q.level1_samples = std::max(4u, std::uint32_t(std::lround(q.level1_samples * s)));
     q.max_samples = std::max(4u, std::uint32_t(std::lround(q.max_samples * s)));
     return q;
+}
+
+// A sun (0.53 degree disc of luminance `lum`) toward `dir` on a dim sky, as a w x w/2 equirect.
+Image sun_image(std::uint32_t w, const Vec3& dir, float lum) {
+    Image im(w, w / 2);
+    const double len = std::sqrt(double(dir[0]) * dir[0] + double(dir[1]) * dir[1] + double(dir[2]) * dir[2]);
+    const double cos_r = std::cos(0.265 * std::numbers::pi / 180.0);
+    for (std::uint32_t y = 0; y < im.height; ++y)
+        for (std::uint32_t x = 0; x < w; ++x) {
+            double acc = 0;
+            for (int j = 0; j < 4; ++j)
+                for (int i = 0; i < 4; ++i) {
+                    const Vec3 d = equirect_direction((float(x) + (float(i) + 0.5f) / 4) / float(w),
+                                                      (float(y) + (float(j) + 0.5f) / 4) / float(im.height));
+                    const double c = (d[0] * dir[0] + d[1] * dir[1] + d[2] * dir[2]) / len;
+                    acc += c > cos_r ? lum : 0.0;
+                }
+            const Vec3 d =
+                equirect_direction((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(im.height));
+            const float sky = 0.05f + 0.2f * std::max(0.0f, d[1]);
+            float* p = &im.rgb[(std::size_t(y) * w + x) * 3];
+            p[0] = p[1] = p[2] = float(acc / 16) + sky;
+        }
+    return im;
+}
+
+int stress(const std::string& corpus, std::uint32_t size) {
+    namespace fs = std::filesystem;
+    std::vector<std::pair<std::string, fs::path>> inputs;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(corpus)) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) inputs.emplace_back(f.filename().string(), f);
+    const fs::path tmp = fs::temp_directory_path() / "gen_demo_hdr_stress";
+    fs::create_directories(tmp);
+    auto add = [&](const std::string& name, const Image& im) {
+        const fs::path p = tmp / (name + ".exr");
+        if (!save_image(p, im).ok()) return;
+        inputs.emplace_back(name, p);
+    };
+    const float r2 = float(1 / std::sqrt(2.0)), r3 = float(1 / std::sqrt(3.0));
+    for (const float lum : {1e3f, 1e4f, 1e5f, 1e6f}) {
+        const std::string l = std::to_string(int(std::log10(lum)));
+        add("sun_1e" + l + "_face_centre", sun_image(1024, {0, 0, -1}, lum));
+        add("sun_1e" + l + "_edge", sun_image(1024, {r2, 0, -r2}, lum));
+        add("sun_1e" + l + "_corner", sun_image(1024, {r3, r3, -r3}, lum));
+        add("sun_1e" + l + "_pole", sun_image(1024, {0, 1, 0}, lum));
+    }
+    Image one(1, 1);
+    one.rgb = {1.0f, 0.5f, 0.25f};
+    add("1x1", one);
+    Image small(64, 32);
+    for (std::uint32_t y = 0; y < 32; ++y)
+        for (std::uint32_t x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c)
+                small.rgb[(std::size_t(y) * 64 + x) * 3 + std::size_t(c)] = float(x + y * c) / 32.0f;
+    add("64x32_gradient", small);
+    add("all_black", Image(1024, 512));
+    Image flat(1024, 512);
+    for (float& v : flat.rgb) v = 2.0f;
+    add("constant_2", flat);
+    add("8k_sun_1e5", sun_image(8192, {0.3f, 0.5f, -0.81f}, 1e5f));
+    std::cout << "input,width,height,worst_rel_rmse,worst_p999_stops,worst_abs_energy_error,finite,warnings,"
+                 "cpu_seconds\n";
+    for (const auto& [name, path] : inputs) {
+        Options o;
+        o.input = path;
+        o.input_display = name;
+        o.face_size = size;
+        o.compare_reference = true;
+        o.reference_texels = 512;
+        auto b = build_environment(o);
+        if (!b) {
+            std::cout << name << ",,,,,,error," << b.error().code << ",\n";
+            continue;
+        }
+        double rmse = 0, stops = 0, energy = 0;
+        for (const LevelReport& l : b->report.levels) {
+            rmse = std::max(rmse, l.rel_rmse);
+            stops = std::max(stops, l.p999_stops);
+            energy = std::max(energy, std::fabs(l.energy_error));
+        }
+        bool finite = verve::venv::validate(b->env).ok();
+        std::string warnings;
+        for (const auto& d : b->diagnostics) warnings += (warnings.empty() ? "" : " ") + d.code;
+        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse << "," << stops
+                  << "," << energy << "," << (finite ? "yes" : "no") << "," << warnings << ","
+                  << b->report.total_cpu_seconds << "\n";
+        if (path.parent_path() == tmp) fs::remove(path);
+    }
+    return 0;
 }
 
 }  // namespace
@@ -40,7 +141,10 @@ int main(int argc, char** argv) {
     std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, split_grid = 0,
                   footprint_grid = 0;
     std::string modes = "full,fast";
-    app.add_option("INPUT", input, "an HDR/EXR file or 'studio'")->required();
+    std::string stress_dir;
+    app.add_option("INPUT", input, "an HDR/EXR file or 'studio'");
+    app.add_option("--stress", stress_dir,
+                   "the stress table over this corpus directory and synthetic inputs");
     app.add_option("--size", size, "face size");
     app.add_option("--scales", scales_text, "sample-count multipliers");
     app.add_option("--repeat", repeat, "runs per config; the fastest time is kept");
@@ -55,6 +159,11 @@ int main(int argc, char** argv) {
     app.add_option("--split-grid", split_grid, "override split_grid");
     app.add_option("--footprint-grid", footprint_grid, "override footprint_grid");
     CLI11_PARSE(app, argc, argv);
+    if (!stress_dir.empty()) return stress(stress_dir, size);
+    if (input.empty()) {
+        std::cerr << "gen_demo_hdr_bench: INPUT or --stress DIR is required\n";
+        return 2;
+    }
     std::vector<double> scales;
     std::stringstream ss(scales_text);
     for (std::string item; std::getline(ss, item, ',');) scales.push_back(std::stod(item));

@@ -1,13 +1,11 @@
 // Colour-space conversion into linear Rec.709 through OpenColorIO (see colorspace.h).
 #include "verve/gen_demo_hdr/colorspace.h"
 
-#include <OpenColorIO/OpenColorIO.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-namespace OCIO = OCIO_NAMESPACE;
+#include "io_loader.h"
 
 namespace verve::ibl {
 namespace {
@@ -105,29 +103,12 @@ Result<bool> convert_to_working_space(Image& image, const ColorSpace& space) {
     for (int i = 0; i < 9; ++i)
         identity = identity && std::fabs(m[std::size_t(i)] - (i % 4 == 0 ? 1.0 : 0.0)) < 1e-9;
     if (identity || image.rgb.empty()) return false;
-    try {
-        OCIO::GroupTransformRcPtr group = OCIO::GroupTransform::Create();
-        if (space.srgb_encoded) {
-            // IEC 61966-2-1: ((v + 0.055) / 1.055)^2.4 above the linear segment (forward = decode).
-            OCIO::ExponentWithLinearTransformRcPtr eotf = OCIO::ExponentWithLinearTransform::Create();
-            eotf->setGamma({2.4, 2.4, 2.4, 1.0});
-            eotf->setOffset({0.055, 0.055, 0.055, 0.0});
-            group->appendTransform(eotf);
-        }
-        OCIO::MatrixTransformRcPtr mt = OCIO::MatrixTransform::Create();
-        const double m44[16] = {m[0], m[1], m[2], 0, m[3], m[4], m[5], 0, m[6], m[7], m[8], 0, 0, 0, 0, 1};
-        mt->setMatrix(m44);
-        group->appendTransform(mt);
-        OCIO::ConstConfigRcPtr config = OCIO::Config::CreateRaw();
-        OCIO::ConstProcessorRcPtr proc = config->getProcessor(group);
-        OCIO::ConstCPUProcessorRcPtr cpu = proc->getOptimizedCPUProcessor(
-            OCIO::BIT_DEPTH_F32, OCIO::BIT_DEPTH_F32, OCIO::OPTIMIZATION_DEFAULT);
-        OCIO::PackedImageDesc desc(image.rgb.data(), long(image.width), long(image.height), 3);
-        cpu->apply(desc);
-    } catch (const OCIO::Exception& e) {
-        return Error{diag::ExitCode::Internal, "ColorSpaceConversion",
-                     std::string("OpenColorIO: ") + e.what()};
-    }
+    const IoModule& io = io_module();
+    if (!io.convert) return Error{diag::ExitCode::Internal, "MissingModule", io.error};
+    char error[512] = {0};
+    if (io.convert(image.rgb.data(), image.width, image.height, m.data(), space.srgb_encoded ? 1 : 0, error,
+                   sizeof error) != 0)
+        return Error{diag::ExitCode::Internal, "ColorSpaceConversion", error};
     return true;
 }
 

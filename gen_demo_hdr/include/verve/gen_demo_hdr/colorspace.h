@@ -40,7 +40,7 @@ std::optional<ColorSpace> color_space_by_name(std::string_view name);
 std::array<double, 9> to_rec709_matrix(const Chromaticities& from);
 
 // Converts `image` in place from `space` into the working space through an OpenColorIO CPU
-// processor. A no-op for linear Rec.709.
+// processor (in the I/O module, loaded on first use). A no-op for linear Rec.709.
 Result<bool> convert_to_working_space(Image& image, const ColorSpace& space);
 
 }  // namespace verve::ibl

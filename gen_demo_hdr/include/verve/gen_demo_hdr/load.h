@@ -2,6 +2,8 @@
 // or float, any compression OpenEXR decodes, DWAA/DWAB included) and anything else OpenImageIO
 // reads. The first three channels (R, G, B when named so) are read as float; a one- or
 // two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
+// OpenImageIO lives in a module loaded with dlopen on the first call (src/io_module.h says why);
+// a missing module is an Internal error.
 #pragma once
 
 #include <filesystem>
