@@ -288,6 +288,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
     });
     bool ok = true;
     std::vector<bool> image_used(doc_.model.images.size(), false);
+    std::map<std::pair<std::uint64_t, std::size_t>, bool> counted;  // distinct image contents
     for (std::size_t i = 0; i < jobs_.size(); ++i) {
         if (errors[i]) {
             reporter.add(*errors[i]);
@@ -296,7 +297,8 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         }
         for (const auto& m : textures_[i].mips) stats_.stored_bytes += m.size();
         const auto image = static_cast<std::size_t>(jobs_[i].image);
-        if (!image_used[image]) stats_.source_bytes += doc_.image_bytes[image].size();
+        const auto& bytes = doc_.image_bytes[image];
+        if (counted.emplace(std::make_pair(fnv1a(bytes), bytes.size()), true).second) stats_.source_bytes += bytes.size();
         image_used[image] = true;
     }
     stats_.textures = static_cast<std::uint32_t>(jobs_.size());

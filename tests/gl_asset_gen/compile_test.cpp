@@ -227,3 +227,25 @@ TEST_CASE("the same input gives the same bytes", "[compile]") {
         CHECK(*bytes == first);
     }
 }
+
+TEST_CASE("identical images are stored once; images nothing samples are left out", "[compile]") {
+    auto j = test::quad_document({}, 0);
+    j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},
+                       {"occlusionTexture", {{"index", 2}}},
+                       {"emissiveTexture", {{"index", 3}}}}};
+    // Images 0 and 1 hold the same bytes; image 2 is referenced by no material.
+    j["images"] = {{{"uri", test::kPngDataUri}}, {{"uri", test::kPngDataUri}}, {{"uri", test::kPngDataUri}}};
+    j["textures"] = {{{"source", 0}}, {{"source", 1}}, {{"source", 0}}, {{"source", 1}}, {{"source", 2}}};
+    verve::diag::Reporter r;
+    const auto c = compile_json(j, r);
+    const auto& s = c.mesh.submeshes[0];
+    // base and emissive (sRGB) share one texture, metallic-roughness and occlusion (linear) another.
+    CHECK(c.mesh.textures.size() == 2);
+    CHECK(s.textures[0] == s.textures[3]);
+    CHECK(s.textures[1] == s.textures[4]);
+    CHECK(s.textures[0] != s.textures[1]);
+    CHECK(c.stats.textures.deduplicated == 2);
+    CHECK(c.stats.textures.images_unused == 1);  // image 2
+    CHECK(c.stats.textures.source_bytes == test::png_bytes().size());
+    CHECK(s.variant_bits == (vm::kVariantPbr | vm::kVariantEmissive));
+}
