@@ -188,3 +188,32 @@ TEST_CASE("sRGB maps are decoded by the sampler: sRGB 188 renders like linear 12
     CHECK(std::abs(srgb - linear) < 0.01f);
     CHECK(wrong > linear * 1.2f);
 }
+
+TEST_CASE("point and spot lights light the floor inside their reach only", "[gl][lights]") {
+    const Scene scene = test::scene_of(test::cube_on_floor(), 0.05f);
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f = frame_at(30, -45, 7, {0, 0, 0});
+    f.lights = {};
+    auto dark = (*r)->render(f);
+    auto point = parse_light("point:1.8,0.6,1.8,2");
+    auto spot = parse_light("spot:-1.8,1.5,1.8,0,-1,0,6,10,15");
+    REQUIRE(point.ok());
+    REQUIRE(spot.ok());
+    f.lights = {*point};
+    auto lit_point = (*r)->render(f);
+    f.lights = {*spot};
+    auto lit_spot = (*r)->render(f);
+    REQUIRE(dark.ok());
+    REQUIRE(lit_point.ok());
+    REQUIRE(lit_spot.ok());
+    const auto [px, py] = project(f, {1.8f, 0, 1.8f});    // under the point light
+    const auto [sx, sy] = project(f, {-1.8f, 0, 1.8f});   // in the spot's cone
+    const auto [ox, oy] = project(f, {-1.8f, 0, 0.9f});   // 31 degrees off the spot's axis: outside
+    CHECK(test::luminance(*lit_point, px, py) > 3 * test::luminance(*dark, px, py));
+    CHECK(test::luminance(*lit_spot, sx, sy) > 3 * test::luminance(*dark, sx, sy));
+    CHECK(test::luminance(*lit_spot, ox, oy) == Approx(test::luminance(*dark, ox, oy)).epsilon(0.02));
+    // Inverse-square falloff: the point light is dimmer farther away on the floor.
+    const auto [fx, fy] = project(f, {0.8f, 0, 2.6f});
+    CHECK(test::luminance(*lit_point, fx, fy) < test::luminance(*lit_point, px, py));
+}
