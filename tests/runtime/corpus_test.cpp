@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
@@ -88,7 +89,8 @@ fs::path compile_sample(const std::string& name) {
     }
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_samples";
     fs::create_directories(dir);
-    const fs::path out = dir / (name + ".vmesh");
+    // Per process: ctest runs these test cases in parallel and two compile the same scene.
+    const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
     const std::string cmd = "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) {
         WARN("skipped: gl_asset_gen failed on " << src.string());

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
@@ -38,7 +39,9 @@ fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
 }
 
 Run vpreview(const std::string& args) {
-    const fs::path log = dir() / "out.txt";
+    // One log per run: ctest runs the test cases of this file in parallel processes.
+    static int serial = 0;
+    const fs::path log = dir() / ("out_" + std::to_string(getpid()) + "_" + std::to_string(serial++) + ".txt");
     const std::string cmd = std::string("\"") + VPREVIEW_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
     Run r;
     const int status = std::system(cmd.c_str());
@@ -47,6 +50,7 @@ Run vpreview(const std::string& args) {
     std::stringstream ss;
     ss << in.rdbuf();
     r.out = ss.str();
+    fs::remove(log);
     return r;
 }
 
