@@ -17,23 +17,27 @@ int main(int argc, char** argv) {
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
 
-    CLI::App app{"gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
-                 "Node transforms are baked into world space, missing tangents are generated (MikkTSpace) where a\n"
-                 "normal map needs them, textures are decoded and stored with mip chains, and each submesh gets the\n"
-                 "leanest shader variant (pbr | normal_map | emissive)."};
+    CLI::App app{
+        "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
+        "Node transforms are baked into world space, missing tangents are generated (MikkTSpace) where a\n"
+        "normal map needs them, textures are decoded and stored with mip chains, and each submesh gets the\n"
+        "leanest shader variant (pbr | normal_map | emissive)."};
     app.footer(verve::diag::kExitCodeHelp);
     std::string input, output, report;
     std::uint32_t max_texture_size = 0;
     bool no_optimize = false, flatten = false;
     app.add_option("input", input, "the glTF asset (.gltf with external files or data: URIs, or .glb)")
         ->required();
-    app.add_option("-o,--output", output, "the .vmesh to write (atomically: a failure leaves no partial file)")
+    app.add_option("-o,--output", output,
+                   "the .vmesh to write (atomically: a failure leaves no partial file)")
         ->required();
-    app.add_option("--report", report, "also write a JSON report (statistics and every diagnostic) to this file");
+    app.add_option("--report", report,
+                   "also write a JSON report (statistics and every diagnostic) to this file");
     app.add_option("--max-texture-size", max_texture_size,
                    "downscale textures whose larger edge exceeds N texels (1..16384; default: no limit)")
         ->check(CLI::Range(1u, 16384u));
-    app.add_flag("--no-optimize", no_optimize, "skip meshoptimizer's vertex-cache, overdraw and vertex-fetch passes");
+    app.add_flag("--no-optimize", no_optimize,
+                 "skip meshoptimizer's vertex-cache, overdraw and vertex-fetch passes");
     app.add_flag("--flatten-instances", flatten,
                  "bake a mesh used by several nodes into one copy per node without a warning "
                  "(until GPU instancing lands, copies are always baked)");

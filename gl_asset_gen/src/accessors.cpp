@@ -9,7 +9,9 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-std::string acc_ptr(int index) { return "/accessors/" + std::to_string(index); }
+std::string acc_ptr(int index) {
+    return "/accessors/" + std::to_string(index);
+}
 
 // One component at `p` as T. Normalized integers follow glTF 2.0 section 3.11 exactly; the
 // division is done in double so that, e.g., 32767 / 32767 is exactly 1.
@@ -84,10 +86,22 @@ struct Layout {
 Layout layout_of(int type, std::uint32_t csize) {
     Layout l;
     switch (type) {
-        case TINYGLTF_TYPE_MAT2: l.rows = 2; l.columns = 2; break;
-        case TINYGLTF_TYPE_MAT3: l.rows = 3; l.columns = 3; break;
-        case TINYGLTF_TYPE_MAT4: l.rows = 4; l.columns = 4; break;
-        default: l.rows = type_components(type); l.columns = 1; break;
+        case TINYGLTF_TYPE_MAT2:
+            l.rows = 2;
+            l.columns = 2;
+            break;
+        case TINYGLTF_TYPE_MAT3:
+            l.rows = 3;
+            l.columns = 3;
+            break;
+        case TINYGLTF_TYPE_MAT4:
+            l.rows = 4;
+            l.columns = 4;
+            break;
+        default:
+            l.rows = type_components(type);
+            l.columns = 1;
+            break;
     }
     const std::size_t column_bytes = std::size_t{l.rows} * csize;
     l.column_stride = l.columns > 1 ? (column_bytes + 3) / 4 * 4 : column_bytes;
@@ -133,8 +147,9 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
     if (count > 0) {
         // byte_offset + stride * (count - 1) + element_size <= byteLength, without overflow.
         const std::size_t len = bv.byteLength;
-        const bool fits = byte_offset <= len && element_size <= len - byte_offset &&
-                          (count - 1) <= (len - byte_offset - element_size) / std::max<std::size_t>(stride, 1);
+        const bool fits =
+            byte_offset <= len && element_size <= len - byte_offset &&
+            (count - 1) <= (len - byte_offset - element_size) / std::max<std::size_t>(stride, 1);
         if (!fits) {
             return make_error("ACCESSOR_TOO_LONG", doc.file, owner,
                               std::to_string(count) + " elements of " + std::to_string(element_size) +
@@ -157,7 +172,8 @@ void read_elements(const View& v, const Layout& l, int ctype, bool normalized, s
                 std::memcpy(out, v.base, bytes * count);
                 return;
             }
-            for (std::size_t i = 0; i < count; ++i) std::memcpy(out + i * comps, v.base + i * v.stride, bytes);
+            for (std::size_t i = 0; i < count; ++i)
+                std::memcpy(out + i * comps, v.base + i * v.stride, bytes);
             return;
         }
     }
@@ -178,8 +194,8 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
     const auto& m = doc.model;
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) {
         return make_error("UNRESOLVED_REFERENCE", doc.file, reference,
-                          "is " + std::to_string(index) + ", but the asset has " + std::to_string(m.accessors.size()) +
-                              " accessors");
+                          "is " + std::to_string(index) + ", but the asset has " +
+                              std::to_string(m.accessors.size()) + " accessors");
     }
     const auto& a = m.accessors[static_cast<std::size_t>(index)];
     const std::string ptr = acc_ptr(index);
@@ -189,9 +205,12 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
                           "is " + std::to_string(a.componentType) + ", not a glTF 2.0 component type");
     }
     const std::uint32_t comps = type_components(a.type);
-    if (comps == 0) return make_error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type", "is not a glTF 2.0 accessor type");
+    if (comps == 0)
+        return make_error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type",
+                          "is not a glTF 2.0 accessor type");
     if (a.count > std::numeric_limits<std::uint32_t>::max() / 16) {
-        return make_error("ACCESSOR_TOO_LONG", doc.file, ptr + "/count", "is " + std::to_string(a.count) + ", too many elements");
+        return make_error("ACCESSOR_TOO_LONG", doc.file, ptr + "/count",
+                          "is " + std::to_string(a.count) + ", too many elements");
     }
     const Layout layout = layout_of(a.type, csize);
     components_out = comps;
@@ -201,8 +220,9 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
                                  ptr + "/bufferView");
         if (!view) return view.error();
         // Tightly packed values of the output type, suitably aligned: one copy, no zero-fill first.
-        const bool same_type = (std::is_same_v<T, float> && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) ||
-                               (std::is_same_v<T, std::uint32_t> && a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
+        const bool same_type =
+            (std::is_same_v<T, float> && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT) ||
+            (std::is_same_v<T, std::uint32_t> && a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
         const bool packed = layout.columns == 1 && view->stride == layout.element_size;
         const bool aligned = reinterpret_cast<std::uintptr_t>(view->base) % alignof(T) == 0;
         if (same_type && packed && aligned && !a.normalized) {
@@ -219,14 +239,16 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
         const std::string sp = ptr + "/sparse";
         const auto scount = static_cast<std::size_t>(std::max(a.sparse.count, 0));
         if (a.sparse.count < 1 || scount > a.count) {
-            return make_error("ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", doc.file, sp + "/count",
-                              "is " + std::to_string(a.sparse.count) + ", outside [1, " + std::to_string(a.count) + "]");
+            return make_error(
+                "ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", doc.file, sp + "/count",
+                "is " + std::to_string(a.sparse.count) + ", outside [1, " + std::to_string(a.count) + "]");
         }
         const int ict = a.sparse.indices.componentType;
         if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-            return make_error("INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
-                              "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
+            return make_error(
+                "INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
+                "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
         }
         const Layout ilayout = layout_of(TINYGLTF_TYPE_SCALAR, component_size(ict));
         auto iview = resolve_view(doc, a.sparse.indices.bufferView,
@@ -258,28 +280,41 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
 
 std::uint32_t type_components(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        case TINYGLTF_TYPE_MAT2: return 4;
-        case TINYGLTF_TYPE_MAT3: return 9;
-        case TINYGLTF_TYPE_MAT4: return 16;
-        default: return 0;
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        case TINYGLTF_TYPE_MAT2:
+            return 4;
+        case TINYGLTF_TYPE_MAT3:
+            return 9;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
     }
 }
 
 std::uint32_t component_size(int component_type) {
     switch (component_type) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
         case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
         case TINYGLTF_COMPONENT_TYPE_INT:
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+            return 8;
+        default:
+            return 0;
     }
 }
 
@@ -294,7 +329,8 @@ Expected<AccessorData> read_accessor(const Document& doc, int index, const std::
     return data;
 }
 
-Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index, const std::string& reference) {
+Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index,
+                                                  const std::string& reference) {
     const auto& m = doc.model;
     if (index >= 0 && static_cast<std::size_t>(index) < m.accessors.size()) {
         const auto& a = m.accessors[static_cast<std::size_t>(index)];

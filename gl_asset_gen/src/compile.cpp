@@ -26,14 +26,15 @@ using vmesh::TextureSlot;
 constexpr const char* kInternal = "InternalError";
 
 struct Builder {
-    Builder(const Document& d, const Options& o, diag::Reporter& r) : doc(d), options(o), reporter(r), textures(d, o) {}
+    Builder(const Document& d, const Options& o, diag::Reporter& r)
+        : doc(d), options(o), reporter(r), textures(d, o) {}
 
     const Document& doc;
     const Options& options;
     diag::Reporter& reporter;
     Compiled out;
     TextureBaker textures;
-    std::map<int, MaterialPlan> plans;     // glTF material (-1: default) -> plan
+    std::map<int, MaterialPlan> plans;            // glTF material (-1: default) -> plan
     std::map<int, std::uint32_t> material_index;  // glTF material -> vmesh material
     bool failed = false;
 
@@ -98,7 +99,8 @@ struct Builder {
             }
             Local item;
             item.g = std::move(**read);
-            const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
+            const auto& prim =
+                doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
             item.pointer = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
             if (!prim.targets.empty()) {
                 reporter.warning("MorphTargetsIgnored", doc.file, item.pointer + "/targets",
@@ -114,13 +116,14 @@ struct Builder {
             s.material = vmesh_material(prim.material);
             for (std::size_t slot = 0; slot < vmesh::kTextureSlotCount; ++slot) {
                 if (mp.texture[slot] < 0) continue;
-                s.textures[slot] = textures.use(mp.texture[slot], role_of(static_cast<TextureSlot>(slot)), mp.pointer[slot]);
+                s.textures[slot] =
+                    textures.use(mp.texture[slot], role_of(static_cast<TextureSlot>(slot)), mp.pointer[slot]);
             }
             const StreamNeeds needs = stream_needs(s.textures, mp.material);
             if (needs.tangent) {
                 if (item.g.tangent.empty()) {
-                    item.tangent_set =
-                        static_cast<int>(mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord);
+                    item.tangent_set = static_cast<int>(
+                        mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord);
                     ++out.stats.tangents_generated;
                 } else {
                     ++out.stats.tangents_kept;
@@ -221,8 +224,9 @@ struct Builder {
         const BakeTransform& xf = *transforms.back();
         if (xf.degenerate) {
             ++out.stats.degenerate_nodes;
-            reporter.warning("DegenerateTransform", doc.file, ptr,
-                             "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
+            reporter.warning(
+                "DegenerateTransform", doc.file, ptr,
+                "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
         }
         if (xf.mirrored) ++out.stats.mirrored_nodes;
         if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
@@ -231,7 +235,8 @@ struct Builder {
         pn.node.name = n.name.empty() ? doc.model.meshes[static_cast<std::size_t>(n.mesh)].name : n.name;
         pn.first = placed.size();
         const auto& mesh = doc.model.meshes[static_cast<std::size_t>(n.mesh)];
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) gather_primitive(n.mesh, static_cast<int>(p), xf);
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
+            gather_primitive(n.mesh, static_cast<int>(p), xf);
         pn.count = placed.size() - pn.first;
         if (pn.count > 0) pending_nodes.push_back(std::move(pn));
     }
@@ -252,8 +257,8 @@ std::uint64_t options_hash(const Options& o) {
 
 // The pipeline; `check_model` runs vmesh::validate at the end (run() leaves that to vmesh::write,
 // which runs the same checks).
-static std::optional<Compiled> compile_impl(const Document& doc, const Options& options, diag::Reporter& reporter,
-                                     bool check_model) {
+static std::optional<Compiled> compile_impl(const Document& doc, const Options& options,
+                                            diag::Reporter& reporter, bool check_model) {
     validate(doc, reporter);
     if (reporter.has_errors()) return std::nullopt;
 
@@ -293,7 +298,8 @@ static std::optional<Compiled> compile_impl(const Document& doc, const Options& 
     }
     if (check_model) {
         if (auto ok = vmesh::validate(mesh); !ok) {
-            reporter.error(kInternal, doc.file, "", "the compiled model breaks a vmesh invariant: " + ok.error().message);
+            reporter.error(kInternal, doc.file, "",
+                           "the compiled model breaks a vmesh invariant: " + ok.error().message);
             return std::nullopt;
         }
     }
@@ -337,7 +343,8 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
     doc.reset();  // the glTF's buffers are no longer needed: free them before the file is assembled
     auto bytes = vmesh::write(compiled->mesh);
     if (!bytes) {
-        reporter.error(kInternal, output.string(), "", "the compiled model breaks a vmesh invariant: " + bytes.error().message);
+        reporter.error(kInternal, output.string(), "",
+                       "the compiled model breaks a vmesh invariant: " + bytes.error().message);
         return finish(diag::ExitCode::Internal);
     }
     compiled.reset();

@@ -26,7 +26,9 @@ bool keep_image_bytes(tinygltf::Image* image, const int image_idx, std::string*,
     return true;
 }
 
-bool is_data_uri(const std::string& uri) { return uri.rfind("data:", 0) == 0; }
+bool is_data_uri(const std::string& uri) {
+    return uri.rfind("data:", 0) == 0;
+}
 
 std::string first_line_trimmed(const std::string& text) {
     std::string s = text;
@@ -65,8 +67,9 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
     }
     if (!warn.empty()) reporter.warning("GltfLoadWarning", file, "", first_line_trimmed(warn));
     if (!ok) {
-        reporter.error("GltfParseError", file, "",
-                       err.empty() ? std::string("tinygltf could not parse the file") : first_line_trimmed(err));
+        reporter.error(
+            "GltfParseError", file, "",
+            err.empty() ? std::string("tinygltf could not parse the file") : first_line_trimmed(err));
         return std::nullopt;
     }
     doc.image_bytes.resize(doc.model.images.size());
@@ -84,7 +87,8 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
     return doc;
 }
 
-std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter, LoadFailure& failure) {
+std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter,
+                             LoadFailure& failure) {
     const std::string file = path.string();
     auto bytes = fmt::read_file(path);
     if (!bytes) {

@@ -38,8 +38,8 @@ void fill_slot(MaterialPlan& plan, TextureSlot slot, const SlotIn& in, const std
         const auto it = in.extensions->find("KHR_texture_transform");
         if (it != in.extensions->end()) {
             const auto& ext = it->second;
-            tt.matrix = texture_transform_matrix(pair_or(ext, "offset", {0, 0}), number_or(ext, "rotation", 0),
-                                                 pair_or(ext, "scale", {1, 1}));
+            tt.matrix = texture_transform_matrix(
+                pair_or(ext, "offset", {0, 0}), number_or(ext, "rotation", 0), pair_or(ext, "scale", {1, 1}));
             if (ext.IsObject() && ext.Has("texCoord") && ext.Get("texCoord").IsInt()) {
                 tt.texcoord = static_cast<std::uint32_t>(std::max(ext.Get("texCoord").GetNumberAsInt(), 0));
             }
@@ -47,7 +47,9 @@ void fill_slot(MaterialPlan& plan, TextureSlot slot, const SlotIn& in, const std
     }
 }
 
-float to_f(double d) { return static_cast<float>(d); }
+float to_f(double d) {
+    return static_cast<float>(d);
+}
 
 }  // namespace
 
@@ -55,8 +57,8 @@ std::array<float, 6> texture_transform_matrix(const std::array<double, 2>& offse
                                               const std::array<double, 2>& scale) {
     // KHR_texture_transform: T * R * S with R = [cos sin; -sin cos] (row-major as in the spec).
     const double c = std::cos(rotation), s = std::sin(rotation);
-    return {to_f(c * scale[0]), to_f(-s * scale[0]), to_f(s * scale[1]), to_f(c * scale[1]), to_f(offset[0]),
-            to_f(offset[1])};
+    return {to_f(c * scale[0]), to_f(-s * scale[0]), to_f(s * scale[1]),
+            to_f(c * scale[1]), to_f(offset[0]),     to_f(offset[1])};
 }
 
 void apply_uv_transform(std::vector<float>& uv, const std::array<float, 6>& m) {
@@ -74,8 +76,10 @@ MaterialPlan plan_material(const Document& doc, int index, diag::Reporter& repor
     const std::string ptr = "/materials/" + std::to_string(index);
     auto& out = plan.material;
     const auto& pbr = m.pbrMetallicRoughness;
-    for (std::size_t i = 0; i < 4 && i < pbr.baseColorFactor.size(); ++i) out.base_color_factor[i] = to_f(pbr.baseColorFactor[i]);
-    for (std::size_t i = 0; i < 3 && i < m.emissiveFactor.size(); ++i) out.emissive_factor[i] = to_f(m.emissiveFactor[i]);
+    for (std::size_t i = 0; i < 4 && i < pbr.baseColorFactor.size(); ++i)
+        out.base_color_factor[i] = to_f(pbr.baseColorFactor[i]);
+    for (std::size_t i = 0; i < 3 && i < m.emissiveFactor.size(); ++i)
+        out.emissive_factor[i] = to_f(m.emissiveFactor[i]);
     out.metallic_factor = to_f(pbr.metallicFactor);
     out.roughness_factor = to_f(pbr.roughnessFactor);
     out.normal_scale = to_f(m.normalTexture.scale);
@@ -91,18 +95,24 @@ MaterialPlan plan_material(const Document& doc, int index, diag::Reporter& repor
                          "is \"" + m.alphaMode + "\", treated as OPAQUE");
     }
     const auto es = m.extensions.find("KHR_materials_emissive_strength");
-    if (es != m.extensions.end()) out.emissive_strength = to_f(number_or(es->second, "emissiveStrength", 1.0));
+    if (es != m.extensions.end())
+        out.emissive_strength = to_f(number_or(es->second, "emissiveStrength", 1.0));
 
-    fill_slot(plan, TextureSlot::Base, {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions},
+    fill_slot(plan, TextureSlot::Base,
+              {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions},
               ptr + "/pbrMetallicRoughness/baseColorTexture");
     fill_slot(plan, TextureSlot::MetallicRoughness,
-              {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord, &pbr.metallicRoughnessTexture.extensions},
+              {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+               &pbr.metallicRoughnessTexture.extensions},
               ptr + "/pbrMetallicRoughness/metallicRoughnessTexture");
-    fill_slot(plan, TextureSlot::Normal, {m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions},
+    fill_slot(plan, TextureSlot::Normal,
+              {m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions},
               ptr + "/normalTexture");
-    fill_slot(plan, TextureSlot::Emissive, {m.emissiveTexture.index, m.emissiveTexture.texCoord, &m.emissiveTexture.extensions},
+    fill_slot(plan, TextureSlot::Emissive,
+              {m.emissiveTexture.index, m.emissiveTexture.texCoord, &m.emissiveTexture.extensions},
               ptr + "/emissiveTexture");
-    fill_slot(plan, TextureSlot::Occlusion, {m.occlusionTexture.index, m.occlusionTexture.texCoord, &m.occlusionTexture.extensions},
+    fill_slot(plan, TextureSlot::Occlusion,
+              {m.occlusionTexture.index, m.occlusionTexture.texCoord, &m.occlusionTexture.extensions},
               ptr + "/occlusionTexture");
 
     // One shared, non-identity transform on one texcoord set: bake it into the UVs.

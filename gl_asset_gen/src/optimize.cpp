@@ -23,8 +23,8 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
     add_stream(streams, g.color, 4);
     // 1. Weld: remap[old] = new, in order of first use by the index buffer.
     std::vector<unsigned int> remap(g.vertex_count);
-    const std::size_t unique = meshopt_generateVertexRemapMulti(remap.data(), g.indices.data(), g.indices.size(),
-                                                                g.vertex_count, streams.data(), streams.size());
+    const std::size_t unique = meshopt_generateVertexRemapMulti(
+        remap.data(), g.indices.data(), g.indices.size(), g.vertex_count, streams.data(), streams.size());
     std::vector<std::uint32_t> source(unique, 0);  // welded vertex -> original vertex
     for (std::size_t v = 0; v < g.vertex_count; ++v) {
         if (remap[v] != ~0u) source[remap[v]] = static_cast<std::uint32_t>(v);
@@ -48,14 +48,16 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
         // 3. Orders on the welded vertices; only the positions are needed, read through `source`.
         std::vector<float> welded_pos(unique * 3);
         for (std::size_t v = 0; v < unique; ++v) {
-            for (std::size_t c = 0; c < 3; ++c) welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
+            for (std::size_t c = 0; c < 3; ++c)
+                welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
         }
         meshopt_optimizeVertexCache(g.indices.data(), g.indices.data(), g.indices.size(), unique);
-        meshopt_optimizeOverdraw(g.indices.data(), g.indices.data(), g.indices.size(), welded_pos.data(), unique,
-                                 sizeof(float) * 3, 1.05f);
+        meshopt_optimizeOverdraw(g.indices.data(), g.indices.data(), g.indices.size(), welded_pos.data(),
+                                 unique, sizeof(float) * 3, 1.05f);
         std::vector<float>().swap(welded_pos);
         std::vector<unsigned int> fetch(unique);
-        const std::size_t used = meshopt_optimizeVertexFetchRemap(fetch.data(), g.indices.data(), g.indices.size(), unique);
+        const std::size_t used =
+            meshopt_optimizeVertexFetchRemap(fetch.data(), g.indices.data(), g.indices.size(), unique);
         std::vector<std::uint32_t> final_source(used, 0);
         for (std::size_t v = 0; v < unique; ++v) {
             if (fetch[v] != ~0u) final_source[fetch[v]] = source[v];

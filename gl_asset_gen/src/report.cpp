@@ -42,7 +42,8 @@ std::string report_json(const std::string& input, const std::string& output, dia
                          {"severity", std::string(diag::severity_name(d.severity))},
                          {"pointer", d.pointer},
                          {"message", d.message}});
-        if (d.code == "UNSUPPORTED_EXTENSION") unsupported.push_back(d.message.substr(0, d.message.find(' ')));
+        if (d.code == "UNSUPPORTED_EXTENSION")
+            unsupported.push_back(d.message.substr(0, d.message.find(' ')));
     }
     j["diagnostics"] = diags;
     j["unsupported_extensions"] = unsupported;

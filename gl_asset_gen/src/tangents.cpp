@@ -16,15 +16,33 @@ namespace {
 struct V3 {
     float x = 0, y = 0, z = 0;
 };
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator*(float s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-float dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-float length(V3 a) { return std::sqrt(dot(a, a)); }
-bool not_zero(float f) { return std::fabs(f) > FLT_MIN; }
-bool v_not_zero(V3 v) { return not_zero(v.x) || not_zero(v.y) || not_zero(v.z); }
-V3 normalize(V3 v) { return (1.0f / length(v)) * v; }
-bool veq(V3 a, V3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+V3 operator+(V3 a, V3 b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+V3 operator-(V3 a, V3 b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V3 operator*(float s, V3 a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+float dot(V3 a, V3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+float length(V3 a) {
+    return std::sqrt(dot(a, a));
+}
+bool not_zero(float f) {
+    return std::fabs(f) > FLT_MIN;
+}
+bool v_not_zero(V3 v) {
+    return not_zero(v.x) || not_zero(v.y) || not_zero(v.z);
+}
+V3 normalize(V3 v) {
+    return (1.0f / length(v)) * v;
+}
+bool veq(V3 a, V3 b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
 
 constexpr int kMarkDegenerate = 1;
 constexpr int kOrientPreserving = 8;
@@ -39,9 +57,9 @@ struct TriInfo {
 };
 
 struct Group {
-    int vertex = 0;          // the welded vertex this group is about
+    int vertex = 0;  // the welded vertex this group is about
     bool orient_preserving = false;
-    std::size_t first = 0;   // into the shared face buffer
+    std::size_t first = 0;  // into the shared face buffer
     std::size_t count = 0;
 };
 
@@ -111,8 +129,8 @@ void init_tri_info(const Input& in, const std::vector<int>& tri, std::vector<Tri
         const float t21x = t2.x - t1.x, t21y = t2.y - t1.y, t31x = t3.x - t1.x, t31y = t3.y - t1.y;
         const V3 d1 = v2 - v1, d2 = v3 - v1;
         const float signed_area = t21x * t31y - t21y * t31x;
-        const V3 os = t31y * d1 - t21y * d2;        // eq. 18
-        const V3 ot = (-t31x) * d1 + t21x * d2;     // eq. 19
+        const V3 os = t31y * d1 - t21y * d2;     // eq. 18
+        const V3 ot = (-t31x) * d1 + t21x * d2;  // eq. 19
         if (signed_area > 0) ti.flag |= kOrientPreserving;
         if (not_zero(signed_area)) {
             const float abs_area = std::fabs(signed_area);
@@ -183,11 +201,14 @@ void build_neighbors(const std::vector<int>& tri, std::vector<TriInfo>& info) {
     }
 }
 
-int corner_of(const int* t, int vertex) { return t[0] == vertex ? 0 : t[1] == vertex ? 1 : 2; }
+int corner_of(const int* t, int vertex) {
+    return t[0] == vertex ? 0 : t[1] == vertex ? 1 : 2;
+}
 
 // Build4RuleGroups with AssignRecur as an explicit stack (same visiting order: the left
 // neighbour's whole walk before the right one), so large meshes cannot overflow the call stack.
-std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo>& info, std::vector<int>& faces) {
+std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo>& info,
+                                std::vector<int>& faces) {
     std::vector<Group> groups;
     faces.clear();
     faces.reserve(info.size() * 3);
@@ -214,7 +235,8 @@ std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo
                 TriInfo& my = info[static_cast<std::size_t>(t)];
                 const int k = corner_of(&tri[static_cast<std::size_t>(t) * 3], g.vertex);
                 if (my.group[k] != -1) continue;
-                if ((my.flag & kGroupWithAny) != 0 && my.group[0] == -1 && my.group[1] == -1 && my.group[2] == -1) {
+                if ((my.flag & kGroupWithAny) != 0 && my.group[0] == -1 && my.group[1] == -1 &&
+                    my.group[2] == -1) {
                     // The first group to reach a group-with-anything triangle decides its orientation.
                     my.flag &= ~kOrientPreserving;
                     my.flag |= g.orient_preserving ? kOrientPreserving : 0;
@@ -227,7 +249,8 @@ std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo
                 if (r >= 0) stack.push_back(r);
                 if (l >= 0) stack.push_back(l);
             }
-            groups[static_cast<std::size_t>(gi)].count = faces.size() - groups[static_cast<std::size_t>(gi)].first;
+            groups[static_cast<std::size_t>(gi)].count =
+                faces.size() - groups[static_cast<std::size_t>(gi)].first;
         }
     }
     return groups;
@@ -276,7 +299,8 @@ TSpace eval_tspace(const Input& in, const std::vector<int>& members, const std::
 
 // GenerateTSpaces with the reference's default angular threshold (180 degrees: cos = -1).
 void generate_tspaces(const Input& in, const std::vector<Group>& groups, const std::vector<int>& faces,
-                      const std::vector<int>& tri, const std::vector<TriInfo>& info, std::vector<TSpace>& out) {
+                      const std::vector<int>& tri, const std::vector<TriInfo>& info,
+                      std::vector<TSpace>& out) {
     constexpr float kThresCos = -1.0f;
     std::vector<int> members;
     std::vector<std::vector<int>> unique_members;
@@ -297,7 +321,9 @@ void generate_tspaces(const Input& in, const std::vector<Group>& groups, const s
         for (std::size_t i = 0; i < g.count; ++i) {
             const int f = faces[g.first + i];
             const TriInfo& tf = info[static_cast<std::size_t>(f)];
-            const int corner = tf.group[0] == static_cast<int>(gi) ? 0 : tf.group[1] == static_cast<int>(gi) ? 1 : 2;
+            const int corner = tf.group[0] == static_cast<int>(gi)   ? 0
+                               : tf.group[1] == static_cast<int>(gi) ? 1
+                                                                     : 2;
             members.clear();
             for (std::size_t j = 0; j < g.count; ++j) {
                 const int t = faces[g.first + j];
@@ -330,14 +356,15 @@ V3 orthogonal_unit(V3 n) {
 
 }  // namespace
 
-std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position, const std::vector<float>& normal,
-                                              const std::vector<float>& uv, const std::vector<std::uint32_t>& indices) {
+std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position,
+                                              const std::vector<float>& normal, const std::vector<float>& uv,
+                                              const std::vector<std::uint32_t>& indices) {
     const Input in{position, normal, uv};
     const std::size_t tri_count = indices.size() / 3;
     const std::vector<int> welded = weld(in, indices);
 
     // Degenerate triangles (two equal positions) leave the main pass; good ones keep their order.
-    std::vector<int> good_tri;  // welded indices of the good triangles, 3 each
+    std::vector<int> good_tri;          // welded indices of the good triangles, 3 each
     std::vector<std::size_t> good_src;  // original triangle of each good one
     std::vector<std::size_t> degenerate;
     good_tri.reserve(welded.size());
@@ -397,7 +424,7 @@ void generate_tangents(Geometry& g, const std::vector<float>& uv) {
     std::vector<float> tangents;
     remap.reserve(g.vertex_count);
     std::vector<std::int64_t> first(g.vertex_count, -1);  // first output vertex of each source vertex
-    std::vector<std::int64_t> next;                        // chain of output vertices per source vertex
+    std::vector<std::int64_t> next;                       // chain of output vertices per source vertex
     for (std::size_t c = 0; c < g.indices.size(); ++c) {
         const std::uint32_t v = g.indices[c];
         const float* t = &corner[c * 4];

@@ -23,7 +23,8 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
 
 // IEC 61966-2-1 sRGB transfer functions.
 float srgb_to_linear(float c) {
-    return c <= 0.04045f ? c / 12.92f : static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
+    return c <= 0.04045f ? c / 12.92f
+                         : static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
 }
 float linear_to_srgb(float c) {
     return c <= 0.0031308f ? c * 12.92f
@@ -55,8 +56,8 @@ std::vector<std::vector<Tap>> box_taps(std::uint32_t s, std::uint32_t d) {
 }
 
 // Working texels (4 floats) resampled from sw x sh to dw x dh, separably (rows, then columns).
-std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh, std::uint32_t dw,
-                            std::uint32_t dh) {
+std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh,
+                            std::uint32_t dw, std::uint32_t dh) {
     const auto tx = box_taps(sw, dw), ty = box_taps(sh, dh);
     std::vector<float> rows(std::size_t{dw} * sh * 4, 0.0f);
     for (std::uint32_t y = 0; y < sh; ++y) {
@@ -152,32 +153,41 @@ const ImageModule& image_module() {
             m.decode = nullptr;
             errors += " " + path + " lacks the decoder symbols;";
         }
-        m.error = "cannot load the OpenImageIO image module (" + std::string(kVerveImageModuleName) + "):" + errors;
+        m.error =
+            "cannot load the OpenImageIO image module (" + std::string(kVerveImageModuleName) + "):" + errors;
         return m;
     }();
     return module;
 }
 
-std::uint32_t filter_or(int gl, std::uint32_t fallback) { return gl > 0 ? static_cast<std::uint32_t>(gl) : fallback; }
+std::uint32_t filter_or(int gl, std::uint32_t fallback) {
+    return gl > 0 ? static_cast<std::uint32_t>(gl) : fallback;
+}
 
 }  // namespace
 
 ColorRole role_of(vmesh::TextureSlot slot) {
     switch (slot) {
         case vmesh::TextureSlot::Base:
-        case vmesh::TextureSlot::Emissive: return ColorRole::Srgb;
-        case vmesh::TextureSlot::Normal: return ColorRole::Normal;
-        default: return ColorRole::Linear;
+        case vmesh::TextureSlot::Emissive:
+            return ColorRole::Srgb;
+        case vmesh::TextureSlot::Normal:
+            return ColorRole::Normal;
+        default:
+            return ColorRole::Linear;
     }
 }
 
-Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::string& file, const std::string& pointer) {
+Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::string& file,
+                             const std::string& pointer) {
     const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
     const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
     if (!png && !jpeg) {
-        return make_error("UnsupportedImage", file, pointer,
-                          bytes.empty() ? std::string("the image could not be loaded (missing file or empty data)")
-                                        : std::string("the image is neither PNG nor JPEG; gl_asset_gen decodes only those"));
+        return make_error(
+            "UnsupportedImage", file, pointer,
+            bytes.empty()
+                ? std::string("the image could not be loaded (missing file or empty data)")
+                : std::string("the image is neither PNG nor JPEG; gl_asset_gen decodes only those"));
     }
     const ImageModule& module = image_module();
     if (module.decode == nullptr) return make_error("ImageDecodeError", file, pointer, module.error);
@@ -220,8 +230,9 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
         working = resample(working, w, h, nw, nh);
         if (role == ColorRole::Normal) {  // renormalise the filtered vectors before the next level
             for (std::size_t i = 0; i < working.size(); i += 4) {
-                const double len = std::sqrt(double{working[i]} * working[i] + double{working[i + 1]} * working[i + 1] +
-                                             double{working[i + 2]} * working[i + 2]);
+                const double len =
+                    std::sqrt(double{working[i]} * working[i] + double{working[i + 1]} * working[i + 1] +
+                              double{working[i + 2]} * working[i + 2]);
                 if (len > 1e-12) {
                     for (int c = 0; c < 3; ++c) working[i + c] = static_cast<float>(working[i + c] / len);
                 }
@@ -298,11 +309,13 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         for (const auto& m : textures_[i].mips) stats_.stored_bytes += m.size();
         const auto image = static_cast<std::size_t>(jobs_[i].image);
         const auto& bytes = doc_.image_bytes[image];
-        if (counted.emplace(std::make_pair(fnv1a(bytes), bytes.size()), true).second) stats_.source_bytes += bytes.size();
+        if (counted.emplace(std::make_pair(fnv1a(bytes), bytes.size()), true).second)
+            stats_.source_bytes += bytes.size();
         image_used[image] = true;
     }
     stats_.textures = static_cast<std::uint32_t>(jobs_.size());
-    stats_.images_unused = static_cast<std::uint32_t>(std::count(image_used.begin(), image_used.end(), false));
+    stats_.images_unused =
+        static_cast<std::uint32_t>(std::count(image_used.begin(), image_used.end(), false));
     return ok;
 }
 

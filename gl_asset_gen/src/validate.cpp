@@ -11,7 +11,9 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-std::string idx(std::size_t i) { return std::to_string(i); }
+std::string idx(std::size_t i) {
+    return std::to_string(i);
+}
 
 struct Checker {
     const Document& doc;
@@ -25,7 +27,8 @@ struct Checker {
         const std::size_t n = doc.model.textures.size();
         if (index < 0 || static_cast<std::size_t>(index) >= n) {
             error("BadTexIndex", info_pointer + "/index",
-                  "is " + std::to_string(index) + ", but the asset has " + idx(n) + (n == 1 ? " texture" : " textures"));
+                  "is " + std::to_string(index) + ", but the asset has " + idx(n) +
+                      (n == 1 ? " texture" : " textures"));
         }
     }
 
@@ -33,8 +36,10 @@ struct Checker {
         const auto& m = doc.model;
         for (std::size_t i = 0; i < m.images.size(); ++i) {
             const auto& im = m.images[i];
-            if (im.bufferView < 0 && !im.uri.empty() && im.uri.rfind("data:", 0) != 0 && doc.image_bytes[i].empty()) {
-                error("IoError", "/images/" + idx(i) + "/uri", "cannot read the image file \"" + im.uri + "\"");
+            if (im.bufferView < 0 && !im.uri.empty() && im.uri.rfind("data:", 0) != 0 &&
+                doc.image_bytes[i].empty()) {
+                error("IoError", "/images/" + idx(i) + "/uri",
+                      "cannot read the image file \"" + im.uri + "\"");
             }
         }
         for (std::size_t i = 0; i < m.textures.size(); ++i) {
@@ -42,11 +47,13 @@ struct Checker {
             const std::string p = "/textures/" + idx(i);
             if (t.source >= 0 && static_cast<std::size_t>(t.source) >= m.images.size()) {
                 error("BadTexIndex", p + "/source",
-                      "is " + std::to_string(t.source) + ", but the asset has " + idx(m.images.size()) + " images");
+                      "is " + std::to_string(t.source) + ", but the asset has " + idx(m.images.size()) +
+                          " images");
             }
             if (t.sampler >= 0 && static_cast<std::size_t>(t.sampler) >= m.samplers.size()) {
                 error("BadTexIndex", p + "/sampler",
-                      "is " + std::to_string(t.sampler) + ", but the asset has " + idx(m.samplers.size()) + " samplers");
+                      "is " + std::to_string(t.sampler) + ", but the asset has " + idx(m.samplers.size()) +
+                          " samplers");
             }
         }
     }
@@ -62,10 +69,12 @@ struct Checker {
                 std::string pointer;
             };
             const Info infos[] = {
-                {mat.pbrMetallicRoughness.baseColorTexture.index, mat.pbrMetallicRoughness.baseColorTexture.texCoord,
+                {mat.pbrMetallicRoughness.baseColorTexture.index,
+                 mat.pbrMetallicRoughness.baseColorTexture.texCoord,
                  p + "/pbrMetallicRoughness/baseColorTexture"},
                 {mat.pbrMetallicRoughness.metallicRoughnessTexture.index,
-                 mat.pbrMetallicRoughness.metallicRoughnessTexture.texCoord, p + "/pbrMetallicRoughness/metallicRoughnessTexture"},
+                 mat.pbrMetallicRoughness.metallicRoughnessTexture.texCoord,
+                 p + "/pbrMetallicRoughness/metallicRoughnessTexture"},
                 {mat.normalTexture.index, mat.normalTexture.texCoord, p + "/normalTexture"},
                 {mat.occlusionTexture.index, mat.occlusionTexture.texCoord, p + "/occlusionTexture"},
                 {mat.emissiveTexture.index, mat.emissiveTexture.texCoord, p + "/emissiveTexture"},
@@ -77,7 +86,8 @@ struct Checker {
                 texture_ref(info.index, info.pointer);
                 if (info.texcoord > 1) {
                     error("UnsupportedTexCoord", info.pointer + "/texCoord",
-                          "is " + std::to_string(info.texcoord) + ", but vmesh stores TEXCOORD_0 and TEXCOORD_1 only");
+                          "is " + std::to_string(info.texcoord) +
+                              ", but vmesh stores TEXCOORD_0 and TEXCOORD_1 only");
                 }
             }
         }
@@ -88,13 +98,15 @@ struct Checker {
         for (std::size_t i = 0; i < m.extensionsRequired.size(); ++i) {
             if (!extension_supported(m.extensionsRequired[i])) {
                 error("UNSUPPORTED_EXTENSION", "/extensionsRequired/" + idx(i),
-                      m.extensionsRequired[i] + " is required by the asset, but gl_asset_gen does not support it yet");
+                      m.extensionsRequired[i] +
+                          " is required by the asset, but gl_asset_gen does not support it yet");
             }
         }
         for (std::size_t i = 0; i < m.extensionsUsed.size(); ++i) {
             if (!extension_supported(m.extensionsUsed[i])) {
-                r.warning("UNSUPPORTED_EXTENSION", doc.file, "/extensionsUsed/" + idx(i),
-                          m.extensionsUsed[i] + " is not supported and is ignored (the asset renders without it)");
+                r.warning(
+                    "UNSUPPORTED_EXTENSION", doc.file, "/extensionsUsed/" + idx(i),
+                    m.extensionsUsed[i] + " is not supported and is ignored (the asset renders without it)");
             }
         }
     }
@@ -114,22 +126,28 @@ struct Checker {
             const std::string p = "/nodes/" + idx(i);
             if (n.mesh >= 0 && static_cast<std::size_t>(n.mesh) >= m.meshes.size()) {
                 error("UNRESOLVED_REFERENCE", p + "/mesh",
-                      "is " + std::to_string(n.mesh) + ", but the asset has " + idx(m.meshes.size()) + " meshes");
+                      "is " + std::to_string(n.mesh) + ", but the asset has " + idx(m.meshes.size()) +
+                          " meshes");
             }
-            if (!all_finite(n.matrix) || !all_finite(n.translation) || !all_finite(n.rotation) || !all_finite(n.scale)) {
+            if (!all_finite(n.matrix) || !all_finite(n.translation) || !all_finite(n.rotation) ||
+                !all_finite(n.scale)) {
                 error("NonFiniteTransform", p, "the node's transform holds NaN or infinity");
             }
-            if (n.matrix.size() == 16 && (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty())) {
-                r.warning("NODE_MATRIX_TRS", doc.file, p, "has both matrix and TRS properties; the matrix is used");
+            if (n.matrix.size() == 16 &&
+                (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty())) {
+                r.warning("NODE_MATRIX_TRS", doc.file, p,
+                          "has both matrix and TRS properties; the matrix is used");
             }
             for (std::size_t k = 0; k < n.children.size(); ++k) {
                 const int c = n.children[k];
                 if (c < 0 || static_cast<std::size_t>(c) >= m.nodes.size()) {
-                    error("UNRESOLVED_REFERENCE", p + "/children/" + idx(k),
-                          "is " + std::to_string(c) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                    error(
+                        "UNRESOLVED_REFERENCE", p + "/children/" + idx(k),
+                        "is " + std::to_string(c) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
                 } else if (parent[static_cast<std::size_t>(c)] != -1) {
                     error("NODE_PARENT_OVERRIDE", p + "/children/" + idx(k),
-                          "node " + std::to_string(c) + " already has parent " + std::to_string(parent[static_cast<std::size_t>(c)]));
+                          "node " + std::to_string(c) + " already has parent " +
+                              std::to_string(parent[static_cast<std::size_t>(c)]));
                 } else {
                     parent[static_cast<std::size_t>(c)] = static_cast<int>(i);
                 }
@@ -153,7 +171,9 @@ struct Checker {
                 const int n = m.scenes[s].nodes[k];
                 const std::string p = "/scenes/" + idx(s) + "/nodes/" + idx(k);
                 if (n < 0 || static_cast<std::size_t>(n) >= m.nodes.size()) {
-                    error("UNRESOLVED_REFERENCE", p, "is " + std::to_string(n) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                    error(
+                        "UNRESOLVED_REFERENCE", p,
+                        "is " + std::to_string(n) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
                 } else if (parent[static_cast<std::size_t>(n)] != -1) {
                     error("SCENE_NON_ROOT_NODE", p, "node " + std::to_string(n) + " is not a root node");
                 }
@@ -161,7 +181,8 @@ struct Checker {
         }
         if (m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) >= m.scenes.size()) {
             error("UNRESOLVED_REFERENCE", "/scene",
-                  "is " + std::to_string(m.defaultScene) + ", but the asset has " + idx(m.scenes.size()) + " scenes");
+                  "is " + std::to_string(m.defaultScene) + ", but the asset has " + idx(m.scenes.size()) +
+                      " scenes");
         }
     }
 
@@ -173,7 +194,8 @@ struct Checker {
                 const std::string p = "/meshes/" + idx(i) + "/primitives/" + idx(k);
                 if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= m.materials.size()) {
                     error("UNRESOLVED_REFERENCE", p + "/material",
-                          "is " + std::to_string(prim.material) + ", but the asset has " + idx(m.materials.size()) + " materials");
+                          "is " + std::to_string(prim.material) + ", but the asset has " +
+                              idx(m.materials.size()) + " materials");
                     continue;
                 }
                 if (prim.material < 0) continue;
@@ -225,8 +247,11 @@ bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const
             const nlohmann::json& prims = mesh["primitives"];
             for (std::size_t p = 0; p < prims.size(); ++p) {
                 const nlohmann::json& prim = prims[p];
-                if (!prim.is_object() || !prim.contains("extensions") || !prim.contains("attributes")) continue;
-                if (!prim["extensions"].is_object() || !prim["extensions"].contains("KHR_draco_mesh_compression")) continue;
+                if (!prim.is_object() || !prim.contains("extensions") || !prim.contains("attributes"))
+                    continue;
+                if (!prim["extensions"].is_object() ||
+                    !prim["extensions"].contains("KHR_draco_mesh_compression"))
+                    continue;
                 if (!prim["attributes"].is_object()) continue;
                 bool fallback = true;
                 for (const auto& acc : prim["attributes"]) {
@@ -236,10 +261,12 @@ bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const
                     }
                 }
                 if (!fallback) {
-                    reporter.error("UNSUPPORTED_EXTENSION", file,
-                                   "/meshes/" + idx(m) + "/primitives/" + idx(p) + "/extensions/KHR_draco_mesh_compression",
-                                   "KHR_draco_mesh_compression data without an uncompressed fallback; gl_asset_gen does "
-                                   "not decode Draco yet");
+                    reporter.error(
+                        "UNSUPPORTED_EXTENSION", file,
+                        "/meshes/" + idx(m) + "/primitives/" + idx(p) +
+                            "/extensions/KHR_draco_mesh_compression",
+                        "KHR_draco_mesh_compression data without an uncompressed fallback; gl_asset_gen does "
+                        "not decode Draco yet");
                     ok = false;
                 }
             }
@@ -251,7 +278,8 @@ bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const
         const auto& name = (*it)[i];
         if (name.is_string() && !extension_supported(name.get<std::string>())) {
             reporter.error("UNSUPPORTED_EXTENSION", file, "/extensionsRequired/" + idx(i),
-                           name.get<std::string>() + " is required by the asset, but gl_asset_gen does not support it yet");
+                           name.get<std::string>() +
+                               " is required by the asset, but gl_asset_gen does not support it yet");
             ok = false;
         }
     }

@@ -4,8 +4,10 @@ namespace verve::gl_asset_gen {
 
 std::uint32_t variant_bits(const Slots& slots, bool instanced, bool morph) {
     std::uint32_t bits = vmesh::kVariantPbr;
-    if (slots[static_cast<std::size_t>(vmesh::TextureSlot::Normal)] != vmesh::kNoTexture) bits |= vmesh::kVariantNormalMap;
-    if (slots[static_cast<std::size_t>(vmesh::TextureSlot::Emissive)] != vmesh::kNoTexture) bits |= vmesh::kVariantEmissive;
+    if (slots[static_cast<std::size_t>(vmesh::TextureSlot::Normal)] != vmesh::kNoTexture)
+        bits |= vmesh::kVariantNormalMap;
+    if (slots[static_cast<std::size_t>(vmesh::TextureSlot::Emissive)] != vmesh::kNoTexture)
+        bits |= vmesh::kVariantEmissive;
     if (instanced) bits |= vmesh::kVariantInstanced;
     if (morph) bits |= vmesh::kVariantMorph;
     return bits;

@@ -18,7 +18,9 @@ Geometry triangle() {
     return g;
 }
 
-Mat4 scale(double x, double y, double z) { return {x, 0, 0, 0, 0, y, 0, 0, 0, 0, z, 0, 0, 0, 0, 1}; }
+Mat4 scale(double x, double y, double z) {
+    return {x, 0, 0, 0, 0, y, 0, 0, 0, 0, z, 0, 0, 0, 0, 1};
+}
 
 }  // namespace
 

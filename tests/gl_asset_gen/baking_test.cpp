@@ -96,7 +96,8 @@ void check_model(const std::filesystem::path& path) {
                 const float* d = &P[sm.indices[t + 2] * 3];
                 const double e1[3] = {double{b[0]} - a[0], double{b[1]} - a[1], double{b[2]} - a[2]};
                 const double e2[3] = {double{d[0]} - a[0], double{d[1]} - a[1], double{d[2]} - a[2]};
-                const double g[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+                const double g[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                     e1[0] * e2[1] - e1[1] * e2[0]};
                 double navg[3] = {0, 0, 0};
                 for (std::size_t k = 0; k < 3; ++k)
                     for (int q = 0; q < 3; ++q) navg[q] += rp.corners[t + k].n[q];
@@ -124,7 +125,8 @@ TEST_CASE("baking: ReciprocatingSaw against an independent recomputation", "[bak
 }
 
 TEST_CASE("baking: the negative-scale models against an independent recomputation", "[baking][conformance]") {
-    for (const char* name : {"Node_NegativeScale_00.gltf", "Node_NegativeScale_01.gltf", "Node_NegativeScale_02.gltf"}) {
+    for (const char* name :
+         {"Node_NegativeScale_00.gltf", "Node_NegativeScale_01.gltf", "Node_NegativeScale_02.gltf"}) {
         const std::filesystem::path sub = std::filesystem::path("models/negative-scale") / name;
         VERVE_REQUIRE_CORPUS(sub);
         check_model(test::corpus() / sub);

@@ -1,11 +1,11 @@
 // The thin main: options, --help, exit codes (0 ok, 1 invalid input, 2 command line, 3 I/O).
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "test_gltf.h"
 
@@ -15,7 +15,8 @@ namespace {
 
 int run_cli(const std::string& args, std::string* output = nullptr) {
     const fs::path log = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_test.log";
-    const std::string cmd = std::string("\"") + GL_ASSET_GEN_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
+    const std::string cmd =
+        std::string("\"") + GL_ASSET_GEN_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
     const int status = std::system(cmd.c_str());
     if (output != nullptr) {
         std::ifstream f(log);
@@ -31,8 +32,9 @@ int run_cli(const std::string& args, std::string* output = nullptr) {
 TEST_CASE("cli: --help documents the options and the exit codes", "[cli]") {
     std::string out;
     CHECK(run_cli("--help", &out) == 0);
-    for (const char* s : {"--output", "--report", "--max-texture-size", "--no-optimize", "--flatten-instances",
-                          "Exit codes: 0 ok, 1 invalid input, 2 command line, 3 I/O error, 4 internal error."}) {
+    for (const char* s :
+         {"--output", "--report", "--max-texture-size", "--no-optimize", "--flatten-instances",
+          "Exit codes: 0 ok, 1 invalid input, 2 command line, 3 I/O error, 4 internal error."}) {
         CHECK(out.find(s) != std::string::npos);
     }
 }
@@ -51,11 +53,12 @@ TEST_CASE("cli: exit codes", "[cli]") {
     CHECK(run_cli("\"" + good.string() + "\" " + out) == 0);
     std::string text;
     CHECK(run_cli("\"" + bad.string() + "\" " + out, &text) == 1);
-    CHECK(text.find("bad.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 2, but the asset has 0 textures") !=
-          std::string::npos);
+    CHECK(text.find("bad.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 2, but the asset has "
+                    "0 textures") != std::string::npos);
     CHECK(run_cli("\"" + (dir / "missing.gltf").string() + "\" " + out) == 3);
-    CHECK(run_cli("\"" + good.string() + "\"") == 2);                                  // no -o
-    CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 0") == 2);  // rejected, not clamped
+    CHECK(run_cli("\"" + good.string() + "\"") == 2);  // no -o
+    CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 0") ==
+          2);  // rejected, not clamped
     CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 99999") == 2);
     CHECK(run_cli("\"" + good.string() + "\" " + out + " --bogus") == 2);
     CHECK(run_cli("\"" + good.string() + "\" -o \"" + (dir / "no/such/dir/out.vmesh").string() + "\"") == 3);

@@ -29,7 +29,8 @@ struct Expected {
 const std::map<std::string, Expected>& expected_failures() {
     static const std::map<std::string, Expected> m = {
         // extensionsRequired lists KHR_materials_pbrSpecularGlossiness.
-        {"blender/14_emission_strength/14_emission_strength.gltf", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
+        {"blender/14_emission_strength/14_emission_strength.gltf",
+         {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
         // Draco data without uncompressed fallback; meshopt required (issue 4 decodes both).
         {"compressed/BoxDraco.gltf", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
         {"compressed/BoxMeshopt.glb", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
@@ -87,7 +88,8 @@ TEST_CASE("conformance: every corpus model compiles or fails as its content call
             const auto mesh = verve::vmesh::read(*bytes);
             CHECK(mesh.ok());
 #ifdef VINSPECT_EXE
-            const std::string cmd = std::string("\"") + VINSPECT_EXE + "\" --verify \"" + out.string() + "\" > /dev/null 2>&1";
+            const std::string cmd =
+                std::string("\"") + VINSPECT_EXE + "\" --verify \"" + out.string() + "\" > /dev/null 2>&1";
             CHECK(std::system(cmd.c_str()) == 0);
 #endif
             ++compiled;
@@ -102,7 +104,8 @@ TEST_CASE("conformance: every corpus model compiles or fails as its content call
                        << " failed with the expected error");
 }
 
-TEST_CASE("conformance: unresolved_* validator fixtures give BadTexIndex at the right pointer", "[conformance]") {
+TEST_CASE("conformance: unresolved_* validator fixtures give BadTexIndex at the right pointer",
+          "[conformance]") {
     VERVE_REQUIRE_CORPUS("validator/test/base/data/material");
     const fs::path base = test::corpus() / "validator/test/base/data";
     std::size_t checked = 0;

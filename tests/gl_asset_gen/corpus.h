@@ -7,7 +7,9 @@
 
 namespace verve::gl_asset_gen::test {
 
-inline std::filesystem::path corpus() { return std::filesystem::path(VERVE_CORPUS_DIR); }
+inline std::filesystem::path corpus() {
+    return std::filesystem::path(VERVE_CORPUS_DIR);
+}
 
 inline bool corpus_present(const std::filesystem::path& sub) {
     return std::filesystem::exists(corpus() / sub);
@@ -16,11 +18,11 @@ inline bool corpus_present(const std::filesystem::path& sub) {
 }  // namespace verve::gl_asset_gen::test
 
 // Skips the current test case when `sub` is missing from the corpus.
-#define VERVE_REQUIRE_CORPUS(sub)                                                                   \
-    do {                                                                                            \
-        if (!::verve::gl_asset_gen::test::corpus_present(sub)) {                                    \
-            WARN("SKIPPED: " << (::verve::gl_asset_gen::test::corpus() / (sub)).string()            \
+#define VERVE_REQUIRE_CORPUS(sub)                                                                        \
+    do {                                                                                                 \
+        if (!::verve::gl_asset_gen::test::corpus_present(sub)) {                                         \
+            WARN("SKIPPED: " << (::verve::gl_asset_gen::test::corpus() / (sub)).string()                 \
                              << " is absent (the shared corpus is not checked out beside the project)"); \
-            return;                                                                                 \
-        }                                                                                           \
+            return;                                                                                      \
+        }                                                                                                \
     } while (0)

@@ -147,8 +147,8 @@ inline std::vector<Prim> world_primitives(const Gltf& g) {
         if (!node.contains("mesh")) continue;
         const auto& w = item.world;
         // Inverse-transpose of the linear part by cofactors / determinant.
-        const double a = w[0][0], b = w[0][1], c = w[0][2], d = w[1][0], e = w[1][1], f = w[1][2], gg = w[2][0],
-                     h = w[2][1], i = w[2][2];
+        const double a = w[0][0], b = w[0][1], c = w[0][2], d = w[1][0], e = w[1][1], f = w[1][2],
+                     gg = w[2][0], h = w[2][1], i = w[2][2];
         const double det = a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
         const double it[3][3] = {{(e * i - f * h) / det, -(d * i - f * gg) / det, (d * h - e * gg) / det},
                                  {-(b * i - c * h) / det, (a * i - c * gg) / det, -(a * h - b * gg) / det},
@@ -172,7 +172,8 @@ inline std::vector<Prim> world_primitives(const Gltf& g) {
             auto world_p = [&](std::size_t v) {
                 std::array<double, 3> r{};
                 for (int row = 0; row < 3; ++row)
-                    r[row] = w[row][0] * pos[v * 3] + w[row][1] * pos[v * 3 + 1] + w[row][2] * pos[v * 3 + 2] + w[row][3];
+                    r[row] = w[row][0] * pos[v * 3] + w[row][1] * pos[v * 3 + 1] +
+                             w[row][2] * pos[v * 3 + 2] + w[row][3];
                 return r;
             };
             auto unit = [](std::array<double, 3> v) {
@@ -180,14 +181,16 @@ inline std::vector<Prim> world_primitives(const Gltf& g) {
                 return std::array<double, 3>{v[0] / l, v[1] / l, v[2] / l};
             };
             for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
-                std::array<std::size_t, 3> v{static_cast<std::size_t>(idx[t]), static_cast<std::size_t>(idx[t + 1]),
+                std::array<std::size_t, 3> v{static_cast<std::size_t>(idx[t]),
+                                             static_cast<std::size_t>(idx[t + 1]),
                                              static_cast<std::size_t>(idx[t + 2])};
                 std::array<std::array<double, 3>, 3> p{world_p(v[0]), world_p(v[1]), world_p(v[2])};
                 std::array<double, 3> flat{};
                 if (nrm.empty()) {  // flat normal of the world triangle, facing as the source did
                     const double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
                     const double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-                    flat = unit({e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]});
+                    flat = unit({e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                 e1[0] * e2[1] - e1[1] * e2[0]});
                     if (det < 0) flat = {-flat[0], -flat[1], -flat[2]};
                 }
                 for (int k = 0; k < 3; ++k) {
@@ -198,7 +201,8 @@ inline std::vector<Prim> world_primitives(const Gltf& g) {
                     } else {
                         const double* s = &nrm[v[k] * 3];
                         std::array<double, 3> r{};
-                        for (int row = 0; row < 3; ++row) r[row] = it[row][0] * s[0] + it[row][1] * s[1] + it[row][2] * s[2];
+                        for (int row = 0; row < 3; ++row)
+                            r[row] = it[row][0] * s[0] + it[row][1] * s[1] + it[row][2] * s[2];
                         corner.n = unit(r);
                     }
                     out_prim.corners.push_back(corner);

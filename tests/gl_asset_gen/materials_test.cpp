@@ -23,7 +23,9 @@ TEST_CASE("factors, alpha, emissive strength and a shared transform", "[material
     auto j = test::quad_document({}, 0);
     const nlohmann::json tt = {{"KHR_texture_transform", {{"scale", {2, 2}}}}};
     j["materials"] = {{{"pbrMetallicRoughness",
-                        {{"baseColorFactor", {0.5, 0.25, 1, 0.75}}, {"metallicFactor", 0.1}, {"roughnessFactor", 0.2},
+                        {{"baseColorFactor", {0.5, 0.25, 1, 0.75}},
+                         {"metallicFactor", 0.1},
+                         {"roughnessFactor", 0.2},
                          {"baseColorTexture", {{"index", 0}, {"extensions", tt}}}}},
                        {"emissiveTexture", {{"index", 0}, {"extensions", tt}}},
                        {"emissiveFactor", {1, 0.5, 0}},
@@ -55,9 +57,11 @@ TEST_CASE("factors, alpha, emissive strength and a shared transform", "[material
 
 TEST_CASE("different transforms per slot are kept per slot", "[materials]") {
     auto j = test::quad_document({}, 0);
-    j["materials"] = {{{"pbrMetallicRoughness",
-                        {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0}}}}}}}}}},
-                       {"normalTexture", {{"index", 0}}}}};
+    j["materials"] = {
+        {{"pbrMetallicRoughness",
+          {{"baseColorTexture",
+            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0}}}}}}}}}},
+         {"normalTexture", {{"index", 0}}}}};
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}};
     verve::diag::Reporter r;

@@ -16,7 +16,8 @@ Document strip_document(int mode, bool normals) {
     nlohmann::json j;
     j["asset"] = {{"version", "2.0"}};
     j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
-    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", op}, {"byteLength", 60}}, {{"buffer", 0}, {"byteOffset", on}, {"byteLength", 60}}};
+    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", op}, {"byteLength", 60}},
+                        {{"buffer", 0}, {"byteOffset", on}, {"byteLength", 60}}};
     j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 5}, {"type", "VEC3"}},
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 5}, {"type", "VEC3"}}};
     nlohmann::json attrs = {{"POSITION", 0}};

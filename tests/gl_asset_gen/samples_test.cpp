@@ -30,7 +30,8 @@ vm::Mesh compile_sample(const std::string& name) {
 TEST_CASE("mixed materials: pbr|normal_map|emissive beside pbr", "[samples]") {
     const auto mesh = compile_sample("mixed_materials.gltf");
     REQUIRE(mesh.submeshes.size() == 2);
-    CHECK(vm::variant_names(mesh.submeshes[0].variant_bits) == std::vector<std::string>{"pbr", "normal_map", "emissive"});
+    CHECK(vm::variant_names(mesh.submeshes[0].variant_bits) ==
+          std::vector<std::string>{"pbr", "normal_map", "emissive"});
     CHECK(vm::variant_names(mesh.submeshes[1].variant_bits) == std::vector<std::string>{"pbr"});
     // The base-only cube stores no tangents; both sample the same base-colour texture (stored once).
     CHECK(mesh.submeshes[1].attributes[static_cast<std::size_t>(vm::Attribute::Tangent)].empty());
@@ -43,7 +44,8 @@ TEST_CASE("mixed materials: pbr|normal_map|emissive beside pbr", "[samples]") {
 }
 
 TEST_CASE("every sample scene compiles", "[samples]") {
-    for (const char* name : {"shadow.gltf", "morph_cube.gltf", "instanced_grid.gltf", "area_light.gltf", "hierarchy.glb"}) {
+    for (const char* name :
+         {"shadow.gltf", "morph_cube.gltf", "instanced_grid.gltf", "area_light.gltf", "hierarchy.glb"}) {
         const auto mesh = compile_sample(name);
         CHECK_FALSE(mesh.submeshes.empty());
     }
@@ -64,7 +66,8 @@ TEST_CASE("hierarchy sample: mirrored nodes keep front faces and flip the handed
             const float* c = &p[s.indices[k + 2] * 3];
             const double e1[3] = {double{b[0]} - a[0], double{b[1]} - a[1], double{b[2]} - a[2]};
             const double e2[3] = {double{c[0]} - a[0], double{c[1]} - a[1], double{c[2]} - a[2]};
-            const double g[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]};
+            const double g[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                                 e1[0] * e2[1] - e1[1] * e2[0]};
             const float* na = &n[s.indices[k] * 3];
             INFO(name << " triangle " << k / 3);
             CHECK(g[0] * na[0] + g[1] * na[1] + g[2] * na[2] > 0);  // outward winding after baking

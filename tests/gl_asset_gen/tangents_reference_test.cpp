@@ -32,8 +32,9 @@ bool try_make_reference(const fs::path& model, const fs::path& out) {
     if (fs::exists(oracle / "node_modules/mikktspace")) node_path = (oracle / "node_modules").string();
     if (node_path.empty() || std::system("node --version > /dev/null 2>&1") != 0) return false;
     fs::create_directories(out.parent_path());
-    const std::string cmd = "NODE_PATH=\"" + node_path + "\" node \"" + (oracle / "mikktspace_reference.cjs").string() +
-                            "\" \"" + model.string() + "\" \"" + out.string() + "\" > /dev/null 2>&1";
+    const std::string cmd = "NODE_PATH=\"" + node_path + "\" node \"" +
+                            (oracle / "mikktspace_reference.cjs").string() + "\" \"" + model.string() +
+                            "\" \"" + out.string() + "\" > /dev/null 2>&1";
     return std::system(cmd.c_str()) == 0 && fs::exists(out);
 }
 
@@ -45,8 +46,8 @@ TEST_CASE("tangents: MikkTSpace reference on DamagedHelmet", "[tangents][golden]
     const fs::path model = test::corpus() / sub;
     const fs::path ref_path = reference_path();
     if (!fs::exists(ref_path) && !try_make_reference(model, ref_path)) {
-        WARN("SKIPPED: no MikkTSpace reference at " << ref_path.string()
-                                                    << " (make it with tests/gl_asset_gen/oracle/mikktspace_reference.cjs)");
+        WARN("SKIPPED: no MikkTSpace reference at "
+             << ref_path.string() << " (make it with tests/gl_asset_gen/oracle/mikktspace_reference.cjs)");
         return;
     }
     const auto ref_bytes = verve::fmt::read_file(ref_path);
@@ -76,7 +77,8 @@ TEST_CASE("tangents: MikkTSpace reference on DamagedHelmet", "[tangents][golden]
     double worst = 0;
     for (std::size_t c = 0; c < corners; ++c) {
         double err = 0;
-        for (std::size_t k = 0; k < 4; ++k) err = std::max(err, std::abs(double{mine[c * 4 + k]} - ref[c * 4 + k]));
+        for (std::size_t k = 0; k < 4; ++k)
+            err = std::max(err, std::abs(double{mine[c * 4 + k]} - ref[c * 4 + k]));
         worst = std::max(worst, err);
         if (err <= 1e-3) ++within;
     }

@@ -40,7 +40,9 @@ inline std::string base64(const std::vector<std::uint8_t>& in) {
 
 // A 1x1 RGBA PNG (red, alpha 127), as a data URI.
 inline const char* kPngDataUri =
-    "data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
+    "data:image/"
+    "png;base64,"
+    "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
 
 inline std::vector<std::uint8_t> unbase64(const std::string& b64) {
     const std::string tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -88,7 +90,8 @@ inline std::optional<Document> load_json(const nlohmann::json& j, diag::Reporter
 
 // One quad (two triangles) in the z = 0 plane with normals +Z and UVs (u = x, v = 1 - y), as a
 // glTF JSON document: mesh 0 used by node 0, with `node` merged into the node object.
-inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json::object(), int material = -1) {
+inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json::object(),
+                                    int material = -1) {
     Bin bin;
     const std::vector<float> pos{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
     const std::vector<float> nrm{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -102,12 +105,17 @@ inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json:
                         {{"buffer", 0}, {"byteOffset", on}, {"byteLength", 48}},
                         {{"buffer", 0}, {"byteOffset", ou}, {"byteLength", 32}},
                         {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", 12}}};
-    j["accessors"] = {
-        {{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-        {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
-        {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
-        {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
-    nlohmann::json prim = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}};
+    j["accessors"] = {{{"bufferView", 0},
+                       {"componentType", 5126},
+                       {"count", 4},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, 0}},
+                       {"max", {1, 1, 0}}},
+                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+                      {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
+                      {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
+    nlohmann::json prim = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
+                           {"indices", 3}};
     if (material >= 0) prim["material"] = material;
     j["meshes"] = {{{"primitives", {prim}}}};
     nlohmann::json n = node;

@@ -23,15 +23,17 @@ std::vector<verve::diag::Diagnostic> errors_of(const nlohmann::json& j) {
 
 TEST_CASE("BadTexIndex names the textureInfo and the texture count", "[validate]") {
     auto j = test::quad_document({}, 0);
-    j["materials"] = {{{"normalTexture", {{"index", 7}}}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    j["materials"] = {{{"normalTexture", {{"index", 7}}},
+                       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}, {{"source", 0}}, {{"source", 0}}};
     const auto e = errors_of(j);
     REQUIRE(e.size() == 1);
     CHECK(e[0].code == "BadTexIndex");
     CHECK(e[0].pointer == "/materials/0/normalTexture/index");
-    CHECK(verve::diag::format(e[0]) ==
-          "test.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 7, but the asset has 3 textures");
+    CHECK(
+        verve::diag::format(e[0]) ==
+        "test.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 7, but the asset has 3 textures");
 }
 
 TEST_CASE("texture sources and samplers out of range are BadTexIndex", "[validate]") {
@@ -62,7 +64,8 @@ TEST_CASE("required extensions: supported ones pass, others are errors", "[valid
     j["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_materials_sheen"};
     const std::string text = j.dump();
     verve::diag::Reporter r;
-    CHECK_FALSE(preflight_required_extensions(std::vector<std::uint8_t>(text.begin(), text.end()), "t.gltf", r));
+    CHECK_FALSE(
+        preflight_required_extensions(std::vector<std::uint8_t>(text.begin(), text.end()), "t.gltf", r));
     REQUIRE(r.diagnostics().size() == 1);
     CHECK(r.diagnostics()[0].code == "UNSUPPORTED_EXTENSION");
     CHECK(r.diagnostics()[0].pointer == "/extensionsRequired/1");

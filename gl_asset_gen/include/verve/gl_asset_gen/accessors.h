@@ -39,6 +39,7 @@ Expected<AccessorData> read_accessor(const Document& doc, int index, const std::
 
 // Reads an index accessor (SCALAR, UNSIGNED_BYTE / SHORT / INT, not normalized) as u32.
 // Codes: as read_accessor, plus INVALID_INDEX_ACCESSOR for any other type.
-Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index, const std::string& reference);
+Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index,
+                                                  const std::string& reference);
 
 }  // namespace verve::gl_asset_gen

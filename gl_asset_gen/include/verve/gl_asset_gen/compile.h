@@ -27,20 +27,20 @@ inline constexpr const char* kGeneratorName = "gl_asset_gen";
 inline constexpr const char* kGeneratorVersion = "0.1.0";
 
 struct CompileStats {
-    std::uint64_t source_bytes = 0;       // the .gltf/.glb plus external buffers and images
-    std::uint64_t output_bytes = 0;       // the .vmesh written (0 before writing)
-    std::uint32_t nodes = 0;              // vmesh nodes
+    std::uint64_t source_bytes = 0;  // the .gltf/.glb plus external buffers and images
+    std::uint64_t output_bytes = 0;  // the .vmesh written (0 before writing)
+    std::uint32_t nodes = 0;         // vmesh nodes
     std::uint32_t submeshes = 0;
     std::uint32_t materials = 0;
-    std::uint64_t triangles_in = 0;       // after strip/fan conversion, before dropping
+    std::uint64_t triangles_in = 0;  // after strip/fan conversion, before dropping
     std::uint64_t triangles_out = 0;
     std::uint64_t vertices_out = 0;
-    std::uint32_t tangents_generated = 0;  // submeshes whose tangents were generated (MikkTSpace)
-    std::uint32_t tangents_kept = 0;       // submeshes whose glTF TANGENT was kept and baked
-    std::uint32_t mirrored_nodes = 0;      // placements with a negative determinant
-    std::uint32_t degenerate_nodes = 0;    // placements with a zero-scale transform
-    std::uint32_t flattened_copies = 0;    // extra copies of meshes used by several nodes
-    std::uint32_t uv_transforms_baked = 0; // submeshes whose KHR_texture_transform went into the UVs
+    std::uint32_t tangents_generated = 0;   // submeshes whose tangents were generated (MikkTSpace)
+    std::uint32_t tangents_kept = 0;        // submeshes whose glTF TANGENT was kept and baked
+    std::uint32_t mirrored_nodes = 0;       // placements with a negative determinant
+    std::uint32_t degenerate_nodes = 0;     // placements with a zero-scale transform
+    std::uint32_t flattened_copies = 0;     // extra copies of meshes used by several nodes
+    std::uint32_t uv_transforms_baked = 0;  // submeshes whose KHR_texture_transform went into the UVs
     PrimitiveStats primitives;
     OptimizeStats optimize;
     TextureStats textures;

@@ -12,9 +12,9 @@ namespace verve::gl_asset_gen {
 // pointer of the offending glTF property, so a caller only has to hand it to its Reporter.
 template <class T>
 class [[nodiscard]] Expected {
-public:
-    Expected(T value) : value_(std::move(value)) {}                  // NOLINT: implicit by design
-    Expected(diag::Diagnostic error) : error_(std::move(error)) {}   // NOLINT
+  public:
+    Expected(T value) : value_(std::move(value)) {}                 // NOLINT: implicit by design
+    Expected(diag::Diagnostic error) : error_(std::move(error)) {}  // NOLINT
 
     bool ok() const { return value_.has_value(); }
     explicit operator bool() const { return ok(); }
@@ -28,13 +28,14 @@ public:
     // Only valid when !ok().
     const diag::Diagnostic& error() const { return *error_; }
 
-private:
+  private:
     std::optional<T> value_;
     std::optional<diag::Diagnostic> error_;
 };
 
 // An error diagnostic (severity Error) for `file` at JSON pointer `pointer`.
-inline diag::Diagnostic make_error(std::string code, std::string file, std::string pointer, std::string message) {
+inline diag::Diagnostic make_error(std::string code, std::string file, std::string pointer,
+                                   std::string message) {
     diag::Diagnostic d;
     d.code = std::move(code);
     d.severity = diag::Severity::Error;

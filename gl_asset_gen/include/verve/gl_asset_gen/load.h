@@ -20,8 +20,8 @@ namespace verve::gl_asset_gen {
 
 struct Document {
     tinygltf::Model model;
-    std::string file;          // the input as the user named it (diagnostics never make it absolute)
-    bool binary = false;       // .glb container
+    std::string file;                // the input as the user named it (diagnostics never make it absolute)
+    bool binary = false;             // .glb container
     std::uint64_t source_bytes = 0;  // the input file plus every external buffer and image it loaded
     // Encoded bytes (PNG, JPEG, ...) of image i, or empty when tinygltf could not load them.
     std::vector<std::vector<std::uint8_t>> image_bytes;
@@ -34,7 +34,8 @@ struct LoadFailure {
 // Loads `path`. On failure adds an error diagnostic to `reporter` and returns nullopt with
 // `failure` set. tinygltf's warnings become `GltfLoadWarning` warnings.
 // Codes: IoError (input unreadable, exit 3), GltfParseError (JSON or GLB structure, exit 1).
-std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter, LoadFailure& failure);
+std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter,
+                             LoadFailure& failure);
 
 // The same from bytes already in memory; `base_dir` resolves relative URIs, `file` names the
 // input in diagnostics.

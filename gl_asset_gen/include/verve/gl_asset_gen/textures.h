@@ -51,17 +51,17 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
 vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t max_size);
 
 struct TextureStats {
-    std::uint64_t source_bytes = 0;  // encoded bytes of the distinct images that are stored
-    std::uint64_t stored_bytes = 0;  // every mip level of every stored texture
-    std::uint32_t textures = 0;      // stored textures
-    std::uint32_t deduplicated = 0;  // uses served by a texture stored for an earlier use
-    std::uint32_t images_unused = 0; // glTF images left out (no kept submesh samples them)
+    std::uint64_t source_bytes = 0;   // encoded bytes of the distinct images that are stored
+    std::uint64_t stored_bytes = 0;   // every mip level of every stored texture
+    std::uint32_t textures = 0;       // stored textures
+    std::uint32_t deduplicated = 0;   // uses served by a texture stored for an earlier use
+    std::uint32_t images_unused = 0;  // glTF images left out (no kept submesh samples them)
 };
 
 // Collects texture uses while submeshes are built, then decodes and builds them all at once
 // (in parallel, results in use order, so the output does not depend on the thread count).
 class TextureBaker {
-public:
+  public:
     TextureBaker(const Document& doc, const Options& options) : doc_(doc), options_(options) {}
 
     // The vmesh texture index for glTF texture `texture` sampled in `role`. Contract: validate()
@@ -74,7 +74,7 @@ public:
     std::vector<vmesh::Texture>& textures() { return textures_; }
     const TextureStats& stats() const { return stats_; }
 
-private:
+  private:
     struct Job {
         int image = -1;
         ColorRole role = ColorRole::Linear;
@@ -83,7 +83,8 @@ private:
     };
     const Document& doc_;
     const Options& options_;
-    std::map<std::tuple<std::uint64_t, std::size_t, int, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>,
+    std::map<std::tuple<std::uint64_t, std::size_t, int, std::uint32_t, std::uint32_t, std::uint32_t,
+                        std::uint32_t>,
              std::int32_t>
         index_;
     std::vector<Job> jobs_;
