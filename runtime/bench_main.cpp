@@ -77,8 +77,9 @@ int main(int argc, char** argv) {
     std::sort(times.begin(), times.end());
     const rt::FrameStats stats = (*renderer)->last_stats();
     std::cout << "{\"renderer\": \"" << (*renderer)->gl_renderer() << "\", \"width\": " << frame.width
-              << ", \"height\": " << frame.height << ", \"draws\": " << stats.draws << ", \"programs\": " << stats.programs
-              << ", \"load_ms\": " << load_ms << ", \"context_upload_ms\": " << upload_ms << ", \"first_frame_ms\": " << first_ms
+              << ", \"height\": " << frame.height << ", \"draws\": " << stats.draws
+              << ", \"programs\": " << stats.programs << ", \"load_ms\": " << load_ms
+              << ", \"context_upload_ms\": " << upload_ms << ", \"first_frame_ms\": " << first_ms
               << ", \"median_ms\": " << times[times.size() / 2] << ", \"min_ms\": " << times.front()
               << ", \"max_ms\": " << times.back() << ", \"frames\": " << frames << "}\n";
     return 0;

@@ -17,8 +17,9 @@ int fail(const rt::Error& e) {
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{"vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
-                 "vpreview"};
+    CLI::App app{
+        "vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
+        "vpreview"};
     rt::PreviewOptions o;
     std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick;
     std::vector<std::string> lights;
@@ -82,9 +83,11 @@ int run(int argc, char** argv) {
     if (!report) return fail(report.error());
     if (o.print_stream) std::cout << report->stream_text;
     if (o.pick) {
-        if (report->picked) std::cout << "pick " << o.pick->first << "," << o.pick->second << ": node "
-                                      << report->picked_node << " \"" << *report->picked << "\"\n";
-        else std::cout << "pick " << o.pick->first << "," << o.pick->second << ": none\n";
+        if (report->picked)
+            std::cout << "pick " << o.pick->first << "," << o.pick->second << ": node " << report->picked_node
+                      << " \"" << *report->picked << "\"\n";
+        else
+            std::cout << "pick " << o.pick->first << "," << o.pick->second << ": none\n";
     }
     return 0;
 }

@@ -7,15 +7,19 @@
 namespace verve::runtime {
 
 namespace {
-float radians(float deg) { return deg * std::numbers::pi_v<float> / 180.0f; }
+float radians(float deg) {
+    return deg * std::numbers::pi_v<float> / 180.0f;
+}
 }  // namespace
 
 Bounds scene_bounds(const vmesh::Mesh& mesh) {
     Bounds b;
     for (const vmesh::Node& n : mesh.nodes) {
         if (n.submesh_count == 0) continue;
-        b.min = {std::min(b.min.x, n.aabb_min[0]), std::min(b.min.y, n.aabb_min[1]), std::min(b.min.z, n.aabb_min[2])};
-        b.max = {std::max(b.max.x, n.aabb_max[0]), std::max(b.max.y, n.aabb_max[1]), std::max(b.max.z, n.aabb_max[2])};
+        b.min = {std::min(b.min.x, n.aabb_min[0]), std::min(b.min.y, n.aabb_min[1]),
+                 std::min(b.min.z, n.aabb_min[2])};
+        b.max = {std::max(b.max.x, n.aabb_max[0]), std::max(b.max.y, n.aabb_max[1]),
+                 std::max(b.max.z, n.aabb_max[2])};
     }
     return b;
 }
@@ -48,7 +52,9 @@ Vec3 eye_position(const Camera& c) {
     return c.target + offset * c.distance;
 }
 
-Mat4 view_matrix(const Camera& c) { return look_at(eye_position(c), c.target, {0, 1, 0}); }
+Mat4 view_matrix(const Camera& c) {
+    return look_at(eye_position(c), c.target, {0, 1, 0});
+}
 
 Mat4 projection_matrix(const Camera& c, float aspect) {
     return perspective(radians(c.fovy_deg), aspect, c.near, c.far);

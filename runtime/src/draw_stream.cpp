@@ -10,11 +10,16 @@ namespace verve::runtime {
 
 const char* op_name(Op op) {
     switch (op) {
-        case Op::SetPipeline: return "SET_PIPELINE";
-        case Op::SetLights: return "SET_LIGHTS";
-        case Op::BindIbl: return "BIND_IBL";
-        case Op::DrawPbr: return "DRAW_PBR";
-        case Op::DrawPbrInstanced: return "DRAW_PBR_INSTANCED";
+        case Op::SetPipeline:
+            return "SET_PIPELINE";
+        case Op::SetLights:
+            return "SET_LIGHTS";
+        case Op::BindIbl:
+            return "BIND_IBL";
+        case Op::DrawPbr:
+            return "DRAW_PBR";
+        case Op::DrawPbrInstanced:
+            return "DRAW_PBR_INSTANCED";
     }
     return "?";
 }
@@ -117,10 +122,14 @@ std::string variant_text(std::uint32_t bits) {
 
 const char* light_kind_name(LightKind k) {
     switch (k) {
-        case LightKind::Directional: return "directional";
-        case LightKind::Point: return "point";
-        case LightKind::Spot: return "spot";
-        case LightKind::Rect: return "rect";
+        case LightKind::Directional:
+            return "directional";
+        case LightKind::Point:
+            return "point";
+        case LightKind::Spot:
+            return "spot";
+        case LightKind::Rect:
+            return "rect";
     }
     return "?";
 }
@@ -138,7 +147,8 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
             case Op::SetLights: {
                 out << " count=" << stream.lights.size() << " kinds=";
                 std::string kinds;
-                for (const Light& l : stream.lights) kinds += (kinds.empty() ? "" : ",") + std::string(light_kind_name(l.kind));
+                for (const Light& l : stream.lights)
+                    kinds += (kinds.empty() ? "" : ",") + std::string(light_kind_name(l.kind));
                 out << (kinds.empty() ? "none" : kinds) << " shadow=" << (stream.features.shadow ? 1 : 0)
                     << " area=" << (stream.features.area_light ? 1 : 0);
                 break;
@@ -148,8 +158,8 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
                 break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced:
-                out << " node=" << c.node << " name=" << quoted(mesh.nodes[c.node].name) << " submesh=" << c.submesh
-                    << " indices=" << c.index_count;
+                out << " node=" << c.node << " name=" << quoted(mesh.nodes[c.node].name)
+                    << " submesh=" << c.submesh << " indices=" << c.index_count;
                 if (c.op == Op::DrawPbrInstanced) out << " instances=" << c.instance_count;
                 break;
         }
@@ -159,8 +169,8 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
 }
 
 std::size_t count(const Stream& stream, Op op) {
-    return static_cast<std::size_t>(
-        std::count_if(stream.commands.begin(), stream.commands.end(), [op](const Command& c) { return c.op == op; }));
+    return static_cast<std::size_t>(std::count_if(stream.commands.begin(), stream.commands.end(),
+                                                  [op](const Command& c) { return c.op == op; }));
 }
 
 }  // namespace verve::runtime

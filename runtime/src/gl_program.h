@@ -12,7 +12,7 @@
 namespace verve::runtime::detail {
 
 class Program {
-public:
+  public:
     Program() = default;
     ~Program();
     Program(const Program&) = delete;
@@ -27,7 +27,7 @@ public:
     // -1 when the program has no such active uniform (glUniform* ignore -1).
     GLint uniform(const char* name);
 
-private:
+  private:
     GLuint id_ = 0;
     std::unordered_map<std::string, GLint> locations_;
 };

@@ -9,11 +9,14 @@ namespace verve::runtime {
 
 Result<void> write_png(const std::filesystem::path& path, const Image& image) {
     auto out = OIIO::ImageOutput::create(path.string());
-    if (!out) return make_error("IoError", path.string() + ": cannot create a PNG writer", diag::ExitCode::Io);
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 4, OIIO::TypeDesc::UINT8);
+    if (!out)
+        return make_error("IoError", path.string() + ": cannot create a PNG writer", diag::ExitCode::Io);
+    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 4,
+                         OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
     spec.attribute("png:compressionLevel", 9);
-    if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) || !out->close())
+    if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) ||
+        !out->close())
         return make_error("IoError", path.string() + ": " + out->geterror(), diag::ExitCode::Io);
     return {};
 }

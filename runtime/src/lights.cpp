@@ -9,7 +9,8 @@ namespace verve::runtime {
 namespace {
 
 Error bad(std::string_view text, const std::string& why) {
-    return make_error("BadOption", "--light '" + std::string(text) + "': " + why, diag::ExitCode::CommandLine);
+    return make_error("BadOption", "--light '" + std::string(text) + "': " + why,
+                      diag::ExitCode::CommandLine);
 }
 
 }  // namespace
@@ -43,7 +44,8 @@ Result<Light> parse_light(std::string_view text) {
         light.intensity = f[3];
         if (f.size() == 5) light.range = f[4];
     } else if (kind == "spot") {
-        if (f.size() != 9 && f.size() != 10) return bad(text, "spot takes X,Y,Z,DX,DY,DZ,I,INNER_DEG,OUTER_DEG[,RANGE]");
+        if (f.size() != 9 && f.size() != 10)
+            return bad(text, "spot takes X,Y,Z,DX,DY,DZ,I,INNER_DEG,OUTER_DEG[,RANGE]");
         light.kind = LightKind::Spot;
         light.position = vec(0);
         light.direction = vec(3);
@@ -66,7 +68,8 @@ Result<Light> parse_light(std::string_view text) {
     }
     if (light.intensity < 0) return bad(text, "intensity must be >= 0");
     if (light.range < 0) return bad(text, "range must be >= 0");
-    if ((light.kind == LightKind::Directional || light.kind == LightKind::Spot) && length(light.direction) <= 0)
+    if ((light.kind == LightKind::Directional || light.kind == LightKind::Spot) &&
+        length(light.direction) <= 0)
         return bad(text, "direction must not be zero");
     light.direction = normalize(light.direction);
     return light;

@@ -15,8 +15,9 @@ std::vector<MorphInfluence> active_influences(const vmesh::Mesh& mesh, const vme
         const float w = global < weights.size() ? weights[global] : mesh.morph.targets[global].default_weight;
         if (w != 0) active.push_back({t, w});
     }
-    std::stable_sort(active.begin(), active.end(),
-                     [](const MorphInfluence& a, const MorphInfluence& b) { return std::abs(a.weight) > std::abs(b.weight); });
+    std::stable_sort(active.begin(), active.end(), [](const MorphInfluence& a, const MorphInfluence& b) {
+        return std::abs(a.weight) > std::abs(b.weight);
+    });
     if (active.size() > static_cast<std::size_t>(kMaxMorphInfluences)) active.resize(kMaxMorphInfluences);
     return active;
 }

@@ -22,8 +22,17 @@ namespace {
 
 // Texture units, fixed for every program.
 enum Unit : GLint {
-    kUnitBase = 0, kUnitMr, kUnitNormal, kUnitEmissive, kUnitOcclusion,
-    kUnitEnv, kUnitDfg, kUnitShadow, kUnitLtc1, kUnitLtc2, kUnitMorph,
+    kUnitBase = 0,
+    kUnitMr,
+    kUnitNormal,
+    kUnitEmissive,
+    kUnitOcclusion,
+    kUnitEnv,
+    kUnitDfg,
+    kUnitShadow,
+    kUnitLtc1,
+    kUnitLtc2,
+    kUnitMorph,
 };
 
 constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
@@ -31,22 +40,38 @@ constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVaria
 Mat4 inverse(const Mat4& m) {
     // Cofactor expansion (as in MESA's gluInvertMatrix); m is invertible for our cameras.
     Mat4 inv{};
-    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] + m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
-    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] - m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
-    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] + m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
-    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] - m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
-    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] - m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
-    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] + m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
-    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] - m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
-    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] + m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
-    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] + m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
-    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] - m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
-    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] + m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
-    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] - m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
-    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] - m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
-    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] + m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
-    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] - m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
-    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
+    inv[0] = m[5] * m[10] * m[15] - m[5] * m[11] * m[14] - m[9] * m[6] * m[15] + m[9] * m[7] * m[14] +
+             m[13] * m[6] * m[11] - m[13] * m[7] * m[10];
+    inv[4] = -m[4] * m[10] * m[15] + m[4] * m[11] * m[14] + m[8] * m[6] * m[15] - m[8] * m[7] * m[14] -
+             m[12] * m[6] * m[11] + m[12] * m[7] * m[10];
+    inv[8] = m[4] * m[9] * m[15] - m[4] * m[11] * m[13] - m[8] * m[5] * m[15] + m[8] * m[7] * m[13] +
+             m[12] * m[5] * m[11] - m[12] * m[7] * m[9];
+    inv[12] = -m[4] * m[9] * m[14] + m[4] * m[10] * m[13] + m[8] * m[5] * m[14] - m[8] * m[6] * m[13] -
+              m[12] * m[5] * m[10] + m[12] * m[6] * m[9];
+    inv[1] = -m[1] * m[10] * m[15] + m[1] * m[11] * m[14] + m[9] * m[2] * m[15] - m[9] * m[3] * m[14] -
+             m[13] * m[2] * m[11] + m[13] * m[3] * m[10];
+    inv[5] = m[0] * m[10] * m[15] - m[0] * m[11] * m[14] - m[8] * m[2] * m[15] + m[8] * m[3] * m[14] +
+             m[12] * m[2] * m[11] - m[12] * m[3] * m[10];
+    inv[9] = -m[0] * m[9] * m[15] + m[0] * m[11] * m[13] + m[8] * m[1] * m[15] - m[8] * m[3] * m[13] -
+             m[12] * m[1] * m[11] + m[12] * m[3] * m[9];
+    inv[13] = m[0] * m[9] * m[14] - m[0] * m[10] * m[13] - m[8] * m[1] * m[14] + m[8] * m[2] * m[13] +
+              m[12] * m[1] * m[10] - m[12] * m[2] * m[9];
+    inv[2] = m[1] * m[6] * m[15] - m[1] * m[7] * m[14] - m[5] * m[2] * m[15] + m[5] * m[3] * m[14] +
+             m[13] * m[2] * m[7] - m[13] * m[3] * m[6];
+    inv[6] = -m[0] * m[6] * m[15] + m[0] * m[7] * m[14] + m[4] * m[2] * m[15] - m[4] * m[3] * m[14] -
+             m[12] * m[2] * m[7] + m[12] * m[3] * m[6];
+    inv[10] = m[0] * m[5] * m[15] - m[0] * m[7] * m[13] - m[4] * m[1] * m[15] + m[4] * m[3] * m[13] +
+              m[12] * m[1] * m[7] - m[12] * m[3] * m[5];
+    inv[14] = -m[0] * m[5] * m[14] + m[0] * m[6] * m[13] + m[4] * m[1] * m[14] - m[4] * m[2] * m[13] -
+              m[12] * m[1] * m[6] + m[12] * m[2] * m[5];
+    inv[3] = -m[1] * m[6] * m[11] + m[1] * m[7] * m[10] + m[5] * m[2] * m[11] - m[5] * m[3] * m[10] -
+             m[9] * m[2] * m[7] + m[9] * m[3] * m[6];
+    inv[7] = m[0] * m[6] * m[11] - m[0] * m[7] * m[10] - m[4] * m[2] * m[11] + m[4] * m[3] * m[10] +
+             m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
+    inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] -
+              m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] +
+              m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
     const float det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
     for (float& v : inv) v /= det;
     return inv;
@@ -90,7 +115,8 @@ struct Renderer::Impl {
         if (shadow_tex) glDeleteTextures(1, &shadow_tex);
     }
 
-    Result<Program*> get(std::map<std::uint32_t, Program>& cache, std::uint32_t key, const ShaderSource& src) {
+    Result<Program*> get(std::map<std::uint32_t, Program>& cache, std::uint32_t key,
+                         const ShaderSource& src) {
         auto it = cache.find(key);
         if (it == cache.end()) {
             auto p = Program::build(src);
@@ -101,7 +127,8 @@ struct Renderer::Impl {
     }
 
     Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
-        const std::pair<std::uint32_t, std::uint32_t> key{bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u)};
+        const std::pair<std::uint32_t, std::uint32_t> key{bits,
+                                                          (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u)};
         auto it = pbr_programs.find(key);
         if (it == pbr_programs.end()) {
             auto p = Program::build(pbr_shader(bits, f));
@@ -124,7 +151,8 @@ struct Renderer::Impl {
         glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
         glRenderbufferStorage(GL_RENDERBUFFER, format, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
         glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(w),
+                              static_cast<GLsizei>(h));
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
@@ -146,8 +174,8 @@ struct Renderer::Impl {
             glGenTextures(1, &shadow_tex);
         }
         glBindTexture(GL_TEXTURE_2D, shadow_tex);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(size), static_cast<GLsizei>(size), 0,
-                     GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(size),
+                     static_cast<GLsizei>(size), 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -202,12 +230,14 @@ struct Renderer::Impl {
         if (s.attributes[static_cast<int>(Attribute::Color)].empty()) glVertexAttrib4f(kLocColor, 1, 1, 1, 1);
         if (s.attributes[static_cast<int>(Attribute::Uv0)].empty()) glVertexAttrib4f(kLocUv0, 0, 0, 0, 1);
         if (s.attributes[static_cast<int>(Attribute::Uv1)].empty()) glVertexAttrib4f(kLocUv1, 0, 0, 0, 1);
-        if (s.attributes[static_cast<int>(Attribute::Normal)].empty()) glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
+        if (s.attributes[static_cast<int>(Attribute::Normal)].empty())
+            glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
     }
 
     void bind_map(Program& p, const char* name, GLint unit, std::int32_t texture) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-        glBindTexture(GL_TEXTURE_2D, texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
+        glBindTexture(GL_TEXTURE_2D,
+                      texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
         glUniform1i(p.uniform(name), unit);
     }
 
@@ -224,7 +254,8 @@ struct Renderer::Impl {
         if (s.variant_bits & vmesh::kVariantEmissive)
             bind_map(p, "u_emissive_map", kUnitEmissive, s.textures[static_cast<int>(TextureSlot::Emissive)]);
         const float es = m.emissive_strength;
-        glUniform3f(p.uniform("u_emissive"), m.emissive_factor[0] * es, m.emissive_factor[1] * es, m.emissive_factor[2] * es);
+        glUniform3f(p.uniform("u_emissive"), m.emissive_factor[0] * es, m.emissive_factor[1] * es,
+                    m.emissive_factor[2] * es);
         glUniform4fv(p.uniform("u_base_factor"), 1, m.base_color_factor.data());
         glUniform2f(p.uniform("u_metal_rough"), m.metallic_factor, m.roughness_factor);
         glUniform1f(p.uniform("u_occlusion_strength"),
@@ -236,15 +267,18 @@ struct Renderer::Impl {
         float matrices[30];
         GLint sets[5];
         for (int k = 0; k < 5; ++k) {
-            std::copy(m.slots[static_cast<std::size_t>(k)].matrix.begin(), m.slots[static_cast<std::size_t>(k)].matrix.end(), matrices + 6 * k);
+            std::copy(m.slots[static_cast<std::size_t>(k)].matrix.begin(),
+                      m.slots[static_cast<std::size_t>(k)].matrix.end(), matrices + 6 * k);
             sets[k] = static_cast<GLint>(m.slots[static_cast<std::size_t>(k)].texcoord);
         }
         glUniformMatrix3x2fv(p.uniform("u_uv_matrix"), 5, GL_FALSE, matrices);
         glUniform1iv(p.uniform("u_uv_set"), 5, sets);
         // Face culling: single-sided meshes cull back faces, except instanced draws, whose mirrored
         // instances wind clockwise (the shader flips facing by the matrix's determinant).
-        if (m.double_sided || (s.variant_bits & vmesh::kVariantInstanced)) glDisable(GL_CULL_FACE);
-        else glEnable(GL_CULL_FACE);
+        if (m.double_sided || (s.variant_bits & vmesh::kVariantInstanced))
+            glDisable(GL_CULL_FACE);
+        else
+            glEnable(GL_CULL_FACE);
         if (m.alpha_mode == vmesh::AlphaMode::Blend) {
             glEnable(GL_BLEND);
             glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -306,7 +340,9 @@ struct Renderer::Impl {
         glUniform1f(p.uniform("u_env_max_lod"), static_cast<float>(std::max(1u, gpu.env_levels) - 1));
         GLfloat sh[27];
         for (int i = 0; i < 9; ++i)
-            for (int c = 0; c < 3; ++c) sh[3 * i + c] = scene->environment.sh[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+            for (int c = 0; c < 3; ++c)
+                sh[3 * i + c] =
+                    scene->environment.sh[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
         glUniform3fv(p.uniform("u_sh"), 9, sh);
         glActiveTexture(GL_TEXTURE0 + kUnitDfg);
         glBindTexture(GL_TEXTURE_2D, gpu.dfg);
@@ -397,11 +433,13 @@ namespace {
 
 Result<void> check_frame(const FrameOptions& frame, bool has_ltc) {
     if (frame.width < 1 || frame.width > 8192 || frame.height < 1 || frame.height > 8192)
-        return make_error("BadOption", "the frame size must be 1..8192 on each side", diag::ExitCode::CommandLine);
+        return make_error("BadOption", "the frame size must be 1..8192 on each side",
+                          diag::ExitCode::CommandLine);
     if (frame.shadow_map_size < 16 || frame.shadow_map_size > 4096)
         return make_error("BadOption", "the shadow map size must be 16..4096", diag::ExitCode::CommandLine);
     if (has_area_light(frame.lights) && !has_ltc)
-        return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)", diag::ExitCode::CommandLine);
+        return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)",
+                          diag::ExitCode::CommandLine);
     return {};
 }
 
@@ -412,10 +450,12 @@ Image read_back(std::uint32_t w, std::uint32_t h) {
     image.rgba.resize(std::size_t{w} * h * 4);
     std::vector<std::uint8_t> rows(image.rgba.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_RGBA, GL_UNSIGNED_BYTE,
+                 rows.data());
     // GL's row 0 is the bottom; images are stored top first.
     for (std::uint32_t y = 0; y < h; ++y)
-        std::copy_n(&rows[std::size_t{h - 1 - y} * w * 4], std::size_t{w} * 4, &image.rgba[std::size_t{y} * w * 4]);
+        std::copy_n(&rows[std::size_t{h - 1 - y} * w * 4], std::size_t{w} * 4,
+                    &image.rgba[std::size_t{y} * w * 4]);
     return image;
 }
 
@@ -488,8 +528,12 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 ++m.stats.programs;
                 break;
             }
-            case Op::SetLights: m.set_lights(*program, s.lights); break;
-            case Op::BindIbl: m.bind_ibl(*program, s, shadow_matrix); break;
+            case Op::SetLights:
+                m.set_lights(*program, s.lights);
+                break;
+            case Op::BindIbl:
+                m.bind_ibl(*program, s, shadow_matrix);
+                break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced: {
                 const vmesh::Submesh& sub = m.scene->mesh.submeshes[c.submesh];
@@ -544,13 +588,18 @@ Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint
     }
     std::uint8_t px[4] = {};
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(static_cast<GLint>(x), static_cast<GLint>(f.height - 1 - y), 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glReadPixels(static_cast<GLint>(x), static_cast<GLint>(f.height - 1 - y), 1, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                 px);
     if (auto e = detail::check_gl("pick pass"); !e) return e.error();
     const int id = px[0] | (px[1] << 8) | (px[2] << 16);
     return id - 1;
 }
 
-FrameStats Renderer::last_stats() const { return impl_->stats; }
-std::string Renderer::gl_renderer() const { return impl_->context->renderer(); }
+FrameStats Renderer::last_stats() const {
+    return impl_->stats;
+}
+std::string Renderer::gl_renderer() const {
+    return impl_->context->renderer();
+}
 
 }  // namespace verve::runtime

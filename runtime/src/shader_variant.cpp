@@ -47,6 +47,8 @@ ShaderSource pick_shader(std::uint32_t bits) {
     return make(geometry_defines(bits, false), detail::kVertexShader, detail::kPickFragment);
 }
 
-ShaderSource background_shader() { return make({}, detail::kBackgroundVertex, detail::kBackgroundFragment); }
+ShaderSource background_shader() {
+    return make({}, detail::kBackgroundVertex, detail::kBackgroundFragment);
+}
 
 }  // namespace verve::runtime

@@ -2,9 +2,9 @@
 // us), rendered by vpreview without GL errors. Skipped with a message when either is missing.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
@@ -26,8 +26,9 @@ fs::path find_model(const std::string& name) {
 }
 
 fs::path gl_asset_gen() {
-    for (const fs::path& p : {fs::path(VERVE_BINARY_DIR) / "bin/gl_asset_gen", fs::path(VERVE_SOURCE_DIR) / "build-mesh/bin/gl_asset_gen",
-                             fs::path(VERVE_SOURCE_DIR) / "build/bin/gl_asset_gen"})
+    for (const fs::path& p : {fs::path(VERVE_BINARY_DIR) / "bin/gl_asset_gen",
+                              fs::path(VERVE_SOURCE_DIR) / "build-mesh/bin/gl_asset_gen",
+                              fs::path(VERVE_SOURCE_DIR) / "build/bin/gl_asset_gen"})
         if (fs::exists(p)) return p;
     return {};
 }
@@ -46,14 +47,16 @@ void preview(const std::string& name) {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_corpus";
     fs::create_directories(dir);
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
-    const std::string compile = "\"" + tool.string() + "\" \"" + model.string() + "\" -o \"" + vmesh.string() + "\" > \"" +
-                                (dir / (name + ".gen.log")).string() + "\" 2>&1";
+    const std::string compile = "\"" + tool.string() + "\" \"" + model.string() + "\" -o \"" +
+                                vmesh.string() + "\" > \"" + (dir / (name + ".gen.log")).string() + "\" 2>&1";
     if (std::system(compile.c_str()) != 0 || !fs::exists(vmesh)) {
-        WARN("skipped: gl_asset_gen could not compile " << model.string() << " (see " << (dir / (name + ".gen.log")).string() << ")");
+        WARN("skipped: gl_asset_gen could not compile " << model.string() << " (see "
+                                                        << (dir / (name + ".gen.log")).string() << ")");
         return;
     }
-    const std::string render = std::string("\"") + VPREVIEW_EXE + "\" \"" + vmesh.string() + "\" --size 128x128 -o \"" +
-                               png.string() + "\" > \"" + (dir / (name + ".log")).string() + "\" 2>&1";
+    const std::string render = std::string("\"") + VPREVIEW_EXE + "\" \"" + vmesh.string() +
+                               "\" --size 128x128 -o \"" + png.string() + "\" > \"" +
+                               (dir / (name + ".log")).string() + "\" 2>&1";
     const int rc = std::system(render.c_str());
     INFO("vpreview log: " << (dir / (name + ".log")).string());
     REQUIRE(rc == 0);
@@ -63,14 +66,20 @@ void preview(const std::string& name) {
     // Something was drawn over the background.
     std::size_t distinct = 0;
     for (std::size_t i = 4; i < img->rgba.size(); i += 4)
-        if (img->rgba[i] != img->rgba[0] || img->rgba[i + 1] != img->rgba[1] || img->rgba[i + 2] != img->rgba[2]) ++distinct;
+        if (img->rgba[i] != img->rgba[0] || img->rgba[i + 1] != img->rgba[1] ||
+            img->rgba[i + 2] != img->rgba[2])
+            ++distinct;
     CHECK(distinct > 500);
 }
 
 }  // namespace
 
-TEST_CASE("corpus preview: ReciprocatingSaw", "[corpus]") { preview("ReciprocatingSaw"); }
-TEST_CASE("corpus preview: DamagedHelmet", "[corpus]") { preview("DamagedHelmet"); }
+TEST_CASE("corpus preview: ReciprocatingSaw", "[corpus]") {
+    preview("ReciprocatingSaw");
+}
+TEST_CASE("corpus preview: DamagedHelmet", "[corpus]") {
+    preview("DamagedHelmet");
+}
 
 namespace {
 
@@ -91,7 +100,8 @@ fs::path compile_sample(const std::string& name) {
     fs::create_directories(dir);
     // Per process: ctest runs these test cases in parallel and two compile the same scene.
     const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
-    const std::string cmd = "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
+    const std::string cmd =
+        "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
     if (std::system(cmd.c_str()) != 0) {
         WARN("skipped: gl_asset_gen failed on " << src.string());
         return {};
@@ -131,7 +141,8 @@ TEST_CASE("sample instanced_grid: one instanced draw of 256 once gl_asset_gen in
     REQUIRE(mesh.ok());
     const Stream s = sample_stream(*mesh);
     if (mesh->instances.empty()) {
-        WARN("gl_asset_gen flattened the grid into " << count(s, Op::DrawPbr) << " draws (no INST chunk yet)");
+        WARN("gl_asset_gen flattened the grid into " << count(s, Op::DrawPbr)
+                                                     << " draws (no INST chunk yet)");
         CHECK(count(s, Op::DrawPbr) == 256);
         return;
     }
@@ -142,7 +153,8 @@ TEST_CASE("sample instanced_grid: one instanced draw of 256 once gl_asset_gen in
 
 TEST_CASE("every sample scene renders without GL errors; morph weights 0 and 1 differ", "[samples]") {
     using namespace verve::runtime;
-    for (const char* name : {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
+    for (const char* name :
+         {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
         const fs::path path = compile_sample(name);
         if (path.empty()) continue;
         Scene scene;

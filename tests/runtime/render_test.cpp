@@ -183,7 +183,8 @@ TEST_CASE("sRGB maps are decoded by the sampler: sRGB 188 renders like linear 12
         const auto [x, y] = project(f, {1, 0.6f, 0.6f});  // the base-only cube's front face
         return srgb_to_linear(img->pixel(x, y)[1]);
     };
-    const float srgb = render_with(188, true), linear = render_with(128, false), wrong = render_with(188, false);
+    const float srgb = render_with(188, true), linear = render_with(128, false),
+                wrong = render_with(188, false);
     INFO("sRGB map " << srgb << ", linear map " << linear << ", sRGB bytes read as linear " << wrong);
     CHECK(std::abs(srgb - linear) < 0.01f);
     CHECK(wrong > linear * 1.2f);
@@ -207,9 +208,9 @@ TEST_CASE("point and spot lights light the floor inside their reach only", "[gl]
     REQUIRE(dark.ok());
     REQUIRE(lit_point.ok());
     REQUIRE(lit_spot.ok());
-    const auto [px, py] = project(f, {1.8f, 0, 1.8f});    // under the point light
-    const auto [sx, sy] = project(f, {-1.8f, 0, 1.8f});   // in the spot's cone
-    const auto [ox, oy] = project(f, {-1.8f, 0, 0.9f});   // 31 degrees off the spot's axis: outside
+    const auto [px, py] = project(f, {1.8f, 0, 1.8f});   // under the point light
+    const auto [sx, sy] = project(f, {-1.8f, 0, 1.8f});  // in the spot's cone
+    const auto [ox, oy] = project(f, {-1.8f, 0, 0.9f});  // 31 degrees off the spot's axis: outside
     CHECK(test::luminance(*lit_point, px, py) > 3 * test::luminance(*dark, px, py));
     CHECK(test::luminance(*lit_spot, sx, sy) > 3 * test::luminance(*dark, sx, sy));
     CHECK(test::luminance(*lit_spot, ox, oy) == Approx(test::luminance(*dark, ox, oy)).epsilon(0.02));

@@ -10,7 +10,9 @@ using namespace verve;
 using namespace verve::runtime;
 
 namespace {
-bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+bool has(const std::vector<std::string>& v, const std::string& s) {
+    return std::find(v.begin(), v.end(), s) != v.end();
+}
 }  // namespace
 
 TEST_CASE("the base-colour-only program samples no normal or emissive map", "[variant]") {

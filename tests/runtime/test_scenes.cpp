@@ -20,11 +20,9 @@ constexpr int kUv0 = static_cast<int>(Attribute::Uv0);
 Submesh box(std::array<float, 3> lo, std::array<float, 3> hi, bool tangents) {
     Submesh s;
     const float faces[6][4][3] = {
-        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {1, 1, 1}},    // +x: normal, u axis, v axis (unused last)
-        {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 1, 1}},
-        {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {1, 1, 1}},
-        {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {1, 1, 1}},
-        {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1}},
+        {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}, {1, 1, 1}},  // +x: normal, u axis, v axis (unused last)
+        {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}, {1, 1, 1}},  {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}, {1, 1, 1}},
+        {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}, {1, 1, 1}},  {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 1}},
         {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}, {1, 1, 1}},
     };
     const float c[3] = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
@@ -36,7 +34,8 @@ Submesh box(std::array<float, 3> lo, std::array<float, 3> hi, bool tangents) {
         const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
         const auto base = static_cast<std::uint32_t>(f * 4);
         for (const auto& k : corners) {
-            for (int a = 0; a < 3; ++a) s.attributes[kPos].push_back(c[a] + h[a] * (n[a] + k[0] * u[a] + k[1] * v[a]));
+            for (int a = 0; a < 3; ++a)
+                s.attributes[kPos].push_back(c[a] + h[a] * (n[a] + k[0] * u[a] + k[1] * v[a]));
             for (int a = 0; a < 3; ++a) s.attributes[kNrm].push_back(n[a]);
             s.attributes[kUv0].push_back((k[0] + 1) / 2);
             s.attributes[kUv0].push_back((1 - k[1]) / 2);
@@ -56,8 +55,10 @@ Submesh sphere(std::array<float, 3> centre, float radius, int rings, int segment
     for (int r = 0; r <= rings; ++r) {
         const float theta = std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);
         for (int g = 0; g <= segments; ++g) {
-            const float phi = 2 * std::numbers::pi_v<float> * static_cast<float>(g) / static_cast<float>(segments);
-            const float n[3] = {std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
+            const float phi =
+                2 * std::numbers::pi_v<float> * static_cast<float>(g) / static_cast<float>(segments);
+            const float n[3] = {std::sin(theta) * std::cos(phi), std::cos(theta),
+                                -std::sin(theta) * std::sin(phi)};
             for (int a = 0; a < 3; ++a) {
                 s.attributes[kPos].push_back(centre[static_cast<std::size_t>(a)] + radius * n[a]);
                 s.attributes[kNrm].push_back(n[a]);
@@ -117,7 +118,7 @@ void finish(Mesh& m) {
 
 Mesh mixed_materials() {
     Mesh m;
-    m.textures = {checker(true, {230, 120, 60, 255}, {250, 240, 220, 255}),   // base (sRGB)
+    m.textures = {checker(true, {230, 120, 60, 255}, {250, 240, 220, 255}),    // base (sRGB)
                   checker(false, {0, 80, 255, 255}, {0, 200, 0, 255}),         // metallic-roughness
                   checker(false, {128, 128, 255, 255}, {160, 128, 230, 255}),  // normal
                   checker(true, {0, 0, 0, 255}, {255, 200, 40, 255})};         // emissive (sRGB)
@@ -229,10 +230,12 @@ Mesh furnace_spheres(int columns) {
             Material mat;
             mat.base_color_factor = {1, 1, 1, 1};
             mat.metallic_factor = row == 0 ? 1.0f : 0.0f;
-            mat.roughness_factor = columns > 1 ? static_cast<float>(c) / static_cast<float>(columns - 1) : 0.5f;
+            mat.roughness_factor =
+                columns > 1 ? static_cast<float>(c) / static_cast<float>(columns - 1) : 0.5f;
             m.materials.push_back(mat);
-            Submesh s = sphere({static_cast<float>(c) - 0.5f * static_cast<float>(columns - 1), row == 0 ? 0.5f : -0.5f, 0},
-                               0.4f, 16, 24);
+            Submesh s = sphere(
+                {static_cast<float>(c) - 0.5f * static_cast<float>(columns - 1), row == 0 ? 0.5f : -0.5f, 0},
+                0.4f, 16, 24);
             s.node = static_cast<std::uint32_t>(m.nodes.size());
             s.material = static_cast<std::uint32_t>(m.materials.size() - 1);
             m.submeshes.push_back(s);

@@ -1,11 +1,11 @@
 // vpreview end to end: exit codes, --stream, --pick, --turntable, --morph, the LTC rule.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
@@ -41,8 +41,10 @@ fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
 Run vpreview(const std::string& args) {
     // One log per run: ctest runs the test cases of this file in parallel processes.
     static int serial = 0;
-    const fs::path log = dir() / ("out_" + std::to_string(getpid()) + "_" + std::to_string(serial++) + ".txt");
-    const std::string cmd = std::string("\"") + VPREVIEW_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
+    const fs::path log =
+        dir() / ("out_" + std::to_string(getpid()) + "_" + std::to_string(serial++) + ".txt");
+    const std::string cmd =
+        std::string("\"") + VPREVIEW_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
     Run r;
     const int status = std::system(cmd.c_str());
     r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -62,7 +64,8 @@ TEST_CASE("vpreview --stream prints the stream of the mixed-materials pair", "[v
     INFO(r.out);
     REQUIRE(r.rc == 0);
     std::size_t pipelines = 0;
-    for (std::size_t at = r.out.find("SET_PIPELINE"); at != std::string::npos; at = r.out.find("SET_PIPELINE", at + 1))
+    for (std::size_t at = r.out.find("SET_PIPELINE"); at != std::string::npos;
+         at = r.out.find("SET_PIPELINE", at + 1))
         ++pipelines;
     CHECK(pipelines == 2);
     CHECK(r.out.find("DRAW_PBR node=1 name=\"BaseOnly\"") != std::string::npos);
@@ -126,8 +129,12 @@ TEST_CASE("vpreview exit codes: command line 2, invalid input 1, I/O 3", "[vprev
 TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][morph]") {
     const fs::path m = write_mesh("morph", runtime::test::morph_cube());
     const fs::path a = dir() / "m0.png", b = dir() / "m1.png";
-    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 0 -o \"" + a.string() + "\"").rc == 0);
-    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 1 -o \"" + b.string() + "\"").rc == 0);
+    REQUIRE(
+        vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 0 -o \"" + a.string() + "\"")
+            .rc == 0);
+    REQUIRE(
+        vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 1 -o \"" + b.string() + "\"")
+            .rc == 0);
     auto i0 = runtime::read_png(a), i1 = runtime::read_png(b);
     REQUIRE(i0.ok());
     REQUIRE(i1.ok());

@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
     namespace t = verve::runtime::test;
     const std::filesystem::path dir = argv[1];
     std::filesystem::create_directories(dir);
-    const std::pair<const char*, verve::vmesh::Mesh> scenes[] = {
-        {"mixed_materials", t::mixed_materials()}, {"cube_on_floor", t::cube_on_floor()},
-        {"instanced_grid", t::instanced_grid()},   {"morph_cube", t::morph_cube()},
-        {"furnace_spheres", t::furnace_spheres(6)}};
+    const std::pair<const char*, verve::vmesh::Mesh> scenes[] = {{"mixed_materials", t::mixed_materials()},
+                                                                 {"cube_on_floor", t::cube_on_floor()},
+                                                                 {"instanced_grid", t::instanced_grid()},
+                                                                 {"morph_cube", t::morph_cube()},
+                                                                 {"furnace_spheres", t::furnace_spheres(6)}};
     for (const auto& [name, mesh] : scenes) {
         auto bytes = verve::vmesh::write(mesh);
         if (!bytes || !verve::fmt::write_file_atomic(dir / (std::string(name) + ".vmesh"), *bytes)) {

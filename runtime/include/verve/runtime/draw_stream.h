@@ -40,8 +40,8 @@ struct Stream {
     std::vector<std::uint32_t> programs;  // the distinct variant bits used, in stream order
     std::vector<Light> lights;            // what SET_LIGHTS sets
     SceneFeatures features;
-    std::uint32_t ibl_levels = 0;         // what BIND_IBL binds (specular cube levels)
-    std::uint32_t culled_nodes = 0;       // nodes dropped by frustum culling
+    std::uint32_t ibl_levels = 0;    // what BIND_IBL binds (specular cube levels)
+    std::uint32_t culled_nodes = 0;  // nodes dropped by frustum culling
 };
 
 struct StreamInput {

@@ -29,8 +29,8 @@ inline Error make_error(std::string code, std::string message, diag::ExitCode ex
 // A minimal expected<T, Error>.
 template <class T>
 class [[nodiscard]] Result {
-public:
-    Result(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
+  public:
+    Result(T value) : value_(std::move(value)) {}      // NOLINT: implicit by design
     Result(Error error) : error_(std::move(error)) {}  // NOLINT
 
     bool ok() const { return value_.has_value(); }
@@ -44,21 +44,21 @@ public:
     const T& operator*() const { return *value_; }
     const Error& error() const { return *error_; }  // only valid when !ok()
 
-private:
+  private:
     std::optional<T> value_;
     std::optional<Error> error_;
 };
 
 template <>
 class [[nodiscard]] Result<void> {
-public:
+  public:
     Result() = default;
     Result(Error error) : error_(std::move(error)) {}  // NOLINT
     bool ok() const { return !error_.has_value(); }
     explicit operator bool() const { return ok(); }
     const Error& error() const { return *error_; }
 
-private:
+  private:
     std::optional<Error> error_;
 };
 

@@ -11,7 +11,7 @@
 namespace verve::runtime {
 
 class GlContext {
-public:
+  public:
     // Creates the display, an ES 3.0 context (configless, no surface) and makes it current on the
     // calling thread. Errors: EglUnavailable (no surfaceless platform), GlContext (no ES 3.0).
     static Result<std::unique_ptr<GlContext>> create();
@@ -23,7 +23,7 @@ public:
     std::string renderer() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
     std::string version() const;   // GL_VERSION
 
-private:
+  private:
     GlContext() = default;
     void* display_ = nullptr;
     void* context_ = nullptr;

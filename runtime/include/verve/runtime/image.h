@@ -14,7 +14,9 @@ struct Image {
     std::uint32_t height = 0;
     std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, row 0 is the top of the picture
 
-    const std::uint8_t* pixel(std::uint32_t x, std::uint32_t y) const { return &rgba[(std::size_t{y} * width + x) * 4]; }
+    const std::uint8_t* pixel(std::uint32_t x, std::uint32_t y) const {
+        return &rgba[(std::size_t{y} * width + x) * 4];
+    }
 };
 
 // PNG through OpenImageIO (RGBA, 8 bits). Errors: IoError (exit 3).

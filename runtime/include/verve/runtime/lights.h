@@ -17,9 +17,9 @@ struct Light {
     LightKind kind = LightKind::Directional;
     Vec3 color{1, 1, 1};
     float intensity = 1;
-    Vec3 position{};             // point, spot, rect (centre)
-    Vec3 direction{0, -1, 0};    // directional and spot: the direction light travels
-    float range = 0;             // point, spot: 0 = no cut-off
+    Vec3 position{};                       // point, spot, rect (centre)
+    Vec3 direction{0, -1, 0};              // directional and spot: the direction light travels
+    float range = 0;                       // point, spot: 0 = no cut-off
     float inner_deg = 20, outer_deg = 30;  // spot cone half angles
     Vec3 ex{0.5f, 0, 0}, ey{0, 0.5f, 0};   // rect half-edge vectors; emits towards cross(ex, ey)
 };

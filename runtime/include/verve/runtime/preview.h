@@ -16,21 +16,21 @@
 namespace verve::runtime {
 
 struct PreviewOptions {
-    std::filesystem::path model;                // .vmesh, required
+    std::filesystem::path model;                       // .vmesh, required
     std::optional<std::filesystem::path> environment;  // .venv; none: constant radiance 0.5
-    std::optional<std::filesystem::path> ltc;   // ltc.bin; read only when a rect light is present
-    std::filesystem::path output;               // .png; empty: render nothing to disk
-    std::optional<Camera> camera;               // none: auto framing
+    std::optional<std::filesystem::path> ltc;          // ltc.bin; read only when a rect light is present
+    std::filesystem::path output;                      // .png; empty: render nothing to disk
+    std::optional<Camera> camera;                      // none: auto framing
     std::uint32_t width = 512, height = 512;
-    std::optional<std::vector<Light>> lights;   // none: default_lights()
+    std::optional<std::vector<Light>> lights;  // none: default_lights()
     std::vector<float> morph_weights;
-    std::uint32_t turntable = 0;                // > 0: a contact sheet of N views
+    std::uint32_t turntable = 0;  // > 0: a contact sheet of N views
     bool print_stream = false;
     std::optional<std::pair<std::uint32_t, std::uint32_t>> pick;
 };
 
 struct PreviewReport {
-    std::string stream_text;  // with print_stream
+    std::string stream_text;            // with print_stream
     std::optional<std::string> picked;  // with pick: the node's name ("" unnamed), nullopt: none
     int picked_node = -1;
     std::string gl_renderer;

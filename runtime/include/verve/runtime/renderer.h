@@ -30,11 +30,11 @@ struct FrameOptions {
     // Weight per morph target of Mesh::morph.targets (missing entries: the target's default
     // weight). Per draw the 8 largest |weight| of the submesh's targets are active.
     std::vector<float> morph_weights;
-    bool tonemap = true;      // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
-    float exposure = 1.0f;    // multiplies radiance before the tonemap
-    bool background = true;   // draw the environment behind the scene
+    bool tonemap = true;     // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
+    float exposure = 1.0f;   // multiplies radiance before the tonemap
+    bool background = true;  // draw the environment behind the scene
     std::uint32_t shadow_map_size = 1024;
-    bool cull = true;         // per-node frustum culling
+    bool cull = true;  // per-node frustum culling
 };
 
 struct FrameStats {
@@ -44,7 +44,7 @@ struct FrameStats {
 };
 
 class Renderer {
-public:
+  public:
     // Creates its own headless context and uploads the scene (buffers, textures, cube, SH, DFG
     // table, LTC tables when present). `scene` must outlive the renderer. Errors: see GlContext,
     // and GlError when an upload fails.
@@ -68,7 +68,7 @@ public:
 
     struct Impl;
 
-private:
+  private:
     explicit Renderer(std::unique_ptr<Impl> impl);
     std::unique_ptr<Impl> impl_;
 };

@@ -48,7 +48,7 @@ enum AttributeLocation : std::uint32_t {
     kLocInstance0 = 6,  // 6..9: the four columns of the instance matrix (divisor 1)
 };
 
-inline constexpr int kMaxPunctualLights = 4;  // point and spot lights per frame
+inline constexpr int kMaxPunctualLights = 4;   // point and spot lights per frame
 inline constexpr int kMaxMorphInfluences = 8;  // active morph targets per draw
 
 }  // namespace verve::runtime
