@@ -177,6 +177,40 @@ void read_elements(const View& v, const Layout& l, int ctype, bool normalized, s
             return;
         }
     }
+    if (l.columns == 1 && !normalized) {
+        // Plain integers of one column (indices, quantised attributes): the component type is
+        // resolved once instead of per component.
+        auto plain = [&](auto tag) {
+            using C = decltype(tag);
+            for (std::size_t i = 0; i < count; ++i) {
+                const std::uint8_t* e = v.base + i * v.stride;
+                for (std::uint32_t r = 0; r < comps; ++r) {
+                    C value;
+                    std::memcpy(&value, e + r * sizeof(C), sizeof(C));
+                    out[i * comps + r] = static_cast<T>(value);
+                }
+            }
+        };
+        switch (ctype) {
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                plain(std::uint8_t{});
+                return;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+                plain(std::uint16_t{});
+                return;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+                plain(std::uint32_t{});
+                return;
+            case TINYGLTF_COMPONENT_TYPE_BYTE:
+                plain(std::int8_t{});
+                return;
+            case TINYGLTF_COMPONENT_TYPE_SHORT:
+                plain(std::int16_t{});
+                return;
+            default:
+                break;
+        }
+    }
     for (std::size_t i = 0; i < count; ++i) {
         const std::uint8_t* e = v.base + i * v.stride;
         T* o = out + i * comps;
