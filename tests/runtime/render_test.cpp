@@ -4,6 +4,7 @@
 
 #include "render_support.h"
 #include "test_scenes.h"
+#include "verve/formats/half.h"
 #include "verve/runtime/gl_context.h"
 
 using namespace verve;
@@ -217,4 +218,23 @@ TEST_CASE("point and spot lights light the floor inside their reach only", "[gl]
     // Inverse-square falloff: the point light is dimmer farther away on the floor.
     const auto [fx, fy] = project(f, {0.8f, 0, 2.6f});
     CHECK(test::luminance(*lit_point, fx, fy) < test::luminance(*lit_point, px, py));
+}
+
+TEST_CASE("a venv with a partial mip chain and its own DFG table replays without GL errors", "[gl][ibl]") {
+    Scene scene = test::scene_of(test::mixed_materials());
+    venv::Environment env = constant_environment(0.5f, 8);
+    env.levels.resize(2);  // 8 and 4 texels: not the full chain
+    env.levels[1].roughness = 1.0f;
+    env.dfg.size = 4;
+    for (int i = 0; i < 4 * 4; ++i) {
+        env.dfg.texels.push_back(fmt::float_to_half(0.9f));
+        env.dfg.texels.push_back(fmt::float_to_half(0.05f));
+    }
+    REQUIRE(venv::validate(env).ok());
+    scene.environment = env;
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    auto img = (*r)->render(frame_at(20, -25, 4.5f, {0, 0.6f, 0}));
+    if (!img.ok()) FAIL(img.error().code << ": " << img.error().message);
+    CHECK((*r)->stream(frame_at(20, -25, 4.5f, {0, 0.6f, 0})).ibl_levels == 2);
 }
