@@ -98,8 +98,8 @@ int stress(const std::string& corpus, std::uint32_t size) {
     for (float& v : flat.rgb) v = 2.0f;
     add("constant_2", flat);
     add("8k_sun_1e5", sun_image(8192, {0.3f, 0.5f, -0.81f}, 1e5f));
-    std::cout << "input,width,height,worst_rel_rmse,worst_p999_stops,worst_abs_energy_error,finite,warnings,"
-                 "cpu_seconds\n";
+    std::cout << "input,width,height,level0_rel_rmse,worst_rel_rmse_levels_1_up,worst_level,worst_p999_stops,"
+                 "worst_abs_energy_error,finite,warnings,cpu_seconds\n";
     for (const auto& [name, path] : inputs) {
         Options o;
         o.input = path;
@@ -113,17 +113,20 @@ int stress(const std::string& corpus, std::uint32_t size) {
             continue;
         }
         double rmse = 0, stops = 0, energy = 0;
-        for (const LevelReport& l : b->report.levels) {
-            rmse = std::max(rmse, l.rel_rmse);
+        std::size_t worst = 0;
+        for (std::size_t i = 0; i < b->report.levels.size(); ++i) {
+            const LevelReport& l = b->report.levels[i];
+            if (i > 0 && l.rel_rmse > rmse) rmse = l.rel_rmse, worst = i;
             stops = std::max(stops, l.p999_stops);
             energy = std::max(energy, std::fabs(l.energy_error));
         }
+        const double rmse0 = b->report.levels.empty() ? 0.0 : b->report.levels[0].rel_rmse;
         bool finite = verve::venv::validate(b->env).ok();
         std::string warnings;
         for (const auto& d : b->diagnostics) warnings += (warnings.empty() ? "" : " ") + d.code;
-        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse << "," << stops
-                  << "," << energy << "," << (finite ? "yes" : "no") << "," << warnings << ","
-                  << b->report.total_cpu_seconds << "\n";
+        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << "," << rmse
+                  << "," << worst << "," << stops << "," << energy << "," << (finite ? "yes" : "no") << ","
+                  << warnings << "," << b->report.total_cpu_seconds << "\n";
         if (path.parent_path() == tmp) fs::remove(path);
     }
     return 0;

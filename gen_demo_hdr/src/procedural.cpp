@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <tbb/parallel_for.h>
+
 #include "verve/gen_demo_hdr/projection.h"
 
 namespace verve::ibl {
@@ -72,7 +74,7 @@ Vec3 studio_radiance(const Vec3& d, const StudioOptions& options) {
 Image render_studio(std::uint32_t height, const StudioOptions& options) {
     const std::uint32_t width = 2 * height;
     Image image(width, height);
-    for (std::uint32_t y = 0; y < height; ++y)
+    tbb::parallel_for(0u, height, [&](std::uint32_t y) {
         for (std::uint32_t x = 0; x < width; ++x) {
             double acc[3] = {0, 0, 0};
             for (int j = 0; j < 2; ++j)
@@ -85,6 +87,7 @@ Image render_studio(std::uint32_t height, const StudioOptions& options) {
             for (int c = 0; c < 3; ++c)
                 image.rgb[(std::size_t(y) * width + x) * 3 + std::size_t(c)] = float(acc[c] * 0.25);
         }
+    });
     return image;
 }
 

@@ -20,17 +20,21 @@ double luminance_energy(const CubeMap& c) {
 }  // namespace
 
 TEST_CASE("plans: level 0 copies, small levels brute force, roughness i / (levels - 1)", "[prefilter]") {
-    const auto plan = plan_levels(128, 128, full_quality());
-    REQUIRE(plan.size() == 8);
+    const auto plan = plan_levels(256, 256, full_quality());
+    REQUIRE(plan.size() == 9);
     CHECK(plan[0].method == Method::Copy);
     CHECK(plan[0].roughness == 0.0f);
-    CHECK(plan[7].roughness == 1.0f);
-    CHECK(plan[7].size == 1);
+    CHECK(plan[8].roughness == 1.0f);
+    CHECK(plan[8].size == 1);
     CHECK(plan[1].method == Method::Importance);
-    CHECK(plan[1].size == 64);
+    CHECK(plan[1].size == 128);
     CHECK(plan[2].samples > plan[1].samples);
-    CHECK(plan[2].roughness == Approx(2.0 / 7.0));
-    CHECK(plan[5].method == Method::Brute);
+    CHECK(plan[2].roughness == Approx(0.25));
+    CHECK(plan[3].method == Method::Brute);
+    CHECK(plan[3].brute_source == 64);
+    // A narrow lobe on a small face would need a large brute-force source: sampled instead.
+    const auto small = plan_levels(32, 64, full_quality());
+    CHECK(small[1].method == Method::Importance);
 }
 
 TEST_CASE("white furnace: every level of every method stays at the constant", "[prefilter][furnace]") {

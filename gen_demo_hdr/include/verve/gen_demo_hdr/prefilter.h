@@ -59,7 +59,7 @@ struct Quality {
     float growth = 1.5f;                 // each further level multiplies the count by this
     std::uint32_t max_samples = 512;
     float lod_bias = 0.5f;                // added to the filtered-importance-sampling lod
-    std::uint32_t brute_max_size = 16;    // levels with a face this small or smaller use Brute
+    std::uint32_t brute_max_size = 32;    // levels with a face this small or smaller use Brute
     std::uint32_t brute_oversample = 2;   // ... summed over the source mip this many times larger
     std::uint32_t brute_min_source = 16;  // ... but at least this size
     float brute_texels_per_fwhm = 6;      // ... and fine enough to resolve the lobe this well

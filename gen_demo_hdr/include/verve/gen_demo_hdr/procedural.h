@@ -20,7 +20,8 @@ struct StudioOptions {
 // The radiance seen in unit direction d.
 Vec3 studio_radiance(const Vec3& d, const StudioOptions& options);
 
-// The studio as a 2h x h equirect image (2 x 2 supersampled per texel); deterministic.
+// The studio as a 2h x h equirect image (2 x 2 supersampled per texel); multi-threaded (rows),
+// deterministic.
 Image render_studio(std::uint32_t height, const StudioOptions& options);
 
 }  // namespace verve::ibl
