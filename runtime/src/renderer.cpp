@@ -365,7 +365,8 @@ struct Renderer::Impl {
         }
     }
 
-    Result<void> shadow_pass(const Stream& stream, const Mat4& light_vp, std::uint32_t size) {
+    Result<void> shadow_pass(const FrameOptions& frame, const Mat4& light_vp) {
+        const std::uint32_t size = frame.shadow_map_size;
         if (auto t = shadow_target(size); !t) return t;
         glViewport(0, 0, static_cast<GLsizei>(size), static_cast<GLsizei>(size));
         glEnable(GL_DEPTH_TEST);
@@ -377,7 +378,6 @@ struct Renderer::Impl {
         glPolygonOffset(1.5f, 2.0f);
         // Every opaque submesh casts, culled or not by the camera (it may shadow what is in view).
         const vmesh::Mesh& mesh = scene->mesh;
-        FrameOptions defaults;
         for (std::uint32_t s = 0; s < mesh.submeshes.size(); ++s) {
             const vmesh::Submesh& sub = mesh.submeshes[s];
             if (mesh.materials[sub.material].alpha_mode == vmesh::AlphaMode::Blend) continue;
@@ -386,7 +386,7 @@ struct Renderer::Impl {
             if (!p) return p.error();
             glUseProgram((*p)->id());
             glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, light_vp.data());
-            set_morph(**p, sub, current_frame ? *current_frame : defaults);
+            set_morph(**p, sub, frame);
             set_default_attributes(sub);
             const vmesh::Node& node = mesh.nodes[sub.node];
             Command c;
@@ -397,11 +397,8 @@ struct Renderer::Impl {
             draw_elements(c);
         }
         glDisable(GL_POLYGON_OFFSET_FILL);
-        (void)stream;
         return detail::check_gl("shadow pass");
     }
-
-    const FrameOptions* current_frame = nullptr;
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -466,7 +463,6 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
     if (auto ok = check_frame(frame, m.gpu.ltc_size > 0); !ok) return ok.error();
     m.context->make_current();
     m.stats = {};
-    m.current_frame = &frame;
     const Stream s = stream(frame);
     const float aspect = static_cast<float>(frame.width) / static_cast<float>(frame.height);
     const Mat4 view_proj = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
@@ -480,7 +476,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
         // Clip space [-1, 1] to texture space [0, 1].
         const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
         shadow_matrix = multiply(bias, light_vp);
-        if (auto sp = m.shadow_pass(s, light_vp, frame.shadow_map_size); !sp) return sp.error();
+        if (auto sp = m.shadow_pass(frame, light_vp); !sp) return sp.error();
         m.stats.draws = 0;  // the stats count the main pass
     }
 
@@ -550,7 +546,6 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
     if (auto e = detail::check_gl("main pass"); !e) return e.error();
     m.stats.culled_nodes = s.culled_nodes;
     Image image = read_back(frame.width, frame.height);
-    m.current_frame = nullptr;
     if (auto e = detail::check_gl("read back"); !e) return e.error();
     return image;
 }
