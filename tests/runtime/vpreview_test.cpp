@@ -38,13 +38,13 @@ fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
     return p;
 }
 
-Run vpreview(const std::string& args) {
+Run vpreview(const std::string& args, const std::string& env = "") {
     // One log per run: ctest runs the test cases of this file in parallel processes.
     static int serial = 0;
     const fs::path log =
         dir() / ("out_" + std::to_string(getpid()) + "_" + std::to_string(serial++) + ".txt");
-    const std::string cmd =
-        std::string("\"") + VPREVIEW_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
+    const std::string cmd = (env.empty() ? std::string() : env + " ") + "\"" + VPREVIEW_EXE + "\" " + args +
+                            " > \"" + log.string() + "\" 2>&1";
     Run r;
     const int status = std::system(cmd.c_str());
     r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -139,4 +139,19 @@ TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][
     REQUIRE(i0.ok());
     REQUIRE(i1.ok());
     CHECK(runtime::differing_pixels(*i0, *i1) > 50);
+}
+
+TEST_CASE("vpreview writes the same image whatever llvmpipe's thread count", "[vpreview]") {
+    const fs::path m = write_mesh("threads", runtime::test::mixed_materials());
+    const fs::path a = dir() / "t1.png", b = dir() / "t4.png";
+    REQUIRE(
+        vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + a.string() + "\"", "LP_NUM_THREADS=1").rc ==
+        0);
+    REQUIRE(
+        vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + b.string() + "\"", "LP_NUM_THREADS=4").rc ==
+        0);
+    auto i1 = runtime::read_png(a), i4 = runtime::read_png(b);
+    REQUIRE(i1.ok());
+    REQUIRE(i4.ok());
+    CHECK(i1->rgba == i4->rgba);
 }
