@@ -40,7 +40,7 @@ std::string first_line_trimmed(const std::string& text) {
 
 std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& file,
                                          const std::filesystem::path& base_dir, diag::Reporter& reporter) {
-    if (!preflight_required_extensions(bytes, file, reporter)) return std::nullopt;
+    if (!preflight(bytes, file, reporter)) return std::nullopt;
     Document doc;
     doc.file = file;
     doc.binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;

@@ -224,8 +224,7 @@ bool extension_supported(std::string_view name) {
            name == "KHR_materials_emissive_strength";
 }
 
-bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const std::string& file,
-                                   diag::Reporter& reporter) {
+bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
     std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (bytes.size() >= 20 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
         std::uint32_t length = 0;
@@ -269,6 +268,46 @@ bool preflight_required_extensions(const std::vector<std::uint8_t>& bytes, const
                         "not decode Draco yet");
                     ok = false;
                 }
+            }
+        }
+    }
+    // tinygltf hands an image's buffer view to the image loader without checking that it lies
+    // inside its buffer: check it here, before parsing, so a malformed file cannot make it read
+    // out of bounds.
+    const auto images = j.find("images");
+    const auto views = j.find("bufferViews");
+    const auto buffers = j.find("buffers");
+    if (images != j.end() && images->is_array() && views != j.end() && views->is_array() &&
+        buffers != j.end() && buffers->is_array()) {
+        for (const auto& image : *images) {
+            if (!image.is_object() || !image.contains("bufferView") ||
+                !image["bufferView"].is_number_unsigned())
+                continue;
+            const auto v = image["bufferView"].get<std::size_t>();
+            if (v >= views->size() || !(*views)[v].is_object()) continue;  // tinygltf reports it
+            const nlohmann::json& view = (*views)[v];
+            const std::uint64_t offset =
+                view.contains("byteOffset") && view["byteOffset"].is_number_unsigned()
+                    ? view["byteOffset"].get<std::uint64_t>()
+                    : 0;
+            const std::uint64_t length =
+                view.contains("byteLength") && view["byteLength"].is_number_unsigned()
+                    ? view["byteLength"].get<std::uint64_t>()
+                    : 0;
+            const std::size_t b = view.contains("buffer") && view["buffer"].is_number_unsigned()
+                                      ? view["buffer"].get<std::size_t>()
+                                      : buffers->size();
+            if (b >= buffers->size() || !(*buffers)[b].is_object() || !(*buffers)[b].contains("byteLength") ||
+                !(*buffers)[b]["byteLength"].is_number_unsigned()) {
+                continue;
+            }
+            const auto size = (*buffers)[b]["byteLength"].get<std::uint64_t>();
+            if (offset > size || length > size - offset) {
+                reporter.error("BUFFER_VIEW_TOO_LONG", file, "/bufferViews/" + idx(v),
+                               "byteOffset " + std::to_string(offset) + " + byteLength " +
+                                   std::to_string(length) + " exceeds buffer " + std::to_string(b) +
+                                   "'s byteLength " + std::to_string(size));
+                ok = false;
             }
         }
     }

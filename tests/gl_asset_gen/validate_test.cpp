@@ -64,8 +64,7 @@ TEST_CASE("required extensions: supported ones pass, others are errors", "[valid
     j["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_materials_sheen"};
     const std::string text = j.dump();
     verve::diag::Reporter r;
-    CHECK_FALSE(
-        preflight_required_extensions(std::vector<std::uint8_t>(text.begin(), text.end()), "t.gltf", r));
+    CHECK_FALSE(preflight(std::vector<std::uint8_t>(text.begin(), text.end()), "t.gltf", r));
     REQUIRE(r.diagnostics().size() == 1);
     CHECK(r.diagnostics()[0].code == "UNSUPPORTED_EXTENSION");
     CHECK(r.diagnostics()[0].pointer == "/extensionsRequired/1");
@@ -84,4 +83,18 @@ TEST_CASE("node loops and shared children are rejected", "[validate]") {
     REQUIRE(e.size() == 1);
     CHECK(e[0].code == "NODE_PARENT_OVERRIDE");
     CHECK(e[0].pointer == "/nodes/1/children/0");
+}
+
+TEST_CASE("an image buffer view beyond its buffer is refused before parsing", "[validate]") {
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["buffers"] = {{{"byteLength", 16}}};
+    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 4096}}};
+    j["images"] = {{{"bufferView", 0}, {"mimeType", "image/png"}}};
+    const std::string text = j.dump();
+    verve::diag::Reporter r;
+    CHECK_FALSE(preflight(std::vector<std::uint8_t>(text.begin(), text.end()), "t.gltf", r));
+    REQUIRE(r.diagnostics().size() == 1);
+    CHECK(r.diagnostics()[0].code == "BUFFER_VIEW_TOO_LONG");
+    CHECK(r.diagnostics()[0].pointer == "/bufferViews/0");
 }

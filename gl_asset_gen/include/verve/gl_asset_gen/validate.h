@@ -27,12 +27,14 @@ namespace verve::gl_asset_gen {
 // Extensions whose content gl_asset_gen compiles.
 bool extension_supported(std::string_view name);
 
-// Before parsing: the extensionsRequired list of the raw JSON text (a .gltf file, or the JSON chunk
-// of a .glb), so an asset that needs an unsupported extension (Draco, meshopt) fails with
-// UNSUPPORTED_EXTENSION rather than with whatever the parser trips over first. Returns false when
+// Before parsing, on the raw JSON text (a .gltf file, or the JSON chunk of a .glb): the checks the
+// parser cannot be trusted with. extensionsRequired, so an asset that needs an unsupported
+// extension (Draco, meshopt) fails with UNSUPPORTED_EXTENSION rather than with whatever the parser
+// trips over first (Draco data without an uncompressed fallback likewise); and the buffer views of
+// images (BUFFER_VIEW_TOO_LONG), which tinygltf reads without a bounds check. Returns false when
 // it reported an error. Malformed JSON is left for the parser to report.
-bool preflight_required_extensions(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-                                   diag::Reporter& reporter);
+bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
+               diag::Reporter& reporter);
 
 // Adds every problem of `doc` to `reporter`.
 void validate(const Document& doc, diag::Reporter& reporter);
