@@ -54,7 +54,7 @@ TEST_CASE("normal-map mips are renormalised", "[textures]") {
     CHECK(int{t.mips[1][2]} == 218);
 }
 
-TEST_CASE("--max-texture-size downscales with the aspect ratio kept", "[textures]") {
+TEST_CASE("textures larger than the maximum size are downscaled, aspect ratio kept", "[textures]") {
     Image img;
     img.width = 64;
     img.height = 16;
