@@ -32,6 +32,21 @@ Stream build_stream(const StreamInput& input) {
     stream.features.area_light = has_area_light(input.lights);
     stream.features.shadow = std::any_of(input.lights.begin(), input.lights.end(),
                                          [](const Light& l) { return l.kind == LightKind::Directional; });
+    // The first spot casts only while it is among the shader's kMaxPunctualLights punctual slots.
+    int punctual = 0;
+    bool sun = false;
+    for (const Light& l : input.lights) {
+        if (l.kind == LightKind::Directional && !sun) {
+            sun = true;
+            continue;
+        }
+        if (l.kind == LightKind::Rect) continue;
+        if (punctual++ >= kMaxPunctualLights) break;
+        if (l.kind == LightKind::Spot) {
+            stream.features.spot_shadow = true;
+            break;
+        }
+    }
 
     // Culling first, per node: nothing of a culled node reaches the stream.
     const Frustum frustum = frustum_from_matrix(input.view_projection);
@@ -151,6 +166,7 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
                     kinds += (kinds.empty() ? "" : ",") + std::string(light_kind_name(l.kind));
                 out << (kinds.empty() ? "none" : kinds) << " shadow=" << (stream.features.shadow ? 1 : 0)
                     << " area=" << (stream.features.area_light ? 1 : 0);
+                if (stream.features.spot_shadow) out << " spot_shadow=1";
                 break;
             }
             case Op::BindIbl:

@@ -33,6 +33,7 @@ enum Unit : GLint {
     kUnitLtc1,
     kUnitLtc2,
     kUnitMorph,
+    kUnitSpotShadow,
 };
 
 constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
@@ -86,6 +87,21 @@ Mat4 sun_view_projection(const Light& sun, const Bounds& bounds) {
     return multiply(orthographic(-r, r, -r, r, r * 0.5f, r * 3.5f), look_at(eye, c, up));
 }
 
+// The first spot light's shadow camera (the seed's spot shadow): a perspective frustum of
+// fov = 2 x outer angle, aspect 1, from the light along its axis; far = the range, or the far
+// side of the scene's bounding sphere without one; near = far / 1000, at least 0.05 units.
+Mat4 spot_view_projection(const Light& spot, const Bounds& bounds) {
+    const Vec3 c = bounds.empty() ? Vec3{} : bounds.center();
+    const float reach = length(c - spot.position) + (bounds.empty() ? 1.0f : bounds.radius());
+    const float far = spot.range > 0 ? spot.range : reach;
+    const float near = std::max(0.05f, far / 1000.0f);
+    const Vec3 up = std::abs(spot.direction.y) > 0.99f ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+    constexpr float kDeg = 3.14159265f / 180.0f;
+    const float fov = std::min(2.0f * spot.outer_deg, 170.0f) * kDeg;
+    return multiply(perspective(fov, 1.0f, near, far),
+                    look_at(spot.position, spot.position + spot.direction, up));
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -98,8 +114,11 @@ struct Renderer::Impl {
     GLuint fbo = 0, color_rb = 0, depth_rb = 0;
     std::uint32_t fbo_w = 0, fbo_h = 0;
     GLenum fbo_format = 0;
-    GLuint shadow_fbo = 0, shadow_tex = 0;
-    std::uint32_t shadow_size = 0;
+    struct ShadowMap {
+        GLuint fbo = 0, tex = 0;
+        std::uint32_t size = 0;
+    };
+    ShadowMap sun_shadow, spot_shadow;  // the first directional and the first spot light
     FrameStats stats;
 
     ~Impl() {
@@ -111,8 +130,10 @@ struct Renderer::Impl {
         if (fbo) glDeleteFramebuffers(1, &fbo);
         if (color_rb) glDeleteRenderbuffers(1, &color_rb);
         if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
-        if (shadow_fbo) glDeleteFramebuffers(1, &shadow_fbo);
-        if (shadow_tex) glDeleteTextures(1, &shadow_tex);
+        for (ShadowMap* m : {&sun_shadow, &spot_shadow}) {
+            if (m->fbo) glDeleteFramebuffers(1, &m->fbo);
+            if (m->tex) glDeleteTextures(1, &m->tex);
+        }
     }
 
     Result<Program*> get(std::map<std::uint32_t, Program>& cache, std::uint32_t key,
@@ -127,8 +148,8 @@ struct Renderer::Impl {
     }
 
     Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
-        const std::pair<std::uint32_t, std::uint32_t> key{bits,
-                                                          (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u)};
+        const std::pair<std::uint32_t, std::uint32_t> key{
+            bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.spot_shadow ? 4u : 0u)};
         auto it = pbr_programs.find(key);
         if (it == pbr_programs.end()) {
             auto p = Program::build(pbr_shader(bits, f));
@@ -164,16 +185,16 @@ struct Renderer::Impl {
         return {};
     }
 
-    Result<void> shadow_target(std::uint32_t size) {
-        if (shadow_fbo && shadow_size == size) {
-            glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
+    Result<void> shadow_target(ShadowMap& map, std::uint32_t size) {
+        if (map.fbo && map.size == size) {
+            glBindFramebuffer(GL_FRAMEBUFFER, map.fbo);
             return {};
         }
-        if (!shadow_fbo) {
-            glGenFramebuffers(1, &shadow_fbo);
-            glGenTextures(1, &shadow_tex);
+        if (!map.fbo) {
+            glGenFramebuffers(1, &map.fbo);
+            glGenTextures(1, &map.tex);
         }
-        glBindTexture(GL_TEXTURE_2D, shadow_tex);
+        glBindTexture(GL_TEXTURE_2D, map.tex);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(size),
                      static_cast<GLsizei>(size), 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -182,14 +203,14 @@ struct Renderer::Impl {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-        glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex, 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, map.fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, map.tex, 0);
         const GLenum none = GL_NONE;
         glDrawBuffers(1, &none);
         glReadBuffer(GL_NONE);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             return make_error("GlError", "the shadow framebuffer is incomplete", diag::ExitCode::Internal);
-        shadow_size = size;
+        map.size = size;
         return {};
     }
 
@@ -291,7 +312,7 @@ struct Renderer::Impl {
 
     void set_lights(Program& p, const std::vector<Light>& lights) {
         bool sun = false;
-        int count = 0;
+        int count = 0, spot_index = -1;
         GLfloat pos[16] = {}, color[16] = {}, dir[12] = {}, cone[8] = {};
         for (const Light& l : lights) {
             const Vec3 c = l.color * l.intensity;
@@ -310,6 +331,7 @@ struct Renderer::Impl {
             }
             if (count >= kMaxPunctualLights) continue;
             const int k = count++;
+            if (l.kind == LightKind::Spot && spot_index < 0) spot_index = k;
             pos[4 * k] = l.position.x;
             pos[4 * k + 1] = l.position.y;
             pos[4 * k + 2] = l.position.z;
@@ -327,13 +349,14 @@ struct Renderer::Impl {
         }
         glUniform1i(p.uniform("u_has_sun"), sun ? 1 : 0);
         glUniform1i(p.uniform("u_light_count"), count);
+        glUniform1i(p.uniform("u_spot_shadow_index"), spot_index);
         glUniform4fv(p.uniform("u_light_pos"), kMaxPunctualLights, pos);
         glUniform4fv(p.uniform("u_light_color"), kMaxPunctualLights, color);
         glUniform3fv(p.uniform("u_light_dir"), kMaxPunctualLights, dir);
         glUniform2fv(p.uniform("u_light_cone"), kMaxPunctualLights, cone);
     }
 
-    void bind_ibl(Program& p, const Stream& stream, const Mat4& shadow_matrix) {
+    void bind_ibl(Program& p, const Stream& stream, const Mat4& shadow_matrix, const Mat4& spot_matrix) {
         glActiveTexture(GL_TEXTURE0 + kUnitEnv);
         glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
         glUniform1i(p.uniform("u_env"), kUnitEnv);
@@ -349,10 +372,17 @@ struct Renderer::Impl {
         glUniform1i(p.uniform("u_dfg"), kUnitDfg);
         if (stream.features.shadow) {
             glActiveTexture(GL_TEXTURE0 + kUnitShadow);
-            glBindTexture(GL_TEXTURE_2D, shadow_tex);
+            glBindTexture(GL_TEXTURE_2D, sun_shadow.tex);
             glUniform1i(p.uniform("u_shadow_map"), kUnitShadow);
             glUniformMatrix4fv(p.uniform("u_shadow_matrix"), 1, GL_FALSE, shadow_matrix.data());
-            glUniform1f(p.uniform("u_shadow_texel"), 1.0f / static_cast<float>(shadow_size));
+            glUniform1f(p.uniform("u_shadow_texel"), 1.0f / static_cast<float>(sun_shadow.size));
+        }
+        if (stream.features.spot_shadow) {
+            glActiveTexture(GL_TEXTURE0 + kUnitSpotShadow);
+            glBindTexture(GL_TEXTURE_2D, spot_shadow.tex);
+            glUniform1i(p.uniform("u_spot_shadow_map"), kUnitSpotShadow);
+            glUniformMatrix4fv(p.uniform("u_spot_shadow_matrix"), 1, GL_FALSE, spot_matrix.data());
+            glUniform1f(p.uniform("u_spot_shadow_texel"), 1.0f / static_cast<float>(spot_shadow.size));
         }
         if (stream.features.area_light) {
             glActiveTexture(GL_TEXTURE0 + kUnitLtc1);
@@ -365,9 +395,9 @@ struct Renderer::Impl {
         }
     }
 
-    Result<void> shadow_pass(const FrameOptions& frame, const Mat4& light_vp) {
+    Result<void> shadow_pass(ShadowMap& map, const FrameOptions& frame, const Mat4& light_vp) {
         const std::uint32_t size = frame.shadow_map_size;
-        if (auto t = shadow_target(size); !t) return t;
+        if (auto t = shadow_target(map, size); !t) return t;
         glViewport(0, 0, static_cast<GLsizei>(size), static_cast<GLsizei>(size));
         glEnable(GL_DEPTH_TEST);
         glDepthMask(GL_TRUE);
@@ -476,9 +506,18 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
         // Clip space [-1, 1] to texture space [0, 1].
         const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
         shadow_matrix = multiply(bias, light_vp);
-        if (auto sp = m.shadow_pass(frame, light_vp); !sp) return sp.error();
-        m.stats.draws = 0;  // the stats count the main pass
+        if (auto sp = m.shadow_pass(m.sun_shadow, frame, light_vp); !sp) return sp.error();
     }
+    Mat4 spot_matrix = identity();
+    if (s.features.spot_shadow) {
+        const auto spot = std::find_if(frame.lights.begin(), frame.lights.end(),
+                                       [](const Light& l) { return l.kind == LightKind::Spot; });
+        const Mat4 light_vp = spot_view_projection(*spot, scene_bounds(m.scene->mesh));
+        const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
+        spot_matrix = multiply(bias, light_vp);
+        if (auto sp = m.shadow_pass(m.spot_shadow, frame, light_vp); !sp) return sp.error();
+    }
+    m.stats.draws = 0;  // the stats count the main pass
 
     if (auto t = m.target(frame.width, frame.height, GL_SRGB8_ALPHA8); !t) return t.error();
     glViewport(0, 0, static_cast<GLsizei>(frame.width), static_cast<GLsizei>(frame.height));
@@ -528,7 +567,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 m.set_lights(*program, s.lights);
                 break;
             case Op::BindIbl:
-                m.bind_ibl(*program, s, shadow_matrix);
+                m.bind_ibl(*program, s, shadow_matrix, spot_matrix);
                 break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced: {

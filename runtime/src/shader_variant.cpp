@@ -36,6 +36,7 @@ ShaderSource pbr_shader(std::uint32_t bits, const SceneFeatures& features) {
     if (bits & vmesh::kVariantEmissive) d.push_back("HAS_EMISSIVE");
     if (features.shadow) d.push_back("HAS_SHADOW");
     if (features.area_light) d.push_back("HAS_AREA_LIGHT");
+    if (features.spot_shadow) d.push_back("HAS_SPOT_SHADOW");
     return make(std::move(d), detail::kVertexShader, detail::kPbrFragment);
 }
 

@@ -76,6 +76,13 @@ uniform mat4 u_shadow_matrix;   // world -> [0, 1]^3 of the light's depth map
 uniform float u_shadow_texel;
 #endif
 
+#ifdef HAS_SPOT_SHADOW
+uniform sampler2DShadow u_spot_shadow_map;
+uniform mat4 u_spot_shadow_matrix;  // world -> [0, 1]^3 after the perspective divide
+uniform float u_spot_shadow_texel;
+#endif
+uniform int u_spot_shadow_index;    // the punctual light that casts it, -1: none
+
 #ifdef HAS_AREA_LIGHT
 uniform sampler2D u_ltc1;
 uniform sampler2D u_ltc2;
@@ -140,6 +147,20 @@ float sun_visibility(vec3 n) {
     for (int j = -1; j <= 1; ++j)
         for (int i = -1; i <= 1; ++i)
             sum += texture(u_shadow_map, vec3(q.xy + vec2(float(i), float(j)) * u_shadow_texel, q.z - 0.0015));
+    return sum / 9.0;
+}
+#endif
+
+#ifdef HAS_SPOT_SHADOW
+float spot_visibility(vec3 n) {
+    vec4 p = u_spot_shadow_matrix * vec4(v_world + n * 0.01, 1.0);
+    if (p.w <= 0.0) return 1.0;
+    vec3 q = p.xyz / p.w;
+    if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0 || q.z > 1.0) return 1.0;
+    float sum = 0.0;
+    for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i)
+            sum += texture(u_spot_shadow_map, vec3(q.xy + vec2(float(i), float(j)) * u_spot_shadow_texel, q.z - 0.0005));
     return sum / 9.0;
 }
 #endif
@@ -271,6 +292,9 @@ void main() {
             if (kind == 1) {
                 float cd = dot(-l, u_light_dir[i]);
                 light *= smoothstep(u_light_cone[i].y, u_light_cone[i].x, cd);
+#ifdef HAS_SPOT_SHADOW
+                if (i == u_spot_shadow_index) light *= spot_visibility(n);
+#endif
             }
         }
         color += direct(n, v, l, light, diffuse_color, f0, a2);

@@ -238,3 +238,25 @@ TEST_CASE("a venv with a partial mip chain and its own DFG table replays without
     if (!img.ok()) FAIL(img.error().code << ": " << img.error().message);
     CHECK((*r)->stream(frame_at(20, -25, 4.5f, {0, 0.6f, 0})).ibl_levels == 2);
 }
+
+TEST_CASE("the first spot light casts a perspective shadow map", "[gl][shadow]") {
+    const Scene scene = test::scene_of(test::cube_on_floor(), 0.02f);
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f = frame_at(0, -45, 7, {0.5f, 0, 0});
+    // From (-2, 2.5, 0) towards (0.8, 0, 0): the cube's shadow covers the floor for x in (0.5, 2.17).
+    auto spot = parse_light("spot:-2,2.5,0,2.8,-2.5,0,8,30,40");
+    REQUIRE(spot.ok());
+    f.lights = {*spot};
+    const Stream s = (*r)->stream(f);
+    CHECK(s.features.spot_shadow);
+    CHECK(dump(s, scene.mesh).find("SET_LIGHTS count=1 kinds=spot shadow=0 area=0 spot_shadow=1") !=
+          std::string::npos);
+    auto img = (*r)->render(f);
+    REQUIRE(img.ok());
+    const auto [sx, sy] = project(f, {1.3f, 0, 0});     // behind the cube, 4.7 degrees off axis
+    const auto [lx, ly] = project(f, {1.3f, 0, 1.2f});  // in the cone, 16.8 degrees off axis, lit
+    const float shadowed = test::luminance(*img, sx, sy), lit = test::luminance(*img, lx, ly);
+    INFO("shadowed " << shadowed << " lit " << lit);
+    CHECK(shadowed < 0.5f * lit);
+}

@@ -11,8 +11,9 @@ namespace verve::runtime {
 
 // Scene-wide features, the same for every program of one frame.
 struct SceneFeatures {
-    bool shadow = false;      // a directional light casts a shadow map (3x3 PCF)
-    bool area_light = false;  // a rect light is present: the LTC tables are bound
+    bool shadow = false;       // a directional light casts a shadow map (3x3 PCF)
+    bool area_light = false;   // a rect light is present: the LTC tables are bound
+    bool spot_shadow = false;  // the first spot light casts a perspective shadow map (3x3 PCF)
 };
 
 struct ShaderSource {
