@@ -28,6 +28,10 @@ function(verve_target_defaults target)
     # (GCC bug 105329, fixed in 13); they are not in our code.
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()
+  if(VERVE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With ASan, GCC 12 reports false -Wmaybe-uninitialized positives inside <regex> and <optional>.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
   if(VERVE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
