@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <numbers>
 
@@ -71,6 +72,12 @@ CubeMap resample_cube(const CubeMap& in, std::uint32_t size) {
                 for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
             }
     return out;
+}
+
+std::string format_g(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
 }
 
 std::uint32_t saturate32(std::uint64_t v) {
@@ -241,7 +248,7 @@ Result<Built> build_environment(const Options& options) {
         if (rep.clamped > 0)
             built.diagnostics.push_back({"ClampedTexels", diag::Severity::Warning, who, "", std::nullopt,
                                          std::to_string(rep.clamped) + " texels compressed to luminance " +
-                                             std::to_string(options.clamp_luminance) + " (--clamp)"});
+                                             format_g(options.clamp_luminance) + " (--clamp)"});
     }
     // The range ceiling: beyond 64 x 65504 no RGBA16F level can hold a texel's energy near it,
     // and float sums of kernel x radiance x solid angle would approach overflow.
@@ -249,7 +256,7 @@ Result<Built> build_environment(const Options& options) {
     if (rep.range_compressed > 0)
         built.diagnostics.push_back({"OutOfRange", diag::Severity::Warning, who, "", std::nullopt,
                                      std::to_string(rep.range_compressed) + " texels above luminance " +
-                                         std::to_string(kInputCeiling) +
+                                         format_g(kInputCeiling) +
                                          " (64 x the RGBA16F maximum) were compressed to it, hue kept"});
     float max_lum = 0;
     for (std::size_t i = 0; i < image.rgb.size(); i += 3)
