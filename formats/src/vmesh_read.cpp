@@ -204,7 +204,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint64_t n = std::uint64_t{s.vertex_count} * kAttributeComponents[a];
             fmt::ByteReader r(vtxd_chunk.payload.subspan(off, n * 4));
             s.attributes[a].resize(n);
-            for (float& v : s.attributes[a]) v = r.f32();
+            r.f32_array(s.attributes[a]);
             vertex_regions.push_back({off, off + n * 4});
         }
         if (stored_index_offsets[i] != blobs.index_offsets[i])

@@ -82,14 +82,13 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         for (const auto& stream : s.attributes) {
             if (stream.empty()) continue;
             vtxd.align(16);
-            for (float v : stream) vtxd.f32(v);
+            vtxd.f32_array(stream);
         }
         indx.align(16);
-        for (std::uint32_t ix : s.indices) {
-            if (s.index_type == IndexType::U16)
-                indx.u16(static_cast<std::uint16_t>(ix));
-            else
-                indx.u32(ix);
+        if (s.index_type == IndexType::U32) {
+            indx.u32_array(s.indices);
+        } else {
+            for (std::uint32_t ix : s.indices) indx.u16(static_cast<std::uint16_t>(ix));
         }
     }
 

@@ -4,12 +4,14 @@
 // so a record parser can never read past the data it was given.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
 #include <span>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace verve::fmt {
@@ -36,6 +38,10 @@ public:
         for (float v : values) f32(v);
     }
 
+    // Bulk writes of whole streams: one copy on little-endian hosts instead of a push per byte.
+    void f32_array(std::span<const float> values) { put_array(values); }
+    void u32_array(std::span<const std::uint32_t> values) { put_array(values); }
+
     std::size_t size() const { return bytes_.size(); }
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
     std::vector<std::uint8_t> take() { return std::move(bytes_); }
@@ -44,6 +50,18 @@ private:
     template <class U>
     void put_le(U v) {
         for (std::size_t i = 0; i < sizeof(U); ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+    }
+    template <class T>
+    void put_array(std::span<const T> values) {
+        if constexpr (std::endian::native == std::endian::little) {
+            const std::size_t at = bytes_.size();
+            bytes_.resize(at + values.size_bytes());
+            if (!values.empty()) std::memcpy(bytes_.data() + at, values.data(), values.size_bytes());
+        } else {
+            for (T v : values) {
+                if constexpr (std::is_same_v<T, float>) f32(v); else u32(v);
+            }
+        }
     }
     std::vector<std::uint8_t> bytes_;
 };
@@ -71,6 +89,21 @@ public:
         std::array<float, N> out{};
         for (float& v : out) v = f32();
         return out;
+    }
+    // Fills `out` with consecutive little-endian floats (one copy on little-endian hosts).
+    void f32_array(std::span<float> out) {
+        if (out.size_bytes() > remaining()) {
+            ok_ = false;
+            pos_ = data_.size();
+            std::fill(out.begin(), out.end(), 0.0f);
+            return;
+        }
+        if constexpr (std::endian::native == std::endian::little) {
+            if (!out.empty()) std::memcpy(out.data(), data_.data() + pos_, out.size_bytes());
+            pos_ += out.size_bytes();
+        } else {
+            for (float& v : out) v = f32();
+        }
     }
     void skip(std::size_t count) {
         if (count > remaining()) {
