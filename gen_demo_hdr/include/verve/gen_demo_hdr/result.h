@@ -4,9 +4,9 @@
 
 #include <string>
 #include <utility>
-#include <variant>
 
 #include "verve/diag/exit_code.h"
+#include "verve/expected.h"
 
 namespace verve::ibl {
 
@@ -16,21 +16,8 @@ struct Error {
     std::string message;  // names the file as the user gave it, never an absolute path
 };
 
+// A value, or the error that says why there is none.
 template <class T>
-class [[nodiscard]] Result {
-  public:
-    Result(T value) : v_(std::move(value)) {}      // NOLINT: implicit by design
-    Result(Error error) : v_(std::move(error)) {}  // NOLINT
-    bool ok() const { return v_.index() == 0; }
-    explicit operator bool() const { return ok(); }
-    T& value() & { return std::get<0>(v_); }
-    const T& value() const& { return std::get<0>(v_); }
-    T&& value() && { return std::get<0>(std::move(v_)); }
-    T* operator->() { return &std::get<0>(v_); }
-    const Error& error() const { return std::get<1>(v_); }
-
-  private:
-    std::variant<T, Error> v_;
-};
+using Result = verve::Expected<T, Error>;
 
 }  // namespace verve::ibl
