@@ -2,6 +2,8 @@
 // horizon energy, each against brute force.
 #include <catch2/catch.hpp>
 
+#include "ray_hits.h"
+
 #include <array>
 #include <cmath>
 
@@ -10,24 +12,13 @@
 #include "verve/ltc_fit/sequence.h"
 
 using namespace verve::ltc_fit;
+using verve::ltc_fit::test::hits;
 
 namespace {
 
 Vec3 uniform_sphere(double u1, double u2) {
     const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * u2;
     return {r * std::cos(phi), r * std::sin(phi), z};
-}
-
-// Does the ray from the origin along d cross the parallelogram corner + s e1 + t e2, s, t in [0,1]?
-bool hits(Vec3 d, Vec3 corner, Vec3 e1, Vec3 e2) {
-    const Vec3 n = cross(e1, e2);
-    const double dn = dot(d, n);
-    if (std::fabs(dn) < 1e-300) return false;
-    const double k = dot(corner, n) / dn;
-    if (k <= 0) return false;
-    const Vec3 p = k * d - corner;
-    const double s = dot(cross(p, e2), n) / dot(n, n), t = dot(cross(e1, p), n) / dot(n, n);
-    return s >= 0 && s <= 1 && t >= 0 && t <= 1;
 }
 
 const LtcParams kSkewed{0.7, -0.15, 0.35, 0.45};  // a grazing-like lobe with energy below the horizon

@@ -3,6 +3,8 @@
 // error (which bounds it: |int_P (f - m D)| <= m E).
 #include <catch2/catch.hpp>
 
+#include "ray_hits.h"
+
 #include <array>
 #include <cmath>
 
@@ -13,19 +15,9 @@
 #include "verve/ltc_fit/sequence.h"
 
 using namespace verve::ltc_fit;
+using verve::ltc_fit::test::hits;
 
 namespace {
-
-bool hits(Vec3 d, Vec3 corner, Vec3 e1, Vec3 e2) {
-    const Vec3 n = cross(e1, e2);
-    const double dn = dot(d, n);
-    if (std::fabs(dn) < 1e-300) return false;
-    const double k = dot(corner, n) / dn;
-    if (k <= 0) return false;
-    const Vec3 p = k * d - corner;
-    const double s = dot(cross(p, e2), n) / dot(n, n), t = dot(cross(e1, p), n) / dot(n, n);
-    return s >= 0 && s <= 1 && t >= 0 && t <= 1;
-}
 
 struct Quad {
     Vec3 corner, e1, e2;

@@ -47,14 +47,7 @@ void check_golden(const std::string& name, Scene scene, const FrameOptions& f) {
 }
 
 FrameOptions frame(float yaw, float pitch, float distance, Vec3 target) {
-    FrameOptions f;
-    f.width = f.height = 96;
-    f.camera.yaw_deg = yaw;
-    f.camera.pitch_deg = pitch;
-    f.camera.distance = distance;
-    f.camera.target = target;
-    f.shadow_map_size = 512;
-    return f;
+    return test::frame_at(yaw, pitch, distance, target, 96);
 }
 
 }  // namespace

@@ -14,6 +14,18 @@ inline Scene scene_of(vmesh::Mesh mesh, float env_radiance = 0.5f) {
     return s;
 }
 
+// A square test frame of `size` pixels looking at `target` (512^2 shadow map).
+inline FrameOptions frame_at(float yaw, float pitch, float distance, Vec3 target, std::uint32_t size) {
+    FrameOptions f;
+    f.width = f.height = size;
+    f.camera.yaw_deg = yaw;
+    f.camera.pitch_deg = pitch;
+    f.camera.distance = distance;
+    f.camera.target = target;
+    f.shadow_map_size = 512;
+    return f;
+}
+
 // The pixel (x right, y down) where a world point lands.
 inline std::pair<std::uint32_t, std::uint32_t> project(const FrameOptions& f, Vec3 p) {
     const float aspect = static_cast<float>(f.width) / static_cast<float>(f.height);

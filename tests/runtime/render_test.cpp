@@ -14,14 +14,7 @@ using test::project;
 namespace {
 
 FrameOptions frame_at(float yaw, float pitch, float distance, Vec3 target) {
-    FrameOptions f;
-    f.width = f.height = 128;
-    f.camera.yaw_deg = yaw;
-    f.camera.pitch_deg = pitch;
-    f.camera.distance = distance;
-    f.camera.target = target;
-    f.shadow_map_size = 512;
-    return f;
+    return test::frame_at(yaw, pitch, distance, target, 128);
 }
 
 }  // namespace
