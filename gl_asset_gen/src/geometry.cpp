@@ -21,6 +21,11 @@ void gather_vertices(Geometry& g, const std::vector<std::uint32_t>& remap) {
     gather(g.uv0, 2, remap);
     gather(g.uv1, 2, remap);
     gather(g.color, 4, remap);
+    for (auto& t : g.targets) {
+        gather(t.position, 3, remap);
+        gather(t.normal, 3, remap);
+        gather(t.tangent, 3, remap);
+    }
     g.vertex_count = static_cast<std::uint32_t>(remap.size());
 }
 

@@ -221,7 +221,7 @@ struct Checker {
 
 bool extension_supported(std::string_view name) {
     return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
-           name == "KHR_materials_emissive_strength";
+           name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing";
 }
 
 bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {

@@ -19,9 +19,19 @@ struct Geometry {
     std::vector<float> uv1;       // 2 per vertex
     std::vector<float> color;     // 4 per vertex (RGB inputs get alpha 1), linear
     std::vector<std::uint32_t> indices;  // 3 per triangle, each < vertex_count
+    // Morph targets (morph.h): per target, 3 floats per vertex for each of position, normal and
+    // tangent xyz; an empty stream is a zero delta. They travel with their vertices through every
+    // remap (gather_vertices), so welding and reordering never detach a delta from its vertex.
+    struct MorphTarget {
+        std::vector<float> position;
+        std::vector<float> normal;
+        std::vector<float> tangent;
+    };
+    std::vector<MorphTarget> targets;
 };
 
-// Keeps only the vertices `remap` selects: new vertex j is old vertex remap[j], for every stream.
+// Keeps only the vertices `remap` selects: new vertex j is old vertex remap[j], for every stream
+// (morph deltas included).
 // Indices are not touched. Contract: every remap[j] < g.vertex_count.
 void gather_vertices(Geometry& g, const std::vector<std::uint32_t>& remap);
 
