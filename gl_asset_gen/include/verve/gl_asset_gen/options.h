@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <vector>
 
 namespace verve::gl_asset_gen {
 
@@ -14,6 +16,15 @@ struct Options {
     // A mesh referenced by several nodes is baked into one copy per node. Until GPU instancing
     // lands (issue 4) this is what always happens; the flag only silences the warning.
     bool flatten_instances = false;
+
+    // Untrusted input (sandbox.h, memory_estimate.h). These bound what a compilation may read and
+    // allocate; they never change the output bytes, so options_hash leaves them out.
+    // Directories besides the asset's own that its URIs may resolve into (--allow-root).
+    std::vector<std::filesystem::path> allowed_roots;
+    // Largest estimated peak memory in bytes (--max-memory); 0: no limit.
+    std::uint64_t max_memory = std::uint64_t{8} << 30;
+    // Longest data: URI accepted, in characters (--max-data-uri).
+    std::uint64_t max_data_uri = std::uint64_t{256} << 20;
 };
 
 // A stable hash of the options that change the output bytes (stored as provenance).
