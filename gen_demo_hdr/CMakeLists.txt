@@ -19,6 +19,7 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/procedural.cpp
     src/prefilter.cpp
     src/colorspace.cpp
+    src/rgbe.cpp
     src/io_loader.cpp
     src/load.cpp
     src/dfg.cpp

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
 
 namespace verve::ibl {
 namespace {
@@ -67,19 +70,45 @@ double texel_solid_angle(std::uint32_t n, std::uint32_t x, std::uint32_t y) {
     return corner_area(a0, b0) - corner_area(a0, b1) - corner_area(a1, b0) + corner_area(a1, b1);
 }
 
+namespace {
+
+// Every texel's solid angle of a face of size n, in double, row-major: computed once per size
+// per process (the F terms on the (n + 1)^2 corner grid, each texel from its four corners: the
+// same values as texel_solid_angle, with a quarter of the atan2 calls) and shared, since mips,
+// integrals, the overflow spreading and the brute-force tables all ask for the same few sizes.
+const std::vector<double>& cached_solid_angles(std::uint32_t n) {
+    static std::mutex mutex;
+    static std::map<std::uint32_t, std::unique_ptr<const std::vector<double>>> cache;
+    const std::lock_guard<std::mutex> lock(mutex);
+    auto& slot = cache[n];
+    if (!slot) {
+        const double inv = 2.0 / double(n);
+        std::vector<double> corner(std::size_t(n + 1) * (n + 1));
+        for (std::uint32_t y = 0; y <= n; ++y)
+            for (std::uint32_t x = 0; x <= n; ++x)
+                corner[std::size_t(y) * (n + 1) + x] = corner_area(double(x) * inv - 1.0, double(y) * inv - 1.0);
+        auto out = std::make_unique<std::vector<double>>(std::size_t(n) * n);
+        for (std::uint32_t y = 0; y < n; ++y)
+            for (std::uint32_t x = 0; x < n; ++x) {
+                const double* c0 = &corner[std::size_t(y) * (n + 1) + x];
+                const double* c1 = c0 + (n + 1);
+                (*out)[std::size_t(y) * n + x] = c0[0] - c1[0] - c0[1] + c1[1];
+            }
+        slot = std::move(out);
+    }
+    return *slot;
+}
+
+}  // namespace
+
 std::vector<float> face_solid_angles(std::uint32_t n) {
-    std::vector<float> out(std::size_t(n) * n);
-    for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) out[std::size_t(y) * n + x] = float(texel_solid_angle(n, x, y));
-    return out;
+    const std::vector<double>& omega = cached_solid_angles(n);
+    return std::vector<float>(omega.begin(), omega.end());
 }
 
 std::array<double, 3> cube_integral(const CubeMap& cube) {
     std::array<double, 3> sum{0, 0, 0};
-    const std::uint32_t n = cube.size;
-    std::vector<double> omega(std::size_t(n) * n);
-    for (std::uint32_t y = 0; y < n; ++y)
-        for (std::uint32_t x = 0; x < n; ++x) omega[std::size_t(y) * n + x] = texel_solid_angle(n, x, y);
+    const std::vector<double>& omega = cached_solid_angles(cube.size);
     for (int f = 0; f < kFaces; ++f)
         for (std::size_t i = 0; i < omega.size(); ++i) {
             const float* p = &cube.rgb[(std::size_t(f) * omega.size() + i) * 3];
@@ -155,7 +184,10 @@ CubeSampler::CubeSampler(const std::vector<CubeMap>& mips) {
 }
 
 Vec3 CubeSampler::bilinear(const Vec3& d, int level) const {
-    const FaceCoord fc = direction_to_face(d);
+    return bilinear_at(direction_to_face(d), level);
+}
+
+Vec3 CubeSampler::bilinear_at(const FaceCoord& fc, int level) const {
     const std::uint32_t n = sizes_[std::size_t(level)];
     const std::uint32_t b = n + 2;
     // Texel-centre coordinates in the bordered face: centre of interior texel i is at i + 1.
@@ -184,9 +216,10 @@ Vec3 CubeSampler::trilinear(const Vec3& d, float lod) const {
     lod = std::clamp(lod, 0.0f, max_lod);
     const int l0 = int(lod);
     const float f = lod - float(l0);
-    const Vec3 a = bilinear(d, l0);
+    const FaceCoord fc = direction_to_face(d);  // the same face and (a, b) at every level
+    const Vec3 a = bilinear_at(fc, l0);
     if (f <= 0.0f || l0 + 1 >= levels()) return a;
-    const Vec3 b = bilinear(d, l0 + 1);
+    const Vec3 b = bilinear_at(fc, l0 + 1);
     return {a[0] + (b[0] - a[0]) * f, a[1] + (b[1] - a[1]) * f, a[2] + (b[2] - a[2]) * f};
 }
 

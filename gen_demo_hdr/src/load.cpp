@@ -4,10 +4,23 @@
 #include <cstring>
 
 #include "io_loader.h"
+#include "verve/gen_demo_hdr/rgbe.h"
 
 namespace verve::ibl {
 
 Result<LoadedImage> load_image(const std::filesystem::path& path) {
+    // Radiance .hdr in the standard layout: our own decoder, no OpenImageIO start-up (rgbe.h).
+    // Linear Rec.709 (no colour metadata), as OpenImageIO reports it.
+    if (std::optional<Image> rgbe = read_rgbe(path)) {
+        LoadedImage out;
+        out.image = std::move(*rgbe);
+        out.format = "hdr";
+        return out;
+    }
+    return load_image_openimageio(path);
+}
+
+Result<LoadedImage> load_image_openimageio(const std::filesystem::path& path) {
     const IoModule& io = io_module();
     if (!io.load) return Error{diag::ExitCode::Internal, "MissingModule", io.error};
     VerveIblImage img;

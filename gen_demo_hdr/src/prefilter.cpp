@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
+#include <cstring>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -204,29 +206,60 @@ BruteTable make_brute_table(const PrefilterSource& source, std::uint32_t size) {
     return t;
 }
 
+// Four float lanes in one SIMD register (the GCC/Clang vector extension, SSE2 or NEON): each
+// lane does the same IEEE operations in the same order as the scalar loop over lanes did, so the
+// sums are bit-identical to it at a quarter of the instructions (GCC does not vectorise that
+// loop by itself without -ffast-math).
+using F4 = float __attribute__((vector_size(16)));
+using I4 = std::int32_t __attribute__((vector_size(16)));
+
+F4 load4(const float* p) {
+    F4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+F4 splat(float x) {
+    return F4{x, x, x, x};
+}
+
+// prefilter_kernel (ggx.h), branch-free, in four lanes: K(c) = c / (1/2 (1 + c)(alpha^2 - 1) + 1)^2
+// for c = max(0, n.d) (0 for c <= 0 or NaN: the same as std::max(0.0f, c)).
+struct KernelLanes {
+    F4 nx, ny, nz, am1;
+    KernelLanes(const Vec3& n, float alpha2)
+        : nx(splat(n[0])), ny(splat(n[1])), nz(splat(n[2])), am1(splat(alpha2 - 1.0f)) {}
+    F4 operator()(const float* dx, const float* dy, const float* dz) const {
+        F4 c = nx * load4(dx) + ny * load4(dy) + nz * load4(dz);
+        c = std::bit_cast<F4>(std::bit_cast<I4>(c) & (c > F4{}));
+        const F4 den = splat(0.5f) * (splat(1.0f) + c) * am1 + splat(1.0f);
+        return c / (den * den);
+    }
+};
+
 Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
     // kLanes independent partial sums per quantity (the table is padded to a multiple of
-    // kLanes with zero-weight texels): a fixed summation order that compilers vectorise without
-    // -ffast-math. Blocks of 512 texels are summed in float, then accumulated in double.
+    // kLanes with zero-weight texels): a fixed summation order. Blocks of 512 texels are summed
+    // in float, then accumulated in double, lane 0 first.
+    static_assert(kLanes == 8);
     double r = 0, g = 0, b = 0, w = 0;
     const std::size_t count = t.w.size();
     constexpr std::size_t kBlock = 512;
-    const float am1 = alpha2 - 1.0f;
+    const KernelLanes kernel(n, alpha2);
     for (std::size_t start = 0; start < count; start += kBlock) {
         const std::size_t end = std::min(count, start + kBlock);
-        float br[kLanes] = {}, bg[kLanes] = {}, bb[kLanes] = {}, bw[kLanes] = {};
+        F4 br[2] = {}, bg[2] = {}, bb[2] = {}, bw[2] = {};
         for (std::size_t j = start; j < end; j += kLanes)
-            for (std::size_t l = 0; l < kLanes; ++l) {
-                const float c = std::max(0.0f, n[0] * t.dx[j + l] + n[1] * t.dy[j + l] + n[2] * t.dz[j + l]);
-                // prefilter_kernel (ggx.h), branch-free: K(0) = 0.
-                const float den = 0.5f * (1.0f + c) * am1 + 1.0f;
-                const float k = c / (den * den);
-                br[l] += k * t.lr[j + l];
-                bg[l] += k * t.lg[j + l];
-                bb[l] += k * t.lb[j + l];
-                bw[l] += k * t.w[j + l];
+            for (std::size_t h = 0; h < 2; ++h) {
+                const std::size_t o = j + 4 * h;
+                const F4 k = kernel(&t.dx[o], &t.dy[o], &t.dz[o]);
+                br[h] += k * load4(&t.lr[o]);
+                bg[h] += k * load4(&t.lg[o]);
+                bb[h] += k * load4(&t.lb[o]);
+                bw[h] += k * load4(&t.w[o]);
             }
-        for (std::size_t l = 0; l < kLanes; ++l) r += br[l], g += bg[l], b += bb[l], w += bw[l];
+        for (std::size_t l = 0; l < kLanes; ++l)
+            r += br[l / 4][l % 4], g += bg[l / 4][l % 4], b += bb[l / 4][l % 4], w += bw[l / 4][l % 4];
     }
     if (!(w > 0)) return {0, 0, 0};
     return {float(r / w), float(g / w), float(b / w)};
@@ -247,21 +280,20 @@ BruteTable make_split_table(const PrefilterSource& source) {
     return t;
 }
 
-// sum_j K(n.d_j) E_j (unnormalised), in kLanes float lanes, then double.
+// sum_j K(n.d_j) E_j (unnormalised), in kLanes float lanes, then double, lane 0 first.
 Vec3 kernel_sums(const BruteTable& t, const Vec3& n, float alpha2) {
-    float br[kLanes] = {}, bg[kLanes] = {}, bb[kLanes] = {};
-    const float am1 = alpha2 - 1.0f;
+    F4 br[2] = {}, bg[2] = {}, bb[2] = {};
+    const KernelLanes kernel(n, alpha2);
     for (std::size_t j = 0; j < t.dx.size(); j += kLanes)
-        for (std::size_t l = 0; l < kLanes; ++l) {
-            const float c = std::max(0.0f, n[0] * t.dx[j + l] + n[1] * t.dy[j + l] + n[2] * t.dz[j + l]);
-            const float den = 0.5f * (1.0f + c) * am1 + 1.0f;
-            const float k = c / (den * den);
-            br[l] += k * t.lr[j + l];
-            bg[l] += k * t.lg[j + l];
-            bb[l] += k * t.lb[j + l];
+        for (std::size_t h = 0; h < 2; ++h) {
+            const std::size_t o = j + 4 * h;
+            const F4 k = kernel(&t.dx[o], &t.dy[o], &t.dz[o]);
+            br[h] += k * load4(&t.lr[o]);
+            bg[h] += k * load4(&t.lg[o]);
+            bb[h] += k * load4(&t.lb[o]);
         }
     double r = 0, g = 0, b = 0;
-    for (std::size_t l = 0; l < kLanes; ++l) r += br[l], g += bg[l], b += bb[l];
+    for (std::size_t l = 0; l < kLanes; ++l) r += br[l / 4][l % 4], g += bg[l / 4][l % 4], b += bb[l / 4][l % 4];
     return {float(r), float(g), float(b)};
 }
 

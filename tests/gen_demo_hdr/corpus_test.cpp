@@ -7,7 +7,9 @@
 
 #include "verve/formats/half.h"
 #include "verve/formats/venv.h"
+#include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/pipeline.h"
+#include "verve/gen_demo_hdr/rgbe.h"
 
 using namespace verve::ibl;
 namespace fs = std::filesystem;
@@ -76,4 +78,20 @@ TEST_CASE("royal_esplanade and rooitou_park meet the error budget", "[corpus][er
                 CHECK(l.rel_rmse <= (fast ? 0.03 : 0.01));
             }
         }
+}
+
+TEST_CASE("the RGBE decoder reads the corpus's .hdr files as OpenImageIO does", "[corpus][rgbe]") {
+    if (!have_corpus()) return;
+    for (const char* name : {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr", "studio_small_03_1k.hdr"}) {
+        INFO(name);
+        const auto ours = read_rgbe(corpus_hdr() / name);
+        REQUIRE(ours);
+        auto theirs = load_image_openimageio(corpus_hdr() / name);
+        REQUIRE(theirs.ok());
+        REQUIRE(ours->width == theirs->image.width);
+        REQUIRE(ours->height == theirs->image.height);
+        CHECK(ours->rgb == theirs->image.rgb);  // bit-identical floats
+        // Neither reports a colour space other than the default linear Rec.709.
+        CHECK((!theirs->metadata_space || theirs->metadata_space->name == "lin_rec709"));
+    }
 }

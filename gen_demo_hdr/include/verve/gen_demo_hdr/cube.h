@@ -86,6 +86,8 @@ class CubeSampler {
 
     // Bilinear lookup at one level; `d` need not be normalised but must be non-zero.
     Vec3 bilinear(const Vec3& d, int level) const;
+    // The same at a point already projected onto the cube.
+    Vec3 bilinear_at(const FaceCoord& fc, int level) const;
     // Trilinear lookup; `lod` is clamped to [0, levels() - 1].
     Vec3 trilinear(const Vec3& d, float lod) const;
 

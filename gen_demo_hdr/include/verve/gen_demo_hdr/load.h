@@ -1,8 +1,9 @@
-// Reading environment images through OpenImageIO: Radiance .hdr, OpenEXR (scanline or tiled, half
-// or float, any compression OpenEXR decodes, DWAA/DWAB included) and anything else OpenImageIO
-// reads. The first three channels (R, G, B when named so) are read as float; a one- or
-// two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
-// OpenImageIO lives in a module loaded with dlopen on the first call (src/io_module.h says why);
+// Reading environment images: Radiance .hdr in the standard layout through our own decoder
+// (rgbe.h), everything else through OpenImageIO: OpenEXR (scanline or tiled, half or float, any
+// compression OpenEXR decodes, DWAA/DWAB included), the .hdr files rgbe.h declines, and anything
+// else OpenImageIO reads. The first three channels (R, G, B when named so) are read as float; a
+// one- or two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
+// OpenImageIO lives in a module loaded with dlopen on first use (src/io_module.h says why);
 // a missing module is an Internal error.
 #pragma once
 
@@ -25,6 +26,9 @@ struct LoadedImage {
 // Reads the whole first subimage. Error messages do not repeat the path (diagnostics add it).
 // Errors: Io (cannot open or read), InvalidInput (no pixels, zero size).
 Result<LoadedImage> load_image(const std::filesystem::path& path);
+
+// load_image without the RGBE decoder: always through OpenImageIO (the decoder's test oracle).
+Result<LoadedImage> load_image_openimageio(const std::filesystem::path& path);
 
 // Writes an RGB float image (OpenEXR when the extension is .exr, else whatever OpenImageIO infers).
 Result<bool> save_image(const std::filesystem::path& path, const Image& image);
