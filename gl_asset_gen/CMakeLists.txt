@@ -3,6 +3,7 @@
 verve_require_config(TinyGLTF libtinygltf-dev)
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
 verve_require_config(TBB libtbb-dev)
+verve_require_config(draco libdraco-dev)
 # OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4 and the
 # iconvert tool, which exist only with libopencv-dev and openimageio-tools.
 verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
@@ -10,6 +11,9 @@ verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
 verve_add_library(verve_gl_asset_gen gl_asset_gen
   SOURCES
     src/load.cpp
+    src/decompress.cpp
+    src/decompress_meshopt.cpp
+    src/decompress_draco.cpp
     src/validate.cpp
     src/accessors.cpp
     src/geometry.cpp
@@ -20,10 +24,11 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/textures.cpp
     src/variants.cpp
     src/optimize.cpp
+    src/skin.cpp
     src/compile.cpp
     src/report.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
-  PRIVATE_LIBS meshoptimizer::meshoptimizer TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)

@@ -41,6 +41,10 @@ int main(int argc, char** argv) {
     app.add_flag("--flatten-instances", flatten,
                  "bake a mesh used by several nodes into one copy per node without a warning "
                  "(until GPU instancing lands, copies are always baked)");
+    bool strict = false;
+    app.add_flag("--strict", strict,
+                 "make what vmesh cannot store an error instead of a warning: skinned meshes "
+                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -52,6 +56,7 @@ int main(int argc, char** argv) {
     options.max_texture_size = max_texture_size;
     options.optimize = !no_optimize;
     options.flatten_instances = flatten;
+    options.strict = strict;
     verve::diag::Reporter reporter;
     std::optional<std::filesystem::path> report_path;
     if (!report.empty()) report_path = report;

@@ -13,6 +13,7 @@
 #include "verve/gl_asset_gen/bake_transforms.h"
 #include "verve/gl_asset_gen/materials.h"
 #include "verve/gl_asset_gen/report.h"
+#include "verve/gl_asset_gen/skin.h"
 #include "verve/gl_asset_gen/tangents.h"
 #include "verve/gl_asset_gen/validate.h"
 #include "verve/gl_asset_gen/variants.h"
@@ -216,10 +217,6 @@ struct Builder {
         const auto& n = doc.model.nodes[static_cast<std::size_t>(pl.node)];
         if (n.mesh < 0) return;
         const std::string ptr = "/nodes/" + std::to_string(pl.node);
-        if (n.skin >= 0) {
-            reporter.warning("SkinIgnored", doc.file, ptr + "/skin",
-                             "skinning is not compiled yet (issue 4); the mesh is placed by its node");
-        }
         transforms.push_back(std::make_unique<BakeTransform>(make_bake_transform(pl.world)));
         const BakeTransform& xf = *transforms.back();
         if (xf.degenerate) {
@@ -257,10 +254,15 @@ std::uint64_t options_hash(const Options& o) {
 
 // The pipeline; `check_model` runs vmesh::validate at the end (run() leaves that to vmesh::write,
 // which runs the same checks).
-static std::optional<Compiled> compile_impl(const Document& doc, const Options& options,
+static std::optional<Compiled> compile_impl(const Document& input, const Options& options,
                                             diag::Reporter& reporter, bool check_model) {
-    validate(doc, reporter);
+    validate(input, reporter);
+    report_ignored_animations(input, options, reporter);
     if (reporter.has_errors()) return std::nullopt;
+    // Skinned meshes baked in the rest pose, on a copy made only when there is one (skin.h).
+    const std::optional<Document> skinned = bake_skins(input, options, reporter);
+    if (reporter.has_errors()) return std::nullopt;
+    const Document& doc = skinned ? *skinned : input;
 
     Builder b(doc, options, reporter);
     b.out.stats.source_bytes = doc.source_bytes;

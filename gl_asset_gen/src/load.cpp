@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "verve/formats/file_io.h"
+#include "verve/gl_asset_gen/decompress.h"
 #include "verve/gl_asset_gen/validate.h"
 
 namespace verve::gl_asset_gen {
@@ -58,11 +59,15 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
         reporter.error("GltfParseError", file, "", "the file is larger than 4 GiB");
         return std::nullopt;
     }
-    const auto length = static_cast<unsigned int>(bytes.size());
+    // Compressed assets (decompress.h): a JSON tinygltf can parse, decoded right after.
+    const auto fixups = prepare_compressed(bytes, file, reporter);
+    if (!fixups) return std::nullopt;
+    const auto& parsed = fixups->bytes.empty() ? bytes : fixups->bytes;
+    const auto length = static_cast<unsigned int>(parsed.size());
     if (doc.binary) {
-        ok = loader.LoadBinaryFromMemory(&doc.model, &err, &warn, bytes.data(), length, base);
+        ok = loader.LoadBinaryFromMemory(&doc.model, &err, &warn, parsed.data(), length, base);
     } else {
-        ok = loader.LoadASCIIFromString(&doc.model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
+        ok = loader.LoadASCIIFromString(&doc.model, &err, &warn, reinterpret_cast<const char*>(parsed.data()),
                                         length, base);
     }
     if (!warn.empty()) reporter.warning("GltfLoadWarning", file, "", first_line_trimmed(warn));
@@ -72,6 +77,7 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
             err.empty() ? std::string("tinygltf could not parse the file") : first_line_trimmed(err));
         return std::nullopt;
     }
+    if (!decompress(doc, *fixups, reporter)) return std::nullopt;
     doc.image_bytes.resize(doc.model.images.size());
 
     doc.source_bytes = bytes.size();

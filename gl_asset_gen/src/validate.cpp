@@ -221,7 +221,10 @@ struct Checker {
 
 bool extension_supported(std::string_view name) {
     return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
-           name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing";
+           name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing" ||
+           // decoded right after loading (decompress.h)
+           name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" ||
+           name == "KHR_meshopt_compression";
 }
 
 bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
@@ -235,42 +238,6 @@ bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, 
     const auto j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
     if (j.is_discarded() || !j.is_object()) return true;
     bool ok = true;
-    // Draco declared optional but with no uncompressed fallback: the accessors have no bufferView,
-    // so the asset cannot be compiled without decoding Draco (issue 4).
-    const auto meshes = j.find("meshes");
-    const auto accessors = j.find("accessors");
-    if (meshes != j.end() && meshes->is_array() && accessors != j.end() && accessors->is_array()) {
-        for (std::size_t m = 0; m < meshes->size(); ++m) {
-            const nlohmann::json& mesh = (*meshes)[m];
-            if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-            const nlohmann::json& prims = mesh["primitives"];
-            for (std::size_t p = 0; p < prims.size(); ++p) {
-                const nlohmann::json& prim = prims[p];
-                if (!prim.is_object() || !prim.contains("extensions") || !prim.contains("attributes"))
-                    continue;
-                if (!prim["extensions"].is_object() ||
-                    !prim["extensions"].contains("KHR_draco_mesh_compression"))
-                    continue;
-                if (!prim["attributes"].is_object()) continue;
-                bool fallback = true;
-                for (const auto& acc : prim["attributes"]) {
-                    if (acc.is_number_unsigned() && acc.get<std::size_t>() < accessors->size() &&
-                        !(*accessors)[acc.get<std::size_t>()].contains("bufferView")) {
-                        fallback = false;
-                    }
-                }
-                if (!fallback) {
-                    reporter.error(
-                        "UNSUPPORTED_EXTENSION", file,
-                        "/meshes/" + idx(m) + "/primitives/" + idx(p) +
-                            "/extensions/KHR_draco_mesh_compression",
-                        "KHR_draco_mesh_compression data without an uncompressed fallback; gl_asset_gen does "
-                        "not decode Draco yet");
-                    ok = false;
-                }
-            }
-        }
-    }
     // tinygltf hands an image's buffer view to the image loader without checking that it lies
     // inside its buffer: check it here, before parsing, so a malformed file cannot make it read
     // out of bounds.

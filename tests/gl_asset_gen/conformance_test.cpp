@@ -31,10 +31,6 @@ const std::map<std::string, Expected>& expected_failures() {
         // extensionsRequired lists KHR_materials_pbrSpecularGlossiness.
         {"blender/14_emission_strength/14_emission_strength.gltf",
          {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
-        // Draco data without uncompressed fallback; meshopt required (issue 4 decodes both).
-        {"compressed/BoxDraco.gltf", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
-        {"compressed/BoxMeshopt.glb", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
-        {"compressed/BoxMeshopt.gltf", {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
         // The corpus copy lacks Textures/MetallicRoughness_Nodes.png, which the material samples.
         {"negative-scale/Node_NegativeScale_00.gltf", {verve::diag::ExitCode::Io, "IoError"}},
         {"negative-scale/Node_NegativeScale_01.gltf", {verve::diag::ExitCode::Io, "IoError"}},

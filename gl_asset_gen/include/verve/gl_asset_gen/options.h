@@ -16,6 +16,9 @@ struct Options {
     // A mesh referenced by several nodes is baked into one copy per node. Until GPU instancing
     // lands (issue 4) this is what always happens; the flag only silences the warning.
     bool flatten_instances = false;
+    // Skinned meshes and animations, which vmesh cannot store, are errors (SkinBaked,
+    // AnimationIgnored) instead of warnings (skin.h). Changes no output byte: not in options_hash.
+    bool strict = false;
 
     // Untrusted input (sandbox.h, memory_estimate.h). These bound what a compilation may read and
     // allocate; they never change the output bytes, so options_hash leaves them out.

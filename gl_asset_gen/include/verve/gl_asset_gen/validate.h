@@ -29,8 +29,8 @@ bool extension_supported(std::string_view name);
 
 // Before parsing, on the raw JSON text (a .gltf file, or the JSON chunk of a .glb): the checks the
 // parser cannot be trusted with. extensionsRequired, so an asset that needs an unsupported
-// extension (Draco, meshopt) fails with UNSUPPORTED_EXTENSION rather than with whatever the parser
-// trips over first (Draco data without an uncompressed fallback likewise); and the buffer views of
+// extension fails with UNSUPPORTED_EXTENSION rather than with whatever the parser trips over
+// first (Draco and meshopt are supported: decompress.h decodes them after parsing); and the buffer views of
 // images (BUFFER_VIEW_TOO_LONG), which tinygltf reads without a bounds check. Returns false when
 // it reported an error. Malformed JSON is left for the parser to report.
 bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
