@@ -1,6 +1,7 @@
 // .venv reader and writer (docs/formats/venv.md).
 #include "verve/formats/venv.h"
 
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -38,6 +39,10 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
         return make_error(ErrorCode::BadValue, at.header + 16, "unknown SH convention");
     if (!std::isfinite(env.sh_window) || env.sh_window < 0)
         return make_error(ErrorCode::BadValue, at.header + 20, "SH window is negative or not finite");
+    if (!(env.radiance_scale > 0) || !std::isfinite(env.radiance_scale * fmt::kHalfMax))
+        return make_error(ErrorCode::BadValue, at.header + 60,
+                          "radiance scale " + std::to_string(env.radiance_scale) +
+                              " is not positive, or 65504 times it is not a finite float");
     const SourceStats& s = env.source;
     if (!std::isfinite(s.max_luminance) || !std::isfinite(s.mean_luminance) || !std::isfinite(s.clamp_luminance) ||
         s.max_luminance < 0 || s.mean_luminance < 0 || s.clamp_luminance < 0)
@@ -115,7 +120,9 @@ fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
     h.f32(env.source.mean_luminance);
     h.f32(env.source.clamp_luminance);
     h.u32(env.dfg.size);
-    h.u32(0);
+    // Scale 1 is stored as 0, the 1.0 reserved value: a 1.0 reader reads an unscaled file as
+    // before and rejects a scaled one (non-zero reserved field) instead of showing it darker.
+    h.f32(env.radiance_scale == 1.0f ? 0.0f : env.radiance_scale);
     file.add(kEnvh, h.take());
 
     fmt::ByteWriter lv, spec;
@@ -169,7 +176,14 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
     env.source.mean_luminance = h.f32();
     env.source.clamp_luminance = h.f32();
     env.dfg.size = h.u32();
-    if (h.u32() != 0) return make_error(ErrorCode::BadValue, envh.offset + 60, "ENVH reserved field is not zero");
+    env.minor_version = parsed->version.minor;
+    const float scale = h.f32();
+    if (env.minor_version == 0 && std::bit_cast<std::uint32_t>(scale) != 0)
+        return make_error(ErrorCode::BadValue, envh.offset + 60, "ENVH reserved field is not zero (a 1.0 file)");
+    // 1.1: 0 means 1, and 1 itself is written as 0 (one encoding per value: the canonical form).
+    if (std::bit_cast<std::uint32_t>(scale) != 0 && scale == 1.0f)
+        return make_error(ErrorCode::BadValue, envh.offset + 60, "radiance scale 1 must be stored as 0");
+    env.radiance_scale = std::bit_cast<std::uint32_t>(scale) == 0 ? 1.0f : scale;
     if ((flags & ~kFlagFast) != 0) return make_error(ErrorCode::BadValue, envh.offset + 8, "unknown ENVH flags");
     env.fast = (flags & kFlagFast) != 0;
     if (env.face_size == 0 || env.face_size > kMaxFaceSize || level_count == 0 || level_count > max_levels(env.face_size))

@@ -27,7 +27,8 @@ struct ChannelStats {
     std::array<double, 3> min{}, max{}, mean{};
 };
 
-ChannelStats level_stats(const Level& level) {
+// Stats and texels are reported as radiance: the stored half times the file's radiance scale.
+ChannelStats level_stats(const Level& level, float scale) {
     ChannelStats s;
     s.min.fill(std::numeric_limits<double>::infinity());
     s.max.fill(-std::numeric_limits<double>::infinity());
@@ -40,7 +41,7 @@ ChannelStats level_stats(const Level& level) {
                 weight_sum += w;
                 const std::size_t base = ((f * n + y) * n + x) * 4;
                 for (std::size_t c = 0; c < 3; ++c) {
-                    const double v = fmt::half_to_float(level.texels[base + c]);
+                    const double v = double(fmt::half_to_float(level.texels[base + c])) * scale;
                     s.min[c] = std::min(s.min[c], v);
                     s.max[c] = std::max(s.max[c], v);
                     s.mean[c] += v * w;
@@ -50,7 +51,7 @@ ChannelStats level_stats(const Level& level) {
     return s;
 }
 
-Json faces_json(const Level& level) {
+Json faces_json(const Level& level, float scale) {
     Json faces = Json::array();
     const std::uint32_t n = level.size;
     for (std::size_t f = 0; f < kFaceCount; ++f) {
@@ -59,8 +60,9 @@ Json faces_json(const Level& level) {
             Json row = Json::array();
             for (std::uint32_t x = 0; x < n; ++x) {
                 const std::size_t base = ((f * n + y) * n + x) * 4;
-                row.push_back({fmt::half_to_float(level.texels[base]), fmt::half_to_float(level.texels[base + 1]),
-                               fmt::half_to_float(level.texels[base + 2])});
+                row.push_back({fmt::half_to_float(level.texels[base]) * scale,
+                               fmt::half_to_float(level.texels[base + 1]) * scale,
+                               fmt::half_to_float(level.texels[base + 2]) * scale});
             }
             rows.push_back(std::move(row));
         }
@@ -74,16 +76,17 @@ Json faces_json(const Level& level) {
 Json venv_json(const Environment& env, const Options& options) {
     Json j;
     j["format"] = "venv";
-    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(kVersion.minor);
+    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(env.minor_version);
     j["face_size"] = env.face_size;
+    j["radiance_scale"] = env.radiance_scale;
     j["fast"] = env.fast;
     j["roughness_mapping"] = roughness_mapping_name(env.mapping);
     Json mips = Json::array();
     for (const Level& level : env.levels) {
-        const ChannelStats s = level_stats(level);
+        const ChannelStats s = level_stats(level, env.radiance_scale);
         Json m = {{"size", level.size},     {"roughness", level.roughness}, {"samples", level.samples},
                   {"min", s.min},           {"max", s.max},                 {"mean", s.mean}};
-        if (options.data) m["faces"] = faces_json(level);
+        if (options.data) m["faces"] = faces_json(level, env.radiance_scale);
         mips.push_back(std::move(m));
     }
     j["mips"] = mips;
@@ -115,8 +118,9 @@ Json venv_json(const Environment& env, const Options& options) {
 
 std::string venv_summary(const Environment& env) {
     std::ostringstream out;
-    out << "venv " << kVersion.major << "." << kVersion.minor << ": " << env.face_size << "^2 cube, "
-        << env.levels.size() << " levels (" << (env.fast ? "fast" : "full") << " build), SH "
+    out << "venv " << kVersion.major << "." << env.minor_version << ": " << env.face_size << "^2 cube, "
+        << env.levels.size() << " levels (" << (env.fast ? "fast" : "full") << " build), radiance scale "
+        << env.radiance_scale << ", SH "
         << sh_convention_name(env.sh_convention) << (env.dfg.size ? ", DFG table " + std::to_string(env.dfg.size) : "")
         << "\n";
     out << "  source " << env.source.width << "x" << env.source.height << ", max luminance "
@@ -124,7 +128,7 @@ std::string venv_summary(const Environment& env) {
         << env.source.negative_count << " negative texels\n";
     for (std::size_t i = 0; i < env.levels.size(); ++i) {
         const Level& l = env.levels[i];
-        const ChannelStats s = level_stats(l);
+        const ChannelStats s = level_stats(l, env.radiance_scale);
         out << "  level " << i << ": " << l.size << "^2, roughness " << l.roughness << ", " << l.samples
             << " samples, mean " << s.mean[0] << " " << s.mean[1] << " " << s.mean[2] << "\n";
     }

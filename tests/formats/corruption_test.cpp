@@ -115,7 +115,6 @@ TEST_CASE("corruption: another format's file is rejected by magic", "[corruption
 TEST_CASE("corruption: with checksums repaired, changed files are rejected or accepted as canonical", "[corruption]") {
     // Past the checksums, the structural and semantic checks must hold on their own: every change
     // is either rejected with a typed error or yields a model that writes back to the same bytes.
-    static_assert(vmesh::kVersion.minor == 0 && venv::kVersion.minor == 0 && ltc::kVersion.minor == 0);
     for (const Format& f : formats()) {
         INFO(f.name);
         std::mt19937 rng(7);
@@ -131,9 +130,10 @@ TEST_CASE("corruption: with checksums repaired, changed files are rejected or ac
             fmt::ErrorCode code{};
             bool canonical = false;
             if (f.read_checked(bytes, &code, &canonical)) {
-                // A newer minor version is read (its unknown chunks skipped) and written as ours.
-                const bool newer_minor = (bytes[6] | (bytes[7] << 8)) != 0;
-                REQUIRE((canonical || newer_minor));
+                // Another minor version is read (a newer one's unknown chunks skipped, an older
+                // one's layout upgraded) and written as ours.
+                const bool other_minor = (bytes[6] | (bytes[7] << 8)) != (f.file[6] | (f.file[7] << 8));
+                REQUIRE((canonical || other_minor));
             } else {
                 ++rejected;
             }

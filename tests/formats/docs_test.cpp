@@ -127,6 +127,10 @@ TEST_CASE("docs: venv.md matches the venv code", "[docs]") {
     CHECK(sizes.at("`LVLS`") == venv::kLevelRecordSize);
     CHECK(sizes.at("`SHIR`") == venv::kShRecordSize);
     check_chunks(doc, venv::kRules);
+    // The title names the version the writer writes, and the 1.1 header field is documented.
+    const std::string version = std::to_string(venv::kVersion.major) + "." + std::to_string(venv::kVersion.minor);
+    CHECK(doc.find("(version " + version + ")") != std::string::npos);
+    CHECK(doc.find("| 60 | f32 | radiance_scale |") != std::string::npos);
 }
 
 TEST_CASE("docs: ltc.md matches the ltc code", "[docs]") {

@@ -97,6 +97,21 @@ TEST_CASE("vinspect: venv JSON keys and statistics", "[vinspect]") {
     CHECK(faces[0].size() == 4);     // rows
     CHECK(faces[0][0].size() == 4);  // texels in a row
     CHECK(faces[0][0][0].size() == 3);
+    CHECK(j["version"] == "1.1");
+    CHECK(j["radiance_scale"] == 1.0);
+}
+
+TEST_CASE("vinspect: venv statistics and texels are radiance (stored x radiance_scale)", "[vinspect]") {
+    venv::Environment env = samples::sample_environment();
+    const Json plain = json_of(*venv::write(env), true);
+    env.radiance_scale = 16.0f;
+    const Json scaled = json_of(*venv::write(env), true);
+    CHECK(scaled["radiance_scale"] == 16.0);
+    for (std::size_t c = 0; c < 3; ++c) {
+        CHECK(double(scaled["mips"][1]["mean"][c]) == Approx(16.0 * double(plain["mips"][1]["mean"][c])));
+        CHECK(double(scaled["mips"][1]["max"][c]) == 16.0 * double(plain["mips"][1]["max"][c]));
+        CHECK(double(scaled["mips"][1]["faces"][0][0][0][c]) == 16.0 * double(plain["mips"][1]["faces"][0][0][0][c]));
+    }
 }
 
 TEST_CASE("vinspect: the venv mean is weighted by texel solid angle", "[vinspect]") {

@@ -3,6 +3,9 @@
 // A GGX-prefiltered specular cube mip chain in RGBA16F (level 0 is the mirror level), the diffuse
 // irradiance as 9 RGB spherical-harmonic coefficients, an optional split-sum DFG table, the sample
 // counts used and whether the fast build made it. The format is the same for fast and full builds.
+// Version 1.1 adds a radiance scale (the specular texels times it are the radiance), so that
+// environments brighter than RGBA16F's 65504 keep their energy; 1.0 files (no scale) are read as
+// scale 1.
 #pragma once
 
 #include <array>
@@ -17,7 +20,7 @@
 namespace verve::venv {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VENV");
-inline constexpr fmt::FormatVersion kVersion{1, 0};
+inline constexpr fmt::FormatVersion kVersion{1, 1};
 
 // How the shader picks a level for a perceptual roughness r (documented in venv.md):
 enum class RoughnessMapping : std::uint32_t {
@@ -66,6 +69,10 @@ struct Environment {
     std::uint32_t face_size = 0;  // level 0 face size
     bool fast = false;            // built with the fast-IBL sample counts
     RoughnessMapping mapping = RoughnessMapping::Linear;
+    // Radiance = stored specular texel * radiance_scale (> 0, finite, and 65504 * radiance_scale
+    // finite in float). 1 for 1.0 files. The SH coefficients and the DFG table are not scaled.
+    float radiance_scale = 1;
+    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0 or 1); write() writes kVersion
     std::vector<Level> levels;
     ShConvention sh_convention = ShConvention::LambertRadiance;
     float sh_window = 0;  // strength of the ringing window applied to band 2 (0: none)
