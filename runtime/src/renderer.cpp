@@ -361,6 +361,7 @@ struct Renderer::Impl {
         glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
         glUniform1i(p.uniform("u_env"), kUnitEnv);
         glUniform1f(p.uniform("u_env_max_lod"), static_cast<float>(std::max(1u, gpu.env_levels) - 1));
+        glUniform1f(p.uniform("u_env_scale"), scene->environment.radiance_scale);
         GLfloat sh[27];
         for (int i = 0; i < 9; ++i)
             for (int c = 0; c < 3; ++c)
@@ -540,7 +541,8 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
         glActiveTexture(GL_TEXTURE0 + kUnitEnv);
         glBindTexture(GL_TEXTURE_CUBE_MAP, m.gpu.env_cube);
         glUniform1i(m.background.uniform("u_env"), kUnitEnv);
-        glUniform1f(m.background.uniform("u_exposure"), frame.exposure);
+        // The cube's texels times the venv radiance scale are radiance.
+        glUniform1f(m.background.uniform("u_exposure"), frame.exposure * m.scene->environment.radiance_scale);
         glUniform1i(m.background.uniform("u_tonemap"), frame.tonemap ? 1 : 0);
         glBindVertexArray(0);
         glDrawArrays(GL_TRIANGLES, 0, 3);

@@ -67,6 +67,7 @@ uniform vec2 u_light_cone[4];   // cos(inner), cos(outer)
 // IBL.
 uniform samplerCube u_env;
 uniform float u_env_max_lod;    // levels - 1: lod = roughness * (levels - 1) (venv's linear mapping)
+uniform float u_env_scale;      // venv radiance_scale: radiance = cube texel * scale
 uniform vec3 u_sh[9];           // lambert_radiance convention
 uniform sampler2D u_dfg;        // (scale, bias), x = N.V, y = roughness, texel centres
 
@@ -260,7 +261,7 @@ void main() {
     vec3 fms = fss_ess * f_avg / (vec3(1.0) - ems * f_avg);
     vec3 irradiance = sh_radiance(n);  // already divided by pi: radiance of a white Lambertian
     vec3 r = reflect(-v, n);
-    vec3 prefiltered = textureLod(u_env, r, roughness * u_env_max_lod).rgb;
+    vec3 prefiltered = textureLod(u_env, r, roughness * u_env_max_lod).rgb * u_env_scale;
     vec3 kd = diffuse_color * (vec3(1.0) - fss_ess - fms * ems);
     vec3 color = (fss_ess * prefiltered + (fms * ems + kd) * irradiance) * ao;
 

@@ -253,3 +253,32 @@ TEST_CASE("the first spot light casts a perspective shadow map", "[gl][shadow]")
     INFO("shadowed " << shadowed << " lit " << lit);
     CHECK(shadowed < 0.5f * lit);
 }
+
+TEST_CASE("the venv radiance scale multiplies the cube: 0.125 x 4 renders like 0.5", "[gl][ibl]") {
+    // Specular reflections and the background read the cube; the SH (never scaled) stay the same.
+    Scene plain = test::scene_of(test::mixed_materials());
+    plain.environment = constant_environment(0.5f, 8);
+    Scene scaled = plain;
+    venv::Environment env = constant_environment(0.125f, 8);
+    env.sh = plain.environment.sh;
+    env.radiance_scale = 4.0f;
+    REQUIRE(venv::validate(env).ok());
+    scaled.environment = env;
+    const FrameOptions f = frame_at(20, -25, 4.5f, {0, 0.6f, 0});
+    auto a = Renderer::create(plain);
+    auto b = Renderer::create(scaled);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    auto ia = (*a)->render(f);
+    auto ib = (*b)->render(f);
+    REQUIRE(ia.ok());
+    REQUIRE(ib.ok());
+    CHECK(psnr(*ia, *ib) > 50.0);  // the same picture up to rounding
+    // Without the scale the reflections and the background would be 4x darker.
+    scaled.environment.radiance_scale = 1.0f;
+    auto c = Renderer::create(scaled);
+    REQUIRE(c.ok());
+    auto ic = (*c)->render(f);
+    REQUIRE(ic.ok());
+    CHECK(psnr(*ia, *ic) < 30.0);
+}
