@@ -2,13 +2,17 @@
 #include "verve/ltc_fit/tool.h"
 
 #include <CLI/CLI.hpp>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <ctime>
 #include <ostream>
 #include <span>
 #include <string>
 
 #include "verve/diag/diagnostics.h"
+#include "verve/expected.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/ltc.h"
 #include "verve/ltc_fit/report.h"
@@ -29,12 +33,83 @@ std::span<const std::uint8_t> as_bytes(const std::string& s) {
     return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
+void print_invalid(std::ostream& err, const std::filesystem::path& file, std::string code,
+                   std::optional<std::uint64_t> offset, std::string message) {
+    diag::Diagnostic d;
+    d.code = std::move(code);
+    d.file = file.string();
+    d.offset = offset;
+    d.message = std::move(message);
+    err << diag::format(d) << "\n";
+}
+
+float read_f32le(const std::uint8_t* p) {
+    const std::uint32_t u = std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
+                            std::uint32_t{p[3]} << 24;
+    float f;
+    std::memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+// --measure: another program's tables as a TableFit (no fit statistics), or an exit code after
+// a diagnostic.
+verve::Expected<TableFit, diag::ExitCode> read_measured(const std::filesystem::path& file, std::uint32_t n,
+                                                 std::ostream& err) {
+    auto bytes = fmt::read_file(file);
+    if (!bytes) {
+        print_error(err, bytes.error(), file);
+        return diag::ExitCode::Io;
+    }
+    const std::size_t texels = std::size_t{n} * n, expected = 2 * texels * 4 * sizeof(float);
+    if (bytes->size() != expected) {
+        print_invalid(err, file, "BadTableSize", std::nullopt,
+                      "is " + std::to_string(bytes->size()) + " bytes; --size " + std::to_string(n) + " needs " +
+                          std::to_string(expected) + " (two tables of N x N x 4 float32)");
+        return diag::ExitCode::InvalidInput;
+    }
+    TableFit fit;
+    fit.size = n;
+    fit.cells.resize(texels);
+    fit.cell_seconds.assign(texels, 0.0);
+    const std::uint8_t* t1 = bytes->data();
+    const std::uint8_t* t2 = t1 + texels * 16;
+    for (std::size_t i = 0; i < texels; ++i) {
+        std::array<double, 6> v{};
+        for (std::size_t k = 0; k < 4; ++k) v[k] = read_f32le(t1 + 16 * i + 4 * k);
+        for (std::size_t k = 0; k < 2; ++k) v[4 + k] = read_f32le(t2 + 16 * i + 4 * k);
+        CellFit& c = fit.cells[i];
+        c.params = {v[0], v[1], v[2], v[3]};
+        c.magnitude = v[4];
+        c.fresnel = v[5];
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            if (!std::isfinite(v[k])) {
+                print_invalid(err, file, "NonFiniteValue", (k < 4 ? 16 * i + 4 * k : texels * 16 + 16 * i + 4 * (k - 4)),
+                              "texel " + std::to_string(i) + " holds a value that is not finite");
+                return diag::ExitCode::InvalidInput;
+            }
+        }
+        if (!Ltc::valid(c.params)) {
+            print_invalid(err, file, "BadDeterminant", 16 * i,
+                          "texel " + std::to_string(i) + ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
+            return diag::ExitCode::InvalidInput;
+        }
+    }
+    return fit;
+}
+
 }  // namespace
 
 diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
-    const TableFit fit = fit_table(o.table);
+    TableFit fit;
+    if (o.measure) {
+        auto measured = read_measured(*o.measure, o.table.size, err);
+        if (!measured) return measured.error();
+        fit = std::move(*measured);
+    } else {
+        fit = fit_table(o.table);
+    }
     const double fit_seconds = seconds_since(t0);
     // std::clock() is the process's CPU time over all its threads (POSIX): on a shared machine a
     // steadier measure of the work than the wall time.
@@ -87,8 +162,12 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
         }
     }
     out << "ltc_fit: wrote " << o.output.string() << " (" << o.table.size << "x" << o.table.size << ", "
-        << (o.half ? "float16" : "float32") << "), fit in " << fit_seconds << " s (" << fit_cpu_seconds
-        << " s of CPU)";
+        << (o.half ? "float16" : "float32") << "), ";
+    if (o.measure) {
+        out << "tables read from " << o.measure->string();
+    } else {
+        out << "fit in " << fit_seconds << " s (" << fit_cpu_seconds << " s of CPU)";
+    }
     if (o.report) out << ", report " << o.report->string() << " in " << stats_seconds << " s";
     out << "\n";
     return diag::ExitCode::Ok;
@@ -117,6 +196,13 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
     app.add_option("--report-samples", o.stats.samples, "reference error-integral samples per technique")
         ->check(CLI::Range(64, 1 << 22))
         ->capture_default_str();
+    app.add_option("--min-alpha", o.table.min_alpha, "the smallest GGX alpha (the roughness axis' clamp)")
+        ->check(CLI::Range(1e-7, 1e-2))
+        ->capture_default_str();
+    std::string measure;
+    app.add_option("--measure", measure,
+                   "no fit: read the tables from this raw float32 file (table 1 then table 2, N x N x 4 each) "
+                   "and write and report them");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {
@@ -128,6 +214,7 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
     }
     o.output = output;
     if (!report.empty()) o.report = report;
+    if (!measure.empty()) o.measure = measure;
     return diag::to_int(run(o, out, err));
 }
 

@@ -1,7 +1,9 @@
 // The ltc_fit command: exit codes, the file it writes, the report, determinism across --jobs.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -107,4 +109,62 @@ TEST_CASE("ltc_fit reports an unwritable output with exit code 3", "[ltc_fit][to
     CHECK(run_tool({"-o", (scratch_dir() / "no" / "such" / "dir" / "x.bin").string(), "--size", "4"}, nullptr, &err) ==
           3);
     CHECK(err.find("error[") != std::string::npos);
+}
+
+namespace {
+
+// Tables as --measure reads them: raw little-endian float32, table 1 then table 2.
+std::vector<std::uint8_t> raw_tables(const ltc::Tables& t) {
+    std::vector<std::uint8_t> out;
+    auto put = [&](float f) {
+        std::uint32_t u;
+        std::memcpy(&u, &f, sizeof u);
+        for (int k = 0; k < 4; ++k) out.push_back(static_cast<std::uint8_t>(u >> (8 * k)));
+    };
+    for (const auto& v : t.ltc1)
+        for (float f : v) put(f);
+    for (const auto& v : t.ltc2)
+        for (float f : v) put(f);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("ltc_fit --measure reports another program's tables like its own fit", "[ltc_fit][tool]") {
+    const fs::path dir = scratch_dir();
+    const fs::path bin = dir / "m_fit.bin", rep = dir / "m_fit.json";
+    REQUIRE(run_tool({"-o", bin.string(), "--size", "6", "--report", rep.string(), "--report-samples", "256"}) == 0);
+    auto fitted = ltc::read(slurp(bin));
+    REQUIRE(fitted.ok());
+    const fs::path raw = dir / "m.f32";
+    REQUIRE(fmt::write_file_atomic(raw, raw_tables(*fitted)).ok());
+    const fs::path bin2 = dir / "m_measured.bin", rep2 = dir / "m_measured.json";
+    REQUIRE(run_tool({"--measure", raw.string(), "-o", bin2.string(), "--size", "6", "--report", rep2.string(),
+                      "--report-samples", "256"}) == 0);
+    std::ifstream in1(rep), in2(rep2);
+    const auto j1 = nlohmann::json::parse(in1), j2 = nlohmann::json::parse(in2);
+    REQUIRE(j2["cells"].size() == 36);
+    for (std::size_t i = 0; i < 36; ++i) {
+        CHECK(j2["cells"][i]["lobe_error_node"] == j1["cells"][i]["lobe_error_node"]);
+        CHECK(j2["cells"][i]["lobe_error_mid"] == j1["cells"][i]["lobe_error_mid"]);
+        CHECK(j2["cells"][i]["magnitude_error"] == j1["cells"][i]["magnitude_error"]);
+    }
+    auto measured = ltc::read(slurp(bin2));
+    REQUIRE(measured.ok());
+    CHECK(measured->ltc1 == fitted->ltc1);
+    CHECK(measured->ltc2 == fitted->ltc2);
+
+    // A file of the wrong size, a singular matrix, a missing file.
+    std::string err;
+    CHECK(run_tool({"--measure", raw.string(), "-o", (dir / "never.bin").string(), "--size", "7"}, nullptr, &err) == 1);
+    CHECK(err.find("error[BadTableSize]") != std::string::npos);
+    auto bytes = raw_tables(*fitted);
+    std::fill(bytes.begin() + 16 * 9, bytes.begin() + 16 * 10, std::uint8_t{0});  // texel 9: all zero
+    const fs::path bad = dir / "m_bad.f32";
+    REQUIRE(fmt::write_file_atomic(bad, bytes).ok());
+    CHECK(run_tool({"--measure", bad.string(), "-o", (dir / "never.bin").string(), "--size", "6"}, nullptr, &err) == 1);
+    CHECK(err.find("error[BadDeterminant]: byte 144") != std::string::npos);
+    CHECK(run_tool({"--measure", (dir / "no_such.f32").string(), "-o", (dir / "never.bin").string(), "--size", "6"}) ==
+          3);
+    CHECK(!fs::exists(dir / "never.bin"));
 }

@@ -1,7 +1,12 @@
 // The ltc_fit command: options, the command line and the run behind the thin main.
 //
 //   ltc_fit -o ltc.bin [--size N] [--jobs N] [--report R.json] [--half]
-//           [--samples N] [--max-evals N] [--report-samples N]
+//           [--samples N] [--max-evals N] [--report-samples N] [--min-alpha A]
+//           [--measure TABLES.f32]
+//
+// --measure skips the fit: it reads another program's tables (e.g. the published ones, for the
+// benchmark's comparison) and writes them as ltc.bin with the same report, so that both tables
+// are measured by the same reference integrals.
 //
 // Exit codes (verve/diag/exit_code.h): 0 ok, 1 invalid input, 2 command line, 3 I/O error,
 // 4 internal error (a table that fails validation: a bug).
@@ -24,6 +29,11 @@ struct Options {
     bool half = false;
     TableSettings table;  // size, jobs, clamps, fit settings
     StatsSettings stats;  // the report's reference integrals (jobs is taken from table.jobs)
+    // Instead of fitting, read the tables from this file: raw little-endian float32, table 1 then
+    // table 2, N * N texels of 4 values each (index a + N * t), in ltc.bin's layouts (ltc1 =
+    // m00, m20, m02, m22 of M^-1 / m11; ltc2.x = magnitude, ltc2.y = Fresnel; ltc2.z and .w are
+    // ignored: the form factor channel is recomputed). Exactly 32 N^2 bytes.
+    std::optional<std::filesystem::path> measure;
 };
 
 // Fits the tables, writes `output` atomically (and the report, when asked). Prints one summary
