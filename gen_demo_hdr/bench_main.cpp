@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
             for (std::size_t i = 0; i < best->report.levels.size(); ++i) {
                 const LevelReport& l = best->report.levels[i];
                 LevelError e;
-                if (!no_error) e = compare_to_reference(refs[i], decode_level(best->env.levels[i]), mean);
+                if (!no_error) e = compare_to_reference(refs[i], decode_level(best->env.levels[i], best->env.radiance_scale), mean);
                 std::cout << "level," << mode << "," << s << "," << i << "," << l.size << "," << l.roughness
                           << "," << method_name(l.method) << "," << l.samples << "," << l.seconds << ","
                           << l.cpu_seconds << "," << e.rel_rmse << "," << e.p999_stops << ","

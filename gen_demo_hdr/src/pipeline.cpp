@@ -145,8 +145,20 @@ std::uint64_t diffuse_overflow(CubeMap& level) {
 
 }  // namespace
 
-std::uint64_t encode_level(const CubeMap& input, std::vector<std::uint16_t>& texels) {
+float radiance_scale_for(float max_channel) {
+    // Half of 65504 leaves room for the rounding of the division and for a caller's filtering.
+    constexpr float kTarget = 0.5f * fmt::kHalfMax;
+    float scale = 1.0f;
+    while (max_channel / scale > kTarget && scale < 0x1p100f) scale *= 2.0f;
+    return scale;
+}
+
+std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels) {
     CubeMap level = input;
+    if (radiance_scale != 1.0f) {
+        const float inv = 1.0f / radiance_scale;  // a power of two: exact
+        for (float& v : level.rgb) v *= inv;
+    }
     const std::uint64_t overflowed = diffuse_overflow(level);
     texels.resize(level.texel_count() * 4);
     const std::uint16_t one = fmt::float_to_half(1.0f);
@@ -166,11 +178,12 @@ std::uint64_t encode_level(const CubeMap& input, std::vector<std::uint16_t>& tex
     return overflowed;
 }
 
-CubeMap decode_level(const venv::Level& level) {
+CubeMap decode_level(const venv::Level& level, float radiance_scale) {
     CubeMap out(level.size);
     for (std::size_t i = 0; i < out.texel_count(); ++i)
         for (int c = 0; c < 3; ++c)
-            out.rgb[i * 3 + std::size_t(c)] = fmt::half_to_float(level.texels[i * 4 + std::size_t(c)]);
+            out.rgb[i * 3 + std::size_t(c)] =
+                fmt::half_to_float(level.texels[i * 4 + std::size_t(c)]) * radiance_scale;
     return out;
 }
 
@@ -293,28 +306,44 @@ Result<Built> build_environment(const Options& options) {
     env.mapping = venv::RoughnessMapping::Linear;
     rep.fast = options.fast;
     const std::vector<LevelPlan> plan = plan_levels(options.face_size, source.mips().front().size, quality);
-    std::uint64_t compressed_total = 0;
+    // Every level first (float), then one radiance scale for all that fits the brightest texel
+    // under 65504 / 2 (venv 1.1), then RGBA16F.
+    std::vector<CubeMap> filtered;
+    float max_channel = 0;
     for (const LevelPlan& p : plan) {
         t = Mark{};
-        const CubeMap filtered = prefilter_level(source, p, quality);
-        venv::Level level;
-        level.size = p.size;
-        level.roughness = p.roughness;
-        level.samples = p.method == Method::Importance ? p.samples : 0;
+        filtered.push_back(prefilter_level(source, p, quality));
+        for (const float v : filtered.back().rgb) max_channel = std::max(max_channel, v);
         LevelReport lr;
-        lr.half_overflow = encode_level(filtered, level.texels);
         lr.seconds = seconds_since(t);
         lr.cpu_seconds = cpu_since(t);
-        compressed_total += lr.half_overflow;
         lr.size = p.size;
         lr.roughness = p.roughness;
         lr.method = p.method;
         lr.samples = p.samples;
         lr.brute_source = p.brute_source;
-        const CubeMap stored = decode_level(level);
+        rep.levels.push_back(lr);
+    }
+    env.radiance_scale = radiance_scale_for(max_channel);
+    rep.radiance_scale = env.radiance_scale;
+    std::uint64_t compressed_total = 0;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+        const LevelPlan& p = plan[i];
+        LevelReport& lr = rep.levels[i];
+        t = Mark{};
+        venv::Level level;
+        level.size = p.size;
+        level.roughness = p.roughness;
+        level.samples = p.method == Method::Importance ? p.samples : 0;
+        lr.half_overflow = encode_level(filtered[i], env.radiance_scale, level.texels);
+        filtered[i] = CubeMap{};
+        lr.seconds += seconds_since(t);
+        lr.cpu_seconds += cpu_since(t);
+        compressed_total += lr.half_overflow;
+        const CubeMap stored = decode_level(level, env.radiance_scale);
         const double e = lum3(cube_integral(stored));
         lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
-        rep.stages.push_back({"level_" + std::to_string(rep.levels.size()), lr.seconds, lr.cpu_seconds});
+        rep.stages.push_back({"level_" + std::to_string(i), lr.seconds, lr.cpu_seconds});
         if (options.compare_reference) {
             const auto tr = Clock::now();
             const LevelReference ref = make_reference(source, p.size, p.roughness, options.reference_texels);
@@ -327,7 +356,6 @@ Result<Built> build_environment(const Options& options) {
             lr.reference_source_size = ref.source_size;
             lr.reference_seconds = seconds_since(tr);
         }
-        rep.levels.push_back(lr);
         env.levels.push_back(std::move(level));
     }
     if (compressed_total > 0)

@@ -127,9 +127,19 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
         any = true;
     }
     if (any) sampler_ = CubeSampler(build_mip_chain(std::move(clipped)));
-    for (std::uint32_t size = 16; size <= 64 && size <= n; size *= 2) {
-        centroid_sizes_.push_back(size);
-        centroid_cache_.push_back(compute_centroids(size));
+    // The luminance- and solid-angle-weighted direction sums at 64^2 (or the source size) in one
+    // pass over the source, then summed 2 x 2 for each smaller size.
+    std::uint32_t top = 16;
+    while (top * 2 <= 64 && top * 2 <= n) top *= 2;
+    if (top <= n) {
+        CentroidSums sums = centroid_sums(top);
+        for (;;) {
+            centroid_sizes_.insert(centroid_sizes_.begin(), sums.size);
+            centroid_cache_.insert(centroid_cache_.begin(), sums.directions(false));
+            geometric_cache_.insert(geometric_cache_.begin(), sums.directions(true));
+            if (sums.size <= 16) break;
+            sums = sums.halved();
+        }
     }
 }
 
@@ -143,15 +153,23 @@ const CubeMap& PrefilterSource::mip(std::uint32_t size) const {
 std::vector<Vec3> PrefilterSource::centroids(std::uint32_t size) const {
     for (std::size_t i = 0; i < centroid_sizes_.size(); ++i)
         if (centroid_sizes_[i] == size) return centroid_cache_[i];
-    return compute_centroids(size);
+    return centroid_sums(size).directions(false);
 }
 
-std::vector<Vec3> PrefilterSource::compute_centroids(std::uint32_t size) const {
+std::vector<Vec3> PrefilterSource::geometric_centroids(std::uint32_t size) const {
+    for (std::size_t i = 0; i < centroid_sizes_.size(); ++i)
+        if (centroid_sizes_[i] == size) return geometric_cache_[i];
+    return centroid_sums(size).directions(true);
+}
+
+PrefilterSource::CentroidSums PrefilterSource::centroid_sums(std::uint32_t size) const {
     const CubeMap& base = mips_.front();
     const std::uint32_t n = base.size;
     const std::uint32_t ratio = n / size;
-    std::vector<double> lum(std::size_t(6) * size * size * 3, 0.0);
-    std::vector<double> geo(lum.size(), 0.0);
+    CentroidSums out;
+    out.size = size;
+    out.lum.assign(std::size_t(6) * size * size * 3, 0.0);
+    out.geo.assign(out.lum.size(), 0.0);
     const std::vector<float> omega = face_solid_angles(n);
     for (int f = 0; f < kFaces; ++f)
         for (std::uint32_t y = 0; y < n; ++y)
@@ -162,13 +180,35 @@ std::vector<Vec3> PrefilterSource::compute_centroids(std::uint32_t size) const {
                 const double wy = double(luminance(p[0], p[1], p[2])) * o;
                 const std::size_t t = ((std::size_t(f) * size + y / ratio) * size + x / ratio) * 3;
                 for (int c = 0; c < 3; ++c) {
-                    lum[t + std::size_t(c)] += wy * d[std::size_t(c)];
-                    geo[t + std::size_t(c)] += o * d[std::size_t(c)];
+                    out.lum[t + std::size_t(c)] += wy * d[std::size_t(c)];
+                    out.geo[t + std::size_t(c)] += o * d[std::size_t(c)];
                 }
             }
+    return out;
+}
+
+PrefilterSource::CentroidSums PrefilterSource::CentroidSums::halved() const {
+    CentroidSums out;
+    out.size = size / 2;
+    out.lum.assign(std::size_t(6) * out.size * out.size * 3, 0.0);
+    out.geo.assign(out.lum.size(), 0.0);
+    for (int f = 0; f < kFaces; ++f)
+        for (std::uint32_t y = 0; y < size; ++y)
+            for (std::uint32_t x = 0; x < size; ++x) {
+                const std::size_t s = ((std::size_t(f) * size + y) * size + x) * 3;
+                const std::size_t t = ((std::size_t(f) * out.size + y / 2) * out.size + x / 2) * 3;
+                for (int c = 0; c < 3; ++c) {
+                    out.lum[t + std::size_t(c)] += lum[s + std::size_t(c)];
+                    out.geo[t + std::size_t(c)] += geo[s + std::size_t(c)];
+                }
+            }
+    return out;
+}
+
+std::vector<Vec3> PrefilterSource::CentroidSums::directions(bool geometric) const {
     std::vector<Vec3> out(std::size_t(6) * size * size);
     for (std::size_t i = 0; i < out.size(); ++i) {
-        const double* m = &lum[i * 3];
+        const double* m = geometric ? &geo[i * 3] : &lum[i * 3];
         double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
         if (!(len > 1e-30)) {
             m = &geo[i * 3];
@@ -185,22 +225,25 @@ constexpr std::size_t kLanes = 8;
 
 // Structure-of-arrays copy of one source mip for the brute-force sums.
 struct BruteTable {
-    std::vector<float> dx, dy, dz, lr, lg, lb, w;  // direction, radiance * solid angle, solid angle
-    std::size_t count = 0;                         // real entries (the rest is zero padding)
+    std::vector<float> dx, dy, dz, lr, lg, lb;  // luminance centroid, radiance * solid angle
+    std::vector<float> gx, gy, gz, w;           // geometric centroid, solid angle (the normaliser)
+    std::size_t count = 0;                      // real entries (the rest is zero padding)
 };
 
 BruteTable make_brute_table(const PrefilterSource& source, std::uint32_t size) {
     const CubeMap& m = source.mip(size);
     const std::vector<Vec3> dirs = source.centroids(size);
+    const std::vector<Vec3> geo = source.geometric_centroids(size);
     const std::vector<float> omega = face_solid_angles(size);
     BruteTable t;
     const std::size_t count = m.texel_count();
     const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
-    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.w}) v->assign(padded, 0.0f);
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w}) v->assign(padded, 0.0f);
     for (std::size_t i = 0; i < count; ++i) {
         const float o = omega[i % (std::size_t(size) * size)];
         t.dx[i] = dirs[i][0], t.dy[i] = dirs[i][1], t.dz[i] = dirs[i][2];
         t.lr[i] = m.rgb[i * 3] * o, t.lg[i] = m.rgb[i * 3 + 1] * o, t.lb[i] = m.rgb[i * 3 + 2] * o;
+        t.gx[i] = geo[i][0], t.gy[i] = geo[i][1], t.gz[i] = geo[i][2];
         t.w[i] = o;
     }
     return t;
@@ -238,6 +281,12 @@ struct KernelLanes {
 };
 
 Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
+    // The numerator places each texel's energy at its luminance centroid (exact first moment of a
+    // sub-texel sun); the normaliser sum_j K(n.g_j) Omega_j uses the geometric centroids g_j, a
+    // quadrature of int K that does not depend on the image. With the luminance centroids in both,
+    // a large bright region with sharp edges biased the normaliser and the rough levels lost up
+    // to 3% of their energy (WideFloatRange.exr); for a uniform texel the two coincide, so a
+    // constant environment stays exactly constant.
     // kLanes independent partial sums per quantity (the table is padded to a multiple of
     // kLanes with zero-weight texels): a fixed summation order. Blocks of 512 texels are summed
     // in float, then accumulated in double, lane 0 first.
@@ -256,7 +305,7 @@ Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
                 br[h] += k * load4(&t.lr[o]);
                 bg[h] += k * load4(&t.lg[o]);
                 bb[h] += k * load4(&t.lb[o]);
-                bw[h] += k * load4(&t.w[o]);
+                bw[h] += kernel(&t.gx[o], &t.gy[o], &t.gz[o]) * load4(&t.w[o]);
             }
         for (std::size_t l = 0; l < kLanes; ++l)
             r += br[l / 4][l % 4], g += bg[l / 4][l % 4], b += bb[l / 4][l % 4], w += bw[l / 4][l % 4];
@@ -265,14 +314,14 @@ Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
     return {float(r / w), float(g / w), float(b / w)};
 }
 
-// The split-off texels as a table (w unused).
+// The split-off texels as a table (gx, gy, gz and w unused).
 BruteTable make_split_table(const PrefilterSource& source) {
     BruteTable t;
     const auto& d = source.split_directions();
     const auto& e = source.split_energy();
     t.count = d.size();
     const std::size_t padded = (d.size() + kLanes - 1) / kLanes * kLanes;
-    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.w}) v->assign(padded, 0.0f);
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb}) v->assign(padded, 0.0f);
     for (std::size_t i = 0; i < d.size(); ++i) {
         t.dx[i] = d[i][0], t.dy[i] = d[i][1], t.dz[i] = d[i][2];
         t.lr[i] = e[i][0], t.lg[i] = e[i][1], t.lb[i] = e[i][2];

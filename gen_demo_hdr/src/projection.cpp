@@ -2,8 +2,10 @@
 #include "verve/gen_demo_hdr/projection.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -100,29 +102,74 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
     // Input texels per output texel along a face at its centre: (w / 2 pi) / (n / 2).
     const double ratio = double(image.width) / (std::numbers::pi * size);
     const int k = std::clamp(int(std::ceil(double(density) * ratio)), 1, 8);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * size), [&](const auto& rows) {
-        for (std::size_t row = rows.begin(); row != rows.end(); ++row) {
-            const int f = int(row / size);
-            const auto y = std::uint32_t(row % size);
-            for (std::uint32_t x = 0; x < size; ++x) {
-                double acc[3] = {0, 0, 0};
-                double wsum = 0;
-                for (int j = 0; j < k; ++j)
-                    for (int i = 0; i < k; ++i) {
-                        const float a = 2.0f * (float(x) + (float(i) + 0.5f) / float(k)) / float(size) - 1.0f;
-                        const float b = 2.0f * (float(y) + (float(j) + 0.5f) / float(k)) / float(size) - 1.0f;
-                        // Solid-angle weight of the sub-sample: dA / (1 + a^2 + b^2)^(3/2).
-                        const double r2 = 1.0 + double(a) * a + double(b) * b;
-                        const double w = 1.0 / (r2 * std::sqrt(r2));
-                        float u, v, rgb[3];
-                        direction_to_equirect(face_direction(f, a, b), u, v);
-                        equirect_bilinear(image, u, v, rgb);
-                        for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
-                        wsum += w;
-                    }
-                float* q = &cube.rgb[cube.texel_index(f, x, y)];
-                for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
-            }
+    // Sub-sample j of a face row sits at face coordinate g[j] (the same along a and b); sub-sample
+    // (ja, jb) of every face has the same solid-angle weight dA / (1 + a^2 + b^2)^(3/2).
+    const std::size_t m = std::size_t(size) * std::size_t(k);
+    std::vector<float> g(m);
+    for (std::uint32_t x = 0; x < size; ++x)
+        for (int i = 0; i < k; ++i)
+            g[std::size_t(x) * std::size_t(k) + std::size_t(i)] =
+                2.0f * (float(x) + (float(i) + 0.5f) / float(k)) / float(size) - 1.0f;
+    // The equirect coordinates of every sub-sample, from the face symmetries instead of 6 atan2 and
+    // acos per sub-sample: the four side faces (+X, -X, +Z, -Z: y = -b / L, L = |(1, a, b)|) share
+    // v, and their u depends on a alone (a quarter turn apart); +Y and -Y share v = acos(+-1 / L)
+    // (v_bottom = 1 - v_top) and need their own u. The atan2 arguments are the unnormalised
+    // direction components (atan2 is scale-invariant).
+    constexpr float kInv2Pi = float(0.5 / std::numbers::pi);
+    constexpr float kInvPi = float(1.0 / std::numbers::pi);
+    // Side faces' u per column: +X (1, -b, -a), -X (-1, -b, a), +Z (a, -b, 1), -Z (-a, -b, -1).
+    std::array<std::vector<float>, kFaces> u_side;
+    for (const int f : {0, 1, 4, 5}) {
+        u_side[std::size_t(f)].resize(m);
+        for (std::size_t ja = 0; ja < m; ++ja) {
+            const float a = g[ja];
+            const float x = f == 0 ? 1.0f : f == 1 ? -1.0f : f == 4 ? a : -a;
+            const float z = f == 0 ? -a : f == 1 ? a : f == 4 ? 1.0f : -1.0f;
+            u_side[std::size_t(f)][ja] = 0.5f + std::atan2(x, -z) * kInv2Pi;
+        }
+    }
+    // One task per texel row y, for all six faces (the k sub-rows' tables live in the task).
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, size), [&](const auto& rows) {
+        const std::size_t cells = std::size_t(k) * m;
+        std::vector<double> weight(cells);
+        std::vector<float> v_side(cells), v_top(cells), u_top(cells), u_bottom(cells);
+        for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
+            for (std::size_t j = 0; j < std::size_t(k); ++j)
+                for (std::size_t ja = 0; ja < m; ++ja) {
+                    const float a = g[ja], b = g[std::size_t(y) * std::size_t(k) + j];
+                    const double r2 = 1.0 + double(a) * a + double(b) * b;
+                    const std::size_t t = j * m + ja;
+                    weight[t] = 1.0 / (r2 * std::sqrt(r2));
+                    const float inv_len = 1.0f / std::sqrt(1.0f + a * a + b * b);
+                    v_side[t] = std::acos(std::clamp(-b * inv_len, -1.0f, 1.0f)) * kInvPi;
+                    v_top[t] = std::acos(std::clamp(inv_len, -1.0f, 1.0f)) * kInvPi;
+                    u_top[t] = 0.5f + std::atan2(a, -b) * kInv2Pi;    // +Y: (a, 1, b)
+                    u_bottom[t] = 0.5f + std::atan2(a, b) * kInv2Pi;  // -Y: (a, -1, -b)
+                }
+            for (int f = 0; f < kFaces; ++f)
+                for (std::uint32_t x = 0; x < size; ++x) {
+                    double acc[3] = {0, 0, 0};
+                    double wsum = 0;
+                    for (int j = 0; j < k; ++j)
+                        for (int i = 0; i < k; ++i) {
+                            const std::size_t ja = std::size_t(x) * std::size_t(k) + std::size_t(i);
+                            const std::size_t t = std::size_t(j) * m + ja;
+                            float u, v, rgb[3];
+                            if (f == 2) {
+                                u = u_top[t], v = v_top[t];
+                            } else if (f == 3) {
+                                u = u_bottom[t], v = 1.0f - v_top[t];
+                            } else {
+                                u = u_side[std::size_t(f)][ja], v = v_side[t];
+                            }
+                            equirect_bilinear(image, u, v, rgb);
+                            const double w = weight[t];
+                            for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
+                            wsum += w;
+                        }
+                    float* q = &cube.rgb[cube.texel_index(f, x, y)];
+                    for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
+                }
         }
     });
     return cube;

@@ -20,6 +20,7 @@ std::string report_json(const Report& r) {
     j["source_energy"] = r.source_energy;
     j["resample_energy_error"] = r.resample_energy_error;
     j["sh_window"] = r.sh_window;
+    j["radiance_scale"] = r.radiance_scale;
     nlohmann::ordered_json levels = nlohmann::ordered_json::array();
     for (const LevelReport& l : r.levels) {
         nlohmann::ordered_json e;

@@ -51,12 +51,16 @@ TEST_CASE("every corpus HDR/EXR gives a finite, valid environment", "[corpus]") 
         CHECK(verve::venv::validate(b.env).ok());
         for (const auto& l : b.env.levels)
             for (std::uint16_t h : l.texels) REQUIRE(verve::fmt::half_is_finite(h));
-        // Energy is kept unless the input itself exceeds what RGBA16F can hold (WideFloatRange:
-        // a fifth of the sphere above 4e6, compressed with an OutOfRange warning).
-        if (b.report.range_compressed == 0)
-            for (const auto& l : b.report.levels) CHECK(std::fabs(l.energy_error) < 0.01);
-        else
-            CHECK(!b.diagnostics.empty());
+        // Energy is kept at every level, also where the radiance exceeds RGBA16F (the venv
+        // radiance scale): WideFloatRange, a fifth of the sphere near 1e38, first compressed to
+        // the 4.2e6 input ceiling with an OutOfRange warning, keeps the energy of what remains.
+        for (const auto& l : b.report.levels) CHECK(std::fabs(l.energy_error) < 0.01);
+        if (b.report.range_compressed > 0) {
+            bool warned = false;
+            for (const auto& d : b.diagnostics) warned = warned || d.code == "OutOfRange";
+            CHECK(warned);
+            CHECK(b.env.radiance_scale > 1.0f);
+        }
         const bool poisoned = b.report.sanitized.total() > 0;
         if (poisoned) {
             bool warned = false;

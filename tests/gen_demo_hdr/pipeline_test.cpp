@@ -5,6 +5,7 @@
 
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -101,9 +102,39 @@ TEST_CASE("single very bright texels keep their energy at every level, never Inf
             const double e0 = b.report.source_energy;
             for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
                 INFO(w.what << " value " << value << " level " << i);
-                CHECK(luminance_energy(decode_level(b.env.levels[i])) == Approx(e0).epsilon(0.01));
+                CHECK(luminance_energy(decode_level(b.env.levels[i], b.env.radiance_scale)) == Approx(e0).epsilon(0.01));
             }
         }
+}
+
+TEST_CASE("the radiance scale: bright environments are stored exactly, ordinary ones keep scale 1", "[pipeline][energy]") {
+    CHECK(radiance_scale_for(0.0f) == 1.0f);
+    CHECK(radiance_scale_for(32752.0f) == 1.0f);
+    CHECK(radiance_scale_for(32753.0f) == 2.0f);
+    CHECK(radiance_scale_for(1e6f) == 32.0f);
+    Image dim(64, 32), bright(64, 32);
+    for (float& v : dim.rgb) v = 2.0f;
+    for (float& v : bright.rgb) v = 1e5f;  // a white furnace above the RGBA16F range
+    CHECK(build(write_exr("constant_2.exr", dim), 16).env.radiance_scale == 1.0f);
+    const Built b = build(write_exr("constant_1e5.exr", bright), 16);
+    CHECK(b.env.radiance_scale == 4.0f);
+    for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
+        INFO("level " << i);
+        CHECK(b.report.levels[i].half_overflow == 0);
+        const CubeMap stored = decode_level(b.env.levels[i], b.env.radiance_scale);
+        for (const float v : stored.rgb) REQUIRE(std::fabs(v - 1e5f) <= 1e-3f * 1e5f);
+    }
+    // A 1e6 one-texel spike: level 0 holds it as it is (no spreading onto its neighbours).
+    const std::uint32_t n = 16;
+    Image strip(6 * n, n);
+    float* p = &strip.rgb[(std::size_t(8) * strip.width + 4 * n + 8) * 3];
+    p[0] = p[1] = p[2] = 1e6f;
+    const Built s = build(write_exr("spike_1e6.exr", strip), n);
+    CHECK(s.env.radiance_scale == 32.0f);
+    float level0_max = 0;
+    for (const float v : decode_level(s.env.levels[0], s.env.radiance_scale).rgb) level0_max = std::max(level0_max, v);
+    CHECK(level0_max == Approx(1e6f).epsilon(1e-3));
+    for (const LevelReport& l : s.report.levels) CHECK(l.half_overflow == 0);
 }
 
 TEST_CASE("a 1e5 texel on a black equirect keeps its energy", "[pipeline][energy]") {
@@ -115,7 +146,7 @@ TEST_CASE("a 1e5 texel on a black equirect keeps its energy", "[pipeline][energy
     // The equirect -> cube resampling is reported separately from the prefilter.
     CHECK(std::fabs(b.report.resample_energy_error) < 0.05);
     for (const auto& level : b.env.levels)
-        CHECK(luminance_energy(decode_level(level)) == Approx(b.report.source_energy).epsilon(0.01));
+        CHECK(luminance_energy(decode_level(level, b.env.radiance_scale)) == Approx(b.report.source_energy).epsilon(0.01));
 }
 
 TEST_CASE("all-black, 1x1 and 64x32 inputs", "[pipeline]") {

@@ -2,19 +2,21 @@
 // with the diagnostics and the per-stage report. The command line, the tests and the benchmark
 // all call `build_environment`.
 //
-// Stages: load (OpenImageIO) -> colour space (OpenColorIO, colorspace.h) -> sanitise (NaN, Inf,
-// negatives, counted) -> optional luminance clamp -> range ceiling -> cube (equirect resampling or a cube
-// layout, projection.h) -> source mips -> each level (prefilter.h) -> RGBA16F -> SH (sh.h) -> DFG (dfg.h)
-// -> optional reference comparison (reference.h).
+// Stages: load (rgbe.h for .hdr, else OpenImageIO) -> colour space (OpenColorIO, colorspace.h) ->
+// sanitise (NaN, Inf, negatives, counted) -> optional luminance clamp -> range ceiling -> cube
+// (equirect resampling or a cube layout, projection.h) -> source mips -> each level (prefilter.h)
+// -> radiance scale -> RGBA16F -> SH (sh.h) -> DFG (dfg.h) -> optional reference comparison
+// (reference.h).
 //
-// RGBA16F never holds an Inf, and overflow does not lose energy: a texel whose largest channel
-// exceeds 65504 (kHalfMax) is scaled down to 65504 (all channels by one factor, chromaticity
-// kept) and the excess energy (radiance x solid angle) is spread over its in-face neighbours,
-// repeatedly, until no texel exceeds 65504; a 1e6 one-texel sun becomes a ~4 x 4 block at level
-// 0 (the mirror image of the sun grows, its energy stays). Only what cannot be spread (a 1 x 1
-// face above 65504) is clipped; the energy error of the level shows it. The report counts the
-// texels that overflowed. Inputs beyond 64 x 65504 (~4.2e6) are first compressed by luminance to
-// that ceiling (counted, with an OutOfRange warning): no level could hold their energy nearby.
+// RGBA16F never holds an Inf, and bright environments do not lose energy: the venv 1.1 radiance
+// scale (radiance_scale_for, a power of two) divides every stored texel so that the brightest
+// channel of every level is at most 65504 / 2; the runtime multiplies it back. Environments that
+// fit RGBA16F as they are keep scale 1. encode_level keeps a second guard for callers that pass
+// a smaller scale: a texel still above 65504 is scaled down to it (hue kept) and its excess energy
+// spread onto its in-face neighbours (a 1 x 1 face is clipped); the report counts such texels
+// (none with the pipeline's scale). Inputs beyond 64 x 65504 (~4.2e6) are first compressed by
+// luminance to that ceiling (counted, with an OutOfRange warning): it keeps every float sum of the
+// prefilter far from overflow and the scale within 2^11.
 #pragma once
 
 #include <cstdint>
@@ -84,6 +86,7 @@ struct Report {
     std::uint64_t range_compressed = 0;  // texels compressed to the range ceiling (64 x 65504)
     double source_energy = 0;            // luminance integral of the source cube (after sanitising)
     double resample_energy_error = 0;    // equirect inputs: cube vs exact equirect integral
+    float radiance_scale = 1;            // the venv's (stored texel x scale = radiance)
     bool fast = false;
     float sh_window = 0;
     std::vector<Stage> stages;
@@ -109,9 +112,16 @@ Result<Built> build_environment(const Options& options);
 // The quality a run uses: options.quality, else fast_quality() or full_quality().
 Quality quality_of(const Options& options);
 
-// Float -> RGBA16F texels of one level, never Inf (see the file comment). Returns the count of
-// texels that exceeded 65504.
-std::uint64_t encode_level(const CubeMap& level, std::vector<std::uint16_t>& texels);
-CubeMap decode_level(const venv::Level& level);
+// The venv 1.1 radiance scale for levels whose largest channel is `max_channel`: the smallest
+// power of two >= 1 that brings it to at most 65504 / 2 (so 1, the 1.0 behaviour, for any
+// environment RGBA16F holds as it is). A power of two keeps the division exact.
+float radiance_scale_for(float max_channel);
+
+// Float radiance -> RGBA16F texels (radiance / radiance_scale) of one level, never Inf (see the
+// file comment). Returns the count of texels that still exceeded 65504 after the scale (none
+// with radiance_scale_for's scale).
+std::uint64_t encode_level(const CubeMap& level, float radiance_scale, std::vector<std::uint16_t>& texels);
+// Stored texels -> radiance (times `radiance_scale`, the file's).
+CubeMap decode_level(const venv::Level& level, float radiance_scale);
 
 }  // namespace verve::ibl

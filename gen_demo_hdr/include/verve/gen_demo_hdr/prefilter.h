@@ -29,7 +29,8 @@
 //               (the whole sphere, no truncation of GGX's long tail). Each source texel is placed
 //               at its luminance-weighted centroid direction (computed from the full-resolution
 //               source), which makes the sum exact for the first moment of a sub-texel sun
-//               instead of snapping it to the texel centre. Cheaper than sampling for the small,
+//               instead of snapping it to the texel centre; the normaliser sum K Omega uses
+//               the geometric centroids (see brute_one). Cheaper than sampling for the small,
 //               rough levels. Faces under 32 texels are evaluated on a grid of
 //               max(16, 2 size) and box filtered down to the level.
 #pragma once
@@ -100,13 +101,23 @@ class PrefilterSource {
     // Per texel of the mip of face size `size`: the luminance-weighted centroid direction of the
     // source texels it covers (the geometric centroid where they are all black).
     std::vector<Vec3> centroids(std::uint32_t size) const;
+    // The solid-angle-weighted (geometric) centroid directions of the same texels.
+    std::vector<Vec3> geometric_centroids(std::uint32_t size) const;
 
   private:
-    std::vector<Vec3> compute_centroids(std::uint32_t size) const;
+    // Per texel of a mip: the luminance-weighted and the solid-angle-weighted sums of the source
+    // texel directions it covers (their normalised sums are the centroids).
+    struct CentroidSums {
+        std::uint32_t size = 0;
+        std::vector<double> lum, geo;  // 6 * size^2 * 3
+        CentroidSums halved() const;   // the sums of the mip half the size (2 x 2 children)
+        std::vector<Vec3> directions(bool geometric) const;
+    };
+    CentroidSums centroid_sums(std::uint32_t size) const;
 
     std::vector<CubeMap> mips_;
     std::vector<std::uint32_t> centroid_sizes_;  // cached at construction: 16, 32, 64
-    std::vector<std::vector<Vec3>> centroid_cache_;
+    std::vector<std::vector<Vec3>> centroid_cache_, geometric_cache_;
     float threshold_ = 0;
     std::vector<Vec3> split_dirs_, split_energy_;
     CubeSampler sampler_;
