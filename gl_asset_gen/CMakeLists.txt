@@ -24,6 +24,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/textures.cpp
     src/variants.cpp
     src/optimize.cpp
+    src/triangle_order.cpp
     src/skin.cpp
     src/compile.cpp
     src/report.cpp

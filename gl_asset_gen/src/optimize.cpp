@@ -3,6 +3,8 @@
 
 #include <meshoptimizer.h>
 
+#include "verve/gl_asset_gen/triangle_order.h"
+
 namespace verve::gl_asset_gen {
 namespace {
 
@@ -51,9 +53,7 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
             for (std::size_t c = 0; c < 3; ++c)
                 welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
         }
-        meshopt_optimizeVertexCache(g.indices.data(), g.indices.data(), g.indices.size(), unique);
-        meshopt_optimizeOverdraw(g.indices.data(), g.indices.data(), g.indices.size(), welded_pos.data(),
-                                 unique, sizeof(float) * 3, 1.05f);
+        order_triangles(g.indices, unique, welded_pos.data(), 1.05f);
         std::vector<float>().swap(welded_pos);
         std::vector<unsigned int> fetch(unique);
         const std::size_t used =
