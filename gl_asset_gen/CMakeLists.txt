@@ -24,6 +24,8 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/textures.cpp
     src/variants.cpp
     src/optimize.cpp
+    src/morph.cpp
+    src/instancing.cpp
     src/triangle_order.cpp
     src/skin.cpp
     src/compile.cpp

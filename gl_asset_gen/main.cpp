@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
         "Node transforms are baked into world space, missing tangents are generated (MikkTSpace) where a\n"
         "normal map needs them, textures are decoded and stored with mip chains, and each submesh gets the\n"
-        "leanest shader variant (pbr | normal_map | emissive)."};
+        "leanest shader variant (pbr | normal_map | emissive | instanced | morph). Morph targets go into a\n"
+        "delta atlas; EXT_mesh_gpu_instancing and meshes used by several nodes become GPU instances."};
     app.footer(verve::diag::kExitCodeHelp);
     std::string input, output, report;
     std::uint32_t max_texture_size = 0;
@@ -39,8 +40,16 @@ int main(int argc, char** argv) {
     app.add_flag("--no-optimize", no_optimize,
                  "skip meshoptimizer's vertex-cache, overdraw and vertex-fetch passes");
     app.add_flag("--flatten-instances", flatten,
-                 "bake a mesh used by several nodes into one copy per node without a warning "
-                 "(until GPU instancing lands, copies are always baked)");
+                 "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
+                 "each EXT_mesh_gpu_instancing instance)");
+    std::string morph_precision = "f16";
+    app.add_option("--morph-precision", morph_precision,
+                   "morph atlas texels: f16 (RGBA16F, default) or f32 (RGBA32F)")
+        ->check(CLI::IsMember({"f16", "f32"}));
+    std::uint32_t morph_atlas_width = 2048;
+    app.add_option("--morph-atlas-width", morph_atlas_width,
+                   "morph atlas row length in texels (1..16384; default 2048, the WebGL2 minimum)")
+        ->check(CLI::Range(1u, 16384u));
     bool strict = false;
     app.add_flag("--strict", strict,
                  "make what vmesh cannot store an error instead of a warning: skinned meshes "
@@ -56,6 +65,8 @@ int main(int argc, char** argv) {
     options.max_texture_size = max_texture_size;
     options.optimize = !no_optimize;
     options.flatten_instances = flatten;
+    options.morph_precision = morph_precision == "f32" ? gag::MorphPrecision::F32 : gag::MorphPrecision::F16;
+    options.morph_atlas_width = morph_atlas_width;
     options.strict = strict;
     verve::diag::Reporter reporter;
     std::optional<std::filesystem::path> report_path;

@@ -11,7 +11,9 @@
 
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/bake_transforms.h"
+#include "verve/gl_asset_gen/instancing.h"
 #include "verve/gl_asset_gen/materials.h"
+#include "verve/gl_asset_gen/morph.h"
 #include "verve/gl_asset_gen/report.h"
 #include "verve/gl_asset_gen/skin.h"
 #include "verve/gl_asset_gen/tangents.h"
@@ -28,13 +30,20 @@ constexpr const char* kInternal = "InternalError";
 
 struct Builder {
     Builder(const Document& d, const Options& o, diag::Reporter& r)
-        : doc(d), options(o), reporter(r), textures(d, o) {}
+        : doc(d),
+          options(o),
+          reporter(r),
+          textures(d, o),
+          atlas({o.morph_precision == MorphPrecision::F32 ? vmesh::MorphEncoding::Rgba32f
+                                                          : vmesh::MorphEncoding::Rgba16f,
+                 o.morph_atlas_width}) {}
 
     const Document& doc;
     const Options& options;
     diag::Reporter& reporter;
     Compiled out;
     TextureBaker textures;
+    MorphAtlasBuilder atlas;
     std::map<int, MaterialPlan> plans;            // glTF material (-1: default) -> plan
     std::map<int, std::uint32_t> material_index;  // glTF material -> vmesh material
     bool failed = false;
@@ -58,7 +67,8 @@ struct Builder {
     // `Local`); each node placing it gets a baked copy (a `Placement`). Phase 1 gathers both in
     // order, phase 2 processes them in parallel, phase 3 assembles in order, so the output does
     // not depend on the thread count. Vertex-cache and fetch order do not depend on the transform;
-    // the overdraw order is computed in local space.
+    // the overdraw order is computed in local space. An instanced node's copy is not baked (its
+    // vertices stay in the mesh's space; the instance matrices place them).
     struct Local {
         Geometry g;
         vmesh::Submesh s;      // material and texture slots
@@ -69,13 +79,15 @@ struct Builder {
     };
     struct Placed {
         std::size_t local = 0;
-        const BakeTransform* xf = nullptr;
+        const BakeTransform* xf = nullptr;  // null: instanced, not baked
         Geometry g;
     };
     struct PendingNode {
         vmesh::Node node;
         std::size_t first = 0;  // into placed
         std::size_t count = 0;
+        std::vector<vmesh::Instance> instances;  // non-empty: drawn instanced
+        std::vector<vmesh::MorphTarget> morph_table;  // the mesh's targets as this node weights them
     };
     std::vector<Local> locals;
     std::map<std::pair<int, int>, std::size_t> local_index;  // (mesh, primitive) -> locals
@@ -84,7 +96,7 @@ struct Builder {
     std::vector<std::unique_ptr<BakeTransform>> transforms;
 
     // Phase 1 for one primitive: read, material, textures, which streams stay (once per primitive).
-    void gather_primitive(int mesh, int p, const BakeTransform& xf) {
+    void gather_primitive(int mesh, int p, const BakeTransform* xf) {
         const auto key = std::make_pair(mesh, p);
         auto found = local_index.find(key);
         if (found == local_index.end()) {
@@ -103,10 +115,6 @@ struct Builder {
             const auto& prim =
                 doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
             item.pointer = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
-            if (!prim.targets.empty()) {
-                reporter.warning("MorphTargetsIgnored", doc.file, item.pointer + "/targets",
-                                 "morph targets are not compiled yet (issue 4); the base shape is kept");
-            }
             const MaterialPlan& mp = plan(prim.material);
             if (mp.baked_transform) {
                 auto& uv = mp.baked_texcoord == 0 ? item.g.uv0 : item.g.uv1;
@@ -131,6 +139,7 @@ struct Builder {
                 }
             }
             prune_streams(item.g, needs);
+            prune_morph_streams(item.g);
             found = local_index.emplace(key, locals.size()).first;
             locals.push_back(std::move(item));
         }
@@ -138,14 +147,17 @@ struct Builder {
         Local& local = locals[found->second];
         out.stats.triangles_in += local.g.indices.size() / 3;
         local.last_use = placed.size();
-        placed.push_back(Placed{found->second, &xf, {}});
+        placed.push_back(Placed{found->second, xf, {}});
     }
 
     void process_all() {
         // Phase 2a: each primitive once, in local space.
         tbb::parallel_for(std::size_t{0}, locals.size(), [this](std::size_t i) {
             Local& l = locals[i];
-            if (l.tangent_set >= 0) generate_tangents(l.g, l.tangent_set == 0 ? l.g.uv0 : l.g.uv1);
+            if (l.tangent_set >= 0) {
+                generate_tangents(l.g, l.tangent_set == 0 ? l.g.uv0 : l.g.uv1);
+                generated_tangent_deltas(l.g);
+            }
             optimize(l.g, options.optimize, l.stats);
         });
         // Phase 2b: the placed copies (every copy before the moves that empty a Local), then baking.
@@ -154,6 +166,8 @@ struct Builder {
         });
         tbb::parallel_for(std::size_t{0}, placed.size(), [this](std::size_t i) {
             if (locals[placed[i].local].last_use == i) placed[i].g = std::move(locals[placed[i].local].g);
+            if (!placed[i].xf) return;
+            bake_morph_targets(placed[i].g, *placed[i].xf);
             bake(placed[i].g, *placed[i].xf);
         });
     }
@@ -169,6 +183,8 @@ struct Builder {
             vmesh::Node node = std::move(pn.node);
             const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
             node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
+            const bool instanced = !pn.instances.empty();
+            std::optional<std::uint32_t> first_target;  // the node's target table, once it is used
             std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
             for (std::size_t i = pn.first; i < pn.first + pn.count; ++i) {
                 Placed& item = placed[i];
@@ -181,12 +197,7 @@ struct Builder {
                     warned[item.local] = true;
                     continue;
                 }
-                for (std::size_t k = 0; k < g.position.size(); k += 3) {
-                    for (std::size_t c = 0; c < 3; ++c) {
-                        lo[c] = std::min(lo[c], g.position[k + c]);
-                        hi[c] = std::max(hi[c], g.position[k + c]);
-                    }
-                }
+                morphed_bounds(g, atlas.encoding(), lo, hi);
                 vmesh::Submesh s = locals[item.local].s;
                 s.node = index;
                 s.vertex_count = g.vertex_count;
@@ -198,13 +209,25 @@ struct Builder {
                 s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
                 s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
                 s.indices = std::move(g.indices);
-                s.variant_bits = variant_bits(s.textures, false, false);
+                const bool morphed = !g.targets.empty();
+                s.variant_bits = variant_bits(s.textures, instanced, morphed);
                 out.stats.triangles_out += s.indices.size() / 3;
                 out.stats.vertices_out += s.vertex_count;
                 out.mesh.submeshes.push_back(std::move(s));
+                if (morphed) {
+                    if (!first_target) first_target = atlas.add_targets(pn.morph_table);
+                    atlas.add_submesh(out.mesh.submeshes.back(), out.mesh.submeshes.size() - 1, *first_target,
+                                      std::move(g.targets));
+                }
             }
             node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
             if (node.submesh_count == 0) continue;
+            if (instanced) {
+                instance_bounds(pn.instances, lo, hi);
+                node.first_instance = static_cast<std::uint32_t>(out.mesh.instances.size());
+                node.instance_count = static_cast<std::uint32_t>(pn.instances.size());
+                for (auto& inst : pn.instances) out.mesh.instances.push_back(inst);
+            }
             node.aabb_min = lo;
             node.aabb_max = hi;
             out.mesh.nodes.push_back(std::move(node));
@@ -213,25 +236,58 @@ struct Builder {
         locals.clear();
     }
 
-    void gather_node(const Placement& pl, std::map<int, std::uint32_t>& uses) {
-        const auto& n = doc.model.nodes[static_cast<std::size_t>(pl.node)];
-        if (n.mesh < 0) return;
-        const std::string ptr = "/nodes/" + std::to_string(pl.node);
-        transforms.push_back(std::make_unique<BakeTransform>(make_bake_transform(pl.world)));
-        const BakeTransform& xf = *transforms.back();
-        if (xf.degenerate) {
-            ++out.stats.degenerate_nodes;
-            reporter.warning(
-                "DegenerateTransform", doc.file, ptr,
-                "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
+    // The mesh's box [lo, hi] (model space) under every instance matrix: its 8 corners each.
+    static void instance_bounds(const std::vector<vmesh::Instance>& instances, std::array<float, 3>& lo,
+                                std::array<float, 3>& hi) {
+        const std::array<float, 3> mlo = lo, mhi = hi;
+        lo = {INFINITY, INFINITY, INFINITY};
+        hi = {-INFINITY, -INFINITY, -INFINITY};
+        for (const auto& inst : instances) {
+            const auto& m = inst.world;
+            for (int corner = 0; corner < 8; ++corner) {
+                const double p[3] = {(corner & 1) ? mhi[0] : mlo[0], (corner & 2) ? mhi[1] : mlo[1],
+                                     (corner & 4) ? mhi[2] : mlo[2]};
+                for (std::size_t r = 0; r < 3; ++r) {
+                    const auto w = static_cast<float>(m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r]);
+                    lo[r] = std::min(lo[r], w);
+                    hi[r] = std::max(hi[r], w);
+                }
+            }
         }
-        if (xf.mirrored) ++out.stats.mirrored_nodes;
-        if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
+    }
+
+    void gather_node(const NodePlan& plan, std::map<int, std::uint32_t>& uses) {
+        const auto& n = doc.model.nodes[static_cast<std::size_t>(plan.node)];
+        const std::string ptr = "/nodes/" + std::to_string(plan.node);
+        const bool instanced = !plan.instances.empty();
+        const BakeTransform* xf = nullptr;
+        if (!instanced) {
+            transforms.push_back(std::make_unique<BakeTransform>(make_bake_transform(plan.world)));
+            xf = transforms.back().get();
+            if (xf->degenerate) {
+                ++out.stats.degenerate_nodes;
+                reporter.warning(
+                    "DegenerateTransform", doc.file, ptr,
+                    "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
+            }
+            if (xf->mirrored) ++out.stats.mirrored_nodes;
+            if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
+        }
+        auto table = morph_target_table(doc, plan.node, reporter);
+        if (!table) {
+            reporter.add(table.error());
+            failed = true;
+            return;
+        }
 
         PendingNode pn;
-        pn.node.name = n.name.empty() ? doc.model.meshes[static_cast<std::size_t>(n.mesh)].name : n.name;
-        pn.first = placed.size();
         const auto& mesh = doc.model.meshes[static_cast<std::size_t>(n.mesh)];
+        // A node standing for several glTF nodes is named after their mesh.
+        const bool shared = plan.source_nodes > 1 && !mesh.name.empty();
+        pn.node.name = n.name.empty() || shared ? mesh.name : n.name;
+        pn.instances = plan.instances;
+        pn.morph_table = std::move(*table);
+        pn.first = placed.size();
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
             gather_primitive(n.mesh, static_cast<int>(p), xf);
         pn.count = placed.size() - pn.first;
@@ -249,6 +305,8 @@ std::uint64_t options_hash(const Options& o) {
     mix(o.max_texture_size);
     mix(o.optimize ? 1 : 0);
     mix(o.flatten_instances ? 1 : 0);
+    mix(o.morph_precision == MorphPrecision::F32 ? 1 : 0);
+    mix(o.morph_atlas_width);
     return h;
 }
 
@@ -269,19 +327,21 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
     if (chosen_scene(doc.model) < 0 && !doc.model.nodes.empty()) {
         reporter.warning("NoScene", doc.file, "", "the asset has no scene; every root node is compiled");
     }
+    auto plans = plan_nodes(doc, scene_placements(doc.model), options.flatten_instances, b.out.stats.instancing);
+    if (!plans) {
+        reporter.add(plans.error());
+        return std::nullopt;
+    }
     std::map<int, std::uint32_t> uses;
-    for (const Placement& pl : scene_placements(doc.model)) b.gather_node(pl, uses);
-    if (b.failed) return std::nullopt;
+    for (const NodePlan& plan : *plans) {
+        b.gather_node(plan, uses);
+        if (b.failed) return std::nullopt;
+    }
     b.process_all();
     b.assemble();
-    if (b.out.stats.flattened_copies > 0 && !options.flatten_instances) {
-        for (const auto& [mesh, count] : uses) {
-            if (count < 2) continue;
-            reporter.warning("InstancesFlattened", doc.file, "/meshes/" + std::to_string(mesh),
-                             "the mesh is used by " + std::to_string(count) +
-                                 " nodes and is baked into one copy per node (GPU instancing is issue 4; "
-                                 "--flatten-instances silences this)");
-        }
+    if (auto e = b.atlas.finish(b.out.mesh, doc.file, reporter, b.out.stats.morph)) {
+        reporter.add(*e);
+        return std::nullopt;
     }
     if (!b.textures.bake(reporter)) return std::nullopt;
     b.out.mesh.textures = std::move(b.textures.textures());

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "verve/gl_asset_gen/accessors.h"
+#include "verve/gl_asset_gen/morph.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -187,9 +188,12 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
         }
     }
 
+    // Morph deltas are read per source vertex, before flat normals unweld the triangles.
+    if (auto err = read_morph_targets(doc, prim, ptr, g, reporter)) return *err;
     if (g.normal.empty()) {
         ++stats.flat_normals_generated;
         generate_flat_normals(g);
+        flat_normal_deltas(g);
     } else {
         for (std::size_t v = 0; v < g.vertex_count; ++v) normalize3(&g.normal[v * 3]);
     }

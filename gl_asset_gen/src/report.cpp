@@ -35,6 +35,24 @@ std::string report_json(const std::string& input, const std::string& output, dia
                      {"stored_bytes", s.textures.stored_bytes},
                      {"deduplicated_uses", s.textures.deduplicated},
                      {"images_left_out", s.textures.images_unused}};
+    auto targets = nlohmann::ordered_json::array();
+    for (std::size_t t = 0; t < s.morph.table.size(); ++t) {
+        targets.push_back({{"name", s.morph.table[t].name},
+                           {"default_weight", s.morph.table[t].default_weight},
+                           {"max_error", s.morph.table[t].max_error},
+                           {"max_normal_error", t < s.morph.target_normal_error.size() ? s.morph.target_normal_error[t] : 0.0}});
+    }
+    j["morph"] = {{"encoding", s.morph.encoding},
+                  {"width", s.morph.width},
+                  {"height", s.morph.height},
+                  {"submeshes", s.morph.morphed_submeshes},
+                  {"max_position_error", s.morph.max_position_error},
+                  {"max_normal_error", s.morph.max_normal_error},
+                  {"targets", targets}};
+    j["instancing"] = {{"instanced_nodes", s.instancing.instanced_nodes},
+                       {"instances", s.instancing.instances},
+                       {"mirrored_instances", s.instancing.mirrored_instances},
+                       {"gpu_instancing_nodes", s.instancing.gpu_instancing_nodes}};
     auto diags = nlohmann::ordered_json::array();
     auto unsupported = nlohmann::ordered_json::array();
     for (const auto& d : reporter.diagnostics()) {

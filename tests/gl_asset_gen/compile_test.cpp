@@ -87,21 +87,25 @@ TEST_CASE("a mirrored node: world positions, flipped winding, flipped handedness
     CHECK(c.stats.mirrored_nodes == 1);
 }
 
-TEST_CASE("a mesh used by two nodes is baked twice, with a warning", "[compile]") {
+TEST_CASE("a mesh used by two nodes becomes two instances; --flatten-instances bakes two copies", "[compile]") {
     auto j = test::quad_document();
     j["nodes"] = {{{"mesh", 0}, {"name", "a"}}, {{"mesh", 0}, {"name", "b"}, {"translation", {5, 0, 0}}}};
     j["scenes"] = {{{"nodes", {0, 1}}}};
     verve::diag::Reporter r;
     const auto c = compile_json(j, r);
-    CHECK(c.mesh.nodes.size() == 2);
-    CHECK(c.mesh.nodes[1].name == "b");
-    CHECK(c.mesh.nodes[1].aabb_min[0] == 5.0f);
-    bool warned = false;
-    for (const auto& d : r.diagnostics()) warned = warned || d.code == "InstancesFlattened";
-    CHECK(warned);
+    REQUIRE(c.mesh.nodes.size() == 1);
+    CHECK(c.mesh.nodes[0].instance_count == 2);
+    CHECK(c.mesh.instances[1].world[12] == 5.0f);
+    CHECK(c.mesh.nodes[0].aabb_max[0] == 6.0f);  // over both instances
+    CHECK(c.stats.flattened_copies == 0);
     verve::diag::Reporter quiet;
-    (void)compile_json(j, quiet, Options{0, true, true});
-    for (const auto& d : quiet.diagnostics()) CHECK(d.code != "InstancesFlattened");
+    const auto flat =
+        compile_json(j, quiet, Options{0, true, true});
+    REQUIRE(flat.mesh.nodes.size() == 2);
+    CHECK(flat.mesh.nodes[1].name == "b");
+    CHECK(flat.mesh.nodes[1].aabb_min[0] == 5.0f);
+    CHECK(flat.mesh.instances.empty());
+    CHECK(flat.stats.flattened_copies == 1);
 }
 
 TEST_CASE("zero scale compiles with a warning and finite data", "[compile]") {

@@ -11,11 +11,12 @@ namespace vm = verve::vmesh;
 
 namespace {
 
-vm::Mesh compile_sample(const std::string& name) {
+vm::Mesh compile_sample(const std::string& name, const Options& options = Options{}) {
     const fs::path in = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / name;
-    const fs::path out = fs::path(VERVE_BINARY_DIR) / ("sample_" + fs::path(name).stem().string() + ".vmesh");
+    const fs::path out = fs::path(VERVE_BINARY_DIR) /
+                         ("sample_" + fs::path(name).stem().string() + (options.flatten_instances ? "_flat" : "") + ".vmesh");
     verve::diag::Reporter r;
-    const auto result = run(in, out, Options{}, std::nullopt, r);
+    const auto result = run(in, out, options, std::nullopt, r);
     INFO(name);
     REQUIRE(result.exit == verve::diag::ExitCode::Ok);
     const auto bytes = verve::fmt::read_file(out);
@@ -49,11 +50,17 @@ TEST_CASE("every sample scene compiles", "[samples]") {
         const auto mesh = compile_sample(name);
         CHECK_FALSE(mesh.submeshes.empty());
     }
-    CHECK(compile_sample("instanced_grid.gltf").nodes.size() == 256);
+    const auto grid = compile_sample("instanced_grid.gltf");
+    CHECK(grid.nodes.size() == 1);  // one node of 256 instances (instancing_test.cpp checks them)
+    CHECK(grid.instances.size() == 256);
 }
 
 TEST_CASE("hierarchy sample: mirrored nodes keep front faces and flip the handedness", "[samples]") {
-    const auto mesh = compile_sample("hierarchy.glb");
+    // The four nodes share one mesh: baked copies (--flatten-instances) are what this test is about.
+    Options flat;
+    flat.flatten_instances = true;
+    const auto mesh = compile_sample("hierarchy.glb", flat);
+    REQUIRE(mesh.nodes.size() == 4);
     for (const auto& s : mesh.submeshes) {
         const std::string& name = mesh.nodes[s.node].name;
         const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];

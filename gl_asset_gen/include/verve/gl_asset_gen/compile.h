@@ -15,7 +15,9 @@
 
 #include "verve/diag/exit_code.h"
 #include "verve/formats/vmesh.h"
+#include "verve/gl_asset_gen/instancing.h"
 #include "verve/gl_asset_gen/load.h"
+#include "verve/gl_asset_gen/morph.h"
 #include "verve/gl_asset_gen/optimize.h"
 #include "verve/gl_asset_gen/options.h"
 #include "verve/gl_asset_gen/primitives.h"
@@ -39,11 +41,13 @@ struct CompileStats {
     std::uint32_t tangents_kept = 0;        // submeshes whose glTF TANGENT was kept and baked
     std::uint32_t mirrored_nodes = 0;       // placements with a negative determinant
     std::uint32_t degenerate_nodes = 0;     // placements with a zero-scale transform
-    std::uint32_t flattened_copies = 0;     // extra copies of meshes used by several nodes
+    std::uint32_t flattened_copies = 0;     // extra baked copies of meshes used by several nodes
     std::uint32_t uv_transforms_baked = 0;  // submeshes whose KHR_texture_transform went into the UVs
     PrimitiveStats primitives;
     OptimizeStats optimize;
     TextureStats textures;
+    MorphStats morph;
+    InstancingStats instancing;
 };
 
 struct Compiled {

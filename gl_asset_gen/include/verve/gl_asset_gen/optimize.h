@@ -1,6 +1,8 @@
 // Stage 9, optimize: meshoptimizer passes on one submesh (zeux/meshoptimizer, 0.18).
 //
-// 1. Vertices identical in every stream are merged (meshopt_generateVertexRemapMulti).
+// 1. Vertices identical in every stream are merged (meshopt_generateVertexRemapMulti); with morph
+//    targets, only vertices whose deltas are identical too (the same rule, our own hash weld).
+//    Deltas follow their vertices through every reorder (gather_vertices).
 // 2. Triangles with a repeated index (zero area by construction) are dropped and counted; every
 //    other triangle is kept, including positionally degenerate ones.
 // 3. Vertex-cache order (meshopt_optimizeVertexCache, Forsyth-style with a 16-entry FIFO model),

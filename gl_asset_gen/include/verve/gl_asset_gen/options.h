@@ -7,18 +7,24 @@
 
 namespace verve::gl_asset_gen {
 
+enum class MorphPrecision { F16, F32 };
+
 struct Options {
     // Largest stored texture edge in texels; a larger image is downscaled (aspect ratio kept, each
     // edge at least 1). 0 means no limit. The command line accepts 1..16384.
     std::uint32_t max_texture_size = 0;
     // Run meshoptimizer's vertex-cache, overdraw and vertex-fetch passes on every submesh.
     bool optimize = true;
-    // A mesh referenced by several nodes is baked into one copy per node. Until GPU instancing
-    // lands (issue 4) this is what always happens; the flag only silences the warning.
+    // Bake every use of a mesh into its own copy instead of GPU instances: a mesh used by several
+    // nodes, and each instance of EXT_mesh_gpu_instancing (instancing.h has the rules).
     bool flatten_instances = false;
     // Skinned meshes and animations, which vmesh cannot store, are errors (SkinBaked,
     // AnimationIgnored) instead of warnings (skin.h). Changes no output byte: not in options_hash.
     bool strict = false;
+    // Morph atlas texels: RGBA16F (half the memory; errors reported per target) or RGBA32F.
+    MorphPrecision morph_precision = MorphPrecision::F16;
+    // Morph atlas row length in texels, 1..16384 (2048: WebGL2's minimum MAX_TEXTURE_SIZE).
+    std::uint32_t morph_atlas_width = 2048;
 
     // Untrusted input (sandbox.h, memory_estimate.h). These bound what a compilation may read and
     // allocate; they never change the output bytes, so options_hash leaves them out.

@@ -8,6 +8,7 @@
 //   corner gets its triangle's normalize((p1 - p0) x (p2 - p0)); a zero-area triangle gets +Z).
 // - Given normals are renormalised (zero length -> +Z); given tangents keep their xyz normalised
 //   and w snapped to +-1.
+// - Morph targets are read with the vertices (morph.h: read_morph_targets, flat_normal_deltas).
 // - Non-finite attribute values are replaced by 0 (a finite, documented result) with one
 //   ACCESSOR_INVALID_FLOAT warning per attribute.
 // Errors: accessor errors (accessors.h), MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT,

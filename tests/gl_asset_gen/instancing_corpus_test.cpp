@@ -1,0 +1,75 @@
+// GPU instancing in the corpus: Blender's EXT_mesh_gpu_instancing sample (two teapot nodes of 958
+// and 941 instances under rotated, scaled parents) compiles to instance records whose matrices
+// match morph_reference.h's independent computation within 1e-6 (relative to each entry's size).
+#include <catch2/catch.hpp>
+
+#include <iostream>
+
+#include "corpus.h"
+#include "morph_reference.h"
+#include "verve/formats/file_io.h"
+#include "verve/gl_asset_gen/compile.h"
+
+using namespace verve::gl_asset_gen;
+namespace vm = verve::vmesh;
+namespace fs = std::filesystem;
+
+TEST_CASE("instancing corpus: Blender's GPU-instancing sample matches the glTF's matrices", "[instancing]") {
+    VERVE_REQUIRE_CORPUS("models/blender/24_gpu_instancing");
+    const fs::path path = test::corpus() / "models/blender/24_gpu_instancing/24_gpu_instancing.gltf";
+    const fs::path out = fs::path(VERVE_BINARY_DIR) / "instancing_blender.vmesh";
+    verve::diag::Reporter r;
+    const auto result = run(path, out, Options{}, std::nullopt, r);
+    if (result.exit != verve::diag::ExitCode::Ok) r.print(std::cerr);
+    REQUIRE(result.exit == verve::diag::ExitCode::Ok);
+    for (const auto& d : r.diagnostics()) CHECK(d.code != "UNSUPPORTED_EXTENSION");
+    auto bytes = verve::fmt::read_file(out);
+    REQUIRE(bytes);
+    const auto mesh = vm::read(*bytes);
+    REQUIRE(mesh);
+
+    const reference::Gltf g(path);
+    const auto world = g.world_matrices();
+    // Expected records, in scene order: every EXT node's instances (both teapot nodes share mesh 1,
+    // so they form one instanced node).
+    std::vector<std::pair<int, reference::M4>> expected;
+    std::vector<std::pair<int, int>> order;  // (node, depth-first position)
+    std::vector<int> dfs;
+    std::vector<int> todo;
+    for (const auto& root : g.j["scenes"][0]["nodes"]) todo.push_back(root.get<int>());
+    while (!todo.empty()) {
+        const int n = todo.back();
+        todo.pop_back();
+        dfs.push_back(n);
+        const auto& node = g.j["nodes"][n];
+        if (node.contains("children"))
+            for (auto it = node["children"].rbegin(); it != node["children"].rend(); ++it) todo.push_back(it->get<int>());
+    }
+    for (int n : dfs) {
+        const auto& node = g.j["nodes"][n];
+        if (!node.contains("extensions") || !node["extensions"].contains("EXT_mesh_gpu_instancing")) continue;
+        for (const auto& m : g.instance_matrices(n, world[static_cast<std::size_t>(n)])) expected.push_back({n, m});
+    }
+    REQUIRE(expected.size() == 958 + 941);
+    const vm::Node* instanced = nullptr;
+    for (const auto& n : mesh->nodes)
+        if (n.instance_count > 0) instanced = &n;
+    REQUIRE(instanced != nullptr);
+    REQUIRE(instanced->instance_count == expected.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const vm::Instance& inst = mesh->instances[instanced->first_instance + i];
+        CHECK(inst.source_node == static_cast<std::uint32_t>(expected[i].first));
+        for (int c = 0; c < 4; ++c)
+            for (int row = 0; row < 4; ++row) {
+                const double ref = expected[i].second[row][c];
+                worst = std::max(worst, std::abs(inst.world[c * 4 + row] - ref) / std::max(1.0, std::abs(ref)));
+            }
+    }
+    WARN("24_gpu_instancing: " << expected.size() << " instances, worst relative matrix error " << worst);
+    CHECK(worst <= 1e-6);
+    for (std::uint32_t s = instanced->first_submesh; s < instanced->first_submesh + instanced->submesh_count; ++s)
+        CHECK((mesh->submeshes[s].variant_bits & vm::kVariantInstanced) != 0);
+    // The plane stays a plain baked node.
+    CHECK(mesh->nodes.size() == 2);
+}
