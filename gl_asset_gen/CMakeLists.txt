@@ -30,6 +30,10 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/skin.cpp
     src/compile.cpp
     src/report.cpp
+    src/sandbox.cpp
+    src/memory_estimate.cpp
+    src/depfile.cpp
+    src/batch.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
   PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
@@ -47,4 +51,7 @@ add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_oiio)
 target_compile_definitions(verve_gl_asset_gen PRIVATE
   VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_oiio>")
 
-verve_add_tool(gl_asset_gen SOURCES main.cpp LIBS verve::gl_asset_gen CLI11::CLI11)
+# The tool: main.cpp dispatches to the subcommands in cli/ (one file each) or compiles one asset.
+verve_add_tool(gl_asset_gen
+  SOURCES main.cpp cli/batch_command.cpp cli/compile_flags.cpp cli/limits_flags.cpp
+  LIBS verve::gl_asset_gen CLI11::CLI11 TBB::tbb)

@@ -4,9 +4,13 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <tbb/global_control.h>
 
+#include "cli/commands.h"
+#include "cli/limits_flags.h"
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/depfile.h"
 
 int main(int argc, char** argv) {
     // Large temporary buffers come and go per stage; keeping freed memory in the heap instead of
@@ -16,6 +20,8 @@ int main(int argc, char** argv) {
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
+    // Subcommands, each in its own file (cli/commands.h); without one, compile a single asset.
+    if (argc > 1 && std::string_view(argv[1]) == "batch") return gag::cli::batch_main(argc - 1, argv + 1);
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
@@ -42,6 +48,10 @@ int main(int argc, char** argv) {
     app.add_flag("--flatten-instances", flatten,
                  "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
                  "each EXT_mesh_gpu_instancing instance)");
+    bool strict = false;
+    app.add_flag("--strict", strict,
+                 "make what vmesh cannot store an error instead of a warning: skinned meshes "
+                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
     std::string morph_precision = "f16";
     app.add_option("--morph-precision", morph_precision,
                    "morph atlas texels: f16 (RGBA16F, default) or f32 (RGBA32F)")
@@ -50,10 +60,11 @@ int main(int argc, char** argv) {
     app.add_option("--morph-atlas-width", morph_atlas_width,
                    "morph atlas row length in texels (1..16384; default 2048, the WebGL2 minimum)")
         ->check(CLI::Range(1u, 16384u));
-    bool strict = false;
-    app.add_flag("--strict", strict,
-                 "make what vmesh cannot store an error instead of a warning: skinned meshes "
-                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
+    std::string depfile;
+    app.add_option("--depfile", depfile,
+                   "also write a Make/Ninja depfile naming the output and every file read (atomically)");
+    gag::cli::LimitFlags limits;
+    gag::cli::add_limit_flags(app, limits);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -65,9 +76,13 @@ int main(int argc, char** argv) {
     options.max_texture_size = max_texture_size;
     options.optimize = !no_optimize;
     options.flatten_instances = flatten;
+    options.strict = strict;
     options.morph_precision = morph_precision == "f32" ? gag::MorphPrecision::F32 : gag::MorphPrecision::F16;
     options.morph_atlas_width = morph_atlas_width;
-    options.strict = strict;
+    gag::cli::apply_limit_flags(limits, options);
+    // --jobs bounds every TBB loop of the process; the output does not depend on it.
+    std::optional<tbb::global_control> threads;
+    if (limits.jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, limits.jobs);
     verve::diag::Reporter reporter;
     std::optional<std::filesystem::path> report_path;
     if (!report.empty()) report_path = report;
@@ -78,6 +93,12 @@ int main(int argc, char** argv) {
         reporter.print(std::cerr);
         std::cerr << input << ": error[InternalError]: " << e.what() << "\n";
         return verve::diag::to_int(ExitCode::Internal);
+    }
+    if (result.exit == ExitCode::Ok && !depfile.empty()) {
+        if (auto d = gag::write_depfile(depfile, output, result.files_read); !d) {
+            reporter.add(d.error());
+            result.exit = ExitCode::Io;
+        }
     }
     reporter.print(std::cerr);
     return verve::diag::to_int(result.exit);

@@ -58,6 +58,24 @@ Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, s
     return bytes;
 }
 
+namespace {
+
+Result<void> write_all(int fd, const std::filesystem::path& name, std::span<const std::uint8_t> bytes) {
+    std::size_t written = 0;
+    while (written < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return io_error(name, "cannot write");
+        }
+        written += static_cast<std::size_t>(n);
+    }
+    if (::fsync(fd) != 0) return io_error(name, "cannot flush");
+    return {};
+}
+
+}  // namespace
+
 Result<void> write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
     const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     // A unique name beside the target, so the final rename stays within one file system.
@@ -65,30 +83,39 @@ Result<void> write_file_atomic(const std::filesystem::path& path, std::span<cons
     const std::string suffix = ".tmp." + std::to_string(::getpid()) + "." + std::to_string(rd());
     const std::filesystem::path tmp = dir / (path.filename().string() + suffix);
 
-    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    // First choice: an unnamed O_TMPFILE, given the temporary name only once it is complete, just
+    // before the rename. A process killed while writing (SIGKILL, out of memory) then leaves no
+    // stray temporary behind: the kernel frees an unnamed file with its last descriptor.
+    int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd >= 0) {
+        Fd unnamed{fd};
+        if (auto w = write_all(fd, tmp, bytes); !w) return w;
+        const std::string self = "/proc/self/fd/" + std::to_string(fd);
+        if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) == 0) {
+            if (::rename(tmp.c_str(), path.c_str()) != 0) {
+                FormatError e = io_error(path, "cannot rename into place");
+                ::unlink(tmp.c_str());
+                return e;
+            }
+            return {};
+        }
+        // No /proc to link through: fall back to a named temporary below.
+    }
+
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
     if (fd < 0) return io_error(tmp, "cannot create");
-    auto fail = [&](const std::string& what) -> Result<void> {
-        FormatError e = io_error(tmp, what);
+    auto fail = [&](FormatError e) -> Result<void> {
         if (fd >= 0) ::close(fd);
         ::unlink(tmp.c_str());
         return e;
     };
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return fail("cannot write");
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd) != 0) return fail("cannot flush");
+    if (auto w = write_all(fd, tmp, bytes); !w) return fail(w.error());
     if (::close(fd) != 0) {
         fd = -1;
-        return fail("cannot close");
+        return fail(io_error(tmp, "cannot close"));
     }
     fd = -1;
-    if (::rename(tmp.c_str(), path.c_str()) != 0) return fail("cannot rename into place");
+    if (::rename(tmp.c_str(), path.c_str()) != 0) return fail(io_error(tmp, "cannot rename into place"));
     return {};
 }
 

@@ -389,8 +389,9 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
         return result;
     };
     LoadFailure failure;
-    auto doc = load(input, reporter, failure);
+    auto doc = load(input, options, reporter, failure);
     if (!doc) return finish(failure.exit);
+    result.files_read = doc->files_read;
     auto compiled = compile_impl(*doc, options, reporter, false);
     if (!compiled) {
         for (const auto& d : reporter.diagnostics()) {

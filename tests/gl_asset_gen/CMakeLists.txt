@@ -25,6 +25,17 @@ verve_add_catch_test(gl_asset_gen_cli_tests LABEL unit
 target_compile_definitions(gl_asset_gen_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
 add_dependencies(gl_asset_gen_cli_tests gl_asset_gen)
 
+# Build systems and untrusted input (issue 5): depfiles, batch, determinism, the URI sandbox and
+# the memory limit; the CLI tests run the real executable (and ninja and make where installed).
+verve_add_catch_test(gl_asset_gen_buildsys_tests LABEL unit
+  SOURCES sandbox_test.cpp memory_estimate_test.cpp depfile_test.cpp batch_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+verve_add_catch_test(gl_asset_gen_buildsys_cli_tests LABEL unit
+  SOURCES buildsys_cli_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+target_compile_definitions(gl_asset_gen_buildsys_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_buildsys_cli_tests gl_asset_gen)
+
 # Morph targets and GPU instancing (issue 4), against morph_reference.h's independent reader.
 verve_add_catch_test(gl_asset_gen_morph_instancing_tests LABEL unit
   SOURCES morph_test.cpp instancing_test.cpp

@@ -61,6 +61,7 @@ std::optional<Compiled> compile(const Document& doc, const Options& options, dia
 struct RunResult {
     diag::ExitCode exit = diag::ExitCode::Ok;
     CompileStats stats;
+    std::vector<std::string> files_read;  // Document::files_read: what a depfile lists
 };
 
 // Loads `input`, compiles it and writes `output` atomically (a failure leaves no partial file and

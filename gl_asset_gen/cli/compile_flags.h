@@ -1,0 +1,28 @@
+// The compile options of gl_asset_gen (what changes the output bytes), shared by the compile
+// command and batch, which passes them on to every asset (and writes them into --emit-ninja
+// actions).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "verve/gl_asset_gen/options.h"
+
+namespace verve::gl_asset_gen::cli {
+
+struct CompileFlags {
+    std::uint32_t max_texture_size = 0;
+    bool no_optimize = false;
+    bool flatten = false;
+};
+
+// --max-texture-size N, --no-optimize, --flatten-instances.
+void add_compile_flags(CLI::App& app, CompileFlags& flags);
+void apply_compile_flags(const CompileFlags& flags, Options& options);
+// The flags as command-line words, in a fixed order (deterministic actions).
+std::vector<std::string> compile_flag_words(const CompileFlags& flags);
+
+}  // namespace verve::gl_asset_gen::cli
