@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "venv_layout.h"
@@ -68,9 +69,13 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
         if (level.texels.size() != count)
             return make_error(ErrorCode::BadValue, rec, who + " holds " + std::to_string(level.texels.size()) +
                                                             " halves, expected " + std::to_string(count));
-        for (std::size_t k = 0; k < level.texels.size(); ++k) {
+        // Radiance is finite and non-negative (-0 is allowed: it is zero): exponent bits not all
+        // set, and no sign bit on a non-zero value. A branch-free count first (vectorised), the
+        // position only when there is one.
+        std::size_t bad = 0;
+        for (const std::uint16_t h : level.texels) bad += ((h & 0x7c00) == 0x7c00) | (h > 0x8000);
+        for (std::size_t k = 0; bad > 0 && k < level.texels.size(); ++k) {
             const std::uint16_t h = level.texels[k];
-            // Radiance is finite and non-negative (-0 is allowed: it is zero).
             if (!fmt::half_is_finite(h) || ((h & 0x8000) && (h & 0x7fff)))
                 return make_error(ErrorCode::BadValue, texel_at + 2 * k,
                                   who + " holds a negative, infinite or NaN texel");
@@ -125,16 +130,31 @@ fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
     h.f32(env.radiance_scale == 1.0f ? 0.0f : env.radiance_scale);
     file.add(kEnvh, h.take());
 
-    fmt::ByteWriter lv, spec;
+    fmt::ByteWriter lv;
+    std::size_t halves = 0;
     for (const Level& level : env.levels) {
         lv.u32(level.size);
         lv.f32(level.roughness);
         lv.u32(level.samples);
         lv.u32(0);
-        for (std::uint16_t t : level.texels) spec.u16(t);
+        halves += level.texels.size();
+    }
+    // SPEC: the halves little-endian, copied in bulk (most of the file).
+    std::vector<std::uint8_t> spec(halves * 2);
+    std::size_t at = 0;
+    for (const Level& level : env.levels) {
+        if constexpr (std::endian::native == std::endian::little) {
+            if (!level.texels.empty()) std::memcpy(spec.data() + at, level.texels.data(), level.texels.size() * 2);
+        } else {
+            for (std::size_t k = 0; k < level.texels.size(); ++k) {
+                spec[at + 2 * k] = static_cast<std::uint8_t>(level.texels[k]);
+                spec[at + 2 * k + 1] = static_cast<std::uint8_t>(level.texels[k] >> 8);
+            }
+        }
+        at += level.texels.size() * 2;
     }
     file.add(kLvls, lv.take());
-    file.add(kSpec, spec.take());
+    file.add(kSpec, std::move(spec));
     fmt::ByteWriter sh;
     for (const auto& c : env.sh) sh.f32s(c);
     file.add(kShir, sh.take());

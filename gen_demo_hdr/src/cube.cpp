@@ -1,6 +1,9 @@
 // Cube-map geometry, solid angles, mip chains and seamless sampling (see cube.h).
 #include "verve/gen_demo_hdr/cube.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -107,13 +110,20 @@ std::vector<float> face_solid_angles(std::uint32_t n) {
 }
 
 std::array<double, 3> cube_integral(const CubeMap& cube) {
-    std::array<double, 3> sum{0, 0, 0};
+    // One task per face, then the faces added in order: the same sum whatever the thread count.
     const std::vector<double>& omega = cached_solid_angles(cube.size);
-    for (int f = 0; f < kFaces; ++f)
+    std::array<std::array<double, 3>, kFaces> faces{};
+    tbb::parallel_for(0, kFaces, [&](int f) {
+        std::array<double, 3> sum{0, 0, 0};
         for (std::size_t i = 0; i < omega.size(); ++i) {
             const float* p = &cube.rgb[(std::size_t(f) * omega.size() + i) * 3];
-            for (int c = 0; c < 3; ++c) sum[c] += double(p[c]) * omega[i];
+            for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += double(p[c]) * omega[i];
         }
+        faces[std::size_t(f)] = sum;
+    });
+    std::array<double, 3> sum{0, 0, 0};
+    for (const auto& f : faces)
+        for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += f[std::size_t(c)];
     return sum;
 }
 
@@ -123,23 +133,34 @@ CubeMap downsample(const CubeMap& cube) {
     const std::uint32_t h = n / 2;
     const std::vector<float> omega = face_solid_angles(n);
     CubeMap out(h);
-    for (int f = 0; f < kFaces; ++f)
-        for (std::uint32_t y = 0; y < h; ++y)
-            for (std::uint32_t x = 0; x < h; ++x) {
-                double acc[3] = {0, 0, 0};
-                double w = 0;
-                for (std::uint32_t j = 0; j < 2; ++j)
-                    for (std::uint32_t i = 0; i < 2; ++i) {
-                        const std::uint32_t cx = 2 * x + i;
-                        const std::uint32_t cy = 2 * y + j;
-                        const double o = omega[std::size_t(cy) * n + cx];
-                        const float* p = &cube.rgb[cube.texel_index(f, cx, cy)];
-                        for (int c = 0; c < 3; ++c) acc[c] += double(p[c]) * o;
-                        w += o;
-                    }
-                float* q = &out.rgb[out.texel_index(f, x, y)];
-                for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / w);
-            }
+    // Texels are independent: rows in parallel (small levels are not worth a task each).
+    const auto body = [&](std::size_t row) {
+        const int f = int(row / h);
+        const auto y = std::uint32_t(row % h);
+        for (std::uint32_t x = 0; x < h; ++x) {
+            double acc[3] = {0, 0, 0};
+            double w = 0;
+            for (std::uint32_t j = 0; j < 2; ++j)
+                for (std::uint32_t i = 0; i < 2; ++i) {
+                    const std::uint32_t cx = 2 * x + i;
+                    const std::uint32_t cy = 2 * y + j;
+                    const double o = omega[std::size_t(cy) * n + cx];
+                    const float* p = &cube.rgb[cube.texel_index(f, cx, cy)];
+                    for (int c = 0; c < 3; ++c) acc[c] += double(p[c]) * o;
+                    w += o;
+                }
+            float* q = &out.rgb[out.texel_index(f, x, y)];
+            for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / w);
+        }
+    };
+    const std::size_t rows = std::size_t(kFaces) * h;
+    if (h >= 32) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows, 8), [&](const auto& r) {
+            for (std::size_t row = r.begin(); row != r.end(); ++row) body(row);
+        });
+    } else {
+        for (std::size_t row = 0; row < rows; ++row) body(row);
+    }
     return out;
 }
 
@@ -155,7 +176,8 @@ CubeSampler::CubeSampler(const std::vector<CubeMap>& mips) {
         const std::uint32_t n = m.size;
         const std::uint32_t b = n + 2;
         std::vector<float> data(std::size_t(6) * b * b * 3);
-        for (int f = 0; f < kFaces; ++f)
+        // Faces in parallel: each writes only its own bordered copy.
+        tbb::parallel_for(0, kFaces, [&](int f) {
             for (std::uint32_t y = 0; y < b; ++y)
                 for (std::uint32_t x = 0; x < b; ++x) {
                     const bool inside = x >= 1 && x <= n && y >= 1 && y <= n;
@@ -178,6 +200,7 @@ CubeSampler::CubeSampler(const std::vector<CubeMap>& mips) {
                     float* dst = &data[((std::size_t(f) * b + y) * b + x) * 3];
                     for (int c = 0; c < 3; ++c) dst[c] = m.rgb[src + c];
                 }
+        });
         sizes_.push_back(n);
         bordered_.push_back(std::move(data));
     }

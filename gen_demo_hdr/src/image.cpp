@@ -2,12 +2,18 @@
 #include "verve/gen_demo_hdr/image.h"
 
 #include <cmath>
+#include <limits>
 
 namespace verve::ibl {
 
 SanitizeCounts sanitize(Image& image) {
     SanitizeCounts counts;
     const std::size_t texels = std::size_t(image.width) * image.height;
+    // The common case first, in a loop compilers vectorise: every channel finite and >= 0 (NaN
+    // and +-Inf fail one of the two comparisons; -0 passes, as below).
+    std::size_t suspicious = 0;
+    for (const float v : image.rgb) suspicious += !(v >= 0.0f && v <= std::numeric_limits<float>::max());
+    if (suspicious == 0) return counts;
     for (std::size_t i = 0; i < texels; ++i) {
         float* p = &image.rgb[i * 3];
         bool nan = false, inf = false, neg = false;

@@ -1,6 +1,10 @@
 // build_environment: every stage of gen_demo_hdr in order (see pipeline.h).
 #include "verve/gen_demo_hdr/pipeline.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -99,11 +103,12 @@ namespace {
 // overflowed. Deterministic: passes over the texels in a fixed order.
 std::uint64_t diffuse_overflow(CubeMap& level) {
     const std::uint32_t n = level.size;
-    const std::vector<float> omega = face_solid_angles(n);
     const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
     std::uint64_t touched = 0;
     for (std::size_t i = 0; i < level.texel_count(); ++i)
         touched += std::max({level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]}) > limit;
+    if (touched == 0) return 0;  // the usual case: nothing to spread
+    const std::vector<float> omega = face_solid_angles(n);
     // Hopeless when the mean radiance is itself near the limit (nowhere to spread): clip instead.
     const auto e = cube_integral(level);
     if (touched == 0 || n == 1 || std::max({e[0], e[1], e[2]}) / (4.0 * std::numbers::pi) > 0.25 * limit)
@@ -162,28 +167,33 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
     const std::uint64_t overflowed = diffuse_overflow(level);
     texels.resize(level.texel_count() * 4);
     const std::uint16_t one = fmt::float_to_half(1.0f);
-    for (std::size_t i = 0; i < level.texel_count(); ++i) {
-        float rgb[3] = {level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]};
-        // What diffusion could not place (1 x 1 faces, or a whole face above 65504): scale by
-        // the largest channel so every channel is at most 65504 and rounds to a finite half.
-        const float m = std::max({rgb[0], rgb[1], rgb[2]});
-        if (m > fmt::kHalfMax) {
-            const float s = fmt::kHalfMax / m;
-            for (float& c : rgb) c = std::min(c * s, fmt::kHalfMax);
+    // Texels are independent: converted in parallel.
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, level.texel_count(), 4096), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            float rgb[3] = {level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]};
+            // What diffusion could not place (1 x 1 faces, or a whole face above 65504): scale by
+            // the largest channel so every channel is at most 65504 and rounds to a finite half.
+            const float m = std::max({rgb[0], rgb[1], rgb[2]});
+            if (m > fmt::kHalfMax) {
+                const float s = fmt::kHalfMax / m;
+                for (float& c : rgb) c = std::min(c * s, fmt::kHalfMax);
+            }
+            for (int c = 0; c < 3; ++c)
+                texels[i * 4 + std::size_t(c)] = fmt::float_to_half(std::max(0.0f, rgb[c]));
+            texels[i * 4 + 3] = one;
         }
-        for (int c = 0; c < 3; ++c)
-            texels[i * 4 + std::size_t(c)] = fmt::float_to_half(std::max(0.0f, rgb[c]));
-        texels[i * 4 + 3] = one;
-    }
+    });
     return overflowed;
 }
 
 CubeMap decode_level(const venv::Level& level, float radiance_scale) {
     CubeMap out(level.size);
-    for (std::size_t i = 0; i < out.texel_count(); ++i)
-        for (int c = 0; c < 3; ++c)
-            out.rgb[i * 3 + std::size_t(c)] =
-                fmt::half_to_float(level.texels[i * 4 + std::size_t(c)]) * radiance_scale;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.texel_count(), 4096), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+            for (int c = 0; c < 3; ++c)
+                out.rgb[i * 3 + std::size_t(c)] =
+                    fmt::half_to_float(level.texels[i * 4 + std::size_t(c)]) * radiance_scale;
+    });
     return out;
 }
 
@@ -207,6 +217,22 @@ Result<Built> build_environment(const Options& options) {
                          "--input-colorspace '" + options.input_colorspace +
                              "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
     }
+
+    // The DFG table does not depend on the input: it is integrated in a task of its own while
+    // the input is read, resampled and mip-mapped (much of which is serial), and waited for at
+    // the end. Its content does not depend on when or where it runs.
+    std::vector<float> dfg;
+    double dfg_seconds = 0;
+    tbb::task_group background;
+    struct WaitOnExit {  // every return path waits for the task (the group must not outlive it)
+        tbb::task_group& group;
+        ~WaitOnExit() { group.wait(); }
+    } wait_on_exit{background};
+    background.run([&] {
+        const auto t0 = Clock::now();
+        dfg = compute_dfg(kDfgSize, kDfgSamples);
+        dfg_seconds = seconds_since(t0);
+    });
 
     // Load.
     Mark t;
@@ -242,8 +268,10 @@ Result<Built> build_environment(const Options& options) {
     // negative (out-of-gamut colours), clamp.
     t = Mark{};
     rep.sanitized = sanitize(image);
-    if (auto conv = convert_to_working_space(image, space); !conv) return conv.error();
-    const SanitizeCounts gamut = sanitize(image);
+    auto conv = convert_to_working_space(image, space);
+    if (!conv) return conv.error();
+    // Only a conversion can have made channels negative again.
+    const SanitizeCounts gamut = *conv ? sanitize(image) : SanitizeCounts{};
     rep.stages.push_back({"colorspace_sanitize", seconds_since(t), cpu_since(t)});
     if (rep.sanitized.total() > 0)
         built.diagnostics.push_back({"SanitizedTexels", diag::Severity::Warning, who, "", std::nullopt,
@@ -375,11 +403,12 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    const std::vector<float> dfg = compute_dfg(kDfgSize, kDfgSamples);
+    background.wait();
     env.dfg.size = kDfgSize;
     env.dfg.texels.resize(dfg.size());
     for (std::size_t i = 0; i < dfg.size(); ++i) env.dfg.texels[i] = fmt::float_to_half(dfg[i]);
-    rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
+    // Wall: the task's own time (it overlapped the stages above); CPU: what waiting cost here.
+    rep.stages.push_back({"dfg", dfg_seconds, cpu_since(t)});
 
     env.source.width = image.width;
     env.source.height = image.height;

@@ -36,7 +36,7 @@ Quality full_quality() {
 
 Quality fast_quality() {
     Quality q;
-    q.level1_samples = 12;
+    q.level1_samples = 8;  // 8, 12, 18, 27 at levels 1-4 of a 256^2 chain (docs/ibl.md: error against time)
     q.growth = 1.5f;
     q.max_samples = 64;
     q.lod_bias = 0.5f;
@@ -90,7 +90,7 @@ constexpr double kSplitOverMean = 16.0;
 }  // namespace
 
 PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
-    : mips_(build_mip_chain(std::move(source))), sampler_(mips_) {
+    : mips_(build_mip_chain(std::move(source))) {
     const std::size_t kMaxSplit = split_max;
     const CubeMap& base = mips_.front();
     const std::uint32_t n = base.size;
@@ -102,10 +102,16 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
         lum[i] = luminance(base.rgb[i * 3], base.rgb[i * 3 + 1], base.rgb[i * 3 + 2]);
     double t = kSplitOverMean * mean;
     if (lum.size() > kMaxSplit) {
-        std::vector<float> sorted = lum;
-        std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(kMaxSplit), sorted.end(),
-                         std::greater<float>());
-        t = std::max(t, double(sorted[kMaxSplit]));
+        // T = max(16 mean, the (split_max + 1)-th largest luminance): only texels above 16 mean
+        // can raise it, so the selection runs over those (usually a few thousand, not all).
+        std::vector<float> candidates;
+        for (const float y : lum)
+            if (double(y) > t) candidates.push_back(y);
+        if (candidates.size() > kMaxSplit) {
+            std::nth_element(candidates.begin(), candidates.begin() + std::ptrdiff_t(kMaxSplit), candidates.end(),
+                             std::greater<float>());
+            t = std::max(t, double(candidates[kMaxSplit]));
+        }
     }
     threshold_ = float(t);
     CubeMap clipped = base;
@@ -126,7 +132,7 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max)
         split_energy_.push_back(excess);
         any = true;
     }
-    if (any) sampler_ = CubeSampler(build_mip_chain(std::move(clipped)));
+    sampler_ = any ? CubeSampler(build_mip_chain(std::move(clipped))) : CubeSampler(mips_);
     // The luminance- and solid-angle-weighted direction sums at 64^2 (or the source size) in one
     // pass over the source, then summed 2 x 2 for each smaller size.
     std::uint32_t top = 16;
@@ -171,7 +177,8 @@ PrefilterSource::CentroidSums PrefilterSource::centroid_sums(std::uint32_t size)
     out.lum.assign(std::size_t(6) * size * size * 3, 0.0);
     out.geo.assign(out.lum.size(), 0.0);
     const std::vector<float> omega = face_solid_angles(n);
-    for (int f = 0; f < kFaces; ++f)
+    // One task per face: a face's source texels only add to that face's cells, in a fixed order.
+    tbb::parallel_for(0, kFaces, [&](int f) {
         for (std::uint32_t y = 0; y < n; ++y)
             for (std::uint32_t x = 0; x < n; ++x) {
                 const Vec3 d = texel_direction(f, n, x, y);
@@ -184,6 +191,7 @@ PrefilterSource::CentroidSums PrefilterSource::centroid_sums(std::uint32_t size)
                     out.geo[t + std::size_t(c)] += o * d[std::size_t(c)];
                 }
             }
+    });
     return out;
 }
 

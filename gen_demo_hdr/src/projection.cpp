@@ -81,9 +81,12 @@ void equirect_bilinear(const Image& im, float u, float v, float out[3]) {
     const float fy0 = std::floor(py);
     const float fx = px - fx0;
     const float fy = py - fy0;
+    // u in [0, 1] puts fx0 in [-1, w - 1] (larger only through rounding): wrap with compares
+    // instead of integer divisions (the hot path of the resampling).
     const auto w = std::int64_t(im.width);
-    const std::int64_t x0 = ((std::int64_t(fx0) % w) + w) % w;
-    const std::int64_t x1 = (x0 + 1) % w;
+    std::int64_t x0 = std::int64_t(fx0);
+    if (x0 < 0 || x0 >= w) x0 = ((x0 % w) + w) % w;
+    const std::int64_t x1 = x0 + 1 == w ? 0 : x0 + 1;
     const auto y0 = std::uint32_t(fy0);
     const std::uint32_t y1 = std::min(y0 + 1, im.height - 1);
     const float* r0 = &im.rgb[std::size_t(y0) * im.width * 3];

@@ -79,6 +79,7 @@ std::vector<CubeMap> build_mip_chain(CubeMap base);
 // construction and therefore safe to share between threads.
 class CubeSampler {
   public:
+    CubeSampler() = default;  // no levels
     explicit CubeSampler(const std::vector<CubeMap>& mips);
 
     std::uint32_t base_size() const { return sizes_.empty() ? 0 : sizes_[0]; }
