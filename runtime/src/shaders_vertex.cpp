@@ -80,7 +80,10 @@ void main() {
     v_world = world.xyz;
     v_normal = normal_matrix * normal;
 #ifdef HAS_NORMAL_MAP
-    v_tangent = vec4(linear_part * tangent, a_tangent.w);
+    // A mirroring instance matrix flips the tangent frame's handedness (baked meshes had w flipped
+    // by gl_asset_gen already; their model matrix is the identity).
+    float handedness = determinant(linear_part) < 0.0 ? -a_tangent.w : a_tangent.w;
+    v_tangent = vec4(linear_part * tangent, handedness);
 #endif
     v_uv0 = a_uv0;
     v_uv1 = a_uv1;

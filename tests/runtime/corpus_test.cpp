@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "compiled_samples.h"
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
 #include "verve/runtime/renderer.h"
@@ -26,11 +27,7 @@ fs::path find_model(const std::string& name) {
 }
 
 fs::path gl_asset_gen() {
-    for (const fs::path& p : {fs::path(VERVE_BINARY_DIR) / "bin/gl_asset_gen",
-                              fs::path(VERVE_SOURCE_DIR) / "build-mesh/bin/gl_asset_gen",
-                              fs::path(VERVE_SOURCE_DIR) / "build/bin/gl_asset_gen"})
-        if (fs::exists(p)) return p;
-    return {};
+    return verve::runtime::test::gl_asset_gen_tool();
 }
 
 void preview(const std::string& name) {
@@ -83,31 +80,7 @@ TEST_CASE("corpus preview: DamagedHelmet", "[corpus]") {
 
 namespace {
 
-// gl_asset_gen's compile of a sample-inputs scene, or an empty path (with the reason warned).
-fs::path compile_sample(const std::string& name) {
-    fs::path src = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / (name + ".gltf");
-    if (!fs::exists(src)) src.replace_extension(".glb");
-    if (!fs::exists(src)) {
-        WARN("skipped: sample-inputs has no " << name);
-        return {};
-    }
-    const fs::path tool = gl_asset_gen();
-    if (tool.empty()) {
-        WARN("skipped: gl_asset_gen is not built");
-        return {};
-    }
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_samples";
-    fs::create_directories(dir);
-    // Per process: ctest runs these test cases in parallel and two compile the same scene.
-    const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
-    const std::string cmd =
-        "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
-        WARN("skipped: gl_asset_gen failed on " << src.string());
-        return {};
-    }
-    return out;
-}
+using verve::runtime::test::compile_sample;
 
 verve::runtime::Stream sample_stream(const verve::vmesh::Mesh& mesh) {
     using namespace verve::runtime;
@@ -133,22 +106,58 @@ TEST_CASE("sample mixed_materials: two SET_PIPELINE, the base-only submesh witho
     CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr) != s.programs.end());
 }
 
-TEST_CASE("sample instanced_grid: one instanced draw of 256 once gl_asset_gen instances", "[samples]") {
+TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of 256 instances", "[samples]") {
     using namespace verve::runtime;
     const fs::path path = compile_sample("instanced_grid");
     if (path.empty()) return;
     auto mesh = load_mesh(path);
     REQUIRE(mesh.ok());
     const Stream s = sample_stream(*mesh);
-    if (mesh->instances.empty()) {
-        WARN("gl_asset_gen flattened the grid into " << count(s, Op::DrawPbr)
-                                                     << " draws (no INST chunk yet)");
-        CHECK(count(s, Op::DrawPbr) == 256);
-        return;
-    }
+    INFO(dump(s, *mesh));
+    REQUIRE(mesh->instances.size() == 256);
+    CHECK(count(s, Op::DrawPbr) == 0);
     REQUIRE(count(s, Op::DrawPbrInstanced) == 1);
     for (const Command& c : s.commands)
         if (c.op == Op::DrawPbrInstanced) CHECK(c.instance_count == 256);
+    CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr | verve::vmesh::kVariantInstanced) !=
+          s.programs.end());
+}
+
+TEST_CASE("sample morph_cube: previews at weights (0) and (1) differ where the target moves", "[samples]") {
+    using namespace verve::runtime;
+    const fs::path path = compile_sample("morph_cube");
+    if (path.empty()) return;
+    Scene scene;
+    auto mesh = load_mesh(path);
+    REQUIRE(mesh.ok());
+    scene.mesh = std::move(*mesh);
+    REQUIRE(scene.mesh.morph.targets.size() == 1);
+    CHECK(scene.mesh.morph.targets[0].name == "bulge");
+    scene.environment = constant_environment(0.5f);
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f;
+    f.width = f.height = 64;
+    // Framed on the box of every weight in [0, 1]: the bulge (+0.5 in y on the top) stays in view.
+    f.camera = auto_camera(scene_bounds(scene.mesh), 1.0f);
+    f.morph_weights = {0.0f};
+    auto flat = (*r)->render(f);
+    REQUIRE(flat.ok());
+    f.morph_weights = {1.0f};
+    auto moved = (*r)->render(f);
+    REQUIRE(moved.ok());
+    // The target lifts the top face: pixels differ, and only in the upper part of the picture.
+    std::size_t upper = 0, lower = 0;
+    for (std::size_t y = 0; y < 64; ++y)
+        for (std::size_t x = 0; x < 64; ++x) {
+            const std::size_t i = (y * 64 + x) * 4;
+            bool differs = false;
+            for (int c = 0; c < 3; ++c) differs = differs || flat->rgba[i + c] != moved->rgba[i + c];
+            if (differs) (y < 40 ? upper : lower) += 1;
+        }
+    INFO("differing pixels: " << upper << " above row 40, " << lower << " below");
+    CHECK(upper > 50);
+    CHECK(upper > 4 * lower);
 }
 
 TEST_CASE("every sample scene renders without GL errors; morph weights 0 and 1 differ", "[samples]") {

@@ -1,4 +1,6 @@
-// Golden images of the test scenes, compared by PSNR. Regenerate on purpose with
+// Golden images of the test scenes (in-code copies, runtime only) and of gl_asset_gen's compiled
+// sample-inputs (compiled_*.png: the whole chain, skipped when gl_asset_gen is not built),
+// compared by PSNR. Regenerate on purpose with
 //   VERVE_REGENERATE_GOLDENS=1 ctest -R runtime_golden   (writes tests/runtime/golden/*.png)
 // and review the pictures before committing them.
 #include <catch2/catch.hpp>
@@ -6,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "compiled_samples.h"
 #include "render_support.h"
 #include "test_scenes.h"
 
@@ -79,4 +82,52 @@ TEST_CASE("golden: rect area light", "[golden]") {
     REQUIRE(l.ok());
     f.lights = {*l};
     check_golden("area_light", std::move(s), f);
+}
+
+namespace {
+
+// gl_asset_gen's output for sample-inputs/<name>, framed by the auto camera, 96x96.
+void check_compiled(const std::string& name, const std::vector<float>& morph = {}, bool area_light = false) {
+    const auto path = test::compile_sample(name);
+    if (path.empty()) return;
+    auto mesh = load_mesh(path);
+    REQUIRE(mesh.ok());
+    Scene scene = test::scene_of(std::move(*mesh));
+    FrameOptions f;
+    f.width = f.height = 96;
+    f.shadow_map_size = 512;
+    f.camera = auto_camera(scene_bounds(scene.mesh), 1.0f);
+    f.morph_weights = morph;
+    if (area_light) {
+        scene.ltc = test::cosine_ltc();
+        // The lights scripts/demo gives the scene (.vmesh stores none).
+        auto rect = parse_light("rect:0,1.2,1.5,0,0.3,0,1,0,0,8");
+        auto key = parse_light("dir:0.4,-1,-0.5,1.5");
+        REQUIRE(rect.ok());
+        REQUIRE(key.ok());
+        f.lights = {*rect, *key};
+    }
+    check_golden("compiled_" + name, std::move(scene), f);
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+
+TEST_CASE("golden: compiled mixed_materials", "[golden][compiled]") {
+    check_compiled("mixed_materials");
+}
+TEST_CASE("golden: compiled shadow", "[golden][compiled]") {
+    check_compiled("shadow");
+}
+TEST_CASE("golden: compiled instanced_grid (256 instances)", "[golden][compiled]") {
+    check_compiled("instanced_grid");
+}
+TEST_CASE("golden: compiled morph_cube at weight 1", "[golden][compiled]") {
+    check_compiled("morph_cube", {1.0f});
+}
+TEST_CASE("golden: compiled hierarchy", "[golden][compiled]") {
+    check_compiled("hierarchy");
+}
+TEST_CASE("golden: compiled area_light with its rect light", "[golden][compiled]") {
+    check_compiled("area_light", {}, true);
 }
