@@ -37,3 +37,20 @@ endif()
 if(VERVE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# The installed package: `cmake --install` puts the tools in bin/ (gl_asset_gen's image module in
+# lib/verve-assets/) and a CMake package in lib/cmake/verve_assets, so that find_package(verve_assets)
+# gives the tools as imported executables and verve_add_assets() (docs/build-integration.md).
+set(VERVE_INSTALLED_TOOLS "")
+foreach(tool gl_asset_gen gen_demo_hdr ltc_fit vinspect vpreview)
+  if(TARGET ${tool})
+    list(APPEND VERVE_INSTALLED_TOOLS ${tool})
+  endif()
+endforeach()
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/verve_assetsConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/verve_assetsConfig.cmake" INSTALL_DESTINATION lib/cmake/verve_assets)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/verve_assetsConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/verve_assetsConfig.cmake" "${PROJECT_BINARY_DIR}/verve_assetsConfigVersion.cmake"
+  cmake/VerveAddAssets.cmake DESTINATION lib/cmake/verve_assets)

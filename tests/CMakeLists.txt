@@ -33,3 +33,4 @@ foreach(part IN LISTS VERVE_TOOLS)
     add_subdirectory(${part})
   endif()
 endforeach()
+add_subdirectory(build_integration)  # the installed CMake package, used by an example project
