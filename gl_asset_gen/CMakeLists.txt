@@ -15,6 +15,15 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/decompress_meshopt.cpp
     src/decompress_draco.cpp
     src/validate.cpp
+    src/validate_issues.cpp
+    src/validate_glb.cpp
+    src/validate_schema.cpp
+    src/validate_extensions.cpp
+    src/validate_references.cpp
+    src/validate_uris.cpp
+    src/validate_accessors.cpp
+    src/validate_accessor_data.cpp
+    src/validate_asset.cpp
     src/accessors.cpp
     src/geometry.cpp
     src/primitives.cpp
@@ -53,5 +62,5 @@ target_compile_definitions(verve_gl_asset_gen PRIVATE
 
 # The tool: main.cpp dispatches to the subcommands in cli/ (one file each) or compiles one asset.
 verve_add_tool(gl_asset_gen
-  SOURCES main.cpp cli/batch_command.cpp cli/compile_flags.cpp cli/limits_flags.cpp
+  SOURCES main.cpp cli/validate_command.cpp cli/batch_command.cpp cli/compile_flags.cpp cli/limits_flags.cpp
   LIBS verve::gl_asset_gen CLI11::CLI11 TBB::tbb)

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/limits_flags.h"
+#include "cli/validate_command.h"
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/compile.h"
 #include "verve/gl_asset_gen/depfile.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
     namespace gag = verve::gl_asset_gen;
     // Subcommands, each in its own file (cli/commands.h); without one, compile a single asset.
     if (argc > 1 && std::string_view(argv[1]) == "batch") return gag::cli::batch_main(argc - 1, argv + 1);
+    if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"

@@ -228,6 +228,9 @@ bool extension_supported(std::string_view name) {
 }
 
 bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
+    // The validator's structural passes first: compiling and `gl_asset_gen validate` refuse the
+    // same files for the same reasons.
+    if (!validate_for_compile(bytes, file, reporter)) return false;
     std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (bytes.size() >= 20 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
         std::uint32_t length = 0;
@@ -299,6 +302,7 @@ void validate(const Document& doc, diag::Reporter& reporter) {
     c.materials();
     c.nodes();
     c.meshes();
+    if (!reporter.has_errors()) validate_model_data(doc, reporter);
 }
 
 }  // namespace verve::gl_asset_gen

@@ -43,3 +43,8 @@ verve_add_catch_test(gl_asset_gen_morph_instancing_tests LABEL unit
 verve_add_catch_test(gl_asset_gen_morph_instancing_conformance_tests LABEL conformance
   SOURCES morph_corpus_test.cpp instancing_corpus_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+
+# gl_asset_gen validate against glTF-Validator's own fixtures and expected reports (in process).
+verve_add_catch_test(gl_asset_gen_validate_conformance_tests LABEL conformance
+  SOURCES validate_conformance_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)

@@ -20,6 +20,23 @@ Document doc_with(const Bin& bin, const nlohmann::json& views, const nlohmann::j
     return std::move(*d);
 }
 
+// The same, parsed by tinygltf alone: a model the validator (which load runs first) would refuse,
+// to test the reader's own checks behind it.
+Document unvalidated_doc_with(const Bin& bin, const nlohmann::json& views, const nlohmann::json& accessors) {
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
+    j["bufferViews"] = views;
+    j["accessors"] = accessors;
+    Document d;
+    d.file = "test.gltf";
+    tinygltf::TinyGLTF loader;
+    std::string err, warn;
+    const std::string text = j.dump();
+    REQUIRE(loader.LoadASCIIFromString(&d.model, &err, &warn, text.c_str(), static_cast<unsigned>(text.size()), "."));
+    return d;
+}
+
 }  // namespace
 
 TEST_CASE("normalized integers follow the glTF formulas", "[accessors]") {
@@ -96,7 +113,7 @@ TEST_CASE("sparse accessors, with and without a base buffer view", "[accessors]"
 TEST_CASE("bounds are checked before reading, with pointers", "[accessors]") {
     Bin bin;
     bin.append(std::vector<float>{1, 2, 3});
-    const auto doc = doc_with(bin, {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 12}}},
+    const auto doc = unvalidated_doc_with(bin, {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 12}}},
                               {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
                                {{"bufferView", 4}, {"componentType", 5126}, {"count", 1}, {"type", "VEC3"}},
                                {{"bufferView", 0},

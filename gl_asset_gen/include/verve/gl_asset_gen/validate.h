@@ -1,20 +1,33 @@
-// The validation pass: everything gl_asset_gen relies on is checked here, after parsing and before
-// any compilation, and every problem found is reported (not just the first).
+// The validation pass: everything gl_asset_gen relies on is checked before any compilation, and
+// every problem found is reported (not just the first).
 //
-// Errors (exit 1):
-//   BadTexIndex           a texture, image (texture.source) or sampler index out of range, e.g.
-//                         /materials/2/normalTexture/index is 7, but the asset has 3 textures
+// Two layers, one catalogue (glTF-Validator's codes and severities, docs/gl_asset_gen.md):
+//   validate_bytes / validate_file: the validator (`gl_asset_gen validate`): the GLB container,
+//     JSON, schema and types, extension declarations, references, the node graph, mesh
+//     primitives, buffer views and accessors, URIs and data URIs, image content, and every
+//     accessor's data (bounds, NaN/Inf, index range, unit normals and rotations, ...), also on the
+//     data Draco and meshopt decode to and on EXT_mesh_gpu_instancing accessors. It writes
+//     glTF-Validator's JSON report.
+//   compilation runs the same passes (validate_for_compile before parsing, validate_model_data
+//     on the loaded and decoded model) and stops on any Error but the two compile_tolerates()
+//     names (reported as warnings). Its diagnostics keep three of the
+//     project's older codes, mapped one-to-one by compile_code():
+//       BadTexIndex        = UNRESOLVED_REFERENCE of a textureInfo index, texture source or sampler
+//       MissingTexCoord    = MESH_PRIMITIVE_TOO_FEW_TEXCOORDS
+//       NonFiniteTransform = VALUE_NOT_IN_RANGE in a node's matrix, translation, rotation or scale
+//
+// validate(doc) adds the checks that are about gl_asset_gen rather than glTF (exit 1 unless said):
 //   UNSUPPORTED_EXTENSION an extension in extensionsRequired that gl_asset_gen cannot honour
-//   UNRESOLVED_REFERENCE  a node, mesh, material or scene index out of range
-//   NODE_LOOP, NODE_PARENT_OVERRIDE  the node graph is not a forest
-//   NonFiniteTransform    a node matrix, translation, rotation or scale holds NaN or infinity
-//   MissingTexCoord       a material samples TEXCOORD_n that a primitive using it lacks
 //   UnsupportedTexCoord   a material samples TEXCOORD_n with n > 1 (vmesh keeps uv0 and uv1)
 //   IoError               an external image file could not be read (exit 3)
-// Warnings: UNSUPPORTED_EXTENSION for an unknown extension in extensionsUsed, NODE_MATRIX_TRS.
+// and, for models that did not come through load(), the structural checks again (BadTexIndex,
+// UNRESOLVED_REFERENCE, NODE_LOOP, NODE_PARENT_OVERRIDE, NonFiniteTransform, MissingTexCoord).
+// Warnings: UNSUPPORTED_EXTENSION for an unknown extension in extensionsUsed.
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,7 +49,68 @@ bool extension_supported(std::string_view name);
 bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
                diag::Reporter& reporter);
 
-// Adds every problem of `doc` to `reporter`.
+// Adds every problem of `doc` to `reporter` (the gl_asset_gen-specific checks above, then
+// validate_model_data).
 void validate(const Document& doc, diag::Reporter& reporter);
+
+inline constexpr const char* kValidatorVersion = "1.0";
+
+struct ValidateOptions {
+    std::vector<std::string> ignore;  // codes left out of the report (and of the exit status)
+    std::size_t max_issues = 0;       // messages kept in the report (0: all); `truncated` says so
+    bool read_external = true;        // read external buffers and images (relative URIs only)
+    bool decode_compressed = true;    // decode Draco / meshopt data and check it
+};
+
+// One message of the report. Repeated issues are aggregated: after the first 10 of a code, one
+// message carries the count of the rest and their first pointers.
+struct ReportedIssue {
+    diag::Diagnostic diagnostic;
+    std::size_t count = 1;
+    std::vector<std::string> more_pointers;
+};
+
+// What `gl_asset_gen validate` reports (glTF-Validator's report schema).
+struct ValidationReport {
+    std::string uri;        // the file name, no directories
+    std::string mime_type;  // model/gltf+json or model/gltf-binary
+    std::size_t errors = 0, warnings = 0, infos = 0, hints = 0;  // every issue, before aggregation
+    bool truncated = false;
+    std::vector<ReportedIssue> issues;
+    std::string info_json = "{}";  // the report's "info" object
+    std::size_t decoded_accessors = 0;  // accessors checked on their Draco / meshopt-decoded data
+};
+
+// Validates a .gltf or .glb held in memory. `name` names it in diagnostics and decides .glb by its
+// extension when the magic is absent; relative URIs resolve against `base_dir` (never outside it).
+// Thread-safe; never throws on bad input.
+ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const std::string& name,
+                                const std::filesystem::path& base_dir, const ValidateOptions& options);
+// The same for a file; nullopt after an IoError in `reporter` when it cannot be read.
+std::optional<ValidationReport> validate_file(const std::filesystem::path& path, const ValidateOptions& options,
+                                              diag::Reporter& reporter);
+// glTF-Validator's JSON report (uri, mimeType, validatorVersion, issues, info), 4-space indented.
+std::string validation_report_json(const ValidationReport& report);
+
+// Every code the validator can report (its catalogue).
+std::vector<std::string_view> validator_codes();
+
+// The code compilation reports for a validator diagnostic (see the mapping above).
+std::string compile_code(const diag::Diagnostic& d);
+
+// Validator Errors the compiler reports as warnings (same code), because they do not change what
+// it reads: MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS (it computes bounds from the data)
+// and UNDECLARED_EXTENSION (an extension object is honoured when extension_supported() says so).
+bool compile_tolerates(std::string_view code);
+
+// Compilation's first pass, before parsing: the validator's structural passes (no external
+// files, no data); every Error goes to `reporter` under compile_code() (a warning when
+// compile_tolerates() it). False when an error did.
+bool validate_for_compile(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
+                          diag::Reporter& reporter);
+
+// Compilation's data pass on the loaded (and decoded) model: the validator's data checks over
+// every accessor; Errors go to `reporter`.
+void validate_model_data(const Document& doc, diag::Reporter& reporter);
 
 }  // namespace verve::gl_asset_gen

@@ -1,0 +1,260 @@
+// The data checks: every element of every accessor the validator can read (from the JSON's
+// buffers, or from a model after Draco / meshopt decoding), against its declared bounds and what
+// its uses require.
+#include <cmath>
+#include <cstring>
+#include <map>
+
+#include "validate_internal.h"
+
+namespace verve::gl_asset_gen::validation {
+namespace {
+
+// Component c of element e, raw (not normalized) and as the shader sees it (normalized).
+struct Component {
+    double raw = 0, value = 0;
+};
+
+Component read(const AccessorView& v, std::uint64_t e, std::uint32_t c) {
+    if (v.data == nullptr) return {};
+    const std::uint8_t* p = v.data + e * v.stride;
+    const std::uint32_t size = v.component_type == 5120 || v.component_type == 5121 ? 1
+                               : v.component_type == 5122 || v.component_type == 5123 ? 2
+                                                                                       : 4;
+    if (v.column_stride != 0) {
+        p += (c / v.rows) * v.column_stride + (c % v.rows) * size;
+    } else {
+        p += c * size;
+    }
+    Component out;
+    switch (v.component_type) {
+        case 5120: { std::int8_t x; std::memcpy(&x, p, 1); out.raw = x; out.value = v.normalized ? std::max(x / 127.0, -1.0) : x; break; }
+        case 5121: { std::uint8_t x = *p; out.raw = x; out.value = v.normalized ? x / 255.0 : x; break; }
+        case 5122: { std::int16_t x; std::memcpy(&x, p, 2); out.raw = x; out.value = v.normalized ? std::max(x / 32767.0, -1.0) : x; break; }
+        case 5123: { std::uint16_t x; std::memcpy(&x, p, 2); out.raw = x; out.value = v.normalized ? x / 65535.0 : x; break; }
+        case 5125: { std::uint32_t x; std::memcpy(&x, p, 4); out.raw = x; out.value = x; break; }
+        case 5126: { float x; std::memcpy(&x, p, 4); out.raw = x; out.value = x; break; }
+        default: break;
+    }
+    return out;
+}
+
+std::string num(double d) {
+    if (std::isnan(d)) return "NaN";
+    if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
+    std::string s = std::to_string(d);
+    while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+    return s;
+}
+
+// |v| of components [first, first + n) of element e.
+double length(const AccessorView& v, std::uint64_t e, std::uint32_t first, std::uint32_t n) {
+    double s = 0;
+    for (std::uint32_t c = first; c < first + n; ++c) {
+        const double x = read(v, e, c).value;
+        s += x * x;
+    }
+    return std::sqrt(s);
+}
+
+// How far from 1 a unit vector's length may be: float data is exact to ~1e-7 per component, a
+// quantized one to half a step (1/127 for bytes).
+double unit_tolerance(const AccessorView& v) {
+    switch (v.component_type) {
+        case 5126: return 5e-4;
+        case 5120:
+        case 5121: return 2.0 / 127.0;
+        default: return 2.0 / 32767.0;
+    }
+}
+
+void bounds_and_floats(const AccessorView& v, Issues& issues) {
+    const std::uint32_t n = v.components;
+    std::vector<double> lo(n, INFINITY), hi(n, -INFINITY), lo_v(n, INFINITY), hi_v(n, -INFINITY);
+    std::vector<std::uint64_t> below(n, 0), above(n, 0);
+    std::size_t invalid = 0;
+    for (std::uint64_t e = 0; e < v.count; ++e) {
+        for (std::uint32_t c = 0; c < n; ++c) {
+            const Component x = read(v, e, c);
+            if (!std::isfinite(x.raw)) {
+                if (invalid++ < 3) {
+                    issues.add("ACCESSOR_INVALID_FLOAT", v.pointer,
+                               "Accessor element at index " + std::to_string(e * n + c) + " is " + num(x.raw) + ".");
+                } else {
+                    issues.add("ACCESSOR_INVALID_FLOAT", v.pointer, "Accessor element at index " + std::to_string(e * n + c) + " is " + num(x.raw) + ".");
+                }
+                continue;
+            }
+            lo[c] = std::min(lo[c], x.raw);
+            hi[c] = std::max(hi[c], x.raw);
+            lo_v[c] = std::min(lo_v[c], x.value);
+            hi_v[c] = std::max(hi_v[c], x.value);
+        }
+    }
+    if (v.count == 0) return;
+    // Declared bounds are compared in the component type's precision: floats as float; integers
+    // exactly, in the stored domain or (normalized) the normalized one, whichever the file used.
+    auto same = [&](double declared, double actual, double actual_norm) {
+        if (v.component_type == 5126) return static_cast<float>(declared) == static_cast<float>(actual);
+        if (declared == actual) return true;
+        return v.normalized && std::fabs(declared - actual_norm) <= 1e-6;
+    };
+    for (int which = 0; which < 2; ++which) {
+        const auto& declared = which == 0 ? v.min : v.max;
+        if (!declared) continue;
+        for (std::uint32_t c = 0; c < n; ++c) {
+            if (!std::isfinite(lo[c])) continue;  // no finite element
+            const double d = (*declared)[c];
+            const double actual = which == 0 ? lo[c] : hi[c];
+            const double actual_n = which == 0 ? lo_v[c] : hi_v[c];
+            if (same(d, actual, actual_n)) continue;
+            const std::string p = v.pointer + (which == 0 ? "/min/" : "/max/") + std::to_string(c);
+            const bool outside = which == 0 ? (actual < d && !(v.normalized && actual_n >= d - 1e-6))
+                                            : (actual > d && !(v.normalized && actual_n <= d + 1e-6) &&
+                                               !(v.component_type == 5126 && static_cast<float>(actual) <= static_cast<float>(d)));
+            const bool inside_min = which == 0 && v.component_type == 5126 && static_cast<float>(actual) >= static_cast<float>(d);
+            if (which == 0 && !inside_min && outside) {
+                std::uint64_t k = 0;
+                for (std::uint64_t e = 0; e < v.count; ++e) k += read(v, e, c).raw < d && static_cast<float>(read(v, e, c).raw) < static_cast<float>(d);
+                issues.add("ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", p,
+                           "Accessor contains " + std::to_string(k) + " element(s) less than declared minimum value " + num(d) + ".");
+            } else if (which == 1 && outside) {
+                std::uint64_t k = 0;
+                for (std::uint64_t e = 0; e < v.count; ++e) k += read(v, e, c).raw > d && static_cast<float>(read(v, e, c).raw) > static_cast<float>(d);
+                issues.add("ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", p,
+                           "Accessor contains " + std::to_string(k) + " element(s) greater than declared maximum value " + num(d) + ".");
+            }
+            issues.add(which == 0 ? "ACCESSOR_MIN_MISMATCH" : "ACCESSOR_MAX_MISMATCH", p,
+                       std::string("Declared ") + (which == 0 ? "minimum" : "maximum") + " value for this component (" +
+                           num(d) + ") does not match actual " + (which == 0 ? "minimum" : "maximum") + " (" + num(actual) + ").");
+        }
+    }
+}
+
+void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
+    using K = AccessorUse::Kind;
+    switch (u.kind) {
+        case K::Indices: {
+            const double restart = v.component_type == 5121 ? 255.0 : v.component_type == 5123 ? 65535.0 : 4294967295.0;
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                const double x = read(v, e, 0).raw;
+                if (x == restart) {
+                    issues.add("ACCESSOR_INDEX_PRIMITIVE_RESTART", u.pointer,
+                               "Indices accessor contains primitive restart value (" + std::to_string(static_cast<std::uint64_t>(x)) +
+                                   ") at index " + std::to_string(e) + ".");
+                } else if (x >= static_cast<double>(u.vertex_count)) {
+                    issues.add("ACCESSOR_INDEX_OOB", u.pointer,
+                               "Indices accessor element at index " + std::to_string(e) + " has value " +
+                                   std::to_string(static_cast<std::uint64_t>(x)) +
+                                   " that is greater than the maximum vertex index available (" +
+                                   std::to_string(u.vertex_count == 0 ? 0 : u.vertex_count - 1) + ").");
+                }
+            }
+            break;
+        }
+        case K::Normal:
+        case K::Tangent: {
+            if (v.components < 3) break;
+            const double tol = unit_tolerance(v);
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                const double len = length(v, e, 0, 3);
+                const std::uint64_t first = e * v.components;
+                if (u.kind == K::Tangent && v.components == 4) {
+                    const double w = read(v, e, 3).value;
+                    if (w != 1.0 && w != -1.0) {
+                        issues.add("ACCESSOR_INVALID_SIGN", u.pointer,
+                                   "Vector3 with sign at accessor indices " + std::to_string(first) + ".." +
+                                       std::to_string(first + 3) + " has invalid w component: " + num(w) +
+                                       ". Must be 1.0 or -1.0.");
+                    }
+                }
+                if (std::isfinite(len) && std::fabs(len - 1.0) > tol) {
+                    issues.add("ACCESSOR_VECTOR3_NON_UNIT", u.pointer,
+                               "Vector3 at accessor indices " + std::to_string(first) + ".." + std::to_string(first + 2) +
+                                   " is not of unit length: " + num(len) + ".");
+                }
+            }
+            break;
+        }
+        case K::Color:
+            if (v.component_type != 5126) break;
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                for (std::uint32_t c = 0; c < v.components; ++c) {
+                    const double x = read(v, e, c).value;
+                    if (x < 0 || x > 1) {
+                        issues.add("ACCESSOR_NON_CLAMPED", u.pointer,
+                                   "Accessor element at index " + std::to_string(e * v.components + c) +
+                                       " is not clamped to 0..1 range: " + num(x) + ".");
+                    }
+                }
+            }
+            break;
+        case K::Weights:
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                for (std::uint32_t c = 0; c < v.components; ++c) {
+                    const double x = read(v, e, c).value;
+                    if (x < 0) {
+                        issues.add("ACCESSOR_WEIGHTS_NEGATIVE", u.pointer,
+                                   "Weights accessor element at index " + std::to_string(e * v.components + c) +
+                                       " (component index " + std::to_string(c) + ") has negative value " + num(x) + ".");
+                    }
+                }
+            }
+            break;
+        case K::AnimationInput: {
+            double prev = -INFINITY;
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                const double x = read(v, e, 0).value;
+                if (e == 0 && x < 0) {
+                    issues.add("ACCESSOR_ANIMATION_INPUT_NEGATIVE", u.pointer,
+                               "Animation input accessor element at index 0 is negative: " + num(x) + ".");
+                }
+                if (e > 0 && x <= prev) {
+                    issues.add("ACCESSOR_ANIMATION_INPUT_NON_INCREASING", u.pointer,
+                               "Animation input accessor element at index " + std::to_string(e) +
+                                   " is less than or equal to previous: " + num(x) + " <= " + num(prev) + ".");
+                }
+                prev = x;
+            }
+            break;
+        }
+        case K::AnimationRotation:
+        case K::InstanceRotation: {
+            if (v.components != 4) break;
+            const double tol = unit_tolerance(v);
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (u.cubic && e % 3 != 1) continue;  // tangents need not be unit
+                const double len = length(v, e, 0, 4);
+                if (!std::isfinite(len) || std::fabs(len - 1.0) <= tol) continue;
+                const std::uint64_t first = e * 4;
+                if (u.kind == K::AnimationRotation) {
+                    issues.add("ACCESSOR_ANIMATION_SAMPLER_OUTPUT_NON_NORMALIZED_QUATERNION", u.pointer,
+                               "Animation sampler output accessor element at indices " + std::to_string(first) + ".." +
+                                   std::to_string(first + 3) + " is not of unit length: " + num(len) + ".");
+                } else {
+                    issues.add("ROTATION_NON_UNIT", u.pointer,
+                               "Instance rotation at accessor indices " + std::to_string(first) + ".." +
+                                   std::to_string(first + 3) + " is not of unit length: " + num(len) + ".");
+                }
+            }
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses, Issues& issues) {
+    std::map<std::size_t, const AccessorView*> by_index;
+    for (const auto& v : views) {
+        by_index[v.index] = &v;
+        if (v.data != nullptr) bounds_and_floats(v, issues);
+    }
+    for (const auto& u : uses) {
+        const auto it = by_index.find(u.accessor);
+        if (it == by_index.end() || it->second->data == nullptr) continue;
+        use_checks(*it->second, u, issues);
+    }
+}
+
+}  // namespace verve::gl_asset_gen::validation

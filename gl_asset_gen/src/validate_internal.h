@@ -1,0 +1,187 @@
+// Internals of the validator (validate.h is the public side): the issue collector, the catalogue
+// of codes and severities, the context every check reads, and the entry points of the focused
+// files (validate_glb.cpp, validate_schema.cpp, validate_references.cpp, validate_extensions.cpp,
+// validate_uris.cpp, validate_accessors.cpp, validate_accessor_data.cpp).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "verve/diag/diagnostics.h"
+
+namespace verve::gl_asset_gen::validation {
+
+using json = nlohmann::json;
+
+// glTF-Validator's severity of `code` (every code we emit is in the catalogue; an unknown code is
+// an Error, so a typo cannot hide a problem).
+diag::Severity severity_of(std::string_view code);
+
+// Collects issues with the catalogue's severity. Every check appends here; aggregation and
+// --ignore happen when the report is built.
+class Issues {
+public:
+    explicit Issues(std::string file) : file_(std::move(file)) {}
+    void add(std::string_view code, std::string pointer, std::string message);
+    void at_offset(std::string_view code, std::uint64_t offset, std::string message);
+    bool has_errors() const;
+    std::vector<diag::Diagnostic>& list() { return list_; }
+    const std::vector<diag::Diagnostic>& list() const { return list_; }
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+    std::vector<diag::Diagnostic> list_;
+};
+
+// The parts of a .glb (validate_glb.cpp). `json` is empty when no JSON chunk was found.
+struct GlbParts {
+    std::string_view json;
+    std::optional<std::vector<std::uint8_t>> bin;  // the BIN chunk, when there is one
+    bool fatal = false;                             // the container is too broken to read on
+};
+GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues);
+
+// "/a/b" + token (escaped per RFC 6901).
+std::string child(const std::string& pointer, std::string_view token);
+std::string child(const std::string& pointer, std::size_t index);
+// The JSON value as the validator prints it in messages: 'text', 42, [], {}, null.
+std::string show(const json& v);
+
+// An index-valued property: a non-negative integer (1.0 counts: JSON has one number type).
+std::optional<std::size_t> as_index(const json& v);
+// o[key] when it has the type of `fallback`, `fallback` otherwise (nlohmann's value() throws on
+// a type mismatch, which hostile input must never reach).
+template <class T>
+T get_or(const json& o, std::string_view key, T fallback) {
+    if (!o.is_object()) return fallback;
+    const auto it = o.find(key);
+    if (it == o.end()) return fallback;
+    if constexpr (std::is_same_v<T, bool>) {
+        return it->is_boolean() ? it->get<bool>() : fallback;
+    } else if constexpr (std::is_integral_v<T>) {
+        if (it->is_number_integer()) {
+            const auto v = it->get<std::int64_t>();
+            return v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
+                           (v < 0 || static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+                       ? static_cast<T>(v)
+                       : fallback;
+        }
+        if (it->is_number_float()) {
+            const double d = it->get<double>();
+            return d >= -9e15 && d <= 9e15 && std::floor(d) == d && d >= static_cast<double>(std::numeric_limits<T>::min()) &&
+                           d <= static_cast<double>(std::numeric_limits<T>::max())
+                       ? static_cast<T>(d)
+                       : fallback;
+        }
+        return fallback;
+    } else if constexpr (std::is_same_v<T, std::string>) {
+        return it->is_string() ? it->get<std::string>() : fallback;
+    } else {
+        return *it;
+    }
+}
+
+// Number of elements of root[collection], 0 when absent or not an array.
+std::size_t collection_size(const json& root, std::string_view collection);
+// root[collection][index] when it is an object, nullptr otherwise.
+const json* element(const json& root, std::string_view collection, std::size_t index);
+
+// The shared state of one validation.
+struct Context {
+    Context(const json& r, Issues& i) : root(r), issues(i) {}
+    const json& root;
+    Issues& issues;
+    bool glb = false;
+    const std::vector<std::uint8_t>* bin = nullptr;  // the GLB BIN chunk
+    std::filesystem::path base_dir;                    // for relative URIs
+    bool read_files = true;                            // external buffers and images are read
+    // Resolved bytes of buffer i (validate_uris.cpp); nullopt when unavailable.
+    std::vector<std::optional<std::vector<std::uint8_t>>> buffers;
+    // Buffer views whose bytes are not the data (EXT_meshopt_compression: a fallback).
+    std::vector<bool> compressed_view;
+};
+
+// Schema and types of the core glTF 2.0 objects and the extensions we know
+// (validate_schema.cpp): TYPE_MISMATCH, ARRAY_TYPE_MISMATCH, UNDEFINED_PROPERTY, EMPTY_ENTITY,
+// VALUE_NOT_IN_RANGE, VALUE_NOT_IN_LIST, VALUE_MULTIPLE_OF, PATTERN_MISMATCH,
+// DUPLICATE_ELEMENTS, ONE_OF_MISMATCH, UNSATISFIED_DEPENDENCY, UNEXPECTED_PROPERTY,
+// UNEXPECTED_EXTENSION_OBJECT, UNDECLARED_EXTENSION, NON_OBJECT_EXTRAS.
+void check_schema(Context& ctx);
+// Whether the validator knows the extension (validates its objects and their locations).
+bool known_extension(std::string_view name);
+// Extension declarations (validate_extensions.cpp).
+void check_extensions(Context& ctx);
+// Index references, the node graph, scenes, mesh primitives, materials against primitives,
+// asset version (validate_references.cpp).
+void check_references(Context& ctx);
+// One image's encoded bytes and what the asset declares about them.
+struct ImageFacts {
+    std::size_t index = 0;
+    const std::vector<std::uint8_t>& bytes;
+    std::string declared;       // image.mimeType, "" when absent
+    std::string uri;            // "" for a bufferView image
+    std::string data_uri_type;  // the media type of a data: URI, "" otherwise
+    bool webp_enabled = false;  // EXT_texture_webp in extensionsUsed
+};
+// The content against its declared type (magic bytes): IMAGE_UNRECOGNIZED_FORMAT,
+// IMAGE_UNEXPECTED_EOS, IMAGE_MIME_TYPE_INVALID, INVALID_URI, IMAGE_NON_ENABLED_MIME_TYPE.
+void check_image_content(const ImageFacts& image, Issues& issues);
+// The lower-case media type of a data: URI ("" for any other URI).
+std::string data_uri_media_type(std::string_view uri);
+// Buffer and image URIs, data URIs, GLB-stored data, image content (validate_uris.cpp).
+// Fills ctx.buffers.
+void check_uris(Context& ctx);
+
+// One accessor's elements, wherever they live (the JSON and its buffers, or a tinygltf model after
+// decoding): validate_accessor_data.cpp checks them.
+struct AccessorView {
+    std::size_t index = 0;
+    int component_type = 0;
+    std::uint32_t components = 0;  // per element
+    bool normalized = false;
+    std::uint64_t count = 0;
+    const std::uint8_t* data = nullptr;  // the first element; nullptr: all zeros (no bufferView)
+    std::uint64_t stride = 0;            // bytes between elements
+    std::uint32_t column_stride = 0;     // bytes between matrix columns (0: not a matrix)
+    std::uint32_t rows = 0;              // components per matrix column
+    std::optional<std::vector<double>> min, max;  // declared bounds
+    // Sparse substitution (element index -> its values), applied before the checks.
+    std::vector<std::pair<std::uint64_t, std::vector<double>>> sparse;
+    std::string pointer;  // "/accessors/N"
+};
+
+// What an accessor is used for, where the data checks need to know.
+struct AccessorUse {
+    enum class Kind { Indices, Normal, Tangent, Color, Weights, AnimationInput, AnimationRotation, InstanceRotation };
+    Kind kind;
+    std::size_t accessor = 0;
+    std::string pointer;             // the property that names the accessor
+    std::uint64_t vertex_count = 0;  // Indices: the primitive's vertex count
+    bool cubic = false;              // AnimationRotation: CUBICSPLINE (in-tangent, value, out-tangent)
+};
+
+// Bounds, alignment and strides of buffer views and accessors, and per-use layout rules
+// (validate_accessors.cpp). Needs ctx.buffers for nothing: it works on the declared sizes.
+void check_accessor_layout(Context& ctx);
+// Views of every accessor whose bytes the JSON and ctx.buffers give; accessors of compressed data
+// (Draco, meshopt) are left out, `decoded` lists them (validate_decoded checks them after decoding).
+std::vector<AccessorView> accessor_views(const Context& ctx, std::vector<std::size_t>* decoded = nullptr);
+// The uses named in the JSON.
+std::vector<AccessorUse> accessor_uses(const json& root);
+// The data checks over `views` (validate_accessor_data.cpp): min/max against the data, NaN/Inf,
+// index range and primitive restart, unit normals and tangents and their sign, colour range,
+// negative weights, animation inputs and quaternion outputs, instancing rotations.
+void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses,
+                         Issues& issues);
+
+}  // namespace verve::gl_asset_gen::validation

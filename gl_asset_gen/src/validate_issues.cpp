@@ -1,0 +1,207 @@
+// The issue catalogue (glTF-Validator's codes and severities, docs/gl_asset_gen.md lists the ones
+// we emit), the collector, and small JSON helpers every check uses.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "validate_internal.h"
+#include "verve/gl_asset_gen/validate.h"
+
+namespace verve::gl_asset_gen {
+namespace validation {
+namespace {
+
+using diag::Severity;
+constexpr Severity E = Severity::Error, W = Severity::Warning, I = Severity::Info;
+
+struct CodeInfo {
+    std::string_view code;
+    Severity severity;
+};
+
+// Every code the validator can report, with glTF-Validator's severity. Sorted by code.
+constexpr std::array kCatalogue = {
+    CodeInfo{"ACCESSOR_ANIMATION_INPUT_NEGATIVE", E},
+    CodeInfo{"ACCESSOR_ANIMATION_INPUT_NON_INCREASING", E},
+    CodeInfo{"ACCESSOR_ANIMATION_SAMPLER_OUTPUT_NON_NORMALIZED_QUATERNION", E},
+    CodeInfo{"ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", E},
+    CodeInfo{"ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", E},
+    CodeInfo{"ACCESSOR_INDEX_OOB", E},
+    CodeInfo{"ACCESSOR_INDEX_PRIMITIVE_RESTART", E},
+    CodeInfo{"ACCESSOR_INVALID_FLOAT", E},
+    CodeInfo{"ACCESSOR_INVALID_SIGN", E},
+    CodeInfo{"ACCESSOR_MATRIX_ALIGNMENT", E},
+    CodeInfo{"ACCESSOR_MAX_MISMATCH", E},
+    CodeInfo{"ACCESSOR_MIN_MISMATCH", E},
+    CodeInfo{"ACCESSOR_NON_CLAMPED", E},
+    CodeInfo{"ACCESSOR_NORMALIZED_INVALID", E},
+    CodeInfo{"ACCESSOR_OFFSET_ALIGNMENT", E},
+    CodeInfo{"ACCESSOR_SMALL_BYTESTRIDE", E},
+    CodeInfo{"ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", E},
+    CodeInfo{"ACCESSOR_SPARSE_INDEX_OOB", E},
+    CodeInfo{"ACCESSOR_SPARSE_INDICES_NON_INCREASING", E},
+    CodeInfo{"ACCESSOR_TOO_LONG", E},
+    CodeInfo{"ACCESSOR_TOTAL_OFFSET_ALIGNMENT", E},
+    CodeInfo{"ACCESSOR_VECTOR3_NON_UNIT", E},
+    CodeInfo{"ACCESSOR_WEIGHTS_NEGATIVE", E},
+    CodeInfo{"ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE", E},
+    CodeInfo{"ANIMATION_SAMPLER_INPUT_ACCESSOR_WITHOUT_BOUNDS", E},
+    CodeInfo{"ARRAY_LENGTH_NOT_IN_LIST", E},
+    CodeInfo{"ARRAY_TYPE_MISMATCH", E},
+    CodeInfo{"ASSET_MIN_VERSION_GREATER_THAN_VERSION", E},
+    CodeInfo{"BUFFER_BYTE_LENGTH_MISMATCH", E},
+    CodeInfo{"BUFFER_DATA_URI_MIME_TYPE_INVALID", E},
+    CodeInfo{"BUFFER_GLB_CHUNK_TOO_BIG", W},
+    CodeInfo{"BUFFER_MISSING_GLB_DATA", E},
+    CodeInfo{"BUFFER_VIEW_INVALID_BYTE_STRIDE", E},
+    CodeInfo{"BUFFER_VIEW_TARGET_OVERRIDE", E},
+    CodeInfo{"BUFFER_VIEW_TOO_BIG_BYTE_STRIDE", E},
+    CodeInfo{"BUFFER_VIEW_TOO_LONG", E},
+    CodeInfo{"CAMERA_ZFAR_LEQUAL_ZNEAR", E},
+    CodeInfo{"DATA_URI_GLB", W},
+    CodeInfo{"DUPLICATE_ELEMENTS", E},
+    CodeInfo{"EMPTY_ENTITY", E},
+    CodeInfo{"GLB_CHUNK_LENGTH_UNALIGNED", E},
+    CodeInfo{"GLB_CHUNK_TOO_BIG", E},
+    CodeInfo{"GLB_DUPLICATE_CHUNK", E},
+    CodeInfo{"GLB_EMPTY_BIN_CHUNK", I},
+    CodeInfo{"GLB_EMPTY_CHUNK", E},
+    CodeInfo{"GLB_EXTRA_DATA", W},
+    CodeInfo{"GLB_INVALID_MAGIC", E},
+    CodeInfo{"GLB_INVALID_VERSION", E},
+    CodeInfo{"GLB_LENGTH_MISMATCH", E},
+    CodeInfo{"GLB_LENGTH_TOO_SMALL", E},
+    CodeInfo{"GLB_UNEXPECTED_BIN_CHUNK", E},
+    CodeInfo{"GLB_UNEXPECTED_END_OF_CHUNK_DATA", E},
+    CodeInfo{"GLB_UNEXPECTED_END_OF_CHUNK_HEADER", E},
+    CodeInfo{"GLB_UNEXPECTED_END_OF_HEADER", E},
+    CodeInfo{"GLB_UNEXPECTED_FIRST_CHUNK", E},
+    CodeInfo{"GLB_UNKNOWN_CHUNK_TYPE", W},
+    CodeInfo{"IMAGE_BUFFER_VIEW_WITH_BYTESTRIDE", E},
+    CodeInfo{"IMAGE_MIME_TYPE_INVALID", E},
+    CodeInfo{"IMAGE_NON_ENABLED_MIME_TYPE", E},
+    CodeInfo{"IMAGE_UNEXPECTED_EOS", E},
+    CodeInfo{"IMAGE_UNRECOGNIZED_FORMAT", W},
+    CodeInfo{"INVALID_EXTENSION_NAME_FORMAT", W},
+    CodeInfo{"INVALID_JSON", E},
+    CodeInfo{"INVALID_URI", E},
+    CodeInfo{"IO_ERROR", E},
+    CodeInfo{"MATERIAL_ALPHA_CUTOFF_INVALID_MODE", W},
+    CodeInfo{"MESH_INVALID_WEIGHTS_COUNT", E},
+    CodeInfo{"MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT", E},
+    CodeInfo{"MESH_PRIMITIVE_ACCESSOR_UNALIGNED", E},
+    CodeInfo{"MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE", E},
+    CodeInfo{"MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", E},
+    CodeInfo{"MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT", E},
+    CodeInfo{"MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY", E},
+    CodeInfo{"MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", E},
+    CodeInfo{"MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", E},
+    CodeInfo{"MESH_PRIMITIVE_INVALID_ATTRIBUTE", E},
+    CodeInfo{"MESH_PRIMITIVE_JOINTS_WEIGHTS_MISMATCH", E},
+    CodeInfo{"MESH_PRIMITIVE_MORPH_TARGET_INVALID_ATTRIBUTE_COUNT", E},
+    CodeInfo{"MESH_PRIMITIVE_MORPH_TARGET_NO_BASE_ACCESSOR", E},
+    CodeInfo{"MESH_PRIMITIVE_NO_POSITION", W},
+    CodeInfo{"MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", E},
+    CodeInfo{"MESH_PRIMITIVE_TANGENT_WITHOUT_NORMAL", W},
+    CodeInfo{"MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", E},
+    CodeInfo{"MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", E},
+    CodeInfo{"NODE_LOOP", E},
+    CodeInfo{"NODE_MATRIX_TRS", E},
+    CodeInfo{"NODE_PARENT_OVERRIDE", E},
+    CodeInfo{"NODE_WEIGHTS_INVALID", E},
+    CodeInfo{"NON_OBJECT_EXTRAS", I},
+    CodeInfo{"NON_RELATIVE_URI", W},
+    CodeInfo{"NON_REQUIRED_EXTENSION", E},
+    CodeInfo{"ONE_OF_MISMATCH", E},
+    CodeInfo{"PATTERN_MISMATCH", E},
+    CodeInfo{"ROTATION_NON_UNIT", E},
+    CodeInfo{"SCENE_NON_ROOT_NODE", E},
+    CodeInfo{"SKIN_IBM_ACCESSOR_WITH_BYTESTRIDE", E},
+    CodeInfo{"TYPE_MISMATCH", E},
+    CodeInfo{"UNDECLARED_EXTENSION", E},
+    CodeInfo{"UNDEFINED_PROPERTY", E},
+    CodeInfo{"UNEXPECTED_EXTENSION_OBJECT", E},
+    CodeInfo{"UNEXPECTED_PROPERTY", W},
+    CodeInfo{"UNKNOWN_ASSET_MAJOR_VERSION", E},
+    CodeInfo{"UNKNOWN_ASSET_MINOR_VERSION", W},
+    CodeInfo{"UNRESOLVED_REFERENCE", E},
+    CodeInfo{"UNSATISFIED_DEPENDENCY", E},
+    CodeInfo{"UNSUPPORTED_EXTENSION", I},
+    CodeInfo{"UNUSED_EXTENSION_REQUIRED", E},
+    CodeInfo{"URI_GLB", I},
+    CodeInfo{"VALUE_MULTIPLE_OF", E},
+    CodeInfo{"VALUE_NOT_IN_LIST", W},
+    CodeInfo{"VALUE_NOT_IN_RANGE", E},
+};
+
+}  // namespace
+
+diag::Severity severity_of(std::string_view code) {
+    for (const auto& c : kCatalogue) {
+        if (c.code == code) return c.severity;
+    }
+    return Severity::Error;
+}
+
+void Issues::add(std::string_view code, std::string pointer, std::string message) {
+    list_.push_back(diag::Diagnostic{std::string(code), severity_of(code), file_, std::move(pointer), std::nullopt,
+                                     std::move(message)});
+}
+
+void Issues::at_offset(std::string_view code, std::uint64_t offset, std::string message) {
+    list_.push_back(
+        diag::Diagnostic{std::string(code), severity_of(code), file_, "", offset, std::move(message)});
+}
+
+bool Issues::has_errors() const {
+    return std::any_of(list_.begin(), list_.end(),
+                       [](const diag::Diagnostic& d) { return d.severity == Severity::Error; });
+}
+
+std::string child(const std::string& pointer, std::string_view token) {
+    return pointer + "/" + diag::pointer_token(token);
+}
+
+std::string child(const std::string& pointer, std::size_t index) {
+    return pointer + "/" + std::to_string(index);
+}
+
+std::string show(const json& v) {
+    if (v.is_string()) return "'" + v.get<std::string>() + "'";
+    if (v.is_array()) return v.empty() ? "[]" : "[...]";
+    if (v.is_object()) return v.empty() ? "{}" : "{...}";
+    return v.dump();
+}
+
+std::optional<std::size_t> as_index(const json& v) {
+    if (v.is_number_unsigned()) return v.get<std::size_t>();
+    if (v.is_number_integer()) return v.get<std::int64_t>() >= 0 ? std::optional<std::size_t>(v.get<std::int64_t>()) : std::nullopt;
+    if (v.is_number_float()) {
+        const double d = v.get<double>();
+        if (d >= 0 && d < 9e15 && std::floor(d) == d) return static_cast<std::size_t>(d);
+    }
+    return std::nullopt;
+}
+
+std::size_t collection_size(const json& root, std::string_view collection) {
+    const auto it = root.find(collection);
+    return it != root.end() && it->is_array() ? it->size() : 0;
+}
+
+const json* element(const json& root, std::string_view collection, std::size_t index) {
+    const auto it = root.find(collection);
+    if (it == root.end() || !it->is_array() || index >= it->size()) return nullptr;
+    const json& e = (*it)[index];
+    return e.is_object() ? &e : nullptr;
+}
+
+}  // namespace validation
+
+std::vector<std::string_view> validator_codes() {
+    std::vector<std::string_view> out;
+    for (const auto& c : validation::kCatalogue) out.push_back(c.code);
+    return out;
+}
+
+}  // namespace verve::gl_asset_gen

@@ -1,0 +1,171 @@
+// Conformance of `gl_asset_gen validate` against glTF-Validator: every fixture of
+// ../shared/corpus/validator/test/ carries upstream's expected report (.report.json). Printed: per
+// issue code we implement, how many fixtures upstream flags with it and how many we flag.
+// Asserted over all fixtures: no Error on a fixture whose expected report has none; at least 95%
+// of the fixtures whose expected report has an Error of a code we implement get that code from
+// us; no exception. And the compiler agrees: it refuses every fixture the validator finds an
+// Error in (but the two compile_tolerates() names), and what it reports under a validator code
+// (or its compile_code alias) the validator reported too.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "corpus.h"
+#include "verve/gl_asset_gen/load.h"
+#include "verve/gl_asset_gen/validate.h"
+
+using namespace verve::gl_asset_gen;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Fixture {
+    fs::path path;
+    std::set<std::string> expected_errors, expected_all;
+};
+
+std::vector<Fixture> fixtures() {
+    std::vector<Fixture> out;
+    const fs::path root = test::corpus() / "validator/test";
+    for (const auto& e : fs::recursive_directory_iterator(root)) {
+        const std::string name = e.path().string();
+        const std::string suffix = ".report.json";
+        if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
+        Fixture f;
+        f.path = name.substr(0, name.size() - suffix.size());
+        if (!fs::exists(f.path)) continue;
+        std::ifstream in(name);
+        const auto report = nlohmann::json::parse(in);
+        for (const auto& m : report["issues"]["messages"]) {
+            f.expected_all.insert(m["code"].get<std::string>());
+            if (m["severity"] == 0) f.expected_errors.insert(m["code"].get<std::string>());
+        }
+        out.push_back(std::move(f));
+    }
+    std::sort(out.begin(), out.end(), [](const Fixture& a, const Fixture& b) { return a.path < b.path; });
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports", "[conformance][validate]") {
+    VERVE_REQUIRE_CORPUS("validator/test");
+    const auto all = fixtures();
+    REQUIRE(all.size() > 300);
+    std::set<std::string> implemented;
+    for (auto c : validator_codes()) implemented.insert(std::string(c));
+
+    std::map<std::string, std::pair<std::size_t, std::size_t>> per_code;  // code -> (upstream, ours)
+    std::size_t with_error = 0, matched = 0, clean = 0;
+    std::vector<std::string> false_errors, missed, failures;
+    for (const auto& f : all) {
+        const std::string rel = fs::relative(f.path, test::corpus() / "validator/test").string();
+        std::set<std::string> ours, ours_errors;
+        try {
+            verve::diag::Reporter io;
+            const auto report = validate_file(f.path, ValidateOptions{}, io);
+            if (!report) {
+                failures.push_back(rel + ": could not be read");
+                continue;
+            }
+            for (const auto& i : report->issues) {
+                ours.insert(i.diagnostic.code);
+                if (i.diagnostic.severity == verve::diag::Severity::Error) ours_errors.insert(i.diagnostic.code);
+            }
+        } catch (const std::exception& e) {
+            failures.push_back(rel + ": " + e.what());
+            continue;
+        }
+        for (const auto& c : f.expected_all) {
+            if (implemented.count(c)) ++per_code[c].first;
+        }
+        for (const auto& c : ours) ++per_code[c].second;
+        if (f.expected_errors.empty()) {
+            ++clean;
+            if (!ours_errors.empty()) false_errors.push_back(rel + ": " + *ours_errors.begin());
+        }
+        std::set<std::string> wanted;
+        for (const auto& c : f.expected_errors) {
+            if (implemented.count(c)) wanted.insert(c);
+        }
+        if (!wanted.empty()) {
+            ++with_error;
+            bool hit = false;
+            for (const auto& c : wanted) hit = hit || ours_errors.count(c) > 0;
+            if (hit) ++matched;
+            else missed.push_back(rel + ": expected " + *wanted.begin());
+        }
+    }
+    std::cout << "\nvalidate conformance: " << all.size() << " fixtures; per implemented code, fixtures flagged by "
+              << "upstream / by us:\n";
+    for (const auto& [code, n] : per_code) {
+        if (implemented.count(code)) std::cout << "  " << code << " " << n.first << " / " << n.second << "\n";
+    }
+    std::cout << "  fixtures with an Error of an implemented code: " << with_error << ", matched " << matched
+              << "; fixtures without an Error: " << clean << ", given an Error by us: " << false_errors.size() << "\n";
+    for (const auto& m : missed) std::cout << "  missed: " << m << "\n";
+    for (const auto& m : false_errors) std::cout << "  false error: " << m << "\n";
+
+    CHECK(failures.empty());
+    for (const auto& m : failures) UNSCOPED_INFO(m);
+    CHECK(false_errors.empty());
+    REQUIRE(with_error > 0);
+    CHECK(static_cast<double>(matched) >= 0.95 * static_cast<double>(with_error));
+}
+
+TEST_CASE("validate conformance: the compiler refuses what the validator finds an Error in", "[conformance][validate]") {
+    VERVE_REQUIRE_CORPUS("validator/test");
+    std::set<std::string> implemented;
+    for (auto c : validator_codes()) implemented.insert(std::string(c));
+    std::size_t refused = 0;
+    for (const auto& f : fixtures()) {
+        const std::string rel = fs::relative(f.path, test::corpus() / "validator/test").string();
+        INFO(rel);
+        verve::diag::Reporter io;
+        const auto report = validate_file(f.path, ValidateOptions{}, io);
+        REQUIRE(report);
+        std::set<std::string> validator_codes_seen;
+        bool fatal = false;  // an Error the compiler does not tolerate
+        for (const auto& i : report->issues) {
+            if (i.diagnostic.severity == verve::diag::Severity::Error) {
+                fatal = fatal || !compile_tolerates(i.diagnostic.code);
+                validator_codes_seen.insert(i.diagnostic.code);
+                validator_codes_seen.insert(compile_code(i.diagnostic));
+            }
+        }
+        verve::diag::Reporter r;
+        LoadFailure failure;
+        auto doc = load(f.path, r, failure);
+        if (doc) validate(*doc, r);
+        if (fatal) {
+            CHECK(r.has_errors());
+            ++refused;
+        }
+        // What the compiler reports under a validator code (or alias), the validator reported too.
+        for (const auto& d : r.diagnostics()) {
+            if (d.severity != verve::diag::Severity::Error) continue;
+            const bool validator_code = implemented.count(d.code) > 0 || d.code == "BadTexIndex" ||
+                                        d.code == "MissingTexCoord" || d.code == "NonFiniteTransform";
+            if (validator_code && d.code != "UNSUPPORTED_EXTENSION") CHECK(validator_codes_seen.count(d.code) == 1);
+        }
+    }
+    CHECK(refused > 200);
+}
+
+TEST_CASE("validate: Draco and meshopt data are checked after decoding", "[conformance][validate]") {
+    VERVE_REQUIRE_CORPUS("models/compressed");
+    for (const char* name : {"BoxDraco.gltf", "BoxMeshopt.gltf", "BoxMeshopt.glb"}) {
+        INFO(name);
+        verve::diag::Reporter io;
+        const auto report = validate_file(test::corpus() / "models/compressed" / name, ValidateOptions{}, io);
+        REQUIRE(report);
+        CHECK(report->errors == 0);
+        CHECK(report->decoded_accessors > 0);
+    }
+}
