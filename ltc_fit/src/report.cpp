@@ -15,6 +15,12 @@ constexpr std::array<double, 3> kRoughLo{0.0, 0.2, 0.6};
 constexpr std::array<double, 3> kRoughHi{0.2, 0.6, 1.0 + 1e-9};
 constexpr double kPublished[4][3] = {
     {0.001, 0.030, 0.039}, {0.009, 0.164, 0.138}, {0.024, 0.387, 0.188}, {0.061, 0.577, 0.231}};
+// The same tables (as three.js ships them) measured by this report's reference at 4096 samples
+// per technique, on their own alpha clamp 1e-5: `scripts/bench/ltc --published` (docs/ltc.md).
+// Nodes, then cell midpoints.
+constexpr double kPublishedMeasured[2][4][3] = {
+    {{0.0014, 0.0308, 0.0477}, {0.0126, 0.1678, 0.1628}, {0.0358, 0.3940, 0.2185}, {0.0831, 0.5675, 0.2630}},
+    {{0.0088, 0.0319, 0.0483}, {0.0319, 0.1673, 0.1599}, {0.0901, 0.3835, 0.2155}, {0.2777, 0.5706, 0.2623}}};
 
 double theta_deg(double y) { return std::acos(std::clamp(1.0 - y * y, -1.0, 1.0)) * 180.0 / kPi; }
 
@@ -52,7 +58,8 @@ std::vector<Band> band_medians(std::span<const CellQuality> quality, std::uint32
     std::vector<Band> out;
     for (std::size_t tb = 0; tb < 4; ++tb) {
         for (std::size_t rb = 0; rb < 3; ++rb) {
-            Band b{kThetaEdges[tb], kThetaEnds[tb], kRoughLo[rb], std::min(1.0, kRoughHi[rb]), kPublished[tb][rb]};
+            Band b{kThetaEdges[tb], kThetaEnds[tb], kRoughLo[rb], std::min(1.0, kRoughHi[rb]), kPublished[tb][rb],
+                   kPublishedMeasured[0][tb][rb], kPublishedMeasured[1][tb][rb]};
             b.nodes = node[tb * 3 + rb].size();
             b.mids = mid[tb * 3 + rb].size();
             b.node_median = median(node[tb * 3 + rb]);
@@ -85,6 +92,10 @@ nlohmann::json bands_json(std::span<const CellQuality> quality, std::uint32_t n)
                        {"node_median", b.node_median},
                        {"mid_median", b.mid_median},
                        {"node_ratio", b.node_median / b.published},
+                       {"published_measured_node_median", b.published_node},
+                       {"published_measured_mid_median", b.published_mid},
+                       {"node_ratio_measured", b.node_median / b.published_node},
+                       {"mid_ratio_measured", b.mid_median / b.published_mid},
                        {"nodes", b.nodes},
                        {"mids", b.mids}});
     }

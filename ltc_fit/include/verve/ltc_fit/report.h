@@ -18,7 +18,10 @@ namespace verve::ltc_fit {
 // perceptual roughness [r_lo, r_hi).
 struct Band {
     double theta_lo, theta_hi, r_lo, r_hi;
-    double published;  // the published (2017 reference fitter) tables' median lobe error at the nodes
+    double published;  // issue 7's figure for the published (2017 reference fitter) tables' node median
+    // The published tables measured by this report's reference (scripts/bench/ltc --published):
+    // node and cell-midpoint medians.
+    double published_node, published_mid;
     std::size_t nodes = 0, mids = 0;
     double node_median = 0, mid_median = 0;
 };
