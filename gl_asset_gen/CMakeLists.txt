@@ -3,6 +3,9 @@
 verve_require_config(TinyGLTF libtinygltf-dev)
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
 verve_require_config(TBB libtbb-dev)
+# Debian's libdraco.so also exports a tinygltf (another version and struct layout): TinyGLTF stays a
+# PUBLIC dependency listed before draco, so every link line names libtinygltf first and its symbols
+# win; a binary that lists draco before gl_asset_gen would load glTF through Draco's copy.
 verve_require_config(draco libdraco-dev)
 # OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4 and the
 # iconvert tool, which exist only with libopencv-dev and openimageio-tools.

@@ -9,6 +9,8 @@
 // elements and the indices accessor num_faces * 3.
 #include <draco/compression/decode.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -109,6 +111,17 @@ struct PrimitiveDecoder {
                 break;
         }
         a.sparse.isSparse = false;
+        if (ok && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && a.minValues.size() == comps &&
+            a.maxValues.size() == comps) {
+            // The declared bounds are the original data's; the decoded data is quantised, so
+            // validate() (ACCESSOR_MIN/MAX_MISMATCH) gets the bounds of what was decoded.
+            const auto* f = reinterpret_cast<const float*>(out);
+            for (std::uint32_t c = 0; c < comps; ++c) a.minValues[c] = INFINITY, a.maxValues[c] = -INFINITY;
+            for (std::size_t i = 0; i < std::size_t{mesh.num_points()} * comps; ++i) {
+                a.minValues[i % comps] = std::min<double>(a.minValues[i % comps], f[i]);
+                a.maxValues[i % comps] = std::max<double>(a.maxValues[i % comps], f[i]);
+            }
+        }
         if (!ok)
             return fail("DracoDecodeFailed", ptr,
                         "Draco attribute " + std::to_string(att.unique_id()) + " (" + name +

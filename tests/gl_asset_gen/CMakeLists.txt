@@ -48,3 +48,17 @@ verve_add_catch_test(gl_asset_gen_morph_instancing_conformance_tests LABEL confo
 verve_add_catch_test(gl_asset_gen_validate_conformance_tests LABEL conformance
   SOURCES validate_conformance_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+
+# Compressed inputs and skins (issue 4): our own streams and scenes against independent references;
+# the corpus against glTF-Transform's decode (npm, at test time; skipped without node).
+# libdraco.so exports a tinygltf of its own (another version, another struct layout): tinygltf must
+# come first on every link line, or the loader runs Draco's copy (gl_asset_gen/CMakeLists.txt).
+verve_require_config(TinyGLTF libtinygltf-dev)
+verve_require_config(meshoptimizer libmeshoptimizer-dev)
+verve_require_config(draco libdraco-dev)
+verve_add_catch_test(gl_asset_gen_compressed_skin_tests LABEL unit
+  SOURCES compressed_test.cpp skin_test.cpp
+  LIBS verve::gl_asset_gen TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer draco::draco)
+verve_add_catch_test(gl_asset_gen_compressed_conformance_tests LABEL conformance
+  SOURCES compressed_corpus_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
