@@ -35,6 +35,11 @@ verve_add_catch_test(gl_asset_gen_buildsys_cli_tests LABEL unit
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
 target_compile_definitions(gl_asset_gen_buildsys_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
 add_dependencies(gl_asset_gen_buildsys_cli_tests gl_asset_gen)
+verve_add_catch_test(gl_asset_gen_buildsys_conformance_tests LABEL conformance
+  SOURCES determinism_corpus_test.cpp
+  LIBS verve::gl_asset_gen)
+target_compile_definitions(gl_asset_gen_buildsys_conformance_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_buildsys_conformance_tests gl_asset_gen)
 
 # Morph targets and GPU instancing (issue 4), against morph_reference.h's independent reader.
 verve_add_catch_test(gl_asset_gen_morph_instancing_tests LABEL unit
