@@ -68,3 +68,34 @@ TEST_CASE("the fit improves on its start and stays a valid LTC in the stiff corn
         CHECK(f.error < 2.0);
     }
 }
+
+TEST_CASE("the warm-started fit ends on the optimum that many starts find", "[ltc_fit][fit]") {
+    // Evidence behind docs/ltc.md's claim that the remaining error is the LTC family's: starts
+    // scattered by 20% around the fit, optimised with 4x the quadrature, find nothing better.
+    const FitSettings settings;
+    struct Case {
+        double alpha, theta;
+    };
+    for (const Case c : {Case{0.1575, 25.9}, Case{0.00907, 81.2}}) {
+        const Vec3 v = view(c.theta);
+        const LtcParams guess = small_alpha_guess(c.alpha, v);
+        const CellFit f = fit_cell(c.alpha, v, std::span<const LtcParams>(&guess, 1), false, settings);
+        FitSettings strong = settings;
+        strong.samples = 1024;
+        strong.max_evals = 1500;
+        strong.restarts = 8;
+        std::array<LtcParams, 8> starts{};
+        const LtcParams& p = f.params;
+        for (std::size_t k = 0; k < starts.size(); ++k) {
+            const double s = (k % 2 ? 0.2 : -0.2), u = (k / 2 % 2 ? 0.2 : -0.2), w = (k / 4 ? 0.2 : -0.2);
+            starts[k] = {p.m00 * (1 + s), p.m20 + 0.2 * w * std::fabs(p.m02), p.m02 * (1 + u), p.m22 * (1 + w)};
+        }
+        const CellFit best = fit_cell(c.alpha, v, starts, false, strong);
+        // Both measured by an independent 16k-point reference.
+        const GgxLobe lobe(c.alpha, v);
+        const LobeError ref(lobe, integrate_moments(lobe, 1u << 15).magnitude, 1u << 14, 0.318);
+        INFO("alpha " << c.alpha << " theta " << c.theta << ": fit " << ref(f.params) << ", many starts "
+                      << ref(best.params));
+        CHECK(ref(f.params) <= 1.02 * ref(best.params));
+    }
+}
