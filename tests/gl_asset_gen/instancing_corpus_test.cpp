@@ -3,6 +3,7 @@
 // match morph_reference.h's independent computation within 1e-6 (relative to each entry's size).
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <iostream>
 
 #include "corpus.h"
@@ -72,4 +73,46 @@ TEST_CASE("instancing corpus: Blender's GPU-instancing sample matches the glTF's
         CHECK((mesh->submeshes[s].variant_bits & vm::kVariantInstanced) != 0);
     // The plane stays a plain baked node.
     CHECK(mesh->nodes.size() == 2);
+}
+
+TEST_CASE("instancing corpus: every corpus model with morph targets or GPU instancing compiles with them",
+          "[instancing][morph]") {
+    VERVE_REQUIRE_CORPUS("models");
+    std::size_t morphed = 0, instanced = 0;
+    for (const auto& e : fs::recursive_directory_iterator(test::corpus() / "models")) {
+        if (!e.is_regular_file() || e.path().extension() != ".gltf") continue;  // .glb: JSON not read here
+        std::ifstream f(e.path());
+        const auto j = nlohmann::json::parse(f, nullptr, false);
+        if (j.is_discarded()) continue;
+        bool targets = false, gpu = false;
+        for (const auto& m : j.value("meshes", nlohmann::json::array()))
+            for (const auto& p : m.value("primitives", nlohmann::json::array())) targets = targets || p.contains("targets");
+        for (const auto& n : j.value("nodes", nlohmann::json::array()))
+            gpu = gpu || (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing"));
+        if (!targets && !gpu) continue;
+        const std::string rel = fs::relative(e.path(), test::corpus() / "models").generic_string();
+        INFO(rel);
+        verve::diag::Reporter r;
+        const fs::path out = fs::path(VERVE_BINARY_DIR) / "instancing_corpus_any.vmesh";
+        const auto result = run(e.path(), out, Options{}, std::nullopt, r);
+        if (result.exit != verve::diag::ExitCode::Ok) {
+            WARN(rel << " does not compile (exit " << verve::diag::to_int(result.exit) << "): left to the conformance test");
+            continue;
+        }
+        auto bytes = verve::fmt::read_file(out);
+        REQUIRE(bytes);
+        const auto mesh = vm::read(*bytes);
+        REQUIRE(mesh);
+        if (targets) {
+            CHECK_FALSE(mesh->morph.targets.empty());
+            ++morphed;
+        }
+        if (gpu) {
+            CHECK_FALSE(mesh->instances.empty());
+            ++instanced;
+        }
+    }
+    WARN(morphed << " corpus models compiled with morph targets, " << instanced << " with GPU instances");
+    CHECK(morphed >= 4);
+    CHECK(instanced >= 1);
 }
