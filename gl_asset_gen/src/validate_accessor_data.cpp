@@ -2,6 +2,7 @@
 // buffers, or from a model after Draco / meshopt decoding), against its declared bounds and what
 // its uses require.
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 
@@ -9,6 +10,9 @@
 
 namespace verve::gl_asset_gen::validation {
 namespace {
+
+// Issues of one kind reported per accessor at most (a corrupt buffer can hold millions).
+constexpr std::size_t kMaxPerAccessor = 10000;
 
 // Component c of element e, raw (not normalized) and as the shader sees it (normalized).
 struct Component {
@@ -42,8 +46,11 @@ Component read(const AccessorView& v, std::uint64_t e, std::uint32_t c) {
 std::string num(double d) {
     if (std::isnan(d)) return "NaN";
     if (std::isinf(d)) return d > 0 ? "Infinity" : "-Infinity";
-    std::string s = std::to_string(d);
-    while (s.size() > 1 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+    // Enough digits to tell two floats apart (9 significant digits round-trip a float).
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", d);
+    std::string s = buf;
+    if (s.find_first_of(".e") == std::string::npos) s += ".0";
     return s;
 }
 
@@ -68,21 +75,43 @@ double unit_tolerance(const AccessorView& v) {
     }
 }
 
+void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const std::vector<double>& hi,
+                    const std::vector<double>& lo_v, const std::vector<double>& hi_v, Issues& issues);
+
 void bounds_and_floats(const AccessorView& v, Issues& issues) {
     const std::uint32_t n = v.components;
     std::vector<double> lo(n, INFINITY), hi(n, -INFINITY), lo_v(n, INFINITY), hi_v(n, -INFINITY);
-    std::vector<std::uint64_t> below(n, 0), above(n, 0);
+    // Plain float vectors (most of any asset's bytes): one pass in float, no per-component decode.
+    if (v.component_type == 5126 && v.column_stride == 0 && n <= 16) {
+        float flo[16], fhi[16];
+        bool finite = true;
+        for (std::uint32_t c = 0; c < n; ++c) flo[c] = INFINITY, fhi[c] = -INFINITY;
+        for (std::uint64_t e = 0; e < v.count; ++e) {
+            float x[16];
+            std::memcpy(x, v.data + e * v.stride, n * sizeof(float));
+            for (std::uint32_t c = 0; c < n; ++c) {
+                finite = finite && std::isfinite(x[c]);
+                flo[c] = std::min(flo[c], x[c]);
+                fhi[c] = std::max(fhi[c], x[c]);
+            }
+        }
+        if (finite) {
+            for (std::uint32_t c = 0; c < n; ++c) lo[c] = lo_v[c] = flo[c], hi[c] = hi_v[c] = fhi[c];
+            return compare_bounds(v, lo, hi, lo_v, hi_v, issues);
+        }
+        std::fill(lo.begin(), lo.end(), INFINITY);
+        std::fill(hi.begin(), hi.end(), -INFINITY);
+    }
     std::size_t invalid = 0;
     for (std::uint64_t e = 0; e < v.count; ++e) {
         for (std::uint32_t c = 0; c < n; ++c) {
             const Component x = read(v, e, c);
             if (!std::isfinite(x.raw)) {
-                if (invalid++ < 3) {
-                    issues.add("ACCESSOR_INVALID_FLOAT", v.pointer,
-                               "Accessor element at index " + std::to_string(e * n + c) + " is " + num(x.raw) + ".");
-                } else {
-                    issues.add("ACCESSOR_INVALID_FLOAT", v.pointer, "Accessor element at index " + std::to_string(e * n + c) + " is " + num(x.raw) + ".");
-                }
+                // Every one is reported: the report aggregates them (validate_asset.cpp), and a
+                // count far beyond what the report keeps stops the scan.
+                issues.add("ACCESSOR_INVALID_FLOAT", v.pointer,
+                           "Accessor element at index " + std::to_string(e * n + c) + " is " + num(x.raw) + ".");
+                if (++invalid > kMaxPerAccessor) return;
                 continue;
             }
             lo[c] = std::min(lo[c], x.raw);
@@ -91,6 +120,13 @@ void bounds_and_floats(const AccessorView& v, Issues& issues) {
             hi_v[c] = std::max(hi_v[c], x.value);
         }
     }
+    compare_bounds(v, lo, hi, lo_v, hi_v, issues);
+}
+
+// The declared min/max against the actual per-component extremes (raw and normalized).
+void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const std::vector<double>& hi,
+                    const std::vector<double>& lo_v, const std::vector<double>& hi_v, Issues& issues) {
+    const std::uint32_t n = v.components;
     if (v.count == 0) return;
     // Declared bounds are compared in the component type's precision: floats as float; integers
     // exactly, in the stored domain or (normalized) the normalized one, whichever the file used.
@@ -133,10 +169,13 @@ void bounds_and_floats(const AccessorView& v, Issues& issues) {
 
 void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
     using K = AccessorUse::Kind;
+    const std::size_t first_issue = issues.list().size();
+    const auto full = [&] { return issues.list().size() - first_issue >= kMaxPerAccessor; };
     switch (u.kind) {
         case K::Indices: {
             const double restart = v.component_type == 5121 ? 255.0 : v.component_type == 5123 ? 65535.0 : 4294967295.0;
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 const double x = read(v, e, 0).raw;
                 if (x == restart) {
                     issues.add("ACCESSOR_INDEX_PRIMITIVE_RESTART", u.pointer,
@@ -157,6 +196,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             if (v.components < 3) break;
             const double tol = unit_tolerance(v);
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 const double len = length(v, e, 0, 3);
                 const std::uint64_t first = e * v.components;
                 if (u.kind == K::Tangent && v.components == 4) {
@@ -179,6 +219,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
         case K::Color:
             if (v.component_type != 5126) break;
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 for (std::uint32_t c = 0; c < v.components; ++c) {
                     const double x = read(v, e, c).value;
                     if (x < 0 || x > 1) {
@@ -191,6 +232,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             break;
         case K::Weights:
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 for (std::uint32_t c = 0; c < v.components; ++c) {
                     const double x = read(v, e, c).value;
                     if (x < 0) {
@@ -204,6 +246,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
         case K::AnimationInput: {
             double prev = -INFINITY;
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 const double x = read(v, e, 0).value;
                 if (e == 0 && x < 0) {
                     issues.add("ACCESSOR_ANIMATION_INPUT_NEGATIVE", u.pointer,
@@ -223,6 +266,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             if (v.components != 4) break;
             const double tol = unit_tolerance(v);
             for (std::uint64_t e = 0; e < v.count; ++e) {
+                if (full()) return;
                 if (u.cubic && e % 3 != 1) continue;  // tangents need not be unit
                 const double len = length(v, e, 0, 4);
                 if (!std::isfinite(len) || std::fabs(len - 1.0) <= tol) continue;

@@ -412,9 +412,11 @@ std::string compile_code(const diag::Diagnostic& d) {
 }
 
 bool compile_tolerates(std::string_view code) {
-    // The compiler computes POSITION bounds itself, and reads an extension's object whether or
+    // The compiler computes bounds itself (declared min/max are never read), and reads an extension's object whether or
     // not extensionsUsed names it (what it supports is its own extension_supported()).
-    return code == "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS" || code == "UNDECLARED_EXTENSION";
+    return code == "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS" || code == "ACCESSOR_MIN_MISMATCH" ||
+           code == "ACCESSOR_MAX_MISMATCH" || code == "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND" ||
+           code == "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND" || code == "UNDECLARED_EXTENSION";
 }
 
 bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
@@ -457,7 +459,9 @@ void validate_model_data(const Document& doc, diag::Reporter& reporter) {
             issues);
     }
     for (auto& d : issues.list()) {
-        if (d.severity == diag::Severity::Error) reporter.add(std::move(d));
+        if (d.severity != diag::Severity::Error) continue;
+        if (compile_tolerates(d.code)) d.severity = diag::Severity::Warning;
+        reporter.add(std::move(d));
     }
 }
 

@@ -4,7 +4,7 @@
 // Asserted over all fixtures: no Error on a fixture whose expected report has none; at least 95%
 // of the fixtures whose expected report has an Error of a code we implement get that code from
 // us; no exception. And the compiler agrees: it refuses every fixture the validator finds an
-// Error in (but the two compile_tolerates() names), and what it reports under a validator code
+// Error in (but those compile_tolerates() names: declared bounds, undeclared extensions), and what it reports under a validator code
 // (or its compile_code alias) the validator reported too.
 #include <catch2/catch.hpp>
 

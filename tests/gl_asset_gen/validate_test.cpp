@@ -200,10 +200,21 @@ TEST_CASE("accessor data: NaN, bounds, index range, unit normals", "[validate]")
     r = check(j);
     CHECK(has(r, "ACCESSOR_MAX_MISMATCH", "/accessors/0/max/1"));
     CHECK(has(r, "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", "/accessors/0/max/1"));
-    // The compiler's data pass reports the same.
+    // The compiler's data pass reports the same, as a warning: it never reads declared bounds.
+    verve::diag::Reporter rep;
+    auto doc = test::load_json(j, rep);
+    REQUIRE(doc);
+    validate(*doc, rep);
     bool seen = false;
-    for (const auto& d : compile_errors(j)) seen = seen || d.code == "ACCESSOR_MAX_MISMATCH";
+    for (const auto& d : rep.diagnostics())
+        seen = seen || (d.code == "ACCESSOR_MAX_MISMATCH" && d.severity == verve::diag::Severity::Warning);
     CHECK(seen);
+    CHECK(compile_tolerates("ACCESSOR_MAX_MISMATCH"));
+    // NaN is an error to both.
+    bool nan = false;
+    for (const auto& d : compile_errors(quad_with_positions({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, NAN, 0})))
+        nan = nan || d.code == "ACCESSOR_INVALID_FLOAT";
+    CHECK(nan);
 
     j = test::quad_document();
     j["accessors"][3]["count"] = 6;

@@ -9,7 +9,7 @@
 //     data Draco and meshopt decode to and on EXT_mesh_gpu_instancing accessors. It writes
 //     glTF-Validator's JSON report.
 //   compilation runs the same passes (validate_for_compile before parsing, validate_model_data
-//     on the loaded and decoded model) and stops on any Error but the two compile_tolerates()
+//     on the loaded and decoded model) and stops on any Error but those compile_tolerates()
 //     names (reported as warnings). Its diagnostics keep three of the
 //     project's older codes, mapped one-to-one by compile_code():
 //       BadTexIndex        = UNRESOLVED_REFERENCE of a textureInfo index, texture source or sampler
@@ -99,8 +99,10 @@ std::vector<std::string_view> validator_codes();
 std::string compile_code(const diag::Diagnostic& d);
 
 // Validator Errors the compiler reports as warnings (same code), because they do not change what
-// it reads: MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS (it computes bounds from the data)
-// and UNDECLARED_EXTENSION (an extension object is honoured when extension_supported() says so).
+// it reads: the declared bounds (MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS,
+// ACCESSOR_MIN_MISMATCH, ACCESSOR_MAX_MISMATCH, ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND,
+// ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND: it computes bounds from the data) and UNDECLARED_EXTENSION
+// (an extension object is honoured when extension_supported() says so).
 bool compile_tolerates(std::string_view code);
 
 // Compilation's first pass, before parsing: the validator's structural passes (no external
