@@ -352,3 +352,23 @@ TEST_CASE("morph: baking takes the linear part, and normal deltas are not renorm
     CHECK(g.targets[0].normal[0] == Approx(0.2f));
     CHECK(g.targets[0].normal[2] == 0.0f);
 }
+
+TEST_CASE("morph: a baked delta beyond float16's range is an error with RGBA16F, stored with RGBA32F", "[morph]") {
+    // The plain node scaled by 1e5: its position deltas (up to 0.6) become 6e4..1e5 after baking.
+    auto j = morph_scene(nlohmann::json{1, 0, 0.5}, nullptr);
+    j["nodes"][2].erase("matrix");
+    j["nodes"][2]["scale"] = {2e5, 2e5, 2e5};
+    verve::diag::Reporter r;
+    auto doc = test::load_json(j, r);
+    REQUIRE(doc);
+    CHECK_FALSE(compile(*doc, Options{}, r));
+    bool found = false;
+    for (const auto& d : r.diagnostics()) found = found || d.code == "MorphDeltaOutOfRange";
+    CHECK(found);
+    Options f32;
+    f32.morph_precision = MorphPrecision::F32;
+    verve::diag::Reporter r32;
+    const auto c = compile(*doc, f32, r32);
+    REQUIRE(c);
+    CHECK(c->mesh.morph.encoding == vm::MorphEncoding::Rgba32f);
+}
