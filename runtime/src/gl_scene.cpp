@@ -55,6 +55,28 @@ GLuint upload_rgba16f(std::uint32_t width, std::uint32_t height, const std::vect
     return id;
 }
 
+GLuint upload_rgba32f(std::uint32_t width, std::uint32_t height, const float* texels, GLint filter) {
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glBindTexture(GL_TEXTURE_2D, id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0,
+                 GL_RGBA, GL_FLOAT, texels);
+    set_sampling(GL_TEXTURE_2D, filter, filter, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    return id;
+}
+
+// GL_OES_texture_float_linear (WebGL2 has the same extension): float32 textures may be filtered.
+bool has_float_linear() {
+    GLint n = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &n);
+    for (GLint i = 0; i < n; ++i) {
+        const auto* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+        if (e && std::strcmp(e, "GL_OES_texture_float_linear") == 0) return true;
+    }
+    return false;
+}
+
 void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, GpuSubmesh& g) {
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
@@ -202,8 +224,16 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         set_sampling(GL_TEXTURE_2D, GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     }
 
-    if (scene.ltc) {
-        // RGBA16F: float32 textures are not filterable in WebGL2 without OES_texture_float_linear.
+    if (scene.ltc && scene.ltc->encoding == ltc::Encoding::Float32 && has_float_linear()) {
+        // float32 as stored: RGBA16F would cost the low-roughness lobes their precision, whose
+        // matrix entries need a relative precision finer than alpha (docs/ltc.md, half storage).
+        const ltc::Tables& t = *scene.ltc;
+        static_assert(sizeof(t.ltc1[0]) == 4 * sizeof(float));
+        gpu.ltc1 = upload_rgba32f(t.size, t.size, t.ltc1.data()->data(), GL_LINEAR);
+        gpu.ltc2 = upload_rgba32f(t.size, t.size, t.ltc2.data()->data(), GL_LINEAR);
+        gpu.ltc_size = t.size;
+    } else if (scene.ltc) {
+        // RGBA16F: float32 textures are not filterable without OES_texture_float_linear.
         const ltc::Tables& t = *scene.ltc;
         std::vector<std::uint16_t> a, b;
         for (std::size_t i = 0; i < t.ltc1.size(); ++i)
