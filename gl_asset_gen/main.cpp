@@ -7,6 +7,7 @@
 #include <tbb/global_control.h>
 
 #include "cli/commands.h"
+#include "cli/compile_flags.h"
 #include "cli/limits_flags.h"
 #include "cli/validate_command.h"
 #include "verve/diag/exit_code.h"
@@ -33,8 +34,6 @@ int main(int argc, char** argv) {
         "delta atlas; EXT_mesh_gpu_instancing and meshes used by several nodes become GPU instances."};
     app.footer(verve::diag::kExitCodeHelp);
     std::string input, output, report;
-    std::uint32_t max_texture_size = 0;
-    bool no_optimize = false, flatten = false;
     app.add_option("input", input, "the glTF asset (.gltf with external files or data: URIs, or .glb)")
         ->required();
     app.add_option("-o,--output", output,
@@ -42,26 +41,8 @@ int main(int argc, char** argv) {
         ->required();
     app.add_option("--report", report,
                    "also write a JSON report (statistics and every diagnostic) to this file");
-    app.add_option("--max-texture-size", max_texture_size,
-                   "downscale textures whose larger edge exceeds N texels (1..16384; default: no limit)")
-        ->check(CLI::Range(1u, 16384u));
-    app.add_flag("--no-optimize", no_optimize,
-                 "skip meshoptimizer's vertex-cache, overdraw and vertex-fetch passes");
-    app.add_flag("--flatten-instances", flatten,
-                 "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
-                 "each EXT_mesh_gpu_instancing instance)");
-    bool strict = false;
-    app.add_flag("--strict", strict,
-                 "make what vmesh cannot store an error instead of a warning: skinned meshes "
-                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
-    std::string morph_precision = "f16";
-    app.add_option("--morph-precision", morph_precision,
-                   "morph atlas texels: f16 (RGBA16F, default) or f32 (RGBA32F)")
-        ->check(CLI::IsMember({"f16", "f32"}));
-    std::uint32_t morph_atlas_width = 2048;
-    app.add_option("--morph-atlas-width", morph_atlas_width,
-                   "morph atlas row length in texels (1..16384; default 2048, the WebGL2 minimum)")
-        ->check(CLI::Range(1u, 16384u));
+    gag::cli::CompileFlags compile;
+    gag::cli::add_compile_flags(app, compile);
     std::string depfile;
     app.add_option("--depfile", depfile,
                    "also write a Make/Ninja depfile naming the output and every file read (atomically)");
@@ -75,12 +56,7 @@ int main(int argc, char** argv) {
     }
 
     gag::Options options;
-    options.max_texture_size = max_texture_size;
-    options.optimize = !no_optimize;
-    options.flatten_instances = flatten;
-    options.strict = strict;
-    options.morph_precision = morph_precision == "f32" ? gag::MorphPrecision::F32 : gag::MorphPrecision::F16;
-    options.morph_atlas_width = morph_atlas_width;
+    gag::cli::apply_compile_flags(compile, options);
     gag::cli::apply_limit_flags(limits, options);
     // --jobs bounds every TBB loop of the process; the output does not depend on it.
     std::optional<tbb::global_control> threads;

@@ -9,13 +9,26 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
     app.add_flag("--no-optimize", flags.no_optimize,
                  "skip meshoptimizer's vertex-cache, overdraw and vertex-fetch passes");
     app.add_flag("--flatten-instances", flags.flatten,
-                 "bake a mesh used by several nodes into one copy per node without a warning");
+                 "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
+                 "each EXT_mesh_gpu_instancing instance)");
+    app.add_flag("--strict", flags.strict,
+                 "make what vmesh cannot store an error instead of a warning: skinned meshes "
+                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
+    app.add_option("--morph-precision", flags.morph_precision,
+                   "morph atlas texels: f16 (RGBA16F, default) or f32 (RGBA32F)")
+        ->check(CLI::IsMember({"f16", "f32"}));
+    app.add_option("--morph-atlas-width", flags.morph_atlas_width,
+                   "morph atlas row length in texels (1..16384; default 2048, the WebGL2 minimum)")
+        ->check(CLI::Range(1u, 16384u));
 }
 
 void apply_compile_flags(const CompileFlags& flags, Options& options) {
     options.max_texture_size = flags.max_texture_size;
     options.optimize = !flags.no_optimize;
     options.flatten_instances = flags.flatten;
+    options.strict = flags.strict;
+    options.morph_precision = flags.morph_precision == "f32" ? MorphPrecision::F32 : MorphPrecision::F16;
+    options.morph_atlas_width = flags.morph_atlas_width;
 }
 
 std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
@@ -23,6 +36,10 @@ std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
     if (flags.max_texture_size != 0) words.insert(words.end(), {"--max-texture-size", std::to_string(flags.max_texture_size)});
     if (flags.no_optimize) words.push_back("--no-optimize");
     if (flags.flatten) words.push_back("--flatten-instances");
+    if (flags.strict) words.push_back("--strict");
+    if (flags.morph_precision != "f16") words.insert(words.end(), {"--morph-precision", flags.morph_precision});
+    if (flags.morph_atlas_width != 2048)
+        words.insert(words.end(), {"--morph-atlas-width", std::to_string(flags.morph_atlas_width)});
     return words;
 }
 

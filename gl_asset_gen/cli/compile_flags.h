@@ -17,9 +17,13 @@ struct CompileFlags {
     std::uint32_t max_texture_size = 0;
     bool no_optimize = false;
     bool flatten = false;
+    bool strict = false;
+    std::string morph_precision = "f16";
+    std::uint32_t morph_atlas_width = 2048;
 };
 
-// --max-texture-size N, --no-optimize, --flatten-instances.
+// --max-texture-size N, --no-optimize, --flatten-instances, --strict, --morph-precision f16|f32,
+// --morph-atlas-width N.
 void add_compile_flags(CLI::App& app, CompileFlags& flags);
 void apply_compile_flags(const CompileFlags& flags, Options& options);
 // The flags as command-line words, in a fixed order (deterministic actions).
