@@ -9,9 +9,13 @@
 // so they are also what keeps hostile parameters away from its asserts.
 #include <meshoptimizer.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <new>
 
 #include "decompress_common.h"
+#include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/decompress.h"
 
 namespace verve::gl_asset_gen {
@@ -38,6 +42,7 @@ struct ViewDecoder {
     diag::Reporter& reporter;
     std::vector<unsigned char> decoded;  // the new buffer
     int decoded_buffer = -1;
+    std::vector<int> filtered;  // views decoded through a filter
 
     bool fail(const char* code, const std::string& ptr, int view, const std::string& what) {
         reporter.error(code, doc.file, ptr,
@@ -204,7 +209,45 @@ struct ViewDecoder {
         bv.buffer = decoded_buffer;
         bv.byteOffset = at;
         bv.extensions.erase(name);
+        if (p.filter != Filter::None) filtered.push_back(view);
         return true;
+    }
+
+    // The extension allows a filtered view's accessor bounds to be exact for the fallback data
+    // only: give such accessors the bounds of what was decoded (in the component domain, as glTF
+    // declares them), so validate()'s ACCESSOR_MIN/MAX_MISMATCH checks the decoded data.
+    void rebound_filtered() {
+        auto& m = doc.model;
+        for (auto& a : m.accessors) {
+            if (a.bufferView < 0 || a.sparse.isSparse) continue;
+            if (std::find(filtered.begin(), filtered.end(), a.bufferView) == filtered.end()) continue;
+            const std::size_t comps = type_components(a.type), csize = component_size(a.componentType);
+            if (comps == 0 || comps > 4 || csize == 0 || a.minValues.size() != comps || a.maxValues.size() != comps)
+                continue;
+            const auto& bv = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
+            const std::size_t stride = bv.byteStride != 0 ? bv.byteStride : comps * csize;
+            const std::size_t base = bv.byteOffset + a.byteOffset;
+            if (a.count == 0 || base + (a.count - 1) * stride + comps * csize > decoded.size() ||
+                a.byteOffset + (a.count - 1) * stride + comps * csize > bv.byteLength)
+                continue;  // the accessor reader reports it
+            for (std::size_t c = 0; c < comps; ++c) a.minValues[c] = INFINITY, a.maxValues[c] = -INFINITY;
+            for (std::size_t i = 0; i < a.count; ++i) {
+                for (std::size_t c = 0; c < comps; ++c) {
+                    const unsigned char* e = decoded.data() + base + i * stride + c * csize;
+                    double v = 0;
+                    switch (a.componentType) {
+                        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, e, 4); v = f; break; }
+                        case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t x; std::memcpy(&x, e, 1); v = x; break; }
+                        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *e; break;
+                        case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t x; std::memcpy(&x, e, 2); v = x; break; }
+                        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t x; std::memcpy(&x, e, 2); v = x; break; }
+                        default: { std::uint32_t x; std::memcpy(&x, e, 4); v = x; break; }
+                    }
+                    a.minValues[c] = std::min(a.minValues[c], v);
+                    a.maxValues[c] = std::max(a.maxValues[c], v);
+                }
+            }
+        }
     }
 };
 
@@ -212,7 +255,7 @@ struct ViewDecoder {
 
 bool decode_meshopt(Document& doc, const std::vector<bool>& placeholder, diag::Reporter& reporter) {
     auto& m = doc.model;
-    ViewDecoder d{doc, placeholder, reporter, {}, static_cast<int>(m.buffers.size())};
+    ViewDecoder d{doc, placeholder, reporter, {}, static_cast<int>(m.buffers.size()), {}};
     bool ok = true, any = false;
     for (std::size_t v = 0; v < m.bufferViews.size(); ++v) {
         for (const auto& [name, khr] : {std::pair{"EXT_meshopt_compression", false},
@@ -224,6 +267,7 @@ bool decode_meshopt(Document& doc, const std::vector<bool>& placeholder, diag::R
         }
     }
     if (any) {
+        d.rebound_filtered();
         tinygltf::Buffer buffer;
         buffer.name = "meshopt decoded";
         buffer.data = std::move(d.decoded);

@@ -90,6 +90,15 @@ std::vector<std::uint8_t> bytes_of(const std::vector<T>& v) {
 
 enum class Fallback { None, Marked, Garbage };
 
+json uv_max(const Grid& g) {
+    float u = -INFINITY, v = -INFINITY;
+    for (std::size_t i = 0; i < g.uv.size(); i += 2) {
+        u = std::max(u, g.uv[i]);
+        v = std::max(v, g.uv[i + 1]);
+    }
+    return {u, v};
+}
+
 struct MeshoptAsset {
     json j;
     std::vector<std::uint8_t> compressed;  // buffer 0
@@ -185,7 +194,10 @@ MeshoptAsset meshopt_asset(const Grid& g, const char* ext, Fallback fallback) {
         {{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", bounds(g.pos)["min"]}, {"max", bounds(g.pos)["max"]}},
         {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", n}, {"type", "VEC3"}},
         {{"bufferView", 2}, {"componentType", 5122}, {"normalized", true}, {"count", n}, {"type", "VEC4"}},
-        {{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"}},
+        // Bounds of the original UVs: exact for the fallback, not for the EXPONENTIAL decode (the
+        // extension allows it; the decoder re-bounds the accessor so validate() accepts it).
+        {{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"},
+         {"min", {0, 0}}, {"max", uv_max(g)}},
         {{"bufferView", 4}, {"componentType", 5123}, {"count", g.idx.size()}, {"type", "SCALAR"}},
         {{"bufferView", 5}, {"componentType", 5125}, {"count", g.idx.size()}, {"type", "SCALAR"}},
         {{"bufferView", 6}, {"componentType", 5122}, {"normalized", true}, {"count", 16}, {"type", "VEC4"}}};
