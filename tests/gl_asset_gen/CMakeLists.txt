@@ -51,8 +51,10 @@ verve_add_catch_test(gl_asset_gen_morph_instancing_conformance_tests LABEL confo
 
 # gl_asset_gen validate against glTF-Validator's own fixtures and expected reports (in process).
 verve_add_catch_test(gl_asset_gen_validate_conformance_tests LABEL conformance
-  SOURCES validate_conformance_test.cpp
+  SOURCES validate_conformance_test.cpp validate_cli_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+target_compile_definitions(gl_asset_gen_validate_conformance_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_validate_conformance_tests gl_asset_gen)
 
 # Compressed inputs and skins (issue 4): our own streams and scenes against independent references;
 # the corpus against glTF-Transform's decode (npm, at test time; skipped without node).
