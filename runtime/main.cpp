@@ -1,5 +1,6 @@
 // vpreview: render a verification preview of a .vmesh through headless OpenGL ES 3.0 (Mesa EGL).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <iostream>
 
@@ -34,7 +35,9 @@ int run(int argc, char** argv) {
                    "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally @R,G,B")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    app.add_option("--morph", morph, "morph target weights w0,w1,... (missing: the targets' defaults)");
+    app.add_option("--morph", morph,
+                   "morph target weights w0,w1,... by record, or NAME=W,INDEX=W,... by target name or index "
+                   "(missing: the targets' defaults)");
     app.add_option("--turntable", o.turntable, "write a contact sheet of N views around the model")
         ->check(CLI::Range(1u, 64u));
     app.add_flag("--stream", o.print_stream, "print the draw-command stream, one command per line");
@@ -69,7 +72,22 @@ int run(int argc, char** argv) {
             o.lights->push_back(*parsed);
         }
     }
-    if (!morph.empty()) {
+    if (!morph.empty() && morph.find('=') != std::string::npos) {
+        // NAME=W or INDEX=W entries, comma-separated (a name may not contain ',' or '=').
+        std::size_t start = 0;
+        while (start <= morph.size()) {
+            const std::size_t end = std::min(morph.find(',', start), morph.size());
+            const std::string entry = morph.substr(start, end - start);
+            const std::size_t eq = entry.rfind('=');
+            const auto bad_entry = rt::make_error("BadOption", "--morph entry '" + entry + "' is not NAME=WEIGHT",
+                                                  verve::diag::ExitCode::CommandLine);
+            if (eq == std::string::npos || eq == 0) return fail(bad_entry);
+            auto w = rt::parse_floats(entry.substr(eq + 1));
+            if (!w || w->size() != 1) return fail(bad_entry);
+            o.named_morph_weights.emplace_back(entry.substr(0, eq), (*w)[0]);
+            start = end + 1;
+        }
+    } else if (!morph.empty()) {
         auto w = rt::parse_floats(morph);
         if (!w) return fail(w.error());
         o.morph_weights = *w;

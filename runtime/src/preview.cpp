@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "parse_numbers.h"
+#include "verve/runtime/morph.h"
 #include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
 
@@ -86,6 +87,10 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
     frame.height = o.height;
     if (o.lights) frame.lights = *o.lights;
     frame.morph_weights = o.morph_weights;
+    if (!o.named_morph_weights.empty()) {
+        std::string why;
+        if (!named_morph_weights(scene.mesh, o.named_morph_weights, frame.morph_weights, why)) return bad("--morph: " + why);
+    }
     if (o.morph_weights.size() > scene.mesh.morph.targets.size())
         return bad("--morph has " + std::to_string(o.morph_weights.size()) + " weights but the mesh has " +
                    std::to_string(scene.mesh.morph.targets.size()) + " morph targets");

@@ -27,3 +27,17 @@ TEST_CASE("at most 8 influences, the largest |weight|, defaults where no weight 
     REQUIRE(defaults.size() == 1);
     CHECK(defaults[0].target == 9);
 }
+
+TEST_CASE("named morph weights: by target name (every record of it) or record index", "[morph]") {
+    vmesh::Mesh mesh = test::morph_cube();
+    mesh.morph.targets = {{"smile", 0.25f, 0}, {"blink", 0.5f, 0}, {"smile", 0.25f, 0}};
+    std::vector<float> w;
+    std::string error;
+    REQUIRE(named_morph_weights(mesh, {{"smile", 1.0f}}, w, error));
+    CHECK(w == std::vector<float>{1.0f, 0.5f, 1.0f});  // both nodes' "smile", "blink" keeps its default
+    REQUIRE(named_morph_weights(mesh, {{"1", -2.0f}, {"2", 0.0f}}, w, error));
+    CHECK(w == std::vector<float>{0.25f, -2.0f, 0.0f});
+    CHECK_FALSE(named_morph_weights(mesh, {{"frown", 1.0f}}, w, error));
+    CHECK(error.find("frown") != std::string::npos);
+    CHECK_FALSE(named_morph_weights(mesh, {{"3", 1.0f}}, w, error));
+}

@@ -141,6 +141,23 @@ TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][
     CHECK(runtime::differing_pixels(*i0, *i1) > 50);
 }
 
+TEST_CASE("vpreview --morph NAME=W addresses a target by name or index", "[vpreview][morph]") {
+    const fs::path m = write_mesh("morph_named", runtime::test::morph_cube());
+    const fs::path a = dir() / "mn_index.png", b = dir() / "mn_name.png", c = dir() / "mn_pos.png";
+    const std::string base = "\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 ";
+    REQUIRE(vpreview(base + "--morph lift=1 -o \"" + b.string() + "\"").rc == 0);
+    REQUIRE(vpreview(base + "--morph 0=1 -o \"" + a.string() + "\"").rc == 0);
+    REQUIRE(vpreview(base + "--morph 1 -o \"" + c.string() + "\"").rc == 0);
+    auto ia = runtime::read_png(a), ib = runtime::read_png(b), ic = runtime::read_png(c);
+    REQUIRE(ia.ok());
+    REQUIRE(ib.ok());
+    REQUIRE(ic.ok());
+    CHECK(ia->rgba == ic->rgba);
+    CHECK(ib->rgba == ic->rgba);
+    CHECK(vpreview(base + "--morph frown=1 --stream").rc == 2);
+    CHECK(vpreview(base + "--morph lift= --stream").rc == 2);
+}
+
 TEST_CASE("vpreview writes the same image whatever llvmpipe's thread count", "[vpreview]") {
     const fs::path m = write_mesh("threads", runtime::test::mixed_materials());
     const fs::path a = dir() / "t1.png", b = dir() / "t4.png";

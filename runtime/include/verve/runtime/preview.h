@@ -24,6 +24,9 @@ struct PreviewOptions {
     std::uint32_t width = 512, height = 512;
     std::optional<std::vector<Light>> lights;  // none: default_lights()
     std::vector<float> morph_weights;
+    // --morph NAME=W,...: weights by target name or record index (morph.h, named_morph_weights);
+    // used instead of morph_weights when not empty.
+    std::vector<std::pair<std::string, float>> named_morph_weights;
     std::uint32_t turntable = 0;  // > 0: a contact sheet of N views
     bool print_stream = false;
     std::optional<std::pair<std::uint32_t, std::uint32_t>> pick;
