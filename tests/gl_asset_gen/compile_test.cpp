@@ -87,7 +87,7 @@ TEST_CASE("a mirrored node: world positions, flipped winding, flipped handedness
     CHECK(c.stats.mirrored_nodes == 1);
 }
 
-TEST_CASE("a mesh used by two nodes becomes two instances; --flatten-instances bakes two copies", "[compile]") {
+TEST_CASE("a mesh used by two nodes becomes two instances, --flatten-instances bakes two copies", "[compile]") {
     auto j = test::quad_document();
     j["nodes"] = {{{"mesh", 0}, {"name", "a"}}, {{"mesh", 0}, {"name", "b"}, {"translation", {5, 0, 0}}}};
     j["scenes"] = {{{"nodes", {0, 1}}}};

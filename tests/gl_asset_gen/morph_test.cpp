@@ -252,7 +252,7 @@ TEST_CASE("morph: the same scene in RGBA16F within 1e-3", "[morph]") {
     check_scene(vm::MorphEncoding::Rgba16f, 1e-3);
 }
 
-TEST_CASE("morph: nodes with equal weights share one instanced node; deltas stay in mesh space", "[morph]") {
+TEST_CASE("morph: nodes with equal weights share one instanced node, deltas stay in mesh space", "[morph]") {
     const nlohmann::json w = {0.1, 0.2, 0.3};
     const Result res = compile_scene(morph_scene(w, w), "instanced");
     const vm::Mesh& mesh = res.mesh;

@@ -160,7 +160,7 @@ TEST_CASE("sample morph_cube: previews at weights (0) and (1) differ where the t
     CHECK(upper > 4 * lower);
 }
 
-TEST_CASE("every sample scene renders without GL errors; morph weights 0 and 1 differ", "[samples]") {
+TEST_CASE("every sample scene renders without GL errors, morph weights 0 and 1 differ", "[samples]") {
     using namespace verve::runtime;
     for (const char* name :
          {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
