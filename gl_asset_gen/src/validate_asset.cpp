@@ -186,7 +186,7 @@ void structure_passes(validation::Context& ctx) {
 
 std::string info_json(const json& root) {
     json info = json::object();
-    if (!root.is_object()) return info.dump();
+    if (!root.is_object()) return info.dump(-1, ' ', false, json::error_handler_t::replace);
     const auto asset = root.find("asset");
     if (asset != root.end() && asset->is_object()) {
         if (asset->contains("version") && (*asset)["version"].is_string()) info["version"] = (*asset)["version"];
@@ -247,7 +247,7 @@ std::string info_json(const json& root) {
     info["maxUVs"] = max_uvs;
     info["maxInfluences"] = max_influences;
     info["maxAttributes"] = max_attributes;
-    return info.dump();
+    return info.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 // Many issues of one code: the first kKeep as they are, then one summary carrying the count and
@@ -388,7 +388,8 @@ std::string validation_report_json(const ValidationReport& r) {
                 {"messages", std::move(messages)},
                 {"truncated", r.truncated}}},
               {"info", json::parse(r.info_json)}};
-    return j.dump(4) + "\n";
+    // Messages quote the input, which need not be UTF-8: invalid bytes become U+FFFD.
+    return j.dump(4, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 std::string compile_code(const diag::Diagnostic& d) {

@@ -135,6 +135,23 @@ constexpr std::array kCatalogue = {
     CodeInfo{"VALUE_NOT_IN_RANGE", E},
 };
 
+// Pointers and messages quote the input, which need not be UTF-8; reports are JSON, which must
+// be: every byte of a broken sequence becomes '?'.
+std::string utf8_safe(std::string s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        const std::size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+        bool ok = n != 0 && i + n <= s.size();
+        for (std::size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 0x2;
+        if (!ok) {
+            s[i++] = '?';
+            continue;
+        }
+        i += n;
+    }
+    return s;
+}
+
 }  // namespace
 
 diag::Severity severity_of(std::string_view code) {
@@ -145,13 +162,13 @@ diag::Severity severity_of(std::string_view code) {
 }
 
 void Issues::add(std::string_view code, std::string pointer, std::string message) {
-    list_.push_back(diag::Diagnostic{std::string(code), severity_of(code), file_, std::move(pointer), std::nullopt,
-                                     std::move(message)});
+    list_.push_back(diag::Diagnostic{std::string(code), severity_of(code), file_, utf8_safe(std::move(pointer)),
+                                     std::nullopt, utf8_safe(std::move(message))});
 }
 
 void Issues::at_offset(std::string_view code, std::uint64_t offset, std::string message) {
     list_.push_back(
-        diag::Diagnostic{std::string(code), severity_of(code), file_, "", offset, std::move(message)});
+        diag::Diagnostic{std::string(code), severity_of(code), file_, "", offset, utf8_safe(std::move(message))});
 }
 
 bool Issues::has_errors() const {

@@ -351,3 +351,48 @@ TEST_CASE("the catalogue: every code has glTF-Validator's severity", "[validate]
     CHECK(std::is_sorted(codes.begin(), codes.end()));
     CHECK(std::adjacent_find(codes.begin(), codes.end()) == codes.end());
 }
+
+TEST_CASE("hostile bytes: truncated and bit-flipped files never throw or crash the validator", "[validate]") {
+    // The quad as a .glb with its buffer in the BIN chunk, so that flips reach the data checks.
+    auto j = test::quad_document();
+    const auto bin = test::unbase64(j["buffers"][0]["uri"].get<std::string>().substr(37));
+    j["buffers"][0] = {{"byteLength", bin.size()}};
+    std::string text = j.dump();
+    while (text.size() % 4 != 0) text += ' ';
+    std::vector<std::uint8_t> glb(12);
+    auto u32 = [&](std::uint32_t v) {
+        for (int k = 0; k < 4; ++k) glb.push_back(static_cast<std::uint8_t>(v >> (8 * k)));
+    };
+    u32(static_cast<std::uint32_t>(text.size()));
+    glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
+    glb.insert(glb.end(), text.begin(), text.end());
+    u32(static_cast<std::uint32_t>(bin.size()));
+    glb.insert(glb.end(), {'B', 'I', 'N', 0});
+    glb.insert(glb.end(), bin.begin(), bin.end());
+    const std::uint32_t total = static_cast<std::uint32_t>(glb.size());
+    std::memcpy(glb.data(), "glTF", 4);
+    const std::uint32_t version = 2;
+    std::memcpy(glb.data() + 4, &version, 4);
+    std::memcpy(glb.data() + 8, &total, 4);
+    REQUIRE(validate_bytes(glb, "q.glb", ".", {}).errors == 0);
+
+    std::uint64_t state = 0x9e3779b97f4a7c15ull;
+    auto next = [&] {
+        state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+        return state;
+    };
+    std::size_t with_errors = 0;
+    for (int round = 0; round < 400; ++round) {
+        auto bytes = glb;
+        if (round % 4 == 0) {
+            bytes.resize(next() % bytes.size());
+        } else {
+            for (int f = 0; f < 1 + round % 7; ++f) bytes[next() % bytes.size()] ^= static_cast<std::uint8_t>(1u << (next() % 8));
+        }
+        ValidationReport r;
+        REQUIRE_NOTHROW(r = validate_bytes(bytes, "q.glb", ".", {}));
+        with_errors += r.errors > 0;
+        REQUIRE_NOTHROW(validation_report_json(r));
+    }
+    CHECK(with_errors > 100);
+}
