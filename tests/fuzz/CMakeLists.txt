@@ -28,3 +28,11 @@ if(TARGET verve_gl_asset_gen)
   target_link_libraries(write_decompress_seeds PRIVATE meshoptimizer::meshoptimizer draco::draco)
   verve_target_defaults(write_decompress_seeds)
 endif()
+
+# gl_asset_gen's whole front end (load, validate, compile to bytes), when gl_asset_gen is built.
+if(TARGET verve_gl_asset_gen)
+  add_executable(fuzz_gltf fuzz_gltf.cpp)
+  target_link_libraries(fuzz_gltf PRIVATE verve::gl_asset_gen)
+  target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer)
+  verve_target_defaults(fuzz_gltf)
+endif()
