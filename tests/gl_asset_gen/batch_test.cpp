@@ -35,7 +35,7 @@ TEST_CASE("batch: directories keep their subdirectories, lists and files their n
     CHECK(missing.error().code == "BatchNoInput");
 }
 
-TEST_CASE("batch: a failing asset does not stop the others; the summary says which", "[batch]") {
+TEST_CASE("batch: a failing asset does not stop the others, and the summary says which", "[batch]") {
     const fs::path dir = test::fresh_dir("batch_run");
     test::write_text(dir / "in/good.gltf", test::quad_document().dump());
     auto bad = test::quad_document();

@@ -84,7 +84,7 @@ std::vector<std::string> entries(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("buildsys cli: the depfile names the output and every file read, escaped; ninja reads it", "[buildsys]") {
+TEST_CASE("buildsys cli: the depfile names the output and every file read, escaped, and ninja reads it", "[buildsys]") {
     const fs::path dir = test::fresh_dir("cli_depfile");
     fs::copy(fs::path(VERVE_SOURCE_DIR) / "sample-inputs", dir / "my assets#1", fs::copy_options::recursive);
     REQUIRE(gag("'my assets#1/mixed_materials.gltf' -o out.vmesh --depfile out.vmesh.d", dir) == 0);

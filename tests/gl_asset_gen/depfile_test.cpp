@@ -6,7 +6,7 @@
 
 using namespace verve::gl_asset_gen;
 
-TEST_CASE("depfile: spaces, '#', ':' and '$' are escaped; unrepresentable names refused", "[depfile]") {
+TEST_CASE("depfile: spaces, '#', ':' and '$' are escaped, unrepresentable names refused", "[depfile]") {
     CHECK(*depfile_escape("plain/path-1_2.bin") == "plain/path-1_2.bin");
     CHECK(*depfile_escape("my dir/a b.bin") == "my\\ dir/a\\ b.bin");
     CHECK(*depfile_escape("#1:$x") == "\\#1\\:$$x");

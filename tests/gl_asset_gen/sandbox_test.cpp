@@ -16,8 +16,9 @@ namespace {
 
 // asset/ (the asset's directory) with in.bin, sub/x.bin, a+b.bin named "a b.bin", a directory,
 // a FIFO and a symlink to outside/secret.bin.
-fs::path make_tree() {
-    const fs::path root = test::fresh_dir("sandbox");
+// `name`: one tree per test case (ctest runs them in parallel).
+fs::path make_tree(const std::string& name) {
+    const fs::path root = test::fresh_dir("sandbox_" + name);
     test::write_text(root / "asset/in.bin", "1234");
     test::write_text(root / "asset/sub/x.bin", "1234");
     test::write_text(root / "asset/a b.bin", "1234");
@@ -40,7 +41,7 @@ std::string code_of(const std::string& uri, const fs::path& base, const Options&
 }  // namespace
 
 TEST_CASE("sandbox: URIs inside the asset's directory are accepted, as tinygltf will open them", "[sandbox]") {
-    const fs::path root = make_tree(), base = root / "asset";
+    const fs::path root = make_tree("1"), base = root / "asset";
     auto r = resolve_uri("in.bin", base, {}, "m.gltf", "/buffers/0/uri");
     REQUIRE(r);
     CHECK(r->open_path == (base / "in.bin").string());
@@ -55,7 +56,7 @@ TEST_CASE("sandbox: URIs inside the asset's directory are accepted, as tinygltf 
 }
 
 TEST_CASE("sandbox: escapes, absolute paths, schemes, special files and long data URIs are refused", "[sandbox]") {
-    const fs::path root = make_tree(), base = root / "asset";
+    const fs::path root = make_tree("2"), base = root / "asset";
     CHECK(code_of("../outside/secret.bin", base) == "UriEscapesRoot");
     CHECK(code_of("sub/../../outside/secret.bin", base) == "UriEscapesRoot");
     CHECK(code_of("..%2Foutside%2Fsecret.bin", base) == "UriEscapesRoot");
@@ -76,7 +77,7 @@ TEST_CASE("sandbox: escapes, absolute paths, schemes, special files and long dat
 }
 
 TEST_CASE("sandbox: --allow-root opens another directory, and only that one", "[sandbox]") {
-    const fs::path root = make_tree(), base = root / "asset";
+    const fs::path root = make_tree("3"), base = root / "asset";
     Options options;
     options.allowed_roots = {root / "outside"};
     CHECK(code_of("../outside/secret.bin", base, options) == "ok");
@@ -85,7 +86,7 @@ TEST_CASE("sandbox: --allow-root opens another directory, and only that one", "[
 }
 
 TEST_CASE("sandbox: load refuses an escaping buffer or image URI at its JSON pointer, reading nothing", "[sandbox]") {
-    const fs::path root = make_tree(), base = root / "asset";
+    const fs::path root = make_tree("4"), base = root / "asset";
     auto j = test::quad_document();
     j["buffers"][0]["uri"] = "../outside/secret.bin";
     j["images"] = {{{"uri", "/etc/passwd"}}};
@@ -102,7 +103,7 @@ TEST_CASE("sandbox: load refuses an escaping buffer or image URI at its JSON poi
 TEST_CASE("sandbox: tinygltf's fallback to the working directory reads nothing", "[sandbox]") {
     // tinygltf tries each URI against the asset's directory and then against ".": a file that
     // exists only in the working directory must not be found.
-    const fs::path root = make_tree();
+    const fs::path root = make_tree("5");
     auto j = test::quad_document();
     const auto bin = test::unbase64(j["buffers"][0]["uri"].get<std::string>().substr(37));
     test::write_bytes(fs::path(VERVE_BINARY_DIR) / "buildsys_cwd_only.bin", bin);
