@@ -24,6 +24,10 @@ TEST_CASE("depfile: one rule, each dependency once, in order", "[depfile]") {
 }
 
 TEST_CASE("depfile: written atomically, readable by make", "[depfile]") {
+    if (test::shell("command -v make") != 0) {
+        WARN("SKIPPED: make is not installed (Debian package 'make')");
+        return;
+    }
     const auto dir = test::fresh_dir("depfile_make");
     test::write_text(dir / "in put#1.bin", "x");
     test::write_text(dir / "out.vmesh", "x");
