@@ -155,9 +155,12 @@ void check_accessor_layout(Context& ctx) {
             continue;
         }
         const std::uint64_t stride = view_stride != 0 ? view_stride : layout.bytes;
-        const std::uint64_t length = count == 0 ? 0 : stride * (count - 1) + layout.last;
         const std::uint64_t view_length = get_u(*view, "byteLength");
-        if (view->contains("byteLength") && offset + length > view_length) {
+        // Saturating: a hostile count must not wrap around into a length that fits.
+        const std::uint64_t length = count == 0                          ? 0
+                                     : count - 1 > (UINT64_MAX >> 1) / stride ? UINT64_MAX >> 1
+                                                                              : stride * (count - 1) + layout.last;
+        if (view->contains("byteLength") && (offset > view_length || length > view_length - offset)) {
             ctx.issues.add("ACCESSOR_TOO_LONG", offset > view_length ? child(p, "byteOffset") : p,
                            "Accessor (offset: " + std::to_string(offset) + ", length: " + std::to_string(length) +
                                ") does not fit referenced bufferView [" + std::to_string(*vi) + "] length " +
@@ -348,7 +351,9 @@ std::vector<AccessorView> accessor_views(const Context& ctx, std::vector<std::si
         const std::uint64_t view_offset = get_u(*view, "byteOffset"), view_length = get_u(*view, "byteLength");
         const std::uint64_t offset = get_u(*acc, "byteOffset");
         const std::uint64_t stride = get_u(*view, "byteStride") != 0 ? get_u(*view, "byteStride") : layout.bytes;
-        if (stride < layout.bytes || v.count == 0) continue;
+        // Every element takes at least one byte of the view: a larger count cannot fit, and
+        // stride * count below cannot overflow.
+        if (stride < layout.bytes || v.count == 0 || v.count > view_length || offset > view_length) continue;
         const std::uint64_t need = offset + stride * (v.count - 1) + layout.last;
         if (view_offset > data.size() || view_length > data.size() - view_offset || need > view_length) continue;
         v.data = data.data() + view_offset + offset;

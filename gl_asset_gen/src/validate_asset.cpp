@@ -46,7 +46,7 @@ std::vector<validation::AccessorView> model_views(const tinygltf::Model& m, cons
         if (view.buffer < 0 || static_cast<std::size_t>(view.buffer) >= m.buffers.size()) return;
         const auto& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
         const std::uint64_t stride = view.byteStride != 0 ? view.byteStride : bytes;
-        if (stride < bytes || v.count == 0) return;
+        if (stride < bytes || v.count == 0 || v.count > view.byteLength || acc.byteOffset > view.byteLength) return;
         const std::uint32_t last = rows != 0 ? v.column_stride * (v.rows - 1) + v.rows * comp : bytes;
         const std::uint64_t need = acc.byteOffset + stride * (v.count - 1) + last;
         if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset || need > view.byteLength) return;

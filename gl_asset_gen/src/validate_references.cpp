@@ -62,8 +62,11 @@ struct Refs {
     }
 
     // Every textureInfo of a material (core and extensions): pointer, and the set it samples.
-    void texture_infos(const json& v, const std::string& p, std::vector<std::pair<std::string, std::size_t>>& out) {
-        if (!v.is_object()) return;
+    void texture_infos(const json& v, const std::string& p, std::vector<std::pair<std::string, std::size_t>>& out,
+                       int depth = 0) {
+        // textureInfos sit at most a few objects deep (material / extensions / KHR_x / texture);
+        // the bound keeps hostile nesting from exhausting the stack.
+        if (!v.is_object() || depth > 6) return;
         for (auto it = v.begin(); it != v.end(); ++it) {
             const std::string cp = child(p, it.key());
             const json& c = it.value();
@@ -80,7 +83,7 @@ struct Refs {
                     out.emplace_back(cp, set);
                 }
             } else if (!texture) {
-                texture_infos(c, cp, out);  // pbrMetallicRoughness, extensions, KHR_materials_*
+                texture_infos(c, cp, out, depth + 1);  // pbrMetallicRoughness, extensions, KHR_materials_*
             }
         }
     }
@@ -242,15 +245,29 @@ struct Refs {
                 }
             }
         });
+        // The nodes on a cycle of the parent links, in O(n): each walk up stops at a node already
+        // settled; meeting one of its own nodes again closes a cycle.
+        std::vector<std::uint8_t> state(n, 0);  // 0 unseen, 1 on the current walk, 2 settled
+        std::vector<bool> looped(n, false);
+        std::vector<std::size_t> walk;
         for (std::size_t i = 0; i < n; ++i) {
-            auto cur = parent[i];
-            for (std::size_t steps = 0; cur && steps <= n; ++steps) {
-                if (*cur == i) {
-                    ctx.issues.add("NODE_LOOP", "/nodes/" + std::to_string(i), "Node is a part of a node loop.");
-                    break;
-                }
+            walk.clear();
+            std::optional<std::size_t> cur = i;
+            while (cur && state[*cur] == 0) {
+                state[*cur] = 1;
+                walk.push_back(*cur);
                 cur = parent[*cur];
             }
+            if (cur && state[*cur] == 1) {
+                for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+                    looped[*it] = true;
+                    if (*it == *cur) break;
+                }
+            }
+            for (std::size_t w : walk) state[w] = 2;
+        }
+        for (std::size_t i = 0; i < n; ++i) {
+            if (looped[i]) ctx.issues.add("NODE_LOOP", "/nodes/" + std::to_string(i), "Node is a part of a node loop.");
         }
         each("scenes", [&](const json& s, const std::string& p, std::size_t) {
             const json* nodes = arr(s, "nodes");

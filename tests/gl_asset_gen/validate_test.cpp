@@ -396,3 +396,27 @@ TEST_CASE("hostile bytes: truncated and bit-flipped files never throw or crash t
     }
     CHECK(with_errors > 100);
 }
+
+TEST_CASE("hostile structure: huge counts, long node chains, deep nesting", "[validate]") {
+    auto j = test::quad_document();
+    j["accessors"][0]["count"] = 4611686018427387904ull;  // 2^62: stride * count would wrap
+    auto r = check(j);
+    CHECK(has(r, "ACCESSOR_TOO_LONG", "/accessors/0"));
+    // A 200,000-node chain with a loop at its end: linear, not quadratic, in the node count.
+    j = test::quad_document();
+    const std::size_t n = 200000;
+    nlohmann::json nodes = nlohmann::json::array();
+    for (std::size_t i = 0; i < n; ++i) nodes.push_back({{"children", {(i + 1) % n}}});
+    j["nodes"] = nodes;
+    j["scenes"] = {{{"nodes", nlohmann::json::array({0})}}};
+    r = check(j);
+    std::size_t loops = 0;
+    for (const auto& i : r.issues) loops += i.diagnostic.code == "NODE_LOOP" ? i.count : 0;
+    CHECK(loops == n);
+    // Deeply nested objects inside a material.
+    nlohmann::json deep = {{"index", 0}};
+    for (int i = 0; i < 2000; ++i) deep = {{"inner", deep}};
+    j = test::quad_document({}, 0);
+    j["materials"] = {{{"extras", deep}, {"pbrMetallicRoughness", {{"extras", deep}}}}};
+    CHECK_NOTHROW(check(j));
+}
