@@ -44,7 +44,7 @@ bool veq(V3 a, V3 b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
-constexpr int kMarkDegenerate = 1;
+[[maybe_unused]] constexpr int kMarkDegenerate = 1;  // MikkTSpace's flag, kept for the set; clang -Wunused-const-variable
 constexpr int kOrientPreserving = 8;
 constexpr int kGroupWithAny = 4;
 
