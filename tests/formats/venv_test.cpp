@@ -104,7 +104,7 @@ TEST_CASE("venv 1.1: the radiance scale round trips, scale 1 is stored as 0", "[
     CHECK(*write(*back) == *scaled);
 }
 
-TEST_CASE("venv 1.0 files are read with radiance scale 1; a scaled 1.1 file is not a valid 1.0 file", "[venv]") {
+TEST_CASE("venv 1.0 files are read with radiance scale 1, a scaled 1.1 file is not a valid 1.0 file", "[venv]") {
     Environment env = samples::sample_environment();
     auto bytes = *write(env);
     bytes[6] = 0;  // minor 0: a 1.0 file (the 1.0 layout is the 1.1 one with a zero reserved field)

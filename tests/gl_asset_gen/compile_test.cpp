@@ -240,7 +240,7 @@ TEST_CASE("the same input gives the same bytes", "[compile]") {
     }
 }
 
-TEST_CASE("identical images are stored once; images nothing samples are left out", "[compile]") {
+TEST_CASE("identical images are stored once, images nothing samples are left out", "[compile]") {
     auto j = test::quad_document({}, 0);
     j["materials"] = {{{"pbrMetallicRoughness",
                         {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},

@@ -298,7 +298,7 @@ TEST_CASE("skin and animations: warnings, errors with --strict", "[skin]") {
     CHECK(has(r, "AnimationIgnored", verve::diag::Severity::Error, "/animations/0"));
 }
 
-TEST_CASE("skin: --strict makes a skinned mesh an error; bad joints are errors at their accessor", "[skin]") {
+TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are errors at their accessor", "[skin]") {
     Scene s = make_scene();
     {
         verve::diag::Reporter r;

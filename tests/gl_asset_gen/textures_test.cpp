@@ -65,7 +65,7 @@ TEST_CASE("textures larger than the maximum size are downscaled, aspect ratio ke
     CHECK(t.mips.size() == 5);  // 16x4, 8x2, 4x1, 2x1, 1x1
 }
 
-TEST_CASE("PNG decoding through OpenImageIO; other formats are refused", "[textures]") {
+TEST_CASE("PNG decoding through OpenImageIO, other formats are refused", "[textures]") {
     const auto bytes = test::png_bytes();
     auto img = decode_image(bytes, "t.gltf", "/images/0");
     REQUIRE(img);

@@ -286,7 +286,7 @@ TEST_CASE("EXT_mesh_gpu_instancing rotations are checked as data", "[validate]")
     CHECK(has(r, "ROTATION_NON_UNIT", "/nodes/0/extensions/EXT_mesh_gpu_instancing/attributes/ROTATION"));
 }
 
-TEST_CASE("repeated issues are aggregated; --ignore and --max-issues", "[validate]") {
+TEST_CASE("repeated issues are aggregated, --ignore and --max-issues", "[validate]") {
     std::vector<float> pos(3 * 4, NAN);
     auto j = quad_with_positions(pos);
     j["accessors"][0].erase("min");
