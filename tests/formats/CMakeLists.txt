@@ -5,7 +5,7 @@ verve_target_defaults(verve_format_samples)
 
 verve_add_catch_test(formats_unit_tests LABEL unit
   SOURCES container_test.cpp vmesh_test.cpp venv_test.cpp ltc_test.cpp corruption_test.cpp
-          file_io_test.cpp diagnostics_test.cpp docs_test.cpp
+          file_io_test.cpp diagnostics_test.cpp docs_test.cpp test_names_test.cpp
   LIBS verve_format_samples)
 
 verve_add_catch_test(vinspect_tests LABEL unit
