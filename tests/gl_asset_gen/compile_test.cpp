@@ -22,6 +22,15 @@ Compiled compile_json(const nlohmann::json& j, verve::diag::Reporter& r, Options
     return std::move(*c);
 }
 
+// Options with the reorder and instancing choices set, everything else at its default (a helper,
+// since GCC 12 warns about every field a designated initializer leaves out).
+Options with(bool optimize, bool flatten_instances) {
+    Options o;
+    o.optimize = optimize;
+    o.flatten_instances = flatten_instances;
+    return o;
+}
+
 nlohmann::json with_normal_map(nlohmann::json j) {
     j["materials"] = {{{"normalTexture", {{"index", 0}}}}};
     j["images"] = {{{"uri", test::kPngDataUri}}};
@@ -67,7 +76,7 @@ TEST_CASE("without a normal map there are no tangents and no uv0", "[compile]") 
 TEST_CASE("a mirrored node: world positions, flipped winding, flipped handedness", "[compile]") {
     verve::diag::Reporter r;
     const auto c = compile_json(with_normal_map(test::quad_document({{"scale", {-1, 1, 1}}}, 0)), r,
-                                Options{.max_texture_size = 0, .optimize = false, .flatten_instances = false});
+                                with(false, false));
     const auto& s = c.mesh.submeshes[0];
     const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
     const auto& n = s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)];
@@ -100,7 +109,7 @@ TEST_CASE("a mesh used by two nodes becomes two instances, --flatten-instances b
     CHECK(c.stats.flattened_copies == 0);
     verve::diag::Reporter quiet;
     const auto flat =
-        compile_json(j, quiet, Options{.max_texture_size = 0, .optimize = true, .flatten_instances = true});
+        compile_json(j, quiet, with(true, true));
     REQUIRE(flat.mesh.nodes.size() == 2);
     CHECK(flat.mesh.nodes[1].name == "b");
     CHECK(flat.mesh.nodes[1].aabb_min[0] == 5.0f);
@@ -212,7 +221,7 @@ TEST_CASE("a shared KHR_texture_transform is baked into the UVs", "[compile]") {
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}};
     verve::diag::Reporter r;
-    const auto c = compile_json(j, r, Options{.max_texture_size = 0, .optimize = false, .flatten_instances = false});
+    const auto c = compile_json(j, r, with(false, false));
     const auto& s = c.mesh.submeshes[0];
     const auto& uv = s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)];
     const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
