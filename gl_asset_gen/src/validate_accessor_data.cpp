@@ -6,6 +6,8 @@
 #include <cstring>
 #include <map>
 
+#include <tbb/parallel_for.h>
+
 #include "validate_internal.h"
 
 namespace verve::gl_asset_gen::validation {
@@ -290,14 +292,24 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
 
 void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses, Issues& issues) {
     std::map<std::size_t, const AccessorView*> by_index;
-    for (const auto& v : views) {
-        by_index[v.index] = &v;
-        if (v.data != nullptr) bounds_and_floats(v, issues);
-    }
-    for (const auto& u : uses) {
-        const auto it = by_index.find(u.accessor);
-        if (it == by_index.end() || it->second->data == nullptr) continue;
-        use_checks(*it->second, u, issues);
+    for (const auto& v : views) by_index[v.index] = &v;
+    // Each accessor and each use is checked on its own (in parallel: this pass reads every value of
+    // the asset), into its own list; the lists are appended in order, so the report does not
+    // depend on the thread count.
+    std::vector<Issues> per_view(views.size(), Issues(issues.file()));
+    tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t i) {
+        if (views[i].data != nullptr) bounds_and_floats(views[i], per_view[i]);
+    });
+    std::vector<Issues> per_use(uses.size(), Issues(issues.file()));
+    tbb::parallel_for(std::size_t{0}, uses.size(), [&](std::size_t i) {
+        const auto it = by_index.find(uses[i].accessor);
+        if (it == by_index.end() || it->second->data == nullptr) return;
+        use_checks(*it->second, uses[i], per_use[i]);
+    });
+    for (auto* lists : {&per_view, &per_use}) {
+        for (auto& l : *lists) {
+            for (auto& d : l.list()) issues.list().push_back(std::move(d));
+        }
     }
 }
 
