@@ -2,6 +2,7 @@
 #include "verve/gl_asset_gen/accessors.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <type_traits>
@@ -378,6 +379,17 @@ Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index
     }
     std::uint32_t comps = 0;
     return read_typed<std::uint32_t>(doc, index, reference, comps);
+}
+
+std::uint64_t zero_non_finite(AccessorData& data) {
+    std::uint64_t bad = 0;
+    for (auto& v : data.values) {
+        if (!std::isfinite(v)) {
+            v = 0.0f;
+            ++bad;
+        }
+    }
+    return bad;
 }
 
 }  // namespace verve::gl_asset_gen

@@ -67,13 +67,7 @@ std::optional<diag::Diagnostic> read_delta(const Document& doc, const std::map<s
                           "has " + std::to_string(data->count) + " elements, but POSITION has " +
                               std::to_string(count));
     }
-    std::uint64_t bad = 0;
-    for (auto& v : data->values) {
-        if (!std::isfinite(v)) {
-            v = 0.0f;
-            ++bad;
-        }
-    }
+    const std::uint64_t bad = zero_non_finite(*data);
     if (bad > 0) {
         reporter.warning("ACCESSOR_INVALID_FLOAT", doc.file, "/accessors/" + std::to_string(it->second),
                          std::to_string(bad) + " non-finite values in a morph target's " + name +

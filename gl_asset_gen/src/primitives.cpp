@@ -29,13 +29,7 @@ std::optional<diag::Diagnostic> read_attribute(const Document& doc, const tinygl
                               std::to_string(data->components) + " components, which " + name +
                               " does not allow");
     }
-    std::uint64_t bad = 0;
-    for (auto& v : data->values) {
-        if (!std::isfinite(v)) {
-            v = 0.0f;
-            ++bad;
-        }
-    }
+    const std::uint64_t bad = zero_non_finite(*data);
     if (bad > 0) {
         reporter.warning("ACCESSOR_INVALID_FLOAT", doc.file, "/accessors/" + std::to_string(it->second),
                          std::to_string(bad) + " non-finite values in " + name + " replaced by 0");

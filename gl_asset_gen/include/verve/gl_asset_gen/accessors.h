@@ -37,6 +37,10 @@ std::uint32_t component_size(int component_type);
 // ACCESSOR_SPARSE_INDEX_OOB. Non-finite floats are returned as they are (the caller decides).
 Expected<AccessorData> read_accessor(const Document& doc, int index, const std::string& reference);
 
+// Replaces every non-finite value of `data` by 0 and returns how many there were (for the
+// caller's warning).
+std::uint64_t zero_non_finite(AccessorData& data);
+
 // Reads an index accessor (SCALAR, UNSIGNED_BYTE / SHORT / INT, not normalized) as u32.
 // Codes: as read_accessor, plus INVALID_INDEX_ACCESSOR for any other type.
 Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index,
