@@ -21,6 +21,11 @@ target_compile_definitions(verve_test_support INTERFACE
 function(verve_add_catch_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # The sanitizer tree runs only the unit tests (scripts/test), so the others are not built there
+  # by default (CI's time budget); ctest -L unit ignores the placeholders Catch leaves for them.
+  if(VERVE_SANITIZE AND NOT ARG_LABEL STREQUAL "unit")
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  endif()
   target_link_libraries(${name} PRIVATE verve_catch_main verve_test_support Catch2::Catch2 ${ARG_LIBS})
   verve_target_defaults(${name})
   catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
