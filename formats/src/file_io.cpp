@@ -1,8 +1,10 @@
 #include "verve/formats/file_io.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <random>
@@ -29,32 +31,39 @@ struct Fd {
 Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
     Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
     if (file.fd < 0) return io_error(path, "cannot open");
-    std::vector<std::uint8_t> bytes;
-    // Read in blocks instead of trusting st_size: pipes and /proc files report 0, devices lie.
-    constexpr std::size_t kBlock = 1 << 20;
+    const auto too_large = [&](std::uint64_t at) {
+        return make_error(ErrorCode::IoError, at,
+                          "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+    };
+    // Read until end of file instead of trusting st_size (pipes and /proc files report 0, devices
+    // lie). A regular file's size only sizes the buffer (one byte more, to see the end), so it is
+    // read with one allocation and no copy; anything else grows it geometrically.
+    const std::uint64_t limit = max_bytes == UINT64_MAX ? max_bytes : max_bytes + 1;  // one byte past the limit
+    std::uint64_t first = std::uint64_t{1} << 20;
+    struct stat info {};
+    if (::fstat(file.fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+        const auto size = static_cast<std::uint64_t>(info.st_size);
+        if (size > max_bytes) return too_large(max_bytes);  // refused before a byte is held
+        first = size + 1;
+    }
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(std::min(first, limit)));
+    std::size_t at = 0;
     for (;;) {
-        const std::size_t at = bytes.size();
-        if (at >= max_bytes + 1)
-            return make_error(ErrorCode::IoError, at,
-                              "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) +
-                                  " bytes");
-        bytes.resize(at + kBlock);
-        const ssize_t n = ::read(file.fd, bytes.data() + at, kBlock);
+        if (at == bytes.size()) {
+            if (at >= limit) return too_large(at);
+            bytes.resize(static_cast<std::size_t>(std::min<std::uint64_t>(at + std::max<std::size_t>(at, 1 << 20), limit)));
+        }
+        const ssize_t n = ::read(file.fd, bytes.data() + at, bytes.size() - at);
         if (n < 0) {
-            if (errno == EINTR) {
-                bytes.resize(at);
-                continue;
-            }
+            if (errno == EINTR) continue;
             return io_error(path, "cannot read");
         }
-        bytes.resize(at + static_cast<std::size_t>(n));
         if (n == 0) break;
+        at += static_cast<std::size_t>(n);
     }
-    if (bytes.size() > max_bytes)
-        return make_error(ErrorCode::IoError, max_bytes,
-                          "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) +
-                              " bytes");
-    bytes.shrink_to_fit();
+    if (at > max_bytes) return too_large(max_bytes);
+    bytes.resize(at);
+    if (bytes.capacity() - at > (1 << 20)) bytes.shrink_to_fit();
     return bytes;
 }
 

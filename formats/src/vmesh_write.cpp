@@ -88,7 +88,7 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         if (s.index_type == IndexType::U32) {
             indx.u32_array(s.indices);
         } else {
-            for (std::uint32_t ix : s.indices) indx.u16(static_cast<std::uint16_t>(ix));
+            indx.u16_array(s.indices);
         }
     }
 

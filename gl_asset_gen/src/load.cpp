@@ -60,17 +60,16 @@ std::uint64_t saturating_add(std::uint64_t a, std::uint64_t b) {
     return b > UINT64_MAX - a ? UINT64_MAX : a + b;
 }
 
-// Before tinygltf: every buffer and image URI through resolve_uri (the accepted files are allowed
-// in `files`), and what loading will hold against the memory limit. False when it reported an
-// error. JSON that does not parse is left to tinygltf: `files` then allows nothing.
-bool check_before_loading(const std::vector<std::uint8_t>& bytes, const std::string& file,
+// Before tinygltf, on the parsed JSON `j` of a file of `file_size` bytes: every buffer and image
+// URI through resolve_uri (the accepted files are allowed in `files`), and what loading will hold
+// against the memory limit. False when it reported an error. JSON that does not parse (not an
+// object) is left to tinygltf: `files` then allows nothing.
+bool check_before_loading(const nlohmann::json& j, std::uint64_t file_size, const std::string& file,
                           const std::filesystem::path& base_dir, const Options& options, SandboxedFiles& files,
                           diag::Reporter& reporter) {
-    const std::string_view text = json_text(bytes);
-    const auto j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return true;
+    if (!j.is_object()) return true;
     bool ok = true;
-    std::uint64_t loading = bytes.size();
+    std::uint64_t loading = file_size;
     for (const char* kind : {"buffers", "images"}) {
         const auto list = j.find(kind);
         if (list == j.end() || !list->is_array()) continue;
@@ -114,12 +113,14 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
 std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes, const std::string& file,
                                          const std::filesystem::path& base_dir, const Options& options,
                                          diag::Reporter& reporter) {
-    if (!preflight(bytes, file, reporter)) return std::nullopt;
+    nlohmann::json root;  // parsed once, by the validator's passes
+    if (!preflight(bytes, file, reporter, &root)) return std::nullopt;
     // No external file is read past the memory limit (nor past 4 GiB, the glTF byteLength range
     // tinygltf handles).
     constexpr std::uint64_t k4GiB = std::uint64_t{4} << 30;
     SandboxedFiles files(base_dir, options, options.max_memory == 0 ? k4GiB : std::min(options.max_memory, k4GiB));
-    if (!check_before_loading(bytes, file, base_dir, options, files, reporter)) return std::nullopt;
+    if (!check_before_loading(root, bytes.size(), file, base_dir, options, files, reporter)) return std::nullopt;
+    root = nlohmann::json();  // freed before tinygltf's own parse
     Document doc;
     doc.file = file;
     doc.binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
@@ -197,7 +198,10 @@ std::optional<std::vector<std::string>> referenced_files(const std::filesystem::
     Options no_memory_limit = options;  // only the URIs matter here
     no_memory_limit.max_memory = 0;
     SandboxedFiles files(path.parent_path(), no_memory_limit, 0);
-    if (!check_before_loading(*bytes, path.string(), path.parent_path(), no_memory_limit, files, reporter))
+    const std::string_view text = json_text(*bytes);
+    const auto root = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+    if (!check_before_loading(root, bytes->size(), path.string(), path.parent_path(), no_memory_limit, files,
+                              reporter))
         return std::nullopt;
     std::vector<std::string> out;
     for (const auto& f : files.allowed()) out.push_back(std::filesystem::path(f).lexically_normal().string());

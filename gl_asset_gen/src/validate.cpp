@@ -227,19 +227,11 @@ bool extension_supported(std::string_view name) {
            name == "KHR_meshopt_compression";
 }
 
-bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
-    // The validator's structural passes first: compiling and `gl_asset_gen validate` refuse the
-    // same files for the same reasons.
-    if (!validate_for_compile(bytes, file, reporter)) return false;
-    std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    if (bytes.size() >= 20 && std::memcmp(bytes.data(), "glTF", 4) == 0) {
-        std::uint32_t length = 0;
-        std::memcpy(&length, bytes.data() + 12, 4);
-        if (length > bytes.size() - 20) return true;  // the parser reports the broken GLB
-        json = json.substr(20, length);
-    }
-    const auto j = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return true;
+namespace {
+
+// preflight's checks on the parsed JSON (an object, or null when it did not parse).
+bool preflight_parsed(const nlohmann::json& j, const std::string& file, diag::Reporter& reporter) {
+    if (!j.is_object()) return true;
     bool ok = true;
     // tinygltf hands an image's buffer view to the image loader without checking that it lies
     // inside its buffer: check it here, before parsing, so a malformed file cannot make it read
@@ -295,6 +287,19 @@ bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, 
     return ok;
 }
 
+}  // namespace
+
+bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
+               nlohmann::json* root) {
+    // The validator's structural passes first: compiling and `gl_asset_gen validate` refuse the
+    // same files for the same reasons. They parse the JSON (the one parse of it besides
+    // tinygltf's); what they let through is an object.
+    nlohmann::json parsed;
+    if (!validate_for_compile(bytes, file, reporter, &parsed)) return false;
+    const bool ok = preflight_parsed(parsed, file, reporter);
+    if (root != nullptr) *root = std::move(parsed);
+    return ok;
+}
 void validate(const Document& doc, diag::Reporter& reporter) {
     Checker c{doc, reporter};
     c.extensions();

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
+#include <type_traits>
 
 #include <tbb/parallel_for.h>
 
@@ -21,28 +23,49 @@ struct Component {
     double raw = 0, value = 0;
 };
 
-Component read(const AccessorView& v, std::uint64_t e, std::uint32_t c) {
-    if (v.data == nullptr) return {};
-    const std::uint8_t* p = v.data + e * v.stride;
-    const std::uint32_t size = v.component_type == 5120 || v.component_type == 5121 ? 1
-                               : v.component_type == 5122 || v.component_type == 5123 ? 2
-                                                                                       : 4;
-    if (v.column_stride != 0) {
-        p += (c / v.rows) * v.column_stride + (c % v.rows) * size;
-    } else {
-        p += c * size;
+// The elements of one accessor with its component type T known at compile time: the checks below
+// read every value of the asset, and a per-value switch on the type cost more than the checks.
+template <class T>
+class Elements {
+public:
+    using Type = T;
+    explicit Elements(const AccessorView& v) : v_(v) {}
+    const AccessorView& view() const { return v_; }
+
+    Component at(std::uint64_t e, std::uint32_t c) const {
+        const std::uint8_t* p = v_.data + e * v_.stride;
+        p += v_.column_stride != 0 ? (c / v_.rows) * v_.column_stride + (c % v_.rows) * sizeof(T) : c * sizeof(T);
+        T x;
+        std::memcpy(&x, p, sizeof(T));
+        const double raw = static_cast<double>(x);
+        return {raw, v_.normalized ? normalize(raw) : raw};
     }
-    Component out;
+
+    // The normalized value of a stored integer (glTF 2.0, 3.11: signed ones clamp at -1).
+    static double normalize(double raw) {
+        if constexpr (std::is_same_v<T, std::int8_t>) return std::max(raw / 127.0, -1.0);
+        if constexpr (std::is_same_v<T, std::uint8_t>) return raw / 255.0;
+        if constexpr (std::is_same_v<T, std::int16_t>) return std::max(raw / 32767.0, -1.0);
+        if constexpr (std::is_same_v<T, std::uint16_t>) return raw / 65535.0;
+        return raw;  // 5125 and 5126 are never normalized
+    }
+
+private:
+    const AccessorView& v_;
+};
+
+// Calls f(Elements<T>) for the accessor's component type (nothing for an unknown one).
+template <class F>
+void with_elements(const AccessorView& v, F&& f) {
     switch (v.component_type) {
-        case 5120: { std::int8_t x; std::memcpy(&x, p, 1); out.raw = x; out.value = v.normalized ? std::max(x / 127.0, -1.0) : x; break; }
-        case 5121: { std::uint8_t x = *p; out.raw = x; out.value = v.normalized ? x / 255.0 : x; break; }
-        case 5122: { std::int16_t x; std::memcpy(&x, p, 2); out.raw = x; out.value = v.normalized ? std::max(x / 32767.0, -1.0) : x; break; }
-        case 5123: { std::uint16_t x; std::memcpy(&x, p, 2); out.raw = x; out.value = v.normalized ? x / 65535.0 : x; break; }
-        case 5125: { std::uint32_t x; std::memcpy(&x, p, 4); out.raw = x; out.value = x; break; }
-        case 5126: { float x; std::memcpy(&x, p, 4); out.raw = x; out.value = x; break; }
-        default: break;
+        case 5120: return f(Elements<std::int8_t>(v));
+        case 5121: return f(Elements<std::uint8_t>(v));
+        case 5122: return f(Elements<std::int16_t>(v));
+        case 5123: return f(Elements<std::uint16_t>(v));
+        case 5125: return f(Elements<std::uint32_t>(v));
+        case 5126: return f(Elements<float>(v));
+        default: return;
     }
-    return out;
 }
 
 std::string num(double d) {
@@ -57,10 +80,11 @@ std::string num(double d) {
 }
 
 // |v| of components [first, first + n) of element e.
-double length(const AccessorView& v, std::uint64_t e, std::uint32_t first, std::uint32_t n) {
+template <class E>
+double length(const E& el, std::uint64_t e, std::uint32_t first, std::uint32_t n) {
     double s = 0;
     for (std::uint32_t c = first; c < first + n; ++c) {
-        const double x = read(v, e, c).value;
+        const double x = el.at(e, c).value;
         s += x * x;
     }
     return std::sqrt(s);
@@ -77,37 +101,69 @@ double unit_tolerance(const AccessorView& v) {
     }
 }
 
-void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const std::vector<double>& hi,
+template <class E>
+void compare_bounds(const E& el, const std::vector<double>& lo, const std::vector<double>& hi,
                     const std::vector<double>& lo_v, const std::vector<double>& hi_v, Issues& issues);
 
-void bounds_and_floats(const AccessorView& v, Issues& issues) {
+// The per-component extremes of an accessor of N components without column padding, in one pass
+// in its stored type T. False when a value is not finite.
+template <class T, std::uint32_t N>
+bool plain_extremes(const AccessorView& v, double* lo, double* hi) {
+    T tlo[N], thi[N];
+    for (std::uint32_t c = 0; c < N; ++c) {
+        tlo[c] = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
+        thi[c] = std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::lowest();
+    }
+    bool finite = true;
+    for (std::uint64_t e = 0; e < v.count; ++e) {
+        const std::uint8_t* p = v.data + e * v.stride;
+        for (std::uint32_t c = 0; c < N; ++c) {
+            T x;
+            std::memcpy(&x, p + c * sizeof(T), sizeof(T));
+            if constexpr (std::is_floating_point_v<T>) finite = finite && std::isfinite(x);
+            tlo[c] = std::min(tlo[c], x);
+            thi[c] = std::max(thi[c], x);
+        }
+    }
+    for (std::uint32_t c = 0; c < N; ++c) lo[c] = tlo[c], hi[c] = thi[c];
+    return finite;
+}
+
+// plain_extremes for the accessor's component count; false too for layouts it does not cover
+// (padded matrix columns), which the general path reads.
+template <class T>
+bool plain_extremes(const AccessorView& v, double* lo, double* hi) {
+    if (v.column_stride != 0) return false;
+    switch (v.components) {
+        case 1: return plain_extremes<T, 1>(v, lo, hi);
+        case 2: return plain_extremes<T, 2>(v, lo, hi);
+        case 3: return plain_extremes<T, 3>(v, lo, hi);
+        case 4: return plain_extremes<T, 4>(v, lo, hi);
+        case 9: return plain_extremes<T, 9>(v, lo, hi);
+        case 16: return plain_extremes<T, 16>(v, lo, hi);
+        default: return false;
+    }
+}
+
+template <class E>
+void bounds_and_floats(const E& el, Issues& issues) {
+    const AccessorView& v = el.view();
     const std::uint32_t n = v.components;
     std::vector<double> lo(n, INFINITY), hi(n, -INFINITY), lo_v(n, INFINITY), hi_v(n, -INFINITY);
-    // Plain float vectors (most of any asset's bytes): one pass in float, no per-component decode.
-    if (v.component_type == 5126 && v.column_stride == 0 && n <= 16) {
-        float flo[16], fhi[16];
-        bool finite = true;
-        for (std::uint32_t c = 0; c < n; ++c) flo[c] = INFINITY, fhi[c] = -INFINITY;
-        for (std::uint64_t e = 0; e < v.count; ++e) {
-            float x[16];
-            std::memcpy(x, v.data + e * v.stride, n * sizeof(float));
-            for (std::uint32_t c = 0; c < n; ++c) {
-                finite = finite && std::isfinite(x[c]);
-                flo[c] = std::min(flo[c], x[c]);
-                fhi[c] = std::max(fhi[c], x[c]);
-            }
+    // Plain vectors (most of any asset's bytes): one pass in the stored type.
+    if (plain_extremes<typename E::Type>(v, lo.data(), hi.data())) {
+        for (std::uint32_t c = 0; c < n; ++c) {
+            lo_v[c] = v.normalized ? E::normalize(lo[c]) : lo[c];  // normalization is monotonic
+            hi_v[c] = v.normalized ? E::normalize(hi[c]) : hi[c];
         }
-        if (finite) {
-            for (std::uint32_t c = 0; c < n; ++c) lo[c] = lo_v[c] = flo[c], hi[c] = hi_v[c] = fhi[c];
-            return compare_bounds(v, lo, hi, lo_v, hi_v, issues);
-        }
-        std::fill(lo.begin(), lo.end(), INFINITY);
-        std::fill(hi.begin(), hi.end(), -INFINITY);
+        return compare_bounds(el, lo, hi, lo_v, hi_v, issues);
     }
+    std::fill(lo.begin(), lo.end(), INFINITY);
+    std::fill(hi.begin(), hi.end(), -INFINITY);
     std::size_t invalid = 0;
     for (std::uint64_t e = 0; e < v.count; ++e) {
         for (std::uint32_t c = 0; c < n; ++c) {
-            const Component x = read(v, e, c);
+            const Component x = el.at(e, c);
             if (!std::isfinite(x.raw)) {
                 // Every one is reported: the report aggregates them (validate_asset.cpp), and a
                 // count far beyond what the report keeps stops the scan.
@@ -122,12 +178,14 @@ void bounds_and_floats(const AccessorView& v, Issues& issues) {
             hi_v[c] = std::max(hi_v[c], x.value);
         }
     }
-    compare_bounds(v, lo, hi, lo_v, hi_v, issues);
+    compare_bounds(el, lo, hi, lo_v, hi_v, issues);
 }
 
 // The declared min/max against the actual per-component extremes (raw and normalized).
-void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const std::vector<double>& hi,
+template <class E>
+void compare_bounds(const E& el, const std::vector<double>& lo, const std::vector<double>& hi,
                     const std::vector<double>& lo_v, const std::vector<double>& hi_v, Issues& issues) {
+    const AccessorView& v = el.view();
     const std::uint32_t n = v.components;
     if (v.count == 0) return;
     // Declared bounds are compared in the component type's precision: floats as float; integers
@@ -153,12 +211,12 @@ void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const 
             const bool inside_min = which == 0 && v.component_type == 5126 && static_cast<float>(actual) >= static_cast<float>(d);
             if (which == 0 && !inside_min && outside) {
                 std::uint64_t k = 0;
-                for (std::uint64_t e = 0; e < v.count; ++e) k += read(v, e, c).raw < d && static_cast<float>(read(v, e, c).raw) < static_cast<float>(d);
+                for (std::uint64_t e = 0; e < v.count; ++e) k += el.at(e, c).raw < d && static_cast<float>(el.at(e, c).raw) < static_cast<float>(d);
                 issues.add("ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", p,
                            "Accessor contains " + std::to_string(k) + " element(s) less than declared minimum value " + num(d) + ".");
             } else if (which == 1 && outside) {
                 std::uint64_t k = 0;
-                for (std::uint64_t e = 0; e < v.count; ++e) k += read(v, e, c).raw > d && static_cast<float>(read(v, e, c).raw) > static_cast<float>(d);
+                for (std::uint64_t e = 0; e < v.count; ++e) k += el.at(e, c).raw > d && static_cast<float>(el.at(e, c).raw) > static_cast<float>(d);
                 issues.add("ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", p,
                            "Accessor contains " + std::to_string(k) + " element(s) greater than declared maximum value " + num(d) + ".");
             }
@@ -169,16 +227,25 @@ void compare_bounds(const AccessorView& v, const std::vector<double>& lo, const 
     }
 }
 
-void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
+template <class E>
+void use_checks(const E& el, const AccessorUse& u, Issues& issues) {
+    const AccessorView& v = el.view();
     using K = AccessorUse::Kind;
     const std::size_t first_issue = issues.list().size();
     const auto full = [&] { return issues.list().size() - first_issue >= kMaxPerAccessor; };
     switch (u.kind) {
         case K::Indices: {
             const double restart = v.component_type == 5121 ? 255.0 : v.component_type == 5123 ? 65535.0 : 4294967295.0;
+            // Almost every index buffer is clean: one branch-free pass says so.
+            bool clean = true;
+            for (std::uint64_t e = 0; e < v.count; ++e) {
+                const double x = el.at(e, 0).raw;
+                clean &= x != restart && x < static_cast<double>(u.vertex_count);
+            }
+            if (clean) break;
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
-                const double x = read(v, e, 0).raw;
+                const double x = el.at(e, 0).raw;
                 if (x == restart) {
                     issues.add("ACCESSOR_INDEX_PRIMITIVE_RESTART", u.pointer,
                                "Indices accessor contains primitive restart value (" + std::to_string(static_cast<std::uint64_t>(x)) +
@@ -199,10 +266,10 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             const double tol = unit_tolerance(v);
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
-                const double len = length(v, e, 0, 3);
+                const double len = length(el, e, 0, 3);
                 const std::uint64_t first = e * v.components;
                 if (u.kind == K::Tangent && v.components == 4) {
-                    const double w = read(v, e, 3).value;
+                    const double w = el.at(e, 3).value;
                     if (w != 1.0 && w != -1.0) {
                         issues.add("ACCESSOR_INVALID_SIGN", u.pointer,
                                    "Vector3 with sign at accessor indices " + std::to_string(first) + ".." +
@@ -223,7 +290,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
                 for (std::uint32_t c = 0; c < v.components; ++c) {
-                    const double x = read(v, e, c).value;
+                    const double x = el.at(e, c).value;
                     if (x < 0 || x > 1) {
                         issues.add("ACCESSOR_NON_CLAMPED", u.pointer,
                                    "Accessor element at index " + std::to_string(e * v.components + c) +
@@ -236,7 +303,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
                 for (std::uint32_t c = 0; c < v.components; ++c) {
-                    const double x = read(v, e, c).value;
+                    const double x = el.at(e, c).value;
                     if (x < 0) {
                         issues.add("ACCESSOR_WEIGHTS_NEGATIVE", u.pointer,
                                    "Weights accessor element at index " + std::to_string(e * v.components + c) +
@@ -249,7 +316,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             double prev = -INFINITY;
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
-                const double x = read(v, e, 0).value;
+                const double x = el.at(e, 0).value;
                 if (e == 0 && x < 0) {
                     issues.add("ACCESSOR_ANIMATION_INPUT_NEGATIVE", u.pointer,
                                "Animation input accessor element at index 0 is negative: " + num(x) + ".");
@@ -270,7 +337,7 @@ void use_checks(const AccessorView& v, const AccessorUse& u, Issues& issues) {
             for (std::uint64_t e = 0; e < v.count; ++e) {
                 if (full()) return;
                 if (u.cubic && e % 3 != 1) continue;  // tangents need not be unit
-                const double len = length(v, e, 0, 4);
+                const double len = length(el, e, 0, 4);
                 if (!std::isfinite(len) || std::fabs(len - 1.0) <= tol) continue;
                 const std::uint64_t first = e * 4;
                 if (u.kind == K::AnimationRotation) {
@@ -298,13 +365,14 @@ void check_accessor_data(const std::vector<AccessorView>& views, const std::vect
     // depend on the thread count.
     std::vector<Issues> per_view(views.size(), Issues(issues.file()));
     tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t i) {
-        if (views[i].data != nullptr) bounds_and_floats(views[i], per_view[i]);
+        if (views[i].data == nullptr) return;
+        with_elements(views[i], [&](const auto& el) { bounds_and_floats(el, per_view[i]); });
     });
     std::vector<Issues> per_use(uses.size(), Issues(issues.file()));
     tbb::parallel_for(std::size_t{0}, uses.size(), [&](std::size_t i) {
         const auto it = by_index.find(uses[i].accessor);
         if (it == by_index.end() || it->second->data == nullptr) return;
-        use_checks(*it->second, uses[i], per_use[i]);
+        with_elements(*it->second, [&](const auto& el) { use_checks(el, uses[i], per_use[i]); });
     });
     for (auto* lists : {&per_view, &per_use}) {
         for (auto& l : *lists) {

@@ -420,11 +420,12 @@ bool compile_tolerates(std::string_view code) {
            code == "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND" || code == "UNDECLARED_EXTENSION";
 }
 
-bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter) {
+bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
+                          json* root_out) {
     validation::Issues issues(file);
     std::optional<std::vector<std::uint8_t>> bin;
     const bool glb = is_glb(bytes, file);
-    const json root = json_passes(bytes, glb, issues, bin);
+    json root = json_passes(bytes, glb, issues, bin);
     if (!root.is_null()) {
         validation::Context ctx{root, issues};
         ctx.glb = glb;
@@ -443,6 +444,7 @@ bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::str
         }
         reporter.add(std::move(d));
     }
+    if (root_out != nullptr) *root_out = std::move(root);
     return ok;
 }
 

@@ -41,6 +41,16 @@ public:
     // Bulk writes of whole streams: one copy on little-endian hosts instead of a push per byte.
     void f32_array(std::span<const float> values) { put_array(values); }
     void u32_array(std::span<const std::uint32_t> values) { put_array(values); }
+    // 32-bit values that fit 16 bits (a u16 index buffer kept as u32 in memory), as u16s.
+    void u16_array(std::span<const std::uint32_t> values) {
+        const std::size_t at = bytes_.size();
+        bytes_.resize(at + 2 * values.size());
+        std::uint8_t* out = bytes_.data() + at;
+        for (const std::uint32_t v : values) {
+            *out++ = static_cast<std::uint8_t>(v);
+            *out++ = static_cast<std::uint8_t>(v >> 8);
+        }
+    }
 
     std::size_t size() const { return bytes_.size(); }
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
@@ -49,7 +59,9 @@ public:
 private:
     template <class U>
     void put_le(U v) {
-        for (std::size_t i = 0; i < sizeof(U); ++i) bytes_.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+        std::uint8_t le[sizeof(U)];
+        for (std::size_t i = 0; i < sizeof(U); ++i) le[i] = static_cast<std::uint8_t>(v >> (8 * i));
+        bytes_.insert(bytes_.end(), le, le + sizeof(U));
     }
     template <class T>
     void put_array(std::span<const T> values) {

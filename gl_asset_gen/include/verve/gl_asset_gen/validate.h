@@ -32,6 +32,8 @@
 #include <string_view>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "verve/diag/diagnostics.h"
 #include "verve/gl_asset_gen/load.h"
 
@@ -45,9 +47,10 @@ bool extension_supported(std::string_view name);
 // extension fails with UNSUPPORTED_EXTENSION rather than with whatever the parser trips over
 // first (Draco and meshopt are supported: decompress.h decodes them after parsing); and the buffer views of
 // images (BUFFER_VIEW_TOO_LONG), which tinygltf reads without a bounds check. Returns false when
-// it reported an error. Malformed JSON is left for the parser to report.
+// it reported an error. Malformed JSON is left for the parser to report. `root` (optional)
+// receives the parsed JSON, so the loader reads it without parsing the text again.
 bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-               diag::Reporter& reporter);
+               diag::Reporter& reporter, nlohmann::json* root = nullptr);
 
 // Adds every problem of `doc` to `reporter` (the gl_asset_gen-specific checks above, then
 // validate_model_data).
@@ -107,9 +110,10 @@ bool compile_tolerates(std::string_view code);
 
 // Compilation's first pass, before parsing: the validator's structural passes (no external
 // files, no data); every Error goes to `reporter` under compile_code() (a warning when
-// compile_tolerates() it). False when an error did.
+// compile_tolerates() it). False when an error did. `root` (optional) receives the parsed JSON
+// (null when it did not parse).
 bool validate_for_compile(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-                          diag::Reporter& reporter);
+                          diag::Reporter& reporter, nlohmann::json* root = nullptr);
 
 // Compilation's data pass on the loaded (and decoded) model: the validator's data checks over
 // every accessor; Errors go to `reporter`.
