@@ -16,6 +16,13 @@ foreach(reader vmesh venv ltc)
   verve_target_defaults(fuzz_${reader})
 endforeach()
 
+# gen_demo_hdr's RGBE (.hdr) reader: its one source file, built here whatever VERVE_TOOLS says, so
+# the fuzz build needs neither the rest of gen_demo_hdr nor OpenImageIO (CI's time budget).
+add_executable(fuzz_rgbe fuzz_rgbe.cpp ${PROJECT_SOURCE_DIR}/gen_demo_hdr/src/rgbe.cpp)
+target_include_directories(fuzz_rgbe PRIVATE ${PROJECT_SOURCE_DIR}/gen_demo_hdr/include)
+target_link_options(fuzz_rgbe PRIVATE -fsanitize=fuzzer)
+verve_target_defaults(fuzz_rgbe)
+
 # gl_asset_gen's decoding path (Draco, meshopt), when gl_asset_gen is part of the build.
 if(TARGET verve_gl_asset_gen)
   find_package(meshoptimizer CONFIG REQUIRED)
