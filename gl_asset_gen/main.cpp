@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
         return verve::diag::to_int(ExitCode::Internal);
     }
     if (result.exit == ExitCode::Ok && !depfile.empty()) {
-        if (auto d = gag::write_depfile(depfile, output, result.files_read); !d) {
+        if (auto d = gag::write_depfile(depfile, output, result.files_read,
+                                            options.fsync ? verve::fmt::Flush::ToDisk : verve::fmt::Flush::None); !d) {
             reporter.add(d.error());
             result.exit = ExitCode::Io;
         }

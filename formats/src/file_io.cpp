@@ -69,7 +69,7 @@ Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, s
 
 namespace {
 
-Result<void> write_all(int fd, const std::filesystem::path& name, std::span<const std::uint8_t> bytes) {
+Result<void> write_all(int fd, const std::filesystem::path& name, std::span<const std::uint8_t> bytes, Flush flush) {
     std::size_t written = 0;
     while (written < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
@@ -79,13 +79,13 @@ Result<void> write_all(int fd, const std::filesystem::path& name, std::span<cons
         }
         written += static_cast<std::size_t>(n);
     }
-    if (::fsync(fd) != 0) return io_error(name, "cannot flush");
+    if (flush == Flush::ToDisk && ::fsync(fd) != 0) return io_error(name, "cannot flush");
     return {};
 }
 
 }  // namespace
 
-Result<void> write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes) {
+Result<void> write_file_atomic(const std::filesystem::path& path, std::span<const std::uint8_t> bytes, Flush flush) {
     const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
     // A unique name beside the target, so the final rename stays within one file system.
     std::random_device rd;
@@ -98,7 +98,7 @@ Result<void> write_file_atomic(const std::filesystem::path& path, std::span<cons
     int fd = ::open(dir.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0644);
     if (fd >= 0) {
         Fd unnamed{fd};
-        if (auto w = write_all(fd, tmp, bytes); !w) return w;
+        if (auto w = write_all(fd, tmp, bytes, flush); !w) return w;
         const std::string self = "/proc/self/fd/" + std::to_string(fd);
         if (::linkat(AT_FDCWD, self.c_str(), AT_FDCWD, tmp.c_str(), AT_SYMLINK_FOLLOW) == 0) {
             if (::rename(tmp.c_str(), path.c_str()) != 0) {
@@ -118,7 +118,7 @@ Result<void> write_file_atomic(const std::filesystem::path& path, std::span<cons
         ::unlink(tmp.c_str());
         return e;
     };
-    if (auto w = write_all(fd, tmp, bytes); !w) return fail(w.error());
+    if (auto w = write_all(fd, tmp, bytes, flush); !w) return fail(w.error());
     if (::close(fd) != 0) {
         fd = -1;
         return fail(io_error(tmp, "cannot close"));

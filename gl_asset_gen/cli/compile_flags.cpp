@@ -20,6 +20,9 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
     app.add_option("--morph-atlas-width", flags.morph_atlas_width,
                    "morph atlas row length in texels (1..16384; default 2048, the WebGL2 minimum)")
         ->check(CLI::Range(1u, 16384u));
+    app.add_flag("--fsync", flags.fsync,
+                 "flush every written file to disk before renaming it into place (outputs that must "
+                 "survive a power loss; renaming alone is already atomic)");
 }
 
 void apply_compile_flags(const CompileFlags& flags, Options& options) {
@@ -29,6 +32,7 @@ void apply_compile_flags(const CompileFlags& flags, Options& options) {
     options.strict = flags.strict;
     options.morph_precision = flags.morph_precision == "f32" ? MorphPrecision::F32 : MorphPrecision::F16;
     options.morph_atlas_width = flags.morph_atlas_width;
+    options.fsync = flags.fsync;
 }
 
 std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
@@ -40,6 +44,7 @@ std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
     if (flags.morph_precision != "f16") words.insert(words.end(), {"--morph-precision", flags.morph_precision});
     if (flags.morph_atlas_width != 2048)
         words.insert(words.end(), {"--morph-atlas-width", std::to_string(flags.morph_atlas_width)});
+    if (flags.fsync) words.push_back("--fsync");
     return words;
 }
 

@@ -20,10 +20,11 @@ struct CompileFlags {
     bool strict = false;
     std::string morph_precision = "f16";
     std::uint32_t morph_atlas_width = 2048;
+    bool fsync = false;
 };
 
 // --max-texture-size N, --no-optimize, --flatten-instances, --strict, --morph-precision f16|f32,
-// --morph-atlas-width N.
+// --morph-atlas-width N, --fsync.
 void add_compile_flags(CLI::App& app, CompileFlags& flags);
 void apply_compile_flags(const CompileFlags& flags, Options& options);
 // The flags as command-line words, in a fixed order (deterministic actions).

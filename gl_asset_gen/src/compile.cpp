@@ -28,6 +28,10 @@ using vmesh::TextureSlot;
 
 constexpr const char* kInternal = "InternalError";
 
+fmt::Flush flush_of(const Options& options) {
+    return options.fsync ? fmt::Flush::ToDisk : fmt::Flush::None;
+}
+
 struct Builder {
     Builder(const Document& d, const Options& o, diag::Reporter& r)
         : doc(d),
@@ -381,7 +385,7 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
             const std::string json = report_json(input.filename().string(), output.filename().string(), exit,
                                                  result.stats, reporter);
             const std::vector<std::uint8_t> bytes(json.begin(), json.end());
-            if (auto w = fmt::write_file_atomic(*report, bytes); !w) {
+            if (auto w = fmt::write_file_atomic(*report, bytes, flush_of(options)); !w) {
                 reporter.error("IoError", report->string(), "", w.error().message);
                 if (result.exit == diag::ExitCode::Ok) result.exit = diag::ExitCode::Io;
             }
@@ -411,7 +415,7 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
         return finish(diag::ExitCode::Internal);
     }
     compiled.reset();
-    if (auto w = fmt::write_file_atomic(output, *bytes); !w) {
+    if (auto w = fmt::write_file_atomic(output, *bytes, flush_of(options)); !w) {
         reporter.error("IoError", output.string(), "", w.error().message);
         return finish(diag::ExitCode::Io);
     }

@@ -52,11 +52,11 @@ Expected<std::string> depfile_text(const std::string& target, const std::vector<
 }
 
 Expected<void> write_depfile(const std::filesystem::path& depfile, const std::string& target,
-                             const std::vector<std::string>& dependencies) {
+                             const std::vector<std::string>& dependencies, fmt::Flush flush) {
     auto text = depfile_text(target, dependencies);
     if (!text) return text.error();
     const std::vector<std::uint8_t> bytes(text->begin(), text->end());
-    if (auto w = fmt::write_file_atomic(depfile, bytes); !w) {
+    if (auto w = fmt::write_file_atomic(depfile, bytes, flush); !w) {
         return make_error("IoError", depfile.string(), "", w.error().message);
     }
     return {};

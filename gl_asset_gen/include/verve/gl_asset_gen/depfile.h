@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/expected.h"
 
 namespace verve::gl_asset_gen {
@@ -22,9 +23,9 @@ Expected<std::string> depfile_escape(const std::string& path);
 // dependency once, in order.
 Expected<std::string> depfile_text(const std::string& target, const std::vector<std::string>& dependencies);
 
-// Writes depfile_text to `depfile` atomically (formats' write_file_atomic). Codes:
-// DepfileUnrepresentable, IoError.
+// Writes depfile_text to `depfile` atomically (formats' write_file_atomic, flushed to disk as
+// `flush` says). Codes: DepfileUnrepresentable, IoError.
 Expected<void> write_depfile(const std::filesystem::path& depfile, const std::string& target,
-                             const std::vector<std::string>& dependencies);
+                             const std::vector<std::string>& dependencies, fmt::Flush flush = fmt::Flush::None);
 
 }  // namespace verve::gl_asset_gen

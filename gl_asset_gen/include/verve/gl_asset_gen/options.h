@@ -25,6 +25,9 @@ struct Options {
     MorphPrecision morph_precision = MorphPrecision::F16;
     // Morph atlas row length in texels, 1..16384 (2048: WebGL2's minimum MAX_TEXTURE_SIZE).
     std::uint32_t morph_atlas_width = 2048;
+    // Flush each written file to disk before renaming it into place (--fsync; file_io.h says when
+    // that matters). Changes no output byte: not in options_hash.
+    bool fsync = false;
 
     // Untrusted input (sandbox.h, memory_estimate.h). These bound what a compilation may read and
     // allocate; they never change the output bytes, so options_hash leaves them out.
