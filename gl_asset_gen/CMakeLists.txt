@@ -26,6 +26,10 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/validate_uris.cpp
     src/validate_accessors.cpp
     src/validate_accessor_data.cpp
+    src/validate_skins.cpp
+    src/validate_skin_data.cpp
+    src/validate_animations.cpp
+    src/validate_unused.cpp
     src/validate_asset.cpp
     src/accessors.cpp
     src/geometry.cpp

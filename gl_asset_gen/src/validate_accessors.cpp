@@ -57,6 +57,28 @@ ElementLayout element_layout(const std::string& type, std::uint32_t comp) {
     return l;
 }
 
+// f(object, "/collection/i/member/k") for every object of the `member` array of every object of
+// root[collection]: each mesh's primitives, each animation's samplers.
+template <class F>
+void for_each_nested(const json& root, std::string_view collection, std::string_view member, F&& f) {
+    for_each_object(root, collection, [&](const json& outer, const std::string& op, std::size_t) {
+        const json* list = array_at(outer, member);
+        for (std::size_t k = 0; list && k < list->size(); ++k) {
+            if ((*list)[k].is_object()) f((*list)[k], child(child(op, member), k));
+        }
+    });
+}
+
+template <class F>
+void for_each_primitive(const json& root, F&& f) {
+    for_each_nested(root, "meshes", "primitives", f);
+}
+
+template <class F>
+void for_each_sampler(const json& root, F&& f) {
+    for_each_nested(root, "animations", "samplers", f);
+}
+
 }  // namespace
 
 void check_accessor_layout(Context& ctx) {
@@ -195,14 +217,7 @@ void check_accessor_layout(Context& ctx) {
         }
         cur = u;
     };
-    const auto meshes = root.find("meshes");
-    for (std::size_t m = 0; meshes != root.end() && meshes->is_array() && m < meshes->size(); ++m) {
-        const json& mesh = (*meshes)[m];
-        if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-        for (std::size_t k = 0; k < mesh["primitives"].size(); ++k) {
-            const json& prim = mesh["primitives"][k];
-            if (!prim.is_object()) continue;
-            const std::string pp = "/meshes/" + std::to_string(m) + "/primitives/" + std::to_string(k);
+    for_each_primitive(root, [&](const json& prim, const std::string& pp) {
             if (prim.contains("indices")) {
                 const auto [acc, vi] = view_of(prim["indices"]);
                 if (vi) {
@@ -243,30 +258,21 @@ void check_accessor_layout(Context& ctx) {
                 for (std::size_t t = 0; t < prim["targets"].size(); ++t)
                     vertex(prim["targets"][t], child(child(pp, "targets"), t));
             }
-        }
-    }
-    const auto skins = root.find("skins");
-    for (std::size_t s = 0; skins != root.end() && skins->is_array() && s < skins->size(); ++s) {
-        const json& skin = (*skins)[s];
-        if (!skin.is_object() || !skin.contains("inverseBindMatrices")) continue;
+    });
+    for_each_object(root, "skins", [&](const json& skin, const std::string& sp, std::size_t) {
+        if (!skin.contains("inverseBindMatrices")) return;
         const auto [acc, vi] = view_of(skin["inverseBindMatrices"]);
         if (vi && root["bufferViews"][*vi].contains("byteStride")) {
-            ctx.issues.add("SKIN_IBM_ACCESSOR_WITH_BYTESTRIDE", "/skins/" + std::to_string(s) + "/inverseBindMatrices",
+            ctx.issues.add("SKIN_IBM_ACCESSOR_WITH_BYTESTRIDE", child(sp, "inverseBindMatrices"),
                            "bufferView.byteStride must not be defined for buffer views used by inverse bind matrices "
                            "accessors.");
         }
-    }
-    const auto anims = root.find("animations");
-    for (std::size_t a = 0; anims != root.end() && anims->is_array() && a < anims->size(); ++a) {
-        const json& anim = (*anims)[a];
-        if (!anim.is_object() || !anim.contains("samplers") || !anim["samplers"].is_array()) continue;
-        for (std::size_t s = 0; s < anim["samplers"].size(); ++s) {
-            const json& sampler = anim["samplers"][s];
-            if (!sampler.is_object()) continue;
+    });
+    for_each_sampler(root, [&](const json& sampler, const std::string& sp) {
             for (const char* io : {"input", "output"}) {
                 if (!sampler.contains(io)) continue;
                 const auto [acc, vi] = view_of(sampler[io]);
-                const std::string p = "/animations/" + std::to_string(a) + "/samplers/" + std::to_string(s) + "/" + io;
+                const std::string p = child(sp, io);
                 if (vi && root["bufferViews"][*vi].contains("byteStride")) {
                     ctx.issues.add("ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE", p,
                                    "bufferView.byteStride must not be defined for buffer views used by animation "
@@ -277,8 +283,7 @@ void check_accessor_layout(Context& ctx) {
                                    "accessor.min and accessor.max must be defined for animation input accessor.");
                 }
             }
-        }
-    }
+    });
 }
 
 std::vector<AccessorView> accessor_views(const Context& ctx, std::vector<std::size_t>* decoded) {
@@ -286,23 +291,17 @@ std::vector<AccessorView> accessor_views(const Context& ctx, std::vector<std::si
     const json& root = ctx.root;
     // Accessors a Draco primitive decodes.
     std::vector<bool> draco(collection_size(root, "accessors"), false);
-    if (const auto meshes = root.find("meshes"); meshes != root.end() && meshes->is_array()) {
-        for (const auto& mesh : *meshes) {
-            if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-            for (const auto& prim : mesh["primitives"]) {
-                if (!prim.is_object() || !prim.contains("extensions") || !prim["extensions"].is_object() ||
-                    !prim["extensions"].contains("KHR_draco_mesh_compression"))
-                    continue;
-                auto flag = [&](const json& v) {
-                    if (const auto i = as_index(v); i && *i < draco.size()) draco[*i] = true;
-                };
-                if (prim.contains("indices")) flag(prim["indices"]);
-                if (prim.contains("attributes") && prim["attributes"].is_object()) {
-                    for (const auto& a : prim["attributes"]) flag(a);
-                }
-            }
+    for_each_primitive(root, [&](const json& prim, const std::string&) {
+        const json* ext = object_at(prim, "extensions");
+        if (!ext || !ext->contains("KHR_draco_mesh_compression")) return;
+        auto flag = [&](const json& v) {
+            if (const auto i = as_index(v); i && *i < draco.size()) draco[*i] = true;
+        };
+        if (prim.contains("indices")) flag(prim["indices"]);
+        if (const json* attrs = object_at(prim, "attributes")) {
+            for (const auto& a : *attrs) flag(a);
         }
-    }
+    });
     for (std::size_t a = 0; a < draco.size(); ++a) {
         const json* acc = element(root, "accessors", a);
         if (!acc) continue;
@@ -376,14 +375,8 @@ std::vector<AccessorUse> accessor_uses(const json& root) {
         if (!i || !element(root, "accessors", *i)) return;
         uses.push_back(AccessorUse{kind, *i, std::move(pointer), vertices, false});
     };
-    const auto meshes = root.find("meshes");
-    for (std::size_t m = 0; meshes != root.end() && meshes->is_array() && m < meshes->size(); ++m) {
-        const json& mesh = (*meshes)[m];
-        if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
-        for (std::size_t k = 0; k < mesh["primitives"].size(); ++k) {
-            const json& prim = mesh["primitives"][k];
-            if (!prim.is_object() || !prim.contains("attributes") || !prim["attributes"].is_object()) continue;
-            const std::string pp = "/meshes/" + std::to_string(m) + "/primitives/" + std::to_string(k);
+    for_each_primitive(root, [&](const json& prim, const std::string& pp) {
+            if (!prim.contains("attributes") || !prim["attributes"].is_object()) return;
             const json& attrs = prim["attributes"];
             std::uint64_t vertices = 0;
             if (attrs.contains("POSITION")) vertices = count_of(attrs["POSITION"]);
@@ -397,8 +390,11 @@ std::vector<AccessorUse> accessor_uses(const json& root) {
                 else if (name.rfind("COLOR_", 0) == 0) add(AccessorUse::Kind::Color, it.value(), p);
                 else if (name.rfind("WEIGHTS_", 0) == 0) add(AccessorUse::Kind::Weights, it.value(), p);
             }
-        }
-    }
+    });
+    for_each_object(root, "skins", [&](const json& skin, const std::string& sp, std::size_t) {
+        if (skin.contains("inverseBindMatrices"))
+            add(AccessorUse::Kind::InverseBindMatrices, skin["inverseBindMatrices"], child(sp, "inverseBindMatrices"));
+    });
     const auto nodes = root.find("nodes");
     for (std::size_t n = 0; nodes != root.end() && nodes->is_array() && n < nodes->size(); ++n) {
         const json& node = (*nodes)[n];
@@ -412,30 +408,24 @@ std::vector<AccessorUse> accessor_uses(const json& root) {
                 "/nodes/" + std::to_string(n) + "/extensions/EXT_mesh_gpu_instancing/attributes/ROTATION");
         }
     }
-    const auto anims = root.find("animations");
-    for (std::size_t a = 0; anims != root.end() && anims->is_array() && a < anims->size(); ++a) {
-        const json& anim = (*anims)[a];
-        if (!anim.is_object() || !anim.contains("samplers") || !anim["samplers"].is_array()) continue;
-        const json& samplers = anim["samplers"];
-        for (std::size_t s = 0; s < samplers.size(); ++s) {
-            if (samplers[s].is_object() && samplers[s].contains("input")) {
-                add(AccessorUse::Kind::AnimationInput, samplers[s]["input"],
-                    "/animations/" + std::to_string(a) + "/samplers/" + std::to_string(s) + "/input");
-            }
-        }
-        if (!anim.contains("channels") || !anim["channels"].is_array()) continue;
-        for (std::size_t c = 0; c < anim["channels"].size(); ++c) {
-            const json& ch = anim["channels"][c];
-            if (!ch.is_object() || !ch.contains("target") || !ch["target"].is_object()) continue;
-            if (get_or(ch["target"], "path", std::string()) != "rotation" || !ch.contains("sampler")) continue;
+    for_each_sampler(root, [&](const json& sampler, const std::string& sp) {
+        if (sampler.contains("input")) add(AccessorUse::Kind::AnimationInput, sampler["input"], child(sp, "input"));
+    });
+    for_each_object(root, "animations", [&](const json& anim, const std::string& ap, std::size_t) {
+        const json* samplers = array_at(anim, "samplers");
+        const json* channels = array_at(anim, "channels");
+        for (std::size_t c = 0; samplers && channels && c < channels->size(); ++c) {
+            const json& ch = (*channels)[c];
+            const json* target = ch.is_object() ? object_at(ch, "target") : nullptr;
+            if (!target || get_or(*target, "path", std::string()) != "rotation" || !ch.contains("sampler")) continue;
             const auto si = as_index(ch["sampler"]);
-            if (!si || *si >= samplers.size() || !samplers[*si].is_object() || !samplers[*si].contains("output")) continue;
-            add(AccessorUse::Kind::AnimationRotation, samplers[*si]["output"],
-                "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c) + "/sampler");
+            if (!si || *si >= samplers->size() || !(*samplers)[*si].is_object() || !(*samplers)[*si].contains("output")) continue;
+            const json& sampler = (*samplers)[*si];
+            add(AccessorUse::Kind::AnimationRotation, sampler["output"], child(child(child(ap, "channels"), c), "sampler"));
             if (!uses.empty() && uses.back().kind == AccessorUse::Kind::AnimationRotation)
-                uses.back().cubic = get_or(samplers[*si], "interpolation", std::string()) == "CUBICSPLINE";
+                uses.back().cubic = get_or(sampler, "interpolation", std::string()) == "CUBICSPLINE";
         }
-    }
+    });
     return uses;
 }
 

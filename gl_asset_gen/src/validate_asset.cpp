@@ -100,6 +100,8 @@ std::vector<validation::AccessorUse> model_uses(const tinygltf::Model& m) {
                 sm.interpolation == "CUBICSPLINE");
         }
     }
+    for (std::size_t s = 0; s < m.skins.size(); ++s)
+        add(K::InverseBindMatrices, m.skins[s].inverseBindMatrices, "/skins/" + std::to_string(s) + "/inverseBindMatrices");
     for (std::size_t n = 0; n < m.nodes.size(); ++n) {
         const auto e = m.nodes[n].extensions.find("EXT_mesh_gpu_instancing");
         if (e == m.nodes[n].extensions.end() || !e->second.Has("attributes")) continue;
@@ -181,6 +183,8 @@ void structure_passes(validation::Context& ctx) {
     if (!ctx.root.is_object()) return;
     validation::check_extensions(ctx);
     validation::check_references(ctx);
+    validation::check_skins(ctx);
+    validation::check_animations(ctx);
     validation::check_accessor_layout(ctx);
 }
 
@@ -307,11 +311,14 @@ ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const st
     if (!root.is_null() || !issues.has_errors()) {
         structure_passes(ctx);
         if (root.is_object()) {
+            validation::check_unused(ctx);  // infos only: compilation leaves it out
             validation::check_uris(ctx);
             std::vector<std::size_t> decoded;
             const auto views = validation::accessor_views(ctx, &decoded);
             const auto uses = validation::accessor_uses(root);
             validation::check_accessor_data(views, uses, issues);
+            const auto influences = validation::influences_of(root);
+            validation::check_influences(views, influences, issues);
             // Compressed data: decoded by the loader (Draco, meshopt), then the same data checks.
             if (!decoded.empty() && options.decode_compressed && !issues.has_errors()) {
                 diag::Reporter loader;
@@ -320,6 +327,7 @@ ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const st
                     const auto decoded_views = model_views(doc->model, &decoded);
                     decoded_count = decoded_views.size();
                     validation::check_accessor_data(decoded_views, uses, issues);
+                    validation::check_influences(decoded_views, influences, issues);
                 } else {
                     for (const auto& d : loader.diagnostics()) {
                         if (d.severity == diag::Severity::Error) issues.list().push_back(d);
@@ -450,7 +458,9 @@ bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::str
 
 void validate_model_data(const Document& doc, diag::Reporter& reporter) {
     validation::Issues issues(doc.file);
-    validation::check_accessor_data(model_views(doc.model, nullptr), model_uses(doc.model), issues);
+    const auto views = model_views(doc.model, nullptr);
+    validation::check_accessor_data(views, model_uses(doc.model), issues);
+    validation::check_influences(views, validation::influences_of(doc.model), issues);
     const bool webp = std::find(doc.model.extensionsUsed.begin(), doc.model.extensionsUsed.end(), "EXT_texture_webp") !=
                       doc.model.extensionsUsed.end();
     for (std::size_t i = 0; i < doc.model.images.size() && i < doc.image_bytes.size(); ++i) {

@@ -1,7 +1,8 @@
 // Internals of the validator (validate.h is the public side): the issue collector, the catalogue
 // of codes and severities, the context every check reads, and the entry points of the focused
 // files (validate_glb.cpp, validate_schema.cpp, validate_references.cpp, validate_extensions.cpp,
-// validate_uris.cpp, validate_accessors.cpp, validate_accessor_data.cpp).
+// validate_uris.cpp, validate_accessors.cpp, validate_accessor_data.cpp, validate_skins.cpp,
+// validate_animations.cpp, validate_unused.cpp, validate_skin_data.cpp).
 #pragma once
 
 #include <cmath>
@@ -17,6 +18,10 @@
 #include <nlohmann/json.hpp>
 
 #include "verve/diag/diagnostics.h"
+
+namespace tinygltf {
+class Model;
+}
 
 namespace verve::gl_asset_gen::validation {
 
@@ -96,6 +101,40 @@ std::size_t collection_size(const json& root, std::string_view collection);
 // root[collection][index] when it is an object, nullptr otherwise.
 const json* element(const json& root, std::string_view collection, std::size_t index);
 
+// f(object, "/collection/i", i) for every element of root[collection] that is an object: the walk
+// every per-object check starts with.
+template <class F>
+void for_each_object(const json& root, std::string_view collection, F&& f) {
+    const auto it = root.find(collection);
+    if (it == root.end() || !it->is_array()) return;
+    const std::string prefix = "/" + std::string(collection) + "/";
+    for (std::size_t i = 0; i < it->size(); ++i) {
+        if ((*it)[i].is_object()) f((*it)[i], prefix + std::to_string(i), i);
+    }
+}
+// o[key] when it is an array / an object, nullptr otherwise.
+const json* array_at(const json& o, std::string_view key);
+const json* object_at(const json& o, std::string_view key);
+// The accessor root[accessors][ref] names, nullptr when `ref` is not a valid index of an object.
+const json* accessor_at(const json& root, const json& ref);
+// An accessor's format as glTF-Validator prints it: "{MAT4, FLOAT}", "{VEC4, normalized UNSIGNED_BYTE}".
+std::string accessor_format(const json& accessor);
+// One textureInfo of a material (core or extension): where it is, its texture index (nullopt: not
+// an index) and the TEXCOORD set it samples (KHR_texture_transform's texCoord wins).
+struct TextureBinding {
+    std::string pointer;
+    const json* info = nullptr;
+    std::optional<std::size_t> texture;
+    std::size_t set = 0;
+};
+std::vector<TextureBinding> texture_bindings(const json& material, const std::string& pointer);
+// The parent of every node (the first node that lists it as a child), nullopt for a root.
+std::vector<std::optional<std::size_t>> node_parents(const json& root);
+// Whether a node object sets a transform other than the identity (matrix or TRS).
+bool has_transform(const json& node);
+// The number of JOINTS_n attributes of the mesh's primitives, summed (0: not a skinned mesh).
+std::size_t joint_sets(const json& mesh);
+
 // The shared state of one validation.
 struct Context {
     Context(const json& r, Issues& i) : root(r), issues(i) {}
@@ -124,6 +163,18 @@ void check_extensions(Context& ctx);
 // Index references, the node graph, scenes, mesh primitives, materials against primitives,
 // asset version (validate_references.cpp).
 void check_references(Context& ctx);
+// Skins and the nodes that use them (validate_skins.cpp): SKIN_IBM_INVALID_FORMAT,
+// INVALID_IBM_ACCESSOR_COUNT, SKIN_NO_COMMON_ROOT, SKIN_SKELETON_INVALID, NODE_SKIN_NO_SCENE,
+// NODE_SKIN_WITH_NON_SKINNED_MESH, NODE_SKINNED_MESH_WITHOUT_SKIN, NODE_SKINNED_MESH_LOCAL_TRANSFORMS,
+// NODE_SKINNED_MESH_PARENT_TRANSFORMS, NODE_SKINNED_MESH_NON_ROOT.
+void check_skins(Context& ctx);
+// Animation channels and samplers against their targets and accessors (validate_animations.cpp):
+// ANIMATION_CHANNEL_TARGET_NODE_MATRIX, _NODE_SKIN, _NODE_WEIGHTS_NO_MORPHS,
+// ANIMATION_DUPLICATE_TARGETS, ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT, _TOO_FEW_ELEMENTS,
+// ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT, _INVALID_COUNT.
+void check_animations(Context& ctx);
+// Objects nothing refers to (validate_unused.cpp): UNUSED_OBJECT (an Info).
+void check_unused(Context& ctx);
 // One image's encoded bytes and what the asset declares about them.
 struct ImageFacts {
     std::size_t index = 0;
@@ -162,7 +213,17 @@ struct AccessorView {
 
 // What an accessor is used for, where the data checks need to know.
 struct AccessorUse {
-    enum class Kind { Indices, Normal, Tangent, Color, Weights, AnimationInput, AnimationRotation, InstanceRotation };
+    enum class Kind {
+        Indices,
+        Normal,
+        Tangent,
+        Color,
+        Weights,
+        AnimationInput,
+        AnimationRotation,
+        InstanceRotation,
+        InverseBindMatrices
+    };
     Kind kind;
     std::size_t accessor = 0;
     std::string pointer;             // the property that names the accessor
@@ -183,5 +244,24 @@ std::vector<AccessorUse> accessor_uses(const json& root);
 // negative weights, animation inputs and quaternion outputs, instancing rotations.
 void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses,
                          Issues& issues);
+
+// An inverse-bind-matrices accessor ({MAT4, FLOAT}; others are left to SKIN_IBM_INVALID_FORMAT):
+// the last row of every matrix must be (0, 0, 0, 1): ACCESSOR_INVALID_IBM (validate_skin_data.cpp).
+void check_inverse_bind_matrices(const AccessorView& v, const AccessorUse& u, Issues& issues);
+// The skin influences of one primitive that a skinned node draws: JOINTS_n with WEIGHTS_n.
+struct Influences {
+    std::vector<std::size_t> joints, weights;  // accessor of set n (as many of each)
+    std::vector<std::string> joints_pointer, weights_pointer;
+    std::uint64_t max_joint = 0;  // the largest joint index the skins that draw it allow
+    std::size_t skin = 0;         // the skin that sets max_joint (the one with the fewest joints)
+};
+// The influences of every primitive drawn by a node with a skin (JSON / loaded model).
+std::vector<Influences> influences_of(const json& root);
+std::vector<Influences> influences_of(const tinygltf::Model& model);
+// Per vertex over all sets (validate_skin_data.cpp): ACCESSOR_JOINTS_INDEX_OOB,
+// ACCESSOR_JOINTS_INDEX_DUPLICATE, ACCESSOR_JOINTS_USED_ZERO_WEIGHT, ACCESSOR_WEIGHTS_NON_NORMALIZED.
+// Sets whose accessors `views` lacks (unreadable, or compressed and not decoded) are not checked.
+void check_influences(const std::vector<AccessorView>& views, const std::vector<Influences>& influences,
+                      Issues& issues);
 
 }  // namespace verve::gl_asset_gen::validation

@@ -30,7 +30,11 @@ constexpr std::array kCatalogue = {
     CodeInfo{"ACCESSOR_INDEX_OOB", E},
     CodeInfo{"ACCESSOR_INDEX_PRIMITIVE_RESTART", E},
     CodeInfo{"ACCESSOR_INVALID_FLOAT", E},
+    CodeInfo{"ACCESSOR_INVALID_IBM", E},
     CodeInfo{"ACCESSOR_INVALID_SIGN", E},
+    CodeInfo{"ACCESSOR_JOINTS_INDEX_DUPLICATE", E},
+    CodeInfo{"ACCESSOR_JOINTS_INDEX_OOB", E},
+    CodeInfo{"ACCESSOR_JOINTS_USED_ZERO_WEIGHT", W},
     CodeInfo{"ACCESSOR_MATRIX_ALIGNMENT", E},
     CodeInfo{"ACCESSOR_MAX_MISMATCH", E},
     CodeInfo{"ACCESSOR_MIN_MISMATCH", E},
@@ -45,8 +49,17 @@ constexpr std::array kCatalogue = {
     CodeInfo{"ACCESSOR_TOTAL_OFFSET_ALIGNMENT", E},
     CodeInfo{"ACCESSOR_VECTOR3_NON_UNIT", E},
     CodeInfo{"ACCESSOR_WEIGHTS_NEGATIVE", E},
+    CodeInfo{"ACCESSOR_WEIGHTS_NON_NORMALIZED", E},
+    CodeInfo{"ANIMATION_CHANNEL_TARGET_NODE_MATRIX", E},
+    CodeInfo{"ANIMATION_CHANNEL_TARGET_NODE_SKIN", W},
+    CodeInfo{"ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", E},
+    CodeInfo{"ANIMATION_DUPLICATE_TARGETS", E},
     CodeInfo{"ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE", E},
+    CodeInfo{"ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", E},
+    CodeInfo{"ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", E},
     CodeInfo{"ANIMATION_SAMPLER_INPUT_ACCESSOR_WITHOUT_BOUNDS", E},
+    CodeInfo{"ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", E},
+    CodeInfo{"ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT", E},
     CodeInfo{"ARRAY_LENGTH_NOT_IN_LIST", E},
     CodeInfo{"ARRAY_TYPE_MISMATCH", E},
     CodeInfo{"ASSET_MIN_VERSION_GREATER_THAN_VERSION", E},
@@ -84,6 +97,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"IMAGE_UNEXPECTED_EOS", E},
     CodeInfo{"IMAGE_UNRECOGNIZED_FORMAT", W},
     CodeInfo{"INVALID_EXTENSION_NAME_FORMAT", W},
+    CodeInfo{"INVALID_IBM_ACCESSOR_COUNT", E},
     CodeInfo{"INVALID_JSON", E},
     CodeInfo{"INVALID_URI", E},
     CodeInfo{"IO_ERROR", E},
@@ -109,6 +123,12 @@ constexpr std::array kCatalogue = {
     CodeInfo{"NODE_LOOP", E},
     CodeInfo{"NODE_MATRIX_TRS", E},
     CodeInfo{"NODE_PARENT_OVERRIDE", E},
+    CodeInfo{"NODE_SKINNED_MESH_LOCAL_TRANSFORMS", W},
+    CodeInfo{"NODE_SKINNED_MESH_NON_ROOT", I},
+    CodeInfo{"NODE_SKINNED_MESH_PARENT_TRANSFORMS", W},
+    CodeInfo{"NODE_SKINNED_MESH_WITHOUT_SKIN", W},
+    CodeInfo{"NODE_SKIN_NO_SCENE", E},
+    CodeInfo{"NODE_SKIN_WITH_NON_SKINNED_MESH", E},
     CodeInfo{"NODE_WEIGHTS_INVALID", E},
     CodeInfo{"NON_OBJECT_EXTRAS", I},
     CodeInfo{"NON_RELATIVE_URI", W},
@@ -118,6 +138,9 @@ constexpr std::array kCatalogue = {
     CodeInfo{"ROTATION_NON_UNIT", E},
     CodeInfo{"SCENE_NON_ROOT_NODE", E},
     CodeInfo{"SKIN_IBM_ACCESSOR_WITH_BYTESTRIDE", E},
+    CodeInfo{"SKIN_IBM_INVALID_FORMAT", E},
+    CodeInfo{"SKIN_NO_COMMON_ROOT", E},
+    CodeInfo{"SKIN_SKELETON_INVALID", E},
     CodeInfo{"TYPE_MISMATCH", E},
     CodeInfo{"UNDECLARED_EXTENSION", E},
     CodeInfo{"UNDEFINED_PROPERTY", E},
@@ -129,6 +152,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"UNSATISFIED_DEPENDENCY", E},
     CodeInfo{"UNSUPPORTED_EXTENSION", I},
     CodeInfo{"UNUSED_EXTENSION_REQUIRED", E},
+    CodeInfo{"UNUSED_OBJECT", I},
     CodeInfo{"URI_GLB", I},
     CodeInfo{"VALUE_MULTIPLE_OF", E},
     CodeInfo{"VALUE_NOT_IN_LIST", W},
@@ -211,6 +235,33 @@ const json* element(const json& root, std::string_view collection, std::size_t i
     if (it == root.end() || !it->is_array() || index >= it->size()) return nullptr;
     const json& e = (*it)[index];
     return e.is_object() ? &e : nullptr;
+}
+
+const json* array_at(const json& o, std::string_view key) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_array() ? &*it : nullptr;
+}
+
+const json* object_at(const json& o, std::string_view key) {
+    const auto it = o.find(key);
+    return it != o.end() && it->is_object() ? &*it : nullptr;
+}
+
+const json* accessor_at(const json& root, const json& ref) {
+    const auto i = as_index(ref);
+    return i ? element(root, "accessors", *i) : nullptr;
+}
+
+std::string accessor_format(const json& a) {
+    const long ct = get_or(a, "componentType", 0L);
+    const char* name = ct == 5120   ? "BYTE"
+                       : ct == 5121 ? "UNSIGNED_BYTE"
+                       : ct == 5122 ? "SHORT"
+                       : ct == 5123 ? "UNSIGNED_SHORT"
+                       : ct == 5125 ? "UNSIGNED_INT"
+                       : ct == 5126 ? "FLOAT"
+                                    : "?";
+    return "{" + get_or(a, "type", std::string("?")) + ", " + (get_or(a, "normalized", false) ? "normalized " : "") + name + "}";
 }
 
 }  // namespace validation

@@ -45,46 +45,16 @@ struct Refs {
 
     template <class F>
     void each(std::string_view collection, F&& f) {
-        const auto it = root.find(collection);
-        if (it == root.end() || !it->is_array()) return;
-        for (std::size_t i = 0; i < it->size(); ++i) {
-            if ((*it)[i].is_object()) f((*it)[i], "/" + std::string(collection) + "/" + std::to_string(i), i);
-        }
+        for_each_object(root, collection, f);
     }
 
-    static const json* obj(const json& o, const char* key) {
-        const auto it = o.find(key);
-        return it != o.end() && it->is_object() ? &*it : nullptr;
-    }
-    static const json* arr(const json& o, const char* key) {
-        const auto it = o.find(key);
-        return it != o.end() && it->is_array() ? &*it : nullptr;
-    }
+    static const json* obj(const json& o, const char* key) { return object_at(o, key); }
+    static const json* arr(const json& o, const char* key) { return array_at(o, key); }
 
-    // Every textureInfo of a material (core and extensions): pointer, and the set it samples.
-    void texture_infos(const json& v, const std::string& p, std::vector<std::pair<std::string, std::size_t>>& out,
-                       int depth = 0) {
-        // textureInfos sit at most a few objects deep (material / extensions / KHR_x / texture);
-        // the bound keeps hostile nesting from exhausting the stack.
-        if (!v.is_object() || depth > 6) return;
-        for (auto it = v.begin(); it != v.end(); ++it) {
-            const std::string cp = child(p, it.key());
-            const json& c = it.value();
-            if (!c.is_object()) continue;
-            const std::string& k = it.key();
-            const bool texture = k.size() > 7 && k.compare(k.size() - 7, 7, "Texture") == 0;
-            if (texture && c.contains("index")) {
-                if (ref(c, "index", cp, "textures")) {
-                    std::size_t set = 0;
-                    if (const auto t = c.find("texCoord"); t != c.end() && as_index(*t)) set = *as_index(*t);
-                    const json* ext = obj(c, "extensions");
-                    const json* tt = ext ? obj(*ext, "KHR_texture_transform") : nullptr;
-                    if (tt && tt->contains("texCoord") && as_index((*tt)["texCoord"])) set = *as_index((*tt)["texCoord"]);
-                    out.emplace_back(cp, set);
-                }
-            } else if (!texture) {
-                texture_infos(c, cp, out, depth + 1);  // pbrMetallicRoughness, extensions, KHR_materials_*
-            }
+    // Every textureInfo of a material whose texture resolves: pointer, and the set it samples.
+    void texture_infos(const json& material, const std::string& p, std::vector<std::pair<std::string, std::size_t>>& out) {
+        for (const auto& b : texture_bindings(material, p)) {
+            if (ref(*b.info, "index", b.pointer, "textures")) out.emplace_back(b.pointer, b.set);
         }
     }
 
@@ -358,17 +328,6 @@ struct Refs {
         return i ? element(root, "accessors", *i) : nullptr;
     }
 
-    static std::string format_of(const json& a) {
-        static const std::map<long, const char*> names{{5120, "BYTE"},           {5121, "UNSIGNED_BYTE"},
-                                                       {5122, "SHORT"},          {5123, "UNSIGNED_SHORT"},
-                                                       {5125, "UNSIGNED_INT"},   {5126, "FLOAT"}};
-        const long ct = get_or(a, "componentType", 0L);
-        const auto it = names.find(ct);
-        std::string s = "{" + get_or(a, "type", std::string("?")) + ", ";
-        if (get_or(a, "normalized", false)) s += "normalized ";
-        return s + (it != names.end() ? it->second : "?") + "}";
-    }
-
     // The accessor formats glTF 2.0 section 3.7.2.1 allows per semantic (and KHR_mesh_quantization).
     bool format_ok(const std::string& name, const std::string& semantic, const json& a, bool quantized) {
         const std::string type = get_or(a, "type", std::string());
@@ -414,7 +373,7 @@ struct Refs {
                         if (get_or(*a, "type", std::string()) != "SCALAR" || get_or(*a, "normalized", false) ||
                             (ct != 5121 && ct != 5123 && ct != 5125)) {
                             ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", child(pp, "indices"),
-                                           "Invalid indices accessor format '" + format_of(*a) +
+                                           "Invalid indices accessor format '" + accessor_format(*a) +
                                                "'. Must be one of ('{SCALAR, UNSIGNED_BYTE}', '{SCALAR, UNSIGNED_SHORT}', "
                                                "'{SCALAR, UNSIGNED_INT}').");
                         }
@@ -454,7 +413,7 @@ struct Refs {
                                "Mesh attributes cannot use UNSIGNED_INT component type.");
             } else if (!format_ok(name, semantic, *a, quantized)) {
                 ctx.issues.add("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", p,
-                               "Invalid accessor format '" + format_of(*a) + "' for this attribute semantic.");
+                               "Invalid accessor format '" + accessor_format(*a) + "' for this attribute semantic.");
             }
             if (name == "POSITION" && (!a->contains("min") || !a->contains("max"))) {
                 ctx.issues.add("MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", p,
@@ -523,15 +482,13 @@ struct Refs {
         const auto mi = as_index(prim["material"]);
         const json* m = mi ? element(root, "materials", *mi) : nullptr;
         if (!m) return;
-        std::vector<std::pair<std::string, std::size_t>> infos;
-        Issues quiet(ctx.issues.file());
-        Context silent{root, quiet};
-        Refs{silent, root}.texture_infos(*m, "/materials/" + std::to_string(*mi), infos);
-        for (const auto& [pointer, set] : infos) {
-            const std::string attr = "TEXCOORD_" + std::to_string(set);
+        const std::size_t textures = collection_size(root, "textures");
+        for (const auto& b : texture_bindings(*m, "/materials/" + std::to_string(*mi))) {
+            if (!b.texture || *b.texture >= textures) continue;  // UNRESOLVED_REFERENCE, with the material
+            const std::string attr = "TEXCOORD_" + std::to_string(b.set);
             if (!attrs.contains(attr)) {
                 ctx.issues.add("MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", child(pp, "material"),
-                               "Material is incompatible with mesh primitive: Texture binding '" + pointer + "' needs '" +
+                               "Material is incompatible with mesh primitive: Texture binding '" + b.pointer + "' needs '" +
                                    attr + "' attribute.");
             }
         }
@@ -571,7 +528,36 @@ struct Refs {
     }
 };
 
+void collect_bindings(const json& v, const std::string& p, std::vector<TextureBinding>& out, int depth) {
+    // textureInfos sit at most a few objects deep (material / extensions / KHR_x / texture); the
+    // bound keeps hostile nesting from exhausting the stack.
+    if (!v.is_object() || depth > 6) return;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+        const std::string cp = child(p, it.key());
+        const json& c = it.value();
+        if (!c.is_object()) continue;
+        const std::string& k = it.key();
+        const bool texture = k.size() > 7 && k.compare(k.size() - 7, 7, "Texture") == 0;
+        if (texture && c.contains("index")) {
+            std::size_t set = 0;
+            if (const auto t = c.find("texCoord"); t != c.end() && as_index(*t)) set = *as_index(*t);
+            const json* ext = object_at(c, "extensions");
+            const json* tt = ext ? object_at(*ext, "KHR_texture_transform") : nullptr;
+            if (tt && tt->contains("texCoord") && as_index((*tt)["texCoord"])) set = *as_index((*tt)["texCoord"]);
+            out.push_back(TextureBinding{cp, &c, as_index(c["index"]), set});
+        } else if (!texture) {
+            collect_bindings(c, cp, out, depth + 1);  // pbrMetallicRoughness, extensions, KHR_materials_*
+        }
+    }
+}
+
 }  // namespace
+
+std::vector<TextureBinding> texture_bindings(const json& material, const std::string& pointer) {
+    std::vector<TextureBinding> out;
+    collect_bindings(material, pointer, out, 0);
+    return out;
+}
 
 void check_references(Context& ctx) {
     if (!ctx.root.is_object()) return;

@@ -62,6 +62,7 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     for (auto c : validator_codes()) implemented.insert(std::string(c));
 
     std::map<std::string, std::pair<std::size_t, std::size_t>> per_code;  // code -> (upstream, ours)
+    std::map<std::string, std::size_t> per_code_matched;  // code -> fixtures both flag with it
     std::size_t with_error = 0, matched = 0, clean = 0;
     std::vector<std::string> false_errors, missed, failures;
     for (const auto& f : all) {
@@ -85,7 +86,10 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
         for (const auto& c : f.expected_all) {
             if (implemented.count(c)) ++per_code[c].first;
         }
-        for (const auto& c : ours) ++per_code[c].second;
+        for (const auto& c : ours) {
+            ++per_code[c].second;
+            if (f.expected_all.count(c)) ++per_code_matched[c];
+        }
         if (f.expected_errors.empty()) {
             ++clean;
             if (!ours_errors.empty()) false_errors.push_back(rel + ": " + *ours_errors.begin());
@@ -117,6 +121,23 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     CHECK(false_errors.empty());
     REQUIRE(with_error > 0);
     CHECK(static_cast<double>(matched) >= 0.95 * static_cast<double>(with_error));
+    // The skin, animation, influence and unused-object checks: every fixture upstream flags with
+    // one of these codes, we flag with it too (whatever the severity).
+    for (const char* code :
+         {"SKIN_IBM_INVALID_FORMAT", "INVALID_IBM_ACCESSOR_COUNT", "SKIN_NO_COMMON_ROOT", "SKIN_SKELETON_INVALID",
+          "NODE_SKIN_NO_SCENE", "NODE_SKIN_WITH_NON_SKINNED_MESH", "NODE_SKINNED_MESH_WITHOUT_SKIN",
+          "NODE_SKINNED_MESH_LOCAL_TRANSFORMS", "NODE_SKINNED_MESH_PARENT_TRANSFORMS", "NODE_SKINNED_MESH_NON_ROOT",
+          "ANIMATION_CHANNEL_TARGET_NODE_MATRIX", "ANIMATION_CHANNEL_TARGET_NODE_SKIN",
+          "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "ANIMATION_DUPLICATE_TARGETS",
+          "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS",
+          "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT",
+          "ACCESSOR_INVALID_IBM", "ACCESSOR_JOINTS_INDEX_OOB", "ACCESSOR_JOINTS_INDEX_DUPLICATE",
+          "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", "ACCESSOR_WEIGHTS_NON_NORMALIZED", "UNUSED_OBJECT"}) {
+        INFO(code);
+        CHECK(implemented.count(code) == 1);
+        CHECK(per_code[code].first > 0);
+        CHECK(per_code_matched[code] == per_code[code].first);
+    }
 }
 
 TEST_CASE("validate conformance: the compiler refuses what the validator finds an Error in", "[conformance][validate]") {

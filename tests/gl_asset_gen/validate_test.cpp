@@ -64,7 +64,11 @@ TEST_CASE("a valid document has no issue", "[validate]") {
     CHECK(j["mimeType"] == "model/gltf+json");
     CHECK(j["issues"]["numErrors"] == 0);
     CHECK(j["issues"]["truncated"] == false);
-    CHECK(j["issues"]["messages"].empty());
+    // One info: no material samples the quad's TEXCOORD_0 (glTF-Validator's UNUSED_OBJECT).
+    REQUIRE(j["issues"]["messages"].size() == 1);
+    CHECK(j["issues"]["messages"][0]["code"] == "UNUSED_OBJECT");
+    CHECK(j["issues"]["messages"][0]["pointer"] == "/meshes/0/primitives/0/attributes/TEXCOORD_0");
+    CHECK(j["issues"]["numInfos"] == 1);
     CHECK(j["info"]["drawCallCount"] == 1);
     CHECK(j["info"]["totalTriangleCount"] == 2);
     CHECK(j["info"]["totalVertexCount"] == 4);

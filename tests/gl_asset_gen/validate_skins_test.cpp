@@ -1,0 +1,304 @@
+// The validator's skin, animation and unused-object checks (validate_skins.cpp,
+// validate_skin_data.cpp, validate_animations.cpp, validate_unused.cpp) on small documents written
+// here: each code with its pointer and severity as glTF-Validator reports it, and the compiler
+// refusing what the validator finds an Error in.
+#include <catch2/catch.hpp>
+
+#include "test_gltf.h"
+#include "verve/gl_asset_gen/validate.h"
+
+using namespace verve::gl_asset_gen;
+using verve::diag::Severity;
+
+namespace {
+
+ValidationReport check(const nlohmann::json& j) {
+    const std::string text = j.dump();
+    return validate_bytes(std::vector<std::uint8_t>(text.begin(), text.end()), "test.gltf", ".", {});
+}
+
+// The severity of the first issue with `code` at `pointer` ("" = any pointer), nullopt if none.
+std::optional<Severity> issue(const ValidationReport& r, const std::string& code, const std::string& pointer = "") {
+    for (const auto& i : r.issues) {
+        if (i.diagnostic.code == code && (pointer.empty() || i.diagnostic.pointer == pointer)) return i.diagnostic.severity;
+    }
+    return std::nullopt;
+}
+
+const verve::diag::Diagnostic* find(const ValidationReport& r, const std::string& code) {
+    for (const auto& i : r.issues) {
+        if (i.diagnostic.code == code) return &i.diagnostic;
+    }
+    return nullptr;
+}
+
+bool compiles(const nlohmann::json& j) {
+    verve::diag::Reporter r;
+    auto doc = test::load_json(j, r);
+    if (doc) validate(*doc, r);
+    return doc && !r.has_errors();
+}
+
+std::vector<float> identity4() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+
+// The quad (test_gltf.h) skinned to two joints: node 0 draws mesh 0 with skin 0, node 1 is the
+// root joint and node 2 its child joint; both joints' inverse bind matrices (accessor 6) are the
+// identity by default. `joints` and `weights` are the 4 vertices' JOINTS_0 (accessor 4) and
+// WEIGHTS_0 (accessor 5).
+const std::vector<std::uint8_t> kJoints{0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
+const std::vector<float> kWeights{0.5f, 0.5f, 0, 0, 0.25f, 0.75f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+
+nlohmann::json skinned(const std::vector<std::uint8_t>& joints = kJoints, const std::vector<float>& weights = kWeights,
+                       const std::vector<float>& ibm = {}) {
+    auto j = test::quad_document();
+    std::vector<float> matrices = ibm;
+    if (matrices.empty()) {
+        for (int k = 0; k < 2; ++k) {
+            for (float x : identity4()) matrices.push_back(x);
+        }
+    }
+    test::Bin bin;
+    const auto oj = bin.append(joints), ow = bin.append(weights), om = bin.append(matrices);
+    j["buffers"].push_back({{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}});
+    const std::size_t v = j["bufferViews"].size();
+    using Range = std::pair<std::size_t, std::size_t>;  // byte offset, length
+    for (const Range& r : {Range{oj, joints.size()}, Range{ow, weights.size() * 4}, Range{om, matrices.size() * 4}})
+        j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", r.first}, {"byteLength", r.second}});
+    j["accessors"].push_back({{"bufferView", v}, {"componentType", 5121}, {"count", 4}, {"type", "VEC4"}});
+    j["accessors"].push_back({{"bufferView", v + 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC4"}});
+    j["accessors"].push_back({{"bufferView", v + 2}, {"componentType", 5126}, {"count", matrices.size() / 16}, {"type", "MAT4"}});
+    auto& attrs = j["meshes"][0]["primitives"][0]["attributes"];
+    attrs["JOINTS_0"] = 4;
+    attrs["WEIGHTS_0"] = 5;
+    j["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", 6}, {"skeleton", 1}}};
+    j["nodes"][0]["skin"] = 0;
+    j["nodes"].push_back({{"children", {2}}});
+    j["nodes"].push_back(nlohmann::json::object());
+    j["scenes"][0]["nodes"] = {0, 1};
+    return j;
+}
+
+// A node animated by one sampler: 2 key frames (input accessor 1, output accessor 2 of `type`).
+nlohmann::json animated(const std::string& path, const std::string& type, std::size_t outputs,
+                        const std::string& interpolation = "LINEAR") {
+    auto j = test::quad_document();
+    const std::size_t comps = type == "SCALAR" ? 1 : type == "VEC3" ? 3 : 4;
+    test::Bin bin;
+    const std::vector<float> times{0, 1};
+    std::vector<float> values(outputs * comps, 0.0f);
+    for (std::size_t e = 0; type == "VEC4" && e < outputs; ++e) values[e * 4 + 3] = 1;  // unit quaternions
+    const auto ot = bin.append(times), ov = bin.append(values);
+    j["buffers"].push_back({{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}});
+    const std::size_t view = j["bufferViews"].size(), acc = j["accessors"].size();
+    j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", ot}, {"byteLength", 8}});
+    j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", ov}, {"byteLength", values.size() * 4}});
+    j["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
+    j["accessors"].push_back({{"bufferView", view + 1}, {"componentType", 5126}, {"count", outputs}, {"type", type}});
+    j["animations"] = {{{"samplers", {{{"input", acc}, {"output", acc + 1}, {"interpolation", interpolation}}}},
+                        {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", path}}}}}}}};
+    return j;
+}
+
+}  // namespace
+
+TEST_CASE("a valid skinned document has no error and compiles", "[validate][skin]") {
+    const auto r = check(skinned());
+    for (const auto& i : r.issues) INFO(i.diagnostic.code << " " << i.diagnostic.pointer << " " << i.diagnostic.message);
+    CHECK(r.errors == 0);
+    CHECK(r.warnings == 0);
+    CHECK(compiles(skinned()));
+}
+
+TEST_CASE("skins: inverse bind matrices' format and count", "[validate][skin]") {
+    auto j = skinned();
+    j["accessors"][6]["type"] = "MAT3";
+    auto r = check(j);
+    CHECK(issue(r, "SKIN_IBM_INVALID_FORMAT", "/skins/0/inverseBindMatrices") == Severity::Error);
+    CHECK(find(r, "SKIN_IBM_INVALID_FORMAT")->message ==
+          "Invalid IBM accessor format '{MAT3, FLOAT}'. Must be one of ('{MAT4, FLOAT}').");
+
+    j = skinned(kJoints, kWeights, identity4());  // one matrix for two joints
+    r = check(j);
+    CHECK(issue(r, "INVALID_IBM_ACCESSOR_COUNT", "/skins/0/inverseBindMatrices") == Severity::Error);
+    CHECK(find(r, "INVALID_IBM_ACCESSOR_COUNT")->message == "IBM accessor must have at least 2 elements. Found 1.");
+    CHECK_FALSE(compiles(j));
+}
+
+TEST_CASE("skins: an inverse bind matrix whose last row is not (0, 0, 0, 1)", "[validate][skin]") {
+    auto m = identity4();
+    m[7] = 2;  // component 7: row 3 of column 1
+    for (float x : identity4()) m.push_back(x);
+    const auto j = skinned(kJoints, kWeights, m);
+    const auto r = check(j);
+    CHECK(issue(r, "ACCESSOR_INVALID_IBM", "/skins/0/inverseBindMatrices") == Severity::Error);
+    CHECK(find(r, "ACCESSOR_INVALID_IBM")->message == "Matrix element at index 7 (component index 7) contains invalid value: 2.0.");
+    CHECK(r.errors == 1);
+    CHECK_FALSE(compiles(j));  // the compiler's data pass (validate_model_data) reads the same matrices
+}
+
+TEST_CASE("skins: joints without a common root, a skeleton that is not one", "[validate][skin]") {
+    auto j = skinned();
+    j["nodes"][1].erase("children");  // nodes 1 and 2 are two separate roots
+    j["scenes"][0]["nodes"] = {0, 1, 2};
+    auto r = check(j);
+    CHECK(issue(r, "SKIN_NO_COMMON_ROOT", "/skins/0/joints") == Severity::Error);
+    CHECK(issue(r, "SKIN_SKELETON_INVALID", "/skins/0/skeleton") == Severity::Error);
+
+    j = skinned();
+    j["skins"][0]["skeleton"] = 2;  // the child joint is not an ancestor of joint 1
+    r = check(j);
+    CHECK_FALSE(issue(r, "SKIN_NO_COMMON_ROOT"));
+    CHECK(issue(r, "SKIN_SKELETON_INVALID", "/skins/0/skeleton") == Severity::Error);
+}
+
+TEST_CASE("skins: what a node with a skinned mesh may set", "[validate][skin]") {
+    auto j = skinned();
+    j["nodes"][0]["translation"] = {1, 2, 3};
+    auto r = check(j);
+    CHECK(issue(r, "NODE_SKINNED_MESH_LOCAL_TRANSFORMS", "/nodes/0") == Severity::Warning);
+    CHECK(r.errors == 0);
+
+    j = skinned();
+    j["nodes"].push_back({{"children", {0}}, {"scale", {2, 2, 2}}});
+    j["scenes"][0]["nodes"] = {3, 1};
+    r = check(j);
+    CHECK(issue(r, "NODE_SKINNED_MESH_NON_ROOT", "/nodes/0") == Severity::Info);
+    CHECK(issue(r, "NODE_SKINNED_MESH_PARENT_TRANSFORMS", "/nodes/0") == Severity::Warning);
+
+    j = skinned();
+    j["nodes"][0].erase("skin");
+    r = check(j);
+    CHECK(issue(r, "NODE_SKINNED_MESH_WITHOUT_SKIN", "/nodes/0") == Severity::Warning);
+
+    j = skinned();
+    j["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0");
+    j["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0");
+    r = check(j);
+    CHECK(issue(r, "NODE_SKIN_WITH_NON_SKINNED_MESH", "/nodes/0") == Severity::Error);
+
+    j = skinned();
+    j["scenes"] = {{{"nodes", {0}}}, {{"nodes", {1}}}};  // the joints are in another scene
+    r = check(j);
+    CHECK(issue(r, "NODE_SKIN_NO_SCENE", "/nodes/0") == Severity::Error);
+    CHECK_FALSE(compiles(j));
+}
+
+TEST_CASE("skins: influences of each vertex over all JOINTS_n / WEIGHTS_n sets", "[validate][skin]") {
+    // Vertex 0: joint 5 is beyond the skin's 2 joints; vertex 1: joint 1 twice; vertex 2: joint 1
+    // with weight 0, and weights summing to 0.5.
+    const std::vector<std::uint8_t> joints{0, 5, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
+    const std::vector<float> weights{0.5f, 0.5f, 0, 0, 0.5f, 0.5f, 0, 0, 0.5f, 0, 0, 0, 1, 0, 0, 0};
+    const auto r = check(skinned(joints, weights));
+    const std::string jp = "/meshes/0/primitives/0/attributes/JOINTS_0", wp = "/meshes/0/primitives/0/attributes/WEIGHTS_0";
+    CHECK(issue(r, "ACCESSOR_JOINTS_INDEX_OOB", jp) == Severity::Error);
+    CHECK(find(r, "ACCESSOR_JOINTS_INDEX_OOB")->message ==
+          "Joints accessor element at index 1 (component index 1) has value 5 that is greater than the maximum joint index (1) "
+          "set by skin 0.");
+    CHECK(issue(r, "ACCESSOR_JOINTS_INDEX_DUPLICATE", jp) == Severity::Error);
+    CHECK(find(r, "ACCESSOR_JOINTS_INDEX_DUPLICATE")->message ==
+          "Joints accessor element at index 5 (component index 1) has value 1 that is already in use for the vertex.");
+    CHECK(issue(r, "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", jp) == Severity::Warning);
+    CHECK(issue(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", wp) == Severity::Error);
+    // Vertex 0 sums to 0.5 once joint 5 is out (as glTF-Validator counts), vertex 1 to 0.5 once the
+    // duplicate is out, vertex 2 to 0.5.
+    std::size_t sums = 0;
+    for (const auto& i : r.issues) sums += i.diagnostic.code == "ACCESSOR_WEIGHTS_NON_NORMALIZED";
+    CHECK(sums == 3);
+    CHECK(find(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED")->message ==
+          "Weights accessor elements (at indices 0..3) have non-normalized sum: 0.5.");
+    CHECK_FALSE(compiles(skinned(joints, weights)));
+}
+
+TEST_CASE("animations: sampler accessors against the interpolation and the target path", "[validate][animation]") {
+    CHECK(check(animated("translation", "VEC3", 2)).errors == 0);
+    CHECK(check(animated("rotation", "VEC4", 6, "CUBICSPLINE")).errors == 0);
+
+    auto r = check(animated("scale", "VEC4", 2));
+    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/channels/0/sampler") == Severity::Error);
+    CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT")->message ==
+          "Invalid animation sampler output accessor format '{VEC4, FLOAT}' for path 'scale'. Must be one of "
+          "('{VEC3, FLOAT}').");
+
+    r = check(animated("translation", "VEC3", 3));
+    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "/animations/0/channels/0/sampler") == Severity::Error);
+    CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT")->message ==
+          "Animation sampler output accessor of count 2 expected. Found 3.");
+    r = check(animated("translation", "VEC3", 2, "CUBICSPLINE"));  // 3 per key frame
+    CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT")->message ==
+          "Animation sampler output accessor of count 6 expected. Found 2.");
+
+    auto j = animated("translation", "VEC3", 2);
+    j["accessors"][4]["componentType"] = 5125;
+    r = check(j);
+    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/samplers/0/input") == Severity::Error);
+
+    j = animated("translation", "VEC3", 3, "CUBICSPLINE");
+    j["accessors"][4]["count"] = 1;
+    j["bufferViews"][4]["byteLength"] = 4;
+    j["accessors"][4]["max"] = {0};
+    r = check(j);
+    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", "/animations/0/samplers/0/input") == Severity::Error);
+    CHECK_FALSE(compiles(j));
+}
+
+TEST_CASE("animations: channel targets", "[validate][animation]") {
+    auto j = animated("rotation", "VEC4", 2);
+    j["nodes"][0]["matrix"] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
+    auto r = check(j);
+    CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_MATRIX", "/animations/0/channels/0/target") == Severity::Error);
+
+    r = check(animated("weights", "SCALAR", 2));  // the quad has no morph targets
+    CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "/animations/0/channels/0/target") == Severity::Error);
+
+    j = animated("translation", "VEC3", 2);
+    j["animations"][0]["channels"].push_back(j["animations"][0]["channels"][0]);
+    r = check(j);
+    CHECK(issue(r, "ANIMATION_DUPLICATE_TARGETS", "/animations/0/channels/0/target") == Severity::Error);
+    CHECK(find(r, "ANIMATION_DUPLICATE_TARGETS")->message == "Animation channel has the same target as channel 1.");
+    j["animations"][0]["channels"][1]["target"]["path"] = "scale";  // another property: fine
+    CHECK_FALSE(issue(check(j), "ANIMATION_DUPLICATE_TARGETS"));
+
+    j = skinned();
+    const auto a = animated("translation", "VEC3", 2);
+    j["buffers"].push_back(a["buffers"][1]);
+    j["bufferViews"].push_back({{"buffer", 2}, {"byteLength", 8}});
+    j["bufferViews"].push_back({{"buffer", 2}, {"byteOffset", 8}, {"byteLength", 24}});
+    j["accessors"].push_back({{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
+    j["accessors"].push_back({{"bufferView", 8}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
+    j["animations"] = {{{"samplers", {{{"input", 7}, {"output", 8}}}}, {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+    r = check(j);
+    CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_SKIN", "/animations/0/channels/0/target/path") == Severity::Warning);
+    CHECK(r.errors == 0);
+}
+
+TEST_CASE("UNUSED_OBJECT: objects nothing refers to are infos", "[validate][unused]") {
+    auto j = test::quad_document();
+    j["materials"] = {nlohmann::json::object()};                       // no primitive uses it
+    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}};
+    j["nodes"].push_back(nlohmann::json::object());                    // in no scene, nobody's child
+    auto r = check(j);
+    CHECK(r.errors == 0);
+    CHECK(r.warnings == 0);
+    CHECK(issue(r, "UNUSED_OBJECT", "/materials/0") == Severity::Info);
+    CHECK(issue(r, "UNUSED_OBJECT", "/cameras/0") == Severity::Info);
+    CHECK(issue(r, "UNUSED_OBJECT", "/nodes/1") == Severity::Info);
+    // The quad's TEXCOORD_0: no material samples it.
+    CHECK(issue(r, "UNUSED_OBJECT", "/meshes/0/primitives/0/attributes/TEXCOORD_0") == Severity::Info);
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/nodes/0"));
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/meshes/0"));
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/accessors/0"));
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/bufferViews/0"));
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/buffers/0"));
+    CHECK(compiles(j));
+
+    j = animated("translation", "VEC3", 2);
+    j["animations"][0]["samplers"].push_back(j["animations"][0]["samplers"][0]);
+    r = check(j);
+    CHECK(issue(r, "UNUSED_OBJECT", "/animations/0/samplers/1") == Severity::Info);
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/animations/0/samplers/0"));
+
+    // Joints count as used; a skeleton alone does not (glTF-Validator's skin/valid.gltf).
+    r = check(skinned());
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/nodes/2"));
+    CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/skins/0"));
+}
