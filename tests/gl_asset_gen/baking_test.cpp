@@ -54,7 +54,7 @@ double angle(const std::array<double, 3>& a, const float* b) {
 
 void check_model(const std::filesystem::path& path) {
     INFO(path.string());
-    const independent::Gltf gltf(path);
+    const reference::Gltf gltf(path);
     const auto ref = independent::world_primitives(gltf);
     const vm::Mesh mesh = compile_file(path);
     REQUIRE(mesh.submeshes.size() == ref.size());

@@ -53,7 +53,7 @@ fs::path write_gltf(const nlohmann::json& j, const std::string& name) {
 nlohmann::json gpu_instanced_quad(bool float_rotation) {
     auto j = test::quad_document();
     test::Bin bin;
-    bin.bytes = reference::decode_base64(j["buffers"][0]["uri"].get<std::string>().substr(37));
+    bin.bytes = b64::decode(j["buffers"][0]["uri"].get<std::string>().substr(37));
     const std::vector<float> t{0, 0, 0, 2, 0, 0, 0, 3, 0, -1, -1, 5, 10.5f, 20.25f, -30};
     const std::vector<float> s{1, 1, 1, 2, 2, 2, -1, 1, 1, 1, 0.5f, 3, 1, 1, 1};
     std::vector<float> qf;

@@ -8,35 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base64.h"
 #include "verve/gl_asset_gen/load.h"
 
 namespace verve::gl_asset_gen::test {
 
-inline std::string base64(const std::vector<std::uint8_t>& in) {
-    static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    std::size_t i = 0;
-    for (; i + 2 < in.size(); i += 3) {
-        const std::uint32_t v = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) | in[i + 2];
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += t[(v >> 6) & 63];
-        out += t[v & 63];
-    }
-    if (i + 1 == in.size()) {
-        const std::uint32_t v = std::uint32_t{in[i]} << 16;
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += "==";
-    } else if (i + 2 == in.size()) {
-        const std::uint32_t v = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8);
-        out += t[(v >> 18) & 63];
-        out += t[(v >> 12) & 63];
-        out += t[(v >> 6) & 63];
-        out += '=';
-    }
-    return out;
-}
+// Base64 text of `in` (base64.h, shared with the reference reader).
+inline std::string base64(const std::vector<std::uint8_t>& in) { return b64::encode(in); }
 
 // A 1x1 RGBA PNG (red, alpha 127), as a data URI.
 inline const char* kPngDataUri =
@@ -44,22 +22,8 @@ inline const char* kPngDataUri =
     "png;base64,"
     "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
 
-inline std::vector<std::uint8_t> unbase64(const std::string& b64) {
-    const std::string tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::vector<std::uint8_t> bytes;
-    std::uint32_t acc = 0;
-    int bits = 0;
-    for (char c : b64) {
-        if (c == '=') break;
-        acc = (acc << 6) | static_cast<std::uint32_t>(tbl.find(c));
-        bits += 6;
-        if (bits >= 8) {
-            bits -= 8;
-            bytes.push_back(static_cast<std::uint8_t>((acc >> bits) & 0xff));
-        }
-    }
-    return bytes;
-}
+// The bytes of base64 text (base64.h).
+inline std::vector<std::uint8_t> unbase64(const std::string& text) { return b64::decode(text); }
 
 // The bytes of kPngDataUri.
 inline std::vector<std::uint8_t> png_bytes() {
