@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <tiny_gltf.h>
 
@@ -54,6 +56,15 @@ inline std::size_t append_aligned(std::vector<unsigned char>& data, std::size_t 
     const std::size_t offset = (data.size() + 3) / 4 * 4;
     data.resize(offset + size);
     return offset;
+}
+
+// Appends a codec's decoded bytes as the model's last buffer, named `name`; the decoded views were
+// pointed at it beforehand (its index: the buffer count before decoding).
+inline void append_decoded_buffer(tinygltf::Model& m, const char* name, std::vector<unsigned char> data) {
+    tinygltf::Buffer buffer;
+    buffer.name = name;
+    buffer.data = std::move(data);
+    m.buffers.push_back(std::move(buffer));
 }
 
 }  // namespace verve::gl_asset_gen::decompress_detail

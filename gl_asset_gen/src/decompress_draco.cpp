@@ -291,12 +291,7 @@ bool decode_draco(Document& doc, diag::Reporter& reporter) {
             ok = d.decode_one(mi, pi) && ok;
         }
     }
-    if (any) {
-        tinygltf::Buffer buffer;
-        buffer.name = "draco decoded";
-        buffer.data = std::move(d.decoded);
-        m.buffers.push_back(std::move(buffer));
-    }
+    if (any) append_decoded_buffer(m, "draco decoded", std::move(d.decoded));
     return ok;
 }
 

@@ -268,10 +268,7 @@ bool decode_meshopt(Document& doc, const std::vector<bool>& placeholder, diag::R
     }
     if (any) {
         d.rebound_filtered();
-        tinygltf::Buffer buffer;
-        buffer.name = "meshopt decoded";
-        buffer.data = std::move(d.decoded);
-        m.buffers.push_back(std::move(buffer));
+        append_decoded_buffer(m, "meshopt decoded", std::move(d.decoded));
     }
     return ok;
 }
