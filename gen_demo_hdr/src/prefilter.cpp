@@ -288,6 +288,29 @@ struct KernelLanes {
     }
 };
 
+// Adds sum_j K(n.d_j) L_j over the texels [begin, end) of `t` (a multiple of kLanes apart) to
+// sums[0..2] and, with kNormaliser, sum_j K(n.g_j) Omega_j to sums[3]: kLanes independent float
+// partial sums per quantity (a fixed summation order), then added to the doubles lane 0 first.
+template <bool kNormaliser>
+void add_kernel_sums(const BruteTable& t, const KernelLanes& kernel, std::size_t begin, std::size_t end,
+                     std::array<double, 4>& sums) {
+    static_assert(kLanes == 8);
+    F4 br[2] = {}, bg[2] = {}, bb[2] = {}, bw[2] = {};
+    for (std::size_t j = begin; j < end; j += kLanes)
+        for (std::size_t h = 0; h < 2; ++h) {
+            const std::size_t o = j + 4 * h;
+            const F4 k = kernel(&t.dx[o], &t.dy[o], &t.dz[o]);
+            br[h] += k * load4(&t.lr[o]);
+            bg[h] += k * load4(&t.lg[o]);
+            bb[h] += k * load4(&t.lb[o]);
+            if constexpr (kNormaliser) bw[h] += kernel(&t.gx[o], &t.gy[o], &t.gz[o]) * load4(&t.w[o]);
+        }
+    for (std::size_t l = 0; l < kLanes; ++l) {
+        sums[0] += br[l / 4][l % 4], sums[1] += bg[l / 4][l % 4], sums[2] += bb[l / 4][l % 4];
+        if constexpr (kNormaliser) sums[3] += bw[l / 4][l % 4];
+    }
+}
+
 Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
     // The numerator places each texel's energy at its luminance centroid (exact first moment of a
     // sub-texel sun); the normaliser sum_j K(n.g_j) Omega_j uses the geometric centroids g_j, a
@@ -295,29 +318,15 @@ Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2) {
     // a large bright region with sharp edges biased the normaliser and the rough levels lost up
     // to 3% of their energy (WideFloatRange.exr); for a uniform texel the two coincide, so a
     // constant environment stays exactly constant.
-    // kLanes independent partial sums per quantity (the table is padded to a multiple of
-    // kLanes with zero-weight texels): a fixed summation order. Blocks of 512 texels are summed
-    // in float, then accumulated in double, lane 0 first.
-    static_assert(kLanes == 8);
-    double r = 0, g = 0, b = 0, w = 0;
+    // Blocks of 512 texels (the table is padded to a multiple of kLanes with zero-weight texels)
+    // are summed in float lanes, then accumulated in double (add_kernel_sums).
+    std::array<double, 4> sums{};  // r, g, b, w
     const std::size_t count = t.w.size();
     constexpr std::size_t kBlock = 512;
     const KernelLanes kernel(n, alpha2);
-    for (std::size_t start = 0; start < count; start += kBlock) {
-        const std::size_t end = std::min(count, start + kBlock);
-        F4 br[2] = {}, bg[2] = {}, bb[2] = {}, bw[2] = {};
-        for (std::size_t j = start; j < end; j += kLanes)
-            for (std::size_t h = 0; h < 2; ++h) {
-                const std::size_t o = j + 4 * h;
-                const F4 k = kernel(&t.dx[o], &t.dy[o], &t.dz[o]);
-                br[h] += k * load4(&t.lr[o]);
-                bg[h] += k * load4(&t.lg[o]);
-                bb[h] += k * load4(&t.lb[o]);
-                bw[h] += kernel(&t.gx[o], &t.gy[o], &t.gz[o]) * load4(&t.w[o]);
-            }
-        for (std::size_t l = 0; l < kLanes; ++l)
-            r += br[l / 4][l % 4], g += bg[l / 4][l % 4], b += bb[l / 4][l % 4], w += bw[l / 4][l % 4];
-    }
+    for (std::size_t start = 0; start < count; start += kBlock)
+        add_kernel_sums<true>(t, kernel, start, std::min(count, start + kBlock), sums);
+    const auto [r, g, b, w] = sums;
     if (!(w > 0)) return {0, 0, 0};
     return {float(r / w), float(g / w), float(b / w)};
 }
@@ -339,19 +348,9 @@ BruteTable make_split_table(const PrefilterSource& source) {
 
 // sum_j K(n.d_j) E_j (unnormalised), in kLanes float lanes, then double, lane 0 first.
 Vec3 kernel_sums(const BruteTable& t, const Vec3& n, float alpha2) {
-    F4 br[2] = {}, bg[2] = {}, bb[2] = {};
-    const KernelLanes kernel(n, alpha2);
-    for (std::size_t j = 0; j < t.dx.size(); j += kLanes)
-        for (std::size_t h = 0; h < 2; ++h) {
-            const std::size_t o = j + 4 * h;
-            const F4 k = kernel(&t.dx[o], &t.dy[o], &t.dz[o]);
-            br[h] += k * load4(&t.lr[o]);
-            bg[h] += k * load4(&t.lg[o]);
-            bb[h] += k * load4(&t.lb[o]);
-        }
-    double r = 0, g = 0, b = 0;
-    for (std::size_t l = 0; l < kLanes; ++l) r += br[l / 4][l % 4], g += bg[l / 4][l % 4], b += bb[l / 4][l % 4];
-    return {float(r), float(g), float(b)};
+    std::array<double, 4> sums{};
+    add_kernel_sums<false>(t, KernelLanes(n, alpha2), 0, t.dx.size(), sums);
+    return {float(sums[0]), float(sums[1]), float(sums[2])};
 }
 
 }  // namespace
