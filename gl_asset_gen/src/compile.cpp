@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/bake_transforms.h"
@@ -99,12 +101,42 @@ struct Builder {
     std::vector<PendingNode> pending_nodes;
     std::vector<std::unique_ptr<BakeTransform>> transforms;
 
+    // Phase 0: every primitive the plans place, read in parallel (reading is most of phase 1's
+    // work). Phase 1 takes each where it would have read it, with its warnings and counts, so the
+    // report is the same as a serial read's.
+    struct ReadPrimitive {
+        std::optional<Expected<std::optional<Geometry>>> geometry;
+        diag::Reporter warnings;
+        PrimitiveStats stats;
+    };
+    std::map<std::pair<int, int>, ReadPrimitive> read_ahead;
+
+    void read_primitives(const std::vector<NodePlan>& node_plans) {
+        std::vector<std::pair<int, int>> keys;
+        for (const NodePlan& plan : node_plans) {
+            const int mesh = doc.model.nodes[static_cast<std::size_t>(plan.node)].mesh;
+            const auto count = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives.size();
+            for (std::size_t p = 0; p < count; ++p) {
+                const auto key = std::make_pair(mesh, static_cast<int>(p));
+                if (read_ahead.try_emplace(key).second) keys.push_back(key);
+            }
+        }
+        tbb::parallel_for(std::size_t{0}, keys.size(), [&](std::size_t i) {
+            ReadPrimitive& r = read_ahead.find(keys[i])->second;  // the map is not modified here
+            r.geometry.emplace(read_primitive(doc, keys[i].first, keys[i].second, r.warnings, r.stats));
+        });
+    }
+
     // Phase 1 for one primitive: read, material, textures, which streams stay (once per primitive).
     void gather_primitive(int mesh, int p, const BakeTransform* xf) {
         const auto key = std::make_pair(mesh, p);
         auto found = local_index.find(key);
         if (found == local_index.end()) {
-            auto read = read_primitive(doc, mesh, p, reporter, out.stats.primitives);
+            ReadPrimitive& ahead = read_ahead.at(key);
+            for (const auto& d : ahead.warnings.diagnostics()) reporter.add(d);
+            out.stats.primitives += ahead.stats;
+            auto read = std::move(*ahead.geometry);
+            read_ahead.erase(key);
             if (!read) {
                 reporter.add(read.error());
                 failed = true;
@@ -314,13 +346,12 @@ std::uint64_t options_hash(const Options& o) {
     return h;
 }
 
-// The pipeline; `check_model` runs vmesh::validate at the end (run() leaves that to vmesh::write,
-// which runs the same checks).
-static std::optional<Compiled> compile_impl(const Document& input, const Options& options,
-                                            diag::Reporter& reporter, bool check_model) {
-    validate(input, reporter);
-    report_ignored_animations(input, options, reporter);
-    if (reporter.has_errors()) return std::nullopt;
+// The pipeline after the structural checks; `check_model` runs vmesh::validate at the end (run()
+// leaves that to vmesh::write, which runs the same checks). `data_checks_passed` waits for the
+// data checks running beside it; images are decoded only once they passed.
+static std::optional<Compiled> compile_validated(const Document& input, const Options& options,
+                                                 diag::Reporter& reporter, bool check_model,
+                                                 const std::function<bool()>& data_checks_passed) {
     // Skinned meshes baked in the rest pose, on a copy made only when there is one (skin.h).
     const std::optional<Document> skinned = bake_skins(input, options, reporter);
     if (reporter.has_errors()) return std::nullopt;
@@ -337,6 +368,7 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
         return std::nullopt;
     }
     std::map<int, std::uint32_t> uses;
+    b.read_primitives(*plans);
     for (const NodePlan& plan : *plans) {
         b.gather_node(plan, uses);
         if (b.failed) return std::nullopt;
@@ -347,6 +379,7 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
         reporter.add(*e);
         return std::nullopt;
     }
+    if (!data_checks_passed()) return std::nullopt;
     if (!b.textures.bake(reporter)) return std::nullopt;
     b.out.mesh.textures = std::move(b.textures.textures());
     b.out.stats.textures = b.textures.stats();
@@ -370,6 +403,39 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
         }
     }
     return std::move(b.out);
+}
+
+
+// Validation, then the pipeline. The data checks (validate_model_data) read every accessor, and so
+// does the compilation, which trusts none of them (primitives.cpp checks every index,
+// accessors.cpp every sparse substitution, non-finite values are zeroed): so the two run side by
+// side, and the report lists the checks' findings first, then the compilation's only when the
+// checks found no error, exactly as if they had run one after the other.
+static std::optional<Compiled> compile_impl(const Document& input, const Options& options,
+                                            diag::Reporter& reporter, bool check_model) {
+    validate_structure(input, reporter);
+    if (reporter.has_errors()) {
+        report_ignored_animations(input, options, reporter);
+        return std::nullopt;
+    }
+    diag::Reporter data_findings;
+    diag::Reporter compile_findings;
+    tbb::task_group data_checks;
+    data_checks.run([&] { validate_model_data(input, data_findings); });
+    bool waited = false;
+    const auto data_checks_passed = [&] {
+        if (!waited) data_checks.wait();
+        waited = true;
+        return !data_findings.has_errors();
+    };
+    std::optional<Compiled> compiled =
+        compile_validated(input, options, compile_findings, check_model, data_checks_passed);
+    data_checks_passed();
+    for (const auto& d : data_findings.diagnostics()) reporter.add(d);
+    report_ignored_animations(input, options, reporter);
+    if (reporter.has_errors()) return std::nullopt;
+    for (const auto& d : compile_findings.diagnostics()) reporter.add(d);
+    return compiled;
 }
 
 std::optional<Compiled> compile(const Document& doc, const Options& options, diag::Reporter& reporter) {

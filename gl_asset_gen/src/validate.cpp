@@ -300,13 +300,17 @@ bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, 
     if (root != nullptr) *root = std::move(parsed);
     return ok;
 }
-void validate(const Document& doc, diag::Reporter& reporter) {
+void validate_structure(const Document& doc, diag::Reporter& reporter) {
     Checker c{doc, reporter};
     c.extensions();
     c.textures();
     c.materials();
     c.nodes();
     c.meshes();
+}
+
+void validate(const Document& doc, diag::Reporter& reporter) {
+    validate_structure(doc, reporter);
     if (!reporter.has_errors()) validate_model_data(doc, reporter);
 }
 

@@ -26,6 +26,12 @@ namespace verve::gl_asset_gen {
 struct PrimitiveStats {
     std::uint64_t flat_normals_generated = 0;  // primitives that had no NORMAL
     std::uint64_t strips_and_fans = 0;         // primitives converted to lists
+
+    PrimitiveStats& operator+=(const PrimitiveStats& o) {
+        flat_normals_generated += o.flat_normals_generated;
+        strips_and_fans += o.strips_and_fans;
+        return *this;
+    }
 };
 
 // Reads /meshes/<mesh>/primitives/<primitive>. Returns nullopt (inside a successful Expected)

@@ -52,9 +52,12 @@ bool extension_supported(std::string_view name);
 bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
                diag::Reporter& reporter, nlohmann::json* root = nullptr);
 
-// Adds every problem of `doc` to `reporter` (the gl_asset_gen-specific checks above, then
-// validate_model_data).
+// Adds every problem of `doc` to `reporter` (validate_structure, then validate_model_data).
 void validate(const Document& doc, diag::Reporter& reporter);
+// validate()'s checks of the parsed model that read no accessor data: extensions, textures,
+// materials (BadTexIndex), nodes, meshes (MissingTexCoord). Compilation runs them first, then
+// validate_model_data beside the compilation itself (compile.cpp).
+void validate_structure(const Document& doc, diag::Reporter& reporter);
 
 inline constexpr const char* kValidatorVersion = "1.0";
 
