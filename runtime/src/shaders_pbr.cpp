@@ -11,7 +11,20 @@
 
 namespace verve::runtime::detail {
 
-const char* const kPbrFragment = R"GLSL(
+// ACES filmic tone mapping (Stephen Hill's fit of the RRT + ODT), one text in both the PBR and
+// the background fragments.
+constexpr char kAces[] = R"GLSL(
+vec3 aces(vec3 c) {
+    const mat3 input_mat = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
+    const mat3 output_mat = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
+    c = input_mat * c;
+    vec3 a = c * (c + 0.0245786) - 0.000090537;
+    vec3 b = c * (0.983729 * c + 0.4329510) + 0.238081;
+    return clamp(output_mat * (a / b), 0.0, 1.0);
+}
+)GLSL";
+
+constexpr auto kPbrText = join_glsl(R"GLSL(
 precision highp float;
 precision highp int;
 precision highp sampler2DShadow;
@@ -138,17 +151,25 @@ vec3 direct(vec3 n, vec3 v, vec3 l, vec3 light, vec3 diffuse_color, vec3 f0, flo
     return (diff + spec) * light * n_dot_l;
 }
 
-#ifdef HAS_SHADOW
-float sun_visibility(vec3 n) {
-    vec4 p = u_shadow_matrix * vec4(v_world + n * 2.0 * u_shadow_texel, 1.0);
+#if defined(HAS_SHADOW) || defined(HAS_SPOT_SHADOW)
+// The lit fraction at `p` (in the light's clip space) of a shadow map of texel size `texel`, by 3x3
+// PCF: nine hardware-compared (and bilinearly filtered) taps one texel apart, each against the
+// depth less `bias`. Outside the map: lit.
+float pcf_visibility(sampler2DShadow map, vec4 p, float texel, float bias) {
     vec3 q = p.xyz / p.w;
     if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0 || q.z > 1.0) return 1.0;
     float sum = 0.0;
-    // 3x3 PCF: nine hardware-compared (and bilinearly filtered) taps one texel apart.
     for (int j = -1; j <= 1; ++j)
         for (int i = -1; i <= 1; ++i)
-            sum += texture(u_shadow_map, vec3(q.xy + vec2(float(i), float(j)) * u_shadow_texel, q.z - 0.0015));
+            sum += texture(map, vec3(q.xy + vec2(float(i), float(j)) * texel, q.z - bias));
     return sum / 9.0;
+}
+#endif
+
+#ifdef HAS_SHADOW
+float sun_visibility(vec3 n) {
+    vec4 p = u_shadow_matrix * vec4(v_world + n * 2.0 * u_shadow_texel, 1.0);
+    return pcf_visibility(u_shadow_map, p, u_shadow_texel, 0.0015);
 }
 #endif
 
@@ -156,13 +177,7 @@ float sun_visibility(vec3 n) {
 float spot_visibility(vec3 n) {
     vec4 p = u_spot_shadow_matrix * vec4(v_world + n * 0.01, 1.0);
     if (p.w <= 0.0) return 1.0;
-    vec3 q = p.xyz / p.w;
-    if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0 || q.z > 1.0) return 1.0;
-    float sum = 0.0;
-    for (int j = -1; j <= 1; ++j)
-        for (int i = -1; i <= 1; ++i)
-            sum += texture(u_spot_shadow_map, vec3(q.xy + vec2(float(i), float(j)) * u_spot_shadow_texel, q.z - 0.0005));
-    return sum / 9.0;
+    return pcf_visibility(u_spot_shadow_map, p, u_spot_shadow_texel, 0.0005);
 }
 #endif
 
@@ -217,16 +232,7 @@ vec3 rect_light(vec3 n, vec3 v, float roughness, vec3 diffuse_color, vec3 f0) {
     return u_rect_color * (spec * spec_albedo + diff * diffuse_color);
 }
 #endif
-
-vec3 aces(vec3 c) {
-    const mat3 input_mat = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
-    const mat3 output_mat = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
-    c = input_mat * c;
-    vec3 a = c * (c + 0.0245786) - 0.000090537;
-    vec3 b = c * (0.983729 * c + 0.4329510) + 0.238081;
-    return clamp(output_mat * (a / b), 0.0, 1.0);
-}
-
+)GLSL", kAces, R"GLSL(
 void main() {
     vec4 base = u_base_factor * v_color * texture(u_base_map, slot_uv(0));  // sRGB format: linear here
     if (u_alpha_mode == 1 && base.a < u_alpha_cutoff) discard;
@@ -313,7 +319,8 @@ void main() {
     // The framebuffer is SRGB8_ALPHA8: the GL encodes on write.
     o_color = vec4(color, u_alpha_mode == 2 ? base.a : 1.0);
 }
-)GLSL";
+)GLSL");
+const char* const kPbrFragment = kPbrText.data();
 
 const char* const kShadowFragment = R"GLSL(
 precision highp float;
@@ -342,7 +349,7 @@ void main() {
 }
 )GLSL";
 
-const char* const kBackgroundFragment = R"GLSL(
+constexpr auto kBackgroundText = join_glsl(R"GLSL(
 precision highp float;
 precision highp int;
 in vec2 v_ndc;
@@ -351,16 +358,7 @@ uniform samplerCube u_env;
 uniform float u_exposure;
 uniform int u_tonemap;
 out vec4 o_color;
-
-vec3 aces(vec3 c) {
-    const mat3 input_mat = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
-    const mat3 output_mat = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
-    c = input_mat * c;
-    vec3 a = c * (c + 0.0245786) - 0.000090537;
-    vec3 b = c * (0.983729 * c + 0.4329510) + 0.238081;
-    return clamp(output_mat * (a / b), 0.0, 1.0);
-}
-
+)GLSL", kAces, R"GLSL(
 void main() {
     vec4 near = u_inverse_view_proj * vec4(v_ndc, -1.0, 1.0);
     vec4 far = u_inverse_view_proj * vec4(v_ndc, 1.0, 1.0);
@@ -368,6 +366,7 @@ void main() {
     vec3 c = textureLod(u_env, dir, 0.0).rgb * u_exposure;
     o_color = vec4(u_tonemap == 1 ? aces(c) : clamp(c, 0.0, 1.0), 1.0);
 }
-)GLSL";
+)GLSL");
+const char* const kBackgroundFragment = kBackgroundText.data();
 
 }  // namespace verve::runtime::detail
