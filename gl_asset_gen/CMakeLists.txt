@@ -30,6 +30,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/validate_skin_data.cpp
     src/validate_animations.cpp
     src/validate_unused.cpp
+    src/validate_images.cpp
     src/validate_asset.cpp
     src/accessors.cpp
     src/geometry.cpp

@@ -2,7 +2,7 @@
 // of codes and severities, the context every check reads, and the entry points of the focused
 // files (validate_glb.cpp, validate_schema.cpp, validate_references.cpp, validate_extensions.cpp,
 // validate_uris.cpp, validate_accessors.cpp, validate_accessor_data.cpp, validate_skins.cpp,
-// validate_animations.cpp, validate_unused.cpp, validate_skin_data.cpp).
+// validate_animations.cpp, validate_unused.cpp, validate_skin_data.cpp, validate_images.cpp).
 #pragma once
 
 #include <cmath>
@@ -187,6 +187,9 @@ struct ImageFacts {
 // The content against its declared type (magic bytes): IMAGE_UNRECOGNIZED_FORMAT,
 // IMAGE_UNEXPECTED_EOS, IMAGE_MIME_TYPE_INVALID, INVALID_URI, IMAGE_NON_ENABLED_MIME_TYPE.
 void check_image_content(const ImageFacts& image, Issues& issues);
+// The dimensions in the header of an image whose content is `format` (validate_images.cpp):
+// IMAGE_NPOT_DIMENSIONS (an Info), IMAGE_DATA_INVALID (a JPEG whose marker segments cannot be walked).
+void check_image_data(const ImageFacts& image, const std::string& format, Issues& issues);
 // The lower-case media type of a data: URI ("" for any other URI).
 std::string data_uri_media_type(std::string_view uri);
 // Buffer and image URIs, data URIs, GLB-stored data, image content (validate_uris.cpp).

@@ -147,6 +147,8 @@ void check_image_content(const ImageFacts& im, Issues& issues) {
     }
     if (found == "image/png" && im.bytes.size() < 33) {
         issues.add("IMAGE_UNEXPECTED_EOS", p, "Unexpected end of image stream.");
+    } else {
+        check_image_data(im, found, issues);  // validate_images.cpp
     }
     if (!im.data_uri_type.empty() && im.data_uri_type != "application/octet-stream" &&
         im.data_uri_type != "application/gltf-buffer" && im.data_uri_type != found) {

@@ -121,7 +121,7 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     CHECK(false_errors.empty());
     REQUIRE(with_error > 0);
     CHECK(static_cast<double>(matched) >= 0.95 * static_cast<double>(with_error));
-    // The skin, animation, influence and unused-object checks: every fixture upstream flags with
+    // The skin, animation, influence, unused-object and image-header checks: every fixture upstream flags with
     // one of these codes, we flag with it too (whatever the severity).
     for (const char* code :
          {"SKIN_IBM_INVALID_FORMAT", "INVALID_IBM_ACCESSOR_COUNT", "SKIN_NO_COMMON_ROOT", "SKIN_SKELETON_INVALID",
@@ -132,7 +132,8 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
           "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS",
           "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT",
           "ACCESSOR_INVALID_IBM", "ACCESSOR_JOINTS_INDEX_OOB", "ACCESSOR_JOINTS_INDEX_DUPLICATE",
-          "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", "ACCESSOR_WEIGHTS_NON_NORMALIZED", "UNUSED_OBJECT"}) {
+          "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", "ACCESSOR_WEIGHTS_NON_NORMALIZED", "UNUSED_OBJECT",
+          "IMAGE_NPOT_DIMENSIONS", "IMAGE_DATA_INVALID"}) {
         INFO(code);
         CHECK(implemented.count(code) == 1);
         CHECK(per_code[code].first > 0);

@@ -302,3 +302,44 @@ TEST_CASE("UNUSED_OBJECT: objects nothing refers to are infos", "[validate][unus
     CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/nodes/2"));
     CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/skins/0"));
 }
+
+namespace {
+
+// A document with one image of `bytes` (a data URI) that nothing uses.
+nlohmann::json with_image(const std::vector<std::uint8_t>& bytes, const std::string& mime) {
+    auto j = test::quad_document();
+    j["images"] = {{{"uri", "data:" + mime + ";base64," + test::base64(bytes)}}};
+    return j;
+}
+
+// The start of a PNG: signature and IHDR (8-bit RGBA) of width x height; the checks read no further.
+std::vector<std::uint8_t> png_header(std::uint32_t width, std::uint32_t height) {
+    std::vector<std::uint8_t> b{0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (std::uint32_t v : {width, height}) {
+        for (int s = 24; s >= 0; s -= 8) b.push_back(static_cast<std::uint8_t>(v >> s));
+    }
+    b.insert(b.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});  // depth, colour type, ..., CRC
+    return b;
+}
+
+}  // namespace
+
+TEST_CASE("images: non-power-of-two dimensions, a JPEG whose segments cannot be walked", "[validate][image]") {
+    auto r = check(with_image(png_header(5, 3), "image/png"));
+    CHECK(issue(r, "IMAGE_NPOT_DIMENSIONS", "/images/0") == Severity::Info);
+    CHECK(find(r, "IMAGE_NPOT_DIMENSIONS")->message == "Image has non-power-of-two dimensions: 5x3.");
+    CHECK(r.errors == 0);
+    CHECK_FALSE(issue(check(with_image(png_header(4, 256), "image/png")), "IMAGE_NPOT_DIMENSIONS"));
+
+    // SOI, APP0 (length 4), SOF0 of 3 rows x 6 columns.
+    const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0, 11, 8, 0, 3, 0, 6, 1, 1, 0x11, 0};
+    r = check(with_image(jpeg, "image/jpeg"));
+    CHECK(find(r, "IMAGE_NPOT_DIMENSIONS")->message == "Image has non-power-of-two dimensions: 6x3.");
+    CHECK_FALSE(issue(r, "IMAGE_DATA_INVALID"));
+
+    std::vector<std::uint8_t> broken{0xFF, 0xD8, 0xFF, 0x00};  // glTF-Validator's invalid_image_data.jpg
+    broken.resize(16, 0);
+    r = check(with_image(broken, "image/jpeg"));
+    CHECK(issue(r, "IMAGE_DATA_INVALID", "/images/0") == Severity::Error);
+    CHECK(find(r, "IMAGE_DATA_INVALID")->message == "Image data is invalid. Invalid JPEG marker segment length.");
+}
