@@ -495,9 +495,14 @@ struct Walker {
                                std::to_string(prop.length) + ").");
             return;
         }
+        // The elements so far, by value, for DUPLICATE_ELEMENTS in O(n log n) (a skin's joints
+        // can number thousands).
+        const auto by_value = [](const json* a, const json* b) { return *a < *b; };
+        std::set<const json*, decltype(by_value)> seen(by_value);
         for (std::size_t i = 0; i < v.size(); ++i) {
             const json& e = v[i];
             const std::string ep = child(p, i);
+            const bool duplicate = prop.unique && !seen.insert(&e).second;
             if (prop.item == T::Obj || prop.item == T::Map) {
                 if (!e.is_object()) {
                     if (prop.per_element) {
@@ -521,14 +526,7 @@ struct Walker {
                 continue;
             }
             scalar(ep, e, prop, prop.item);
-            if (prop.unique) {
-                for (std::size_t k = 0; k < i; ++k) {
-                    if (v[k] == e) {
-                        ctx.issues.add("DUPLICATE_ELEMENTS", ep, "Duplicate element.");
-                        break;
-                    }
-                }
-            }
+            if (duplicate) ctx.issues.add("DUPLICATE_ELEMENTS", ep, "Duplicate element.");
         }
     }
 

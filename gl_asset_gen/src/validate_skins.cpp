@@ -19,41 +19,38 @@ bool all_equal(const json& a, std::initializer_list<double> values) {
     return true;
 }
 
-// Node i and its ancestors (the parent links may loop: each node once).
-std::vector<std::size_t> ancestors(std::size_t i, const std::vector<std::optional<std::size_t>>& parent) {
-    std::vector<std::size_t> out;
-    std::optional<std::size_t> cur = i;
-    while (cur && out.size() <= parent.size()) {
-        if (std::find(out.begin(), out.end(), *cur) != out.end()) break;
-        out.push_back(*cur);
-        cur = parent[*cur];
-    }
-    return out;
-}
+// Walks up the parent links: each walk lists a node and its ancestors, each once even where the
+// links loop (NODE_LOOP), in time linear in what it lists (a hostile file can hold long chains
+// and many joints).
+class Ancestors {
+public:
+    explicit Ancestors(const std::vector<std::optional<std::size_t>>& parent)
+        : parent_(parent), walk_of_(parent.size(), SIZE_MAX) {}
 
-// The scenes each node is part of (its scene's roots and their descendants).
-std::vector<std::vector<std::size_t>> scenes_of_nodes(const json& root) {
-    const std::size_t n = collection_size(root, "nodes");
-    std::vector<std::vector<std::size_t>> out(n);
-    for_each_object(root, "scenes", [&](const json& scene, const std::string&, std::size_t s) {
-        const json* roots = array_at(scene, "nodes");
-        if (!roots) return;
-        std::vector<std::size_t> stack;
-        for (const auto& r : *roots) {
-            if (const auto i = as_index(r); i && *i < n) stack.push_back(*i);
+    const std::vector<std::size_t>& of(std::size_t i) {
+        ++walk_;
+        out_.clear();
+        for (std::optional<std::size_t> cur = i; cur && walk_of_[*cur] != walk_; cur = parent_[*cur]) {
+            walk_of_[*cur] = walk_;
+            out_.push_back(*cur);
         }
-        while (!stack.empty()) {
-            const std::size_t i = stack.back();
-            stack.pop_back();
-            if (!out[i].empty() && out[i].back() == s) continue;  // seen in this scene (loops too)
-            out[i].push_back(s);
-            const json* node = element(root, "nodes", i);
-            const json* children = node ? array_at(*node, "children") : nullptr;
-            for (std::size_t k = 0; children && k < children->size(); ++k) {
-                if (const auto c = as_index((*children)[k]); c && *c < n) stack.push_back(*c);
-            }
-        }
-    });
+        return out_;
+    }
+
+private:
+    const std::vector<std::optional<std::size_t>>& parent_;
+    std::vector<std::size_t> walk_of_;  // the last walk that listed each node
+    std::size_t walk_ = 0;
+    std::vector<std::size_t> out_;
+};
+
+// The scenes that draw node i: those that list it or one of its ancestors. `listed[n]`: the
+// scenes whose `nodes` name node n.
+std::vector<std::size_t> scenes_drawing(std::size_t i, Ancestors& up, const std::vector<std::vector<std::size_t>>& listed) {
+    std::vector<std::size_t> out;
+    for (std::size_t a : up.of(i)) out.insert(out.end(), listed[a].begin(), listed[a].end());
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
     return out;
 }
 
@@ -97,25 +94,57 @@ void check_skins(Context& ctx) {
     const json& root = ctx.root;
     const std::size_t n = collection_size(root, "nodes");
     const auto parent = node_parents(root);
-    // Per skin: the nodes every joint descends from (or is); a skin without resolvable joints has none.
+    Ancestors up(parent);
+    // Per skin: the nodes every joint descends from (or is), nearest first; a skin without
+    // resolvable joints has none.
     std::vector<std::vector<std::size_t>> common_roots(collection_size(root, "skins"));
+    // The common roots are the first joint's chain of ancestors from the joints' lowest common
+    // ancestor up. Each other joint walks up only until it meets that chain or a node an earlier
+    // walk passed (whose meeting point is remembered): every node is walked once per skin.
+    constexpr std::size_t kNone = SIZE_MAX, kUnset = SIZE_MAX - 1;
+    std::vector<std::size_t> chain_pos(n, kNone), meets(n, kUnset);
+    std::vector<std::size_t> walk_of(n, SIZE_MAX);
+    std::size_t walks = 0;
     for_each_object(root, "skins", [&](const json& skin, const std::string& p, std::size_t s) {
         const json* joints = array_at(skin, "joints");
         std::vector<std::size_t> resolved;
         for (std::size_t k = 0; joints && k < joints->size(); ++k) {
             const auto j = as_index((*joints)[k]);
-            if (j && *j < n && std::find(resolved.begin(), resolved.end(), *j) == resolved.end()) resolved.push_back(*j);
+            if (j && *j < n) resolved.push_back(*j);
         }
         auto& roots = common_roots[s];
-        for (std::size_t k = 0; k < resolved.size(); ++k) {
-            const auto up = ancestors(resolved[k], parent);
-            if (k == 0) {
-                roots = up;
-            } else {
-                roots.erase(std::remove_if(roots.begin(), roots.end(),
-                                           [&](std::size_t r) { return std::find(up.begin(), up.end(), r) == up.end(); }),
-                            roots.end());
+        if (!resolved.empty()) {
+            const std::vector<std::size_t> chain = up.of(resolved[0]);  // nearest first
+            for (std::size_t k = 0; k < chain.size(); ++k) chain_pos[chain[k]] = k;
+            std::vector<std::size_t> touched, path;
+            std::size_t lowest = 0;  // the chain position of the lowest common ancestor so far
+            for (std::size_t j : resolved) {
+                ++walks;
+                path.clear();
+                std::size_t met = kNone;
+                for (std::optional<std::size_t> cur = j; cur; cur = parent[*cur]) {
+                    if (chain_pos[*cur] != kNone) {
+                        met = chain_pos[*cur];
+                        break;
+                    }
+                    if (meets[*cur] != kUnset) {
+                        met = meets[*cur];
+                        break;
+                    }
+                    if (walk_of[*cur] == walks) break;  // a loop off the chain
+                    walk_of[*cur] = walks;
+                    path.push_back(*cur);
+                }
+                for (std::size_t node : path) meets[node] = met, touched.push_back(node);
+                if (met == kNone) {
+                    lowest = kNone;
+                    break;
+                }
+                lowest = std::max(lowest, met);
             }
+            if (lowest != kNone) roots.assign(chain.begin() + static_cast<std::ptrdiff_t>(lowest), chain.end());
+            for (std::size_t node : chain) chain_pos[node] = kNone;
+            for (std::size_t node : touched) meets[node] = kUnset;
         }
         if (joints && !joints->empty() && roots.empty()) {
             ctx.issues.add("SKIN_NO_COMMON_ROOT", child(p, "joints"), "Joints do not have a common root.");
@@ -143,7 +172,14 @@ void check_skins(Context& ctx) {
         }
     });
     // The nodes that draw a mesh with a skin, or a skinned mesh without one.
-    std::optional<std::vector<std::vector<std::size_t>>> scenes;  // computed when first needed
+    std::vector<std::vector<std::size_t>> listed(n);  // node -> the scenes whose nodes name it
+    for_each_object(root, "scenes", [&](const json& scene, const std::string&, std::size_t s) {
+        if (const json* roots = array_at(scene, "nodes")) {
+            for (const auto& r : *roots) {
+                if (const auto i = as_index(r); i && *i < n) listed[*i].push_back(s);
+            }
+        }
+    });
     for_each_object(root, "nodes", [&](const json& node, const std::string& p, std::size_t i) {
         const auto mi = node.contains("mesh") ? as_index(node["mesh"]) : std::nullopt;
         const json* mesh = mi ? element(root, "meshes", *mi) : nullptr;
@@ -162,8 +198,8 @@ void check_skins(Context& ctx) {
             ctx.issues.add("NODE_SKINNED_MESH_LOCAL_TRANSFORMS", p, "Local transforms will not affect a skinned mesh.");
         }
         if (parent[i]) {
-            const auto up = ancestors(i, parent);
-            const bool moved = std::any_of(up.begin() + 1, up.end(), [&](std::size_t a) {
+            const auto& chain = up.of(i);
+            const bool moved = std::any_of(chain.begin() + 1, chain.end(), [&](std::size_t a) {
                 const json* an = element(root, "nodes", a);
                 return an && has_transform(*an);
             });
@@ -179,9 +215,8 @@ void check_skins(Context& ctx) {
         const auto& roots = common_roots[*si];
         const auto top = std::find_if(roots.begin(), roots.end(), [&](std::size_t r) { return !parent[r]; });
         if (top == roots.end()) return;
-        if (!scenes) scenes = scenes_of_nodes(root);
-        const auto& mine = (*scenes)[i];
-        const auto& theirs = (*scenes)[*top];
+        const auto mine = scenes_drawing(i, up, listed);
+        const auto theirs = scenes_drawing(*top, up, listed);
         const bool all = std::all_of(mine.begin(), mine.end(),
                                      [&](std::size_t s) { return std::find(theirs.begin(), theirs.end(), s) != theirs.end(); });
         if (!all) {

@@ -343,3 +343,33 @@ TEST_CASE("images: non-power-of-two dimensions, a JPEG whose segments cannot be 
     CHECK(issue(r, "IMAGE_DATA_INVALID", "/images/0") == Severity::Error);
     CHECK(find(r, "IMAGE_DATA_INVALID")->message == "Image data is invalid. Invalid JPEG marker segment length.");
 }
+
+TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[validate][skin]") {
+    // A chain of 20,000 nodes, every one a joint of one skin (common roots: walked once per joint).
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    const std::size_t n = 20000;
+    j["nodes"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < n; ++i) j["nodes"].push_back(i + 1 < n ? nlohmann::json{{"children", {i + 1}}} : nlohmann::json::object());
+    nlohmann::json joints = nlohmann::json::array();
+    for (std::size_t i = 0; i < n; ++i) joints.push_back(i);
+    j["skins"] = {{{"joints", joints}, {"skeleton", 0}}};
+    j["scenes"] = {{{"nodes", {0}}}};
+    auto r = check(j);
+    CHECK_FALSE(issue(r, "SKIN_NO_COMMON_ROOT"));
+    CHECK_FALSE(issue(r, "SKIN_SKELETON_INVALID"));
+
+    // Parent links that loop, joints on the loop, a skinned node under it, many duplicate channels.
+    j = skinned();
+    j["nodes"][2]["children"] = {1};
+    j["nodes"][1]["children"] = {2, 0};
+    j["scenes"][0]["nodes"] = {1};
+    nlohmann::json channels = nlohmann::json::array();
+    for (int c = 0; c < 3000; ++c) channels.push_back({{"sampler", 0}, {"target", {{"node", 1}, {"path", "scale"}}}});
+    j["animations"] = {{{"samplers", {{{"input", 6}, {"output", 6}}}}, {"channels", channels}}};
+    r = check(j);
+    CHECK(issue(r, "NODE_LOOP"));
+    std::size_t duplicates = 0;
+    for (const auto& i : r.issues) duplicates += i.diagnostic.code == "ANIMATION_DUPLICATE_TARGETS" ? i.count : 0;
+    CHECK(duplicates == 2999);  // each channel names the next one
+}
