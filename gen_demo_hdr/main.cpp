@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/gen_demo_hdr/tool.h"
 
@@ -12,7 +13,6 @@
 #endif
 
 int main(int argc, char** argv) {
-    using verve::diag::ExitCode;
     CLI::App app{
         "gen_demo_hdr: prefilter an equirect (2:1) or cube (6:1, 1:6, 4:3, 3:4) HDR/EXR environment into a "
         ".venv\n"
@@ -42,14 +42,11 @@ int main(int argc, char** argv) {
     app.add_flag("--sun", req.options.studio.sun, "built-in studio: add a sun of luminance ~5e4");
     app.add_flag("-q,--quiet", req.quiet, "no summary line");
     app.footer(verve::diag::kExitCodeHelp);
-    try {
-        app.parse(argc, argv);
+    const auto parsed = verve::cli::parse(app, argc, argv, [&] {
         if (fast && full && !VERVE_GL_IBL_FAST)
             throw CLI::ValidationError("--full", "cannot be combined with --fast");
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
-    }
+    });
+    if (parsed) return *parsed;
     if (!input.empty()) {
         req.options.input = input;
         req.options.input_display = input;
@@ -61,10 +58,5 @@ int main(int argc, char** argv) {
         req.options.compare_reference = true;
     }
     if (!write_source.empty()) req.write_source = write_source;
-    try {
-        return verve::ibl::run_tool(req, std::cout, std::cerr);
-    } catch (const std::exception& e) {
-        std::cerr << "gen_demo_hdr: internal error: " << e.what() << "\n";
-        return verve::diag::to_int(ExitCode::Internal);
-    }
+    return verve::cli::run_guarded("gen_demo_hdr", [&] { return verve::ibl::run_tool(req, std::cout, std::cerr); });
 }

@@ -10,6 +10,7 @@
 #include "cli/compile_flags.h"
 #include "cli/limits_flags.h"
 #include "cli/validate_command.h"
+#include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/compile.h"
 #include "verve/gl_asset_gen/depfile.h"
@@ -48,12 +49,7 @@ int main(int argc, char** argv) {
                    "also write a Make/Ninja depfile naming the output and every file read (atomically)");
     gag::cli::LimitFlags limits;
     gag::cli::add_limit_flags(app, limits);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
-    }
+    if (const auto parsed = verve::cli::parse(app, argc, argv)) return *parsed;
 
     gag::Options options;
     gag::cli::apply_compile_flags(compile, options);

@@ -1,15 +1,14 @@
 // vpreview: render a verification preview of a .vmesh through headless OpenGL ES 3.0 (Mesa EGL).
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <exception>
 #include <iostream>
 
+#include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/runtime/preview.h"
 
 namespace {
 
-using verve::diag::ExitCode;
 namespace rt = verve::runtime;
 
 int fail(const rt::Error& e) {
@@ -44,14 +43,11 @@ int run(int argc, char** argv) {
     app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
     app.add_option("-o,--output", output, "the PNG to write");
     app.footer(verve::diag::kExitCodeHelp);
-    try {
-        app.parse(argc, argv);
+    const auto parsed = verve::cli::parse(app, argc, argv, [&] {
         if (output.empty() && !o.print_stream && pick.empty())
             throw CLI::ValidationError("-o", "nothing to do: give -o OUT.png, --stream or --pick");
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
-    }
+    });
+    if (parsed) return *parsed;
     o.model = model;
     if (!env.empty()) o.environment = env;
     if (!ltc.empty()) o.ltc = ltc;
@@ -113,12 +109,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const std::exception& e) {
-        std::cerr << "vpreview: internal error: " << e.what() << "\n";
-    } catch (...) {
-        std::cerr << "vpreview: internal error\n";
-    }
-    return verve::diag::to_int(ExitCode::Internal);
+    return verve::cli::run_guarded("vpreview", [&] { return run(argc, argv); });
 }

@@ -1,8 +1,8 @@
 // vinspect: summarise, verify or dump any .vmesh, .venv or ltc.bin file.
 #include <CLI/CLI.hpp>
-#include <exception>
 #include <iostream>
 
+#include "verve/cli.h"
 #include "verve/diag/diagnostics.h"
 #include "verve/diag/exit_code.h"
 #include "verve/formats/file_io.h"
@@ -22,14 +22,11 @@ int run(int argc, char** argv) {
     app.add_flag("--data", data, "with --json: add the arrays (vertex streams, indices, LTC tables, cube faces)");
     app.add_flag("--compact", compact, "with --json: print the JSON on one line");
     app.footer(verve::diag::kExitCodeHelp);
-    try {
-        app.parse(argc, argv);
+    const auto parsed = verve::cli::parse(app, argc, argv, [&] {
         if (data && !json) throw CLI::ValidationError("--data", "needs --json");
         if (verify && json) throw CLI::ValidationError("--verify", "cannot be combined with --json");
-    } catch (const CLI::ParseError& e) {
-        const int code = app.exit(e);
-        return code == 0 ? 0 : verve::diag::to_int(ExitCode::CommandLine);
-    }
+    });
+    if (parsed) return *parsed;
 
     auto bytes = verve::fmt::read_file(path);
     if (!bytes) {
@@ -61,12 +58,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        return run(argc, argv);
-    } catch (const std::exception& e) {
-        std::cerr << "vinspect: internal error: " << e.what() << "\n";
-    } catch (...) {
-        std::cerr << "vinspect: internal error\n";
-    }
-    return verve::diag::to_int(ExitCode::Internal);
+    return verve::cli::run_guarded("vinspect", [&] { return run(argc, argv); });
 }

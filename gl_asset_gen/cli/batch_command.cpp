@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "compile_flags.h"
 #include "limits_flags.h"
+#include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/batch.h"
@@ -78,12 +79,7 @@ int batch_main(int argc, char** argv) {
                    "with ninja or any engine that executes Ninja graphs");
     add_compile_flags(app, compile);
     add_limit_flags(app, limits);
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : diag::to_int(ExitCode::CommandLine);
-    }
+    if (const auto parsed = verve::cli::parse(app, argc, argv)) return *parsed;
     Options options;
     apply_compile_flags(compile, options);
     apply_limit_flags(limits, options);

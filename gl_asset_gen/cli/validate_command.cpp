@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/validate.h"
 
@@ -33,12 +34,7 @@ int validate_main(int argc, char** argv) {
         ->take_all();
     app.add_option("--max-issues", max_issues, "keep at most N messages in the report (default: all)")
         ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        const int rc = app.exit(e);
-        return rc == 0 ? 0 : diag::to_int(ExitCode::CommandLine);
-    }
+    if (const auto parsed = verve::cli::parse(app, argc, argv)) return *parsed;
     ValidateOptions options;
     options.ignore = ignore;
     options.max_issues = max_issues;

@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 
+#include "verve/cli.h"
 #include "verve/diag/diagnostics.h"
 #include "verve/expected.h"
 #include "verve/formats/file_io.h"
@@ -203,15 +204,11 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
     app.add_option("--measure", measure,
                    "no fit: read the tables from this raw float32 file (table 1 then table 2, N x N x 4 each) "
                    "and write and report them");
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        out << app.help();
-        return diag::to_int(diag::ExitCode::Ok);
-    } catch (const CLI::ParseError& e) {
-        err << "ltc_fit: error[CommandLine]: " << e.what() << "\n";
-        return diag::to_int(diag::ExitCode::CommandLine);
-    }
+    // Command-line errors in the form of the tool's other diagnostics.
+    app.failure_message([](const CLI::App*, const CLI::Error& e) {
+        return "ltc_fit: error[CommandLine]: " + std::string(e.what()) + "\n";
+    });
+    if (const auto parsed = verve::cli::parse(app, argc, argv, [] {}, out, err)) return *parsed;
     o.output = output;
     if (!report.empty()) o.report = report;
     if (!measure.empty()) o.measure = measure;
