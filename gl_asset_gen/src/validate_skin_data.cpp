@@ -147,6 +147,7 @@ void check_inverse_bind_matrices(const AccessorView& v, const AccessorUse& u, Is
 
 std::vector<Influences> influences_of(const json& root) {
     std::map<std::pair<std::size_t, std::size_t>, Influences> by_primitive;
+    if (collection_size(root, "skins") == 0) return {};
     for_each_object(root, "nodes", [&](const json& node, const std::string&, std::size_t) {
         // SIZE_MAX: no index (element() finds nothing there).
         const std::size_t mi = node.contains("mesh") ? as_index(node["mesh"]).value_or(SIZE_MAX) : SIZE_MAX;
@@ -197,6 +198,7 @@ std::vector<Influences> influences_of(const tinygltf::Model& m) {
 }
 
 void check_influences(const std::vector<AccessorView>& views, const std::vector<Influences>& influences, Issues& issues) {
+    if (influences.empty()) return;
     std::map<std::size_t, const AccessorView*> by_index;
     for (const auto& v : views) by_index[v.index] = &v;
     // Per primitive in parallel, into its own list; the lists are appended in order (the report

@@ -172,6 +172,13 @@ void check_skins(Context& ctx) {
         }
     });
     // The nodes that draw a mesh with a skin, or a skinned mesh without one.
+    std::vector<std::size_t> sets_of_mesh(collection_size(root, "meshes"), 0);  // joint_sets per mesh
+    bool any_sets = false;
+    for_each_object(root, "meshes", [&](const json& mesh, const std::string&, std::size_t m) {
+        sets_of_mesh[m] = joint_sets(mesh);
+        any_sets = any_sets || sets_of_mesh[m] != 0;
+    });
+    if (common_roots.empty() && !any_sets) return;  // no skin, no skinned mesh
     std::vector<std::vector<std::size_t>> listed(n);  // node -> the scenes whose nodes name it
     for_each_object(root, "scenes", [&](const json& scene, const std::string&, std::size_t s) {
         if (const json* roots = array_at(scene, "nodes")) {
@@ -181,12 +188,13 @@ void check_skins(Context& ctx) {
         }
     });
     for_each_object(root, "nodes", [&](const json& node, const std::string& p, std::size_t i) {
-        const auto mi = node.contains("mesh") ? as_index(node["mesh"]) : std::nullopt;
-        const json* mesh = mi ? element(root, "meshes", *mi) : nullptr;
-        const auto si = node.contains("skin") ? as_index(node["skin"]) : std::nullopt;
-        const bool skinned = si && *si < common_roots.size();
+        // SIZE_MAX: no index (element() finds nothing there).
+        const std::size_t mi = node.contains("mesh") ? as_index(node["mesh"]).value_or(SIZE_MAX) : SIZE_MAX;
+        const json* mesh = element(root, "meshes", mi);
+        const std::size_t si = node.contains("skin") ? as_index(node["skin"]).value_or(SIZE_MAX) : SIZE_MAX;
+        const bool skinned = si < common_roots.size();
         if (mesh && array_at(*mesh, "primitives")) {
-            const std::size_t sets = joint_sets(*mesh);
+            const std::size_t sets = sets_of_mesh[mi];
             if (skinned && sets == 0) {
                 ctx.issues.add("NODE_SKIN_WITH_NON_SKINNED_MESH", p, "Node has skin defined, but mesh has no joints data.");
             } else if (!node.contains("skin") && sets != 0) {
@@ -212,7 +220,7 @@ void check_skins(Context& ctx) {
                            "Node with a skinned mesh is not root. Parent transforms will not affect a skinned mesh.");
         }
         // Every scene that draws the node must hold the skeleton too (its top-most common root).
-        const auto& roots = common_roots[*si];
+        const auto& roots = common_roots[si];
         const auto top = std::find_if(roots.begin(), roots.end(), [&](std::size_t r) { return !parent[r]; });
         if (top == roots.end()) return;
         const auto mine = scenes_drawing(i, up, listed);
