@@ -373,3 +373,14 @@ TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[
     for (const auto& i : r.issues) duplicates += i.diagnostic.code == "ANIMATION_DUPLICATE_TARGETS" ? i.count : 0;
     CHECK(duplicates == 2999);  // each channel names the next one
 }
+
+TEST_CASE("skins: weights that do not sum to 1 are an Error to the validator, a warning to the compiler", "[validate][skin]") {
+    // The baking divides each vertex's weights by their sum (skin.cpp), so it tolerates them.
+    const std::vector<float> weights{0.25f, 0.25f, 0, 0, 0.5f, 0.75f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
+    const auto j = skinned(kJoints, weights);
+    const auto r = check(j);
+    CHECK(issue(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", "/meshes/0/primitives/0/attributes/WEIGHTS_0") == Severity::Error);
+    CHECK(r.errors == 2);  // vertices 0 and 1
+    CHECK(compile_tolerates("ACCESSOR_WEIGHTS_NON_NORMALIZED"));
+    CHECK(compiles(j));
+}
