@@ -422,12 +422,12 @@ std::string compile_code(const diag::Diagnostic& d) {
 
 bool compile_tolerates(std::string_view code) {
     // The compiler computes bounds itself (declared min/max are never read), reads an extension's object whether or
-    // not extensionsUsed names it (what it supports is its own extension_supported()), and divides each vertex's
-    // skin weights by their sum (skin.cpp).
+    // not extensionsUsed names it (what it supports is its own extension_supported()), divides each vertex's skin
+    // weights by their sum (skin.cpp), and bakes a node's matrix as it is (bake_transforms.cpp: a shear is fine).
     return code == "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS" || code == "ACCESSOR_MIN_MISMATCH" ||
            code == "ACCESSOR_MAX_MISMATCH" || code == "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND" ||
            code == "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND" || code == "UNDECLARED_EXTENSION" ||
-           code == "ACCESSOR_WEIGHTS_NON_NORMALIZED";
+           code == "ACCESSOR_WEIGHTS_NON_NORMALIZED" || code == "NODE_MATRIX_NON_TRS";
 }
 
 bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,

@@ -1,6 +1,7 @@
 // Index references between top-level objects, the node graph, scenes, node transforms, mesh
 // primitives (attribute names, formats, counts, morph targets) and what materials ask of the
 // primitives that use them (texture coordinate sets), and the asset version.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -259,12 +260,65 @@ struct Refs {
         return t ? t->size() : 0;
     }
 
+    // A column-major 4x4 matrix that is a translation times a rotation times a scale: last row
+    // (0, 0, 0, 1), non-zero columns that are mutually orthogonal (a shear is not TRS).
+    static bool trs_decomposable(const double* m) {
+        if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1) return false;
+        double n[3][3];
+        for (int c = 0; c < 3; ++c) {
+            const double len = std::sqrt(m[4 * c] * m[4 * c] + m[4 * c + 1] * m[4 * c + 1] + m[4 * c + 2] * m[4 * c + 2]);
+            if (!(len > 0)) return false;
+            for (int r = 0; r < 3; ++r) n[c][r] = m[4 * c + r] / len;
+        }
+        for (int a = 0; a < 3; ++a) {
+            for (int b = a + 1; b < 3; ++b) {
+                if (std::fabs(n[a][0] * n[b][0] + n[a][1] * n[b][1] + n[a][2] * n[b][2]) > 1e-4) return false;
+            }
+        }
+        return true;
+    }
+
     void node_transforms() {
-        each("nodes", [&](const json& node, const std::string& p, std::size_t) {
+        std::vector<bool> joint(collection_size(root, "nodes"), false);
+        each("skins", [&](const json& s, const std::string&, std::size_t) {
+            if (const json* j = arr(s, "joints")) {
+                for (const auto& x : *j) {
+                    if (const auto i = as_index(x); i && *i < joint.size()) joint[*i] = true;
+                }
+            }
+        });
+        each("nodes", [&](const json& node, const std::string& p, std::size_t i) {
             if (node.contains("matrix") && (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
                 ctx.issues.add("NODE_MATRIX_TRS", child(p, "matrix"),
                                "A node can have either a matrix or any combination of translation/rotation/scale (TRS) "
                                "properties.");
+            }
+            if (const json* m = arr(node, "matrix"); m && m->size() == 16) {
+                double a[16];
+                bool finite = true;
+                for (std::size_t k = 0; k < 16; ++k) {
+                    a[k] = (*m)[k].is_number() ? (*m)[k].get<double>() : NAN;
+                    finite = finite && std::isfinite(a[k]);
+                }
+                const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+                if (finite && std::equal(a, a + 16, identity)) {
+                    ctx.issues.add("NODE_MATRIX_DEFAULT", child(p, "matrix"), "Do not specify default transform matrix.");
+                } else if (finite && !trs_decomposable(a)) {
+                    ctx.issues.add("NODE_MATRIX_NON_TRS", child(p, "matrix"), "Matrix must be decomposable to TRS.");
+                }
+            }
+            // Empty: no joint, and no children, mesh or camera that resolves, no extension, no extras.
+            const json* ext = obj(node, "extensions");
+            const json* children = arr(node, "children");
+            const auto resolves = [&](const char* key, std::string_view collection) {
+                const auto it = node.find(key);
+                const auto k = it != node.end() ? as_index(*it) : std::nullopt;
+                return k && *k < collection_size(root, collection);
+            };
+            const auto extras = node.find("extras");
+            if (!joint[i] && !(children && !children->empty()) && !resolves("mesh", "meshes") &&
+                !resolves("camera", "cameras") && (!ext || ext->empty()) && (extras == node.end() || extras->is_null())) {
+                ctx.issues.add("NODE_EMPTY", p, "Empty node encountered.");
             }
             if (const json* r = arr(node, "rotation"); r && r->size() == 4) {
                 double len2 = 0;

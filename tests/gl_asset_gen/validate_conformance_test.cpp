@@ -3,9 +3,11 @@
 // issue code we implement, how many fixtures upstream flags with it and how many we flag.
 // Asserted over all fixtures: no Error on a fixture whose expected report has none; at least 95%
 // of the fixtures whose expected report has an Error of a code we implement get that code from
-// us; no exception. And the compiler agrees: it refuses every fixture the validator finds an
-// Error in (but those compile_tolerates() names: declared bounds, undeclared extensions), and what it reports under a validator code
-// (or its compile_code alias) the validator reported too.
+// us; no exception; every fixture upstream flags with one of the skin, animation, image, node and
+// unused-object codes gets it from us. And the compiler agrees: it refuses every fixture the
+// validator finds an Error in (but those compile_tolerates() names: declared bounds, undeclared
+// extensions, weight sums, non-TRS matrices), and what it reports under a validator code (or its
+// compile_code alias) the validator reported too.
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -133,7 +135,7 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
           "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT",
           "ACCESSOR_INVALID_IBM", "ACCESSOR_JOINTS_INDEX_OOB", "ACCESSOR_JOINTS_INDEX_DUPLICATE",
           "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", "ACCESSOR_WEIGHTS_NON_NORMALIZED", "UNUSED_OBJECT",
-          "IMAGE_NPOT_DIMENSIONS", "IMAGE_DATA_INVALID"}) {
+          "IMAGE_NPOT_DIMENSIONS", "IMAGE_DATA_INVALID", "NODE_EMPTY", "NODE_MATRIX_DEFAULT", "NODE_MATRIX_NON_TRS"}) {
         INFO(code);
         CHECK(implemented.count(code) == 1);
         CHECK(per_code[code].first > 0);

@@ -384,3 +384,22 @@ TEST_CASE("skins: weights that do not sum to 1 are an Error to the validator, a 
     CHECK(compile_tolerates("ACCESSOR_WEIGHTS_NON_NORMALIZED"));
     CHECK(compiles(j));
 }
+
+TEST_CASE("nodes: empty nodes, a default matrix, a matrix that is not TRS", "[validate][node]") {
+    auto j = test::quad_document();
+    j["nodes"].push_back(nlohmann::json::object());
+    j["nodes"].push_back({{"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}, {"children", {1}}});
+    j["nodes"].push_back({{"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}, {"children", {0}}});  // a shear
+    j["nodes"].push_back({{"matrix", {0, 2, 0, 0, -2, 0, 0, 0, 0, 0, 2, 0, 5, 6, 7, 1}}, {"extras", {{"k", 1}}}});
+    j["scenes"][0]["nodes"] = {2, 3, 4};
+    const auto r = check(j);
+    CHECK(issue(r, "NODE_EMPTY", "/nodes/1") == Severity::Info);
+    CHECK_FALSE(issue(r, "NODE_EMPTY", "/nodes/4"));  // extras count
+    CHECK(issue(r, "NODE_MATRIX_DEFAULT", "/nodes/2/matrix") == Severity::Info);
+    CHECK(issue(r, "NODE_MATRIX_NON_TRS", "/nodes/3/matrix") == Severity::Error);
+    CHECK_FALSE(issue(r, "NODE_MATRIX_NON_TRS", "/nodes/4/matrix"));  // rotation by 90 degrees, scale 2, translation
+    CHECK(r.errors == 1);
+    // The compiler bakes any matrix (a shear included): NODE_MATRIX_NON_TRS is a warning to it.
+    CHECK(compile_tolerates("NODE_MATRIX_NON_TRS"));
+    CHECK(compiles(j));
+}
