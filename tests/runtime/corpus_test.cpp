@@ -5,6 +5,8 @@
 #include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 #include "compiled_samples.h"
 #include "verve/runtime/draw_stream.h"
@@ -92,26 +94,51 @@ verve::runtime::Stream sample_stream(const verve::vmesh::Mesh& mesh) {
     return build_stream(in);
 }
 
+// gl_asset_gen's output for sample-inputs/NAME, loaded; nullopt when gl_asset_gen is not built
+// (compile_sample has said so).
+std::optional<verve::vmesh::Mesh> compiled_mesh(const std::string& name) {
+    const fs::path path = compile_sample(name);
+    if (path.empty()) return std::nullopt;
+    auto mesh = verve::runtime::load_mesh(path);
+    REQUIRE(mesh.ok());
+    return std::move(*mesh);
+}
+
+// compiled_mesh(NAME) under a constant environment of radiance 0.5.
+std::optional<verve::runtime::Scene> sample_scene(const std::string& name) {
+    auto mesh = compiled_mesh(name);
+    if (!mesh) return std::nullopt;
+    verve::runtime::Scene scene;
+    scene.mesh = std::move(*mesh);
+    scene.environment = verve::runtime::constant_environment(0.5f);
+    return scene;
+}
+
+// A 64 x 64 frame framed on the whole scene.
+verve::runtime::FrameOptions small_frame(const verve::runtime::Scene& scene) {
+    verve::runtime::FrameOptions f;
+    f.width = f.height = 64;
+    f.camera = verve::runtime::auto_camera(verve::runtime::scene_bounds(scene.mesh), 1.0f);
+    return f;
+}
+
 }  // namespace
 
 TEST_CASE("sample mixed_materials: two SET_PIPELINE, the base-only submesh without maps", "[samples]") {
     using namespace verve::runtime;
-    const fs::path path = compile_sample("mixed_materials");
-    if (path.empty()) return;
-    auto mesh = load_mesh(path);
-    REQUIRE(mesh.ok());
+    const auto mesh = compiled_mesh("mixed_materials");
+    if (!mesh) return;
     const Stream s = sample_stream(*mesh);
     INFO(dump(s, *mesh));
     CHECK(count(s, Op::SetPipeline) == 2);
     CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr) != s.programs.end());
 }
 
-TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of 256 instances", "[samples]") {
+TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of 256 instances",
+          "[samples]") {
     using namespace verve::runtime;
-    const fs::path path = compile_sample("instanced_grid");
-    if (path.empty()) return;
-    auto mesh = load_mesh(path);
-    REQUIRE(mesh.ok());
+    const auto mesh = compiled_mesh("instanced_grid");
+    if (!mesh) return;
     const Stream s = sample_stream(*mesh);
     INFO(dump(s, *mesh));
     REQUIRE(mesh->instances.size() == 256);
@@ -119,27 +146,20 @@ TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of
     REQUIRE(count(s, Op::DrawPbrInstanced) == 1);
     for (const Command& c : s.commands)
         if (c.op == Op::DrawPbrInstanced) CHECK(c.instance_count == 256);
-    CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr | verve::vmesh::kVariantInstanced) !=
-          s.programs.end());
+    CHECK(std::find(s.programs.begin(), s.programs.end(),
+                    verve::vmesh::kVariantPbr | verve::vmesh::kVariantInstanced) != s.programs.end());
 }
 
 TEST_CASE("sample morph_cube: previews at weights (0) and (1) differ where the target moves", "[samples]") {
     using namespace verve::runtime;
-    const fs::path path = compile_sample("morph_cube");
-    if (path.empty()) return;
-    Scene scene;
-    auto mesh = load_mesh(path);
-    REQUIRE(mesh.ok());
-    scene.mesh = std::move(*mesh);
-    REQUIRE(scene.mesh.morph.targets.size() == 1);
-    CHECK(scene.mesh.morph.targets[0].name == "bulge");
-    scene.environment = constant_environment(0.5f);
-    auto r = Renderer::create(scene);
+    const auto scene = sample_scene("morph_cube");
+    if (!scene) return;
+    REQUIRE(scene->mesh.morph.targets.size() == 1);
+    CHECK(scene->mesh.morph.targets[0].name == "bulge");
+    auto r = Renderer::create(*scene);
     REQUIRE(r.ok());
-    FrameOptions f;
-    f.width = f.height = 64;
     // Framed on the box of every weight in [0, 1]: the bulge (+0.5 in y on the top) stays in view.
-    f.camera = auto_camera(scene_bounds(scene.mesh), 1.0f);
+    FrameOptions f = small_frame(*scene);
     f.morph_weights = {0.0f};
     auto flat = (*r)->render(f);
     REQUIRE(flat.ok());
@@ -164,24 +184,17 @@ TEST_CASE("every sample scene renders without GL errors, morph weights 0 and 1 d
     using namespace verve::runtime;
     for (const char* name :
          {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
-        const fs::path path = compile_sample(name);
-        if (path.empty()) continue;
-        Scene scene;
-        auto mesh = load_mesh(path);
-        REQUIRE(mesh.ok());
-        scene.mesh = std::move(*mesh);
-        scene.environment = constant_environment(0.5f);
-        auto r = Renderer::create(scene);
+        const auto scene = sample_scene(name);
+        if (!scene) continue;
+        auto r = Renderer::create(*scene);
         REQUIRE(r.ok());
-        FrameOptions f;
-        f.width = f.height = 64;
-        f.camera = auto_camera(scene_bounds(scene.mesh), 1.0f);
-        f.morph_weights.assign(scene.mesh.morph.targets.size(), 0.0f);
+        FrameOptions f = small_frame(*scene);
+        f.morph_weights.assign(scene->mesh.morph.targets.size(), 0.0f);
         auto img = (*r)->render(f);
         INFO(name << ": " << (img.ok() ? std::string("ok") : img.error().code + " " + img.error().message));
         REQUIRE(img.ok());
-        if (!scene.mesh.morph.targets.empty()) {
-            f.morph_weights.assign(scene.mesh.morph.targets.size(), 1.0f);
+        if (!scene->mesh.morph.targets.empty()) {
+            f.morph_weights.assign(scene->mesh.morph.targets.size(), 1.0f);
             auto moved = (*r)->render(f);
             REQUIRE(moved.ok());
             CHECK(differing_pixels(*img, *moved) > 20);

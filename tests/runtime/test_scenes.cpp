@@ -114,6 +114,23 @@ void finish(Mesh& m) {
     for (Submesh& s : m.submeshes) s.variant_bits = derive_variant(m, s);
 }
 
+// A material of constant factors (its other fields at their defaults).
+Material factors(std::array<float, 4> base_color, float metallic, float roughness) {
+    Material mat;
+    mat.base_color_factor = base_color;
+    mat.metallic_factor = metallic;
+    mat.roughness_factor = roughness;
+    return mat;
+}
+
+// `a` in node 0 and `b` in node 1, one submesh each, then finish(m).
+void two_nodes(Mesh& m, Submesh a, std::string name_a, Submesh b, std::string name_b) {
+    b.node = 1;
+    m.submeshes = {std::move(a), std::move(b)};
+    m.nodes = {node_for(m, std::move(name_a), 0, 1), node_for(m, std::move(name_b), 1, 1)};
+    finish(m);
+}
+
 }  // namespace
 
 Mesh mixed_materials() {
@@ -124,52 +141,29 @@ Mesh mixed_materials() {
                   checker(true, {0, 0, 0, 255}, {255, 200, 40, 255})};         // emissive (sRGB)
     Material full;
     full.emissive_factor = {1, 1, 1};
-    Material plain;
-    plain.base_color_factor = {0.3f, 0.6f, 0.9f, 1};
-    plain.metallic_factor = 0;
-    plain.roughness_factor = 0.5f;
-    m.materials = {full, plain};
+    m.materials = {full, factors({0.3f, 0.6f, 0.9f, 1}, 0, 0.5f)};
     Submesh a = box({-1.6f, 0, -0.6f}, {-0.4f, 1.2f, 0.6f}, true);
     a.material = 0;
     a.textures = {0, 1, 2, 3, kNoTexture};
     Submesh b = box({0.4f, 0, -0.6f}, {1.6f, 1.2f, 0.6f}, false);
-    b.node = 1;
     b.material = 1;
     b.textures = {0, kNoTexture, kNoTexture, kNoTexture, kNoTexture};
-    m.submeshes = {a, b};
-    m.nodes = {node_for(m, "FullPbr", 0, 1), node_for(m, "BaseOnly", 1, 1)};
-    finish(m);
+    two_nodes(m, a, "FullPbr", b, "BaseOnly");
     return m;
 }
 
 Mesh cube_on_floor() {
     Mesh m;
-    Material cube;
-    cube.base_color_factor = {0.8f, 0.2f, 0.2f, 1};
-    cube.metallic_factor = 0;
-    cube.roughness_factor = 0.4f;
-    Material floor;
-    floor.base_color_factor = {0.8f, 0.8f, 0.8f, 1};
-    floor.metallic_factor = 0;
-    floor.roughness_factor = 0.8f;
-    m.materials = {cube, floor};
-    Submesh c = box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false);
+    m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
     Submesh f = box({-3, -0.05f, -3}, {3, 0, 3}, false);
-    f.node = 1;
     f.material = 1;
-    m.submeshes = {c, f};
-    m.nodes = {node_for(m, "Cube", 0, 1), node_for(m, "Floor", 1, 1)};
-    finish(m);
+    two_nodes(m, box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false), "Cube", f, "Floor");
     return m;
 }
 
 Mesh instanced_grid() {
     Mesh m;
-    Material mat;
-    mat.base_color_factor = {0.9f, 0.7f, 0.3f, 1};
-    mat.metallic_factor = 1;
-    mat.roughness_factor = 0.35f;
-    m.materials = {mat};
+    m.materials = {factors({0.9f, 0.7f, 0.3f, 1}, 1, 0.35f)};
     m.submeshes = {box({-0.3f, -0.3f, -0.3f}, {0.3f, 0.3f, 0.3f}, false)};
     Node n = node_for(m, "Grid", 0, 1);
     n.first_instance = 0;
@@ -190,11 +184,7 @@ Mesh instanced_grid() {
 
 Mesh morph_cube() {
     Mesh m;
-    Material mat;
-    mat.base_color_factor = {0.3f, 0.8f, 0.4f, 1};
-    mat.metallic_factor = 0;
-    mat.roughness_factor = 0.5f;
-    m.materials = {mat};
+    m.materials = {factors({0.3f, 0.8f, 0.4f, 1}, 0, 0.5f)};
     Submesh s = box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false);
     s.morph_first_target = 0;
     s.morph_target_count = 1;
@@ -227,12 +217,9 @@ Mesh furnace_spheres(int columns) {
     Mesh m;
     for (int row = 0; row < 2; ++row)
         for (int c = 0; c < columns; ++c) {
-            Material mat;
-            mat.base_color_factor = {1, 1, 1, 1};
-            mat.metallic_factor = row == 0 ? 1.0f : 0.0f;
-            mat.roughness_factor =
-                columns > 1 ? static_cast<float>(c) / static_cast<float>(columns - 1) : 0.5f;
-            m.materials.push_back(mat);
+            m.materials.push_back(
+                factors({1, 1, 1, 1}, row == 0 ? 1.0f : 0.0f,
+                        columns > 1 ? static_cast<float>(c) / static_cast<float>(columns - 1) : 0.5f));
             Submesh s = sphere(
                 {static_cast<float>(c) - 0.5f * static_cast<float>(columns - 1), row == 0 ? 0.5f : -0.5f, 0},
                 0.4f, 16, 24);
@@ -248,12 +235,8 @@ Mesh furnace_spheres(int columns) {
 Mesh near_and_far() {
     Mesh m;
     m.materials = {Material{}};
-    Submesh a = box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, false);
-    Submesh b = box({999.5f, -0.5f, -0.5f}, {1000.5f, 0.5f, 0.5f}, false);
-    b.node = 1;
-    m.submeshes = {a, b};
-    m.nodes = {node_for(m, "Near", 0, 1), node_for(m, "Far", 1, 1)};
-    finish(m);
+    two_nodes(m, box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, false), "Near",
+              box({999.5f, -0.5f, -0.5f}, {1000.5f, 0.5f, 0.5f}, false), "Far");
     return m;
 }
 
