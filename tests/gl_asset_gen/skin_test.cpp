@@ -322,5 +322,7 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
     INFO(all(r));
     REQUIRE(doc);
     CHECK_FALSE(compile(*doc, Options{}, r));
-    CHECK(has(r, "ACCESSOR_JOINTS_INDEX_OOB", verve::diag::Severity::Error, "/accessors/2"));
+    // The validator's data pass finds it first, at the attribute that names the accessor (as
+    // glTF-Validator reports it), so the baking never sees it.
+    CHECK(has(r, "ACCESSOR_JOINTS_INDEX_OOB", verve::diag::Severity::Error, "/meshes/0/primitives/0/attributes/JOINTS_0"));
 }
