@@ -87,6 +87,8 @@ struct Builder {
         std::size_t local = 0;
         const BakeTransform* xf = nullptr;  // null: instanced, not baked
         Geometry g;
+        // g's bounds with every morph target at its extremes (morphed_bounds), found in phase 2
+        std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
     };
     struct PendingNode {
         vmesh::Node node;
@@ -201,10 +203,13 @@ struct Builder {
             if (locals[placed[i].local].last_use != i) placed[i].g = locals[placed[i].local].g;
         });
         tbb::parallel_for(std::size_t{0}, placed.size(), [this](std::size_t i) {
-            if (locals[placed[i].local].last_use == i) placed[i].g = std::move(locals[placed[i].local].g);
-            if (!placed[i].xf) return;
-            bake_morph_targets(placed[i].g, *placed[i].xf);
-            bake(placed[i].g, *placed[i].xf);
+            Placed& item = placed[i];
+            if (locals[item.local].last_use == i) item.g = std::move(locals[item.local].g);
+            if (item.xf) {
+                bake_morph_targets(item.g, *item.xf);
+                bake(item.g, *item.xf);
+            }
+            if (!item.g.indices.empty()) morphed_bounds(item.g, atlas.encoding(), item.lo, item.hi);
         });
     }
 
@@ -233,7 +238,10 @@ struct Builder {
                     warned[item.local] = true;
                     continue;
                 }
-                morphed_bounds(g, atlas.encoding(), lo, hi);
+                for (std::size_t k = 0; k < 3; ++k) {
+                    lo[k] = std::min(lo[k], item.lo[k]);
+                    hi[k] = std::max(hi[k], item.hi[k]);
+                }
                 vmesh::Submesh s = locals[item.local].s;
                 s.node = index;
                 s.vertex_count = g.vertex_count;
