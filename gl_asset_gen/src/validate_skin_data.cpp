@@ -19,17 +19,23 @@ namespace {
 // Issues reported per primitive at most (a corrupt buffer can hold millions).
 constexpr std::size_t kMaxPerPrimitive = 10000;
 
-// The 4 components of every element of a VEC4 accessor, as the shader sees them (normalized),
-// in one typed pass.
+// Vertices read per block: the sets of one block fit in the cache, and memory stays bounded
+// whatever the vertex count.
+constexpr std::uint64_t kBlock = 4096;
+
+// The 4 components of elements [first, first + n) of a VEC4 accessor into `out`, in one typed
+// pass: stored values for joints (raw), as the shader sees them for weights (normalized).
 template <class T>
-std::vector<T> read_vec4(const AccessorView& v, std::uint64_t count) {
-    std::vector<T> out(count * 4);
+void read_vec4(const AccessorView& v, std::uint64_t first, std::uint64_t n, bool raw, std::vector<T>& out) {
+    out.resize(n * 4);
     with_elements(v, [&](const auto& el) {
-        for (std::uint64_t e = 0; e < count; ++e) {
-            for (std::uint32_t c = 0; c < 4; ++c) out[e * 4 + c] = static_cast<T>(el.at(e, c).value);
+        for (std::uint64_t e = 0; e < n; ++e) {
+            for (std::uint32_t c = 0; c < 4; ++c) {
+                const Component x = el.at(first + e, c);
+                out[e * 4 + c] = static_cast<T>(raw ? x.raw : x.value);
+            }
         }
     });
-    return out;
 }
 
 void check_one(const Influences& inf, const std::vector<const AccessorView*>& joints,
@@ -40,20 +46,23 @@ void check_one(const Influences& inf, const std::vector<const AccessorView*>& jo
     const std::size_t sets = joints.size();
     std::vector<std::vector<std::uint32_t>> j(sets);
     std::vector<std::vector<float>> w(sets);
-    for (std::size_t i = 0; i < sets; ++i) {
-        j[i] = read_vec4<std::uint32_t>(*joints[i], count);
-        w[i] = read_vec4<float>(*weights[i], count);
-    }
     std::vector<std::uint32_t> seen;  // the joints a vertex uses so far
     for (std::uint64_t e = 0; e < count && issues.list().size() < kMaxPerPrimitive; ++e) {
+        const std::uint64_t block = e % kBlock;  // e's place in the block j and w hold
+        if (block == 0) {
+            for (std::size_t i = 0; i < sets; ++i) {
+                read_vec4(*joints[i], e, std::min(kBlock, count - e), true, j[i]);
+                read_vec4(*weights[i], e, std::min(kBlock, count - e), false, w[i]);
+            }
+        }
         seen.clear();
         float sum = 0;
         double threshold = 0;
         for (std::uint32_t c = 0; c < 4; ++c) {
             const std::uint64_t index = e * 4 + c;
             for (std::size_t i = 0; i < sets; ++i) {
-                const std::uint32_t joint = j[i][index];
-                const float weight = w[i][index];
+                const std::uint32_t joint = j[i][block * 4 + c];
+                const float weight = w[i][block * 4 + c];
                 const auto where = [&] {
                     return " at index " + std::to_string(index) + " (component index " + std::to_string(c) + ")";
                 };

@@ -403,3 +403,20 @@ TEST_CASE("nodes: empty nodes, a default matrix, a matrix that is not TRS", "[va
     CHECK(compile_tolerates("NODE_MATRIX_NON_TRS"));
     CHECK(compiles(j));
 }
+
+TEST_CASE("skins: influences are read in blocks, the vertex index carries across them", "[validate][skin]") {
+    const std::size_t n = 5000;  // more than one block of 4096 vertices
+    std::vector<std::uint8_t> joints(n * 4, 0);
+    std::vector<float> weights(n * 4, 0);
+    for (std::size_t v = 0; v < n; ++v) weights[v * 4] = v == 4500 ? 0.5f : 1.0f;
+    auto j = skinned(joints, weights);
+    j["accessors"][4]["count"] = n;
+    j["accessors"][5]["count"] = n;
+    const auto r = check(j);
+    std::size_t sums = 0;
+    for (const auto& i : r.issues) sums += i.diagnostic.code == "ACCESSOR_WEIGHTS_NON_NORMALIZED";
+    CHECK(sums == 1);
+    REQUIRE(find(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED"));
+    CHECK(find(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED")->message ==
+          "Weights accessor elements (at indices 18000..18003) have non-normalized sum: 0.5.");
+}
