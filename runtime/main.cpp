@@ -43,11 +43,11 @@ int run(int argc, char** argv) {
     app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
     app.add_option("-o,--output", output, "the PNG to write");
     app.footer(verve::diag::kExitCodeHelp);
-    const auto parsed = verve::cli::parse(app, argc, argv, [&] {
+    const auto cli_exit = verve::cli::parse(app, argc, argv, [&] {
         if (output.empty() && !o.print_stream && pick.empty())
             throw CLI::ValidationError("-o", "nothing to do: give -o OUT.png, --stream or --pick");
     });
-    if (parsed) return *parsed;
+    if (cli_exit) return *cli_exit;
     o.model = model;
     if (!env.empty()) o.environment = env;
     if (!ltc.empty()) o.ltc = ltc;
