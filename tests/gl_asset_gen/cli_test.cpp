@@ -1,30 +1,19 @@
 // The thin main: options, --help, exit codes (0 ok, 1 invalid input, 2 command line, 3 I/O).
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
+#include "buildsys_support.h"
 #include "test_gltf.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+// gl_asset_gen with `args` (shell words), stdout and stderr together in `output`.
 int run_cli(const std::string& args, std::string* output = nullptr) {
-    const fs::path log = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_test.log";
-    const std::string cmd =
-        std::string("\"") + GL_ASSET_GEN_EXE + "\" " + args + " > \"" + log.string() + "\" 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (output != nullptr) {
-        std::ifstream f(log);
-        std::stringstream s;
-        s << f.rdbuf();
-        *output = s.str();
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return verve::gl_asset_gen::test::shell(verve::gl_asset_gen::test::quote(GL_ASSET_GEN_EXE) + " " + args, output);
 }
 
 }  // namespace
