@@ -2,7 +2,6 @@
 #include "verve/gl_asset_gen/validate.h"
 
 #include <cmath>
-#include <cstring>
 
 #include <nlohmann/json.hpp>
 
