@@ -1,6 +1,7 @@
 // gl_asset_gen's compile of the sample-inputs scenes, for the runtime tests that check the whole
-// chain (stream, goldens). gl_asset_gen is looked for in <build>/bin, then build-mesh/bin,
-// build/bin; a test skips with a message when it is not built.
+// chain (stream, goldens). The tool is the build's own gl_asset_gen target (VERVE_GL_ASSET_GEN_EXE,
+// set by CMake); a build without it, or a compile that fails, fails the test: a broken compiler
+// must never turn the chain's tests into skips.
 #pragma once
 
 #include <unistd.h>
@@ -13,40 +14,30 @@
 
 namespace verve::runtime::test {
 
+// The gl_asset_gen this build made; the test fails when the build has none.
 inline std::filesystem::path gl_asset_gen_tool() {
-    namespace fs = std::filesystem;
-    for (const fs::path& p : {fs::path(VERVE_BINARY_DIR) / "bin/gl_asset_gen",
-                              fs::path(VERVE_SOURCE_DIR) / "build-mesh/bin/gl_asset_gen",
-                              fs::path(VERVE_SOURCE_DIR) / "build/bin/gl_asset_gen"})
-        if (fs::exists(p)) return p;
-    return {};
+    const std::filesystem::path tool = VERVE_GL_ASSET_GEN_EXE;
+    if (tool.empty() || !std::filesystem::exists(tool))
+        FAIL("gl_asset_gen is not part of this build (VERVE_TOOLS) but the runtime's chain tests need it");
+    return tool;
 }
 
-// Compiles sample-inputs/<name>.gltf (or .glb); an empty path, with the reason warned, when that
-// is not possible.
+// Compiles sample-inputs/<name>.gltf (or .glb) into the build folder and returns the output's path;
+// fails the test when the scene is missing or gl_asset_gen refuses it.
 inline std::filesystem::path compile_sample(const std::string& name) {
     namespace fs = std::filesystem;
     fs::path src = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / (name + ".gltf");
     if (!fs::exists(src)) src.replace_extension(".glb");
-    if (!fs::exists(src)) {
-        WARN("skipped: sample-inputs has no " << name);
-        return {};
-    }
+    if (!fs::exists(src)) FAIL("sample-inputs has no " << name << " (scripts/make-sample-inputs writes them)");
     const fs::path tool = gl_asset_gen_tool();
-    if (tool.empty()) {
-        WARN("skipped: gl_asset_gen is not built");
-        return {};
-    }
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_samples";
     fs::create_directories(dir);
     // Per process: ctest runs test cases in parallel and two may compile the same scene.
     const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
-    const std::string cmd =
-        "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > /dev/null 2>&1";
-    if (std::system(cmd.c_str()) != 0) {
-        WARN("skipped: gl_asset_gen failed on " << src.string());
-        return {};
-    }
+    const fs::path log = fs::path(out).replace_extension(".log");
+    const std::string cmd = "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > \"" +
+                            log.string() + "\" 2>&1";
+    if (std::system(cmd.c_str()) != 0) FAIL("gl_asset_gen failed on " << src.string() << " (its output: " << log.string() << ")");
     return out;
 }
 

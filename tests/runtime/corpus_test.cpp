@@ -1,5 +1,6 @@
-// Previews of corpus models: ../shared/corpus glTF compiled by gl_asset_gen (when built beside
-// us), rendered by vpreview without GL errors. Skipped with a message when either is missing.
+// Previews of corpus models: ../shared/corpus glTF compiled by this build's gl_asset_gen, rendered
+// by vpreview without GL errors. Skipped with a message when the corpus is absent; a tool that
+// fails fails the test.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
@@ -28,31 +29,21 @@ fs::path find_model(const std::string& name) {
     return {};
 }
 
-fs::path gl_asset_gen() {
-    return verve::runtime::test::gl_asset_gen_tool();
-}
-
 void preview(const std::string& name) {
     const fs::path model = find_model(name);
     if (model.empty()) {
         WARN("skipped: " << name << " is not in " << VERVE_CORPUS_DIR);
         return;
     }
-    const fs::path tool = gl_asset_gen();
-    if (tool.empty()) {
-        WARN("skipped: gl_asset_gen is not built (needed to compile " << model.string() << ")");
-        return;
-    }
+    const fs::path tool = verve::runtime::test::gl_asset_gen_tool();
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_corpus";
     fs::create_directories(dir);
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
     const std::string compile = "\"" + tool.string() + "\" \"" + model.string() + "\" -o \"" +
                                 vmesh.string() + "\" > \"" + (dir / (name + ".gen.log")).string() + "\" 2>&1";
-    if (std::system(compile.c_str()) != 0 || !fs::exists(vmesh)) {
-        WARN("skipped: gl_asset_gen could not compile " << model.string() << " (see "
-                                                        << (dir / (name + ".gen.log")).string() << ")");
-        return;
-    }
+    if (std::system(compile.c_str()) != 0 || !fs::exists(vmesh))
+        FAIL("gl_asset_gen could not compile " << model.string() << " (see " << (dir / (name + ".gen.log")).string()
+                                               << ")");
     const std::string render = std::string("\"") + VPREVIEW_EXE + "\" \"" + vmesh.string() +
                                "\" --size 128x128 -o \"" + png.string() + "\" > \"" +
                                (dir / (name + ".log")).string() + "\" 2>&1";
@@ -94,11 +85,9 @@ verve::runtime::Stream sample_stream(const verve::vmesh::Mesh& mesh) {
     return build_stream(in);
 }
 
-// gl_asset_gen's output for sample-inputs/NAME, loaded; nullopt when gl_asset_gen is not built
-// (compile_sample has said so).
+// gl_asset_gen's output for sample-inputs/NAME, loaded (compile_sample fails the test otherwise).
 std::optional<verve::vmesh::Mesh> compiled_mesh(const std::string& name) {
     const fs::path path = compile_sample(name);
-    if (path.empty()) return std::nullopt;
     auto mesh = verve::runtime::load_mesh(path);
     REQUIRE(mesh.ok());
     return std::move(*mesh);

@@ -89,7 +89,6 @@ namespace {
 // gl_asset_gen's output for sample-inputs/<name>, framed by the auto camera, 96x96.
 void check_compiled(const std::string& name, const std::vector<float>& morph = {}, bool area_light = false) {
     const auto path = test::compile_sample(name);
-    if (path.empty()) return;
     auto mesh = load_mesh(path);
     REQUIRE(mesh.ok());
     Scene scene = test::scene_of(std::move(*mesh));
