@@ -1,0 +1,254 @@
+// .vmesh reader (docs/formats/vmesh.md): ArrayBuffer in, plain objects and typed-array views out
+// (no copies: every payload is 16-byte aligned). The checks and their order are those of
+// formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
+// same byte offset as `vinspect --verify`.
+import { checkChunkRules, parseContainer, recordCount, align16 } from './container.js';
+import { fail } from './errors.js';
+import { StringCursor } from './strings.js';
+import { morphEncodings, textureEncodings } from './decoders.js';
+import { validateMesh } from './vmesh_validate.js';
+
+export const VMESH_VERSION = { major: 1, minor: 0 };
+export const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
+export const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
+export const TEXTURE_SLOTS = ['base', 'metallic_roughness', 'normal', 'emissive', 'occlusion'];
+export const VARIANT = { pbr: 1, normal_map: 2, emissive: 4, instanced: 8, morph: 16 };
+export const VARIANT_NAMES = ['pbr', 'normal_map', 'emissive', 'instanced', 'morph'];
+export const MAX_TEXTURE_SIZE = 16384;
+export const INSTANCE_STRIDE = 80;
+export const ABSENT = 0xffffffff;
+
+const RULES = [
+  ['PROV', true], ['STRS', true], ['NODE', true], ['SUBM', true], ['MATL', true], ['TEXR', false],
+  ['TEXD', false], ['VTXD', true], ['INDX', true], ['MRPH', false], ['MRPD', false], ['INST', false],
+].map(([type, required]) => ({ type, required }));
+const NODE_SIZE = 48, SUBMESH_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
+
+/** An aligned copy when the caller's bytes are not 16-byte aligned (e.g. a pooled node Buffer). */
+export function alignedBytes(input) {
+  const bytes = input instanceof Uint8Array ? input : new Uint8Array(input);
+  return bytes.byteOffset % 16 === 0 ? bytes : bytes.slice();
+}
+
+const expectZero = (v, offset, what) => {
+  if (v !== 0) fail('BadValue', offset, `${what} is reserved and must be zero`);
+};
+const readBool = (v, offset, what) => {
+  if (v > 1) fail('BadValue', offset, `${what} must be 0 or 1`);
+  return v === 1;
+};
+const floats = (view, at, n) => Array.from({ length: n }, (_, i) => view.getFloat32(at + 4 * i, true));
+
+function checkGapsZero(chunk, regions) {
+  let cursor = 0;
+  for (const [begin, end] of regions) {
+    for (let p = cursor; p < begin; ++p) if (chunk.payload[p] !== 0) fail('BadLayout', chunk.offset + p, 'padding byte is not zero');
+    cursor = end;
+  }
+}
+
+/**
+ * Reads and validates a .vmesh.
+ * @param {ArrayBuffer | Uint8Array} input
+ * @returns {object} the model (see README: nodes, submeshes, materials, textures, morph, instances)
+ * @throws {import('./errors.js').FormatError}
+ */
+export function readVmesh(input) {
+  const bytes = alignedBytes(input);
+  const file = parseContainer(bytes, 'VMSH', VMESH_VERSION.major);
+  checkChunkRules(file, RULES, VMESH_VERSION.minor);
+  for (const [a, b] of [['TEXR', 'TEXD'], ['MRPH', 'MRPD']])
+    if (!file.find(a) !== !file.find(b)) fail('MissingChunk', 8, `chunks ${a} and ${b} come together`);
+  const [prov, strs, nodeChunk, submChunk, matlChunk, vtxd, indx] = ['PROV', 'STRS', 'NODE', 'SUBM', 'MATL', 'VTXD', 'INDX'].map(file.find);
+  const [texr, texd, mrph, mrpd, inst] = ['TEXR', 'TEXD', 'MRPH', 'MRPD', 'INST'].map(file.find);
+  const strings = new StringCursor(strs);
+  const mesh = { version: { major: file.major, minor: file.minor }, byteLength: bytes.length, nodes: [], submeshes: [], materials: [], textures: [],
+    morph: { width: 0, height: 0, encoding: 0, targets: [], texels: new Uint8Array(0) }, instances: [], instanceBytes: new Uint8Array(0) };
+
+  if (prov.size !== 32) fail('BadLayout', prov.offset, 'PROV chunk must be 32 bytes');
+  mesh.provenance = {
+    generator: strings.next(prov.view, 0, prov.offset),
+    generatorVersion: strings.next(prov.view, 8, prov.offset + 8),
+    optionsHash: prov.view.getBigUint64(16, true),
+  };
+  if (prov.view.getBigUint64(24, true) !== 0n) fail('BadValue', prov.offset + 24, 'PROV reserved field is not zero');
+
+  const nodeCount = recordCount(nodeChunk, NODE_SIZE);
+  for (let i = 0; i < nodeCount; ++i) {
+    const v = nodeChunk.view, at = i * NODE_SIZE;
+    mesh.nodes.push({
+      name: strings.next(v, at, nodeChunk.offset + at),
+      aabbMin: floats(v, at + 8, 3), aabbMax: floats(v, at + 20, 3),
+      firstSubmesh: v.getUint32(at + 32, true), submeshCount: v.getUint32(at + 36, true),
+      firstInstance: v.getUint32(at + 40, true), instanceCount: v.getUint32(at + 44, true),
+    });
+  }
+
+  // SUBM: records first, then the blobs they point into (offsets recomputed, vmesh_layout.cpp).
+  const submeshCount = recordCount(submChunk, SUBMESH_SIZE);
+  const stored = [];
+  for (let i = 0; i < submeshCount; ++i) {
+    const v = submChunk.view, at = i * SUBMESH_SIZE, fileAt = submChunk.offset + at;
+    const s = {
+      node: v.getUint32(at, true), material: v.getUint32(at + 4, true), variantBits: v.getUint32(at + 8, true),
+      vertexCount: v.getUint32(at + 12, true), indexSize: v.getUint32(at + 16, true), indexCount: v.getUint32(at + 20, true),
+      morphFirstTarget: v.getUint32(at + 28, true), morphTargetCount: v.getUint32(at + 32, true),
+      morphBaseTexel: v.getUint32(at + 36, true), morphTexelsPerVertex: v.getUint32(at + 40, true),
+      textures: Array.from({ length: 5 }, (_, k) => v.getInt32(at + 44 + 4 * k, true)),
+      attributes: new Array(6).fill(null), indices: null,
+    };
+    const offsets = Array.from({ length: 6 }, (_, k) => v.getUint32(at + 64 + 4 * k, true));
+    for (let k = 88; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
+    if (s.indexSize !== 2 && s.indexSize !== 4) fail('BadValue', fileAt + 16, `index size ${s.indexSize} is neither 2 nor 4`);
+    stored.push({ offsets, indexOffset: v.getUint32(at + 24, true) });
+    mesh.submeshes.push(s);
+  }
+  let vertexBytes = 0, indexBytes = 0;
+  const layout = mesh.submeshes.map((s, i) => {
+    const attributeOffsets = stored[i].offsets.map((o, a) => {
+      if (o === ABSENT) return ABSENT;
+      vertexBytes = align16(vertexBytes);
+      const here = vertexBytes;
+      vertexBytes += s.vertexCount * ATTRIBUTE_COMPONENTS[a] * 4;
+      return here;
+    });
+    indexBytes = align16(indexBytes);
+    const indexOffset = indexBytes;
+    indexBytes += s.indexCount * s.indexSize;
+    return { attributeOffsets, indexOffset };
+  });
+  if (vertexBytes !== vtxd.size) fail('BadLayout', vtxd.offset, `VTXD is ${vtxd.size} bytes, the submeshes need ${vertexBytes}`);
+  if (indexBytes !== indx.size) fail('BadLayout', indx.offset, `INDX is ${indx.size} bytes, the submeshes need ${indexBytes}`);
+  const vertexRegions = [], indexRegions = [];
+  mesh.submeshes.forEach((s, i) => {
+    const at = submChunk.offset + i * SUBMESH_SIZE;
+    for (let a = 0; a < 6; ++a) {
+      const off = stored[i].offsets[a];
+      if (off !== layout[i].attributeOffsets[a])
+        fail('BadLayout', at + 64 + 4 * a, `submesh ${i}: ${ATTRIBUTES[a]} stream offset is not the canonical one`);
+      if (off === ABSENT) continue;
+      const n = s.vertexCount * ATTRIBUTE_COMPONENTS[a];
+      s.attributes[a] = new Float32Array(bytes.buffer, bytes.byteOffset + vtxd.offset + off, n);
+      vertexRegions.push([off, off + n * 4]);
+    }
+    if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
+    const off = layout[i].indexOffset, size = s.indexCount * s.indexSize;
+    const Ctor = s.indexSize === 2 ? Uint16Array : Uint32Array;
+    s.indices = new Ctor(bytes.buffer, bytes.byteOffset + indx.offset + off, s.indexCount);
+    indexRegions.push([off, off + size]);
+  });
+  checkGapsZero(vtxd, vertexRegions);
+  checkGapsZero(indx, indexRegions);
+
+  const materialCount = recordCount(matlChunk, MATERIAL_SIZE);
+  for (let i = 0; i < materialCount; ++i) {
+    const v = matlChunk.view, at = i * MATERIAL_SIZE, fileAt = matlChunk.offset + at;
+    const m = {
+      baseColorFactor: floats(v, at, 4), emissiveFactor: floats(v, at + 16, 3), emissiveStrength: v.getFloat32(at + 28, true),
+      metallicFactor: v.getFloat32(at + 32, true), roughnessFactor: v.getFloat32(at + 36, true),
+      normalScale: v.getFloat32(at + 40, true), occlusionStrength: v.getFloat32(at + 44, true),
+      alphaCutoff: v.getFloat32(at + 48, true), alphaMode: v.getUint32(at + 52, true),
+      doubleSided: readBool(v.getUint32(at + 56, true), fileAt + 56, 'double_sided'), slots: [],
+    };
+    expectZero(v.getUint32(at + 60, true), fileAt + 60, 'material padding');
+    for (let t = 0; t < 5; ++t) {
+      const st = at + 64 + 32 * t;
+      m.slots.push({ texcoord: v.getUint32(st, true), matrix: floats(v, st + 4, 6) });
+      expectZero(v.getUint32(st + 28, true), fileAt + 64 + 32 * t + 28, 'texture slot padding');
+    }
+    mesh.materials.push(m);
+  }
+
+  if (texr) {
+    const count = recordCount(texr, TEXTURE_SIZE);
+    if (count === 0) fail('BadLayout', texr.offset, 'TEXR is present but empty');
+    let cursor = 0;
+    const regions = [];
+    for (let i = 0; i < count; ++i) {
+      const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
+      const t = {
+        width: v.getUint32(at, true), height: v.getUint32(at + 4, true), encoding: v.getUint32(at + 12, true),
+        srgb: readBool(v.getUint32(at + 16, true), fileAt + 16, 'texture flags'),
+        sampler: { magFilter: v.getUint32(at + 20, true), minFilter: v.getUint32(at + 24, true), wrapS: v.getUint32(at + 28, true), wrapT: v.getUint32(at + 32, true) },
+        mips: [],
+      };
+      const mipCount = v.getUint32(at + 8, true), dataOffset = v.getUint32(at + 36, true), dataSize = v.getUint32(at + 40, true);
+      expectZero(v.getUint32(at + 44, true), fileAt + 44, 'texture padding');
+      if (t.width === 0 || t.height === 0 || t.width > MAX_TEXTURE_SIZE || t.height > MAX_TEXTURE_SIZE || mipCount === 0 || mipCount > 15)
+        fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
+      // The layout of an unknown encoding is unknown: validate() names it (as the C++ reader's
+      // RGBA8 layout would then disagree first, the RGBA8 sizes are used for it too).
+      const enc = textureEncodings.get(t.encoding) ?? textureEncodings.get(1);
+      cursor = align16(cursor);
+      const start = cursor, mipOffsets = [];
+      for (let l = 0; l < mipCount; ++l) {
+        cursor = align16(cursor);
+        mipOffsets.push(cursor);
+        cursor += enc.levelBytes(Math.max(1, t.width >>> l), Math.max(1, t.height >>> l));
+      }
+      if (dataOffset !== start || dataSize !== cursor - start) fail('BadLayout', fileAt + 36, `texture ${i}: data range is not the canonical one`);
+      if (cursor > texd.size) fail('BadLayout', fileAt + 36, `texture ${i}: data run past TEXD`);
+      for (let l = 0; l < mipCount; ++l) {
+        const n = enc.levelBytes(Math.max(1, t.width >>> l), Math.max(1, t.height >>> l));
+        t.mips.push(texd.payload.subarray(mipOffsets[l], mipOffsets[l] + n));
+        regions.push([mipOffsets[l], mipOffsets[l] + n]);
+      }
+      mesh.textures.push(t);
+    }
+    if (cursor !== texd.size) fail('BadLayout', texd.offset, 'TEXD has bytes no texture uses');
+    checkGapsZero(texd, regions);
+  }
+
+  if (mrph) {
+    if (mrph.size < MORPH_HEADER || (mrph.size - MORPH_HEADER) % MORPH_TARGET !== 0)
+      fail('BadLayout', mrph.offset, 'MRPH size is not a header plus whole targets');
+    const v = mrph.view;
+    const morph = mesh.morph;
+    morph.width = v.getUint32(0, true);
+    morph.height = v.getUint32(4, true);
+    morph.encoding = v.getUint32(8, true);
+    const targetCount = v.getUint32(12, true);
+    if (targetCount === 0 || targetCount !== (mrph.size - MORPH_HEADER) / MORPH_TARGET)
+      fail('BadLayout', mrph.offset + 12, 'MRPH target count does not match its size');
+    for (let t = 0; t < targetCount; ++t) {
+      const at = MORPH_HEADER + t * MORPH_TARGET;
+      morph.targets.push({ name: strings.next(v, at, mrph.offset + at), defaultWeight: v.getFloat32(at + 8, true), maxError: v.getFloat32(at + 12, true) });
+    }
+    if (morph.width > MAX_TEXTURE_SIZE || morph.height > MAX_TEXTURE_SIZE) fail('BadValue', mrph.offset, `morph atlas is larger than ${MAX_TEXTURE_SIZE}`);
+    morph.texels = mrpd.payload;
+  }
+  strings.finish();
+
+  if (inst) {
+    const count = recordCount(inst, INSTANCE_STRIDE);
+    if (count === 0) fail('BadLayout', inst.offset, 'INST is present but empty');
+    for (let i = 0; i < count; ++i) {
+      const at = i * INSTANCE_STRIDE;
+      mesh.instances.push({ world: new Float32Array(bytes.buffer, bytes.byteOffset + inst.offset + at, 16), sourceNode: inst.view.getUint32(at + 64, true), flags: inst.view.getUint32(at + 68, true) });
+      expectZero(inst.view.getUint32(at + 72, true), inst.offset + at + 72, 'instance padding');
+      expectZero(inst.view.getUint32(at + 76, true), inst.offset + at + 76, 'instance padding');
+    }
+    mesh.instanceBytes = inst.payload;
+  }
+
+  const locate = {
+    node: (i) => nodeChunk.offset + i * NODE_SIZE,
+    submesh: (i) => submChunk.offset + i * SUBMESH_SIZE,
+    material: (i) => matlChunk.offset + i * MATERIAL_SIZE,
+    texture: (i) => (texr ? texr.offset + i * TEXTURE_SIZE : 0),
+    morph: () => (mrph ? mrph.offset : 0),
+    morphTarget: (i) => (mrph ? mrph.offset + MORPH_HEADER + i * MORPH_TARGET : 0),
+    morphData: (i) => (mrpd ? mrpd.offset + i : 0),
+    instance: (i) => (inst ? inst.offset + i * INSTANCE_STRIDE : 0),
+  };
+  validateMesh(mesh, locate);
+  return mesh;
+}
+
+/** "pbr|normal_map|..." as the stream dump prints a variant. */
+export function variantText(bits) {
+  const names = VARIANT_NAMES.filter((_, i) => bits & (1 << i));
+  return names.length ? names.join('|') : 'none';
+}
+
+export { morphEncodings, textureEncodings };
