@@ -1,0 +1,97 @@
+// Unit tests of the JavaScript readers under node's test runner (ctest: web_reader_tests).
+//   - xxh64 against the C++ library's output (xxh64_vectors.json, from libxxhash) and the
+//     checksums the C++ writers stored in every file;
+//   - every damaged variant of compiled files (mutations.js) fails with the code and byte offset
+//     `vinspect --verify` prints for it, and valid files read.
+// Inputs from the environment (ctest sets them): VERVE_VINSPECT, VERVE_TEST_FILES (files separated
+// by ':'). Without them only the self-contained tests run.
+import test from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { xxh64 } from '../src/xxh64.js';
+import { readAny } from '../src/read_any.js';
+import { FormatError } from '../src/errors.js';
+import { chunksOf, mutations } from './mutations.js';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+
+test('xxh64 matches libxxhash on lengths 0..300 (every tail path)', () => {
+  const vectors = JSON.parse(readFileSync(path.join(here, 'xxh64_vectors.json'), 'utf8'));
+  const bytes = new Uint8Array(301);
+  let s = 12345;
+  for (let i = 0; i < 300; ++i) {
+    s = (Math.imul(s, 1103515245) + 12345) >>> 0;
+    bytes[i] = (s >>> 16) & 255;
+  }
+  const unaligned = new Uint8Array(302);
+  unaligned.set(bytes, 1);
+  for (const v of vectors) {
+    assert.equal(xxh64(bytes.subarray(0, v.length)).toString(16).padStart(16, '0'), v.xxh64, `length ${v.length}`);
+    assert.equal(xxh64(unaligned.subarray(1, 1 + v.length)).toString(16).padStart(16, '0'), v.xxh64, `unaligned length ${v.length}`);
+  }
+  assert.equal(xxh64(new TextEncoder().encode('abc')), 0x44bc2cf5ad770999n);
+});
+
+test('a tiny non-file fails with Truncated / BadMagic', () => {
+  assert.throws(() => readAny(new Uint8Array(2), 'x.vmesh'), (e) => e instanceof FormatError && e.code === 'Truncated' && e.offset === 0);
+  assert.throws(() => readAny(new TextEncoder().encode('VMSX' + ' '.repeat(40)), 'x.vmesh'), (e) => e.code === 'BadMagic' && e.offset === 0);
+});
+
+const vinspect = process.env.VERVE_VINSPECT;
+const files = (process.env.VERVE_TEST_FILES ?? '').split(':').filter(Boolean);
+
+// vinspect --verify on every case in one shell loop (one process start per case, not one node
+// child process each: that costs ~50 ms a case). Returns {code, offset} or {code: 'ok'} per case.
+function verifyAllWithVinspect(cases, dir, ext) {
+  const names = cases.map((c, i) => {
+    const file = path.join(dir, `case${i}${ext}`);
+    writeFileSync(file, c.bytes);
+    return file;
+  });
+  const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@$?"; done';
+  const out = execFileSync('sh', ['-c', script, vinspect, ...names], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  return out.split(/@@\d+\n/).slice(0, cases.length).map((text, i) => {
+    if (text.trim() === '') return { code: 'ok' };
+    const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
+    assert.ok(m, `vinspect printed no diagnostic for ${cases[i].name}: ${text}`);
+    return { code: m[1], offset: Number(m[2]) };
+  });
+}
+
+for (const file of files) {
+  test(`${path.basename(file)}: stored checksums equal xxh64 of each chunk, the file reads`, () => {
+    const bytes = new Uint8Array(readFileSync(file));
+    const dv = new DataView(bytes.buffer);
+    for (const c of chunksOf(bytes))
+      assert.equal(xxh64(bytes.subarray(c.offset, c.offset + c.size)), dv.getBigUint64(c.entryAt + 24, true), c.type);
+    readAny(bytes, file);
+  });
+  test(`${path.basename(file)}: damaged variants fail like vinspect --verify`, { skip: vinspect ? false : 'VERVE_VINSPECT not set' }, () => {
+    const dir = mkdtempSync(path.join(tmpdir(), 'verve-web-'));
+    const ext = path.extname(file);
+    let checked = 0;
+    try {
+      const cases = mutations(new Uint8Array(readFileSync(file)));
+      const expected = verifyAllWithVinspect(cases, dir, ext);
+      for (const [i, m] of cases.entries()) {
+        const want = expected[i];
+        let got = { code: 'ok' };
+        try {
+          readAny(m.bytes, file);
+        } catch (e) {
+          if (!(e instanceof FormatError)) throw e;
+          got = { code: e.code, offset: e.offset };
+        }
+        assert.deepEqual(got, want, `${m.name}`);
+        ++checked;
+      }
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+    assert.ok(checked > 20, `only ${checked} cases`);
+  });
+}
