@@ -27,7 +27,24 @@ verve_add_library(verve_runtime runtime
   PUBLIC_LIBS verve::formats
   PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2 PkgConfig::OpenImageIO)
 
-verve_add_tool(vpreview SOURCES main.cpp LIBS verve::runtime CLI11::CLI11)
+verve_add_tool(vpreview SOURCES main.cpp webgl2_backend.cpp LIBS verve::runtime CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# The shader texts and variant defines for the web library (web/src/shaders.js): one copy of each
+# shader for both runtimes. <build>/web/shaders.json is what the browser fetches.
+add_executable(vshader_export shader_export_main.cpp)
+target_link_libraries(vshader_export PRIVATE verve::runtime nlohmann_json::nlohmann_json)
+verve_target_defaults(vshader_export)
+set_target_properties(vshader_export PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(VERVE_WEB_SHADERS ${PROJECT_BINARY_DIR}/web/shaders.json)
+add_custom_command(OUTPUT ${VERVE_WEB_SHADERS}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/web
+  COMMAND vshader_export ${VERVE_WEB_SHADERS}
+  DEPENDS vshader_export
+  COMMENT "Exporting the runtime's GLSL for the web library")
+add_custom_target(web_shaders ALL DEPENDS ${VERVE_WEB_SHADERS})
+add_dependencies(vpreview web_shaders)
+target_compile_definitions(vpreview PRIVATE VERVE_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
+                                            VERVE_WEB_SHADERS="${VERVE_WEB_SHADERS}")
 
 # Frame timings for scripts/bench/runtime (not run by ctest).
 add_executable(vpreview_bench bench_main.cpp)

@@ -6,6 +6,7 @@
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/runtime/preview.h"
+#include "webgl2_backend.h"
 
 namespace {
 
@@ -21,7 +22,7 @@ int run(int argc, char** argv) {
         "vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
         "vpreview"};
     rt::PreviewOptions o;
-    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick;
+    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick, backend = "egl";
     std::vector<std::string> lights;
     app.add_option("MODEL", model, "the .vmesh to render")->required();
     app.add_option("--env", env, "prefiltered environment (.venv); default: uniform radiance 0.5");
@@ -42,6 +43,10 @@ int run(int argc, char** argv) {
     app.add_flag("--stream", o.print_stream, "print the draw-command stream, one command per line");
     app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
     app.add_option("-o,--output", output, "the PNG to write");
+    app.add_option("--backend", backend,
+                   "egl: this runtime on OpenGL ES 3.0 (default); webgl2: the web library in headless Chromium "
+                   "(docs/web.md), the same frame")
+        ->check(CLI::IsMember({"egl", "webgl2"}));
     app.footer(verve::diag::kExitCodeHelp);
     const auto cli_exit = verve::cli::parse(app, argc, argv, [&] {
         if (output.empty() && !o.print_stream && pick.empty())
@@ -92,6 +97,11 @@ int run(int argc, char** argv) {
         auto p = rt::parse_pixel(pick);
         if (!p) return fail(p.error());
         o.pick = *p;
+    }
+    if (backend == "webgl2") {
+        auto rc = verve::vpreview::run_webgl2_preview(o);
+        if (!rc) return fail(rc.error());
+        return *rc;
     }
     auto report = rt::run_preview(o);
     if (!report) return fail(report.error());

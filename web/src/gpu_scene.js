@@ -1,0 +1,163 @@
+// The GPU copy of a scene (runtime/src/gl_scene.cpp): vertex arrays and buffers per submesh, the
+// instance buffer (the INST records as stored), textures with their samplers, the morph atlas,
+// the environment cube, the DFG table and the LTC tables. Everything is made from the parsed
+// scene, which stays the record: after a context loss the same call rebuilds it all.
+import { floatToHalf, HALF_MAX } from './half.js';
+import { makeDfgTable } from './dfg.js';
+import { textureEncodings } from './decoders.js';
+
+const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
+export const LOC_INSTANCE0 = 6;
+
+const half = (v) => floatToHalf(Math.min(Math.max(v, -HALF_MAX), HALF_MAX));
+
+function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
+  gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, minFilter);
+  gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, magFilter);
+  gl.texParameteri(target, gl.TEXTURE_WRAP_S, wrapS);
+  gl.texParameteri(target, gl.TEXTURE_WRAP_T, wrapT);
+}
+
+/**
+ * Decodes what needs decoding before upload (textures of a compact encoding). Asynchronous because
+ * image encodings decode through createImageBitmap; the RGBA8 of vmesh 1.0 passes through.
+ * @returns {Promise<{mips: (Uint8Array|ImageBitmap)[]}[]>}
+ */
+export async function decodeTextures(mesh) {
+  return Promise.all(mesh.textures.map((t) => textureEncodings.get(t.encoding).decode(t)));
+}
+
+function uploadTexture(gl, t, decoded) {
+  const id = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, id);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  // sRGB maps through SRGB8_ALPHA8, so the sampler returns linear values (no pow in the shader).
+  const internal = t.srgb ? gl.SRGB8_ALPHA8 : gl.RGBA8;
+  decoded.mips.forEach((level, l) => {
+    const w = Math.max(1, t.width >>> l), h = Math.max(1, t.height >>> l);
+    gl.texImage2D(gl.TEXTURE_2D, l, internal, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, level);
+  });
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, decoded.mips.length - 1);
+  setSampling(gl, gl.TEXTURE_2D, t.sampler.minFilter, t.sampler.magFilter, t.sampler.wrapS, t.sampler.wrapT);
+  return id;
+}
+
+function uploadFloatTexture(gl, width, height, data, internal, type) {
+  const id = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, id);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  gl.texImage2D(gl.TEXTURE_2D, 0, internal, width, height, 0, gl.RGBA, type, data);
+  setSampling(gl, gl.TEXTURE_2D, gl.LINEAR, gl.LINEAR, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
+  return id;
+}
+
+function uploadSubmesh(gl, s, mesh, instanceBuffer) {
+  const g = { vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0 };
+  gl.bindVertexArray(g.vao);
+  s.attributes.forEach((stream, a) => {
+    if (!stream) {
+      gl.disableVertexAttribArray(a);
+      return;
+    }
+    const b = gl.createBuffer();
+    g.vbo.push(b);
+    gl.bindBuffer(gl.ARRAY_BUFFER, b);
+    gl.bufferData(gl.ARRAY_BUFFER, stream, gl.STATIC_DRAW);
+    gl.enableVertexAttribArray(a);
+    gl.vertexAttribPointer(a, ATTRIBUTE_COMPONENTS[a], gl.FLOAT, false, 0, 0);
+  });
+  const node = mesh.nodes[s.node];
+  if (node.instanceCount > 0) {
+    gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
+    for (let c = 0; c < 4; ++c) {
+      gl.enableVertexAttribArray(LOC_INSTANCE0 + c);
+      gl.vertexAttribPointer(LOC_INSTANCE0 + c, 4, gl.FLOAT, false, 80, node.firstInstance * 80 + c * 16);
+      gl.vertexAttribDivisor(LOC_INSTANCE0 + c, 1);
+    }
+  }
+  g.ibo = gl.createBuffer();
+  gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, g.ibo);
+  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.indices, gl.STATIC_DRAW);
+  g.indexType = s.indexSize === 2 ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
+  gl.bindVertexArray(null);
+  return g;
+}
+
+/**
+ * Uploads the scene. `decoded` from decodeTextures. Throws GlError on a GL error.
+ * @param {WebGL2RenderingContext} gl
+ * @param {{mesh: object, environment: object, ltc: object | null}} scene
+ */
+export function uploadScene(gl, scene, decoded) {
+  const { mesh, environment: env } = scene;
+  const gpu = { submeshes: [], textures: [], white: null, instanceBuffer: null, morphAtlas: null, envCube: null, envLevels: 0, dfg: null, ltc1: null, ltc2: null, ltcSize: 0 };
+  if (mesh.instances.length) {
+    gpu.instanceBuffer = gl.createBuffer();
+    gl.bindBuffer(gl.ARRAY_BUFFER, gpu.instanceBuffer);
+    gl.bufferData(gl.ARRAY_BUFFER, mesh.instanceBytes, gl.STATIC_DRAW);
+  }
+  gpu.submeshes = mesh.submeshes.map((s) => uploadSubmesh(gl, s, mesh, gpu.instanceBuffer));
+  gpu.textures = mesh.textures.map((t, i) => uploadTexture(gl, t, decoded[i]));
+  gpu.white = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, gpu.white);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array([255, 255, 255, 255]));
+  setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
+
+  if (mesh.morph.width > 0) {
+    const halfTexels = mesh.morph.encoding === 1;
+    gpu.morphAtlas = gl.createTexture();
+    gl.bindTexture(gl.TEXTURE_2D, gpu.morphAtlas);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    const b = mesh.morph.texels;
+    const data = halfTexels ? new Uint16Array(b.buffer, b.byteOffset, b.length / 2) : new Float32Array(b.buffer, b.byteOffset, b.length / 4);
+    gl.texImage2D(gl.TEXTURE_2D, 0, halfTexels ? gl.RGBA16F : gl.RGBA32F, mesh.morph.width, mesh.morph.height, 0, gl.RGBA, halfTexels ? gl.HALF_FLOAT : gl.FLOAT, data);
+    setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
+  }
+
+  gpu.envCube = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, gpu.envCube);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  env.levels.forEach((level, l) => {
+    const face = level.size * level.size * 4;
+    for (let f = 0; f < 6; ++f)
+      gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + f, l, gl.RGBA16F, level.size, level.size, 0, gl.RGBA, gl.HALF_FLOAT, level.texels.subarray(f * face, (f + 1) * face));
+  });
+  gpu.envLevels = env.levels.length;
+  gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAX_LEVEL, env.levels.length - 1);
+  setSampling(gl, gl.TEXTURE_CUBE_MAP, gl.LINEAR_MIPMAP_LINEAR, gl.LINEAR, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
+
+  // DFG: RG16F; the venv's table when stored, else integrated here (32 x 32, 512 samples).
+  let size = env.dfg.size, rg = env.dfg.texels;
+  if (size === 0) {
+    size = 32;
+    rg = Uint16Array.from(scene.dfgTable ?? makeDfgTable(32, 512), half);
+  }
+  gpu.dfg = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RG16F, size, size, 0, gl.RG, gl.HALF_FLOAT, rg);
+  setSampling(gl, gl.TEXTURE_2D, gl.LINEAR, gl.LINEAR, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
+
+  const t = scene.ltc;
+  if (t) {
+    // float32 as stored where float textures filter (OES_texture_float_linear); else RGBA16F.
+    if (t.encoding === 1 && gl.getExtension('OES_texture_float_linear')) {
+      gpu.ltc1 = uploadFloatTexture(gl, t.size, t.size, t.ltc1, gl.RGBA32F, gl.FLOAT);
+      gpu.ltc2 = uploadFloatTexture(gl, t.size, t.size, t.ltc2, gl.RGBA32F, gl.FLOAT);
+    } else {
+      gpu.ltc1 = uploadFloatTexture(gl, t.size, t.size, Uint16Array.from(t.ltc1, half), gl.RGBA16F, gl.HALF_FLOAT);
+      gpu.ltc2 = uploadFloatTexture(gl, t.size, t.size, Uint16Array.from(t.ltc2, half), gl.RGBA16F, gl.HALF_FLOAT);
+    }
+    gpu.ltcSize = t.size;
+  }
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  checkGl(gl, 'uploading the scene');
+  return gpu;
+}
+
+/** Throws {code: 'GlError'} with the pending gl.getError codes. */
+export function checkGl(gl, where) {
+  const codes = [];
+  for (let e = gl.getError(); e !== gl.NO_ERROR && e !== gl.CONTEXT_LOST_WEBGL; e = gl.getError()) codes.push('0x' + e.toString(16));
+  if (codes.length) throw Object.assign(new Error(`${where}: glGetError ${codes.join(', ')}`), { code: 'GlError' });
+}

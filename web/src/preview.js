@@ -1,0 +1,131 @@
+// vpreview in the browser: fetch, parse, decode, upload, render one frame (or a turntable contact
+// sheet), dump the stream, pick, each step timed. What `vpreview --backend webgl2` and the tests
+// run in the page (tools/render.html); the viewer uses the same pieces.
+import { readVmesh } from './vmesh.js';
+import { readVenv } from './venv.js';
+import { readLtc } from './ltc.js';
+import { FormatError } from './errors.js';
+import { constantEnvironment } from './environment.js';
+import { resolveFrame } from './frame.js';
+import { Renderer } from './renderer.js';
+import { dump } from './draw_stream.js';
+import { rotated } from './camera.js';
+import { hasAreaLight } from './lights.js';
+
+/** An error with vpreview's code, message and exit code (0 ok, 1 input, 2 options, 3 I/O, 4 internal). */
+export class PreviewError extends Error {
+  constructor(code, message, exit) {
+    super(message);
+    this.code = code;
+    this.exit = exit;
+  }
+}
+
+async function fetchBytes(url, name) {
+  let response;
+  try {
+    response = await fetch(url);
+  } catch (e) {
+    throw new PreviewError('IoError', `${name}: ${e.message}`, 3);
+  }
+  if (!response.ok) throw new PreviewError('IoError', `${name}: HTTP ${response.status}`, 3);
+  return new Uint8Array(await response.arrayBuffer());
+}
+
+function parse(read, bytes, name) {
+  try {
+    return read(bytes);
+  } catch (e) {
+    if (e instanceof FormatError) throw new PreviewError(e.code, `${name}: byte ${e.offset}: ${e.message}`, 1);
+    throw e;
+  }
+}
+
+/** Loads a scene: {mesh, environment, ltc} with timings {fetchMs, parseMs}. */
+export async function loadScene({ model, modelName = model, env = null, envName = env, ltc = null, ltcName = ltc, needLtc = true }) {
+  const timings = {};
+  let t = performance.now();
+  const [meshBytes, envBytes, ltcBytes] = await Promise.all([
+    fetchBytes(model, modelName), env ? fetchBytes(env, envName) : null, ltc && needLtc ? fetchBytes(ltc, ltcName) : null,
+  ]);
+  timings.fetchMs = performance.now() - t;
+  t = performance.now();
+  const scene = {
+    mesh: parse(readVmesh, meshBytes, modelName),
+    environment: envBytes ? parse(readVenv, envBytes, envName) : constantEnvironment(0.5),
+    ltc: ltcBytes ? parse(readLtc, ltcBytes, ltcName) : null,
+  };
+  timings.parseMs = performance.now() - t;
+  timings.bytes = meshBytes.length;
+  return { scene, timings };
+}
+
+/** A WebGL2 context for off-screen frames (they render into their own framebuffer). */
+export function createContext(canvas = document.createElement('canvas')) {
+  const gl = canvas.getContext('webgl2', { antialias: false, depth: true, alpha: false, preserveDrawingBuffer: false, powerPreference: 'high-performance' });
+  if (!gl) throw new PreviewError('GlContext', 'this browser offers no WebGL2 context', 4);
+  return gl;
+}
+
+function contactSheet(tiles, columns) {
+  const { width: w, height: h } = tiles[0];
+  const rows = Math.ceil(tiles.length / columns), width = w * Math.min(columns, tiles.length), height = h * rows;
+  const rgba = new Uint8Array(width * height * 4);
+  tiles.forEach((tile, t) => {
+    const ox = (t % columns) * w, oy = Math.floor(t / columns) * h;
+    for (let y = 0; y < h; ++y) rgba.set(tile.rgba.subarray(y * w * 4, (y + 1) * w * 4), ((oy + y) * width + ox) * 4);
+  });
+  for (let i = 3; i < rgba.length; i += 4) rgba[i] = 255;
+  return { rgba, width, height };
+}
+
+/**
+ * @param {object} config vpreview's options (runtime/webgl2_backend.cpp's JSON) with URLs:
+ *   model, env, ltc, shaders; modelName etc. for messages; output (bool: render pixels)
+ * @returns {Promise<{stream?: string, picked?: {node: number, name: string|null}, image?: {rgba: Uint8Array, width: number, height: number}, timings: object}>}
+ */
+export async function runPreview(config, shaders) {
+  try {
+    return await runPreviewUnchecked(config, shaders);
+  } catch (e) {
+    if (e instanceof PreviewError) throw e;
+    if (e.code) throw new PreviewError(e.code, e.message, 4);
+    throw new PreviewError('Internal', e.stack ?? String(e), 4);
+  }
+}
+
+async function runPreviewUnchecked(config, shaders) {
+  const lights = config.lights;
+  const needLtc = !!lights && hasAreaLight(lights);
+  if (needLtc && !config.ltc) throw new PreviewError('MissingLtc', 'a rect light needs --ltc ltc.bin', 2);
+  const { scene, timings } = await loadScene({ ...config, needLtc });
+  let frame;
+  try {
+    frame = resolveFrame(scene.mesh, config);
+  } catch (e) {
+    throw new PreviewError('BadOption', `--morph: ${e.message}`, 2);
+  }
+  const gl = createContext();
+  const renderer = await Renderer.create(gl, scene, shaders);
+  Object.assign(timings, renderer.timings);
+  const out = { timings };
+  if (config.printStream) out.stream = dump(renderer.stream(frame), scene.mesh);
+  if (config.pick) {
+    const node = renderer.pick(frame, config.pick[0], config.pick[1]);
+    out.picked = { node, name: node >= 0 ? scene.mesh.nodes[node].name : null };
+  }
+  if (config.output) {
+    let t = performance.now();
+    if (config.turntable > 0) {
+      const tiles = [];
+      for (let i = 0; i < config.turntable; ++i) tiles.push(renderer.render({ ...frame, camera: rotated(frame.camera, Math.fround((360 * i) / config.turntable)) }));
+      out.image = contactSheet(tiles, Math.ceil(Math.sqrt(config.turntable)));
+    } else {
+      out.image = renderer.render(frame);
+    }
+    timings.firstFrameMs = performance.now() - t;
+    timings.compileMs = renderer.programs.compileMs;
+  }
+  renderer.gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return out;
+}

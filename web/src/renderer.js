@@ -1,0 +1,423 @@
+// Replays a draw-command stream on WebGL2 with the runtime's programs, pass for pass as
+// runtime/src/renderer.cpp: the key light's shadow map and the first spot's (3x3 PCF in the
+// shader), the environment background, then the stream into an SRGB8_ALPHA8 target that is read
+// back top row first. The GL state each draw needs is set by its command, never left over.
+import { buildStream } from './draw_stream.js';
+import { activeInfluences } from './morph.js';
+import { frameView } from './frame.js';
+import { sceneBounds } from './camera.js';
+import { add, identity, invert, length, lookAt, multiply, orthographic, perspective, scale, sub } from './math.js';
+import { checkGl, decodeTextures, uploadScene } from './gpu_scene.js';
+import { ProgramCache } from './programs.js';
+import { MAX_PUNCTUAL_LIGHTS, hasAreaLight } from './lights.js';
+
+const UNIT = { base: 0, mr: 1, normal: 2, emissive: 3, occlusion: 4, env: 5, dfg: 6, shadow: 7, ltc1: 8, ltc2: 9, morph: 10, spotShadow: 11 };
+const GEOMETRY_BITS = 8 | 16; // instanced | morph
+const f = Math.fround;
+const BIAS = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]); // clip [-1, 1] -> [0, 1]
+
+function sunViewProjection(sun, bounds) {
+  const c = bounds.empty ? [0, 0, 0] : bounds.center;
+  const r = f(Math.max(bounds.empty ? 1 : bounds.radius, f(1e-3)) * f(1.05));
+  const eye = sub(c, scale(sun.direction, f(2 * r)));
+  const up = Math.abs(sun.direction[1]) > f(0.99) ? [0, 0, 1] : [0, 1, 0];
+  return multiply(orthographic(-r, r, -r, r, f(r * 0.5), f(r * 3.5)), lookAt(eye, c, up));
+}
+
+function spotViewProjection(spot, bounds) {
+  const c = bounds.empty ? [0, 0, 0] : bounds.center;
+  const reach = f(length(sub(c, spot.position)) + (bounds.empty ? 1 : bounds.radius));
+  const far = spot.range > 0 ? f(spot.range) : reach;
+  const near = Math.max(f(0.05), f(far / 1000));
+  const up = Math.abs(spot.direction[1]) > f(0.99) ? [0, 0, 1] : [0, 1, 0];
+  const fov = f(f(Math.min(f(2 * spot.outerDeg), 170)) * f(f(3.14159265) / 180));
+  return multiply(perspective(fov, 1, near, far), lookAt(spot.position, add(spot.position, spot.direction), up));
+}
+
+export class Renderer {
+  /**
+   * @param {WebGL2RenderingContext} gl
+   * @param {{mesh: object, environment: object, ltc: object | null}} scene kept as the record the
+   *   GPU copy is rebuilt from after a context loss
+   * @param {import('./shaders.js').ShaderTexts} shaders
+   */
+  static async create(gl, scene, shaders) {
+    const r = new Renderer(gl, scene, shaders);
+    const t0 = performance.now();
+    r.decoded = await decodeTextures(scene.mesh);
+    r.timings.decodeMs = performance.now() - t0;
+    r.upload();
+    return r;
+  }
+
+  constructor(gl, scene, shaders) {
+    this.gl = gl;
+    this.scene = scene;
+    this.programs = new ProgramCache(gl, shaders);
+    this.timings = { decodeMs: 0, uploadMs: 0 };
+    this.target = null;
+    this.shadowMaps = { sun: null, spot: null };
+    this.restores = 0;
+  }
+
+  /** (Re)creates every GPU resource from the recorded scene. */
+  upload() {
+    const t0 = performance.now();
+    this.gpu = uploadScene(this.gl, this.scene, this.decoded);
+    this.gl.finish();
+    this.timings.uploadMs = performance.now() - t0;
+  }
+
+  /** After webglcontextrestored: the old objects died with the context; rebuild from the record. */
+  restore() {
+    this.programs.clear();
+    this.target = null;
+    this.shadowMaps = { sun: null, spot: null };
+    this.upload();
+    ++this.restores;
+  }
+
+  stream(frame) {
+    const view = frameView(frame);
+    return buildStream({ mesh: this.scene.mesh, viewProjection: view.viewProjection, eye: view.eye, lights: frame.lights, iblLevels: this.gpu.envLevels, cull: frame.cull });
+  }
+
+  renderTarget(w, h, format) {
+    const gl = this.gl;
+    const t = this.target;
+    if (t && t.w === w && t.h === h && t.format === format) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
+      return;
+    }
+    const n = t ?? { fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
+    gl.bindRenderbuffer(gl.RENDERBUFFER, n.color);
+    gl.renderbufferStorage(gl.RENDERBUFFER, format, w, h);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, n.depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, w, h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, n.fbo);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, n.color);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, n.depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw Object.assign(new Error('the colour framebuffer is incomplete'), { code: 'GlError' });
+    this.target = Object.assign(n, { w, h, format });
+  }
+
+  shadowTarget(which, size) {
+    const gl = this.gl;
+    const m = this.shadowMaps[which];
+    if (m && m.size === size) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, m.fbo);
+      return m;
+    }
+    const n = m ?? { fbo: gl.createFramebuffer(), tex: gl.createTexture() };
+    gl.bindTexture(gl.TEXTURE_2D, n.tex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, size, size, 0, gl.DEPTH_COMPONENT, gl.UNSIGNED_INT, null);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, n.fbo);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, n.tex, 0);
+    gl.drawBuffers([gl.NONE]);
+    gl.readBuffer(gl.NONE);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw Object.assign(new Error('the shadow framebuffer is incomplete'), { code: 'GlError' });
+    n.size = size;
+    this.shadowMaps[which] = n;
+    return n;
+  }
+
+  setMorph(p, s, frame) {
+    if (!(s.variantBits & 16)) return;
+    const gl = this.gl;
+    const active = activeInfluences(this.scene.mesh, s, frame.morphWeights);
+    const targets = new Int32Array(8), weights = new Float32Array(8);
+    active.forEach((a, k) => {
+      targets[k] = a.target;
+      weights[k] = a.weight;
+    });
+    gl.uniform1i(p.uniform('u_morph_count'), active.length);
+    gl.uniform1iv(p.uniform('u_morph_target'), targets);
+    gl.uniform1fv(p.uniform('u_morph_weight'), weights);
+    gl.uniform1i(p.uniform('u_morph_base'), s.morphBaseTexel);
+    gl.uniform1i(p.uniform('u_morph_tpv'), s.morphTexelsPerVertex);
+    gl.uniform1i(p.uniform('u_vertex_count'), s.vertexCount);
+    gl.uniform1i(p.uniform('u_morph_atlas'), UNIT.morph);
+    gl.activeTexture(gl.TEXTURE0 + UNIT.morph);
+    gl.bindTexture(gl.TEXTURE_2D, this.gpu.morphAtlas);
+  }
+
+  setDefaultAttributes(s) {
+    // Absent streams read the generic attribute value instead.
+    const gl = this.gl;
+    if (!s.attributes[5]) gl.vertexAttrib4f(5, 1, 1, 1, 1);
+    if (!s.attributes[3]) gl.vertexAttrib4f(3, 0, 0, 0, 1);
+    if (!s.attributes[4]) gl.vertexAttrib4f(4, 0, 0, 0, 1);
+    if (!s.attributes[1]) gl.vertexAttrib4f(1, 0, 0, 1, 0);
+  }
+
+  drawElements(c) {
+    const gl = this.gl, g = this.gpu.submeshes[c.submesh];
+    gl.bindVertexArray(g.vao);
+    if (c.op === 'DRAW_PBR_INSTANCED') gl.drawElementsInstanced(gl.TRIANGLES, c.indexCount, g.indexType, 0, c.instanceCount);
+    else gl.drawElements(gl.TRIANGLES, c.indexCount, g.indexType, 0);
+    ++this.stats.draws;
+  }
+
+  bindMap(p, name, unit, texture) {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, texture >= 0 ? this.gpu.textures[texture] : this.gpu.white);
+    gl.uniform1i(p.uniform(name), unit);
+  }
+
+  setMaterial(p, s) {
+    const gl = this.gl, m = this.scene.mesh.materials[s.material];
+    this.bindMap(p, 'u_base_map', UNIT.base, s.textures[0]);
+    this.bindMap(p, 'u_mr_map', UNIT.mr, s.textures[1]);
+    this.bindMap(p, 'u_occlusion_map', UNIT.occlusion, s.textures[4]);
+    if (s.variantBits & 2) {
+      this.bindMap(p, 'u_normal_map', UNIT.normal, s.textures[2]);
+      gl.uniform1f(p.uniform('u_normal_scale'), m.normalScale);
+    }
+    if (s.variantBits & 4) this.bindMap(p, 'u_emissive_map', UNIT.emissive, s.textures[3]);
+    const es = m.emissiveStrength;
+    gl.uniform3f(p.uniform('u_emissive'), f(m.emissiveFactor[0] * es), f(m.emissiveFactor[1] * es), f(m.emissiveFactor[2] * es));
+    gl.uniform4fv(p.uniform('u_base_factor'), m.baseColorFactor);
+    gl.uniform2f(p.uniform('u_metal_rough'), m.metallicFactor, m.roughnessFactor);
+    gl.uniform1f(p.uniform('u_occlusion_strength'), s.textures[4] >= 0 ? m.occlusionStrength : 0);
+    gl.uniform1f(p.uniform('u_alpha_cutoff'), m.alphaCutoff);
+    gl.uniform1i(p.uniform('u_alpha_mode'), m.alphaMode);
+    gl.uniform1i(p.uniform('u_has_normals'), s.attributes[1] ? 1 : 0);
+    gl.uniformMatrix3x2fv(p.uniform('u_uv_matrix'), false, m.slots.flatMap((slot) => slot.matrix));
+    gl.uniform1iv(p.uniform('u_uv_set'), m.slots.map((slot) => slot.texcoord));
+    // Single-sided meshes cull back faces, except instanced draws, whose mirrored instances wind
+    // clockwise (the shader flips facing by the matrix's determinant).
+    if (m.doubleSided || s.variantBits & 8) gl.disable(gl.CULL_FACE);
+    else gl.enable(gl.CULL_FACE);
+    if (m.alphaMode === 2) {
+      gl.enable(gl.BLEND);
+      gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.depthMask(false);
+    } else {
+      gl.disable(gl.BLEND);
+      gl.depthMask(true);
+    }
+  }
+
+  setLights(p, lights) {
+    const gl = this.gl;
+    let sun = false, count = 0, spotIndex = -1;
+    const pos = new Float32Array(16), color = new Float32Array(16), dir = new Float32Array(12), cone = new Float32Array(8);
+    const DEG = f(f(3.14159265) / 180);
+    for (const l of lights) {
+      const c = l.color.map((v) => f(v * l.intensity));
+      if (l.kind === 'directional' && !sun) {
+        sun = true;
+        gl.uniform3fv(p.uniform('u_sun_dir'), l.direction);
+        gl.uniform3fv(p.uniform('u_sun_color'), c);
+        continue;
+      }
+      if (l.kind === 'rect') {
+        gl.uniform3fv(p.uniform('u_rect_pos'), l.position);
+        gl.uniform3fv(p.uniform('u_rect_ex'), l.ex);
+        gl.uniform3fv(p.uniform('u_rect_ey'), l.ey);
+        gl.uniform3fv(p.uniform('u_rect_color'), c);
+        continue;
+      }
+      if (count >= MAX_PUNCTUAL_LIGHTS) continue;
+      const k = count++;
+      if (l.kind === 'spot' && spotIndex < 0) spotIndex = k;
+      pos.set([...l.position, l.range], 4 * k);
+      color.set([...c, l.kind === 'point' ? 0 : l.kind === 'spot' ? 1 : 2], 4 * k);
+      dir.set(l.direction, 3 * k);
+      cone.set([Math.cos(f(l.innerDeg * DEG)), Math.cos(f(l.outerDeg * DEG))], 2 * k);
+    }
+    gl.uniform1i(p.uniform('u_has_sun'), sun ? 1 : 0);
+    gl.uniform1i(p.uniform('u_light_count'), count);
+    gl.uniform1i(p.uniform('u_spot_shadow_index'), spotIndex);
+    gl.uniform4fv(p.uniform('u_light_pos'), pos);
+    gl.uniform4fv(p.uniform('u_light_color'), color);
+    gl.uniform3fv(p.uniform('u_light_dir'), dir);
+    gl.uniform2fv(p.uniform('u_light_cone'), cone);
+  }
+
+  bindIbl(p, stream, shadowMatrix, spotMatrix) {
+    const gl = this.gl, gpu = this.gpu, env = this.scene.environment;
+    gl.activeTexture(gl.TEXTURE0 + UNIT.env);
+    gl.bindTexture(gl.TEXTURE_CUBE_MAP, gpu.envCube);
+    gl.uniform1i(p.uniform('u_env'), UNIT.env);
+    gl.uniform1f(p.uniform('u_env_max_lod'), Math.max(1, gpu.envLevels) - 1);
+    gl.uniform1f(p.uniform('u_env_scale'), env.radianceScale);
+    gl.uniform3fv(p.uniform('u_sh'), env.sh.flat());
+    gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
+    gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
+    gl.uniform1i(p.uniform('u_dfg'), UNIT.dfg);
+    if (stream.features.shadow) {
+      const m = this.shadowMaps.sun;
+      gl.activeTexture(gl.TEXTURE0 + UNIT.shadow);
+      gl.bindTexture(gl.TEXTURE_2D, m.tex);
+      gl.uniform1i(p.uniform('u_shadow_map'), UNIT.shadow);
+      gl.uniformMatrix4fv(p.uniform('u_shadow_matrix'), false, shadowMatrix);
+      gl.uniform1f(p.uniform('u_shadow_texel'), 1 / m.size);
+    }
+    if (stream.features.spotShadow) {
+      const m = this.shadowMaps.spot;
+      gl.activeTexture(gl.TEXTURE0 + UNIT.spotShadow);
+      gl.bindTexture(gl.TEXTURE_2D, m.tex);
+      gl.uniform1i(p.uniform('u_spot_shadow_map'), UNIT.spotShadow);
+      gl.uniformMatrix4fv(p.uniform('u_spot_shadow_matrix'), false, spotMatrix);
+      gl.uniform1f(p.uniform('u_spot_shadow_texel'), 1 / m.size);
+    }
+    if (stream.features.areaLight) {
+      gl.activeTexture(gl.TEXTURE0 + UNIT.ltc1);
+      gl.bindTexture(gl.TEXTURE_2D, gpu.ltc1);
+      gl.activeTexture(gl.TEXTURE0 + UNIT.ltc2);
+      gl.bindTexture(gl.TEXTURE_2D, gpu.ltc2);
+      gl.uniform1i(p.uniform('u_ltc1'), UNIT.ltc1);
+      gl.uniform1i(p.uniform('u_ltc2'), UNIT.ltc2);
+      gl.uniform1f(p.uniform('u_ltc_size'), gpu.ltcSize);
+    }
+  }
+
+  shadowPass(which, frame, lightVp) {
+    const gl = this.gl, size = frame.shadowMapSize, mesh = this.scene.mesh;
+    this.shadowTarget(which, size);
+    gl.viewport(0, 0, size, size);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.POLYGON_OFFSET_FILL);
+    gl.polygonOffset(1.5, 2.0);
+    // Every opaque submesh casts, culled or not by the camera (it may shadow what is in view).
+    mesh.submeshes.forEach((s, i) => {
+      if (mesh.materials[s.material].alphaMode === 2) return;
+      const p = this.programs.get('shadow', s.variantBits & GEOMETRY_BITS);
+      gl.useProgram(p.id);
+      gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, lightVp);
+      this.setMorph(p, s, frame);
+      this.setDefaultAttributes(s);
+      const node = mesh.nodes[s.node];
+      this.drawElements({ op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR', submesh: i, indexCount: s.indices.length, instanceCount: node.instanceCount });
+    });
+    gl.disable(gl.POLYGON_OFFSET_FILL);
+    checkGl(gl, 'shadow pass');
+  }
+
+  /**
+   * Renders one frame (frame.js's resolveFrame) and returns its pixels, top row first.
+   * @returns {{rgba: Uint8Array, width: number, height: number, stream: object}}
+   */
+  render(frame) {
+    const gl = this.gl;
+    if (hasAreaLight(frame.lights) && !this.gpu.ltcSize) throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), { code: 'MissingLtc' });
+    this.stats = { draws: 0, programs: 0 };
+    const s = this.stream(frame);
+    const { viewProjection, eye } = frameView(frame);
+    const bounds = sceneBounds(this.scene.mesh);
+    let shadowMatrix = identity(), spotMatrix = identity();
+    if (s.features.shadow) {
+      const vp = sunViewProjection(frame.lights.find((l) => l.kind === 'directional'), bounds);
+      shadowMatrix = multiply(BIAS, vp);
+      this.shadowPass('sun', frame, vp);
+    }
+    if (s.features.spotShadow) {
+      const vp = spotViewProjection(frame.lights.find((l) => l.kind === 'spot'), bounds);
+      spotMatrix = multiply(BIAS, vp);
+      this.shadowPass('spot', frame, vp);
+    }
+    this.stats.draws = 0;
+    this.renderTarget(frame.width, frame.height, gl.SRGB8_ALPHA8);
+    gl.viewport(0, 0, frame.width, frame.height);
+    gl.clearColor(0, 0, 0, 1);
+    gl.depthMask(true);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.disable(gl.BLEND);
+    if (frame.background) {
+      const p = this.programs.get('background');
+      gl.disable(gl.DEPTH_TEST);
+      gl.disable(gl.CULL_FACE);
+      gl.useProgram(p.id);
+      gl.uniformMatrix4fv(p.uniform('u_inverse_view_proj'), false, invert(viewProjection));
+      gl.activeTexture(gl.TEXTURE0 + UNIT.env);
+      gl.bindTexture(gl.TEXTURE_CUBE_MAP, this.gpu.envCube);
+      gl.uniform1i(p.uniform('u_env'), UNIT.env);
+      gl.uniform1f(p.uniform('u_exposure'), f(frame.exposure * this.scene.environment.radianceScale));
+      gl.uniform1i(p.uniform('u_tonemap'), frame.tonemap ? 1 : 0);
+      gl.bindVertexArray(null);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+    }
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LEQUAL);
+    let program = null;
+    for (const c of s.commands) {
+      if (c.op === 'SET_PIPELINE') {
+        program = this.programs.get('pbr', c.variantBits, s.features);
+        gl.useProgram(program.id);
+        gl.uniformMatrix4fv(program.uniform('u_view_proj'), false, viewProjection);
+        gl.uniform3fv(program.uniform('u_camera_pos'), eye);
+        gl.uniform1f(program.uniform('u_exposure'), frame.exposure);
+        gl.uniform1i(program.uniform('u_tonemap'), frame.tonemap ? 1 : 0);
+        ++this.stats.programs;
+      } else if (c.op === 'SET_LIGHTS') this.setLights(program, s.lights);
+      else if (c.op === 'BIND_IBL') this.bindIbl(program, s, shadowMatrix, spotMatrix);
+      else {
+        const sub_ = this.scene.mesh.submeshes[c.submesh];
+        this.setMaterial(program, sub_);
+        this.setMorph(program, sub_, frame);
+        this.setDefaultAttributes(sub_);
+        this.drawElements(c);
+      }
+    }
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+    checkGl(gl, 'main pass');
+    return { rgba: this.readBack(frame.width, frame.height), width: frame.width, height: frame.height, stream: s };
+  }
+
+  readBack(w, h) {
+    const gl = this.gl;
+    const rows = new Uint8Array(w * h * 4), out = new Uint8Array(w * h * 4);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 1);
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, rows);
+    // GL's row 0 is the bottom; images are stored top first.
+    for (let y = 0; y < h; ++y) out.set(rows.subarray((h - 1 - y) * w * 4, (h - y) * w * 4), y * w * 4);
+    checkGl(gl, 'read back');
+    return out;
+  }
+
+  /** The node under pixel (x, y) from the top left, or -1 (renderer.cpp's pick). */
+  pick(frame, x, y) {
+    const gl = this.gl;
+    if (x >= frame.width || y >= frame.height) throw Object.assign(new Error('the pick pixel lies outside the frame'), { code: 'BadOption' });
+    this.stats = { draws: 0, programs: 0 };
+    const s = this.stream(frame);
+    const { viewProjection } = frameView(frame);
+    this.renderTarget(frame.width, frame.height, gl.RGBA8);
+    gl.viewport(0, 0, frame.width, frame.height);
+    gl.clearColor(0, 0, 0, 0);
+    gl.depthMask(true);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    for (const c of s.commands) {
+      if (c.op !== 'DRAW_PBR' && c.op !== 'DRAW_PBR_INSTANCED') continue;
+      const sub_ = this.scene.mesh.submeshes[c.submesh];
+      const p = this.programs.get('pick', sub_.variantBits & GEOMETRY_BITS);
+      gl.useProgram(p.id);
+      gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, viewProjection);
+      gl.uniform1i(p.uniform('u_pick_id'), c.node + 1);
+      this.setMorph(p, sub_, frame);
+      this.setDefaultAttributes(sub_);
+      this.drawElements(c);
+    }
+    const px = new Uint8Array(4);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 1);
+    gl.readPixels(x, frame.height - 1 - y, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    checkGl(gl, 'pick pass');
+    return (px[0] | (px[1] << 8) | (px[2] << 16)) - 1;
+  }
+}
