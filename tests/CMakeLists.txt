@@ -38,4 +38,9 @@ foreach(part IN LISTS VERVE_TOOLS)
     add_subdirectory(${part})
   endif()
 endforeach()
+set(web_parts gl_asset_gen gen_demo_hdr ltc_fit runtime)
+list(REMOVE_ITEM web_parts ${VERVE_TOOLS})
+if(NOT web_parts)
+  add_subdirectory(web)  # web/ in node and headless Chromium, against runtime/ and vinspect
+endif()
 add_subdirectory(build_integration)  # the installed CMake package, used by an example project

@@ -15,3 +15,4 @@ export { loadShaders, programSource } from './shaders.js';
 export { Renderer } from './renderer.js';
 export { runPreview, loadScene, createContext, PreviewError } from './preview.js';
 export { textureEncodings, morphEncodings, vertexEncodings } from './decoders.js';
+export { handleContextLoss } from './context_loss.js';

@@ -3,8 +3,9 @@
 //     checksums the C++ writers stored in every file;
 //   - every damaged variant of compiled files (mutations.js) fails with the code and byte offset
 //     `vinspect --verify` prints for it, and valid files read.
-// Inputs from the environment (ctest sets them): VERVE_VINSPECT, VERVE_TEST_FILES (files separated
-// by ':'). Without them only the self-contained tests run.
+// Inputs from the environment (ctest sets them): VERVE_BIN (the built tools: the files are
+// compiled from sample-inputs/ into VERVE_WORK_DIR), VERVE_SOURCE_DIR; or VERVE_VINSPECT and
+// VERVE_TEST_FILES (':'-separated) for other files. Without them only the self-contained tests run.
 import test from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
@@ -16,6 +17,7 @@ import { xxh64 } from '../src/xxh64.js';
 import { readAny } from '../src/read_any.js';
 import { FormatError } from '../src/errors.js';
 import { chunksOf, mutations } from './mutations.js';
+import { compile, ensureDir, lighting, tools } from './scenes.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -41,8 +43,17 @@ test('a tiny non-file fails with Truncated / BadMagic', () => {
   assert.throws(() => readAny(new TextEncoder().encode('VMSX' + ' '.repeat(40)), 'x.vmesh'), (e) => e.code === 'BadMagic' && e.offset === 0);
 });
 
-const vinspect = process.env.VERVE_VINSPECT;
+let vinspect = process.env.VERVE_VINSPECT;
 const files = (process.env.VERVE_TEST_FILES ?? '').split(':').filter(Boolean);
+if (process.env.VERVE_BIN) {
+  const t = tools(process.env.VERVE_BIN);
+  const work = ensureDir(process.env.VERVE_WORK_DIR);
+  vinspect = t.vinspect;
+  const { venv, ltc } = lighting(t, work);
+  for (const name of ['mixed_materials', 'morph_cube', 'instanced_grid'])
+    files.push(compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', `${name}.gltf`), path.join(work, `${name}.vmesh`)));
+  files.push(venv, ltc);
+}
 
 // vinspect --verify on every case in one shell loop (one process start per case, not one node
 // child process each: that costs ~50 ms a case). Returns {code, offset} or {code: 'ok'} per case.

@@ -1,0 +1,117 @@
+// The browser tests (ctest label browser): one headless Chromium for the whole run.
+//   - every sample-inputs scene (with lights, morphs, cameras that exercise it) and the corpus's
+//     ReciprocatingSaw: the stream the JavaScript builds is vpreview --stream's,
+//     byte for byte, and the WebGL2 frame agrees with the EGL one within PSNR_MIN dB (128x128);
+//   - damaged .vmesh, .venv and ltc.bin files fail in the browser with vinspect --verify's codes
+//     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all);
+//   - a context loss forced with WEBGL_lose_context: the next frame equals the one before.
+// Environment (ctest sets it): VERVE_BIN, VERVE_SOURCE_DIR, VERVE_CORPUS_DIR, VERVE_WORK_DIR,
+// VERVE_SHADERS; VERVE_WRITE_WEB_PNG=1 keeps the WebGL2 images beside the EGL ones.
+// Every corpus model (DamagedHelmet's 112 MB among them) is scripts/bench/web's, not CI's.
+import test, { before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import path from 'node:path';
+import { startServer } from '../tools/server.mjs';
+import { launchBrowser, openRenderPage } from '../tools/browser.mjs';
+import { previewInPage } from '../tools/page_preview.mjs';
+import { psnr, readPng, writePng } from '../tools/png.mjs';
+import { mutations } from './mutations.js';
+import { compile, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig } from './scenes.mjs';
+
+// Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 40..60 dB,
+// except the 256 small cubes of instanced_grid at a distance (32 dB: the two rasterisers' edge
+// coverage differs on every cube edge), which has its own floor. A shading difference (a wrong
+// uniform, a missing map, a wrong colour space) costs far more than these margins.
+export const PSNR_MIN = 38;
+
+const env = (name) => {
+  const v = process.env[name];
+  if (!v) throw new Error(`${name} is not set (ctest sets it; see web/README.md)`);
+  return v;
+};
+const t = tools(env('VERVE_BIN'));
+const work = ensureDir(env('VERVE_WORK_DIR'));
+const files = new Map();
+let server, browser, page, errors;
+
+before(async () => {
+  server = await startServer({ shaders: env('VERVE_SHADERS'), files });
+  browser = await launchBrowser();
+  ({ page, errors } = await openRenderPage(browser, server.url));
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+const lights = lighting(t, work);
+const cases = sampleCases(t, env('VERVE_SOURCE_DIR'), work, lights);
+for (const name of ['ReciprocatingSaw']) {
+  const gltf = path.join(env('VERVE_CORPUS_DIR'), 'models', 'khronos', name, 'glTF', name + '.gltf');
+  if (!existsSync(gltf)) {
+    console.log(`# skipped corpus model ${name}: ${gltf} is absent`);
+    continue;
+  }
+  cases.push({ name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv] });
+}
+const measured = [];
+
+for (const c of cases) {
+  test(`${c.name}: WebGL2 stream and frame match the EGL backend`, async () => {
+    const egl = eglRender(t, work, c.name, c.model, c.args);
+    const out = await previewInPage(page, files, webglConfig(t, work, c.model, c.args));
+    assert.equal(out.error, undefined, JSON.stringify(out.error));
+    assert.equal(out.stream, egl.stream);
+    const db = psnr(out.image, readPng(egl.png));
+    measured.push(`${c.name} ${db.toFixed(1)}`);
+    if (process.env.VERVE_WRITE_WEB_PNG) writePng(path.join(work, `${c.name}.webgl2.png`), out.image);
+    const floor = c.psnrMin ?? PSNR_MIN;
+    assert.ok(db >= floor, `PSNR ${db.toFixed(2)} dB < ${floor}`);
+  });
+}
+
+test('damaged files fail in the browser with vinspect --verify codes and offsets', async () => {
+  const dir = mkdtempSync(path.join(work, 'damaged-'));
+  try {
+    for (const file of [cases[0].model, lights.venv, lights.ltc, path.join(work, 'morph_cube.vmesh')]) {
+      const every = mutations(new Uint8Array(readFileSync(file)));
+      const all = every.filter((_, i) => i % Math.ceil(every.length / 60) === 0);
+      const names = all.map((m, i) => {
+        const p = path.join(dir, `case${i}${path.extname(file)}`);
+        writeFileSync(p, m.bytes);
+        return p;
+      });
+      const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@"; done';
+      const want = execFileSync('sh', ['-c', script, t.vinspect, ...names], { encoding: 'utf8', maxBuffer: 1 << 26 })
+        .split('@@\n').slice(0, all.length)
+        .map((text) => {
+          const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
+          return m ? { code: m[1], offset: Number(m[2]) } : { code: 'ok' };
+        });
+      const got = await page.evaluate(async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64),
+        all.map((m) => Buffer.from(m.bytes).toString('base64')));
+      all.forEach((m, i) => assert.deepEqual(got[i], want[i], `${path.basename(file)}: ${m.name}`));
+      assert.ok(all.length >= 40);
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('context loss: resources recreated from the record, the next frame is the same', async () => {
+  files.set('loss.vmesh', path.join(work, 'mixed_materials.vmesh'));
+  const r = await page.evaluate(async () => (await import('/test/browser_checks.js')).contextLossRoundTrip('/files/loss.vmesh', window.verveShaders));
+  assert.equal(r.lost, true);
+  assert.equal(r.restoredEvents, 1);
+  assert.equal(r.restores, 1);
+  assert.ok(r.lit > 500, `only ${r.lit} pixels differ from the corner`);
+  assert.equal(r.differing, 0);
+  assert.equal(r.error, 0);
+});
+
+test('no page errors', () => {
+  console.log(`# PSNR (dB): ${measured.join(', ')}`);
+  assert.deepEqual(errors, []);
+});

@@ -1,0 +1,56 @@
+// Checks that run inside the render page (tools/render.html), called through page.evaluate by
+// browser.test.mjs. Each returns plain data for node to assert on.
+import { readAny } from '../src/read_any.js';
+import { FormatError } from '../src/errors.js';
+import { loadScene, createContext } from '../src/preview.js';
+import { resolveFrame } from '../src/frame.js';
+import { Renderer } from '../src/renderer.js';
+import { handleContextLoss } from '../src/context_loss.js';
+
+const fromBase64 = (s) => Uint8Array.from(atob(s), (c) => c.charCodeAt(0));
+
+/** Reads each damaged file; returns [{code, offset}] or {code: 'ok'}. */
+export function readDamaged(cases) {
+  return cases.map((b64) => {
+    try {
+      readAny(fromBase64(b64));
+      return { code: 'ok' };
+    } catch (e) {
+      if (!(e instanceof FormatError)) return { code: 'Exception', message: String(e) };
+      return { code: e.code, offset: e.offset };
+    }
+  });
+}
+
+const digest = (rgba) => {
+  let h = 0;
+  for (let i = 0; i < rgba.length; ++i) h = (Math.imul(h, 31) + rgba[i]) | 0;
+  return h;
+};
+
+/**
+ * Renders a frame, forces a context loss with WEBGL_lose_context, restores it and renders the
+ * next frame from the recorded scene. Returns what the test asserts on.
+ */
+export async function contextLossRoundTrip(modelUrl, shaders) {
+  const { scene } = await loadScene({ model: modelUrl });
+  const canvas = document.createElement('canvas');
+  const gl = createContext(canvas);
+  const renderer = await Renderer.create(gl, scene, shaders);
+  let restoredEvents = 0;
+  const restored = new Promise((resolve) => handleContextLoss(canvas, () => renderer, { onRestored: () => { ++restoredEvents; resolve(); } }));
+  const frame = resolveFrame(scene.mesh, { width: 64, height: 64 });
+  const before = renderer.render(frame).rgba;
+  const ext = gl.getExtension('WEBGL_lose_context');
+  ext.loseContext();
+  const lost = gl.isContextLost();
+  await new Promise((r) => setTimeout(r, 0));
+  ext.restoreContext();
+  await restored;
+  const after = renderer.render(frame).rgba;
+  let differing = 0;
+  for (let i = 0; i < before.length; ++i) if (before[i] !== after[i]) ++differing;
+  let lit = 0;
+  for (let i = 0; i < after.length; i += 4) if (after[i] !== after[0] || after[i + 1] !== after[1]) ++lit;
+  return { lost, restoredEvents, restores: renderer.restores, differing, lit, before: digest(before), after: digest(after), error: gl.getError() };
+}
