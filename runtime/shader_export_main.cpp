@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json out;
     out["format"] = "verve-shaders/1";
     const rt::ShaderSource base = rt::pbr_shader(1, {});
-    const rt::ShaderSource shadow = rt::shadow_shader(0), pick = rt::pick_shader(0), bg = rt::background_shader();
+    const rt::ShaderSource shadow = rt::shadow_shader(0), pick = rt::pick_shader(0),
+                           bg = rt::background_shader();
     out["vertex"] = body(base.vertex, base.defines);
     out["pbr_fragment"] = body(base.fragment, base.defines);
     out["shadow_fragment"] = body(shadow.fragment, shadow.defines);
@@ -54,8 +55,10 @@ int main(int argc, char** argv) {
         for (std::uint32_t f = 0; f < 8; ++f) {
             const rt::SceneFeatures features{(f & 1) != 0, (f & 2) != 0, (f & 4) != 0};
             const rt::ShaderSource s = rt::pbr_shader(bits, features);
-            if (body(s.vertex, s.defines) != out["vertex"] || body(s.fragment, s.defines) != out["pbr_fragment"]) {
-                std::cerr << "vshader_export: variant " << bits << "/" << f << " is not the shared text plus defines\n";
+            if (body(s.vertex, s.defines) != out["vertex"] ||
+                body(s.fragment, s.defines) != out["pbr_fragment"]) {
+                std::cerr << "vshader_export: variant " << bits << "/" << f
+                          << " is not the shared text plus defines\n";
                 return 4;
             }
             pbr[std::to_string(bits) + "/" + std::to_string(f)] = s.defines;
