@@ -253,22 +253,8 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
     gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
     gl.uniform1i(p.uniform('u_dfg'), UNIT.dfg);
-    if (stream.features.shadow) {
-      const m = this.shadowMaps.sun;
-      gl.activeTexture(gl.TEXTURE0 + UNIT.shadow);
-      gl.bindTexture(gl.TEXTURE_2D, m.tex);
-      gl.uniform1i(p.uniform('u_shadow_map'), UNIT.shadow);
-      gl.uniformMatrix4fv(p.uniform('u_shadow_matrix'), false, shadowMatrix);
-      gl.uniform1f(p.uniform('u_shadow_texel'), 1 / m.size);
-    }
-    if (stream.features.spotShadow) {
-      const m = this.shadowMaps.spot;
-      gl.activeTexture(gl.TEXTURE0 + UNIT.spotShadow);
-      gl.bindTexture(gl.TEXTURE_2D, m.tex);
-      gl.uniform1i(p.uniform('u_spot_shadow_map'), UNIT.spotShadow);
-      gl.uniformMatrix4fv(p.uniform('u_spot_shadow_matrix'), false, spotMatrix);
-      gl.uniform1f(p.uniform('u_spot_shadow_texel'), 1 / m.size);
-    }
+    if (stream.features.shadow) this.bindShadow(p, this.shadowMaps.sun, UNIT.shadow, 'u_shadow', shadowMatrix);
+    if (stream.features.spotShadow) this.bindShadow(p, this.shadowMaps.spot, UNIT.spotShadow, 'u_spot_shadow', spotMatrix);
     if (stream.features.areaLight) {
       gl.activeTexture(gl.TEXTURE0 + UNIT.ltc1);
       gl.bindTexture(gl.TEXTURE_2D, gpu.ltc1);
@@ -278,6 +264,16 @@ export class Renderer {
       gl.uniform1i(p.uniform('u_ltc2'), UNIT.ltc2);
       gl.uniform1f(p.uniform('u_ltc_size'), gpu.ltcSize);
     }
+  }
+
+  /** A shadow map and its uniforms PREFIX_map, PREFIX_matrix, PREFIX_texel. */
+  bindShadow(p, map, unit, prefix, matrix) {
+    const gl = this.gl;
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, map.tex);
+    gl.uniform1i(p.uniform(`${prefix}_map`), unit);
+    gl.uniformMatrix4fv(p.uniform(`${prefix}_matrix`), false, matrix);
+    gl.uniform1f(p.uniform(`${prefix}_texel`), 1 / map.size);
   }
 
   shadowPass(which, frame, lightVp) {

@@ -6,11 +6,20 @@
 // "vpreview: error[Code]: ..."), exiting with vpreview's codes.
 import { readFileSync } from 'node:fs';
 import { startServer } from './server.mjs';
-import { launchBrowser, openRenderPage } from './browser.mjs';
 import { previewInPage } from './page_preview.mjs';
-import { writePng } from './png.mjs';
+
+// playwright-core and pngjs come from web/node_modules (scripts/setup-web): loaded here so that
+// their absence is BackendUnavailable with a hint, not a stack trace.
+async function dependencies() {
+  try {
+    return { ...(await import('./browser.mjs')), ...(await import('./png.mjs')) };
+  } catch (e) {
+    throw new Error(`${e.message} (run scripts/setup-web to install web/'s npm packages)`);
+  }
+}
 
 async function main() {
+  const { launchBrowser, openRenderPage, writePng } = await dependencies();
   const config = JSON.parse(readFileSync(process.argv[2], 'utf8'));
   const files = new Map();
   const server = await startServer({ shaders: config.shaders, files });
