@@ -38,9 +38,14 @@ foreach(part IN LISTS VERVE_TOOLS)
     add_subdirectory(${part})
   endif()
 endforeach()
-set(web_parts gl_asset_gen gen_demo_hdr ltc_fit runtime)
-list(REMOVE_ITEM web_parts ${VERVE_TOOLS})
-if(NOT web_parts)
+# web/'s tests compile samples, environments and LTC tables and compare with vpreview: all four parts.
+set(web_parts_built TRUE)
+foreach(part IN ITEMS gl_asset_gen gen_demo_hdr ltc_fit runtime)
+  if(NOT part IN_LIST VERVE_TOOLS)
+    set(web_parts_built FALSE)
+  endif()
+endforeach()
+if(web_parts_built)
   add_subdirectory(web)  # web/ in node and headless Chromium, against runtime/ and vinspect
 endif()
 add_subdirectory(build_integration)  # the installed CMake package, used by an example project

@@ -20,7 +20,14 @@ export function startServer({ shaders, files = new Map(), dataDir = null, port =
   };
   const server = createServer((req, res) => {
     const url = new URL(req.url, 'http://127.0.0.1');
-    const name = decodeURIComponent(url.pathname);
+    let name;
+    try {
+      name = decodeURIComponent(url.pathname);
+    } catch {
+      res.writeHead(400, { 'Content-Type': 'text/plain' });
+      res.end('malformed path');
+      return;
+    }
     let file = null;
     if (name === '/shaders.json') file = shaders;
     else if (name.startsWith('/files/')) file = files.get(name.slice(7)) ?? null;
@@ -29,7 +36,7 @@ export function startServer({ shaders, files = new Map(), dataDir = null, port =
       res.writeHead(302, { Location: '/viewer/index.html' + url.search });
       res.end();
       return;
-    } else file = inside(WEB_ROOT, name) && !name.includes('node_modules') ? inside(WEB_ROOT, name) : null;
+    } else if (!name.split('/').includes('node_modules')) file = inside(WEB_ROOT, name);
     let size = -1;
     try {
       size = file ? statSync(file).isFile() ? statSync(file).size : -1 : -1;
