@@ -111,6 +111,33 @@ test('context loss: resources recreated from the record, the next frame is the s
   assert.equal(r.error, 0);
 });
 
+test('viewer page: ?src= renders, a click picks the node, a damaged file shows its diagnostic', async () => {
+  files.set('viewer.vmesh', path.join(work, 'morph_cube.vmesh'));
+  const damaged = readFileSync(path.join(work, 'morph_cube.vmesh'));
+  damaged[damaged.length >> 1] ^= 1;
+  writeFileSync(path.join(work, 'viewer-damaged.vmesh'), damaged);
+  files.set('viewer-damaged.vmesh', path.join(work, 'viewer-damaged.vmesh'));
+  const viewer = await browser.newPage({ viewport: { width: 900, height: 600 } });
+  const viewerErrors = [];
+  viewer.on('pageerror', (e) => viewerErrors.push(String(e)));
+  try {
+    await viewer.goto(`${server.url}/viewer/index.html?src=/files/viewer.vmesh`);
+    await viewer.waitForFunction(() => document.getElementById('info').textContent.includes('1 nodes'), null, { timeout: 60000 });
+    // Morph controls exist for the cube's target; the centre of the view is the cube.
+    assert.equal(await viewer.locator('#morphs input').count(), 1);
+    const box = await viewer.locator('#view').boundingBox();
+    await viewer.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+    await viewer.waitForFunction(() => document.getElementById('picks').textContent.startsWith('pick '), null, { timeout: 30000 });
+    assert.match(await viewer.locator('#picks').textContent(), /^pick 256,256: node 0 "/);
+    await viewer.goto(`${server.url}/viewer/index.html?src=/files/viewer-damaged.vmesh`);
+    await viewer.waitForFunction(() => !document.getElementById('errors-section').hidden, null, { timeout: 30000 });
+    assert.match(await viewer.locator('#errors').textContent(), /^\/files\/viewer-damaged\.vmesh: error\[BadChecksum\]: byte \d+: chunk \w+ does not match its checksum$/);
+    assert.deepEqual(viewerErrors, []);
+  } finally {
+    await viewer.close();
+  }
+});
+
 test('no page errors', () => {
   console.log(`# PSNR (dB): ${measured.join(', ')}`);
   assert.deepEqual(errors, []);
