@@ -17,7 +17,13 @@ export function resolveFrame(mesh, options = {}) {
   const bounds = sceneBounds(mesh);
   const camera = options.camera ? orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance) : autoCamera(bounds, aspect);
   let morphWeights = options.morphWeights ?? [];
-  if (options.namedMorphWeights?.length) morphWeights = namedMorphWeights(mesh, options.namedMorphWeights);
+  if (options.namedMorphWeights?.length) {
+    try {
+      morphWeights = namedMorphWeights(mesh, options.namedMorphWeights);
+    } catch (e) {
+      throw new Error(`--morph: ${e.message}`);
+    }
+  }
   if (morphWeights.length > mesh.morph.targets.length)
     throw new Error(`--morph has ${morphWeights.length} weights but the mesh has ${mesh.morph.targets.length} morph targets`);
   return {

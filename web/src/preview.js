@@ -41,8 +41,11 @@ function parse(read, bytes, name) {
   }
 }
 
-/** Loads a scene: {mesh, environment, ltc} with timings {fetchMs, parseMs}. */
-export async function loadScene({ model, modelName = model, env = null, envName = env, ltc = null, ltcName = ltc, needLtc = true }) {
+/**
+ * Loads a scene: {mesh, environment, ltc} with timings {fetchMs, parseMs}. With deferLtc the LTC
+ * tables are read by scene.parseLtc() (vpreview checks its options before them).
+ */
+export async function loadScene({ model, modelName = model, env = null, envName = env, ltc = null, ltcName = ltc, needLtc = true, deferLtc = false }) {
   const timings = {};
   let t = performance.now();
   const [meshBytes, envBytes, ltcBytes] = await Promise.all([
@@ -53,10 +56,17 @@ export async function loadScene({ model, modelName = model, env = null, envName 
   const scene = {
     mesh: parse(readVmesh, meshBytes, modelName),
     environment: envBytes ? parse(readVenv, envBytes, envName) : constantEnvironment(0.5),
-    ltc: ltcBytes ? parse(readLtc, ltcBytes, ltcName) : null,
+    ltc: null,
+  };
+  // The LTC tables are checked last, after the options (as runtime/src/preview.cpp orders it).
+  scene.parseLtc = () => {
+    const t0 = performance.now();
+    scene.ltc = ltcBytes ? parse(readLtc, ltcBytes, ltcName) : null;
+    timings.parseMs += performance.now() - t0;
   };
   timings.parseMs = performance.now() - t;
   timings.bytes = meshBytes.length;
+  if (!deferLtc) scene.parseLtc();
   return { scene, timings };
 }
 
@@ -89,7 +99,8 @@ export async function runPreview(config, shaders) {
     return await runPreviewUnchecked(config, shaders);
   } catch (e) {
     if (e instanceof PreviewError) throw e;
-    if (e.code) throw new PreviewError(e.code, e.message, 4);
+    // The renderer's option errors are command-line errors (exit 2), as in runtime/.
+    if (e.code) throw new PreviewError(e.code, e.message, e.code === 'BadOption' || e.code === 'MissingLtc' ? 2 : 4);
     throw new PreviewError('Internal', e.stack ?? String(e), 4);
   }
 }
@@ -97,14 +108,15 @@ export async function runPreview(config, shaders) {
 async function runPreviewUnchecked(config, shaders) {
   const lights = config.lights;
   const needLtc = !!lights && hasAreaLight(lights);
-  if (needLtc && !config.ltc) throw new PreviewError('MissingLtc', 'a rect light needs --ltc ltc.bin', 2);
-  const { scene, timings } = await loadScene({ ...config, needLtc });
+  const { scene, timings } = await loadScene({ ...config, needLtc, deferLtc: true });
   let frame;
   try {
     frame = resolveFrame(scene.mesh, config);
   } catch (e) {
-    throw new PreviewError('BadOption', `--morph: ${e.message}`, 2);
+    throw new PreviewError('BadOption', e.message, 2);
   }
+  if (needLtc && !config.ltc) throw new PreviewError('MissingLtc', 'a rect light needs --ltc ltc.bin', 2);
+  scene.parseLtc();
   const gl = createContext();
   const renderer = await Renderer.create(gl, scene, shaders);
   Object.assign(timings, renderer.timings);

@@ -11,7 +11,7 @@
 import test, { before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import path from 'node:path';
 import { startServer } from '../tools/server.mjs';
 import { launchBrowser, openRenderPage } from '../tools/browser.mjs';
@@ -71,6 +71,17 @@ for (const c of cases) {
     assert.ok(db >= floor, `PSNR ${db.toFixed(2)} dB < ${floor}`);
   });
 }
+
+test('option errors found after loading: the same code, message and exit code as EGL', async () => {
+  const model = path.join(work, 'morph_cube.vmesh');
+  for (const args of [['--morph', '1,2'], ['--morph', 'nothing=1'], ['--pick', '900,3'], ['--light', 'rect:0,1,0,1,0,0,0,1,0,3']]) {
+    const egl = spawnSync(t.vpreview, [model, ...args, '--size', '128x128', '-o', path.join(work, 'error.png')], { encoding: 'utf8' });
+    const out = await previewInPage(page, files, webglConfig(t, work, model, args));
+    assert.ok(out.error, `no error for ${args.join(' ')}`);
+    assert.equal(`vpreview: error[${out.error.code}]: ${out.error.message}\n`, egl.stderr);
+    assert.equal(out.error.exit, egl.status);
+  }
+});
 
 test('damaged files fail in the browser with vinspect --verify codes and offsets', async () => {
   const dir = mkdtempSync(path.join(work, 'damaged-'));
