@@ -1,13 +1,13 @@
 // The preview camera (runtime/src/camera.cpp): an orbit around a target, its automatic framing,
 // and vpreview's resolution of an explicit --camera YAW,PITCH,DISTANCE (runtime/src/preview.cpp).
-import { add, length, lookAt, perspective, scale, sub, vec3 } from './math.js';
+import {add, length, lookAt, perspective, scale, sub, vec3} from './math.js';
 
 const f = Math.fround;
 const radians = (deg) => f(f(deg * f(Math.PI)) / 180);
 
 /** @typedef {{target: number[], yawDeg: number, pitchDeg: number, distance: number, fovyDeg: number, near: number, far: number}} Camera */
 
-export const defaultCamera = () => ({ target: vec3(), yawDeg: 30, pitchDeg: -20, distance: 3, fovyDeg: 45, near: f(0.05), far: 100 });
+export const defaultCamera = () => ({target: vec3(), yawDeg: 30, pitchDeg: -20, distance: 3, fovyDeg: 45, near: f(0.05), far: 100});
 
 /** Union of the boxes of nodes that have submeshes; {empty: true} when none. */
 export function sceneBounds(mesh) {
@@ -20,7 +20,7 @@ export function sceneBounds(mesh) {
     }
   }
   const empty = min[0] > max[0];
-  return { min, max, empty, center: scale(add(min, max), 0.5), radius: f(length(sub(max, min)) * 0.5) };
+  return {min, max, empty, center: scale(add(min, max), 0.5), radius: f(length(sub(max, min)) * 0.5)};
 }
 
 /** `--camera auto`: the bounding sphere in view with a 10% margin, clip planes around it. */
@@ -40,7 +40,7 @@ export function autoCamera(bounds, aspect) {
 
 /** An explicit orbit looks at the scene's centre; clip planes follow the distance (preview.cpp). */
 export function orbitCamera(bounds, yawDeg, pitchDeg, distance) {
-  const c = { ...defaultCamera(), yawDeg: f(yawDeg), pitchDeg: f(pitchDeg), distance: f(distance) };
+  const c = {...defaultCamera(), yawDeg: f(yawDeg), pitchDeg: f(pitchDeg), distance: f(distance)};
   if (!bounds.empty) c.target = bounds.center;
   const r = bounds.empty ? 1 : Math.max(bounds.radius, f(1e-3));
   c.near = Math.max(f(f(0.01) * r), f(c.distance - f(2 * r)));
@@ -58,4 +58,4 @@ export function eyePosition(c) {
 
 export const viewMatrix = (c) => lookAt(eyePosition(c), c.target, [0, 1, 0]);
 export const projectionMatrix = (c, aspect) => perspective(radians(c.fovyDeg), aspect, c.near, c.far);
-export const rotated = (c, yawDeg) => ({ ...c, yawDeg: f(c.yawDeg + yawDeg) });
+export const rotated = (c, yawDeg) => ({...c, yawDeg: f(c.yawDeg + yawDeg)});

@@ -1,8 +1,8 @@
 // The chunked container shared by .vmesh, .venv and ltc.bin (docs/formats/container.md), the
 // checks of formats/src/container.cpp and chunk_rules.cpp in the same order, so that a damaged
 // file fails with the same code at the same offset as `vinspect --verify`.
-import { fail } from './errors.js';
-import { xxh64 } from './xxh64.js';
+import {fail} from './errors.js';
+import {xxh64} from './xxh64.js';
 
 export const HEADER_SIZE = 32;
 export const DIRECTORY_ENTRY_SIZE = 32;
@@ -68,17 +68,18 @@ export function parseContainer(file, magic, supportedMajor) {
     if (offset !== expectedOffset)
       fail('BadLayout', at + 8, `chunk ${type} is at offset ${offset}, expected ${expectedOffset} (chunks are 16-byte aligned, in order)`);
     if (size > fileSize - offset) fail('Truncated', at + 16, `chunk ${type} (${size} bytes at ${offset}) runs past the end of the file`);
-    for (let p = previousEnd; p < offset; ++p) if (file[p] !== 0) fail('BadLayout', p, 'padding byte is not zero');
+    for (let p = previousEnd; p < offset; ++p)
+      if (file[p] !== 0) fail('BadLayout', p, 'padding byte is not zero');
     const payload = file.subarray(offset, offset + size);
     if (xxh64(payload) !== hash) fail('BadChecksum', offset, `chunk ${type} does not match its checksum`);
     previousEnd = offset + size;
     expectedOffset = align16(previousEnd);
-    chunks.push({ type, offset, size, payload, view: new DataView(file.buffer, file.byteOffset + offset, size) });
+    chunks.push({type, offset, size, payload, view: new DataView(file.buffer, file.byteOffset + offset, size)});
   }
-  if (expectedOffset !== fileSize)
-    fail('BadLayout', 16, `declared file size ${fileSize} is not the end of the last chunk (${expectedOffset})`);
-  for (let p = previousEnd; p < fileSize; ++p) if (file[p] !== 0) fail('BadLayout', p, 'padding byte is not zero');
-  return { major, minor, chunks, find: (t) => chunks.find((c) => c.type === t) };
+  if (expectedOffset !== fileSize) fail('BadLayout', 16, `declared file size ${fileSize} is not the end of the last chunk (${expectedOffset})`);
+  for (let p = previousEnd; p < fileSize; ++p)
+    if (file[p] !== 0) fail('BadLayout', p, 'padding byte is not zero');
+  return {major, minor, chunks, find: (t) => chunks.find((c) => c.type === t)};
 }
 
 /**

@@ -6,8 +6,7 @@ export function frustumFromMatrix(m) {
   const row = (r) => [m[r], m[4 + r], m[8 + r], m[12 + r]];
   const r0 = row(0), r1 = row(1), r2 = row(2), r3 = row(3);
   const planes = [];
-  for (const [r, sign] of [[r0, 1], [r0, -1], [r1, 1], [r1, -1], [r2, 1], [r2, -1]])
-    planes.push(r3.map((v, i) => f(v + sign * r[i])));
+  for (const [r, sign] of [[r0, 1], [r0, -1], [r1, 1], [r1, -1], [r2, 1], [r2, -1]]) planes.push(r3.map((v, i) => f(v + sign * r[i])));
   return planes;
 }
 

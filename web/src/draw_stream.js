@@ -3,10 +3,10 @@
 // SET_PIPELINE each), SET_LIGHTS and BIND_IBL after every switch (program state), opaque draws in
 // file order then blended ones farthest first; instanced nodes give one instanced draw. `dump`
 // prints the same text as `vpreview --stream`.
-import { boxVisible, frustumFromMatrix } from './cull.js';
-import { MAX_PUNCTUAL_LIGHTS, hasAreaLight } from './lights.js';
-import { dot, sub } from './math.js';
-import { variantText } from './vmesh.js';
+import {boxVisible, frustumFromMatrix} from './cull.js';
+import {hasAreaLight, MAX_PUNCTUAL_LIGHTS} from './lights.js';
+import {dot, sub} from './math.js';
+import {variantText} from './vmesh.js';
 
 const f = Math.fround;
 
@@ -14,9 +14,15 @@ const f = Math.fround;
  * @param {{mesh: object, viewProjection: Float32Array, eye: number[], lights: object[], iblLevels: number, cull?: boolean}} input
  */
 export function buildStream(input) {
-  const { mesh, lights } = input;
-  const stream = { commands: [], programs: [], lights, iblLevels: input.iblLevels, culledNodes: 0,
-    features: { areaLight: hasAreaLight(lights), shadow: lights.some((l) => l.kind === 'directional'), spotShadow: false } };
+  const {mesh, lights} = input;
+  const stream = {
+    commands: [],
+    programs: [],
+    lights,
+    iblLevels: input.iblLevels,
+    culledNodes: 0,
+    features: {areaLight: hasAreaLight(lights), shadow: lights.some((l) => l.kind === 'directional'), spotShadow: false}
+  };
   // The first spot casts only while it is among the shader's MAX_PUNCTUAL_LIGHTS punctual slots.
   let punctual = 0, sun = false;
   for (const l of lights) {
@@ -63,13 +69,21 @@ export function buildStream(input) {
   for (const bits of [...groups.keys()].sort((a, b) => a - b)) {
     const program = stream.programs.length;
     stream.programs.push(bits);
-    stream.commands.push({ op: 'SET_PIPELINE', variantBits: bits, program });
-    stream.commands.push({ op: 'SET_LIGHTS', variantBits: bits, program });
-    stream.commands.push({ op: 'BIND_IBL', variantBits: bits, program });
+    stream.commands.push({op: 'SET_PIPELINE', variantBits: bits, program});
+    stream.commands.push({op: 'SET_LIGHTS', variantBits: bits, program});
+    stream.commands.push({op: 'BIND_IBL', variantBits: bits, program});
     for (const s of groups.get(bits)) {
       const sub_ = mesh.submeshes[s], node = mesh.nodes[sub_.node];
-      const draw = { op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR', variantBits: bits, program, node: sub_.node, submesh: s,
-        indexCount: sub_.indices.length, firstInstance: node.firstInstance, instanceCount: node.instanceCount };
+      const draw = {
+        op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
+        variantBits: bits,
+        program,
+        node: sub_.node,
+        submesh: s,
+        indexCount: sub_.indices.length,
+        firstInstance: node.firstInstance,
+        instanceCount: node.instanceCount
+      };
       stream.commands.push(draw);
     }
   }
@@ -94,12 +108,15 @@ export function dump(stream, mesh) {
   let out = '';
   for (const c of stream.commands) {
     out += c.op;
-    if (c.op === 'SET_PIPELINE') out += ` program=${c.program} variant=${variantText(c.variantBits)}`;
+    if (c.op === 'SET_PIPELINE')
+      out += ` program=${c.program} variant=${variantText(c.variantBits)}`;
     else if (c.op === 'SET_LIGHTS') {
       const kinds = stream.lights.map((l) => l.kind).join(',');
-      out += ` count=${stream.lights.length} kinds=${kinds || 'none'} shadow=${stream.features.shadow ? 1 : 0} area=${stream.features.areaLight ? 1 : 0}`;
+      out += ` count=${stream.lights.length} kinds=${kinds || 'none'} shadow=${stream.features.shadow ? 1 : 0} area=${
+          stream.features.areaLight ? 1 : 0}`;
       if (stream.features.spotShadow) out += ' spot_shadow=1';
-    } else if (c.op === 'BIND_IBL') out += ` levels=${stream.iblLevels}`;
+    } else if (c.op === 'BIND_IBL')
+      out += ` levels=${stream.iblLevels}`;
     else {
       out += ` node=${c.node} name=${quoted(mesh.nodes[c.node].name)} submesh=${c.submesh} indices=${c.indexCount}`;
       if (c.op === 'DRAW_PBR_INSTANCED') out += ` instances=${c.instanceCount}`;

@@ -3,8 +3,17 @@
 
 /** The stable codes of docs/formats/container.md ("Error codes"). */
 export const ErrorCodes = Object.freeze([
-  'Truncated', 'BadMagic', 'UnsupportedVersion', 'BadChecksum', 'BadLayout', 'TrailingBytes',
-  'MissingChunk', 'DuplicateChunk', 'BadValue', 'BadReference', 'IoError',
+  'Truncated',
+  'BadMagic',
+  'UnsupportedVersion',
+  'BadChecksum',
+  'BadLayout',
+  'TrailingBytes',
+  'MissingChunk',
+  'DuplicateChunk',
+  'BadValue',
+  'BadReference',
+  'IoError',
 ]);
 
 export class FormatError extends Error {
@@ -28,6 +37,4 @@ export class FormatError extends Error {
 }
 
 /** Throws a FormatError. */
-export function fail(code, offset, message) {
-  throw new FormatError(code, offset, message);
-}
+export function fail(code, offset, message) { throw new FormatError(code, offset, message); }

@@ -1,10 +1,10 @@
 // What one preview frame shows, resolved from vpreview's options exactly as runtime/src/preview.cpp
 // resolves them: auto framing or an explicit orbit, the default key light, morph weights by record
 // or by name. Shared by the WebGL2 backend of vpreview, the viewer page and the tests.
-import { autoCamera, eyePosition, orbitCamera, projectionMatrix, sceneBounds, viewMatrix } from './camera.js';
-import { defaultLights, makeLight } from './lights.js';
-import { multiply } from './math.js';
-import { namedMorphWeights } from './morph.js';
+import {autoCamera, eyePosition, orbitCamera, projectionMatrix, sceneBounds, viewMatrix} from './camera.js';
+import {defaultLights, makeLight} from './lights.js';
+import {multiply} from './math.js';
+import {namedMorphWeights} from './morph.js';
 
 /**
  * @param {object} mesh from readVmesh
@@ -15,7 +15,8 @@ export function resolveFrame(mesh, options = {}) {
   const width = options.width ?? 512, height = options.height ?? 512;
   const aspect = Math.fround(width / height);
   const bounds = sceneBounds(mesh);
-  const camera = options.camera ? orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance) : autoCamera(bounds, aspect);
+  const camera =
+      options.camera ? orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance) : autoCamera(bounds, aspect);
   let morphWeights = options.morphWeights ?? [];
   if (options.namedMorphWeights?.length) {
     try {
@@ -27,15 +28,22 @@ export function resolveFrame(mesh, options = {}) {
   if (morphWeights.length > mesh.morph.targets.length)
     throw new Error(`--morph has ${morphWeights.length} weights but the mesh has ${mesh.morph.targets.length} morph targets`);
   return {
-    width, height, camera, bounds, aspect,
+    width,
+    height,
+    camera,
+    bounds,
+    aspect,
     lights: options.lights ? options.lights.map(makeLight) : defaultLights(),
     morphWeights,
-    tonemap: options.tonemap ?? true, exposure: options.exposure ?? 1, background: options.background ?? true,
-    shadowMapSize: options.shadowMapSize ?? 1024, cull: options.cull ?? true,
+    tonemap: options.tonemap ?? true,
+    exposure: options.exposure ?? 1,
+    background: options.background ?? true,
+    shadowMapSize: options.shadowMapSize ?? 1024,
+    cull: options.cull ?? true,
   };
 }
 
 /** The view-projection and eye of a frame (renderer.cpp: Renderer::stream). */
 export function frameView(frame) {
-  return { viewProjection: multiply(projectionMatrix(frame.camera, frame.aspect), viewMatrix(frame.camera)), eye: eyePosition(frame.camera) };
+  return {viewProjection: multiply(projectionMatrix(frame.camera, frame.aspect), viewMatrix(frame.camera)), eye: eyePosition(frame.camera)};
 }

@@ -2,9 +2,9 @@
 // instance buffer (the INST records as stored), textures with their samplers, the morph atlas,
 // the environment cube, the DFG table and the LTC tables. Everything is made from the parsed
 // scene, which stays the record: after a context loss the same call rebuilds it all.
-import { floatToHalf, HALF_MAX } from './half.js';
-import { makeDfgTable } from './dfg.js';
-import { textureEncodings } from './decoders.js';
+import {textureEncodings} from './decoders.js';
+import {makeDfgTable} from './dfg.js';
+import {floatToHalf, HALF_MAX} from './half.js';
 
 const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
 export const LOC_INSTANCE0 = 6;
@@ -23,9 +23,7 @@ function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
  * image encodings decode through createImageBitmap; the RGBA8 of vmesh 1.0 passes through.
  * @returns {Promise<{mips: (Uint8Array|ImageBitmap)[]}[]>}
  */
-export async function decodeTextures(mesh) {
-  return Promise.all(mesh.textures.map((t) => textureEncodings.get(t.encoding).decode(t)));
-}
+export async function decodeTextures(mesh) { return Promise.all(mesh.textures.map((t) => textureEncodings.get(t.encoding).decode(t))); }
 
 function uploadTexture(gl, t, decoded) {
   const id = gl.createTexture();
@@ -52,7 +50,7 @@ function uploadFloatTexture(gl, width, height, data, internal, type) {
 }
 
 function uploadSubmesh(gl, s, mesh, instanceBuffer) {
-  const g = { vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0 };
+  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0};
   gl.bindVertexArray(g.vao);
   s.attributes.forEach((stream, a) => {
     if (!stream) {
@@ -89,8 +87,20 @@ function uploadSubmesh(gl, s, mesh, instanceBuffer) {
  * @param {{mesh: object, environment: object, ltc: object | null}} scene
  */
 export function uploadScene(gl, scene, decoded) {
-  const { mesh, environment: env } = scene;
-  const gpu = { submeshes: [], textures: [], white: null, instanceBuffer: null, morphAtlas: null, envCube: null, envLevels: 0, dfg: null, ltc1: null, ltc2: null, ltcSize: 0 };
+  const {mesh, environment: env} = scene;
+  const gpu = {
+    submeshes: [],
+    textures: [],
+    white: null,
+    instanceBuffer: null,
+    morphAtlas: null,
+    envCube: null,
+    envLevels: 0,
+    dfg: null,
+    ltc1: null,
+    ltc2: null,
+    ltcSize: 0
+  };
   if (mesh.instances.length) {
     gpu.instanceBuffer = gl.createBuffer();
     gl.bindBuffer(gl.ARRAY_BUFFER, gpu.instanceBuffer);
@@ -110,7 +120,9 @@ export function uploadScene(gl, scene, decoded) {
     gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
     const b = mesh.morph.texels;
     const data = halfTexels ? new Uint16Array(b.buffer, b.byteOffset, b.length / 2) : new Float32Array(b.buffer, b.byteOffset, b.length / 4);
-    gl.texImage2D(gl.TEXTURE_2D, 0, halfTexels ? gl.RGBA16F : gl.RGBA32F, mesh.morph.width, mesh.morph.height, 0, gl.RGBA, halfTexels ? gl.HALF_FLOAT : gl.FLOAT, data);
+    gl.texImage2D(
+        gl.TEXTURE_2D, 0, halfTexels ? gl.RGBA16F : gl.RGBA32F, mesh.morph.width, mesh.morph.height, 0, gl.RGBA,
+        halfTexels ? gl.HALF_FLOAT : gl.FLOAT, data);
     setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
   }
 
@@ -120,7 +132,9 @@ export function uploadScene(gl, scene, decoded) {
   env.levels.forEach((level, l) => {
     const face = level.size * level.size * 4;
     for (let f = 0; f < 6; ++f)
-      gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + f, l, gl.RGBA16F, level.size, level.size, 0, gl.RGBA, gl.HALF_FLOAT, level.texels.subarray(f * face, (f + 1) * face));
+      gl.texImage2D(
+          gl.TEXTURE_CUBE_MAP_POSITIVE_X + f, l, gl.RGBA16F, level.size, level.size, 0, gl.RGBA, gl.HALF_FLOAT,
+          level.texels.subarray(f * face, (f + 1) * face));
   });
   gpu.envLevels = env.levels.length;
   gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAX_LEVEL, env.levels.length - 1);
@@ -159,5 +173,5 @@ export function uploadScene(gl, scene, decoded) {
 export function checkGl(gl, where) {
   const codes = [];
   for (let e = gl.getError(); e !== gl.NO_ERROR && e !== gl.CONTEXT_LOST_WEBGL; e = gl.getError()) codes.push('0x' + e.toString(16));
-  if (codes.length) throw Object.assign(new Error(`${where}: glGetError ${codes.join(', ')}`), { code: 'GlError' });
+  if (codes.length) throw Object.assign(new Error(`${where}: glGetError ${codes.join(', ')}`), {code: 'GlError'});
 }

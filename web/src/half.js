@@ -3,9 +3,7 @@
 export const HALF_MAX = 65504;
 
 /** @param {number} h 16-bit pattern */
-export function halfIsFinite(h) {
-  return (h & 0x7c00) !== 0x7c00;
-}
+export function halfIsFinite(h) { return (h & 0x7c00) !== 0x7c00; }
 
 /** @param {number} h 16-bit pattern @returns {number} */
 export function halfToFloat(h) {

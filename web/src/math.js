@@ -9,9 +9,7 @@ export const add = (a, b) => [f(a[0] + b[0]), f(a[1] + b[1]), f(a[2] + b[2])];
 export const sub = (a, b) => [f(a[0] - b[0]), f(a[1] - b[1]), f(a[2] - b[2])];
 export const scale = (a, s) => [f(a[0] * s), f(a[1] * s), f(a[2] * s)];
 export const dot = (a, b) => f(f(f(a[0] * b[0]) + f(a[1] * b[1])) + f(a[2] * b[2]));
-export const cross = (a, b) => [
-  f(f(a[1] * b[2]) - f(a[2] * b[1])), f(f(a[2] * b[0]) - f(a[0] * b[2])), f(f(a[0] * b[1]) - f(a[1] * b[0])),
-];
+export const cross = (a, b) => [f(f(a[1] * b[2]) - f(a[2] * b[1])), f(f(a[2] * b[0]) - f(a[0] * b[2])), f(f(a[0] * b[1]) - f(a[1] * b[0])), ];
 export const length = (a) => f(Math.sqrt(dot(a, a)));
 export function normalize(a) {
   const l = length(a);
@@ -43,12 +41,15 @@ export function lookAt(eye, target, up) {
 /** OpenGL clip space (z in [-1, 1]); fovy in radians. */
 export function perspective(fovy, aspect, near, far) {
   const t = f(1 / f(Math.tan(f(fovy / 2))));
-  return new Float32Array([f(t / aspect), 0, 0, 0, 0, t, 0, 0, 0, 0, f(f(far + near) / f(near - far)), -1, 0, 0, f(f(f(2 * far) * near) / f(near - far)), 0]);
+  return new Float32Array(
+      [f(t / aspect), 0, 0, 0, 0, t, 0, 0, 0, 0, f(f(far + near) / f(near - far)), -1, 0, 0, f(f(f(2 * far) * near) / f(near - far)), 0]);
 }
 
 export function orthographic(l, r, b, t, n, fa) {
-  return new Float32Array([f(2 / f(r - l)), 0, 0, 0, 0, f(2 / f(t - b)), 0, 0, 0, 0, f(-2 / f(fa - n)), 0,
-    f(-f(r + l) / f(r - l)), f(-f(t + b) / f(t - b)), f(-f(fa + n) / f(fa - n)), 1]);
+  return new Float32Array([
+    f(2 / f(r - l)), 0, 0, 0, 0, f(2 / f(t - b)), 0, 0, 0, 0, f(-2 / f(fa - n)), 0, f(-f(r + l) / f(r - l)), f(-f(t + b) / f(t - b)),
+    f(-f(fa + n) / f(fa - n)), 1
+  ]);
 }
 
 /** Inverse by cofactors (renderer.cpp's inverse, for the background's inverse view-projection). */

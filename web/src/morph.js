@@ -8,7 +8,7 @@ export function activeInfluences(mesh, s, weights) {
   for (let t = 0; t < s.morphTargetCount; ++t) {
     const g = s.morphFirstTarget + t;
     const w = g < weights.length ? Math.fround(weights[g]) : mesh.morph.targets[g].defaultWeight;
-    if (w !== 0) active.push({ target: t, weight: w });
+    if (w !== 0) active.push({target: t, weight: w});
   }
   active.sort((a, b) => Math.abs(b.weight) - Math.abs(a.weight));
   return active.slice(0, MAX_MORPH_INFLUENCES);

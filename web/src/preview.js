@@ -1,16 +1,16 @@
 // vpreview in the browser: fetch, parse, decode, upload, render one frame (or a turntable contact
 // sheet), dump the stream, pick, each step timed. What `vpreview --backend webgl2` and the tests
 // run in the page (tools/render.html); the viewer uses the same pieces.
-import { readVmesh } from './vmesh.js';
-import { readVenv } from './venv.js';
-import { readLtc } from './ltc.js';
-import { FormatError } from './errors.js';
-import { constantEnvironment } from './environment.js';
-import { resolveFrame } from './frame.js';
-import { Renderer } from './renderer.js';
-import { dump } from './draw_stream.js';
-import { rotated } from './camera.js';
-import { hasAreaLight } from './lights.js';
+import {rotated} from './camera.js';
+import {dump} from './draw_stream.js';
+import {constantEnvironment} from './environment.js';
+import {FormatError} from './errors.js';
+import {resolveFrame} from './frame.js';
+import {hasAreaLight} from './lights.js';
+import {readLtc} from './ltc.js';
+import {Renderer} from './renderer.js';
+import {readVenv} from './venv.js';
+import {readVmesh} from './vmesh.js';
 
 /** An error with vpreview's code, message and exit code (0 ok, 1 input, 2 options, 3 I/O, 4 internal). */
 export class PreviewError extends Error {
@@ -45,11 +45,13 @@ function parse(read, bytes, name) {
  * Loads a scene: {mesh, environment, ltc} with timings {fetchMs, parseMs}. With deferLtc the LTC
  * tables are read by scene.parseLtc() (vpreview checks its options before them).
  */
-export async function loadScene({ model, modelName = model, env = null, envName = env, ltc = null, ltcName = ltc, needLtc = true, deferLtc = false }) {
+export async function loadScene({model, modelName = model, env = null, envName = env, ltc = null, ltcName = ltc, needLtc = true, deferLtc = false}) {
   const timings = {};
   let t = performance.now();
   const [meshBytes, envBytes, ltcBytes] = await Promise.all([
-    fetchBytes(model, modelName), env ? fetchBytes(env, envName) : null, ltc && needLtc ? fetchBytes(ltc, ltcName) : null,
+    fetchBytes(model, modelName),
+    env ? fetchBytes(env, envName) : null,
+    ltc && needLtc ? fetchBytes(ltc, ltcName) : null,
   ]);
   timings.fetchMs = performance.now() - t;
   t = performance.now();
@@ -67,18 +69,19 @@ export async function loadScene({ model, modelName = model, env = null, envName 
   timings.parseMs = performance.now() - t;
   timings.bytes = meshBytes.length;
   if (!deferLtc) scene.parseLtc();
-  return { scene, timings };
+  return {scene, timings};
 }
 
 /** A WebGL2 context for off-screen frames (they render into their own framebuffer). */
 export function createContext(canvas = document.createElement('canvas')) {
-  const gl = canvas.getContext('webgl2', { antialias: false, depth: true, alpha: false, preserveDrawingBuffer: false, powerPreference: 'high-performance' });
+  const gl =
+      canvas.getContext('webgl2', {antialias: false, depth: true, alpha: false, preserveDrawingBuffer: false, powerPreference: 'high-performance'});
   if (!gl) throw new PreviewError('GlContext', 'this browser offers no WebGL2 context', 4);
   return gl;
 }
 
 function contactSheet(tiles, columns) {
-  const { width: w, height: h } = tiles[0];
+  const {width: w, height: h} = tiles[0];
   const rows = Math.ceil(tiles.length / columns), width = w * Math.min(columns, tiles.length), height = h * rows;
   const rgba = new Uint8Array(width * height * 4);
   tiles.forEach((tile, t) => {
@@ -86,13 +89,14 @@ function contactSheet(tiles, columns) {
     for (let y = 0; y < h; ++y) rgba.set(tile.rgba.subarray(y * w * 4, (y + 1) * w * 4), ((oy + y) * width + ox) * 4);
   });
   for (let i = 3; i < rgba.length; i += 4) rgba[i] = 255;
-  return { rgba, width, height };
+  return {rgba, width, height};
 }
 
 /**
  * @param {object} config vpreview's options (runtime/webgl2_backend.cpp's JSON) with URLs:
  *   model, env, ltc, shaders; modelName etc. for messages; output (bool: render pixels)
- * @returns {Promise<{stream?: string, picked?: {node: number, name: string|null}, image?: {rgba: Uint8Array, width: number, height: number}, timings: object}>}
+ * @returns {Promise<{stream?: string, picked?: {node: number, name: string|null}, image?: {rgba: Uint8Array, width: number, height: number}, timings:
+ *     object}>}
  */
 export async function runPreview(config, shaders) {
   try {
@@ -108,7 +112,7 @@ export async function runPreview(config, shaders) {
 async function runPreviewUnchecked(config, shaders) {
   const lights = config.lights;
   const needLtc = !!lights && hasAreaLight(lights);
-  const { scene, timings } = await loadScene({ ...config, needLtc, deferLtc: true });
+  const {scene, timings} = await loadScene({...config, needLtc, deferLtc: true});
   let frame;
   try {
     frame = resolveFrame(scene.mesh, config);
@@ -120,17 +124,18 @@ async function runPreviewUnchecked(config, shaders) {
   const gl = createContext();
   const renderer = await Renderer.create(gl, scene, shaders);
   Object.assign(timings, renderer.timings);
-  const out = { timings };
+  const out = {timings};
   if (config.printStream) out.stream = dump(renderer.stream(frame), scene.mesh);
   if (config.pick) {
     const node = renderer.pick(frame, config.pick[0], config.pick[1]);
-    out.picked = { node, name: node >= 0 ? scene.mesh.nodes[node].name : null };
+    out.picked = {node, name: node >= 0 ? scene.mesh.nodes[node].name : null};
   }
   if (config.output) {
     let t = performance.now();
     if (config.turntable > 0) {
       const tiles = [];
-      for (let i = 0; i < config.turntable; ++i) tiles.push(renderer.render({ ...frame, camera: rotated(frame.camera, Math.fround((360 * i) / config.turntable)) }));
+      for (let i = 0; i < config.turntable; ++i)
+        tiles.push(renderer.render({...frame, camera: rotated(frame.camera, Math.fround((360 * i) / config.turntable))}));
       out.image = contactSheet(tiles, Math.ceil(Math.sqrt(config.turntable)));
     } else {
       out.image = renderer.render(frame);

@@ -1,5 +1,5 @@
 // Compiled programs by variant, with their uniform locations cached (runtime/src/gl_program.cpp).
-import { programSource } from './shaders.js';
+import {programSource} from './shaders.js';
 
 export class ProgramCache {
   constructor(gl, texts) {
@@ -31,7 +31,7 @@ export class ProgramCache {
       if (!gl.getShaderParameter(s, gl.COMPILE_STATUS) && !gl.isContextLost()) {
         const log = gl.getShaderInfoLog(s);
         gl.deleteShader(s);
-        throw Object.assign(new Error(`${stage === gl.VERTEX_SHADER ? 'vertex' : 'fragment'} shader: ${log}`), { code: 'ShaderCompile' });
+        throw Object.assign(new Error(`${stage === gl.VERTEX_SHADER ? 'vertex' : 'fragment'} shader: ${log}`), {code: 'ShaderCompile'});
       }
       return s;
     };
@@ -43,7 +43,7 @@ export class ProgramCache {
     gl.deleteShader(vs);
     gl.deleteShader(fs);
     if (!gl.getProgramParameter(id, gl.LINK_STATUS) && !gl.isContextLost())
-      throw Object.assign(new Error(gl.getProgramInfoLog(id)), { code: 'ShaderLink' });
+      throw Object.assign(new Error(gl.getProgramInfoLog(id)), {code: 'ShaderLink'});
     const locations = new Map();
     return {
       id,
@@ -55,7 +55,5 @@ export class ProgramCache {
   }
 
   /** Forgets every program (after a context loss they belong to the dead context). */
-  clear() {
-    this.programs.clear();
-  }
+  clear() { this.programs.clear(); }
 }

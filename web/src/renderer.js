@@ -2,19 +2,32 @@
 // runtime/src/renderer.cpp: the key light's shadow map and the first spot's (3x3 PCF in the
 // shader), the environment background, then the stream into an SRGB8_ALPHA8 target that is read
 // back top row first. The GL state each draw needs is set by its command, never left over.
-import { buildStream } from './draw_stream.js';
-import { activeInfluences } from './morph.js';
-import { frameView } from './frame.js';
-import { sceneBounds } from './camera.js';
-import { add, identity, invert, length, lookAt, multiply, orthographic, perspective, scale, sub } from './math.js';
-import { checkGl, decodeTextures, uploadScene } from './gpu_scene.js';
-import { ProgramCache } from './programs.js';
-import { MAX_PUNCTUAL_LIGHTS, hasAreaLight } from './lights.js';
+import {sceneBounds} from './camera.js';
+import {buildStream} from './draw_stream.js';
+import {frameView} from './frame.js';
+import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
+import {hasAreaLight, MAX_PUNCTUAL_LIGHTS} from './lights.js';
+import {add, identity, invert, length, lookAt, multiply, orthographic, perspective, scale, sub} from './math.js';
+import {activeInfluences} from './morph.js';
+import {ProgramCache} from './programs.js';
 
-const UNIT = { base: 0, mr: 1, normal: 2, emissive: 3, occlusion: 4, env: 5, dfg: 6, shadow: 7, ltc1: 8, ltc2: 9, morph: 10, spotShadow: 11 };
-const GEOMETRY_BITS = 8 | 16; // instanced | morph
+const UNIT = {
+  base: 0,
+  mr: 1,
+  normal: 2,
+  emissive: 3,
+  occlusion: 4,
+  env: 5,
+  dfg: 6,
+  shadow: 7,
+  ltc1: 8,
+  ltc2: 9,
+  morph: 10,
+  spotShadow: 11
+};
+const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
-const BIAS = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]); // clip [-1, 1] -> [0, 1]
+const BIAS = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);  // clip [-1, 1] -> [0, 1]
 
 function sunViewProjection(sun, bounds) {
   const c = bounds.empty ? [0, 0, 0] : bounds.center;
@@ -54,9 +67,9 @@ export class Renderer {
     this.gl = gl;
     this.scene = scene;
     this.programs = new ProgramCache(gl, shaders);
-    this.timings = { decodeMs: 0, uploadMs: 0 };
+    this.timings = {decodeMs: 0, uploadMs: 0};
     this.target = null;
-    this.shadowMaps = { sun: null, spot: null };
+    this.shadowMaps = {sun: null, spot: null};
     this.restores = 0;
   }
 
@@ -72,14 +85,21 @@ export class Renderer {
   restore() {
     this.programs.clear();
     this.target = null;
-    this.shadowMaps = { sun: null, spot: null };
+    this.shadowMaps = {sun: null, spot: null};
     this.upload();
     ++this.restores;
   }
 
   stream(frame) {
     const view = frameView(frame);
-    return buildStream({ mesh: this.scene.mesh, viewProjection: view.viewProjection, eye: view.eye, lights: frame.lights, iblLevels: this.gpu.envLevels, cull: frame.cull });
+    return buildStream({
+      mesh: this.scene.mesh,
+      viewProjection: view.viewProjection,
+      eye: view.eye,
+      lights: frame.lights,
+      iblLevels: this.gpu.envLevels,
+      cull: frame.cull
+    });
   }
 
   renderTarget(w, h, format) {
@@ -89,7 +109,7 @@ export class Renderer {
       gl.bindFramebuffer(gl.FRAMEBUFFER, t.fbo);
       return;
     }
-    const n = t ?? { fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer() };
+    const n = t ?? {fbo: gl.createFramebuffer(), color: gl.createRenderbuffer(), depth: gl.createRenderbuffer()};
     gl.bindRenderbuffer(gl.RENDERBUFFER, n.color);
     gl.renderbufferStorage(gl.RENDERBUFFER, format, w, h);
     gl.bindRenderbuffer(gl.RENDERBUFFER, n.depth);
@@ -97,8 +117,9 @@ export class Renderer {
     gl.bindFramebuffer(gl.FRAMEBUFFER, n.fbo);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, n.color);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, n.depth);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw Object.assign(new Error('the colour framebuffer is incomplete'), { code: 'GlError' });
-    this.target = Object.assign(n, { w, h, format });
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+      throw Object.assign(new Error('the colour framebuffer is incomplete'), {code: 'GlError'});
+    this.target = Object.assign(n, {w, h, format});
   }
 
   shadowTarget(which, size) {
@@ -108,7 +129,7 @@ export class Renderer {
       gl.bindFramebuffer(gl.FRAMEBUFFER, m.fbo);
       return m;
     }
-    const n = m ?? { fbo: gl.createFramebuffer(), tex: gl.createTexture() };
+    const n = m ?? {fbo: gl.createFramebuffer(), tex: gl.createTexture()};
     gl.bindTexture(gl.TEXTURE_2D, n.tex);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, size, size, 0, gl.DEPTH_COMPONENT, gl.UNSIGNED_INT, null);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
@@ -121,7 +142,8 @@ export class Renderer {
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, n.tex, 0);
     gl.drawBuffers([gl.NONE]);
     gl.readBuffer(gl.NONE);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw Object.assign(new Error('the shadow framebuffer is incomplete'), { code: 'GlError' });
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+      throw Object.assign(new Error('the shadow framebuffer is incomplete'), {code: 'GlError'});
     n.size = size;
     this.shadowMaps[which] = n;
     return n;
@@ -159,8 +181,10 @@ export class Renderer {
   drawElements(c) {
     const gl = this.gl, g = this.gpu.submeshes[c.submesh];
     gl.bindVertexArray(g.vao);
-    if (c.op === 'DRAW_PBR_INSTANCED') gl.drawElementsInstanced(gl.TRIANGLES, c.indexCount, g.indexType, 0, c.instanceCount);
-    else gl.drawElements(gl.TRIANGLES, c.indexCount, g.indexType, 0);
+    if (c.op === 'DRAW_PBR_INSTANCED')
+      gl.drawElementsInstanced(gl.TRIANGLES, c.indexCount, g.indexType, 0, c.instanceCount);
+    else
+      gl.drawElements(gl.TRIANGLES, c.indexCount, g.indexType, 0);
     ++this.stats.draws;
   }
 
@@ -193,8 +217,10 @@ export class Renderer {
     gl.uniform1iv(p.uniform('u_uv_set'), m.slots.map((slot) => slot.texcoord));
     // Single-sided meshes cull back faces, except instanced draws, whose mirrored instances wind
     // clockwise (the shader flips facing by the matrix's determinant).
-    if (m.doubleSided || s.variantBits & 8) gl.disable(gl.CULL_FACE);
-    else gl.enable(gl.CULL_FACE);
+    if (m.doubleSided || s.variantBits & 8)
+      gl.disable(gl.CULL_FACE);
+    else
+      gl.enable(gl.CULL_FACE);
     if (m.alphaMode === 2) {
       gl.enable(gl.BLEND);
       gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -296,7 +322,12 @@ export class Renderer {
       this.setMorph(p, s, frame);
       this.setDefaultAttributes(s);
       const node = mesh.nodes[s.node];
-      this.drawElements({ op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR', submesh: i, indexCount: s.indices.length, instanceCount: node.instanceCount });
+      this.drawElements({
+        op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
+        submesh: i,
+        indexCount: s.indices.length,
+        instanceCount: node.instanceCount
+      });
     });
     gl.disable(gl.POLYGON_OFFSET_FILL);
     checkGl(gl, 'shadow pass');
@@ -308,10 +339,11 @@ export class Renderer {
    */
   render(frame) {
     const gl = this.gl;
-    if (hasAreaLight(frame.lights) && !this.gpu.ltcSize) throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), { code: 'MissingLtc' });
-    this.stats = { draws: 0, programs: 0 };
+    if (hasAreaLight(frame.lights) && !this.gpu.ltcSize)
+      throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), {code: 'MissingLtc'});
+    this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
-    const { viewProjection, eye } = frameView(frame);
+    const {viewProjection, eye} = frameView(frame);
     const bounds = sceneBounds(this.scene.mesh);
     let shadowMatrix = identity(), spotMatrix = identity();
     if (s.features.shadow) {
@@ -357,8 +389,10 @@ export class Renderer {
         gl.uniform1f(program.uniform('u_exposure'), frame.exposure);
         gl.uniform1i(program.uniform('u_tonemap'), frame.tonemap ? 1 : 0);
         ++this.stats.programs;
-      } else if (c.op === 'SET_LIGHTS') this.setLights(program, s.lights);
-      else if (c.op === 'BIND_IBL') this.bindIbl(program, s, shadowMatrix, spotMatrix);
+      } else if (c.op === 'SET_LIGHTS')
+        this.setLights(program, s.lights);
+      else if (c.op === 'BIND_IBL')
+        this.bindIbl(program, s, shadowMatrix, spotMatrix);
       else {
         const sub_ = this.scene.mesh.submeshes[c.submesh];
         this.setMaterial(program, sub_);
@@ -370,7 +404,7 @@ export class Renderer {
     gl.depthMask(true);
     gl.disable(gl.BLEND);
     checkGl(gl, 'main pass');
-    return { rgba: this.readBack(frame.width, frame.height), width: frame.width, height: frame.height, stream: s };
+    return {rgba: this.readBack(frame.width, frame.height), width: frame.width, height: frame.height, stream: s};
   }
 
   readBack(w, h) {
@@ -387,10 +421,10 @@ export class Renderer {
   /** The node under pixel (x, y) from the top left, or -1 (renderer.cpp's pick). */
   pick(frame, x, y) {
     const gl = this.gl;
-    if (x >= frame.width || y >= frame.height) throw Object.assign(new Error('the pick pixel lies outside the frame'), { code: 'BadOption' });
-    this.stats = { draws: 0, programs: 0 };
+    if (x >= frame.width || y >= frame.height) throw Object.assign(new Error('the pick pixel lies outside the frame'), {code: 'BadOption'});
+    this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
-    const { viewProjection } = frameView(frame);
+    const {viewProjection} = frameView(frame);
     this.renderTarget(frame.width, frame.height, gl.RGBA8);
     gl.viewport(0, 0, frame.width, frame.height);
     gl.clearColor(0, 0, 0, 0);

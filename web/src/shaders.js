@@ -24,9 +24,10 @@ const featureBits = (f) => (f.shadow ? 1 : 0) | (f.areaLight ? 2 : 0) | (f.spotS
 
 /** @param {'pbr'|'shadow'|'pick'|'background'} kind */
 export function programSource(texts, kind, bits = 0, features = {}) {
-  if (kind === 'background') return { vertex: assemble([], texts.background_vertex), fragment: assemble([], texts.background_fragment), key: 'background' };
+  if (kind === 'background')
+    return {vertex: assemble([], texts.background_vertex), fragment: assemble([], texts.background_fragment), key: 'background'};
   const defines = kind === 'pbr' ? texts.pbr_defines[`${bits}/${featureBits(features)}`] : texts[`${kind}_defines`][String(bits)];
   if (!defines) throw new Error(`the shaders define no ${kind} variant ${bits}`);
   const fragment = kind === 'pbr' ? texts.pbr_fragment : kind === 'shadow' ? texts.shadow_fragment : texts.pick_fragment;
-  return { vertex: assemble(defines, texts.vertex), fragment: assemble(defines, fragment), key: `${kind}:${bits}/${featureBits(features)}` };
+  return {vertex: assemble(defines, texts.vertex), fragment: assemble(defines, fragment), key: `${kind}:${bits}/${featureBits(features)}`};
 }

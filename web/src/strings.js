@@ -1,9 +1,9 @@
 // The string table of .vmesh (docs/formats/vmesh.md, "Strings"): references tile it exactly, in
 // file order, and every string is valid UTF-8 (TextDecoder's fatal mode rejects what
 // formats/src/string_table.cpp rejects: bad sequences, overlong forms, surrogates, > U+10FFFF).
-import { fail } from './errors.js';
+import {fail} from './errors.js';
 
-const decoder = new TextDecoder('utf-8', { fatal: true, ignoreBOM: true });
+const decoder = new TextDecoder('utf-8', {fatal: true, ignoreBOM: true});
 
 export class StringCursor {
   /** @param {{offset: number, payload: Uint8Array}} chunk the STRS chunk */
@@ -28,7 +28,6 @@ export class StringCursor {
   }
 
   finish() {
-    if (this.cursor !== this.chunk.payload.length)
-      fail('BadLayout', this.chunk.offset + this.cursor, 'string table has unreferenced bytes');
+    if (this.cursor !== this.chunk.payload.length) fail('BadLayout', this.chunk.offset + this.cursor, 'string table has unreferenced bytes');
   }
 }

@@ -1,11 +1,14 @@
 // .venv reader (docs/formats/venv.md), the checks of formats/src/venv.cpp in the same order.
-import { checkChunkRules, parseContainer } from './container.js';
-import { fail } from './errors.js';
-import { HALF_MAX, halfIsFinite } from './half.js';
-import { alignedBytes } from './vmesh.js';
+import {checkChunkRules, parseContainer} from './container.js';
+import {fail} from './errors.js';
+import {HALF_MAX, halfIsFinite} from './half.js';
+import {alignedBytes} from './vmesh.js';
 
-export const VENV_VERSION = { major: 1, minor: 1 };
-const RULES = [['ENVH', true], ['LVLS', true], ['SPEC', true], ['SHIR', true], ['DFGL', false]].map(([type, required]) => ({ type, required }));
+export const VENV_VERSION = {
+  major: 1,
+  minor: 1
+};
+const RULES = [['ENVH', true], ['LVLS', true], ['SPEC', true], ['SHIR', true], ['DFGL', false]].map(([type, required]) => ({type, required}));
 const MAX_FACE = 8192;
 const maxLevels = (face) => {
   let n = 1;
@@ -26,9 +29,24 @@ export function readVenv(input) {
   if (envh.size !== 64) fail('BadLayout', envh.offset, 'ENVH must be 64 bytes');
   const h = envh.view, u = (o) => h.getUint32(o, true), f = (o) => h.getFloat32(o, true);
   const env = {
-    faceSize: u(0), mapping: u(12), shConvention: u(16), shWindow: f(20),
-    source: { width: u(24), height: u(28), nanCount: u(32), infCount: u(36), negativeCount: u(40), maxLuminance: f(44), meanLuminance: f(48), clampLuminance: f(52) },
-    dfg: { size: u(56), texels: new Uint16Array(0) }, minor: file.minor, levels: [], sh: [],
+    faceSize: u(0),
+    mapping: u(12),
+    shConvention: u(16),
+    shWindow: f(20),
+    source: {
+      width: u(24),
+      height: u(28),
+      nanCount: u(32),
+      infCount: u(36),
+      negativeCount: u(40),
+      maxLuminance: f(44),
+      meanLuminance: f(48),
+      clampLuminance: f(52)
+    },
+    dfg: {size: u(56), texels: new Uint16Array(0)},
+    minor: file.minor,
+    levels: [],
+    sh: [],
   };
   const levelCount = u(4), flags = u(8), scaleBits = u(60), scale = f(60);
   if (env.minor === 0 && scaleBits !== 0) fail('BadValue', envh.offset + 60, 'ENVH reserved field is not zero (a 1.0 file)');
@@ -42,7 +60,7 @@ export function readVenv(input) {
   let specHalves = 0;
   for (let i = 0; i < levelCount; ++i) {
     const v = lvls.view, at = 16 * i;
-    const level = { size: v.getUint32(at, true), roughness: v.getFloat32(at + 4, true), samples: v.getUint32(at + 8, true), texels: null };
+    const level = {size: v.getUint32(at, true), roughness: v.getFloat32(at + 4, true), samples: v.getUint32(at + 8, true), texels: null};
     if (v.getUint32(at + 12, true) !== 0) fail('BadValue', lvls.offset + at + 12, 'level reserved field is not zero');
     if (level.size !== Math.max(1, env.faceSize >>> i)) fail('BadValue', lvls.offset + at, `level ${i} has size ${level.size}`);
     specHalves += 6 * level.size * level.size * 4;
@@ -59,10 +77,11 @@ export function readVenv(input) {
   for (let i = 0; i < 9; ++i) env.sh.push([0, 1, 2].map((c) => shir.view.getFloat32(12 * i + 4 * c, true)));
   if ((env.dfg.size === 0) !== !dfgl) fail('MissingChunk', envh.offset + 56, 'DFG size and the DFGL chunk disagree');
   if (dfgl) {
-    if (env.dfg.size > 1024 || dfgl.size !== env.dfg.size * env.dfg.size * 4) fail('BadLayout', dfgl.offset, 'DFGL size does not match the DFG table size');
+    if (env.dfg.size > 1024 || dfgl.size !== env.dfg.size * env.dfg.size * 4)
+      fail('BadLayout', dfgl.offset, 'DFGL size does not match the DFG table size');
     env.dfg.texels = new Uint16Array(bytes.buffer, bytes.byteOffset + dfgl.offset, env.dfg.size * env.dfg.size * 2);
   }
-  validateVenv(env, { header: envh.offset, levels: lvls.offset, spec: spec.offset, sh: shir.offset, dfg: dfgl ? dfgl.offset : 0 });
+  validateVenv(env, {header: envh.offset, levels: lvls.offset, spec: spec.offset, sh: shir.offset, dfg: dfgl ? dfgl.offset : 0});
   return env;
 }
 
@@ -81,9 +100,11 @@ function validateVenv(env, at) {
   let texelAt = at.spec;
   env.levels.forEach((level, i) => {
     const rec = at.levels + 16 * i, who = `level ${i}`;
-    if (level.size !== Math.max(1, env.faceSize >>> i)) fail('BadValue', rec, `${who} has size ${level.size}, expected ${Math.max(1, env.faceSize >>> i)}`);
+    if (level.size !== Math.max(1, env.faceSize >>> i))
+      fail('BadValue', rec, `${who} has size ${level.size}, expected ${Math.max(1, env.faceSize >>> i)}`);
     const want = n === 1 ? 0 : Math.fround(i / (n - 1));
-    if (!(Math.abs(Math.fround(level.roughness - want)) <= Math.fround(1e-6))) fail('BadValue', rec + 4, `${who} roughness ${level.roughness} does not follow the linear mapping (${want})`);
+    if (!(Math.abs(Math.fround(level.roughness - want)) <= Math.fround(1e-6)))
+      fail('BadValue', rec + 4, `${who} roughness ${level.roughness} does not follow the linear mapping (${want})`);
     const t = level.texels;
     for (let k = 0; k < t.length; ++k) {
       const h = t[k];
@@ -96,5 +117,6 @@ function validateVenv(env, at) {
     if (!c.every(Number.isFinite)) fail('BadValue', at.sh + 12 * i, `SH coefficient ${i} is not finite`);
   });
   if (env.dfg.size > 1024) fail('BadValue', at.header, 'DFG table size is larger than 1024');
-  for (let k = 0; k < env.dfg.texels.length; ++k) if (!halfIsFinite(env.dfg.texels[k])) fail('BadValue', at.dfg + 2 * k, 'DFG table holds Inf or NaN');
+  for (let k = 0; k < env.dfg.texels.length; ++k)
+    if (!halfIsFinite(env.dfg.texels[k])) fail('BadValue', at.dfg + 2 * k, 'DFG table holds Inf or NaN');
 }

@@ -2,26 +2,45 @@
 // (no copies: every payload is 16-byte aligned). The checks and their order are those of
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
-import { checkChunkRules, parseContainer, recordCount, align16 } from './container.js';
-import { fail } from './errors.js';
-import { StringCursor } from './strings.js';
-import { morphEncodings, textureEncodings } from './decoders.js';
-import { validateMesh } from './vmesh_validate.js';
+import {align16, checkChunkRules, parseContainer, recordCount} from './container.js';
+import {morphEncodings, textureEncodings} from './decoders.js';
+import {fail} from './errors.js';
+import {StringCursor} from './strings.js';
+import {validateMesh} from './vmesh_validate.js';
 
-export const VMESH_VERSION = { major: 1, minor: 0 };
+export const VMESH_VERSION = {
+  major: 1,
+  minor: 0
+};
 export const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
 export const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
 export const TEXTURE_SLOTS = ['base', 'metallic_roughness', 'normal', 'emissive', 'occlusion'];
-export const VARIANT = { pbr: 1, normal_map: 2, emissive: 4, instanced: 8, morph: 16 };
+export const VARIANT = {
+  pbr: 1,
+  normal_map: 2,
+  emissive: 4,
+  instanced: 8,
+  morph: 16
+};
 export const VARIANT_NAMES = ['pbr', 'normal_map', 'emissive', 'instanced', 'morph'];
 export const MAX_TEXTURE_SIZE = 16384;
 export const INSTANCE_STRIDE = 80;
 export const ABSENT = 0xffffffff;
 
 const RULES = [
-  ['PROV', true], ['STRS', true], ['NODE', true], ['SUBM', true], ['MATL', true], ['TEXR', false],
-  ['TEXD', false], ['VTXD', true], ['INDX', true], ['MRPH', false], ['MRPD', false], ['INST', false],
-].map(([type, required]) => ({ type, required }));
+  ['PROV', true],
+  ['STRS', true],
+  ['NODE', true],
+  ['SUBM', true],
+  ['MATL', true],
+  ['TEXR', false],
+  ['TEXD', false],
+  ['VTXD', true],
+  ['INDX', true],
+  ['MRPH', false],
+  ['MRPD', false],
+  ['INST', false],
+].map(([type, required]) => ({type, required}));
 const NODE_SIZE = 48, SUBMESH_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
 
 /** An aligned copy when the caller's bytes are not 16-byte aligned (e.g. a pooled node Buffer). */
@@ -37,12 +56,13 @@ const readBool = (v, offset, what) => {
   if (v > 1) fail('BadValue', offset, `${what} must be 0 or 1`);
   return v === 1;
 };
-const floats = (view, at, n) => Array.from({ length: n }, (_, i) => view.getFloat32(at + 4 * i, true));
+const floats = (view, at, n) => Array.from({length: n}, (_, i) => view.getFloat32(at + 4 * i, true));
 
 function checkGapsZero(chunk, regions) {
   let cursor = 0;
   for (const [begin, end] of regions) {
-    for (let p = cursor; p < begin; ++p) if (chunk.payload[p] !== 0) fail('BadLayout', chunk.offset + p, 'padding byte is not zero');
+    for (let p = cursor; p < begin; ++p)
+      if (chunk.payload[p] !== 0) fail('BadLayout', chunk.offset + p, 'padding byte is not zero');
     cursor = end;
   }
 }
@@ -62,8 +82,17 @@ export function readVmesh(input) {
   const [prov, strs, nodeChunk, submChunk, matlChunk, vtxd, indx] = ['PROV', 'STRS', 'NODE', 'SUBM', 'MATL', 'VTXD', 'INDX'].map(file.find);
   const [texr, texd, mrph, mrpd, inst] = ['TEXR', 'TEXD', 'MRPH', 'MRPD', 'INST'].map(file.find);
   const strings = new StringCursor(strs);
-  const mesh = { version: { major: file.major, minor: file.minor }, byteLength: bytes.length, nodes: [], submeshes: [], materials: [], textures: [],
-    morph: { width: 0, height: 0, encoding: 0, targets: [], texels: new Uint8Array(0) }, instances: [], instanceBytes: new Uint8Array(0) };
+  const mesh = {
+    version: {major: file.major, minor: file.minor},
+    byteLength: bytes.length,
+    nodes: [],
+    submeshes: [],
+    materials: [],
+    textures: [],
+    morph: {width: 0, height: 0, encoding: 0, targets: [], texels: new Uint8Array(0)},
+    instances: [],
+    instanceBytes: new Uint8Array(0)
+  };
 
   if (prov.size !== 32) fail('BadLayout', prov.offset, 'PROV chunk must be 32 bytes');
   mesh.provenance = {
@@ -78,9 +107,12 @@ export function readVmesh(input) {
     const v = nodeChunk.view, at = i * NODE_SIZE;
     mesh.nodes.push({
       name: strings.next(v, at, nodeChunk.offset + at),
-      aabbMin: floats(v, at + 8, 3), aabbMax: floats(v, at + 20, 3),
-      firstSubmesh: v.getUint32(at + 32, true), submeshCount: v.getUint32(at + 36, true),
-      firstInstance: v.getUint32(at + 40, true), instanceCount: v.getUint32(at + 44, true),
+      aabbMin: floats(v, at + 8, 3),
+      aabbMax: floats(v, at + 20, 3),
+      firstSubmesh: v.getUint32(at + 32, true),
+      submeshCount: v.getUint32(at + 36, true),
+      firstInstance: v.getUint32(at + 40, true),
+      instanceCount: v.getUint32(at + 44, true),
     });
   }
 
@@ -90,17 +122,24 @@ export function readVmesh(input) {
   for (let i = 0; i < submeshCount; ++i) {
     const v = submChunk.view, at = i * SUBMESH_SIZE, fileAt = submChunk.offset + at;
     const s = {
-      node: v.getUint32(at, true), material: v.getUint32(at + 4, true), variantBits: v.getUint32(at + 8, true),
-      vertexCount: v.getUint32(at + 12, true), indexSize: v.getUint32(at + 16, true), indexCount: v.getUint32(at + 20, true),
-      morphFirstTarget: v.getUint32(at + 28, true), morphTargetCount: v.getUint32(at + 32, true),
-      morphBaseTexel: v.getUint32(at + 36, true), morphTexelsPerVertex: v.getUint32(at + 40, true),
-      textures: Array.from({ length: 5 }, (_, k) => v.getInt32(at + 44 + 4 * k, true)),
-      attributes: new Array(6).fill(null), indices: null,
+      node: v.getUint32(at, true),
+      material: v.getUint32(at + 4, true),
+      variantBits: v.getUint32(at + 8, true),
+      vertexCount: v.getUint32(at + 12, true),
+      indexSize: v.getUint32(at + 16, true),
+      indexCount: v.getUint32(at + 20, true),
+      morphFirstTarget: v.getUint32(at + 28, true),
+      morphTargetCount: v.getUint32(at + 32, true),
+      morphBaseTexel: v.getUint32(at + 36, true),
+      morphTexelsPerVertex: v.getUint32(at + 40, true),
+      textures: Array.from({length: 5}, (_, k) => v.getInt32(at + 44 + 4 * k, true)),
+      attributes: new Array(6).fill(null),
+      indices: null,
     };
-    const offsets = Array.from({ length: 6 }, (_, k) => v.getUint32(at + 64 + 4 * k, true));
+    const offsets = Array.from({length: 6}, (_, k) => v.getUint32(at + 64 + 4 * k, true));
     for (let k = 88; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
     if (s.indexSize !== 2 && s.indexSize !== 4) fail('BadValue', fileAt + 16, `index size ${s.indexSize} is neither 2 nor 4`);
-    stored.push({ offsets, indexOffset: v.getUint32(at + 24, true) });
+    stored.push({offsets, indexOffset: v.getUint32(at + 24, true)});
     mesh.submeshes.push(s);
   }
   let vertexBytes = 0, indexBytes = 0;
@@ -115,7 +154,7 @@ export function readVmesh(input) {
     indexBytes = align16(indexBytes);
     const indexOffset = indexBytes;
     indexBytes += s.indexCount * s.indexSize;
-    return { attributeOffsets, indexOffset };
+    return {attributeOffsets, indexOffset};
   });
   if (vertexBytes !== vtxd.size) fail('BadLayout', vtxd.offset, `VTXD is ${vtxd.size} bytes, the submeshes need ${vertexBytes}`);
   if (indexBytes !== indx.size) fail('BadLayout', indx.offset, `INDX is ${indx.size} bytes, the submeshes need ${indexBytes}`);
@@ -144,16 +183,22 @@ export function readVmesh(input) {
   for (let i = 0; i < materialCount; ++i) {
     const v = matlChunk.view, at = i * MATERIAL_SIZE, fileAt = matlChunk.offset + at;
     const m = {
-      baseColorFactor: floats(v, at, 4), emissiveFactor: floats(v, at + 16, 3), emissiveStrength: v.getFloat32(at + 28, true),
-      metallicFactor: v.getFloat32(at + 32, true), roughnessFactor: v.getFloat32(at + 36, true),
-      normalScale: v.getFloat32(at + 40, true), occlusionStrength: v.getFloat32(at + 44, true),
-      alphaCutoff: v.getFloat32(at + 48, true), alphaMode: v.getUint32(at + 52, true),
-      doubleSided: readBool(v.getUint32(at + 56, true), fileAt + 56, 'double_sided'), slots: [],
+      baseColorFactor: floats(v, at, 4),
+      emissiveFactor: floats(v, at + 16, 3),
+      emissiveStrength: v.getFloat32(at + 28, true),
+      metallicFactor: v.getFloat32(at + 32, true),
+      roughnessFactor: v.getFloat32(at + 36, true),
+      normalScale: v.getFloat32(at + 40, true),
+      occlusionStrength: v.getFloat32(at + 44, true),
+      alphaCutoff: v.getFloat32(at + 48, true),
+      alphaMode: v.getUint32(at + 52, true),
+      doubleSided: readBool(v.getUint32(at + 56, true), fileAt + 56, 'double_sided'),
+      slots: [],
     };
     expectZero(v.getUint32(at + 60, true), fileAt + 60, 'material padding');
     for (let t = 0; t < 5; ++t) {
       const st = at + 64 + 32 * t;
-      m.slots.push({ texcoord: v.getUint32(st, true), matrix: floats(v, st + 4, 6) });
+      m.slots.push({texcoord: v.getUint32(st, true), matrix: floats(v, st + 4, 6)});
       expectZero(v.getUint32(st + 28, true), fileAt + 64 + 32 * t + 28, 'texture slot padding');
     }
     mesh.materials.push(m);
@@ -167,9 +212,16 @@ export function readVmesh(input) {
     for (let i = 0; i < count; ++i) {
       const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
       const t = {
-        width: v.getUint32(at, true), height: v.getUint32(at + 4, true), encoding: v.getUint32(at + 12, true),
+        width: v.getUint32(at, true),
+        height: v.getUint32(at + 4, true),
+        encoding: v.getUint32(at + 12, true),
         srgb: readBool(v.getUint32(at + 16, true), fileAt + 16, 'texture flags'),
-        sampler: { magFilter: v.getUint32(at + 20, true), minFilter: v.getUint32(at + 24, true), wrapS: v.getUint32(at + 28, true), wrapT: v.getUint32(at + 32, true) },
+        sampler: {
+          magFilter: v.getUint32(at + 20, true),
+          minFilter: v.getUint32(at + 24, true),
+          wrapS: v.getUint32(at + 28, true),
+          wrapT: v.getUint32(at + 32, true)
+        },
         mips: [],
       };
       const mipCount = v.getUint32(at + 8, true), dataOffset = v.getUint32(at + 36, true), dataSize = v.getUint32(at + 40, true);
@@ -212,9 +264,11 @@ export function readVmesh(input) {
       fail('BadLayout', mrph.offset + 12, 'MRPH target count does not match its size');
     for (let t = 0; t < targetCount; ++t) {
       const at = MORPH_HEADER + t * MORPH_TARGET;
-      morph.targets.push({ name: strings.next(v, at, mrph.offset + at), defaultWeight: v.getFloat32(at + 8, true), maxError: v.getFloat32(at + 12, true) });
+      morph.targets.push(
+          {name: strings.next(v, at, mrph.offset + at), defaultWeight: v.getFloat32(at + 8, true), maxError: v.getFloat32(at + 12, true)});
     }
-    if (morph.width > MAX_TEXTURE_SIZE || morph.height > MAX_TEXTURE_SIZE) fail('BadValue', mrph.offset, `morph atlas is larger than ${MAX_TEXTURE_SIZE}`);
+    if (morph.width > MAX_TEXTURE_SIZE || morph.height > MAX_TEXTURE_SIZE)
+      fail('BadValue', mrph.offset, `morph atlas is larger than ${MAX_TEXTURE_SIZE}`);
     morph.texels = mrpd.payload;
   }
   strings.finish();
@@ -224,7 +278,11 @@ export function readVmesh(input) {
     if (count === 0) fail('BadLayout', inst.offset, 'INST is present but empty');
     for (let i = 0; i < count; ++i) {
       const at = i * INSTANCE_STRIDE;
-      mesh.instances.push({ world: new Float32Array(bytes.buffer, bytes.byteOffset + inst.offset + at, 16), sourceNode: inst.view.getUint32(at + 64, true), flags: inst.view.getUint32(at + 68, true) });
+      mesh.instances.push({
+        world: new Float32Array(bytes.buffer, bytes.byteOffset + inst.offset + at, 16),
+        sourceNode: inst.view.getUint32(at + 64, true),
+        flags: inst.view.getUint32(at + 68, true)
+      });
       expectZero(inst.view.getUint32(at + 72, true), inst.offset + at + 72, 'instance padding');
       expectZero(inst.view.getUint32(at + 76, true), inst.offset + at + 76, 'instance padding');
     }
@@ -251,4 +309,4 @@ export function variantText(bits) {
   return names.length ? names.join('|') : 'none';
 }
 
-export { morphEncodings, textureEncodings };
+export {morphEncodings, textureEncodings};

@@ -1,11 +1,12 @@
 // The invariants of a .vmesh model (docs/formats/vmesh.md, "Invariants"), checked in the order of
 // formats/src/vmesh_model.cpp's validate(), each error located at the offending record.
-import { fail } from './errors.js';
-import { halfIsFinite } from './half.js';
+import {fail} from './errors.js';
+import {halfIsFinite} from './half.js';
 
 const KNOWN_VARIANT_BITS = 31;
 const allFinite = (values) => {
-  for (let i = 0; i < values.length; ++i) if (!Number.isFinite(values[i])) return false;
+  for (let i = 0; i < values.length; ++i)
+    if (!Number.isFinite(values[i])) return false;
   return true;
 };
 const maxMipCount = (w, h) => {
@@ -38,9 +39,11 @@ export function validateMesh(mesh, at) {
   mesh.nodes.forEach((node, n) => {
     const who = `node ${n}`;
     if (node.firstSubmesh + node.submeshCount > submeshCount) fail('BadReference', at.node(n), `${who}: submesh range runs past the submesh table`);
-    if (node.firstInstance + node.instanceCount > mesh.instances.length) fail('BadReference', at.node(n), `${who}: instance range runs past the instance table`);
+    if (node.firstInstance + node.instanceCount > mesh.instances.length)
+      fail('BadReference', at.node(n), `${who}: instance range runs past the instance table`);
     if (!allFinite(node.aabbMin) || !allFinite(node.aabbMax)) fail('BadValue', at.node(n), `${who}: bounding box is not finite`);
-    for (let k = 0; k < 3; ++k) if (node.aabbMin[k] > node.aabbMax[k]) fail('BadValue', at.node(n), `${who}: bounding box min exceeds max`);
+    for (let k = 0; k < 3; ++k)
+      if (node.aabbMin[k] > node.aabbMax[k]) fail('BadValue', at.node(n), `${who}: bounding box min exceeds max`);
     for (let s = node.firstSubmesh; s < node.firstSubmesh + node.submeshCount; ++s)
       if (mesh.submeshes[s].node !== n)
         fail('BadReference', at.submesh(s), `submesh ${s} lies in the range of ${who} but names node ${mesh.submeshes[s].node}`);
@@ -55,7 +58,8 @@ export function validateMesh(mesh, at) {
     if (s.vertexCount === 0) bad('BadValue', 'has no vertices');
     s.attributes.forEach((stream, a) => {
       if (!stream) return;
-      if (stream.length !== s.vertexCount * COMP[a]) bad('BadValue', `${ATTR[a]} stream has ${stream.length} floats, expected ${s.vertexCount} x ${COMP[a]}`);
+      if (stream.length !== s.vertexCount * COMP[a])
+        bad('BadValue', `${ATTR[a]} stream has ${stream.length} floats, expected ${s.vertexCount} x ${COMP[a]}`);
       if (!allFinite(stream)) bad('BadValue', `${ATTR[a]} stream holds NaN or Inf`);
     });
     if (!s.attributes[0]) bad('BadValue', 'has no position stream');
@@ -72,12 +76,14 @@ export function validateMesh(mesh, at) {
       if (ix[k] >= vc) bad('BadReference', `index ${k} is ${ix[k]}, but the submesh has ${vc} vertices`);
     s.textures.forEach((tex, t) => {
       if (tex === -1) return;
-      if (tex < 0 || tex >= mesh.textures.length) bad('BadReference', `${SLOTS[t]} texture is ${tex}, but the file has ${mesh.textures.length} textures`);
+      if (tex < 0 || tex >= mesh.textures.length)
+        bad('BadReference', `${SLOTS[t]} texture is ${tex}, but the file has ${mesh.textures.length} textures`);
       const set = mesh.materials[s.material].slots[t].texcoord;
       if (!s.attributes[set === 0 ? 3 : 4]) bad('BadValue', `${SLOTS[t]} texture samples uv${set}, which the submesh does not store`);
     });
     if (s.morphTargetCount === 0) {
-      if (s.morphFirstTarget !== 0 || s.morphBaseTexel !== 0 || s.morphTexelsPerVertex !== 0) bad('BadValue', 'morph fields must be zero without morph targets');
+      if (s.morphFirstTarget !== 0 || s.morphBaseTexel !== 0 || s.morphTexelsPerVertex !== 0)
+        bad('BadValue', 'morph fields must be zero without morph targets');
     } else {
       if (s.morphFirstTarget + s.morphTargetCount > mesh.morph.targets.length) bad('BadReference', 'morph targets run past the target table');
       if (s.morphTexelsPerVertex !== 2 && s.morphTexelsPerVertex !== 3) bad('BadValue', 'morph texels per vertex must be 2 or 3');
@@ -115,7 +121,8 @@ export function validateMesh(mesh, at) {
   if (morph.targets.length === 0) {
     if (morph.width !== 0 || morph.height !== 0 || morph.texels.length !== 0) fail('BadValue', at.morph(0), 'morph atlas without targets');
   } else {
-    if (morph.width === 0 || morph.height === 0 || morph.width > 16384 || morph.height > 16384) fail('BadValue', at.morph(0), 'morph atlas size is outside 1..16384');
+    if (morph.width === 0 || morph.height === 0 || morph.width > 16384 || morph.height > 16384)
+      fail('BadValue', at.morph(0), 'morph atlas size is outside 1..16384');
     if (morph.encoding !== 1 && morph.encoding !== 2) fail('BadValue', at.morph(0), 'unknown morph encoding');
     const texelBytes = morph.encoding === 1 ? 8 : 16;
     if (morph.texels.length !== morph.width * morph.height * texelBytes) fail('BadValue', at.morph(0), 'morph atlas data has the wrong size');
@@ -123,12 +130,15 @@ export function validateMesh(mesh, at) {
     // Every stored value (a half every 2 bytes, a float every 4), as the C++ loop steps.
     for (let k = 0; k < b.length; k += texelBytes / 4) {
       let finite;
-      if (texelBytes === 8) finite = halfIsFinite(b[k] | (b[k + 1] << 8));
-      else finite = ((b[k] | (b[k + 1] << 8) | (b[k + 2] << 16) | (b[k + 3] << 24)) & 0x7f800000) !== 0x7f800000;
+      if (texelBytes === 8)
+        finite = halfIsFinite(b[k] | (b[k + 1] << 8));
+      else
+        finite = ((b[k] | (b[k + 1] << 8) | (b[k + 2] << 16) | (b[k + 3] << 24)) & 0x7f800000) !== 0x7f800000;
       if (!finite) fail('BadValue', at.morphData(k), 'morph atlas holds NaN or Inf');
     }
     morph.targets.forEach((t, i) => {
-      if (!Number.isFinite(t.defaultWeight) || !Number.isFinite(t.maxError)) fail('BadValue', at.morphTarget(i), `morph target ${i}: weight or error is NaN or Inf`);
+      if (!Number.isFinite(t.defaultWeight) || !Number.isFinite(t.maxError))
+        fail('BadValue', at.morphTarget(i), `morph target ${i}: weight or error is NaN or Inf`);
     });
   }
 

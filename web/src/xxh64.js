@@ -116,22 +116,27 @@ export function xxh64(bytes) {
     }
     const v1h = v[0], v1l = v[1], v2h = v[2], v2l = v[3], v3h = v[4], v3l = v[5], v4h = v[6], v4l = v[7];
     rotl(v1h, v1l, 1);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     rotl(v2h, v2l, 7);
     add(hh, hl, RH, RL);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     rotl(v3h, v3l, 12);
     add(hh, hl, RH, RL);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     rotl(v4h, v4l, 18);
     add(hh, hl, RH, RL);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     for (const [vh, vl] of [[v1h, v1l], [v2h, v2l], [v3h, v3l], [v4h, v4l]]) {
       // mergeRound: (h ^ round(0, v)) * P1 + P4
       round(0, 0, vh, vl);
       mul((hh ^ RH) >>> 0, (hl ^ RL) >>> 0, P1H, P1L);
       add(RH, RL, P4H, P4L);
-      hh = RH; hl = RL;
+      hh = RH;
+      hl = RL;
     }
   } else {
     hh = P5H;
@@ -139,13 +144,15 @@ export function xxh64(bytes) {
   }
   // h += length (lengths stay below 2^53)
   add(hh, hl, Math.floor(n / 4294967296) >>> 0, n >>> 0);
-  hh = RH; hl = RL;
+  hh = RH;
+  hl = RL;
   while (p + 8 <= n) {
     round(0, 0, dv.getUint32(p + 4, true), dv.getUint32(p, true));
     rotl((hh ^ RH) >>> 0, (hl ^ RL) >>> 0, 27);
     mul(RH, RL, P1H, P1L);
     add(RH, RL, P4H, P4L);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     p += 8;
   }
   if (p + 4 <= n) {
@@ -153,24 +160,28 @@ export function xxh64(bytes) {
     rotl((hh ^ RH) >>> 0, (hl ^ RL) >>> 0, 23);
     mul(RH, RL, P2H, P2L);
     add(RH, RL, P3H, P3L);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     p += 4;
   }
   while (p < n) {
     mul(0, bytes[p], P5H, P5L);
     rotl((hh ^ RH) >>> 0, (hl ^ RL) >>> 0, 11);
     mul(RH, RL, P1H, P1L);
-    hh = RH; hl = RL;
+    hh = RH;
+    hl = RL;
     p += 1;
   }
   // Avalanche.
-  hl = (hl ^ (hh >>> 1)) >>> 0; // h ^= h >> 33
+  hl = (hl ^ (hh >>> 1)) >>> 0;  // h ^= h >> 33
   mul(hh, hl, P2H, P2L);
-  hh = RH; hl = RL;
-  hl = (hl ^ ((hl >>> 29) | (hh << 3))) >>> 0; // h ^= h >> 29
+  hh = RH;
+  hl = RL;
+  hl = (hl ^ ((hl >>> 29) | (hh << 3))) >>> 0;  // h ^= h >> 29
   hh = (hh ^ (hh >>> 29)) >>> 0;
   mul(hh, hl, P3H, P3L);
-  hh = RH; hl = RL;
-  hl = (hl ^ hh) >>> 0; // h ^= h >> 32
+  hh = RH;
+  hl = RL;
+  hl = (hl ^ hh) >>> 0;  // h ^= h >> 32
   return (BigInt(hh) << 32n) | BigInt(hl);
 }

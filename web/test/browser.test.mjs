@@ -8,17 +8,19 @@
 // Environment (ctest sets it): VERVE_BIN, VERVE_SOURCE_DIR, VERVE_CORPUS_DIR, VERVE_WORK_DIR,
 // VERVE_SHADERS; VERVE_WRITE_WEB_PNG=1 keeps the WebGL2 images beside the EGL ones.
 // Every corpus model (DamagedHelmet's 112 MB among them) is scripts/bench/web's, not CI's.
-import test, { before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
-import { execFileSync, spawnSync } from 'node:child_process';
+import {execFileSync, spawnSync} from 'node:child_process';
+import {existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
-import { startServer } from '../tools/server.mjs';
-import { launchBrowser, openRenderPage } from '../tools/browser.mjs';
-import { previewInPage } from '../tools/page_preview.mjs';
-import { psnr, readPng, writePng } from '../tools/png.mjs';
-import { mutations } from './mutations.js';
-import { compile, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig } from './scenes.mjs';
+import test, {after, before} from 'node:test';
+
+import {launchBrowser, openRenderPage} from '../tools/browser.mjs';
+import {previewInPage} from '../tools/page_preview.mjs';
+import {psnr, readPng, writePng} from '../tools/png.mjs';
+import {startServer} from '../tools/server.mjs';
+
+import {mutations} from './mutations.js';
+import {compile, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
 
 // Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 40..60 dB,
 // except the 256 small cubes of instanced_grid at a distance (32 dB: the two rasterisers' edge
@@ -37,9 +39,9 @@ const files = new Map();
 let server, browser, page, errors;
 
 before(async () => {
-  server = await startServer({ shaders: env('VERVE_SHADERS'), files });
+  server = await startServer({shaders: env('VERVE_SHADERS'), files});
   browser = await launchBrowser();
-  ({ page, errors } = await openRenderPage(browser, server.url));
+  ({page, errors} = await openRenderPage(browser, server.url));
 });
 after(async () => {
   await browser?.close();
@@ -54,7 +56,7 @@ for (const name of ['ReciprocatingSaw']) {
     console.log(`# skipped corpus model ${name}: ${gltf} is absent`);
     continue;
   }
-  cases.push({ name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv] });
+  cases.push({name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv]});
 }
 const measured = [];
 
@@ -75,7 +77,7 @@ for (const c of cases) {
 test('option errors found after loading: the same code, message and exit code as EGL', async () => {
   const model = path.join(work, 'morph_cube.vmesh');
   for (const args of [['--morph', '1,2'], ['--morph', 'nothing=1'], ['--pick', '900,3'], ['--light', 'rect:0,1,0,1,0,0,0,1,0,3']]) {
-    const egl = spawnSync(t.vpreview, [model, ...args, '--size', '128x128', '-o', path.join(work, 'error.png')], { encoding: 'utf8' });
+    const egl = spawnSync(t.vpreview, [model, ...args, '--size', '128x128', '-o', path.join(work, 'error.png')], {encoding: 'utf8'});
     const out = await previewInPage(page, files, webglConfig(t, work, model, args));
     assert.ok(out.error, `no error for ${args.join(' ')}`);
     assert.equal(`vpreview: error[${out.error.code}]: ${out.error.message}\n`, egl.stderr);
@@ -95,19 +97,20 @@ test('damaged files fail in the browser with vinspect --verify codes and offsets
         return p;
       });
       const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@"; done';
-      const want = execFileSync('sh', ['-c', script, t.vinspect, ...names], { encoding: 'utf8', maxBuffer: 1 << 26 })
-        .split('@@\n').slice(0, all.length)
-        .map((text) => {
-          const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
-          return m ? { code: m[1], offset: Number(m[2]) } : { code: 'ok' };
-        });
-      const got = await page.evaluate(async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64),
-        all.map((m) => Buffer.from(m.bytes).toString('base64')));
+      const want = execFileSync('sh', ['-c', script, t.vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26})
+                       .split('@@\n')
+                       .slice(0, all.length)
+                       .map((text) => {
+                         const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
+                         return m ? {code: m[1], offset: Number(m[2])} : {code: 'ok'};
+                       });
+      const got = await page.evaluate(
+          async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), all.map((m) => Buffer.from(m.bytes).toString('base64')));
       all.forEach((m, i) => assert.deepEqual(got[i], want[i], `${path.basename(file)}: ${m.name}`));
       assert.ok(all.length >= 40);
     }
   } finally {
-    rmSync(dir, { recursive: true, force: true });
+    rmSync(dir, {recursive: true, force: true});
   }
 });
 
@@ -128,21 +131,23 @@ test('viewer page: ?src= renders, a click picks the node, a damaged file shows i
   damaged[damaged.length >> 1] ^= 1;
   writeFileSync(path.join(work, 'viewer-damaged.vmesh'), damaged);
   files.set('viewer-damaged.vmesh', path.join(work, 'viewer-damaged.vmesh'));
-  const viewer = await browser.newPage({ viewport: { width: 900, height: 600 } });
+  const viewer = await browser.newPage({viewport: {width: 900, height: 600}});
   const viewerErrors = [];
   viewer.on('pageerror', (e) => viewerErrors.push(String(e)));
   try {
     await viewer.goto(`${server.url}/viewer/index.html?src=/files/viewer.vmesh`);
-    await viewer.waitForFunction(() => document.getElementById('info').textContent.includes('1 nodes'), null, { timeout: 60000 });
+    await viewer.waitForFunction(() => document.getElementById('info').textContent.includes('1 nodes'), null, {timeout: 60000});
     // Morph controls exist for the cube's target; the centre of the view is the cube.
     assert.equal(await viewer.locator('#morphs input').count(), 1);
     const box = await viewer.locator('#view').boundingBox();
     await viewer.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
-    await viewer.waitForFunction(() => document.getElementById('picks').textContent.startsWith('pick '), null, { timeout: 30000 });
+    await viewer.waitForFunction(() => document.getElementById('picks').textContent.startsWith('pick '), null, {timeout: 30000});
     assert.match(await viewer.locator('#picks').textContent(), /^pick 256,256: node 0 "/);
     await viewer.goto(`${server.url}/viewer/index.html?src=/files/viewer-damaged.vmesh`);
-    await viewer.waitForFunction(() => !document.getElementById('errors-section').hidden, null, { timeout: 30000 });
-    assert.match(await viewer.locator('#errors').textContent(), /^\/files\/viewer-damaged\.vmesh: error\[BadChecksum\]: byte \d+: chunk \w+ does not match its checksum$/);
+    await viewer.waitForFunction(() => !document.getElementById('errors-section').hidden, null, {timeout: 30000});
+    assert.match(
+        await viewer.locator('#errors').textContent(),
+        /^\/files\/viewer-damaged\.vmesh: error\[BadChecksum\]: byte \d+: chunk \w+ does not match its checksum$/);
     assert.deepEqual(viewerErrors, []);
   } finally {
     await viewer.close();

@@ -1,11 +1,11 @@
 // Checks that run inside the render page (tools/render.html), called through page.evaluate by
 // browser.test.mjs. Each returns plain data for node to assert on.
-import { readAny } from '../src/read_any.js';
-import { FormatError } from '../src/errors.js';
-import { loadScene, createContext } from '../src/preview.js';
-import { resolveFrame } from '../src/frame.js';
-import { Renderer } from '../src/renderer.js';
-import { handleContextLoss } from '../src/context_loss.js';
+import {handleContextLoss} from '../src/context_loss.js';
+import {FormatError} from '../src/errors.js';
+import {resolveFrame} from '../src/frame.js';
+import {createContext, loadScene} from '../src/preview.js';
+import {readAny} from '../src/read_any.js';
+import {Renderer} from '../src/renderer.js';
 
 const fromBase64 = (s) => Uint8Array.from(atob(s), (c) => c.charCodeAt(0));
 
@@ -14,10 +14,10 @@ export function readDamaged(cases) {
   return cases.map((b64) => {
     try {
       readAny(fromBase64(b64));
-      return { code: 'ok' };
+      return {code: 'ok'};
     } catch (e) {
-      if (!(e instanceof FormatError)) return { code: 'Exception', message: String(e) };
-      return { code: e.code, offset: e.offset };
+      if (!(e instanceof FormatError)) return {code: 'Exception', message: String(e)};
+      return {code: e.code, offset: e.offset};
     }
   });
 }
@@ -33,13 +33,18 @@ const digest = (rgba) => {
  * next frame from the recorded scene. Returns what the test asserts on.
  */
 export async function contextLossRoundTrip(modelUrl, shaders) {
-  const { scene } = await loadScene({ model: modelUrl });
+  const {scene} = await loadScene({model: modelUrl});
   const canvas = document.createElement('canvas');
   const gl = createContext(canvas);
   const renderer = await Renderer.create(gl, scene, shaders);
   let restoredEvents = 0;
-  const restored = new Promise((resolve) => handleContextLoss(canvas, () => renderer, { onRestored: () => { ++restoredEvents; resolve(); } }));
-  const frame = resolveFrame(scene.mesh, { width: 64, height: 64 });
+  const restored = new Promise((resolve) => handleContextLoss(canvas, () => renderer, {
+                                 onRestored: () => {
+                                   ++restoredEvents;
+                                   resolve();
+                                 }
+                               }));
+  const frame = resolveFrame(scene.mesh, {width: 64, height: 64});
   const before = renderer.render(frame).rgba;
   const ext = gl.getExtension('WEBGL_lose_context');
   ext.loseContext();
@@ -49,8 +54,10 @@ export async function contextLossRoundTrip(modelUrl, shaders) {
   await restored;
   const after = renderer.render(frame).rgba;
   let differing = 0;
-  for (let i = 0; i < before.length; ++i) if (before[i] !== after[i]) ++differing;
+  for (let i = 0; i < before.length; ++i)
+    if (before[i] !== after[i]) ++differing;
   let lit = 0;
-  for (let i = 0; i < after.length; i += 4) if (after[i] !== after[0] || after[i + 1] !== after[1]) ++lit;
-  return { lost, restoredEvents, restores: renderer.restores, differing, lit, before: digest(before), after: digest(after), error: gl.getError() };
+  for (let i = 0; i < after.length; i += 4)
+    if (after[i] !== after[0] || after[i + 1] !== after[1]) ++lit;
+  return {lost, restoredEvents, restores: renderer.restores, differing, lit, before: digest(before), after: digest(after), error: gl.getError()};
 }

@@ -2,7 +2,7 @@
 // the C++ ones do (`vinspect --verify`): truncations, trailing bytes, flipped bytes caught by the
 // checksums, and semantic damage behind recomputed checksums (which only the invariants catch).
 // Pure: bytes in, named byte arrays out; runs in node and in the browser.
-import { xxh64 } from '../src/xxh64.js';
+import {xxh64} from '../src/xxh64.js';
 
 const align16 = (n) => Math.ceil(n / 16) * 16;
 
@@ -12,7 +12,12 @@ export function chunksOf(bytes) {
   const n = dv.getUint32(8, true), out = [];
   for (let i = 0; i < n; ++i) {
     const at = 32 + 32 * i;
-    out.push({ type: String.fromCharCode(...bytes.subarray(at, at + 4)), entryAt: at, offset: Number(dv.getBigUint64(at + 8, true)), size: Number(dv.getBigUint64(at + 16, true)) });
+    out.push({
+      type: String.fromCharCode(...bytes.subarray(at, at + 4)),
+      entryAt: at,
+      offset: Number(dv.getBigUint64(at + 8, true)),
+      size: Number(dv.getBigUint64(at + 16, true))
+    });
   }
   return out;
 }
@@ -37,9 +42,10 @@ export function rehash(bytes) {
 export function mutations(good) {
   const out = [];
   const copy = () => good.slice();
-  const add = (name, bytes) => out.push({ name, bytes });
+  const add = (name, bytes) => out.push({name, bytes});
   const chunks = chunksOf(good);
-  for (const n of [0, 3, 4, 20, 31, 40, 100, good.length - 1]) if (n < good.length) add(`truncated to ${n}`, good.slice(0, n));
+  for (const n of [0, 3, 4, 20, 31, 40, 100, good.length - 1])
+    if (n < good.length) add(`truncated to ${n}`, good.slice(0, n));
   const longer = new Uint8Array(good.length + 16);
   longer.set(good);
   add('16 trailing bytes', longer);
@@ -79,10 +85,22 @@ export function mutations(good) {
   // outside its domain, behind valid checksums.
   const magic = String.fromCharCode(...good.subarray(0, 4));
   const fields = {
-    VMSH: { NODE: [8, 20, 32, 36, 44], SUBM: [0, 4, 8, 12, 16, 20, 24, 28, 32, 40, 44, 52, 64, 76, 100], MATL: [0, 28, 52, 56, 60, 64, 68], TEXR: [0, 8, 12, 16, 20, 24, 28, 36, 44], MRPH: [0, 8, 12, 24], INST: [0, 40, 68, 72], STRS: [0], PROV: [0, 4, 24], INDX: [0, 4], VTXD: [0, 8] },
-    VENV: { ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0] },
-    VLTC: { LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4] },
-  }[magic] ?? {};
+    VMSH: {
+      NODE: [8, 20, 32, 36, 44],
+      SUBM: [0, 4, 8, 12, 16, 20, 24, 28, 32, 40, 44, 52, 64, 76, 100],
+      MATL: [0, 28, 52, 56, 60, 64, 68],
+      TEXR: [0, 8, 12, 16, 20, 24, 28, 36, 44],
+      MRPH: [0, 8, 12, 24],
+      INST: [0, 40, 68, 72],
+      STRS: [0],
+      PROV: [0, 4, 24],
+      INDX: [0, 4],
+      VTXD: [0, 8]
+    },
+    VENV: {ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0]},
+    VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},
+  }[magic] ??
+      {};
   for (const c of chunks) {
     for (const field of fields[c.type] ?? []) {
       if (field + 4 > c.size) continue;

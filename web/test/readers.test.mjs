@@ -6,18 +6,20 @@
 // Inputs from the environment (ctest sets them): VERVE_BIN (the built tools: the files are
 // compiled from sample-inputs/ into VERVE_WORK_DIR), VERVE_SOURCE_DIR; or VERVE_VINSPECT and
 // VERVE_TEST_FILES (':'-separated) for other files. Without them only the self-contained tests run.
-import test from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
-import { tmpdir } from 'node:os';
+import {execFileSync} from 'node:child_process';
+import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import {tmpdir} from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { xxh64 } from '../src/xxh64.js';
-import { readAny } from '../src/read_any.js';
-import { FormatError } from '../src/errors.js';
-import { chunksOf, mutations } from './mutations.js';
-import { compile, ensureDir, lighting, tools } from './scenes.mjs';
+import test from 'node:test';
+import {fileURLToPath} from 'node:url';
+
+import {FormatError} from '../src/errors.js';
+import {readAny} from '../src/read_any.js';
+import {xxh64} from '../src/xxh64.js';
+
+import {chunksOf, mutations} from './mutations.js';
+import {compile, ensureDir, lighting, tools} from './scenes.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -40,7 +42,13 @@ test('xxh64 matches libxxhash on lengths 0..300 (every tail path)', () => {
 
 test('a tiny non-file fails with Truncated / BadMagic', () => {
   assert.throws(() => readAny(new Uint8Array(2), 'x.vmesh'), (e) => e instanceof FormatError && e.code === 'Truncated' && e.offset === 0);
-  assert.throws(() => readAny(new TextEncoder().encode('VMSX' + ' '.repeat(40)), 'x.vmesh'), (e) => e.code === 'BadMagic' && e.offset === 0);
+  assert.throws(
+      () => readAny(
+          new TextEncoder().encode(
+              'VMSX' +
+              ' '.repeat(40)),
+          'x.vmesh'),
+      (e) => e.code === 'BadMagic' && e.offset === 0);
 });
 
 let vinspect = process.env.VERVE_VINSPECT;
@@ -49,7 +57,7 @@ if (process.env.VERVE_BIN) {
   const t = tools(process.env.VERVE_BIN);
   const work = ensureDir(process.env.VERVE_WORK_DIR);
   vinspect = t.vinspect;
-  const { venv, ltc } = lighting(t, work);
+  const {venv, ltc} = lighting(t, work);
   for (const name of ['mixed_materials', 'morph_cube', 'instanced_grid'])
     files.push(compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', `${name}.gltf`), path.join(work, `${name}.vmesh`)));
   files.push(venv, ltc);
@@ -64,12 +72,12 @@ function verifyAllWithVinspect(cases, dir, ext) {
     return file;
   });
   const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@$?"; done';
-  const out = execFileSync('sh', ['-c', script, vinspect, ...names], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  const out = execFileSync('sh', ['-c', script, vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26});
   return out.split(/@@\d+\n/).slice(0, cases.length).map((text, i) => {
-    if (text.trim() === '') return { code: 'ok' };
+    if (text.trim() === '') return {code: 'ok'};
     const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
     assert.ok(m, `vinspect printed no diagnostic for ${cases[i].name}: ${text}`);
-    return { code: m[1], offset: Number(m[2]) };
+    return {code: m[1], offset: Number(m[2])};
   });
 }
 
@@ -77,11 +85,10 @@ for (const file of files) {
   test(`${path.basename(file)}: stored checksums equal xxh64 of each chunk, the file reads`, () => {
     const bytes = new Uint8Array(readFileSync(file));
     const dv = new DataView(bytes.buffer);
-    for (const c of chunksOf(bytes))
-      assert.equal(xxh64(bytes.subarray(c.offset, c.offset + c.size)), dv.getBigUint64(c.entryAt + 24, true), c.type);
+    for (const c of chunksOf(bytes)) assert.equal(xxh64(bytes.subarray(c.offset, c.offset + c.size)), dv.getBigUint64(c.entryAt + 24, true), c.type);
     readAny(bytes, file);
   });
-  test(`${path.basename(file)}: damaged variants fail like vinspect --verify`, { skip: vinspect ? false : 'VERVE_VINSPECT not set' }, () => {
+  test(`${path.basename(file)}: damaged variants fail like vinspect --verify`, {skip: vinspect ? false : 'VERVE_VINSPECT not set'}, () => {
     const dir = mkdtempSync(path.join(tmpdir(), 'verve-web-'));
     const ext = path.extname(file);
     let checked = 0;
@@ -90,18 +97,18 @@ for (const file of files) {
       const expected = verifyAllWithVinspect(cases, dir, ext);
       for (const [i, m] of cases.entries()) {
         const want = expected[i];
-        let got = { code: 'ok' };
+        let got = {code: 'ok'};
         try {
           readAny(m.bytes, file);
         } catch (e) {
           if (!(e instanceof FormatError)) throw e;
-          got = { code: e.code, offset: e.offset };
+          got = {code: e.code, offset: e.offset};
         }
         assert.deepEqual(got, want, `${m.name}`);
         ++checked;
       }
     } finally {
-      rmSync(dir, { recursive: true, force: true });
+      rmSync(dir, {recursive: true, force: true});
     }
     assert.ok(checked > 20, `only ${checked} cases`);
   });

@@ -2,8 +2,8 @@
 // compiled by gl_asset_gen, the demo's environment and LTC tables (small builds), corpus models.
 // vpreview's own option parsing makes the WebGL2 configuration: vpreview --backend webgl2 is run
 // with VERVE_NODE pointing at a script that only keeps the JSON it is handed.
-import { execFileSync } from 'node:child_process';
-import { chmodSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
+import {execFileSync} from 'node:child_process';
+import {chmodSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
 
 export function tools(bin) {
@@ -17,49 +17,59 @@ export function tools(bin) {
 
 /** Compiles `src` to `out` with gl_asset_gen (errors: its stderr). */
 export function compile(t, src, out) {
-  execFileSync(t.gl_asset_gen, [src, '-o', out], { stdio: 'pipe' });
+  execFileSync(t.gl_asset_gen, [src, '-o', out], {stdio: 'pipe'});
   return out;
 }
 
 /** The environment and LTC tables the scenes use: small and quick (~3 s of CPU together). */
 export function lighting(t, work) {
   const venv = path.join(work, 'studio.venv'), ltc = path.join(work, 'ltc.bin');
-  if (!existsSync(venv)) execFileSync(t.gen_demo_hdr, ['--fast', '--size', '32', '-q', '-o', venv], { stdio: 'pipe' });
-  if (!existsSync(ltc)) execFileSync(t.ltc_fit, ['--size', '16', '--samples', '64', '--max-evals', '100', '-o', ltc], { stdio: 'pipe' });
-  return { venv, ltc };
+  if (!existsSync(venv)) execFileSync(t.gen_demo_hdr, ['--fast', '--size', '32', '-q', '-o', venv], {stdio: 'pipe'});
+  if (!existsSync(ltc)) execFileSync(t.ltc_fit, ['--size', '16', '--samples', '64', '--max-evals', '100', '-o', ltc], {stdio: 'pipe'});
+  return {venv, ltc};
 }
 
 /** Sample scenes, each with the options that exercise what it has (lights, morphs, cameras). */
-export function sampleCases(t, source, work, { venv, ltc }) {
+export function sampleCases(t, source, work, {venv, ltc}) {
   const sample = (name) => {
     const gltf = path.join(source, 'sample-inputs', name + '.gltf');
     return compile(t, existsSync(gltf) ? gltf : gltf.replace(/\.gltf$/, '.glb'), path.join(work, name + '.vmesh'));
   };
   return [
-    { name: 'mixed_materials', model: sample('mixed_materials'), args: ['--env', venv] },
-    { name: 'shadow', model: sample('shadow'), args: ['--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30', '--light', 'point:-1,1,1,3@1,0.6,0.3'] },
-    { name: 'morph_cube', model: sample('morph_cube'), args: ['--morph', '0.8', '--camera', '40,-25,5'] },
-    { name: 'instanced_grid', model: sample('instanced_grid'), args: ['--env', venv], psnrMin: 30 },
-    { name: 'instanced_grid_close', model: sample('instanced_grid'), args: ['--camera', '10,-60,4'] },
-    { name: 'area_light', model: sample('area_light'), args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8', '--light', 'dir:0.4,-1,-0.5,1.5'] },
-    { name: 'hierarchy', model: sample('hierarchy'), args: [] },
+    {name: 'mixed_materials', model: sample('mixed_materials'), args: ['--env', venv]},
+    {
+      name: 'shadow',
+      model: sample('shadow'),
+      args: ['--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30', '--light', 'point:-1,1,1,3@1,0.6,0.3']
+    },
+    {name: 'morph_cube', model: sample('morph_cube'), args: ['--morph', '0.8', '--camera', '40,-25,5']},
+    {name: 'instanced_grid', model: sample('instanced_grid'), args: ['--env', venv], psnrMin: 30},
+    {name: 'instanced_grid_close', model: sample('instanced_grid'), args: ['--camera', '10,-60,4']},
+    {
+      name: 'area_light',
+      model: sample('area_light'),
+      args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8', '--light', 'dir:0.4,-1,-0.5,1.5']
+    },
+    {name: 'hierarchy', model: sample('hierarchy'), args: []},
   ];
 }
 
 /** The corpus's glTF models (plain glTF or GLB variants), compiled; [] with a reason when absent. */
 export function corpusModels(corpus) {
   const models = path.join(corpus, 'models');
-  if (!existsSync(models)) return { models: [], reason: `${models} is absent` };
+  if (!existsSync(models)) return {models: [], reason: `${models} is absent`};
   const out = [];
   const walk = (dir) => {
-    for (const e of readdirSync(dir, { withFileTypes: true })) {
+    for (const e of readdirSync(dir, {withFileTypes: true})) {
       const p = path.join(dir, e.name);
-      if (e.isDirectory()) walk(p);
-      else if (/\.(gltf|glb)$/.test(e.name)) out.push(p);
+      if (e.isDirectory())
+        walk(p);
+      else if (/\.(gltf|glb)$/.test(e.name))
+        out.push(p);
     }
   };
   walk(models);
-  return { models: out.sort() };
+  return {models: out.sort()};
 }
 
 /** vpreview's options for `args` as its WebGL2 backend hands them over (the same parsing). */
@@ -70,19 +80,21 @@ export function webglConfig(t, work, model, args, size = '128x128') {
     chmodSync(capture, 0o755);
   }
   const to = path.join(work, 'captured.json');
-  execFileSync(t.vpreview, [model, ...args, '--size', size, '--backend', 'webgl2', '--stream', '-o', path.join(work, 'unused.png')],
-    { env: { ...process.env, VERVE_NODE: capture, VERVE_CAPTURE_TO: to }, stdio: 'pipe' });
+  execFileSync(
+      t.vpreview, [model, ...args, '--size', size, '--backend', 'webgl2', '--stream', '-o', path.join(work, 'unused.png')],
+      {env: {...process.env, VERVE_NODE: capture, VERVE_CAPTURE_TO: to}, stdio: 'pipe'});
   return JSON.parse(readFileSync(to, 'utf8'));
 }
 
 /** The EGL backend's stream and image of the same options. */
 export function eglRender(t, work, name, model, args, size = '128x128') {
   const png = path.join(work, `${name}.egl.png`);
-  const stream = execFileSync(t.vpreview, [model, ...args, '--size', size, '--stream', '-o', png], { encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
-  return { stream, png };
+  const stream =
+      execFileSync(t.vpreview, [model, ...args, '--size', size, '--stream', '-o', png], {encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe']});
+  return {stream, png};
 }
 
 export function ensureDir(d) {
-  mkdirSync(d, { recursive: true });
+  mkdirSync(d, {recursive: true});
   return d;
 }

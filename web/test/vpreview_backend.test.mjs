@@ -1,18 +1,20 @@
 // vpreview --backend webgl2 end to end (ctest: web_vpreview_backend_test, label browser): the
 // command line, the JSON hand-over, the node driver, the PNG written, the stream and pick lines
 // printed as the EGL backend prints them, and a damaged file's diagnostic and exit code.
-import test from 'node:test';
 import assert from 'node:assert/strict';
-import { spawnSync } from 'node:child_process';
-import { readFileSync, writeFileSync } from 'node:fs';
+import {spawnSync} from 'node:child_process';
+import {readFileSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
-import { psnr, readPng } from '../tools/png.mjs';
-import { compile, ensureDir, tools } from './scenes.mjs';
+import test from 'node:test';
+
+import {psnr, readPng} from '../tools/png.mjs';
+
+import {compile, ensureDir, tools} from './scenes.mjs';
 
 const t = tools(process.env.VERVE_BIN);
 const work = ensureDir(process.env.VERVE_WORK_DIR);
 const model = compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', 'morph_cube.gltf'), path.join(work, 'morph_cube.vmesh'));
-const vpreview = (args) => spawnSync(t.vpreview, args, { encoding: 'utf8' });
+const vpreview = (args) => spawnSync(t.vpreview, args, {encoding: 'utf8'});
 
 test('webgl2 and egl print the same stream and pick, and render the same frame', () => {
   const args = [model, '--size', '96x64', '--morph', '0.6', '--stream', '--pick', '48,32'];

@@ -1,7 +1,7 @@
 // Headless Chromium for the tests and vpreview's WebGL2 backend: Debian's chromium (or
 // VERVE_CHROMIUM) driven by playwright-core, WebGL2 through ANGLE on SwiftShader (no GPU needed).
 // One launch costs ~3 s: callers keep one browser for a whole run.
-import { chromium } from 'playwright-core';
+import {chromium} from 'playwright-core';
 
 export const CHROMIUM = process.env.VERVE_CHROMIUM || '/usr/bin/chromium';
 
@@ -19,8 +19,8 @@ export async function openRenderPage(browser, url) {
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   await page.goto(`${url}/tools/render.html`);
-  await page.waitForFunction(() => window.verveReady === true || window.verveLoadError, null, { timeout: 30000 });
+  await page.waitForFunction(() => window.verveReady === true || window.verveLoadError, null, {timeout: 30000});
   const loadError = await page.evaluate(() => window.verveLoadError ?? null);
   if (loadError) throw new Error(`the render page failed to load: ${loadError}`);
-  return { page, errors };
+  return {page, errors};
 }

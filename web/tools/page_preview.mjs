@@ -16,15 +16,18 @@ export async function previewInPage(page, files, config) {
   };
   const pageConfig = {
     ...config,
-    model: serve(config.model, 'model'), modelName: config.modelName ?? config.model,
-    env: serve(config.env, 'env'), envName: config.envName ?? config.env,
-    ltc: serve(config.ltc, 'ltc'), ltcName: config.ltcName ?? config.ltc,
+    model: serve(config.model, 'model'),
+    modelName: config.modelName ?? config.model,
+    env: serve(config.env, 'env'),
+    envName: config.envName ?? config.env,
+    ltc: serve(config.ltc, 'ltc'),
+    ltcName: config.ltcName ?? config.ltc,
     output: !!config.output,
   };
   const out = await page.evaluate((c) => window.vervePreview(c), pageConfig);
   if (out.image) {
     const bytes = Buffer.from(out.image.base64, 'base64');
-    out.image = { width: out.image.width, height: out.image.height, rgba: new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength) };
+    out.image = {width: out.image.width, height: out.image.height, rgba: new Uint8Array(bytes.buffer, bytes.byteOffset, bytes.byteLength)};
   }
   return out;
 }

@@ -1,12 +1,12 @@
 // PNG in and out for the node tools (pngjs), written atomically: a temporary file beside the
 // target, renamed over it, so a failed run never leaves half an image.
-import { readFileSync, renameSync, writeFileSync, unlinkSync } from 'node:fs';
+import {readFileSync, renameSync, unlinkSync, writeFileSync} from 'node:fs';
 import pngjs from 'pngjs';
 
-const { PNG } = pngjs;
+const {PNG} = pngjs;
 
-export function writePng(file, { width, height, rgba }) {
-  const bytes = PNG.sync.write({ width, height, data: Buffer.from(rgba.buffer, rgba.byteOffset, rgba.byteLength) }, { colorType: 6 });
+export function writePng(file, {width, height, rgba}) {
+  const bytes = PNG.sync.write({width, height, data: Buffer.from(rgba.buffer, rgba.byteOffset, rgba.byteLength)}, {colorType: 6});
   const tmp = `${file}.tmp-${process.pid}`;
   try {
     writeFileSync(tmp, bytes);
@@ -14,7 +14,8 @@ export function writePng(file, { width, height, rgba }) {
   } catch (e) {
     try {
       unlinkSync(tmp);
-    } catch {}
+    } catch {
+    }
     throw e;
   }
 }
@@ -22,7 +23,7 @@ export function writePng(file, { width, height, rgba }) {
 /** @returns {{width: number, height: number, rgba: Uint8Array}} */
 export function readPng(file) {
   const png = PNG.sync.read(readFileSync(file));
-  return { width: png.width, height: png.height, rgba: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength) };
+  return {width: png.width, height: png.height, rgba: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength)};
 }
 
 /** PSNR in dB of the RGB channels of two same-size images (Infinity when identical). */

@@ -2,9 +2,9 @@
 // scripts/serve-web [DIR] [--port N] [--shaders FILE]: serves the viewer (web/viewer/) and the
 // demo page on 127.0.0.1 for a person to open, with DIR's files under /data/ (default: the
 // demo's build/out). Prints the addresses and runs until interrupted.
-import { existsSync } from 'node:fs';
+import {existsSync} from 'node:fs';
 import path from 'node:path';
-import { startServer, WEB_ROOT } from './server.mjs';
+import {startServer, WEB_ROOT} from './server.mjs';
 
 const args = process.argv.slice(2);
 const take = (flag, fallback) => {
@@ -27,7 +27,7 @@ for (const [what, p] of [['shaders (build runtime/ first: scripts/build)', shade
     console.error(`serve-web: error[IoError]: ${p}: no such ${what}`);
     process.exit(3);
   }
-const server = await startServer({ shaders, dataDir, port });
+const server = await startServer({shaders, dataDir, port});
 console.log(`serve-web: serving ${dataDir} on 127.0.0.1 (Ctrl-C stops)`);
 console.log(`  demo scenes: ${server.url}/viewer/demo.html`);
 console.log(`  viewer:      ${server.url}/viewer/index.html?src=/data/NAME.vmesh&env=/data/studio.venv`);

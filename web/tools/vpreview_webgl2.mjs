@@ -4,29 +4,29 @@
 // files on 127.0.0.1, renders in headless Chromium through the web library, writes the PNG and
 // prints what vpreview prints (the stream, the pick line, diagnostics as
 // "vpreview: error[Code]: ..."), exiting with vpreview's codes.
-import { readFileSync } from 'node:fs';
-import { startServer } from './server.mjs';
-import { previewInPage } from './page_preview.mjs';
+import {readFileSync} from 'node:fs';
+import {startServer} from './server.mjs';
+import {previewInPage} from './page_preview.mjs';
 
 // playwright-core and pngjs come from web/node_modules (scripts/setup-web): loaded here so that
 // their absence is BackendUnavailable with a hint, not a stack trace.
 async function dependencies() {
   try {
-    return { ...(await import('./browser.mjs')), ...(await import('./png.mjs')) };
+    return {...(await import('./browser.mjs')), ...(await import('./png.mjs'))};
   } catch (e) {
     throw new Error(`${e.message} (run scripts/setup-web to install web/'s npm packages)`);
   }
 }
 
 async function main() {
-  const { launchBrowser, openRenderPage, writePng } = await dependencies();
+  const {launchBrowser, openRenderPage, writePng} = await dependencies();
   const config = JSON.parse(readFileSync(process.argv[2], 'utf8'));
   const files = new Map();
-  const server = await startServer({ shaders: config.shaders, files });
+  const server = await startServer({shaders: config.shaders, files});
   let browser = null;
   try {
     browser = await launchBrowser();
-    const { page } = await openRenderPage(browser, server.url);
+    const {page} = await openRenderPage(browser, server.url);
     const out = await previewInPage(page, files, config);
     if (out.error) {
       process.stderr.write(`vpreview: error[${out.error.code}]: ${out.error.message}\n`);
@@ -54,9 +54,9 @@ async function main() {
 }
 
 main().then(
-  (code) => process.exit(code),
-  (e) => {
-    process.stderr.write(`vpreview: error[BackendUnavailable]: the browser backend failed: ${e.message}\n`);
-    process.exit(4);
-  },
+    (code) => process.exit(code),
+    (e) => {
+      process.stderr.write(`vpreview: error[BackendUnavailable]: the browser backend failed: ${e.message}\n`);
+      process.exit(4);
+    },
 );

@@ -3,15 +3,22 @@
 // light and morph-weight controls, and the diagnostics of a file that fails to load. Frames are
 // rendered by the same Renderer as vpreview --backend webgl2 into its sRGB framebuffer and shown
 // through a 2D canvas (a blit to the linear default framebuffer would lose the sRGB encoding).
-import { readVmesh, readVenv, FormatError, Renderer, loadShaders, resolveFrame, constantEnvironment, handleContextLoss, makeLight, sceneBounds } from '../src/index.js';
-import { orbitCamera } from '../src/camera.js';
+import {orbitCamera} from '../src/camera.js';
+import {constantEnvironment, FormatError, handleContextLoss, loadShaders, makeLight, readVenv, readVmesh, Renderer, resolveFrame, sceneBounds} from '../src/index.js';
 
 const $ = (id) => document.getElementById(id);
 const view = $('view');
 const ctx2d = view.getContext('2d');
 const glCanvas = document.createElement('canvas');
-const gl = glCanvas.getContext('webgl2', { antialias: false, alpha: false });
-const state = { renderer: null, mesh: null, names: {}, orbit: null, weights: [], pending: false };
+const gl = glCanvas.getContext('webgl2', {antialias: false, alpha: false});
+const state = {
+  renderer: null,
+  mesh: null,
+  names: {},
+  orbit: null,
+  weights: [],
+  pending: false
+};
 let shaders = null;
 
 function showErrors(lines) {
@@ -26,7 +33,7 @@ function describe(e, name) {
 async function bytesOf(source) {
   if (source instanceof File) return new Uint8Array(await source.arrayBuffer());
   const r = await fetch(source);
-  if (!r.ok) throw Object.assign(new Error(`HTTP ${r.status}`), { code: 'IoError' });
+  if (!r.ok) throw Object.assign(new Error(`HTTP ${r.status}`), {code: 'IoError'});
   return new Uint8Array(await r.arrayBuffer());
 }
 
@@ -41,8 +48,7 @@ async function open(modelSource, envSource = null) {
   } catch (e) {
     errors.push(describe(e, modelName));
   }
-  if (envSource)
-    try {
+  if (envSource) try {
       environment = readVenv(await bytesOf(envSource));
     } catch (e) {
       errors.push(describe(e, envName));
@@ -51,21 +57,22 @@ async function open(modelSource, envSource = null) {
   if (!mesh) return;
   try {
     shaders ??= await loadShaders('/shaders.json');
-    state.renderer = await Renderer.create(gl, { mesh, environment, ltc: null }, shaders);
+    state.renderer = await Renderer.create(gl, {mesh, environment, ltc: null}, shaders);
   } catch (e) {
     showErrors([...errors, describe(e, modelName)]);
     return;
   }
   state.mesh = mesh;
-  state.names = { model: modelName, env: envName };
-  const auto = resolveFrame(mesh, { width: view.width, height: view.height }).camera;
-  state.orbit = { yawDeg: auto.yawDeg, pitchDeg: auto.pitchDeg, distance: auto.distance, min: auto.distance * 0.05, max: auto.distance * 20 };
+  state.names = {model: modelName, env: envName};
+  const auto = resolveFrame(mesh, {width: view.width, height: view.height}).camera;
+  state.orbit = {yawDeg: auto.yawDeg, pitchDeg: auto.pitchDeg, distance: auto.distance, min: auto.distance * 0.05, max: auto.distance * 20};
   state.weights = mesh.morph.targets.map((t) => t.defaultWeight);
   buildMorphControls(mesh);
   $('info').textContent = [
     `${modelName}${envName ? ` + ${envName}` : ''}`,
     `${mesh.nodes.length} nodes, ${mesh.submeshes.length} submeshes, ${mesh.materials.length} materials, ${mesh.textures.length} textures`,
-    `${mesh.submeshes.reduce((n, s) => n + s.indices.length / 3, 0)} triangles, ${mesh.instances.length} instances, ${mesh.morph.targets.length} morph targets`,
+    `${mesh.submeshes.reduce((n, s) => n + s.indices.length / 3, 0)} triangles, ${mesh.instances.length} instances, ${
+        mesh.morph.targets.length} morph targets`,
     `generator ${mesh.provenance.generator} ${mesh.provenance.generatorVersion}`,
   ].join('\n');
   redraw();
@@ -77,7 +84,7 @@ function buildMorphControls(mesh) {
   $('morph-section').hidden = mesh.morph.targets.length === 0;
   mesh.morph.targets.forEach((t, i) => {
     const label = document.createElement('label');
-    const input = Object.assign(document.createElement('input'), { type: 'range', min: -1, max: 1, step: 0.01, value: t.defaultWeight });
+    const input = Object.assign(document.createElement('input'), {type: 'range', min: -1, max: 1, step: 0.01, value: t.defaultWeight});
     const out = document.createElement('output');
     out.value = t.defaultWeight.toFixed(2);
     input.addEventListener('input', () => {
@@ -94,8 +101,11 @@ function currentFrame() {
   const az = (Number($('light-azimuth').value) * Math.PI) / 180, el = (Number($('light-elevation').value) * Math.PI) / 180;
   const direction = [-Math.cos(el) * Math.sin(az), -Math.sin(el), -Math.cos(el) * Math.cos(az)];
   const frame = resolveFrame(state.mesh, {
-    width: view.width, height: view.height, morphWeights: state.weights, background: $('background').checked,
-    lights: [makeLight({ kind: 'directional', direction, intensity: Number($('light-intensity').value) })],
+    width: view.width,
+    height: view.height,
+    morphWeights: state.weights,
+    background: $('background').checked,
+    lights: [makeLight({kind: 'directional', direction, intensity: Number($('light-intensity').value)})],
   });
   const o = state.orbit;
   frame.camera = orbitCamera(sceneBounds(state.mesh), o.yawDeg, o.pitchDeg, o.distance);
@@ -109,7 +119,7 @@ function redraw() {
     state.pending = false;
     if (gl.isContextLost()) return;
     try {
-      const { rgba, width, height } = state.renderer.render(currentFrame());
+      const {rgba, width, height} = state.renderer.render(currentFrame());
       ctx2d.putImageData(new ImageData(new Uint8ClampedArray(rgba.buffer), width, height), 0, 0);
     } catch (e) {
       showErrors([describe(e, state.names.model)]);
@@ -120,7 +130,7 @@ function redraw() {
 // Orbit and zoom.
 let drag = null;
 view.addEventListener('pointerdown', (e) => {
-  drag = { x: e.clientX, y: e.clientY, moved: false };
+  drag = {x: e.clientX, y: e.clientY, moved: false};
   view.setPointerCapture(e.pointerId);
   view.classList.add('dragging');
 });
@@ -146,7 +156,7 @@ view.addEventListener('wheel', (e) => {
   const o = state.orbit;
   o.distance = Math.max(o.min, Math.min(o.max, o.distance * Math.exp(e.deltaY * 0.001)));
   redraw();
-}, { passive: false });
+}, {passive: false});
 
 /** onPick: the node under the pointer, by the renderer's id pass. */
 function pick(e) {
@@ -171,7 +181,7 @@ for (const id of ['light-intensity', 'light-azimuth', 'light-elevation']) {
 $('background').addEventListener('change', redraw);
 
 // Files: picker and drag and drop.
-let chosen = { model: null, env: null };
+let chosen = {model: null, env: null};
 $('model-file').addEventListener('change', (e) => {
   chosen.model = e.target.files[0] ?? null;
   if (chosen.model) open(chosen.model, chosen.env);
@@ -192,13 +202,20 @@ wrap.addEventListener('drop', (e) => {
   const list = [...e.dataTransfer.files];
   chosen.env = list.find((f) => f.name.endsWith('.venv')) ?? chosen.env;
   chosen.model = list.find((f) => f.name.endsWith('.vmesh')) ?? chosen.model;
-  if (chosen.model) open(chosen.model, chosen.env);
-  else showErrors(list.map((f) => `${f.name}: not a .vmesh or .venv`));
+  if (chosen.model)
+    open(chosen.model, chosen.env);
+  else
+    showErrors(list.map((f) => `${f.name}: not a .vmesh or .venv`));
 });
 
 // Context loss: rebuilt from the recorded scene, then the frame is drawn again.
-handleContextLoss(glCanvas, () => state.renderer, { onRestored: redraw });
+handleContextLoss(glCanvas, () => state.renderer, {onRestored: redraw});
 
 const params = new URLSearchParams(location.search);
 if (params.get('src')) open(params.get('src'), params.get('env'));
-window.verveViewer = { open, state, redraw, loseContext: () => gl.getExtension('WEBGL_lose_context') };
+window.verveViewer = {
+  open,
+  state,
+  redraw,
+  loseContext: () => gl.getExtension('WEBGL_lose_context')
+};
