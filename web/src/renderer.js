@@ -149,6 +149,17 @@ export class Renderer {
     return n;
   }
 
+  /** The frame-sized target of `format`, cleared to black with alpha `alpha`, blending off. */
+  beginPass(frame, format, alpha) {
+    const gl = this.gl;
+    this.renderTarget(frame.width, frame.height, format);
+    gl.viewport(0, 0, frame.width, frame.height);
+    gl.clearColor(0, 0, 0, alpha);
+    gl.depthMask(true);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.disable(gl.BLEND);
+  }
+
   setMorph(p, s, frame) {
     if (!(s.variantBits & 16)) return;
     const gl = this.gl;
@@ -357,12 +368,7 @@ export class Renderer {
       this.shadowPass('spot', frame, vp);
     }
     this.stats.draws = 0;
-    this.renderTarget(frame.width, frame.height, gl.SRGB8_ALPHA8);
-    gl.viewport(0, 0, frame.width, frame.height);
-    gl.clearColor(0, 0, 0, 1);
-    gl.depthMask(true);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    gl.disable(gl.BLEND);
+    this.beginPass(frame, gl.SRGB8_ALPHA8, 1);
     if (frame.background) {
       const p = this.programs.get('background');
       gl.disable(gl.DEPTH_TEST);
@@ -425,13 +431,8 @@ export class Renderer {
     this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
     const {viewProjection} = frameView(frame);
-    this.renderTarget(frame.width, frame.height, gl.RGBA8);
-    gl.viewport(0, 0, frame.width, frame.height);
-    gl.clearColor(0, 0, 0, 0);
-    gl.depthMask(true);
-    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    this.beginPass(frame, gl.RGBA8, 0);
     gl.enable(gl.DEPTH_TEST);
-    gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
     for (const c of s.commands) {
       if (c.op !== 'DRAW_PBR' && c.op !== 'DRAW_PBR_INSTANCED') continue;

@@ -115,21 +115,15 @@ export function xxh64(bytes) {
         for (let k = 0; k < 8; k += 2) stripeLane(v, k, dv.getUint32(p + 4 * k + 4, true), dv.getUint32(p + 4 * k, true));
     }
     const v1h = v[0], v1l = v[1], v2h = v[2], v2l = v[3], v3h = v[4], v3l = v[5], v4h = v[6], v4l = v[7];
-    rotl(v1h, v1l, 1);
-    hh = RH;
-    hl = RL;
-    rotl(v2h, v2l, 7);
-    add(hh, hl, RH, RL);
-    hh = RH;
-    hl = RL;
-    rotl(v3h, v3l, 12);
-    add(hh, hl, RH, RL);
-    hh = RH;
-    hl = RL;
-    rotl(v4h, v4l, 18);
-    add(hh, hl, RH, RL);
-    hh = RH;
-    hl = RL;
+    // h = rotl(v1, 1) + rotl(v2, 7) + rotl(v3, 12) + rotl(v4, 18)
+    hh = 0;
+    hl = 0;
+    for (const [vh, vl, r] of [[v1h, v1l, 1], [v2h, v2l, 7], [v3h, v3l, 12], [v4h, v4l, 18]]) {
+      rotl(vh, vl, r);
+      add(hh, hl, RH, RL);
+      hh = RH;
+      hl = RL;
+    }
     for (const [vh, vl] of [[v1h, v1l], [v2h, v2l], [v3h, v3l], [v4h, v4l]]) {
       // mergeRound: (h ^ round(0, v)) * P1 + P4
       round(0, 0, vh, vl);
