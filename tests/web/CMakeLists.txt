@@ -20,11 +20,12 @@ set_tests_properties(web_reader_tests PROPERTIES LABELS web TIMEOUT 300
 
 add_test(NAME web_browser_tests
   COMMAND ${VERVE_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/browser.test.mjs)
-# RUN_SERIAL: SwiftShader uses every core; beside other tests its frames only get slower.
-set_tests_properties(web_browser_tests PROPERTIES LABELS browser TIMEOUT 600 RUN_SERIAL ON
+# Not RUN_SERIAL: beside other tests SwiftShader's frames get slower, but the run as a whole is
+# shorter on CI's 2 cores than with the cores idle while one test rasterises.
+set_tests_properties(web_browser_tests PROPERTIES LABELS browser TIMEOUT 600
   ENVIRONMENT "${web_env};VERVE_WORK_DIR=${PROJECT_BINARY_DIR}/web_tests/browser")
 
 add_test(NAME web_vpreview_backend_test
   COMMAND ${VERVE_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/vpreview_backend.test.mjs)
-set_tests_properties(web_vpreview_backend_test PROPERTIES LABELS browser TIMEOUT 300 RUN_SERIAL ON
+set_tests_properties(web_vpreview_backend_test PROPERTIES LABELS browser TIMEOUT 300
   ENVIRONMENT "${web_env};VERVE_WORK_DIR=${PROJECT_BINARY_DIR}/web_tests/vpreview")
