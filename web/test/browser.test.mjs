@@ -62,8 +62,8 @@ const measured = [];
 
 for (const c of cases) {
   test(`${c.name}: WebGL2 stream and frame match the EGL backend`, async () => {
-    const egl = eglRender(t, work, c.name, c.model, c.args);
-    const out = await previewInPage(page, files, webglConfig(t, work, c.model, c.args));
+    const egl = eglRender(t, work, c.name, c.model, c.args, c.size);
+    const out = await previewInPage(page, files, webglConfig(t, work, c.model, c.args, c.size));
     assert.equal(out.error, undefined, JSON.stringify(out.error));
     assert.equal(out.stream, egl.stream);
     const db = psnr(out.image, readPng(egl.png));

@@ -51,6 +51,7 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8', '--light', 'dir:0.4,-1,-0.5,1.5']
     },
     {name: 'hierarchy', model: sample('hierarchy'), args: []},
+    {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
 }
 
