@@ -13,7 +13,9 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
                  "each EXT_mesh_gpu_instancing instance)");
     app.add_flag("--strict", flags.strict,
                  "make what vmesh cannot store an error instead of a warning: skinned meshes "
-                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored)");
+                 "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored); and "
+                 "refuse the glTF-Validator Errors compilation otherwise tolerates (they change nothing "
+                 "it reads: an empty children array, declared bounds, ...)");
     app.add_option("--morph-precision", flags.morph_precision,
                    "morph atlas texels: f16 (RGBA16F, default) or f32 (RGBA32F)")
         ->check(CLI::IsMember({"f16", "f32"}));

@@ -114,7 +114,7 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
                                          const std::filesystem::path& base_dir, const Options& options,
                                          diag::Reporter& reporter) {
     nlohmann::json root;  // parsed once, by the validator's passes
-    if (!preflight(bytes, file, reporter, &root)) return std::nullopt;
+    if (!preflight(bytes, file, reporter, &root, options.strict)) return std::nullopt;
     // No external file is read past the memory limit (nor past 4 GiB, the glTF byteLength range
     // tinygltf handles).
     constexpr std::uint64_t k4GiB = std::uint64_t{4} << 30;

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "verve/gl_asset_gen/validate.h"
+
 namespace verve::gl_asset_gen {
 
 std::string report_json(const std::string& input, const std::string& output, diag::ExitCode exit,
@@ -55,15 +57,22 @@ std::string report_json(const std::string& input, const std::string& output, dia
                        {"gpu_instancing_nodes", s.instancing.gpu_instancing_nodes}};
     auto diags = nlohmann::ordered_json::array();
     auto unsupported = nlohmann::ordered_json::array();
+    std::size_t tolerated = 0;
     for (const auto& d : reporter.diagnostics()) {
         diags.push_back({{"code", d.code},
                          {"severity", std::string(diag::severity_name(d.severity))},
                          {"pointer", d.pointer},
                          {"message", d.message}});
+        // A validator Error compiled past (validate.h, tolerance_reason): flagged, so CI can count them.
+        if (d.severity == diag::Severity::Warning && d.message.find(kToleratedMarker) != std::string::npos) {
+            diags.back()["tolerated_error"] = true;
+            ++tolerated;
+        }
         if (d.code == "UNSUPPORTED_EXTENSION")
             unsupported.push_back(d.message.substr(0, d.message.find(' ')));
     }
     j["diagnostics"] = diags;
+    j["tolerated_errors"] = tolerated;
     j["unsupported_extensions"] = unsupported;
     return j.dump(2) + "\n";
 }

@@ -220,6 +220,8 @@ struct Checker {
 
 bool extension_supported(std::string_view name) {
     return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
+           // converted to metallic-roughness before compilation (spec_gloss.h)
+           name == "KHR_materials_pbrSpecularGlossiness" ||
            name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing" ||
            // decoded right after loading (decompress.h)
            name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" ||
@@ -289,12 +291,12 @@ bool preflight_parsed(const nlohmann::json& j, const std::string& file, diag::Re
 }  // namespace
 
 bool preflight(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
-               nlohmann::json* root) {
+               nlohmann::json* root, bool strict) {
     // The validator's structural passes first: compiling and `gl_asset_gen validate` refuse the
     // same files for the same reasons. They parse the JSON (the one parse of it besides
     // tinygltf's); what they let through is an object.
     nlohmann::json parsed;
-    if (!validate_for_compile(bytes, file, reporter, &parsed)) return false;
+    if (!validate_for_compile(bytes, file, reporter, &parsed, strict)) return false;
     const bool ok = preflight_parsed(parsed, file, reporter);
     if (root != nullptr) *root = std::move(parsed);
     return ok;
@@ -308,9 +310,9 @@ void validate_structure(const Document& doc, diag::Reporter& reporter) {
     c.meshes();
 }
 
-void validate(const Document& doc, diag::Reporter& reporter) {
+void validate(const Document& doc, diag::Reporter& reporter, bool strict) {
     validate_structure(doc, reporter);
-    if (!reporter.has_errors()) validate_model_data(doc, reporter);
+    if (!reporter.has_errors()) validate_model_data(doc, reporter, strict);
 }
 
 }  // namespace verve::gl_asset_gen

@@ -185,6 +185,7 @@ void structure_passes(validation::Context& ctx) {
     validation::check_references(ctx);
     validation::check_skins(ctx);
     validation::check_animations(ctx);
+    validation::check_object_rules(ctx);
     validation::check_accessor_layout(ctx);
 }
 
@@ -353,7 +354,11 @@ ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const st
         }
         kept.push_back(std::move(d));
     }
-    report.issues = aggregate(kept);
+    if (options.aggregate) {
+        report.issues = aggregate(kept);
+    } else {
+        for (auto& d : kept) report.issues.push_back({std::move(d), 1, {}});
+    }
     if (options.max_issues != 0 && report.issues.size() > options.max_issues) {
         report.issues.resize(options.max_issues);
         report.truncated = true;
@@ -400,38 +405,8 @@ std::string validation_report_json(const ValidationReport& r) {
     return j.dump(4, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-std::string compile_code(const diag::Diagnostic& d) {
-    const std::string& p = d.pointer;
-    auto starts = [&](const char* s) { return p.rfind(s, 0) == 0; };
-    auto ends = [&](const char* s) {
-        const std::size_t n = std::char_traits<char>::length(s);
-        return p.size() >= n && p.compare(p.size() - n, n, s) == 0;
-    };
-    if (d.code == "UNRESOLVED_REFERENCE") {
-        if (starts("/materials/") && ends("/index")) return "BadTexIndex";
-        if (starts("/textures/") && (ends("/source") || ends("/sampler"))) return "BadTexIndex";
-    }
-    if (d.code == "MESH_PRIMITIVE_TOO_FEW_TEXCOORDS") return "MissingTexCoord";
-    if (d.code == "VALUE_NOT_IN_RANGE" && starts("/nodes/") &&
-        (p.find("/matrix/") != std::string::npos || p.find("/translation/") != std::string::npos ||
-         p.find("/rotation/") != std::string::npos || p.find("/scale/") != std::string::npos)) {
-        return "NonFiniteTransform";
-    }
-    return d.code;
-}
-
-bool compile_tolerates(std::string_view code) {
-    // The compiler computes bounds itself (declared min/max are never read), reads an extension's object whether or
-    // not extensionsUsed names it (what it supports is its own extension_supported()), divides each vertex's skin
-    // weights by their sum (skin.cpp), and bakes a node's matrix as it is (bake_transforms.cpp: a shear is fine).
-    return code == "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS" || code == "ACCESSOR_MIN_MISMATCH" ||
-           code == "ACCESSOR_MAX_MISMATCH" || code == "ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND" ||
-           code == "ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND" || code == "UNDECLARED_EXTENSION" ||
-           code == "ACCESSOR_WEIGHTS_NON_NORMALIZED" || code == "NODE_MATRIX_NON_TRS";
-}
-
 bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
-                          json* root_out) {
+                          json* root_out, bool strict) {
     validation::Issues issues(file);
     std::optional<std::vector<std::uint8_t>> bin;
     const bool glb = is_glb(bytes, file);
@@ -446,19 +421,14 @@ bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::str
     bool ok = true;
     for (auto& d : issues.list()) {
         if (d.severity != diag::Severity::Error) continue;
-        if (compile_tolerates(d.code)) {
-            d.severity = diag::Severity::Warning;
-        } else {
-            d.code = compile_code(d);
-            ok = false;
-        }
+        if (to_compile_diagnostic(d, strict)) ok = false;
         reporter.add(std::move(d));
     }
     if (root_out != nullptr) *root_out = std::move(root);
     return ok;
 }
 
-void validate_model_data(const Document& doc, diag::Reporter& reporter) {
+void validate_model_data(const Document& doc, diag::Reporter& reporter, bool strict) {
     validation::Issues issues(doc.file);
     const auto views = model_views(doc.model, nullptr);
     validation::check_accessor_data(views, model_uses(doc.model), issues);
@@ -475,7 +445,7 @@ void validate_model_data(const Document& doc, diag::Reporter& reporter) {
     }
     for (auto& d : issues.list()) {
         if (d.severity != diag::Severity::Error) continue;
-        if (compile_tolerates(d.code)) d.severity = diag::Severity::Warning;
+        to_compile_diagnostic(d, strict);
         reporter.add(std::move(d));
     }
 }

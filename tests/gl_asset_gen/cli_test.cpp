@@ -52,3 +52,35 @@ TEST_CASE("cli: exit codes", "[cli]") {
     CHECK(run_cli("\"" + good.string() + "\" " + out + " --bogus") == 2);
     CHECK(run_cli("\"" + good.string() + "\" -o \"" + (dir / "no/such/dir/out.vmesh").string() + "\"") == 3);
 }
+
+TEST_CASE("cli: a tolerated validator Error compiles with a warning; --strict refuses it", "[cli]") {
+    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_tmp";
+    fs::create_directories(dir);
+    // The only flaw: an empty children array (glTF-Validator's EMPTY_ENTITY, an Error).
+    const fs::path input = dir / "empty_children.gltf";
+    std::ofstream(input) << verve::gl_asset_gen::test::quad_document({{"children", nlohmann::json::array()}}).dump();
+    const fs::path output = dir / "empty_children.vmesh", report = dir / "empty_children.json";
+    fs::remove(output);
+    const std::string args = "\"" + input.string() + "\" -o \"" + output.string() + "\" --report \"" +
+                             report.string() + "\"";
+    std::string text;
+    CHECK(run_cli(args, &text) == 0);
+    CHECK(text.find("empty_children.gltf: warning[EMPTY_ENTITY]: /nodes/0/children") != std::string::npos);
+    CHECK(fs::exists(output));
+    std::ifstream in(report);
+    const auto j = nlohmann::json::parse(in);
+    CHECK(j["tolerated_errors"] == 1);
+    bool listed = false;
+    for (const auto& d : j["diagnostics"]) {
+        listed = listed || (d["code"] == "EMPTY_ENTITY" && d["severity"] == "warning" && d["tolerated_error"] == true);
+    }
+    CHECK(listed);
+
+    fs::remove(output);
+    CHECK(run_cli(args + " --strict", &text) == 1);
+    CHECK(text.find("empty_children.gltf: error[EMPTY_ENTITY]: /nodes/0/children") != std::string::npos);
+    CHECK_FALSE(fs::exists(output));
+    std::ifstream strict_in(report);
+    const auto strict_report = nlohmann::json::parse(strict_in);
+    CHECK(strict_report["exit_code"] == 1);
+}

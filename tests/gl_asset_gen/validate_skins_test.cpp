@@ -32,10 +32,13 @@ const verve::diag::Diagnostic* find(const ValidationReport& r, const std::string
     return nullptr;
 }
 
-bool compiles(const nlohmann::json& j) {
+bool compiles(const nlohmann::json& j, bool strict = false) {
     verve::diag::Reporter r;
-    auto doc = test::load_json(j, r);
-    if (doc) validate(*doc, r);
+    Options options;
+    options.strict = strict;
+    const std::string text = j.dump();
+    auto doc = load_from_memory(std::vector<std::uint8_t>(text.begin(), text.end()), "test.gltf", ".", options, r);
+    if (doc) validate(*doc, r, strict);
     return doc && !r.has_errors();
 }
 
@@ -238,7 +241,9 @@ TEST_CASE("animations: sampler accessors against the interpolation and the targe
     j["accessors"][4]["max"] = {0};
     r = check(j);
     CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", "/animations/0/samplers/0/input") == Severity::Error);
-    CHECK_FALSE(compiles(j));
+    // Animations are not compiled: the compiler tolerates the Error; --strict refuses it.
+    CHECK(compiles(j));
+    CHECK_FALSE(compiles(j, true));
 }
 
 TEST_CASE("animations: channel targets", "[validate][animation]") {

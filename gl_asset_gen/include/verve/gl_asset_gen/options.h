@@ -19,7 +19,8 @@ struct Options {
     // nodes, and each instance of EXT_mesh_gpu_instancing (instancing.h has the rules).
     bool flatten_instances = false;
     // Skinned meshes and animations, which vmesh cannot store, are errors (SkinBaked,
-    // AnimationIgnored) instead of warnings (skin.h). Changes no output byte: not in options_hash.
+    // AnimationIgnored) instead of warnings (skin.h), and so are the validator Errors compilation
+    // otherwise tolerates (validate.h, tolerance_reason). Changes no output byte: not in options_hash.
     bool strict = false;
     // Morph atlas texels: RGBA16F (half the memory; errors reported per target) or RGBA32F.
     MorphPrecision morph_precision = MorphPrecision::F16;

@@ -9,8 +9,8 @@
 //     data Draco and meshopt decode to and on EXT_mesh_gpu_instancing accessors. It writes
 //     glTF-Validator's JSON report.
 //   compilation runs the same passes (validate_for_compile before parsing, validate_model_data
-//     on the loaded and decoded model) and stops on any Error but those compile_tolerates()
-//     names (reported as warnings). Its diagnostics keep three of the
+//     on the loaded and decoded model) and stops on any Error but those tolerance_reason()
+//     names (reported as warnings; --strict refuses them too). Its diagnostics keep three of the
 //     project's older codes, mapped one-to-one by compile_code():
 //       BadTexIndex        = UNRESOLVED_REFERENCE of a textureInfo index, texture source or sampler
 //       MissingTexCoord    = MESH_PRIMITIVE_TOO_FEW_TEXCOORDS
@@ -50,10 +50,10 @@ bool extension_supported(std::string_view name);
 // it reported an error. Malformed JSON is left for the parser to report. `root` (optional)
 // receives the parsed JSON, so the loader reads it without parsing the text again.
 bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-               diag::Reporter& reporter, nlohmann::json* root = nullptr);
+               diag::Reporter& reporter, nlohmann::json* root = nullptr, bool strict = false);
 
 // Adds every problem of `doc` to `reporter` (validate_structure, then validate_model_data).
-void validate(const Document& doc, diag::Reporter& reporter);
+void validate(const Document& doc, diag::Reporter& reporter, bool strict = false);
 // validate()'s checks of the parsed model that read no accessor data: extensions, textures,
 // materials (BadTexIndex), nodes, meshes (MissingTexCoord). Compilation runs them first, then
 // validate_model_data beside the compilation itself (compile.cpp).
@@ -66,6 +66,7 @@ struct ValidateOptions {
     std::size_t max_issues = 0;       // messages kept in the report (0: all); `truncated` says so
     bool read_external = true;        // read external buffers and images (relative URIs only)
     bool decode_compressed = true;    // decode Draco / meshopt data and check it
+    bool aggregate = true;            // fold the 11th and later messages of one code into one
 };
 
 // One message of the report. Repeated issues are aggregated: after the first 10 of a code, one
@@ -104,22 +105,39 @@ std::vector<std::string_view> validator_codes();
 // The code compilation reports for a validator diagnostic (see the mapping above).
 std::string compile_code(const diag::Diagnostic& d);
 
-// Validator Errors the compiler reports as warnings (same code), because they do not change what
-// it reads: the declared bounds (MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS,
-// ACCESSOR_MIN_MISMATCH, ACCESSOR_MAX_MISMATCH, ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND,
-// ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND: it computes bounds from the data) and UNDECLARED_EXTENSION
-// (an extension object is honoured when extension_supported() says so).
+// Validator Errors compilation tolerates (reports as warnings under the same code, the message
+// saying why and ending with kToleratedMarker) because they change nothing it reads; with
+// --strict they stay Errors. The set (docs/gl_asset_gen.md, "Tolerated validator Errors"):
+//   everywhere: the declared bounds (MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS,
+//     ACCESSOR_MIN_MISMATCH, ACCESSOR_MAX_MISMATCH, ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND,
+//     ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND: bounds are computed from the data), UNDECLARED_EXTENSION,
+//     UNUSED_EXTENSION_REQUIRED, ACCESSOR_WEIGHTS_NON_NORMALIZED (weights are divided by their
+//     sum), NODE_MATRIX_NON_TRS (the matrix is baked as it is), BUFFER_VIEW_TARGET_OVERRIDE
+//     (target is never read), MESH_PRIMITIVE_NO_TANGENT_SPACE (tangents are generated), the
+//     animation-data codes (animations are not compiled);
+//   by place: EMPTY_ENTITY of an array read as "none" (a node's children, a scene's nodes, a
+//     top-level collection, extensionsUsed / extensionsRequired, a mesh's primitives, a
+//     primitive's targets); any Error in a camera or an animation; NON_OBJECT_EXTRAS outside
+//     meshes; any Error inside an extension object gl_asset_gen does not compile.
+// tolerance_reason: why `d` (a validator Error) is tolerated, nullptr when it is not.
+const char* tolerance_reason(const diag::Diagnostic& d);
+// Whether `code` is tolerated wherever it occurs (the first group above).
 bool compile_tolerates(std::string_view code);
+// Compilation's policy applied to one validator Error: tolerated (and not `strict`) -> a warning;
+// otherwise it keeps Error severity under compile_code(). Returns whether it is still an Error.
+bool to_compile_diagnostic(diag::Diagnostic& d, bool strict);
+// The words every tolerated Error's message carries (the report lists them among its warnings).
+inline constexpr const char* kToleratedMarker = "a glTF-Validator Error, tolerated";
 
 // Compilation's first pass, before parsing: the validator's structural passes (no external
 // files, no data); every Error goes to `reporter` under compile_code() (a warning when
 // compile_tolerates() it). False when an error did. `root` (optional) receives the parsed JSON
 // (null when it did not parse).
 bool validate_for_compile(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-                          diag::Reporter& reporter, nlohmann::json* root = nullptr);
+                          diag::Reporter& reporter, nlohmann::json* root = nullptr, bool strict = false);
 
 // Compilation's data pass on the loaded (and decoded) model: the validator's data checks over
-// every accessor; Errors go to `reporter`.
-void validate_model_data(const Document& doc, diag::Reporter& reporter);
+// every accessor; Errors go to `reporter` (through to_compile_diagnostic).
+void validate_model_data(const Document& doc, diag::Reporter& reporter, bool strict = false);
 
 }  // namespace verve::gl_asset_gen
