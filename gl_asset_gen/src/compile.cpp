@@ -18,6 +18,7 @@
 #include "verve/gl_asset_gen/morph.h"
 #include "verve/gl_asset_gen/report.h"
 #include "verve/gl_asset_gen/skin.h"
+#include "verve/gl_asset_gen/spec_gloss.h"
 #include "verve/gl_asset_gen/tangents.h"
 #include "verve/gl_asset_gen/validate.h"
 #include "verve/gl_asset_gen/variants.h"
@@ -360,10 +361,20 @@ std::uint64_t options_hash(const Options& o) {
 static std::optional<Compiled> compile_validated(const Document& input, const Options& options,
                                                  diag::Reporter& reporter, bool check_model,
                                                  const std::function<bool()>& data_checks_passed) {
+    // Spec-gloss materials as metallic-roughness ones, on a copy made only when there is one
+    // (spec_gloss.h); their textures are decoded, so only once the data checks passed.
+    std::optional<Document> converted;
+    if (has_spec_gloss(input)) {
+        if (!data_checks_passed()) return std::nullopt;
+        converted = convert_spec_gloss(input, reporter);
+        if (!converted) return std::nullopt;
+    }
+    const Document& metal_rough = converted ? *converted : input;
     // Skinned meshes baked in the rest pose, on a copy made only when there is one (skin.h).
-    const std::optional<Document> skinned = bake_skins(input, options, reporter);
+    std::optional<Document> skinned = bake_skins(metal_rough, options, reporter);
     if (reporter.has_errors()) return std::nullopt;
-    const Document& doc = skinned ? *skinned : input;
+    if (skinned) converted.reset();
+    const Document& doc = skinned ? *skinned : metal_rough;
 
     Builder b(doc, options, reporter);
     b.out.stats.source_bytes = doc.source_bytes;
@@ -429,7 +440,7 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
     diag::Reporter data_findings;
     diag::Reporter compile_findings;
     tbb::task_group data_checks;
-    data_checks.run([&] { validate_model_data(input, data_findings); });
+    data_checks.run([&] { validate_model_data(input, data_findings, options.strict); });
     bool waited = false;
     const auto data_checks_passed = [&] {
         if (!waited) data_checks.wait();
