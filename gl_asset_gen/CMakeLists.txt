@@ -3,6 +3,8 @@
 verve_require_config(TinyGLTF libtinygltf-dev)
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
 verve_require_config(TBB libtbb-dev)
+# zlib: the PNG writer of converted spec-gloss textures (src/png_encode.cpp).
+verve_require_pkgconfig(ZLIB zlib zlib1g-dev)
 # Debian's libdraco.so also exports a tinygltf (another version and struct layout): TinyGLTF stays a
 # PUBLIC dependency listed before draco, so every link line names libtinygltf first and its symbols
 # win; a binary that lists draco before gl_asset_gen would load glTF through Draco's copy.
@@ -32,12 +34,16 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/validate_unused.cpp
     src/validate_images.cpp
     src/validate_asset.cpp
+    src/validate_extension_rules.cpp
+    src/validate_tolerance.cpp
     src/accessors.cpp
     src/geometry.cpp
     src/primitives.cpp
     src/bake_transforms.cpp
     src/tangents.cpp
     src/materials.cpp
+    src/spec_gloss.cpp
+    src/png_encode.cpp
     src/textures.cpp
     src/variants.cpp
     src/optimize.cpp
@@ -52,7 +58,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/depfile.cpp
     src/batch.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
-  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb PkgConfig::ZLIB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)

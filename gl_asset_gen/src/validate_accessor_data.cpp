@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <set>
 #include <type_traits>
 
 #include <tbb/parallel_for.h>
@@ -308,8 +309,17 @@ void check_accessor_data(const std::vector<AccessorView>& views, const std::vect
         if (views[i].data == nullptr) return;
         with_elements(views[i], [&](const auto& el) { bounds_and_floats(el, per_view[i]); });
     });
+    // An accessor used twice the same way (one colour accessor as COLOR_0 and COLOR_1) is checked
+    // at its first use, as glTF-Validator reports it once. Indices differ per use (the vertex count).
+    std::vector<bool> repeated(uses.size(), false);
+    std::set<std::pair<std::size_t, int>> seen;
+    for (std::size_t i = 0; i < uses.size(); ++i) {
+        if (uses[i].kind == AccessorUse::Kind::Indices) continue;
+        repeated[i] = !seen.insert({uses[i].accessor, static_cast<int>(uses[i].kind) * 2 + (uses[i].cubic ? 1 : 0)}).second;
+    }
     std::vector<Issues> per_use(uses.size(), Issues(issues.file()));
     tbb::parallel_for(std::size_t{0}, uses.size(), [&](std::size_t i) {
+        if (repeated[i]) return;
         const auto it = by_index.find(uses[i].accessor);
         if (it == by_index.end() || it->second->data == nullptr) return;
         with_elements(*it->second, [&](const auto& el) { use_checks(el, uses[i], per_use[i]); });

@@ -218,20 +218,9 @@ void check_accessor_layout(Context& ctx) {
         cur = u;
     };
     for_each_primitive(root, [&](const json& prim, const std::string& pp) {
-            if (prim.contains("indices")) {
-                const auto [acc, vi] = view_of(prim["indices"]);
-                if (vi) {
-                    const json& view = root["bufferViews"][*vi];
-                    if (view.contains("byteStride")) {
-                        ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", child(pp, "indices"),
-                                       "bufferView.byteStride must not be defined for indices accessor.");
-                    }
-                    mark(*vi, Use::Index, child(pp, "indices"));
-                }
-            }
             auto vertex = [&](const json& attrs, const std::string& ap) {
                 if (!attrs.is_object()) return;
-                for (auto it = attrs.begin(); it != attrs.end(); ++it) {
+                for (const auto& it : attributes_in_order(attrs)) {
                     const auto [acc, vi] = view_of(it.value());
                     if (!vi) continue;
                     const std::string p = child(ap, it.key());
@@ -253,7 +242,19 @@ void check_accessor_layout(Context& ctx) {
                     }
                 }
             };
+            // glTF-Validator's order: attributes, indices, targets (the first use sets a view's target).
             if (prim.contains("attributes")) vertex(prim["attributes"], child(pp, "attributes"));
+            if (prim.contains("indices")) {
+                const auto [acc, vi] = view_of(prim["indices"]);
+                if (vi) {
+                    const json& view = root["bufferViews"][*vi];
+                    if (view.contains("byteStride")) {
+                        ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", child(pp, "indices"),
+                                       "bufferView.byteStride must not be defined for indices accessor.");
+                    }
+                    mark(*vi, Use::Index, child(pp, "indices"));
+                }
+            }
             if (prim.contains("targets") && prim["targets"].is_array()) {
                 for (std::size_t t = 0; t < prim["targets"].size(); ++t)
                     vertex(prim["targets"][t], child(child(pp, "targets"), t));

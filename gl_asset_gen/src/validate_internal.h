@@ -128,6 +128,11 @@ struct TextureBinding {
     std::size_t set = 0;
 };
 std::vector<TextureBinding> texture_bindings(const json& material, const std::string& pointer);
+// A primitive's attributes (an object) in the order the checks visit them: POSITION first, then
+// by name. glTF-Validator visits them in file order, which the parsed JSON (sorted keys) does not
+// keep; exporters write POSITION first, so the first attribute, the one others are compared with,
+// is the same in nearly every file.
+std::vector<json::const_iterator> attributes_in_order(const json& attributes);
 // The parent of every node (the first node that lists it as a child), nullopt for a root.
 std::vector<std::optional<std::size_t>> node_parents(const json& root);
 // Whether a node object sets a transform other than the identity (matrix or TRS).
@@ -173,6 +178,11 @@ void check_skins(Context& ctx);
 // ANIMATION_DUPLICATE_TARGETS, ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT, _TOO_FEW_ELEMENTS,
 // ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT, _INVALID_COUNT.
 void check_animations(Context& ctx);
+// Rules across objects (validate_extension_rules.cpp): TEXTURE_INVALID_IMAGE_MIME_TYPE,
+// MESH_PRIMITIVE_NO_TANGENT_SPACE, MESH_PRIMITIVE_GENERATED_TANGENT_SPACE (warning),
+// KHR_LIGHTS_PUNCTUAL_LIGHT_SPOT_ANGLES, KHR_MATERIALS_VARIANTS_NON_UNIQUE_VARIANT,
+// KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_NODE, _TARGET_PATH.
+void check_object_rules(Context& ctx);
 // Objects nothing refers to (validate_unused.cpp): UNUSED_OBJECT (an Info).
 void check_unused(Context& ctx);
 // One image's encoded bytes and what the asset declares about them.

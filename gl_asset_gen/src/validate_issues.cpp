@@ -71,6 +71,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"BUFFER_VIEW_TARGET_OVERRIDE", E},
     CodeInfo{"BUFFER_VIEW_TOO_BIG_BYTE_STRIDE", E},
     CodeInfo{"BUFFER_VIEW_TOO_LONG", E},
+    CodeInfo{"CAMERA_XMAG_YMAG_ZERO", E},
     CodeInfo{"CAMERA_ZFAR_LEQUAL_ZNEAR", E},
     CodeInfo{"DATA_URI_GLB", W},
     CodeInfo{"DUPLICATE_ELEMENTS", E},
@@ -103,6 +104,10 @@ constexpr std::array kCatalogue = {
     CodeInfo{"INVALID_JSON", E},
     CodeInfo{"INVALID_URI", E},
     CodeInfo{"IO_ERROR", E},
+    CodeInfo{"KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_NODE", E},
+    CodeInfo{"KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_PATH", E},
+    CodeInfo{"KHR_LIGHTS_PUNCTUAL_LIGHT_SPOT_ANGLES", E},
+    CodeInfo{"KHR_MATERIALS_VARIANTS_NON_UNIQUE_VARIANT", E},
     CodeInfo{"MATERIAL_ALPHA_CUTOFF_INVALID_MODE", W},
     CodeInfo{"MESH_INVALID_WEIGHTS_COUNT", E},
     CodeInfo{"MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT", E},
@@ -110,6 +115,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE", E},
     CodeInfo{"MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", E},
     CodeInfo{"MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_UNSIGNED_INT", E},
+    CodeInfo{"MESH_PRIMITIVE_GENERATED_TANGENT_SPACE", W},
     CodeInfo{"MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY", E},
     CodeInfo{"MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", E},
     CodeInfo{"MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", E},
@@ -118,6 +124,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"MESH_PRIMITIVE_MORPH_TARGET_INVALID_ATTRIBUTE_COUNT", E},
     CodeInfo{"MESH_PRIMITIVE_MORPH_TARGET_NO_BASE_ACCESSOR", E},
     CodeInfo{"MESH_PRIMITIVE_NO_POSITION", W},
+    CodeInfo{"MESH_PRIMITIVE_NO_TANGENT_SPACE", E},
     CodeInfo{"MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS", E},
     CodeInfo{"MESH_PRIMITIVE_TANGENT_WITHOUT_NORMAL", W},
     CodeInfo{"MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", E},
@@ -146,6 +153,7 @@ constexpr std::array kCatalogue = {
     CodeInfo{"SKIN_IBM_INVALID_FORMAT", E},
     CodeInfo{"SKIN_NO_COMMON_ROOT", E},
     CodeInfo{"SKIN_SKELETON_INVALID", E},
+    CodeInfo{"TEXTURE_INVALID_IMAGE_MIME_TYPE", E},
     CodeInfo{"TYPE_MISMATCH", E},
     CodeInfo{"UNDECLARED_EXTENSION", E},
     CodeInfo{"UNDEFINED_PROPERTY", E},
@@ -267,6 +275,17 @@ std::string accessor_format(const json& a) {
                        : ct == 5126 ? "FLOAT"
                                     : "?";
     return "{" + get_or(a, "type", std::string("?")) + ", " + (get_or(a, "normalized", false) ? "normalized " : "") + name + "}";
+}
+
+std::vector<json::const_iterator> attributes_in_order(const json& attributes) {
+    std::vector<json::const_iterator> out;
+    if (!attributes.is_object()) return out;
+    const auto position = attributes.find("POSITION");
+    if (position != attributes.end()) out.push_back(position);
+    for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+        if (it != position) out.push_back(it);
+    }
+    return out;
 }
 
 }  // namespace validation

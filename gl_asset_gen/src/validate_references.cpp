@@ -82,11 +82,13 @@ struct Refs {
             if (const json* ext = obj(n, "extensions")) {
                 const std::string ep = child(p, "extensions");
                 if (const json* l = obj(*ext, "KHR_lights_punctual")) {
+                    // Without the root extension the dependency is the error (glTF-Validator resolves nothing).
                     if (!lights_ext) {
                         ctx.issues.add("UNSATISFIED_DEPENDENCY", child(ep, "KHR_lights_punctual"),
                                        "Dependency failed. '/extensions/KHR_lights_punctual' must be defined.");
+                    } else {
+                        ref(*l, "light", child(ep, "KHR_lights_punctual"), "lights", lights);
                     }
-                    ref(*l, "light", child(ep, "KHR_lights_punctual"), "lights", lights);
                 }
                 if (const json* inst = obj(*ext, "EXT_mesh_gpu_instancing")) {
                     if (const json* a = obj(*inst, "attributes")) {
@@ -134,7 +136,7 @@ struct Refs {
                                            "Dependency failed. '/extensions/KHR_materials_variants' must be defined.");
                         }
                         ref(mapping, "material", mp, "materials");
-                        if (const json* vs = arr(mapping, "variants")) {
+                        if (const json* vs = variants_ext ? arr(mapping, "variants") : nullptr) {
                             for (std::size_t vi = 0; vi < vs->size(); ++vi)
                                 ref_value((*vs)[vi], child(child(mp, "variants"), vi), "variants", variants);
                         }
@@ -216,26 +218,61 @@ struct Refs {
                 }
             }
         });
-        // The nodes on a cycle of the parent links, in O(n): each walk up stops at a node already
-        // settled; meeting one of its own nodes again closes a cycle.
-        std::vector<std::uint8_t> state(n, 0);  // 0 unseen, 1 on the current walk, 2 settled
-        std::vector<bool> looped(n, false);
-        std::vector<std::size_t> walk;
-        for (std::size_t i = 0; i < n; ++i) {
-            walk.clear();
-            std::optional<std::size_t> cur = i;
-            while (cur && state[*cur] == 0) {
-                state[*cur] = 1;
-                walk.push_back(*cur);
-                cur = parent[*cur];
+        // The nodes on a cycle of children links (every link, overriding ones too, as
+        // glTF-Validator follows them): the strongly connected components of more than one node, or
+        // of one node that is its own child (Tarjan's algorithm, iterative: O(nodes + links)).
+        std::vector<std::vector<std::size_t>> children(n);
+        each("nodes", [&](const json& node, const std::string&, std::size_t i) {
+            const json* c = arr(node, "children");
+            for (std::size_t k = 0; c && k < c->size(); ++k) {
+                if (const auto ci = as_index((*c)[k]); ci && *ci < n) children[i].push_back(*ci);
             }
-            if (cur && state[*cur] == 1) {
-                for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
-                    looped[*it] = true;
-                    if (*it == *cur) break;
+        });
+        std::vector<bool> looped(n, false);
+        {
+            constexpr std::size_t kUnvisited = SIZE_MAX;
+            std::vector<std::size_t> order(n, kUnvisited), low(n, 0), stack;
+            std::vector<bool> on_stack(n, false);
+            std::vector<std::pair<std::size_t, std::size_t>> frames;  // (node, next child)
+            std::size_t counter = 0;
+            for (std::size_t start = 0; start < n; ++start) {
+                if (order[start] != kUnvisited) continue;
+                frames.push_back({start, 0});
+                order[start] = low[start] = counter++;
+                stack.push_back(start);
+                on_stack[start] = true;
+                while (!frames.empty()) {
+                    auto& [v, next] = frames.back();
+                    if (next < children[v].size()) {
+                        const std::size_t w = children[v][next++];
+                        if (order[w] == kUnvisited) {
+                            order[w] = low[w] = counter++;
+                            stack.push_back(w);
+                            on_stack[w] = true;
+                            frames.push_back({w, 0});
+                        } else if (on_stack[w]) {
+                            low[v] = std::min(low[v], order[w]);
+                        }
+                        continue;
+                    }
+                    const std::size_t done = v;
+                    frames.pop_back();
+                    if (!frames.empty()) low[frames.back().first] = std::min(low[frames.back().first], low[done]);
+                    if (low[done] != order[done]) continue;
+                    std::vector<std::size_t> component;
+                    std::size_t w = 0;
+                    do {
+                        w = stack.back();
+                        stack.pop_back();
+                        on_stack[w] = false;
+                        component.push_back(w);
+                    } while (w != done);
+                    const bool self = std::find(children[done].begin(), children[done].end(), done) != children[done].end();
+                    if (component.size() > 1 || self) {
+                        for (std::size_t c : component) looped[c] = true;
+                    }
                 }
             }
-            for (std::size_t w : walk) state[w] = 2;
         }
         for (std::size_t i = 0; i < n; ++i) {
             if (looped[i]) ctx.issues.add("NODE_LOOP", "/nodes/" + std::to_string(i), "Node is a part of a node loop.");
@@ -413,9 +450,13 @@ struct Refs {
                 const json* attrs = obj(prim, "attributes");
                 const json* targets = arr(prim, "targets");
                 const std::size_t nt = targets ? targets->size() : 0;
-                if (!targets0) {
+                // As glTF-Validator: a primitive whose attributes or targets broke the schema
+                // (missing, wrong type, empty, non-object targets) is not compared.
+                bool comparable = attrs && !attrs->empty() && (!prim.contains("targets") || (targets && nt > 0));
+                for (std::size_t t = 0; comparable && t < nt; ++t) comparable = (*targets)[t].is_object();
+                if (comparable && !targets0) {
                     targets0 = nt;
-                } else if (*targets0 != nt) {
+                } else if (comparable && *targets0 != nt) {
                     ctx.issues.add("MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT", targets ? child(pp, "targets") : pp,
                                    "All primitives must have the same number of morph targets.");
                 }
@@ -447,7 +488,7 @@ struct Refs {
         std::map<std::string, std::set<std::size_t>> sets;
         std::optional<std::uint64_t> count;
         bool position = false, normal = false, tangent = false;
-        for (auto it = attrs.begin(); it != attrs.end(); ++it) {
+        for (const auto& it : attributes_in_order(attrs)) {
             const std::string& name = it.key();
             const std::string p = child(ap, name);
             std::string semantic;

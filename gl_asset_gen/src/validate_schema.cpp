@@ -666,6 +666,12 @@ struct Walker {
             if (zn && zf && *zf <= *zn) {
                 ctx.issues.add("CAMERA_ZFAR_LEQUAL_ZNEAR", child(p, "orthographic"), "zfar must be greater than znear.");
             }
+            for (const char* k : {"xmag", "ymag"}) {
+                if (num(*ortho, k) == 0.0) {
+                    ctx.issues.add("CAMERA_XMAG_YMAG_ZERO", child(child(p, "orthographic"), k),
+                                   "xmag and ymag must not be zero.");
+                }
+            }
         }
     }
 };

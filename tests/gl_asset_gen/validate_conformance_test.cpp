@@ -4,15 +4,17 @@
 // Asserted over all fixtures: no Error on a fixture whose expected report has none; at least 95%
 // of the fixtures whose expected report has an Error of a code we implement get that code from
 // us; no exception; every fixture upstream flags with one of the skin, animation, image, node and
-// unused-object codes gets it from us. And the compiler agrees: it refuses every fixture the
-// validator finds an Error in (but those compile_tolerates() names: declared bounds, undeclared
-// extensions, weight sums, non-TRS matrices), and what it reports under a validator code (or its
-// compile_code alias) the validator reported too.
+// unused-object codes gets it from us. Printed: the fixtures whose Error set (code and pointer) is
+// exactly upstream's, and how the others differ. And the compiler agrees: it refuses every fixture
+// the validator finds an Error in (but those tolerance_reason() tolerates; with --strict, every
+// one), and what it reports under a validator code (or its compile_code alias) the validator
+// reported too.
 #include <catch2/catch.hpp>
 
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -29,7 +31,12 @@ namespace {
 struct Fixture {
     fs::path path;
     std::set<std::string> expected_errors, expected_all;
+    std::set<std::string> expected_error_places;  // "CODE pointer" (or "CODE @offset") of every Error
 };
+
+std::string place(const std::string& code, const std::string& pointer, std::optional<std::uint64_t> offset) {
+    return code + " " + (pointer.empty() && offset ? "@" + std::to_string(*offset) : pointer);
+}
 
 std::vector<Fixture> fixtures() {
     std::vector<Fixture> out;
@@ -46,7 +53,11 @@ std::vector<Fixture> fixtures() {
         const auto report = nlohmann::json::parse(in);
         for (const auto& m : report["issues"]["messages"]) {
             f.expected_all.insert(m["code"].get<std::string>());
-            if (m["severity"] == 0) f.expected_errors.insert(m["code"].get<std::string>());
+            if (m["severity"] != 0) continue;
+            f.expected_errors.insert(m["code"].get<std::string>());
+            std::optional<std::uint64_t> offset;
+            if (m.contains("offset")) offset = m["offset"].get<std::uint64_t>();
+            f.expected_error_places.insert(place(m["code"], m.value("pointer", std::string()), offset));
         }
         out.push_back(std::move(f));
     }
@@ -65,25 +76,40 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
 
     std::map<std::string, std::pair<std::size_t, std::size_t>> per_code;  // code -> (upstream, ours)
     std::map<std::string, std::size_t> per_code_matched;  // code -> fixtures both flag with it
-    std::size_t with_error = 0, matched = 0, clean = 0;
-    std::vector<std::string> false_errors, missed, failures;
+    std::size_t with_error = 0, matched = 0, clean = 0, exact = 0;
+    std::vector<std::string> false_errors, missed, failures, inexact;
+    ValidateOptions every_message;
+    every_message.aggregate = false;
     for (const auto& f : all) {
         const std::string rel = fs::relative(f.path, test::corpus() / "validator/test").string();
-        std::set<std::string> ours, ours_errors;
+        std::set<std::string> ours, ours_errors, ours_places;
         try {
             verve::diag::Reporter io;
-            const auto report = validate_file(f.path, ValidateOptions{}, io);
+            const auto report = validate_file(f.path, every_message, io);
             if (!report) {
                 failures.push_back(rel + ": could not be read");
                 continue;
             }
             for (const auto& i : report->issues) {
-                ours.insert(i.diagnostic.code);
-                if (i.diagnostic.severity == verve::diag::Severity::Error) ours_errors.insert(i.diagnostic.code);
+                const auto& d = i.diagnostic;
+                ours.insert(d.code);
+                if (d.severity != verve::diag::Severity::Error) continue;
+                ours_errors.insert(d.code);
+                ours_places.insert(place(d.code, d.pointer, d.offset));
             }
         } catch (const std::exception& e) {
             failures.push_back(rel + ": " + e.what());
             continue;
+        }
+        if (ours_places == f.expected_error_places) {
+            ++exact;
+        } else {
+            std::string diff;
+            for (const auto& e : f.expected_error_places)
+                if (!ours_places.count(e)) diff += " -" + e;
+            for (const auto& e : ours_places)
+                if (!f.expected_error_places.count(e)) diff += " +" + e;
+            inexact.push_back(rel + ":" + diff);
         }
         for (const auto& c : f.expected_all) {
             if (implemented.count(c)) ++per_code[c].first;
@@ -115,6 +141,9 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     }
     std::cout << "  fixtures with an Error of an implemented code: " << with_error << ", matched " << matched
               << "; fixtures without an Error: " << clean << ", given an Error by us: " << false_errors.size() << "\n";
+    std::cout << "  fixtures with upstream's exact Error set (code and pointer): " << exact << " of " << all.size()
+              << "\n";
+    for (const auto& m : inexact) std::cout << "  differs (-upstream only, +ours only):" << m << "\n";
     for (const auto& m : missed) std::cout << "  missed: " << m << "\n";
     for (const auto& m : false_errors) std::cout << "  false error: " << m << "\n";
 
@@ -147,7 +176,9 @@ TEST_CASE("validate conformance: the compiler refuses what the validator finds a
     VERVE_REQUIRE_CORPUS("validator/test");
     std::set<std::string> implemented;
     for (auto c : validator_codes()) implemented.insert(std::string(c));
-    std::size_t refused = 0;
+    std::size_t refused = 0, tolerated_only = 0, compiled_past = 0;
+    Options strict;
+    strict.strict = true;
     for (const auto& f : fixtures()) {
         const std::string rel = fs::relative(f.path, test::corpus() / "validator/test").string();
         INFO(rel);
@@ -156,9 +187,11 @@ TEST_CASE("validate conformance: the compiler refuses what the validator finds a
         REQUIRE(report);
         std::set<std::string> validator_codes_seen;
         bool fatal = false;  // an Error the compiler does not tolerate
+        bool any_error = false;
         for (const auto& i : report->issues) {
             if (i.diagnostic.severity == verve::diag::Severity::Error) {
-                fatal = fatal || !compile_tolerates(i.diagnostic.code);
+                any_error = true;
+                fatal = fatal || tolerance_reason(i.diagnostic) == nullptr;
                 validator_codes_seen.insert(i.diagnostic.code);
                 validator_codes_seen.insert(compile_code(i.diagnostic));
             }
@@ -170,6 +203,16 @@ TEST_CASE("validate conformance: the compiler refuses what the validator finds a
         if (fatal) {
             CHECK(r.has_errors());
             ++refused;
+        } else if (any_error) {
+            ++tolerated_only;
+            compiled_past += r.has_errors() ? 0 : 1;
+        }
+        // --strict refuses every Error the validator finds.
+        if (any_error) {
+            verve::diag::Reporter rs;
+            auto strict_doc = load(f.path, strict, rs, failure);
+            if (strict_doc) validate(*strict_doc, rs, true);
+            CHECK(rs.has_errors());
         }
         // What the compiler reports under a validator code (or alias), the validator reported too.
         for (const auto& d : r.diagnostics()) {
@@ -179,7 +222,11 @@ TEST_CASE("validate conformance: the compiler refuses what the validator finds a
             if (validator_code && d.code != "UNSUPPORTED_EXTENSION") CHECK(validator_codes_seen.count(d.code) == 1);
         }
     }
+    std::cout << "\ncompiler vs validator: " << refused << " fixtures refused for an untolerated Error; "
+              << tolerated_only << " with tolerated Errors only, " << compiled_past
+              << " of them loaded and validated without an error (the rest fail for a reason of the compiler's own)\n";
     CHECK(refused > 200);
+    CHECK(tolerated_only > 0);
 }
 
 TEST_CASE("validate: Draco and meshopt data are checked after decoding", "[conformance][validate]") {
