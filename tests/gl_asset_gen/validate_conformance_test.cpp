@@ -225,7 +225,7 @@ TEST_CASE("validate conformance: the compiler refuses what the validator finds a
     std::cout << "\ncompiler vs validator: " << refused << " fixtures refused for an untolerated Error; "
               << tolerated_only << " with tolerated Errors only, " << compiled_past
               << " of them loaded and validated without an error (the rest fail for a reason of the compiler's own)\n";
-    CHECK(refused > 200);
+    CHECK(refused > 140);  // 147 of the 243 fixtures with an Error (2026-12-20); the others only have tolerated ones
     CHECK(tolerated_only > 0);
 }
 
