@@ -424,3 +424,42 @@ TEST_CASE("hostile structure: huge counts, long node chains, deep nesting", "[va
     j["materials"] = {{{"extras", deep}, {"pbrMetallicRoughness", {{"extras", deep}}}}};
     CHECK_NOTHROW(check(j));
 }
+
+TEST_CASE("validate: the Errors compilation tolerates depend on what the compiler reads", "[validate]") {
+    auto error = [](const char* code, const char* pointer) {
+        verve::diag::Diagnostic d;
+        d.code = code;
+        d.pointer = pointer;
+        return d;
+    };
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/nodes/3/children")) != nullptr);
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/scenes/0/nodes")) != nullptr);
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/meshes")) != nullptr);
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/meshes/0/primitives/1/targets")) != nullptr);
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/meshes/0/primitives/0/attributes")) == nullptr);
+    CHECK(tolerance_reason(error("EMPTY_ENTITY", "/skins/0/joints")) == nullptr);
+    CHECK(tolerance_reason(error("CAMERA_ZFAR_LEQUAL_ZNEAR", "/cameras/0/perspective")) != nullptr);
+    CHECK(tolerance_reason(error("UNRESOLVED_REFERENCE", "/animations/0/channels/0/target/node")) != nullptr);
+    CHECK(tolerance_reason(error("UNRESOLVED_REFERENCE", "/nodes/0/mesh")) == nullptr);
+    // Inside an extension the compiler does not read, and one it does.
+    CHECK(tolerance_reason(error("VALUE_NOT_IN_RANGE", "/materials/0/extensions/KHR_materials_ior/ior")) != nullptr);
+    CHECK(tolerance_reason(error("VALUE_NOT_IN_RANGE",
+                                 "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/"
+                                 "KHR_texture_transform/scale")) == nullptr);
+    CHECK(tolerance_reason(error("NON_OBJECT_EXTRAS", "/nodes/0/extras")) != nullptr);
+    CHECK(tolerance_reason(error("NON_OBJECT_EXTRAS", "/meshes/0/extras")) == nullptr);
+
+    // Tolerated: a warning naming why; with --strict it stays an Error.
+    auto d = error("EMPTY_ENTITY", "/nodes/0/children");
+    d.message = "Entity cannot be empty.";
+    CHECK_FALSE(to_compile_diagnostic(d, false));
+    CHECK(d.severity == verve::diag::Severity::Warning);
+    CHECK(d.message.find(kToleratedMarker) != std::string::npos);
+    auto s = error("EMPTY_ENTITY", "/nodes/0/children");
+    CHECK(to_compile_diagnostic(s, true));
+    CHECK(s.severity == verve::diag::Severity::Error);
+    // An untolerated one keeps its Error under the compiler's name.
+    auto t = error("UNRESOLVED_REFERENCE", "/materials/0/normalTexture/index");
+    CHECK(to_compile_diagnostic(t, false));
+    CHECK(t.code == "BadTexIndex");
+}
