@@ -28,9 +28,6 @@ struct Expected {
 // Models whose content calls for an error (relative to models/). Everything else must compile.
 const std::map<std::string, Expected>& expected_failures() {
     static const std::map<std::string, Expected> m = {
-        // extensionsRequired lists KHR_materials_pbrSpecularGlossiness.
-        {"blender/14_emission_strength/14_emission_strength.gltf",
-         {verve::diag::ExitCode::InvalidInput, "UNSUPPORTED_EXTENSION"}},
         // The corpus copy lacks Textures/MetallicRoughness_Nodes.png, which the material samples.
         {"negative-scale/Node_NegativeScale_00.gltf", {verve::diag::ExitCode::Io, "IoError"}},
         {"negative-scale/Node_NegativeScale_01.gltf", {verve::diag::ExitCode::Io, "IoError"}},
