@@ -53,7 +53,7 @@ TEST_CASE("cli: exit codes", "[cli]") {
     CHECK(run_cli("\"" + good.string() + "\" -o \"" + (dir / "no/such/dir/out.vmesh").string() + "\"") == 3);
 }
 
-TEST_CASE("cli: a tolerated validator Error compiles with a warning; --strict refuses it", "[cli]") {
+TEST_CASE("cli: a tolerated validator Error compiles with a warning, --strict refuses it", "[cli]") {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_tmp";
     fs::create_directories(dir);
     // The only flaw: an empty children array (glTF-Validator's EMPTY_ENTITY, an Error).
