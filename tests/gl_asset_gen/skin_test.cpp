@@ -307,6 +307,20 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
         Options strict;
         strict.strict = true;
         CHECK_FALSE(compile(*doc, strict, r));
+        INFO(all(r));
+        // The scene's weights do not sum to 1 on purpose: --strict refuses that validator Error
+        // first (compilation tolerates it otherwise), and the compiler's own findings wait for it.
+        CHECK(has(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", verve::diag::Severity::Error,
+                  "/meshes/0/primitives/0/attributes/WEIGHTS_0"));
+    }
+    {
+        // The skin baking itself, on its own: with --strict a skinned node is an error.
+        verve::diag::Reporter r;
+        auto doc = load_scene(s.j, r);
+        REQUIRE(doc);
+        Options strict;
+        strict.strict = true;
+        bake_skins(*doc, strict, r);
         CHECK(has(r, "SkinBaked", verve::diag::Severity::Error, "/nodes/0/skin"));
     }
     s.joints[13] = 7;  // vertex 3, second influence (weight 0.25)
