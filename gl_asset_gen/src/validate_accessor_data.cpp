@@ -315,7 +315,8 @@ void check_accessor_data(const std::vector<AccessorView>& views, const std::vect
     std::set<std::pair<std::size_t, int>> seen;
     for (std::size_t i = 0; i < uses.size(); ++i) {
         if (uses[i].kind == AccessorUse::Kind::Indices) continue;
-        repeated[i] = !seen.insert({uses[i].accessor, static_cast<int>(uses[i].kind) * 2 + (uses[i].cubic ? 1 : 0)}).second;
+        const int how = static_cast<int>(uses[i].kind) * 2 + (uses[i].cubic ? 1 : 0);
+        repeated[i] = !seen.insert({uses[i].accessor, how}).second;
     }
     std::vector<Issues> per_use(uses.size(), Issues(issues.file()));
     tbb::parallel_for(std::size_t{0}, uses.size(), [&](std::size_t i) {

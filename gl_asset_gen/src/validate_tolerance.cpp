@@ -1,8 +1,8 @@
 // Compilation's policy on validator Errors (validate.h): the code it reports under, and the Errors
 // it tolerates because they change nothing it reads. Each tolerance names what the compiler does
 // instead of reading the flawed property; docs/gl_asset_gen.md lists them.
-#include <array>
 #include <string>
+#include <string_view>
 
 #include "verve/gl_asset_gen/validate.h"
 
