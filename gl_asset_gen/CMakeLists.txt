@@ -51,6 +51,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/memory_estimate.cpp
     src/depfile.cpp
     src/batch.cpp
+    src/batch_shards.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
   PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
@@ -70,5 +71,6 @@ target_compile_definitions(verve_gl_asset_gen PRIVATE
 
 # The tool: main.cpp dispatches to the subcommands in cli/ (one file each) or compiles one asset.
 verve_add_tool(gl_asset_gen
-  SOURCES main.cpp cli/validate_command.cpp cli/batch_command.cpp cli/compile_flags.cpp cli/limits_flags.cpp
+  SOURCES main.cpp cli/validate_command.cpp cli/batch_command.cpp cli/batch_merge_command.cpp
+    cli/compile_flags.cpp cli/limits_flags.cpp
   LIBS verve::gl_asset_gen CLI11::CLI11 TBB::tbb)

@@ -12,6 +12,7 @@
 #include "verve/diag/exit_code.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/batch.h"
+#include "verve/gl_asset_gen/batch_shards.h"
 
 namespace verve::gl_asset_gen::cli {
 namespace {
@@ -57,26 +58,71 @@ fs::path self_executable(const char* argv0) {
     return ec ? fs::absolute(argv0) : exe;
 }
 
+// The compile options and limits as the words an emitted action repeats; --allow-root made
+// absolute, since the actions run in another directory (the Ninja file's, a cluster node's).
+std::vector<std::string> action_words(const CompileFlags& compile, const LimitFlags& limits) {
+    LimitFlags absolute_roots = limits;
+    for (auto& r : absolute_roots.allow_roots) r = fs::absolute(r).lexically_normal().string();
+    std::vector<std::string> words = compile_flag_words(compile);
+    for (auto& w : limit_flag_words(absolute_roots)) words.push_back(w);
+    return words;
+}
+
+int emit_slurm(const std::vector<BatchItem>& items, const Options& options, std::vector<std::string> words,
+               const std::string& dir, std::size_t shards, const char* argv0) {
+    SlurmJob job;
+    job.dir = dir;
+    job.tool = self_executable(argv0);
+    job.workdir = fs::current_path();
+    job.flags = std::move(words);
+    job.shards = shards;
+    const auto written = write_slurm_job(items, options, job);
+    if (!written) {
+        std::cerr << diag::format(written.error()) << "\n";
+        return diag::to_int(written.error().code == "IoError" ? ExitCode::Io : ExitCode::CommandLine);
+    }
+    std::cerr << "gl_asset_gen batch: " << written->assets << " assets in " << written->shards
+              << " shards; submit with: sbatch " << written->script.string() << "\n";
+    return 0;
+}
+
 }  // namespace
 
 int batch_main(int argc, char** argv) {
     CLI::App app{
         "gl_asset_gen batch: compile many glTF assets, in parallel; one failing asset never stops the others.\n"
         "Each INPUT is a .gltf/.glb file, a directory (searched recursively; outputs keep the subdirectories)\n"
-        "or @LIST (a file naming one input per line). Exit 1 when any asset failed.",
+        "or @LIST (a file naming one input per line). Exit 1 when any asset failed.\n"
+        "A cluster: --emit-slurm DIR writes an sbatch array job of shards (each task runs batch --shard);\n"
+        "gl_asset_gen batch-merge DIR then joins the shards' reports.",
         "gl_asset_gen batch"};
     app.footer(diag::kExitCodeHelp);
     std::vector<std::string> sources;
-    std::string out_dir, report, emit_ninja;
+    std::string out_dir, report, emit_ninja, emit_slurm_dir, shard_list;
+    std::size_t shards = 16;
+    bool keep_extension = false;
     CompileFlags compile;
     LimitFlags limits;
-    app.add_option("inputs", sources, "assets, directories or @LIST files")->required();
-    app.add_option("--out-dir", out_dir, "where the .vmesh files go (created if needed)")->required();
+    app.add_option("inputs", sources, "assets, directories or @LIST files");
+    app.add_option("--out-dir", out_dir, "where the .vmesh files go (created if needed)");
+    app.add_flag("--keep-extension", keep_extension,
+                 "name outputs NAME.gltf.vmesh / NAME.glb.vmesh (for a NAME.gltf and NAME.glb side by side)");
     app.add_option("--report", report,
                    "write the JSON summary here (per asset: status, codes, input and output bytes, seconds)");
     app.add_option("--emit-ninja", emit_ninja,
                    "compile nothing: write a Ninja file of the per-asset actions (each with a depfile) to run "
                    "with ninja or any engine that executes Ninja graphs");
+    auto* slurm = app.add_option("--emit-slurm", emit_slurm_dir,
+                                 "compile nothing: write a Slurm array job to DIR (shard lists, array.sbatch; "
+                                 "docs/scale-out.md)");
+    app.add_option("--shards", shards, "with --emit-slurm: the most array tasks (default 16)")
+        ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+        ->needs(slurm);
+    auto* shard = app.add_option("--shard", shard_list,
+                                 "compile the assets of a shard list that --emit-slurm wrote (INPUT<TAB>OUTPUT "
+                                 "lines) instead of INPUTs and --out-dir: what each array task runs");
+    shard->excludes(slurm)->excludes("--keep-extension");
+    app.get_option("--emit-ninja")->excludes(slurm)->excludes(shard);
     add_compile_flags(app, compile);
     add_limit_flags(app, limits);
     if (const auto parsed = verve::cli::parse(app, argc, argv)) return *parsed;
@@ -84,17 +130,27 @@ int batch_main(int argc, char** argv) {
     apply_compile_flags(compile, options);
     apply_limit_flags(limits, options);
 
-    auto items = plan_batch(sources, out_dir);
+    if (shard_list.empty() && (sources.empty() || out_dir.empty())) {
+        std::cerr << "gl_asset_gen batch: INPUT... and --out-dir are required (or --shard LIST)\n"
+                  << "Run with --help for more information.\n";
+        return diag::to_int(ExitCode::CommandLine);
+    }
+    if (!shard_list.empty() && (!sources.empty() || !out_dir.empty())) {
+        std::cerr << "gl_asset_gen batch: --shard names the inputs and outputs itself: no INPUT or --out-dir\n";
+        return diag::to_int(ExitCode::CommandLine);
+    }
+    auto items = shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
     if (!items) {
         std::cerr << diag::format(items.error()) << "\n";
         return diag::to_int(ExitCode::CommandLine);
     }
 
+    if (!emit_slurm_dir.empty()) {
+        // Each task's --jobs is its allocation (SLURM_CPUS_PER_TASK), added by the script.
+        return emit_slurm(*items, options, action_words(compile, limits), emit_slurm_dir, shards, argv[0]);
+    }
     if (!emit_ninja.empty()) {
-        LimitFlags absolute_roots = limits;  // the actions run in the Ninja file's directory
-        for (auto& r : absolute_roots.allow_roots) r = fs::absolute(r).lexically_normal().string();
-        std::vector<std::string> words = compile_flag_words(compile);
-        for (auto& w : limit_flag_words(absolute_roots)) words.push_back(w);
+        std::vector<std::string> words = action_words(compile, limits);
         // ninja -j decides how many actions run at once; each action uses one thread.
         words.insert(words.end(), {"--jobs", "1"});
         const fs::path ninja_path(emit_ninja);

@@ -12,6 +12,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include "batch_internal.h"
 #include "verve/gl_asset_gen/compile.h"
 
 namespace verve::gl_asset_gen {
@@ -28,8 +29,14 @@ diag::Diagnostic command_error(const std::string& code, const std::string& file,
     return make_error(code, file, "", message);
 }
 
+// `rel` (an asset's path) as its output's: the extension replaced by .vmesh, or kept before it.
+fs::path output_name(fs::path rel, bool keep_extension) {
+    if (keep_extension) return rel += ".vmesh";
+    return rel.replace_extension(".vmesh");
+}
+
 // Adds the assets of one source (no @LIST expansion inside a list).
-Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list,
+Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list, bool keep_extension,
                           std::vector<BatchItem>& items) {
     if (allow_list && !source.empty() && source[0] == '@') {
         const std::string list = source.substr(1);
@@ -39,7 +46,7 @@ Expected<void> add_source(const std::string& source, const fs::path& out_dir, bo
         while (std::getline(in, line)) {
             while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
             if (line.empty() || line[0] == '#') continue;
-            if (auto ok = add_source(line, out_dir, false, items); !ok) return ok.error();
+            if (auto ok = add_source(line, out_dir, false, keep_extension, items); !ok) return ok.error();
         }
         return {};
     }
@@ -54,13 +61,12 @@ Expected<void> add_source(const std::string& source, const fs::path& out_dir, bo
         if (ec) return command_error("BatchNoInput", source, "cannot list the directory: " + ec.message());
         std::sort(found.begin(), found.end());
         for (const auto& f : found) {
-            fs::path rel = f.lexically_relative(path);
-            items.push_back({f, out_dir / rel.replace_extension(".vmesh")});
+            items.push_back({f, out_dir / output_name(f.lexically_relative(path), keep_extension)});
         }
         return {};
     }
     if (!fs::exists(path, ec)) return command_error("BatchNoInput", source, "no such file or directory");
-    items.push_back({path, out_dir / path.filename().replace_extension(".vmesh")});
+    items.push_back({path, out_dir / output_name(path.filename(), keep_extension)});
     return {};
 }
 
@@ -102,18 +108,6 @@ Expected<std::string> ninja_escape(const std::string& s, bool path) {
     return out;
 }
 
-// One POSIX shell word.
-std::string shell_quote(const std::string& s) {
-    std::string out = "'";
-    for (const char c : s) {
-        if (c == '\'')
-            out += "'\\''";
-        else
-            out += c;
-    }
-    return out + "'";
-}
-
 // `p` relative to `dir` (both made absolute, never resolving symlinks).
 std::string relative_to(const fs::path& p, const fs::path& dir) {
     const fs::path abs = fs::absolute(p).lexically_normal();
@@ -124,10 +118,11 @@ std::string relative_to(const fs::path& p, const fs::path& dir) {
 
 }  // namespace
 
-Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sources, const fs::path& out_dir) {
+Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sources, const fs::path& out_dir,
+                                            bool keep_extension) {
     std::vector<BatchItem> items;
     for (const auto& s : sources) {
-        if (auto ok = add_source(s, out_dir, true, items); !ok) return ok.error();
+        if (auto ok = add_source(s, out_dir, true, keep_extension, items); !ok) return ok.error();
     }
     if (items.empty()) return command_error("BatchNoInput", out_dir.string(), "no .gltf or .glb asset to compile");
     std::map<std::string, std::size_t> by_output;
@@ -137,7 +132,9 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
             return command_error("BatchOutputCollision", items[i].input.string(),
                                  "would write " + items[i].output.string() + ", as " +
                                      items[it->second].input.string() +
-                                     " does (name their directory instead: outputs then keep subdirectories)");
+                                     " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
+                                     "files from different directories: name their directory, outputs then keep "
+                                     "subdirectories)");
         }
     }
     return items;
@@ -166,16 +163,36 @@ std::vector<BatchResult> run_batch(const std::vector<BatchItem>& items, const Op
     return results;
 }
 
-std::string batch_report_json(const std::vector<BatchItem>& items, const std::vector<BatchResult>& results) {
-    nlohmann::ordered_json j;
-    j["generator"] = kGeneratorName;
-    j["version"] = kGeneratorVersion;
+std::string shell_quote(const std::string& s) {
+    std::string out = "'";
+    for (const char c : s) {
+        if (c == '\'')
+            out += "'\\''";
+        else
+            out += c;
+    }
+    return out + "'";
+}
+
+std::string batch_report_document(const std::string& generator, const std::string& version,
+                                  nlohmann::ordered_json results) {
     std::size_t failed = 0;
+    for (const auto& r : results) failed += r.value("status", "") == "ok" ? 0 : 1;
+    nlohmann::ordered_json j;
+    j["generator"] = generator;
+    j["version"] = version;
+    j["assets"] = results.size();
+    j["succeeded"] = results.size() - failed;
+    j["failed"] = failed;
+    j["results"] = std::move(results);
+    return j.dump(2) + "\n";
+}
+
+std::string batch_report_json(const std::vector<BatchItem>& items, const std::vector<BatchResult>& results) {
     auto list = nlohmann::ordered_json::array();
     for (std::size_t i = 0; i < items.size() && i < results.size(); ++i) {
         const BatchResult& r = results[i];
         const bool ok = r.exit == diag::ExitCode::Ok;
-        if (!ok) ++failed;
         auto codes = nlohmann::ordered_json::array();
         std::vector<std::string> seen;
         auto diags = nlohmann::ordered_json::array();
@@ -204,11 +221,7 @@ std::string batch_report_json(const std::vector<BatchItem>& items, const std::ve
                         {"seconds", r.seconds},
                         {"diagnostics", diags}});
     }
-    j["assets"] = items.size();
-    j["succeeded"] = items.size() - failed;
-    j["failed"] = failed;
-    j["results"] = list;
-    return j.dump(2) + "\n";
+    return batch_report_document(kGeneratorName, kGeneratorVersion, std::move(list));
 }
 
 Expected<std::string> ninja_file(const std::vector<BatchItem>& items, const fs::path& tool,

@@ -28,7 +28,7 @@ add_dependencies(gl_asset_gen_cli_tests gl_asset_gen)
 # Build systems and untrusted input (issue 5): depfiles, batch, determinism, the URI sandbox and
 # the memory limit; the CLI tests run the real executable (and ninja and make where installed).
 verve_add_catch_test(gl_asset_gen_buildsys_tests LABEL unit
-  SOURCES sandbox_test.cpp memory_estimate_test.cpp depfile_test.cpp batch_test.cpp
+  SOURCES sandbox_test.cpp memory_estimate_test.cpp depfile_test.cpp batch_test.cpp batch_shards_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
 verve_add_catch_test(gl_asset_gen_buildsys_cli_tests LABEL unit
   SOURCES buildsys_cli_test.cpp
@@ -69,3 +69,11 @@ verve_add_catch_test(gl_asset_gen_compressed_skin_tests LABEL unit
 verve_add_catch_test(gl_asset_gen_compressed_conformance_tests LABEL conformance
   SOURCES compressed_corpus_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+
+# Scale-out (issue 19): a library converted by a throwaway Slurm cluster, and every emitted Ninja
+# action run in a bubblewrap sandbox of its declared inputs (scripts/scale/).
+verve_add_catch_test(gl_asset_gen_scale_tests LABEL scale
+  SOURCES slurm_cluster_test.cpp hermetic_actions_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
+target_compile_definitions(gl_asset_gen_scale_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_scale_tests gl_asset_gen)

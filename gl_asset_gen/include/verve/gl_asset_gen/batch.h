@@ -29,11 +29,14 @@ struct BatchItem {
 // directory (searched recursively for *.gltf and *.glb, in sorted order; each output keeps the
 // input's path relative to the directory) or @LIST (a text file naming one source per line,
 // relative to the working directory; blank lines and lines starting with '#' are skipped).
-// A file's output is out_dir/<name without extension>.vmesh. Errors (exit 2, command line):
-// BatchNoInput (a missing source, or no asset at all), BatchOutputCollision (two assets would
-// write the same output; name the directory instead, which keeps their subdirectories).
+// A file's output is out_dir/<name without extension>.vmesh; with `keep_extension`, every output
+// keeps the input's extension before .vmesh (scene.gltf -> scene.gltf.vmesh), for libraries that
+// hold scene.gltf and scene.glb side by side. Errors (exit 2, command line): BatchNoInput (a
+// missing source, or no asset at all), BatchOutputCollision (two assets would write the same
+// output: same-named .gltf and .glb, or files named from different directories; the message says
+// how to tell them apart).
 Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sources,
-                                            const std::filesystem::path& out_dir);
+                                            const std::filesystem::path& out_dir, bool keep_extension = false);
 
 struct BatchResult {
     diag::ExitCode exit = diag::ExitCode::Ok;
