@@ -40,7 +40,9 @@ SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$ctld_port
 SlurmdPort=$slurmd_port
 AuthType=auth/munge
-AuthInfo=socket=$d/munge/munge.sock
+# cred_expire: how long a requeued task waits before it starts again (default 120 s; slurmd refuses
+# to relaunch a job whose old credential it revoked until then).
+AuthInfo=socket=$d/munge/munge.sock,cred_expire=5
 CredType=cred/munge
 SlurmUser=$user
 SlurmdUser=$user
