@@ -10,8 +10,9 @@ using namespace verve::gl_asset_gen;
 
 namespace {
 
-std::string emit_ninja() {
-    return test::quote(GL_ASSET_GEN_EXE) + " batch lib --out-dir out --emit-ninja assets.ninja --max-texture-size 256 --keep-extension";
+std::string emit_ninja(const std::string& inputs = "lib") {
+    return test::quote(GL_ASSET_GEN_EXE) + " batch " + inputs +
+           " --out-dir out --emit-ninja assets.ninja --max-texture-size 256 --keep-extension";
 }
 
 std::string hermetic_actions(const fs::path& ninja_file) {
@@ -42,7 +43,7 @@ TEST_CASE("hermetic: the sandbox catches an input the graph does not declare", "
     const fs::path dir = test::fresh_dir("hermetic_undeclared");
     fs::create_directories(dir / "lib");
     fs::copy(fs::path(VERVE_SOURCE_DIR) / "sample-inputs", dir / "lib", fs::copy_options::recursive);
-    REQUIRE(test::shell(emit_ninja(), nullptr, dir) == 0);
+    REQUIRE(test::shell(emit_ninja("lib/mixed_materials.gltf"), nullptr, dir) == 0);
     // Drop the .bin from one build line, as an emitter that missed a URI would.
     std::string ninja = test::read_text(dir / "assets.ninja");
     const std::string declared = " lib/mixed_materials.bin";

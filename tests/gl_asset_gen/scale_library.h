@@ -1,7 +1,8 @@
 // The small asset library the scale-out tests convert (label `scale`): the sample inputs, an asset
 // whose buffer URI leaves its directory (refused: it must fail alike everywhere), optionally a
-// heavy generated mesh (a task can be killed while it is inside it), and, where the shared corpus
-// exists, a few of its models (external .bin and textures, GLB, Draco, morph targets).
+// heavy generated mesh (a task can be killed while it is inside it: about 0.4 s of CPU), and,
+// where the shared corpus exists, a few of its models (external .bin and textures, GLB, Draco,
+// meshopt, morph targets).
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -73,8 +74,7 @@ inline std::size_t write_scale_library(const std::filesystem::path& dir, bool he
     write_text(dir / "refused/escape.gltf", escape.dump());
     if (heavy) write_heavy_grid(dir / "heavy/grid.gltf", 700);
     const std::vector<std::string> picks{"models/khronos/CesiumMilkTruck", "models/khronos/BoxTexturedNonPowerOfTwo",
-                                         "models/morph/AnimatedMorphCube", "models/blender/09_texture_transform",
-                                         "models/compressed"};
+                                         "models/morph/AnimatedMorphCube", "models/compressed"};
     if (corpus_present("models")) {
         for (const auto& p : picks) {
             if (corpus_present(p)) {

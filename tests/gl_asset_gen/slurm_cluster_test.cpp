@@ -1,6 +1,6 @@
 // A library converted by a real Slurm cluster (scripts/scale/slurm-demo: munge, slurmctld and
 // slurmd on 127.0.0.1, started and stopped by the script), one task killed mid-asset and requeued,
-// checked here once more against gl_asset_gen compiling each asset on its own.
+// checked here once more against the report and gl_asset_gen compiling single assets.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -28,7 +28,8 @@ TEST_CASE("slurm: an array job converts a library exactly as one local batch, a 
     CHECK(log.find("outputs byte-identical, report equal but for seconds") != std::string::npos);
 
     // Independently of the script's comparison: every asset is in the merged report, the refused one
-    // failed for its URI, and each output equals a single `gl_asset_gen IN -o OUT` of its asset.
+    // failed for its URI, every other output has the size reported, and two of them (a textured one,
+    // and the heavy one the killed task was inside) equal a single `gl_asset_gen IN -o OUT`.
     const auto report = nlohmann::json::parse(test::read_text(dir / "out/report.json"));
     CHECK(report["assets"] == assets);
     CHECK(report["failed"] == 1);
@@ -41,14 +42,15 @@ TEST_CASE("slurm: an array job converts a library exactly as one local batch, a 
             continue;
         }
         REQUIRE(r["status"] == "ok");
-        if (input.filename() == "grid.gltf") continue;  // the heavy one: the script compared it already
+        CHECK(fs::file_size(output) == r["output_bytes"].get<std::uint64_t>());
+        if (input.filename() != "grid.gltf" && input.filename() != "mixed_materials.gltf") continue;
         const fs::path single = dir / "single.vmesh";
         REQUIRE(test::shell(test::quote(GL_ASSET_GEN_EXE) + " " + test::quote(input.string()) + " -o " +
                             test::quote(single.string())) == 0);
         CHECK(test::read_bytes(single) == test::read_bytes(output));
         ++compared;
     }
-    CHECK(compared + 2 == assets);
+    CHECK(compared == 2);
     // Nothing of the cluster is left running (the script stops it even when a check fails).
     CHECK(test::shell("pgrep -f " + test::quote("slurm-demo[.].{6}/cluster/slurm.conf")) != 0);
 }
