@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
     namespace gag = verve::gl_asset_gen;
     // Subcommands, each in its own file (cli/commands.h); without one, compile a single asset.
     if (argc > 1 && std::string_view(argv[1]) == "batch") return gag::cli::batch_main(argc - 1, argv + 1);
-    if (argc > 1 && std::string_view(argv[1]) == "batch-merge") return gag::cli::batch_merge_main(argc - 1, argv + 1);
+    if (argc > 1 && std::string_view(argv[1]) == "batch-merge")
+        return gag::cli::batch_merge_main(argc - 1, argv + 1);
     if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
 
     CLI::App app{

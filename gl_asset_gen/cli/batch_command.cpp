@@ -90,8 +90,10 @@ int emit_slurm(const std::vector<BatchItem>& items, const Options& options, std:
 
 int batch_main(int argc, char** argv) {
     CLI::App app{
-        "gl_asset_gen batch: compile many glTF assets, in parallel; one failing asset never stops the others.\n"
-        "Each INPUT is a .gltf/.glb file, a directory (searched recursively; outputs keep the subdirectories)\n"
+        "gl_asset_gen batch: compile many glTF assets, in parallel; one failing asset never stops the "
+        "others.\n"
+        "Each INPUT is a .gltf/.glb file, a directory (searched recursively; outputs keep the "
+        "subdirectories)\n"
         "or @LIST (a file naming one input per line). Exit 1 when any asset failed.\n"
         "A cluster: --emit-slurm DIR writes an sbatch array job of shards (each task runs batch --shard);\n"
         "gl_asset_gen batch-merge DIR then joins the shards' reports.",
@@ -112,15 +114,17 @@ int batch_main(int argc, char** argv) {
     app.add_option("--emit-ninja", emit_ninja,
                    "compile nothing: write a Ninja file of the per-asset actions (each with a depfile) to run "
                    "with ninja or any engine that executes Ninja graphs");
-    auto* slurm = app.add_option("--emit-slurm", emit_slurm_dir,
-                                 "compile nothing: write a Slurm array job to DIR (shard lists, array.sbatch; "
-                                 "docs/scale-out.md)");
+    auto* slurm =
+        app.add_option("--emit-slurm", emit_slurm_dir,
+                       "compile nothing: write a Slurm array job to DIR (shard lists, array.sbatch; "
+                       "docs/scale-out.md)");
     app.add_option("--shards", shards, "with --emit-slurm: the most array tasks (default 16)")
         ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
         ->needs(slurm);
-    auto* shard = app.add_option("--shard", shard_list,
-                                 "compile the assets of a shard list that --emit-slurm wrote (INPUT<TAB>OUTPUT "
-                                 "lines) instead of INPUTs and --out-dir: what each array task runs");
+    auto* shard =
+        app.add_option("--shard", shard_list,
+                       "compile the assets of a shard list that --emit-slurm wrote (INPUT<TAB>OUTPUT "
+                       "lines) instead of INPUTs and --out-dir: what each array task runs");
     shard->excludes(slurm)->excludes("--keep-extension");
     app.get_option("--emit-ninja")->excludes(slurm)->excludes(shard);
     add_compile_flags(app, compile);
@@ -136,10 +140,12 @@ int batch_main(int argc, char** argv) {
         return diag::to_int(ExitCode::CommandLine);
     }
     if (!shard_list.empty() && (!sources.empty() || !out_dir.empty())) {
-        std::cerr << "gl_asset_gen batch: --shard names the inputs and outputs itself: no INPUT or --out-dir\n";
+        std::cerr
+            << "gl_asset_gen batch: --shard names the inputs and outputs itself: no INPUT or --out-dir\n";
         return diag::to_int(ExitCode::CommandLine);
     }
-    auto items = shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
+    auto items =
+        shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
     if (!items) {
         std::cerr << diag::format(items.error()) << "\n";
         return diag::to_int(ExitCode::CommandLine);

@@ -13,7 +13,8 @@ namespace verve::gl_asset_gen::cli {
 
 int batch_merge_main(int argc, char** argv) {
     CLI::App app{
-        "gl_asset_gen batch-merge: joins the shard reports of a job that `gl_asset_gen batch --emit-slurm DIR`\n"
+        "gl_asset_gen batch-merge: joins the shard reports of a job that `gl_asset_gen batch --emit-slurm "
+        "DIR`\n"
         "wrote (DIR/reports/*.json, one per array task) into one summary, in batch order, equal to what one\n"
         "local `batch --report` would write but for each asset's seconds. Exit 1 when any asset failed or a\n"
         "report does not belong to its shard, 3 when a shard has no report yet (its task has not finished).",
@@ -36,8 +37,8 @@ int batch_merge_main(int argc, char** argv) {
         std::cerr << report << ": error[IoError]: " << w.error().message << "\n";
         return diag::to_int(diag::ExitCode::Io);
     }
-    std::cerr << "gl_asset_gen batch-merge: " << merged->assets << " assets from " << merged->shards << " shards, "
-              << merged->assets - merged->failed << " ok, " << merged->failed << " failed\n";
+    std::cerr << "gl_asset_gen batch-merge: " << merged->assets << " assets from " << merged->shards
+              << " shards, " << merged->assets - merged->failed << " ok, " << merged->failed << " failed\n";
     return merged->failed > 0 ? diag::to_int(diag::ExitCode::InvalidInput) : 0;
 }
 

@@ -4,7 +4,8 @@
 
 namespace verve::gl_asset_gen::cli {
 
-// gl_asset_gen batch INPUT... | @LIST | DIR --out-dir DIR [--jobs N] [--report R.json] [--emit-ninja FILE | --emit-slurm DIR]
+// gl_asset_gen batch INPUT... | @LIST | DIR --out-dir DIR [--jobs N] [--report R.json] [--emit-ninja FILE |
+// --emit-slurm DIR]
 //                    | --shard LIST [--report R.json]
 int batch_main(int argc, char** argv);
 

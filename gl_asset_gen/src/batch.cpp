@@ -36,8 +36,8 @@ fs::path output_name(fs::path rel, bool keep_extension) {
 }
 
 // Adds the assets of one source (no @LIST expansion inside a list).
-Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list, bool keep_extension,
-                          std::vector<BatchItem>& items) {
+Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list,
+                          bool keep_extension, std::vector<BatchItem>& items) {
     if (allow_list && !source.empty() && source[0] == '@') {
         const std::string list = source.substr(1);
         std::ifstream in(list);
@@ -129,12 +129,12 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     for (std::size_t i = 0; i < items.size(); ++i) {
         const auto [it, fresh] = by_output.emplace(items[i].output.lexically_normal().string(), i);
         if (!fresh) {
-            return command_error("BatchOutputCollision", items[i].input.string(),
-                                 "would write " + items[i].output.string() + ", as " +
-                                     items[it->second].input.string() +
-                                     " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
-                                     "files from different directories: name their directory, outputs then keep "
-                                     "subdirectories)");
+            return command_error(
+                "BatchOutputCollision", items[i].input.string(),
+                "would write " + items[i].output.string() + ", as " + items[it->second].input.string() +
+                    " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
+                    "files from different directories: name their directory, outputs then keep "
+                    "subdirectories)");
         }
     }
     return items;

@@ -76,7 +76,8 @@ TEST_CASE("shards: every item once, balanced by weight, in batch order, determin
     CHECK(split_shards({}, 4).size() == 1);
 }
 
-TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hold are refused", "[batch][shards]") {
+TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hold are refused",
+          "[batch][shards]") {
     const fs::path dir = test::fresh_dir("shards_lists");
     const std::vector<BatchItem> items{{"lib/a b.gltf", "out/a b.vmesh"}, {"lib/c.glb", "out/c.vmesh"}};
     const auto text = shard_list_text(items, {1, 0});
@@ -108,7 +109,8 @@ TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hol
     CHECK(refused.error().code == "BatchShardUnrepresentable");
 }
 
-TEST_CASE("shards: the merged shard reports equal one local batch's report but for seconds", "[batch][shards]") {
+TEST_CASE("shards: the merged shard reports equal one local batch's report but for seconds",
+          "[batch][shards]") {
     const fs::path dir = test::fresh_dir("shards_merge");
     const auto items = library(dir);
     const std::string local = batch_report_json(items, run_batch(items, Options{}, 2, nullptr));
@@ -129,7 +131,8 @@ TEST_CASE("shards: the merged shard reports equal one local batch's report but f
     CHECK(script.find("#SBATCH --chdir=" + dir.string() + "\n") != std::string::npos);
     CHECK(script.find("'/opt/verve/bin/gl_asset_gen' batch --shard '" + (dir / "job").string() +
                       "/shards/'\"$shard.list\" --report") != std::string::npos);
-    CHECK(script.find(" '--max-texture-size' '1024' --jobs \"${SLURM_CPUS_PER_TASK:-1}\"") != std::string::npos);
+    CHECK(script.find(" '--max-texture-size' '1024' --jobs \"${SLURM_CPUS_PER_TASK:-1}\"") !=
+          std::string::npos);
     CHECK(script.find("scontrol requeue \"$SLURM_JOB_ID\"") != std::string::npos);
 
     // Before any task has run, the merge names the first shard without a report.
@@ -154,7 +157,8 @@ TEST_CASE("shards: the merged shard reports equal one local batch's report but f
     CHECK(a.dump(2) == b.dump(2));
 
     // A report that belongs to another shard is refused, and so is one from another version.
-    fs::copy_file(dir / "job/reports/0001.json", dir / "job/reports/0002.json", fs::copy_options::overwrite_existing);
+    fs::copy_file(dir / "job/reports/0001.json", dir / "job/reports/0002.json",
+                  fs::copy_options::overwrite_existing);
     const auto swapped = merge_shard_reports(dir / "job");
     REQUIRE_FALSE(swapped);
     CHECK(swapped.error().code == "BatchShardMismatch");

@@ -17,10 +17,10 @@ TEST_CASE("slurm: an array job converts a library exactly as one local batch, a 
     const std::size_t assets = test::write_scale_library(dir / "lib", true);
     std::string log;
     const std::string demo = (fs::path(VERVE_SOURCE_DIR) / "scripts/scale/slurm-demo").string();
-    const int status = test::shell("GL_ASSET_GEN=" + test::quote(GL_ASSET_GEN_EXE) + " SHARDS=3 " + test::quote(demo) +
-                                       " " + test::quote((dir / "lib").string()) + " " +
-                                       test::quote((dir / "out").string()),
-                                   &log);
+    const int status =
+        test::shell("GL_ASSET_GEN=" + test::quote(GL_ASSET_GEN_EXE) + " SHARDS=3 " + test::quote(demo) + " " +
+                        test::quote((dir / "lib").string()) + " " + test::quote((dir / "out").string()),
+                    &log);
     INFO(log);
     REQUIRE(status == 0);
     CHECK(log.find("killed shard 0's gl_asset_gen") != std::string::npos);

@@ -20,24 +20,26 @@ namespace verve::gl_asset_gen {
 // one), balancing `weights` (one per item, e.g. the bytes an asset reads): heaviest item first
 // onto the lightest shard, ties to the lower index. Each shard lists its item indices in batch
 // order. Deterministic: the same weights give the same shards.
-std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights, std::size_t shards);
+std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights,
+                                                   std::size_t shards);
 
 // A shard list: one line "INPUT<TAB>OUTPUT" per item, paths exactly as the batch planned them
 // (relative ones resolve against the directory the job runs in). Error BatchShardUnrepresentable
 // for a path holding a tab, newline, carriage return or NUL.
-Expected<std::string> shard_list_text(const std::vector<BatchItem>& items, const std::vector<std::size_t>& indices);
+Expected<std::string> shard_list_text(const std::vector<BatchItem>& items,
+                                      const std::vector<std::size_t>& indices);
 
 // Reads a shard list. Errors: BatchShardList (unreadable, a line without exactly one tab, an
 // empty path, or no line at all; file:line in the message).
 Expected<std::vector<BatchItem>> read_shard_list(const std::filesystem::path& file);
 
 struct SlurmJob {
-    std::filesystem::path dir;         // where the job's files go (absolute or relative to cwd)
-    std::filesystem::path tool;        // the gl_asset_gen every task runs (made absolute)
-    std::filesystem::path workdir;     // the tasks' working directory (the batch's current directory)
-    std::vector<std::string> flags;    // compile options and limits, as command-line words
-    std::size_t shards = 16;           // the most array tasks
-    unsigned max_requeues = 3;         // how often a killed task is requeued before it counts as failed
+    std::filesystem::path dir;       // where the job's files go (absolute or relative to cwd)
+    std::filesystem::path tool;      // the gl_asset_gen every task runs (made absolute)
+    std::filesystem::path workdir;   // the tasks' working directory (the batch's current directory)
+    std::vector<std::string> flags;  // compile options and limits, as command-line words
+    std::size_t shards = 16;         // the most array tasks
+    unsigned max_requeues = 3;       // how often a killed task is requeued before it counts as failed
 };
 
 // What write_slurm_job wrote.
