@@ -51,6 +51,12 @@ TEST_CASE("slurm: an array job converts a library exactly as one local batch, a 
         ++compared;
     }
     CHECK(compared == 2);
-    // Nothing of the cluster is left running (the script stops it even when a check fails).
-    CHECK(test::shell("pgrep -f " + test::quote("slurm-demo[.].{6}/cluster/slurm.conf")) != 0);
+    // Nothing of this cluster is left running: the script stops it even when a check fails.
+    const std::string marker = "Slurm cluster on 127.0.0.1 (";
+    const auto at = log.find(marker);
+    REQUIRE(at != std::string::npos);
+    const std::string cluster = log.substr(at + marker.size(), log.find(')', at) - at - marker.size());
+    REQUIRE(cluster.size() > 1);
+    // "[/]tmp/...": the regex matches the daemons' command lines, not the shell running pgrep.
+    CHECK(test::shell("pgrep -f " + test::quote("[" + cluster.substr(0, 1) + "]" + cluster.substr(1))) != 0);
 }
