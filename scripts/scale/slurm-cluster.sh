@@ -96,17 +96,20 @@ cluster_stop() {
       sleep 0.2
     done
   fi
-  # Last started, first stopped: slurmd, slurmctld, then munged.
-  local k pid
-  for ((k = ${#cluster_pids[@]} - 1; k >= 0; k--)); do
-    pid=${cluster_pids[k]}
-    kill -TERM "$pid" 2>/dev/null || continue
-    for i in $(seq 1 50); do
-      kill -0 "$pid" 2>/dev/null || break
-      sleep 0.1
-    done
-    kill -KILL "$pid" 2>/dev/null || true
+  # The Slurm daemons together (SIGTERM, 3 s to exit, then SIGKILL: the cluster's state is thrown
+  # away), then munged, which they use until they exit.
+  local pid i alive
+  for pid in "${cluster_pids[@]:1}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for i in $(seq 1 30); do
+    alive=0
+    for pid in "${cluster_pids[@]:1}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" = 0 ] && break
+    sleep 0.1
   done
+  for pid in "${cluster_pids[@]:1}"; do kill -0 "$pid" 2>/dev/null && kill -KILL "$pid" 2>/dev/null || true; done
+  if [ ${#cluster_pids[@]} -gt 0 ]; then
+    kill -TERM "${cluster_pids[0]}" 2>/dev/null || true
+  fi
   cluster_pids=()
   cluster_dir=""
 }
