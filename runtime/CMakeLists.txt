@@ -11,6 +11,8 @@ verve_add_library(verve_runtime runtime
     src/camera.cpp
     src/cull.cpp
     src/lights.cpp
+    src/fog.cpp
+    src/shadow_plan.cpp
     src/scene.cpp
     src/dfg.cpp
     src/draw_stream.cpp
@@ -18,9 +20,12 @@ verve_add_library(verve_runtime runtime
     src/shader_variant.cpp
     src/shaders_vertex.cpp
     src/shaders_pbr.cpp
+    src/shaders_passes.cpp
     src/egl_context.cpp
     src/gl_program.cpp
     src/gl_scene.cpp
+    src/shadow_atlases.cpp
+    src/prepass.cpp
     src/renderer.cpp
     src/image.cpp
     src/preview.cpp

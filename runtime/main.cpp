@@ -21,7 +21,7 @@ int run(int argc, char** argv) {
         "vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
         "vpreview"};
     rt::PreviewOptions o;
-    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick;
+    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick, fog, debug;
     std::vector<std::string> lights;
     app.add_option("MODEL", model, "the .vmesh to render")->required();
     app.add_option("--env", env, "prefiltered environment (.venv); default: uniform radiance 0.5");
@@ -31,7 +31,8 @@ int run(int argc, char** argv) {
     app.add_option("--light", lights,
                    "a light (repeatable; replaces the default key light; 'none' for IBL only): "
                    "dir:DX,DY,DZ,I | point:X,Y,Z,I[,RANGE] | spot:X,Y,Z,DX,DY,DZ,I,INNER,OUTER[,RANGE] | "
-                   "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally @R,G,B")
+                   "rect:X,Y,Z,EXX,EXY,EXZ,EYX,EYY,EYZ,I, each optionally ,shadow (casts) and @R,G,B; "
+                   "with no ,shadow anywhere the first dir and the first spot light cast")
         ->allow_extra_args(false)
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     app.add_option("--morph", morph,
@@ -39,6 +40,11 @@ int run(int argc, char** argv) {
                    "(missing: the targets' defaults)");
     app.add_option("--turntable", o.turntable, "write a contact sheet of N views around the model")
         ->check(CLI::Range(1u, 64u));
+    app.add_option("--fog", fog,
+                   "distance fog MODE,R,G,B,NEAR,FAR,DENSITY (MODE none|linear|exp|exp2 or 0..3; colour in "
+                   "linear radiance; NEAR/FAR for linear, DENSITY for exp/exp2), or none");
+    app.add_option("--debug", debug,
+                   "write what the depth + normal prepass holds instead of the frame: depth | normals");
     app.add_flag("--stream", o.print_stream, "print the draw-command stream, one command per line");
     app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
     app.add_option("-o,--output", output, "the PNG to write");
@@ -87,6 +93,16 @@ int run(int argc, char** argv) {
         auto w = rt::parse_floats(morph);
         if (!w) return fail(w.error());
         o.morph_weights = *w;
+    }
+    if (!fog.empty()) {
+        auto f = rt::parse_fog(fog);
+        if (!f) return fail(f.error());
+        o.fog = *f;
+    }
+    if (!debug.empty()) {
+        auto d = rt::parse_debug_view(debug);
+        if (!d) return fail(d.error());
+        o.debug = *d;
     }
     if (!pick.empty()) {
         auto p = rt::parse_pixel(pick);

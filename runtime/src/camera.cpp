@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "verve/runtime/cull.h"
+
 namespace verve::runtime {
 
 namespace {
@@ -36,6 +38,44 @@ Camera auto_camera(const Bounds& bounds, float aspect) {
     c.distance = 1.1f * radius / std::sin(half);
     c.near = std::max(c.distance - 2 * radius, c.distance * 1e-3f);
     c.far = c.distance + 2 * radius;
+    return c;
+}
+
+Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect) {
+    Camera c = camera;
+    const Vec3 eye = eye_position(c);
+    const Vec3 forward = normalize(c.target - eye);
+    // The view depth of a box's corners: linear in the point, so its extremes are corners.
+    auto depth_range = [&](const vmesh::Node& n) {
+        float lo = 1e30f, hi = -1e30f;
+        for (int k = 0; k < 8; ++k) {
+            const Vec3 p{(k & 1) ? n.aabb_max[0] : n.aabb_min[0], (k & 2) ? n.aabb_max[1] : n.aabb_min[1],
+                         (k & 4) ? n.aabb_max[2] : n.aabb_min[2]};
+            const float d = dot(p - eye, forward);
+            lo = std::min(lo, d);
+            hi = std::max(hi, d);
+        }
+        return std::pair{lo, hi};
+    };
+    float far = 0;
+    for (const vmesh::Node& n : mesh.nodes)
+        if (n.submesh_count > 0) far = std::max(far, depth_range(n).second);
+    if (far <= 0) return c;  // empty, or everything behind the camera: nothing to keep
+    far *= 1.01f;
+    const float floor = far * kMinNearOverFar;
+    c.near = floor;
+    c.far = far;
+    // Only boxes the widest frustum (near at the floor) keeps can ask for a smaller near plane.
+    const Frustum frustum = frustum_from_matrix(multiply(projection_matrix(c, aspect), view_matrix(c)));
+    float near = far;
+    for (const vmesh::Node& n : mesh.nodes) {
+        if (n.submesh_count == 0) continue;
+        if (!box_visible(frustum, {n.aabb_min[0], n.aabb_min[1], n.aabb_min[2]},
+                         {n.aabb_max[0], n.aabb_max[1], n.aabb_max[2]}))
+            continue;
+        near = std::min(near, depth_range(n).first);
+    }
+    c.near = std::max(floor, 0.99f * near);
     return c;
 }
 

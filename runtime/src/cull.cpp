@@ -32,4 +32,18 @@ bool box_visible(const Frustum& frustum, Vec3 lo, Vec3 hi) {
     return true;
 }
 
+std::vector<bool> visible_nodes(const vmesh::Mesh& mesh, const Frustum& frustum, bool cull,
+                                std::uint32_t& culled) {
+    culled = 0;
+    std::vector<bool> visible(mesh.nodes.size(), true);
+    if (!cull) return visible;
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
+        const vmesh::Node& node = mesh.nodes[n];
+        visible[n] = box_visible(frustum, {node.aabb_min[0], node.aabb_min[1], node.aabb_min[2]},
+                                 {node.aabb_max[0], node.aabb_max[1], node.aabb_max[2]});
+        if (!visible[n]) ++culled;
+    }
+    return visible;
+}
+
 }  // namespace verve::runtime

@@ -30,34 +30,21 @@ Stream build_stream(const StreamInput& input) {
     stream.lights = input.lights;
     stream.ibl_levels = input.ibl_levels;
     stream.features.area_light = has_area_light(input.lights);
-    stream.features.shadow = std::any_of(input.lights.begin(), input.lights.end(),
-                                         [](const Light& l) { return l.kind == LightKind::Directional; });
-    // The first spot casts only while it is among the shader's kMaxPunctualLights punctual slots.
-    int punctual = 0;
-    bool sun = false;
-    for (const Light& l : input.lights) {
-        if (l.kind == LightKind::Directional && !sun) {
-            sun = true;
-            continue;
-        }
-        if (l.kind == LightKind::Rect) continue;
-        if (punctual++ >= kMaxPunctualLights) break;
-        if (l.kind == LightKind::Spot) {
-            stream.features.spot_shadow = true;
-            break;
-        }
-    }
+    ShadowPlanInput plan;
+    plan.mesh = &mesh;
+    plan.lights = input.lights;
+    plan.camera = input.camera;
+    plan.aspect = input.aspect;
+    plan.tile_size = input.shadow_tile_size;
+    plan.cull = input.cull;
+    stream.shadows = plan_shadows(plan);
+    stream.features.shadow = stream.shadows.depth_tiles > 0;
+    stream.features.point_shadow = stream.shadows.point_casters > 0;
+    stream.features.fog = input.fog;
 
     // Culling first, per node: nothing of a culled node reaches the stream.
-    const Frustum frustum = frustum_from_matrix(input.view_projection);
-    std::vector<bool> visible(mesh.nodes.size(), true);
-    for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
-        const vmesh::Node& node = mesh.nodes[n];
-        if (!input.cull) continue;
-        visible[n] = box_visible(frustum, {node.aabb_min[0], node.aabb_min[1], node.aabb_min[2]},
-                                 {node.aabb_max[0], node.aabb_max[1], node.aabb_max[2]});
-        if (!visible[n]) ++stream.culled_nodes;
-    }
+    const std::vector<bool> visible =
+        visible_nodes(mesh, frustum_from_matrix(input.view_projection), input.cull, stream.culled_nodes);
 
     // Group the visible submeshes by variant (std::map: increasing bits, submesh order inside).
     std::map<std::uint32_t, std::vector<std::uint32_t>> groups;
@@ -153,6 +140,13 @@ const char* light_kind_name(LightKind k) {
 
 std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
     std::ostringstream out;
+    static const char* const kFaces[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    for (const ShadowPass& p : stream.shadows.passes) {
+        out << "SHADOW_PASS light=" << p.light << " kind=" << light_kind_name(p.kind);
+        if (p.cascade >= 0) out << " cascade=" << p.cascade << "/" << p.cascade_count;
+        if (p.face >= 0) out << " face=" << kFaces[p.face];
+        out << " tile=" << p.tile << " culled=" << p.culled_nodes << " draws=" << p.draws << "\n";
+    }
     for (const Command& c : stream.commands) {
         out << op_name(c.op);
         switch (c.op) {
@@ -164,9 +158,8 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
                 std::string kinds;
                 for (const Light& l : stream.lights)
                     kinds += (kinds.empty() ? "" : ",") + std::string(light_kind_name(l.kind));
-                out << (kinds.empty() ? "none" : kinds) << " shadow=" << (stream.features.shadow ? 1 : 0)
+                out << (kinds.empty() ? "none" : kinds) << " shadow=" << stream.shadows.casters()
                     << " area=" << (stream.features.area_light ? 1 : 0);
-                if (stream.features.spot_shadow) out << " spot_shadow=1";
                 break;
             }
             case Op::BindIbl:

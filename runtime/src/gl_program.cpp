@@ -81,4 +81,14 @@ GLint Program::uniform(const char* name) {
     return loc;
 }
 
+Result<Program*> cached_program(ProgramCache& cache, std::uint32_t key, const ShaderSource& source) {
+    auto it = cache.find(key);
+    if (it == cache.end()) {
+        auto p = Program::build(source);
+        if (!p) return p.error();
+        it = cache.emplace(key, std::move(*p)).first;
+    }
+    return &it->second;
+}
+
 }  // namespace verve::runtime::detail

@@ -3,6 +3,9 @@
 
 #include <GLES3/gl3.h>
 
+#include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <unordered_map>
 
@@ -31,5 +34,12 @@ class Program {
     GLuint id_ = 0;
     std::unordered_map<std::string, GLint> locations_;
 };
+
+// The program cached under `key`, built from `source` on first use.
+using ProgramCache = std::map<std::uint32_t, Program>;
+Result<Program*> cached_program(ProgramCache& cache, std::uint32_t key, const ShaderSource& source);
+
+// Draws one submesh with the bound program: morph state, default attributes, the draw call.
+using DrawSubmesh = std::function<void(Program&, std::uint32_t submesh)>;
 
 }  // namespace verve::runtime::detail

@@ -21,12 +21,22 @@ Result<Light> parse_light(std::string_view text) {
     const std::string_view kind = text.substr(0, colon);
     std::string_view rest = text.substr(colon + 1);
     Light light;
+    // `,shadow` ends the values (before the colour) or the whole text (after it).
+    constexpr std::string_view kShadow = ",shadow";
+    if (rest.ends_with(kShadow)) {
+        light.casts_shadow = true;
+        rest.remove_suffix(kShadow.size());
+    }
     if (const std::size_t at = rest.find('@'); at != std::string_view::npos) {
         const auto c = detail::split_floats(rest.substr(at + 1));
         if (!c || c->size() != 3 || (*c)[0] < 0 || (*c)[1] < 0 || (*c)[2] < 0)
             return bad(text, "colour must be @R,G,B with three non-negative numbers");
         light.color = {(*c)[0], (*c)[1], (*c)[2]};
         rest = rest.substr(0, at);
+    }
+    if (!light.casts_shadow && rest.ends_with(kShadow)) {
+        light.casts_shadow = true;
+        rest.remove_suffix(kShadow.size());
     }
     const auto v = detail::split_floats(rest);
     if (!v) return bad(text, "values must be finite numbers separated by commas");
@@ -80,7 +90,26 @@ std::vector<Light> default_lights() {
     key.kind = LightKind::Directional;
     key.direction = normalize(Vec3{0.4f, -1.0f, -0.5f});
     key.intensity = 2.5f;
+    key.casts_shadow = true;
     return {key};
+}
+
+std::vector<bool> shadow_casters(const std::vector<Light>& lights) {
+    std::vector<bool> casts(lights.size(), false);
+    bool any = false;
+    for (std::size_t i = 0; i < lights.size(); ++i) any = any || lights[i].casts_shadow;
+    bool dir = false, spot = false;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& l = lights[i];
+        if (any) {
+            casts[i] = l.casts_shadow;
+        } else if (l.kind == LightKind::Directional && !dir) {
+            casts[i] = dir = true;
+        } else if (l.kind == LightKind::Spot && !spot) {
+            casts[i] = spot = true;
+        }
+    }
+    return casts;
 }
 
 bool has_area_light(const std::vector<Light>& lights) {

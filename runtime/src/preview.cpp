@@ -58,6 +58,13 @@ Result<std::pair<std::uint32_t, std::uint32_t>> parse_size(std::string_view text
     return p;
 }
 
+Result<DebugView> parse_debug_view(std::string_view text) {
+    if (text == "none") return DebugView::None;
+    if (text == "depth") return DebugView::Depth;
+    if (text == "normals") return DebugView::Normals;
+    return bad("--debug '" + std::string(text) + "': expected depth, normals or none");
+}
+
 Result<std::pair<std::uint32_t, std::uint32_t>> parse_pixel(std::string_view text) {
     return parse_pair(text, ',', "--pick");
 }
@@ -86,6 +93,8 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
     frame.width = o.width;
     frame.height = o.height;
     if (o.lights) frame.lights = *o.lights;
+    frame.fog = o.fog;
+    frame.debug = o.debug;
     frame.morph_weights = o.morph_weights;
     if (!o.named_morph_weights.empty()) {
         std::string why;
@@ -108,9 +117,7 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
         // An explicit orbit looks at the scene's centre; clip planes follow the distance.
         const Bounds b = scene_bounds(scene.mesh);
         if (!b.empty()) frame.camera.target = b.center();
-        const float r = b.empty() ? 1.0f : std::max(b.radius(), 1e-3f);
-        frame.camera.near = std::max(0.01f * r, frame.camera.distance - 2 * r);
-        frame.camera.far = frame.camera.distance + 2 * r;
+        frame.camera = fit_clip_planes(frame.camera, scene.mesh, aspect);
     }
 
     auto renderer = Renderer::create(scene);
@@ -132,6 +139,7 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
             FrameOptions f = frame;
             f.camera =
                 rotated(frame.camera, 360.0f * static_cast<float>(i) / static_cast<float>(o.turntable));
+            if (o.camera) f.camera = fit_clip_planes(f.camera, scene.mesh, aspect);  // each view its own
             auto img = (*renderer)->render(f);
             if (!img) return img.error();
             tiles.push_back(std::move(*img));

@@ -10,6 +10,8 @@
 
 #include "gl_program.h"
 #include "gl_scene.h"
+#include "prepass.h"
+#include "shadow_atlases.h"
 #include "verve/runtime/gl_context.h"
 #include "verve/runtime/morph.h"
 #include "verve/runtime/shader_variant.h"
@@ -33,7 +35,7 @@ enum Unit : GLint {
     kUnitLtc1,
     kUnitLtc2,
     kUnitMorph,
-    kUnitSpotShadow,
+    kUnitPointShadow,
 };
 
 constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
@@ -78,30 +80,6 @@ Mat4 inverse(const Mat4& m) {
     return inv;
 }
 
-// The key light's shadow camera: an orthographic box around the scene's bounding sphere.
-Mat4 sun_view_projection(const Light& sun, const Bounds& bounds) {
-    const Vec3 c = bounds.empty() ? Vec3{} : bounds.center();
-    const float r = std::max(bounds.empty() ? 1.0f : bounds.radius(), 1e-3f) * 1.05f;
-    const Vec3 eye = c - sun.direction * (2 * r);
-    const Vec3 up = std::abs(sun.direction.y) > 0.99f ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
-    return multiply(orthographic(-r, r, -r, r, r * 0.5f, r * 3.5f), look_at(eye, c, up));
-}
-
-// The first spot light's shadow camera (the seed's spot shadow): a perspective frustum of
-// fov = 2 x outer angle, aspect 1, from the light along its axis; far = the range, or the far
-// side of the scene's bounding sphere without one; near = far / 1000, at least 0.05 units.
-Mat4 spot_view_projection(const Light& spot, const Bounds& bounds) {
-    const Vec3 c = bounds.empty() ? Vec3{} : bounds.center();
-    const float reach = length(c - spot.position) + (bounds.empty() ? 1.0f : bounds.radius());
-    const float far = spot.range > 0 ? spot.range : reach;
-    const float near = std::max(0.05f, far / 1000.0f);
-    const Vec3 up = std::abs(spot.direction.y) > 0.99f ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
-    constexpr float kDeg = 3.14159265f / 180.0f;
-    const float fov = std::min(2.0f * spot.outer_deg, 170.0f) * kDeg;
-    return multiply(perspective(fov, 1.0f, near, far),
-                    look_at(spot.position, spot.position + spot.direction, up));
-}
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -109,47 +87,32 @@ struct Renderer::Impl {
     const Scene* scene = nullptr;
     detail::GpuScene gpu;
     std::map<std::pair<std::uint32_t, std::uint32_t>, Program> pbr_programs;  // (bits, features)
-    std::map<std::uint32_t, Program> shadow_programs, pick_programs;
+    detail::ProgramCache pick_programs;
     Program background;
     GLuint fbo = 0, color_rb = 0, depth_rb = 0;
     std::uint32_t fbo_w = 0, fbo_h = 0;
     GLenum fbo_format = 0;
-    struct ShadowMap {
-        GLuint fbo = 0, tex = 0;
-        std::uint32_t size = 0;
-    };
-    ShadowMap sun_shadow, spot_shadow;  // the first directional and the first spot light
+    detail::ShadowAtlases shadows;
+    detail::Prepass prepass;
     FrameStats stats;
 
     ~Impl() {
         context->make_current();
         pbr_programs.clear();
-        shadow_programs.clear();
         pick_programs.clear();
         background = Program();
         if (fbo) glDeleteFramebuffers(1, &fbo);
         if (color_rb) glDeleteRenderbuffers(1, &color_rb);
         if (depth_rb) glDeleteRenderbuffers(1, &depth_rb);
-        for (ShadowMap* m : {&sun_shadow, &spot_shadow}) {
-            if (m->fbo) glDeleteFramebuffers(1, &m->fbo);
-            if (m->tex) glDeleteTextures(1, &m->tex);
-        }
     }
 
-    Result<Program*> get(std::map<std::uint32_t, Program>& cache, std::uint32_t key,
-                         const ShaderSource& src) {
-        auto it = cache.find(key);
-        if (it == cache.end()) {
-            auto p = Program::build(src);
-            if (!p) return p.error();
-            it = cache.emplace(key, std::move(*p)).first;
-        }
-        return &it->second;
+    Result<Program*> get(detail::ProgramCache& cache, std::uint32_t key, const ShaderSource& src) {
+        return detail::cached_program(cache, key, src);
     }
 
     Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
         const std::pair<std::uint32_t, std::uint32_t> key{
-            bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.spot_shadow ? 4u : 0u)};
+            bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.point_shadow ? 4u : 0u) | (f.fog ? 8u : 0u)};
         auto it = pbr_programs.find(key);
         if (it == pbr_programs.end()) {
             auto p = Program::build(pbr_shader(bits, f));
@@ -182,35 +145,6 @@ struct Renderer::Impl {
         fbo_w = w;
         fbo_h = h;
         fbo_format = format;
-        return {};
-    }
-
-    Result<void> shadow_target(ShadowMap& map, std::uint32_t size) {
-        if (map.fbo && map.size == size) {
-            glBindFramebuffer(GL_FRAMEBUFFER, map.fbo);
-            return {};
-        }
-        if (!map.fbo) {
-            glGenFramebuffers(1, &map.fbo);
-            glGenTextures(1, &map.tex);
-        }
-        glBindTexture(GL_TEXTURE_2D, map.tex);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(size),
-                     static_cast<GLsizei>(size), 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-        glBindFramebuffer(GL_FRAMEBUFFER, map.fbo);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, map.tex, 0);
-        const GLenum none = GL_NONE;
-        glDrawBuffers(1, &none);
-        glReadBuffer(GL_NONE);
-        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-            return make_error("GlError", "the shadow framebuffer is incomplete", diag::ExitCode::Internal);
-        map.size = size;
         return {};
     }
 
@@ -311,27 +245,26 @@ struct Renderer::Impl {
     }
 
     void set_lights(Program& p, const std::vector<Light>& lights) {
-        bool sun = false;
-        int count = 0, spot_index = -1;
-        GLfloat pos[16] = {}, color[16] = {}, dir[12] = {}, cone[8] = {};
-        for (const Light& l : lights) {
+        const LightSlots slots = light_slots(lights);
+        if (slots.sun >= 0) {
+            const Light& l = lights[static_cast<std::size_t>(slots.sun)];
             const Vec3 c = l.color * l.intensity;
-            if (l.kind == LightKind::Directional && !sun) {
-                sun = true;
-                glUniform3f(p.uniform("u_sun_dir"), l.direction.x, l.direction.y, l.direction.z);
-                glUniform3f(p.uniform("u_sun_color"), c.x, c.y, c.z);
-                continue;
-            }
-            if (l.kind == LightKind::Rect) {
-                glUniform3f(p.uniform("u_rect_pos"), l.position.x, l.position.y, l.position.z);
-                glUniform3f(p.uniform("u_rect_ex"), l.ex.x, l.ex.y, l.ex.z);
-                glUniform3f(p.uniform("u_rect_ey"), l.ey.x, l.ey.y, l.ey.z);
-                glUniform3f(p.uniform("u_rect_color"), c.x, c.y, c.z);
-                continue;
-            }
-            if (count >= kMaxPunctualLights) continue;
-            const int k = count++;
-            if (l.kind == LightKind::Spot && spot_index < 0) spot_index = k;
+            glUniform3f(p.uniform("u_sun_dir"), l.direction.x, l.direction.y, l.direction.z);
+            glUniform3f(p.uniform("u_sun_color"), c.x, c.y, c.z);
+        }
+        if (slots.rect >= 0) {
+            const Light& l = lights[static_cast<std::size_t>(slots.rect)];
+            const Vec3 c = l.color * l.intensity;
+            glUniform3f(p.uniform("u_rect_pos"), l.position.x, l.position.y, l.position.z);
+            glUniform3f(p.uniform("u_rect_ex"), l.ex.x, l.ex.y, l.ex.z);
+            glUniform3f(p.uniform("u_rect_ey"), l.ey.x, l.ey.y, l.ey.z);
+            glUniform3f(p.uniform("u_rect_color"), c.x, c.y, c.z);
+        }
+        GLfloat pos[16] = {}, color[16] = {}, dir[12] = {}, cone[8] = {};
+        const int count = static_cast<int>(slots.punctual.size());
+        for (int k = 0; k < count; ++k) {
+            const Light& l = lights[static_cast<std::size_t>(slots.punctual[static_cast<std::size_t>(k)])];
+            const Vec3 c = l.color * l.intensity;
             pos[4 * k] = l.position.x;
             pos[4 * k + 1] = l.position.y;
             pos[4 * k + 2] = l.position.z;
@@ -347,16 +280,15 @@ struct Renderer::Impl {
             cone[2 * k] = std::cos(l.inner_deg * kDeg);
             cone[2 * k + 1] = std::cos(l.outer_deg * kDeg);
         }
-        glUniform1i(p.uniform("u_has_sun"), sun ? 1 : 0);
+        glUniform1i(p.uniform("u_has_sun"), slots.sun >= 0 ? 1 : 0);
         glUniform1i(p.uniform("u_light_count"), count);
-        glUniform1i(p.uniform("u_spot_shadow_index"), spot_index);
         glUniform4fv(p.uniform("u_light_pos"), kMaxPunctualLights, pos);
         glUniform4fv(p.uniform("u_light_color"), kMaxPunctualLights, color);
         glUniform3fv(p.uniform("u_light_dir"), kMaxPunctualLights, dir);
         glUniform2fv(p.uniform("u_light_cone"), kMaxPunctualLights, cone);
     }
 
-    void bind_ibl(Program& p, const Stream& stream, const Mat4& shadow_matrix, const Mat4& spot_matrix) {
+    void bind_ibl(Program& p, const Stream& stream, Vec3 forward) {
         glActiveTexture(GL_TEXTURE0 + kUnitEnv);
         glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
         glUniform1i(p.uniform("u_env"), kUnitEnv);
@@ -371,20 +303,8 @@ struct Renderer::Impl {
         glActiveTexture(GL_TEXTURE0 + kUnitDfg);
         glBindTexture(GL_TEXTURE_2D, gpu.dfg);
         glUniform1i(p.uniform("u_dfg"), kUnitDfg);
-        if (stream.features.shadow) {
-            glActiveTexture(GL_TEXTURE0 + kUnitShadow);
-            glBindTexture(GL_TEXTURE_2D, sun_shadow.tex);
-            glUniform1i(p.uniform("u_shadow_map"), kUnitShadow);
-            glUniformMatrix4fv(p.uniform("u_shadow_matrix"), 1, GL_FALSE, shadow_matrix.data());
-            glUniform1f(p.uniform("u_shadow_texel"), 1.0f / static_cast<float>(sun_shadow.size));
-        }
-        if (stream.features.spot_shadow) {
-            glActiveTexture(GL_TEXTURE0 + kUnitSpotShadow);
-            glBindTexture(GL_TEXTURE_2D, spot_shadow.tex);
-            glUniform1i(p.uniform("u_spot_shadow_map"), kUnitSpotShadow);
-            glUniformMatrix4fv(p.uniform("u_spot_shadow_matrix"), 1, GL_FALSE, spot_matrix.data());
-            glUniform1f(p.uniform("u_spot_shadow_texel"), 1.0f / static_cast<float>(spot_shadow.size));
-        }
+        if (stream.features.shadow || stream.features.point_shadow)
+            shadows.bind(p, stream.shadows, forward, kUnitShadow, kUnitPointShadow);
         if (stream.features.area_light) {
             glActiveTexture(GL_TEXTURE0 + kUnitLtc1);
             glBindTexture(GL_TEXTURE_2D, gpu.ltc1);
@@ -396,40 +316,6 @@ struct Renderer::Impl {
         }
     }
 
-    Result<void> shadow_pass(ShadowMap& map, const FrameOptions& frame, const Mat4& light_vp) {
-        const std::uint32_t size = frame.shadow_map_size;
-        if (auto t = shadow_target(map, size); !t) return t;
-        glViewport(0, 0, static_cast<GLsizei>(size), static_cast<GLsizei>(size));
-        glEnable(GL_DEPTH_TEST);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
-        glDisable(GL_CULL_FACE);
-        glClear(GL_DEPTH_BUFFER_BIT);
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1.5f, 2.0f);
-        // Every opaque submesh casts, culled or not by the camera (it may shadow what is in view).
-        const vmesh::Mesh& mesh = scene->mesh;
-        for (std::uint32_t s = 0; s < mesh.submeshes.size(); ++s) {
-            const vmesh::Submesh& sub = mesh.submeshes[s];
-            if (mesh.materials[sub.material].alpha_mode == vmesh::AlphaMode::Blend) continue;
-            const std::uint32_t key = sub.variant_bits & kGeometryBits;
-            auto p = get(shadow_programs, key, shadow_shader(key));
-            if (!p) return p.error();
-            glUseProgram((*p)->id());
-            glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, light_vp.data());
-            set_morph(**p, sub, frame);
-            set_default_attributes(sub);
-            const vmesh::Node& node = mesh.nodes[sub.node];
-            Command c;
-            c.op = node.instance_count > 0 ? Op::DrawPbrInstanced : Op::DrawPbr;
-            c.submesh = s;
-            c.index_count = static_cast<std::uint32_t>(sub.indices.size());
-            c.instance_count = node.instance_count;
-            draw_elements(c);
-        }
-        glDisable(GL_POLYGON_OFFSET_FILL);
-        return detail::check_gl("shadow pass");
-    }
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -454,6 +340,10 @@ Stream Renderer::stream(const FrameOptions& frame) const {
     in.lights = frame.lights;
     in.ibl_levels = impl_->gpu.env_levels;
     in.cull = frame.cull;
+    in.camera = frame.camera;
+    in.aspect = aspect;
+    in.shadow_tile_size = frame.shadow_map_size;
+    in.fog = frame.fog.mode != FogMode::None;
     return build_stream(in);
 }
 
@@ -499,26 +389,35 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
     const Mat4 view_proj = multiply(projection_matrix(frame.camera, aspect), view_matrix(frame.camera));
     const Vec3 eye = eye_position(frame.camera);
 
-    Mat4 shadow_matrix = identity();
-    if (s.features.shadow) {
-        const auto sun = std::find_if(frame.lights.begin(), frame.lights.end(),
-                                      [](const Light& l) { return l.kind == LightKind::Directional; });
-        const Mat4 light_vp = sun_view_projection(*sun, scene_bounds(m.scene->mesh));
-        // Clip space [-1, 1] to texture space [0, 1].
-        const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
-        shadow_matrix = multiply(bias, light_vp);
-        if (auto sp = m.shadow_pass(m.sun_shadow, frame, light_vp); !sp) return sp.error();
-    }
-    Mat4 spot_matrix = identity();
-    if (s.features.spot_shadow) {
-        const auto spot = std::find_if(frame.lights.begin(), frame.lights.end(),
-                                       [](const Light& l) { return l.kind == LightKind::Spot; });
-        const Mat4 light_vp = spot_view_projection(*spot, scene_bounds(m.scene->mesh));
-        const Mat4 bias{0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0, 0.5f, 0.5f, 0.5f, 1};
-        spot_matrix = multiply(bias, light_vp);
-        if (auto sp = m.shadow_pass(m.spot_shadow, frame, light_vp); !sp) return sp.error();
-    }
+    const Vec3 forward = normalize(frame.camera.target - eye);
+    const detail::DrawSubmesh draw = [&m, &frame](Program& p, std::uint32_t submesh) {
+        const vmesh::Submesh& sub = m.scene->mesh.submeshes[submesh];
+        m.set_morph(p, sub, frame);
+        m.set_default_attributes(sub);
+        const vmesh::Node& node = m.scene->mesh.nodes[sub.node];
+        Command c;
+        c.op = node.instance_count > 0 ? Op::DrawPbrInstanced : Op::DrawPbr;
+        c.submesh = submesh;
+        c.index_count = static_cast<std::uint32_t>(sub.indices.size());
+        c.instance_count = node.instance_count;
+        m.draw_elements(c);
+    };
+    if (auto sp = m.shadows.render(s.shadows, m.scene->mesh, draw); !sp) return sp.error();
+    m.stats.shadow_passes = s.shadows.passes.size();
+    m.stats.shadow_draws = m.shadows.draws();
     m.stats.draws = 0;  // the stats count the main pass
+
+    if (frame.debug != DebugView::None) {
+        const detail::Prepass::View view{view_proj, eye, forward, frame.camera.far};
+        if (auto pp = m.prepass.render(s, m.scene->mesh, frame.width, frame.height, view, draw); !pp)
+            return pp.error();
+        m.prepass.select(frame.debug == DebugView::Depth);
+        Image image = read_back(frame.width, frame.height);
+        if (auto e = detail::check_gl("prepass read back"); !e) return e.error();
+        if (frame.debug == DebugView::Depth) detail::unpack_depth_image(image);
+        m.stats.culled_nodes = s.culled_nodes;
+        return image;
+    }
 
     if (auto t = m.target(frame.width, frame.height, GL_SRGB8_ALPHA8); !t) return t.error();
     glViewport(0, 0, static_cast<GLsizei>(frame.width), static_cast<GLsizei>(frame.height));
@@ -562,6 +461,12 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 glUniform3f(program->uniform("u_camera_pos"), eye.x, eye.y, eye.z);
                 glUniform1f(program->uniform("u_exposure"), frame.exposure);
                 glUniform1i(program->uniform("u_tonemap"), frame.tonemap ? 1 : 0);
+                if (s.features.fog) {
+                    const Fog& fog = frame.fog;
+                    glUniform1i(program->uniform("u_fog_mode"), static_cast<GLint>(fog.mode));
+                    glUniform3f(program->uniform("u_fog_color"), fog.color.x, fog.color.y, fog.color.z);
+                    glUniform3f(program->uniform("u_fog_params"), fog.near, fog.far, fog.density);
+                }
                 ++m.stats.programs;
                 break;
             }
@@ -569,7 +474,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 m.set_lights(*program, s.lights);
                 break;
             case Op::BindIbl:
-                m.bind_ibl(*program, s, shadow_matrix, spot_matrix);
+                m.bind_ibl(*program, s, forward);
                 break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced: {

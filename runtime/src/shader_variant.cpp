@@ -36,12 +36,21 @@ ShaderSource pbr_shader(std::uint32_t bits, const SceneFeatures& features) {
     if (bits & vmesh::kVariantEmissive) d.push_back("HAS_EMISSIVE");
     if (features.shadow) d.push_back("HAS_SHADOW");
     if (features.area_light) d.push_back("HAS_AREA_LIGHT");
-    if (features.spot_shadow) d.push_back("HAS_SPOT_SHADOW");
+    if (features.point_shadow) d.push_back("HAS_POINT_SHADOW");
+    if (features.fog) d.push_back("HAS_FOG");
     return make(std::move(d), detail::kVertexShader, detail::kPbrFragment);
 }
 
 ShaderSource shadow_shader(std::uint32_t bits) {
     return make(geometry_defines(bits, false), detail::kVertexShader, detail::kShadowFragment);
+}
+
+ShaderSource point_distance_shader(std::uint32_t bits) {
+    return make(geometry_defines(bits, false), detail::kVertexShader, detail::kPointDistanceFragment);
+}
+
+ShaderSource prepass_shader(std::uint32_t bits) {
+    return make(geometry_defines(bits, false), detail::kVertexShader, detail::kPrepassFragment);
 }
 
 ShaderSource pick_shader(std::uint32_t bits) {

@@ -22,6 +22,8 @@ extern const char* const kVertexShader;      // shared vertex stage
 extern const char* const kPbrFragment;       // Cook-Torrance + IBL + lights
 extern const char* const kShadowFragment;    // depth only
 extern const char* const kPickFragment;      // node id
+extern const char* const kPointDistanceFragment;  // packed distance to a point light
+extern const char* const kPrepassFragment;        // normal + packed linear depth
 extern const char* const kBackgroundVertex;  // full-screen triangle
 extern const char* const kBackgroundFragment;
 

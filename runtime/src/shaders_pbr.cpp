@@ -8,6 +8,7 @@
 //   course notes, horizon clipping by the sphere form factor table (docs/ltc.md).
 //   ACES: Stephen Hill's fit of the RRT + ODT.
 #include "shaders.h"
+#include "shaders_shadow_fog.h"
 
 namespace verve::runtime::detail {
 
@@ -84,19 +85,6 @@ uniform float u_env_scale;      // venv radiance_scale: radiance = cube texel * 
 uniform vec3 u_sh[9];           // lambert_radiance convention
 uniform sampler2D u_dfg;        // (scale, bias), x = N.V, y = roughness, texel centres
 
-#ifdef HAS_SHADOW
-uniform sampler2DShadow u_shadow_map;
-uniform mat4 u_shadow_matrix;   // world -> [0, 1]^3 of the light's depth map
-uniform float u_shadow_texel;
-#endif
-
-#ifdef HAS_SPOT_SHADOW
-uniform sampler2DShadow u_spot_shadow_map;
-uniform mat4 u_spot_shadow_matrix;  // world -> [0, 1]^3 after the perspective divide
-uniform float u_spot_shadow_texel;
-#endif
-uniform int u_spot_shadow_index;    // the punctual light that casts it, -1: none
-
 #ifdef HAS_AREA_LIGHT
 uniform sampler2D u_ltc1;
 uniform sampler2D u_ltc2;
@@ -107,6 +95,7 @@ uniform vec3 u_rect_ey;
 uniform vec3 u_rect_color;      // emitted radiance: colour * intensity
 #endif
 
+)GLSL", kPackUnit, kShadowLookup, kFogBlock, R"GLSL(
 vec2 slot_uv(int slot) {
     vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv0;
     return u_uv_matrix[slot] * vec3(uv, 1.0);
@@ -150,36 +139,6 @@ vec3 direct(vec3 n, vec3 v, vec3 l, vec3 light, vec3 diffuse_color, vec3 f0, flo
     vec3 diff = (vec3(1.0) - f) * diffuse_color / PI;
     return (diff + spec) * light * n_dot_l;
 }
-
-#if defined(HAS_SHADOW) || defined(HAS_SPOT_SHADOW)
-// The lit fraction at `p` (in the light's clip space) of a shadow map of texel size `texel`, by 3x3
-// PCF: nine hardware-compared (and bilinearly filtered) taps one texel apart, each against the
-// depth less `bias`. Outside the map: lit.
-float pcf_visibility(sampler2DShadow map, vec4 p, float texel, float bias) {
-    vec3 q = p.xyz / p.w;
-    if (q.x < 0.0 || q.x > 1.0 || q.y < 0.0 || q.y > 1.0 || q.z > 1.0) return 1.0;
-    float sum = 0.0;
-    for (int j = -1; j <= 1; ++j)
-        for (int i = -1; i <= 1; ++i)
-            sum += texture(map, vec3(q.xy + vec2(float(i), float(j)) * texel, q.z - bias));
-    return sum / 9.0;
-}
-#endif
-
-#ifdef HAS_SHADOW
-float sun_visibility(vec3 n) {
-    vec4 p = u_shadow_matrix * vec4(v_world + n * 2.0 * u_shadow_texel, 1.0);
-    return pcf_visibility(u_shadow_map, p, u_shadow_texel, 0.0015);
-}
-#endif
-
-#ifdef HAS_SPOT_SHADOW
-float spot_visibility(vec3 n) {
-    vec4 p = u_spot_shadow_matrix * vec4(v_world + n * 0.01, 1.0);
-    if (p.w <= 0.0) return 1.0;
-    return pcf_visibility(u_spot_shadow_map, p, u_spot_shadow_texel, 0.0005);
-}
-#endif
 
 #ifdef HAS_AREA_LIGHT
 // Edge integral of the clamped cosine as a vector (Hill and Heitz 2017, fitted acos term).
@@ -272,11 +231,7 @@ void main() {
     vec3 color = (fss_ess * prefiltered + (fms * ems + kd) * irradiance) * ao;
 
     if (u_has_sun == 1) {
-        float vis = 1.0;
-#ifdef HAS_SHADOW
-        vis = sun_visibility(n);
-#endif
-        color += vis * direct(n, v, -u_sun_dir, u_sun_color, diffuse_color, f0, a2);
+        color += sun_shadow(n) * direct(n, v, -u_sun_dir, u_sun_color, diffuse_color, f0, a2);
     }
     for (int i = 0; i < 4; ++i) {
         if (i >= u_light_count) break;
@@ -299,21 +254,19 @@ void main() {
             if (kind == 1) {
                 float cd = dot(-l, u_light_dir[i]);
                 light *= smoothstep(u_light_cone[i].y, u_light_cone[i].x, cd);
-#ifdef HAS_SPOT_SHADOW
-                if (i == u_spot_shadow_index) light *= spot_visibility(n);
-#endif
             }
         }
-        color += direct(n, v, l, light, diffuse_color, f0, a2);
+        color += slot_shadow(i, n) * direct(n, v, l, light, diffuse_color, f0, a2);
     }
 #ifdef HAS_AREA_LIGHT
-    color += rect_light(n, v, roughness, diffuse_color, f0);
+    color += rect_shadow(n) * rect_light(n, v, roughness, diffuse_color, f0);
 #endif
 #ifdef HAS_EMISSIVE
     color += u_emissive * texture(u_emissive_map, slot_uv(3)).rgb;
 #else
     color += u_emissive;
 #endif
+    color = apply_fog(color);
     color *= u_exposure;
     color = u_tonemap == 1 ? aces(color) : clamp(color, 0.0, 1.0);
     // The framebuffer is SRGB8_ALPHA8: the GL encodes on write.

@@ -1,6 +1,9 @@
 // Command-line values: strict parsing, rejected (never clamped) when invalid.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include "verve/runtime/fog.h"
 #include "verve/runtime/lights.h"
 #include "verve/runtime/preview.h"
 
@@ -56,4 +59,55 @@ TEST_CASE("camera, size, pixel and weights parse strictly", "[options]") {
     CHECK(w->size() == 3);
     CHECK_FALSE(parse_floats("").ok());
     CHECK_FALSE(parse_floats("1,inf").ok());
+}
+
+TEST_CASE("fog parses the seed's seven scalars by name or number, strictly", "[options][fog]") {
+    auto l = parse_fog("linear,0.5,0.6,0.7,2,10,0");
+    REQUIRE(l.ok());
+    CHECK(l->mode == FogMode::Linear);
+    CHECK(l->color.y == 0.6f);
+    CHECK(l->near == 2);
+    CHECK(l->far == 10);
+    auto e = parse_fog("2,0.5,0.5,0.5,0,0,0.3");  // data-glfog numbers its modes
+    REQUIRE(e.ok());
+    CHECK(e->mode == FogMode::Exp);
+    CHECK(e->density == 0.3f);
+    CHECK(parse_fog("exp2,0,0,0,0,0,1")->mode == FogMode::Exp2);
+    CHECK(parse_fog("none")->mode == FogMode::None);
+    for (const char* bad : {"linear,0.5,0.5,0.5,10,2,0", "linear,0.5,0.5,0.5,-1,2,0", "exp,0.5,0.5,0.5,0,0,-1",
+                            "fogg,0.5,0.5,0.5,0,1,0", "4,0.5,0.5,0.5,0,1,0", "linear,0.5,0.5,0.5,0,1",
+                            "linear,-0.5,0.5,0.5,0,1,0", "exp,0.5,0.5,0.5,0,0,nan", "linear", ""}) {
+        INFO(bad);
+        auto f = parse_fog(bad);
+        CHECK_FALSE(f.ok());
+        if (!f.ok()) CHECK(f.error().code == "BadOption");
+    }
+}
+
+TEST_CASE("fog fractions follow the seed's formulas, stable at the extremes", "[fog]") {
+    Fog f;
+    f.mode = FogMode::Linear;
+    f.near = 2;
+    f.far = 10;
+    CHECK(fog_fraction(f, 0) == 0);
+    CHECK(fog_fraction(f, 6) == Approx(0.5));
+    CHECK(fog_fraction(f, 1e30f) == 1);
+    f.mode = FogMode::Exp;
+    f.density = 0.5f;
+    CHECK(fog_fraction(f, 2) == Approx(1 - std::exp(-1.0)));
+    CHECK(fog_fraction(f, 1e30f) == 1);
+    f.mode = FogMode::Exp2;
+    CHECK(fog_fraction(f, 2) == Approx(1 - std::exp(-1.0)));
+    CHECK(fog_fraction(f, 4) == Approx(1 - std::exp(-4.0)));
+    f.density = 0;
+    CHECK(fog_fraction(f, 1e30f) == 0);
+    f.mode = FogMode::None;
+    CHECK(fog_fraction(f, 5) == 0);
+}
+
+TEST_CASE("--debug names a prepass target", "[options]") {
+    CHECK(*parse_debug_view("depth") == DebugView::Depth);
+    CHECK(*parse_debug_view("normals") == DebugView::Normals);
+    CHECK(*parse_debug_view("none") == DebugView::None);
+    CHECK_FALSE(parse_debug_view("normal").ok());
 }

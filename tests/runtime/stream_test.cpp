@@ -40,6 +40,7 @@ TEST_CASE("mixed materials: two SET_PIPELINE, each followed by SET_LIGHTS and BI
     CHECK(count(s, Op::DrawPbr) == 2);
     const std::string text = dump(s, mesh);
     CHECK(text ==
+          "SHADOW_PASS light=0 kind=directional cascade=0/1 tile=0 culled=0 draws=2\n"
           "SET_PIPELINE program=0 variant=pbr\n"
           "SET_LIGHTS count=1 kinds=directional shadow=1 area=0\n"
           "BIND_IBL levels=5\n"

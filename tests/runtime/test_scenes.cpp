@@ -131,6 +131,32 @@ void two_nodes(Mesh& m, Submesh a, std::string name_a, Submesh b, std::string na
     finish(m);
 }
 
+// The boxes as one submesh (indices rebased).
+Submesh merged(const std::vector<Submesh>& parts) {
+    Submesh s = parts.front();
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+        const Submesh& p = parts[i];
+        for (std::size_t a = 0; a < kAttributeCount; ++a)
+            s.attributes[a].insert(s.attributes[a].end(), p.attributes[a].begin(), p.attributes[a].end());
+        for (const std::uint32_t k : p.indices) s.indices.push_back(k + s.vertex_count);
+        s.vertex_count += p.vertex_count;
+    }
+    return s;
+}
+
+// Submeshes `parts`, one node each, named `names`, then finish(m).
+void nodes_of(Mesh& m, std::vector<Submesh> parts, const std::vector<std::string>& names) {
+    m.submeshes.clear();
+    m.nodes.clear();
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        parts[i].node = static_cast<std::uint32_t>(i);
+        m.submeshes.push_back(std::move(parts[i]));
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+        m.nodes.push_back(node_for(m, names[i], static_cast<std::uint32_t>(i), 1));
+    finish(m);
+}
+
 }  // namespace
 
 Mesh mixed_materials() {
@@ -237,6 +263,59 @@ Mesh near_and_far() {
     m.materials = {Material{}};
     two_nodes(m, box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, false), "Near",
               box({999.5f, -0.5f, -0.5f}, {1000.5f, 0.5f, 0.5f}, false), "Far");
+    return m;
+}
+
+Mesh far_cubes() {
+    Mesh m;
+    m.materials = {factors({0.8f, 0.3f, 0.2f, 1}, 0, 0.5f)};
+    std::vector<Submesh> parts = {box({-0.5f, -0.5f, -0.5f}, {0.5f, 0.5f, 0.5f}, false)};
+    std::vector<std::string> names = {"Small"};
+    const char* axis = "xyz";
+    for (int a = 0; a < 3; ++a)
+        for (const float sign : {1.0f, -1.0f}) {
+            std::array<float, 3> lo{-0.5f, -0.5f, -0.5f}, hi{0.5f, 0.5f, 0.5f};
+            lo[static_cast<std::size_t>(a)] += 1000 * sign;
+            hi[static_cast<std::size_t>(a)] += 1000 * sign;
+            parts.push_back(box(lo, hi, false));
+            names.push_back(std::string("Far") + (sign > 0 ? "+" : "-") + axis[a]);
+        }
+    nodes_of(m, std::move(parts), names);
+    return m;
+}
+
+Mesh cube_floor_wall() {
+    Mesh m;
+    m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
+    Submesh floor = box({-3, -0.05f, -3}, {3, 0, 3}, false), wall = box({-3, 0, -3.05f}, {3, 3, -3}, false);
+    floor.material = wall.material = 1;
+    nodes_of(m, {box({-0.5f, 0.6f, -1.5f}, {0.5f, 1.6f, -0.5f}, false), floor, wall}, {"Cube", "Floor", "Wall"});
+    return m;
+}
+
+Mesh cube_floor_aside() {
+    Mesh m;
+    m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
+    Submesh floor = box({-3, -0.05f, -3}, {3, 0, 3}, false);
+    floor.material = 1;
+    nodes_of(m,
+             {box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false), floor,
+              box({-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}, false)},
+             {"Cube", "Floor", "Aside"});
+    return m;
+}
+
+Mesh long_scene() {
+    Mesh m;
+    m.materials = {factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f), factors({0.3f, 0.4f, 0.8f, 1}, 0, 0.5f)};
+    std::vector<Submesh> posts;
+    for (int k = 0; k < 30; ++k) {
+        const float z = -4.0f * static_cast<float>(k);
+        for (const float x : {-1.5f, 1.5f}) posts.push_back(box({x - 0.1f, 0, z - 0.1f}, {x + 0.1f, 1.5f, z + 0.1f}, false));
+    }
+    Submesh p = merged(posts);
+    p.material = 1;
+    nodes_of(m, {box({-2, -0.05f, -118}, {2, 0, 2}, false), p}, {"Floor", "Posts"});
     return m;
 }
 

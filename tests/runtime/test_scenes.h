@@ -20,6 +20,17 @@ vmesh::Mesh morph_cube();
 vmesh::Mesh furnace_spheres(int columns);
 // Two cubes, node 0 "Near" at the origin, node 1 "Far" at x = 1000.
 vmesh::Mesh near_and_far();
+// A unit cube "Small" at the origin and six cubes "Far+x" .. "Far-z" of side 1 at +-1000 on
+// each axis: bounds of radius ~1700 around a small object (the close-camera clip-plane case).
+vmesh::Mesh far_cubes();
+// A unit cube floating over a 6 x 6 floor (y = 0) at y 0.6 .. 1.6, z -1.5 .. -0.5, in front of a
+// wall (z = -3, 3 high): node 0 "Cube", 1 "Floor", 2 "Wall".
+vmesh::Mesh cube_floor_wall();
+// cube_on_floor plus node 2 "Aside", a 0.6 cube at x -2.8 .. -2.2, z -0.3 .. 0.3 on the floor.
+vmesh::Mesh cube_floor_aside();
+// A 4 x 120 floor (x -2 .. 2, z 2 .. -118) with 0.2 x 1.5 x 0.2 posts every 4 units down both
+// sides (one node "Posts"): a long scene for cascaded shadows.
+vmesh::Mesh long_scene();
 // Plausible LTC tables for tests: the clamped cosine (identity matrix, magnitude 1) with the
 // unclipped sphere form factor ratio, N = 8.
 ltc::Tables cosine_ltc();

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "verve/runtime/lights.h"
 #include "verve/runtime/math.h"
 #include "verve/runtime/shader_variant.h"
+#include "verve/runtime/shadow_plan.h"
 
 namespace verve::runtime {
 
@@ -42,6 +44,7 @@ struct Stream {
     SceneFeatures features;
     std::uint32_t ibl_levels = 0;    // what BIND_IBL binds (specular cube levels)
     std::uint32_t culled_nodes = 0;  // nodes dropped by frustum culling
+    ShadowPlan shadows;              // the shadow passes replayed before the main pass
 };
 
 struct StreamInput {
@@ -51,14 +54,24 @@ struct StreamInput {
     std::vector<Light> lights;
     std::uint32_t ibl_levels = 0;
     bool cull = true;
+    // For the shadow plan: the camera (cascades; none: one scene-wide cascade), its aspect, the
+    // depth tile size (FrameOptions::shadow_map_size), and whether the frame has fog.
+    std::optional<Camera> camera;
+    float aspect = 1;
+    std::uint32_t shadow_tile_size = 1024;
+    bool fog = false;
 };
 
 // Builds the stream (pure; thread-safe for distinct inputs).
 Stream build_stream(const StreamInput& input);
 
-// One command per line, the name first, then key=value fields, e.g.
+// The shadow passes first, one line each, then one command per line, the name first, then
+// key=value fields, e.g.
+//   SHADOW_PASS light=0 kind=directional cascade=0/2 tile=0 culled=0 draws=2
+//   SHADOW_PASS light=1 kind=spot tile=2 culled=1 draws=1
+//   SHADOW_PASS light=2 kind=point face=+x tile=0 culled=0 draws=2   (six, one per face)
 //   SET_PIPELINE program=0 variant=pbr|normal_map
-//   SET_LIGHTS count=1 kinds=directional shadow=1 area=0
+//   SET_LIGHTS count=1 kinds=directional shadow=1 area=0   (shadow = lights casting)
 //   BIND_IBL levels=6
 //   DRAW_PBR node=0 name="Cube" submesh=0 indices=36
 //   DRAW_PBR_INSTANCED node=1 name="Grid" submesh=1 indices=36 instances=256

@@ -11,7 +11,9 @@
 
 #include "verve/runtime/camera.h"
 #include "verve/runtime/error.h"
+#include "verve/runtime/fog.h"
 #include "verve/runtime/lights.h"
+#include "verve/runtime/renderer.h"
 
 namespace verve::runtime {
 
@@ -28,6 +30,8 @@ struct PreviewOptions {
     // used instead of morph_weights when not empty.
     std::vector<std::pair<std::string, float>> named_morph_weights;
     std::uint32_t turntable = 0;  // > 0: a contact sheet of N views
+    Fog fog;                            // --fog
+    DebugView debug = DebugView::None;  // --debug depth|normals: the prepass instead of the frame
     bool print_stream = false;
     std::optional<std::pair<std::uint32_t, std::uint32_t>> pick;
 };
@@ -48,6 +52,8 @@ Result<std::optional<Camera>> parse_camera(std::string_view text);
 Result<std::pair<std::uint32_t, std::uint32_t>> parse_size(std::string_view text);
 //   "w0,w1,..." finite floats
 Result<std::vector<float>> parse_floats(std::string_view text);
+//   "depth" | "normals" | "none"
+Result<DebugView> parse_debug_view(std::string_view text);
 //   "X,Y" non-negative integers
 Result<std::pair<std::uint32_t, std::uint32_t>> parse_pixel(std::string_view text);
 

@@ -1,9 +1,10 @@
 // Replays draw-command streams on an OpenGL ES 3.0 context with GLSL ES 3.00 programs, using
 // only what WebGL2 offers (no extensions): Cook-Torrance GGX with height-correlated Smith and
 // Schlick Fresnel, image-based lighting from the venv (prefiltered specular cube by roughness, SH
-// irradiance, split-sum DFG with multiple-scattering energy compensation), a directional light
-// with a shadow map and 3x3 PCF, point and spot lights, a single-sided rect light through LTC,
-// sRGB texture formats, ACES tonemapping and an sRGB framebuffer.
+// irradiance, split-sum DFG with multiple-scattering energy compensation), directional, point,
+// spot and a single-sided rect light (LTC), each casting a shadow when asked (shadow_plan.h:
+// cascades for the directional light, omnidirectional point shadows, 3x3 PCF everywhere),
+// distance fog, sRGB texture formats, ACES tonemapping and an sRGB framebuffer.
 #pragma once
 
 #include <cstdint>
@@ -15,11 +16,16 @@
 #include "verve/runtime/camera.h"
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/error.h"
+#include "verve/runtime/fog.h"
 #include "verve/runtime/image.h"
 #include "verve/runtime/lights.h"
 #include "verve/runtime/scene.h"
 
 namespace verve::runtime {
+
+// What render() returns: the shaded frame, or what the depth + normal prepass holds (world
+// normal * 0.5 + 0.5 as RGB, or grey = view depth / far plane, the background white).
+enum class DebugView { None, Depth, Normals };
 
 // What one frame shows. Immutable input of render().
 struct FrameOptions {
@@ -33,14 +39,18 @@ struct FrameOptions {
     bool tonemap = true;     // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
     float exposure = 1.0f;   // multiplies radiance before the tonemap
     bool background = true;  // draw the environment behind the scene
-    std::uint32_t shadow_map_size = 1024;
-    bool cull = true;  // per-node frustum culling
+    std::uint32_t shadow_map_size = 1024;  // a depth atlas tile, 16..4096 (point tiles are 512)
+    bool cull = true;  // per-node frustum culling, of the main and of every shadow pass
+    Fog fog;           // none by default
+    DebugView debug = DebugView::None;
 };
 
 struct FrameStats {
-    std::size_t draws = 0;
+    std::size_t draws = 0;  // of the main pass
     std::size_t programs = 0;
     std::size_t culled_nodes = 0;
+    std::size_t shadow_passes = 0;
+    std::size_t shadow_draws = 0;
 };
 
 class Renderer {

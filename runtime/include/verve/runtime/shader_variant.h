@@ -11,9 +11,10 @@ namespace verve::runtime {
 
 // Scene-wide features, the same for every program of one frame.
 struct SceneFeatures {
-    bool shadow = false;       // a directional light casts a shadow map (3x3 PCF)
-    bool area_light = false;   // a rect light is present: the LTC tables are bound
-    bool spot_shadow = false;  // the first spot light casts a perspective shadow map (3x3 PCF)
+    bool shadow = false;        // the depth atlas (directional cascades, spot, rect): 3x3 PCF
+    bool area_light = false;    // a rect light is present: the LTC tables are bound
+    bool point_shadow = false;  // the point lights' distance atlas (shadow_plan.h): 3x3 PCF
+    bool fog = false;           // FrameOptions::fog is not FogMode::None
 };
 
 struct ShaderSource {
@@ -31,6 +32,14 @@ ShaderSource pbr_shader(std::uint32_t variant_bits, const SceneFeatures& feature
 
 // Depth-only program of the shadow pass (instanced and morph bits honoured, others ignored).
 ShaderSource shadow_shader(std::uint32_t variant_bits);
+
+// Program of a point light's distance pass: linear distance to the light over its far distance,
+// packed in RGBA8 (shadow_plan.h's point atlas).
+ShaderSource point_distance_shader(std::uint32_t variant_bits);
+
+// Program of the depth + normal prepass: colour 0 the world normal * 0.5 + 0.5, colour 1 the
+// linear view depth over the far plane packed in RGBA8.
+ShaderSource prepass_shader(std::uint32_t variant_bits);
 
 // Program of the picking pass: writes the node index + 1 as an RGBA8 colour.
 ShaderSource pick_shader(std::uint32_t variant_bits);
