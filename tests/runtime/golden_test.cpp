@@ -84,6 +84,65 @@ TEST_CASE("golden: rect area light", "[golden]") {
     check_golden("area_light", std::move(s), f);
 }
 
+// Issue 16: shadows of every light kind, cascades, fog, the close-camera clip planes.
+namespace {
+
+Light light(const char* text) {
+    auto l = parse_light(text);
+    REQUIRE(l.ok());
+    return *l;
+}
+
+}  // namespace
+
+TEST_CASE("golden: point light shadow on the floor and the wall", "[golden][shadow]") {
+    FrameOptions f = frame(0, -25, 8, {0, 1, -1.5f});
+    f.lights = {light("point:2.5,2.2,1.5,14,shadow")};
+    check_golden("point_shadow", test::scene_of(test::cube_floor_wall(), 0.1f), f);
+}
+
+TEST_CASE("golden: two shadowed lights (spot and point)", "[golden][shadow]") {
+    FrameOptions f = frame(0, -40, 7, {0, 0.3f, 0});
+    f.lights = {light("spot:-2.5,3,0,2.5,-3,0,10,30,45,shadow"), light("point:2.5,3,0.3,10,shadow")};
+    check_golden("two_shadows", test::scene_of(test::cube_on_floor(), 0.1f), f);
+}
+
+TEST_CASE("golden: cascaded directional shadows down a long scene", "[golden][shadow][csm]") {
+    const Scene scene = test::scene_of(test::long_scene());
+    FrameOptions f = frame(0, -15, 6, {0, 0.5f, -6});
+    f.camera = fit_clip_planes(f.camera, scene.mesh, 1.0f);
+    f.lights = {light("dir:0.5,-1,-0.3,2.5,shadow")};
+    check_golden("cascades_long", scene, f);
+}
+
+TEST_CASE("golden: rect area light casting", "[golden][shadow][area]") {
+    Scene s = test::scene_of(test::cube_on_floor(), 0.1f);
+    s.ltc = test::cosine_ltc();
+    FrameOptions f = frame(0, -40, 7, {0, 0.3f, 0});
+    f.lights = {light("rect:-1.5,2.5,0,0.3,0,0,0,0,0.3,30,shadow")};
+    check_golden("area_light_shadow", std::move(s), f);
+}
+
+TEST_CASE("golden: fog, linear, exp and exp2", "[golden][fog]") {
+    const char* modes[][2] = {{"fog_linear", "linear,0.5,0.5,0.5,3,12,0"},
+                              {"fog_exp", "exp,0.5,0.5,0.5,0,0,0.15"},
+                              {"fog_exp2", "exp2,0.5,0.5,0.5,0,0,0.15"}};
+    for (const auto& [name, text] : modes) {
+        FrameOptions f = frame(30, -20, 9, {0, 0.5f, 0});
+        auto fog = parse_fog(text);
+        REQUIRE(fog.ok());
+        f.fog = *fog;
+        check_golden(name, test::scene_of(test::cube_on_floor()), f);
+    }
+}
+
+TEST_CASE("golden: explicit camera close to a small cube in a huge scene", "[golden][camera]") {
+    const Scene scene = test::scene_of(test::far_cubes());
+    FrameOptions f = frame(30, -20, 3, scene_bounds(scene.mesh).center());
+    f.camera = fit_clip_planes(f.camera, scene.mesh, 1.0f);
+    check_golden("close_camera", scene, f);
+}
+
 namespace {
 
 // gl_asset_gen's output for sample-inputs/<name>, framed by the auto camera, 96x96.

@@ -172,3 +172,36 @@ TEST_CASE("vpreview writes the same image whatever llvmpipe's thread count", "[v
     REQUIRE(i4.ok());
     CHECK(i1->rgba == i4->rgba);
 }
+
+TEST_CASE("vpreview --camera close to a small cube in a huge scene keeps the cube", "[vpreview][camera]") {
+    // A unit cube at the origin, cubes at +-1000 on each axis: the clip planes once followed the
+    // scene's radius (near = 17 units) and culled everything.
+    const fs::path m = write_mesh("far_cubes", runtime::test::far_cubes());
+    const Run r = vpreview("\"" + m.string() + "\" --size 64x64 --camera 30,-20,3 --pick 32,32 --stream");
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    CHECK(r.out.find("DRAW_PBR node=0 name=\"Small\"") != std::string::npos);
+    CHECK(r.out.find("pick 32,32: node 0 \"Small\"") != std::string::npos);
+}
+
+TEST_CASE("vpreview: ,shadow lights print SHADOW_PASS lines first; --fog and --debug", "[vpreview][shadow]") {
+    const fs::path m = write_mesh("shadow_lights", runtime::test::cube_on_floor());
+    const std::string q = "\"" + m.string() + "\"";
+    const Run r = vpreview(q + " --size 64x64 --stream --light point:0,2.5,1,6,shadow --light spot:-2,3,0,1,-1,0,8,20,30");
+    INFO(r.out);
+    REQUIRE(r.rc == 0);
+    // Only the marked point light casts (the spot would by default): six faces, then the stream.
+    CHECK(r.out.rfind("SHADOW_PASS light=0 kind=point face=+x tile=0 culled=", 0) == 0);
+    CHECK(r.out.find("kind=spot") == std::string::npos);
+    CHECK(r.out.find("SET_LIGHTS count=2 kinds=point,spot shadow=1 area=0") != std::string::npos);
+    const fs::path fog = dir() / "fog.png", depth = dir() / "depth.png";
+    CHECK(vpreview(q + " --size 32x32 --fog exp2,0.5,0.5,0.5,0,0,0.2 -o \"" + fog.string() + "\"").rc == 0);
+    CHECK(vpreview(q + " --size 32x32 --debug depth -o \"" + depth.string() + "\"").rc == 0);
+    auto d = runtime::read_png(depth);
+    REQUIRE(d.ok());
+    CHECK(d->pixel(0, 0)[0] == 255);  // the background is at the far plane
+    CHECK(vpreview(q + " --fog exp2,0.5,0.5,0.5,0,0,-1 --stream").rc == 2);
+    CHECK(vpreview(q + " --fog mist --stream").rc == 2);
+    CHECK(vpreview(q + " --debug albedo --stream").rc == 2);
+    CHECK(vpreview(q + " --light point:0,2,0,5,shadow,3 --stream").rc == 2);
+}
