@@ -36,6 +36,7 @@ Stream build_stream(const StreamInput& input) {
     plan.camera = input.camera;
     plan.aspect = input.aspect;
     plan.tile_size = input.shadow_tile_size;
+    plan.max_cascades = input.max_cascades;
     plan.cull = input.cull;
     stream.shadows = plan_shadows(plan);
     stream.features.shadow = stream.shadows.depth_tiles > 0;

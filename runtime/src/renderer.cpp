@@ -343,6 +343,7 @@ Stream Renderer::stream(const FrameOptions& frame) const {
     in.camera = frame.camera;
     in.aspect = aspect;
     in.shadow_tile_size = frame.shadow_map_size;
+    in.max_cascades = frame.max_cascades;
     in.fog = frame.fog.mode != FogMode::None;
     return build_stream(in);
 }
@@ -355,6 +356,8 @@ Result<void> check_frame(const FrameOptions& frame, bool has_ltc) {
                           diag::ExitCode::CommandLine);
     if (frame.shadow_map_size < 16 || frame.shadow_map_size > 4096)
         return make_error("BadOption", "the shadow map size must be 16..4096", diag::ExitCode::CommandLine);
+    if (frame.max_cascades < 1 || frame.max_cascades > kMaxCascades)
+        return make_error("BadOption", "the cascade count must be 1..4", diag::ExitCode::CommandLine);
     if (has_area_light(frame.lights) && !has_ltc)
         return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)",
                           diag::ExitCode::CommandLine);

@@ -156,7 +156,7 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
             n = in.camera->near;
             f = std::min(in.camera->far, farthest_depth(mesh, *in.camera));
             if (f > n && n > 0 && f / n > kCascadeDepthRatio)
-                count = std::min(kMaxCascades,
+                count = std::min(std::clamp(in.max_cascades, 1, kMaxCascades),
                                  static_cast<int>(std::ceil(std::log(f / n) / std::log(kCascadeDepthRatio))));
         }
         const std::vector<float> splits = count > 1 ? cascade_splits(n, f, count) : std::vector<float>{n, f};

@@ -182,3 +182,36 @@ TEST_CASE("--debug shows the prepass: world normals and linear depth", "[gl][pre
     }
     CHECK(depth.pixel(0, 0)[0] == 255);  // nothing there: the far plane
 }
+
+TEST_CASE("cascades keep the near shadows of a long scene sharp", "[gl][shadow][csm]") {
+    // Reference: one scene-wide 4096^2 map. Cascaded 512^2 tiles must be much closer to it in the
+    // lower half of the frame (the near posts' shadows) than one scene-wide 512^2 map.
+    const Scene scene = test::scene_of(test::long_scene());
+    FrameOptions f = test::frame_at(0, -15, 6, {0, 0.5f, -6}, 128);
+    f.camera = fit_clip_planes(f.camera, scene.mesh, 1.0f);
+    f.lights = {light("dir:0.5,-1,-0.3,2.5,shadow")};
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    auto frame_with = [&](std::uint32_t size, int cascades) {
+        FrameOptions g = f;
+        g.shadow_map_size = size;
+        g.max_cascades = cascades;
+        auto img = (*r)->render(g);
+        REQUIRE(img.ok());
+        return *img;
+    };
+    const Image reference = frame_with(4096, 1), cascaded = frame_with(512, 4), single = frame_with(512, 1);
+    CHECK((*r)->stream(f).shadows.sun_cascades >= 3);
+    auto near_error = [&](const Image& img) {
+        double e = 0;
+        for (std::uint32_t y = 64; y < 128; ++y)
+            for (std::uint32_t x = 0; x < 128; ++x) {
+                const double d = test::luminance(img, x, y) - test::luminance(reference, x, y);
+                e += d * d;
+            }
+        return e;
+    };
+    const double ec = near_error(cascaded), es = near_error(single);
+    INFO("squared luminance error, near half: cascaded " << ec << ", single " << es);
+    CHECK(ec < 0.5 * es);
+}

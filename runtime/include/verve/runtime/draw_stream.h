@@ -59,6 +59,7 @@ struct StreamInput {
     std::optional<Camera> camera;
     float aspect = 1;
     std::uint32_t shadow_tile_size = 1024;
+    int max_cascades = kMaxCascades;
     bool fog = false;
 };
 

@@ -82,6 +82,7 @@ struct ShadowPlanInput {
     std::optional<Camera> camera;  // none: the sun gets one scene-wide cascade
     float aspect = 1;
     std::uint32_t tile_size = 1024;  // FrameOptions::shadow_map_size
+    int max_cascades = kMaxCascades;  // 1..kMaxCascades (1: always the scene-wide box)
     bool cull = true;
 };
 
