@@ -81,8 +81,9 @@ int run(int argc, char** argv) {
             const std::size_t end = std::min(morph.find(',', start), morph.size());
             const std::string entry = morph.substr(start, end - start);
             const std::size_t eq = entry.rfind('=');
-            const auto bad_entry = rt::make_error("BadOption", "--morph entry '" + entry + "' is not NAME=WEIGHT",
-                                                  verve::diag::ExitCode::CommandLine);
+            const auto bad_entry =
+                rt::make_error("BadOption", "--morph entry '" + entry + "' is not NAME=WEIGHT",
+                               verve::diag::ExitCode::CommandLine);
             if (eq == std::string::npos || eq == 0) return fail(bad_entry);
             auto w = rt::parse_floats(entry.substr(eq + 1));
             if (!w || w->size() != 1) return fail(bad_entry);

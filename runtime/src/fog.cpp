@@ -33,7 +33,8 @@ Result<Fog> parse_fog(std::string_view text) {
     else
         return bad(text, "unknown mode '" + std::string(mode) + "' (none, linear, exp, exp2 or 0..3)");
     const auto v = detail::split_floats(text.substr(comma + 1));
-    if (!v || v->size() != 6) return bad(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
+    if (!v || v->size() != 6)
+        return bad(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
     const std::vector<float>& f = *v;
     if (f[0] < 0 || f[1] < 0 || f[2] < 0) return bad(text, "the colour must be non-negative");
     fog.color = {f[0], f[1], f[2]};

@@ -98,7 +98,8 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
     frame.morph_weights = o.morph_weights;
     if (!o.named_morph_weights.empty()) {
         std::string why;
-        if (!named_morph_weights(scene.mesh, o.named_morph_weights, frame.morph_weights, why)) return bad("--morph: " + why);
+        if (!named_morph_weights(scene.mesh, o.named_morph_weights, frame.morph_weights, why))
+            return bad("--morph: " + why);
     }
     if (o.morph_weights.size() > scene.mesh.morph.targets.size())
         return bad("--morph has " + std::to_string(o.morph_weights.size()) + " weights but the mesh has " +

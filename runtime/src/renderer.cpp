@@ -112,7 +112,8 @@ struct Renderer::Impl {
 
     Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
         const std::pair<std::uint32_t, std::uint32_t> key{
-            bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.point_shadow ? 4u : 0u) | (f.fog ? 8u : 0u)};
+            bits,
+            (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.point_shadow ? 4u : 0u) | (f.fog ? 8u : 0u)};
         auto it = pbr_programs.find(key);
         if (it == pbr_programs.end()) {
             auto p = Program::build(pbr_shader(bits, f));
@@ -315,7 +316,6 @@ struct Renderer::Impl {
             glUniform1f(p.uniform("u_ltc_size"), static_cast<float>(gpu.ltc_size));
         }
     }
-
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}

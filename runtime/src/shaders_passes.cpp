@@ -10,7 +10,8 @@ precision highp float;
 in vec3 v_world;
 uniform vec4 u_point_light;  // position, far
 out vec4 o_color;
-)GLSL", kPackUnit, R"GLSL(
+)GLSL",
+                                              kPackUnit, R"GLSL(
 void main() { o_color = pack_unit(length(v_world - u_point_light.xyz) / u_point_light.w); }
 )GLSL");
 const char* const kPointDistanceFragment = kPointDistanceText.data();
@@ -26,7 +27,8 @@ uniform vec3 u_view_forward;
 uniform float u_far;         // the camera's far plane
 layout(location = 0) out vec4 o_normal;  // world normal * 0.5 + 0.5, facing the viewer
 layout(location = 1) out vec4 o_depth;   // view depth / far, packed
-)GLSL", kPackUnit, R"GLSL(
+)GLSL",
+                                        kPackUnit, R"GLSL(
 void main() {
     bool front = gl_FrontFacing != (v_mirrored > 0.5);
     vec3 n = u_has_normals == 1 ? normalize(v_normal) : normalize(cross(dFdx(v_world), dFdy(v_world)));

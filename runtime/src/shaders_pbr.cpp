@@ -95,7 +95,8 @@ uniform vec3 u_rect_ey;
 uniform vec3 u_rect_color;      // emitted radiance: colour * intensity
 #endif
 
-)GLSL", kPackUnit, kShadowLookup, kFogBlock, R"GLSL(
+)GLSL",
+                                    kPackUnit, kShadowLookup, kFogBlock, R"GLSL(
 vec2 slot_uv(int slot) {
     vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv0;
     return u_uv_matrix[slot] * vec3(uv, 1.0);
@@ -191,7 +192,8 @@ vec3 rect_light(vec3 n, vec3 v, float roughness, vec3 diffuse_color, vec3 f0) {
     return u_rect_color * (spec * spec_albedo + diff * diffuse_color);
 }
 #endif
-)GLSL", kAces, R"GLSL(
+)GLSL",
+                                    kAces, R"GLSL(
 void main() {
     vec4 base = u_base_factor * v_color * texture(u_base_map, slot_uv(0));  // sRGB format: linear here
     if (u_alpha_mode == 1 && base.a < u_alpha_cutoff) discard;
@@ -311,7 +313,8 @@ uniform samplerCube u_env;
 uniform float u_exposure;
 uniform int u_tonemap;
 out vec4 o_color;
-)GLSL", kAces, R"GLSL(
+)GLSL",
+                                           kAces, R"GLSL(
 void main() {
     vec4 near = u_inverse_view_proj * vec4(v_ndc, -1.0, 1.0);
     vec4 far = u_inverse_view_proj * vec4(v_ndc, 1.0, 1.0);

@@ -49,8 +49,8 @@ Result<void> ShadowAtlases::depth_target(std::uint32_t side) {
         glGenTextures(1, &depth_tex_);
     }
     glBindTexture(GL_TEXTURE_2D, depth_tex_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(side), static_cast<GLsizei>(side), 0,
-                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(side),
+                 static_cast<GLsizei>(side), 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -79,8 +79,8 @@ Result<void> ShadowAtlases::point_target(std::uint32_t casters) {
         glGenRenderbuffers(1, &point_depth_);
     }
     glBindTexture(GL_TEXTURE_2D, point_tex_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0, GL_RGBA,
-                 GL_UNSIGNED_BYTE, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0,
+                 GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     // Packed distances must not be filtered: nearest, PCF in the shader.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -155,15 +155,18 @@ Result<void> ShadowAtlases::render(const ShadowPlan& plan, const vmesh::Mesh& me
 void ShadowAtlases::bind(Program& p, const ShadowPlan& plan, Vec3 forward, GLint depth_unit,
                          GLint point_unit) const {
     if (plan.depth_tiles > 0) {
-        GLfloat matrices[16 * kMaxDepthTiles] = {}, rects[4 * kMaxDepthTiles] = {}, bias[2 * kMaxDepthTiles] = {};
+        GLfloat matrices[16 * kMaxDepthTiles] = {}, rects[4 * kMaxDepthTiles] = {},
+                              bias[2 * kMaxDepthTiles] = {};
         GLfloat cascade_far[kMaxCascades] = {};
         const float inv = 1.0f / static_cast<float>(plan.depth_columns);
         for (const ShadowPass& pass : plan.passes) {
-            if (pass.kind == LightKind::Point || pass.tile >= static_cast<std::uint32_t>(kMaxDepthTiles)) continue;
+            if (pass.kind == LightKind::Point || pass.tile >= static_cast<std::uint32_t>(kMaxDepthTiles))
+                continue;
             const std::uint32_t t = pass.tile;
             const Mat4 m = tile_matrix(pass.view_projection, t, plan.depth_columns);
             std::copy(m.begin(), m.end(), matrices + 16 * t);
-            const float col = static_cast<float>(t % plan.depth_columns), row = static_cast<float>(t / plan.depth_columns);
+            const float col = static_cast<float>(t % plan.depth_columns),
+                        row = static_cast<float>(t / plan.depth_columns);
             rects[4 * t] = col * inv;
             rects[4 * t + 1] = row * inv;
             rects[4 * t + 2] = (col + 1) * inv;

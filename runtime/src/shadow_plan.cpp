@@ -234,7 +234,8 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
 
     plan.depth_tiles = static_cast<std::uint32_t>(depth.size());
     if (plan.depth_tiles > 0) {
-        plan.depth_columns = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(plan.depth_tiles))));
+        plan.depth_columns =
+            static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(plan.depth_tiles))));
         plan.depth_tile_size = std::min(in.tile_size, kMaxAtlasSide / plan.depth_columns);
     }
     for (std::size_t i = 0; i < depth.size(); ++i) {

@@ -74,9 +74,10 @@ TEST_CASE("fog parses the seed's seven scalars by name or number, strictly", "[o
     CHECK(e->density == 0.3f);
     CHECK(parse_fog("exp2,0,0,0,0,0,1")->mode == FogMode::Exp2);
     CHECK(parse_fog("none")->mode == FogMode::None);
-    for (const char* bad : {"linear,0.5,0.5,0.5,10,2,0", "linear,0.5,0.5,0.5,-1,2,0", "exp,0.5,0.5,0.5,0,0,-1",
-                            "fogg,0.5,0.5,0.5,0,1,0", "4,0.5,0.5,0.5,0,1,0", "linear,0.5,0.5,0.5,0,1",
-                            "linear,-0.5,0.5,0.5,0,1,0", "exp,0.5,0.5,0.5,0,0,nan", "linear", ""}) {
+    for (const char* bad :
+         {"linear,0.5,0.5,0.5,10,2,0", "linear,0.5,0.5,0.5,-1,2,0", "exp,0.5,0.5,0.5,0,0,-1",
+          "fogg,0.5,0.5,0.5,0,1,0", "4,0.5,0.5,0.5,0,1,0", "linear,0.5,0.5,0.5,0,1",
+          "linear,-0.5,0.5,0.5,0,1,0", "exp,0.5,0.5,0.5,0,0,nan", "linear", ""}) {
         INFO(bad);
         auto f = parse_fog(bad);
         CHECK_FALSE(f.ok());

@@ -244,7 +244,8 @@ TEST_CASE("the first spot light casts a perspective shadow map", "[gl][shadow]")
     const Stream s = (*r)->stream(f);
     CHECK(s.features.shadow);  // the first spot casts without ,shadow (no light is marked)
     CHECK(dump(s, scene.mesh).find("SET_LIGHTS count=1 kinds=spot shadow=1 area=0") != std::string::npos);
-    CHECK(dump(s, scene.mesh).find("SHADOW_PASS light=0 kind=spot tile=0 culled=0 draws=2") != std::string::npos);
+    CHECK(dump(s, scene.mesh).find("SHADOW_PASS light=0 kind=spot tile=0 culled=0 draws=2") !=
+          std::string::npos);
     auto img = (*r)->render(f);
     REQUIRE(img.ok());
     const auto [sx, sy] = project(f, {1.3f, 0, 0});     // behind the cube, 4.7 degrees off axis

@@ -66,8 +66,9 @@ TEST_CASE("`,shadow` marks a light of every kind as casting", "[options][shadow]
 }
 
 TEST_CASE("without any `,shadow` the first directional and the first spot light cast", "[shadow]") {
-    const std::vector<Light> unmarked = {light("point:0,2,0,5"), light("dir:0,-1,0,2"), light("spot:0,3,0,0,-1,0,10,15,25"),
-                                         light("dir:1,-1,0,2"), light("spot:1,3,0,0,-1,0,10,15,25")};
+    const std::vector<Light> unmarked = {light("point:0,2,0,5"), light("dir:0,-1,0,2"),
+                                         light("spot:0,3,0,0,-1,0,10,15,25"), light("dir:1,-1,0,2"),
+                                         light("spot:1,3,0,0,-1,0,10,15,25")};
     CHECK(shadow_casters(unmarked) == std::vector<bool>{false, true, true, false, false});
     std::vector<Light> marked = unmarked;
     marked[0].casts_shadow = true;
@@ -78,9 +79,10 @@ TEST_CASE("without any `,shadow` the first directional and the first spot light 
 TEST_CASE("each casting light gets its own passes and tiles", "[shadow]") {
     const vmesh::Mesh mesh = test::cube_on_floor();
     const Camera cam = auto_camera(scene_bounds(mesh), 1.0f);
-    const Stream s = stream_with(mesh, cam,
-                                 {light("dir:0.3,-1,0.2,2,shadow"), light("spot:-2,3,0,1,-1,0,8,20,30,shadow"),
-                                  light("point:1,2.5,1,6,shadow"), light("point:-1,2.5,1,6")});
+    const Stream s =
+        stream_with(mesh, cam,
+                    {light("dir:0.3,-1,0.2,2,shadow"), light("spot:-2,3,0,1,-1,0,8,20,30,shadow"),
+                     light("point:1,2.5,1,6,shadow"), light("point:-1,2.5,1,6")});
     const ShadowPlan& p = s.shadows;
     CHECK(p.sun_cascades == 1);  // a compact scene: far / near inside the scene <= 8
     CHECK(p.depth_tiles == 2);   // the cascade, the spot
@@ -99,14 +101,16 @@ TEST_CASE("each casting light gets its own passes and tiles", "[shadow]") {
     CHECK(passes[7].rfind("SHADOW_PASS light=2 kind=point face=-z tile=5 ", 0) == 0);
     // Shadow passes come first, then the main stream; SET_LIGHTS counts the casters.
     CHECK(text.find("SHADOW_PASS") < text.find("SET_PIPELINE"));
-    CHECK(text.find("SET_LIGHTS count=4 kinds=directional,spot,point,point shadow=3 area=0") != std::string::npos);
+    CHECK(text.find("SET_LIGHTS count=4 kinds=directional,spot,point,point shadow=3 area=0") !=
+          std::string::npos);
 }
 
 TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[stream][cull][shadow]") {
     const vmesh::Mesh mesh = test::cube_floor_aside();
     const Camera cam = auto_camera(scene_bounds(mesh), 1.0f);
     // A narrow spot straight down on the cube: its cone (20 degrees) misses "Aside" at x = -2.5.
-    const Stream s = stream_with(mesh, cam, {light("dir:0.3,-1,0.2,2,shadow"), light("spot:0,3,0,0,-1,0,8,15,20,shadow")});
+    const Stream s =
+        stream_with(mesh, cam, {light("dir:0.3,-1,0.2,2,shadow"), light("spot:0,3,0,0,-1,0,8,15,20,shadow")});
     CHECK(s.culled_nodes == 0);  // the camera sees all three
     const ShadowPlan& p = s.shadows;
     REQUIRE(p.passes.size() == 2);
@@ -117,9 +121,11 @@ TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[s
     CHECK(spot.visible == std::vector<bool>{true, true, false});
     CHECK(spot.draws == 2);
     // The frustum test agrees with the geometry: the spot's frustum does not hold Aside's box.
-    CHECK_FALSE(box_visible(frustum_from_matrix(spot.view_projection), {-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}));
+    CHECK_FALSE(
+        box_visible(frustum_from_matrix(spot.view_projection), {-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}));
     const std::string text = dump(s, mesh);
-    CHECK(text.find("SHADOW_PASS light=0 kind=directional cascade=0/1 tile=0 culled=0 draws=3\n") != std::string::npos);
+    CHECK(text.find("SHADOW_PASS light=0 kind=directional cascade=0/1 tile=0 culled=0 draws=3\n") !=
+          std::string::npos);
     CHECK(text.find("SHADOW_PASS light=1 kind=spot tile=1 culled=1 draws=2\n") != std::string::npos);
     CHECK(text.find("DRAW_PBR node=2 name=\"Aside\"") != std::string::npos);  // still in the main pass
     // With culling off, every pass draws everything.
@@ -143,7 +149,8 @@ TEST_CASE("a point light's faces cull what lies on the other side", "[cull][shad
     CHECK(nx.visible == std::vector<bool>{true, false});
     for (std::size_t f = 2; f < 6; ++f) CHECK(s.shadows.passes[f].culled_nodes == 2);
     // The far distance is the far side of the scene's sphere from the light.
-    CHECK(px.far == Approx(length(scene_bounds(mesh).center() - Vec3{500, 0, 0}) + scene_bounds(mesh).radius()));
+    CHECK(px.far ==
+          Approx(length(scene_bounds(mesh).center() - Vec3{500, 0, 0}) + scene_bounds(mesh).radius()));
 }
 
 TEST_CASE("at most four point lights cast: the seed's 3 x 8 tile atlas", "[shadow]") {
@@ -170,7 +177,8 @@ TEST_CASE("a long view gets cascades, each covering a depth slice, the nearest m
     const ShadowPlan& p = s.shadows;
     const float ratio = cam.far / cam.near;
     INFO("near " << cam.near << " far " << cam.far);
-    const int expected = std::min(kMaxCascades, static_cast<int>(std::ceil(std::log(ratio) / std::log(kCascadeDepthRatio))));
+    const int expected =
+        std::min(kMaxCascades, static_cast<int>(std::ceil(std::log(ratio) / std::log(kCascadeDepthRatio))));
     CHECK(p.sun_cascades == expected);
     REQUIRE(p.sun_cascades >= 3);
     for (int c = 0; c < p.sun_cascades; ++c) {
@@ -187,7 +195,8 @@ TEST_CASE("a long view gets cascades, each covering a depth slice, the nearest m
     CHECK(p.passes.front().texel_world < scene_texel / 10);
     // The cube scene from its auto camera keeps the single scene-wide cascade.
     const vmesh::Mesh small = test::cube_on_floor();
-    CHECK(stream_with(small, auto_camera(scene_bounds(small), 1.0f), default_lights()).shadows.sun_cascades == 1);
+    CHECK(stream_with(small, auto_camera(scene_bounds(small), 1.0f), default_lights()).shadows.sun_cascades ==
+          1);
 }
 
 TEST_CASE("an explicit camera close to a small cube in a huge scene keeps the cube", "[camera][cull]") {

@@ -289,7 +289,8 @@ Mesh cube_floor_wall() {
     m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
     Submesh floor = box({-3, -0.05f, -3}, {3, 0, 3}, false), wall = box({-3, 0, -3.05f}, {3, 3, -3}, false);
     floor.material = wall.material = 1;
-    nodes_of(m, {box({-0.5f, 0.6f, -1.5f}, {0.5f, 1.6f, -0.5f}, false), floor, wall}, {"Cube", "Floor", "Wall"});
+    nodes_of(m, {box({-0.5f, 0.6f, -1.5f}, {0.5f, 1.6f, -0.5f}, false), floor, wall},
+             {"Cube", "Floor", "Wall"});
     return m;
 }
 
@@ -311,7 +312,8 @@ Mesh long_scene() {
     std::vector<Submesh> posts;
     for (int k = 0; k < 30; ++k) {
         const float z = -4.0f * static_cast<float>(k);
-        for (const float x : {-1.5f, 1.5f}) posts.push_back(box({x - 0.1f, 0, z - 0.1f}, {x + 0.1f, 1.5f, z + 0.1f}, false));
+        for (const float x : {-1.5f, 1.5f})
+            posts.push_back(box({x - 0.1f, 0, z - 0.1f}, {x + 0.1f, 1.5f, z + 0.1f}, false));
     }
     Submesh p = merged(posts);
     p.material = 1;

@@ -187,7 +187,8 @@ TEST_CASE("vpreview --camera close to a small cube in a huge scene keeps the cub
 TEST_CASE("vpreview: ,shadow lights print SHADOW_PASS lines first; --fog and --debug", "[vpreview][shadow]") {
     const fs::path m = write_mesh("shadow_lights", runtime::test::cube_on_floor());
     const std::string q = "\"" + m.string() + "\"";
-    const Run r = vpreview(q + " --size 64x64 --stream --light point:0,2.5,1,6,shadow --light spot:-2,3,0,1,-1,0,8,20,30");
+    const Run r = vpreview(
+        q + " --size 64x64 --stream --light point:0,2.5,1,6,shadow --light spot:-2,3,0,1,-1,0,8,20,30");
     INFO(r.out);
     REQUIRE(r.rc == 0);
     // Only the marked point light casts (the spot would by default): six faces, then the stream.

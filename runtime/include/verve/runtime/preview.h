@@ -29,7 +29,7 @@ struct PreviewOptions {
     // --morph NAME=W,...: weights by target name or record index (morph.h, named_morph_weights);
     // used instead of morph_weights when not empty.
     std::vector<std::pair<std::string, float>> named_morph_weights;
-    std::uint32_t turntable = 0;  // > 0: a contact sheet of N views
+    std::uint32_t turntable = 0;        // > 0: a contact sheet of N views
     Fog fog;                            // --fog
     DebugView debug = DebugView::None;  // --debug depth|normals: the prepass instead of the frame
     bool print_stream = false;

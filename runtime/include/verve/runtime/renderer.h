@@ -41,8 +41,8 @@ struct FrameOptions {
     bool background = true;  // draw the environment behind the scene
     std::uint32_t shadow_map_size = 1024;  // a depth atlas tile, 16..4096 (point tiles are 512)
     int max_cascades = kMaxCascades;       // 1..4: the directional light's cascades at most
-    bool cull = true;  // per-node frustum culling, of the main and of every shadow pass
-    Fog fog;           // none by default
+    bool cull = true;                      // per-node frustum culling, of the main and of every shadow pass
+    Fog fog;                               // none by default
     DebugView debug = DebugView::None;
 };
 

@@ -29,14 +29,14 @@ namespace verve::runtime {
 // shadows), the last rect light the area light, the next kMaxPunctualLights others (point, spot,
 // further directional) the punctual slots in order; the rest are not shaded.
 struct LightSlots {
-    int sun = -1;                  // light index, -1: none
-    int rect = -1;                 // light index, -1: none
-    std::vector<int> punctual;     // light index per slot, at most kMaxPunctualLights
+    int sun = -1;               // light index, -1: none
+    int rect = -1;              // light index, -1: none
+    std::vector<int> punctual;  // light index per slot, at most kMaxPunctualLights
 };
 LightSlots light_slots(const std::vector<Light>& lights);
 
 inline constexpr int kMaxCascades = 4;
-inline constexpr int kMaxPointCasters = 4;         // the seed's 3 x 8 tile atlas
+inline constexpr int kMaxPointCasters = 4;  // the seed's 3 x 8 tile atlas
 inline constexpr std::uint32_t kPointTileSize = 512;
 // A cascade covers at most this ratio of far to near view depth: a frustum of far / near <= 8
 // inside the scene gets one cascade (the scene-wide box), longer ones ceil(log8(far / near)), at
@@ -54,10 +54,10 @@ struct ShadowPass {
     int face = -1;           // point: 0..5 = +x, -x, +y, -y, +z, -z; others -1
     std::uint32_t tile = 0;  // in the depth atlas, or (point) in the point atlas
     Mat4 view_projection = identity();
-    Vec3 eye{};               // point, spot, rect: the light's position
-    float near = 0, far = 0;  // the pass camera's clip planes; point: far normalises distances
+    Vec3 eye{};                           // point, spot, rect: the light's position
+    float near = 0, far = 0;              // the pass camera's clip planes; point: far normalises distances
     float split_near = 0, split_far = 0;  // cascade: the camera view depths it serves
-    float texel_world = 0;  // world size of one texel (orthographic; perspective: at distance 1)
+    float texel_world = 0;      // world size of one texel (orthographic; perspective: at distance 1)
     std::vector<bool> visible;  // per node: drawn in this pass
     std::uint32_t culled_nodes = 0;
     std::uint32_t draws = 0;  // opaque and masked submeshes of the visible nodes
@@ -81,7 +81,7 @@ struct ShadowPlanInput {
     std::vector<Light> lights;
     std::optional<Camera> camera;  // none: the sun gets one scene-wide cascade
     float aspect = 1;
-    std::uint32_t tile_size = 1024;  // FrameOptions::shadow_map_size
+    std::uint32_t tile_size = 1024;   // FrameOptions::shadow_map_size
     int max_cascades = kMaxCascades;  // 1..kMaxCascades (1: always the scene-wide box)
     bool cull = true;
 };
