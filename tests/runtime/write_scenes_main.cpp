@@ -18,7 +18,10 @@ int main(int argc, char** argv) {
                                                                  {"cube_on_floor", t::cube_on_floor()},
                                                                  {"instanced_grid", t::instanced_grid()},
                                                                  {"morph_cube", t::morph_cube()},
-                                                                 {"furnace_spheres", t::furnace_spheres(6)}};
+                                                                 {"furnace_spheres", t::furnace_spheres(6)},
+                                                                 {"cube_floor_wall", t::cube_floor_wall()},
+                                                                 {"long_scene", t::long_scene()},
+                                                                 {"far_cubes", t::far_cubes()}};
     for (const auto& [name, mesh] : scenes) {
         auto bytes = verve::vmesh::write(mesh);
         if (!bytes || !verve::fmt::write_file_atomic(dir / (std::string(name) + ".vmesh"), *bytes)) {
