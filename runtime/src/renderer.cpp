@@ -405,12 +405,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
         c.instance_count = node.instance_count;
         m.draw_elements(c);
     };
-    if (auto sp = m.shadows.render(s.shadows, m.scene->mesh, draw); !sp) return sp.error();
-    m.stats.shadow_passes = s.shadows.passes.size();
-    m.stats.shadow_draws = m.shadows.draws();
-    m.stats.draws = 0;  // the stats count the main pass
-
-    if (frame.debug != DebugView::None) {
+    if (frame.debug != DebugView::None) {  // the prepass alone: no shadow is seen
         const detail::Prepass::View view{view_proj, eye, forward, frame.camera.far};
         if (auto pp = m.prepass.render(s, m.scene->mesh, frame.width, frame.height, view, draw); !pp)
             return pp.error();
@@ -421,6 +416,10 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
         m.stats.culled_nodes = s.culled_nodes;
         return image;
     }
+    if (auto sp = m.shadows.render(s.shadows, m.scene->mesh, draw); !sp) return sp.error();
+    m.stats.shadow_passes = s.shadows.passes.size();
+    m.stats.shadow_draws = m.shadows.draws();
+    m.stats.draws = 0;  // the stats count the main pass
 
     if (auto t = m.target(frame.width, frame.height, GL_SRGB8_ALPHA8); !t) return t.error();
     glViewport(0, 0, static_cast<GLsizei>(frame.width), static_cast<GLsizei>(frame.height));
