@@ -195,9 +195,11 @@ TEST_CASE("vpreview: ,shadow lights print SHADOW_PASS lines first; --fog and --d
     CHECK(r.out.rfind("SHADOW_PASS light=0 kind=point face=+x tile=0 culled=", 0) == 0);
     CHECK(r.out.find("kind=spot") == std::string::npos);
     CHECK(r.out.find("SET_LIGHTS count=2 kinds=point,spot shadow=1 area=0") != std::string::npos);
-    const fs::path fog = dir() / "fog.png", depth = dir() / "depth.png";
-    CHECK(vpreview(q + " --size 32x32 --fog exp2,0.5,0.5,0.5,0,0,0.2 -o \"" + fog.string() + "\"").rc == 0);
-    CHECK(vpreview(q + " --size 32x32 --debug depth -o \"" + depth.string() + "\"").rc == 0);
+    // --fog's values reach the renderer (fog itself: shadow_render_test.cpp); --debug writes the prepass.
+    const fs::path depth = dir() / "depth.png";
+    CHECK(vpreview(q + " --size 32x32 --fog exp2,0.5,0.5,0.5,0,0,0.2 --debug depth -o \"" + depth.string() +
+                   "\"")
+              .rc == 0);
     auto d = runtime::read_png(depth);
     REQUIRE(d.ok());
     CHECK(d->pixel(0, 0)[0] == 255);  // the background is at the far plane
