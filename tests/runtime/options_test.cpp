@@ -106,7 +106,7 @@ TEST_CASE("fog fractions follow the seed's formulas, stable at the extremes", "[
     CHECK(fog_fraction(f, 5) == 0);
 }
 
-TEST_CASE("--debug names a prepass target", "[options]") {
+TEST_CASE("the debug view names a prepass target", "[options]") {
     CHECK(*parse_debug_view("depth") == DebugView::Depth);
     CHECK(*parse_debug_view("normals") == DebugView::Normals);
     CHECK(*parse_debug_view("none") == DebugView::None);

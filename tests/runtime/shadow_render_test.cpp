@@ -162,7 +162,7 @@ TEST_CASE("an explicit camera close to a small cube in a huge scene draws the cu
     CHECK(*picked == 0);  // "Small"
 }
 
-TEST_CASE("--debug shows the prepass: world normals and linear depth", "[gl][prepass]") {
+TEST_CASE("the debug views show the prepass: world normals and linear depth", "[gl][prepass]") {
     const Scene scene = test::scene_of(test::cube_on_floor());
     FrameOptions f = test::frame_at(0, -35, 6, {0, 0.5f, 0}, 96);
     f.debug = DebugView::Normals;

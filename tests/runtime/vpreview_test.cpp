@@ -184,7 +184,8 @@ TEST_CASE("vpreview --camera close to a small cube in a huge scene keeps the cub
     CHECK(r.out.find("pick 32,32: node 0 \"Small\"") != std::string::npos);
 }
 
-TEST_CASE("vpreview: ,shadow lights print SHADOW_PASS lines first; --fog and --debug", "[vpreview][shadow]") {
+TEST_CASE("vpreview: lights marked shadow print SHADOW_PASS lines first, and --fog with --debug run",
+          "[vpreview][shadow]") {
     const fs::path m = write_mesh("shadow_lights", runtime::test::cube_on_floor());
     const std::string q = "\"" + m.string() + "\"";
     const Run r = vpreview(
