@@ -61,7 +61,8 @@ TEST_CASE("camera, size, pixel and weights parse strictly", "[options]") {
     CHECK_FALSE(parse_floats("1,inf").ok());
 }
 
-TEST_CASE("fog parses the seed's seven scalars by name or number, strictly", "[options][fog]") {
+TEST_CASE("fog parses the seed's seven scalars strictly and follows its formulas; debug views",
+          "[options][fog]") {
     auto l = parse_fog("linear,0.5,0.6,0.7,2,10,0");
     REQUIRE(l.ok());
     CHECK(l->mode == FogMode::Linear);
@@ -83,9 +84,7 @@ TEST_CASE("fog parses the seed's seven scalars by name or number, strictly", "[o
         CHECK_FALSE(f.ok());
         if (!f.ok()) CHECK(f.error().code == "BadOption");
     }
-}
-
-TEST_CASE("fog fractions follow the seed's formulas, stable at the extremes", "[fog]") {
+    // The fractions follow the seed's formulas, stable at the extremes.
     Fog f;
     f.mode = FogMode::Linear;
     f.near = 2;
@@ -104,9 +103,7 @@ TEST_CASE("fog fractions follow the seed's formulas, stable at the extremes", "[
     CHECK(fog_fraction(f, 1e30f) == 0);
     f.mode = FogMode::None;
     CHECK(fog_fraction(f, 5) == 0);
-}
-
-TEST_CASE("the debug view names a prepass target", "[options]") {
+    // --debug names a prepass target.
     CHECK(*parse_debug_view("depth") == DebugView::Depth);
     CHECK(*parse_debug_view("normals") == DebugView::Normals);
     CHECK(*parse_debug_view("none") == DebugView::None);

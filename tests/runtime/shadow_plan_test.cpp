@@ -46,7 +46,8 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
 
 }  // namespace
 
-TEST_CASE("`,shadow` marks a light of every kind as casting", "[options][shadow]") {
+TEST_CASE("`,shadow` marks a light of every kind as casting; unmarked, the old defaults cast",
+          "[options][shadow]") {
     for (const char* text : {"dir:0,-1,0,2,shadow", "point:0,2,0,5,shadow", "point:0,2,0,5,8,shadow",
                              "spot:0,3,0,0,-1,0,10,15,25,shadow", "spot:0,3,0,0,-1,0,10,15,25,8,shadow",
                              "rect:0,2,0,0.5,0,0,0,0,0.5,4,shadow", "point:0,2,0,5,shadow@1,0.5,0.5",
@@ -63,9 +64,7 @@ TEST_CASE("`,shadow` marks a light of every kind as casting", "[options][shadow]
         INFO(bad);
         CHECK_FALSE(parse_light(bad).ok());
     }
-}
-
-TEST_CASE("without any `,shadow` the first directional and the first spot light cast", "[shadow]") {
+    // Without any `,shadow` the first directional and the first spot light cast.
     const std::vector<Light> unmarked = {light("point:0,2,0,5"), light("dir:0,-1,0,2"),
                                          light("spot:0,3,0,0,-1,0,10,15,25"), light("dir:1,-1,0,2"),
                                          light("spot:1,3,0,0,-1,0,10,15,25")};
@@ -136,7 +135,8 @@ TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[s
     CHECK(build_stream(in).shadows.passes[0].culled_nodes == 0);
 }
 
-TEST_CASE("a point light's faces cull what lies on the other side", "[cull][shadow]") {
+TEST_CASE("a point light's faces cull what lies on the other side; four point casters at most",
+          "[cull][shadow]") {
     const vmesh::Mesh mesh = test::near_and_far();  // Near at the origin, Far at x = 1000
     StreamInput in;
     in.mesh = &mesh;
@@ -151,12 +151,10 @@ TEST_CASE("a point light's faces cull what lies on the other side", "[cull][shad
     // The far distance is the far side of the scene's sphere from the light.
     CHECK(px.far ==
           Approx(length(scene_bounds(mesh).center() - Vec3{500, 0, 0}) + scene_bounds(mesh).radius()));
-}
-
-TEST_CASE("at most four point lights cast: the seed's 3 x 8 tile atlas", "[shadow]") {
-    const vmesh::Mesh mesh = test::cube_on_floor();
-    StreamInput in;
-    in.mesh = &mesh;
+    // At most four point lights cast: the seed's 3 x 8 tile atlas.
+    const vmesh::Mesh floor = test::cube_on_floor();
+    in = StreamInput{};
+    in.mesh = &floor;
     // Five point casters: four punctual slots, so the fifth is not even shaded.
     for (int i = 0; i < 5; ++i) in.lights.push_back(light("point:0,2,0,5,shadow"));
     const ShadowPlan p = build_stream(in).shadows;

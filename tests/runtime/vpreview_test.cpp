@@ -205,7 +205,4 @@ TEST_CASE("vpreview: lights marked shadow print SHADOW_PASS lines first, and --f
     REQUIRE(d.ok());
     CHECK(d->pixel(0, 0)[0] == 255);  // the background is at the far plane
     CHECK(vpreview(q + " --fog exp2,0.5,0.5,0.5,0,0,-1 --stream").rc == 2);
-    CHECK(vpreview(q + " --fog mist --stream").rc == 2);
-    CHECK(vpreview(q + " --debug albedo --stream").rc == 2);
-    CHECK(vpreview(q + " --light point:0,2,0,5,shadow,3 --stream").rc == 2);
 }
