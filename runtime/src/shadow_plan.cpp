@@ -28,18 +28,42 @@ Vec3 up_for(Vec3 dir) {
     return std::abs(dir.y) > 0.99f ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
 }
 
-// An orthographic camera along `dir` whose box holds the sphere `s` across and the whole scene
-// in depth (casters outside the receivers' sphere still cast into it). With s = the scene's
-// sphere (grown 5%) this is the scene-wide box: eye 2 r back, depth 0.5 r .. 3.5 r.
-Mat4 ortho_around(Vec3 dir, Sphere s, Sphere scene, float& near, float& far) {
+// An orthographic camera along `dir` around the sphere `s`, deep enough for the whole scene
+// (casters outside the receivers' sphere still cast into it). Its box across is the sphere's
+// square, or, given `fit` points (a cascade's frustum slice), their light-space bounds inside
+// that square. With s = the scene's sphere (grown 5%): the scene-wide box, eye 2 r back, depth
+// 0.5 r .. 3.5 r. `extent` receives the box's larger side.
+Mat4 ortho_around(Vec3 dir, Sphere s, Sphere scene, const std::vector<Vec3>& fit, float& near, float& far,
+                  float& extent) {
     const float reach = 1.05f * scene.radius;
     const float back = length(s.centre - scene.centre) + 2 * std::max(s.radius, reach);
     const Vec3 eye = s.centre - dir * back;
     const float scene_depth = dot(scene.centre - eye, dir);
     near = std::max(1e-3f * back, scene_depth - 1.5f * reach);
     far = std::max(scene_depth + 1.5f * reach, back + s.radius);
-    return multiply(orthographic(-s.radius, s.radius, -s.radius, s.radius, near, far),
-                    look_at(eye, s.centre, up_for(dir)));
+    const Mat4 view = look_at(eye, s.centre, up_for(dir));
+    float l = -s.radius, r = s.radius, b = -s.radius, t = s.radius;
+    if (!fit.empty()) {
+        float x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+        for (const Vec3& p : fit) {
+            const auto q = transform(view, {p.x, p.y, p.z, 1});
+            x0 = std::min(x0, q[0]);
+            x1 = std::max(x1, q[0]);
+            y0 = std::min(y0, q[1]);
+            y1 = std::max(y1, q[1]);
+        }
+        const float margin = 0.025f * std::max(x1 - x0, y1 - y0);  // PCF taps at the edge
+        l = std::max(l, x0 - margin);
+        r = std::min(r, x1 + margin);
+        b = std::max(b, y0 - margin);
+        t = std::min(t, y1 + margin);
+        if (!(l < r && b < t)) {  // the slice misses the scene's square: keep the square
+            l = b = -s.radius;
+            r = t = s.radius;
+        }
+    }
+    extent = std::max(r - l, t - b);
+    return multiply(orthographic(l, r, b, t, near, far), view);
 }
 
 // Far = the range, or the far side of the scene's sphere; near = far / 1000, at least 0.05.
@@ -62,22 +86,27 @@ std::vector<float> cascade_splits(float n, float f, int count) {
     return d;
 }
 
-// The bounding sphere of the camera frustum between view depths a and b.
-Sphere slice_sphere(const Camera& cam, float aspect, float a, float b) {
+// The corners of the camera frustum between view depths a and b.
+std::vector<Vec3> slice_corners(const Camera& cam, float aspect, float a, float b) {
     const Vec3 eye = eye_position(cam);
     const Mat4 v = view_matrix(cam);
     const Vec3 right{v[0], v[4], v[8]}, up{v[1], v[5], v[9]}, fwd{-v[2], -v[6], -v[10]};
     const float t = std::tan(cam.fovy_deg * kDeg / 2);
-    Vec3 corners[8];
-    Vec3 mean{};
+    std::vector<Vec3> corners(8);
     for (int k = 0; k < 8; ++k) {
         const float d = (k & 4) ? b : a;
         const float sx = (k & 1) ? 1.0f : -1.0f, sy = (k & 2) ? 1.0f : -1.0f;
-        corners[k] = eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
-        mean = mean + corners[k] * 0.125f;
+        corners[static_cast<std::size_t>(k)] = eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
     }
+    return corners;
+}
+
+// Their bounding sphere (centred on their mean).
+Sphere bounding_sphere(const std::vector<Vec3>& points) {
+    Vec3 mean{};
+    for (const Vec3& p : points) mean = mean + p * (1.0f / static_cast<float>(points.size()));
     float r = 0;
-    for (const Vec3& c : corners) r = std::max(r, length(c - mean));
+    for (const Vec3& p : points) r = std::max(r, length(p - mean));
     return {mean, r};
 }
 
@@ -169,13 +198,16 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
             p.split_near = splits[static_cast<std::size_t>(c)];
             p.split_far = splits[static_cast<std::size_t>(c) + 1];
             Sphere s = scene;
+            std::vector<Vec3> fit;
             if (count > 1) {
-                s = slice_sphere(*in.camera, in.aspect, p.split_near, p.split_far);
+                fit = slice_corners(*in.camera, in.aspect, p.split_near, p.split_far);
+                s = bounding_sphere(fit);
                 if (s.radius >= scene.radius) s = scene;  // a slice wider than the scene: the scene's box
             }
             s.radius *= 1.05f;
-            p.view_projection = ortho_around(sun.direction, s, scene, p.near, p.far);
-            p.texel_world = 2 * s.radius;  // / tile size below
+            float extent = 0;
+            p.view_projection = ortho_around(sun.direction, s, scene, fit, p.near, p.far, extent);
+            p.texel_world = extent;  // / tile size below
             depth.push_back(std::move(p));
         }
         plan.sun_cascades = count;
@@ -213,8 +245,9 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
         if (l.kind == LightKind::Directional) {
             Sphere s = scene;
             s.radius *= 1.05f;
-            p.view_projection = ortho_around(l.direction, s, scene, p.near, p.far);
-            p.texel_world = 2 * s.radius;  // / tile size below
+            float extent = 0;
+            p.view_projection = ortho_around(l.direction, s, scene, {}, p.near, p.far, extent);
+            p.texel_world = extent;  // / tile size below
         } else {
             const bool spot = l.kind == LightKind::Spot;
             const Vec3 axis = spot ? l.direction : normalize(cross(l.ex, l.ey));

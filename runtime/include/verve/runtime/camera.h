@@ -37,10 +37,10 @@ Camera auto_camera(const Bounds& bounds, float aspect);
 
 // Clip planes of an explicit camera, chosen so that nothing in front of the camera inside the
 // scene is lost: far = the largest view depth of any node box corner (+1%), near = the smallest
-// view depth of any node box in the frustum in front of the camera (-1%), but at least
-// far * kMinNearOverFar (a box the eye is inside, or one beside it reaching behind the eye, would
-// otherwise ask for near = 0; at 1e-5 a 24-bit depth buffer still resolves about 0.6% of the
-// distance at the far plane). An empty scene keeps the camera's planes.
+// view depth of any node box's part inside the view's four side planes (-1%; exact, by a small
+// linear program per box), but at least far * kMinNearOverFar (the eye inside a box asks for
+// near = 0; at 1e-5 a 24-bit depth buffer still resolves about 0.6% of the distance at the far
+// plane). An empty scene keeps the camera's planes.
 inline constexpr float kMinNearOverFar = 1e-5f;
 Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect);
 
