@@ -225,3 +225,35 @@ TEST_CASE("an explicit camera close to a small cube in a huge scene keeps the cu
     const Camera ci = fit_clip_planes(inside, mesh, 1.0f);
     CHECK(ci.near == Approx(ci.far * kMinNearOverFar));
 }
+
+TEST_CASE("extreme lights and scenes give finite shadow cameras", "[shadow]") {
+    // A light inside the caster, on a face, straight down or up (look_at's up switches), a 1 mm
+    // and a 10 km scene, a camera whose far plane is at its near plane.
+    for (const vmesh::Mesh& mesh : {test::cube_on_floor(), test::far_cubes()}) {
+        for (const float scale : {1e-3f, 1.0f, 1e4f}) {
+            vmesh::Mesh m = mesh;
+            for (vmesh::Node& n : m.nodes)
+                for (int a = 0; a < 3; ++a) {
+                    n.aabb_min[static_cast<std::size_t>(a)] *= scale;
+                    n.aabb_max[static_cast<std::size_t>(a)] *= scale;
+                }
+            Camera cam = auto_camera(scene_bounds(m), 1.0f);
+            Camera flat = cam;
+            flat.far = flat.near;
+            for (const Camera& c : {cam, flat}) {
+                const Stream s =
+                    stream_with(m, c,
+                                {light("dir:0,-1,0,2,shadow"), light("point:0,0.5,0,5,shadow"),
+                                 light("point:0,1,0,5,shadow"), light("spot:0,3,0,0,1,0,8,15,20,shadow"),
+                                 light("rect:0,0,0,0.5,0,0,0,0,0.5,4,shadow")});
+                CHECK(s.shadows.passes.size() == 1 + 6 + 6 + 1 + 1);
+                for (const ShadowPass& p : s.shadows.passes) {
+                    for (const float v : p.view_projection) REQUIRE(std::isfinite(v));
+                    CHECK(p.near > 0);
+                    CHECK(p.far > p.near);
+                    CHECK(p.texel_world > 0);
+                }
+            }
+        }
+    }
+}
