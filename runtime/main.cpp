@@ -45,7 +45,8 @@ int run(int argc, char** argv) {
                    "linear radiance; NEAR/FAR for linear, DENSITY for exp/exp2), or none");
     app.add_option("--debug", debug,
                    "write what the depth + normal prepass holds instead of the frame: depth | normals");
-    app.add_flag("--stream", o.print_stream, "print the draw-command stream, one command per line");
+    app.add_flag("--stream", o.print_stream,
+                 "print the shadow passes (SHADOW_PASS lines), then the draw-command stream, one command per line");
     app.add_option("--pick", pick, "print the name of the node under pixel X,Y (from the top left)");
     app.add_option("-o,--output", output, "the PNG to write");
     app.footer(verve::diag::kExitCodeHelp);
