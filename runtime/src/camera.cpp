@@ -90,10 +90,9 @@ std::optional<float> nearest_depth_in_view(const Frustum& f, Vec3 lo, Vec3 hi, V
 
 }  // namespace
 
-Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect) {
-    Camera c = camera;
-    const Vec3 eye = eye_position(c);
-    const Vec3 forward = normalize(c.target - eye);
+float farthest_view_depth(const Camera& camera, const vmesh::Mesh& mesh) {
+    const Vec3 eye = eye_position(camera);
+    const Vec3 forward = normalize(camera.target - eye);
     float far = 0;
     for (const vmesh::Node& n : mesh.nodes) {
         if (n.submesh_count == 0) continue;
@@ -104,6 +103,14 @@ Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspe
             far = std::max(far, dot(p - eye, forward));
         }
     }
+    return far;
+}
+
+Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect) {
+    Camera c = camera;
+    const Vec3 eye = eye_position(c);
+    const Vec3 forward = normalize(c.target - eye);
+    float far = farthest_view_depth(c, mesh);
     if (far <= 0) return c;  // empty, or everything behind the camera: nothing to keep
     far *= 1.01f;
     const float floor = far * kMinNearOverFar;

@@ -96,7 +96,8 @@ std::vector<Vec3> slice_corners(const Camera& cam, float aspect, float a, float 
     for (int k = 0; k < 8; ++k) {
         const float d = (k & 4) ? b : a;
         const float sx = (k & 1) ? 1.0f : -1.0f, sy = (k & 2) ? 1.0f : -1.0f;
-        corners[static_cast<std::size_t>(k)] = eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
+        corners[static_cast<std::size_t>(k)] =
+            eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
     }
     return corners;
 }
@@ -108,22 +109,6 @@ Sphere bounding_sphere(const std::vector<Vec3>& points) {
     float r = 0;
     for (const Vec3& p : points) r = std::max(r, length(p - mean));
     return {mean, r};
-}
-
-// Camera view depths of the scene's node boxes: the largest.
-float farthest_depth(const vmesh::Mesh& mesh, const Camera& cam) {
-    const Vec3 eye = eye_position(cam);
-    const Vec3 fwd = normalize(cam.target - eye);
-    float far = 0;
-    for (const vmesh::Node& n : mesh.nodes) {
-        if (n.submesh_count == 0) continue;
-        for (int k = 0; k < 8; ++k) {
-            const Vec3 p{(k & 1) ? n.aabb_max[0] : n.aabb_min[0], (k & 2) ? n.aabb_max[1] : n.aabb_min[1],
-                         (k & 4) ? n.aabb_max[2] : n.aabb_min[2]};
-            far = std::max(far, dot(p - eye, fwd));
-        }
-    }
-    return far;
 }
 
 void finish_pass(ShadowPass& p, const vmesh::Mesh& mesh, bool cull) {
@@ -183,7 +168,7 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
         int count = 1;
         if (in.camera) {
             n = in.camera->near;
-            f = std::min(in.camera->far, farthest_depth(mesh, *in.camera));
+            f = std::min(in.camera->far, farthest_view_depth(*in.camera, mesh));
             if (f > n && n > 0 && f / n > kCascadeDepthRatio)
                 count = std::min(std::clamp(in.max_cascades, 1, kMaxCascades),
                                  static_cast<int>(std::ceil(std::log(f / n) / std::log(kCascadeDepthRatio))));

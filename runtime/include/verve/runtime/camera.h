@@ -42,6 +42,8 @@ Camera auto_camera(const Bounds& bounds, float aspect);
 // near = 0; at 1e-5 a 24-bit depth buffer still resolves about 0.6% of the distance at the far
 // plane). An empty scene keeps the camera's planes.
 inline constexpr float kMinNearOverFar = 1e-5f;
+// The largest view depth of any node box corner (0 when none lies in front of the camera).
+float farthest_view_depth(const Camera& camera, const vmesh::Mesh& mesh);
 Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect);
 
 // The same camera turned by `yaw_deg` more (turntables).
