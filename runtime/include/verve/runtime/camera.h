@@ -35,6 +35,17 @@ Bounds scene_bounds(const vmesh::Mesh& mesh);
 // looking slightly down (pitch -20 degrees, yaw 30), clip planes around the sphere.
 Camera auto_camera(const Bounds& bounds, float aspect);
 
+// Clip planes of an explicit camera, chosen so that nothing in front of the camera inside the
+// scene is lost: far = the largest view depth of any node box corner (+1%), near = the smallest
+// view depth of any node box's part inside the view's four side planes (-1%; exact, by a small
+// linear program per box), but at least far * kMinNearOverFar (the eye inside a box asks for
+// near = 0; at 1e-5 a 24-bit depth buffer still resolves about 0.6% of the distance at the far
+// plane). An empty scene keeps the camera's planes.
+inline constexpr float kMinNearOverFar = 1e-5f;
+// The largest view depth of any node box corner (0 when none lies in front of the camera).
+float farthest_view_depth(const Camera& camera, const vmesh::Mesh& mesh);
+Camera fit_clip_planes(const Camera& camera, const vmesh::Mesh& mesh, float aspect);
+
 // The same camera turned by `yaw_deg` more (turntables).
 Camera rotated(const Camera& camera, float yaw_deg);
 
