@@ -13,6 +13,7 @@ verve_add_library(verve_formats formats
     src/vmesh_write.cpp
     src/vmesh_read.cpp
     src/venv.cpp
+    src/dfg.cpp
     src/ltc.cpp
     src/diagnostics.cpp
   PRIVATE_LIBS PkgConfig::xxhash Imath::Imath)

@@ -18,6 +18,7 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/projection.cpp
     src/procedural.cpp
     src/prefilter.cpp
+    src/brute.cpp
     src/colorspace.cpp
     src/rgbe.cpp
     src/io_loader.cpp

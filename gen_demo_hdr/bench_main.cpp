@@ -1,16 +1,19 @@
 // gen_demo_hdr_bench: error against run time for scripts/bench/ibl. For one input it builds the
 // brute-force reference of every level once, then runs build_environment for the full and fast
-// sample-count families at several sample scales and prints one CSV row per (config, level)
+// quality families at several scales (Brute's texels per lobe width and near radius, Importance's
+// sample counts, times the scale) and prints one CSV row per (config, level)
 // plus a `total` row per config, and a `floor` row per level: the error of the reference itself
 // once rounded to RGBA16F (the quantisation floor no prefilter can beat).
 //
 //   gen_demo_hdr_bench INPUT|studio [--size N] [--scales 0.25,0.5,1,2] [--repeat R] [--no-error]
+//   gen_demo_hdr_bench INPUT|studio --bilinear 1,2,4,8,16,32   (the smallest face size, docs/ibl.md)
 //   gen_demo_hdr_bench --stress CORPUS_DIR [--size N]   (the stress table of docs/ibl.md)
 //
-// --stress runs the full quality with the reference on every file of CORPUS_DIR and on
-// synthetic inputs (suns of 1e3..1e6 on a face centre, an edge, a corner and the pole; 1x1,
+// --stress runs the full and the fast quality with the reference on every file of CORPUS_DIR and
+// on synthetic inputs (suns of 1e3..1e6 on a face centre, an edge, a corner and the pole; 1x1,
 // 64x32, all-black, constant, 8k), one CSV row each: worst level relative RMSE, worst 99.9th
-// percentile error in stops, worst |energy error|, finite, warnings.
+// percentile error in stops, worst |energy error|, finite, warnings, and the CPU and wall time
+// of each mode without the reference (the least CPU of three runs).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -32,10 +35,42 @@ using namespace verve::ibl;
 
 namespace {
 
+// Scale s of a quality: Brute's source resolution (texels per lobe width) and near radius, and
+// Importance's sample counts, times s.
 Quality scaled(Quality q, double s) {
+    q.brute_texels_per_fwhm = float(q.brute_texels_per_fwhm * s);
+    q.near_fwhm = float(q.near_fwhm * s);
     q.level1_samples = std::max(4u, std::uint32_t(std::lround(q.level1_samples * s)));
     q.max_samples = std::max(4u, std::uint32_t(std::lround(q.max_samples * s)));
     return q;
+}
+
+// The error of bilinear lookups between texel centres: `count` fixed pseudo-random directions
+// (a Fibonacci sphere), each level read with the seamless bilinear sampler as a GPU reads it,
+// against the reference integral there. One CSV row per level.
+void bilinear_rows(const std::string& label, const Built& b, const PrefilterSource& source, std::size_t count) {
+    std::vector<Vec3> dirs(count);
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    for (std::size_t i = 0; i < count; ++i) {
+        const double y = 1.0 - 2.0 * (double(i) + 0.5) / double(count), r = std::sqrt(1.0 - y * y);
+        dirs[i] = {float(r * std::cos(golden * double(i))), float(y), float(r * std::sin(golden * double(i)))};
+    }
+    for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
+        const auto& level = b.env.levels[i];
+        const CubeSampler sampler(std::vector<CubeMap>{decode_level(level, b.env.radiance_scale)});
+        const std::uint32_t q = level.roughness > 0 ? reference_source_size(source.mips().front().size, level.roughness)
+                                                    : source.mips().front().size;
+        const std::vector<Vec3> ref = level.roughness > 0 ? reference_values(source.mip(q), level.roughness, dirs)
+                                                          : std::vector<Vec3>{};
+        double num = 0, den = 0;
+        for (std::size_t k = 0; k < count && !ref.empty(); ++k) {
+            const Vec3 v = sampler.bilinear(dirs[k], 0);
+            const double y = luminance(v[0], v[1], v[2]), yr = luminance(ref[k][0], ref[k][1], ref[k][2]);
+            num += (y - yr) * (y - yr), den += yr * yr;
+        }
+        std::cout << "bilinear," << label << ",," << i << "," << level.size << "," << level.roughness << ",,,,,"
+                  << (den > 0 ? std::sqrt(num / den) : 0.0) << ",,\n";
+    }
 }
 
 // A sun (0.53 degree disc of luminance `lum`) toward `dir` on a dim sky, as a w x w/2 equirect.
@@ -99,7 +134,8 @@ int stress(const std::string& corpus, std::uint32_t size) {
     add("constant_2", flat);
     add("8k_sun_1e5", sun_image(8192, {0.3f, 0.5f, -0.81f}, 1e5f));
     std::cout << "input,width,height,level0_rel_rmse,worst_rel_rmse_levels_1_up,worst_level,worst_p999_stops,"
-                 "worst_abs_energy_error,finite,warnings,cpu_seconds\n";
+                 "worst_abs_energy_error,finite,warnings,fast_worst_rel_rmse,fast_worst_level,"
+                 "fast_worst_abs_energy_error,full_cpu_seconds,fast_cpu_seconds,full_seconds,fast_seconds\n";
     for (const auto& [name, path] : inputs) {
         Options o;
         o.input = path;
@@ -112,21 +148,48 @@ int stress(const std::string& corpus, std::uint32_t size) {
             std::cout << name << ",,,,,,error," << b.error().code << ",\n";
             continue;
         }
-        double rmse = 0, stops = 0, energy = 0;
-        std::size_t worst = 0;
-        for (std::size_t i = 0; i < b->report.levels.size(); ++i) {
-            const LevelReport& l = b->report.levels[i];
-            if (i > 0 && l.rel_rmse > rmse) rmse = l.rel_rmse, worst = i;
-            stops = std::max(stops, l.p999_stops);
-            energy = std::max(energy, std::fabs(l.energy_error));
-        }
+        Options of = o;
+        of.fast = true;
+        auto bf = build_environment(of);
+        if (!bf) return 4;
+        // Times without the reference: the least CPU time of three runs of each mode.
+        auto timed = [&](bool fast) {
+            Options t = o;
+            t.fast = fast;
+            t.compare_reference = false;
+            std::pair<double, double> best{1e30, 1e30};  // cpu, wall
+            for (int r = 0; r < 3; ++r) {
+                auto run = build_environment(t);
+                if (run && run->report.total_cpu_seconds < best.first)
+                    best = {run->report.total_cpu_seconds, run->report.total_seconds};
+            }
+            return best;
+        };
+        const auto full_time = timed(false), fast_time = timed(true);
+        struct Worst {
+            double rmse = 0, stops = 0, energy = 0;
+            std::size_t level = 0;
+        };
+        auto worst_of = [](const Report& r) {
+            Worst w;
+            for (std::size_t i = 0; i < r.levels.size(); ++i) {
+                const LevelReport& l = r.levels[i];
+                if (i > 0 && l.rel_rmse > w.rmse) w.rmse = l.rel_rmse, w.level = i;
+                w.stops = std::max(w.stops, l.p999_stops);
+                w.energy = std::max(w.energy, std::fabs(l.energy_error));
+            }
+            return w;
+        };
+        const Worst full = worst_of(b->report), fast = worst_of(bf->report);
         const double rmse0 = b->report.levels.empty() ? 0.0 : b->report.levels[0].rel_rmse;
-        bool finite = verve::venv::validate(b->env).ok();
+        const bool finite = verve::venv::validate(b->env).ok() && verve::venv::validate(bf->env).ok();
         std::string warnings;
         for (const auto& d : b->diagnostics) warnings += (warnings.empty() ? "" : " ") + d.code;
-        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << "," << rmse
-                  << "," << worst << "," << stops << "," << energy << "," << (finite ? "yes" : "no") << ","
-                  << warnings << "," << b->report.total_cpu_seconds << "\n";
+        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << "," << full.rmse
+                  << "," << full.level << "," << full.stops << "," << full.energy << "," << (finite ? "yes" : "no")
+                  << "," << warnings << "," << fast.rmse << "," << fast.level << "," << fast.energy << ","
+                  << full_time.first << "," << fast_time.first << "," << full_time.second << ","
+                  << fast_time.second << "\n";
         if (path.parent_path() == tmp) fs::remove(path);
     }
     return 0;
@@ -140,9 +203,10 @@ int main(int argc, char** argv) {
     std::uint32_t size = 256, repeat = 1, ref_texels = 1024;
     std::string scales_text = "0.25,0.5,1,2";
     bool no_error = false;
-    float lod_bias = -100;
-    std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, split_grid = 0,
-                  footprint_grid = 0;
+    float lod_bias = -100, texels_per_fwhm = 0, near_fwhm = 0, near_clusters = 0;
+    std::uint32_t cluster_ratio = 0, cluster_min = 0, half_above = 0;
+    std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, min_size = kDefaultMinFaceSize;
+    std::string bilinear_sizes;
     std::string modes = "full,fast";
     std::string stress_dir;
     app.add_option("INPUT", input, "an HDR/EXR file or 'studio'");
@@ -154,13 +218,20 @@ int main(int argc, char** argv) {
     app.add_option("--reference-texels", ref_texels, "texels per level compared");
     app.add_flag("--no-error", no_error, "times only (no reference)");
     app.add_option("--lod-bias", lod_bias, "override the lod bias");
-    app.add_option("--brute-max", brute_max, "override brute_max_size");
+    app.add_option("--brute-max", brute_max, "override brute_max_source");
+    app.add_option("--texels-per-fwhm", texels_per_fwhm, "override brute_texels_per_fwhm (before scaling)");
+    app.add_option("--near-fwhm", near_fwhm, "override near_fwhm (before scaling)");
+    app.add_option("--near-clusters", near_clusters, "override near_clusters");
+    app.add_option("--cluster-ratio", cluster_ratio, "override cluster_ratio");
+    app.add_option("--cluster-min", cluster_min, "override cluster_min_source");
+    app.add_option("--half-above", half_above, "override half_resolution_above");
+    app.add_option("--min-size", min_size, "the chain's smallest face size");
+    app.add_option("--bilinear", bilinear_sizes,
+                   "only: bilinear-lookup error of every level for these smallest face sizes (e.g. 1,2,4,8,16,32)");
     app.add_option("--level1", level1, "override level1_samples (before scaling)");
     app.add_option("--max-samples", max_samples, "override max_samples (before scaling)");
     app.add_option("--modes", modes, "full,fast");
     app.add_option("--split-max", split_max, "override split_max");
-    app.add_option("--split-grid", split_grid, "override split_grid");
-    app.add_option("--footprint-grid", footprint_grid, "override footprint_grid");
     CLI11_PARSE(app, argc, argv);
     if (!stress_dir.empty()) return stress(stress_dir, size);
     if (input.empty()) {
@@ -173,6 +244,7 @@ int main(int argc, char** argv) {
 
     Options base;
     base.face_size = size;
+    base.min_face_size = min_size;
     if (input != "studio") base.input = input, base.input_display = input;
     base.keep_source = true;
     auto first = build_environment(base);
@@ -181,6 +253,20 @@ int main(int argc, char** argv) {
         return 1;
     }
     const PrefilterSource& source = *first->prefilter_source;
+    if (!bilinear_sizes.empty()) {
+        std::cout << "kind,mode,scale,level,size,roughness,method,samples,seconds,cpu_seconds,rel_rmse,p999_"
+                     "stops,energy_error\n";
+        std::stringstream bs(bilinear_sizes);
+        for (std::string item; std::getline(bs, item, ',');) {
+            Options o = base;
+            o.keep_source = false;
+            o.min_face_size = std::uint32_t(std::stoul(item));
+            auto b = build_environment(o);
+            if (!b) return 4;
+            bilinear_rows("min" + item, *b, source, 4096);
+        }
+        return 0;
+    }
     const double mean = first->report.source_energy / (4.0 * std::numbers::pi);
     std::vector<LevelReference> refs;
     std::cout << "kind,mode,scale,level,size,roughness,method,samples,seconds,cpu_seconds,rel_rmse,p999_"
@@ -209,12 +295,16 @@ int main(int argc, char** argv) {
             o.fast = fast;
             Quality q = fast ? fast_quality() : full_quality();
             if (lod_bias > -100) q.lod_bias = lod_bias;
-            if (brute_max) q.brute_max_size = brute_max;
+            if (brute_max) q.brute_max_source = brute_max;
+            if (texels_per_fwhm > 0) q.brute_texels_per_fwhm = texels_per_fwhm;
+            if (near_fwhm > 0) q.near_fwhm = near_fwhm;
+            if (near_clusters > 0) q.near_clusters = near_clusters;
+            if (cluster_ratio) q.cluster_ratio = cluster_ratio;
+            if (cluster_min) q.cluster_min_source = cluster_min;
+            if (half_above) q.half_resolution_above = half_above;
             if (level1) q.level1_samples = level1;
             if (max_samples) q.max_samples = max_samples;
             if (split_max) q.split_max = split_max;
-            if (split_grid) q.split_grid = split_grid;
-            if (footprint_grid) q.footprint_grid = footprint_grid;
             o.quality = scaled(q, s);
             std::optional<Built> best;
             for (std::uint32_t r = 0; r < repeat; ++r) {  // keep the run of least CPU time

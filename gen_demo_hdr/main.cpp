@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
     app.add_flag("--full", full, "full quality even in a GL_IBL_FAST build");
     app.add_option("--size", req.options.face_size, "level 0 face size, a power of two (default 256)")
         ->check(CLI::Range(1u, 8192u));
+    app.add_option("--min-size", req.options.min_face_size,
+                   "smallest face size of the chain, a power of two (default 16: bilinear lookups need it)")
+        ->check(CLI::Range(1u, 8192u));
     app.add_option(
         "--input-colorspace", req.options.input_colorspace,
         "lin_rec709 (default unless the file says), acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb");

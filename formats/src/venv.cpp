@@ -27,7 +27,7 @@ std::uint32_t max_levels(std::uint32_t face) {
 
 // Error offsets for validate(): where each part lives in the file (0 for a model not yet written).
 struct Where {
-    std::uint64_t header = 0, levels = 0, spec = 0, sh = 0, dfg = 0;
+    std::uint64_t header = 0, extension = 0, levels = 0, spec = 0, sh = 0, dfg = 0;
 };
 
 fmt::Result<void> validate_at(const Environment& env, const Where& at) {
@@ -36,6 +36,10 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
                                                               " is outside 1.." + std::to_string(kMaxFaceSize));
     if (env.mapping != RoughnessMapping::Linear)
         return make_error(ErrorCode::BadValue, at.header + 12, "unknown roughness mapping");
+    if (env.level_texels != LevelTexels::FootprintMean && env.level_texels != LevelTexels::CentreValue)
+        return make_error(ErrorCode::BadValue, at.extension + 4, "unknown level texel meaning");
+    if (env.dfg_geometry != DfgGeometry::SmithSchlick && env.dfg_geometry != DfgGeometry::HeightCorrelatedSmith)
+        return make_error(ErrorCode::BadValue, at.extension + 8, "unknown DFG geometry term");
     if (env.sh_convention != ShConvention::LambertRadiance)
         return make_error(ErrorCode::BadValue, at.header + 16, "unknown SH convention");
     if (!std::isfinite(env.sh_window) || env.sh_window < 0)
@@ -100,6 +104,30 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
 }  // namespace
 
 std::string_view roughness_mapping_name(RoughnessMapping m) { return m == RoughnessMapping::Linear ? "linear" : "unknown"; }
+std::string_view level_texels_name(LevelTexels t) {
+    switch (t) {
+        case LevelTexels::FootprintMean: return "footprint_mean";
+        case LevelTexels::CentreValue: return "centre_value";
+    }
+    return "unknown";
+}
+std::string_view dfg_geometry_name(DfgGeometry g) {
+    switch (g) {
+        case DfgGeometry::SmithSchlick: return "smith_schlick";
+        case DfgGeometry::HeightCorrelatedSmith: return "height_correlated_smith";
+    }
+    return "unknown";
+}
+
+std::uint32_t min_face_size(const Environment& env) {
+    if (env.levels.empty()) return env.face_size;
+    const std::size_t shift = env.levels.size() - 1;
+    return shift >= 32 ? 1u : std::max(1u, env.face_size >> shift);
+}
+
+float max_lod(const Environment& env) {
+    return env.levels.size() > 1 ? static_cast<float>(env.levels.size() - 1) : 0.0f;
+}
 std::string_view sh_convention_name(ShConvention c) {
     return c == ShConvention::LambertRadiance ? "lambert_radiance" : "unknown";
 }
@@ -129,6 +157,12 @@ fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
     // before and rejects a scaled one (non-zero reserved field) instead of showing it darker.
     h.f32(env.radiance_scale == 1.0f ? 0.0f : env.radiance_scale);
     file.add(kEnvh, h.take());
+    fmt::ByteWriter x;  // ENVX (1.2)
+    x.u32(min_face_size(env));
+    x.u32(static_cast<std::uint32_t>(env.level_texels));
+    x.u32(static_cast<std::uint32_t>(env.dfg_geometry));
+    x.u32(0);  // reserved
+    file.add(kEnvx, x.take());
 
     fmt::ByteWriter lv;
     std::size_t halves = 0;
@@ -175,11 +209,18 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
     const fmt::ChunkView& spec = *parsed->find(kSpec);
     const fmt::ChunkView& shir = *parsed->find(kShir);
     const fmt::ChunkView* dfgl = parsed->find(kDfgl);
-    Where where{envh.offset, lvls.offset, spec.offset, shir.offset, dfgl ? dfgl->offset : 0};
+    Where where{envh.offset, 0, lvls.offset, spec.offset, shir.offset, dfgl ? dfgl->offset : 0};
 
     if (envh.payload.size() != kHeaderRecordSize)
         return make_error(ErrorCode::BadLayout, envh.offset, "ENVH must be " + std::to_string(kHeaderRecordSize) + " bytes");
+    const std::uint16_t minor = parsed->version.minor;
+    const fmt::ChunkView* envx = parsed->find(kEnvx);
+    if (minor >= 2 && !envx) return make_error(ErrorCode::MissingChunk, 8, "required chunk ENVX is missing (a 1.2 file)");
+    if (minor < 2 && envx) return make_error(ErrorCode::BadLayout, envx->offset, "ENVX in a 1.0 or 1.1 file");
+    if (envx && envx->payload.size() != kExtensionRecordSize)
+        return make_error(ErrorCode::BadLayout, envx->offset, "ENVX must be " + std::to_string(kExtensionRecordSize) + " bytes");
     Environment env;
+    where.extension = envx ? envx->offset : 0;
     fmt::ByteReader h(envh.payload);
     env.face_size = h.u32();
     const std::uint32_t level_count = h.u32();
@@ -204,6 +245,17 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
     if (std::bit_cast<std::uint32_t>(scale) != 0 && scale == 1.0f)
         return make_error(ErrorCode::BadValue, envh.offset + 60, "radiance scale 1 must be stored as 0");
     env.radiance_scale = std::bit_cast<std::uint32_t>(scale) == 0 ? 1.0f : scale;
+    std::uint32_t stored_min_face = 0;
+    if (envx) {
+        fmt::ByteReader x(envx->payload);
+        stored_min_face = x.u32();
+        env.level_texels = static_cast<LevelTexels>(x.u32());
+        env.dfg_geometry = static_cast<DfgGeometry>(x.u32());
+        if (x.u32() != 0) return make_error(ErrorCode::BadValue, envx->offset + 12, "ENVX reserved field is not zero");
+    } else {
+        env.level_texels = LevelTexels::FootprintMean;
+        env.dfg_geometry = DfgGeometry::SmithSchlick;
+    }
     if ((flags & ~kFlagFast) != 0) return make_error(ErrorCode::BadValue, envh.offset + 8, "unknown ENVH flags");
     env.fast = (flags & kFlagFast) != 0;
     if (env.face_size == 0 || env.face_size > kMaxFaceSize || level_count == 0 || level_count > max_levels(env.face_size))
@@ -226,6 +278,11 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
         spec_halves += kFaceCount * std::uint64_t{level.size} * level.size * 4;
         env.levels.push_back(level);
     }
+    if (envx && stored_min_face != min_face_size(env))
+        return make_error(ErrorCode::BadValue, envx->offset,
+                          "min_face_size " + std::to_string(stored_min_face) + " does not match the " +
+                              std::to_string(level_count) + " levels of a " + std::to_string(env.face_size) +
+                              "^2 chain (" + std::to_string(min_face_size(env)) + ")");
     if (spec.payload.size() != spec_halves * 2)
         return make_error(ErrorCode::BadLayout, spec.offset, "SPEC is " + std::to_string(spec.payload.size()) +
                                                                  " bytes, the levels need " + std::to_string(spec_halves * 2));

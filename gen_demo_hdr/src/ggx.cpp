@@ -13,6 +13,11 @@ double ggx_d(double cos_h, double alpha) {
     return a2 / (std::numbers::pi * den * den);
 }
 
+double lobe_fwhm(float roughness) {
+    const double alpha = alpha_from_roughness(roughness);
+    return 4.0 * std::atan(alpha * std::sqrt(std::sqrt(2.0) - 1.0));
+}
+
 double prefilter_kernel_integral(double alpha2) {
     const double a = alpha2 - 1.0;
     if (std::fabs(a) < 1e-9) return 4.0 * std::numbers::pi * ((1.0 - 1.0) - (0.25 - 0.5));

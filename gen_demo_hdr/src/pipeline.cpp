@@ -207,6 +207,9 @@ Result<Built> build_environment(const Options& options) {
     if (!is_pow2(options.face_size) || options.face_size > venv::kMaxFaceSize)
         return Error{diag::ExitCode::CommandLine, "BadFaceSize",
                      "--size " + std::to_string(options.face_size) + " is not a power of two in 1..8192"};
+    if (!is_pow2(options.min_face_size) || options.min_face_size > venv::kMaxFaceSize)
+        return Error{diag::ExitCode::CommandLine, "BadMinFaceSize",
+                     "--min-size " + std::to_string(options.min_face_size) + " is not a power of two in 1..8192"};
     if (!(options.clamp_luminance >= 0) || !std::isfinite(options.clamp_luminance))
         return Error{diag::ExitCode::CommandLine, "BadClamp", "--clamp must be a positive luminance"};
     std::optional<ColorSpace> forced;
@@ -324,7 +327,9 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max);
+    const std::vector<LevelPlan> plan = plan_levels(options.face_size, options.min_face_size, cube.size, quality);
+    const bool sampled = std::any_of(plan.begin(), plan.end(), [](const LevelPlan& p) { return p.method == Method::Importance; });
+    auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled);
     const PrefilterSource& source = *source_ptr;
     rep.stages.push_back({"source_mips", seconds_since(t), cpu_since(t)});
 
@@ -332,8 +337,9 @@ Result<Built> build_environment(const Options& options) {
     env.face_size = options.face_size;
     env.fast = options.fast;
     env.mapping = venv::RoughnessMapping::Linear;
+    env.level_texels = venv::LevelTexels::CentreValue;
+    env.dfg_geometry = venv::DfgGeometry::HeightCorrelatedSmith;
     rep.fast = options.fast;
-    const std::vector<LevelPlan> plan = plan_levels(options.face_size, source.mips().front().size, quality);
     // Every level first (float), then one radiance scale for all that fits the brightest texel
     // under 65504 / 2 (venv 1.1), then RGBA16F.
     std::vector<CubeMap> filtered;

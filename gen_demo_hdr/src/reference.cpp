@@ -1,21 +1,24 @@
 // Brute-force reference and error metrics of a prefiltered level (see reference.h).
 #include "verve/gen_demo_hdr/reference.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
+#include "kernel_sums.h"
 #include "verve/gen_demo_hdr/ggx.h"
 #include "verve/gen_demo_hdr/image.h"
 
 namespace verve::ibl {
 
 std::uint32_t reference_source_size(std::uint32_t source_size, float roughness) {
-    const double alpha = alpha_from_roughness(roughness);
-    const double fwhm = 4.0 * std::atan(alpha * std::sqrt(std::sqrt(2.0) - 1.0));
+    const double fwhm = lobe_fwhm(roughness);
     // Texel angle at a face centre is 2 / q radians.
-    std::uint32_t q = 32;
-    while (q < source_size && 2.0 / q > fwhm / 24.0) q *= 2;
+    std::uint32_t q = kReferenceMinSource;
+    while (q < source_size && 2.0 / q > fwhm / kReferenceTexelsPerFwhm) q *= 2;
     return std::min(q, source_size);
 }
 
@@ -65,35 +68,53 @@ LevelReference make_reference(const PrefilterSource& source, std::uint32_t n, fl
                 ref.values[i][std::size_t(c)] = mip.rgb[ref.texels[i] * 3 + std::size_t(c)];
         return ref;
     }
-    const std::uint32_t sub = n <= 16 ? std::max(3u, 16u / n) : 2;
     std::vector<Vec3> dirs;
-    std::vector<float> area;
+    dirs.reserve(ref.texels.size());
     for (const std::size_t texel : ref.texels) {
         const int f = int(texel / (std::size_t(n) * n));
-        const auto y = std::uint32_t((texel / n) % n);
-        const auto x = std::uint32_t(texel % n);
-        for (std::uint32_t j = 0; j < sub; ++j)
-            for (std::uint32_t i = 0; i < sub; ++i) {
-                const float a = 2.0f * (float(x) + (float(i) + 0.5f) / float(sub)) / float(n) - 1.0f;
-                const float b = 2.0f * (float(y) + (float(j) + 0.5f) / float(sub)) / float(n) - 1.0f;
-                const float r2 = 1.0f + a * a + b * b;
-                area.push_back(1.0f / (r2 * std::sqrt(r2)));
-                dirs.push_back(face_direction(f, a, b));
-            }
+        dirs.push_back(texel_direction(f, n, std::uint32_t(texel % n), std::uint32_t((texel / n) % n)));
     }
     ref.source_size = reference_source_size(source.mips().front().size, roughness);
-    const std::vector<Vec3> vals = brute_force_directions(source, ref.source_size, roughness, dirs);
-    const std::size_t per = std::size_t(sub) * sub;
-    for (std::size_t i = 0; i < ref.texels.size(); ++i) {
-        double acc[3] = {0, 0, 0}, w = 0;
-        for (std::size_t k = 0; k < per; ++k) {
-            for (int c = 0; c < 3; ++c)
-                acc[c] += double(vals[i * per + k][std::size_t(c)]) * area[i * per + k];
-            w += area[i * per + k];
-        }
-        for (int c = 0; c < 3; ++c) ref.values[i][std::size_t(c)] = float(acc[c] / w);
-    }
+    ref.values = reference_values(source.mip(ref.source_size), roughness, dirs);
     return ref;
+}
+
+std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
+                                   const std::vector<Vec3>& directions) {
+    // Every source texel at its centre direction, with radiance x solid angle and solid angle:
+    // the numerator and the normaliser of one quadrature (a constant stays exactly constant).
+    const std::uint32_t q = source.size;
+    const std::vector<float> omega = face_solid_angles(q);
+    detail::KernelTable t;
+    t.count = source.texel_count();
+    const std::size_t padded = (t.count + detail::kLanes - 1) / detail::kLanes * detail::kLanes;
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w})
+        v->assign(padded, 0.0f);
+    for (int f = 0; f < kFaces; ++f)
+        for (std::uint32_t y = 0; y < q; ++y)
+            for (std::uint32_t x = 0; x < q; ++x) {
+                const std::size_t i = (std::size_t(f) * q + y) * q + x;
+                const Vec3 d = texel_direction(f, q, x, y);
+                const float o = omega[std::size_t(y) * q + x];
+                t.dx[i] = t.gx[i] = d[0], t.dy[i] = t.gy[i] = d[1], t.dz[i] = t.gz[i] = d[2];
+                t.lr[i] = source.rgb[i * 3] * o, t.lg[i] = source.rgb[i * 3 + 1] * o;
+                t.lb[i] = source.rgb[i * 3 + 2] * o, t.w[i] = o;
+            }
+    const float alpha = alpha_from_roughness(roughness);
+    std::vector<Vec3> out(directions.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, directions.size(), 1), [&](const auto& range) {
+        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+            // Float lanes per block of 1024 texels, accumulated in double in texel order.
+            std::array<double, 4> sums{};
+            const detail::KernelLanes kernel(directions[k], alpha * alpha);
+            for (std::size_t start = 0; start < padded; start += 1024)
+                detail::add_kernel_sums<true>(t, kernel, start, std::min(padded, start + 1024), sums);
+            out[k] = sums[3] > 0
+                         ? Vec3{float(sums[0] / sums[3]), float(sums[1] / sums[3]), float(sums[2] / sums[3])}
+                         : Vec3{0, 0, 0};
+        }
+    });
+    return out;
 }
 
 LevelError compare_to_reference(const LevelReference& ref, const CubeMap& output,

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "verve/formats/dfg.h"
 #include "verve/formats/half.h"
 #include "verve/runtime/dfg.h"
 #include "verve/runtime/shader_variant.h"
@@ -205,13 +206,16 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(env.levels.size()) - 1);
     set_sampling(GL_TEXTURE_CUBE_MAP, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 
-    // DFG: RG16F; the venv's table when stored, else integrated here.
+    // DFG: RG16F; the venv's table when it is the one formats/dfg.h defines (venv 1.2), else that
+    // table integrated here: 1.0 and 1.1 files carry a Smith-Schlick table, which would make the
+    // IBL specular depend on whether and by which version the file was written.
     {
-        std::uint32_t size = env.dfg.size;
-        std::vector<std::uint16_t> rg = env.dfg.texels;
-        if (size == 0) {
-            size = 32;
-            for (const auto& e : make_dfg_table(size, 512)) {
+        const bool stored = env.dfg.size > 0 && env.dfg_geometry == venv::DfgGeometry::HeightCorrelatedSmith;
+        std::uint32_t size = stored ? env.dfg.size : 0;
+        std::vector<std::uint16_t> rg = stored ? env.dfg.texels : std::vector<std::uint16_t>{};
+        if (size == 0) {  // the table gen_demo_hdr would have stored (formats/dfg.h)
+            size = dfg::kTableSize;
+            for (const auto& e : make_dfg_table(size, dfg::kTableSamples)) {
                 rg.push_back(half(e[0]));
                 rg.push_back(half(e[1]));
             }

@@ -38,7 +38,8 @@ struct GpuScene {
 };
 
 // Uploads everything the scene has. The DFG table is the venv's when it stores one, otherwise
-// made here (make_dfg_table(32, 512)). LTC tables only when scene.ltc is set. Errors: GlError.
+// made here: the same table (formats/dfg.h, kTableSize^2 at kTableSamples). LTC tables only
+// when scene.ltc is set. Errors: GlError.
 Result<void> upload_scene(const Scene& scene, GpuScene& gpu);
 
 // "GlError" with the pending glGetError codes, or ok.

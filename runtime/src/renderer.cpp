@@ -360,7 +360,8 @@ struct Renderer::Impl {
         glActiveTexture(GL_TEXTURE0 + kUnitEnv);
         glBindTexture(GL_TEXTURE_CUBE_MAP, gpu.env_cube);
         glUniform1i(p.uniform("u_env"), kUnitEnv);
-        glUniform1f(p.uniform("u_env_max_lod"), static_cast<float>(std::max(1u, gpu.env_levels) - 1));
+        // The file's roughness-to-lod mapping (venv 1.2 chains may stop above 1 x 1).
+        glUniform1f(p.uniform("u_env_max_lod"), venv::max_lod(scene->environment));
         glUniform1f(p.uniform("u_env_scale"), scene->environment.radiance_scale);
         GLfloat sh[27];
         for (int i = 0; i < 9; ++i)

@@ -124,6 +124,7 @@ TEST_CASE("docs: venv.md matches the venv code", "[docs]") {
     const std::string doc = read_doc("venv.md");
     const auto sizes = record_sizes(doc);
     CHECK(sizes.at("`ENVH`") == venv::kHeaderRecordSize);
+    CHECK(sizes.at("`ENVX`") == venv::kExtensionRecordSize);
     CHECK(sizes.at("`LVLS`") == venv::kLevelRecordSize);
     CHECK(sizes.at("`SHIR`") == venv::kShRecordSize);
     check_chunks(doc, venv::kRules);

@@ -84,13 +84,29 @@ void put_u32(std::vector<std::uint8_t>& b, std::size_t at, std::uint32_t v) {
     for (int i = 0; i < 4; ++i) b[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 
+// The same file as a 1.0 or 1.1 writer laid it out: minor `minor`, no ENVX chunk.
+std::vector<std::uint8_t> as_older(const std::vector<std::uint8_t>& bytes, std::uint16_t minor) {
+    auto parsed = fmt::parse_container(bytes, kMagic, kVersion.major);
+    REQUIRE(parsed.ok());
+    fmt::ContainerWriter w(kMagic, fmt::FormatVersion{kVersion.major, minor});
+    for (const fmt::ChunkView& c : parsed->chunks)
+        if (c.type != fmt::fourcc("ENVX")) w.add(c.type, std::vector<std::uint8_t>(c.payload.begin(), c.payload.end()));
+    return w.finish();
+}
+
+std::size_t envx_offset(const std::vector<std::uint8_t>& bytes) {
+    auto parsed = fmt::parse_container(bytes, kMagic, kVersion.major);
+    REQUIRE(parsed.ok());
+    return static_cast<std::size_t>(parsed->find(fmt::fourcc("ENVX"))->offset);
+}
+
 }  // namespace
 
 TEST_CASE("venv 1.1: the radiance scale round trips, scale 1 is stored as 0", "[venv]") {
     Environment env = samples::sample_environment();
     auto plain = write(env);
     REQUIRE(plain.ok());
-    CHECK((*plain)[6] == 1);  // minor version
+    CHECK((*plain)[6] == 2);  // minor version
     CHECK(u32_at(*plain, envh_offset(*plain) + 60) == 0);
     CHECK(read(*plain)->radiance_scale == 1.0f);
     env.radiance_scale = 32.0f;
@@ -100,30 +116,82 @@ TEST_CASE("venv 1.1: the radiance scale round trips, scale 1 is stored as 0", "[
     auto back = read(*scaled);
     REQUIRE(back.ok());
     CHECK(back->radiance_scale == 32.0f);
-    CHECK(back->minor_version == 1);
+    CHECK(back->minor_version == 2);
     CHECK(*write(*back) == *scaled);
 }
 
 TEST_CASE("venv 1.0 files are read with radiance scale 1, a scaled 1.1 file is not a valid 1.0 file", "[venv]") {
     Environment env = samples::sample_environment();
-    auto bytes = *write(env);
-    bytes[6] = 0;  // minor 0: a 1.0 file (the 1.0 layout is the 1.1 one with a zero reserved field)
-    samples::repair_checksums(bytes);
+    auto bytes = as_older(*write(env), 0);  // the 1.0 layout: 1.1's with a zero reserved field
     auto old = read(bytes);
     INFO((old.ok() ? "" : old.error().message));
     REQUIRE(old.ok());
     CHECK(old->minor_version == 0);
     CHECK(old->radiance_scale == 1.0f);
     CHECK(old->levels[3].texels == env.levels[3].texels);
+    // What 1.0 and 1.1 files hold: footprint means, a Smith-Schlick DFG table.
+    CHECK(old->level_texels == LevelTexels::FootprintMean);
+    CHECK(old->dfg_geometry == DfgGeometry::SmithSchlick);
 
     env.radiance_scale = 4.0f;
-    auto scaled = *write(env);
-    scaled[6] = 0;
-    samples::repair_checksums(scaled);
+    auto scaled = as_older(*write(env), 0);
     auto rejected = read(scaled);
     REQUIRE_FALSE(rejected.ok());
     CHECK(rejected.error().code == fmt::ErrorCode::BadValue);
     CHECK(rejected.error().offset == envh_offset(scaled) + 60);
+    auto scaled11 = read(as_older(*write(env), 1));
+    REQUIRE(scaled11.ok());
+    CHECK(scaled11->radiance_scale == 4.0f);
+    CHECK(scaled11->minor_version == 1);
+}
+
+TEST_CASE("venv 1.2: ENVX records the smallest face, the texel meaning and the DFG term", "[venv]") {
+    Environment env = samples::sample_environment();
+    auto bytes = *write(env);
+    const std::size_t x = envx_offset(bytes);
+    CHECK(u32_at(bytes, x) == min_face_size(env));
+    CHECK(u32_at(bytes, x + 4) == 1);  // centre_value
+    CHECK(u32_at(bytes, x + 8) == 2);  // height_correlated_smith
+    auto back = read(bytes);
+    REQUIRE(back.ok());
+    CHECK(back->level_texels == LevelTexels::CentreValue);
+    CHECK(back->dfg_geometry == DfgGeometry::HeightCorrelatedSmith);
+    CHECK(max_lod(*back) == float(env.levels.size() - 1));
+    // A chain that stops above 1 x 1 (the default 16^2 of gen_demo_hdr) is valid.
+    Environment shortened = env;
+    shortened.levels.pop_back();
+    for (std::size_t i = 0; i < shortened.levels.size(); ++i)
+        shortened.levels[i].roughness = float(i) / float(shortened.levels.size() - 1);
+    auto short_back = read(*write(shortened));
+    REQUIRE(short_back.ok());
+    CHECK(min_face_size(*short_back) == env.face_size >> (shortened.levels.size() - 1));
+    CHECK(max_lod(*short_back) == float(shortened.levels.size() - 1));
+    SECTION("a wrong min_face_size") {
+        put_u32(bytes, x, min_face_size(env) * 2);
+        samples::repair_checksums(bytes);
+        auto r = read(bytes);
+        REQUIRE_FALSE(r.ok());
+        CHECK(r.error().offset == x);
+    }
+    SECTION("unknown enums and a non-zero reserved field") {
+        for (const std::size_t field : {std::size_t{4}, std::size_t{8}, std::size_t{12}}) {
+            auto b = bytes;
+            put_u32(b, x + field, 7);
+            samples::repair_checksums(b);
+            auto r = read(b);
+            REQUIRE_FALSE(r.ok());
+            CHECK(r.error().code == fmt::ErrorCode::BadValue);
+            CHECK(r.error().offset == x + field);
+        }
+    }
+    SECTION("a 1.2 file without ENVX, a 1.1 file with it") {
+        auto no_envx = as_older(bytes, 2);
+        CHECK(read(no_envx).error().code == fmt::ErrorCode::MissingChunk);
+        auto b = bytes;
+        b[6] = 1;
+        samples::repair_checksums(b);
+        CHECK_FALSE(read(b).ok());
+    }
 }
 
 TEST_CASE("venv: invalid radiance scales", "[venv]") {

@@ -1,6 +1,6 @@
 // The ../shared/corpus/hdr inputs, read in place: every file gives a valid, finite .venv, the
-// poisoned ones a warning with counts; royal_esplanade and rooitou_park meet the error budget
-// (relative RMSE against the brute-force reference at most 1% full, 3% fast) at a reduced size.
+// poisoned ones a warning with counts; the real environments meet the error budget (relative RMSE
+// against the brute-force reference at most 1% full, 3% fast, every level) at a reduced size.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -33,7 +33,7 @@ Built build(const std::string& name, std::uint32_t size, bool fast, bool referen
     o.face_size = size;
     o.fast = fast;
     o.compare_reference = reference;
-    o.reference_texels = 384;
+    o.reference_texels = 256;
     auto b = build_environment(o);
     INFO(name << ": " << (b.ok() ? std::string() : b.error().message));
     REQUIRE(b.ok());
@@ -71,15 +71,20 @@ TEST_CASE("every corpus HDR/EXR gives a finite, valid environment", "[corpus]") 
     }
 }
 
-TEST_CASE("royal_esplanade and rooitou_park meet the error budget", "[corpus][error]") {
+TEST_CASE("every real corpus environment meets the error budget at every level", "[corpus][error]") {
+    // As a shader reads the levels (texel centres, against the brute-force reference, reference.h),
+    // at 128^2 (levels 128, 64, 32, 16: roughness 0, 1/3, 2/3, 1): relative RMSE at most 1% full and
+    // 3% fast, energy within 1%. (The built-in studio: reference_test.cpp.)
     if (!have_corpus()) return;
-    for (const char* name : {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr"})
+    for (const char* name : {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr", "studio_small_03_1k.hdr", "sky_dwab.exr"})
         for (const bool fast : {false, true}) {
-            const Built b = build(name, 64, fast, true);
+            const Built b = build(name, 128, fast, true);
+            REQUIRE(b.report.levels.size() == 4);
             for (const LevelReport& l : b.report.levels) {
                 INFO(name << (fast ? " fast" : " full") << " level size " << l.size << " rmse "
-                          << l.rel_rmse);
+                          << l.rel_rmse << " energy " << l.energy_error);
                 CHECK(l.rel_rmse <= (fast ? 0.03 : 0.01));
+                CHECK(std::fabs(l.energy_error) <= 0.01);
             }
         }
 }

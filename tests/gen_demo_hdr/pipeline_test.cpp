@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "verve/formats/dfg.h"
 #include "verve/formats/half.h"
 #include "verve/formats/venv.h"
 #include "verve/gen_demo_hdr/load.h"
@@ -66,8 +67,8 @@ TEST_CASE("white furnace through the whole pipeline", "[pipeline][furnace]") {
     Image im(64, 32);
     for (float& v : im.rgb) v = 1.0f;
     for (bool fast : {false, true}) {
-        const Built b = build(write_exr("white.exr", im), 32, fast);
-        REQUIRE(b.env.levels.size() == 6);
+        const Built b = build(write_exr("white.exr", im), 64, fast);
+        REQUIRE(b.env.levels.size() == 3);  // 64, 32, 16: the chain stops at 16^2
         for (const auto& level : b.env.levels)
             for (std::size_t i = 0; i < level.texels.size(); ++i) {
                 if (i % 4 == 3) continue;
@@ -210,8 +211,15 @@ TEST_CASE("the environment does not depend on the thread count", "[pipeline][det
     // And it reads back as written.
     auto env = verve::venv::read(one);
     REQUIRE(env.ok());
-    CHECK(env->levels.size() == 6);
+    CHECK(env->levels.size() == 2);  // 32 and 16 (the smallest face)
+    CHECK(verve::venv::min_face_size(*env) == 16);
+    CHECK(env->level_texels == verve::venv::LevelTexels::CentreValue);
+    CHECK(env->dfg_geometry == verve::venv::DfgGeometry::HeightCorrelatedSmith);
     CHECK(env->dfg.size == 64);
+    // The stored DFG table is formats/dfg.h's, the one the runtime integrates when a file has none.
+    const std::vector<float> table = verve::dfg::table(verve::dfg::kTableSize, verve::dfg::kTableSamples);
+    REQUIRE(env->dfg.texels.size() == table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) REQUIRE(env->dfg.texels[i] == verve::fmt::float_to_half(table[i]));
 }
 
 TEST_CASE("the command line: exit codes and outputs", "[tool]") {
@@ -231,6 +239,9 @@ TEST_CASE("the command line: exit codes and outputs", "[tool]") {
     ToolRequest bad_size = ok;
     bad_size.options.face_size = 48;
     CHECK(run_tool(bad_size, so, se) == 2);
+    ToolRequest bad_min = ok;
+    bad_min.options.min_face_size = 12;
+    CHECK(run_tool(bad_min, so, se) == 2);
     ToolRequest missing = ok;
     missing.options.input = temp_dir() / "does_not_exist.exr";
     missing.options.input_display = "does_not_exist.exr";

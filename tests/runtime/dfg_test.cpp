@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "verve/formats/dfg.h"
 #include "verve/runtime/dfg.h"
 
 using namespace verve::runtime;
@@ -30,4 +31,33 @@ TEST_CASE("DFG: the albedo stays in [0, 1] and falls with roughness away from gr
             if (y > 0 && x >= 4)
                 CHECK(e[0] + e[1] <= table[x + 16 * (y - 1)][0] + table[x + 16 * (y - 1)][1] + 0.01f);
         }
+}
+
+TEST_CASE("DFG: one definition: the runtime's fallback is the table gen_demo_hdr stores", "[dfg]") {
+    // gen_demo_hdr stores dfg::table(kTableSize, kTableSamples) (rows in parallel, the same
+    // values: tests/gen_demo_hdr/pipeline_test.cpp); the runtime integrates the same table.
+    const auto table = make_dfg_table(verve::dfg::kTableSize, verve::dfg::kTableSamples);
+    const std::vector<float> flat = verve::dfg::table(verve::dfg::kTableSize, verve::dfg::kTableSamples);
+    REQUIRE(table.size() * 2 == flat.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        CHECK(table[i][0] == flat[2 * i]);
+        CHECK(table[i][1] == flat[2 * i + 1]);
+    }
+}
+
+TEST_CASE("DFG: kTableSamples is converged to RG16F precision away from grazing angles", "[dfg]") {
+    // Against 2^14 samples per texel on an 8 x 8 subset of the 64 x 64 table's texel centres.
+    const std::uint32_t n = verve::dfg::kTableSize;
+    double worst = 0, worst_grazing = 0;
+    for (std::uint32_t y = 0; y < n; y += 9)
+        for (std::uint32_t x = 0; x < n; x += 9) {
+            const double nv = (x + 0.5) / n, r = (y + 0.5) / n;
+            const auto a = verve::dfg::integrate(nv, r, verve::dfg::kTableSamples);
+            const auto b = verve::dfg::integrate(nv, r, 1 << 14);
+            const double e = std::max(std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]));
+            (x == 0 ? worst_grazing : worst) = std::max(x == 0 ? worst_grazing : worst, e);
+        }
+    INFO("worst " << worst << ", grazing column " << worst_grazing);
+    CHECK(worst < 2e-3);          // RG16F rounds values in [0.5, 1) to 2.4e-4 .. 4.9e-4
+    CHECK(worst_grazing < 2e-2);  // n.v = 1/128: the lobe is cut by the horizon
 }

@@ -5,7 +5,11 @@
 // counts used and whether the fast build made it. The format is the same for fast and full builds.
 // Version 1.1 adds a radiance scale (the specular texels times it are the radiance), so that
 // environments brighter than RGBA16F's 65504 keep their energy; 1.0 files (no scale) are read as
-// scale 1.
+// scale 1. Version 1.2 adds the ENVX chunk (which 1.1 readers skip, as any newer minor's chunk):
+// the smallest face size of the chain (which may stop above 1 x 1), what a texel holds (the
+// value at its centre direction, or, in 1.0/1.1 files, the mean over its footprint) and which
+// masking term the DFG table was integrated with (1.0/1.1: Smith-Schlick; 1.2: height-correlated
+// Smith, formats/dfg.h); older files are read with those values.
 #pragma once
 
 #include <array>
@@ -20,14 +24,32 @@
 namespace verve::venv {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VENV");
-inline constexpr fmt::FormatVersion kVersion{1, 1};
+inline constexpr fmt::FormatVersion kVersion{1, 2};
 
 // How the shader picks a level for a perceptual roughness r (documented in venv.md):
 enum class RoughnessMapping : std::uint32_t {
-    // level i holds roughness i / (levels - 1); the shader samples lod = r * (levels - 1).
+    // level i holds roughness i / (levels - 1); the shader samples lod = r * (levels - 1). The
+    // chain may stop above 1 x 1 (min_face_size): roughness 1 is then the level of that size.
     Linear = 1,
 };
 std::string_view roughness_mapping_name(RoughnessMapping m);  // "linear"
+
+// What a specular texel holds (venv 1.2 records it; 1.0 and 1.1 files are FootprintMean).
+enum class LevelTexels : std::uint32_t {
+    FootprintMean = 0,  // the solid-angle mean of the prefiltered radiance over the texel
+    CentreValue = 1,    // the prefiltered radiance in the direction of the texel's centre
+};
+std::string_view level_texels_name(LevelTexels t);  // "footprint_mean", "centre_value"
+
+// The masking-shadowing term the DFGL table was integrated with (1.0 and 1.1 files:
+// SmithSchlick). Runtimes use a table only when it is HeightCorrelatedSmith (their direct BRDF's
+// term, formats/dfg.h), else integrate that one themselves, so a scene renders the same whether its
+// file carries a table or not.
+enum class DfgGeometry : std::uint32_t {
+    SmithSchlick = 1,          // Schlick's approximation with k = alpha / 2 (Karis 2013)
+    HeightCorrelatedSmith = 2, // Heitz 2014, eq. 99 (formats/dfg.h)
+};
+std::string_view dfg_geometry_name(DfgGeometry g);  // "smith_schlick", "height_correlated_smith"
 
 enum class ShConvention : std::uint32_t {
     // Real SH basis Y_lm to band 2, order (0,0) (1,-1) (1,0) (1,1) (2,-2) (2,-1) (2,0) (2,1) (2,2),
@@ -72,7 +94,9 @@ struct Environment {
     // Radiance = stored specular texel * radiance_scale (> 0, finite, and 65504 * radiance_scale
     // finite in float). 1 for 1.0 files. The SH coefficients and the DFG table are not scaled.
     float radiance_scale = 1;
-    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0 or 1); write() writes kVersion
+    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0, 1 or 2); write() writes kVersion
+    LevelTexels level_texels = LevelTexels::CentreValue;       // 1.0 / 1.1 files: FootprintMean
+    DfgGeometry dfg_geometry = DfgGeometry::HeightCorrelatedSmith;  // 1.0 / 1.1 files: SmithSchlick
     std::vector<Level> levels;
     ShConvention sh_convention = ShConvention::LambertRadiance;
     float sh_window = 0;  // strength of the ringing window applied to band 2 (0: none)
@@ -81,11 +105,19 @@ struct Environment {
     DfgLut dfg;  // size 0: not stored
 };
 
+// The face size of the roughest (last) level: max(1, face_size >> (levels - 1)). venv 1.2 stores it
+// (ENVX min_face_size) and the reader checks it against the level count.
+std::uint32_t min_face_size(const Environment& env);
+// The lod a shader samples for perceptual roughness 1 (RoughnessMapping::Linear: levels - 1):
+// lod = roughness * max_lod(env). 0 for a single level.
+float max_lod(const Environment& env);
+
 fmt::Result<std::vector<std::uint8_t>> write(const Environment& env);
 fmt::Result<Environment> read(std::span<const std::uint8_t> file);
 fmt::Result<void> validate(const Environment& env);
 
 inline constexpr std::size_t kHeaderRecordSize = 64;
+inline constexpr std::size_t kExtensionRecordSize = 16;  // ENVX, 1.2
 inline constexpr std::size_t kLevelRecordSize = 16;
 inline constexpr std::size_t kShRecordSize = 108;
 inline constexpr std::uint32_t kMaxFaceSize = 8192;

@@ -35,6 +35,10 @@ inline float prefilter_kernel(float c, float alpha2) {
     return c / (den * den);
 }
 
+// The full width at half maximum of the kernel in l, 4 atan(alpha sqrt(sqrt 2 - 1)) radians
+// (K falls to half its peak where tan(theta_h) = alpha sqrt(sqrt 2 - 1), theta_l = 2 theta_h).
+double lobe_fwhm(float roughness);
+
 // Z = int over the sphere of prefilter_kernel(n.l) dl, in closed form: with x = (n.h)^2 = (1 + c)/2,
 // dl = 2 pi dc = 4 pi dx and A = alpha^2 - 1,
 //   Z = 4 pi int_{1/2}^{1} (2x - 1) / (A x + 1)^2 dx,

@@ -40,6 +40,7 @@ struct Options {
     std::optional<std::filesystem::path> input;  // none: the built-in studio
     std::string input_display;                   // the input path as the user typed it
     std::uint32_t face_size = 256;               // level 0 face size, a power of two, 1..8192
+    std::uint32_t min_face_size = kDefaultMinFaceSize;  // the chain's smallest face (prefilter.h)
     bool fast = false;                           // the fast IBL sample counts
     std::string input_colorspace;                // "" : from the file's metadata, else lin_rec709
     float clamp_luminance = 0;                   // > 0: compress texels above this luminance

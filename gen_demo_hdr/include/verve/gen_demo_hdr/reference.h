@@ -1,11 +1,16 @@
 // The error of a prefiltered level against a brute-force reference, as --report publishes it.
 //
-// The reference texel is the footprint mean (like the output, see prefilter.h) of the exact
-// split-sum integral: s x s sub-positions per texel (max(3, 16 / size) per side for faces up to
-// 16 texels, else 2), each a brute-force sum over the whole sphere of a source mip whose texels are at most
-// 1/24 of the lobe's width (full width at half maximum in l, 4 atan(alpha sqrt(sqrt 2 - 1))), never
-// coarser than 32 and the full source resolution for the narrow lobes. Level 0's reference is
-// the source's own solid-angle box filter, so its error is the RGBA16F quantisation alone.
+// Measured the way a shader reads a level: at texel centres, point values. The reference texel
+// is the split-sum integral (ggx.h) in the direction of the texel's centre, V = N:
+//   L(n) = sum_j K(n.d_j) L_j Omega_j / sum_j K(n.d_j) Omega_j,
+// a brute-force sum over every texel j of a source mip (the whole sphere, no sampling, no
+// truncation of GGX's tail), d_j the texel's centre direction and Omega_j its exact solid angle,
+// in double precision. It shares no code with the prefilter methods (prefilter.h): not their
+// luminance centroids, float lanes, sample sets or near/far split. The source mip's texels are at
+// most 1/kReferenceTexelsPerFwhm of the lobe's width (full width at half maximum in l,
+// 4 atan(alpha sqrt(sqrt 2 - 1))), never coarser than 32 and the full source resolution for the
+// narrow lobes. Level 0's reference is the source's own solid-angle box filter of that size (what
+// Copy stores), so its error is the RGBA16F quantisation alone.
 //
 // Texels compared: all of them up to `max_texels`; beyond, a stratified sample: the brightest
 // third of the level's texels in the source mip of the same size (where a sun's lobe puts most
@@ -38,7 +43,7 @@ struct LevelReference {
     std::uint32_t source_size = 0;    // the mip integrated over (0 for level 0)
     std::vector<std::size_t> texels;  // compared texel indices (face-major)
     std::vector<double> weights;      // stratum weight of each (1 / sampling rate)
-    std::vector<Vec3> values;         // reference RGB of each
+    std::vector<Vec3> values;         // reference RGB at each texel's centre direction
 };
 
 // The reference of a level of face size `size` for `roughness` (multi-threaded; deterministic).
@@ -50,6 +55,13 @@ LevelError compare_to_reference(const LevelReference& reference, const CubeMap& 
                                 double mean_source_luminance);
 
 // The source mip size the reference integrates over for `roughness`.
+inline constexpr double kReferenceTexelsPerFwhm = 16;
+inline constexpr std::uint32_t kReferenceMinSource = 512;
 std::uint32_t reference_source_size(std::uint32_t source_size, float roughness);
+
+// The reference integral above in each unit direction, over every texel of `source` (any cube:
+// a source mip). Multi-threaded over directions; deterministic. Also what the benchmark compares
+// bilinear lookups between texel centres against.
+std::vector<Vec3> reference_values(const CubeMap& source, float roughness, const std::vector<Vec3>& directions);
 
 }  // namespace verve::ibl

@@ -1,8 +1,8 @@
 // The split-sum DFG table (Karis 2013, "Real Shading in Unreal Engine 4"): for N.V and perceptual
-// roughness r, the GGX specular reflectance of a white environment is F0 * scale + bias, with
-//   scale = E[(1 - Fc) G_vis], bias = E[Fc G_vis],  Fc = (1 - V.H)^5,
-// G_vis = G2 * V.H / (N.H * N.V) for the height-correlated Smith G2 (Heitz 2014, eq. 99) and
-// alpha = r^2, the expectation over GGX-distributed half vectors.
+// roughness r, the GGX specular reflectance of a white environment is F0 * scale + bias. The
+// integral is defined once, in formats/dfg.h (height-correlated Smith G2, as the direct BRDF),
+// for gen_demo_hdr's stored table and this fallback alike: a scene renders the same whether its
+// .venv carries a DFGL table or not (the fallback uses dfg::kTableSize and dfg::kTableSamples).
 #pragma once
 
 #include <array>
