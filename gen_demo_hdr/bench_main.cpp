@@ -45,31 +45,34 @@ Quality scaled(Quality q, double s) {
     return q;
 }
 
-// The error of bilinear lookups between texel centres: `count` fixed pseudo-random directions
+// The error of bilinear lookups between texel centres: `count` fixed quasi-random directions
 // (a Fibonacci sphere), each level read with the seamless bilinear sampler as a GPU reads it,
 // against the reference integral there. One CSV row per level.
-void bilinear_rows(const std::string& label, const Built& b, const PrefilterSource& source, std::size_t count) {
+void bilinear_rows(const std::string& label, const Built& b, const PrefilterSource& source,
+                   std::size_t count) {
     std::vector<Vec3> dirs(count);
     const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
     for (std::size_t i = 0; i < count; ++i) {
         const double y = 1.0 - 2.0 * (double(i) + 0.5) / double(count), r = std::sqrt(1.0 - y * y);
-        dirs[i] = {float(r * std::cos(golden * double(i))), float(y), float(r * std::sin(golden * double(i)))};
+        dirs[i] = {float(r * std::cos(golden * double(i))), float(y),
+                   float(r * std::sin(golden * double(i)))};
     }
     for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
         const auto& level = b.env.levels[i];
         const CubeSampler sampler(std::vector<CubeMap>{decode_level(level, b.env.radiance_scale)});
-        const std::uint32_t q = level.roughness > 0 ? reference_source_size(source.mips().front().size, level.roughness)
-                                                    : source.mips().front().size;
-        const std::vector<Vec3> ref = level.roughness > 0 ? reference_values(source.mip(q), level.roughness, dirs)
-                                                          : std::vector<Vec3>{};
+        // The rough levels only (r >= 1/2, where a face can be too small for its lobe), against the
+        // reference over the 128^2 source mip (at least 13 texels per lobe width there).
+        if (level.roughness < 0.5f) continue;
+        const std::uint32_t q = std::min(128u, source.mips().front().size);
+        const std::vector<Vec3> ref = reference_values(source.mip(q), level.roughness, dirs);
         double num = 0, den = 0;
         for (std::size_t k = 0; k < count && !ref.empty(); ++k) {
             const Vec3 v = sampler.bilinear(dirs[k], 0);
             const double y = luminance(v[0], v[1], v[2]), yr = luminance(ref[k][0], ref[k][1], ref[k][2]);
             num += (y - yr) * (y - yr), den += yr * yr;
         }
-        std::cout << "bilinear," << label << ",," << i << "," << level.size << "," << level.roughness << ",,,,,"
-                  << (den > 0 ? std::sqrt(num / den) : 0.0) << ",,\n";
+        std::cout << "bilinear," << label << ",," << i << "," << level.size << "," << level.roughness
+                  << ",,,,," << (den > 0 ? std::sqrt(num / den) : 0.0) << ",,\n";
     }
 }
 
@@ -185,11 +188,11 @@ int stress(const std::string& corpus, std::uint32_t size) {
         const bool finite = verve::venv::validate(b->env).ok() && verve::venv::validate(bf->env).ok();
         std::string warnings;
         for (const auto& d : b->diagnostics) warnings += (warnings.empty() ? "" : " ") + d.code;
-        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << "," << full.rmse
-                  << "," << full.level << "," << full.stops << "," << full.energy << "," << (finite ? "yes" : "no")
-                  << "," << warnings << "," << fast.rmse << "," << fast.level << "," << fast.energy << ","
-                  << full_time.first << "," << fast_time.first << "," << full_time.second << ","
-                  << fast_time.second << "\n";
+        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << ","
+                  << full.rmse << "," << full.level << "," << full.stops << "," << full.energy << ","
+                  << (finite ? "yes" : "no") << "," << warnings << "," << fast.rmse << "," << fast.level
+                  << "," << fast.energy << "," << full_time.first << "," << fast_time.first << ","
+                  << full_time.second << "," << fast_time.second << "\n";
         if (path.parent_path() == tmp) fs::remove(path);
     }
     return 0;
@@ -226,8 +229,9 @@ int main(int argc, char** argv) {
     app.add_option("--cluster-min", cluster_min, "override cluster_min_source");
     app.add_option("--half-above", half_above, "override half_resolution_above");
     app.add_option("--min-size", min_size, "the chain's smallest face size");
-    app.add_option("--bilinear", bilinear_sizes,
-                   "only: bilinear-lookup error of every level for these smallest face sizes (e.g. 1,2,4,8,16,32)");
+    app.add_option(
+        "--bilinear", bilinear_sizes,
+        "only: bilinear-lookup error of every level for these smallest face sizes (e.g. 1,2,4,8,16,32)");
     app.add_option("--level1", level1, "override level1_samples (before scaling)");
     app.add_option("--max-samples", max_samples, "override max_samples (before scaling)");
     app.add_option("--modes", modes, "full,fast");
@@ -263,7 +267,7 @@ int main(int argc, char** argv) {
             o.min_face_size = std::uint32_t(std::stoul(item));
             auto b = build_environment(o);
             if (!b) return 4;
-            bilinear_rows("min" + item, *b, source, 4096);
+            bilinear_rows("min" + item, *b, source, 1024);
         }
         return 0;
     }

@@ -38,7 +38,8 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
         return make_error(ErrorCode::BadValue, at.header + 12, "unknown roughness mapping");
     if (env.level_texels != LevelTexels::FootprintMean && env.level_texels != LevelTexels::CentreValue)
         return make_error(ErrorCode::BadValue, at.extension + 4, "unknown level texel meaning");
-    if (env.dfg_geometry != DfgGeometry::SmithSchlick && env.dfg_geometry != DfgGeometry::HeightCorrelatedSmith)
+    if (env.dfg_geometry != DfgGeometry::SmithSchlick &&
+        env.dfg_geometry != DfgGeometry::HeightCorrelatedSmith)
         return make_error(ErrorCode::BadValue, at.extension + 8, "unknown DFG geometry term");
     if (env.sh_convention != ShConvention::LambertRadiance)
         return make_error(ErrorCode::BadValue, at.header + 16, "unknown SH convention");
@@ -106,15 +107,19 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
 std::string_view roughness_mapping_name(RoughnessMapping m) { return m == RoughnessMapping::Linear ? "linear" : "unknown"; }
 std::string_view level_texels_name(LevelTexels t) {
     switch (t) {
-        case LevelTexels::FootprintMean: return "footprint_mean";
-        case LevelTexels::CentreValue: return "centre_value";
+        case LevelTexels::FootprintMean:
+            return "footprint_mean";
+        case LevelTexels::CentreValue:
+            return "centre_value";
     }
     return "unknown";
 }
 std::string_view dfg_geometry_name(DfgGeometry g) {
     switch (g) {
-        case DfgGeometry::SmithSchlick: return "smith_schlick";
-        case DfgGeometry::HeightCorrelatedSmith: return "height_correlated_smith";
+        case DfgGeometry::SmithSchlick:
+            return "smith_schlick";
+        case DfgGeometry::HeightCorrelatedSmith:
+            return "height_correlated_smith";
     }
     return "unknown";
 }
@@ -215,10 +220,12 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
         return make_error(ErrorCode::BadLayout, envh.offset, "ENVH must be " + std::to_string(kHeaderRecordSize) + " bytes");
     const std::uint16_t minor = parsed->version.minor;
     const fmt::ChunkView* envx = parsed->find(kEnvx);
-    if (minor >= 2 && !envx) return make_error(ErrorCode::MissingChunk, 8, "required chunk ENVX is missing (a 1.2 file)");
+    if (minor >= 2 && !envx)
+        return make_error(ErrorCode::MissingChunk, 8, "required chunk ENVX is missing (a 1.2 file)");
     if (minor < 2 && envx) return make_error(ErrorCode::BadLayout, envx->offset, "ENVX in a 1.0 or 1.1 file");
     if (envx && envx->payload.size() != kExtensionRecordSize)
-        return make_error(ErrorCode::BadLayout, envx->offset, "ENVX must be " + std::to_string(kExtensionRecordSize) + " bytes");
+        return make_error(ErrorCode::BadLayout, envx->offset,
+                          "ENVX must be " + std::to_string(kExtensionRecordSize) + " bytes");
     Environment env;
     where.extension = envx ? envx->offset : 0;
     fmt::ByteReader h(envh.payload);
@@ -251,7 +258,8 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
         stored_min_face = x.u32();
         env.level_texels = static_cast<LevelTexels>(x.u32());
         env.dfg_geometry = static_cast<DfgGeometry>(x.u32());
-        if (x.u32() != 0) return make_error(ErrorCode::BadValue, envx->offset + 12, "ENVX reserved field is not zero");
+        if (x.u32() != 0)
+            return make_error(ErrorCode::BadValue, envx->offset + 12, "ENVX reserved field is not zero");
     } else {
         env.level_texels = LevelTexels::FootprintMean;
         env.dfg_geometry = DfgGeometry::SmithSchlick;

@@ -208,8 +208,9 @@ Result<Built> build_environment(const Options& options) {
         return Error{diag::ExitCode::CommandLine, "BadFaceSize",
                      "--size " + std::to_string(options.face_size) + " is not a power of two in 1..8192"};
     if (!is_pow2(options.min_face_size) || options.min_face_size > venv::kMaxFaceSize)
-        return Error{diag::ExitCode::CommandLine, "BadMinFaceSize",
-                     "--min-size " + std::to_string(options.min_face_size) + " is not a power of two in 1..8192"};
+        return Error{
+            diag::ExitCode::CommandLine, "BadMinFaceSize",
+            "--min-size " + std::to_string(options.min_face_size) + " is not a power of two in 1..8192"};
     if (!(options.clamp_luminance >= 0) || !std::isfinite(options.clamp_luminance))
         return Error{diag::ExitCode::CommandLine, "BadClamp", "--clamp must be a positive luminance"};
     std::optional<ColorSpace> forced;
@@ -327,8 +328,10 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    const std::vector<LevelPlan> plan = plan_levels(options.face_size, options.min_face_size, cube.size, quality);
-    const bool sampled = std::any_of(plan.begin(), plan.end(), [](const LevelPlan& p) { return p.method == Method::Importance; });
+    const std::vector<LevelPlan> plan =
+        plan_levels(options.face_size, options.min_face_size, cube.size, quality);
+    const bool sampled = std::any_of(plan.begin(), plan.end(),
+                                     [](const LevelPlan& p) { return p.method == Method::Importance; });
     auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled);
     const PrefilterSource& source = *source_ptr;
     rep.stages.push_back({"source_mips", seconds_since(t), cpu_since(t)});

@@ -70,8 +70,8 @@ std::uint32_t chain_levels(std::uint32_t face_size, std::uint32_t min_face_size)
     return levels;
 }
 
-std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size, std::uint32_t source_size,
-                                   const Quality& q) {
+std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size,
+                                   std::uint32_t source_size, const Quality& q) {
     const std::uint32_t levels = chain_levels(face_size, min_face_size);
     std::vector<LevelPlan> plan;
     double samples = q.level1_samples;

@@ -90,7 +90,8 @@ std::vector<std::uint8_t> as_older(const std::vector<std::uint8_t>& bytes, std::
     REQUIRE(parsed.ok());
     fmt::ContainerWriter w(kMagic, fmt::FormatVersion{kVersion.major, minor});
     for (const fmt::ChunkView& c : parsed->chunks)
-        if (c.type != fmt::fourcc("ENVX")) w.add(c.type, std::vector<std::uint8_t>(c.payload.begin(), c.payload.end()));
+        if (c.type != fmt::fourcc("ENVX"))
+            w.add(c.type, std::vector<std::uint8_t>(c.payload.begin(), c.payload.end()));
     return w.finish();
 }
 

@@ -219,7 +219,8 @@ TEST_CASE("the environment does not depend on the thread count", "[pipeline][det
     // The stored DFG table is formats/dfg.h's, the one the runtime integrates when a file has none.
     const std::vector<float> table = verve::dfg::table(verve::dfg::kTableSize, verve::dfg::kTableSamples);
     REQUIRE(env->dfg.texels.size() == table.size());
-    for (std::size_t i = 0; i < table.size(); ++i) REQUIRE(env->dfg.texels[i] == verve::fmt::float_to_half(table[i]));
+    for (std::size_t i = 0; i < table.size(); ++i)
+        REQUIRE(env->dfg.texels[i] == verve::fmt::float_to_half(table[i]));
 }
 
 TEST_CASE("the command line: exit codes and outputs", "[tool]") {

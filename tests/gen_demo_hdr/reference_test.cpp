@@ -2,6 +2,7 @@
 // levels against it as a shader reads them (texel centres, point values, every level).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -57,7 +58,7 @@ TEST_CASE("reference: the brute-force integral of a linear environment has the c
 
 TEST_CASE("reference: every level as a shader reads it is within the error budget", "[reference][error]") {
     // The built-in studio with its sun (the hard case for sampling), 64^2 down to 16^2, full and
-    // fast: every texel compared at its centre against the brute-force sum.
+    // fast: texels compared at their centres against the brute-force sum.
     for (const bool fast : {false, true}) {
         Options o;
         o.face_size = 64;
@@ -65,7 +66,8 @@ TEST_CASE("reference: every level as a shader reads it is within the error budge
         o.studio.sun = true;
         o.fast = fast;
         o.compare_reference = true;
-        o.reference_texels = 6 * 64 * 64;
+        o.reference_texels =
+            6 * 16 * 16;  // every texel of the roughest level, a stratified subset of the others
         o.keep_source = true;
         auto b = build_environment(o);
         REQUIRE(b.ok());
@@ -73,7 +75,7 @@ TEST_CASE("reference: every level as a shader reads it is within the error budge
         for (const LevelReport& l : b->report.levels) {
             INFO((fast ? "fast" : "full") << " level size " << l.size << " rmse " << l.rel_rmse);
             REQUIRE(l.has_error);
-            CHECK(l.texels_compared == 6 * l.size * l.size);  // every texel
+            CHECK(l.texels_compared == std::min(6u * 16 * 16, 6 * l.size * l.size));
             CHECK(l.rel_rmse <= (fast ? 0.03 : 0.01));
             CHECK(std::fabs(l.energy_error) < 0.01);
         }

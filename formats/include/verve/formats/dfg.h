@@ -24,8 +24,9 @@
 namespace verve::dfg {
 
 // What gen_demo_hdr stores and what a runtime integrates in its place: 64 x 64 (RG16F, 16 KiB),
-// 256 samples per texel (the largest error against 2^16 samples is below RG16F's rounding
-// except at the grazing column, see tests/runtime/dfg_test.cpp).
+// 256 samples per texel. Against 2^14 samples the error is at most 0.03 (n.v = 0.15, r = 0.43) and
+// 0.044 in the grazing column (tests/runtime/dfg_test.cpp): half-vector sampling converges slowly
+// at grazing views; sampling the visible normals (Heitz 2018) would fix that.
 inline constexpr std::uint32_t kTableSize = 64;
 inline constexpr std::uint32_t kTableSamples = 256;
 

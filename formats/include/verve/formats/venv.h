@@ -46,8 +46,8 @@ std::string_view level_texels_name(LevelTexels t);  // "footprint_mean", "centre
 // term, formats/dfg.h), else integrate that one themselves, so a scene renders the same whether its
 // file carries a table or not.
 enum class DfgGeometry : std::uint32_t {
-    SmithSchlick = 1,          // Schlick's approximation with k = alpha / 2 (Karis 2013)
-    HeightCorrelatedSmith = 2, // Heitz 2014, eq. 99 (formats/dfg.h)
+    SmithSchlick = 1,           // Schlick's approximation with k = alpha / 2 (Karis 2013)
+    HeightCorrelatedSmith = 2,  // Heitz 2014, eq. 99 (formats/dfg.h)
 };
 std::string_view dfg_geometry_name(DfgGeometry g);  // "smith_schlick", "height_correlated_smith"
 
@@ -95,7 +95,7 @@ struct Environment {
     // finite in float). 1 for 1.0 files. The SH coefficients and the DFG table are not scaled.
     float radiance_scale = 1;
     std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0, 1 or 2); write() writes kVersion
-    LevelTexels level_texels = LevelTexels::CentreValue;       // 1.0 / 1.1 files: FootprintMean
+    LevelTexels level_texels = LevelTexels::CentreValue;            // 1.0 / 1.1 files: FootprintMean
     DfgGeometry dfg_geometry = DfgGeometry::HeightCorrelatedSmith;  // 1.0 / 1.1 files: SmithSchlick
     std::vector<Level> levels;
     ShConvention sh_convention = ShConvention::LambertRadiance;

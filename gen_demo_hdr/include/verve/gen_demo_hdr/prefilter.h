@@ -23,7 +23,8 @@
 //               the sum as one entry at its own luminance centroid with its summed radiance (a
 //               Barnes-Hut style approximation of the tail: its first moment is exact and the
 //               kernel's curvature across it is small there), the others texel by texel. That
-//               turns a 128^2-source level 1 from 98k x 98k kernel evaluations into 98k x ~3500.
+//               turns level 1 of a 256^2 chain (98k texels, a 64^2 source) from 98k x 24576
+//               kernel evaluations into 98k x ~2000.
 //   Importance  filtered importance sampling (Colbert & Krivanek, "GPU-Based Importance Sampling",
 //               GPU Gems 3 ch. 20, 2007, eq. 20-1 and 20-2) for levels whose Brute source would
 //               exceed brute_max_source (large outputs, e.g. level 1 of a 1024^2 chain):
@@ -63,22 +64,22 @@ struct LevelPlan {
 // docs/ibl.md has the error against time of both.
 struct Quality {
     // Brute.
-    std::uint32_t brute_min_source = 16;   // the smallest source mip summed over
-    float brute_texels_per_fwhm = 4;       // ... and fine enough to resolve the lobe this well
-    std::uint32_t brute_max_source = 128;  // Importance instead where that source would be larger
-    std::uint32_t cluster_min_source = 64;  // near/far split from this source size on
-    std::uint32_t cluster_ratio = 8;        // ... clusters of ratio^2 source texels (4 or 8)
-    float near_fwhm = 2;                    // near radius: this many lobe widths (lobe_fwhm) ...
-    float near_clusters = 3;                // ... and at least this many cluster radii
+    std::uint32_t brute_min_source = 16;      // the smallest source mip summed over
+    float brute_texels_per_fwhm = 4;          // ... and fine enough to resolve the lobe this well
+    std::uint32_t brute_max_source = 128;     // Importance instead where that source would be larger
+    std::uint32_t cluster_min_source = 64;    // near/far split from this source size on
+    std::uint32_t cluster_ratio = 8;          // ... clusters of ratio^2 source texels (4 or 8)
+    float near_fwhm = 2;                      // near radius: this many lobe widths (lobe_fwhm) ...
+    float near_clusters = 3;                  // ... and at least this many cluster radii
     std::uint32_t half_resolution_above = 0;  // > 0: levels larger are evaluated at half size and
                                               // read back bilinearly (fast)
     // Importance.
     std::uint32_t level1_samples = 128;  // samples of the first Importance level
     float growth = 1.5f;                 // each further level multiplies the count by this
     std::uint32_t max_samples = 512;
-    float lod_bias = 0.5f;               // added to the filtered-importance-sampling lod
-    std::uint32_t split_max = 1024;      // at most this many bright texels are split off
-    float resample_density = 1.5f;       // equirect -> cube lookups per input texel (projection.h)
+    float lod_bias = 0.5f;           // added to the filtered-importance-sampling lod
+    std::uint32_t split_max = 1024;  // at most this many bright texels are split off
+    float resample_density = 1.5f;   // equirect -> cube lookups per input texel (projection.h)
 };
 Quality full_quality();
 Quality fast_quality();
@@ -97,8 +98,8 @@ std::uint32_t brute_source_for(float roughness, std::uint32_t source_size, const
 
 // The plan of every level for an output of `face_size` down to `min_face_size` (powers of two)
 // from a source cube of `source_size` (a power of two >= face_size).
-std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size, std::uint32_t source_size,
-                                   const Quality& q);
+std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size,
+                                   std::uint32_t source_size, const Quality& q);
 
 // Everything the methods read, built once from the full-resolution source cube.
 class PrefilterSource {

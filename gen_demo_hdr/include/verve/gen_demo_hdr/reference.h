@@ -5,11 +5,13 @@
 //   L(n) = sum_j K(n.d_j) L_j Omega_j / sum_j K(n.d_j) Omega_j,
 // a brute-force sum over every texel j of a source mip (the whole sphere, no sampling, no
 // truncation of GGX's tail), d_j the texel's centre direction and Omega_j its exact solid angle,
-// in double precision. It shares no code with the prefilter methods (prefilter.h): not their
-// luminance centroids, float lanes, sample sets or near/far split. The source mip's texels are at
-// most 1/kReferenceTexelsPerFwhm of the lobe's width (full width at half maximum in l,
-// 4 atan(alpha sqrt(sqrt 2 - 1))), never coarser than 32 and the full source resolution for the
-// narrow lobes. Level 0's reference is the source's own solid-angle box filter of that size (what
+// in float lanes per block of 1024 texels accumulated in double. It shares only the 4-lane kernel
+// evaluation (kernel_sums.h) with the prefilter methods (prefilter.h): not their luminance
+// centroids, clusters, half-size evaluation or sample sets. The source mip is the full source
+// (at least kReferenceMinSource, so every level of a 256^2 chain sums the 512^2 source: a sun
+// placed at a coarse texel's centre would be misplaced by up to half that texel), and finer than
+// 1/kReferenceTexelsPerFwhm of the lobe's width (lobe_fwhm) where a larger source allows. Level 0's
+// reference is the source's own solid-angle box filter of that size (what
 // Copy stores), so its error is the RGBA16F quantisation alone.
 //
 // Texels compared: all of them up to `max_texels`; beyond, a stratified sample: the brightest
@@ -62,6 +64,7 @@ std::uint32_t reference_source_size(std::uint32_t source_size, float roughness);
 // The reference integral above in each unit direction, over every texel of `source` (any cube:
 // a source mip). Multi-threaded over directions; deterministic. Also what the benchmark compares
 // bilinear lookups between texel centres against.
-std::vector<Vec3> reference_values(const CubeMap& source, float roughness, const std::vector<Vec3>& directions);
+std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
+                                   const std::vector<Vec3>& directions);
 
 }  // namespace verve::ibl
