@@ -97,7 +97,7 @@ TEST_CASE("vinspect: venv JSON keys and statistics", "[vinspect]") {
     CHECK(faces[0].size() == 4);     // rows
     CHECK(faces[0][0].size() == 4);  // texels in a row
     CHECK(faces[0][0][0].size() == 3);
-    CHECK(j["version"] == "1.1");
+    CHECK(j["version"] == "1.2");
     CHECK(j["radiance_scale"] == 1.0);
 }
 
