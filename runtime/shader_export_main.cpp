@@ -49,11 +49,12 @@ int main(int argc, char** argv) {
     out["pick_fragment"] = body(pick.fragment, pick.defines);
     out["background_vertex"] = body(bg.vertex, bg.defines);
     out["background_fragment"] = body(bg.fragment, bg.defines);
-    // Defines per variant: "BITS/FEATURES" with FEATURES = shadow | 2 area_light | 4 spot_shadow.
+    // Defines per variant: "BITS/FEATURES" with FEATURES = shadow | 2 area_light | 4 point_shadow | 8 fog
+    // (renderer.cpp's program key).
     nlohmann::ordered_json pbr, depth, picking;
     for (std::uint32_t bits = 0; bits < 32; ++bits) {
-        for (std::uint32_t f = 0; f < 8; ++f) {
-            const rt::SceneFeatures features{(f & 1) != 0, (f & 2) != 0, (f & 4) != 0};
+        for (std::uint32_t f = 0; f < 16; ++f) {
+            const rt::SceneFeatures features{(f & 1) != 0, (f & 2) != 0, (f & 4) != 0, (f & 8) != 0};
             const rt::ShaderSource s = rt::pbr_shader(bits, features);
             if (body(s.vertex, s.defines) != out["vertex"] ||
                 body(s.fragment, s.defines) != out["pbr_fragment"]) {

@@ -71,7 +71,8 @@ ordered_json to_json(const rt::PreviewOptions& o) {
                                    {"innerDeg", l.inner_deg},
                                    {"outerDeg", l.outer_deg},
                                    {"ex", vec(l.ex)},
-                                   {"ey", vec(l.ey)}});
+                                   {"ey", vec(l.ey)},
+                                   {"castsShadow", l.casts_shadow}});
     } else {
         j["lights"] = nullptr;
     }
@@ -88,6 +89,14 @@ ordered_json to_json(const rt::PreviewOptions& o) {
 }  // namespace
 
 rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
+    // What the web renderer does not draw yet is refused, never drawn differently (docs/web.md).
+    if (options.fog.mode != rt::FogMode::None)
+        return rt::make_error("BackendUnsupported", "--fog: the webgl2 backend does not render fog yet (use --backend egl)",
+                              diag::ExitCode::CommandLine);
+    if (options.debug != rt::DebugView::None)
+        return rt::make_error("BackendUnsupported",
+                              "--debug: the webgl2 backend has no depth or normal prepass view yet (use --backend egl)",
+                              diag::ExitCode::CommandLine);
     const std::string web = env_or("VERVE_WEB_DIR", VERVE_WEB_DIR);
     const std::string node = env_or("VERVE_NODE", "node");
     const std::string driver = web + "/tools/vpreview_webgl2.mjs";

@@ -38,13 +38,13 @@ export function autoCamera(bounds, aspect) {
   return c;
 }
 
-/** An explicit orbit looks at the scene's centre; clip planes follow the distance (preview.cpp). */
+/**
+ * An explicit orbit looks at the scene's centre with the default clip planes; callers fit them to
+ * the scene with clip_planes.js's fitClipPlanes (preview.cpp does so for every explicit view).
+ */
 export function orbitCamera(bounds, yawDeg, pitchDeg, distance) {
   const c = {...defaultCamera(), yawDeg: f(yawDeg), pitchDeg: f(pitchDeg), distance: f(distance)};
   if (!bounds.empty) c.target = bounds.center;
-  const r = bounds.empty ? 1 : Math.max(bounds.radius, f(1e-3));
-  c.near = Math.max(f(f(0.01) * r), f(c.distance - f(2 * r)));
-  c.far = f(c.distance + f(2 * r));
   return c;
 }
 

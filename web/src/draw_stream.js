@@ -1,42 +1,40 @@
 // The draw-command stream (runtime/src/draw_stream.cpp), built by the same rules: per-node
 // frustum culling first; visible submeshes grouped by variant in increasing bits (one
-// SET_PIPELINE each), SET_LIGHTS and BIND_IBL after every switch (program state), opaque draws in
+// SET_PIPELINE each) after the shadow plan (shadow_plan.js), SET_LIGHTS and BIND_IBL after every switch (program state), opaque draws in
 // file order then blended ones farthest first; instanced nodes give one instanced draw. `dump`
 // prints the same text as `vpreview --stream`.
 import {boxVisible, frustumFromMatrix} from './cull.js';
-import {hasAreaLight, MAX_PUNCTUAL_LIGHTS} from './lights.js';
+import {hasAreaLight} from './lights.js';
 import {dot, sub} from './math.js';
+import {MAX_CASCADES, planShadows} from './shadow_plan.js';
 import {variantText} from './vmesh.js';
 
 const f = Math.fround;
 
 /**
- * @param {{mesh: object, viewProjection: Float32Array, eye: number[], lights: object[], iblLevels: number, cull?: boolean}} input
+ * @param {{mesh: object, viewProjection: Float32Array, eye: number[], lights: object[], iblLevels: number, cull?: boolean,
+ *   camera?: object, aspect?: number, shadowTileSize?: number, maxCascades?: number, fog?: boolean}} input
  */
 export function buildStream(input) {
   const {mesh, lights} = input;
+  const shadows = planShadows({
+    mesh,
+    lights,
+    camera: input.camera ?? null,
+    aspect: input.aspect ?? 1,
+    tileSize: input.shadowTileSize ?? 1024,
+    maxCascades: input.maxCascades ?? MAX_CASCADES,
+    cull: input.cull !== false
+  });
   const stream = {
     commands: [],
     programs: [],
     lights,
     iblLevels: input.iblLevels,
     culledNodes: 0,
-    features: {areaLight: hasAreaLight(lights), shadow: lights.some((l) => l.kind === 'directional'), spotShadow: false}
+    shadows,
+    features: {areaLight: hasAreaLight(lights), shadow: shadows.depthTiles > 0, pointShadow: shadows.pointCasters > 0, fog: !!input.fog}
   };
-  // The first spot casts only while it is among the shader's MAX_PUNCTUAL_LIGHTS punctual slots.
-  let punctual = 0, sun = false;
-  for (const l of lights) {
-    if (l.kind === 'directional' && !sun) {
-      sun = true;
-      continue;
-    }
-    if (l.kind === 'rect') continue;
-    if (punctual++ >= MAX_PUNCTUAL_LIGHTS) break;
-    if (l.kind === 'spot') {
-      stream.features.spotShadow = true;
-      break;
-    }
-  }
   const frustum = frustumFromMatrix(input.viewProjection);
   const visible = mesh.nodes.map((node) => {
     if (input.cull === false) return true;
@@ -103,18 +101,24 @@ function quoted(s) {
   return out + '"';
 }
 
-/** One command per line, the text of `vpreview --stream` (draw_stream.cpp's dump). */
+const FACES = ['+x', '-x', '+y', '-y', '+z', '-z'];
+
+/** The shadow passes (SHADOW_PASS lines), then one command per line: the text of `vpreview --stream` (draw_stream.cpp's dump). */
 export function dump(stream, mesh) {
   let out = '';
+  for (const p of stream.shadows.passes) {
+    out += `SHADOW_PASS light=${p.light} kind=${p.kind}`;
+    if (p.cascade >= 0) out += ` cascade=${p.cascade}/${p.cascadeCount}`;
+    if (p.face >= 0) out += ` face=${FACES[p.face]}`;
+    out += ` tile=${p.tile} culled=${p.culledNodes} draws=${p.draws}\n`;
+  }
   for (const c of stream.commands) {
     out += c.op;
     if (c.op === 'SET_PIPELINE')
       out += ` program=${c.program} variant=${variantText(c.variantBits)}`;
     else if (c.op === 'SET_LIGHTS') {
       const kinds = stream.lights.map((l) => l.kind).join(',');
-      out += ` count=${stream.lights.length} kinds=${kinds || 'none'} shadow=${stream.features.shadow ? 1 : 0} area=${
-          stream.features.areaLight ? 1 : 0}`;
-      if (stream.features.spotShadow) out += ' spot_shadow=1';
+      out += ` count=${stream.lights.length} kinds=${kinds || 'none'} shadow=${stream.shadows.casters} area=${stream.features.areaLight ? 1 : 0}`;
     } else if (c.op === 'BIND_IBL')
       out += ` levels=${stream.iblLevels}`;
     else {

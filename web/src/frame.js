@@ -2,6 +2,7 @@
 // resolves them: auto framing or an explicit orbit, the default key light, morph weights by record
 // or by name. Shared by the WebGL2 backend of vpreview, the viewer page and the tests.
 import {autoCamera, eyePosition, orbitCamera, projectionMatrix, sceneBounds, viewMatrix} from './camera.js';
+import {fitClipPlanes} from './clip_planes.js';
 import {defaultLights, makeLight} from './lights.js';
 import {multiply} from './math.js';
 import {namedMorphWeights} from './morph.js';
@@ -12,11 +13,16 @@ import {namedMorphWeights} from './morph.js';
  *   lights?: null | object[], morphWeights?: number[], namedMorphWeights?: [string, number][]}} options
  */
 export function resolveFrame(mesh, options = {}) {
+  // What the WebGL2 renderer does not draw yet is refused, never drawn differently (docs/web.md).
+  const unsupported = (option, what) => Object.assign(new Error(`${option}: ${what} (use vpreview --backend egl)`), {code: 'BackendUnsupported'});
+  if (options.fog && options.fog.mode !== 'none' && options.fog.mode !== 0) throw unsupported('--fog', 'the WebGL2 renderer does not render fog yet');
+  if (options.debug && options.debug !== 'none') throw unsupported('--debug', 'the WebGL2 renderer has no depth or normal prepass view yet');
   const width = options.width ?? 512, height = options.height ?? 512;
   const aspect = Math.fround(width / height);
   const bounds = sceneBounds(mesh);
   const camera =
-      options.camera ? orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance) : autoCamera(bounds, aspect);
+      options.camera ? fitClipPlanes(orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance), mesh, aspect) :
+                       autoCamera(bounds, aspect);
   let morphWeights = options.morphWeights ?? [];
   if (options.namedMorphWeights?.length) {
     try {
@@ -40,6 +46,9 @@ export function resolveFrame(mesh, options = {}) {
     background: options.background ?? true,
     shadowMapSize: options.shadowMapSize ?? 1024,
     cull: options.cull ?? true,
+    maxCascades: options.maxCascades ?? 4,
+    // Whether the clip planes follow each view (an explicit orbit; the turntable refits per view).
+    fitClipPlanes: !!options.camera,
   };
 }
 

@@ -1,5 +1,6 @@
 // verve-web: the public API (ES modules, no build step).
 export {autoCamera, eyePosition, orbitCamera, sceneBounds} from './camera.js';
+export {farthestViewDepth, fitClipPlanes} from './clip_planes.js';
 export {handleContextLoss} from './context_loss.js';
 export {morphEncodings, textureEncodings, vertexEncodings} from './decoders.js';
 export {buildStream, dump} from './draw_stream.js';

@@ -5,7 +5,8 @@ export const MAX_PUNCTUAL_LIGHTS = 4;
 
 /**
  * @typedef {{kind: 'directional'|'point'|'spot'|'rect', color: number[], intensity: number, position: number[],
- *   direction: number[], range: number, innerDeg: number, outerDeg: number, ex: number[], ey: number[]}} Light
+ *   direction: number[], range: number, innerDeg: number, outerDeg: number, ex: number[], ey: number[],
+ *   castsShadow: boolean}} Light
  */
 export function makeLight(fields) {
   return {
@@ -19,6 +20,7 @@ export function makeLight(fields) {
     outerDeg: 30,
     ex: [0.5, 0, 0],
     ey: [0, 0.5, 0],
+    castsShadow: false,
     ...fields
   };
 }
@@ -27,3 +29,18 @@ export function makeLight(fields) {
 export const defaultLights = () => [makeLight({kind: 'directional', direction: normalize([0.4, -1, -0.5]), intensity: 2.5})];
 
 export const hasAreaLight = (lights) => lights.some((l) => l.kind === 'rect');
+
+/**
+ * Which lights cast (lights.cpp's shadow_casters): those marked `,shadow`; with none marked, the
+ * first directional and the first spot light.
+ */
+export function shadowCasters(lights) {
+  const any = lights.some((l) => l.castsShadow);
+  let dir = false, spot = false;
+  return lights.map((l) => {
+    if (any) return !!l.castsShadow;
+    if (l.kind === 'directional' && !dir) return (dir = true);
+    if (l.kind === 'spot' && !spot) return (spot = true);
+    return false;
+  });
+}

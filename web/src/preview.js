@@ -2,6 +2,7 @@
 // sheet), dump the stream, pick, each step timed. What `vpreview --backend webgl2` and the tests
 // run in the page (tools/render.html); the viewer uses the same pieces.
 import {rotated} from './camera.js';
+import {fitClipPlanes} from './clip_planes.js';
 import {dump} from './draw_stream.js';
 import {constantEnvironment} from './environment.js';
 import {FormatError} from './errors.js';
@@ -104,7 +105,8 @@ export async function runPreview(config, shaders) {
   } catch (e) {
     if (e instanceof PreviewError) throw e;
     // The renderer's option errors are command-line errors (exit 2), as in runtime/.
-    if (e.code) throw new PreviewError(e.code, e.message, e.code === 'BadOption' || e.code === 'MissingLtc' ? 2 : 4);
+    const optionError = ['BadOption', 'MissingLtc', 'BackendUnsupported'].includes(e.code);
+    if (e.code) throw new PreviewError(e.code, e.message, optionError ? 2 : 4);
     throw new PreviewError('Internal', e.stack ?? String(e), 4);
   }
 }
@@ -117,7 +119,7 @@ async function runPreviewUnchecked(config, shaders) {
   try {
     frame = resolveFrame(scene.mesh, config);
   } catch (e) {
-    throw new PreviewError('BadOption', e.message, 2);
+    throw new PreviewError(e.code ?? 'BadOption', e.message, 2);
   }
   if (needLtc && !config.ltc) throw new PreviewError('MissingLtc', 'a rect light needs --ltc ltc.bin', 2);
   scene.parseLtc();
@@ -134,8 +136,11 @@ async function runPreviewUnchecked(config, shaders) {
     let t = performance.now();
     if (config.turntable > 0) {
       const tiles = [];
-      for (let i = 0; i < config.turntable; ++i)
-        tiles.push(renderer.render({...frame, camera: rotated(frame.camera, Math.fround((360 * i) / config.turntable))}));
+      for (let i = 0; i < config.turntable; ++i) {
+        let camera = rotated(frame.camera, Math.fround(Math.fround(360 * i) / config.turntable));
+        if (frame.fitClipPlanes) camera = fitClipPlanes(camera, scene.mesh, frame.aspect);  // each view its own
+        tiles.push(renderer.render({...frame, camera}));
+      }
       out.image = contactSheet(tiles, Math.ceil(Math.sqrt(config.turntable)));
     } else {
       out.image = renderer.render(frame);

@@ -1,15 +1,16 @@
 // Replays a draw-command stream on WebGL2 with the runtime's programs, pass for pass as
-// runtime/src/renderer.cpp: the key light's shadow map and the first spot's (3x3 PCF in the
-// shader), the environment background, then the stream into an SRGB8_ALPHA8 target that is read
+// runtime/src/renderer.cpp: the shadow plan's depth passes into one atlas (shadow_atlas.js; 3x3
+// PCF in the shader), the environment background, then the stream into an SRGB8_ALPHA8 target that is read
 // back top row first. The GL state each draw needs is set by its command, never left over.
-import {sceneBounds} from './camera.js';
 import {buildStream} from './draw_stream.js';
 import {frameView} from './frame.js';
 import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
-import {hasAreaLight, MAX_PUNCTUAL_LIGHTS} from './lights.js';
-import {add, identity, invert, length, lookAt, multiply, orthographic, perspective, scale, sub} from './math.js';
+import {hasAreaLight} from './lights.js';
+import {invert, normalize, sub} from './math.js';
 import {activeInfluences} from './morph.js';
 import {ProgramCache} from './programs.js';
+import {DepthAtlas} from './shadow_atlas.js';
+import {lightSlots} from './shadow_plan.js';
 
 const UNIT = {
   base: 0,
@@ -23,28 +24,21 @@ const UNIT = {
   ltc1: 8,
   ltc2: 9,
   morph: 10,
-  spotShadow: 11
+  pointShadow: 11
 };
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
-const BIAS = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);  // clip [-1, 1] -> [0, 1]
 
-function sunViewProjection(sun, bounds) {
-  const c = bounds.empty ? [0, 0, 0] : bounds.center;
-  const r = f(Math.max(bounds.empty ? 1 : bounds.radius, f(1e-3)) * f(1.05));
-  const eye = sub(c, scale(sun.direction, f(2 * r)));
-  const up = Math.abs(sun.direction[1]) > f(0.99) ? [0, 0, 1] : [0, 1, 0];
-  return multiply(orthographic(-r, r, -r, r, f(r * 0.5), f(r * 3.5)), lookAt(eye, c, up));
-}
-
-function spotViewProjection(spot, bounds) {
-  const c = bounds.empty ? [0, 0, 0] : bounds.center;
-  const reach = f(length(sub(c, spot.position)) + (bounds.empty ? 1 : bounds.radius));
-  const far = spot.range > 0 ? f(spot.range) : reach;
-  const near = Math.max(f(0.05), f(far / 1000));
-  const up = Math.abs(spot.direction[1]) > f(0.99) ? [0, 0, 1] : [0, 1, 0];
-  const fov = f(f(Math.min(f(2 * spot.outerDeg), 170)) * f(f(3.14159265) / 180));
-  return multiply(perspective(fov, 1, near, far), lookAt(spot.position, add(spot.position, spot.direction), up));
+/**
+ * What the C++ runtime draws and this renderer does not yet is refused with BackendUnsupported
+ * (never drawn differently): the point lights' distance atlas, fog.
+ */
+function refuseUnsupported(stream) {
+  const refuse = (what) => {
+    throw Object.assign(new Error(`${what} (docs/web.md, "Not yet"; use vpreview --backend egl)`), {code: 'BackendUnsupported'});
+  };
+  if (stream.features.pointShadow) refuse('--light point:...: the WebGL2 renderer has no point-light shadow atlas yet');
+  if (stream.features.fog) refuse('--fog: the WebGL2 renderer does not render fog yet');
 }
 
 export class Renderer {
@@ -69,7 +63,7 @@ export class Renderer {
     this.programs = new ProgramCache(gl, shaders);
     this.timings = {decodeMs: 0, uploadMs: 0};
     this.target = null;
-    this.shadowMaps = {sun: null, spot: null};
+    this.shadowAtlas = new DepthAtlas(gl);
     this.restores = 0;
   }
 
@@ -85,7 +79,7 @@ export class Renderer {
   restore() {
     this.programs.clear();
     this.target = null;
-    this.shadowMaps = {sun: null, spot: null};
+    this.shadowAtlas.clear();
     this.upload();
     ++this.restores;
   }
@@ -98,6 +92,11 @@ export class Renderer {
       eye: view.eye,
       lights: frame.lights,
       iblLevels: this.gpu.envLevels,
+      camera: frame.camera,
+      aspect: frame.aspect,
+      shadowTileSize: frame.shadowMapSize,
+      maxCascades: frame.maxCascades ?? 4,
+      fog: !!frame.fog,
       cull: frame.cull
     });
   }
@@ -120,33 +119,6 @@ export class Renderer {
     if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
       throw Object.assign(new Error('the colour framebuffer is incomplete'), {code: 'GlError'});
     this.target = Object.assign(n, {w, h, format});
-  }
-
-  shadowTarget(which, size) {
-    const gl = this.gl;
-    const m = this.shadowMaps[which];
-    if (m && m.size === size) {
-      gl.bindFramebuffer(gl.FRAMEBUFFER, m.fbo);
-      return m;
-    }
-    const n = m ?? {fbo: gl.createFramebuffer(), tex: gl.createTexture()};
-    gl.bindTexture(gl.TEXTURE_2D, n.tex);
-    gl.texImage2D(gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, size, size, 0, gl.DEPTH_COMPONENT, gl.UNSIGNED_INT, null);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, n.fbo);
-    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, n.tex, 0);
-    gl.drawBuffers([gl.NONE]);
-    gl.readBuffer(gl.NONE);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-      throw Object.assign(new Error('the shadow framebuffer is incomplete'), {code: 'GlError'});
-    n.size = size;
-    this.shadowMaps[which] = n;
-    return n;
   }
 
   /** The frame-sized target of `format`, cleared to black with alpha `alpha`, blending off. */
@@ -242,44 +214,40 @@ export class Renderer {
     }
   }
 
+  /** The sun, the rect light and the punctual slots (shadow_plan.js's lightSlots), as renderer.cpp's set_lights. */
   setLights(p, lights) {
-    const gl = this.gl;
-    let sun = false, count = 0, spotIndex = -1;
+    const gl = this.gl, slots = lightSlots(lights);
+    const colorOf = (l) => l.color.map((v) => f(v * l.intensity));
+    if (slots.sun >= 0) {
+      const l = lights[slots.sun];
+      gl.uniform3fv(p.uniform('u_sun_dir'), l.direction);
+      gl.uniform3fv(p.uniform('u_sun_color'), colorOf(l));
+    }
+    if (slots.rect >= 0) {
+      const l = lights[slots.rect];
+      gl.uniform3fv(p.uniform('u_rect_pos'), l.position);
+      gl.uniform3fv(p.uniform('u_rect_ex'), l.ex);
+      gl.uniform3fv(p.uniform('u_rect_ey'), l.ey);
+      gl.uniform3fv(p.uniform('u_rect_color'), colorOf(l));
+    }
     const pos = new Float32Array(16), color = new Float32Array(16), dir = new Float32Array(12), cone = new Float32Array(8);
     const DEG = f(f(3.14159265) / 180);
-    for (const l of lights) {
-      const c = l.color.map((v) => f(v * l.intensity));
-      if (l.kind === 'directional' && !sun) {
-        sun = true;
-        gl.uniform3fv(p.uniform('u_sun_dir'), l.direction);
-        gl.uniform3fv(p.uniform('u_sun_color'), c);
-        continue;
-      }
-      if (l.kind === 'rect') {
-        gl.uniform3fv(p.uniform('u_rect_pos'), l.position);
-        gl.uniform3fv(p.uniform('u_rect_ex'), l.ex);
-        gl.uniform3fv(p.uniform('u_rect_ey'), l.ey);
-        gl.uniform3fv(p.uniform('u_rect_color'), c);
-        continue;
-      }
-      if (count >= MAX_PUNCTUAL_LIGHTS) continue;
-      const k = count++;
-      if (l.kind === 'spot' && spotIndex < 0) spotIndex = k;
+    slots.punctual.forEach((li, k) => {
+      const l = lights[li];
       pos.set([...l.position, l.range], 4 * k);
-      color.set([...c, l.kind === 'point' ? 0 : l.kind === 'spot' ? 1 : 2], 4 * k);
+      color.set([...colorOf(l), l.kind === 'point' ? 0 : l.kind === 'spot' ? 1 : 2], 4 * k);
       dir.set(l.direction, 3 * k);
       cone.set([Math.cos(f(l.innerDeg * DEG)), Math.cos(f(l.outerDeg * DEG))], 2 * k);
-    }
-    gl.uniform1i(p.uniform('u_has_sun'), sun ? 1 : 0);
-    gl.uniform1i(p.uniform('u_light_count'), count);
-    gl.uniform1i(p.uniform('u_spot_shadow_index'), spotIndex);
+    });
+    gl.uniform1i(p.uniform('u_has_sun'), slots.sun >= 0 ? 1 : 0);
+    gl.uniform1i(p.uniform('u_light_count'), slots.punctual.length);
     gl.uniform4fv(p.uniform('u_light_pos'), pos);
     gl.uniform4fv(p.uniform('u_light_color'), color);
     gl.uniform3fv(p.uniform('u_light_dir'), dir);
     gl.uniform2fv(p.uniform('u_light_cone'), cone);
   }
 
-  bindIbl(p, stream, shadowMatrix, spotMatrix) {
+  bindIbl(p, stream, forward) {
     const gl = this.gl, gpu = this.gpu, env = this.scene.environment;
     gl.activeTexture(gl.TEXTURE0 + UNIT.env);
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, gpu.envCube);
@@ -290,8 +258,7 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
     gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
     gl.uniform1i(p.uniform('u_dfg'), UNIT.dfg);
-    if (stream.features.shadow) this.bindShadow(p, this.shadowMaps.sun, UNIT.shadow, 'u_shadow', shadowMatrix);
-    if (stream.features.spotShadow) this.bindShadow(p, this.shadowMaps.spot, UNIT.spotShadow, 'u_spot_shadow', spotMatrix);
+    if (stream.features.shadow) this.shadowAtlas.bind(p, stream.shadows, forward, UNIT.shadow);
     if (stream.features.areaLight) {
       gl.activeTexture(gl.TEXTURE0 + UNIT.ltc1);
       gl.bindTexture(gl.TEXTURE_2D, gpu.ltc1);
@@ -301,47 +268,6 @@ export class Renderer {
       gl.uniform1i(p.uniform('u_ltc2'), UNIT.ltc2);
       gl.uniform1f(p.uniform('u_ltc_size'), gpu.ltcSize);
     }
-  }
-
-  /** A shadow map and its uniforms PREFIX_map, PREFIX_matrix, PREFIX_texel. */
-  bindShadow(p, map, unit, prefix, matrix) {
-    const gl = this.gl;
-    gl.activeTexture(gl.TEXTURE0 + unit);
-    gl.bindTexture(gl.TEXTURE_2D, map.tex);
-    gl.uniform1i(p.uniform(`${prefix}_map`), unit);
-    gl.uniformMatrix4fv(p.uniform(`${prefix}_matrix`), false, matrix);
-    gl.uniform1f(p.uniform(`${prefix}_texel`), 1 / map.size);
-  }
-
-  shadowPass(which, frame, lightVp) {
-    const gl = this.gl, size = frame.shadowMapSize, mesh = this.scene.mesh;
-    this.shadowTarget(which, size);
-    gl.viewport(0, 0, size, size);
-    gl.enable(gl.DEPTH_TEST);
-    gl.depthMask(true);
-    gl.disable(gl.BLEND);
-    gl.disable(gl.CULL_FACE);
-    gl.clear(gl.DEPTH_BUFFER_BIT);
-    gl.enable(gl.POLYGON_OFFSET_FILL);
-    gl.polygonOffset(1.5, 2.0);
-    // Every opaque submesh casts, culled or not by the camera (it may shadow what is in view).
-    mesh.submeshes.forEach((s, i) => {
-      if (mesh.materials[s.material].alphaMode === 2) return;
-      const p = this.programs.get('shadow', s.variantBits & GEOMETRY_BITS);
-      gl.useProgram(p.id);
-      gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, lightVp);
-      this.setMorph(p, s, frame);
-      this.setDefaultAttributes(s);
-      const node = mesh.nodes[s.node];
-      this.drawElements({
-        op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
-        submesh: i,
-        indexCount: s.indices.length,
-        instanceCount: node.instanceCount
-      });
-    });
-    gl.disable(gl.POLYGON_OFFSET_FILL);
-    checkGl(gl, 'shadow pass');
   }
 
   /**
@@ -354,19 +280,17 @@ export class Renderer {
       throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), {code: 'MissingLtc'});
     this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
+    refuseUnsupported(s);
     const {viewProjection, eye} = frameView(frame);
-    const bounds = sceneBounds(this.scene.mesh);
-    let shadowMatrix = identity(), spotMatrix = identity();
-    if (s.features.shadow) {
-      const vp = sunViewProjection(frame.lights.find((l) => l.kind === 'directional'), bounds);
-      shadowMatrix = multiply(BIAS, vp);
-      this.shadowPass('sun', frame, vp);
-    }
-    if (s.features.spotShadow) {
-      const vp = spotViewProjection(frame.lights.find((l) => l.kind === 'spot'), bounds);
-      spotMatrix = multiply(BIAS, vp);
-      this.shadowPass('spot', frame, vp);
-    }
+    const forward = normalize(sub(frame.camera.target, eye));
+    this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, (p, i) => {
+      const sub_ = this.scene.mesh.submeshes[i], node = this.scene.mesh.nodes[sub_.node];
+      this.setMorph(p, sub_, frame);
+      this.setDefaultAttributes(sub_);
+      this.drawElements({op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR', submesh: i, indexCount: sub_.indices.length, instanceCount: node.instanceCount});
+    });
+    this.stats.shadowPasses = s.shadows.passes.length;
+    this.stats.shadowDraws = this.shadowAtlas.draws;
     this.stats.draws = 0;
     this.beginPass(frame, gl.SRGB8_ALPHA8, 1);
     if (frame.background) {
@@ -398,7 +322,7 @@ export class Renderer {
       } else if (c.op === 'SET_LIGHTS')
         this.setLights(program, s.lights);
       else if (c.op === 'BIND_IBL')
-        this.bindIbl(program, s, shadowMatrix, spotMatrix);
+        this.bindIbl(program, s, forward);
       else {
         const sub_ = this.scene.mesh.submeshes[c.submesh];
         this.setMaterial(program, sub_);

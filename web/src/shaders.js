@@ -20,7 +20,8 @@ export async function loadShaders(url) {
 }
 
 const assemble = (defines, body) => '#version 300 es\n' + defines.map((d) => `#define ${d} 1\n`).join('') + body;
-const featureBits = (f) => (f.shadow ? 1 : 0) | (f.areaLight ? 2 : 0) | (f.spotShadow ? 4 : 0);
+// renderer.cpp's program key: the depth atlas, the LTC tables, the point atlas, fog.
+const featureBits = (f) => (f.shadow ? 1 : 0) | (f.areaLight ? 2 : 0) | (f.pointShadow ? 4 : 0) | (f.fog ? 8 : 0);
 
 /** @param {'pbr'|'shadow'|'pick'|'background'} kind */
 export function programSource(texts, kind, bits = 0, features = {}) {

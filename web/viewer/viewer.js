@@ -4,6 +4,7 @@
 // rendered by the same Renderer as vpreview --backend webgl2 into its sRGB framebuffer and shown
 // through a 2D canvas (a blit to the linear default framebuffer would lose the sRGB encoding).
 import {orbitCamera} from '../src/camera.js';
+import {fitClipPlanes} from '../src/clip_planes.js';
 import {constantEnvironment, FormatError, handleContextLoss, loadShaders, makeLight, readVenv, readVmesh, Renderer, resolveFrame, sceneBounds} from '../src/index.js';
 
 const $ = (id) => document.getElementById(id);
@@ -108,7 +109,7 @@ function currentFrame() {
     lights: [makeLight({kind: 'directional', direction, intensity: Number($('light-intensity').value)})],
   });
   const o = state.orbit;
-  frame.camera = orbitCamera(sceneBounds(state.mesh), o.yawDeg, o.pitchDeg, o.distance);
+  frame.camera = fitClipPlanes(orbitCamera(sceneBounds(state.mesh), o.yawDeg, o.pitchDeg, o.distance), state.mesh, frame.aspect);
   return frame;
 }
 

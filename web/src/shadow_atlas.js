@@ -1,0 +1,138 @@
+// The depth shadow atlas (runtime/src/shadow_atlases.cpp, its depth half): one DEPTH_COMPONENT24
+// texture of square tiles holding the sun's cascades, then one tile per other casting
+// directional, spot or rect light (shadow_plan.js lays them out); each pass draws only its
+// visible nodes' opaque and masked submeshes, and `bind` sets the PBR program's lookup uniforms
+// exactly as the C++ runtime does. The point lights' RGBA8 distance atlas is not ported yet: the
+// renderer refuses plans with point casters (docs/web.md).
+import {checkGl} from './gpu_scene.js';
+import {multiply} from './math.js';
+import {MAX_CASCADES} from './shadow_plan.js';
+
+const f = Math.fround;
+export const MAX_DEPTH_TILES = MAX_CASCADES + 4 + 1;  // cascades, punctual slots, rect
+const GEOMETRY_BITS = 8 | 16;                         // instanced | morph
+
+// Clip space [-1, 1] to [0, 1], then into tile (col, row) of a cols x cols atlas.
+function tileMatrix(viewProjection, tile, cols) {
+  const inv = f(1 / cols), col = tile % cols, row = Math.floor(tile / cols);
+  const bias = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);
+  const place = new Float32Array([inv, 0, 0, 0, 0, inv, 0, 0, 0, 0, 1, 0, f(col * inv), f(row * inv), 0, 1]);
+  return multiply(place, multiply(bias, viewProjection));
+}
+
+export class DepthAtlas {
+  constructor(gl) {
+    this.gl = gl;
+    this.fbo = null;
+    this.tex = null;
+    this.side = 0;
+    this.draws = 0;
+  }
+
+  target(side) {
+    const gl = this.gl;
+    if (this.fbo && this.side === side) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+      return;
+    }
+    if (!this.fbo) {
+      this.fbo = gl.createFramebuffer();
+      this.tex = gl.createTexture();
+    }
+    gl.bindTexture(gl.TEXTURE_2D, this.tex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, side, side, 0, gl.DEPTH_COMPONENT, gl.UNSIGNED_INT, null);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.tex, 0);
+    gl.drawBuffers([gl.NONE]);
+    gl.readBuffer(gl.NONE);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+      throw Object.assign(new Error('the shadow depth atlas framebuffer is incomplete'), {code: 'GlError'});
+    this.side = side;
+  }
+
+  /**
+   * Renders every depth pass of the plan into its tile. `draw(program, submesh)` sets the
+   * submesh's morph and default attributes and draws it; `programs.get('shadow', bits)` compiles.
+   */
+  render(plan, mesh, programs, draw) {
+    const gl = this.gl;
+    this.draws = 0;
+    if (plan.depthTiles === 0) return;
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LEQUAL);
+    gl.depthMask(true);
+    gl.disable(gl.BLEND);
+    gl.disable(gl.CULL_FACE);
+    gl.disable(gl.SCISSOR_TEST);
+    this.target(plan.depthColumns * plan.depthTileSize);
+    gl.clear(gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.POLYGON_OFFSET_FILL);
+    gl.polygonOffset(1.5, 2.0);
+    const size = plan.depthTileSize, cols = plan.depthColumns;
+    for (const pass of plan.passes) {
+      if (pass.kind === 'point') continue;
+      gl.viewport((pass.tile % cols) * size, Math.floor(pass.tile / cols) * size, size, size);
+      mesh.submeshes.forEach((s, i) => {
+        if (mesh.materials[s.material].alphaMode === 2) return;
+        if (s.node >= pass.visible.length || !pass.visible[s.node]) return;
+        const p = programs.get('shadow', s.variantBits & GEOMETRY_BITS);
+        gl.useProgram(p.id);
+        gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, pass.viewProjection);
+        draw(p, i);
+        ++this.draws;
+      });
+    }
+    gl.disable(gl.POLYGON_OFFSET_FILL);
+    checkGl(gl, 'shadow passes');
+  }
+
+  /** Binds the atlas to `unit` and sets a PBR program's lookup uniforms; `forward` is the camera's view direction. */
+  bind(p, plan, forward, unit) {
+    const gl = this.gl;
+    if (plan.depthTiles === 0) return;
+    const matrices = new Float32Array(16 * MAX_DEPTH_TILES), rects = new Float32Array(4 * MAX_DEPTH_TILES);
+    const bias = new Float32Array(2 * MAX_DEPTH_TILES), cascadeFar = new Float32Array(MAX_CASCADES);
+    const cols = plan.depthColumns, inv = f(1 / cols);
+    for (const pass of plan.passes) {
+      if (pass.kind === 'point' || pass.tile >= MAX_DEPTH_TILES) continue;
+      const t = pass.tile, col = t % cols, row = Math.floor(t / cols);
+      matrices.set(tileMatrix(pass.viewProjection, t, cols), 16 * t);
+      rects.set([f(col * inv), f(row * inv), f((col + 1) * inv), f((row + 1) * inv)], 4 * t);
+      if (pass.kind === 'directional') {
+        // Orthographic: a quarter texel along the normal, 1.2 texels of depth.
+        bias[2 * t] = f(f(0.25) * pass.texelWorld);
+        bias[2 * t + 1] = f(f(f(1.2) * pass.texelWorld) / f(pass.far - pass.near));
+      } else {
+        // Perspective (spot, rect): 1 cm along the normal, 0.0005 of window depth.
+        bias[2 * t] = 0.01;
+        bias[2 * t + 1] = 0.0005;
+      }
+      if (pass.cascade >= 0) cascadeFar[pass.cascade] = pass.splitFar;
+    }
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, this.tex);
+    gl.uniform1i(p.uniform('u_shadow_atlas'), unit);
+    gl.uniformMatrix4fv(p.uniform('u_tile_matrix'), false, matrices);
+    gl.uniform4fv(p.uniform('u_tile_rect'), rects);
+    gl.uniform2fv(p.uniform('u_tile_bias'), bias);
+    gl.uniform1f(p.uniform('u_atlas_texel'), 1 / this.side);
+    gl.uniform1i(p.uniform('u_sun_cascades'), plan.sunCascades);
+    gl.uniform1fv(p.uniform('u_cascade_far'), cascadeFar);
+    gl.uniform3fv(p.uniform('u_view_forward'), forward);
+    gl.uniform1iv(p.uniform('u_slot_tile'), new Int32Array(plan.slotTile));
+    gl.uniform1i(p.uniform('u_rect_tile'), plan.rectTile);
+  }
+
+  /** Forgets the GL objects (after a context loss they belong to the dead context). */
+  clear() {
+    this.fbo = null;
+    this.tex = null;
+    this.side = 0;
+  }
+}
