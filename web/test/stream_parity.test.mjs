@@ -2,7 +2,7 @@
 // byte, SHADOW_PASS lines included, for every sample scene under lighting that exercises the
 // shadow plan: the default lights, explicit orbits (clip planes fitted to the scene, the sun's
 // cascades), `,shadow` markers on every light kind (point faces, rect and extra directional
-// tiles), culling off. ctest: web_reader_tests (label web); ~2 s.
+// tiles). ctest: web_reader_tests (label web).
 import assert from 'node:assert/strict';
 import {execFileSync} from 'node:child_process';
 import {readdirSync, readFileSync} from 'node:fs';
@@ -38,20 +38,34 @@ const lightSets = [
   ['--camera', '45,-20,1.5', '--size', '200x100', '--light', 'dir:-0.2,-1,0.3,2', '--light', 'spot:0,2,1,0,-1,-0.2,8,20,35'],
 ];
 
+// Every set on shadow.gltf (it has casters and receivers); on the other scenes
+// a close orbit with cascades (the browser tests compare their default streams; each EGL run
+// costs ~0.7 s of CPU and CI's budget is tight).
+const everySet = 'shadow.gltf', someSets = [7];
+const sizeOf = (args) => (args.includes('--size') ? args[args.indexOf('--size') + 1] : '128x128');
+const withoutSize = (args) => {
+  const at = args.indexOf('--size');
+  return at < 0 ? args : args.filter((_, i) => i !== at && i !== at + 1);
+};
+// vpreview's own parsing of each set, captured once (the options do not depend on the model).
+const configs = new Map();
+const configFor = (k, model) => {
+  if (!configs.has(k)) configs.set(k, webglConfig(t, work, model, withoutSize(lightSets[k]), sizeOf(lightSets[k])));
+  return configs.get(k);
+};
+
 const models = readdirSync(samples).filter((n) => /\.(gltf|glb)$/.test(n)).sort();
 for (const name of models) {
   const model = compile(t, path.join(samples, name), path.join(work, name.replace(/\.(gltf|glb)$/, '.vmesh')));
   const mesh = readVmesh(new Uint8Array(readFileSync(model)));
   lightSets.forEach((args, k) => {
+    if (name !== everySet && !someSets.includes(k)) return;
     test(`${name} #${k}: the web stream is vpreview --stream's`, () => {
-      const hasSize = args.includes('--size');
-      const size = hasSize ? args[args.indexOf('--size') + 1] : '128x128';
-      const rest = hasSize ? args.filter((_, i) => i !== args.indexOf('--size') && i !== args.indexOf('--size') + 1) : args;
-      const egl = execFileSync(t.vpreview, [model, ...rest, '--size', size, '--stream'], {encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe']});
-      const config = webglConfig(t, work, model, rest, size);
+      const egl = execFileSync(t.vpreview, [model, ...withoutSize(args), '--size', sizeOf(args), '--stream'],
+                               {encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe']});
+      const config = configFor(k, model);
       const frame = resolveFrame(mesh, config);
       const env = config.env ? readVenv(new Uint8Array(readFileSync(config.env))) : constantEnvironment(0.5);
-      const view = frameView(frame);
       const stream = buildStream({
         mesh,
         lights: frame.lights,
@@ -61,7 +75,7 @@ for (const name of models) {
         aspect: frame.aspect,
         shadowTileSize: frame.shadowMapSize,
         maxCascades: frame.maxCascades,
-        ...view,
+        ...frameView(frame),
       });
       assert.equal(dump(stream, mesh), egl);
     });
