@@ -48,9 +48,12 @@ export function sampleCases(t, source, work, {venv, ltc}) {
     {
       name: 'area_light',
       model: sample('area_light'),
-      args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8', '--light', 'dir:0.4,-1,-0.5,1.5']
+      // Both cast: the rect light's perspective tile beside the sun's in the depth atlas.
+      args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8,shadow', '--light', 'dir:0.4,-1,-0.5,1.5,shadow']
     },
     {name: 'hierarchy', model: sample('hierarchy'), args: []},
+    // A close orbit: the sun's 4 cascades (fitted clip planes, far / near > 8^3) and the spot's tile.
+    {name: 'shadow_cascades', model: sample('shadow'), args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30']},
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
 }
