@@ -40,7 +40,9 @@ export function sampleCases(t, source, work, {venv, ltc}) {
     {
       name: 'shadow',
       model: sample('shadow'),
-      args: ['--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30', '--light', 'point:-1,1,1,3@1,0.6,0.3']
+      args: ['--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30', '--light', 'point:-1,1,1,3@1,0.6,0.3'],
+      // Measured 56.3 dB; with the shadow lookups off 38.2, which the general bound would pass.
+      psnrMin: 50
     },
     {name: 'morph_cube', model: sample('morph_cube'), args: ['--morph', '0.8', '--camera', '40,-25,5']},
     {name: 'instanced_grid', model: sample('instanced_grid'), args: ['--env', venv], psnrMin: 30},
@@ -49,11 +51,18 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       name: 'area_light',
       model: sample('area_light'),
       // Both cast: the rect light's perspective tile beside the sun's in the depth atlas.
-      args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8,shadow', '--light', 'dir:0.4,-1,-0.5,1.5,shadow']
+      args: ['--env', venv, '--ltc', ltc, '--light', 'rect:0,1.2,1.5,0,0.3,0,1,0,0,8,shadow', '--light', 'dir:0.4,-1,-0.5,1.5,shadow'],
+      psnrMin: 55  // measured 59.7 dB; with the shadow lookups off 50.0
     },
     {name: 'hierarchy', model: sample('hierarchy'), args: []},
     // A close orbit: the sun's 4 cascades (fitted clip planes, far / near > 8^3) and the spot's tile.
-    {name: 'shadow_cascades', model: sample('shadow'), args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30']},
+    // Measured 62.0 dB; with the shadow lookups off 58.6.
+    {
+      name: 'shadow_cascades',
+      model: sample('shadow'),
+      args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30'],
+      psnrMin: 60
+    },
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
 }
