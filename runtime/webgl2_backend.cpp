@@ -79,6 +79,13 @@ ordered_json to_json(const rt::PreviewOptions& o) {
     j["morphWeights"] = o.morph_weights;
     j["namedMorphWeights"] = ordered_json::array();
     for (const auto& [name, w] : o.named_morph_weights) j["namedMorphWeights"].push_back({name, w});
+    // --fog: mode 1 linear, 2 exp, 3 exp2 (fog.h); null: none.
+    j["fog"] = o.fog.mode == rt::FogMode::None ? ordered_json()
+                                                : ordered_json{{"mode", static_cast<int>(o.fog.mode)},
+                                                               {"color", vec(o.fog.color)},
+                                                               {"near", o.fog.near},
+                                                               {"far", o.fog.far},
+                                                               {"density", o.fog.density}};
     j["turntable"] = o.turntable;
     j["printStream"] = o.print_stream;
     j["pick"] = o.pick ? ordered_json::array({o.pick->first, o.pick->second}) : ordered_json();
@@ -90,9 +97,6 @@ ordered_json to_json(const rt::PreviewOptions& o) {
 
 rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
     // What the web renderer does not draw yet is refused, never drawn differently (docs/web.md).
-    if (options.fog.mode != rt::FogMode::None)
-        return rt::make_error("BackendUnsupported", "--fog: the webgl2 backend does not render fog yet (use --backend egl)",
-                              diag::ExitCode::CommandLine);
     if (options.debug != rt::DebugView::None)
         return rt::make_error("BackendUnsupported",
                               "--debug: the webgl2 backend has no depth or normal prepass view yet (use --backend egl)",

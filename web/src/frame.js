@@ -15,7 +15,6 @@ import {namedMorphWeights} from './morph.js';
 export function resolveFrame(mesh, options = {}) {
   // What the WebGL2 renderer does not draw yet is refused, never drawn differently (docs/web.md).
   const unsupported = (option, what) => Object.assign(new Error(`${option}: ${what} (use vpreview --backend egl)`), {code: 'BackendUnsupported'});
-  if (options.fog && options.fog.mode !== 'none' && options.fog.mode !== 0) throw unsupported('--fog', 'the WebGL2 renderer does not render fog yet');
   if (options.debug && options.debug !== 'none') throw unsupported('--debug', 'the WebGL2 renderer has no depth or normal prepass view yet');
   const width = options.width ?? 512, height = options.height ?? 512;
   const aspect = Math.fround(width / height);
@@ -47,6 +46,8 @@ export function resolveFrame(mesh, options = {}) {
     shadowMapSize: options.shadowMapSize ?? 1024,
     cull: options.cull ?? true,
     maxCascades: options.maxCascades ?? 4,
+    // Distance fog {mode: 1 linear | 2 exp | 3 exp2, color, near, far, density} (fog.h), or null.
+    fog: options.fog && options.fog.mode ? options.fog : null,
     // Whether the clip planes follow each view (an explicit orbit; the turntable refits per view).
     fitClipPlanes: !!options.camera,
   };

@@ -31,14 +31,13 @@ const f = Math.fround;
 
 /**
  * What the C++ runtime draws and this renderer does not yet is refused with BackendUnsupported
- * (never drawn differently): the point lights' distance atlas, fog.
+ * (never drawn differently): the point lights' distance atlas.
  */
 function refuseUnsupported(stream) {
   const refuse = (what) => {
     throw Object.assign(new Error(`${what} (docs/web.md, "Not yet"; use vpreview --backend egl)`), {code: 'BackendUnsupported'});
   };
   if (stream.features.pointShadow) refuse('--light point:...: the WebGL2 renderer has no point-light shadow atlas yet');
-  if (stream.features.fog) refuse('--fog: the WebGL2 renderer does not render fog yet');
 }
 
 export class Renderer {
@@ -318,6 +317,11 @@ export class Renderer {
         gl.uniform3fv(program.uniform('u_camera_pos'), eye);
         gl.uniform1f(program.uniform('u_exposure'), frame.exposure);
         gl.uniform1i(program.uniform('u_tonemap'), frame.tonemap ? 1 : 0);
+        if (s.features.fog) {
+          gl.uniform1i(program.uniform('u_fog_mode'), frame.fog.mode);
+          gl.uniform3fv(program.uniform('u_fog_color'), frame.fog.color);
+          gl.uniform3f(program.uniform('u_fog_params'), frame.fog.near, frame.fog.far, frame.fog.density);
+        }
         ++this.stats.programs;
       } else if (c.op === 'SET_LIGHTS')
         this.setLights(program, s.lights);

@@ -63,6 +63,7 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30'],
       psnrMin: 60
     },
+    {name: 'shadow_fog', model: sample('shadow'), args: ['--camera', '20,-25,5', '--fog', 'exp2,0.6,0.65,0.7,0,1,0.25']},
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
 }

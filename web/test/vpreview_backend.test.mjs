@@ -48,7 +48,7 @@ test('an unknown backend is a command-line error', () => {
 });
 
 test('what the web renderer does not draw yet is refused: BackendUnsupported naming the option, exit 2', () => {
-  for (const [option, value] of [['--fog', 'linear,0.5,0.5,0.5,1,10,0'], ['--debug', 'depth']]) {
+  for (const [option, value] of [['--debug', 'depth']]) {
     const r = vpreview([model, option, value, '--backend', 'webgl2', '-o', path.join(work, 'x.png')]);
     assert.equal(r.status, 2, r.stderr);
     assert.match(r.stderr, /BackendUnsupported/);
