@@ -81,11 +81,11 @@ ordered_json to_json(const rt::PreviewOptions& o) {
     for (const auto& [name, w] : o.named_morph_weights) j["namedMorphWeights"].push_back({name, w});
     // --fog: mode 1 linear, 2 exp, 3 exp2 (fog.h); null: none.
     j["fog"] = o.fog.mode == rt::FogMode::None ? ordered_json()
-                                                : ordered_json{{"mode", static_cast<int>(o.fog.mode)},
-                                                               {"color", vec(o.fog.color)},
-                                                               {"near", o.fog.near},
-                                                               {"far", o.fog.far},
-                                                               {"density", o.fog.density}};
+                                               : ordered_json{{"mode", static_cast<int>(o.fog.mode)},
+                                                              {"color", vec(o.fog.color)},
+                                                              {"near", o.fog.near},
+                                                              {"far", o.fog.far},
+                                                              {"density", o.fog.density}};
     j["turntable"] = o.turntable;
     j["printStream"] = o.print_stream;
     j["pick"] = o.pick ? ordered_json::array({o.pick->first, o.pick->second}) : ordered_json();
@@ -98,9 +98,10 @@ ordered_json to_json(const rt::PreviewOptions& o) {
 rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
     // What the web renderer does not draw yet is refused, never drawn differently (docs/web.md).
     if (options.debug != rt::DebugView::None)
-        return rt::make_error("BackendUnsupported",
-                              "--debug: the webgl2 backend has no depth or normal prepass view yet (use --backend egl)",
-                              diag::ExitCode::CommandLine);
+        return rt::make_error(
+            "BackendUnsupported",
+            "--debug: the webgl2 backend has no depth or normal prepass view yet (use --backend egl)",
+            diag::ExitCode::CommandLine);
     const std::string web = env_or("VERVE_WEB_DIR", VERVE_WEB_DIR);
     const std::string node = env_or("VERVE_NODE", "node");
     const std::string driver = web + "/tools/vpreview_webgl2.mjs";

@@ -19,9 +19,9 @@ export function resolveFrame(mesh, options = {}) {
   const width = options.width ?? 512, height = options.height ?? 512;
   const aspect = Math.fround(width / height);
   const bounds = sceneBounds(mesh);
-  const camera =
-      options.camera ? fitClipPlanes(orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance), mesh, aspect) :
-                       autoCamera(bounds, aspect);
+  const camera = options.camera ?
+      fitClipPlanes(orbitCamera(bounds, options.camera.yawDeg, options.camera.pitchDeg, options.camera.distance), mesh, aspect) :
+      autoCamera(bounds, aspect);
   let morphWeights = options.morphWeights ?? [];
   if (options.namedMorphWeights?.length) {
     try {

@@ -286,7 +286,12 @@ export class Renderer {
       const sub_ = this.scene.mesh.submeshes[i], node = this.scene.mesh.nodes[sub_.node];
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
-      this.drawElements({op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR', submesh: i, indexCount: sub_.indices.length, instanceCount: node.instanceCount});
+      this.drawElements({
+        op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
+        submesh: i,
+        indexCount: sub_.indices.length,
+        instanceCount: node.instanceCount
+      });
     });
     this.stats.shadowPasses = s.shadows.passes.length;
     this.stats.shadowDraws = this.shadowAtlas.draws;

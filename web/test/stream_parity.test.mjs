@@ -61,8 +61,8 @@ for (const name of models) {
   lightSets.forEach((args, k) => {
     if (name !== everySet && !someSets.includes(k)) return;
     test(`${name} #${k}: the web stream is vpreview --stream's`, () => {
-      const egl = execFileSync(t.vpreview, [model, ...withoutSize(args), '--size', sizeOf(args), '--stream'],
-                               {encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe']});
+      const egl = execFileSync(
+          t.vpreview, [model, ...withoutSize(args), '--size', sizeOf(args), '--stream'], {encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe']});
       const config = configFor(k, model);
       const frame = resolveFrame(mesh, config);
       const env = config.env ? readVenv(new Uint8Array(readFileSync(config.env))) : constantEnvironment(0.5);
