@@ -102,6 +102,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     const fmt::ChunkView* inst_chunk = file.find(kInst);
 
     Mesh mesh;
+    mesh.minor_version = file.version.minor;
     StringCursor strings(strs_chunk);
 
     // PROV

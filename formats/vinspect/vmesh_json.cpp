@@ -73,7 +73,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
 Json vmesh_json(const Mesh& mesh, const Options& options) {
     Json j;
     j["format"] = "vmesh";
-    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(kVersion.minor);
+    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(mesh.minor_version);
     j["provenance"] = {{"generator", mesh.provenance.generator},
                        {"generator_version", mesh.provenance.generator_version},
                        {"options_hash", mesh.provenance.options_hash}};
@@ -164,7 +164,7 @@ std::string vmesh_summary(const Mesh& mesh) {
     }
     for (const Texture& t : mesh.textures)
         for (const auto& m : t.mips) texture_bytes += m.size();
-    out << "vmesh " << kVersion.major << "." << kVersion.minor << " by " << mesh.provenance.generator << " "
+    out << "vmesh " << kVersion.major << "." << mesh.minor_version << " by " << mesh.provenance.generator << " "
         << mesh.provenance.generator_version << "\n";
     out << "  " << mesh.nodes.size() << " nodes, " << mesh.submeshes.size() << " submeshes, " << vertices
         << " vertices, " << triangles << " triangles\n";

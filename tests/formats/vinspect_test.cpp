@@ -50,7 +50,7 @@ TEST_CASE("vinspect: vmesh JSON keys", "[vinspect]") {
     const Json j = json_of(*vmesh::write(samples::sample_mesh()));
     require_keys(j, {"format", "version", "nodes", "submeshes", "textures", "materials", "morph", "instances"});
     CHECK(j["format"] == "vmesh");
-    CHECK(j["version"] == "1.0");
+    CHECK(j["version"] == "1.1");
     require_keys(j["nodes"][0], {"name", "aabb_min", "aabb_max", "submeshes", "instance_count"});
     CHECK(j["nodes"][0]["submeshes"] == Json::array({0, 1}));
     const Json& s = j["submeshes"][0];

@@ -19,7 +19,9 @@
 namespace verve::vmesh {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
-inline constexpr fmt::FormatVersion kVersion{1, 0};
+// 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
+// texture encodings; read() still reads 1.0 files, write() writes 1.1.
+inline constexpr fmt::FormatVersion kVersion{1, 1};
 
 // Shader-variant bits of a submesh (the seed's P9). `pbr` is always set; the others only where
 // the submesh needs them, so the runtime builds the leanest program per submesh.
@@ -160,6 +162,7 @@ struct Provenance {
 };
 
 struct Mesh {
+    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0 or 1); write() writes kVersion
     Provenance provenance;
     std::vector<Node> nodes;
     std::vector<Submesh> submeshes;
