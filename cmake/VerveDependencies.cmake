@@ -27,6 +27,8 @@ endmacro()
 
 # What formats/ and vinspect need.
 verve_require_pkgconfig(xxhash libxxhash libxxhash-dev)   # no CMake config in Debian 12
+verve_require_pkgconfig(webp libwebp libwebp-dev)          # vmesh WebP texture levels (encode and decode)
+verve_require_pkgconfig(png libpng libpng-dev)             # vmesh PNG texture levels (encode and decode)
 # Debian's ImathTargets.cmake also names the Python bindings (not installed): CMake warns that
 # Imath::PyImath_Python3_11 references a missing file. Harmless: we link only Imath::Imath.
 verve_require_config(Imath libimath-dev 3)                # half floats (RGBA16F, half LTC tables)

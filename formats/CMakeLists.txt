@@ -1,5 +1,7 @@
 # formats/: the reader/writer library of .vmesh, .venv and ltc.bin, the shared diagnostics, and
 # the vinspect tool. Every other part links verve::formats.
+# meshoptimizer: the vertex and index codecs of compact vmesh geometry (1.1).
+verve_require_config(meshoptimizer libmeshoptimizer-dev)
 verve_add_library(verve_formats formats
   SOURCES
     src/error.cpp
@@ -12,9 +14,15 @@ verve_add_library(verve_formats formats
     src/vmesh_layout.cpp
     src/vmesh_write.cpp
     src/vmesh_read.cpp
+    src/vmesh_quantize.cpp
+    src/vmesh_coding.cpp
+    src/vmesh_venc.cpp
+    src/texture_codec_png.cpp
+    src/texture_codec_webp.cpp
+    src/texture_mips.cpp
     src/venv.cpp
     src/ltc.cpp
     src/diagnostics.cpp
-  PRIVATE_LIBS PkgConfig::xxhash Imath::Imath)
+  PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer PkgConfig::webp PkgConfig::png)
 
 add_subdirectory(vinspect)

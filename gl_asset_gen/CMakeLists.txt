@@ -10,12 +10,15 @@ verve_require_config(draco libdraco-dev)
 # OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4 and the
 # iconvert tool, which exist only with libopencv-dev and openimageio-tools.
 verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
+# libjpeg-turbo: 8-bit JPEG textures decoded directly (src/image_decode_direct.h says why).
+verve_require_pkgconfig(jpeg libjpeg libjpeg62-turbo-dev)
 
 verve_add_library(verve_gl_asset_gen gl_asset_gen
   SOURCES
     src/load.cpp
     src/decompress.cpp
     src/decompress_meshopt.cpp
+    src/geometry_encode.cpp
     src/decompress_draco.cpp
     src/validate.cpp
     src/validate_issues.cpp
@@ -39,6 +42,8 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/tangents.cpp
     src/materials.cpp
     src/textures.cpp
+    src/texture_encode.cpp
+    src/image_decode_direct.cpp
     src/variants.cpp
     src/optimize.cpp
     src/morph.cpp
@@ -52,7 +57,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/depfile.cpp
     src/batch.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
-  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb nlohmann_json::nlohmann_json PkgConfig::jpeg ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     verve::diag::Reporter reporter;
     std::optional<std::filesystem::path> report_path;
     if (!report.empty()) report_path = report;
+    options.measure_textures = report_path.has_value();  // per-level texture errors in the report
     gag::RunResult result;
     try {
         result = gag::run(input, output, options, report_path, reporter);

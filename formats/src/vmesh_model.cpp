@@ -6,6 +6,7 @@
 #include "verve/formats/half.h"
 #include "verve/formats/vmesh.h"
 #include "vmesh_locate.h"
+#include "vmesh_venc.h"
 
 namespace verve::vmesh {
 
@@ -27,7 +28,14 @@ std::string_view texture_slot_name(TextureSlot s) {
     return kNames[static_cast<std::size_t>(s)];
 }
 
-std::string_view texture_encoding_name(TextureEncoding e) { return e == TextureEncoding::Rgba8 ? "rgba8" : "unknown"; }
+std::string_view texture_encoding_name(TextureEncoding e) {
+    switch (e) {
+        case TextureEncoding::Rgba8: return "rgba8";
+        case TextureEncoding::Png: return "png";
+        case TextureEncoding::Webp: return "webp";
+    }
+    return "unknown";
+}
 
 std::string_view morph_encoding_name(MorphEncoding e) {
     switch (e) {
@@ -125,6 +133,7 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         }
         if (s.attributes[static_cast<std::size_t>(Attribute::Position)].empty())
             return bad(ErrorCode::BadValue, "has no position stream");
+        if (const std::string why = geometry_problem(s); !why.empty()) return bad(ErrorCode::BadValue, why);
         if ((s.variant_bits & ~kKnownVariantBits) != 0) return bad(ErrorCode::BadValue, "unknown variant bits set");
         const std::uint32_t want = derive_variant(mesh, s);
         if (s.variant_bits != want)
@@ -202,10 +211,21 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         if (tex.width == 0 || tex.height == 0 || tex.width > kMaxTextureSize || tex.height > kMaxTextureSize)
             return bad("size " + std::to_string(tex.width) + "x" + std::to_string(tex.height) + " is outside 1.." +
                        std::to_string(kMaxTextureSize));
-        if (tex.encoding != TextureEncoding::Rgba8) return bad("unknown encoding");
-        if (tex.mips.empty() || tex.mips.size() > max_mip_count(tex.width, tex.height))
-            return bad(std::to_string(tex.mips.size()) + " mip levels for " + std::to_string(tex.width) + "x" +
+        const bool encoded = tex.encoding == TextureEncoding::Png || tex.encoding == TextureEncoding::Webp;
+        if (tex.encoding != TextureEncoding::Rgba8 && !encoded) return bad("unknown encoding");
+        if (tex.srgb && tex.unit_vectors) return bad("a normal map (unit vectors) cannot be sRGB");
+        const std::size_t levels = tex.mip_count();
+        if (levels == 0 || levels > max_mip_count(tex.width, tex.height))
+            return bad(std::to_string(levels) + " mip levels for " + std::to_string(tex.width) + "x" +
                        std::to_string(tex.height));
+        if (!encoded && (!tex.stored.empty() || tex.level_count != 0))
+            return bad("rgba8 stores its texels in mips, not encoded files");
+        if (encoded && (tex.stored.empty() || tex.stored.size() > levels))
+            return bad(std::to_string(tex.stored.size()) + " stored files for " + std::to_string(levels) + " levels");
+        if (encoded && tex.encoding == TextureEncoding::Webp && std::max(tex.width, tex.height) > 16383)
+            return bad("WebP levels are at most 16383 texels wide");
+        if (encoded && !tex.mips.empty() && tex.mips.size() != levels)
+            return bad("decoded levels do not match the level count");
         for (std::size_t l = 0; l < tex.mips.size(); ++l) {
             const std::uint64_t w = std::max(1u, tex.width >> l), h = std::max(1u, tex.height >> l);
             if (tex.mips[l].size() != w * h * 4) return bad("mip " + std::to_string(l) + " has the wrong size");

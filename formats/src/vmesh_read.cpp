@@ -5,8 +5,12 @@
 
 #include "string_table.h"
 #include "verve/formats/bytes.h"
+#include "verve/formats/texture_codec.h"
+#include "verve/formats/texture_mips.h"
 #include "vmesh_layout.h"
 #include "vmesh_locate.h"
+#include "vmesh_venc.h"
+#include "verve/formats/vmesh_geometry.h"
 
 namespace verve::vmesh {
 
@@ -68,6 +72,59 @@ fmt::Result<void> check_gaps_zero(const fmt::ChunkView& blob, std::vector<Region
         cursor = r.end;
     }
     return {};
+}
+
+// A Png/Webp texture's data at `cursor` in TEXD (docs/formats/vmesh.md, "Texture encodings"): the
+// level directory, then each stored file at the next 16-byte boundary. Decodes the stored levels
+// and regenerates the others into `t.mips`; returns the end of the texture's data.
+fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::size_t index, Texture& t,
+                                               std::uint32_t mip_count, std::uint32_t stored_levels,
+                                               std::uint64_t cursor, std::uint32_t data_offset,
+                                               std::uint32_t data_size, std::uint64_t range_field,
+                                               std::vector<Region>& regions) {
+    const std::string name = "texture " + std::to_string(index);
+    const auto& payload = texd.payload;
+    if (data_offset != cursor || cursor + 4ull * stored_levels > payload.size())
+        return make_error(ErrorCode::BadLayout, range_field, name + ": level directory is not at the canonical place");
+    regions.push_back({cursor, cursor + 4ull * stored_levels});
+    fmt::ByteReader dir(payload.subspan(cursor, 4ull * stored_levels));
+    std::uint64_t at = cursor + 4ull * stored_levels;
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> files;
+    for (std::uint32_t l = 0; l < stored_levels; ++l) {
+        const std::uint32_t size = dir.u32();
+        at = fmt::align16(at);
+        if (size == 0 || at + size > payload.size())
+            return make_error(ErrorCode::BadLayout, texd.offset + cursor + 4ull * l,
+                              name + " level " + std::to_string(l) + ": file of " + std::to_string(size) +
+                                  " bytes runs past TEXD");
+        files.emplace_back(at, size);
+        regions.push_back({at, at + size});
+        at += size;
+    }
+    if (data_size != at - cursor)
+        return make_error(ErrorCode::BadLayout, range_field, name + ": data range is not the canonical one");
+    const ImageFormat format = t.encoding == TextureEncoding::Png ? ImageFormat::Png : ImageFormat::Webp;
+    const MipFilter filter = t.srgb ? MipFilter::Srgb : t.unit_vectors ? MipFilter::UnitVector : MipFilter::Linear;
+    t.level_count = mip_count;
+    for (std::uint32_t l = 0; l < mip_count; ++l) {
+        const std::uint32_t w = std::max(1u, t.width >> l), h = std::max(1u, t.height >> l);
+        if (l >= stored_levels) {  // regenerated from the level above
+            t.mips.push_back(next_mip_level(t.mips.back(), std::max(1u, t.width >> (l - 1)),
+                                            std::max(1u, t.height >> (l - 1)), filter));
+            continue;
+        }
+        const auto [offset, size] = files[l];
+        const auto file = payload.subspan(offset, size);
+        t.stored.emplace_back(file.begin(), file.end());
+        auto level = decode_level(format, file, w, h);
+        if (!level)
+            return make_error(ErrorCode::BadValue, texd.offset + offset + level.error().offset,
+                              name + " level " + std::to_string(l) + " (TEXD, " +
+                                  std::string(texture_encoding_name(t.encoding)) + " file at TEXD offset " +
+                                  std::to_string(offset) + "): " + level.error().message);
+        t.mips.push_back(std::move(*level));
+    }
+    return at;
 }
 
 }  // namespace
@@ -144,9 +201,9 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     // SUBM: records first, then the blobs they point into.
     auto submesh_count = fmt::record_count(subm_chunk, kSubmeshRecordSize);
     if (!submesh_count) return submesh_count.error();
-    std::vector<SubmeshShape> shapes;
     std::vector<std::array<std::uint32_t, kAttributeCount>> stored_attribute_offsets;
     std::vector<std::uint32_t> stored_index_offsets;
+    std::vector<std::uint32_t> index_counts;
     {
         fmt::ByteReader r(subm_chunk.payload);
         for (std::size_t i = 0; i < *submesh_count; ++i) {
@@ -172,15 +229,47 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                 return make_error(ErrorCode::BadValue, at + 16, "index size " + std::to_string(index_size) +
                                                                     " is neither 2 nor 4");
             s.index_type = static_cast<IndexType>(index_size);
-            SubmeshShape shape;
-            shape.vertex_count = s.vertex_count;
-            for (std::size_t a = 0; a < kAttributeCount; ++a) shape.present[a] = offsets[a] != kAbsent;
-            shape.index_count = index_count;
-            shape.index_size = index_size;
-            shapes.push_back(shape);
+            index_counts.push_back(index_count);
             stored_attribute_offsets.push_back(offsets);
             mesh.submeshes.push_back(std::move(s));
         }
+    }
+    // VENC (1.1): how each submesh stores its streams; without it every stream is plain float32.
+    std::vector<GeometryRecord> geometry(mesh.submeshes.size());
+    if (const fmt::ChunkView* venc_chunk = file.find(kVenc)) {
+        if (mesh.minor_version == 0)
+            return make_error(ErrorCode::BadLayout, venc_chunk->offset, "VENC chunk in a version 1.0 file");
+        auto count = fmt::record_count(*venc_chunk, kGeometryRecordSize);
+        if (!count) return count.error();
+        if (*count != mesh.submeshes.size())
+            return make_error(ErrorCode::BadLayout, venc_chunk->offset,
+                              "VENC has " + std::to_string(*count) + " records for " +
+                                  std::to_string(mesh.submeshes.size()) + " submeshes");
+        fmt::ByteReader r(venc_chunk->payload);
+        bool compact = false;
+        for (std::size_t i = 0; i < *count; ++i) {
+            std::array<bool, kAttributeCount> present{};
+            for (std::size_t a = 0; a < kAttributeCount; ++a) present[a] = stored_attribute_offsets[i][a] != kAbsent;
+            auto record = read_geometry_record(r, venc_chunk->offset + i * kGeometryRecordSize, i, present);
+            if (!record) return record.error();
+            geometry[i] = std::move(*record);
+            compact = compact || !geometry[i].encoding.is_plain();
+        }
+        if (!compact)
+            return make_error(ErrorCode::BadLayout, venc_chunk->offset,
+                              "VENC is present but every submesh is plain float32 (the chunk is left out then)");
+    }
+    std::vector<SubmeshShape> shapes;
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        SubmeshShape shape;
+        for (std::size_t a = 0; a < kAttributeCount; ++a) {
+            shape.present[a] = stored_attribute_offsets[i][a] != kAbsent;
+            if (shape.present[a])
+                shape.stream_bytes[a] = stored_stream_bytes(geometry[i], Attribute(a), mesh.submeshes[i].vertex_count);
+        }
+        shape.index_bytes = stored_index_bytes(geometry[i], index_counts[i],
+                                               static_cast<std::uint32_t>(mesh.submeshes[i].index_type));
+        shapes.push_back(shape);
     }
     const BlobLayout blobs = layout_blobs(shapes);
     if (blobs.vertex_bytes != vtxd_chunk.payload.size())
@@ -195,6 +284,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
         Submesh& s = mesh.submeshes[i];
         const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
+        s.geometry = geometry[i].encoding;  // packed bytes follow from the streams
         for (std::size_t a = 0; a < kAttributeCount; ++a) {
             const std::uint32_t off = stored_attribute_offsets[i][a];
             if (off != blobs.attribute_offsets[i][a])
@@ -202,21 +292,20 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                                   "submesh " + std::to_string(i) + ": " + std::string(attribute_name(Attribute(a))) +
                                       " stream offset is not the canonical one");
             if (off == kAbsent) continue;
-            const std::uint64_t n = std::uint64_t{s.vertex_count} * kAttributeComponents[a];
-            fmt::ByteReader r(vtxd_chunk.payload.subspan(off, n * 4));
-            s.attributes[a].resize(n);
-            r.f32_array(s.attributes[a]);
-            vertex_regions.push_back({off, off + n * 4});
+            const std::uint64_t n = shapes[i].stream_bytes[a];
+            VERVE_TRY(load_stream(s, i, Attribute(a), geometry[i], vtxd_chunk.payload.subspan(off, n),
+                                  vtxd_chunk.offset + off));
+            vertex_regions.push_back({off, off + n});
         }
         if (stored_index_offsets[i] != blobs.index_offsets[i])
             return make_error(ErrorCode::BadLayout, at + 24,
                               "submesh " + std::to_string(i) + ": index offset is not the canonical one");
         const std::uint64_t off = blobs.index_offsets[i];
-        const std::uint64_t size = std::uint64_t{shapes[i].index_count} * shapes[i].index_size;
-        fmt::ByteReader r(indx_chunk.payload.subspan(off, size));
-        s.indices.resize(shapes[i].index_count);
-        for (auto& ix : s.indices) ix = s.index_type == IndexType::U16 ? r.u16() : r.u32();
+        const std::uint64_t size = shapes[i].index_bytes;
+        VERVE_TRY(load_indices(s, i, geometry[i], index_counts[i], indx_chunk.payload.subspan(off, size),
+                               indx_chunk.offset + off));
         index_regions.push_back({off, off + size});
+        dequantize_geometry(s);
     }
     VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));
     VERVE_TRY(check_gaps_zero(indx_chunk, index_regions));
@@ -267,22 +356,39 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             t.height = r.u32();
             const std::uint32_t mip_count = r.u32();
             t.encoding = static_cast<TextureEncoding>(r.u32());
-            auto srgb = read_bool(r.u32(), at + 16, "texture flags");
-            if (!srgb) return srgb.error();
-            t.srgb = *srgb;
+            const std::uint32_t content = r.u32();
+            if (content > (mesh.minor_version == 0 ? 1u : 2u))
+                return make_error(ErrorCode::BadValue, at + 16, "texture content must be 0 (linear), 1 (sRGB) or 2 (unit vectors)");
+            t.srgb = content == 1;
+            t.unit_vectors = content == 2;
             t.sampler.mag_filter = r.u32();
             t.sampler.min_filter = r.u32();
             t.sampler.wrap_s = r.u32();
             t.sampler.wrap_t = r.u32();
             const std::uint32_t data_offset = r.u32();
             const std::uint32_t data_size = r.u32();
-            VERVE_TRY(expect_zero(r.u32(), at + 44, "texture padding"));
+            const std::uint32_t stored_levels = r.u32();
             if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize || mip_count == 0 ||
                 mip_count > 15)
                 return make_error(ErrorCode::BadValue, at, "texture " + std::to_string(i) + " has size " +
                                                                std::to_string(t.width) + "x" + std::to_string(t.height) +
                                                                " with " + std::to_string(mip_count) + " mips");
             cursor = fmt::align16(cursor);
+            if (t.encoding != TextureEncoding::Rgba8) {
+                if (mesh.minor_version == 0 || (t.encoding != TextureEncoding::Png && t.encoding != TextureEncoding::Webp))
+                    return make_error(ErrorCode::BadValue, at + 12,
+                                      "texture " + std::to_string(i) + ": unknown encoding for this version");
+                if (stored_levels == 0 || stored_levels > mip_count)
+                    return make_error(ErrorCode::BadValue, at + 44,
+                                      "texture " + std::to_string(i) + ": stored level count is outside 1..mip_count");
+                auto decoded = read_encoded_levels(*texd_chunk, i, t, mip_count, stored_levels, cursor, data_offset,
+                                                   data_size, at + 36, regions);
+                if (!decoded) return decoded.error();
+                cursor = *decoded;
+                mesh.textures.push_back(std::move(t));
+                continue;
+            }
+            VERVE_TRY(expect_zero(stored_levels, at + 44, "texture padding"));
             std::vector<std::uint64_t> mip_offsets;
             const std::uint64_t end = layout_mips(cursor, t.width, t.height, mip_count, &mip_offsets);
             if (data_offset != cursor || data_size != end - cursor)

@@ -6,6 +6,7 @@
 #include "verve/formats/bytes.h"
 #include "vmesh_layout.h"
 #include "vmesh_locate.h"
+#include "vmesh_venc.h"
 
 namespace verve::vmesh {
 
@@ -17,14 +18,15 @@ void put_string(fmt::ByteWriter& w, fmt::StringTableWriter& strings, const std::
     w.u32(ref.length);
 }
 
-std::vector<SubmeshShape> shapes_of(const Mesh& mesh) {
+std::vector<SubmeshShape> shapes_of(const std::vector<StoredSubmesh>& stored) {
     std::vector<SubmeshShape> shapes;
-    for (const Submesh& s : mesh.submeshes) {
+    for (const StoredSubmesh& s : stored) {
         SubmeshShape shape;
-        shape.vertex_count = s.vertex_count;
-        for (std::size_t a = 0; a < kAttributeCount; ++a) shape.present[a] = !s.attributes[a].empty();
-        shape.index_count = static_cast<std::uint32_t>(s.indices.size());
-        shape.index_size = static_cast<std::uint32_t>(s.index_type);
+        for (std::size_t a = 0; a < kAttributeCount; ++a) {
+            shape.present[a] = !s.streams[a].empty();
+            shape.stream_bytes[a] = s.streams[a].size();
+        }
+        shape.index_bytes = s.indices.size();
         shapes.push_back(shape);
     }
     return shapes;
@@ -58,7 +60,18 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         nodes.u32(n.instance_count);
     }
 
-    const BlobLayout blobs = layout_blobs(shapes_of(mesh));
+    // Each submesh's streams and indices as stored (plain or meshopt-coded), and their VENC
+    // records, present when any submesh is not in the 1.0 layout.
+    std::vector<StoredSubmesh> stored;
+    stored.reserve(mesh.submeshes.size());
+    bool compact = false;
+    fmt::ByteWriter venc;
+    for (const Submesh& s : mesh.submeshes) {
+        stored.push_back(store_submesh(s));
+        write_geometry_record(venc, s, stored.back());
+        compact = compact || !s.geometry.is_plain();
+    }
+    const BlobLayout blobs = layout_blobs(shapes_of(stored));
     if (blobs.vertex_bytes > kU32Max || blobs.index_bytes > kU32Max)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "vertex or index data exceed 4 GiB");
     fmt::ByteWriter subm, vtxd, indx;
@@ -79,17 +92,15 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         for (std::uint32_t off : blobs.attribute_offsets[i]) subm.u32(off);
         subm.zeros(kSubmeshRecordSize - (11 * 4 + kTextureSlotCount * 4 + kAttributeCount * 4));
 
-        for (const auto& stream : s.attributes) {
+        for (auto& stream : stored[i].streams) {
             if (stream.empty()) continue;
             vtxd.align(16);
-            vtxd.f32_array(stream);
+            vtxd.raw(stream);
+            std::vector<std::uint8_t>().swap(stream);  // peak memory: one copy of the blobs
         }
         indx.align(16);
-        if (s.index_type == IndexType::U32) {
-            indx.u32_array(s.indices);
-        } else {
-            indx.u16_array(s.indices);
-        }
+        indx.raw(stored[i].indices);
+        std::vector<std::uint8_t>().swap(stored[i].indices);
     }
 
     fmt::ByteWriter matl;
@@ -116,23 +127,27 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     for (const Texture& t : mesh.textures) {
         texd.align(16);
         const std::uint64_t start = texd.size();
-        for (const auto& mip : t.mips) {
+        const bool encoded = t.encoding != TextureEncoding::Rgba8;
+        if (encoded) {  // the level directory: each stored file's size, then the files
+            for (const auto& level : t.stored) texd.u32(static_cast<std::uint32_t>(level.size()));
+        }
+        for (const auto& level : encoded ? t.stored : t.mips) {
             texd.align(16);
-            texd.raw(mip);
+            texd.raw(level);
         }
         if (texd.size() > kU32Max) return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
         texr.u32(t.width);
         texr.u32(t.height);
-        texr.u32(static_cast<std::uint32_t>(t.mips.size()));
+        texr.u32(t.mip_count());
         texr.u32(static_cast<std::uint32_t>(t.encoding));
-        texr.u32(t.srgb ? 1 : 0);
+        texr.u32(t.srgb ? 1 : t.unit_vectors ? 2 : 0);
         texr.u32(t.sampler.mag_filter);
         texr.u32(t.sampler.min_filter);
         texr.u32(t.sampler.wrap_s);
         texr.u32(t.sampler.wrap_t);
         texr.u32(static_cast<std::uint32_t>(start));
         texr.u32(static_cast<std::uint32_t>(texd.size() - start));
-        texr.u32(0);
+        texr.u32(encoded ? static_cast<std::uint32_t>(t.stored.size()) : 0);
     }
 
     file.add(kProv, prov.take());
@@ -152,6 +167,7 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     file.add(kStrs, strings.take());
     file.add(kNode, nodes.take());
     file.add(kSubm, subm.take());
+    if (compact) file.add(kVenc, venc.take());
     file.add(kMatl, matl.take());
     if (!mesh.textures.empty()) {
         file.add(kTexr, texr.take());

@@ -74,8 +74,22 @@ const char* kind_name(FileKind kind) {
     return "unknown";
 }
 
+// The file's bytes by chunk (payload sizes; the header, directory and padding are the rest).
+static Json bytes_by_chunk(std::span<const std::uint8_t> file, std::uint16_t major, const fmt::FourCC& magic) {
+    Json chunks = Json::object();
+    auto parsed = fmt::parse_container(file, magic, major);
+    if (!parsed) return chunks;
+    for (const fmt::ChunkView& c : parsed->chunks) chunks[fmt::fourcc_string(c.type)] = c.payload.size();
+    return chunks;
+}
+
 fmt::Result<Json> to_json(std::span<const std::uint8_t> file, const Options& options) {
-    return with_model(file, JsonOf{options});
+    auto j = with_model(file, JsonOf{options});
+    if (j && detect(file) == FileKind::Vmesh) {
+        (*j)["file_bytes"] = file.size();
+        (*j)["bytes_by_chunk"] = bytes_by_chunk(file, vmesh::kVersion.major, vmesh::kMagic);
+    }
+    return j;
 }
 
 fmt::Result<std::string> summary(std::span<const std::uint8_t> file) { return with_model(file, SummaryOf{}); }

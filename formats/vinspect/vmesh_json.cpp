@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "json_parts.h"
+#include "verve/formats/vmesh_geometry.h"
 
 namespace verve::inspect {
 
@@ -29,6 +30,42 @@ Json tuples(const std::vector<float>& stream, std::size_t components) {
     return out;
 }
 
+// How the submesh's streams are stored (docs/formats/vmesh.md, "Compact geometry").
+Json geometry_json(const Submesh& s) {
+    const GeometryEncoding& g = s.geometry;
+    Json streams = Json::object();
+    for (std::size_t a = 0; a < kAttributeCount; ++a) {
+        if (s.attributes[a].empty()) continue;
+        const bool plain = g.formats[a] == StreamFormat::Float32;
+        streams[std::string(attribute_name(static_cast<Attribute>(a)))] = {
+            {"format", stream_format_name(g.formats[a])},
+            {"bits", plain ? 32u : std::uint32_t{g.bits[a]}},
+            {"stride", stream_stride(static_cast<Attribute>(a), g.formats[a])}};
+    }
+    return {{"meshopt", g.meshopt},
+            {"streams", streams},
+            {"position_offset", g.position_offset},
+            {"position_scale", g.position_scale},
+            {"uv_transform", g.uv_transform}};
+}
+
+// Bytes the runtime holds in GPU memory once the file is uploaded: vertex streams as stored
+// (quantized ones stay quantized), indices, decoded texture levels, the morph atlas, instances.
+Json gpu_bytes_json(const Mesh& mesh) {
+    std::uint64_t vertex = 0, index = 0, texture = 0;
+    for (const Submesh& s : mesh.submeshes) {
+        for (std::size_t a = 0; a < kAttributeCount; ++a)
+            if (!s.attributes[a].empty())
+                vertex += std::uint64_t{s.vertex_count} * stream_stride(static_cast<Attribute>(a), s.geometry.formats[a]);
+        index += s.indices.size() * static_cast<std::uint64_t>(s.index_type);
+    }
+    for (const Texture& t : mesh.textures)
+        for (const auto& m : t.mips) texture += m.size();
+    const std::uint64_t morph = mesh.morph.texels.size(), instances = mesh.instances.size() * kInstanceStride;
+    return {{"vertex", vertex},         {"index", index},         {"textures", texture},
+            {"morph_atlas", morph},     {"instances", instances}, {"total", vertex + index + texture + morph + instances}};
+}
+
 Json submesh_json(const Submesh& s, const Options& options) {
     Json j;
     j["node"] = s.node;
@@ -42,6 +79,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
     for (std::size_t a = 0; a < kAttributeCount; ++a)
         if (!s.attributes[a].empty()) attributes.push_back(attribute_name(static_cast<Attribute>(a)));
     j["attributes"] = attributes;
+    j["geometry"] = geometry_json(s);
     Json textures;
     for (std::size_t t = 0; t < kTextureSlotCount; ++t)
         textures[std::string(texture_slot_name(static_cast<TextureSlot>(t)))] = s.textures[t];
@@ -92,15 +130,21 @@ Json vmesh_json(const Mesh& mesh, const Options& options) {
     Json submeshes = Json::array();
     for (const Submesh& s : mesh.submeshes) submeshes.push_back(submesh_json(s, options));
     j["submeshes"] = submeshes;
+    j["gpu_bytes"] = gpu_bytes_json(mesh);
     Json textures = Json::array();
     for (const Texture& t : mesh.textures) {
-        std::size_t bytes = 0;
-        for (const auto& m : t.mips) bytes += m.size();
+        std::size_t bytes = 0, stored_bytes = 0;
+        for (const auto& m : t.mips) bytes += m.size();  // decoded: what the GPU holds
+        for (const auto& f : t.stored) stored_bytes += f.size();
+        if (t.encoding == TextureEncoding::Rgba8) stored_bytes = bytes;
         textures.push_back({{"width", t.width},
                             {"height", t.height},
                             {"mips", t.mips.size()},
                             {"srgb", t.srgb},
+                            {"unit_vectors", t.unit_vectors},
                             {"encoding", texture_encoding_name(t.encoding)},
+                            {"stored_levels", t.encoding == TextureEncoding::Rgba8 ? t.mips.size() : t.stored.size()},
+                            {"stored_bytes", stored_bytes},
                             {"bytes", bytes},
                             {"sampler",
                              {{"mag_filter", t.sampler.mag_filter},

@@ -2,6 +2,7 @@
 #include "verve/gl_asset_gen/compile.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -63,11 +64,34 @@ struct Builder {
     std::uint32_t vmesh_material(int material) {
         const auto it = material_index.find(material);
         if (it != material_index.end()) return it->second;
-        const auto index = static_cast<std::uint32_t>(out.mesh.materials.size());
-        out.mesh.materials.push_back(plan(material).material);
+        // glTF materials that compile to the same record share it (a scene needs one copy: 65
+        // materials of ReciprocatingSaw are 10 distinct ones).
+        const vmesh::Material& m = plan(material).material;
+        const auto [same, added] = material_by_value.emplace(material_key(m), out.mesh.materials.size());
+        if (added) out.mesh.materials.push_back(m);
+        const auto index = static_cast<std::uint32_t>(same->second);
         material_index.emplace(material, index);
         return index;
     }
+
+    // The bytes of every field of a material record, as a key: equal keys are equal records.
+    static std::string material_key(const vmesh::Material& m) {
+        std::string key;
+        auto put = [&key](const auto& v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
+        put(m.base_color_factor);
+        put(m.emissive_factor);
+        for (float f : {m.emissive_strength, m.metallic_factor, m.roughness_factor, m.normal_scale,
+                        m.occlusion_strength, m.alpha_cutoff})
+            put(f);
+        put(m.alpha_mode);
+        put(m.double_sided);
+        for (const vmesh::TextureTransform& t : m.slots) {
+            put(t.texcoord);
+            put(t.matrix);
+        }
+        return key;
+    }
+    std::map<std::string, std::size_t> material_by_value;
 
     // A mesh primitive is read, given tangents, welded and ordered once, in local space (a
     // `Local`); each node placing it gets a baked copy (a `Placement`). Phase 1 gathers both in
@@ -347,10 +371,17 @@ std::uint64_t options_hash(const Options& o) {
         for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
     };
     mix(o.max_texture_size);
+    mix(static_cast<std::uint64_t>(o.texture_codec));
+    mix(static_cast<std::uint64_t>(o.texture_quality));
     mix(o.optimize ? 1 : 0);
     mix(o.flatten_instances ? 1 : 0);
     mix(o.morph_precision == MorphPrecision::F32 ? 1 : 0);
     mix(o.morph_atlas_width);
+    mix(static_cast<std::uint64_t>(o.geometry.level));
+    const vmesh::QuantizeOptions& q = o.geometry.quantize;
+    for (std::uint32_t bits : {q.position_bits, q.normal_bits, q.tangent_bits, q.uv_bits, q.color_bits}) mix(bits);
+    mix(std::bit_cast<std::uint64_t>(q.position_budget));
+    mix(std::bit_cast<std::uint64_t>(q.uv_budget_texels));
     return h;
 }
 
@@ -393,6 +424,7 @@ static std::optional<Compiled> compile_validated(const Document& input, const Op
     b.out.stats.textures = b.textures.stats();
 
     auto& mesh = b.out.mesh;
+    b.out.stats.geometry = encode_geometry(mesh, options.geometry);
     mesh.provenance = {kGeneratorName, kGeneratorVersion, options_hash(options)};
     b.out.stats.nodes = static_cast<std::uint32_t>(mesh.nodes.size());
     b.out.stats.submeshes = static_cast<std::uint32_t>(mesh.submeshes.size());

@@ -5,7 +5,9 @@
 #include <cstring>
 #include <vector>
 
+#include "verve/formats/texture_codec.h"
 #include "verve/gl_asset_gen/accessors.h"
+#include "verve/gl_asset_gen/textures.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -76,6 +78,8 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> image_dimensions(std::spa
             at += 2 + length;
         }
     }
+    std::uint32_t w = 0, h = 0;
+    if (vmesh::webp_file_size(b, w, h)) return std::make_pair(w, h);
     return std::nullopt;
 }
 
@@ -87,8 +91,9 @@ MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes) {
     for (const auto& bytes : doc.image_bytes) e.loaded = add(e.loaded, bytes.size());
 
     for (const auto& t : m.textures) {
-        if (t.source < 0 || static_cast<std::size_t>(t.source) >= doc.image_bytes.size()) continue;
-        const auto& bytes = doc.image_bytes[static_cast<std::size_t>(t.source)];
+        const int source = texture_image(m, t);  // EXT_texture_webp's source where there is one
+        if (source < 0 || static_cast<std::size_t>(source) >= doc.image_bytes.size()) continue;
+        const auto& bytes = doc.image_bytes[static_cast<std::size_t>(source)];
         if (const auto wh = image_dimensions(bytes)) {
             e.images = add(e.images, mul(mul(wh->first, wh->second), kBytesPerTexel));
         }

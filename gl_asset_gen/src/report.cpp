@@ -1,8 +1,42 @@
 #include "verve/gl_asset_gen/report.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 namespace verve::gl_asset_gen {
+
+namespace {
+
+// Per stored texture: its encoding, why, and (with --report) each level's error against the raw
+// baked level. PSNR is null where the level is identical (infinite PSNR).
+nlohmann::ordered_json texture_reports_json(const std::vector<TextureReport>& reports) {
+    auto out = nlohmann::ordered_json::array();
+    for (const TextureReport& r : reports) {
+        auto levels = nlohmann::ordered_json::array();
+        for (const LevelError& e : r.errors) {
+            nlohmann::ordered_json psnr = nullptr;
+            if (std::isfinite(e.psnr)) psnr = std::round(e.psnr * 100.0) / 100.0;
+            levels.push_back({{"level", e.level},
+                              {"width", e.width},
+                              {"height", e.height},
+                              {"stored", e.stored},
+                              {"bytes", e.bytes},
+                              {"psnr_db", psnr},
+                              {"max_error", e.max_error}});
+        }
+        nlohmann::ordered_json t = {{"role", r.role},       {"encoding", r.encoding}, {"quality", r.quality},
+                                    {"width", r.width},     {"height", r.height},     {"levels", r.levels},
+                                    {"stored_bytes", r.bytes}, {"reason", r.reason}};
+        if (r.role == "normal" && r.lossy_error > 0) t["lossy_rms_degrees"] = r.lossy_error;
+        if (r.role == "linear" && r.lossy_error > 0) t["lossy_psnr_db"] = r.lossy_error;
+        t["level_errors"] = levels;
+        out.push_back(std::move(t));
+    }
+    return out;
+}
+
+}  // namespace
 
 std::string report_json(const std::string& input, const std::string& output, diag::ExitCode exit,
                         const CompileStats& s, const diag::Reporter& reporter) {
@@ -35,6 +69,8 @@ std::string report_json(const std::string& input, const std::string& output, dia
                      {"stored_bytes", s.textures.stored_bytes},
                      {"deduplicated_uses", s.textures.deduplicated},
                      {"images_left_out", s.textures.images_unused}};
+    j["textures"]["per_texture"] = texture_reports_json(s.textures.reports);
+    j["geometry"] = geometry_report_json(s.geometry);
     auto targets = nlohmann::ordered_json::array();
     for (std::size_t t = 0; t < s.morph.table.size(); ++t) {
         targets.push_back({{"name", s.morph.table[t].name},

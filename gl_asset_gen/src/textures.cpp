@@ -4,13 +4,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <dlfcn.h>
 #include <unistd.h>
 
 #include <tbb/parallel_for.h>
 
+#include "image_decode_direct.h"
 #include "image_module.h"
+#include "verve/gl_asset_gen/texture_encode.h"
+#include "verve/formats/texture_codec.h"
+#include "verve/formats/texture_mips.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -21,49 +26,15 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
     return h;
 }
 
-// IEC 61966-2-1 sRGB transfer functions.
-float srgb_to_linear(float c) {
-    return c <= 0.04045f ? c / 12.92f
-                         : static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
-}
-float linear_to_srgb(float c) {
-    return c <= 0.0031308f ? c * 12.92f
-                           : static_cast<float>(1.055 * std::pow(static_cast<double>(c), 1.0 / 2.4) - 0.055);
-}
-
-std::uint8_t quantize(float v) {
-    const float c = std::clamp(v, 0.0f, 1.0f);
-    return static_cast<std::uint8_t>(std::lround(c * 255.0f));
-}
-
-// Exact-coverage box filter weights along one axis: destination texel i covers source
-// [i * s / d, (i + 1) * s / d); each source texel weighs the length of its overlap.
-struct Tap {
-    std::uint32_t src;
-    float weight;
-};
-std::vector<std::vector<Tap>> box_taps(std::uint32_t s, std::uint32_t d) {
-    std::vector<std::vector<Tap>> taps(d);
-    const double ratio = static_cast<double>(s) / d;
-    for (std::uint32_t i = 0; i < d; ++i) {
-        const double lo = i * ratio, hi = (i + 1) * ratio;
-        for (auto k = static_cast<std::uint32_t>(std::floor(lo)); k < s && k < hi; ++k) {
-            const double w = std::min<double>(hi, k + 1) - std::max<double>(lo, k);
-            if (w > 1e-9) taps[i].push_back({k, static_cast<float>(w / ratio)});
-        }
-    }
-    return taps;
-}
-
 // Working texels (4 floats) resampled from sw x sh to dw x dh, separably (rows, then columns).
 std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh,
                             std::uint32_t dw, std::uint32_t dh) {
-    const auto tx = box_taps(sw, dw), ty = box_taps(sh, dh);
+    const auto tx = vmesh::box_taps(sw, dw), ty = vmesh::box_taps(sh, dh);
     std::vector<float> rows(std::size_t{dw} * sh * 4, 0.0f);
     for (std::uint32_t y = 0; y < sh; ++y) {
         for (std::uint32_t x = 0; x < dw; ++x) {
             float* o = &rows[(std::size_t{y} * dw + x) * 4];
-            for (const Tap& t : tx[x]) {
+            for (const vmesh::BoxTap& t : tx[x]) {
                 const float* i = &src[(std::size_t{y} * sw + t.src) * 4];
                 for (int c = 0; c < 4; ++c) o[c] += t.weight * i[c];
             }
@@ -71,7 +42,7 @@ std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std
     }
     std::vector<float> out(std::size_t{dw} * dh * 4, 0.0f);
     for (std::uint32_t y = 0; y < dh; ++y) {
-        for (const Tap& t : ty[y]) {
+        for (const vmesh::BoxTap& t : ty[y]) {
             const float* i = &rows[std::size_t{t.src} * dw * 4];
             float* o = &out[std::size_t{y} * dw * 4];
             for (std::size_t k = 0; k < std::size_t{dw} * 4; ++k) o[k] += t.weight * i[k];
@@ -85,33 +56,22 @@ std::vector<float> to_working(const std::vector<float>& rgba, ColorRole role) {
     std::vector<float> w = rgba;
     for (std::size_t i = 0; i < w.size(); i += 4) {
         for (int c = 0; c < 3; ++c) {
-            if (role == ColorRole::Srgb) w[i + c] = srgb_to_linear(w[i + c]);
+            if (role == ColorRole::Srgb) w[i + c] = vmesh::srgb_to_linear(w[i + c]);
             if (role == ColorRole::Normal) w[i + c] = w[i + c] * 2.0f - 1.0f;
         }
     }
     return w;
 }
 
+vmesh::MipFilter filter_of(ColorRole role) {
+    return role == ColorRole::Srgb     ? vmesh::MipFilter::Srgb
+           : role == ColorRole::Normal ? vmesh::MipFilter::UnitVector
+                                       : vmesh::MipFilter::Linear;
+}
+
 std::vector<std::uint8_t> encode(const std::vector<float>& working, ColorRole role) {
     std::vector<std::uint8_t> out(working.size());
-    for (std::size_t i = 0; i < working.size(); i += 4) {
-        float v[3] = {working[i], working[i + 1], working[i + 2]};
-        if (role == ColorRole::Normal) {
-            const double len = std::sqrt(double{v[0]} * v[0] + double{v[1]} * v[1] + double{v[2]} * v[2]);
-            if (len > 1e-12) {
-                for (float& c : v) c = static_cast<float>(c / len);
-            } else {
-                v[0] = 0;
-                v[1] = 0;
-                v[2] = 1;
-            }
-            for (float& c : v) c = c * 0.5f + 0.5f;
-        } else if (role == ColorRole::Srgb) {
-            for (float& c : v) c = linear_to_srgb(std::clamp(c, 0.0f, 1.0f));
-        }
-        for (int c = 0; c < 3; ++c) out[i + c] = quantize(v[c]);
-        out[i + 3] = quantize(working[i + 3]);
-    }
+    vmesh::encode_working_row(working.data(), working.size() / 4, filter_of(role), out.data());
     return out;
 }
 
@@ -166,6 +126,16 @@ std::uint32_t filter_or(int gl, std::uint32_t fallback) {
 
 }  // namespace
 
+int texture_image(const tinygltf::Model& model, const tinygltf::Texture& tex) {
+    const auto it = tex.extensions.find("EXT_texture_webp");
+    if (it != tex.extensions.end() && it->second.IsObject() && it->second.Has("source")) {
+        const tinygltf::Value& v = it->second.Get("source");
+        if (v.IsInt() && v.GetNumberAsInt() >= 0 && static_cast<std::size_t>(v.GetNumberAsInt()) < model.images.size())
+            return v.GetNumberAsInt();
+    }
+    return tex.source;
+}
+
 ColorRole role_of(vmesh::TextureSlot slot) {
     switch (slot) {
         case vmesh::TextureSlot::Base:
@@ -180,6 +150,17 @@ ColorRole role_of(vmesh::TextureSlot slot) {
 
 Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::string& file,
                              const std::string& pointer) {
+    const bool webp = bytes.size() >= 12 && std::memcmp(bytes.data(), "RIFF", 4) == 0 &&
+                      std::memcmp(bytes.data() + 8, "WEBP", 4) == 0;
+    if (webp) {  // EXT_texture_webp: libwebp, already linked for the vmesh WebP levels
+        auto decoded = vmesh::decode_webp_file(bytes);
+        if (!decoded) return make_error("ImageDecodeError", file, pointer, decoded.error().message);
+        Image img;
+        img.width = decoded->width;
+        img.height = decoded->height;
+        img.rgba8 = std::move(decoded->rgba);
+        return img;
+    }
     const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
     const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
     if (!png && !jpeg) {
@@ -187,7 +168,15 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
             "UnsupportedImage", file, pointer,
             bytes.empty()
                 ? std::string("the image could not be loaded (missing file or empty data)")
-                : std::string("the image is neither PNG nor JPEG; gl_asset_gen decodes only those"));
+                : std::string("the image is neither PNG, JPEG nor WebP; gl_asset_gen decodes only those"));
+    }
+    if (auto direct = decode_direct(bytes, png)) {
+        if (!direct->error.empty()) return make_error("ImageDecodeError", file, pointer, direct->error);
+        Image img;
+        img.width = direct->width;
+        img.height = direct->height;
+        img.rgba8 = std::move(direct->rgba);
+        return img;
     }
     const ImageModule& module = image_module();
     if (module.decode == nullptr) return make_error("ImageDecodeError", file, pointer, module.error);
@@ -204,23 +193,54 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
     return img;
 }
 
+// The image's texels as floats in [0, 1] (8-bit sources are converted here, on demand).
+static std::vector<float> texels_float(const Image& image) {
+    if (!image.rgba.empty() || image.rgba8.empty()) return image.rgba;
+    std::vector<float> out(image.rgba8.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = image.rgba8[i] / 255.0f;
+    return out;
+}
+
+// The stored size of an image: downscaled so that its larger edge is `max_size` (0: no limit).
+static bool downscaled_size(const Image& image, std::uint32_t max_size, std::uint32_t& nw, std::uint32_t& nh) {
+    nw = image.width;
+    nh = image.height;
+    if (max_size == 0 || std::max(nw, nh) <= max_size) return false;
+    const double s = static_cast<double>(max_size) / std::max(nw, nh);
+    nw = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(image.width * s)));
+    nh = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(image.height * s)));
+    return true;
+}
+
+std::vector<std::uint8_t> base_level(const Image& image, ColorRole role, std::uint32_t max_size,
+                                     std::uint32_t& width, std::uint32_t& height) {
+    if (downscaled_size(image, max_size, width, height))
+        return encode(resample(to_working(texels_float(image), role), image.width, image.height, width, height), role);
+    if (!image.rgba8.empty()) return image.rgba8;  // level 0 keeps the source texels exactly
+    std::vector<std::uint8_t> level(image.rgba.size());
+    for (std::size_t i = 0; i < level.size(); ++i) level[i] = vmesh::quantize_unorm8(image.rgba[i]);
+    return level;
+}
+
 vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t max_size) {
     vmesh::Texture t;
     t.srgb = role == ColorRole::Srgb;
+    t.unit_vectors = role == ColorRole::Normal;
     std::uint32_t w = image.width, h = image.height;
-    std::vector<float> working = to_working(image.rgba, role);
-    if (max_size > 0 && std::max(w, h) > max_size) {
-        const double s = static_cast<double>(max_size) / std::max(w, h);
-        const auto nw = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(w * s)));
-        const auto nh = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(h * s)));
-        working = resample(working, w, h, nw, nh);
-        w = nw;
-        h = nh;
+    std::vector<float> working = to_working(texels_float(image), role);
+    std::uint32_t sw = 0, sh = 0;
+    if (downscaled_size(image, max_size, sw, sh)) {
+        working = resample(working, w, h, sw, sh);
+        w = sw;
+        h = sh;
         t.mips.push_back(encode(working, role));
     } else {
         // Level 0 keeps the source texels exactly.
-        std::vector<std::uint8_t> level(image.rgba.size());
-        for (std::size_t i = 0; i < level.size(); ++i) level[i] = quantize(image.rgba[i]);
+        std::vector<std::uint8_t> level(image.rgba8);
+        if (level.empty()) {
+            level.resize(image.rgba.size());
+            for (std::size_t i = 0; i < level.size(); ++i) level[i] = vmesh::quantize_unorm8(image.rgba[i]);
+        }
         t.mips.push_back(std::move(level));
     }
     t.width = w;
@@ -248,7 +268,7 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
 std::int32_t TextureBaker::use(int texture, ColorRole role, const std::string& pointer) {
     const auto& tex = doc_.model.textures[static_cast<std::size_t>(texture)];
     Job job;
-    job.image = tex.source;
+    job.image = texture_image(doc_.model, tex);
     job.role = role;
     job.pointer = pointer;
     if (tex.sampler >= 0) {
@@ -281,6 +301,7 @@ std::int32_t TextureBaker::use(int texture, ColorRole role, const std::string& p
 bool TextureBaker::bake(diag::Reporter& reporter) {
     textures_.assign(jobs_.size(), vmesh::Texture{});
     std::vector<std::optional<diag::Diagnostic>> errors(jobs_.size());
+    std::vector<TextureReport> reports(jobs_.size());
     tbb::parallel_for(std::size_t{0}, jobs_.size(), [&](std::size_t i) {
         const Job& job = jobs_[i];
         if (job.image < 0) {
@@ -288,13 +309,43 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
                                    "the texture has no source image gl_asset_gen can decode");
             return;
         }
-        auto img = decode_image(doc_.image_bytes[static_cast<std::size_t>(job.image)], doc_.file,
-                                "/images/" + std::to_string(job.image));
+        const std::string image_pointer = "/images/" + std::to_string(job.image);
+        auto img = decode_image(doc_.image_bytes[static_cast<std::size_t>(job.image)], doc_.file, image_pointer);
         if (!img) {
             errors[i] = img.error();
             return;
         }
-        textures_[i] = build_texture(*img, job.role, options_.max_texture_size);
+        if (options_.texture_codec == TextureCodec::Raw) {
+            textures_[i] = build_texture(*img, job.role, options_.max_texture_size);
+            reports[i].role = job.role == ColorRole::Srgb ? "srgb" : job.role == ColorRole::Normal ? "normal" : "linear";
+            reports[i].encoding = "rgba8";
+            reports[i].width = textures_[i].width;
+            reports[i].height = textures_[i].height;
+            reports[i].levels = textures_[i].mip_count();
+            for (const auto& m : textures_[i].mips) reports[i].bytes += m.size();
+            reports[i].reason = "--texture-encoding raw";
+        } else {
+            // The raw chain is built only to measure against; the default path keeps level 0 alone.
+            std::optional<vmesh::Texture> raw;
+            std::uint32_t w = 0, h = 0;
+            std::vector<std::uint8_t> level0;
+            if (options_.measure_textures) {
+                raw = build_texture(*img, job.role, options_.max_texture_size);
+                w = raw->width;
+                h = raw->height;
+                level0 = raw->mips[0];
+            } else {
+                level0 = base_level(*img, job.role, options_.max_texture_size, w, h);
+            }
+            img = Image{};  // the float image is the largest buffer: gone before encoding
+            auto encoded = encode_texture(level0, w, h, job.role, options_, reports[i]);
+            if (!encoded) {
+                errors[i] = make_error("TextureEncodeError", doc_.file, image_pointer, encoded.error().message);
+                return;
+            }
+            if (raw) measure_levels(*encoded, *raw, reports[i]);
+            textures_[i] = std::move(*encoded);
+        }
         textures_[i].sampler = job.sampler;
     });
     bool ok = true;
@@ -306,7 +357,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
             ok = false;
             continue;
         }
-        for (const auto& m : textures_[i].mips) stats_.stored_bytes += m.size();
+        stats_.stored_bytes += reports[i].bytes;
         const auto image = static_cast<std::size_t>(jobs_[i].image);
         const auto& bytes = doc_.image_bytes[image];
         if (counted.emplace(std::make_pair(fnv1a(bytes), bytes.size()), true).second)
@@ -314,6 +365,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         image_used[image] = true;
     }
     stats_.textures = static_cast<std::uint32_t>(jobs_.size());
+    stats_.reports = std::move(reports);
     stats_.images_unused =
         static_cast<std::uint32_t>(std::count(image_used.begin(), image_used.end(), false));
     return ok;

@@ -221,6 +221,7 @@ struct Checker {
 bool extension_supported(std::string_view name) {
     return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
            name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing" ||
+           name == "EXT_texture_webp" ||  // its WebP sources are decoded (textures.cpp)
            // decoded right after loading (decompress.h)
            name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" ||
            name == "KHR_meshopt_compression";

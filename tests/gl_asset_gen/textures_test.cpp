@@ -65,14 +65,15 @@ TEST_CASE("textures larger than the maximum size are downscaled, aspect ratio ke
     CHECK(t.mips.size() == 5);  // 16x4, 8x2, 4x1, 2x1, 1x1
 }
 
-TEST_CASE("PNG decoding through OpenImageIO, other formats are refused", "[textures]") {
+TEST_CASE("8-bit PNG decoding without OpenImageIO, other formats are refused", "[textures]") {
     const auto bytes = test::png_bytes();
     auto img = decode_image(bytes, "t.gltf", "/images/0");
     REQUIRE(img);
     CHECK(img->width == 1);
-    CHECK(img->rgba[0] == 1.0f);
-    CHECK(img->rgba[1] == 0.0f);
-    CHECK(img->rgba[3] == Approx(127.0 / 255.0));
+    REQUIRE(img->rgba8.size() == 4);  // 8 bits: decoded directly, as stored
+    CHECK(int{img->rgba8[0]} == 255);
+    CHECK(int{img->rgba8[1]} == 0);
+    CHECK(int{img->rgba8[3]} == 127);
     auto bad = decode_image({'G', 'I', 'F', '8', '9', 'a'}, "t.gltf", "/images/3");
     REQUIRE_FALSE(bad);
     CHECK(bad.error().code == "UnsupportedImage");

@@ -3,7 +3,8 @@
 //
 // Everything is in world space after node baking. Vertex attributes are stored per submesh as
 // tightly packed float32 streams (a WebGL2 runtime makes Float32Array views of them without
-// copying); indices as u16 or u32; textures as RGBA8 mip chains; morph deltas as a 2D atlas.
+// copying); indices as u16 or u32; textures as RGBA8 mip chains (stored raw, or as PNG / WebP files
+// of their first levels, the rest regenerated); morph deltas as a 2D atlas.
 #pragma once
 
 #include <array>
@@ -42,6 +43,43 @@ inline constexpr std::size_t kAttributeCount = static_cast<std::size_t>(Attribut
 inline constexpr std::array<std::uint32_t, kAttributeCount> kAttributeComponents{3, 3, 4, 2, 2, 4};
 // "position", "normal", "tangent", "uv0", "uv1", "color".
 std::string_view attribute_name(Attribute a);
+
+// How one vertex stream is stored and uploaded (docs/formats/vmesh.md, "Compact geometry").
+// Float32 is the 1.0 layout; the others are the normalized integer attributes WebGL2 takes as they
+// are (vertexAttribPointer with normalized = true), dequantised by the submesh's transforms below.
+enum class StreamFormat : std::uint32_t {
+    Float32 = 0,  // any attribute: kAttributeComponents[a] x f32
+    Unorm16 = 1,  // position: u16 x, y, z, 0 (8 bytes); uv: u16 u, v (4 bytes); color: u16 RGBA (8 bytes)
+    Unorm8 = 2,   // color: u8 RGBA (4 bytes)
+    Oct8 = 3,     // normal: s8 octahedral x, y, 0, 0 (4 bytes); tangent: s8 x, y, sign (+-127), 0 (4 bytes)
+    Oct16 = 4,    // normal: s16 octahedral x, y (4 bytes); tangent: s16 x, y, sign (+-32767), 0 (8 bytes)
+};
+// "float32", "unorm16", "unorm8", "oct8", "oct16".
+std::string_view stream_format_name(StreamFormat f);
+// Bytes per vertex of attribute `a` stored as `f`, or 0 when `a` cannot take `f`.
+std::uint32_t stream_stride(Attribute a, StreamFormat f);
+
+// The storage of a submesh's streams. The default (every stream Float32, no coding) is the 1.0
+// layout, and a file whose submeshes all have it carries no VENC chunk.
+struct GeometryEncoding {
+    std::array<StreamFormat, kAttributeCount> formats{};  // Float32 for absent streams
+    // Significant bits of each quantized stream (for reports; not stored): e.g. 14 of a Unorm16 position.
+    std::array<std::uint8_t, kAttributeCount> bits{};
+    // Unorm16 position: p = position_offset + position_scale * (x, y, z) / 65535. One scale for all
+    // three axes, so the transform is a uniform scale plus a translation that the runtime folds into
+    // the model matrix without changing the normal matrix. Float32 positions: offset 0, scale 1.
+    std::array<float, 3> position_offset{0, 0, 0};
+    float position_scale = 1;
+    // Unorm16 uv set k: (u, v) = (t[0], t[1]) + (t[2], t[3]) * (qu, qv) / 65535. Float32: {0, 0, 1, 1}.
+    std::array<std::array<float, 4>, 2> uv_transform{{{0, 0, 1, 1}, {0, 0, 1, 1}}};
+    bool meshopt = false;  // every stream and the indices coded with meshoptimizer's codecs in the file
+    // The GPU bytes of each non-Float32 stream: vertex_count * stream_stride(a, format) bytes,
+    // little-endian, exactly what the runtime uploads. Submesh::attributes then holds their
+    // dequantised floats (read()) or the float source they were quantized from (the compiler).
+    std::array<std::vector<std::uint8_t>, kAttributeCount> packed;
+
+    bool is_plain() const;  // every stream Float32 and no coding: the 1.0 layout
+};
 
 enum class TextureSlot : std::uint32_t { Base, MetallicRoughness, Normal, Emissive, Occlusion, Count };
 inline constexpr std::size_t kTextureSlotCount = static_cast<std::size_t>(TextureSlot::Count);
@@ -83,6 +121,7 @@ struct Submesh {
     //   morph_base_texel + (t * vertex_count + v) * morph_texels_per_vertex + k.
     std::uint32_t morph_base_texel = 0;
     std::uint32_t morph_texels_per_vertex = 0;  // 2 (position, normal) or 3 (+ tangent); 0 without morphs
+    GeometryEncoding geometry;  // how the streams are stored; the default is float32, uncoded
 };
 
 struct TextureTransform {  // KHR_texture_transform kept per slot, as a 2x3 affine matrix
@@ -105,8 +144,12 @@ struct Material {
     std::array<TextureTransform, kTextureSlotCount> slots{};
 };
 
-enum class TextureEncoding : std::uint32_t { Rgba8 = 1 };
-// "rgba8".
+// How a texture's levels are stored (docs/formats/vmesh.md, "Texture encodings"). Rgba8 is raw
+// texels (every level stored); Png and Webp store files the browser decodes with
+// createImageBitmap, for the first `stored` levels, and the reader regenerates the rest with the
+// mip filter of texture_mips.h.
+enum class TextureEncoding : std::uint32_t { Rgba8 = 1, Png = 2, Webp = 3 };
+// "rgba8", "png", "webp".
 std::string_view texture_encoding_name(TextureEncoding e);
 
 struct Sampler {  // OpenGL ES enums, as WebGL2 takes them
@@ -121,9 +164,21 @@ struct Texture {
     std::uint32_t height = 0;
     TextureEncoding encoding = TextureEncoding::Rgba8;
     bool srgb = false;  // sample through an sRGB format (base colour, emissive)
+    // A normal map: its mips are filtered as unit vectors (2c - 1) and renormalised. Never with srgb.
+    bool unit_vectors = false;
     Sampler sampler;
-    // Level i is max(1, width >> i) x max(1, height >> i) texels, 4 bytes each, rows top first.
+    // Level i is max(1, width >> i) x max(1, height >> i) texels, 4 bytes each, rows top first:
+    // the decoded texels of every level (read() fills them for every encoding). A model written by
+    // a compiler may leave them empty for Png/Webp, whose `stored` files are what write() stores.
     std::vector<std::vector<std::uint8_t>> mips;
+    // Png/Webp: the encoded file of each stored level, levels [0, stored.size()); empty for Rgba8.
+    std::vector<std::vector<std::uint8_t>> stored;
+    // Png/Webp: the number of levels (stored + regenerated), 1..max_mip_count; Rgba8: 0 (mips.size()).
+    std::uint32_t level_count = 0;
+
+    std::uint32_t mip_count() const {
+        return encoding == TextureEncoding::Rgba8 ? static_cast<std::uint32_t>(mips.size()) : level_count;
+    }
 };
 
 enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2 };
@@ -196,6 +251,7 @@ inline constexpr std::size_t kTextureRecordSize = 48;
 inline constexpr std::size_t kMorphTargetRecordSize = 16;
 inline constexpr std::size_t kProvenanceRecordSize = 32;
 inline constexpr std::size_t kMorphHeaderSize = 16;
+inline constexpr std::size_t kGeometryRecordSize = 128;  // VENC, one per submesh
 inline constexpr std::uint32_t kMaxTextureSize = 16384;  // texture and atlas edge limit
 
 }  // namespace verve::vmesh

@@ -22,6 +22,7 @@
 #include "verve/gl_asset_gen/options.h"
 #include "verve/gl_asset_gen/primitives.h"
 #include "verve/gl_asset_gen/textures.h"
+#include "verve/gl_asset_gen/geometry_encode.h"
 
 namespace verve::gl_asset_gen {
 
@@ -48,6 +49,7 @@ struct CompileStats {
     TextureStats textures;
     MorphStats morph;
     InstancingStats instancing;
+    GeometryStats geometry;  // stream encodings and their largest errors (geometry_encode.h)
 };
 
 struct Compiled {
