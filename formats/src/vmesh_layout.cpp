@@ -15,12 +15,12 @@ BlobLayout layout_blobs(const std::vector<SubmeshShape>& shapes) {
             }
             out.vertex_bytes = fmt::align16(out.vertex_bytes);
             offsets[a] = static_cast<std::uint32_t>(out.vertex_bytes);
-            out.vertex_bytes += std::uint64_t{s.vertex_count} * kAttributeComponents[a] * 4;
+            out.vertex_bytes += s.stream_bytes[a];
         }
         out.attribute_offsets.push_back(offsets);
         out.index_bytes = fmt::align16(out.index_bytes);
         out.index_offsets.push_back(static_cast<std::uint32_t>(out.index_bytes));
-        out.index_bytes += std::uint64_t{s.index_count} * s.index_size;
+        out.index_bytes += s.index_bytes;
     }
     return out;
 }

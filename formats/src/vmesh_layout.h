@@ -14,10 +14,11 @@ namespace verve::vmesh {
 inline constexpr fmt::FourCC kProv = fmt::fourcc("PROV"), kStrs = fmt::fourcc("STRS"), kNode = fmt::fourcc("NODE"),
                              kSubm = fmt::fourcc("SUBM"), kMatl = fmt::fourcc("MATL"), kTexr = fmt::fourcc("TEXR"),
                              kTexd = fmt::fourcc("TEXD"), kVtxd = fmt::fourcc("VTXD"), kIndx = fmt::fourcc("INDX"),
-                             kMrph = fmt::fourcc("MRPH"), kMrpd = fmt::fourcc("MRPD"), kInst = fmt::fourcc("INST");
+                             kMrph = fmt::fourcc("MRPH"), kMrpd = fmt::fourcc("MRPD"), kInst = fmt::fourcc("INST"),
+                             kVenc = fmt::fourcc("VENC");  // 1.1: per-submesh geometry encodings
 
-inline constexpr std::array<fmt::ChunkRule, 12> kRules{{
-    {kProv, true}, {kStrs, true}, {kNode, true}, {kSubm, true}, {kMatl, true}, {kTexr, false},
+inline constexpr std::array<fmt::ChunkRule, 13> kRules{{
+    {kProv, true}, {kStrs, true}, {kNode, true}, {kSubm, true}, {kVenc, false}, {kMatl, true}, {kTexr, false},
     {kTexd, false}, {kVtxd, true}, {kIndx, true}, {kMrph, false}, {kMrpd, false}, {kInst, false},
 }};
 
@@ -32,12 +33,12 @@ struct BlobLayout {
     std::uint64_t index_bytes = 0;
 };
 
-// `present[s][a]`: whether submesh s stores attribute a; `vertex_counts`, `index_counts`, `index_sizes` per submesh.
+// What one submesh stores: which streams, and the bytes each stream and its indices take (plain
+// or meshopt-coded, as its VENC record says).
 struct SubmeshShape {
-    std::uint32_t vertex_count = 0;
     std::array<bool, kAttributeCount> present{};
-    std::uint32_t index_count = 0;
-    std::uint32_t index_size = 4;
+    std::array<std::uint64_t, kAttributeCount> stream_bytes{};
+    std::uint64_t index_bytes = 0;
 };
 BlobLayout layout_blobs(const std::vector<SubmeshShape>& shapes);
 

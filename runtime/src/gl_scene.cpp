@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "verve/formats/half.h"
+#include "verve/formats/vmesh_geometry.h"
 #include "verve/runtime/dfg.h"
 #include "verve/runtime/shader_variant.h"
 
@@ -77,9 +78,28 @@ bool has_float_linear() {
     return false;
 }
 
-void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, GpuSubmesh& g) {
-    glGenVertexArrays(1, &g.vao);
-    glBindVertexArray(g.vao);
+// How a stored stream feeds its attribute (docs/formats/vmesh.md, "Compact geometry"): quantized
+// streams are uploaded as they are, as normalized integers, and decoded by the vertex shader.
+struct AttributeLayout {
+    GLint size;
+    GLenum type;
+    GLboolean normalized;
+};
+AttributeLayout attribute_layout(vmesh::Attribute a, vmesh::StreamFormat f) {
+    using vmesh::Attribute;
+    using vmesh::StreamFormat;
+    switch (f) {
+        case StreamFormat::Float32:
+            return {static_cast<GLint>(vmesh::kAttributeComponents[static_cast<std::size_t>(a)]), GL_FLOAT, GL_FALSE};
+        case StreamFormat::Unorm16: return {a == Attribute::Position ? 3 : a == Attribute::Color ? 4 : 2, GL_UNSIGNED_SHORT, GL_TRUE};
+        case StreamFormat::Unorm8: return {4, GL_UNSIGNED_BYTE, GL_TRUE};
+        case StreamFormat::Oct8: return {a == Attribute::Tangent ? 3 : 2, GL_BYTE, GL_TRUE};
+        case StreamFormat::Oct16: return {a == Attribute::Tangent ? 3 : 2, GL_SHORT, GL_TRUE};
+    }
+    return {0, GL_FLOAT, GL_FALSE};
+}
+
+void upload_streams(const vmesh::Submesh& s, GpuSubmesh& g) {
     for (std::size_t a = 0; a < vmesh::kAttributeCount; ++a) {
         const std::vector<float>& stream = s.attributes[a];
         const auto loc = static_cast<GLuint>(a);  // kLocPosition.. kLocColor follow vmesh's order
@@ -87,14 +107,26 @@ void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint ins
             glDisableVertexAttribArray(loc);
             continue;
         }
+        const auto attribute = static_cast<vmesh::Attribute>(a);
+        const vmesh::StreamFormat format = s.geometry.formats[a];
+        const bool packed = format != vmesh::StreamFormat::Float32;
+        const void* data = packed ? static_cast<const void*>(s.geometry.packed[a].data()) : stream.data();
+        const std::size_t bytes = packed ? s.geometry.packed[a].size() : stream.size() * sizeof(float);
         glGenBuffers(1, &g.vbo[a]);
         glBindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stream.size() * sizeof(float)), stream.data(),
-                     GL_STATIC_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+        g.vertex_bytes += bytes;
+        const AttributeLayout layout = attribute_layout(attribute, format);
         glEnableVertexAttribArray(loc);
-        glVertexAttribPointer(loc, static_cast<GLint>(vmesh::kAttributeComponents[a]), GL_FLOAT, GL_FALSE, 0,
-                              nullptr);
+        glVertexAttribPointer(loc, layout.size, layout.type, layout.normalized,
+                              static_cast<GLsizei>(vmesh::stream_stride(attribute, format)), nullptr);
     }
+}
+
+void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, GpuSubmesh& g) {
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    upload_streams(s, g);
     g.has_normals = !s.attributes[static_cast<std::size_t>(vmesh::Attribute::Normal)].empty();
     const vmesh::Node& node = mesh.nodes[s.node];
     if (node.instance_count > 0) {

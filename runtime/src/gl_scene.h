@@ -17,6 +17,7 @@ struct GpuSubmesh {
     GLuint ibo = 0;
     GLenum index_type = GL_UNSIGNED_INT;
     bool has_normals = false;
+    std::size_t vertex_bytes = 0;  // GPU bytes of the vertex streams, as uploaded
 };
 
 struct GpuScene {

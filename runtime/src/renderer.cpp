@@ -245,6 +245,23 @@ struct Renderer::Impl {
         ++stats.draws;
     }
 
+    // The decode of the submesh's compact streams (docs/formats/vmesh.md, "Compact geometry"):
+    // every program's vertex stage reads these, identity values for float32 streams.
+    static void set_stream_decode(Program& p, const vmesh::Submesh& s) {
+        using vmesh::Attribute;
+        using vmesh::StreamFormat;
+        const vmesh::GeometryEncoding& g = s.geometry;
+        glUniform4f(p.uniform("u_position_decode"), g.position_offset[0], g.position_offset[1],
+                    g.position_offset[2], g.position_scale);
+        glUniform4fv(p.uniform("u_uv_decode"), 2, g.uv_transform[0].data());
+        const auto oct = [&](Attribute a) {
+            const StreamFormat f = g.formats[static_cast<std::size_t>(a)];
+            return f == StreamFormat::Oct8 || f == StreamFormat::Oct16 ? 1 : 0;
+        };
+        glUniform1i(p.uniform("u_oct_normal"), oct(Attribute::Normal));
+        glUniform1i(p.uniform("u_oct_tangent"), oct(Attribute::Tangent));
+    }
+
     void set_default_attributes(const vmesh::Submesh& s) {
         // Absent streams read the generic attribute value instead.
         using vmesh::Attribute;
@@ -419,6 +436,7 @@ struct Renderer::Impl {
             glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, light_vp.data());
             set_morph(**p, sub, frame);
             set_default_attributes(sub);
+            set_stream_decode(**p, sub);
             const vmesh::Node& node = mesh.nodes[sub.node];
             Command c;
             c.op = node.instance_count > 0 ? Op::DrawPbrInstanced : Op::DrawPbr;
@@ -577,6 +595,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 m.set_material(*program, sub);
                 m.set_morph(*program, sub, frame);
                 m.set_default_attributes(sub);
+                m.set_stream_decode(*program, sub);
                 m.draw_elements(c);
                 break;
             }
@@ -620,6 +639,7 @@ Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint
         glUniform1i((*p)->uniform("u_pick_id"), static_cast<GLint>(c.node) + 1);
         m.set_morph(**p, sub, f);
         m.set_default_attributes(sub);
+        m.set_stream_decode(**p, sub);
         m.draw_elements(c);
     }
     std::uint8_t px[4] = {};

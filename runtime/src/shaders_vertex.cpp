@@ -25,6 +25,30 @@ layout(location = 9) in vec4 a_instance3;
 
 uniform mat4 u_view_proj;
 
+// Compact geometry (docs/formats/vmesh.md, "Compact geometry"): quantized streams arrive as
+// normalized integers and are decoded here. Float32 streams get the identity decode.
+uniform vec4 u_position_decode;  // position = xyz + w * a_position (unorm16); (0, 0, 0, 1) for float32
+uniform vec4 u_uv_decode[2];     // uv = xy + zw * a_uv (unorm16); (0, 0, 1, 1) for float32
+uniform int u_oct_normal;        // 1: a_normal.xy is an octahedral direction (snorm)
+uniform int u_oct_tangent;       // 1: a_tangent.xy is octahedral and a_tangent.z the handedness sign
+
+// The octahedral map's inverse (Cigolle et al. 2014), with the lower hemisphere folded back.
+vec3 oct_decode(vec2 e) {
+    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    float t = max(-v.z, 0.0);
+    v.x += v.x >= 0.0 ? -t : t;
+    v.y += v.y >= 0.0 ? -t : t;
+    return normalize(v);
+}
+vec3 decode_position() { return u_position_decode.xyz + u_position_decode.w * a_position; }
+vec3 decode_normal() { return u_oct_normal == 1 ? oct_decode(a_normal.xy) : a_normal; }
+#ifdef HAS_NORMAL_MAP
+vec4 decode_tangent() {
+    if (u_oct_tangent == 1) return vec4(oct_decode(a_tangent.xy), a_tangent.z < 0.0 ? -1.0 : 1.0);
+    return a_tangent;
+}
+#endif
+
 #ifdef HAS_MORPH
 // Atlas addressing of docs/formats/vmesh.md: delta k of vertex v in target t is texel
 // base + (t * vertex_count + v) * texels_per_vertex + k, at (i % width, i / width).
@@ -53,10 +77,11 @@ out vec4 v_color;
 flat out float v_mirrored;
 
 void main() {
-    vec3 position = a_position;
-    vec3 normal = a_normal;
+    vec3 position = decode_position();
+    vec3 normal = decode_normal();
 #ifdef HAS_NORMAL_MAP
-    vec3 tangent = a_tangent.xyz;
+    vec4 tangent_in = decode_tangent();
+    vec3 tangent = tangent_in.xyz;
 #endif
 #ifdef HAS_MORPH
     for (int k = 0; k < 8; ++k) {
@@ -82,11 +107,11 @@ void main() {
 #ifdef HAS_NORMAL_MAP
     // A mirroring instance matrix flips the tangent frame's handedness (baked meshes had w flipped
     // by gl_asset_gen already; their model matrix is the identity).
-    float handedness = determinant(linear_part) < 0.0 ? -a_tangent.w : a_tangent.w;
+    float handedness = determinant(linear_part) < 0.0 ? -tangent_in.w : tangent_in.w;
     v_tangent = vec4(linear_part * tangent, handedness);
 #endif
-    v_uv0 = a_uv0;
-    v_uv1 = a_uv1;
+    v_uv0 = u_uv_decode[0].xy + u_uv_decode[0].zw * a_uv0;
+    v_uv1 = u_uv_decode[1].xy + u_uv_decode[1].zw * a_uv1;
     v_color = a_color;
     v_mirrored = determinant(linear_part) < 0.0 ? 1.0 : 0.0;
     gl_Position = u_view_proj * world;

@@ -41,6 +41,27 @@ ReadFn reader(Reader r, Writer w) {
     };
 }
 
+// meshopt's codecs have many codings of the same data: a flipped bit inside a coded stream that
+// still decodes is rewritten in the encoder's own coding. What the reader accepts must then be a
+// fixed point after one rewrite (the layout around the streams stays canonical).
+ReadFn coded_vmesh_reader() {
+    return [](std::span<const std::uint8_t> bytes, fmt::ErrorCode* code, bool* canonical) {
+        auto result = vmesh::read(bytes);
+        if (!result.ok()) {
+            *code = result.error().code;
+            return false;
+        }
+        auto again = vmesh::write(*result);
+        *canonical = again.ok() && std::equal(again->begin(), again->end(), bytes.begin(), bytes.end());
+        if (again.ok() && !*canonical) {
+            auto reread = vmesh::read(*again);
+            auto rewritten = reread.ok() ? vmesh::write(*reread) : decltype(again)(reread.error());
+            *canonical = rewritten.ok() && *rewritten == *again;
+        }
+        return true;
+    };
+}
+
 std::vector<Format> formats() {
     std::vector<Format> out;
     auto vmesh_io = reader([](auto b) { return vmesh::read(b); }, [](const auto& m) { return vmesh::write(m); });
@@ -50,6 +71,9 @@ std::vector<Format> formats() {
     out.push_back({"venv", *venv::write(samples::sample_environment()), venv_io});
     out.push_back({"ltc", *ltc::write(samples::sample_ltc()), ltc_io});
     out.push_back({"ltc-half", *ltc::write(samples::sample_ltc(ltc::Encoding::Float16)), ltc_io});
+    out.push_back({"vmesh-quantized", *vmesh::write(samples::compact_sample_mesh(false)), vmesh_io});
+    out.push_back({"vmesh-meshopt", *vmesh::write(samples::compact_sample_mesh(true)), coded_vmesh_reader()});
+    out.push_back({"vmesh-textures", *vmesh::write(samples::encoded_texture_sample_mesh()), vmesh_io});
     return out;
 }
 

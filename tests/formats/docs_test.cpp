@@ -114,6 +114,7 @@ TEST_CASE("docs: vmesh.md matches the vmesh code", "[docs]") {
     CHECK(sizes.at("`MRPH` header") == vmesh::kMorphHeaderSize);
     CHECK(sizes.at("`MRPH` target") == vmesh::kMorphTargetRecordSize);
     CHECK(sizes.at("`INST`") == vmesh::kInstanceStride);
+    CHECK(sizes.at("`VENC`") == vmesh::kGeometryRecordSize);
     check_chunks(doc, vmesh::kRules);
     // The variant bit table names the bits the code derives.
     for (std::uint32_t bit = 1; bit <= vmesh::kKnownVariantBits; bit <<= 1)

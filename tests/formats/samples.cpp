@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "verve/formats/half.h"
+#include "verve/formats/texture_codec.h"
+#include "verve/formats/vmesh_geometry.h"
 
 namespace verve::samples {
 
@@ -158,6 +160,39 @@ ltc::Tables sample_ltc(ltc::Encoding encoding) {
             t.stats.push_back({0.01f * float(x + y), 0.02f, 0.001f, 0.0f});
         }
     return t;
+}
+
+vmesh::Mesh compact_sample_mesh(bool meshopt) {
+    Mesh m = sample_mesh();
+    QuantizeOptions options;
+    options.color_bits = 16;
+    QuantizeContext context;
+    context.scene_diagonal = 4;
+    context.uv_texels = {64, 64};
+    for (Submesh& s : m.submeshes) {
+        quantize_geometry(s, options, context);
+        s.geometry.meshopt = meshopt;
+    }
+    return m;
+}
+
+Mesh encoded_texture_sample_mesh() {
+    Mesh m = sample_mesh();
+    for (std::size_t i = 0; i < m.textures.size(); ++i) {
+        Texture& t = m.textures[i];
+        const bool webp = i == 0;
+        t.encoding = webp ? TextureEncoding::Webp : TextureEncoding::Png;
+        t.level_count = static_cast<std::uint32_t>(t.mips.size());
+        t.unit_vectors = !webp && !t.srgb;
+        const std::size_t stored = webp ? 1 : t.mips.size();
+        for (std::size_t l = 0; l < stored; ++l) {
+            const std::uint32_t w = std::max(1u, t.width >> l), h = std::max(1u, t.height >> l);
+            auto file = webp ? encode_webp(t.mips[l], w, h, {}) : encode_png(t.mips[l], w, h);
+            t.stored.push_back(file ? std::move(*file) : std::vector<std::uint8_t>{});
+        }
+        t.mips.clear();  // write() stores the files; read() decodes and regenerates
+    }
+    return m;
 }
 
 }  // namespace verve::samples

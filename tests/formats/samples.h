@@ -12,6 +12,15 @@ namespace verve::samples {
 // and tangents, base colour only with u16 indices, and a morphed one; two textures with mips.
 vmesh::Mesh sample_mesh();
 
+// sample_mesh() with every stream quantized (vmesh_geometry.h defaults) and, when `meshopt`,
+// coded with meshoptimizer's codecs: exercises the VENC chunk and every compact stream format
+// (its colours are 16-bit, the others the defaults).
+vmesh::Mesh compact_sample_mesh(bool meshopt);
+
+// sample_mesh() with its textures encoded (1.1): the sRGB one as lossy WebP, level 0 stored and
+// the rest regenerated; the other as PNG with every level stored and content "unit vectors".
+vmesh::Mesh encoded_texture_sample_mesh();
+
 // An 8^2 cube with 4 levels, SH and a 4^2 DFG table.
 venv::Environment sample_environment();
 

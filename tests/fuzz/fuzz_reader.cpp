@@ -2,7 +2,8 @@
 // vmesh, venv or ltc (see CMakeLists.txt). Properties checked on every input:
 //  - the reader never crashes, hangs or reads out of bounds (ASan/UBSan);
 //  - what the reader accepts is canonical: writing the decoded model gives back the same bytes
-//    (unless the file has a newer minor version, whose unknown chunks the reader skips);
+//    (unless the file has a newer minor version, whose unknown chunks the reader skips, or holds
+//    meshopt-coded streams, whose rewrite must then be a fixed point);
 //  - vinspect can describe whatever the reader accepts.
 // Each input is tried as is and with its checksums repaired, so that mutations reach the
 // structural and semantic checks behind the checksums.
@@ -22,13 +23,27 @@ namespace format = verve::VERVE_FUZZ_FORMAT;
 
 namespace {
 
+// Whether the file declares a chunk named VENC (vmesh 1.1 compact geometry), whose coded streams
+// are the only bytes with more than one valid form.
+bool has_coded_streams(std::span<const std::uint8_t> bytes) {
+    static constexpr std::uint8_t kVenc[4] = {'V', 'E', 'N', 'C'};
+    return std::search(bytes.begin(), bytes.end(), std::begin(kVenc), std::end(kVenc)) != bytes.end();
+}
+
 void check(std::span<const std::uint8_t> bytes) {
     auto model = format::read(bytes);
     if (!model.ok()) return;
     auto again = format::write(*model);
     const bool own_minor = (bytes[6] | (bytes[7] << 8)) == format::kVersion.minor;
-    if (!again.ok() || (own_minor && !std::equal(again->begin(), again->end(), bytes.begin(), bytes.end())))
-        std::abort();
+    if (!again.ok()) std::abort();
+    if (own_minor && !std::equal(again->begin(), again->end(), bytes.begin(), bytes.end())) {
+        // vmesh 1.1's meshopt-coded streams have many codings of the same data: a mutated coding
+        // that still decodes is rewritten in the encoder's own, which must then be a fixed point.
+        auto reread = format::read(*again);
+        if (!reread.ok()) std::abort();
+        auto rewritten = format::write(*reread);
+        if (!rewritten.ok() || *rewritten != *again || !has_coded_streams(bytes)) std::abort();
+    }
     if (!verve::inspect::to_json(bytes, {true}).ok()) std::abort();
 }
 

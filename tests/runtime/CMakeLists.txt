@@ -17,7 +17,7 @@ verve_add_catch_test(runtime_golden_tests LABEL golden
   LIBS verve::runtime verve_runtime_test_scenes)
 
 verve_add_catch_test(runtime_corpus_tests LABEL conformance
-  SOURCES corpus_test.cpp
+  SOURCES corpus_test.cpp compact_preview_test.cpp
   LIBS verve::runtime)
 target_compile_definitions(runtime_corpus_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
 add_dependencies(runtime_corpus_tests vpreview)

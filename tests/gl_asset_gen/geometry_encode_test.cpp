@@ -1,0 +1,131 @@
+// The compact geometry stage through the whole pipeline: default (compressed) output read back
+// within the reported errors, morph deltas much larger than the mesh, the raw level's 1.0
+// layout, and the same bytes whatever the thread count.
+#include <catch2/catch.hpp>
+
+#include <tbb/task_arena.h>
+
+#include <cmath>
+
+#include "test_gltf.h"
+#include "verve/formats/half.h"
+#include "verve/formats/vmesh.h"
+#include "verve/gl_asset_gen/compile.h"
+
+using namespace verve::gl_asset_gen;
+namespace vm = verve::vmesh;
+
+namespace {
+
+constexpr float kDelta = 1234.567f;  // the morph target lifts one corner 1234 units: 1000x the mesh
+
+// A 1 x 1 quad (z = 0, normals +Z) with one morph target moving vertex 2 by kDelta along z.
+nlohmann::json morphed_quad() {
+    test::Bin bin;
+    const std::vector<float> pos{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    const std::vector<float> nrm{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const std::vector<float> delta{0, 0, 0, 0, 0, 0, 0, 0, kDelta, 0, 0, 0};
+    const std::vector<std::uint16_t> idx{0, 1, 2, 0, 2, 3};
+    const std::size_t p = bin.append(pos), n = bin.append(nrm), d = bin.append(delta), i = bin.append(idx);
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
+    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 48}},
+                        {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 48}},
+                        {{"buffer", 0}, {"byteOffset", d}, {"byteLength", 48}},
+                        {{"buffer", 0}, {"byteOffset", i}, {"byteLength", 12}}};
+    j["accessors"] = {{{"bufferView", 0},
+                       {"componentType", 5126},
+                       {"count", 4},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, 0}},
+                       {"max", {1, 1, 0}}},
+                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
+                      {{"bufferView", 2},
+                       {"componentType", 5126},
+                       {"count", 4},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, 0}},
+                       {"max", {0, 0, kDelta}}},
+                      {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
+    j["meshes"] = {{{"primitives",
+                     {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}},
+                       {"indices", 3},
+                       {"targets", {{{"POSITION", 2}}}}}}},
+                    {"weights", {0.5}}}};
+    j["nodes"] = {{{"mesh", 0}}};
+    j["scenes"] = {{{"nodes", {0}}}};
+    j["scene"] = 0;
+    return j;
+}
+
+Compiled compile_json(const nlohmann::json& j, const Options& o) {
+    verve::diag::Reporter reporter;
+    auto doc = test::load_json(j, reporter);
+    REQUIRE(doc);
+    auto out = compile(*doc, o, reporter);
+    INFO((reporter.diagnostics().empty() ? std::string() : reporter.diagnostics()[0].message));
+    REQUIRE(out);
+    return std::move(*out);
+}
+
+}  // namespace
+
+TEST_CASE("geometry stage: morph deltas 1000x the mesh, positions within 1e-4 of the diagonal",
+          "[geometry]") {
+    const Compiled c = compile_json(morphed_quad(), Options{});
+    const GeometryStats& g = c.stats.geometry;
+    CHECK(g.level == "compressed");
+    // The diagonal holds the morphed shape (node boxes cover every weight in [0, 1]).
+    CHECK(g.scene_diagonal >= kDelta);
+    const StreamSummary& p = g.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
+    INFO("position error " << p.max_error << " (" << p.max_error_relative << " of the diagonal), bits "
+                           << p.min_bits);
+    CHECK(p.max_error_relative <= 1e-4);
+    // The morph delta's error is RGBA16F's, reported per target: recomputed here.
+    const double half_error =
+        std::abs(double(verve::fmt::half_to_float(verve::fmt::float_to_half(kDelta))) - double(kDelta));
+    INFO("morph delta error " << c.stats.morph.max_position_error << " = " << half_error / g.scene_diagonal
+                              << " of the diagonal");
+    CHECK(c.stats.morph.max_position_error == Approx(half_error));
+    CHECK(c.mesh.morph.targets[0].max_error == Approx(half_error));
+
+    // Written and read back: the decoded positions lie within the reported error of the source.
+    auto bytes = vm::write(c.mesh);
+    REQUIRE(bytes.ok());
+    auto back = vm::read(*bytes);
+    REQUIRE(back.ok());
+    const auto& src = c.mesh.submeshes[0].attributes[0];
+    const auto& dec = back->submeshes[0].attributes[0];
+    REQUIRE(src.size() == dec.size());
+    for (std::size_t v = 0; v < src.size() / 3; ++v) {
+        double d2 = 0;
+        for (std::size_t k = 0; k < 3; ++k)
+            d2 += (double(dec[v * 3 + k]) - src[v * 3 + k]) * (double(dec[v * 3 + k]) - src[v * 3 + k]);
+        CHECK(std::sqrt(d2) <= p.max_error + 1e-6);
+    }
+    CHECK(back->submeshes[0].geometry.meshopt);
+    CHECK(back->morph.texels == c.mesh.morph.texels);
+}
+
+TEST_CASE("geometry stage: raw writes the 1.0 layout, quantized and compressed the same GPU bytes",
+          "[geometry]") {
+    Options o;
+    o.geometry.level = GeometryLevel::Raw;
+    const Compiled raw = compile_json(morphed_quad(), o);
+    CHECK(raw.mesh.submeshes[0].geometry.is_plain());
+    o.geometry.level = GeometryLevel::Quantized;
+    const Compiled quantized = compile_json(morphed_quad(), o);
+    const Compiled compressed = compile_json(morphed_quad(), Options{});
+    CHECK_FALSE(quantized.mesh.submeshes[0].geometry.meshopt);
+    CHECK(quantized.mesh.submeshes[0].geometry.packed == compressed.mesh.submeshes[0].geometry.packed);
+    CHECK(raw.stats.geometry.gpu_vertex_bytes == raw.stats.geometry.float_vertex_bytes);
+    CHECK(compressed.stats.geometry.gpu_vertex_bytes < raw.stats.geometry.gpu_vertex_bytes);
+}
+
+TEST_CASE("geometry stage: the same bytes on 1 and 2 threads", "[geometry]") {
+    std::vector<std::uint8_t> one, two;
+    tbb::task_arena(1).execute([&] { one = *vm::write(compile_json(morphed_quad(), Options{}).mesh); });
+    tbb::task_arena(2).execute([&] { two = *vm::write(compile_json(morphed_quad(), Options{}).mesh); });
+    CHECK(one == two);
+}

@@ -1,0 +1,96 @@
+// Previews of models compiled with float32 geometry (--geometry raw) and with the compact default
+// (quantized, meshopt-coded) differ by at most kMinPsnr dB: the runtime's decode of the normalized
+// integer attributes (vmesh 1.1, "Compact geometry") draws the same picture. The bound is
+// documented in docs/formats/vmesh.md; scripts/bench/mesh covers the rest of the corpus.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "compiled_samples.h"
+#include "verve/runtime/camera.h"
+#include "verve/runtime/renderer.h"
+#include "verve/runtime/scene.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Measured: 41-60 dB on these models at 96 x 96 (single silhouette pixels move by sub-pixel
+// position changes); an attribute decode error (a wrong scale, a swapped octahedral axis) gives
+// below 20 dB.
+constexpr double kMinPsnr = 32.0;
+
+// sample-inputs/NAME or ../shared/corpus/models/*/NAME/glTF/NAME.gltf; empty when absent.
+fs::path source_of(const std::string& name) {
+    fs::path sample = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / (name + ".gltf");
+    if (fs::exists(sample)) return sample;
+    const fs::path models = fs::path(VERVE_CORPUS_DIR) / "models";
+    if (!fs::exists(models)) return {};
+    for (const auto& collection : fs::directory_iterator(models)) {
+        const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
+        if (fs::exists(candidate)) return candidate;
+    }
+    return {};
+}
+
+fs::path compile(const fs::path& tool, const fs::path& source, const std::string& level) {
+    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_compact";
+    fs::create_directories(dir);
+    const fs::path out =
+        dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
+    const std::string cmd = "\"" + tool.string() + "\" \"" + source.string() + "\" -o \"" + out.string() +
+                            "\" --geometry " + level + " > /dev/null 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    return out;
+}
+
+verve::runtime::Image render(const fs::path& file, const verve::runtime::Camera& camera) {
+    using namespace verve::runtime;
+    auto mesh = load_mesh(file);
+    REQUIRE(mesh.ok());
+    Scene scene;
+    scene.mesh = std::move(*mesh);
+    scene.environment = constant_environment(0.5f);
+    auto r = Renderer::create(scene);
+    REQUIRE(r.ok());
+    FrameOptions f;
+    f.width = f.height = 96;
+    f.camera = camera;
+    f.morph_weights.assign(scene.mesh.morph.targets.size(), 0.5f);
+    auto img = (*r)->render(f);
+    REQUIRE(img.ok());
+    return std::move(*img);
+}
+
+}  // namespace
+
+TEST_CASE("compact geometry: previews match the float32 ones within the documented PSNR",
+          "[corpus][compact]") {
+    const fs::path tool = verve::runtime::test::gl_asset_gen_tool();
+    if (tool.empty()) {
+        WARN("skipped: gl_asset_gen is not built");
+        return;
+    }
+    for (const char* name : {"mixed_materials", "morph_cube", "instanced_grid", "hierarchy",
+                             "ReciprocatingSaw", "MorphPrimitivesTest"}) {
+        const fs::path source = source_of(name);
+        if (source.empty()) {
+            WARN("skipped: " << name << " is in neither sample-inputs nor " << VERVE_CORPUS_DIR);
+            continue;
+        }
+        const fs::path raw = compile(tool, source, "raw"), compact = compile(tool, source, "compressed");
+        auto raw_mesh = verve::runtime::load_mesh(raw);
+        REQUIRE(raw_mesh.ok());
+        // One camera for both: framed on the float32 model's bounds.
+        const auto camera = verve::runtime::auto_camera(verve::runtime::scene_bounds(*raw_mesh), 1.0f);
+        const double db = verve::runtime::psnr(render(raw, camera), render(compact, camera));
+        INFO(name << ": " << db << " dB");
+        CHECK(db >= kMinPsnr);
+        fs::remove(raw);
+        fs::remove(compact);
+    }
+}
