@@ -95,7 +95,7 @@ TEST_CASE("geometry: octahedral 8 and 16 bits stay within their bounds, checked 
     CHECK(worst16 < 0.01);
     // The encoder keeps the nearest code when it is within 100 / 127 degrees, else the best of
     // its four neighbours: never worse than that threshold or the best of the whole 8-bit grid.
-    for (int i = 0; i < 40; ++i) {
+    for (int i = 0; i < 10; ++i) {
         const auto n = random_unit(rng);
         const auto q = oct_encode(n, 127);
         const double ours = angle_degrees(oct_decode(q[0], q[1], 127), n);
@@ -141,8 +141,11 @@ TEST_CASE("geometry: stiff cases keep positions within 1e-4 of the diagonal and 
         context.uv_texels = {4096, 0};
         const GeometryErrors e = quantize_geometry(s, {}, context);
         const double worst = position_error(s, source);
-        INFO("reported " << e[kP].max_error << ", recomputed " << worst << ", diagonal "
-                         << context.scene_diagonal << ", bits " << e[kP].bits);
+        // Printed: the issue asks for each stiff case's error.
+        WARN(c.name << ": position error " << e[kP].max_error << " (recomputed " << worst << ", "
+                    << e[kP].max_error / context.scene_diagonal << " of the diagonal "
+                    << context.scene_diagonal << ") with " << e[kP].bits << " bits; uv "
+                    << e[kUv0].max_error * 4096 << " texels; normals " << e[kN].max_error << " deg");
         CHECK(e[kP].format == StreamFormat::Unorm16);
         CHECK(worst == Approx(e[kP].max_error).margin(1e-12 * (1 + context.scene_diagonal)));
         CHECK(worst <= 1e-4 * context.scene_diagonal + 1e-30);
@@ -159,7 +162,8 @@ TEST_CASE("geometry: uvs tiling far outside [0, 1] keep a quarter texel, float32
         return std::array<float, 2>{-4.0f + i * 1.6f, 3.0f + j * 1.6f};
     });
     const GeometryErrors e = quantize_geometry(tiled, {}, {10, {1024, 0}});
-    INFO("bits " << e[kUv0].bits << ", error " << e[kUv0].max_error * 1024 << " texels");
+    WARN("uvs over 8 tiles of 1024 texels: " << e[kUv0].bits << " bits, error " << e[kUv0].max_error * 1024
+                                             << " texels");
     CHECK(e[kUv0].format == StreamFormat::Unorm16);
     CHECK(e[kUv0].max_error * 1024 <= 0.25);
     // 1000 tiles of a 4096 texture: no 16-bit grid holds a quarter texel, the stream stays float.

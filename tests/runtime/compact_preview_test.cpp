@@ -1,5 +1,5 @@
 // Previews of models compiled with float32 geometry (--geometry raw) and with the compact default
-// (quantized, meshopt-coded) differ by at most kMinPsnr dB: the runtime's decode of the normalized
+// (quantized, meshopt-coded) agree to a PSNR of at least kMinPsnr dB: the runtime's decode of the normalized
 // integer attributes (vmesh 1.1, "Compact geometry") draws the same picture. The bound is
 // documented in docs/formats/vmesh.md; scripts/bench/mesh covers the rest of the corpus.
 #include <catch2/catch.hpp>
@@ -19,10 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured: 41-60 dB on these models at 96 x 96 (single silhouette pixels move by sub-pixel
-// position changes); an attribute decode error (a wrong scale, a swapped octahedral axis) gives
-// below 20 dB.
-constexpr double kMinPsnr = 32.0;
+// Measured (96 x 96, weights 0.5): mixed_materials 85.6 dB, instanced_grid 87.8, morph_cube identical,
+// MorphPrimitivesTest 50.6, ReciprocatingSaw 70.4; an attribute decode error (a wrong scale, a
+// swapped octahedral axis) gives below 20 dB.
+constexpr double kMinPsnr = 40.0;
 
 // sample-inputs/NAME or ../shared/corpus/models/*/NAME/glTF/NAME.gltf; empty when absent.
 fs::path source_of(const std::string& name) {
