@@ -27,14 +27,7 @@ constexpr double kMinPsnr = 40.0;
 // sample-inputs/NAME or ../shared/corpus/models/*/NAME/glTF/NAME.gltf; empty when absent.
 fs::path source_of(const std::string& name) {
     fs::path sample = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / (name + ".gltf");
-    if (fs::exists(sample)) return sample;
-    const fs::path models = fs::path(VERVE_CORPUS_DIR) / "models";
-    if (!fs::exists(models)) return {};
-    for (const auto& collection : fs::directory_iterator(models)) {
-        const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
-        if (fs::exists(candidate)) return candidate;
-    }
-    return {};
+    return fs::exists(sample) ? sample : verve::runtime::test::corpus_model(name);
 }
 
 fs::path compile(const fs::path& tool, const fs::path& source, const std::string& level) {

@@ -22,6 +22,19 @@ inline std::filesystem::path gl_asset_gen_tool() {
     return {};
 }
 
+// The plain glTF variant of a corpus model, models/<collection>/<name>/glTF/<name>.gltf under
+// ../shared/corpus; empty when absent.
+inline std::filesystem::path corpus_model(const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path models = fs::path(VERVE_CORPUS_DIR) / "models";
+    if (!fs::exists(models)) return {};
+    for (const auto& collection : fs::directory_iterator(models)) {
+        const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
+        if (fs::exists(candidate)) return candidate;
+    }
+    return {};
+}
+
 // Compiles sample-inputs/<name>.gltf (or .glb); an empty path, with the reason warned, when that
 // is not possible.
 inline std::filesystem::path compile_sample(const std::string& name) {

@@ -17,23 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path find_model(const std::string& name) {
-    // The plain glTF variant of the model (models/<collection>/<Name>/glTF/<Name>.gltf).
-    const fs::path models = fs::path(VERVE_CORPUS_DIR) / "models";
-    if (!fs::exists(models)) return {};
-    for (const auto& collection : fs::directory_iterator(models)) {
-        const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
-        if (fs::exists(candidate)) return candidate;
-    }
-    return {};
-}
-
 fs::path gl_asset_gen() {
     return verve::runtime::test::gl_asset_gen_tool();
 }
 
 void preview(const std::string& name) {
-    const fs::path model = find_model(name);
+    const fs::path model = verve::runtime::test::corpus_model(name);
     if (model.empty()) {
         WARN("skipped: " << name << " is not in " << VERVE_CORPUS_DIR);
         return;
