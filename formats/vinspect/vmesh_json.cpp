@@ -206,14 +206,19 @@ std::string vmesh_summary(const Mesh& mesh) {
         triangles += s.indices.size() / 3;
         vertices += s.vertex_count;
     }
-    for (const Texture& t : mesh.textures)
+    std::size_t texture_stored = 0;  // bytes in the file: the raw levels, or the PNG / WebP files
+    for (const Texture& t : mesh.textures) {
         for (const auto& m : t.mips) texture_bytes += m.size();
+        for (const auto& f : t.stored) texture_stored += f.size();
+        if (t.encoding == TextureEncoding::Rgba8)
+            for (const auto& m : t.mips) texture_stored += m.size();
+    }
     out << "vmesh " << kVersion.major << "." << mesh.minor_version << " by " << mesh.provenance.generator << " "
         << mesh.provenance.generator_version << "\n";
     out << "  " << mesh.nodes.size() << " nodes, " << mesh.submeshes.size() << " submeshes, " << vertices
         << " vertices, " << triangles << " triangles\n";
-    out << "  " << mesh.materials.size() << " materials, " << mesh.textures.size() << " textures (" << texture_bytes
-        << " bytes)\n";
+    out << "  " << mesh.materials.size() << " materials, " << mesh.textures.size() << " textures (" << texture_stored
+        << " bytes stored, " << texture_bytes << " bytes decoded)\n";
     if (!mesh.morph.targets.empty())
         out << "  morph atlas " << mesh.morph.width << "x" << mesh.morph.height << " "
             << morph_encoding_name(mesh.morph.encoding) << ", " << mesh.morph.targets.size() << " targets\n";

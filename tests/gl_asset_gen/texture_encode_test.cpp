@@ -165,7 +165,7 @@ TEST_CASE("EXT_texture_webp sources are read: required extension accepted, WebP 
     Options options;
     options.texture_codec = TextureCodec::Png;  // lossless: the stored level is the source exactly
     auto compiled = compile(*doc, options, reporter);
-    INFO(reporter.diagnostics().empty() ? std::string() : reporter.diagnostics().front().message);
+    INFO((reporter.diagnostics().empty() ? std::string() : reporter.diagnostics().front().message));
     REQUIRE(compiled);
     REQUIRE(compiled->mesh.textures.size() == 1);
     CHECK(decoded(compiled->mesh.textures[0]) == texels);

@@ -1,8 +1,10 @@
-// Stage 7, textures: the images kept submeshes sample, decoded with OpenImageIO and stored
-// GPU-ready (RGBA8, rows top first) with a full mip chain.
+// Stage 7, textures: the images kept submeshes sample, decoded and baked to RGBA8 (rows top
+// first) with a full mip chain, then stored in the --texture-encoding (texture_encode.h).
 //
-// - Decoding: PNG (8 or 16 bits per channel, grey, grey-alpha, RGB, RGBA) and JPEG; anything else
-//   is an UnsupportedImage error. 16-bit values are rounded to 8 bits; grey is replicated to RGB,
+// - Decoding: PNG (8 or 16 bits per channel, grey, grey-alpha, RGB, RGBA), JPEG and WebP
+//   (EXT_texture_webp); anything else is an UnsupportedImage error. 8-bit images are decoded
+//   directly (image_decode_direct.h), 16-bit PNG and CMYK JPEG with OpenImageIO. 16-bit values are
+//   rounded to 8 bits at level 0 (the mips filter the full precision); grey is replicated to RGB,
 //   a missing alpha is 1.
 // - Size: an image whose larger edge exceeds Options::max_texture_size is downscaled to it
 //   (aspect ratio kept, edges rounded, at least 1).
