@@ -223,6 +223,7 @@ bool extension_supported(std::string_view name) {
            // converted to metallic-roughness before compilation (spec_gloss.h)
            name == "KHR_materials_pbrSpecularGlossiness" ||
            name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing" ||
+           name == "EXT_texture_webp" ||  // its WebP sources are decoded (textures.cpp)
            // decoded right after loading (decompress.h)
            name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" ||
            name == "KHR_meshopt_compression";

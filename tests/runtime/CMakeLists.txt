@@ -28,7 +28,7 @@ verve_add_catch_test(runtime_golden_tests LABEL golden
 verve_use_gl_asset_gen(runtime_golden_tests)
 
 verve_add_catch_test(runtime_corpus_tests LABEL conformance
-  SOURCES corpus_test.cpp
+  SOURCES corpus_test.cpp compact_preview_test.cpp
   LIBS verve::runtime)
 target_compile_definitions(runtime_corpus_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
 add_dependencies(runtime_corpus_tests vpreview)
