@@ -2,6 +2,11 @@
 // (no copies: every payload is 16-byte aligned). The checks and their order are those of
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
+//
+// vmesh 1.1: the raw layout (no VENC, rgba8 textures, content 2) reads exactly as in C++. What
+// this reader cannot decode yet (VENC compact geometry, png/webp texture levels) is refused with
+// UnsupportedEncoding at the VENC record / TEXR encoding field, after the checks C++ makes before
+// decoding them, never misread as float32 or RGBA8.
 import {align16, checkChunkRules, parseContainer, recordCount} from './container.js';
 import {morphEncodings, textureEncodings} from './decoders.js';
 import {fail} from './errors.js';
@@ -10,7 +15,7 @@ import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
   major: 1,
-  minor: 0
+  minor: 1
 };
 export const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
 export const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
@@ -32,6 +37,7 @@ const RULES = [
   ['STRS', true],
   ['NODE', true],
   ['SUBM', true],
+  ['VENC', false],
   ['MATL', true],
   ['TEXR', false],
   ['TEXD', false],
@@ -41,7 +47,7 @@ const RULES = [
   ['MRPD', false],
   ['INST', false],
 ].map(([type, required]) => ({type, required}));
-const NODE_SIZE = 48, SUBMESH_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
+const NODE_SIZE = 48, SUBMESH_SIZE = 128, GEOMETRY_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
 
 /** An aligned copy when the caller's bytes are not 16-byte aligned (e.g. a pooled node Buffer). */
 export function alignedBytes(input) {
@@ -56,6 +62,7 @@ const readBool = (v, offset, what) => {
   if (v > 1) fail('BadValue', offset, `${what} must be 0 or 1`);
   return v === 1;
 };
+const TEXTURE_ENCODING_NAMES = new Map([[1, 'rgba8'], [2, 'png'], [3, 'webp']]);
 const floats = (view, at, n) => Array.from({length: n}, (_, i) => view.getFloat32(at + 4 * i, true));
 
 function checkGapsZero(chunk, regions) {
@@ -142,6 +149,7 @@ export function readVmesh(input) {
     stored.push({offsets, indexOffset: v.getUint32(at + 24, true)});
     mesh.submeshes.push(s);
   }
+  refuseCompactGeometry(file, mesh.submeshes.length);
   let vertexBytes = 0, indexBytes = 0;
   const layout = mesh.submeshes.map((s, i) => {
     const attributeOffsets = stored[i].offsets.map((o, a) => {
@@ -211,11 +219,16 @@ export function readVmesh(input) {
     const regions = [];
     for (let i = 0; i < count; ++i) {
       const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
+      const content = v.getUint32(at + 16, true);
+      // Field order and checks as vmesh_read.cpp: content, size, encoding, stored_levels.
+      if (content > (file.minor === 0 ? 1 : 2)) fail('BadValue', fileAt + 16, 'texture content must be 0 (linear), 1 (sRGB) or 2 (unit vectors)');
       const t = {
         width: v.getUint32(at, true),
         height: v.getUint32(at + 4, true),
         encoding: v.getUint32(at + 12, true),
-        srgb: readBool(v.getUint32(at + 16, true), fileAt + 16, 'texture flags'),
+        content,
+        srgb: content === 1,
+        unitVectors: content === 2,
         sampler: {
           magFilter: v.getUint32(at + 20, true),
           minFilter: v.getUint32(at + 24, true),
@@ -225,12 +238,22 @@ export function readVmesh(input) {
         mips: [],
       };
       const mipCount = v.getUint32(at + 8, true), dataOffset = v.getUint32(at + 36, true), dataSize = v.getUint32(at + 40, true);
-      expectZero(v.getUint32(at + 44, true), fileAt + 44, 'texture padding');
+      const storedLevels = v.getUint32(at + 44, true);
       if (t.width === 0 || t.height === 0 || t.width > MAX_TEXTURE_SIZE || t.height > MAX_TEXTURE_SIZE || mipCount === 0 || mipCount > 15)
         fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
-      // The layout of an unknown encoding is unknown: validate() names it (as the C++ reader's
-      // RGBA8 layout would then disagree first, the RGBA8 sizes are used for it too).
-      const enc = textureEncodings.get(t.encoding) ?? textureEncodings.get(1);
+      if (t.encoding !== 1) {
+        if (file.minor === 0 || (t.encoding !== 2 && t.encoding !== 3))
+          fail('BadValue', fileAt + 12, `texture ${i}: unknown encoding for this version`);
+        if (storedLevels === 0 || storedLevels > mipCount) fail('BadValue', fileAt + 44, `texture ${i}: stored level count is outside 1..mip_count`);
+        fail(
+            'UnsupportedEncoding', fileAt + 12,
+            `TEXR texture ${i}: ${TEXTURE_ENCODING_NAMES.get(t.encoding)} levels (data at TEXD byte ${texd.offset + dataOffset}) ` +
+                'are not decoded by the web reader yet; compile with --texture-encoding raw');
+      }
+      // rgba8 stores every level: the field is 0 and every level counts as stored (as vinspect says).
+      expectZero(storedLevels, fileAt + 44, 'texture padding');
+      t.storedLevels = mipCount;
+      const enc = textureEncodings.get(1);
       cursor = align16(cursor);
       const start = cursor, mipOffsets = [];
       for (let l = 0; l < mipCount; ++l) {
@@ -301,6 +324,31 @@ export function readVmesh(input) {
   };
   validateMesh(mesh, locate);
   return mesh;
+}
+
+/**
+ * VENC (1.1) after the checks vmesh_read.cpp makes before reading its records (not in a 1.0
+ * file, one record per submesh); then the first compact submesh is refused: its streams are
+ * unorm16/oct/meshopt bytes, which no float32 view may be laid over.
+ */
+function refuseCompactGeometry(file, submeshCount) {
+  const venc = file.find('VENC');
+  if (!venc) return;
+  if (file.minor === 0) fail('BadLayout', venc.offset, 'VENC chunk in a version 1.0 file');
+  const count = recordCount(venc, GEOMETRY_SIZE);
+  if (count !== submeshCount) fail('BadLayout', venc.offset, `VENC has ${count} records for ${submeshCount} submeshes`);
+  for (let i = 0; i < count; ++i) {
+    const at = i * GEOMETRY_SIZE;
+    const formats = Array.from({length: 6}, (_, a) => venc.view.getUint32(at + 4 * a, true));
+    const flags = venc.view.getUint32(at + 52, true);
+    if (flags === 0 && formats.every((f) => f === 0)) continue;
+    const streams = formats.map((f, a) => (f ? `${ATTRIBUTES[a]} format ${f}` : '')).filter(Boolean);
+    if (flags & 1) streams.push('meshopt-coded');
+    fail(
+        'UnsupportedEncoding', venc.offset + at,
+        `VENC submesh ${i}: compact geometry (${streams.join(', ')}) is not decoded by the web reader yet; compile with --geometry raw`);
+  }
+  fail('BadLayout', venc.offset, 'VENC is present but every submesh is plain float32 (the chunk is left out then)');
 }
 
 /** "pbr|normal_map|..." as the stream dump prints a variant. */

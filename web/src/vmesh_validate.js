@@ -108,6 +108,7 @@ export function validateMesh(mesh, at) {
     const bad = (what) => fail('BadValue', at.texture(i), `texture ${i}: ${what}`);
     if (t.width === 0 || t.height === 0 || t.width > 16384 || t.height > 16384) bad(`size ${t.width}x${t.height} is outside 1..16384`);
     if (t.encoding !== 1) bad('unknown encoding');
+    if (t.srgb && t.unitVectors) bad('a normal map (unit vectors) cannot be sRGB');
     if (t.mips.length === 0 || t.mips.length > maxMipCount(t.width, t.height)) bad(`${t.mips.length} mip levels for ${t.width}x${t.height}`);
     t.mips.forEach((mip, l) => {
       if (mip.length !== Math.max(1, t.width >>> l) * Math.max(1, t.height >>> l) * 4) bad(`mip ${l} has the wrong size`);

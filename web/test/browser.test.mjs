@@ -56,6 +56,7 @@ for (const name of ['ReciprocatingSaw']) {
     console.log(`# skipped corpus model ${name}: ${gltf} is absent`);
     continue;
   }
+  // compile(): the raw layout, as every web test (the compact decoders are the next step).
   cases.push({name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv]});
 }
 const measured = [];

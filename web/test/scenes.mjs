@@ -15,9 +15,16 @@ export function tools(bin) {
   return t;
 }
 
-/** Compiles `src` to `out` with gl_asset_gen (errors: its stderr). */
-export function compile(t, src, out) {
-  execFileSync(t.gl_asset_gen, [src, '-o', out], {stdio: 'pipe'});
+/**
+ * The raw vmesh 1.1 layout (float32 streams, RGBA8 texture levels): the web library does not
+ * decode the compact encodings gl_asset_gen writes by default yet (VENC via npm meshoptimizer,
+ * png/webp via createImageBitmap are the next step; docs/web.md) and refuses them.
+ */
+export const RAW_LAYOUT_FLAGS = ['--geometry', 'raw', '--texture-encoding', 'raw'];
+
+/** Compiles `src` to `out` with gl_asset_gen in the raw layout (errors: its stderr). */
+export function compile(t, src, out, flags = RAW_LAYOUT_FLAGS) {
+  execFileSync(t.gl_asset_gen, [src, '-o', out, ...flags], {stdio: 'pipe'});
   return out;
 }
 
