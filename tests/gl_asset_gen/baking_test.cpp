@@ -36,6 +36,10 @@ vm::Mesh compile_file(const std::filesystem::path& path) {
     Options o;
     o.optimize = false;
     o.flatten_instances = true;
+    // Float32 streams: baking is checked at 1e-5 of the diagonal, corner by corner. Compact geometry
+    // (1e-4 of the diagonal; meshopt's index codec rotates the corners of a triangle) is checked
+    // in geometry_encode_test.cpp and tests/formats/vmesh_geometry_test.cpp.
+    o.geometry.level = GeometryLevel::Raw;
     auto c = compile(*doc, o, r);
     if (!c) r.print(std::cerr);
     REQUIRE(c);
