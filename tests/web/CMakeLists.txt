@@ -14,6 +14,7 @@ set(web_env
 
 add_test(NAME web_reader_tests
   COMMAND ${VERVE_NODE} --test ${PROJECT_SOURCE_DIR}/web/test/readers.test.mjs
+          ${PROJECT_SOURCE_DIR}/web/test/versions.test.mjs
           ${PROJECT_SOURCE_DIR}/web/test/server.test.mjs)
 set_tests_properties(web_reader_tests PROPERTIES LABELS web TIMEOUT 300
   ENVIRONMENT "${web_env};VERVE_WORK_DIR=${PROJECT_BINARY_DIR}/web_tests/readers")

@@ -3,10 +3,12 @@
 // the environment cube, the DFG table and the LTC tables. Everything is made from the parsed
 // scene, which stays the record: after a context loss the same call rebuilds it all.
 import {textureEncodings} from './decoders.js';
-import {makeDfgTable} from './dfg.js';
+import {DFG_TABLE_SIZE, makeDfgTable} from './dfg.js';
 import {floatToHalf, HALF_MAX} from './half.js';
+import {maxLod, usesStoredDfg} from './venv.js';
 
 const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
+let builtInDfg = null;  // formats/dfg.h's table as RG16F, made on first use
 export const LOC_INSTANCE0 = 6;
 
 const half = (v) => floatToHalf(Math.min(Math.max(v, -HALF_MAX), HALF_MAX));
@@ -96,6 +98,7 @@ export function uploadScene(gl, scene, decoded) {
     morphAtlas: null,
     envCube: null,
     envLevels: 0,
+    envMaxLod: 0,
     dfg: null,
     ltc1: null,
     ltc2: null,
@@ -137,14 +140,17 @@ export function uploadScene(gl, scene, decoded) {
           level.texels.subarray(f * face, (f + 1) * face));
   });
   gpu.envLevels = env.levels.length;
+  gpu.envMaxLod = maxLod(env);
   gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAX_LEVEL, env.levels.length - 1);
   setSampling(gl, gl.TEXTURE_CUBE_MAP, gl.LINEAR_MIPMAP_LINEAR, gl.LINEAR, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
 
-  // DFG: RG16F; the venv's table when stored, else integrated here (32 x 32, 512 samples).
+  // DFG: RG16F; the venv's table only when it is formats/dfg.h's (venv 1.2, height-correlated
+  // Smith), else that table integrated here, as gl_scene.cpp does: a 1.0/1.1 file's Smith-Schlick
+  // table would make the IBL specular depend on which version wrote the file.
   let size = env.dfg.size, rg = env.dfg.texels;
-  if (size === 0) {
-    size = 32;
-    rg = Uint16Array.from(scene.dfgTable ?? makeDfgTable(32, 512), half);
+  if (!usesStoredDfg(env)) {
+    size = DFG_TABLE_SIZE;
+    rg = builtInDfg ??= Uint16Array.from(makeDfgTable(), half);  // ~0.25 s of CPU: once a page
   }
   gpu.dfg = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);

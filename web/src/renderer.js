@@ -28,6 +28,7 @@ const UNIT = {
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
 const BIAS = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);  // clip [-1, 1] -> [0, 1]
+const IDENTITY_UV_DECODE = new Float32Array([0, 0, 1, 1, 0, 0, 1, 1]);                        // uv = xy + zw * a_uv, both sets
 
 function sunViewProjection(sun, bounds) {
   const c = bounds.empty ? [0, 0, 0] : bounds.center;
@@ -189,6 +190,16 @@ export class Renderer {
     if (!s.attributes[1]) gl.vertexAttrib4f(1, 0, 0, 1, 0);
   }
 
+  // The vertex stage's decode of compact streams (renderer.cpp's set_stream_decode): the identity
+  // for float32 streams, the only ones the reader accepts until the compact decoders land.
+  setStreamDecode(p) {
+    const gl = this.gl;
+    gl.uniform4f(p.uniform('u_position_decode'), 0, 0, 0, 1);
+    gl.uniform4fv(p.uniform('u_uv_decode'), IDENTITY_UV_DECODE);
+    gl.uniform1i(p.uniform('u_oct_normal'), 0);
+    gl.uniform1i(p.uniform('u_oct_tangent'), 0);
+  }
+
   drawElements(c) {
     const gl = this.gl, g = this.gpu.submeshes[c.submesh];
     gl.bindVertexArray(g.vao);
@@ -284,7 +295,7 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + UNIT.env);
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, gpu.envCube);
     gl.uniform1i(p.uniform('u_env'), UNIT.env);
-    gl.uniform1f(p.uniform('u_env_max_lod'), Math.max(1, gpu.envLevels) - 1);
+    gl.uniform1f(p.uniform('u_env_max_lod'), gpu.envMaxLod);  // venv::max_lod
     gl.uniform1f(p.uniform('u_env_scale'), env.radianceScale);
     gl.uniform3fv(p.uniform('u_sh'), env.sh.flat());
     gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
@@ -332,6 +343,7 @@ export class Renderer {
       gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, lightVp);
       this.setMorph(p, s, frame);
       this.setDefaultAttributes(s);
+      this.setStreamDecode(p);
       const node = mesh.nodes[s.node];
       this.drawElements({
         op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
@@ -404,6 +416,7 @@ export class Renderer {
         this.setMaterial(program, sub_);
         this.setMorph(program, sub_, frame);
         this.setDefaultAttributes(sub_);
+        this.setStreamDecode(program);
         this.drawElements(c);
       }
     }
@@ -443,6 +456,7 @@ export class Renderer {
       gl.uniform1i(p.uniform('u_pick_id'), c.node + 1);
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
+      this.setStreamDecode(p);
       this.drawElements(c);
     }
     const px = new Uint8Array(4);

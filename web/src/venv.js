@@ -1,4 +1,6 @@
 // .venv reader (docs/formats/venv.md), the checks of formats/src/venv.cpp in the same order.
+// 1.2 adds ENVX (min_face_size, level texel meaning, the DFGL table's geometry term); 1.0 and 1.1
+// files read as footprint_mean texels with a Smith-Schlick table.
 import {checkChunkRules, parseContainer} from './container.js';
 import {fail} from './errors.js';
 import {HALF_MAX, halfIsFinite} from './half.js';
@@ -6,9 +8,19 @@ import {alignedBytes} from './vmesh.js';
 
 export const VENV_VERSION = {
   major: 1,
-  minor: 1
+  minor: 2
 };
-const RULES = [['ENVH', true], ['LVLS', true], ['SPEC', true], ['SHIR', true], ['DFGL', false]].map(([type, required]) => ({type, required}));
+/** ENVX enums (venv.md, "ENVX record"). */
+export const LEVEL_TEXELS = {
+  footprintMean: 0,
+  centreValue: 1
+};
+export const DFG_GEOMETRY = {
+  smithSchlick: 1,
+  heightCorrelatedSmith: 2
+};
+const RULES =
+    [['ENVH', true], ['ENVX', false], ['LVLS', true], ['SPEC', true], ['SHIR', true], ['DFGL', false]].map(([type, required]) => ({type, required}));
 const MAX_FACE = 8192;
 const maxLevels = (face) => {
   let n = 1;
@@ -19,7 +31,8 @@ const maxLevels = (face) => {
 /**
  * @param {ArrayBuffer | Uint8Array} input
  * @returns {{faceSize: number, levels: {size: number, roughness: number, samples: number, texels: Uint16Array}[],
- *   sh: number[][], dfg: {size: number, texels: Uint16Array}, radianceScale: number, fast: boolean, minor: number}}
+ *   sh: number[][], dfg: {size: number, texels: Uint16Array}, radianceScale: number, fast: boolean, minor: number,
+ *   levelTexels: number, dfgGeometry: number}}
  */
 export function readVenv(input) {
   const bytes = alignedBytes(input);
@@ -27,6 +40,10 @@ export function readVenv(input) {
   checkChunkRules(file, RULES, VENV_VERSION.minor);
   const [envh, lvls, spec, shir, dfgl] = ['ENVH', 'LVLS', 'SPEC', 'SHIR', 'DFGL'].map(file.find);
   if (envh.size !== 64) fail('BadLayout', envh.offset, 'ENVH must be 64 bytes');
+  const envx = file.find('ENVX');
+  if (file.minor >= 2 && !envx) fail('MissingChunk', 8, 'required chunk ENVX is missing (a 1.2 file)');
+  if (file.minor < 2 && envx) fail('BadLayout', envx.offset, 'ENVX in a 1.0 or 1.1 file');
+  if (envx && envx.size !== 16) fail('BadLayout', envx.offset, 'ENVX must be 16 bytes');
   const h = envh.view, u = (o) => h.getUint32(o, true), f = (o) => h.getFloat32(o, true);
   const env = {
     faceSize: u(0),
@@ -52,6 +69,16 @@ export function readVenv(input) {
   if (env.minor === 0 && scaleBits !== 0) fail('BadValue', envh.offset + 60, 'ENVH reserved field is not zero (a 1.0 file)');
   if (scaleBits !== 0 && scale === 1) fail('BadValue', envh.offset + 60, 'radiance scale 1 must be stored as 0');
   env.radianceScale = scaleBits === 0 ? 1 : scale;
+  let storedMinFace = 0;
+  if (envx) {
+    storedMinFace = envx.view.getUint32(0, true);
+    env.levelTexels = envx.view.getUint32(4, true);
+    env.dfgGeometry = envx.view.getUint32(8, true);
+    if (envx.view.getUint32(12, true) !== 0) fail('BadValue', envx.offset + 12, 'ENVX reserved field is not zero');
+  } else {
+    env.levelTexels = LEVEL_TEXELS.footprintMean;
+    env.dfgGeometry = DFG_GEOMETRY.smithSchlick;
+  }
   if ((flags & ~1) !== 0) fail('BadValue', envh.offset + 8, 'unknown ENVH flags');
   env.fast = (flags & 1) !== 0;
   if (env.faceSize === 0 || env.faceSize > MAX_FACE || levelCount === 0 || levelCount > maxLevels(env.faceSize))
@@ -66,6 +93,10 @@ export function readVenv(input) {
     specHalves += 6 * level.size * level.size * 4;
     env.levels.push(level);
   }
+  if (envx && storedMinFace !== minFaceSize(env))
+    fail(
+        'BadValue', envx.offset,
+        `min_face_size ${storedMinFace} does not match the ${levelCount} levels of a ${env.faceSize}^2 chain (${minFaceSize(env)})`);
   if (spec.size !== specHalves * 2) fail('BadLayout', spec.offset, `SPEC is ${spec.size} bytes, the levels need ${specHalves * 2}`);
   let cursor = spec.offset;
   for (const level of env.levels) {
@@ -81,13 +112,36 @@ export function readVenv(input) {
       fail('BadLayout', dfgl.offset, 'DFGL size does not match the DFG table size');
     env.dfg.texels = new Uint16Array(bytes.buffer, bytes.byteOffset + dfgl.offset, env.dfg.size * env.dfg.size * 2);
   }
-  validateVenv(env, {header: envh.offset, levels: lvls.offset, spec: spec.offset, sh: shir.offset, dfg: dfgl ? dfgl.offset : 0});
+  validateVenv(
+      env,
+      {header: envh.offset, extension: envx ? envx.offset : 0, levels: lvls.offset, spec: spec.offset, sh: shir.offset, dfg: dfgl ? dfgl.offset : 0});
   return env;
 }
+
+/** Face size of the roughest level (venv.cpp's min_face_size). */
+export function minFaceSize(env) {
+  if (env.levels.length === 0) return env.faceSize;
+  const shift = env.levels.length - 1;
+  return shift >= 32 ? 1 : Math.max(1, env.faceSize >>> shift);
+}
+
+/** The largest lod the shader samples, lod = roughness * maxLod (venv::max_lod; 0 for one level). */
+export function maxLod(env) { return env.levels.length > 1 ? env.levels.length - 1 : 0; }
+
+/**
+ * Whether the runtime uploads the file's DFGL table (gl_scene.cpp): only a 1.2 table of the
+ * height-correlated Smith term, the one formats/dfg.h defines; 1.0/1.1 tables are Smith-Schlick,
+ * and the renderer integrates dfg.h's table instead, so a scene looks the same whichever file.
+ */
+export function usesStoredDfg(env) { return env.dfg.size > 0 && env.dfgGeometry === DFG_GEOMETRY.heightCorrelatedSmith; }
 
 function validateVenv(env, at) {
   if (env.faceSize === 0 || env.faceSize > MAX_FACE) fail('BadValue', at.header, `face size ${env.faceSize} is outside 1..${MAX_FACE}`);
   if (env.mapping !== 1) fail('BadValue', at.header + 12, 'unknown roughness mapping');
+  if (env.levelTexels !== LEVEL_TEXELS.footprintMean && env.levelTexels !== LEVEL_TEXELS.centreValue)
+    fail('BadValue', at.extension + 4, 'unknown level texel meaning');
+  if (env.dfgGeometry !== DFG_GEOMETRY.smithSchlick && env.dfgGeometry !== DFG_GEOMETRY.heightCorrelatedSmith)
+    fail('BadValue', at.extension + 8, 'unknown DFG geometry term');
   if (env.shConvention !== 1) fail('BadValue', at.header + 16, 'unknown SH convention');
   if (!Number.isFinite(env.shWindow) || env.shWindow < 0) fail('BadValue', at.header + 20, 'SH window is negative or not finite');
   if (!(env.radianceScale > 0) || !Number.isFinite(Math.fround(env.radianceScale * HALF_MAX)))

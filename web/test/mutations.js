@@ -97,7 +97,7 @@ export function mutations(good) {
       INDX: [0, 4],
       VTXD: [0, 8]
     },
-    VENV: {ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0]},
+    VENV: {ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], ENVX: [0, 4, 8, 12], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0]},
     VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},
   }[magic] ??
       {};
