@@ -42,6 +42,13 @@ test('a damaged model: the same diagnostic and exit code 1 from both backends', 
   assert.equal(web.stderr, egl.stderr);
 });
 
+test('a compact model (gl_asset_gen default): the web backend refuses it with UnsupportedEncoding, exit 1', () => {
+  const compact = compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', 'morph_cube.gltf'), path.join(work, 'compact.vmesh'), []);
+  const web = vpreview([compact, '--backend', 'webgl2', '-o', path.join(work, 'x.png')]);
+  assert.equal(web.status, 1, web.stderr);
+  assert.match(web.stderr, /error\[UnsupportedEncoding\].*VENC submesh 0: compact geometry .*--geometry raw/);
+});
+
 test('an unknown backend is a command-line error', () => {
   const r = vpreview([model, '--backend', 'vulkan', '-o', path.join(work, 'x.png')]);
   assert.equal(r.status, 2);
