@@ -61,7 +61,7 @@ TEST_CASE("camera, size, pixel and weights parse strictly", "[options]") {
     CHECK_FALSE(parse_floats("1,inf").ok());
 }
 
-TEST_CASE("fog parses the seed's seven scalars strictly and follows its formulas; debug views",
+TEST_CASE("fog parses the seed's seven scalars strictly and follows its formulas, and the debug views parse",
           "[options][fog]") {
     auto l = parse_fog("linear,0.5,0.6,0.7,2,10,0");
     REQUIRE(l.ok());

@@ -46,7 +46,7 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
 
 }  // namespace
 
-TEST_CASE("`,shadow` marks a light of every kind as casting; unmarked, the old defaults cast",
+TEST_CASE("`,shadow` marks a light of every kind as casting, and unmarked the old defaults cast",
           "[options][shadow]") {
     for (const char* text : {"dir:0,-1,0,2,shadow", "point:0,2,0,5,shadow", "point:0,2,0,5,8,shadow",
                              "spot:0,3,0,0,-1,0,10,15,25,shadow", "spot:0,3,0,0,-1,0,10,15,25,8,shadow",
@@ -135,7 +135,7 @@ TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[s
     CHECK(build_stream(in).shadows.passes[0].culled_nodes == 0);
 }
 
-TEST_CASE("a point light's faces cull what lies on the other side; four point casters at most",
+TEST_CASE("a point light's faces cull what lies on the other side, with four point casters at most",
           "[cull][shadow]") {
     const vmesh::Mesh mesh = test::near_and_far();  // Near at the origin, Far at x = 1000
     StreamInput in;
