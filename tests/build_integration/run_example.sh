@@ -26,11 +26,24 @@ for a in crate lamp plain; do
   [ -s "$bin/assets/$a.vmesh" ] || fail "$a.vmesh not built"
 done
 
-# The installed tool finds its image module in the prefix (crate has textures, so it loads it).
-LD_DEBUG=files "$prefix/bin/gl_asset_gen" "$src/assets/crate.gltf" -o "$work/crate.vmesh" 2> "$work/ld.log"
+# The installed tool finds its image module in the prefix. 8-bit PNG/JPEG/WebP are decoded without
+# it, so a copy of crate gets 16-bit PNG textures (what the module is still loaded for).
+hi16="$work/crate16"
+cp -r "$src/assets" "$hi16"
+python3 - "$hi16/textures" <<'PY'
+import pathlib, struct, sys, zlib
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+rows = b"".join(b"\0" + b"\x80\x00" * 3 * 4 for _ in range(4))  # 4 x 4 RGB, 16 bits, mid grey
+png = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 4, 4, 16, 2, 0, 0, 0))
+       + chunk(b"IDAT", zlib.compress(rows)) + chunk(b"IEND", b""))
+for f in pathlib.Path(sys.argv[1]).glob("*.png"):
+    f.write_bytes(png)
+PY
+LD_DEBUG=files "$prefix/bin/gl_asset_gen" "$hi16/crate.gltf" -o "$work/crate.vmesh" 2> "$work/ld.log" ||
+  { tail -5 "$work/ld.log"; fail "the installed gl_asset_gen failed on the 16-bit crate"; }
 grep -q "file=$prefix/bin/../lib/verve-assets/libverve_gl_asset_gen_oiio.so" "$work/ld.log" ||
   fail "the image module was not loaded from $prefix/lib/verve-assets"
-cmp "$work/crate.vmesh" "$bin/assets/crate.vmesh" >/dev/null 2>&1 || true  # options differ; only loading matters
 
 # rebuilt LOG: the asset names the build compiled, sorted, space-separated.
 rebuilt() { sed -n 's/.*gl_asset_gen \([a-z_]*\)$/\1/p' "$1" | sort | tr '\n' ' ' | sed 's/ $//'; }

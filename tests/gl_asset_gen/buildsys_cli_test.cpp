@@ -136,7 +136,8 @@ TEST_CASE("buildsys cli: SIGKILL at any moment leaves no output, or the previous
     write_grid(dir, 300);  // 90,601 vertices, 180,000 triangles
     const fs::path out = dir / "grid.vmesh";
     const auto start = std::chrono::steady_clock::now();
-    REQUIRE(gag("grid.gltf -o grid.vmesh", dir) == 0);
+    // Float32 streams: a large output (5 MB), so that kills land inside the write as well.
+    REQUIRE(gag("grid.gltf -o grid.vmesh --geometry raw", dir) == 0);
     const auto full = std::chrono::steady_clock::now() - start;
     const auto complete = test::read_bytes(out);
     REQUIRE(complete.size() > 1000000);
@@ -151,7 +152,8 @@ TEST_CASE("buildsys cli: SIGKILL at any moment leaves no output, or the previous
         else fs::remove(out);
         const std::string in = (dir / "grid.gltf").string(), o = out.string();
         char* argv[] = {const_cast<char*>(kExe.c_str()), const_cast<char*>(in.c_str()), const_cast<char*>("-o"),
-                        const_cast<char*>(o.c_str()), nullptr};
+                        const_cast<char*>(o.c_str()), const_cast<char*>("--geometry"), const_cast<char*>("raw"),
+                        nullptr};
         pid_t pid = 0;
         REQUIRE(::posix_spawn(&pid, kExe.c_str(), nullptr, nullptr, argv, environ) == 0);
         std::this_thread::sleep_for(std::chrono::duration_cast<std::chrono::microseconds>(full * when(rng)));

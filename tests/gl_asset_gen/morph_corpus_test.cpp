@@ -17,8 +17,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-vm::Mesh compile_to_file(const fs::path& in, const Options& o, const std::string& tag) {
+vm::Mesh compile_to_file(const fs::path& in, const Options& options, const std::string& tag) {
     const fs::path out = fs::path(VERVE_BINARY_DIR) / ("morph_corpus_" + tag + ".vmesh");
+    // Float32 streams: the deltas are matched to the reference's vertices by position (see
+    // morph_test.cpp); compact geometry's own error is checked in geometry_encode_test.cpp.
+    Options o = options;
+    o.geometry.level = GeometryLevel::Raw;
     verve::diag::Reporter r;
     const auto result = run(in, out, o, std::nullopt, r);
     if (result.exit != verve::diag::ExitCode::Ok) r.print(std::cerr);

@@ -150,6 +150,9 @@ struct Result {
 
 // Writes the scene as a .gltf file, compiles it to a .vmesh file and reads that back.
 Result compile_scene(const nlohmann::json& j, const std::string& name, Options o = Options{}) {
+    // Float32 streams: the deltas are matched to the reference's vertices by position, at 1e-5 of
+    // the diagonal; compact geometry's own error is checked in geometry_encode_test.cpp.
+    o.geometry.level = GeometryLevel::Raw;
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph";
     fs::create_directories(dir);
     std::ofstream(dir / (name + ".gltf")) << j.dump();
