@@ -80,8 +80,10 @@ std::array<double, 4> sample(const Image& im, double u, double v) {
     const std::uint32_t x1 = std::min(x0 + 1, im.width - 1), y1 = std::min(y0 + 1, im.height - 1);
     const double fx = x - x0, fy = y - y0;
     std::array<double, 4> out{};
+    // 8-bit sources come decoded as stored (rgba8), the others as floats (textures.h).
     auto at = [&](std::uint32_t xx, std::uint32_t yy, std::size_t c) {
-        return static_cast<double>(im.rgba[(static_cast<std::size_t>(yy) * im.width + xx) * 4 + c]);
+        const std::size_t i = (static_cast<std::size_t>(yy) * im.width + xx) * 4 + c;
+        return im.rgba.empty() ? im.rgba8[i] / 255.0 : static_cast<double>(im.rgba[i]);
     };
     for (std::size_t c = 0; c < 4; ++c) {
         out[c] = (at(x0, y0, c) * (1 - fx) + at(x1, y0, c) * fx) * (1 - fy) +

@@ -224,6 +224,10 @@ TEST_CASE("spec-gloss textures are converted texel by texel", "[spec_gloss]") {
     REQUIRE(base);
     REQUIRE(mr);
     REQUIRE(base->width == 2);
+    // 8-bit PNGs decode as stored (Image::rgba8); the checks read them as values in [0, 1].
+    auto value = [](const Image& im, std::size_t i) { return im.rgba8[i] / 255.0; };
+    REQUIRE(base->rgba8.size() == 16);
+    REQUIRE(mr->rgba8.size() == 16);
     auto lin = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
     auto enc = [](double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1 / 2.4) - 0.055; };
     double worst = 0;
@@ -238,13 +242,13 @@ TEST_CASE("spec-gloss textures are converted texel by texel", "[spec_gloss]") {
         v.glossiness = 0.5 * sg[t * 4 + 3] / 255.0;
         const auto want = to_metal_rough(v);
         for (std::size_t c = 0; c < 3; ++c)
-            CHECK(base->rgba[t * 4 + c] == Approx(enc(want.base[c])).margin(0.6 / 255));
-        CHECK(base->rgba[t * 4 + 3] == Approx(want.base[3]).margin(0.6 / 255));
-        CHECK(mr->rgba[t * 4 + 1] == Approx(want.roughness).margin(0.6 / 255));
-        CHECK(mr->rgba[t * 4 + 2] == Approx(want.metallic).margin(0.6 / 255));
+            CHECK(value(*base, t * 4 + c) == Approx(enc(want.base[c])).margin(0.6 / 255));
+        CHECK(value(*base, t * 4 + 3) == Approx(want.base[3]).margin(0.6 / 255));
+        CHECK(value(*mr, t * 4 + 1) == Approx(want.roughness).margin(0.6 / 255));
+        CHECK(value(*mr, t * 4 + 2) == Approx(want.metallic).margin(0.6 / 255));
         for (std::size_t c = 0; c < 3; ++c)
-            worst = std::max(worst, std::abs(base->rgba[t * 4 + c] - enc(want.base[c])));
-        worst = std::max(worst, std::abs(mr->rgba[t * 4 + 2] - want.metallic));
+            worst = std::max(worst, std::abs(value(*base, t * 4 + c) - enc(want.base[c])));
+        worst = std::max(worst, std::abs(value(*mr, t * 4 + 2) - want.metallic));
     }
     std::cout << "spec-gloss texels: worst stored value against the per-texel conversion " << worst * 255
               << " / 255 (8-bit rounding)\n";
