@@ -7,8 +7,10 @@ if(VERVE_FUZZ)
     message(FATAL_ERROR "VERVE_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ "
                         "(Debian packages 'clang' and 'libclang-rt-14-dev')")
   endif()
-  # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  # Everything is instrumented for coverage; only the fuzz targets link libFuzzer's main. Debug
+  # information is the build type's (scripts/build: -g1, line tables for the reports): full -g
+  # here made the sanitizer tree's compile much slower (CI's budget).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
