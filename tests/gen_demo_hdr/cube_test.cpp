@@ -92,13 +92,8 @@ TEST_CASE("strips and crosses are exact permutations onto GL faces", "[cube][pro
         for (std::size_t i = 0; i < im.rgb.size(); ++i) im.rgb[i] = float(i + 1);
         const CubeMap c = layout_to_cube(im, layout);
         REQUIRE(c.size == n);
-        double in = 0, out = 0;
         bool all_set = true;
-        for (float v : c.rgb) {
-            out += v;
-            all_set = all_set && v > 0;
-        }
-        (void)in;
+        for (float v : c.rgb) all_set = all_set && v > 0;
         CHECK(all_set);
     }
     // The horizontal cross's +Z cell is the GL +Z face as is.
