@@ -16,18 +16,29 @@ target_compile_definitions(verve_test_support INTERFACE
   VERVE_CORPUS_DIR="${VERVE_CORPUS_DIR}"
   VERVE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# verve_add_catch_test(<name> LABEL <label> SOURCES ... [LIBS ...]):
+# verve_add_catch_test(<name> LABEL <label> SOURCES ... [LIBS ...] [NOT_SANITIZED]):
 # a test executable whose Catch2 test cases each become a ctest test with that label.
+# NOT_SANITIZED: a unit test that the sanitizer tree leaves out (it is run by the Release tree).
 function(verve_add_catch_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NOT_SANITIZED" "LABEL" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   # The sanitizer tree runs only the unit tests (scripts/test), so the others are not built there
-  # by default (CI's time budget); ctest -L unit ignores the placeholders Catch leaves for them.
-  if(VERVE_SANITIZE AND NOT ARG_LABEL STREQUAL "unit")
+  # by default (CI's time budget); ctest -L unit ignores the placeholders Catch leaves for them,
+  # whose label is not unit there.
+  if(VERVE_SANITIZE AND (NOT ARG_LABEL STREQUAL "unit" OR ARG_NOT_SANITIZED))
     set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+    if(ARG_LABEL STREQUAL "unit")
+      set(ARG_LABEL "not_sanitized")
+    endif()
   endif()
   target_link_libraries(${name} PRIVATE verve_catch_main verve_test_support Catch2::Catch2 ${ARG_LIBS})
   verve_target_defaults(${name})
+  # The test code itself at -O1 in a Release tree: the libraries under test keep -O3, and the tests'
+  # own translation units (Catch2 assertions, JSON documents built inline) compile about a quarter
+  # faster (CI's budget).
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    target_compile_options(${name} PRIVATE -O1)
+  endif()
   catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -11,7 +11,7 @@ using namespace ltc;
 Json ltc_json(const Tables& t, const Options& options) {
     Json j;
     j["format"] = "ltc";
-    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(kVersion.minor);
+    j["version"] = std::to_string(ltc::kVersion.major) + "." + std::to_string(ltc::kVersion.minor);
     j["size"] = t.size;
     j["encoding"] = encoding_name(t.encoding);
     j["axes"] = {{"x", roughness_axis_name(t.roughness_axis)}, {"y", theta_axis_name(t.theta_axis)}};
@@ -51,7 +51,7 @@ Json ltc_json(const Tables& t, const Options& options) {
 
 std::string ltc_summary(const Tables& t) {
     std::ostringstream out;
-    out << "ltc " << kVersion.major << "." << kVersion.minor << ": " << t.size << "x" << t.size << " "
+    out << "ltc " << ltc::kVersion.major << "." << ltc::kVersion.minor << ": " << t.size << "x" << t.size << " "
         << encoding_name(t.encoding) << ", x = " << roughness_axis_name(t.roughness_axis)
         << ", y = " << theta_axis_name(t.theta_axis) << ", min alpha " << t.min_alpha << ", max theta "
         << t.max_theta_deg << " deg" << (t.stats.empty() ? "" : ", with fit statistics") << "\n";

@@ -76,7 +76,7 @@ Json faces_json(const Level& level, float scale) {
 Json venv_json(const Environment& env, const Options& options) {
     Json j;
     j["format"] = "venv";
-    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(env.minor_version);
+    j["version"] = std::to_string(venv::kVersion.major) + "." + std::to_string(env.minor_version);
     j["face_size"] = env.face_size;
     j["radiance_scale"] = env.radiance_scale;
     j["fast"] = env.fast;
@@ -118,7 +118,7 @@ Json venv_json(const Environment& env, const Options& options) {
 
 std::string venv_summary(const Environment& env) {
     std::ostringstream out;
-    out << "venv " << kVersion.major << "." << env.minor_version << ": " << env.face_size << "^2 cube, "
+    out << "venv " << venv::kVersion.major << "." << env.minor_version << ": " << env.face_size << "^2 cube, "
         << env.levels.size() << " levels (" << (env.fast ? "fast" : "full") << " build), radiance scale "
         << env.radiance_scale << ", SH "
         << sh_convention_name(env.sh_convention) << (env.dfg.size ? ", DFG table " + std::to_string(env.dfg.size) : "")

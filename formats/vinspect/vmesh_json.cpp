@@ -111,7 +111,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
 Json vmesh_json(const Mesh& mesh, const Options& options) {
     Json j;
     j["format"] = "vmesh";
-    j["version"] = std::to_string(kVersion.major) + "." + std::to_string(mesh.minor_version);
+    j["version"] = std::to_string(vmesh::kVersion.major) + "." + std::to_string(mesh.minor_version);
     j["provenance"] = {{"generator", mesh.provenance.generator},
                        {"generator_version", mesh.provenance.generator_version},
                        {"options_hash", mesh.provenance.options_hash}};
@@ -213,7 +213,7 @@ std::string vmesh_summary(const Mesh& mesh) {
         if (t.encoding == TextureEncoding::Rgba8)
             for (const auto& m : t.mips) texture_stored += m.size();
     }
-    out << "vmesh " << kVersion.major << "." << mesh.minor_version << " by " << mesh.provenance.generator << " "
+    out << "vmesh " << vmesh::kVersion.major << "." << mesh.minor_version << " by " << mesh.provenance.generator << " "
         << mesh.provenance.generator_version << "\n";
     out << "  " << mesh.nodes.size() << " nodes, " << mesh.submeshes.size() << " submeshes, " << vertices
         << " vertices, " << triangles << " triangles\n";

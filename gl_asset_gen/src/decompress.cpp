@@ -7,13 +7,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "decompress_common.h"
+
 namespace verve::gl_asset_gen {
 namespace {
 
 using nlohmann::json;
+using decompress_detail::kDraco;
 
 constexpr const char* kMeshoptNames[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
-constexpr const char* kDraco = "KHR_draco_mesh_compression";
 // Three zero bytes: tinygltf rejects an empty data: URI, and a buffer without a uri in a .gltf.
 constexpr const char* kPlaceholderUri = "data:application/octet-stream;base64,AAAA";
 

@@ -15,6 +15,8 @@ namespace verve::gl_asset_gen::decompress_detail {
 // enough that a hostile count cannot exhaust memory.
 inline constexpr std::uint64_t kMaxDecodedBytes = std::uint64_t{1} << 31;
 
+inline constexpr const char* kDraco = "KHR_draco_mesh_compression";
+
 // `object[key]` as a non-negative integer; false when absent or not one (tinygltf keeps large
 // integers as doubles).
 inline bool get_uint(const tinygltf::Value& object, const char* key, std::uint64_t& out) {

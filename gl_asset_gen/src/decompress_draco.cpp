@@ -24,8 +24,6 @@ namespace {
 
 using namespace decompress_detail;
 
-constexpr const char* kDraco = "KHR_draco_mesh_compression";
-
 struct PrimitiveDecoder {
     Document& doc;
     diag::Reporter& reporter;

@@ -10,9 +10,7 @@ namespace verve::runtime {
 
 namespace {
 
-Error bad(std::string_view text, const std::string& why) {
-    return make_error("BadOption", "--fog '" + std::string(text) + "': " + why, diag::ExitCode::CommandLine);
-}
+Error bad_fog(std::string_view text, const std::string& why) { return detail::bad_option("--fog", text, why); }
 
 }  // namespace
 
@@ -20,7 +18,7 @@ Result<Fog> parse_fog(std::string_view text) {
     Fog fog;
     if (text == "none") return fog;
     const std::size_t comma = text.find(',');
-    if (comma == std::string_view::npos) return bad(text, "expected MODE,R,G,B,NEAR,FAR,DENSITY or none");
+    if (comma == std::string_view::npos) return bad_fog(text, "expected MODE,R,G,B,NEAR,FAR,DENSITY or none");
     const std::string_view mode = text.substr(0, comma);
     if (mode == "none" || mode == "0")
         fog.mode = FogMode::None;
@@ -31,20 +29,20 @@ Result<Fog> parse_fog(std::string_view text) {
     else if (mode == "exp2" || mode == "3")
         fog.mode = FogMode::Exp2;
     else
-        return bad(text, "unknown mode '" + std::string(mode) + "' (none, linear, exp, exp2 or 0..3)");
+        return bad_fog(text, "unknown mode '" + std::string(mode) + "' (none, linear, exp, exp2 or 0..3)");
     const auto v = detail::split_floats(text.substr(comma + 1));
     if (!v || v->size() != 6)
-        return bad(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
+        return bad_fog(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
     const std::vector<float>& f = *v;
-    if (f[0] < 0 || f[1] < 0 || f[2] < 0) return bad(text, "the colour must be non-negative");
+    if (f[0] < 0 || f[1] < 0 || f[2] < 0) return bad_fog(text, "the colour must be non-negative");
     fog.color = {f[0], f[1], f[2]};
     fog.near = f[3];
     fog.far = f[4];
     fog.density = f[5];
     if (fog.mode == FogMode::Linear && !(fog.near >= 0 && fog.far > fog.near))
-        return bad(text, "linear fog needs 0 <= NEAR < FAR");
+        return bad_fog(text, "linear fog needs 0 <= NEAR < FAR");
     if ((fog.mode == FogMode::Exp || fog.mode == FogMode::Exp2) && fog.density < 0)
-        return bad(text, "DENSITY must be >= 0");
+        return bad_fog(text, "DENSITY must be >= 0");
     return fog;
 }
 

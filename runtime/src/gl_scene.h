@@ -11,6 +11,10 @@
 
 namespace verve::runtime::detail {
 
+// The variant bits that change a program's vertex stage (instanced, morphed): the geometry-only
+// passes (shadows, prepass) key their programs on these alone.
+constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
+
 struct GpuSubmesh {
     GLuint vao = 0;
     std::array<GLuint, vmesh::kAttributeCount> vbo{};

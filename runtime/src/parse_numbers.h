@@ -4,10 +4,19 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "verve/runtime/error.h"
+
 namespace verve::runtime::detail {
+
+// The command-line error of option `option` given `text`: "BadOption", exit code 2.
+inline Error bad_option(std::string_view option, std::string_view text, const std::string& why) {
+    return make_error("BadOption", std::string(option) + " '" + std::string(text) + "': " + why,
+                      diag::ExitCode::CommandLine);
+}
 
 // "a,b,c" -> floats; nullopt on an empty field, trailing garbage or a non-finite value.
 inline std::optional<std::vector<float>> split_floats(std::string_view text) {

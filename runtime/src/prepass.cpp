@@ -7,10 +7,6 @@
 
 namespace verve::runtime::detail {
 
-namespace {
-constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
-}  // namespace
-
 Prepass::~Prepass() {
     programs_.clear();
     if (fbo_) glDeleteFramebuffers(1, &fbo_);

@@ -38,8 +38,6 @@ enum Unit : GLint {
     kUnitPointShadow,
 };
 
-constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
-
 Mat4 inverse(const Mat4& m) {
     // Cofactor expansion (as in MESA's gluInvertMatrix); m is invertible for our cameras.
     Mat4 inv{};
@@ -539,7 +537,7 @@ Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint
     for (const Command& c : s.commands) {
         if (c.op != Op::DrawPbr && c.op != Op::DrawPbrInstanced) continue;
         const vmesh::Submesh& sub = m.scene->mesh.submeshes[c.submesh];
-        const std::uint32_t key = sub.variant_bits & kGeometryBits;
+        const std::uint32_t key = sub.variant_bits & detail::kGeometryBits;
         auto p = m.get(m.pick_programs, key, pick_shader(key));
         if (!p) return p.error();
         glUseProgram((*p)->id());

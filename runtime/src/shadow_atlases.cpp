@@ -9,8 +9,6 @@ namespace verve::runtime::detail {
 
 namespace {
 
-constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
-
 // Clip space [-1, 1] to [0, 1], then into tile (col, row) of a `cols` x `cols` atlas.
 Mat4 tile_matrix(const Mat4& view_projection, std::uint32_t tile, std::uint32_t cols) {
     const float inv = 1.0f / static_cast<float>(cols);

@@ -7,6 +7,9 @@ verve_add_catch_test(formats_unit_tests LABEL unit
   SOURCES container_test.cpp vmesh_test.cpp vmesh_geometry_test.cpp venv_test.cpp ltc_test.cpp corruption_test.cpp
           file_io_test.cpp diagnostics_test.cpp docs_test.cpp test_names_test.cpp
   LIBS verve_format_samples)
+# Each of these reads its format through `using namespace verve::<format>` (read, write, ...):
+# compiled on their own in a unity build, where the others' names would make the calls ambiguous.
+set_source_files_properties(venv_test.cpp ltc_test.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Texture level encodings (PNG, WebP) and the mip filter (issue 14, textures).
 verve_add_catch_test(formats_texture_tests LABEL unit

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "cube_energy.h"
 #include "verve/formats/dfg.h"
 #include "verve/formats/half.h"
 #include "verve/formats/venv.h"
@@ -20,6 +21,7 @@
 #include "verve/gen_demo_hdr/tool.h"
 
 using namespace verve::ibl;
+using verve::ibl::test::luminance_energy;
 namespace fs = std::filesystem;
 
 namespace {
@@ -47,11 +49,6 @@ Built build(const fs::path& input, std::uint32_t size, bool fast = false) {
     INFO((b.ok() ? std::string() : b.error().message));
     REQUIRE(b.ok());
     return std::move(b.value());
-}
-
-double luminance_energy(const CubeMap& c) {
-    const auto e = cube_integral(c);
-    return 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
 }
 
 bool all_finite(const verve::venv::Environment& env) {

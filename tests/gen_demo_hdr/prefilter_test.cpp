@@ -6,16 +6,13 @@
 
 #include <cmath>
 
+#include "cube_energy.h"
 #include "verve/gen_demo_hdr/prefilter.h"
 
 using namespace verve::ibl;
+using verve::ibl::test::luminance_energy;
 
 namespace {
-
-double luminance_energy(const CubeMap& c) {
-    const auto e = cube_integral(c);
-    return 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
-}
 
 double rel_rmse(const CubeMap& a, const CubeMap& b) {
     double err = 0, ref = 0;

@@ -12,7 +12,7 @@ using verve::diag::Severity;
 
 namespace {
 
-ValidationReport check(const nlohmann::json& j) {
+ValidationReport check_skins(const nlohmann::json& j) {
     const std::string text = j.dump();
     return validate_bytes(std::vector<std::uint8_t>(text.begin(), text.end()), "test.gltf", ".", {});
 }
@@ -105,7 +105,7 @@ nlohmann::json animated(const std::string& path, const std::string& type, std::s
 }  // namespace
 
 TEST_CASE("a valid skinned document has no error and compiles", "[validate][skin]") {
-    const auto r = check(skinned());
+    const auto r = check_skins(skinned());
     for (const auto& i : r.issues) INFO(i.diagnostic.code << " " << i.diagnostic.pointer << " " << i.diagnostic.message);
     CHECK(r.errors == 0);
     CHECK(r.warnings == 0);
@@ -115,13 +115,13 @@ TEST_CASE("a valid skinned document has no error and compiles", "[validate][skin
 TEST_CASE("skins: inverse bind matrices' format and count", "[validate][skin]") {
     auto j = skinned();
     j["accessors"][6]["type"] = "MAT3";
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK(issue(r, "SKIN_IBM_INVALID_FORMAT", "/skins/0/inverseBindMatrices") == Severity::Error);
     CHECK(find(r, "SKIN_IBM_INVALID_FORMAT")->message ==
           "Invalid IBM accessor format '{MAT3, FLOAT}'. Must be one of ('{MAT4, FLOAT}').");
 
     j = skinned(kJoints, kWeights, identity4());  // one matrix for two joints
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "INVALID_IBM_ACCESSOR_COUNT", "/skins/0/inverseBindMatrices") == Severity::Error);
     CHECK(find(r, "INVALID_IBM_ACCESSOR_COUNT")->message == "IBM accessor must have at least 2 elements. Found 1.");
     CHECK_FALSE(compiles(j));
@@ -132,7 +132,7 @@ TEST_CASE("skins: an inverse bind matrix whose last row is not (0, 0, 0, 1)", "[
     m[7] = 2;  // component 7: row 3 of column 1
     for (float x : identity4()) m.push_back(x);
     const auto j = skinned(kJoints, kWeights, m);
-    const auto r = check(j);
+    const auto r = check_skins(j);
     CHECK(issue(r, "ACCESSOR_INVALID_IBM", "/skins/0/inverseBindMatrices") == Severity::Error);
     CHECK(find(r, "ACCESSOR_INVALID_IBM")->message == "Matrix element at index 7 (component index 7) contains invalid value: 2.0.");
     CHECK(r.errors == 1);
@@ -143,13 +143,13 @@ TEST_CASE("skins: joints without a common root, a skeleton that is not one", "[v
     auto j = skinned();
     j["nodes"][1].erase("children");  // nodes 1 and 2 are two separate roots
     j["scenes"][0]["nodes"] = {0, 1, 2};
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK(issue(r, "SKIN_NO_COMMON_ROOT", "/skins/0/joints") == Severity::Error);
     CHECK(issue(r, "SKIN_SKELETON_INVALID", "/skins/0/skeleton") == Severity::Error);
 
     j = skinned();
     j["skins"][0]["skeleton"] = 2;  // the child joint is not an ancestor of joint 1
-    r = check(j);
+    r = check_skins(j);
     CHECK_FALSE(issue(r, "SKIN_NO_COMMON_ROOT"));
     CHECK(issue(r, "SKIN_SKELETON_INVALID", "/skins/0/skeleton") == Severity::Error);
 }
@@ -157,31 +157,31 @@ TEST_CASE("skins: joints without a common root, a skeleton that is not one", "[v
 TEST_CASE("skins: what a node with a skinned mesh may set", "[validate][skin]") {
     auto j = skinned();
     j["nodes"][0]["translation"] = {1, 2, 3};
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK(issue(r, "NODE_SKINNED_MESH_LOCAL_TRANSFORMS", "/nodes/0") == Severity::Warning);
     CHECK(r.errors == 0);
 
     j = skinned();
     j["nodes"].push_back({{"children", {0}}, {"scale", {2, 2, 2}}});
     j["scenes"][0]["nodes"] = {3, 1};
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "NODE_SKINNED_MESH_NON_ROOT", "/nodes/0") == Severity::Info);
     CHECK(issue(r, "NODE_SKINNED_MESH_PARENT_TRANSFORMS", "/nodes/0") == Severity::Warning);
 
     j = skinned();
     j["nodes"][0].erase("skin");
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "NODE_SKINNED_MESH_WITHOUT_SKIN", "/nodes/0") == Severity::Warning);
 
     j = skinned();
     j["meshes"][0]["primitives"][0]["attributes"].erase("JOINTS_0");
     j["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0");
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "NODE_SKIN_WITH_NON_SKINNED_MESH", "/nodes/0") == Severity::Error);
 
     j = skinned();
     j["scenes"] = {{{"nodes", {0}}}, {{"nodes", {1}}}};  // the joints are in another scene
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "NODE_SKIN_NO_SCENE", "/nodes/0") == Severity::Error);
     CHECK_FALSE(compiles(j));
 }
@@ -191,7 +191,7 @@ TEST_CASE("skins: influences of each vertex over all JOINTS_n / WEIGHTS_n sets",
     // with weight 0, and weights summing to 0.5.
     const std::vector<std::uint8_t> joints{0, 5, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
     const std::vector<float> weights{0.5f, 0.5f, 0, 0, 0.5f, 0.5f, 0, 0, 0.5f, 0, 0, 0, 1, 0, 0, 0};
-    const auto r = check(skinned(joints, weights));
+    const auto r = check_skins(skinned(joints, weights));
     const std::string jp = "/meshes/0/primitives/0/attributes/JOINTS_0", wp = "/meshes/0/primitives/0/attributes/WEIGHTS_0";
     CHECK(issue(r, "ACCESSOR_JOINTS_INDEX_OOB", jp) == Severity::Error);
     CHECK(find(r, "ACCESSOR_JOINTS_INDEX_OOB")->message ==
@@ -213,33 +213,33 @@ TEST_CASE("skins: influences of each vertex over all JOINTS_n / WEIGHTS_n sets",
 }
 
 TEST_CASE("animations: sampler accessors against the interpolation and the target path", "[validate][animation]") {
-    CHECK(check(animated("translation", "VEC3", 2)).errors == 0);
-    CHECK(check(animated("rotation", "VEC4", 6, "CUBICSPLINE")).errors == 0);
+    CHECK(check_skins(animated("translation", "VEC3", 2)).errors == 0);
+    CHECK(check_skins(animated("rotation", "VEC4", 6, "CUBICSPLINE")).errors == 0);
 
-    auto r = check(animated("scale", "VEC4", 2));
+    auto r = check_skins(animated("scale", "VEC4", 2));
     CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/channels/0/sampler") == Severity::Error);
     CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT")->message ==
           "Invalid animation sampler output accessor format '{VEC4, FLOAT}' for path 'scale'. Must be one of "
           "('{VEC3, FLOAT}').");
 
-    r = check(animated("translation", "VEC3", 3));
+    r = check_skins(animated("translation", "VEC3", 3));
     CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "/animations/0/channels/0/sampler") == Severity::Error);
     CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT")->message ==
           "Animation sampler output accessor of count 2 expected. Found 3.");
-    r = check(animated("translation", "VEC3", 2, "CUBICSPLINE"));  // 3 per key frame
+    r = check_skins(animated("translation", "VEC3", 2, "CUBICSPLINE"));  // 3 per key frame
     CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT")->message ==
           "Animation sampler output accessor of count 6 expected. Found 2.");
 
     auto j = animated("translation", "VEC3", 2);
     j["accessors"][4]["componentType"] = 5125;
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/samplers/0/input") == Severity::Error);
 
     j = animated("translation", "VEC3", 3, "CUBICSPLINE");
     j["accessors"][4]["count"] = 1;
     j["bufferViews"][4]["byteLength"] = 4;
     j["accessors"][4]["max"] = {0};
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", "/animations/0/samplers/0/input") == Severity::Error);
     // Animations are not compiled: the compiler tolerates the Error; --strict refuses it.
     CHECK(compiles(j));
@@ -249,19 +249,19 @@ TEST_CASE("animations: sampler accessors against the interpolation and the targe
 TEST_CASE("animations: channel targets", "[validate][animation]") {
     auto j = animated("rotation", "VEC4", 2);
     j["nodes"][0]["matrix"] = {2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1};
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_MATRIX", "/animations/0/channels/0/target") == Severity::Error);
 
-    r = check(animated("weights", "SCALAR", 2));  // the quad has no morph targets
+    r = check_skins(animated("weights", "SCALAR", 2));  // the quad has no morph targets
     CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "/animations/0/channels/0/target") == Severity::Error);
 
     j = animated("translation", "VEC3", 2);
     j["animations"][0]["channels"].push_back(j["animations"][0]["channels"][0]);
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "ANIMATION_DUPLICATE_TARGETS", "/animations/0/channels/0/target") == Severity::Error);
     CHECK(find(r, "ANIMATION_DUPLICATE_TARGETS")->message == "Animation channel has the same target as channel 1.");
     j["animations"][0]["channels"][1]["target"]["path"] = "scale";  // another property: fine
-    CHECK_FALSE(issue(check(j), "ANIMATION_DUPLICATE_TARGETS"));
+    CHECK_FALSE(issue(check_skins(j), "ANIMATION_DUPLICATE_TARGETS"));
 
     j = skinned();
     const auto a = animated("translation", "VEC3", 2);
@@ -271,7 +271,7 @@ TEST_CASE("animations: channel targets", "[validate][animation]") {
     j["accessors"].push_back({{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
     j["accessors"].push_back({{"bufferView", 8}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
     j["animations"] = {{{"samplers", {{{"input", 7}, {"output", 8}}}}, {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_SKIN", "/animations/0/channels/0/target/path") == Severity::Warning);
     CHECK(r.errors == 0);
 }
@@ -281,7 +281,7 @@ TEST_CASE("UNUSED_OBJECT: objects nothing refers to are infos", "[validate][unus
     j["materials"] = {nlohmann::json::object()};                       // no primitive uses it
     j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}};
     j["nodes"].push_back(nlohmann::json::object());                    // in no scene, nobody's child
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK(r.errors == 0);
     CHECK(r.warnings == 0);
     CHECK(issue(r, "UNUSED_OBJECT", "/materials/0") == Severity::Info);
@@ -298,12 +298,12 @@ TEST_CASE("UNUSED_OBJECT: objects nothing refers to are infos", "[validate][unus
 
     j = animated("translation", "VEC3", 2);
     j["animations"][0]["samplers"].push_back(j["animations"][0]["samplers"][0]);
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "UNUSED_OBJECT", "/animations/0/samplers/1") == Severity::Info);
     CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/animations/0/samplers/0"));
 
     // Joints count as used; a skeleton alone does not (glTF-Validator's skin/valid.gltf).
-    r = check(skinned());
+    r = check_skins(skinned());
     CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/nodes/2"));
     CHECK_FALSE(issue(r, "UNUSED_OBJECT", "/skins/0"));
 }
@@ -330,21 +330,21 @@ std::vector<std::uint8_t> png_header(std::uint32_t width, std::uint32_t height) 
 }  // namespace
 
 TEST_CASE("images: non-power-of-two dimensions, a JPEG whose segments cannot be walked", "[validate][image]") {
-    auto r = check(with_image(png_header(5, 3), "image/png"));
+    auto r = check_skins(with_image(png_header(5, 3), "image/png"));
     CHECK(issue(r, "IMAGE_NPOT_DIMENSIONS", "/images/0") == Severity::Info);
     CHECK(find(r, "IMAGE_NPOT_DIMENSIONS")->message == "Image has non-power-of-two dimensions: 5x3.");
     CHECK(r.errors == 0);
-    CHECK_FALSE(issue(check(with_image(png_header(4, 256), "image/png")), "IMAGE_NPOT_DIMENSIONS"));
+    CHECK_FALSE(issue(check_skins(with_image(png_header(4, 256), "image/png")), "IMAGE_NPOT_DIMENSIONS"));
 
     // SOI, APP0 (length 4), SOF0 of 3 rows x 6 columns.
     const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0, 11, 8, 0, 3, 0, 6, 1, 1, 0x11, 0};
-    r = check(with_image(jpeg, "image/jpeg"));
+    r = check_skins(with_image(jpeg, "image/jpeg"));
     CHECK(find(r, "IMAGE_NPOT_DIMENSIONS")->message == "Image has non-power-of-two dimensions: 6x3.");
     CHECK_FALSE(issue(r, "IMAGE_DATA_INVALID"));
 
     std::vector<std::uint8_t> broken{0xFF, 0xD8, 0xFF, 0x00};  // glTF-Validator's invalid_image_data.jpg
     broken.resize(16, 0);
-    r = check(with_image(broken, "image/jpeg"));
+    r = check_skins(with_image(broken, "image/jpeg"));
     CHECK(issue(r, "IMAGE_DATA_INVALID", "/images/0") == Severity::Error);
     CHECK(find(r, "IMAGE_DATA_INVALID")->message == "Image data is invalid. Invalid JPEG marker segment length.");
 }
@@ -360,7 +360,7 @@ TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[
     for (std::size_t i = 0; i < n; ++i) joints.push_back(i);
     j["skins"] = {{{"joints", joints}, {"skeleton", 0}}};
     j["scenes"] = {{{"nodes", {0}}}};
-    auto r = check(j);
+    auto r = check_skins(j);
     CHECK_FALSE(issue(r, "SKIN_NO_COMMON_ROOT"));
     CHECK_FALSE(issue(r, "SKIN_SKELETON_INVALID"));
 
@@ -372,7 +372,7 @@ TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[
     nlohmann::json channels = nlohmann::json::array();
     for (int c = 0; c < 3000; ++c) channels.push_back({{"sampler", 0}, {"target", {{"node", 1}, {"path", "scale"}}}});
     j["animations"] = {{{"samplers", {{{"input", 6}, {"output", 6}}}}, {"channels", channels}}};
-    r = check(j);
+    r = check_skins(j);
     CHECK(issue(r, "NODE_LOOP"));
     std::size_t duplicates = 0;
     for (const auto& i : r.issues) duplicates += i.diagnostic.code == "ANIMATION_DUPLICATE_TARGETS" ? i.count : 0;
@@ -383,7 +383,7 @@ TEST_CASE("skins: weights that do not sum to 1 are an Error to the validator, a 
     // The baking divides each vertex's weights by their sum (skin.cpp), so it tolerates them.
     const std::vector<float> weights{0.25f, 0.25f, 0, 0, 0.5f, 0.75f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
     const auto j = skinned(kJoints, weights);
-    const auto r = check(j);
+    const auto r = check_skins(j);
     CHECK(issue(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", "/meshes/0/primitives/0/attributes/WEIGHTS_0") == Severity::Error);
     CHECK(r.errors == 2);  // vertices 0 and 1
     CHECK(compile_tolerates("ACCESSOR_WEIGHTS_NON_NORMALIZED"));
@@ -397,7 +397,7 @@ TEST_CASE("nodes: empty nodes, a default matrix, a matrix that is not TRS", "[va
     j["nodes"].push_back({{"matrix", {1, 0, 0, 0, 1, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}, {"children", {0}}});  // a shear
     j["nodes"].push_back({{"matrix", {0, 2, 0, 0, -2, 0, 0, 0, 0, 0, 2, 0, 5, 6, 7, 1}}, {"extras", {{"k", 1}}}});
     j["scenes"][0]["nodes"] = {2, 3, 4};
-    const auto r = check(j);
+    const auto r = check_skins(j);
     CHECK(issue(r, "NODE_EMPTY", "/nodes/1") == Severity::Info);
     CHECK_FALSE(issue(r, "NODE_EMPTY", "/nodes/4"));  // extras count
     CHECK(issue(r, "NODE_MATRIX_DEFAULT", "/nodes/2/matrix") == Severity::Info);
@@ -417,7 +417,7 @@ TEST_CASE("skins: influences are read in blocks, the vertex index carries across
     auto j = skinned(joints, weights);
     j["accessors"][4]["count"] = n;
     j["accessors"][5]["count"] = n;
-    const auto r = check(j);
+    const auto r = check_skins(j);
     std::size_t sums = 0;
     for (const auto& i : r.issues) sums += i.diagnostic.code == "ACCESSOR_WEIGHTS_NON_NORMALIZED";
     CHECK(sums == 1);

@@ -4,17 +4,14 @@
 #include <array>
 #include <cmath>
 
+#include "directions.h"
 #include "verve/ltc_fit/fit.h"
 #include "verve/ltc_fit/lobe_error.h"
 
 using namespace verve::ltc_fit;
+using verve::ltc_fit::test::view;
 
 namespace {
-
-Vec3 view(double theta_deg) {
-    const double t = theta_deg * kPi / 180.0;
-    return {std::sin(t), 0.0, std::cos(t)};
-}
 
 bool finite(const LtcParams& p) {
     return std::isfinite(p.m00) && std::isfinite(p.m20) && std::isfinite(p.m02) && std::isfinite(p.m22);

@@ -4,23 +4,15 @@
 
 #include <cmath>
 
+#include "directions.h"
 #include "verve/ltc_fit/ggx.h"
 #include "verve/ltc_fit/sequence.h"
 
 using namespace verve::ltc_fit;
+using verve::ltc_fit::test::uniform_sphere;
+using verve::ltc_fit::test::view;
 
 namespace {
-
-// A uniform direction on the sphere from a point of [0,1)^2 (density 1 / 4pi).
-Vec3 uniform_sphere(double u1, double u2) {
-    const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
-}
-
-Vec3 view(double theta_deg) {
-    const double t = theta_deg * kPi / 180.0;
-    return {std::sin(t), 0.0, std::cos(t)};
-}
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "ray_hits.h"
+#include "directions.h"
 
 #include <array>
 #include <cmath>
@@ -13,13 +14,9 @@
 
 using namespace verve::ltc_fit;
 using verve::ltc_fit::test::hits;
+using verve::ltc_fit::test::uniform_sphere;
 
 namespace {
-
-Vec3 uniform_sphere(double u1, double u2) {
-    const double z = 1.0 - 2.0 * u1, r = std::sqrt(std::max(0.0, 1.0 - z * z)), phi = 2.0 * kPi * u2;
-    return {r * std::cos(phi), r * std::sin(phi), z};
-}
 
 const LtcParams kSkewed{0.7, -0.15, 0.35, 0.45};  // a grazing-like lobe with energy below the horizon
 

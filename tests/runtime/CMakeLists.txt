@@ -34,7 +34,10 @@ target_compile_definitions(runtime_corpus_tests PRIVATE VPREVIEW_EXE="$<TARGET_F
 add_dependencies(runtime_corpus_tests vpreview)
 verve_use_gl_asset_gen(runtime_corpus_tests)
 
-verve_add_catch_test(runtime_vpreview_tests LABEL unit
+# The vpreview command line: the Release tree only. Each case starts vpreview processes that
+# rasterise on llvmpipe (half of the unit label's time); under the sanitizers they would take
+# minutes of CI's budget for the command-line parsing the in-process tests above already cover.
+verve_add_catch_test(runtime_vpreview_tests LABEL unit NOT_SANITIZED
   SOURCES vpreview_test.cpp
   LIBS verve::runtime verve_runtime_test_scenes)
 target_compile_definitions(runtime_vpreview_tests PRIVATE VPREVIEW_EXE="$<TARGET_FILE:vpreview>")
