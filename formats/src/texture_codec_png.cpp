@@ -123,6 +123,46 @@ std::uint32_t big_endian(const std::uint8_t* p) {
     return std::uint32_t{p[0]} << 24 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[2]} << 8 | p[3];
 }
 
+// Deflate codes at most 258 bytes in a length/distance pair of at least 2 bits (RFC 1951):
+// 1032 decompressed bytes per compressed byte is the format's best ratio.
+constexpr std::uint64_t kDeflateMaxRatio = 1032;
+
+// Before the w x h x 4 output is allocated: the chunks must lie inside the file and the IDAT
+// bytes present must be able to hold the declared image at deflate's best ratio, so that a
+// hostile header over a few bytes fails here (BadValue, at the first IDAT or the chunk that runs
+// past the end) instead of allocating up to 1 GiB first. IHDR is at offset 8 (checked by the caller).
+fmt::Result<bool> check_png_data(std::span<const std::uint8_t> bytes, std::uint32_t width, std::uint32_t height) {
+    const std::uint32_t depth = bytes[24], colour = bytes[25];
+    const std::uint32_t channels = colour == 0 ? 1 : colour == 2 ? 3 : colour == 3 ? 1 : colour == 4 ? 2 : 4;
+    if (depth == 0 || depth > 16)
+        return fmt::make_error(fmt::ErrorCode::BadValue, 24, "the PNG bit depth " + std::to_string(depth) + " is invalid");
+    // The smallest filtered image (non-interlaced; interlacing only adds filter bytes).
+    const std::uint64_t row_bytes = (std::uint64_t{width} * channels * depth + 7) / 8;
+    const std::uint64_t raw = std::uint64_t{height} * (1 + row_bytes);
+    std::uint64_t idat = 0, first_idat = 0;
+    std::size_t at = 8;
+    while (at + 12 <= bytes.size()) {
+        const std::uint64_t length = big_endian(bytes.data() + at);
+        if (length > bytes.size() - at - 12)
+            return fmt::make_error(fmt::ErrorCode::BadValue, at,
+                                   "a PNG chunk declares " + std::to_string(length) + " bytes, " +
+                                       std::to_string(bytes.size() - at - 12) + " are present");
+        if (std::memcmp(bytes.data() + at + 4, "IDAT", 4) == 0) {
+            if (idat == 0) first_idat = at;
+            idat += length;
+        }
+        if (std::memcmp(bytes.data() + at + 4, "IEND", 4) == 0) break;
+        at += 12 + length;
+    }
+    if (idat * kDeflateMaxRatio < raw)
+        return fmt::make_error(fmt::ErrorCode::BadValue, first_idat,
+                               "the PNG's " + std::to_string(idat) + " IDAT bytes cannot hold a " +
+                                   std::to_string(width) + "x" + std::to_string(height) + " image (at least " +
+                                   std::to_string((raw + kDeflateMaxRatio - 1) / kDeflateMaxRatio) +
+                                   " at deflate's best ratio)");
+    return true;
+}
+
 }  // namespace
 
 fmt::Result<std::vector<std::uint8_t>> encode_png(std::span<const std::uint8_t> rgba, std::uint32_t width,
@@ -160,6 +200,7 @@ fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uin
                                "the PNG is " + std::to_string(big_endian(bytes.data() + 16)) + "x" +
                                    std::to_string(big_endian(bytes.data() + 20)) + ", the level " +
                                    std::to_string(width) + "x" + std::to_string(height));
+    if (auto plausible = check_png_data(bytes, width, height); !plausible) return plausible.error();
     std::vector<std::uint8_t> out(std::size_t{width} * height * 4);
     std::vector<png_bytep> rows(height);
     for (std::uint32_t y = 0; y < height; ++y) rows[y] = out.data() + std::size_t{y} * width * 4;

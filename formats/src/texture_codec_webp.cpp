@@ -1,4 +1,5 @@
 // WebP levels of .vmesh textures (texture_codec.h), with libwebp, and the decode dispatcher.
+#include <cstring>
 #include <string>
 
 #include <webp/decode.h>
@@ -44,6 +45,43 @@ const char* encoder_error(WebPEncodingError e) {
         default:
             return "encoder error";
     }
+}
+
+std::uint32_t le32(const std::uint8_t* p) {
+    return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
+}
+
+// Before the w x h x 4 output is allocated: the RIFF file and each of its chunks must lie inside
+// the bytes present, and a lossy frame's first partition inside its chunk, so that a truncated
+// file behind a valid header fails here (BadValue, at the size field that overruns) instead of
+// after allocating up to 1 GiB. (A WebP's size is not bounded by its texel count: a uniform image
+// codes to a few bytes, so this is framing only; the edge limit bounds the rest.)
+fmt::Result<bool> check_webp_framing(std::span<const std::uint8_t> bytes) {
+    using fmt::ErrorCode;
+    if (bytes.size() < 20 || std::memcmp(bytes.data(), "RIFF", 4) != 0 || std::memcmp(bytes.data() + 8, "WEBP", 4) != 0)
+        return fmt::make_error(ErrorCode::BadValue, 0, "not a WebP file (no RIFF/WEBP header)");
+    const std::uint64_t riff_end = std::uint64_t{le32(bytes.data() + 4)} + 8;
+    if (riff_end > bytes.size())
+        return fmt::make_error(ErrorCode::BadValue, 4,
+                               "the WebP file declares " + std::to_string(riff_end) + " bytes, " +
+                                   std::to_string(bytes.size()) + " are present");
+    for (std::uint64_t at = 12; at + 8 <= riff_end;) {
+        const std::uint64_t size = le32(bytes.data() + at + 4);
+        if (at + 8 + size > riff_end)
+            return fmt::make_error(ErrorCode::BadValue, at + 4,
+                                   "a WebP chunk declares " + std::to_string(size) + " bytes, " +
+                                       std::to_string(riff_end - at - 8) + " are present");
+        if (std::memcmp(bytes.data() + at, "VP8 ", 4) == 0 && size >= 3) {
+            const std::uint32_t tag = bytes[at + 8] | bytes[at + 9] << 8 | bytes[at + 10] << 16;
+            const std::uint64_t first_partition = tag >> 5;
+            if (10 + first_partition > size)
+                return fmt::make_error(ErrorCode::BadValue, at + 8,
+                                       "the VP8 frame's first partition (" + std::to_string(first_partition) +
+                                           " bytes) runs past its chunk");
+        }
+        at += 8 + size + (size & 1);  // chunks are padded to even sizes
+    }
+    return true;
 }
 
 }  // namespace
@@ -120,6 +158,7 @@ static fmt::Result<std::vector<std::uint8_t>> decode_webp_level(std::span<const 
                                "the WebP is " + std::to_string(config.input.width) + "x" +
                                    std::to_string(config.input.height) + ", the level " +
                                    std::to_string(width) + "x" + std::to_string(height));
+    if (auto framed = check_webp_framing(bytes); !framed) return framed.error();
     std::vector<std::uint8_t> out(std::size_t{width} * height * 4);
     config.output.colorspace = MODE_RGBA;  // straight alpha, as stored
     config.output.is_external_memory = 1;

@@ -161,7 +161,7 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
     doc.image_bytes.resize(doc.model.images.size());
     doc.files_read = files.files_read();
     if (options.max_memory != 0) {
-        const MemoryEstimate estimate = estimate_memory(doc, bytes.size());
+        const MemoryEstimate estimate = estimate_memory(doc, bytes.size(), options.max_texture_size);
         if (estimate.total() > options.max_memory) {
             reporter.error("MemoryLimit", file, "",
                            "compiling the asset would take an estimated " + describe(estimate) +

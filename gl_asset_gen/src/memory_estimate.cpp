@@ -2,6 +2,7 @@
 #include "verve/gl_asset_gen/memory_estimate.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -12,7 +13,14 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-constexpr std::uint64_t kBytesPerTexel = 64;
+// Images (measured 2026-12-23 on a 16384^2 PNG: 1.06 GB peak at the defaults, about 4 bytes a
+// texel). Per texel of the source: its decoded RGBA8 (direct decoders), or OpenImageIO's float
+// RGBA and its copy (16-bit PNG, CMYK JPEG). Per texel of the stored texture (after
+// --max-texture-size): with --report or --texture-encoding raw its level 0, the float level 1
+// (a quarter of 16 bytes), the 8-bit chain, the encoder's buffers and the decoded levels measured.
+constexpr std::uint64_t kBytesPerSourceTexel8 = 4;
+constexpr std::uint64_t kBytesPerSourceTexelFloat = 32;
+constexpr std::uint64_t kBytesPerStoredTexel = 20;
 constexpr std::uint64_t kVertexBytes = 72;  // position 3, normal 3, tangent 4, uv0 2, uv1 2, colour 4 floats
 constexpr std::uint64_t kWorkingCopies = 3;
 constexpr std::uint64_t kPlacedCopies = 2;
@@ -46,11 +54,18 @@ std::uint64_t accessor_float_bytes(const tinygltf::Model& m, int index) {
 
 }  // namespace
 
-std::optional<std::pair<std::uint32_t, std::uint32_t>> image_dimensions(std::span<const std::uint8_t> b) {
+namespace {
+
+struct ImageHeader {
+    std::uint32_t width = 0, height = 0;
+    bool float_decoded = false;  // decoded through OpenImageIO's float RGBA (16-bit PNG, CMYK JPEG)
+};
+
+std::optional<ImageHeader> image_header(std::span<const std::uint8_t> b) {
     // PNG: the signature, then IHDR's length and type, then width and height (big-endian).
     if (b.size() >= 24 && std::memcmp(b.data(), "\x89PNG\r\n\x1a\n", 8) == 0 &&
         std::memcmp(b.data() + 12, "IHDR", 4) == 0) {
-        return std::make_pair(be32(b.data() + 16), be32(b.data() + 20));
+        return ImageHeader{be32(b.data() + 16), be32(b.data() + 20), b.size() > 24 && b[24] > 8};
     }
     // JPEG: walk the marker segments to the first start-of-frame (SOF0..SOF15 except DHT C4,
     // JPG C8 and DAC CC), whose payload holds precision, height, width.
@@ -71,19 +86,27 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> image_dimensions(std::spa
             if (length < 2) return std::nullopt;
             const bool sof = marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc;
             if (sof) {
-                if (at + 9 > b.size()) return std::nullopt;
-                return std::make_pair(be16(b.data() + at + 7), be16(b.data() + at + 5));
+                if (at + 10 > b.size()) return std::nullopt;
+                return ImageHeader{be16(b.data() + at + 7), be16(b.data() + at + 5), b[at + 9] == 4};
             }
             if (marker == 0xda || marker == 0xd9) return std::nullopt;  // scan data before any frame header
             at += 2 + length;
         }
     }
     std::uint32_t w = 0, h = 0;
-    if (vmesh::webp_file_size(b, w, h)) return std::make_pair(w, h);
+    if (vmesh::webp_file_size(b, w, h)) return ImageHeader{w, h, false};
     return std::nullopt;
 }
 
-MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes) {
+}  // namespace
+
+std::optional<std::pair<std::uint32_t, std::uint32_t>> image_dimensions(std::span<const std::uint8_t> b) {
+    const auto header = image_header(b);
+    if (!header) return std::nullopt;
+    return std::make_pair(header->width, header->height);
+}
+
+MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes, std::uint32_t max_texture_size) {
     const auto& m = doc.model;
     MemoryEstimate e;
     e.loaded = mul(input_bytes, 2);
@@ -94,8 +117,17 @@ MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes) {
         const int source = texture_image(m, t);  // EXT_texture_webp's source where there is one
         if (source < 0 || static_cast<std::size_t>(source) >= doc.image_bytes.size()) continue;
         const auto& bytes = doc.image_bytes[static_cast<std::size_t>(source)];
-        if (const auto wh = image_dimensions(bytes)) {
-            e.images = add(e.images, mul(mul(wh->first, wh->second), kBytesPerTexel));
+        if (const auto h = image_header(bytes)) {
+            const std::uint64_t texels = mul(h->width, h->height);
+            std::uint64_t stored = texels;
+            const std::uint32_t edge = std::max(h->width, h->height);
+            if (max_texture_size != 0 && edge > max_texture_size) {  // textures.cpp's downscale, rounded up
+                const double s = static_cast<double>(max_texture_size) / edge;
+                stored = static_cast<std::uint64_t>(std::ceil(h->width * s) + 1) *
+                         static_cast<std::uint64_t>(std::ceil(h->height * s) + 1);
+            }
+            e.images = add(e.images, mul(texels, h->float_decoded ? kBytesPerSourceTexelFloat : kBytesPerSourceTexel8));
+            e.images = add(e.images, mul(stored, kBytesPerStoredTexel));
         }
     }
 

@@ -51,16 +51,55 @@ std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std
     return out;
 }
 
-// Texels in the space they are filtered in: linear light for sRGB, vectors for normals.
-std::vector<float> to_working(const std::vector<float>& rgba, ColorRole role) {
-    std::vector<float> w = rgba;
-    for (std::size_t i = 0; i < w.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) {
-            if (role == ColorRole::Srgb) w[i + c] = vmesh::srgb_to_linear(w[i + c]);
-            if (role == ColorRole::Normal) w[i + c] = w[i + c] * 2.0f - 1.0f;
+// The image resampled to dw x dh in working values (linear light for sRGB, vectors 2c - 1 for
+// normals, alpha as is), as resample() of the whole image converted, but without its image-sized
+// float copies (16 bytes a texel: 4 GiB for a 16384^2 source): each source row is converted and
+// filtered horizontally on its own, then added into the destination rows it covers. The sums run
+// in the same order with the same weights, so the result is bit-identical; memory is the output
+// plus two rows.
+std::vector<float> resample_image(const Image& image, ColorRole role, std::uint32_t dw, std::uint32_t dh) {
+    const std::uint32_t sw = image.width, sh = image.height;
+    const auto tx = vmesh::box_taps(sw, dw), ty = vmesh::box_taps(sh, dh);
+    // The destination rows each source row feeds, with its weight (in increasing destination order).
+    std::vector<std::vector<std::pair<std::uint32_t, float>>> feeds(sh);
+    for (std::uint32_t y = 0; y < dh; ++y)
+        for (const vmesh::BoxTap& t : ty[y]) feeds[t.src].emplace_back(y, t.weight);
+    // 8-bit sources: the working value of each code (c = q / 255 in float, then as below).
+    float lut_rgb[256], lut_alpha[256];
+    for (int q = 0; q < 256; ++q) {
+        const float c = static_cast<float>(q) / 255.0f;
+        lut_alpha[q] = c;
+        lut_rgb[q] = role == ColorRole::Srgb ? vmesh::srgb_to_linear(c) : role == ColorRole::Normal ? c * 2.0f - 1.0f : c;
+    }
+    std::vector<float> src_row(std::size_t{sw} * 4), row(std::size_t{dw} * 4);
+    std::vector<float> out(std::size_t{dw} * dh * 4, 0.0f);
+    for (std::uint32_t y = 0; y < sh; ++y) {
+        if (feeds[y].empty()) continue;
+        const std::size_t base = std::size_t{y} * sw * 4;
+        if (!image.rgba8.empty()) {
+            for (std::size_t i = 0; i < src_row.size(); ++i)
+                src_row[i] = (i % 4 == 3 ? lut_alpha : lut_rgb)[image.rgba8[base + i]];
+        } else {
+            for (std::size_t i = 0; i < src_row.size(); ++i) {
+                const float c = image.rgba[base + i];
+                src_row[i] = i % 4 == 3 ? c : role == ColorRole::Srgb ? vmesh::srgb_to_linear(c)
+                                          : role == ColorRole::Normal ? c * 2.0f - 1.0f : c;
+            }
+        }
+        std::fill(row.begin(), row.end(), 0.0f);
+        for (std::uint32_t x = 0; x < dw; ++x) {
+            float* o = &row[std::size_t{x} * 4];
+            for (const vmesh::BoxTap& t : tx[x]) {
+                const float* i = &src_row[std::size_t{t.src} * 4];
+                for (int c = 0; c < 4; ++c) o[c] += t.weight * i[c];
+            }
+        }
+        for (const auto& [dy, weight] : feeds[y]) {
+            float* o = &out[std::size_t{dy} * dw * 4];
+            for (std::size_t k = 0; k < row.size(); ++k) o[k] += weight * row[k];
         }
     }
-    return w;
+    return out;
 }
 
 vmesh::MipFilter filter_of(ColorRole role) {
@@ -193,14 +232,6 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
     return img;
 }
 
-// The image's texels as floats in [0, 1] (8-bit sources are converted here, on demand).
-static std::vector<float> texels_float(const Image& image) {
-    if (!image.rgba.empty() || image.rgba8.empty()) return image.rgba;
-    std::vector<float> out(image.rgba8.size());
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = image.rgba8[i] / 255.0f;
-    return out;
-}
-
 // The stored size of an image: downscaled so that its larger edge is `max_size` (0: no limit).
 static bool downscaled_size(const Image& image, std::uint32_t max_size, std::uint32_t& nw, std::uint32_t& nh) {
     nw = image.width;
@@ -212,11 +243,11 @@ static bool downscaled_size(const Image& image, std::uint32_t max_size, std::uin
     return true;
 }
 
-std::vector<std::uint8_t> base_level(const Image& image, ColorRole role, std::uint32_t max_size,
+std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size,
                                      std::uint32_t& width, std::uint32_t& height) {
     if (downscaled_size(image, max_size, width, height))
-        return encode(resample(to_working(texels_float(image), role), image.width, image.height, width, height), role);
-    if (!image.rgba8.empty()) return image.rgba8;  // level 0 keeps the source texels exactly
+        return encode(resample_image(image, role, width, height), role);
+    if (!image.rgba8.empty()) return std::move(image.rgba8);  // level 0 keeps the source texels exactly
     std::vector<std::uint8_t> level(image.rgba.size());
     for (std::size_t i = 0; i < level.size(); ++i) level[i] = vmesh::quantize_unorm8(image.rgba[i]);
     return level;
@@ -227,10 +258,10 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
     t.srgb = role == ColorRole::Srgb;
     t.unit_vectors = role == ColorRole::Normal;
     std::uint32_t w = image.width, h = image.height;
-    std::vector<float> working = to_working(texels_float(image), role);
+    std::vector<float> working;  // the level above in working values; empty: level 0 is the image itself
     std::uint32_t sw = 0, sh = 0;
     if (downscaled_size(image, max_size, sw, sh)) {
-        working = resample(working, w, h, sw, sh);
+        working = resample_image(image, role, sw, sh);
         w = sw;
         h = sh;
         t.mips.push_back(encode(working, role));
@@ -247,7 +278,7 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
     t.height = h;
     while (w > 1 || h > 1) {
         const std::uint32_t nw = std::max<std::uint32_t>(1, w >> 1), nh = std::max<std::uint32_t>(1, h >> 1);
-        working = resample(working, w, h, nw, nh);
+        working = working.empty() ? resample_image(image, role, nw, nh) : resample(working, w, h, nw, nh);
         if (role == ColorRole::Normal) {  // renormalise the filtered vectors before the next level
             for (std::size_t i = 0; i < working.size(); i += 4) {
                 const double len =
@@ -335,7 +366,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
                 h = raw->height;
                 level0 = raw->mips[0];
             } else {
-                level0 = base_level(*img, job.role, options_.max_texture_size, w, h);
+                level0 = base_level(std::move(*img), job.role, options_.max_texture_size, w, h);
             }
             img = Image{};  // the float image is the largest buffer: gone before encoding
             auto encoded = encode_texture(level0, w, h, job.role, options_, reports[i]);

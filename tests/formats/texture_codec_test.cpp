@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <sys/resource.h>
+
 #include "repair_checksums.h"
 #include "samples.h"
 #include "verve/formats/texture_codec.h"
@@ -234,4 +236,97 @@ TEST_CASE("a corrupted texture file is an error naming its texture, level and of
     auto r = read(bad);
     REQUIRE_FALSE(r);
     CHECK(r.error().code == fmt::ErrorCode::BadLayout);
+}
+
+namespace {
+
+// The process's peak resident memory so far, in MiB (each ctest case runs in its own process).
+long peak_rss_mib() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024;
+}
+
+void put_be32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int s : {24, 16, 8, 0}) out.push_back(static_cast<std::uint8_t>(v >> s));
+}
+void put_le32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    for (int s : {0, 8, 16, 24}) out.push_back(static_cast<std::uint8_t>(v >> s));
+}
+
+// A PNG whose IHDR declares w x h RGBA8 over `idat` bytes of IDAT (CRCs zero: the size checks
+// come first), then IEND.
+std::vector<std::uint8_t> hostile_png(std::uint32_t w, std::uint32_t h, std::uint32_t idat) {
+    std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    put_be32(out, 13);
+    out.insert(out.end(), {'I', 'H', 'D', 'R'});
+    put_be32(out, w);
+    put_be32(out, h);
+    out.insert(out.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
+    put_be32(out, idat);
+    out.insert(out.end(), {'I', 'D', 'A', 'T', 0x78, 0x9c});
+    out.resize(out.size() + idat - 2 + 4, 0);
+    put_be32(out, 0);
+    out.insert(out.end(), {'I', 'E', 'N', 'D', 0, 0, 0, 0});
+    return out;
+}
+
+// A lossless WebP header (RFC 9649, "VP8L") declaring w x h and a chunk of `declared` bytes, of
+// which only the header is present.
+std::vector<std::uint8_t> hostile_webp(std::uint32_t w, std::uint32_t h, std::uint32_t declared) {
+    std::vector<std::uint8_t> out = {'R', 'I', 'F', 'F'};
+    put_le32(out, declared + 12);
+    out.insert(out.end(), {'W', 'E', 'B', 'P', 'V', 'P', '8', 'L'});
+    put_le32(out, declared);
+    out.push_back(0x2f);
+    put_le32(out, (w - 1) | (h - 1) << 14);
+    out.resize(out.size() + 16, 0);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("a hostile 16384^2 header fails fast, before the 1 GiB level is allocated", "[textures]") {
+    const long before = peak_rss_mib();
+    // PNG: 64 IDAT bytes cannot hold 16384^2 texels (deflate's best ratio is 1032:1).
+    const auto png = hostile_png(16384, 16384, 64);
+    auto r = decode_level(ImageFormat::Png, png, 16384, 16384);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadValue);
+    CHECK(r.error().offset == 33);  // the IDAT chunk
+    CHECK_THAT(r.error().message, Catch::Contains("cannot hold a 16384x16384 image"));
+    // A chunk that declares more bytes than the file has.
+    auto cut = hostile_png(64, 64, 4000);
+    cut.resize(200);
+    r = decode_level(ImageFormat::Png, cut, 64, 64);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().offset == 33);
+    CHECK_THAT(r.error().message, Catch::Contains("declares 4000 bytes"));
+    // WebP: a RIFF that declares a megabyte, with 37 bytes present.
+    const auto webp = hostile_webp(16383, 16383, 1u << 20);
+    r = decode_level(ImageFormat::Webp, webp, 16383, 16383);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadValue);
+    INFO(r.error().message);
+    CHECK(r.error().offset <= 16);
+
+    // The same PNG as a vmesh texture: the reader names the texture, level, chunk and file offset.
+    Mesh mesh = samples::sample_mesh();
+    Texture& t = mesh.textures[0];
+    t.width = t.height = kMaxTextureSize;
+    t.encoding = TextureEncoding::Png;
+    t.mips.clear();
+    t.stored = {png};
+    t.level_count = 15;
+    auto bytes = write(mesh);
+    REQUIRE(bytes);
+    const std::uint8_t ihdr[4] = {'I', 'H', 'D', 'R'};
+    const auto file_at = std::search(bytes->begin(), bytes->end(), ihdr, ihdr + 4) - bytes->begin() - 12;
+    auto back = read(*bytes);
+    REQUIRE_FALSE(back);
+    CHECK(back.error().code == fmt::ErrorCode::BadValue);
+    CHECK(back.error().offset == static_cast<std::uint64_t>(file_at) + 33);
+    CHECK_THAT(back.error().message, Catch::Contains("texture 0 level 0 (TEXD, png file"));
+    // Nothing near the 1 GiB the header asks for was touched.
+    CHECK(peak_rss_mib() - before < 64);
 }

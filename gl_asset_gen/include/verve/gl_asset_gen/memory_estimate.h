@@ -10,9 +10,11 @@
 //
 // The model (deliberately an over-estimate; docs/gl_asset_gen.md compares it with measured peaks):
 //   loaded    = 2 x input file (bytes and parsed JSON) + buffers + encoded images
-//   images    = 64 bytes per texel of every image a texture samples, once per texture (decoded
-//               float RGBA from the image module, its copy, the working copy, the resampled level
-//               and the 8-bit mips)
+//   images    = per texture, per texel of its source image 4 bytes (decoded RGBA8) or 32 (16-bit
+//               PNG and CMYK JPEG: OpenImageIO's float RGBA and its copy), plus 20 bytes per texel
+//               of the stored texture (after --max-texture-size: level 0, the float level 1, the
+//               8-bit chain, encoder buffers, measured levels); the downscale streams rows, so no
+//               float copy of the source is made
 //   geometry  = per primitive, V = max(vertices, indices when NORMAL is absent), I = indices
 //               (or V): 3 x (V x max(72, attribute bytes) + morph target bytes + 4 I) for reading,
 //               welding and ordering, plus 2 x (V x 72 + 4 I) per node placing the mesh (the baked
@@ -41,8 +43,9 @@ struct MemoryEstimate {
 // other or truncated bytes.
 std::optional<std::pair<std::uint32_t, std::uint32_t>> image_dimensions(std::span<const std::uint8_t> bytes);
 
-// The estimate for a loaded document (nothing decoded yet); `input_bytes` is the .gltf/.glb size.
-MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes);
+// The estimate for a loaded document (nothing decoded yet); `input_bytes` is the .gltf/.glb size,
+// `max_texture_size` Options::max_texture_size (0: none), the stored size of large images.
+MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes, std::uint32_t max_texture_size = 0);
 
 // "N bytes (loaded A + images B + geometry C)" for diagnostics.
 std::string describe(const MemoryEstimate& e);

@@ -63,8 +63,9 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
 // measured against.
 vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t max_size);
 
-// Level 0 of build_texture() alone (RGBA8, `width` x `height` set to its size), without the chain.
-std::vector<std::uint8_t> base_level(const Image& image, ColorRole role, std::uint32_t max_size,
+// Level 0 of build_texture() alone (RGBA8, `width` x `height` set to its size), without the chain;
+// takes the image so that an 8-bit level 0 kept as is moves instead of being copied.
+std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size,
                                      std::uint32_t& width, std::uint32_t& height);
 
 // One level's error against the raw baked level (build_texture).
