@@ -2,6 +2,8 @@
 # the vinspect tool. Every other part links verve::formats.
 # meshoptimizer: the vertex and index codecs of compact vmesh geometry (1.1).
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
+# TBB: the writer meshopt-codes streams in parallel (vmesh_venc.cpp).
+verve_require_config(TBB libtbb-dev)
 verve_add_library(verve_formats formats
   SOURCES
     src/error.cpp
@@ -24,6 +26,6 @@ verve_add_library(verve_formats formats
     src/dfg.cpp
     src/ltc.cpp
     src/diagnostics.cpp
-  PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer PkgConfig::webp PkgConfig::png)
+  PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer TBB::tbb PkgConfig::webp PkgConfig::png)
 
 add_subdirectory(vinspect)

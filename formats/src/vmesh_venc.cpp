@@ -1,6 +1,8 @@
 // The VENC record and the stored streams (vmesh_venc.h; docs/formats/vmesh.md, "Compact geometry").
 #include "vmesh_venc.h"
 
+#include <tbb/parallel_for.h>
+
 #include <bit>
 #include <cmath>
 #include <string>
@@ -94,30 +96,45 @@ std::string transform_problem(const GeometryEncoding& g) {
 
 }  // namespace
 
-StoredSubmesh store_submesh(const Submesh& s) {
-    StoredSubmesh out;
+static void store_stream(const Submesh& s, std::size_t a, StoredSubmesh& out) {
     const GeometryEncoding& g = s.geometry;
-    for (std::size_t a = 0; a < kAttributeCount; ++a) {
-        if (s.attributes[a].empty() && g.packed[a].empty()) continue;
-        std::vector<std::uint8_t> plain = plain_bytes(s, a);
-        if (g.meshopt) {
-            out.streams[a] = encode_vertices(plain, s.vertex_count,
-                                             stream_stride(static_cast<Attribute>(a), g.formats[a]));
-        } else {
-            out.streams[a] = std::move(plain);
-        }
-    }
+    if (s.attributes[a].empty() && g.packed[a].empty()) return;
+    std::vector<std::uint8_t> plain = plain_bytes(s, a);
     if (g.meshopt) {
-        out.indices = encode_indices(s.indices, s.vertex_count);
+        out.streams[a] = encode_vertices(plain, s.vertex_count, stream_stride(static_cast<Attribute>(a), g.formats[a]));
     } else {
-        fmt::ByteWriter w;
-        if (s.index_type == IndexType::U32) {
-            w.u32_array(s.indices);
-        } else {
-            w.u16_array(s.indices);
-        }
-        out.indices = w.take();
+        out.streams[a] = std::move(plain);
     }
+}
+
+static void store_indices(const Submesh& s, StoredSubmesh& out) {
+    if (s.geometry.meshopt) {
+        out.indices = encode_indices(s.indices, s.vertex_count);
+        return;
+    }
+    fmt::ByteWriter w;
+    if (s.index_type == IndexType::U32) {
+        w.u32_array(s.indices);
+    } else {
+        w.u16_array(s.indices);
+    }
+    out.indices = w.take();
+}
+
+std::vector<StoredSubmesh> store_submeshes(const std::vector<Submesh>& submeshes) {
+    // One task per stream and per index buffer: meshopt's encoders are serial, and a scene is often
+    // one large submesh whose position, normal, uv and index codings then run side by side. Each
+    // task writes only its own slot, so the bytes do not depend on the schedule.
+    constexpr std::size_t kTasks = kAttributeCount + 1;
+    std::vector<StoredSubmesh> out(submeshes.size());
+    tbb::parallel_for(std::size_t{0}, submeshes.size() * kTasks, [&](std::size_t k) {
+        const std::size_t i = k / kTasks, a = k % kTasks;
+        if (a == kAttributeCount) {
+            store_indices(submeshes[i], out[i]);
+        } else {
+            store_stream(submeshes[i], a, out[i]);
+        }
+    });
     return out;
 }
 

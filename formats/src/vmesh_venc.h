@@ -21,8 +21,10 @@ struct StoredSubmesh {
     std::vector<std::uint8_t> indices;
 };
 
-// The stored bytes of `s` as its geometry encoding says (the writer's side).
-StoredSubmesh store_submesh(const Submesh& s);
+// The stored bytes of each submesh as its geometry encoding says (the writer's side): one
+// meshopt coding per stream and index buffer, in parallel (TBB; gl_asset_gen's --jobs limits it),
+// the same bytes on any number of threads.
+std::vector<StoredSubmesh> store_submeshes(const std::vector<Submesh>& submeshes);
 
 // One VENC record (kGeometryRecordSize bytes) for `s` and its stored bytes.
 void write_geometry_record(fmt::ByteWriter& w, const Submesh& s, const StoredSubmesh& stored);

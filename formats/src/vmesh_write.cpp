@@ -62,14 +62,12 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
 
     // Each submesh's streams and indices as stored (plain or meshopt-coded), and their VENC
     // records, present when any submesh is not in the 1.0 layout.
-    std::vector<StoredSubmesh> stored;
-    stored.reserve(mesh.submeshes.size());
+    std::vector<StoredSubmesh> stored = store_submeshes(mesh.submeshes);
     bool compact = false;
     fmt::ByteWriter venc;
-    for (const Submesh& s : mesh.submeshes) {
-        stored.push_back(store_submesh(s));
-        write_geometry_record(venc, s, stored.back());
-        compact = compact || !s.geometry.is_plain();
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        write_geometry_record(venc, mesh.submeshes[i], stored[i]);
+        compact = compact || !mesh.submeshes[i].geometry.is_plain();
     }
     const BlobLayout blobs = layout_blobs(shapes_of(stored));
     if (blobs.vertex_bytes > kU32Max || blobs.index_bytes > kU32Max)
