@@ -77,23 +77,30 @@ double steps_of(std::uint32_t bits) {
     return std::ldexp(1.0, static_cast<int>(bits)) - 1.0;
 }
 
-// A range [lo, lo + extent] mapped onto `bits` bits inside a 16-bit unorm: the stored float
-// `scale` maps q / 65535 back, so one step is scale / 65535 and the top code round(extent / step)
-// stays at or below 2^bits - 1 <= 65535. `lo` is a float of the source, so the offset is exact.
+// A range [lo, lo + extent] mapped onto the codes 0..steps inside a 16-bit unorm (steps <= 65535,
+// any integer: 2^bits - 1 for a bit count, or the fewest steps an error budget allows): the
+// stored float `scale` maps q / 65535 back, so one step is scale / 65535 and the top code
+// round(extent / step) stays at or below `steps`. `lo` is a float of the source, so the offset is exact.
 struct UnormRange {
     float offset = 0;
     float scale = 0;
     double step = 0;  // scale / 65535, as the decoder computes it
 };
-UnormRange unorm_range(double lo, double extent, std::uint32_t bits) {
+UnormRange unorm_range(double lo, double extent, double steps) {
     UnormRange r;
     r.offset = static_cast<float>(lo);
     if (!(extent > 0)) return r;  // every value equal: scale 0, every code 0
     // A hair above extent / steps so that rounding the scale to float never pushes the top value past the
     // last code.
-    r.scale = static_cast<float>(extent / steps_of(bits) * 65535.0 * (1.0 + 1e-6));
+    r.scale = static_cast<float>(extent / steps * 65535.0 * (1.0 + 1e-6));
     r.step = static_cast<double>(r.scale) / 65535.0;
     return r;
+}
+// The significant bits of codes 0..steps (the VENC record's informative `bits`).
+std::uint32_t bits_of(double steps) {
+    std::uint32_t b = 1;
+    while (b < 16 && steps_of(b) < steps) ++b;
+    return b;
 }
 std::uint32_t unorm_code(double v, const UnormRange& r) {
     if (r.step <= 0) return 0;
@@ -104,13 +111,16 @@ double unorm_value(std::uint32_t q, double offset, double scale) {
     return offset + scale * (q / 65535.0);
 }
 
-// The fewest bits in [8, 16] whose worst-case error (half a step along each of `axes` axes) stays
-// within `budget`; 0 when even 16 bits do not.
-std::uint32_t auto_bits(double extent, double budget, double axes) {
-    if (extent <= 0) return 8;
-    for (std::uint32_t b = 8; b <= 16; ++b)
-        if (std::sqrt(axes) * 0.5 * extent / steps_of(b) <= budget) return b;
-    return 0;
+// The fewest steps in [1, 65535] whose worst-case error (half a step along each of `axes` axes)
+// stays within `budget`; 0 when even 65535 do not. Any step count is
+// valid (the scale is a float), so the budget is met without rounding up to a power of two, which
+// would spend up to a bit per axis more than the budget needs.
+double auto_steps(double extent, double budget, double axes) {
+    if (extent <= 0) return 1;
+    if (!(budget > 0)) return 0;
+    const double steps = std::ceil(std::sqrt(axes) * 0.5 * extent / budget * (1.0 + 4e-6));
+    if (steps > 65535) return 0;
+    return std::max(steps, 1.0);
 }
 
 GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions& o,
@@ -123,10 +133,10 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
         hi[i % 3] = std::max(hi[i % 3], static_cast<double>(p[i]));
     }
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-    // The largest Euclidean error of `bits` bits over this submesh's vertices.
-    auto measure = [&](std::uint32_t b) {
+    // The largest Euclidean error of `n` steps over this submesh's vertices.
+    auto measure = [&](double n) {
         std::array<UnormRange, 3> r{};
-        for (std::size_t k = 0; k < 3; ++k) r[k] = unorm_range(lo[k], extent, b);
+        for (std::size_t k = 0; k < 3; ++k) r[k] = unorm_range(lo[k], extent, n);
         double worst = 0;
         for (std::size_t v = 0; v < s.vertex_count; ++v) {
             double d2 = 0;
@@ -139,19 +149,30 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
         }
         return std::sqrt(worst);
     };
-    std::uint32_t bits = o.position_bits;
-    if (bits == 0) {
+    double steps = steps_of(o.position_bits);
+    if (o.position_bits == 0) {
         const double budget = o.position_budget * c.scene_diagonal;
-        bits = auto_bits(extent, budget, 3.0);
-        if (bits == 0) bits = 16;  // the budget is below 16 bits of this submesh: the finest we have
+        steps = auto_steps(extent, budget, 3.0);
+        if (steps == 0) steps = 65535;  // the budget is below 16 bits of this submesh: the finest we have
         // The bound above is the worst case (every axis off by half a step at once); the vertices
-        // a submesh has may all stay within the budget with fewer bits, which meshopt then codes
-        // in fewer bytes. The measured error decides, so the budget still holds exactly.
-        while (bits > 8 && measure(bits - 1) <= budget) --bits;
+        // a submesh has may all stay within the budget with fewer steps, which meshopt then codes
+        // in fewer bytes. The measured error decides, so the budget still holds exactly; each
+        // probe is one pass over the vertices, and large submeshes, whose measured error is near
+        // the bound, stop at the first of each kind.
+        // Halving first (vertices on a coarse grid, e.g. a box's corners, pass all the way down),
+        // then 5% at a time: at most 32 probes.
+        for (const double factor : {0.5, 0.95}) {
+            for (int probe = 0; probe < 16 && steps > 1; ++probe) {
+                const double fewer = std::max(1.0, std::floor(steps * factor));
+                if (measure(fewer) > budget) break;
+                steps = fewer;
+            }
+        }
     }
+    const std::uint32_t bits = bits_of(steps);
     // One scale for the three axes (the largest extent), so that dequantising is a uniform scale.
     std::array<UnormRange, 3> axes{};
-    for (std::size_t k = 0; k < 3; ++k) axes[k] = unorm_range(lo[k], extent, bits);
+    for (std::size_t k = 0; k < 3; ++k) axes[k] = unorm_range(lo[k], extent, steps);
     GeometryEncoding& g = s.geometry;
     g.formats[kP] = StreamFormat::Unorm16;
     g.bits[kP] = static_cast<std::uint8_t>(bits);
@@ -187,17 +208,17 @@ GeometryErrors::value_type quantize_uvs(Submesh& s, Attribute a, const QuantizeO
         lo[i % 2] = std::min(lo[i % 2], static_cast<double>(uv[i]));
         hi[i % 2] = std::max(hi[i % 2], static_cast<double>(uv[i]));
     }
-    std::uint32_t bits = o.uv_bits;
-    if (bits == 0) {
+    double su = steps_of(o.uv_bits), sv = su;
+    if (o.uv_bits == 0) {
         // Half a step per axis is the worst error along that axis; the budget is per axis in texels.
+        // Each axis gets its own step count (the transform has a scale per axis).
         const double budget = texels > 0 ? o.uv_budget_texels / texels : 0.25 / 4096.0;
-        bits = auto_bits(hi[0] - lo[0], budget, 1.0);
-        const std::uint32_t bv = auto_bits(hi[1] - lo[1], budget, 1.0);
-        if (bits == 0 || bv == 0) return {StreamFormat::Float32, 32, 0, true};  // the range needs float
-        bits = std::max(bits, bv);
+        su = auto_steps(hi[0] - lo[0], budget, 1.0);
+        sv = auto_steps(hi[1] - lo[1], budget, 1.0);
+        if (su == 0 || sv == 0) return {StreamFormat::Float32, 32, 0, true};  // the range needs float
     }
-    std::array<UnormRange, 2> axes{unorm_range(lo[0], hi[0] - lo[0], bits),
-                                   unorm_range(lo[1], hi[1] - lo[1], bits)};
+    const std::uint32_t bits = bits_of(std::max(su, sv));
+    std::array<UnormRange, 2> axes{unorm_range(lo[0], hi[0] - lo[0], su), unorm_range(lo[1], hi[1] - lo[1], sv)};
     GeometryEncoding& g = s.geometry;
     g.formats[ai] = StreamFormat::Unorm16;
     g.bits[ai] = static_cast<std::uint8_t>(bits);

@@ -11,6 +11,12 @@
 namespace verve::gl_asset_gen {
 namespace {
 
+// No overdraw pass (meshopt_optimizeOverdraw). Measured 2026-12-23 on ReciprocatingSaw, compact
+// defaults: threshold 1.05 cuts meshoptimizer's overdraw estimate from 1.128 to 1.060 and costs
+// 13.0 kB (2.1%; its reordered clusters code worse in both meshopt codecs), 1.0 reaches 1.075 for
+// 1.7 kB; with either the file stays above gltfpack -cc's (issue 14's bound), without it below.
+constexpr float kOverdrawThreshold = 0.0f;
+
 void add_stream(std::vector<meshopt_Stream>& streams, const std::vector<float>& s, std::size_t n) {
     if (!s.empty()) streams.push_back({s.data(), n * sizeof(float), n * sizeof(float)});
 }
@@ -111,7 +117,7 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
             for (std::size_t c = 0; c < 3; ++c)
                 welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
         }
-        order_triangles(g.indices, unique, welded_pos.data(), 1.05f);
+        order_triangles(g.indices, unique, welded_pos.data(), kOverdrawThreshold);
         std::vector<float>().swap(welded_pos);
         std::vector<unsigned int> fetch(unique);
         const std::size_t used =

@@ -10,11 +10,13 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-// One meshoptimizer pass pair over `indices` (any vertex ids below vertex_count).
+// One meshoptimizer pass pair over `indices` (any vertex ids below vertex_count); threshold 0: the
+// vertex-cache pass alone.
 void order_one(std::uint32_t* indices, std::size_t count, std::size_t vertex_count, const float* positions,
                float threshold) {
     meshopt_optimizeVertexCache(indices, indices, count, vertex_count);
-    meshopt_optimizeOverdraw(indices, indices, count, positions, vertex_count, sizeof(float) * 3, threshold);
+    if (threshold > 0)
+        meshopt_optimizeOverdraw(indices, indices, count, positions, vertex_count, sizeof(float) * 3, threshold);
 }
 
 // A chunk with its vertices renumbered 0..n-1 in order of first use, and the positions of those.

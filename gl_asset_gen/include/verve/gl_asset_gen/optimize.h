@@ -5,9 +5,10 @@
 //    Deltas follow their vertices through every reorder (gather_vertices).
 // 2. Triangles with a repeated index (zero area by construction) are dropped and counted; every
 //    other triangle is kept, including positionally degenerate ones.
-// 3. Vertex-cache order (meshopt_optimizeVertexCache, Forsyth-style with a 16-entry FIFO model),
-//    overdraw (meshopt_optimizeOverdraw, threshold 1.05: at most 5% worse cache efficiency) and
-//    vertex-fetch order (meshopt_optimizeVertexFetchRemap), which also drops unreferenced vertices.
+// 3. Vertex-cache order (meshopt_optimizeVertexCache, Forsyth-style with a 16-entry FIFO model)
+//    and vertex-fetch order (meshopt_optimizeVertexFetchRemap), which also drops unreferenced
+//    vertices. No overdraw pass: its cluster order costs more coded bytes than it is worth to a
+//    page that downloads them (optimize.cpp has the measurement).
 #pragma once
 
 #include <cstdint>
