@@ -6,6 +6,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <string>
 
 #include <jpeglib.h>
 
@@ -71,6 +72,17 @@ std::optional<DirectImage> decode_jpeg(const std::vector<std::uint8_t>& bytes) {
     if (header == 2 || (header == 0 && (image.width > kMaxEdge || image.height > kMaxEdge))) {
         jpeg_destroy_decompress(&j.cinfo);
         return std::nullopt;
+    }
+    // Huffman-coded scans spend at least one bit per 8x8 block of the first component (its DC
+    // code, even in a progressive file's first scan): fewer bytes cannot be the declared image, and
+    // are refused before its w x h x 4 texels are allocated (arithmetic coding has no such bound).
+    const std::uint64_t blocks = (std::uint64_t{image.width} + 7) / 8 * ((std::uint64_t{image.height} + 7) / 8);
+    if (header == 0 && !j.cinfo.arith_code && std::uint64_t{bytes.size()} * 8 < blocks) {
+        image.error = "the JPEG's " + std::to_string(bytes.size()) + " bytes cannot hold a " +
+                      std::to_string(image.width) + "x" + std::to_string(image.height) + " image (at least " +
+                      std::to_string((blocks + 7) / 8) + " bytes of Huffman data, a bit per 8x8 block)";
+        jpeg_destroy_decompress(&j.cinfo);
+        return image;
     }
     if (header == 0) {
         image.rgba.resize(std::size_t{image.width} * image.height * 4);

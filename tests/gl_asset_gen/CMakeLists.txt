@@ -19,10 +19,11 @@ verve_add_catch_test(gl_asset_gen_golden_tests LABEL golden
   SOURCES tangents_reference_test.cpp
   LIBS verve::gl_asset_gen)
 
-find_package(ZLIB REQUIRED)  # huge_texture_test writes its 16384^2 PNG with zlib, not the code under test
+# huge_texture_test writes its 16384^2 PNG with zlib and its JPEG with libjpeg, not the code under test
+find_package(ZLIB REQUIRED)
 verve_add_catch_test(gl_asset_gen_cli_tests LABEL unit
   SOURCES cli_test.cpp huge_texture_test.cpp
-  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::jpeg)
 target_compile_definitions(gl_asset_gen_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
 add_dependencies(gl_asset_gen_cli_tests gl_asset_gen)
 

@@ -7,7 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include <cstdio>
+
 #include <sys/resource.h>
+#include <jpeglib.h>
 #include <zlib.h>
 
 #include "buildsys_support.h"
@@ -55,6 +58,32 @@ std::vector<std::uint8_t> checker_png(std::uint32_t size) {
     return out;
 }
 
+// A 16 x 16 grey baseline JPEG (libjpeg-turbo's encoder, not the code under test).
+std::vector<std::uint8_t> small_jpeg() {
+    jpeg_compress_struct c{};
+    jpeg_error_mgr e{};
+    c.err = jpeg_std_error(&e);
+    jpeg_create_compress(&c);
+    unsigned char* out = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&c, &out, &size);
+    c.image_width = c.image_height = 16;
+    c.input_components = 1;
+    c.in_color_space = JCS_GRAYSCALE;
+    jpeg_set_defaults(&c);
+    jpeg_start_compress(&c, TRUE);
+    std::vector<std::uint8_t> row(16, 128);
+    while (c.next_scanline < 16) {
+        JSAMPROW r = row.data();
+        jpeg_write_scanlines(&c, &r, 1);
+    }
+    jpeg_finish_compress(&c);
+    std::vector<std::uint8_t> bytes(out, out + size);
+    jpeg_destroy_compress(&c);
+    std::free(out);
+    return bytes;
+}
+
 // The quad of test_gltf.h with a base colour texture from the external file `image`.
 void write_textured_quad(const fs::path& gltf, const std::string& image) {
     auto j = t::quad_document({}, 0);
@@ -91,6 +120,21 @@ TEST_CASE("a hostile 16384^2 image header fails fast with a diagnostic", "[textu
     CHECK_THAT(text, Catch::Contains("cannot hold a 16384x16384 image"));
     CHECK(children_peak_rss_mib() < 200);
     CHECK_FALSE(fs::exists(dir / "quad.vmesh"));
+
+    // A JPEG whose frame header (SOF0) declares 16384^2 over a 16^2 image's few hundred bytes.
+    auto jpeg = small_jpeg();
+    std::size_t sof = 2;
+    while (sof + 9 < jpeg.size() && !(jpeg[sof] == 0xff && jpeg[sof + 1] == 0xc0)) ++sof;
+    REQUIRE(sof + 9 < jpeg.size());
+    jpeg[sof + 5] = 0x40, jpeg[sof + 6] = 0;  // height 16384
+    jpeg[sof + 7] = 0x40, jpeg[sof + 8] = 0;  // width 16384
+    std::ofstream(dir / "hostile.jpg", std::ios::binary)
+        .write(reinterpret_cast<const char*>(jpeg.data()), static_cast<std::streamsize>(jpeg.size()));
+    write_textured_quad(dir / "quad_jpeg.gltf", "hostile.jpg");
+    CHECK(t::shell(t::quote(GL_ASSET_GEN_EXE) + " quad_jpeg.gltf -o quad.vmesh", &text, dir) == 1);
+    CHECK_THAT(text, Catch::Contains("error[ImageDecodeError]"));
+    CHECK_THAT(text, Catch::Contains("cannot hold a 16384x16384 image"));
+    CHECK(children_peak_rss_mib() < 200);
 }
 
 TEST_CASE("a real 16384^2 source compiles with --max-texture-size in bounded memory", "[textures]") {
