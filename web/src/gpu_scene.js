@@ -2,12 +2,12 @@
 // instance buffer (the INST records as stored), textures with their samplers, the morph atlas,
 // the environment cube, the DFG table and the LTC tables. Everything is made from the parsed
 // scene, which stays the record: after a context loss the same call rebuilds it all.
-import {textureEncodings} from './decoders.js';
+export {decodeTextures} from './decoders.js';
 import {DFG_TABLE_SIZE, makeDfgTable} from './dfg.js';
 import {floatToHalf, HALF_MAX} from './half.js';
 import {maxLod, usesStoredDfg} from './venv.js';
+import {attributeLayout, streamStride} from './vmesh_geometry.js';
 
-const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
 let builtInDfg = null;  // formats/dfg.h's table as RG16F, made on first use
 export const LOC_INSTANCE0 = 6;
 
@@ -19,13 +19,6 @@ function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
   gl.texParameteri(target, gl.TEXTURE_WRAP_S, wrapS);
   gl.texParameteri(target, gl.TEXTURE_WRAP_T, wrapT);
 }
-
-/**
- * Decodes what needs decoding before upload (textures of a compact encoding). Asynchronous because
- * image encodings decode through createImageBitmap; the RGBA8 of vmesh 1.0 passes through.
- * @returns {Promise<{mips: (Uint8Array|ImageBitmap)[]}[]>}
- */
-export async function decodeTextures(mesh) { return Promise.all(mesh.textures.map((t) => textureEncodings.get(t.encoding).decode(t))); }
 
 function uploadTexture(gl, t, decoded) {
   const id = gl.createTexture();
@@ -52,7 +45,7 @@ function uploadFloatTexture(gl, width, height, data, internal, type) {
 }
 
 function uploadSubmesh(gl, s, mesh, instanceBuffer) {
-  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0};
+  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0};
   gl.bindVertexArray(g.vao);
   s.attributes.forEach((stream, a) => {
     if (!stream) {
@@ -62,9 +55,13 @@ function uploadSubmesh(gl, s, mesh, instanceBuffer) {
     const b = gl.createBuffer();
     g.vbo.push(b);
     gl.bindBuffer(gl.ARRAY_BUFFER, b);
-    gl.bufferData(gl.ARRAY_BUFFER, stream, gl.STATIC_DRAW);
+    // Compact streams as stored (normalized integers the vertex shader decodes), as gl_scene.cpp.
+    const format = s.geometry.formats[a], packed = s.geometry.packed[a];
+    gl.bufferData(gl.ARRAY_BUFFER, packed ?? stream, gl.STATIC_DRAW);
+    g.vertexBytes += (packed ?? stream).byteLength;
+    const layout = attributeLayout(gl, a, format);
     gl.enableVertexAttribArray(a);
-    gl.vertexAttribPointer(a, ATTRIBUTE_COMPONENTS[a], gl.FLOAT, false, 0, 0);
+    gl.vertexAttribPointer(a, layout.size, layout.type, layout.normalized, streamStride(a, format), 0);
   });
   const node = mesh.nodes[s.node];
   if (node.instanceCount > 0) {

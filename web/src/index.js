@@ -2,7 +2,7 @@
 export {autoCamera, eyePosition, orbitCamera, sceneBounds} from './camera.js';
 export {farthestViewDepth, fitClipPlanes} from './clip_planes.js';
 export {handleContextLoss} from './context_loss.js';
-export {morphEncodings, textureEncodings, vertexEncodings} from './decoders.js';
+export {decodeTextures, imageBitmapDecoder, morphEncodings, textureEncodings} from './decoders.js';
 export {buildStream, dump} from './draw_stream.js';
 export {constantEnvironment} from './environment.js';
 export {ErrorCodes, FormatError} from './errors.js';
@@ -15,5 +15,6 @@ export {readAny} from './read_any.js';
 export {Renderer} from './renderer.js';
 export {loadShaders, programSource} from './shaders.js';
 export {readVenv} from './venv.js';
+export {STREAM_FORMAT} from './vmesh_geometry.js';
 export {ATTRIBUTES, readVmesh, TEXTURE_SLOTS, VARIANT, variantText} from './vmesh.js';
 export {xxh64} from './xxh64.js';

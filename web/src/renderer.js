@@ -4,6 +4,7 @@
 // back top row first. The GL state each draw needs is set by its command, never left over.
 import {buildStream} from './draw_stream.js';
 import {frameView} from './frame.js';
+import {imageBitmapDecoder} from './decoders.js';
 import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
 import {hasAreaLight} from './lights.js';
 import {invert, normalize, sub} from './math.js';
@@ -11,6 +12,7 @@ import {activeInfluences} from './morph.js';
 import {ProgramCache} from './programs.js';
 import {DepthAtlas} from './shadow_atlas.js';
 import {lightSlots} from './shadow_plan.js';
+import {STREAM_FORMAT} from './vmesh_geometry.js';
 
 const UNIT = {
   base: 0,
@@ -28,7 +30,6 @@ const UNIT = {
 };
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
-const IDENTITY_UV_DECODE = new Float32Array([0, 0, 1, 1, 0, 0, 1, 1]);  // uv = xy + zw * a_uv, both sets
 
 /**
  * What the C++ runtime draws and this renderer does not yet is refused with BackendUnsupported
@@ -51,7 +52,7 @@ export class Renderer {
   static async create(gl, scene, shaders) {
     const r = new Renderer(gl, scene, shaders);
     const t0 = performance.now();
-    r.decoded = await decodeTextures(scene.mesh);
+    r.decoded = await decodeTextures(scene.mesh, imageBitmapDecoder(gl));
     r.timings.decodeMs = performance.now() - t0;
     r.upload();
     return r;
@@ -161,14 +162,16 @@ export class Renderer {
     if (!s.attributes[1]) gl.vertexAttrib4f(1, 0, 0, 1, 0);
   }
 
-  // The vertex stage's decode of compact streams (renderer.cpp's set_stream_decode): the identity
-  // for float32 streams, the only ones the reader accepts until the compact decoders land.
-  setStreamDecode(p) {
-    const gl = this.gl;
-    gl.uniform4f(p.uniform('u_position_decode'), 0, 0, 0, 1);
-    gl.uniform4fv(p.uniform('u_uv_decode'), IDENTITY_UV_DECODE);
-    gl.uniform1i(p.uniform('u_oct_normal'), 0);
-    gl.uniform1i(p.uniform('u_oct_tangent'), 0);
+  // The vertex stage's decode of compact streams (renderer.cpp's set_stream_decode): the
+  // submesh's position and uv transforms and whether its normals and tangents are octahedral;
+  // identity values for float32 streams.
+  setStreamDecode(p, s) {
+    const gl = this.gl, g = s.geometry;
+    gl.uniform4f(p.uniform('u_position_decode'), g.positionOffset[0], g.positionOffset[1], g.positionOffset[2], g.positionScale);
+    gl.uniform4fv(p.uniform('u_uv_decode'), [...g.uvTransforms[0], ...g.uvTransforms[1]]);
+    const oct = (a) => (g.formats[a] === STREAM_FORMAT.oct8 || g.formats[a] === STREAM_FORMAT.oct16 ? 1 : 0);
+    gl.uniform1i(p.uniform('u_oct_normal'), oct(1));
+    gl.uniform1i(p.uniform('u_oct_tangent'), oct(2));
   }
 
   drawElements(c) {
@@ -297,7 +300,7 @@ export class Renderer {
       const sub_ = this.scene.mesh.submeshes[i], node = this.scene.mesh.nodes[sub_.node];
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
-      this.setStreamDecode(p);
+      this.setStreamDecode(p, sub_);
       this.drawElements({
         op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
         submesh: i,
@@ -349,7 +352,7 @@ export class Renderer {
         this.setMaterial(program, sub_);
         this.setMorph(program, sub_, frame);
         this.setDefaultAttributes(sub_);
-        this.setStreamDecode(program);
+        this.setStreamDecode(program, sub_);
         this.drawElements(c);
       }
     }
@@ -389,7 +392,7 @@ export class Renderer {
       gl.uniform1i(p.uniform('u_pick_id'), c.node + 1);
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
-      this.setStreamDecode(p);
+      this.setStreamDecode(p, sub_);
       this.drawElements(c);
     }
     const px = new Uint8Array(4);

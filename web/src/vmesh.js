@@ -11,6 +11,7 @@ import {align16, checkChunkRules, parseContainer, recordCount} from './container
 import {morphEncodings, textureEncodings} from './decoders.js';
 import {fail} from './errors.js';
 import {StringCursor} from './strings.js';
+import {GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
 import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
@@ -47,7 +48,7 @@ const RULES = [
   ['MRPD', false],
   ['INST', false],
 ].map(([type, required]) => ({type, required}));
-const NODE_SIZE = 48, SUBMESH_SIZE = 128, GEOMETRY_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
+const NODE_SIZE = 48, SUBMESH_SIZE = 128, MATERIAL_SIZE = 224, TEXTURE_SIZE = 48, MORPH_HEADER = 16, MORPH_TARGET = 16;
 
 /** An aligned copy when the caller's bytes are not 16-byte aligned (e.g. a pooled node Buffer). */
 export function alignedBytes(input) {
@@ -134,7 +135,6 @@ export function readVmesh(input) {
       variantBits: v.getUint32(at + 8, true),
       vertexCount: v.getUint32(at + 12, true),
       indexSize: v.getUint32(at + 16, true),
-      indexCount: v.getUint32(at + 20, true),
       morphFirstTarget: v.getUint32(at + 28, true),
       morphTargetCount: v.getUint32(at + 32, true),
       morphBaseTexel: v.getUint32(at + 36, true),
@@ -146,42 +146,44 @@ export function readVmesh(input) {
     const offsets = Array.from({length: 6}, (_, k) => v.getUint32(at + 64 + 4 * k, true));
     for (let k = 88; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
     if (s.indexSize !== 2 && s.indexSize !== 4) fail('BadValue', fileAt + 16, `index size ${s.indexSize} is neither 2 nor 4`);
-    stored.push({offsets, indexOffset: v.getUint32(at + 24, true)});
+    stored.push({offsets, indexOffset: v.getUint32(at + 24, true), indexCount: v.getUint32(at + 20, true)});
     mesh.submeshes.push(s);
   }
-  refuseCompactGeometry(file, mesh.submeshes.length);
+  const geometry = readGeometryRecords(file, stored);
   let vertexBytes = 0, indexBytes = 0;
   const layout = mesh.submeshes.map((s, i) => {
     const attributeOffsets = stored[i].offsets.map((o, a) => {
       if (o === ABSENT) return ABSENT;
       vertexBytes = align16(vertexBytes);
       const here = vertexBytes;
-      vertexBytes += s.vertexCount * ATTRIBUTE_COMPONENTS[a] * 4;
+      vertexBytes += storedStreamBytes(geometry[i], a, s.vertexCount);
       return here;
     });
     indexBytes = align16(indexBytes);
     const indexOffset = indexBytes;
-    indexBytes += s.indexCount * s.indexSize;
+    indexBytes += storedIndexBytes(geometry[i], stored[i].indexCount, s.indexSize);
     return {attributeOffsets, indexOffset};
   });
   if (vertexBytes !== vtxd.size) fail('BadLayout', vtxd.offset, `VTXD is ${vtxd.size} bytes, the submeshes need ${vertexBytes}`);
   if (indexBytes !== indx.size) fail('BadLayout', indx.offset, `INDX is ${indx.size} bytes, the submeshes need ${indexBytes}`);
   const vertexRegions = [], indexRegions = [];
   mesh.submeshes.forEach((s, i) => {
-    const at = submChunk.offset + i * SUBMESH_SIZE;
+    const at = submChunk.offset + i * SUBMESH_SIZE, g = geometry[i];
+    s.geometry = g;
     for (let a = 0; a < 6; ++a) {
       const off = stored[i].offsets[a];
       if (off !== layout[i].attributeOffsets[a])
         fail('BadLayout', at + 64 + 4 * a, `submesh ${i}: ${ATTRIBUTES[a]} stream offset is not the canonical one`);
       if (off === ABSENT) continue;
-      const n = s.vertexCount * ATTRIBUTE_COMPONENTS[a];
-      s.attributes[a] = new Float32Array(bytes.buffer, bytes.byteOffset + vtxd.offset + off, n);
-      vertexRegions.push([off, off + n * 4]);
+      const n = storedStreamBytes(g, a, s.vertexCount);
+      const {packed, floats} = loadStream(s, i, a, g, vtxd.payload.subarray(off, off + n), vtxd.offset + off);
+      s.attributes[a] = floats;
+      g.packed[a] = packed;
+      vertexRegions.push([off, off + n]);
     }
     if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
-    const off = layout[i].indexOffset, size = s.indexCount * s.indexSize;
-    const Ctor = s.indexSize === 2 ? Uint16Array : Uint32Array;
-    s.indices = new Ctor(bytes.buffer, bytes.byteOffset + indx.offset + off, s.indexCount);
+    const off = layout[i].indexOffset, size = storedIndexBytes(g, stored[i].indexCount, s.indexSize);
+    s.indices = loadIndices(s, i, g, stored[i].indexCount, indx.payload.subarray(off, off + size), indx.offset + off);
     indexRegions.push([off, off + size]);
   });
   checkGapsZero(vtxd, vertexRegions);
@@ -241,20 +243,22 @@ export function readVmesh(input) {
       const storedLevels = v.getUint32(at + 44, true);
       if (t.width === 0 || t.height === 0 || t.width > MAX_TEXTURE_SIZE || t.height > MAX_TEXTURE_SIZE || mipCount === 0 || mipCount > 15)
         fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
+      cursor = align16(cursor);
       if (t.encoding !== 1) {
         if (file.minor === 0 || (t.encoding !== 2 && t.encoding !== 3))
           fail('BadValue', fileAt + 12, `texture ${i}: unknown encoding for this version`);
         if (storedLevels === 0 || storedLevels > mipCount) fail('BadValue', fileAt + 44, `texture ${i}: stored level count is outside 1..mip_count`);
-        fail(
-            'UnsupportedEncoding', fileAt + 12,
-            `TEXR texture ${i}: ${TEXTURE_ENCODING_NAMES.get(t.encoding)} levels (data at TEXD byte ${texd.offset + dataOffset}) ` +
-                'are not decoded by the web reader yet; compile with --texture-encoding raw');
+        t.storedLevels = storedLevels;
+        t.mipCount = mipCount;
+        cursor = readEncodedLevels(texd, i, t, storedLevels, cursor, dataOffset, dataSize, fileAt + 36, regions);
+        mesh.textures.push(t);
+        continue;
       }
       // rgba8 stores every level: the field is 0 and every level counts as stored (as vinspect says).
       expectZero(storedLevels, fileAt + 44, 'texture padding');
       t.storedLevels = mipCount;
+      t.mipCount = mipCount;
       const enc = textureEncodings.get(1);
-      cursor = align16(cursor);
       const start = cursor, mipOffsets = [];
       for (let l = 0; l < mipCount; ++l) {
         cursor = align16(cursor);
@@ -323,32 +327,70 @@ export function readVmesh(input) {
     instance: (i) => (inst ? inst.offset + i * INSTANCE_STRIDE : 0),
   };
   validateMesh(mesh, locate);
+  mesh.submeshes.forEach(narrowIndices);
   return mesh;
 }
 
 /**
- * VENC (1.1) after the checks vmesh_read.cpp makes before reading its records (not in a 1.0
- * file, one record per submesh); then the first compact submesh is refused: its streams are
- * unorm16/oct/meshopt bytes, which no float32 view may be laid over.
+ * A png/webp texture's data at `cursor` in TEXD (vmesh_read.cpp's read_encoded_levels): the level
+ * directory, then each stored file at the next 16-byte boundary. The files are kept in
+ * `t.files` ({bytes, offset: file offset}); decoding them needs the browser's image decoder, so
+ * it happens at upload (decoders.js: decodeTextures), which also regenerates the other levels.
+ * PNG files get here the checks libpng's caller makes first (signature, IHDR, the level's size),
+ * at the offsets C++ reports them. Returns the end of the texture's data.
  */
-function refuseCompactGeometry(file, submeshCount) {
-  const venc = file.find('VENC');
-  if (!venc) return;
-  if (file.minor === 0) fail('BadLayout', venc.offset, 'VENC chunk in a version 1.0 file');
-  const count = recordCount(venc, GEOMETRY_SIZE);
-  if (count !== submeshCount) fail('BadLayout', venc.offset, `VENC has ${count} records for ${submeshCount} submeshes`);
-  for (let i = 0; i < count; ++i) {
-    const at = i * GEOMETRY_SIZE;
-    const formats = Array.from({length: 6}, (_, a) => venc.view.getUint32(at + 4 * a, true));
-    const flags = venc.view.getUint32(at + 52, true);
-    if (flags === 0 && formats.every((f) => f === 0)) continue;
-    const streams = formats.map((f, a) => (f ? `${ATTRIBUTES[a]} format ${f}` : '')).filter(Boolean);
-    if (flags & 1) streams.push('meshopt-coded');
-    fail(
-        'UnsupportedEncoding', venc.offset + at,
-        `VENC submesh ${i}: compact geometry (${streams.join(', ')}) is not decoded by the web reader yet; compile with --geometry raw`);
+function readEncodedLevels(texd, index, t, storedLevels, cursor, dataOffset, dataSize, rangeField, regions) {
+  const name = `texture ${index}`, payload = texd.payload;
+  if (dataOffset !== cursor || cursor + 4 * storedLevels > payload.length)
+    fail('BadLayout', rangeField, `${name}: level directory is not at the canonical place`);
+  regions.push([cursor, cursor + 4 * storedLevels]);
+  let at = cursor + 4 * storedLevels;
+  const files = [];
+  for (let l = 0; l < storedLevels; ++l) {
+    const size = texd.view.getUint32(cursor + 4 * l, true);
+    at = align16(at);
+    if (size === 0 || at + size > payload.length)
+      fail('BadLayout', texd.offset + cursor + 4 * l, `${name} level ${l}: file of ${size} bytes runs past TEXD`);
+    files.push({bytes: payload.subarray(at, at + size), offset: texd.offset + at});
+    regions.push([at, at + size]);
+    at += size;
   }
-  fail('BadLayout', venc.offset, 'VENC is present but every submesh is plain float32 (the chunk is left out then)');
+  if (dataSize !== at - cursor) fail('BadLayout', rangeField, `${name}: data range is not the canonical one`);
+  files.forEach((f, l) => {
+    const w = Math.max(1, t.width >>> l), h = Math.max(1, t.height >>> l);
+    const where = `${name} level ${l} (TEXD, ${TEXTURE_ENCODING_NAMES.get(t.encoding)} file at TEXD offset ${f.offset - texd.offset})`;
+    if (t.encoding === 2) checkPngHeader(f, w, h, where);
+  });
+  t.files = files;
+  return at;
+}
+
+const PNG_SIGNATURE = [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a];
+function checkPngHeader(f, w, h, where) {
+  const b = f.bytes;
+  const ihdr = b.length >= 33 && PNG_SIGNATURE.every((v, k) => b[k] === v) && b[12] === 0x49 && b[13] === 0x48 && b[14] === 0x44 && b[15] === 0x52;
+  if (!ihdr) fail('BadValue', f.offset, `${where}: not a PNG file (signature or IHDR missing)`);
+  const dv = new DataView(b.buffer, b.byteOffset, b.length);
+  const pw = dv.getUint32(16), ph = dv.getUint32(20);
+  if (pw !== w || ph !== h) fail('BadValue', f.offset + 16, `${where}: the PNG is ${pw}x${ph}, the level ${w}x${h}`);
+}
+
+/**
+ * VENC (1.1), as vmesh_read.cpp reads it: not in a 1.0 file, one record per submesh, at least
+ * one record not plain. Without it every submesh is plain float32.
+ */
+function readGeometryRecords(file, stored) {
+  const venc = file.find('VENC');
+  if (!venc) return stored.map(() => plainGeometry());
+  if (file.minor === 0) fail('BadLayout', venc.offset, 'VENC chunk in a version 1.0 file');
+  const count = recordCount(venc, GEOMETRY_RECORD_SIZE);
+  if (count !== stored.length) fail('BadLayout', venc.offset, `VENC has ${count} records for ${stored.length} submeshes`);
+  const records = stored.map((st, i) => {
+    const at = i * GEOMETRY_RECORD_SIZE;
+    return readGeometryRecord(venc.view, at, venc.offset + at, i, st.offsets.map((o) => o !== ABSENT));
+  });
+  if (records.every(isPlain)) fail('BadLayout', venc.offset, 'VENC is present but every submesh is plain float32 (the chunk is left out then)');
+  return records;
 }
 
 /** "pbr|normal_map|..." as the stream dump prints a variant. */

@@ -107,9 +107,14 @@ export function validateMesh(mesh, at) {
   mesh.textures.forEach((t, i) => {
     const bad = (what) => fail('BadValue', at.texture(i), `texture ${i}: ${what}`);
     if (t.width === 0 || t.height === 0 || t.width > 16384 || t.height > 16384) bad(`size ${t.width}x${t.height} is outside 1..16384`);
-    if (t.encoding !== 1) bad('unknown encoding');
+    const encoded = t.encoding === 2 || t.encoding === 3;
+    if (t.encoding !== 1 && !encoded) bad('unknown encoding');
     if (t.srgb && t.unitVectors) bad('a normal map (unit vectors) cannot be sRGB');
-    if (t.mips.length === 0 || t.mips.length > maxMipCount(t.width, t.height)) bad(`${t.mips.length} mip levels for ${t.width}x${t.height}`);
+    const levels = t.mipCount;
+    if (levels === 0 || levels > maxMipCount(t.width, t.height)) bad(`${levels} mip levels for ${t.width}x${t.height}`);
+    // png/webp: the stored files (their levels are decoded at upload, decoders.js).
+    if (encoded && (t.files.length === 0 || t.files.length > levels)) bad(`${t.files.length} stored files for ${levels} levels`);
+    if (encoded && t.encoding === 3 && Math.max(t.width, t.height) > 16383) bad('WebP levels are at most 16383 texels wide');
     t.mips.forEach((mip, l) => {
       if (mip.length !== Math.max(1, t.width >>> l) * Math.max(1, t.height >>> l) * 4) bad(`mip ${l} has the wrong size`);
     });

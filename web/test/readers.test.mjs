@@ -14,12 +14,14 @@ import path from 'node:path';
 import test from 'node:test';
 import {fileURLToPath} from 'node:url';
 
+import {decodeTextures} from '../src/decoders.js';
 import {FormatError} from '../src/errors.js';
 import {readAny} from '../src/read_any.js';
 import {xxh64} from '../src/xxh64.js';
+import {readPngBytes} from '../tools/png.mjs';
 
 import {chunksOf, mutations} from './mutations.js';
-import {compile, ensureDir, lighting, tools} from './scenes.mjs';
+import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, tools} from './scenes.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -58,8 +60,12 @@ if (process.env.VERVE_BIN) {
   const work = ensureDir(process.env.VERVE_WORK_DIR);
   vinspect = t.vinspect;
   const {venv, ltc} = lighting(t, work);
-  for (const name of ['mixed_materials', 'morph_cube', 'instanced_grid'])
-    files.push(compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', `${name}.gltf`), path.join(work, `${name}.vmesh`)));
+  // The default (compact: VENC, meshopt) geometry; png levels where there are textures, which
+  // node decodes (pngjs; webp only the browser, browser.test.mjs); one raw file.
+  const sample = (name) => path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', `${name}.gltf`);
+  files.push(compile(t, sample('mixed_materials'), path.join(work, 'mixed_materials.png.vmesh'), ['--texture-encoding', 'png']));
+  for (const name of ['morph_cube', 'instanced_grid']) files.push(compile(t, sample(name), path.join(work, `${name}.vmesh`)));
+  files.push(compile(t, sample('mixed_materials'), path.join(work, 'mixed_materials.raw.vmesh'), RAW_LAYOUT_FLAGS));
   files.push(venv, ltc);
 }
 
@@ -88,7 +94,7 @@ for (const file of files) {
     for (const c of chunksOf(bytes)) assert.equal(xxh64(bytes.subarray(c.offset, c.offset + c.size)), dv.getBigUint64(c.entryAt + 24, true), c.type);
     readAny(bytes, file);
   });
-  test(`${path.basename(file)}: damaged variants fail like vinspect --verify`, {skip: vinspect ? false : 'VERVE_VINSPECT not set'}, () => {
+  test(`${path.basename(file)}: damaged variants fail like vinspect --verify`, {skip: vinspect ? false : 'VERVE_VINSPECT not set'}, async () => {
     const dir = mkdtempSync(path.join(tmpdir(), 'verve-web-'));
     const ext = path.extname(file);
     let checked = 0;
@@ -99,7 +105,9 @@ for (const file of files) {
         const want = expected[i];
         let got = {code: 'ok'};
         try {
-          readAny(m.bytes, file);
+          const read = readAny(m.bytes, file);
+          // As vinspect, the png levels decoded too (pngjs here; the browser: createImageBitmap).
+          if (read.kind === 'vmesh') await decodeTextures(read.model, async (bytes) => readPngBytes(bytes));
         } catch (e) {
           if (!(e instanceof FormatError)) throw e;
           got = {code: e.code, offset: e.offset};

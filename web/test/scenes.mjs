@@ -16,14 +16,14 @@ export function tools(bin) {
 }
 
 /**
- * The raw vmesh 1.1 layout (float32 streams, RGBA8 texture levels): the web library does not
- * decode the compact encodings gl_asset_gen writes by default yet (VENC via npm meshoptimizer,
- * png/webp via createImageBitmap are the next step; docs/web.md) and refuses them.
+ * The raw vmesh 1.1 layout (float32 streams, RGBA8 texture levels, no VENC). The tests compile
+ * with gl_asset_gen's default (meshopt-coded unorm16/oct8 geometry, webp levels) and keep one
+ * raw case each, so both paths of the readers and the renderer stay covered.
  */
 export const RAW_LAYOUT_FLAGS = ['--geometry', 'raw', '--texture-encoding', 'raw'];
 
-/** Compiles `src` to `out` with gl_asset_gen in the raw layout (errors: its stderr). */
-export function compile(t, src, out, flags = RAW_LAYOUT_FLAGS) {
+/** Compiles `src` to `out` with gl_asset_gen, its default encodings unless `flags` say (errors: its stderr). */
+export function compile(t, src, out, flags = []) {
   execFileSync(t.gl_asset_gen, [src, '-o', out, ...flags], {stdio: 'pipe'});
   return out;
 }
@@ -38,12 +38,14 @@ export function lighting(t, work) {
 
 /** Sample scenes, each with the options that exercise what it has (lights, morphs, cameras). */
 export function sampleCases(t, source, work, {venv, ltc}) {
-  const sample = (name) => {
+  const sample = (name, flags = [], suffix = '') => {
     const gltf = path.join(source, 'sample-inputs', name + '.gltf');
-    return compile(t, existsSync(gltf) ? gltf : gltf.replace(/\.gltf$/, '.glb'), path.join(work, name + '.vmesh'));
+    return compile(t, existsSync(gltf) ? gltf : gltf.replace(/\.gltf$/, '.glb'), path.join(work, name + suffix + '.vmesh'), flags);
   };
   return [
     {name: 'mixed_materials', model: sample('mixed_materials'), args: ['--env', venv]},
+    // The one raw-layout render (float32 streams, RGBA8 levels with their stored mips).
+    {name: 'mixed_materials_raw', model: sample('mixed_materials', RAW_LAYOUT_FLAGS, '.raw'), args: ['--env', venv]},
     {
       name: 'shadow',
       model: sample('shadow'),

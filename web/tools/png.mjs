@@ -21,8 +21,11 @@ export function writePng(file, {width, height, rgba}) {
 }
 
 /** @returns {{width: number, height: number, rgba: Uint8Array}} */
-export function readPng(file) {
-  const png = PNG.sync.read(readFileSync(file));
+export function readPng(file) { return readPngBytes(readFileSync(file)); }
+
+/** A PNG file's bytes as straight RGBA8 (pngjs expands palette, grey and tRNS). */
+export function readPngBytes(bytes) {
+  const png = PNG.sync.read(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength));
   return {width: png.width, height: png.height, rgba: new Uint8Array(png.data.buffer, png.data.byteOffset, png.data.byteLength)};
 }
 

@@ -1,5 +1,5 @@
 // A static file server on 127.0.0.1 for the pages of web/: the library (web/), the exported
-// shaders (/shaders.json) and the files a page loads (/files/NAME, from an explicit map, or a
+// shaders (/shaders.json), npm meshoptimizer's modules (/node_modules/meshoptimizer/*.js) and the files a page loads (/files/NAME, from an explicit map, or a
 // whole directory under /data/). Nothing outside those is served; nothing listens beyond loopback.
 import {createReadStream, statSync} from 'node:fs';
 import {createServer} from 'node:http';
@@ -46,7 +46,9 @@ export function startServer({shaders, files = new Map(), dataDir = null, port = 
       res.writeHead(302, {Location: '/viewer/index.html' + url.search});
       res.end();
       return;
-    } else if (!name.split('/').includes('node_modules'))
+    } else if (/^\/node_modules\/meshoptimizer\/[\w.]+\.js$/.test(name))
+      file = path.join(WEB_ROOT, name);  // the one npm module a page imports (import map)
+    else if (!name.split('/').includes('node_modules'))
       file = inside(WEB_ROOT, name);
     let size = -1;
     try {
