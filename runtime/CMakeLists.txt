@@ -6,6 +6,24 @@ verve_require_pkgconfig(GLESv2 glesv2 libgles-dev)
 # OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4.
 verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
 
+# The GLSL ES 3.00 sources (runtime/shaders/*.glsl), one copy for both runtimes: embedded here as
+# C++ constants (runtime/src/shaders.h) and exported for the web library by vshader_export below.
+set(VERVE_GLSL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+set(VERVE_GLSL_STAGES
+  kVertexShader=vertex.vert.glsl kPbrFragment=pbr.frag.glsl kShadowFragment=shadow.frag.glsl
+  kPickFragment=pick.frag.glsl kPointDistanceFragment=point_distance.frag.glsl
+  kPrepassFragment=prepass.frag.glsl kBackgroundVertex=background.vert.glsl
+  kBackgroundFragment=background.frag.glsl)
+file(GLOB VERVE_GLSL_FILES CONFIGURE_DEPENDS ${VERVE_GLSL_DIR}/*.glsl)
+set(VERVE_GLSL_CPP ${CMAKE_CURRENT_BINARY_DIR}/glsl_sources.cpp)
+string(JOIN "," VERVE_GLSL_STAGE_ARG ${VERVE_GLSL_STAGES})
+add_custom_command(OUTPUT ${VERVE_GLSL_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${VERVE_GLSL_DIR} -DSTAGES=${VERVE_GLSL_STAGE_ARG}
+          -DOUTPUT=${VERVE_GLSL_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_glsl.cmake
+  DEPENDS ${VERVE_GLSL_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_glsl.cmake
+  COMMENT "Embedding the GLSL sources (runtime/shaders/*.glsl)"
+  VERBATIM)
+
 verve_add_library(verve_runtime runtime
   SOURCES
     src/camera.cpp
@@ -18,9 +36,7 @@ verve_add_library(verve_runtime runtime
     src/draw_stream.cpp
     src/morph.cpp
     src/shader_variant.cpp
-    src/shaders_vertex.cpp
-    src/shaders_pbr.cpp
-    src/shaders_passes.cpp
+    ${VERVE_GLSL_CPP}
     src/egl_context.cpp
     src/gl_program.cpp
     src/gl_scene.cpp
@@ -32,10 +48,13 @@ verve_add_library(verve_runtime runtime
   PUBLIC_LIBS verve::formats
   PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2 PkgConfig::OpenImageIO)
 
+# glsl_sources.cpp (in the build tree) includes src/shaders.h.
+target_include_directories(verve_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
 verve_add_tool(vpreview SOURCES main.cpp webgl2_backend.cpp LIBS verve::runtime CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# The shader texts and variant defines for the web library (web/src/shaders.js): one copy of each
-# shader for both runtimes. <build>/web/shaders.json is what the browser fetches.
+# The shader texts (the embedded runtime/shaders/*.glsl) and variant defines for the web library
+# (web/src/shaders.js). <build>/web/shaders.json is what the browser fetches.
 add_executable(vshader_export shader_export_main.cpp)
 target_link_libraries(vshader_export PRIVATE verve::runtime nlohmann_json::nlohmann_json)
 verve_target_defaults(vshader_export)

@@ -3,8 +3,8 @@
 // one copy of each shader: the JavaScript prepends "#version 300 es" and the same "#define X 1"
 // lines this runtime's shader_variant.cpp writes, and edits nothing else.
 //
-// Until the sources move to shared .glsl files (docs/web.md, "Shaders"), the texts are taken from
-// the runtime's own assembled programs: the body is what follows the version and define lines.
+// The texts are runtime/shaders/*.glsl as the C++ build embeds them (includes resolved), taken
+// from the runtime's own assembled programs: the body is what follows the version and define lines.
 #include <nlohmann/json.hpp>
 
 #include <cstdio>

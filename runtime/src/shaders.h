@@ -1,24 +1,8 @@
-// Private: the GLSL ES 3.00 texts the variant generator assembles (shaders_*.cpp).
+// Private: the GLSL ES 3.00 texts the variant generator assembles: runtime/shaders/*.glsl,
+// embedded at build time by runtime/cmake/embed_glsl.cmake (<build>/runtime/glsl_sources.cpp).
 #pragma once
 
-#include <array>
-#include <cstddef>
-
 namespace verve::runtime::detail {
-
-// The string literals `parts` joined at compile time, NUL-terminated: a GLSL snippet written once
-// and spliced into several stages.
-template <std::size_t... N>
-constexpr std::array<char, (N + ...) - sizeof...(N) + 1> join_glsl(const char (&... parts)[N]) {
-    std::array<char, (N + ...) - sizeof...(N) + 1> out{};
-    std::size_t at = 0;
-    (
-        [&] {
-            for (std::size_t i = 0; i + 1 < N; ++i) out[at++] = parts[i];
-        }(),
-        ...);
-    return out;
-}
 
 extern const char* const kVertexShader;           // shared vertex stage
 extern const char* const kPbrFragment;            // Cook-Torrance + IBL + lights

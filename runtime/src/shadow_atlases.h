@@ -1,5 +1,5 @@
 // Private: the GL side of shadow_plan.h: the depth atlas and the point distance atlas, their
-// passes, and the uniforms the PBR program reads them with (shaders_shadow_fog.h).
+// passes, and the uniforms the PBR program reads them with (runtime/shaders/shadow_lookup.glsl).
 #pragma once
 
 #include <GLES3/gl3.h>

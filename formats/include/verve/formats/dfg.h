@@ -9,7 +9,7 @@
 // alpha = r^2, with G2 the height-correlated Smith masking-shadowing of Heitz 2014
 // ("Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs", JCGT 3(2), eq. 99):
 //   G2 = 1 / (1 + Lambda(v) + Lambda(l)),  Lambda(w) = (sqrt(1 + alpha^2 tan^2 theta_w) - 1) / 2,
-// the same G as the runtime's direct-lighting BRDF (runtime/src/shaders_pbr.cpp), so IBL and
+// the same G as the runtime's direct-lighting BRDF (runtime/shaders/pbr.frag.glsl), so IBL and
 // punctual lights agree. (Until venv 1.2's gen_demo_hdr, the stored table used Smith-Schlick
 // with k = alpha / 2 while the runtime's fallback used this one.)
 //

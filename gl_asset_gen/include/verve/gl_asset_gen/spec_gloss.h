@@ -5,7 +5,7 @@
 //   c_diff = diffuse * (1 - max(specular)),  F0 = specular,  perceptual roughness 1 - glossiness
 // (the extension's specification), verve.gl's metallic-roughness shader with
 //   c_diff = base * (1 - m),                 F0 = mix(0.04, base, m)
-// (glTF 2.0 Appendix B, runtime/src/shaders_pbr.cpp). Matching both on the perceived brightness
+// (glTF 2.0 Appendix B, runtime/shaders/pbr.frag.glsl). Matching both on the perceived brightness
 // b(c) = sqrt(0.299 r^2 + 0.587 g^2 + 0.114 b^2) of c_diff (D) and F0 (S) gives, for S > 0.04,
 //   0.04 m^2 + (D + S - 0.08) m + (0.04 - S) = 0
 // (Khronos' convert-between-workflows sample solves the same equation for its older

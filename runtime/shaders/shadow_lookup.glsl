@@ -1,23 +1,6 @@
-// Private: the GLSL blocks of the shadow lookups and of fog, spliced into the PBR fragment stage
-// (shaders_pbr.cpp) and kept apart from its BRDF and IBL code. Layouts: shadow_plan.h.
-#pragma once
-
-namespace verve::runtime::detail {
-
-// A value in [0, 1) in four 8-bit channels and back (each channel carries 8 more bits; the
-// subtraction makes every channel an exact k / 255, so an RGBA8 target stores it unrounded).
-inline constexpr char kPackUnit[] = R"GLSL(
-vec4 pack_unit(float v) {
-    vec4 e = fract(clamp(v, 0.0, 0.99999) * vec4(1.0, 255.0, 65025.0, 16581375.0));
-    return e - e.yzww * vec4(1.0 / 255.0, 1.0 / 255.0, 1.0 / 255.0, 0.0);
-}
-float unpack_unit(vec4 c) {
-    return dot(c, vec4(1.0, 1.0 / 255.0, 1.0 / 65025.0, 1.0 / 16581375.0));
-}
-)GLSL";
-
 // Shadow visibility of the lights (1 lit, 0 shadowed), per light kind; v_world is the receiver.
-inline constexpr char kShadowLookup[] = R"GLSL(
+// Layouts: runtime/src/shadow_plan.h; the uniforms: runtime/src/shadow_atlases.cpp. Included by pbr.frag.glsl.
+
 #ifdef HAS_SHADOW
 // The depth atlas: the sun's cascades are tiles 0 .. u_sun_cascades - 1.
 uniform sampler2DShadow u_shadow_atlas;
@@ -120,30 +103,3 @@ float slot_shadow(int i, vec3 n) {
 #endif
     return 1.0;
 }
-)GLSL";
-
-// Distance fog (fog.h), on linear radiance before exposure and the tonemap.
-inline constexpr char kFogBlock[] = R"GLSL(
-#ifdef HAS_FOG
-uniform int u_fog_mode;     // 1 linear, 2 exp, 3 exp2
-uniform vec3 u_fog_color;   // linear radiance
-uniform vec3 u_fog_params;  // near, far, density
-vec3 apply_fog(vec3 color) {
-    float d = length(v_world - u_camera_pos);  // radial eye-space distance
-    float f = 0.0;
-    if (u_fog_mode == 1) {
-        f = clamp((d - u_fog_params.x) / (u_fog_params.y - u_fog_params.x), 0.0, 1.0);
-    } else if (u_fog_mode == 2) {
-        f = 1.0 - exp(-u_fog_params.z * d);
-    } else if (u_fog_mode == 3) {
-        float x = u_fog_params.z * d;
-        f = 1.0 - exp(-x * x);
-    }
-    return mix(color, u_fog_color, f);
-}
-#else
-vec3 apply_fog(vec3 color) { return color; }
-#endif
-)GLSL";
-
-}  // namespace verve::runtime::detail

@@ -1,9 +1,7 @@
-// The vertex stage shared by every program (PBR, shadow, pick): instancing, morph targets.
-#include "shaders.h"
+// The vertex stage shared by every mesh program (PBR, shadow, point distance, prepass, pick):
+// the compact streams decoded (u_position_decode, u_uv_decode, u_oct_*; docs/formats/vmesh.md),
+// instancing, morph targets.
 
-namespace verve::runtime::detail {
-
-const char* const kVertexShader = R"GLSL(
 precision highp float;
 precision highp int;
 
@@ -116,6 +114,3 @@ void main() {
     v_mirrored = determinant(linear_part) < 0.0 ? 1.0 : 0.0;
     gl_Position = u_view_proj * world;
 }
-)GLSL";
-
-}  // namespace verve::runtime::detail

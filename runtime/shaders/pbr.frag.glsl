@@ -7,25 +7,7 @@
 //   Rect light: LTC (Heitz, Dupuy, Hill, Neubelt 2016), edge integral of Hill and Heitz's 2017
 //   course notes, horizon clipping by the sphere form factor table (docs/ltc.md).
 //   ACES: Stephen Hill's fit of the RRT + ODT.
-#include "shaders.h"
-#include "shaders_shadow_fog.h"
 
-namespace verve::runtime::detail {
-
-// ACES filmic tone mapping (Stephen Hill's fit of the RRT + ODT), one text in both the PBR and
-// the background fragments.
-constexpr char kAces[] = R"GLSL(
-vec3 aces(vec3 c) {
-    const mat3 input_mat = mat3(0.59719, 0.07600, 0.02840, 0.35458, 0.90834, 0.13383, 0.04823, 0.01566, 0.83777);
-    const mat3 output_mat = mat3(1.60475, -0.10208, -0.00327, -0.53108, 1.10813, -0.07276, -0.07367, -0.00605, 1.07602);
-    c = input_mat * c;
-    vec3 a = c * (c + 0.0245786) - 0.000090537;
-    vec3 b = c * (0.983729 * c + 0.4329510) + 0.238081;
-    return clamp(output_mat * (a / b), 0.0, 1.0);
-}
-)GLSL";
-
-constexpr auto kPbrText = join_glsl(R"GLSL(
 precision highp float;
 precision highp int;
 precision highp sampler2DShadow;
@@ -95,8 +77,10 @@ uniform vec3 u_rect_ey;
 uniform vec3 u_rect_color;      // emitted radiance: colour * intensity
 #endif
 
-)GLSL",
-                                    kPackUnit, kShadowLookup, kFogBlock, R"GLSL(
+#include "pack_unit.glsl"
+#include "shadow_lookup.glsl"
+#include "fog.glsl"
+
 vec2 slot_uv(int slot) {
     vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv0;
     return u_uv_matrix[slot] * vec3(uv, 1.0);
@@ -192,8 +176,8 @@ vec3 rect_light(vec3 n, vec3 v, float roughness, vec3 diffuse_color, vec3 f0) {
     return u_rect_color * (spec * spec_albedo + diff * diffuse_color);
 }
 #endif
-)GLSL",
-                                    kAces, R"GLSL(
+#include "aces.glsl"
+
 void main() {
     vec4 base = u_base_factor * v_color * texture(u_base_map, slot_uv(0));  // sRGB format: linear here
     if (u_alpha_mode == 1 && base.a < u_alpha_cutoff) discard;
@@ -274,55 +258,3 @@ void main() {
     // The framebuffer is SRGB8_ALPHA8: the GL encodes on write.
     o_color = vec4(color, u_alpha_mode == 2 ? base.a : 1.0);
 }
-)GLSL");
-const char* const kPbrFragment = kPbrText.data();
-
-const char* const kShadowFragment = R"GLSL(
-precision highp float;
-in vec3 v_world;
-out vec4 o_color;
-void main() { o_color = vec4(1.0); }
-)GLSL";
-
-const char* const kPickFragment = R"GLSL(
-precision highp float;
-precision highp int;
-uniform int u_pick_id;  // node index + 1
-out vec4 o_color;
-void main() {
-    o_color = vec4(float(u_pick_id & 255), float((u_pick_id >> 8) & 255), float((u_pick_id >> 16) & 255), 255.0) / 255.0;
-}
-)GLSL";
-
-const char* const kBackgroundVertex = R"GLSL(
-precision highp float;
-out vec2 v_ndc;
-void main() {
-    vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2)) * 2.0 - 1.0;
-    v_ndc = p;
-    gl_Position = vec4(p, 1.0, 1.0);
-}
-)GLSL";
-
-constexpr auto kBackgroundText = join_glsl(R"GLSL(
-precision highp float;
-precision highp int;
-in vec2 v_ndc;
-uniform mat4 u_inverse_view_proj;
-uniform samplerCube u_env;
-uniform float u_exposure;
-uniform int u_tonemap;
-out vec4 o_color;
-)GLSL",
-                                           kAces, R"GLSL(
-void main() {
-    vec4 near = u_inverse_view_proj * vec4(v_ndc, -1.0, 1.0);
-    vec4 far = u_inverse_view_proj * vec4(v_ndc, 1.0, 1.0);
-    vec3 dir = normalize(far.xyz / far.w - near.xyz / near.w);
-    vec3 c = textureLod(u_env, dir, 0.0).rgb * u_exposure;
-    o_color = vec4(u_tonemap == 1 ? aces(c) : clamp(c, 0.0, 1.0), 1.0);
-}
-)GLSL");
-const char* const kBackgroundFragment = kBackgroundText.data();
-
-}  // namespace verve::runtime::detail
