@@ -14,9 +14,6 @@ export const ErrorCodes = Object.freeze([
   'BadValue',
   'BadReference',
   'IoError',
-  // The web readers only: valid data in an encoding they do not decode yet (vmesh 1.1 VENC
-  // geometry, png/webp textures). The C++ readers decode these.
-  'UnsupportedEncoding',
 ]);
 
 export class FormatError extends Error {

@@ -126,6 +126,8 @@ async function runPreviewUnchecked(config, shaders) {
   const gl = createContext();
   const renderer = await Renderer.create(gl, scene, shaders);
   Object.assign(timings, renderer.timings);
+  // What the GPU holds of the geometry: packed streams of a compact file, float32 otherwise.
+  timings.vertexBufferBytes = renderer.gpu.submeshes.reduce((n, g) => n + g.vertexBytes, 0);
   const out = {timings};
   if (config.printStream) out.stream = dump(renderer.stream(frame), scene.mesh);
   if (config.pick) {

@@ -14,20 +14,58 @@ const clamp01 = (v) => Math.min(Math.max(v, 0), 1);
 // round(255 c) half away from zero; c >= 0, so Math.round (half up) is the same.
 const quantizeUnorm8 = (v) => Math.round(f(clamp01(v) * 255));
 
-/** box_taps: for each of `d` destination texels, the source texels and their weights. */
+/**
+ * box_taps: for each of `d` destination texels, the source texels and their weights, flat:
+ * destination i's taps are first[i] .. first[i + 1] - 1 of src / weight.
+ */
 function boxTaps(s, d) {
-  const taps = [];
+  const src = [], weight = [], first = [0];
   const ratio = s / d;
   for (let i = 0; i < d; ++i) {
-    const lo = i * ratio, hi = (i + 1) * ratio, row = [];
+    const lo = i * ratio, hi = (i + 1) * ratio;
     for (let k = Math.floor(lo); k < s && k < hi; ++k) {
       const w = Math.min(hi, k + 1) - Math.max(lo, k);
-      if (w > 1e-9) row.push({src: k, weight: f(w / ratio)});
+      if (w > 1e-9) {
+        src.push(k);
+        weight.push(f(w / ratio));
+      }
     }
-    taps.push(row);
+    first.push(src.length);
   }
-  return taps;
+  return {src: Int32Array.from(src), weight: Float32Array.from(weight), first: Int32Array.from(first)};
 }
+
+// sRGB encoding then 8-bit quantisation, q(c) = round(255 linear_to_srgb(clamp(c))), is a
+// non-decreasing step function of the float c: the smallest float reaching each step, found once
+// by bisection over the float32 bit patterns of [0, 1], turns it into 8 comparisons per value with
+// exactly the same result (no Math.pow per texel).
+let srgbSteps = null;
+function srgbQuantizer() {
+  if (srgbSteps) return srgbSteps;
+  const exact = (c) => quantizeUnorm8(linearToSrgb(clamp01(c)));
+  const bits = new Uint32Array(1), asFloat = new Float32Array(bits.buffer);
+  const fromBits = (b) => {
+    bits[0] = b;
+    return asFloat[0];
+  };
+  const one = 0x3f800000;  // the bits of 1.0f; below it, float order is integer order
+  srgbSteps = new Float32Array(256);
+  for (let q = 1; q < 256; ++q) {
+    let lo = 0, hi = one;  // exact(fromBits(hi)) >= q
+    while (lo < hi) {
+      const mid = (lo + hi) >>> 1;
+      if (exact(fromBits(mid)) >= q) hi = mid; else lo = mid + 1;
+    }
+    srgbSteps[q] = fromBits(lo);
+  }
+  return srgbSteps;
+}
+const quantizeSrgb = (steps, c) => {
+  let q = 0;
+  for (let step = 128; step > 0; step >>= 1)
+    if (q + step < 256 && c >= steps[q + step]) q += step;
+  return q;
+};
 
 /** The texture's mip filter from its content (0 linear, 1 sRGB, 2 unit vectors). */
 export const mipFilterOf = (t) => (t.srgb ? MIP_FILTER.srgb : t.unitVectors ? MIP_FILTER.unitVector : MIP_FILTER.linear);
@@ -50,9 +88,9 @@ export function nextMipLevel(level, width, height, filter) {
   const source = new Float32Array(width * 4), row = new Float32Array(dw * 4), sum = new Float32Array(dw * 4);
   for (let y = 0; y < dh; ++y) {
     sum.fill(0);
-    for (const vt of ty[y]) {
+    for (let v = ty.first[y]; v < ty.first[y + 1]; ++v) {
       // The source row in working space, filtered horizontally (rows first, then columns).
-      const base = vt.src * width * 4;
+      const base = ty.src[v] * width * 4, vw = ty.weight[v];
       for (let i = 0; i < source.length; i += 4) {
         source[i] = rgb[level[base + i]];
         source[i + 1] = rgb[level[base + i + 1]];
@@ -60,10 +98,17 @@ export function nextMipLevel(level, width, height, filter) {
         source[i + 3] = alpha[level[base + i + 3]];
       }
       row.fill(0);
-      for (let x = 0; x < dw; ++x)
-        for (const ht of tx[x])
-          for (let c = 0; c < 4; ++c) row[x * 4 + c] = row[x * 4 + c] + f(ht.weight * source[ht.src * 4 + c]);
-      for (let k = 0; k < sum.length; ++k) sum[k] = sum[k] + f(vt.weight * row[k]);
+      for (let x = 0; x < dw; ++x) {
+        const o = x * 4;
+        for (let h = tx.first[x]; h < tx.first[x + 1]; ++h) {
+          const i = tx.src[h] * 4, w = tx.weight[h];
+          row[o] = row[o] + f(w * source[i]);
+          row[o + 1] = row[o + 1] + f(w * source[i + 1]);
+          row[o + 2] = row[o + 2] + f(w * source[i + 2]);
+          row[o + 3] = row[o + 3] + f(w * source[i + 3]);
+        }
+      }
+      for (let k = 0; k < sum.length; ++k) sum[k] = sum[k] + f(vw * row[k]);
     }
     encodeWorkingRow(sum, dw, filter, out, y * dw * 4);
   }
@@ -71,7 +116,7 @@ export function nextMipLevel(level, width, height, filter) {
 }
 
 function encodeWorkingRow(working, texels, filter, out, at) {
-  const v = new Float32Array(3);
+  const v = new Float32Array(3), steps = filter === MIP_FILTER.srgb ? srgbQuantizer() : null;
   for (let t = 0; t < texels; ++t) {
     const w = t * 4, o = at + t * 4;
     v[0] = working[w];
@@ -86,7 +131,9 @@ function encodeWorkingRow(working, texels, filter, out, at) {
       }
       for (let c = 0; c < 3; ++c) v[c] = f(v[c] * 0.5) + 0.5;
     } else if (filter === MIP_FILTER.srgb) {
-      for (let c = 0; c < 3; ++c) v[c] = linearToSrgb(clamp01(v[c]));
+      for (let c = 0; c < 3; ++c) out[o + c] = quantizeSrgb(steps, v[c]);
+      out[o + 3] = quantizeUnorm8(working[w + 3]);
+      continue;
     }
     for (let c = 0; c < 3; ++c) out[o + c] = quantizeUnorm8(v[c]);
     out[o + 3] = quantizeUnorm8(working[w + 3]);

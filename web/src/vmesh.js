@@ -3,10 +3,10 @@
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
 //
-// vmesh 1.1: the raw layout (no VENC, rgba8 textures, content 2) reads exactly as in C++. What
-// this reader cannot decode yet (VENC compact geometry, png/webp texture levels) is refused with
-// UnsupportedEncoding at the VENC record / TEXR encoding field, after the checks C++ makes before
-// decoding them, never misread as float32 or RGBA8.
+// vmesh 1.1: the raw layout reads exactly as in C++; compact geometry (VENC: unorm16/oct
+// streams, meshopt coding) is decoded here by vmesh_geometry.js, with C++'s checks; png/webp
+// texture levels are checked here (directory, layout, PNG header) and decoded at upload
+// (decoders.js: decodeTextures), since a browser decodes images asynchronously.
 import {align16, checkChunkRules, parseContainer, recordCount} from './container.js';
 import {morphEncodings, textureEncodings} from './decoders.js';
 import {fail} from './errors.js';

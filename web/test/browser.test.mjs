@@ -19,7 +19,7 @@ import {previewInPage} from '../tools/page_preview.mjs';
 import {psnr, readPng, writePng} from '../tools/png.mjs';
 import {startServer} from '../tools/server.mjs';
 
-import {mutations} from './mutations.js';
+import {chunksOf, mutations, rehash} from './mutations.js';
 import {compile, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
 
 // Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 40..60 dB,
@@ -56,7 +56,7 @@ for (const name of ['ReciprocatingSaw']) {
     console.log(`# skipped corpus model ${name}: ${gltf} is absent`);
     continue;
   }
-  // compile(): the raw layout, as every web test (the compact decoders are the next step).
+  // The default (compact) compile, as gl_asset_gen writes it.
   cases.push({name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv]});
 }
 const measured = [];
@@ -115,8 +115,51 @@ test('damaged files fail in the browser with vinspect --verify codes and offsets
   }
 });
 
+test('webp levels decoded in the page equal those of the C++ decoder (vinspect --textures), mips regenerated', async () => {
+  const file = path.join(work, 'mixed_materials.vmesh');
+  files.set('levels.vmesh', file);
+  const dir = mkdtempSync(path.join(work, 'levels-'));
+  try {
+    execFileSync(t.vinspect, ['--textures', dir, file], {stdio: 'pipe'});
+    const got = await page.evaluate(async () => (await import('/test/browser_checks.js')).decodedLevels('/files/levels.vmesh'));
+    let worst = 0, differing = 0, total = 0;
+    got.forEach((mips, i) => mips.forEach((b64, l) => {
+      const mine = Buffer.from(b64, 'base64'), theirs = readPng(path.join(dir, `t${i}_l${l}.png`)).rgba;
+      assert.equal(mine.length, theirs.length, `texture ${i} level ${l} size`);
+      for (let k = 0; k < mine.length; ++k) {
+        const d = Math.abs(mine[k] - theirs[k]);
+        worst = Math.max(worst, d);
+        differing += d !== 0;
+      }
+      total += mine.length;
+    }));
+    measured.push(`webp levels: ${differing} of ${total} values differ, by at most ${worst}`);
+    // Chromium decodes WebP with libwebp, as formats/ does: the same texels, the same mips.
+    assert.equal(worst, 0);
+  } finally {
+    rmSync(dir, {recursive: true, force: true});
+  }
+});
+
+test('a damaged webp level (behind valid checksums) fails in the page as in vinspect --verify', async () => {
+  const good = new Uint8Array(readFileSync(path.join(work, 'mixed_materials.vmesh')));
+  const texd = chunksOf(good).find((c) => c.type === 'TEXD');
+  const bad = good.slice();
+  bad[texd.offset + 16 + 8] ^= 0x20;  // the first file's 'WEBP' tag (after its 4-byte directory)
+  rehash(bad);
+  const where = path.join(work, 'bad-webp.vmesh');
+  writeFileSync(where, bad);
+  const v = spawnSync(t.vinspect, ['--verify', where], {encoding: 'utf8'});
+  const m = /error\[(\w+)\]: byte (\d+)/.exec(v.stderr + v.stdout);
+  assert.ok(m, v.stderr);
+  const got = await page.evaluate(
+      async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), [Buffer.from(bad).toString('base64')]);
+  assert.deepEqual(got[0], {code: m[1], offset: Number(m[2])});
+  assert.equal(got[0].offset, texd.offset + 16);
+});
+
 test('context loss: resources recreated from the record, the next frame is the same', async () => {
-  files.set('loss.vmesh', path.join(work, 'mixed_materials.vmesh'));
+  files.set('loss.vmesh', path.join(work, 'mixed_materials.vmesh'));  // compact: packed streams, decoded webp
   const r = await page.evaluate(async () => (await import('/test/browser_checks.js')).contextLossRoundTrip('/files/loss.vmesh', window.verveShaders));
   assert.equal(r.lost, true);
   assert.equal(r.restoredEvents, 1);

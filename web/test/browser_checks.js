@@ -1,6 +1,7 @@
 // Checks that run inside the render page (tools/render.html), called through page.evaluate by
 // browser.test.mjs. Each returns plain data for node to assert on.
 import {handleContextLoss} from '../src/context_loss.js';
+import {decodeTextures, imageBitmapDecoder} from '../src/decoders.js';
 import {FormatError} from '../src/errors.js';
 import {resolveFrame} from '../src/frame.js';
 import {createContext, loadScene} from '../src/preview.js';
@@ -9,17 +10,34 @@ import {Renderer} from '../src/renderer.js';
 
 const fromBase64 = (s) => Uint8Array.from(atob(s), (c) => c.charCodeAt(0));
 
-/** Reads each damaged file; returns [{code, offset}] or {code: 'ok'}. */
-export function readDamaged(cases) {
-  return cases.map((b64) => {
+let decoderContext = null;
+const pageDecoder = () => imageBitmapDecoder((decoderContext ??= document.createElement('canvas').getContext('webgl2')));
+
+/** Reads each damaged file, a .vmesh's png/webp levels decoded too; [{code, offset}] or {code: 'ok'}. */
+export async function readDamaged(cases) {
+  const out = [];
+  for (const b64 of cases) {
     try {
-      readAny(fromBase64(b64));
-      return {code: 'ok'};
+      const read = readAny(fromBase64(b64));
+      if (read.kind === 'vmesh') await decodeTextures(read.model, pageDecoder());
+      out.push({code: 'ok'});
     } catch (e) {
-      if (!(e instanceof FormatError)) return {code: 'Exception', message: String(e)};
-      return {code: e.code, offset: e.offset};
+      out.push(e instanceof FormatError ? {code: e.code, offset: e.offset} : {code: 'Exception', message: String(e)});
     }
-  });
+  }
+  return out;
+}
+
+/** Every texture level of the .vmesh at `url` as the page decodes it (base64 RGBA8 per level). */
+export async function decodedLevels(url) {
+  const bytes = new Uint8Array(await (await fetch(url)).arrayBuffer());
+  const decoded = await decodeTextures(readAny(bytes).model, pageDecoder());
+  const b64 = (u8) => {
+    let s = '';
+    for (let i = 0; i < u8.length; i += 0x8000) s += String.fromCharCode(...u8.subarray(i, i + 0x8000));
+    return btoa(s);
+  };
+  return decoded.map((t) => t.mips.map(b64));
 }
 
 const digest = (rgba) => {

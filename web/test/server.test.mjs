@@ -1,5 +1,6 @@
 // The loopback server of the pages (tools/server.mjs): only web/, the shaders, the mapped files
-// and the data directory are served; traversal, node_modules and malformed paths are refused.
+// the data directory and npm meshoptimizer's modules are served; traversal, the rest of
+// node_modules and malformed paths are refused.
 import assert from 'node:assert/strict';
 import {mkdtempSync, rmSync, writeFileSync} from 'node:fs';
 import {request} from 'node:http';
@@ -30,8 +31,11 @@ test('serves what it maps and nothing else, on 127.0.0.1', async () => {
     assert.equal((await get(server.url, '/files/m.vmesh')).body, 'VMSH');
     assert.equal((await get(server.url, '/data/a.vmesh')).body, 'VMSH');
     assert.equal((await get(server.url, '/src/index.js')).status, 200);
+    // The one npm module pages import (the import map's meshoptimizer/), and only its .js files.
+    assert.equal((await get(server.url, '/node_modules/meshoptimizer/meshopt_decoder.module.js')).status, 200);
     for (const bad
              of ['/files/other', '/data/../../etc/passwd', '/data/%2e%2e/%2e%2e/etc/passwd', '/../../etc/passwd', '/node_modules/pngjs/package.json',
+                 '/node_modules/meshoptimizer/package.json', '/node_modules/meshoptimizer/../pngjs/lib/png.js',
                  '/src/nothing.js'])
       assert.equal((await get(server.url, bad)).status, 404, bad);
     assert.equal((await get(server.url, '/%E0%A4%A')).status, 400);

@@ -1,6 +1,7 @@
 // vpreview --backend webgl2 end to end (ctest: web_vpreview_backend_test, label browser): the
 // command line, the JSON hand-over, the node driver, the PNG written, the stream and pick lines
-// printed as the EGL backend prints them, and a damaged file's diagnostic and exit code.
+// printed as the EGL backend prints them, and a damaged file's diagnostic and exit code. The model
+// is gl_asset_gen's default compile (meshopt-coded compact geometry).
 import assert from 'node:assert/strict';
 import {spawnSync} from 'node:child_process';
 import {readFileSync, writeFileSync} from 'node:fs';
@@ -40,13 +41,6 @@ test('a damaged model: the same diagnostic and exit code 1 from both backends', 
   assert.equal(egl.status, 1);
   assert.equal(web.status, 1);
   assert.equal(web.stderr, egl.stderr);
-});
-
-test('a compact model (gl_asset_gen default): the web backend refuses it with UnsupportedEncoding, exit 1', () => {
-  const compact = compile(t, path.join(process.env.VERVE_SOURCE_DIR, 'sample-inputs', 'morph_cube.gltf'), path.join(work, 'compact.vmesh'), []);
-  const web = vpreview([compact, '--backend', 'webgl2', '-o', path.join(work, 'x.png')]);
-  assert.equal(web.status, 1, web.stderr);
-  assert.match(web.stderr, /error\[UnsupportedEncoding\].*VENC submesh 0: compact geometry .*--geometry raw/);
 });
 
 test('an unknown backend is a command-line error', () => {
