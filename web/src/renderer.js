@@ -31,17 +31,6 @@ const UNIT = {
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
 
-/**
- * What the C++ runtime draws and this renderer does not yet is refused with BackendUnsupported
- * (never drawn differently): the point lights' distance atlas.
- */
-function refuseUnsupported(stream) {
-  const refuse = (what) => {
-    throw Object.assign(new Error(`${what} (docs/web.md, "Not yet"; use vpreview --backend egl)`), {code: 'BackendUnsupported'});
-  };
-  if (stream.features.pointShadow) refuse('--light point:...: the WebGL2 renderer has no point-light shadow atlas yet');
-}
-
 export class Renderer {
   /**
    * @param {WebGL2RenderingContext} gl
@@ -271,7 +260,7 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
     gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
     gl.uniform1i(p.uniform('u_dfg'), UNIT.dfg);
-    if (stream.features.shadow) this.shadowAtlas.bind(p, stream.shadows, forward, UNIT.shadow);
+    if (stream.features.shadow || stream.features.pointShadow) this.shadowAtlas.bind(p, stream.shadows, forward, UNIT.shadow, UNIT.pointShadow);
     if (stream.features.areaLight) {
       gl.activeTexture(gl.TEXTURE0 + UNIT.ltc1);
       gl.bindTexture(gl.TEXTURE_2D, gpu.ltc1);
@@ -293,7 +282,6 @@ export class Renderer {
       throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), {code: 'MissingLtc'});
     this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
-    refuseUnsupported(s);
     const {viewProjection, eye} = frameView(frame);
     const forward = normalize(sub(frame.camera.target, eye));
     this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, (p, i) => {

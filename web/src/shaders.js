@@ -6,8 +6,9 @@
 
 /**
  * @typedef {{vertex: string, pbr_fragment: string, shadow_fragment: string, pick_fragment: string,
- *   background_vertex: string, background_fragment: string, pbr_defines: Object<string, string[]>,
- *   shadow_defines: Object<string, string[]>, pick_defines: Object<string, string[]>}} ShaderTexts
+ *   point_distance_fragment: string, background_vertex: string, background_fragment: string,
+ *   pbr_defines: Object<string, string[]>, shadow_defines: Object<string, string[]>,
+ *   pick_defines: Object<string, string[]>, point_distance_defines: Object<string, string[]>}} ShaderTexts
  */
 
 /** @returns {Promise<ShaderTexts>} */
@@ -23,12 +24,13 @@ const assemble = (defines, body) => '#version 300 es\n' + defines.map((d) => `#d
 // renderer.cpp's program key: the depth atlas, the LTC tables, the point atlas, fog.
 const featureBits = (f) => (f.shadow ? 1 : 0) | (f.areaLight ? 2 : 0) | (f.pointShadow ? 4 : 0) | (f.fog ? 8 : 0);
 
-/** @param {'pbr'|'shadow'|'pick'|'background'} kind */
+/** @param {'pbr'|'shadow'|'pick'|'point_distance'|'background'} kind */
 export function programSource(texts, kind, bits = 0, features = {}) {
   if (kind === 'background')
     return {vertex: assemble([], texts.background_vertex), fragment: assemble([], texts.background_fragment), key: 'background'};
   const defines = kind === 'pbr' ? texts.pbr_defines[`${bits}/${featureBits(features)}`] : texts[`${kind}_defines`][String(bits)];
   if (!defines) throw new Error(`the shaders define no ${kind} variant ${bits}`);
-  const fragment = kind === 'pbr' ? texts.pbr_fragment : kind === 'shadow' ? texts.shadow_fragment : texts.pick_fragment;
+  const fragment = texts[`${kind}_fragment`];
+  if (!fragment) throw new Error(`the shaders have no ${kind} fragment stage`);
   return {vertex: assemble(defines, texts.vertex), fragment: assemble(defines, fragment), key: `${kind}:${bits}/${featureBits(features)}`};
 }

@@ -1,12 +1,12 @@
-// The depth shadow atlas (runtime/src/shadow_atlases.cpp, its depth half): one DEPTH_COMPONENT24
-// texture of square tiles holding the sun's cascades, then one tile per other casting
-// directional, spot or rect light (shadow_plan.js lays them out); each pass draws only its
-// visible nodes' opaque and masked submeshes, and `bind` sets the PBR program's lookup uniforms
-// exactly as the C++ runtime does. The point lights' RGBA8 distance atlas is not ported yet: the
-// renderer refuses plans with point casters (docs/web.md).
+// The shadow atlases (runtime/src/shadow_atlases.cpp): one DEPTH_COMPONENT24 texture of square
+// tiles holding the sun's cascades, then one tile per other casting directional, spot or rect
+// light, and the point lights' RGBA8 distance atlas (3 columns of 512^2 tiles, caster c's face f
+// in tile 6 c + f, each texel the packed distance / far: runtime/shaders/point_distance.frag.glsl),
+// both laid out by shadow_plan.js. Each pass draws only its visible nodes' opaque and masked
+// submeshes, and `bind` sets the PBR program's lookup uniforms exactly as the C++ runtime does.
 import {checkGl} from './gpu_scene.js';
-import {multiply} from './math.js';
-import {MAX_CASCADES} from './shadow_plan.js';
+import {cross, multiply, normalize} from './math.js';
+import {CUBE_FACES, MAX_CASCADES, MAX_POINT_CASTERS, POINT_TILE_SIZE} from './shadow_plan.js';
 
 const f = Math.fround;
 export const MAX_DEPTH_TILES = MAX_CASCADES + 4 + 1;  // cascades, punctual slots, rect
@@ -27,6 +27,10 @@ export class DepthAtlas {
     this.tex = null;
     this.side = 0;
     this.draws = 0;
+    this.pointFbo = null;
+    this.pointTex = null;
+    this.pointDepth = null;
+    this.pointHeight = 0;
   }
 
   target(side) {
@@ -56,6 +60,35 @@ export class DepthAtlas {
     this.side = side;
   }
 
+  pointTarget(casters) {
+    const gl = this.gl, width = 3 * POINT_TILE_SIZE, height = 2 * POINT_TILE_SIZE * casters;
+    if (this.pointFbo && this.pointHeight === height) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, this.pointFbo);
+      return;
+    }
+    if (!this.pointFbo) {
+      this.pointFbo = gl.createFramebuffer();
+      this.pointTex = gl.createTexture();
+      this.pointDepth = gl.createRenderbuffer();
+    }
+    gl.bindTexture(gl.TEXTURE_2D, this.pointTex);
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
+    // Packed distances must not be filtered: nearest, PCF in the shader.
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, this.pointDepth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.pointFbo);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.pointTex, 0);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.pointDepth);
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+      throw Object.assign(new Error('the point shadow atlas framebuffer is incomplete'), {code: 'GlError'});
+    this.pointHeight = height;
+  }
+
   /**
    * Renders every depth pass of the plan into its tile. `draw(program, submesh)` sets the
    * submesh's morph and default attributes and draws it; `programs.get('shadow', bits)` compiles.
@@ -63,27 +96,42 @@ export class DepthAtlas {
   render(plan, mesh, programs, draw) {
     const gl = this.gl;
     this.draws = 0;
-    if (plan.depthTiles === 0) return;
+    if (plan.passes.length === 0) return;
     gl.enable(gl.DEPTH_TEST);
     gl.depthFunc(gl.LEQUAL);
     gl.depthMask(true);
     gl.disable(gl.BLEND);
     gl.disable(gl.CULL_FACE);
     gl.disable(gl.SCISSOR_TEST);
-    this.target(plan.depthColumns * plan.depthTileSize);
-    gl.clear(gl.DEPTH_BUFFER_BIT);
-    gl.enable(gl.POLYGON_OFFSET_FILL);
-    gl.polygonOffset(1.5, 2.0);
+    if (plan.depthTiles > 0) {
+      this.target(plan.depthColumns * plan.depthTileSize);
+      gl.clear(gl.DEPTH_BUFFER_BIT);
+    }
+    if (plan.pointCasters > 0) {
+      this.pointTarget(plan.pointCasters);
+      gl.clearColor(1, 1, 1, 1);  // unpacks to >= 1: nothing closer than the far distance
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    }
     const size = plan.depthTileSize, cols = plan.depthColumns;
     for (const pass of plan.passes) {
-      if (pass.kind === 'point') continue;
-      gl.viewport((pass.tile % cols) * size, Math.floor(pass.tile / cols) * size, size, size);
+      const point = pass.kind === 'point';
+      if (point) {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, this.pointFbo);
+        gl.viewport((pass.tile % 3) * POINT_TILE_SIZE, Math.floor(pass.tile / 3) * POINT_TILE_SIZE, POINT_TILE_SIZE, POINT_TILE_SIZE);
+        gl.disable(gl.POLYGON_OFFSET_FILL);
+      } else {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+        gl.viewport((pass.tile % cols) * size, Math.floor(pass.tile / cols) * size, size, size);
+        gl.enable(gl.POLYGON_OFFSET_FILL);
+        gl.polygonOffset(1.5, 2.0);
+      }
       mesh.submeshes.forEach((s, i) => {
         if (mesh.materials[s.material].alphaMode === 2) return;
         if (s.node >= pass.visible.length || !pass.visible[s.node]) return;
-        const p = programs.get('shadow', s.variantBits & GEOMETRY_BITS);
+        const p = programs.get(point ? 'point_distance' : 'shadow', s.variantBits & GEOMETRY_BITS);
         gl.useProgram(p.id);
         gl.uniformMatrix4fv(p.uniform('u_view_proj'), false, pass.viewProjection);
+        if (point) gl.uniform4f(p.uniform('u_point_light'), pass.eye[0], pass.eye[1], pass.eye[2], pass.far);
         draw(p, i);
         ++this.draws;
       });
@@ -92,8 +140,12 @@ export class DepthAtlas {
     checkGl(gl, 'shadow passes');
   }
 
-  /** Binds the atlas to `unit` and sets a PBR program's lookup uniforms; `forward` is the camera's view direction. */
-  bind(p, plan, forward, unit) {
+  /**
+   * Binds the depth atlas to `unit` and the point atlas to `pointUnit` and sets a PBR program's
+   * lookup uniforms; `forward` is the camera's view direction.
+   */
+  bind(p, plan, forward, unit, pointUnit) {
+    this.bindPoint(p, plan, pointUnit);
     const gl = this.gl;
     if (plan.depthTiles === 0) return;
     const matrices = new Float32Array(16 * MAX_DEPTH_TILES), rects = new Float32Array(4 * MAX_DEPTH_TILES);
@@ -129,10 +181,37 @@ export class DepthAtlas {
     gl.uniform1i(p.uniform('u_rect_tile'), plan.rectTile);
   }
 
+  bindPoint(p, plan, unit) {
+    const gl = this.gl;
+    if (plan.pointCasters === 0) return;
+    const lights = new Float32Array(4 * MAX_POINT_CASTERS), right = new Float32Array(18), up = new Float32Array(18);
+    for (const pass of plan.passes) {
+      if (pass.kind !== 'point') continue;
+      lights.set([...pass.eye, pass.far], 4 * Math.floor(pass.tile / 6));
+    }
+    CUBE_FACES.forEach((cf, face) => {
+      // look_at's side and up vectors, so the lookup inverts exactly what the pass drew.
+      const side = normalize(cross(cf.forward, cf.up));
+      right.set(side, 3 * face);
+      up.set(cross(side, cf.forward), 3 * face);
+    });
+    gl.activeTexture(gl.TEXTURE0 + unit);
+    gl.bindTexture(gl.TEXTURE_2D, this.pointTex);
+    gl.uniform1i(p.uniform('u_point_atlas'), unit);
+    gl.uniform4fv(p.uniform('u_point_light'), lights);
+    gl.uniform3fv(p.uniform('u_face_right'), right);
+    gl.uniform3fv(p.uniform('u_face_up'), up);
+    gl.uniform1iv(p.uniform('u_slot_point'), new Int32Array(plan.slotPoint));
+  }
+
   /** Forgets the GL objects (after a context loss they belong to the dead context). */
   clear() {
     this.fbo = null;
     this.tex = null;
     this.side = 0;
+    this.pointFbo = null;
+    this.pointTex = null;
+    this.pointDepth = null;
+    this.pointHeight = 0;
   }
 }

@@ -72,6 +72,14 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30'],
       psnrMin: 60
     },
+    // Both atlases: a casting point light's six faces (the RGBA8 distance atlas) and the sun's depth
+    // tile. Measured 59.9 dB; with the point light's shadow left out of the EGL frame 32.2.
+    {
+      name: 'point_shadow',
+      model: sample('shadow'),
+      args: ['--camera', '30,-35,5', '--light', 'point:1.2,1.6,0.8,12,shadow', '--light', 'dir:-0.5,-1,0.3,1,shadow'],
+      psnrMin: 50
+    },
     {name: 'shadow_fog', model: sample('shadow'), args: ['--camera', '20,-25,5', '--fog', 'exp2,0.6,0.65,0.7,0,1,0.25']},
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
