@@ -42,17 +42,19 @@ int main(int argc, char** argv) {
     out["format"] = "verve-shaders/1";
     const rt::ShaderSource base = rt::pbr_shader(1, {});
     const rt::ShaderSource shadow = rt::shadow_shader(0), pick = rt::pick_shader(0),
-                           distance = rt::point_distance_shader(0), bg = rt::background_shader();
+                           distance = rt::point_distance_shader(0), prepass = rt::prepass_shader(0),
+                           bg = rt::background_shader();
     out["vertex"] = body(base.vertex, base.defines);
     out["pbr_fragment"] = body(base.fragment, base.defines);
     out["shadow_fragment"] = body(shadow.fragment, shadow.defines);
     out["pick_fragment"] = body(pick.fragment, pick.defines);
     out["point_distance_fragment"] = body(distance.fragment, distance.defines);
+    out["prepass_fragment"] = body(prepass.fragment, prepass.defines);
     out["background_vertex"] = body(bg.vertex, bg.defines);
     out["background_fragment"] = body(bg.fragment, bg.defines);
     // Defines per variant: "BITS/FEATURES" with FEATURES = shadow | 2 area_light | 4 point_shadow | 8 fog
     // (renderer.cpp's program key).
-    nlohmann::ordered_json pbr, depth, picking, distances;
+    nlohmann::ordered_json pbr, depth, picking, distances, prepasses;
     for (std::uint32_t bits = 0; bits < 32; ++bits) {
         for (std::uint32_t f = 0; f < 16; ++f) {
             const rt::SceneFeatures features{(f & 1) != 0, (f & 2) != 0, (f & 4) != 0, (f & 8) != 0};
@@ -68,13 +70,15 @@ int main(int argc, char** argv) {
         depth[std::to_string(bits)] = rt::shadow_shader(bits).defines;
         picking[std::to_string(bits)] = rt::pick_shader(bits).defines;
         distances[std::to_string(bits)] = rt::point_distance_shader(bits).defines;
+        prepasses[std::to_string(bits)] = rt::prepass_shader(bits).defines;
     }
     out["pbr_defines"] = pbr;
     out["shadow_defines"] = depth;
     out["pick_defines"] = picking;
     out["point_distance_defines"] = distances;
+    out["prepass_defines"] = prepasses;
     for (const char* key : {"vertex", "pbr_fragment", "shadow_fragment", "pick_fragment", "point_distance_fragment",
-                            "background_vertex", "background_fragment"})
+                            "prepass_fragment", "background_vertex", "background_fragment"})
         if (out[key].get<std::string>().empty()) {
             std::cerr << "vshader_export: could not take the " << key << " text apart from its defines\n";
             return 4;

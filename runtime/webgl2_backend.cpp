@@ -86,6 +86,8 @@ ordered_json to_json(const rt::PreviewOptions& o) {
                                                               {"near", o.fog.near},
                                                               {"far", o.fog.far},
                                                               {"density", o.fog.density}};
+    // --debug: the depth + normal prepass instead of the shaded frame.
+    j["debug"] = o.debug == rt::DebugView::Depth ? "depth" : o.debug == rt::DebugView::Normals ? "normals" : "none";
     j["turntable"] = o.turntable;
     j["printStream"] = o.print_stream;
     j["pick"] = o.pick ? ordered_json::array({o.pick->first, o.pick->second}) : ordered_json();
@@ -96,12 +98,6 @@ ordered_json to_json(const rt::PreviewOptions& o) {
 }  // namespace
 
 rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
-    // What the web renderer does not draw yet is refused, never drawn differently (docs/web.md).
-    if (options.debug != rt::DebugView::None)
-        return rt::make_error(
-            "BackendUnsupported",
-            "--debug: the webgl2 backend has no depth or normal prepass view yet (use --backend egl)",
-            diag::ExitCode::CommandLine);
     const std::string web = env_or("VERVE_WEB_DIR", VERVE_WEB_DIR);
     const std::string node = env_or("VERVE_NODE", "node");
     const std::string driver = web + "/tools/vpreview_webgl2.mjs";

@@ -10,12 +10,13 @@ import {namedMorphWeights} from './morph.js';
 /**
  * @param {object} mesh from readVmesh
  * @param {{width?: number, height?: number, camera?: null | {yawDeg: number, pitchDeg: number, distance: number},
- *   lights?: null | object[], morphWeights?: number[], namedMorphWeights?: [string, number][]}} options
+ *   lights?: null | object[], morphWeights?: number[], namedMorphWeights?: [string, number][],
+ *   debug?: 'none'|'depth'|'normals'}} options
  */
 export function resolveFrame(mesh, options = {}) {
-  // What the WebGL2 renderer does not draw yet is refused, never drawn differently (docs/web.md).
-  const unsupported = (option, what) => Object.assign(new Error(`${option}: ${what} (use vpreview --backend egl)`), {code: 'BackendUnsupported'});
-  if (options.debug && options.debug !== 'none') throw unsupported('--debug', 'the WebGL2 renderer has no depth or normal prepass view yet');
+  const debug = options.debug ?? 'none';
+  if (!['none', 'depth', 'normals'].includes(debug))
+    throw Object.assign(new Error(`--debug '${debug}': expected depth, normals or none`), {code: 'BadOption'});
   const width = options.width ?? 512, height = options.height ?? 512;
   const aspect = Math.fround(width / height);
   const bounds = sceneBounds(mesh);
@@ -50,6 +51,8 @@ export function resolveFrame(mesh, options = {}) {
     fog: options.fog && options.fog.mode ? options.fog : null,
     // Whether the clip planes follow each view (an explicit orbit; the turntable refits per view).
     fitClipPlanes: !!options.camera,
+    // --debug: 'depth' or 'normals' shows the prepass (prepass.js) instead of the shaded frame.
+    debug: debug === 'none' ? null : debug,
   };
 }
 

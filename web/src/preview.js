@@ -105,7 +105,7 @@ export async function runPreview(config, shaders) {
   } catch (e) {
     if (e instanceof PreviewError) throw e;
     // The renderer's option errors are command-line errors (exit 2), as in runtime/.
-    const optionError = ['BadOption', 'MissingLtc', 'BackendUnsupported'].includes(e.code);
+    const optionError = ['BadOption', 'MissingLtc'].includes(e.code);
     if (e.code) throw new PreviewError(e.code, e.message, optionError ? 2 : 4);
     throw new PreviewError('Internal', e.stack ?? String(e), 4);
   }

@@ -9,6 +9,7 @@ import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
 import {hasAreaLight} from './lights.js';
 import {invert, normalize, sub} from './math.js';
 import {activeInfluences} from './morph.js';
+import {Prepass, unpackDepthImage} from './prepass.js';
 import {ProgramCache} from './programs.js';
 import {DepthAtlas} from './shadow_atlas.js';
 import {lightSlots} from './shadow_plan.js';
@@ -54,6 +55,7 @@ export class Renderer {
     this.timings = {decodeMs: 0, uploadMs: 0};
     this.target = null;
     this.shadowAtlas = new DepthAtlas(gl);
+    this.prepass = new Prepass(gl);
     this.restores = 0;
   }
 
@@ -70,6 +72,7 @@ export class Renderer {
     this.programs.clear();
     this.target = null;
     this.shadowAtlas.clear();
+    this.prepass.clear();
     this.upload();
     ++this.restores;
   }
@@ -284,7 +287,7 @@ export class Renderer {
     const s = this.stream(frame);
     const {viewProjection, eye} = frameView(frame);
     const forward = normalize(sub(frame.camera.target, eye));
-    this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, (p, i) => {
+    const draw = (p, i) => {
       const sub_ = this.scene.mesh.submeshes[i], node = this.scene.mesh.nodes[sub_.node];
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
@@ -295,7 +298,16 @@ export class Renderer {
         indexCount: sub_.indices.length,
         instanceCount: node.instanceCount
       });
-    });
+    };
+    if (frame.debug) {  // the prepass alone: no shadow is seen (renderer.cpp)
+      const view = {viewProjection, eye, forward, far: frame.camera.far};
+      this.prepass.render(s, this.scene.mesh, frame.width, frame.height, view, this.programs, draw);
+      this.prepass.select(frame.debug === 'depth');
+      const rgba = this.readBack(frame.width, frame.height);
+      if (frame.debug === 'depth') unpackDepthImage(rgba);
+      return {rgba, width: frame.width, height: frame.height, stream: s};
+    }
+    this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, draw);
     this.stats.shadowPasses = s.shadows.passes.length;
     this.stats.shadowDraws = this.shadowAtlas.draws;
     this.stats.draws = 0;

@@ -6,9 +6,10 @@
 
 /**
  * @typedef {{vertex: string, pbr_fragment: string, shadow_fragment: string, pick_fragment: string,
- *   point_distance_fragment: string, background_vertex: string, background_fragment: string,
+ *   point_distance_fragment: string, prepass_fragment: string, background_vertex: string, background_fragment: string,
  *   pbr_defines: Object<string, string[]>, shadow_defines: Object<string, string[]>,
- *   pick_defines: Object<string, string[]>, point_distance_defines: Object<string, string[]>}} ShaderTexts
+ *   pick_defines: Object<string, string[]>, point_distance_defines: Object<string, string[]>,
+ *   prepass_defines: Object<string, string[]>}} ShaderTexts
  */
 
 /** @returns {Promise<ShaderTexts>} */
@@ -24,7 +25,7 @@ const assemble = (defines, body) => '#version 300 es\n' + defines.map((d) => `#d
 // renderer.cpp's program key: the depth atlas, the LTC tables, the point atlas, fog.
 const featureBits = (f) => (f.shadow ? 1 : 0) | (f.areaLight ? 2 : 0) | (f.pointShadow ? 4 : 0) | (f.fog ? 8 : 0);
 
-/** @param {'pbr'|'shadow'|'pick'|'point_distance'|'background'} kind */
+/** @param {'pbr'|'shadow'|'pick'|'point_distance'|'prepass'|'background'} kind */
 export function programSource(texts, kind, bits = 0, features = {}) {
   if (kind === 'background')
     return {vertex: assemble([], texts.background_vertex), fragment: assemble([], texts.background_fragment), key: 'background'};

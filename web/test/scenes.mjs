@@ -80,6 +80,10 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       args: ['--camera', '30,-35,5', '--light', 'point:1.2,1.6,0.8,12,shadow', '--light', 'dir:-0.5,-1,0.3,1,shadow'],
       psnrMin: 50
     },
+    // --debug: the depth + normal prepass (measured 48.4 and 42.9 dB: silhouette pixels, black
+    // background against a face, are most of the difference).
+    {name: 'debug_depth', model: sample('mixed_materials'), args: ['--debug', 'depth']},
+    {name: 'debug_normals', model: sample('mixed_materials'), args: ['--debug', 'normals']},
     {name: 'shadow_fog', model: sample('shadow'), args: ['--camera', '20,-25,5', '--fog', 'exp2,0.6,0.65,0.7,0,1,0.25']},
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];

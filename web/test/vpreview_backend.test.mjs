@@ -47,12 +47,3 @@ test('an unknown backend is a command-line error', () => {
   const r = vpreview([model, '--backend', 'vulkan', '-o', path.join(work, 'x.png')]);
   assert.equal(r.status, 2);
 });
-
-test('what the web renderer does not draw yet is refused: BackendUnsupported naming the option, exit 2', () => {
-  for (const [option, value] of [['--debug', 'depth']]) {
-    const r = vpreview([model, option, value, '--backend', 'webgl2', '-o', path.join(work, 'x.png')]);
-    assert.equal(r.status, 2, r.stderr);
-    assert.match(r.stderr, /BackendUnsupported/);
-    assert.ok(r.stderr.includes(option), r.stderr);
-  }
-});
