@@ -13,7 +13,8 @@ export const LOC_INSTANCE0 = 6;
 
 const half = (v) => floatToHalf(Math.min(Math.max(v, -HALF_MAX), HALF_MAX));
 
-function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
+/** The four sampler parameters of the texture bound to `target`. */
+export function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
   gl.texParameteri(target, gl.TEXTURE_MIN_FILTER, minFilter);
   gl.texParameteri(target, gl.TEXTURE_MAG_FILTER, magFilter);
   gl.texParameteri(target, gl.TEXTURE_WRAP_S, wrapS);

@@ -3,6 +3,7 @@
 // the viewer) and the view depth / far packed in four 8-bit channels
 // (runtime/shaders/prepass.frag.glsl); one of them is read back, the depth unpacked to grey.
 import {checkGl} from './gpu_scene.js';
+import {checkComplete} from './shadow_atlas.js';
 
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 
@@ -33,8 +34,7 @@ export class Prepass {
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.normal);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.RENDERBUFFER, this.depthColor);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.depth);
-      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-        throw Object.assign(new Error('the prepass framebuffer is incomplete'), {code: 'GlError'});
+      checkComplete(gl, 'prepass');
       this.w = w;
       this.h = h;
     }

@@ -4,7 +4,7 @@
 // in tile 6 c + f, each texel the packed distance / far: runtime/shaders/point_distance.frag.glsl),
 // both laid out by shadow_plan.js. Each pass draws only its visible nodes' opaque and masked
 // submeshes, and `bind` sets the PBR program's lookup uniforms exactly as the C++ runtime does.
-import {checkGl} from './gpu_scene.js';
+import {checkGl, setSampling} from './gpu_scene.js';
 import {cross, multiply, normalize} from './math.js';
 import {CUBE_FACES, MAX_CASCADES, MAX_POINT_CASTERS, POINT_TILE_SIZE} from './shadow_plan.js';
 
@@ -18,6 +18,12 @@ function tileMatrix(viewProjection, tile, cols) {
   const bias = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);
   const place = new Float32Array([inv, 0, 0, 0, 0, inv, 0, 0, 0, 0, 1, 0, f(col * inv), f(row * inv), 0, 1]);
   return multiply(place, multiply(bias, viewProjection));
+}
+
+/** Throws GlError when the bound framebuffer (named `what`) is incomplete. */
+export function checkComplete(gl, what) {
+  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+    throw Object.assign(new Error(`the ${what} framebuffer is incomplete`), {code: 'GlError'});
 }
 
 export class DepthAtlas {
@@ -45,18 +51,14 @@ export class DepthAtlas {
     }
     gl.bindTexture(gl.TEXTURE_2D, this.tex);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.DEPTH_COMPONENT24, side, side, 0, gl.DEPTH_COMPONENT, gl.UNSIGNED_INT, null);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.LINEAR);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    setSampling(gl, gl.TEXTURE_2D, gl.LINEAR, gl.LINEAR, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, this.tex, 0);
     gl.drawBuffers([gl.NONE]);
     gl.readBuffer(gl.NONE);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-      throw Object.assign(new Error('the shadow depth atlas framebuffer is incomplete'), {code: 'GlError'});
+    checkComplete(gl, 'shadow depth atlas');
     this.side = side;
   }
 
@@ -74,18 +76,14 @@ export class DepthAtlas {
     gl.bindTexture(gl.TEXTURE_2D, this.pointTex);
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, null);
     // Packed distances must not be filtered: nearest, PCF in the shader.
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl.CLAMP_TO_EDGE);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl.CLAMP_TO_EDGE);
+    setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
     gl.bindRenderbuffer(gl.RENDERBUFFER, this.pointDepth);
     gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, width, height);
     gl.bindFramebuffer(gl.FRAMEBUFFER, this.pointFbo);
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, this.pointTex, 0);
     gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.pointDepth);
     gl.drawBuffers([gl.COLOR_ATTACHMENT0]);
-    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-      throw Object.assign(new Error('the point shadow atlas framebuffer is incomplete'), {code: 'GlError'});
+    checkComplete(gl, 'point shadow atlas');
     this.pointHeight = height;
   }
 
