@@ -105,7 +105,7 @@ export async function runPreview(config, shaders) {
   } catch (e) {
     if (e instanceof PreviewError) throw e;
     // The renderer's option errors are command-line errors (exit 2), as in runtime/.
-    const optionError = ['BadOption', 'MissingLtc', 'BackendUnsupported'].includes(e.code);
+    const optionError = ['BadOption', 'MissingLtc'].includes(e.code);
     if (e.code) throw new PreviewError(e.code, e.message, optionError ? 2 : 4);
     throw new PreviewError('Internal', e.stack ?? String(e), 4);
   }
@@ -126,6 +126,8 @@ async function runPreviewUnchecked(config, shaders) {
   const gl = createContext();
   const renderer = await Renderer.create(gl, scene, shaders);
   Object.assign(timings, renderer.timings);
+  // What the GPU holds of the geometry: packed streams of a compact file, float32 otherwise.
+  timings.vertexBufferBytes = renderer.gpu.submeshes.reduce((n, g) => n + g.vertexBytes, 0);
   const out = {timings};
   if (config.printStream) out.stream = dump(renderer.stream(frame), scene.mesh);
   if (config.pick) {

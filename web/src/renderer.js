@@ -4,13 +4,16 @@
 // back top row first. The GL state each draw needs is set by its command, never left over.
 import {buildStream} from './draw_stream.js';
 import {frameView} from './frame.js';
+import {imageBitmapDecoder} from './decoders.js';
 import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
 import {hasAreaLight} from './lights.js';
 import {invert, normalize, sub} from './math.js';
 import {activeInfluences} from './morph.js';
+import {Prepass, unpackDepthImage} from './prepass.js';
 import {ProgramCache} from './programs.js';
 import {DepthAtlas} from './shadow_atlas.js';
 import {lightSlots} from './shadow_plan.js';
+import {STREAM_FORMAT} from './vmesh_geometry.js';
 
 const UNIT = {
   base: 0,
@@ -28,18 +31,6 @@ const UNIT = {
 };
 const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
-const IDENTITY_UV_DECODE = new Float32Array([0, 0, 1, 1, 0, 0, 1, 1]);  // uv = xy + zw * a_uv, both sets
-
-/**
- * What the C++ runtime draws and this renderer does not yet is refused with BackendUnsupported
- * (never drawn differently): the point lights' distance atlas.
- */
-function refuseUnsupported(stream) {
-  const refuse = (what) => {
-    throw Object.assign(new Error(`${what} (docs/web.md, "Not yet"; use vpreview --backend egl)`), {code: 'BackendUnsupported'});
-  };
-  if (stream.features.pointShadow) refuse('--light point:...: the WebGL2 renderer has no point-light shadow atlas yet');
-}
 
 export class Renderer {
   /**
@@ -51,7 +42,7 @@ export class Renderer {
   static async create(gl, scene, shaders) {
     const r = new Renderer(gl, scene, shaders);
     const t0 = performance.now();
-    r.decoded = await decodeTextures(scene.mesh);
+    r.decoded = await decodeTextures(scene.mesh, imageBitmapDecoder(gl));
     r.timings.decodeMs = performance.now() - t0;
     r.upload();
     return r;
@@ -64,6 +55,7 @@ export class Renderer {
     this.timings = {decodeMs: 0, uploadMs: 0};
     this.target = null;
     this.shadowAtlas = new DepthAtlas(gl);
+    this.prepass = new Prepass(gl);
     this.restores = 0;
   }
 
@@ -80,6 +72,7 @@ export class Renderer {
     this.programs.clear();
     this.target = null;
     this.shadowAtlas.clear();
+    this.prepass.clear();
     this.upload();
     ++this.restores;
   }
@@ -161,14 +154,16 @@ export class Renderer {
     if (!s.attributes[1]) gl.vertexAttrib4f(1, 0, 0, 1, 0);
   }
 
-  // The vertex stage's decode of compact streams (renderer.cpp's set_stream_decode): the identity
-  // for float32 streams, the only ones the reader accepts until the compact decoders land.
-  setStreamDecode(p) {
-    const gl = this.gl;
-    gl.uniform4f(p.uniform('u_position_decode'), 0, 0, 0, 1);
-    gl.uniform4fv(p.uniform('u_uv_decode'), IDENTITY_UV_DECODE);
-    gl.uniform1i(p.uniform('u_oct_normal'), 0);
-    gl.uniform1i(p.uniform('u_oct_tangent'), 0);
+  // The vertex stage's decode of compact streams (renderer.cpp's set_stream_decode): the
+  // submesh's position and uv transforms and whether its normals and tangents are octahedral;
+  // identity values for float32 streams.
+  setStreamDecode(p, s) {
+    const gl = this.gl, g = s.geometry;
+    gl.uniform4f(p.uniform('u_position_decode'), g.positionOffset[0], g.positionOffset[1], g.positionOffset[2], g.positionScale);
+    gl.uniform4fv(p.uniform('u_uv_decode'), [...g.uvTransforms[0], ...g.uvTransforms[1]]);
+    const oct = (a) => (g.formats[a] === STREAM_FORMAT.oct8 || g.formats[a] === STREAM_FORMAT.oct16 ? 1 : 0);
+    gl.uniform1i(p.uniform('u_oct_normal'), oct(1));
+    gl.uniform1i(p.uniform('u_oct_tangent'), oct(2));
   }
 
   drawElements(c) {
@@ -268,7 +263,7 @@ export class Renderer {
     gl.activeTexture(gl.TEXTURE0 + UNIT.dfg);
     gl.bindTexture(gl.TEXTURE_2D, gpu.dfg);
     gl.uniform1i(p.uniform('u_dfg'), UNIT.dfg);
-    if (stream.features.shadow) this.shadowAtlas.bind(p, stream.shadows, forward, UNIT.shadow);
+    if (stream.features.shadow || stream.features.pointShadow) this.shadowAtlas.bind(p, stream.shadows, forward, UNIT.shadow, UNIT.pointShadow);
     if (stream.features.areaLight) {
       gl.activeTexture(gl.TEXTURE0 + UNIT.ltc1);
       gl.bindTexture(gl.TEXTURE_2D, gpu.ltc1);
@@ -290,21 +285,29 @@ export class Renderer {
       throw Object.assign(new Error('a rect light needs LTC tables (--ltc ltc.bin)'), {code: 'MissingLtc'});
     this.stats = {draws: 0, programs: 0};
     const s = this.stream(frame);
-    refuseUnsupported(s);
     const {viewProjection, eye} = frameView(frame);
     const forward = normalize(sub(frame.camera.target, eye));
-    this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, (p, i) => {
+    const draw = (p, i) => {
       const sub_ = this.scene.mesh.submeshes[i], node = this.scene.mesh.nodes[sub_.node];
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
-      this.setStreamDecode(p);
+      this.setStreamDecode(p, sub_);
       this.drawElements({
         op: node.instanceCount > 0 ? 'DRAW_PBR_INSTANCED' : 'DRAW_PBR',
         submesh: i,
         indexCount: sub_.indices.length,
         instanceCount: node.instanceCount
       });
-    });
+    };
+    if (frame.debug) {  // the prepass alone: no shadow is seen (renderer.cpp)
+      const view = {viewProjection, eye, forward, far: frame.camera.far};
+      this.prepass.render(s, this.scene.mesh, frame.width, frame.height, view, this.programs, draw);
+      this.prepass.select(frame.debug === 'depth');
+      const rgba = this.readBack(frame.width, frame.height);
+      if (frame.debug === 'depth') unpackDepthImage(rgba);
+      return {rgba, width: frame.width, height: frame.height, stream: s};
+    }
+    this.shadowAtlas.render(s.shadows, this.scene.mesh, this.programs, draw);
     this.stats.shadowPasses = s.shadows.passes.length;
     this.stats.shadowDraws = this.shadowAtlas.draws;
     this.stats.draws = 0;
@@ -349,7 +352,7 @@ export class Renderer {
         this.setMaterial(program, sub_);
         this.setMorph(program, sub_, frame);
         this.setDefaultAttributes(sub_);
-        this.setStreamDecode(program);
+        this.setStreamDecode(program, sub_);
         this.drawElements(c);
       }
     }
@@ -389,7 +392,7 @@ export class Renderer {
       gl.uniform1i(p.uniform('u_pick_id'), c.node + 1);
       this.setMorph(p, sub_, frame);
       this.setDefaultAttributes(sub_);
-      this.setStreamDecode(p);
+      this.setStreamDecode(p, sub_);
       this.drawElements(c);
     }
     const px = new Uint8Array(4);

@@ -16,14 +16,14 @@ export function tools(bin) {
 }
 
 /**
- * The raw vmesh 1.1 layout (float32 streams, RGBA8 texture levels): the web library does not
- * decode the compact encodings gl_asset_gen writes by default yet (VENC via npm meshoptimizer,
- * png/webp via createImageBitmap are the next step; docs/web.md) and refuses them.
+ * The raw vmesh 1.1 layout (float32 streams, RGBA8 texture levels, no VENC). The tests compile
+ * with gl_asset_gen's default (meshopt-coded unorm16/oct8 geometry, webp levels) and keep one
+ * raw case each, so both paths of the readers and the renderer stay covered.
  */
 export const RAW_LAYOUT_FLAGS = ['--geometry', 'raw', '--texture-encoding', 'raw'];
 
-/** Compiles `src` to `out` with gl_asset_gen in the raw layout (errors: its stderr). */
-export function compile(t, src, out, flags = RAW_LAYOUT_FLAGS) {
+/** Compiles `src` to `out` with gl_asset_gen, its default encodings unless `flags` say (errors: its stderr). */
+export function compile(t, src, out, flags = []) {
   execFileSync(t.gl_asset_gen, [src, '-o', out, ...flags], {stdio: 'pipe'});
   return out;
 }
@@ -38,12 +38,14 @@ export function lighting(t, work) {
 
 /** Sample scenes, each with the options that exercise what it has (lights, morphs, cameras). */
 export function sampleCases(t, source, work, {venv, ltc}) {
-  const sample = (name) => {
+  const sample = (name, flags = [], suffix = '') => {
     const gltf = path.join(source, 'sample-inputs', name + '.gltf');
-    return compile(t, existsSync(gltf) ? gltf : gltf.replace(/\.gltf$/, '.glb'), path.join(work, name + '.vmesh'));
+    return compile(t, existsSync(gltf) ? gltf : gltf.replace(/\.gltf$/, '.glb'), path.join(work, name + suffix + '.vmesh'), flags);
   };
   return [
     {name: 'mixed_materials', model: sample('mixed_materials'), args: ['--env', venv]},
+    // The one raw-layout render (float32 streams, RGBA8 levels with their stored mips).
+    {name: 'mixed_materials_raw', model: sample('mixed_materials', RAW_LAYOUT_FLAGS, '.raw'), args: ['--env', venv]},
     {
       name: 'shadow',
       model: sample('shadow'),
@@ -70,6 +72,18 @@ export function sampleCases(t, source, work, {venv, ltc}) {
       args: ['--camera', '30,-10,0.6', '--light', 'dir:0.3,-1,-0.4,2', '--light', 'spot:1.5,2.5,1.5,-0.5,-1,-0.5,12,15,30'],
       psnrMin: 60
     },
+    // Both atlases: a casting point light's six faces (the RGBA8 distance atlas) and the sun's depth
+    // tile. Measured 59.9 dB; with the point light's shadow left out of the EGL frame 32.2.
+    {
+      name: 'point_shadow',
+      model: sample('shadow'),
+      args: ['--camera', '30,-35,5', '--light', 'point:1.2,1.6,0.8,12,shadow', '--light', 'dir:-0.5,-1,0.3,1,shadow'],
+      psnrMin: 50
+    },
+    // --debug: the depth + normal prepass (measured 48.4 and 42.9 dB: silhouette pixels, black
+    // background against a face, are most of the difference).
+    {name: 'debug_depth', model: sample('mixed_materials'), args: ['--debug', 'depth']},
+    {name: 'debug_normals', model: sample('mixed_materials'), args: ['--debug', 'normals']},
     {name: 'shadow_fog', model: sample('shadow'), args: ['--camera', '20,-25,5', '--fog', 'exp2,0.6,0.65,0.7,0,1,0.25']},
     {name: 'shadow_turntable', model: sample('shadow'), args: ['--turntable', '4', '--camera', '0,-30,4'], size: '48x48'},
   ];
