@@ -19,13 +19,22 @@ verve_add_catch_test(gl_asset_gen_golden_tests LABEL golden
   SOURCES tangents_reference_test.cpp
   LIBS verve::gl_asset_gen)
 
-# huge_texture_test writes its 16384^2 PNG with zlib and its JPEG with libjpeg, not the code under test
-find_package(ZLIB REQUIRED)
 verve_add_catch_test(gl_asset_gen_cli_tests LABEL unit
-  SOURCES cli_test.cpp huge_texture_test.cpp
-  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::jpeg)
+  SOURCES cli_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
 target_compile_definitions(gl_asset_gen_cli_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
 add_dependencies(gl_asset_gen_cli_tests gl_asset_gen)
+
+# A real 16384^2 texture through the tool (about 1 GB and 9 s in Release): not in the sanitizer
+# tree, where its shadow memory and time would not fit CI (formats_texture_tests try hostile
+# 16384^2 PNG and WebP headers there). It writes its PNG with zlib and its JPEG with libjpeg, not
+# the code under test.
+find_package(ZLIB REQUIRED)
+verve_add_catch_test(gl_asset_gen_huge_texture_tests LABEL unit NOT_SANITIZED
+  SOURCES huge_texture_test.cpp
+  LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json ZLIB::ZLIB PkgConfig::jpeg)
+target_compile_definitions(gl_asset_gen_huge_texture_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
+add_dependencies(gl_asset_gen_huge_texture_tests gl_asset_gen)
 
 # Build systems and untrusted input (issue 5): depfiles, batch, determinism, the URI sandbox and
 # the memory limit; the CLI tests run the real executable (and ninja and make where installed).
