@@ -7,7 +7,7 @@
 //
 //   gen_demo_hdr_bench INPUT|studio [--size N] [--scales 0.25,0.5,1,2] [--repeat R] [--no-error]
 //   gen_demo_hdr_bench INPUT|studio --bilinear 1,2,4,8,16,32   (the smallest face size, docs/ibl.md)
-//   gen_demo_hdr_bench --stress CORPUS_DIR [--size N]   (the stress table of docs/ibl.md)
+//   gen_demo_hdr_bench --stress CORPUS_DIR [--size N] [--only NAME]   (the stress table of docs/ibl.md)
 //
 // --stress runs the full and the fast quality with the reference on every file of CORPUS_DIR and
 // on synthetic inputs (suns of 1e3..1e6 on a face centre, an edge, a corner and the pole; 1x1,
@@ -28,6 +28,7 @@
 #include "verve/formats/venv.h"
 #include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/pipeline.h"
+#include "verve/gen_demo_hdr/process_memory.h"
 #include "verve/gen_demo_hdr/projection.h"
 #include "verve/gen_demo_hdr/reference.h"
 
@@ -100,16 +101,18 @@ Image sun_image(std::uint32_t w, const Vec3& dir, float lum) {
     return im;
 }
 
-int stress(const std::string& corpus, std::uint32_t size) {
+int stress(const std::string& corpus, std::uint32_t size, const std::string& only) {
     namespace fs = std::filesystem;
     std::vector<std::pair<std::string, fs::path>> inputs;
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(corpus)) files.push_back(e.path());
     std::sort(files.begin(), files.end());
-    for (const auto& f : files) inputs.emplace_back(f.filename().string(), f);
+    for (const auto& f : files)
+        if (f.filename().string().find(only) != std::string::npos) inputs.emplace_back(f.filename().string(), f);
     const fs::path tmp = fs::temp_directory_path() / "gen_demo_hdr_stress";
     fs::create_directories(tmp);
     auto add = [&](const std::string& name, const Image& im) {
+        if (name.find(only) == std::string::npos) return;  // not asked for: not even written
         const fs::path p = tmp / (name + ".exr");
         if (!save_image(p, im).ok()) return;
         inputs.emplace_back(name, p);
@@ -201,6 +204,7 @@ int stress(const std::string& corpus, std::uint32_t size) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    verve::ibl::prefer_huge_pages();  // before any thread: see process_memory.h
     CLI::App app{"gen_demo_hdr_bench: error against time per level, as CSV", "gen_demo_hdr_bench"};
     std::string input;
     std::uint32_t size = 256, repeat = 1, ref_texels = 1024;
@@ -211,10 +215,11 @@ int main(int argc, char** argv) {
     std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, min_size = kDefaultMinFaceSize;
     std::string bilinear_sizes;
     std::string modes = "full,fast";
-    std::string stress_dir;
+    std::string stress_dir, stress_only;
     app.add_option("INPUT", input, "an HDR/EXR file or 'studio'");
     app.add_option("--stress", stress_dir,
                    "the stress table over this corpus directory and synthetic inputs");
+    app.add_option("--only", stress_only, "--stress: only the inputs whose name contains this");
     app.add_option("--size", size, "face size");
     app.add_option("--scales", scales_text, "sample-count multipliers");
     app.add_option("--repeat", repeat, "runs per config; the fastest time is kept");
@@ -237,7 +242,7 @@ int main(int argc, char** argv) {
     app.add_option("--modes", modes, "full,fast");
     app.add_option("--split-max", split_max, "override split_max");
     CLI11_PARSE(app, argc, argv);
-    if (!stress_dir.empty()) return stress(stress_dir, size);
+    if (!stress_dir.empty()) return stress(stress_dir, size, stress_only);
     if (input.empty()) {
         std::cerr << "gen_demo_hdr_bench: INPUT or --stress DIR is required\n";
         return 2;

@@ -33,10 +33,9 @@ const IoModule& io_module() {
                 continue;
             }
             m.load = reinterpret_cast<VerveIblLoadFn>(dlsym(handle, kVerveIblLoadSymbol));
-            m.release = reinterpret_cast<VerveIblFreeFn>(dlsym(handle, kVerveIblFreeSymbol));
             m.save = reinterpret_cast<VerveIblSaveFn>(dlsym(handle, kVerveIblSaveSymbol));
             m.convert = reinterpret_cast<VerveIblConvertFn>(dlsym(handle, kVerveIblConvertSymbol));
-            if (m.load && m.release && m.save && m.convert) return m;
+            if (m.load && m.save && m.convert) return m;
             m = IoModule{};
             errors += " " + path + " lacks the I/O symbols;";
         }

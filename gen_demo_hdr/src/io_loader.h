@@ -9,7 +9,6 @@ namespace verve::ibl {
 
 struct IoModule {
     VerveIblLoadFn load = nullptr;
-    VerveIblFreeFn release = nullptr;
     VerveIblSaveFn save = nullptr;
     VerveIblConvertFn convert = nullptr;
     std::string error;  // why it could not be loaded (load == nullptr)

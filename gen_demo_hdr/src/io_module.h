@@ -10,10 +10,14 @@
 
 extern "C" {
 
+// Where the module decodes to: the caller's buffer of width * height * 3 floats, or null (the
+// module then fails with 2). The module reads straight into it: an 8k float equirect is 400 MB, and
+// a module-owned copy cost two more buffers of that size and their page faults.
+using VerveIblAllocFn = float* (*)(void* context, std::uint32_t width, std::uint32_t height);
+
 struct VerveIblImage {
     std::uint32_t width;
     std::uint32_t height;
-    float* rgb;              // width * height * 3, rows top first; free with the module's free
     char format[32];         // OpenImageIO's format name
     char compression[64];    // as the file declares it
     int has_chromaticities;  // the file carries an OpenEXR chromaticities attribute
@@ -23,8 +27,9 @@ struct VerveIblImage {
 
 // Returns 0 on success; 1: cannot open (I/O), 2: cannot decode (I/O), 3: no pixels (invalid).
 // Otherwise writes a NUL-terminated message of at most `error_size` bytes to `error`.
-using VerveIblLoadFn = int (*)(const char* path, VerveIblImage* out, char* error, std::size_t error_size);
-using VerveIblFreeFn = void (*)(VerveIblImage* image);
+// The pixels (rows top first) go to alloc(alloc_context, width, height).
+using VerveIblLoadFn = int (*)(const char* path, VerveIblImage* out, VerveIblAllocFn alloc, void* alloc_context,
+                               char* error, std::size_t error_size);
 // Writes RGB floats (OpenEXR for .exr, else by extension). 0 on success.
 using VerveIblSaveFn = int (*)(const char* path, const float* rgb, std::uint32_t width, std::uint32_t height,
                                char* error, std::size_t error_size);
@@ -33,8 +38,8 @@ using VerveIblSaveFn = int (*)(const char* path, const float* rgb, std::uint32_t
 using VerveIblConvertFn = int (*)(float* rgb, std::uint32_t width, std::uint32_t height, const double* m,
                                   int srgb_decode, char* error, std::size_t error_size);
 
-inline constexpr const char* kVerveIblLoadSymbol = "verve_gen_demo_hdr_load";
-inline constexpr const char* kVerveIblFreeSymbol = "verve_gen_demo_hdr_free";
+// A new name for a new signature: a stale module is refused ("lacks the I/O symbols"), not misused.
+inline constexpr const char* kVerveIblLoadSymbol = "verve_gen_demo_hdr_load_into";
 inline constexpr const char* kVerveIblSaveSymbol = "verve_gen_demo_hdr_save";
 inline constexpr const char* kVerveIblConvertSymbol = "verve_gen_demo_hdr_convert";
 inline constexpr const char* kVerveIblModuleName = "libverve_gen_demo_hdr_io.so";

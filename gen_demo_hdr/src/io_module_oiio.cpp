@@ -29,8 +29,9 @@ void copy_text(char* dst, std::size_t size, const std::string& text) {
 
 extern "C" {
 
-__attribute__((visibility("default"))) int verve_gen_demo_hdr_load(const char* path, VerveIblImage* out,
-                                                                   char* error, std::size_t error_size) {
+__attribute__((visibility("default"))) int verve_gen_demo_hdr_load_into(const char* path, VerveIblImage* out,
+                                                                        VerveIblAllocFn alloc, void* alloc_context,
+                                                                        char* error, std::size_t error_size) {
     std::memset(out, 0, sizeof *out);
     auto in = OIIO::ImageInput::open(path);
     if (!in) {
@@ -53,22 +54,30 @@ __attribute__((visibility("default"))) int verve_gen_demo_hdr_load(const char* p
         if (name == "B" || name == "b") idx[2] = c;
     }
     const std::size_t texels = std::size_t(spec.width) * std::size_t(spec.height);
-    std::vector<float> pixels(texels * std::size_t(nch));
-    if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, pixels.data())) {
-        set_error(error, error_size, "cannot decode the pixels (" + in->geterror() + ")");
-        return 2;
-    }
-    auto* rgb = static_cast<float*>(std::malloc(texels * 3 * sizeof(float)));
+    float* rgb = alloc(alloc_context, std::uint32_t(spec.width), std::uint32_t(spec.height));
     if (rgb == nullptr) {
         set_error(error, error_size, "out of memory");
         return 2;
     }
-    for (std::size_t i = 0; i < texels; ++i)
-        for (int c = 0; c < 3; ++c)
-            rgb[i * 3 + std::size_t(c)] = pixels[i * std::size_t(nch) + std::size_t(idx[c])];
+    if (nch >= 3 && idx[0] == 0 && idx[1] == 1 && idx[2] == 2) {
+        // R, G, B are the first three channels (OpenImageIO's order for RGB and RGBA files):
+        // decoded straight into the destination.
+        if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::FLOAT, rgb)) {
+            set_error(error, error_size, "cannot decode the pixels (" + in->geterror() + ")");
+            return 2;
+        }
+    } else {
+        std::vector<float> pixels(texels * std::size_t(nch));
+        if (!in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, pixels.data())) {
+            set_error(error, error_size, "cannot decode the pixels (" + in->geterror() + ")");
+            return 2;
+        }
+        for (std::size_t i = 0; i < texels; ++i)
+            for (int c = 0; c < 3; ++c)
+                rgb[i * 3 + std::size_t(c)] = pixels[i * std::size_t(nch) + std::size_t(idx[c])];
+    }
     out->width = std::uint32_t(spec.width);
     out->height = std::uint32_t(spec.height);
-    out->rgb = rgb;
     copy_text(out->format, sizeof out->format, in->format_name());
     copy_text(out->compression, sizeof out->compression, spec.get_string_attribute("compression"));
     copy_text(out->colorspace, sizeof out->colorspace, spec.get_string_attribute("oiio:ColorSpace"));
@@ -79,11 +88,6 @@ __attribute__((visibility("default"))) int verve_gen_demo_hdr_load(const char* p
     }
     in->close();
     return 0;
-}
-
-__attribute__((visibility("default"))) void verve_gen_demo_hdr_free(VerveIblImage* image) {
-    std::free(image->rgb);
-    image->rgb = nullptr;
 }
 
 __attribute__((visibility("default"))) int verve_gen_demo_hdr_save(const char* path, const float* rgb,

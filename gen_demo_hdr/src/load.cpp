@@ -1,7 +1,7 @@
 // Environment images in and out through the OpenImageIO module (see load.h, io_module.h).
 #include "verve/gen_demo_hdr/load.h"
 
-#include <cstring>
+#include <new>
 
 #include "io_loader.h"
 #include "verve/gen_demo_hdr/rgbe.h"
@@ -25,14 +25,21 @@ Result<LoadedImage> load_image_openimageio(const std::filesystem::path& path) {
     if (!io.load) return Error{diag::ExitCode::Internal, "MissingModule", io.error};
     VerveIblImage img;
     char error[512] = {0};
-    const int rc = io.load(path.c_str(), &img, error, sizeof error);
+    LoadedImage out;
+    // The module decodes into the Image's own buffer (io_module.h).
+    const VerveIblAllocFn alloc = [](void* context, std::uint32_t w, std::uint32_t h) -> float* {
+        Image& image = *static_cast<Image*>(context);
+        try {
+            image = Image(w, h);
+        } catch (const std::bad_alloc&) {
+            return nullptr;
+        }
+        return image.rgb.data();
+    };
+    const int rc = io.load(path.c_str(), &img, alloc, &out.image, error, sizeof error);
     if (rc != 0)
         return Error{rc == 3 ? diag::ExitCode::InvalidInput : diag::ExitCode::Io,
                      rc == 3 ? "EmptyImage" : "UnreadableImage", error};
-    LoadedImage out;
-    out.image = Image(img.width, img.height);
-    std::memcpy(out.image.rgb.data(), img.rgb, out.image.rgb.size() * sizeof(float));
-    io.release(&img);
     out.format = img.format;
     out.compression = img.compression;
     if (img.has_chromaticities) {

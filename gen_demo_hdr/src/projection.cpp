@@ -72,6 +72,39 @@ std::array<double, 3> equirect_integral(const Image& image) {
     return sum;
 }
 
+Image halve_equirect(const Image& image) {
+    const std::uint32_t w = image.width / 2, h = image.height / 2;
+    Image out(w, h);
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, h, 16), [&](const auto& rows) {
+        for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
+            // Input rows 2y and 2y + 1: solid angles proportional to cos(theta0) - cos(theta1).
+            const double ta = double(2 * y) * std::numbers::pi / image.height;
+            const double tb = double(2 * y + 1) * std::numbers::pi / image.height;
+            const double tc = double(2 * y + 2) * std::numbers::pi / image.height;
+            const double oa = std::cos(ta) - std::cos(tb), ob = std::cos(tb) - std::cos(tc);
+            const float wa = float(0.5 * oa / (oa + ob)), wb = float(0.5 * ob / (oa + ob));
+            const float* ra = &image.rgb[std::size_t(2 * y) * image.width * 3];
+            const float* rb = ra + std::size_t(image.width) * 3;
+            float* q = &out.rgb[std::size_t(y) * w * 3];
+            for (std::size_t x = 0; x < std::size_t(w) * 3; x += 3)
+                for (std::size_t c = 0; c < 3; ++c)
+                    q[x + c] = (ra[2 * x + c] + ra[2 * x + 3 + c]) * wa + (rb[2 * x + c] + rb[2 * x + 3 + c]) * wb;
+        }
+    });
+    return out;
+}
+
+bool should_halve_equirect(const Image& image, std::uint32_t size) {
+    return image.width >= 16 * std::uint64_t(size) && image.width % 2 == 0 && image.height % 2 == 0;
+}
+
+std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size) {
+    if (!should_halve_equirect(image, size)) return std::nullopt;
+    Image out = halve_equirect(image);
+    while (should_halve_equirect(out, size)) out = halve_equirect(out);
+    return out;
+}
+
 namespace {
 
 void equirect_bilinear(const Image& im, float u, float v, float out[3]) {
@@ -108,11 +141,16 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
     // Sub-sample j of a face row sits at face coordinate g[j] (the same along a and b); sub-sample
     // (ja, jb) of every face has the same solid-angle weight dA / (1 + a^2 + b^2)^(3/2).
     const std::size_t m = std::size_t(size) * std::size_t(k);
+    // Sub-sample j and m - 1 - j mirror each other about the face centre: g is made exactly odd
+    // (the upper half computed, the lower half negated), so that every table below is computed on
+    // one quadrant of (|a|, |b|) only and signs are applied exactly.
     std::vector<float> g(m);
-    for (std::uint32_t x = 0; x < size; ++x)
-        for (int i = 0; i < k; ++i)
-            g[std::size_t(x) * std::size_t(k) + std::size_t(i)] =
-                2.0f * (float(x) + (float(i) + 0.5f) / float(k)) / float(size) - 1.0f;
+    const std::size_t half = (m + 1) / 2, lower = m - half;  // g[lower + q] >= 0 for q < half
+    for (std::size_t j = lower; j < m; ++j)
+        g[j] = 2.0f * (float(j / std::size_t(k)) + (float(j % std::size_t(k)) + 0.5f) / float(k)) / float(size) - 1.0f;
+    if (m % 2 == 1) g[lower] = 0.0f;
+    for (std::size_t j = 0; j < lower; ++j) g[j] = -g[m - 1 - j];
+    const auto quadrant = [&](std::size_t j) { return j >= lower ? j - lower : m - 1 - j - lower; };
     // The equirect coordinates of every sub-sample, from the face symmetries instead of 6 atan2 and
     // acos per sub-sample: the four side faces (+X, -X, +Z, -Z: y = -b / L, L = |(1, a, b)|) share
     // v, and their u depends on a alone (a quarter turn apart); +Y and -Y share v = acos(+-1 / L)
@@ -131,24 +169,51 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
             u_side[std::size_t(f)][ja] = 0.5f + std::atan2(x, -z) * kInv2Pi;
         }
     }
+    // Per quadrant cell (|a|, |b|) = (g[lower + qa], g[lower + qb]): the sub-sample's solid-angle
+    // weight, v of the +Y face (acos(1 / L)), v of the side faces for b >= 0 (acos(-|b| / L);
+    // b < 0 gives 1 - that), and atan2(|a|, |b|), from which both polar faces' u follow by sign
+    // (a quarter of the acos and atan2 calls of a table per sub-sample, and each computed once).
+    const std::size_t cells = half * half;
+    std::vector<double> q_weight(cells);
+    std::vector<float> q_v_top(cells), q_v_side(cells), q_angle(cells);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, half, 16), [&](const auto& rows) {
+        for (std::size_t qb = rows.begin(); qb != rows.end(); ++qb)
+            for (std::size_t qa = 0; qa < half; ++qa) {
+                const float a = g[lower + qa], b = g[lower + qb];
+                const std::size_t t = qb * half + qa;
+                const double r2 = 1.0 + double(a) * a + double(b) * b;
+                q_weight[t] = 1.0 / (r2 * std::sqrt(r2));
+                const float inv_len = 1.0f / std::sqrt(1.0f + a * a + b * b);
+                q_v_side[t] = std::acos(std::clamp(-b * inv_len, -1.0f, 1.0f)) * kInvPi;
+                q_v_top[t] = std::acos(std::clamp(inv_len, -1.0f, 1.0f)) * kInvPi;
+                q_angle[t] = std::atan2(a, b);
+            }
+    });
+    constexpr float kPi = std::numbers::pi_v<float>;
     // One task per texel row y, for all six faces (the k sub-rows' tables live in the task).
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, size), [&](const auto& rows) {
-        const std::size_t cells = std::size_t(k) * m;
-        std::vector<double> weight(cells);
-        std::vector<float> v_side(cells), v_top(cells), u_top(cells), u_bottom(cells);
+        const std::size_t row_cells = std::size_t(k) * m;
+        std::vector<double> weight(row_cells);
+        std::vector<float> v_side(row_cells), v_top(row_cells), u_top(row_cells), u_bottom(row_cells);
         for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
-            for (std::size_t j = 0; j < std::size_t(k); ++j)
+            for (std::size_t j = 0; j < std::size_t(k); ++j) {
+                const std::size_t jb = std::size_t(y) * std::size_t(k) + j;
+                const bool b_neg = jb < lower;
+                const std::size_t qb = quadrant(jb);
                 for (std::size_t ja = 0; ja < m; ++ja) {
-                    const float a = g[ja], b = g[std::size_t(y) * std::size_t(k) + j];
-                    const double r2 = 1.0 + double(a) * a + double(b) * b;
+                    const std::size_t q = qb * half + quadrant(ja);
                     const std::size_t t = j * m + ja;
-                    weight[t] = 1.0 / (r2 * std::sqrt(r2));
-                    const float inv_len = 1.0f / std::sqrt(1.0f + a * a + b * b);
-                    v_side[t] = std::acos(std::clamp(-b * inv_len, -1.0f, 1.0f)) * kInvPi;
-                    v_top[t] = std::acos(std::clamp(inv_len, -1.0f, 1.0f)) * kInvPi;
-                    u_top[t] = 0.5f + std::atan2(a, -b) * kInv2Pi;    // +Y: (a, 1, b)
-                    u_bottom[t] = 0.5f + std::atan2(a, b) * kInv2Pi;  // -Y: (a, -1, -b)
+                    const bool a_neg = ja < lower;
+                    weight[t] = q_weight[q];
+                    v_top[t] = q_v_top[q];
+                    v_side[t] = b_neg ? 1.0f - q_v_side[q] : q_v_side[q];
+                    // atan2(a, b) and atan2(a, -b) from atan2(|a|, |b|) in [0, pi/2].
+                    const float near_b = q_angle[q], far_b = kPi - q_angle[q];
+                    const float bottom = b_neg ? far_b : near_b, top = b_neg ? near_b : far_b;
+                    u_bottom[t] = 0.5f + (a_neg ? -bottom : bottom) * kInv2Pi;  // -Y: (a, -1, -b)
+                    u_top[t] = 0.5f + (a_neg ? -top : top) * kInv2Pi;           // +Y: (a, 1, b)
                 }
+            }
             for (int f = 0; f < kFaces; ++f)
                 for (std::uint32_t x = 0; x < size; ++x) {
                     double acc[3] = {0, 0, 0};

@@ -39,6 +39,18 @@ void direction_to_equirect(const Vec3& d, float& u, float& v);
 // Exact integral of a piecewise-constant equirect image over the sphere (per channel).
 std::array<double, 3> equirect_integral(const Image& image);
 
+// The equirect at half its width and height (both even): each texel the mean of a 2 x 2 block,
+// its two rows weighted by their solid angles, so the integral over the sphere is kept (up to float
+// rounding). Multi-threaded over rows; the result does not depend on the thread count.
+Image halve_equirect(const Image& image);
+
+// Halves an equirect (halve_equirect) while it has at least 8 texels across per texel of a cube
+// face of `size`, i.e. until it is at most 4x`size` wide (the resolution of a 1k equirect for a
+// 256^2 source cube): the cube's k x k lookups (below) then stay at k = 2 instead of up to 8 per
+// axis, and a large input costs one pass over its texels instead of up to 64 bilinear lookups per
+// cube texel. nullopt when nothing is to be halved (the input is used as it is).
+std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size);
+
 // Resamples an equirect image into a cube of face size `size`: each cube texel is the
 // solid-angle-weighted mean of k x k bilinear lookups (wrapping in u, clamped in v), with
 // k = clamp(ceil(density x input texels per output texel), 1, 8). Multi-threaded (TBB), each texel
