@@ -104,6 +104,10 @@ const std::vector<double>& cached_solid_angles(std::uint32_t n) {
 
 }  // namespace
 
+const std::vector<double>& face_solid_angles_double(std::uint32_t n) {
+    return cached_solid_angles(n);
+}
+
 std::vector<float> face_solid_angles(std::uint32_t n) {
     const std::vector<double>& omega = cached_solid_angles(n);
     return std::vector<float>(omega.begin(), omega.end());

@@ -148,6 +148,25 @@ std::uint64_t diffuse_overflow(CubeMap& level) {
     return touched;
 }
 
+// cube_integral(decode_level(level, scale)) without the decoded cube: the same float texels and
+// the same summation order (per face, then the faces in order), so the same doubles.
+std::array<double, 3> stored_integral(const venv::Level& level, float radiance_scale) {
+    const std::vector<double>& omega = face_solid_angles_double(level.size);
+    std::array<std::array<double, 3>, kFaces> faces{};
+    tbb::parallel_for(0, kFaces, [&](int f) {
+        std::array<double, 3> sum{0, 0, 0};
+        const std::uint16_t* t = &level.texels[std::size_t(f) * omega.size() * 4];
+        for (std::size_t i = 0; i < omega.size(); ++i)
+            for (std::size_t c = 0; c < 3; ++c)
+                sum[c] += double(fmt::half_to_float(t[i * 4 + c]) * radiance_scale) * omega[i];
+        faces[std::size_t(f)] = sum;
+    });
+    std::array<double, 3> sum{0, 0, 0};
+    for (const auto& f : faces)
+        for (std::size_t c = 0; c < 3; ++c) sum[c] += f[c];
+    return sum;
+}
+
 }  // namespace
 
 float radiance_scale_for(float max_channel) {
@@ -159,18 +178,27 @@ float radiance_scale_for(float max_channel) {
 }
 
 std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels) {
-    CubeMap level = input;
-    if (radiance_scale != 1.0f) {
-        const float inv = 1.0f / radiance_scale;  // a power of two: exact
-        for (float& v : level.rgb) v *= inv;
+    const float inv = 1.0f / radiance_scale;  // a power of two: exact
+    const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
+    // The usual case, nothing above the limit once scaled: converted from `input` as it is (a copy
+    // of a 256^2 level, 4.7 MB, cost more than the conversion).
+    bool over = false;
+    for (std::size_t i = 0; i < input.rgb.size() && !over; ++i) over = input.rgb[i] * inv > limit;
+    CubeMap spread;
+    std::uint64_t overflowed = 0;
+    if (over) {
+        spread = input;
+        for (float& v : spread.rgb) v *= inv;
+        overflowed = diffuse_overflow(spread);
     }
-    const std::uint64_t overflowed = diffuse_overflow(level);
+    const CubeMap& level = over ? spread : input;
+    const float scale = over ? 1.0f : inv;
     texels.resize(level.texel_count() * 4);
     const std::uint16_t one = fmt::float_to_half(1.0f);
     // Texels are independent: converted in parallel.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, level.texel_count(), 4096), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            float rgb[3] = {level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]};
+            float rgb[3] = {level.rgb[i * 3] * scale, level.rgb[i * 3 + 1] * scale, level.rgb[i * 3 + 2] * scale};
             // What diffusion could not place (1 x 1 faces, or a whole face above 65504): scale by
             // the largest channel so every channel is at most 65504 and rounds to a finite half.
             const float m = std::max({rgb[0], rgb[1], rgb[2]});
@@ -380,15 +408,14 @@ Result<Built> build_environment(const Options& options) {
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
         compressed_total += lr.half_overflow;
-        const CubeMap stored = decode_level(level, env.radiance_scale);
-        const double e = lum3(cube_integral(stored));
+        const double e = lum3(stored_integral(level, env.radiance_scale));
         lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
         rep.stages.push_back({"level_" + std::to_string(i), lr.seconds, lr.cpu_seconds});
         if (options.compare_reference) {
             const auto tr = Clock::now();
             const LevelReference ref = make_reference(source, p.size, p.roughness, options.reference_texels);
-            const LevelError err =
-                compare_to_reference(ref, stored, rep.source_energy / (4.0 * std::numbers::pi));
+            const LevelError err = compare_to_reference(ref, decode_level(level, env.radiance_scale),
+                                                        rep.source_energy / (4.0 * std::numbers::pi));
             lr.has_error = true;
             lr.rel_rmse = err.rel_rmse;
             lr.p999_stops = err.p999_stops;

@@ -107,27 +107,41 @@ std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size)
 
 namespace {
 
-void equirect_bilinear(const Image& im, float u, float v, float out[3]) {
+// A bilinear lookup of the equirect split into its two axes, so that the resampling computes the
+// column part of the side faces once per column and the row part of a sub-row once for all four
+// side faces: offsets (in floats) of the two texels along the axis and the weight of the second.
+struct Tap {
+    std::uint32_t at0, at1;
+    float frac;
+};
+
+Tap column_tap(const Image& im, float u) {
     const float px = u * float(im.width) - 0.5f;
-    const float py = std::clamp(v * float(im.height) - 0.5f, 0.0f, float(im.height - 1));
     const float fx0 = std::floor(px);
-    const float fy0 = std::floor(py);
-    const float fx = px - fx0;
-    const float fy = py - fy0;
     // u in [0, 1] puts fx0 in [-1, w - 1] (larger only through rounding): wrap with compares
     // instead of integer divisions (the hot path of the resampling).
     const auto w = std::int64_t(im.width);
     std::int64_t x0 = std::int64_t(fx0);
     if (x0 < 0 || x0 >= w) x0 = ((x0 % w) + w) % w;
     const std::int64_t x1 = x0 + 1 == w ? 0 : x0 + 1;
+    return {std::uint32_t(x0 * 3), std::uint32_t(x1 * 3), px - fx0};
+}
+
+Tap row_tap(const Image& im, float v) {
+    const float py = std::clamp(v * float(im.height) - 0.5f, 0.0f, float(im.height - 1));
+    const float fy0 = std::floor(py);
     const auto y0 = std::uint32_t(fy0);
     const std::uint32_t y1 = std::min(y0 + 1, im.height - 1);
-    const float* r0 = &im.rgb[std::size_t(y0) * im.width * 3];
-    const float* r1 = &im.rgb[std::size_t(y1) * im.width * 3];
-    for (int c = 0; c < 3; ++c) {
-        const float top = r0[x0 * 3 + c] + (r0[x1 * 3 + c] - r0[x0 * 3 + c]) * fx;
-        const float bot = r1[x0 * 3 + c] + (r1[x1 * 3 + c] - r1[x0 * 3 + c]) * fx;
-        out[c] = top + (bot - top) * fy;
+    return {y0, y1, py - fy0};
+}
+
+void equirect_bilinear(const Image& im, const Tap& col, const Tap& row, float out[3]) {
+    const float* r0 = &im.rgb[std::size_t(row.at0) * im.width * 3];
+    const float* r1 = &im.rgb[std::size_t(row.at1) * im.width * 3];
+    for (std::uint32_t c = 0; c < 3; ++c) {
+        const float top = r0[col.at0 + c] + (r0[col.at1 + c] - r0[col.at0 + c]) * col.frac;
+        const float bot = r1[col.at0 + c] + (r1[col.at1 + c] - r1[col.at0 + c]) * col.frac;
+        out[c] = top + (bot - top) * row.frac;
     }
 }
 
@@ -159,14 +173,14 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
     constexpr float kInv2Pi = float(0.5 / std::numbers::pi);
     constexpr float kInvPi = float(1.0 / std::numbers::pi);
     // Side faces' u per column: +X (1, -b, -a), -X (-1, -b, a), +Z (a, -b, 1), -Z (-a, -b, -1).
-    std::array<std::vector<float>, kFaces> u_side;
+    std::array<std::vector<Tap>, kFaces> u_side;
     for (const int f : {0, 1, 4, 5}) {
         u_side[std::size_t(f)].resize(m);
         for (std::size_t ja = 0; ja < m; ++ja) {
             const float a = g[ja];
             const float x = f == 0 ? 1.0f : f == 1 ? -1.0f : f == 4 ? a : -a;
             const float z = f == 0 ? -a : f == 1 ? a : f == 4 ? 1.0f : -1.0f;
-            u_side[std::size_t(f)][ja] = 0.5f + std::atan2(x, -z) * kInv2Pi;
+            u_side[std::size_t(f)][ja] = column_tap(image, 0.5f + std::atan2(x, -z) * kInv2Pi);
         }
     }
     // Per quadrant cell (|a|, |b|) = (g[lower + qa], g[lower + qb]): the sub-sample's solid-angle
@@ -194,7 +208,10 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, size), [&](const auto& rows) {
         const std::size_t row_cells = std::size_t(k) * m;
         std::vector<double> weight(row_cells);
-        std::vector<float> v_side(row_cells), v_top(row_cells), u_top(row_cells), u_bottom(row_cells);
+        // Per sub-sample of the row: the row tap of the side faces (shared by all four), and the
+        // column and row taps of +Y and -Y.
+        std::vector<Tap> v_side(row_cells), v_top(row_cells), v_bottom(row_cells), u_top(row_cells),
+            u_bottom(row_cells);
         for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
             for (std::size_t j = 0; j < std::size_t(k); ++j) {
                 const std::size_t jb = std::size_t(y) * std::size_t(k) + j;
@@ -205,13 +222,14 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                     const std::size_t t = j * m + ja;
                     const bool a_neg = ja < lower;
                     weight[t] = q_weight[q];
-                    v_top[t] = q_v_top[q];
-                    v_side[t] = b_neg ? 1.0f - q_v_side[q] : q_v_side[q];
+                    v_top[t] = row_tap(image, q_v_top[q]);
+                    v_bottom[t] = row_tap(image, 1.0f - q_v_top[q]);
+                    v_side[t] = row_tap(image, b_neg ? 1.0f - q_v_side[q] : q_v_side[q]);
                     // atan2(a, b) and atan2(a, -b) from atan2(|a|, |b|) in [0, pi/2].
                     const float near_b = q_angle[q], far_b = kPi - q_angle[q];
                     const float bottom = b_neg ? far_b : near_b, top = b_neg ? near_b : far_b;
-                    u_bottom[t] = 0.5f + (a_neg ? -bottom : bottom) * kInv2Pi;  // -Y: (a, -1, -b)
-                    u_top[t] = 0.5f + (a_neg ? -top : top) * kInv2Pi;           // +Y: (a, 1, b)
+                    u_bottom[t] = column_tap(image, 0.5f + (a_neg ? -bottom : bottom) * kInv2Pi);  // -Y: (a, -1, -b)
+                    u_top[t] = column_tap(image, 0.5f + (a_neg ? -top : top) * kInv2Pi);           // +Y: (a, 1, b)
                 }
             }
             for (int f = 0; f < kFaces; ++f)
@@ -222,15 +240,13 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                         for (int i = 0; i < k; ++i) {
                             const std::size_t ja = std::size_t(x) * std::size_t(k) + std::size_t(i);
                             const std::size_t t = std::size_t(j) * m + ja;
-                            float u, v, rgb[3];
-                            if (f == 2) {
-                                u = u_top[t], v = v_top[t];
-                            } else if (f == 3) {
-                                u = u_bottom[t], v = 1.0f - v_top[t];
-                            } else {
-                                u = u_side[std::size_t(f)][ja], v = v_side[t];
-                            }
-                            equirect_bilinear(image, u, v, rgb);
+                            float rgb[3];
+                            if (f == 2)
+                                equirect_bilinear(image, u_top[t], v_top[t], rgb);
+                            else if (f == 3)
+                                equirect_bilinear(image, u_bottom[t], v_bottom[t], rgb);
+                            else
+                                equirect_bilinear(image, u_side[std::size_t(f)][ja], v_side[t], rgb);
                             const double w = weight[t];
                             for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
                             wsum += w;

@@ -59,6 +59,9 @@ double texel_solid_angle(std::uint32_t n, std::uint32_t x, std::uint32_t y);
 
 // The solid angles of every texel of one face of size n, row-major (identical for all faces).
 std::vector<float> face_solid_angles(std::uint32_t n);
+// The same in double, computed once per size per process and shared (thread-safe): what
+// cube_integral weights by.
+const std::vector<double>& face_solid_angles_double(std::uint32_t n);
 
 // Sum over the sphere of value * solid angle, per channel, in double precision, in a fixed order
 // (deterministic).
