@@ -341,8 +341,8 @@ Result<Built> build_environment(const Options& options) {
     if (*layout == Layout::Equirect) {
         std::uint32_t src = options.face_size;
         while (src * 2 <= image.width / 4 && src < 2 * options.face_size) src *= 2;
-        // A large equirect is box-reduced first (energy kept): the cube's lookups then cost what
-        // they cost for a 1k input, whatever the input's size.
+        // A large equirect is box-reduced first (energy kept, projection.h): the cube's lookups
+        // then cost at most what they cost for a 4k input, whatever the input's size.
         const double exact = lum3(equirect_integral(image));
         const std::optional<Image> reduced = reduce_equirect_for(image, src);
         cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);

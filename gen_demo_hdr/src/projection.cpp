@@ -94,9 +94,13 @@ Image halve_equirect(const Image& image) {
     return out;
 }
 
+namespace {
+
 bool should_halve_equirect(const Image& image, std::uint32_t size) {
     return image.width >= 16 * std::uint64_t(size) && image.width % 2 == 0 && image.height % 2 == 0;
 }
+
+}  // namespace
 
 std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size) {
     if (!should_halve_equirect(image, size)) return std::nullopt;

@@ -120,3 +120,26 @@ TEST_CASE("equirect mapping round trips and integrates exactly", "[projection]")
     const CubeMap c = equirect_to_cube(one, 8);
     for (float v : c.rgb) CHECK(v == Approx(1.0f));
 }
+
+TEST_CASE("halving an equirect keeps its integral; large ones are reduced to under 16x the cube", "[projection]") {
+    // A sky gradient with one bright texel near the pole, where rows differ most in solid angle.
+    Image im(256, 128);
+    for (std::uint32_t y = 0; y < im.height; ++y)
+        for (std::uint32_t x = 0; x < im.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                im.rgb[(std::size_t(y) * im.width + x) * 3 + std::size_t(c)] = 0.1f + float(y) / 64.0f + float(c);
+    im.rgb[(std::size_t(3) * im.width + 17) * 3] = 5e4f;
+    const Image half = halve_equirect(im);
+    REQUIRE(half.width == 128);
+    REQUIRE(half.height == 64);
+    const auto e = equirect_integral(im), eh = equirect_integral(half);
+    for (int c = 0; c < 3; ++c) CHECK(eh[std::size_t(c)] == Approx(e[std::size_t(c)]).epsilon(1e-6));
+    // 256 wide for a face of 8 is 32x: halved twice (to 8x); for 16 (16x) once; for 32 (8x) not at all.
+    CHECK(reduce_equirect_for(im, 8)->width == 64);
+    CHECK(reduce_equirect_for(im, 16)->width == 128);
+    CHECK_FALSE(reduce_equirect_for(im, 32).has_value());
+    // The reduced input gives the same cube energy as the full one, within the resampling's error.
+    const double full = cube_integral(equirect_to_cube(im, 8))[1];
+    const double reduced = cube_integral(equirect_to_cube(*reduce_equirect_for(im, 8), 8))[1];
+    CHECK(reduced == Approx(full).epsilon(1e-3));
+}

@@ -44,11 +44,12 @@ std::array<double, 3> equirect_integral(const Image& image);
 // rounding). Multi-threaded over rows; the result does not depend on the thread count.
 Image halve_equirect(const Image& image);
 
-// Halves an equirect (halve_equirect) while it has at least 8 texels across per texel of a cube
-// face of `size`, i.e. until it is at most 4x`size` wide (the resolution of a 1k equirect for a
-// 256^2 source cube): the cube's k x k lookups (below) then stay at k = 2 instead of up to 8 per
-// axis, and a large input costs one pass over its texels instead of up to 64 bilinear lookups per
-// cube texel. nullopt when nothing is to be halved (the input is used as it is).
+// Halves an equirect (halve_equirect) while it is at least 16 x `size` wide (a cube face of `size`
+// then sees at least 5 input texels per texel at its centre), i.e. down to 8-16 x `size`: an 8k
+// equirect becomes 4k for a 512^2 source cube, so the cube's k x k lookups (below) are 4 x 4 instead
+// of 8 x 8 and a large input costs one pass over its texels plus a 4k resample. (Down to 4 x `size`,
+// 2 x 2 lookups, lost 0.7% of a 0.53-degree sun's energy in the resampling of an 8k input: 0.03%
+// at 8 x.) nullopt when nothing is to be halved (the input is used as it is).
 std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size);
 
 // Resamples an equirect image into a cube of face size `size`: each cube texel is the
