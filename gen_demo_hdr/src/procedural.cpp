@@ -114,13 +114,21 @@ Image render_studio(std::uint32_t height, const StudioOptions& options) {
     }
     tbb::parallel_for(0u, height, [&](std::uint32_t y) {
         std::array<std::array<double, 3>, 2> grad = {gradient(row_el[2 * y]), gradient(row_el[2 * y + 1])};
+        // The boxes this row can see (box_value is exactly 0 where dy >= soft, and adding 0 changes
+        // nothing): most rows see one or two of the five.
+        std::array<std::size_t, kBoxCount> seen{};
+        std::size_t seen_count = 0;
+        for (std::size_t k = 0; k < kBoxCount; ++k)
+            if (std::min(row_dy[2 * y * kBoxCount + k], row_dy[(2 * y + 1) * kBoxCount + k]) < kBoxes[k].soft * kDeg)
+                seen[seen_count++] = k;
         for (std::uint32_t x = 0; x < width; ++x) {
             double acc[3] = {0, 0, 0};
             for (std::uint32_t j = 0; j < 2; ++j)
                 for (std::uint32_t i = 0; i < 2; ++i) {
                     const std::size_t c = 2 * std::size_t(x) + i, r = 2 * std::size_t(y) + j;
                     std::array<double, 3> rgb = grad[j];
-                    for (std::size_t k = 0; k < kBoxCount; ++k) {
+                    for (std::size_t b = 0; b < seen_count; ++b) {
+                        const std::size_t k = seen[b];
                         const double v =
                             box_value(kBoxes[k], col_dx[c * kBoxCount + k], row_dy[r * kBoxCount + k]);
                         rgb[0] += kBoxes[k].r * v, rgb[1] += kBoxes[k].g * v, rgb[2] += kBoxes[k].b * v;
