@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     }
     req.options.fast = fast && !full;
     req.output = output;
+    req.options.measure_energy = !report.empty();  // only the report shows them
     if (!report.empty()) {
         req.report = report;
         req.options.compare_reference = true;

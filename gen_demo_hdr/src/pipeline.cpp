@@ -338,16 +338,15 @@ Result<Built> build_environment(const Options& options) {
     // Cube.
     t = Mark{};
     CubeMap cube;
+    double exact_energy = 0;  // equirect inputs with measure_energy: the input's own integral
     if (*layout == Layout::Equirect) {
         std::uint32_t src = options.face_size;
         while (src * 2 <= image.width / 4 && src < 2 * options.face_size) src *= 2;
         // A large equirect is box-reduced first (energy kept, projection.h): the cube's lookups
         // then cost at most what they cost for a 4k input, whatever the input's size.
-        const double exact = lum3(equirect_integral(image));
+        if (options.measure_energy) exact_energy = lum3(equirect_integral(image));
         const std::optional<Image> reduced = reduce_equirect_for(image, src);
         cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);
-        const double got = lum3(cube_integral(cube));
-        rep.resample_energy_error = exact > 0 ? (got - exact) / exact : 0.0;
     } else {
         cube = layout_to_cube(image, *layout);
         if (!is_pow2(cube.size) || cube.size < options.face_size)
@@ -356,6 +355,7 @@ Result<Built> build_environment(const Options& options) {
     }
     rep.source_face_size = cube.size;
     rep.source_energy = lum3(cube_integral(cube));
+    if (exact_energy > 0) rep.resample_energy_error = (rep.source_energy - exact_energy) / exact_energy;
     rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
@@ -408,8 +408,10 @@ Result<Built> build_environment(const Options& options) {
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
         compressed_total += lr.half_overflow;
-        const double e = lum3(stored_integral(level, env.radiance_scale));
-        lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
+        if (options.measure_energy) {
+            const double e = lum3(stored_integral(level, env.radiance_scale));
+            lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
+        }
         rep.stages.push_back({"level_" + std::to_string(i), lr.seconds, lr.cpu_seconds});
         if (options.compare_reference) {
             const auto tr = Clock::now();

@@ -139,7 +139,7 @@ Tap row_tap(const Image& im, float v) {
     return {y0, y1, py - fy0};
 }
 
-void equirect_bilinear(const Image& im, const Tap& col, const Tap& row, float out[3]) {
+[[gnu::always_inline]] inline void equirect_bilinear(const Image& im, const Tap& col, const Tap& row, float out[3]) {
     const float* r0 = &im.rgb[std::size_t(row.at0) * im.width * 3];
     const float* r1 = &im.rgb[std::size_t(row.at1) * im.width * 3];
     for (std::uint32_t c = 0; c < 3; ++c) {

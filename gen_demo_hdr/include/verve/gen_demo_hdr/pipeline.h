@@ -47,6 +47,10 @@ struct Options {
     StudioOptions studio;                        // for the built-in studio
     std::uint32_t studio_height = 512;           // studio equirect resolution (2h x h)
     bool compare_reference = false;              // fill LevelReport's error fields (slow)
+    bool measure_energy = true;                  // fill the energy errors (LevelReport::energy_error,
+                                                 // Report::resample_energy_error): a pass over every
+                                                 // stored level, ~10% of a fast build; the command
+                                                 // line asks only with --report
     std::uint32_t reference_texels = 1024;       // texels per level compared (see reference.h)
     std::optional<Quality> quality;              // overrides full/fast (benchmarks)
     bool keep_source = false;                    // keep the prefilter source in Built (benchmarks)
