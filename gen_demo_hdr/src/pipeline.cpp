@@ -167,6 +167,26 @@ std::array<double, 3> stored_integral(const venv::Level& level, float radiance_s
     return sum;
 }
 
+// The largest value (0 for none). In a function of its own, on locals: as a loop inside
+// build_environment the running maximum lived on the stack (its address escapes into lambdas), a
+// store-to-load chain per texel that cost ~4 ms of a 0.1 s build. Four running maxima break the
+// dependency chain; max is exact, so the result is the same whatever the grouping.
+float max_value(const std::vector<float>& values) {
+    float m[4] = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= values.size(); i += 4)
+        for (std::size_t l = 0; l < 4; ++l) m[l] = std::max(m[l], values[i + l]);
+    for (; i < values.size(); ++i) m[0] = std::max(m[0], values[i]);
+    return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
+// The largest luminance of RGB triples (0 for none), as max_value.
+float max_luminance(const std::vector<float>& rgb) {
+    float m = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) m = std::max(m, luminance(rgb[i], rgb[i + 1], rgb[i + 2]));
+    return m;
+}
+
 }  // namespace
 
 float radiance_scale_for(float max_channel) {
@@ -331,9 +351,7 @@ Result<Built> build_environment(const Options& options) {
                                      std::to_string(rep.range_compressed) + " texels above luminance " +
                                          format_g(kInputCeiling) +
                                          " (64 x the RGBA16F maximum) were compressed to it, hue kept"});
-    float max_lum = 0;
-    for (std::size_t i = 0; i < image.rgb.size(); i += 3)
-        max_lum = std::max(max_lum, luminance(image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]));
+    const float max_lum = max_luminance(image.rgb);
 
     // Cube.
     t = Mark{};
@@ -381,7 +399,7 @@ Result<Built> build_environment(const Options& options) {
     for (const LevelPlan& p : plan) {
         t = Mark{};
         filtered.push_back(prefilter_level(source, p, quality));
-        for (const float v : filtered.back().rgb) max_channel = std::max(max_channel, v);
+        max_channel = std::max(max_channel, max_value(filtered.back().rgb));
         LevelReport lr;
         lr.seconds = seconds_since(t);
         lr.cpu_seconds = cpu_since(t);

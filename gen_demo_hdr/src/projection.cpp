@@ -139,9 +139,11 @@ Tap row_tap(const Image& im, float v) {
     return {y0, y1, py - fy0};
 }
 
-[[gnu::always_inline]] inline void equirect_bilinear(const Image& im, const Tap& col, const Tap& row, float out[3]) {
-    const float* r0 = &im.rgb[std::size_t(row.at0) * im.width * 3];
-    const float* r1 = &im.rgb[std::size_t(row.at1) * im.width * 3];
+// `src`: the image's floats, `stride`: floats per row (3 x width).
+[[gnu::always_inline]] inline void equirect_bilinear(const float* src, std::size_t stride, const Tap& col,
+                                                     const Tap& row, float out[3]) {
+    const float* r0 = src + std::size_t(row.at0) * stride;
+    const float* r1 = src + std::size_t(row.at1) * stride;
     for (std::uint32_t c = 0; c < 3; ++c) {
         const float top = r0[col.at0 + c] + (r0[col.at1 + c] - r0[col.at0 + c]) * col.frac;
         const float bot = r1[col.at0 + c] + (r1[col.at1 + c] - r1[col.at0 + c]) * col.frac;
@@ -236,7 +238,18 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                     u_top[t] = column_tap(image, 0.5f + (a_neg ? -top : top) * kInv2Pi);           // +Y: (a, 1, b)
                 }
             }
-            for (int f = 0; f < kFaces; ++f)
+            // Hoisted out of the loops: the compiler cannot prove that the stores into the cube do
+            // not alias the image or the tables.
+            const float* src = image.rgb.data();
+            const std::size_t stride = std::size_t(image.width) * 3;
+            float* dst = cube.rgb.data();
+            const double* wt = weight.data();
+            for (int f = 0; f < kFaces; ++f) {
+                const bool side = f != 2 && f != 3;
+                // Side faces: the column tap per sub-sample column, the shared row taps; +Y and -Y
+                // their own of both.
+                const Tap* cols = side ? u_side[std::size_t(f)].data() : f == 2 ? u_top.data() : u_bottom.data();
+                const Tap* taps = side ? v_side.data() : f == 2 ? v_top.data() : v_bottom.data();
                 for (std::uint32_t x = 0; x < size; ++x) {
                     double acc[3] = {0, 0, 0};
                     double wsum = 0;
@@ -245,19 +258,15 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                             const std::size_t ja = std::size_t(x) * std::size_t(k) + std::size_t(i);
                             const std::size_t t = std::size_t(j) * m + ja;
                             float rgb[3];
-                            if (f == 2)
-                                equirect_bilinear(image, u_top[t], v_top[t], rgb);
-                            else if (f == 3)
-                                equirect_bilinear(image, u_bottom[t], v_bottom[t], rgb);
-                            else
-                                equirect_bilinear(image, u_side[std::size_t(f)][ja], v_side[t], rgb);
-                            const double w = weight[t];
+                            equirect_bilinear(src, stride, cols[side ? ja : t], taps[t], rgb);
+                            const double w = wt[t];
                             for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
                             wsum += w;
                         }
-                    float* q = &cube.rgb[cube.texel_index(f, x, y)];
+                    float* q = dst + cube.texel_index(f, x, y);
                     for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
                 }
+            }
         }
     });
     return cube;
