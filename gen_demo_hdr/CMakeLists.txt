@@ -32,6 +32,19 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
   PUBLIC_LIBS verve::formats TBB::tbb  # public: callers limit threads with tbb::task_arena
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
+# The DFG table is integrated once at build time (dfg_table_gen.cpp says why) and embedded.
+add_executable(gen_demo_hdr_dfg_table dfg_table_gen.cpp)
+target_link_libraries(gen_demo_hdr_dfg_table PRIVATE verve::formats)
+verve_target_defaults(gen_demo_hdr_dfg_table)
+set(VERVE_DFG_TABLE_INC ${CMAKE_CURRENT_BINARY_DIR}/generated/dfg_table.inc)
+add_custom_command(OUTPUT ${VERVE_DFG_TABLE_INC}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/generated
+  COMMAND gen_demo_hdr_dfg_table ${VERVE_DFG_TABLE_INC}
+  DEPENDS gen_demo_hdr_dfg_table
+  COMMENT "Integrating the DFG table (formats/dfg.h)" VERBATIM)
+target_sources(verve_gen_demo_hdr PRIVATE ${VERVE_DFG_TABLE_INC})
+target_include_directories(verve_gen_demo_hdr PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 # OpenImageIO and OpenColorIO live in a module loaded on first use (src/io_module.h says why).
 add_library(verve_gen_demo_hdr_io MODULE src/io_module_oiio.cpp)
 target_link_libraries(verve_gen_demo_hdr_io PRIVATE PkgConfig::OpenImageIO PkgConfig::OpenColorIO)

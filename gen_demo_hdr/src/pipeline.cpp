@@ -3,7 +3,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -270,22 +269,6 @@ Result<Built> build_environment(const Options& options) {
                              "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
     }
 
-    // The DFG table does not depend on the input: it is integrated in a task of its own while
-    // the input is read, resampled and mip-mapped (much of which is serial), and waited for at
-    // the end. Its content does not depend on when or where it runs.
-    std::vector<float> dfg;
-    double dfg_seconds = 0;
-    tbb::task_group background;
-    struct WaitOnExit {  // every return path waits for the task (the group must not outlive it)
-        tbb::task_group& group;
-        ~WaitOnExit() { group.wait(); }
-    } wait_on_exit{background};
-    background.run([&] {
-        const auto t0 = Clock::now();
-        dfg = compute_dfg(kDfgSize, kDfgSamples);
-        dfg_seconds = seconds_since(t0);
-    });
-
     // Load.
     Mark t;
     Image image;
@@ -462,12 +445,9 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    background.wait();
     env.dfg.size = kDfgSize;
-    env.dfg.texels.resize(dfg.size());
-    for (std::size_t i = 0; i < dfg.size(); ++i) env.dfg.texels[i] = fmt::float_to_half(dfg[i]);
-    // Wall: the task's own time (it overlapped the stages above); CPU: what waiting cost here.
-    rep.stages.push_back({"dfg", dfg_seconds, cpu_since(t)});
+    env.dfg.texels = stored_dfg_texels();  // integrated at build time (dfg.h)
+    rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
 
     env.source.width = image.width;
     env.source.height = image.height;
