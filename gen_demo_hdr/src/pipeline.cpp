@@ -381,8 +381,10 @@ Result<Built> build_environment(const Options& options) {
     float max_channel = 0;
     for (const LevelPlan& p : plan) {
         t = Mark{};
-        filtered.push_back(prefilter_level(source, p, quality));
-        max_channel = std::max(max_channel, max_value(filtered.back().rgb));
+        // A Copy level is the source mip itself: read in place, not copied (4.7 MB for 256^2).
+        filtered.push_back(p.method == Method::Copy ? CubeMap{} : prefilter_level(source, p, quality));
+        const CubeMap& made = p.method == Method::Copy ? source.mip(p.size) : filtered.back();
+        max_channel = std::max(max_channel, max_value(made.rgb));
         LevelReport lr;
         lr.seconds = seconds_since(t);
         lr.cpu_seconds = cpu_since(t);
@@ -404,7 +406,8 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow = encode_level(filtered[i], env.radiance_scale, level.texels);
+        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i],
+                                        env.radiance_scale, level.texels);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
