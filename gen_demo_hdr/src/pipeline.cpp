@@ -364,7 +364,10 @@ Result<Built> build_environment(const Options& options) {
         plan_levels(options.face_size, options.min_face_size, cube.size, quality);
     const bool sampled = std::any_of(plan.begin(), plan.end(),
                                      [](const LevelPlan& p) { return p.method == Method::Importance; });
-    auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled);
+    std::uint32_t largest_brute = 4;  // the centroids a plan reads (smaller ones are cluster sizes)
+    for (const LevelPlan& p : plan) largest_brute = std::max(largest_brute, p.brute_source);
+    auto source_ptr =
+        std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled, largest_brute);
     const PrefilterSource& source = *source_ptr;
     rep.stages.push_back({"source_mips", seconds_since(t), cpu_since(t)});
 

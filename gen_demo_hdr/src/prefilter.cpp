@@ -101,7 +101,8 @@ constexpr double kSplitOverMean = 16.0;
 
 }  // namespace
 
-PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max, bool for_importance)
+PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max, bool for_importance,
+                                 std::uint32_t centroid_max)
     : mips_(build_mip_chain(std::move(source))) {
     const std::size_t kMaxSplit = split_max;
     const CubeMap& base = mips_.front();
@@ -110,7 +111,7 @@ PrefilterSource::PrefilterSource(CubeMap source, std::uint32_t split_max, bool f
     // The luminance- and solid-angle-weighted direction sums at 128^2 (or the source size) in one
     // pass over the source, then summed 2 x 2 for each smaller size down to 4^2 (Brute's tables).
     std::uint32_t top = 4;
-    while (top * 2 <= 128 && top * 2 <= n) top *= 2;
+    while (top * 2 <= std::min(128u, centroid_max) && top * 2 <= n) top *= 2;
     if (top <= n) {
         CentroidSums sums = centroid_sums(top);
         for (;;) {

@@ -107,7 +107,11 @@ class PrefilterSource {
     // `split_max`: at most this many bright texels are split off (see Importance above).
     // Without `for_importance` (a plan with no Importance level) there is no sampler and nothing
     // is split off: sampler() must not be used.
-    explicit PrefilterSource(CubeMap source, std::uint32_t split_max = 1024, bool for_importance = true);
+    // `centroid_max`: the centroids of the mips from 4^2 up to this size (at most 128^2) are cached
+    // at construction (a plan's largest Brute source: a 256^2 chain needs 64^2, 32^2 in fast);
+    // other sizes are computed when asked, from the full-resolution source.
+    explicit PrefilterSource(CubeMap source, std::uint32_t split_max = 1024, bool for_importance = true,
+                             std::uint32_t centroid_max = 128);
 
     const std::vector<CubeMap>& mips() const { return mips_; }
     // Seamless sampler over the clipped mips (bright texels at most `split_threshold()`).
@@ -136,7 +140,7 @@ class PrefilterSource {
     CentroidSums centroid_sums(std::uint32_t size) const;
 
     std::vector<CubeMap> mips_;
-    std::vector<std::uint32_t> centroid_sizes_;  // cached at construction: 4 .. 128
+    std::vector<std::uint32_t> centroid_sizes_;  // cached at construction: 4 .. centroid_max
     std::vector<std::vector<Vec3>> centroid_cache_, geometric_cache_;
     float threshold_ = 0;
     std::vector<Vec3> split_dirs_, split_energy_;
