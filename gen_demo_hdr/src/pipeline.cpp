@@ -3,7 +3,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -148,6 +147,45 @@ std::uint64_t diffuse_overflow(CubeMap& level) {
     return touched;
 }
 
+// cube_integral(decode_level(level, scale)) without the decoded cube: the same float texels and
+// the same summation order (per face, then the faces in order), so the same doubles.
+std::array<double, 3> stored_integral(const venv::Level& level, float radiance_scale) {
+    const std::vector<double>& omega = face_solid_angles_double(level.size);
+    std::array<std::array<double, 3>, kFaces> faces{};
+    tbb::parallel_for(0, kFaces, [&](int f) {
+        std::array<double, 3> sum{0, 0, 0};
+        const std::uint16_t* t = &level.texels[std::size_t(f) * omega.size() * 4];
+        for (std::size_t i = 0; i < omega.size(); ++i)
+            for (std::size_t c = 0; c < 3; ++c)
+                sum[c] += double(fmt::half_to_float(t[i * 4 + c]) * radiance_scale) * omega[i];
+        faces[std::size_t(f)] = sum;
+    });
+    std::array<double, 3> sum{0, 0, 0};
+    for (const auto& f : faces)
+        for (std::size_t c = 0; c < 3; ++c) sum[c] += f[c];
+    return sum;
+}
+
+// The largest value (0 for none). In a function of its own, on locals: as a loop inside
+// build_environment the running maximum lived on the stack (its address escapes into lambdas), a
+// store-to-load chain per texel that cost ~4 ms of a 0.1 s build. Four running maxima break the
+// dependency chain; max is exact, so the result is the same whatever the grouping.
+float max_value(const std::vector<float>& values) {
+    float m[4] = {0, 0, 0, 0};
+    std::size_t i = 0;
+    for (; i + 4 <= values.size(); i += 4)
+        for (std::size_t l = 0; l < 4; ++l) m[l] = std::max(m[l], values[i + l]);
+    for (; i < values.size(); ++i) m[0] = std::max(m[0], values[i]);
+    return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
+}
+
+// The largest luminance of RGB triples (0 for none), as max_value.
+float max_luminance(const std::vector<float>& rgb) {
+    float m = 0;
+    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) m = std::max(m, luminance(rgb[i], rgb[i + 1], rgb[i + 2]));
+    return m;
+}
+
 }  // namespace
 
 float radiance_scale_for(float max_channel) {
@@ -159,18 +197,27 @@ float radiance_scale_for(float max_channel) {
 }
 
 std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels) {
-    CubeMap level = input;
-    if (radiance_scale != 1.0f) {
-        const float inv = 1.0f / radiance_scale;  // a power of two: exact
-        for (float& v : level.rgb) v *= inv;
+    const float inv = 1.0f / radiance_scale;  // a power of two: exact
+    const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
+    // The usual case, nothing above the limit once scaled: converted from `input` as it is (a copy
+    // of a 256^2 level, 4.7 MB, cost more than the conversion).
+    bool over = false;
+    for (std::size_t i = 0; i < input.rgb.size() && !over; ++i) over = input.rgb[i] * inv > limit;
+    CubeMap spread;
+    std::uint64_t overflowed = 0;
+    if (over) {
+        spread = input;
+        for (float& v : spread.rgb) v *= inv;
+        overflowed = diffuse_overflow(spread);
     }
-    const std::uint64_t overflowed = diffuse_overflow(level);
+    const CubeMap& level = over ? spread : input;
+    const float scale = over ? 1.0f : inv;
     texels.resize(level.texel_count() * 4);
     const std::uint16_t one = fmt::float_to_half(1.0f);
     // Texels are independent: converted in parallel.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, level.texel_count(), 4096), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-            float rgb[3] = {level.rgb[i * 3], level.rgb[i * 3 + 1], level.rgb[i * 3 + 2]};
+            float rgb[3] = {level.rgb[i * 3] * scale, level.rgb[i * 3 + 1] * scale, level.rgb[i * 3 + 2] * scale};
             // What diffusion could not place (1 x 1 faces, or a whole face above 65504): scale by
             // the largest channel so every channel is at most 65504 and rounds to a finite half.
             const float m = std::max({rgb[0], rgb[1], rgb[2]});
@@ -221,22 +268,6 @@ Result<Built> build_environment(const Options& options) {
                          "--input-colorspace '" + options.input_colorspace +
                              "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
     }
-
-    // The DFG table does not depend on the input: it is integrated in a task of its own while
-    // the input is read, resampled and mip-mapped (much of which is serial), and waited for at
-    // the end. Its content does not depend on when or where it runs.
-    std::vector<float> dfg;
-    double dfg_seconds = 0;
-    tbb::task_group background;
-    struct WaitOnExit {  // every return path waits for the task (the group must not outlive it)
-        tbb::task_group& group;
-        ~WaitOnExit() { group.wait(); }
-    } wait_on_exit{background};
-    background.run([&] {
-        const auto t0 = Clock::now();
-        dfg = compute_dfg(kDfgSize, kDfgSamples);
-        dfg_seconds = seconds_since(t0);
-    });
 
     // Load.
     Mark t;
@@ -303,20 +334,20 @@ Result<Built> build_environment(const Options& options) {
                                      std::to_string(rep.range_compressed) + " texels above luminance " +
                                          format_g(kInputCeiling) +
                                          " (64 x the RGBA16F maximum) were compressed to it, hue kept"});
-    float max_lum = 0;
-    for (std::size_t i = 0; i < image.rgb.size(); i += 3)
-        max_lum = std::max(max_lum, luminance(image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]));
+    const float max_lum = max_luminance(image.rgb);
 
     // Cube.
     t = Mark{};
     CubeMap cube;
+    double exact_energy = 0;  // equirect inputs with measure_energy: the input's own integral
     if (*layout == Layout::Equirect) {
         std::uint32_t src = options.face_size;
         while (src * 2 <= image.width / 4 && src < 2 * options.face_size) src *= 2;
-        cube = equirect_to_cube(image, src, quality.resample_density);
-        const double exact = lum3(equirect_integral(image));
-        const double got = lum3(cube_integral(cube));
-        rep.resample_energy_error = exact > 0 ? (got - exact) / exact : 0.0;
+        // A large equirect is box-reduced first (energy kept, projection.h): the cube's lookups
+        // then cost at most what they cost for a 4k input, whatever the input's size.
+        if (options.measure_energy) exact_energy = lum3(equirect_integral(image));
+        const std::optional<Image> reduced = reduce_equirect_for(image, src);
+        cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);
     } else {
         cube = layout_to_cube(image, *layout);
         if (!is_pow2(cube.size) || cube.size < options.face_size)
@@ -325,6 +356,7 @@ Result<Built> build_environment(const Options& options) {
     }
     rep.source_face_size = cube.size;
     rep.source_energy = lum3(cube_integral(cube));
+    if (exact_energy > 0) rep.resample_energy_error = (rep.source_energy - exact_energy) / exact_energy;
     rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
@@ -332,7 +364,10 @@ Result<Built> build_environment(const Options& options) {
         plan_levels(options.face_size, options.min_face_size, cube.size, quality);
     const bool sampled = std::any_of(plan.begin(), plan.end(),
                                      [](const LevelPlan& p) { return p.method == Method::Importance; });
-    auto source_ptr = std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled);
+    std::uint32_t largest_brute = 4;  // the centroids a plan reads (smaller ones are cluster sizes)
+    for (const LevelPlan& p : plan) largest_brute = std::max(largest_brute, p.brute_source);
+    auto source_ptr =
+        std::make_shared<const PrefilterSource>(std::move(cube), quality.split_max, sampled, largest_brute);
     const PrefilterSource& source = *source_ptr;
     rep.stages.push_back({"source_mips", seconds_since(t), cpu_since(t)});
 
@@ -349,8 +384,10 @@ Result<Built> build_environment(const Options& options) {
     float max_channel = 0;
     for (const LevelPlan& p : plan) {
         t = Mark{};
-        filtered.push_back(prefilter_level(source, p, quality));
-        for (const float v : filtered.back().rgb) max_channel = std::max(max_channel, v);
+        // A Copy level is the source mip itself: read in place, not copied (4.7 MB for 256^2).
+        filtered.push_back(p.method == Method::Copy ? CubeMap{} : prefilter_level(source, p, quality));
+        const CubeMap& made = p.method == Method::Copy ? source.mip(p.size) : filtered.back();
+        max_channel = std::max(max_channel, max_value(made.rgb));
         LevelReport lr;
         lr.seconds = seconds_since(t);
         lr.cpu_seconds = cpu_since(t);
@@ -372,20 +409,22 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow = encode_level(filtered[i], env.radiance_scale, level.texels);
+        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i],
+                                        env.radiance_scale, level.texels);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
         compressed_total += lr.half_overflow;
-        const CubeMap stored = decode_level(level, env.radiance_scale);
-        const double e = lum3(cube_integral(stored));
-        lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
+        if (options.measure_energy) {
+            const double e = lum3(stored_integral(level, env.radiance_scale));
+            lr.energy_error = rep.source_energy > 0 ? (e - rep.source_energy) / rep.source_energy : e;
+        }
         rep.stages.push_back({"level_" + std::to_string(i), lr.seconds, lr.cpu_seconds});
         if (options.compare_reference) {
             const auto tr = Clock::now();
             const LevelReference ref = make_reference(source, p.size, p.roughness, options.reference_texels);
-            const LevelError err =
-                compare_to_reference(ref, stored, rep.source_energy / (4.0 * std::numbers::pi));
+            const LevelError err = compare_to_reference(ref, decode_level(level, env.radiance_scale),
+                                                        rep.source_energy / (4.0 * std::numbers::pi));
             lr.has_error = true;
             lr.rel_rmse = err.rel_rmse;
             lr.p999_stops = err.p999_stops;
@@ -412,12 +451,9 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    background.wait();
     env.dfg.size = kDfgSize;
-    env.dfg.texels.resize(dfg.size());
-    for (std::size_t i = 0; i < dfg.size(); ++i) env.dfg.texels[i] = fmt::float_to_half(dfg[i]);
-    // Wall: the task's own time (it overlapped the stages above); CPU: what waiting cost here.
-    rep.stages.push_back({"dfg", dfg_seconds, cpu_since(t)});
+    env.dfg.texels = stored_dfg_texels();  // integrated at build time (dfg.h)
+    rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
 
     env.source.width = image.width;
     env.source.height = image.height;

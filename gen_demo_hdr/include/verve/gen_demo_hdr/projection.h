@@ -39,6 +39,19 @@ void direction_to_equirect(const Vec3& d, float& u, float& v);
 // Exact integral of a piecewise-constant equirect image over the sphere (per channel).
 std::array<double, 3> equirect_integral(const Image& image);
 
+// The equirect at half its width and height (both even): each texel the mean of a 2 x 2 block,
+// its two rows weighted by their solid angles, so the integral over the sphere is kept (up to float
+// rounding). Multi-threaded over rows; the result does not depend on the thread count.
+Image halve_equirect(const Image& image);
+
+// Halves an equirect (halve_equirect) while it is at least 16 x `size` wide (a cube face of `size`
+// then sees at least 5 input texels per texel at its centre), i.e. down to 8-16 x `size`: an 8k
+// equirect becomes 4k for a 512^2 source cube, so the cube's k x k lookups (below) are 4 x 4 instead
+// of 8 x 8 and a large input costs one pass over its texels plus a 4k resample. (Down to 4 x `size`,
+// 2 x 2 lookups, lost 0.7% of a 0.53-degree sun's energy in the resampling of an 8k input: 0.03%
+// at 8 x.) nullopt when nothing is to be halved (the input is used as it is).
+std::optional<Image> reduce_equirect_for(const Image& image, std::uint32_t size);
+
 // Resamples an equirect image into a cube of face size `size`: each cube texel is the
 // solid-angle-weighted mean of k x k bilinear lookups (wrapping in u, clamped in v), with
 // k = clamp(ceil(density x input texels per output texel), 1, 8). Multi-threaded (TBB), each texel
