@@ -19,8 +19,12 @@ target_compile_definitions(verve_test_support INTERFACE
 # verve_add_catch_test(<name> LABEL <label> SOURCES ... [LIBS ...] [NOT_SANITIZED]):
 # a test executable whose Catch2 test cases each become a ctest test with that label.
 # NOT_SANITIZED: a unit test that the sanitizer tree leaves out (it is run by the Release tree).
+# COST <seconds>: each case's rough run time, for the long ones: ctest -j starts them first.
 function(verve_add_catch_test name)
-  cmake_parse_arguments(ARG "NOT_SANITIZED" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "NOT_SANITIZED" "LABEL;COST" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   # The sanitizer tree runs only the unit tests (scripts/test), so the others are not built there
   # by default (CI's time budget); ctest -L unit ignores the placeholders Catch leaves for them,
@@ -39,7 +43,7 @@ function(verve_add_catch_test name)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(${name} PRIVATE -O1)
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL}
+  catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST}
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 

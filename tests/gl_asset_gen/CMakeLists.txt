@@ -83,7 +83,7 @@ verve_add_catch_test(gl_asset_gen_compressed_conformance_tests LABEL conformance
 
 # Scale-out (issue 19): a library converted by a throwaway Slurm cluster, and every emitted Ninja
 # action run in a bubblewrap sandbox of its declared inputs (scripts/scale/).
-verve_add_catch_test(gl_asset_gen_scale_tests LABEL scale
+verve_add_catch_test(gl_asset_gen_scale_tests LABEL scale COST 60
   SOURCES slurm_cluster_test.cpp hermetic_actions_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
 target_compile_definitions(gl_asset_gen_scale_tests PRIVATE GL_ASSET_GEN_EXE="$<TARGET_FILE:gl_asset_gen>")
