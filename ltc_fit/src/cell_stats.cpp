@@ -2,7 +2,6 @@
 #include "verve/ltc_fit/cell_stats.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -38,8 +37,8 @@ std::vector<CellQuality> evaluate_cells(std::span<const LtcParams> params, std::
     assert(params.size() == std::size_t{n} * n && magnitude.size() == params.size());
     std::vector<CellQuality> out(params.size());
     const int jobs = settings.jobs == 0 ? tbb::this_task_arena::max_concurrency() : static_cast<int>(settings.jobs);
-    // Allow more workers than hardware threads when asked (TBB's default pool stops there).
-    tbb::global_control workers(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
+    // An arena of its own, never a process-wide tbb::global_control: a library call must not change
+    // the threads of the program around it. (TBB grants at most one thread per hardware thread.)
     tbb::task_arena arena(jobs);
     arena.execute([&] {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 8), [&](const auto& r) {

@@ -2,7 +2,6 @@
 #include "verve/ltc_fit/fit_table.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -58,8 +57,8 @@ TableFit fit_table(const TableSettings& s) {
     out.cells.resize(std::size_t{n} * n);
     out.cell_seconds.resize(out.cells.size());
     const int jobs = s.jobs == 0 ? tbb::this_task_arena::max_concurrency() : static_cast<int>(s.jobs);
-    // Allow more workers than hardware threads when asked (TBB's default pool stops there).
-    tbb::global_control workers(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(jobs));
+    // An arena of its own, never a process-wide tbb::global_control: a library call must not change
+    // the threads of the program around it. (TBB grants at most one thread per hardware thread.)
     tbb::task_arena arena(jobs);
     arena.execute([&] {
         // A wavefront over the anti-diagonals a + t = d: every cell of one diagonal depends only

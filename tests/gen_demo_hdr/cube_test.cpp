@@ -121,7 +121,7 @@ TEST_CASE("equirect mapping round trips and integrates exactly", "[projection]")
     for (float v : c.rgb) CHECK(v == Approx(1.0f));
 }
 
-TEST_CASE("halving an equirect keeps its integral; large ones are reduced to under 16x the cube", "[projection]") {
+TEST_CASE("halving an equirect keeps its integral, and large ones are reduced to under 16x the cube", "[projection]") {
     // A sky gradient with one bright texel near the pole, where rows differ most in solid angle.
     Image im(256, 128);
     for (std::uint32_t y = 0; y < im.height; ++y)
