@@ -3,8 +3,6 @@
 # CMake 3.25's FindOpenGL has no GLES3 component: EGL and GLESv2 come through pkg-config.
 verve_require_pkgconfig(EGL egl libegl-dev)
 verve_require_pkgconfig(GLESv2 glesv2 libgles-dev)
-# OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4.
-verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
 
 # The GLSL ES 3.00 sources (runtime/shaders/*.glsl), one copy for both runtimes: embedded here as
 # C++ constants (runtime/src/shaders.h) and exported for the web library by vshader_export below.
@@ -46,7 +44,7 @@ verve_add_library(verve_runtime runtime
     src/image.cpp
     src/preview.cpp
   PUBLIC_LIBS verve::formats
-  PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2 PkgConfig::OpenImageIO)
+  PRIVATE_LIBS PkgConfig::EGL PkgConfig::GLESv2)
 
 # glsl_sources.cpp (in the build tree) includes src/shaders.h.
 target_include_directories(verve_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,37 +1,49 @@
 #include "verve/runtime/image.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <string>
+
+#include "verve/formats/file_io.h"
+#include "verve/formats/texture_codec.h"
 
 namespace verve::runtime {
 
+// PNG through formats/' libpng codec (the one that writes .vmesh texture levels), not
+// OpenImageIO: vpreview then starts without OpenImageIO's few hundred shared libraries, whose
+// symbol binding cost about half a second of CPU per run, more than a small preview's frame.
+
 Result<void> write_png(const std::filesystem::path& path, const Image& image) {
-    auto out = OIIO::ImageOutput::create(path.string());
-    if (!out)
-        return make_error("IoError", path.string() + ": cannot create a PNG writer", diag::ExitCode::Io);
-    OIIO::ImageSpec spec(static_cast<int>(image.width), static_cast<int>(image.height), 4,
-                         OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("png:compressionLevel", 9);
-    if (!out->open(path.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) ||
-        !out->close())
-        return make_error("IoError", path.string() + ": " + out->geterror(), diag::ExitCode::Io);
+    auto png = vmesh::encode_png(image.rgba, image.width, image.height);
+    if (!png) return make_error("IoError", path.string() + ": " + png.error().message, diag::ExitCode::Io);
+    if (auto w = fmt::write_file_atomic(path, *png); !w)
+        return make_error("IoError", path.string() + ": " + w.error().message, diag::ExitCode::Io);
     return {};
 }
 
 Result<Image> read_png(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) return make_error("IoError", path.string() + ": " + OIIO::geterror(), diag::ExitCode::Io);
-    const OIIO::ImageSpec& spec = in->spec();
+    auto bytes = fmt::read_file(path, std::uint64_t{1} << 30);
+    if (!bytes) return make_error("IoError", path.string() + ": " + bytes.error().message, diag::ExitCode::Io);
+    // The size from the IHDR chunk (the PNG signature, then its length and type: bytes 16..23);
+    // decode_level checks it again against the whole header.
+    const std::vector<std::uint8_t>& b = *bytes;
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (b.size() < 24 || !std::equal(std::begin(kSignature), std::end(kSignature), b.begin()))
+        return make_error("IoError", path.string() + ": not a PNG file", diag::ExitCode::Io);
+    const auto be32 = [&](std::size_t at) {
+        return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 | std::uint32_t{b[at + 2]} << 8 | b[at + 3];
+    };
     Image image;
-    image.width = static_cast<std::uint32_t>(spec.width);
-    image.height = static_cast<std::uint32_t>(spec.height);
-    image.rgba.assign(std::size_t{image.width} * image.height * 4, 255);
-    const int channels = std::min(spec.nchannels, 4);
-    if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, image.rgba.data(), 4))
-        return make_error("IoError", path.string() + ": " + in->geterror(), diag::ExitCode::Io);
+    image.width = be32(16);
+    image.height = be32(20);
+    auto rgba = vmesh::decode_level(vmesh::ImageFormat::Png, b, image.width, image.height);
+    if (!rgba)
+        return make_error("IoError", path.string() + ": byte " + std::to_string(rgba.error().offset) + ": " +
+                                         rgba.error().message,
+                          diag::ExitCode::Io);
+    image.rgba = std::move(*rgba);
     return image;
 }
 
