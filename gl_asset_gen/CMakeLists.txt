@@ -22,6 +22,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/decompress_meshopt.cpp
     src/geometry_encode.cpp
     src/decompress_draco.cpp
+    src/module_loader.cpp
     src/validate.cpp
     src/validate_issues.cpp
     src/validate_glb.cpp
@@ -64,7 +65,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/batch.cpp
     src/batch_shards.cpp
   PUBLIC_LIBS verve::formats TinyGLTF::TinyGLTF
-  PRIVATE_LIBS meshoptimizer::meshoptimizer draco::draco TBB::tbb PkgConfig::ZLIB nlohmann_json::nlohmann_json PkgConfig::jpeg ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS meshoptimizer::meshoptimizer TBB::tbb PkgConfig::ZLIB nlohmann_json::nlohmann_json PkgConfig::jpeg ${CMAKE_DL_LIBS})
 # Images are decoded with OpenImageIO, never with tinygltf's bundled stb_image.
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
@@ -78,7 +79,19 @@ verve_target_defaults(verve_gl_asset_gen_oiio)
 install(TARGETS verve_gl_asset_gen_oiio LIBRARY DESTINATION lib/verve-assets)
 add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_oiio)
 target_compile_definitions(verve_gl_asset_gen PRIVATE
-  VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_oiio>")
+  VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_oiio>"
+  VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_draco>")
+
+# libdraco lives in a module loaded on the first KHR_draco_mesh_compression primitive
+# (src/draco_module.h says why); nothing else links it, so its own tinygltf copy is never the one
+# the tool's glTF code binds to.
+add_library(verve_gl_asset_gen_draco MODULE src/draco_module.cpp)
+target_link_libraries(verve_gl_asset_gen_draco PRIVATE draco::draco)
+set_target_properties(verve_gl_asset_gen_draco PROPERTIES PREFIX "lib" OUTPUT_NAME verve_gl_asset_gen_draco
+  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
+verve_target_defaults(verve_gl_asset_gen_draco)
+install(TARGETS verve_gl_asset_gen_draco LIBRARY DESTINATION lib/verve-assets)
+add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_draco)
 
 # The tool: main.cpp dispatches to the subcommands in cli/ (one file each) or compiles one asset.
 verve_add_tool(gl_asset_gen

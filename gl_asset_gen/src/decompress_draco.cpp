@@ -6,16 +6,18 @@
 // type, componentType and normalized flag, and takes the decoded values (Draco dequantises
 // positions, normals and texture coordinates itself). The indices accessor takes the decoded
 // faces, in order. A Draco point is a glTF vertex, so every decoded accessor has num_points
-// elements and the indices accessor num_faces * 3.
-#include <draco/compression/decode.h>
-
+// elements and the indices accessor num_faces * 3. libdraco itself lives in a module loaded on
+// the first compressed primitive (draco_module.h says why).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
-#include <new>
+
+#include <dlfcn.h>
 
 #include "decompress_common.h"
+#include "draco_module.h"
+#include "module_loader.h"
 #include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/decompress.h"
 
@@ -23,6 +25,46 @@ namespace verve::gl_asset_gen {
 namespace {
 
 using namespace decompress_detail;
+
+struct DracoModule {
+    const VerveDracoApi* api = nullptr;
+    std::string error;
+};
+
+// The Draco module, loaded once (thread-safe static initialisation); see module_loader.h for
+// where it is searched.
+const DracoModule& draco_module() {
+    static const DracoModule module = [] {
+        DracoModule m;
+#ifdef VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH
+        const char* build_path = VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH;
+#else
+        const char* build_path = nullptr;
+#endif
+        std::string errors;
+        if (void* handle = open_module("VERVE_GL_ASSET_GEN_DRACO_MODULE", kVerveDracoModuleName, build_path, errors)) {
+            const auto get = reinterpret_cast<VerveDracoApiFn>(dlsym(handle, kVerveDracoApiSymbol));
+            if (get != nullptr) m.api = get();
+            if (m.api != nullptr) return m;
+            errors += " the module lacks " + std::string(kVerveDracoApiSymbol) + ";";
+        }
+        m.error = "cannot load the Draco decoder module (" + std::string(kVerveDracoModuleName) + "):" + errors;
+        return m;
+    }();
+    return module;
+}
+
+// A decoded mesh, released by the module that made it.
+struct DracoMesh {
+    const VerveDracoApi* api;
+    VerveDracoMesh* mesh;
+    DracoMesh(const VerveDracoApi* a, VerveDracoMesh* m) : api(a), mesh(m) {}
+    ~DracoMesh() {
+        if (mesh != nullptr) api->release(mesh);
+    }
+    DracoMesh(const DracoMesh&) = delete;
+    DracoMesh& operator=(const DracoMesh&) = delete;
+};
 
 struct PrimitiveDecoder {
     Document& doc;
@@ -55,59 +97,25 @@ struct PrimitiveDecoder {
         return decoded.data() + at;
     }
 
-    template <class T>
-    static bool convert(const draco::PointAttribute& att, const draco::Mesh& mesh, std::uint32_t comps,
-                        unsigned char* out) {
-        T value[16];
-        for (std::uint32_t i = 0; i < mesh.num_points(); ++i) {
-            const draco::AttributeValueIndex avi = att.mapped_index(draco::PointIndex(i));
-            if (avi.value() >= att.size()) return false;
-            if (!att.ConvertValue<T>(avi, static_cast<std::int8_t>(comps), value)) return false;
-            std::memcpy(out + std::size_t{i} * comps * sizeof(T), value, comps * sizeof(T));
-        }
-        return true;
-    }
-
-    bool attribute(const draco::Mesh& mesh, const draco::PointAttribute& att, int index,
+    bool attribute(const DracoMesh& mesh, std::uint32_t id, std::uint32_t att_components, int index,
                    const std::string& name) {
+        const std::uint32_t points = mesh.api->num_points(mesh.mesh);
         auto& a = doc.model.accessors[static_cast<std::size_t>(index)];
         const std::string ptr = "/accessors/" + std::to_string(index);
         const std::uint32_t comps = type_components(a.type);
         const std::uint32_t csize = component_size(a.componentType);
         if (comps == 0 || comps > 4 || csize == 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
             return fail("DracoCountMismatch", ptr, name + " is not a SCALAR or VECn accessor of a glTF type");
-        if (att.num_components() != comps)
+        if (att_components != comps)
             return fail("DracoCountMismatch", ptr,
                         name + " has " + std::to_string(comps) + " components, but Draco attribute " +
-                            std::to_string(att.unique_id()) + " has " + std::to_string(att.num_components()));
-        if (a.count != mesh.num_points())
+                            std::to_string(id) + " has " + std::to_string(att_components));
+        if (a.count != points)
             return fail("DracoCountMismatch", ptr + "/count",
                         "is " + std::to_string(a.count) + ", but the Draco stream decodes " +
-                            std::to_string(mesh.num_points()) + " points for " + name);
-        unsigned char* out = new_view(a, std::size_t{mesh.num_points()} * comps * csize);
-        bool ok = false;
-        switch (a.componentType) {
-            case TINYGLTF_COMPONENT_TYPE_FLOAT:
-                ok = convert<float>(att, mesh, comps, out);
-                break;
-            case TINYGLTF_COMPONENT_TYPE_BYTE:
-                ok = convert<std::int8_t>(att, mesh, comps, out);
-                break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-                ok = convert<std::uint8_t>(att, mesh, comps, out);
-                break;
-            case TINYGLTF_COMPONENT_TYPE_SHORT:
-                ok = convert<std::int16_t>(att, mesh, comps, out);
-                break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-                ok = convert<std::uint16_t>(att, mesh, comps, out);
-                break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-                ok = convert<std::uint32_t>(att, mesh, comps, out);
-                break;
-            default:
-                break;
-        }
+                            std::to_string(points) + " points for " + name);
+        unsigned char* out = new_view(a, std::size_t{points} * comps * csize);
+        const bool ok = mesh.api->convert_attribute(mesh.mesh, id, a.componentType, comps, out) != 0;
         a.sparse.isSparse = false;
         if (ok && a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && a.minValues.size() == comps &&
             a.maxValues.size() == comps) {
@@ -115,20 +123,21 @@ struct PrimitiveDecoder {
             // validate() (ACCESSOR_MIN/MAX_MISMATCH) gets the bounds of what was decoded.
             const auto* f = reinterpret_cast<const float*>(out);
             for (std::uint32_t c = 0; c < comps; ++c) a.minValues[c] = INFINITY, a.maxValues[c] = -INFINITY;
-            for (std::size_t i = 0; i < std::size_t{mesh.num_points()} * comps; ++i) {
+            for (std::size_t i = 0; i < std::size_t{points} * comps; ++i) {
                 a.minValues[i % comps] = std::min<double>(a.minValues[i % comps], f[i]);
                 a.maxValues[i % comps] = std::max<double>(a.maxValues[i % comps], f[i]);
             }
         }
         if (!ok)
             return fail("DracoDecodeFailed", ptr,
-                        "Draco attribute " + std::to_string(att.unique_id()) + " (" + name +
+                        "Draco attribute " + std::to_string(id) + " (" + name +
                             ") cannot be converted to the accessor's componentType");
         return true;
     }
 
-    bool indices(const draco::Mesh& mesh, tinygltf::Primitive& prim) {
-        const std::uint64_t n = std::uint64_t{mesh.num_faces()} * 3;
+    bool indices(const DracoMesh& mesh, tinygltf::Primitive& prim) {
+        const std::uint32_t faces = mesh.api->num_faces(mesh.mesh);
+        const std::uint64_t n = std::uint64_t{faces} * 3;
         if (prim.indices < 0 || static_cast<std::size_t>(prim.indices) >= doc.model.accessors.size()) {
             // Not indexed in the glTF: the faces become a new u32 index accessor.
             tinygltf::Accessor a;
@@ -159,26 +168,25 @@ struct PrimitiveDecoder {
         if (a.count != n)
             return fail("DracoCountMismatch", ptr + "/count",
                         "is " + std::to_string(a.count) + ", but the Draco stream decodes " +
-                            std::to_string(mesh.num_faces()) + " triangles (" + std::to_string(n) + " indices)");
+                            std::to_string(faces) + " triangles (" + std::to_string(n) + " indices)");
         const std::uint32_t csize = component_size(a.componentType);
         unsigned char* out = new_view(a, static_cast<std::size_t>(n) * csize);
         a.sparse.isSparse = false;
-        std::size_t k = 0;
-        for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
-            for (int c = 0; c < 3; ++c, ++k) {
-                const std::uint32_t v = mesh.face(f)[c].value();
-                if (v > max)
-                    return fail("DracoCountMismatch", ptr,
-                                "decoded index " + std::to_string(k) + " is " + std::to_string(v) +
-                                    ", more than the componentType holds");
-                if (csize == 1) {
-                    out[k] = static_cast<unsigned char>(v);
-                } else if (csize == 2) {
-                    const auto s = static_cast<std::uint16_t>(v);
-                    std::memcpy(out + k * 2, &s, 2);
-                } else {
-                    std::memcpy(out + k * 4, &v, 4);
-                }
+        std::vector<std::uint32_t> decoded_faces(static_cast<std::size_t>(n));
+        mesh.api->faces(mesh.mesh, decoded_faces.data());
+        for (std::size_t k = 0; k < decoded_faces.size(); ++k) {
+            const std::uint32_t v = decoded_faces[k];
+            if (v > max)
+                return fail("DracoCountMismatch", ptr,
+                            "decoded index " + std::to_string(k) + " is " + std::to_string(v) +
+                                ", more than the componentType holds");
+            if (csize == 1) {
+                out[k] = static_cast<unsigned char>(v);
+            } else if (csize == 2) {
+                const auto s = static_cast<std::uint16_t>(v);
+                std::memcpy(out + k * 2, &s, 2);
+            } else {
+                std::memcpy(out + k * 4, &v, 4);
             }
         }
         return true;
@@ -218,32 +226,15 @@ struct PrimitiveDecoder {
                             std::to_string(data.size()) + " loaded bytes");
         const std::string readers = fed(prim, attributes);
 
-        std::unique_ptr<draco::Mesh> mesh;
-        std::string why;
-        try {
-            draco::DecoderBuffer in;
-            in.Init(reinterpret_cast<const char*>(data.data() + bv.byteOffset), bv.byteLength);
-            auto type = draco::Decoder::GetEncodedGeometryType(&in);
-            if (!type.ok()) {
-                why = type.status().error_msg_string();
-            } else if (type.value() != draco::TRIANGULAR_MESH) {
-                why = "the stream is a point cloud, not a triangle mesh";
-            } else {
-                draco::Decoder decoder;
-                auto result = decoder.DecodeMeshFromBuffer(&in);
-                if (result.ok()) {
-                    mesh = std::move(result).value();
-                } else {
-                    why = result.status().error_msg_string();
-                }
-            }
-        } catch (const std::bad_alloc&) {
-            why = "out of memory";
-        }
-        if (!mesh) return fail("DracoDecodeFailed", ptr, "does not decode (" + why + "), so " + readers + " have no data");
+        const DracoModule& module = draco_module();
+        if (module.api == nullptr) return fail("DracoDecodeFailed", ptr, module.error);
+        char why[512] = {0};
+        const DracoMesh mesh{module.api, module.api->decode(data.data() + bv.byteOffset, bv.byteLength, why, sizeof why)};
+        if (mesh.mesh == nullptr)
+            return fail("DracoDecodeFailed", ptr, "does not decode (" + std::string(why) + "), so " + readers + " have no data");
         // Every decoded accessor below is at most this large; checked before any allocation.
-        if (std::uint64_t{mesh->num_points()} * 64 > kMaxDecodedBytes ||
-            std::uint64_t{mesh->num_faces()} * 12 > kMaxDecodedBytes)
+        if (std::uint64_t{module.api->num_points(mesh.mesh)} * 64 > kMaxDecodedBytes ||
+            std::uint64_t{module.api->num_faces(mesh.mesh)} * 12 > kMaxDecodedBytes)
             return fail("DracoDecodeFailed", ptr, "decodes more points or faces than gl_asset_gen accepts");
 
         bool ok = true;
@@ -260,17 +251,18 @@ struct PrimitiveDecoder {
                           "is not a Draco attribute id") && ok;
                 continue;
             }
-            const draco::PointAttribute* att = mesh->GetAttributeByUniqueId(static_cast<std::uint32_t>(id.Get<int>()));
-            if (att == nullptr) {
+            const auto unique_id = static_cast<std::uint32_t>(id.Get<int>());
+            const int att_components = module.api->attribute_components(mesh.mesh, unique_id);
+            if (att_components < 0) {
                 ok = fail("DracoAttributeMissing", ptr + "/attributes/" + diag::pointer_token(key),
                           "is " + std::to_string(id.Get<int>()) + ", but the Draco stream has no attribute with that id") &&
                      ok;
                 continue;
             }
             if (it->second < 0 || static_cast<std::size_t>(it->second) >= m.accessors.size()) continue;  // the reader reports it
-            ok = attribute(*mesh, *att, it->second, key) && ok;
+            ok = attribute(mesh, unique_id, static_cast<std::uint32_t>(att_components), it->second, key) && ok;
         }
-        ok = ok && indices(*mesh, prim);
+        ok = ok && indices(mesh, prim);
         if (ok) prim.extensions.erase(kDraco);
         return ok;
     }

@@ -7,12 +7,12 @@
 #include <optional>
 
 #include <dlfcn.h>
-#include <unistd.h>
 
 #include <tbb/parallel_for.h>
 
 #include "image_decode_direct.h"
 #include "image_module.h"
+#include "module_loader.h"
 #include "verve/gl_asset_gen/texture_encode.h"
 #include "verve/formats/texture_codec.h"
 #include "verve/formats/texture_mips.h"
@@ -120,37 +120,23 @@ struct ImageModule {
     std::string error;
 };
 
-// The OpenImageIO module, loaded once (thread-safe static initialisation). Searched at
-// $VERVE_GL_ASSET_GEN_IMAGE_MODULE, beside the executable, in ../lib/verve-assets/ from it, then at
-// its build-tree path.
+// The OpenImageIO module, loaded once (thread-safe static initialisation); see module_loader.h for
+// where it is searched.
 const ImageModule& image_module() {
     static const ImageModule module = [] {
         ImageModule m;
-        std::vector<std::string> candidates;
-        if (const char* env = std::getenv("VERVE_GL_ASSET_GEN_IMAGE_MODULE")) candidates.emplace_back(env);
-        char exe[4096] = {0};
-        const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-        if (n > 0) {
-            std::string dir(exe, static_cast<std::size_t>(n));
-            dir = dir.substr(0, dir.rfind('/'));
-            candidates.push_back(dir + "/" + kVerveImageModuleName);
-            candidates.push_back(dir + "/../lib/verve-assets/" + kVerveImageModuleName);
-        }
 #ifdef VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH
-        candidates.emplace_back(VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH);
+        const char* build_path = VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH;
+#else
+        const char* build_path = nullptr;
 #endif
         std::string errors;
-        for (const auto& path : candidates) {
-            void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-            if (handle == nullptr) {
-                errors += std::string(" ") + dlerror() + ";";
-                continue;
-            }
+        if (void* handle = open_module("VERVE_GL_ASSET_GEN_IMAGE_MODULE", kVerveImageModuleName, build_path, errors)) {
             m.decode = reinterpret_cast<VerveDecodeImageFn>(dlsym(handle, kVerveDecodeImageSymbol));
             m.release = reinterpret_cast<VerveFreeImageFn>(dlsym(handle, kVerveFreeImageSymbol));
             if (m.decode != nullptr && m.release != nullptr) return m;
             m.decode = nullptr;
-            errors += " " + path + " lacks the decoder symbols;";
+            errors += " the module lacks the decoder symbols;";
         }
         m.error =
             "cannot load the OpenImageIO image module (" + std::string(kVerveImageModuleName) + "):" + errors;

@@ -17,6 +17,7 @@ prefix="$work/prefix" src="$work/src" bin="$work/build"
 "$cmake" --install "$build" --prefix "$prefix" >/dev/null
 [ -x "$prefix/bin/gl_asset_gen" ] || fail "gl_asset_gen not installed"
 [ -f "$prefix/lib/verve-assets/libverve_gl_asset_gen_oiio.so" ] || fail "image module not installed"
+[ -f "$prefix/lib/verve-assets/libverve_gl_asset_gen_draco.so" ] || fail "Draco module not installed"
 [ -f "$prefix/lib/cmake/verve_assets/verve_assetsConfig.cmake" ] || fail "package config not installed"
 
 cp -r "$example" "$src"  # the test touches the sources: work on a copy
