@@ -133,8 +133,9 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
         hi[i % 3] = std::max(hi[i % 3], static_cast<double>(p[i]));
     }
     const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
-    // The largest Euclidean error of `n` steps over this submesh's vertices.
-    auto measure = [&](double n) {
+    // Whether some vertex's Euclidean error with `n` steps exceeds `budget`: the pass stops at the
+    // first such vertex (sqrt is monotonic, so this is exactly "the largest error exceeds it").
+    auto exceeds = [&](double n, double budget) {
         std::array<UnormRange, 3> r{};
         for (std::size_t k = 0; k < 3; ++k) r[k] = unorm_range(lo[k], extent, n);
         double worst = 0;
@@ -145,9 +146,12 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
                 const double back = unorm_value(unorm_code(x, r[k]), r[k].offset, r[0].scale);
                 d2 += (back - x) * (back - x);
             }
-            worst = std::max(worst, d2);
+            if (d2 > worst) {
+                worst = d2;
+                if (std::sqrt(worst) > budget) return true;
+            }
         }
-        return std::sqrt(worst);
+        return false;
     };
     double steps = steps_of(o.position_bits);
     if (o.position_bits == 0) {
@@ -164,7 +168,7 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
         for (const double factor : {0.5, 0.95}) {
             for (int probe = 0; probe < 16 && steps > 1; ++probe) {
                 const double fewer = std::max(1.0, std::floor(steps * factor));
-                if (measure(fewer) > budget) break;
+                if (exceeds(fewer, budget)) break;
                 steps = fewer;
             }
         }
@@ -237,6 +241,59 @@ GeometryErrors::value_type quantize_uvs(Submesh& s, Attribute a, const QuantizeO
     return e;
 }
 
+// cos of 100 / max_q degrees (0.79 at 8 bits, 0.003 at 16): oct_encode refines the codes of the
+// vectors its nearest grid point is farther from than this.
+double oct_refine_cos(std::int32_t max_q) {
+    return std::cos(100.0 / max_q / kDegrees);
+}
+
+// oct_encode with the threshold `cos_refine` (cos of 100 / max_q degrees) computed by the caller,
+// once per stream rather than per vector, and the chosen code's oct_decode in `back`.
+std::array<std::int32_t, 2> oct_encode_back(std::span<const float, 3> n, std::int32_t max_q, double cos_refine,
+                                            std::array<float, 3>& back) {
+    const double x = n[0], y = n[1], z = n[2];
+    const double l1 = std::abs(x) + std::abs(y) + std::abs(z);
+    if (!(l1 > 0)) {
+        back = oct_decode(0, 0, max_q);
+        return {0, 0};
+    }
+    double px = x / l1, py = y / l1;
+    if (z < 0) {
+        const double fx = (1 - std::abs(py)) * (px >= 0 ? 1 : -1);
+        const double fy = (1 - std::abs(px)) * (py >= 0 ? 1 : -1);
+        px = fx;
+        py = fy;
+    }
+    // The nearest grid point first. Where its direction is off by more than kRefine (a fraction of
+    // one grid step's angle), the survey's precise variant: of the four grid points around
+    // (px, py), the closest direction. Refining only those keeps the codes of neighbouring vertices
+    // as smooth as plain rounding (what meshopt's delta coding compresses) while bounding the error
+    // by the precise variant's (8 bits: 0.8 degrees instead of rounding's 1.2).
+    const std::array<std::int32_t, 2> nearest{static_cast<std::int32_t>(std::nearbyint(px * max_q)),
+                                              static_cast<std::int32_t>(std::nearbyint(py * max_q))};
+    // cos_refine is compared with the dot product (dn is unit length) so that most vectors cost no
+    // trigonometry.
+    const auto dn = oct_decode(nearest[0], nearest[1], max_q);
+    back = dn;
+    if (dn[0] * x + dn[1] * y + dn[2] * z >= cos_refine * std::sqrt(x * x + y * y + z * z)) return nearest;
+    const double gx = std::floor(px * max_q), gy = std::floor(py * max_q);
+    std::array<std::int32_t, 2> best = nearest;
+    double best_dot = dn[0] * x + dn[1] * y + dn[2] * z;
+    for (int dx = 0; dx <= 1; ++dx)
+        for (int dy = 0; dy <= 1; ++dy) {
+            const auto qx = static_cast<std::int32_t>(std::clamp(gx + dx, double(-max_q), double(max_q)));
+            const auto qy = static_cast<std::int32_t>(std::clamp(gy + dy, double(-max_q), double(max_q)));
+            const auto d = oct_decode(qx, qy, max_q);
+            const double dot = (d[0] * x + d[1] * y + d[2] * z);
+            if (dot > best_dot) {
+                best_dot = dot;
+                best = {qx, qy};
+                back = d;
+            }
+        }
+    return best;
+}
+
 GeometryErrors::value_type quantize_directions(Submesh& s, Attribute a, std::uint32_t bits) {
     const auto ai = static_cast<std::size_t>(a);
     const bool tangent = a == Attribute::Tangent;
@@ -255,9 +312,11 @@ GeometryErrors::value_type quantize_directions(Submesh& s, Attribute a, std::uin
     double worst_cos = INFINITY;
     std::size_t worst = 0;
     std::array<float, 3> worst_back{};
+    const double cos_refine = oct_refine_cos(max_q);
     for (std::size_t v = 0; v < s.vertex_count; ++v) {
         const std::span<const float, 3> d(&src[v * n], 3);
-        const auto q = oct_encode(d, max_q);
+        std::array<float, 3> back;
+        const auto q = oct_encode_back(d, max_q, cos_refine, back);
         put_s(out, q[0], wide);
         put_s(out, q[1], wide);
         if (tangent) {
@@ -267,7 +326,6 @@ GeometryErrors::value_type quantize_directions(Submesh& s, Attribute a, std::uin
             put_s(out, 0, false);
             put_s(out, 0, false);
         }
-        const auto back = oct_decode(q[0], q[1], max_q);
         const double len = std::sqrt(double(d[0]) * d[0] + double(d[1]) * d[1] + double(d[2]) * d[2]);
         const double c =
             len > 0 ? (back[0] * double(d[0]) + back[1] * double(d[1]) + back[2] * double(d[2])) / len : 1;
@@ -310,43 +368,8 @@ GeometryErrors::value_type quantize_colors(Submesh& s, std::uint32_t bits) {
 }  // namespace
 
 std::array<std::int32_t, 2> oct_encode(std::span<const float, 3> n, std::int32_t max_q) {
-    const double x = n[0], y = n[1], z = n[2];
-    const double l1 = std::abs(x) + std::abs(y) + std::abs(z);
-    if (!(l1 > 0)) return {0, 0};
-    double px = x / l1, py = y / l1;
-    if (z < 0) {
-        const double fx = (1 - std::abs(py)) * (px >= 0 ? 1 : -1);
-        const double fy = (1 - std::abs(px)) * (py >= 0 ? 1 : -1);
-        px = fx;
-        py = fy;
-    }
-    // The nearest grid point first. Where its direction is off by more than kRefine (a fraction of
-    // one grid step's angle), the survey's precise variant: of the four grid points around
-    // (px, py), the closest direction. Refining only those keeps the codes of neighbouring vertices
-    // as smooth as plain rounding (what meshopt's delta coding compresses) while bounding the error
-    // by the precise variant's (8 bits: 0.8 degrees instead of rounding's 1.2).
-    const std::array<std::int32_t, 2> nearest{static_cast<std::int32_t>(std::nearbyint(px * max_q)),
-                                              static_cast<std::int32_t>(std::nearbyint(py * max_q))};
-    // cos of 100 / max_q degrees (0.79 at 8 bits, 0.003 at 16), compared with the dot product
-    // (dn is unit length) so that most vectors cost no trigonometry.
-    const double cos_refine = std::cos(100.0 / max_q / kDegrees);
-    const auto dn = oct_decode(nearest[0], nearest[1], max_q);
-    if (dn[0] * x + dn[1] * y + dn[2] * z >= cos_refine * std::sqrt(x * x + y * y + z * z)) return nearest;
-    const double gx = std::floor(px * max_q), gy = std::floor(py * max_q);
-    std::array<std::int32_t, 2> best = nearest;
-    double best_dot = dn[0] * x + dn[1] * y + dn[2] * z;
-    for (int dx = 0; dx <= 1; ++dx)
-        for (int dy = 0; dy <= 1; ++dy) {
-            const auto qx = static_cast<std::int32_t>(std::clamp(gx + dx, double(-max_q), double(max_q)));
-            const auto qy = static_cast<std::int32_t>(std::clamp(gy + dy, double(-max_q), double(max_q)));
-            const auto d = oct_decode(qx, qy, max_q);
-            const double dot = (d[0] * x + d[1] * y + d[2] * z);
-            if (dot > best_dot) {
-                best_dot = dot;
-                best = {qx, qy};
-            }
-        }
-    return best;
+    std::array<float, 3> back{};
+    return oct_encode_back(n, max_q, oct_refine_cos(max_q), back);
 }
 
 std::array<float, 3> oct_decode(std::int32_t qx, std::int32_t qy, std::int32_t max_q) {

@@ -111,11 +111,15 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
     g.indices.resize(kept);
     std::vector<unsigned int>().swap(remap);
     if (reorder && !g.indices.empty()) {
-        // 3. Orders on the welded vertices; only the positions are needed, read through `source`.
-        std::vector<float> welded_pos(unique * 3);
-        for (std::size_t v = 0; v < unique; ++v) {
-            for (std::size_t c = 0; c < 3; ++c)
-                welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
+        // 3. Orders on the welded vertices; only the overdraw pass reads positions (through
+        // `source`), so without it none are gathered.
+        std::vector<float> welded_pos;
+        if (kOverdrawThreshold > 0) {
+            welded_pos.resize(unique * 3);
+            for (std::size_t v = 0; v < unique; ++v) {
+                for (std::size_t c = 0; c < 3; ++c)
+                    welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
+            }
         }
         order_triangles(g.indices, unique, welded_pos.data(), kOverdrawThreshold);
         std::vector<float>().swap(welded_pos);

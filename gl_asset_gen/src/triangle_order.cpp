@@ -19,11 +19,12 @@ void order_one(std::uint32_t* indices, std::size_t count, std::size_t vertex_cou
         meshopt_optimizeOverdraw(indices, indices, count, positions, vertex_count, sizeof(float) * 3, threshold);
 }
 
-// A chunk with its vertices renumbered 0..n-1 in order of first use, and the positions of those.
+// A chunk's vertices renumbered 0..n-1 in order of first use (its local ids are written over its
+// part of the index buffer, so the chunks need no index copy: 24 MB less at the peak of a
+// 2M-triangle mesh), and the positions of those when the overdraw pass reads them.
 struct LocalChunk {
-    std::vector<std::uint32_t> indices;  // local ids
-    std::vector<std::uint32_t> global;   // local id -> global vertex id
-    std::vector<float> positions;        // 3 per local vertex
+    std::vector<std::uint32_t> global;  // local id -> global vertex id
+    std::vector<float> positions;       // 3 per local vertex (overdraw pass only)
 };
 
 }  // namespace
@@ -45,7 +46,6 @@ void order_triangles(std::vector<std::uint32_t>& indices, std::size_t vertex_cou
             const std::size_t begin = c * chunk_indices;
             const std::size_t end = std::min(indices.size(), begin + chunk_indices);
             LocalChunk& l = local[c];
-            l.indices.resize(end - begin);
             for (std::size_t i = begin; i < end; ++i) {
                 const std::uint32_t v = indices[i];
                 if (owner[v] != c) {
@@ -53,19 +53,24 @@ void order_triangles(std::vector<std::uint32_t>& indices, std::size_t vertex_cou
                     local_id[v] = static_cast<std::uint32_t>(l.global.size());
                     l.global.push_back(v);
                 }
-                l.indices[i - begin] = local_id[v];
+                indices[i] = local_id[v];
             }
         }
     }
     tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
         LocalChunk& l = local[c];
-        l.positions.resize(l.global.size() * 3);
-        for (std::size_t v = 0; v < l.global.size(); ++v) {
-            for (std::size_t k = 0; k < 3; ++k) l.positions[v * 3 + k] = positions[std::size_t{l.global[v]} * 3 + k];
-        }
-        order_one(l.indices.data(), l.indices.size(), l.global.size(), l.positions.data(), overdraw_threshold);
         const std::size_t begin = c * chunk_indices;
-        for (std::size_t i = 0; i < l.indices.size(); ++i) indices[begin + i] = l.global[l.indices[i]];
+        const std::size_t count = std::min(indices.size(), begin + chunk_indices) - begin;
+        if (overdraw_threshold > 0) {
+            l.positions.resize(l.global.size() * 3);
+            for (std::size_t v = 0; v < l.global.size(); ++v) {
+                for (std::size_t k = 0; k < 3; ++k)
+                    l.positions[v * 3 + k] = positions[std::size_t{l.global[v]} * 3 + k];
+            }
+        }
+        std::uint32_t* chunk = indices.data() + begin;
+        order_one(chunk, count, l.global.size(), l.positions.data(), overdraw_threshold);
+        for (std::size_t i = 0; i < count; ++i) chunk[i] = l.global[chunk[i]];
         l = LocalChunk{};
     });
 }

@@ -24,7 +24,8 @@ inline constexpr std::size_t kTriangleOrderChunk = std::size_t{1} << 18;  // tri
 // Reorders the triangles of `indices` (a triangle list over `vertex_count` vertices whose
 // positions are `positions`, 3 floats each) in place: vertex-cache order, then overdraw order
 // with meshoptimizer's threshold `overdraw_threshold` (1.05: at most 5% worse cache efficiency;
-// 0: no overdraw pass, what gl_asset_gen runs, see optimize.h).
+// 0: no overdraw pass, what gl_asset_gen runs, see optimize.h; `positions` is then not read and
+// may be null).
 void order_triangles(std::vector<std::uint32_t>& indices, std::size_t vertex_count, const float* positions,
                      float overdraw_threshold);
 
