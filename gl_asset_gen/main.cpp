@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
     if (argc > 1 && std::string_view(argv[1]) == "batch-merge")
         return gag::cli::batch_merge_main(argc - 1, argv + 1);
     if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
+    // One compile's threads share one heap arena: a TBB worker's freed stream buffers are then
+    // reused by the next stage on any thread instead of staying in that worker's own arena (the
+    // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU; docs/benchmarks.md). Its
+    // allocations are few and large, so the shared arena's lock costs nothing measurable; batch
+    // (many compiles at once, many small allocations) keeps glibc's per-thread arenas.
+    mallopt(M_ARENA_MAX, 1);
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
