@@ -70,28 +70,26 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 
+# gl_asset_gen's dlopened modules (src/module_loader.h): built beside the tool, installed in
+# lib/verve-assets/, and found at their build-tree path by the library's tests.
+function(verve_gl_asset_gen_module name source lib define)
+  add_library(${name} MODULE ${source})
+  target_link_libraries(${name} PRIVATE ${lib})
+  set_target_properties(${name} PROPERTIES PREFIX "lib" OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
+  verve_target_defaults(${name})
+  install(TARGETS ${name} LIBRARY DESTINATION lib/verve-assets)
+  add_dependencies(verve_gl_asset_gen ${name})
+  target_compile_definitions(verve_gl_asset_gen PRIVATE ${define}="$<TARGET_FILE:${name}>")
+endfunction()
 # OpenImageIO lives in a module loaded on the first image decode (src/image_module.h says why).
-add_library(verve_gl_asset_gen_oiio MODULE src/image_module_oiio.cpp)
-target_link_libraries(verve_gl_asset_gen_oiio PRIVATE PkgConfig::OpenImageIO)
-set_target_properties(verve_gl_asset_gen_oiio PROPERTIES PREFIX "lib" OUTPUT_NAME verve_gl_asset_gen_oiio
-  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
-verve_target_defaults(verve_gl_asset_gen_oiio)
-install(TARGETS verve_gl_asset_gen_oiio LIBRARY DESTINATION lib/verve-assets)
-add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_oiio)
-target_compile_definitions(verve_gl_asset_gen PRIVATE
-  VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_oiio>"
-  VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH="$<TARGET_FILE:verve_gl_asset_gen_draco>")
-
+verve_gl_asset_gen_module(verve_gl_asset_gen_oiio src/image_module_oiio.cpp PkgConfig::OpenImageIO
+  VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH)
 # libdraco lives in a module loaded on the first KHR_draco_mesh_compression primitive
 # (src/draco_module.h says why); nothing else links it, so its own tinygltf copy is never the one
 # the tool's glTF code binds to.
-add_library(verve_gl_asset_gen_draco MODULE src/draco_module.cpp)
-target_link_libraries(verve_gl_asset_gen_draco PRIVATE draco::draco)
-set_target_properties(verve_gl_asset_gen_draco PROPERTIES PREFIX "lib" OUTPUT_NAME verve_gl_asset_gen_draco
-  LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin" CXX_VISIBILITY_PRESET hidden)
-verve_target_defaults(verve_gl_asset_gen_draco)
-install(TARGETS verve_gl_asset_gen_draco LIBRARY DESTINATION lib/verve-assets)
-add_dependencies(verve_gl_asset_gen verve_gl_asset_gen_draco)
+verve_gl_asset_gen_module(verve_gl_asset_gen_draco src/draco_module.cpp draco::draco
+  VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH)
 
 # The tool: main.cpp dispatches to the subcommands in cli/ (one file each) or compiles one asset.
 verve_add_tool(gl_asset_gen

@@ -13,8 +13,6 @@
 #include <cstring>
 #include <memory>
 
-#include <dlfcn.h>
-
 #include "decompress_common.h"
 #include "draco_module.h"
 #include "module_loader.h"
@@ -36,19 +34,11 @@ struct DracoModule {
 const DracoModule& draco_module() {
     static const DracoModule module = [] {
         DracoModule m;
-#ifdef VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH
-        const char* build_path = VERVE_GL_ASSET_GEN_DRACO_MODULE_PATH;
-#else
-        const char* build_path = nullptr;
-#endif
-        std::string errors;
-        if (void* handle = open_module("VERVE_GL_ASSET_GEN_DRACO_MODULE", kVerveDracoModuleName, build_path, errors)) {
-            const auto get = reinterpret_cast<VerveDracoApiFn>(dlsym(handle, kVerveDracoApiSymbol));
-            if (get != nullptr) m.api = get();
-            if (m.api != nullptr) return m;
-            errors += " the module lacks " + std::string(kVerveDracoApiSymbol) + ";";
-        }
-        m.error = "cannot load the Draco decoder module (" + std::string(kVerveDracoModuleName) + "):" + errors;
+        const LoadedModule loaded = load_module("VERVE_GL_ASSET_GEN_DRACO_MODULE", kVerveDracoModuleName,
+                                                kDracoModuleBuildPath, {kVerveDracoApiSymbol}, "Draco decoder module");
+        m.error = loaded.error;
+        if (!loaded.symbols.empty()) m.api = reinterpret_cast<VerveDracoApiFn>(loaded.symbols[0])();
+        if (m.api == nullptr && m.error.empty()) m.error = "the Draco decoder module returned no interface";
         return m;
     }();
     return module;

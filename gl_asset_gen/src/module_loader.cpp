@@ -29,4 +29,24 @@ void* open_module(const char* env_var, const char* file_name, const char* build_
     return nullptr;
 }
 
+LoadedModule load_module(const char* env_var, const char* file_name, const char* build_path,
+                         std::initializer_list<const char*> symbols, const char* what) {
+    LoadedModule m;
+    std::string errors;
+    if (void* handle = open_module(env_var, file_name, build_path, errors)) {
+        for (const char* symbol : symbols) {
+            void* found = dlsym(handle, symbol);
+            if (found == nullptr) {
+                errors += std::string(" the module lacks ") + symbol + ";";
+                m.symbols.clear();
+                break;
+            }
+            m.symbols.push_back(found);
+        }
+        if (!m.symbols.empty()) return m;
+    }
+    m.error = std::string("cannot load the ") + what + " (" + file_name + "):" + errors;
+    return m;
+}
+
 }  // namespace verve::gl_asset_gen

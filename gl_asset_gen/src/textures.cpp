@@ -6,7 +6,6 @@
 #include <cstring>
 #include <optional>
 
-#include <dlfcn.h>
 
 #include <tbb/parallel_for.h>
 
@@ -125,21 +124,14 @@ struct ImageModule {
 const ImageModule& image_module() {
     static const ImageModule module = [] {
         ImageModule m;
-#ifdef VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH
-        const char* build_path = VERVE_GL_ASSET_GEN_IMAGE_MODULE_PATH;
-#else
-        const char* build_path = nullptr;
-#endif
-        std::string errors;
-        if (void* handle = open_module("VERVE_GL_ASSET_GEN_IMAGE_MODULE", kVerveImageModuleName, build_path, errors)) {
-            m.decode = reinterpret_cast<VerveDecodeImageFn>(dlsym(handle, kVerveDecodeImageSymbol));
-            m.release = reinterpret_cast<VerveFreeImageFn>(dlsym(handle, kVerveFreeImageSymbol));
-            if (m.decode != nullptr && m.release != nullptr) return m;
-            m.decode = nullptr;
-            errors += " the module lacks the decoder symbols;";
+        const LoadedModule loaded =
+            load_module("VERVE_GL_ASSET_GEN_IMAGE_MODULE", kVerveImageModuleName, kImageModuleBuildPath,
+                        {kVerveDecodeImageSymbol, kVerveFreeImageSymbol}, "OpenImageIO image module");
+        m.error = loaded.error;
+        if (!loaded.symbols.empty()) {
+            m.decode = reinterpret_cast<VerveDecodeImageFn>(loaded.symbols[0]);
+            m.release = reinterpret_cast<VerveFreeImageFn>(loaded.symbols[1]);
         }
-        m.error =
-            "cannot load the OpenImageIO image module (" + std::string(kVerveImageModuleName) + "):" + errors;
         return m;
     }();
     return module;
