@@ -5,9 +5,9 @@ verve_require_config(meshoptimizer libmeshoptimizer-dev)
 verve_require_config(TBB libtbb-dev)
 # zlib: the PNG writer of converted spec-gloss textures (src/png_encode.cpp).
 verve_require_pkgconfig(ZLIB zlib zlib1g-dev)
-# Debian's libdraco.so also exports a tinygltf (another version and struct layout): TinyGLTF stays a
-# PUBLIC dependency listed before draco, so every link line names libtinygltf first and its symbols
-# win; a binary that lists draco before gl_asset_gen would load glTF through Draco's copy.
+# Debian's libdraco.so also exports a tinygltf (another version and struct layout): only the Draco
+# module below links it; TinyGLTF stays a PUBLIC dependency, so a test binary that links draco too
+# (tests/gl_asset_gen) names libtinygltf first and its symbols win.
 verve_require_config(draco libdraco-dev)
 # OpenImageIO through pkg-config: Debian 12's CMake config names /usr/include/opencv4 and the
 # iconvert tool, which exist only with libopencv-dev and openimageio-tools.
