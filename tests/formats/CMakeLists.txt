@@ -26,3 +26,7 @@ add_dependencies(vinspect_tests vinspect)
 add_executable(write_format_samples write_samples_main.cpp)
 target_link_libraries(write_format_samples PRIVATE verve_format_samples)
 verve_target_defaults(write_format_samples)
+
+# The catalogue of our diagnostic codes (docs/diagnostics.md, "## Codes") against every tool's
+# sources and the web library's: reads source files only, links nothing of the project.
+verve_add_catch_test(diagnostic_catalogue_tests LABEL unit SOURCES diagnostic_catalogue_test.cpp)
