@@ -1,5 +1,5 @@
 // A golden 8 x 8 table: the fit's output compared with a committed reference within tolerances,
-// regenerated on purpose with VERVE_REGENERATE_GOLDEN=1 (then review the diff and commit it).
+// regenerated on purpose with VERVE_REGENERATE_GOLDENS=1 (then review the diff and commit it).
 //
 // Tolerances: the same build gives the same bits (the determinism test); another compiler or libm
 // may move a Nelder-Mead path by rounding, and the fit then stops elsewhere within its tolerance.
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "regenerate_goldens.h"
 #include "verve/ltc_fit/fit_table.h"
 
 using namespace verve::ltc_fit;
@@ -26,14 +27,13 @@ TEST_CASE("the 8x8 table matches its golden reference", "[ltc_fit][golden]") {
         now.push_back({c.params.m00, c.params.m20, c.params.m02, c.params.m22, c.magnitude, c.fresnel, c.error});
 
     const std::filesystem::path path = std::filesystem::path(VERVE_SOURCE_DIR) / "tests/ltc_fit/golden/ltc_fit_8.json";
-    const char* regen = std::getenv("VERVE_REGENERATE_GOLDEN");
-    if (regen && std::string(regen) == "1") {
+    if (verve::test_support::regenerate_goldens()) {
         std::ofstream(path) << now.dump(1) << "\n";
         WARN("regenerated " << path.string());
         return;
     }
     std::ifstream in(path);
-    INFO("missing " << path.string() << ": run with VERVE_REGENERATE_GOLDEN=1");
+    INFO("missing " << path.string() << ": run with VERVE_REGENERATE_GOLDENS=1");
     REQUIRE(in.good());
     const auto golden = nlohmann::json::parse(in);
     REQUIRE(golden.size() == now.size());

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "compiled_samples.h"
+#include "regenerate_goldens.h"
 #include "render_support.h"
 #include "test_scenes.h"
 
@@ -30,7 +31,7 @@ void check_golden(const std::string& name, Scene scene, const FrameOptions& f) {
     REQUIRE(again.ok());
     CHECK(img->rgba == again->rgba);  // stable across runs
     const auto path = kGoldenDir / (name + ".png");
-    if (const char* regen = std::getenv("VERVE_REGENERATE_GOLDENS"); regen && std::string(regen) == "1") {
+    if (verve::test_support::regenerate_goldens()) {
         std::filesystem::create_directories(kGoldenDir);
         REQUIRE(write_png(path, *img).ok());
         WARN("regenerated " << path.string());
