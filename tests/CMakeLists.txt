@@ -59,4 +59,5 @@ endforeach()
 if(web_parts_built)
   add_subdirectory(web)  # web/ in node and headless Chromium, against runtime/ and vinspect
 endif()
+add_subdirectory(cli)  # every tool's command line against golden output (cases/*.json)
 add_subdirectory(build_integration)  # the installed CMake package, used by an example project

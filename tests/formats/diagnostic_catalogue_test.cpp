@@ -9,7 +9,8 @@
 //   codes are passed through helpers, ternaries and constants, so no call shape is assumed;
 //   kNotCodes lists the few such literals that are not codes;
 // - "error[X]" or "warning[X]" inside a literal (messages printed by hand);
-// - any identifier-shaped literal starting upper-case (UPPER_SNAKE, one word) as the first argument of a reporting
+// - any identifier-shaped literal starting upper-case (UPPER_SNAKE, one word) as the first argument of a
+// reporting
 //   call (make_error, fail, error, warning, add, at_offset), or as either branch of a ternary there;
 // - the `ErrorCode::X` enumerators of the format readers (printed by error_code_name), and the JS
 //   `code: 'X'` properties.
@@ -32,7 +33,8 @@ namespace {
 const fs::path kRoot = VERVE_SOURCE_DIR;
 
 // CamelCase literals in the sources that name something else (GL usages, algorithms, formats).
-const std::set<std::string> kNotCodes = {"FormatError", "IndexBuffer", "MikkTSpace", "NaN", "VertexBuffer", "WxH"};
+const std::set<std::string> kNotCodes = {"FormatError", "IndexBuffer",  "MikkTSpace",
+                                         "NaN",         "VertexBuffer", "WxH"};
 
 std::string read_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -63,7 +65,8 @@ void split_source(const std::string& src, std::vector<Literal>& literals, std::s
         } else if (c == '"' || c == '\'' || c == '`') {
             // A C++ char literal such as '"' or '\'' is one of these too; it is short and harmless.
             std::size_t k = i + 1;
-            while (k < src.size() && src[k] != c && !(c != '`' && src[k] == '\n')) k += src[k] == '\\' ? 2 : 1;
+            while (k < src.size() && src[k] != c && !(c != '`' && src[k] == '\n'))
+                k += src[k] == '\\' ? 2 : 1;
             const std::size_t start = code.size() > 120 ? code.size() - 120 : 0;
             literals.push_back({src.substr(i + 1, std::min(k, src.size()) - i - 1), code.substr(start)});
             code += c == '`' ? "``" : "\"\"";
@@ -104,21 +107,23 @@ void scan_file(const fs::path& file, Uses& uses) {
             (std::regex_search(l.before, call) || std::regex_search(l.before, js_code_property)))
             uses.add(l.text, file);
     }
-    for (std::sregex_iterator m(code.begin(), code.end(), enumerator), end; m != end; ++m) uses.add((*m)[1], file);
+    for (std::sregex_iterator m(code.begin(), code.end(), enumerator), end; m != end; ++m)
+        uses.add((*m)[1], file);
 }
 
 Uses scan_sources() {
     Uses uses;
     const std::vector<std::pair<std::string, std::vector<std::string>>> parts = {
-        {"formats", {".cpp", ".h"}},      {"gl_asset_gen", {".cpp", ".h"}}, {"gen_demo_hdr", {".cpp", ".h"}},
-        {"ltc_fit", {".cpp", ".h"}},      {"runtime", {".cpp", ".h"}},      {"web/src", {".js", ".mjs"}},
+        {"formats", {".cpp", ".h"}}, {"gl_asset_gen", {".cpp", ".h"}}, {"gen_demo_hdr", {".cpp", ".h"}},
+        {"ltc_fit", {".cpp", ".h"}}, {"runtime", {".cpp", ".h"}},      {"web/src", {".js", ".mjs"}},
     };
     for (const auto& [dir, extensions] : parts) {
         REQUIRE(fs::is_directory(kRoot / dir));
         std::vector<fs::path> files;
         for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
             const std::string ext = e.path().extension().string();
-            if (e.is_regular_file() && std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
+            if (e.is_regular_file() &&
+                std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
                 files.push_back(e.path());
         }
         INFO(dir);
@@ -136,7 +141,8 @@ std::vector<std::string> format_error_codes() {
     const std::string body = src.substr(begin, src.find("};", begin) - begin);
     const std::regex enumerator(R"(\n\s+([A-Z][A-Za-z0-9]*),)");
     std::vector<std::string> out;
-    for (std::sregex_iterator m(body.begin(), body.end(), enumerator), end; m != end; ++m) out.push_back((*m)[1]);
+    for (std::sregex_iterator m(body.begin(), body.end(), enumerator), end; m != end; ++m)
+        out.push_back((*m)[1]);
     return out;
 }
 
@@ -177,7 +183,8 @@ TEST_CASE("diagnostic codes: every code used is catalogued, every catalogued cod
         CHECK(own.size() == rows.size());
         CHECK(std::is_sorted(rows.begin(), rows.end()));
         for (const auto& c : own) {
-            INFO(c << " is a glTF-Validator code: it belongs in validate_issues.cpp, not in docs/diagnostics.md");
+            INFO(c << " is a glTF-Validator code: it belongs in validate_issues.cpp, not in "
+                      "docs/diagnostics.md");
             CHECK(validator.count(c) == 0);
         }
     }
@@ -186,7 +193,8 @@ TEST_CASE("diagnostic codes: every code used is catalogued, every catalogued cod
             if (validator.count(c) || own.count(c)) continue;
             std::string list;
             for (const auto& f : files) list += " " + f;
-            FAIL_CHECK(c << " (used in" << list << ") is in no catalogue: add a row to docs/diagnostics.md, \"## Codes\"");
+            FAIL_CHECK(c << " (used in" << list
+                         << ") is in no catalogue: add a row to docs/diagnostics.md, \"## Codes\"");
         }
     }
     SECTION("each row of the table is used by a source") {
@@ -205,7 +213,8 @@ TEST_CASE("diagnostic codes: every code used is catalogued, every catalogued cod
             CHECK(container.find("| `" + c + "` |") != std::string::npos);
             REQUIRE(uses.where.count(c) == 1);
             const auto& files = uses.where.at(c);
-            CHECK(std::any_of(files.begin(), files.end(), [](const std::string& f) { return f.starts_with("web/src/"); }));
+            CHECK(std::any_of(files.begin(), files.end(),
+                              [](const std::string& f) { return f.starts_with("web/src/"); }));
         }
     }
 }
