@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -88,6 +89,8 @@ TEST_CASE("cli: every case file parses and names a known tool", "[cli]") {
         if (e.path().extension() != ".json") continue;
         INFO(e.path().string());
         CHECK_NOTHROW(verve::cli_test::load_case(e.path()));
+        // The stem names the ctest test: plain characters only (ctest splits names at ';').
+        CHECK(std::regex_match(e.path().stem().string(), std::regex("[a-z0-9_]+")));
         ++count;
     }
     CHECK(count > 0);
