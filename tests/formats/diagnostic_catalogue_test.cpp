@@ -172,7 +172,8 @@ std::vector<std::string> own_catalogue() {
 }  // namespace
 
 TEST_CASE("diagnostic codes: every code used is catalogued, every catalogued code is used", "[diag][docs]") {
-    const Uses uses = scan_sources();
+    // Catch runs the test case once per section: read the sources once.
+    static const Uses uses = scan_sources();
     const std::set<std::string> validator = validator_catalogue();
     const std::vector<std::string> rows = own_catalogue();
     REQUIRE(validator.size() > 100);  // the parse of validate_issues.cpp found the table
@@ -215,6 +216,21 @@ TEST_CASE("diagnostic codes: every code used is catalogued, every catalogued cod
             const auto& files = uses.where.at(c);
             CHECK(std::any_of(files.begin(), files.end(),
                               [](const std::string& f) { return f.starts_with("web/src/"); }));
+        }
+    }
+    SECTION("the codes the docs show in printed diagnostics are catalogued") {
+        // "file: error[Code]: ..." examples in docs/ and the README ("Code" itself is the placeholder).
+        const std::regex printed(R"((?:error|warning|info|hint)\[([A-Za-z][A-Za-z0-9_]*)\])");
+        std::vector<fs::path> docs = {kRoot / "README.md"};
+        for (const auto& e : fs::recursive_directory_iterator(kRoot / "docs"))
+            if (e.is_regular_file() && e.path().extension() == ".md") docs.push_back(e.path());
+        for (const auto& d : docs) {
+            const std::string text = read_text(d);
+            for (std::sregex_iterator m(text.begin(), text.end(), printed), end; m != end; ++m) {
+                const std::string c = (*m)[1];
+                INFO(d.string() << " shows " << c);
+                CHECK((c == "Code" || own.count(c) == 1 || validator.count(c) == 1));
+            }
         }
     }
 }
