@@ -136,6 +136,9 @@ std::vector<std::string> normalise(const std::string& text, const fs::path& scra
     replace_all(s, VERVE_SOURCE_DIR, "{source}");
     static const std::regex duration(R"(\b\d+(\.\d+)?(e-?\d+)? ?(ms|s)\b)");
     s = std::regex_replace(s, duration, "<time>");
+    // The temporary file of an atomic write is named after the process and a random number.
+    static const std::regex temporary(R"(\.tmp\.\d+\.\d+)");
+    s = std::regex_replace(s, temporary, ".tmp.<id>");
     std::vector<std::string> out;
     std::istringstream in(s);
     for (std::string line; std::getline(in, line);) {

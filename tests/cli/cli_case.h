@@ -18,7 +18,8 @@
 //
 // Normalisation of what a command prints, so that goldens hold on every machine: the tools' paths,
 // the source tree, the scratch directory and the build tree become their placeholders ({tmp},
-// {build}); durations ("12.5 ms", "0.31 s") become "<time>"; trailing
+// {build}); durations ("12.5 ms", "0.31 s") become "<time>", the temporary names of atomic writes
+// ("x.vmesh.tmp.4048.2406187048") "x.vmesh.tmp.<id>"; trailing
 // spaces and carriage returns are dropped.
 #pragma once
 
