@@ -105,6 +105,7 @@ Case load_case(const fs::path& file) {
         c.stdout_lines = lines_of(j, "stdout");
         c.stderr_lines = lines_of(j, "stderr");
         c.files_after = lines_of(j, "files_after");
+        c.tolerance = j.value("tolerance", 0.0);
         return c;
     } catch (const std::exception& e) {
         throw std::runtime_error(file.string() + ": " + e.what());

@@ -9,8 +9,9 @@
 //                {"file": "ltc.bin", "size": 100}],             // or truncate a file
 //     "exit": 1,                                             // expected exit code
 //     "stdout": ["line", ...], "stderr": ["line", ...],      // expected output, normalised
-//     "files_after": ["ltc.bin", ...]                        // the scratch directory afterwards
-//   }
+//     "files_after": ["ltc.bin", ...],                       // the scratch directory afterwards
+//     "tolerance": 1e-5                                      // optional: numbers on stdout compared
+//   }                                                        // within this relative tolerance
 //
 // Placeholders: {gl_asset_gen} {gen_demo_hdr} {ltc_fit} {vinspect} {vpreview} (the tools, from
 // CMake's target paths) and {source} (the source tree, for sample-inputs/). Commands run in a fresh
@@ -49,6 +50,7 @@ struct Case {
     std::vector<Damage> damage;
     int exit = 0;
     std::vector<std::string> stdout_lines, stderr_lines, files_after;
+    double tolerance = 0;  // relative tolerance of the numbers on stdout's lines (0: exact text)
 
     // Rewrites the case file with `result` as the expected exit code and output (regenerate mode),
     // keeping the other keys as they were.

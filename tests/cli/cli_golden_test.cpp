@@ -11,9 +11,11 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,13 +35,39 @@ std::string joined(const std::vector<std::string>& lines) {
     return out;
 }
 
+// Whether two lines are the same text with numbers equal within `tolerance` (relative, or absolute
+// near zero): floats a tool computes may move in their last bits with another compiler or libm.
+bool same_within(const std::string& expected, const std::string& got, double tolerance) {
+    if (expected == got) return true;
+    if (tolerance <= 0) return false;
+    static const std::regex number(R"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)");
+    auto split = [](const std::string& s, std::vector<std::string>& text, std::vector<double>& values) {
+        std::size_t at = 0;
+        for (std::sregex_iterator m(s.begin(), s.end(), number), end; m != end; ++m) {
+            text.push_back(s.substr(at, static_cast<std::size_t>(m->position()) - at));
+            values.push_back(std::stod(m->str()));
+            at = static_cast<std::size_t>(m->position() + m->length());
+        }
+        text.push_back(s.substr(at));
+    };
+    std::vector<std::string> text_a, text_b;
+    std::vector<double> a, b;
+    split(expected, text_a, a);
+    split(got, text_b, b);
+    if (text_a != text_b || a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::abs(a[i] - b[i]) > tolerance * std::max(1.0, std::max(std::abs(a[i]), std::abs(b[i]))))
+            return false;
+    return true;
+}
+
 void check_lines(const char* stream, const std::vector<std::string>& expected,
-                 const std::vector<std::string>& got) {
+                 const std::vector<std::string>& got, double tolerance = 0) {
     INFO(stream << " expected:\n" << joined(expected) << stream << " got:\n" << joined(got));
     CHECK(expected.size() == got.size());
     for (std::size_t i = 0; i < std::min(expected.size(), got.size()); ++i) {
-        INFO(stream << " line " << i + 1);
-        CHECK(expected[i] == got[i]);
+        INFO(stream << " line " << i + 1 << ": expected '" << expected[i] << "', got '" << got[i] << "'");
+        CHECK(same_within(expected[i], got[i], tolerance));
     }
 }
 
@@ -54,7 +82,7 @@ void run_case(const fs::path& file) {
     INFO("case " << file.string() << "\ncommand: " << result.command
                  << "\n(VERVE_REGENERATE_GOLDENS=1 rewrites the case with what the tool prints now)");
     CHECK(result.exit == c.exit);
-    check_lines("stdout", c.stdout_lines, result.stdout_lines);
+    check_lines("stdout", c.stdout_lines, result.stdout_lines, c.tolerance);
     check_lines("stderr", c.stderr_lines, result.stderr_lines);
     check_lines("files_after", c.files_after, result.files_after);
 }
@@ -84,15 +112,43 @@ const bool kRegistered = [] {
 }  // namespace
 
 TEST_CASE("cli: every case file parses and names a known tool", "[cli]") {
+    const std::set<std::string> known = {"{gl_asset_gen}", "{gen_demo_hdr}", "{ltc_fit}",
+                                         "{vinspect}",     "{vpreview}",     "{source}"};
+    const std::regex placeholder(R"(\{[a-z_]+\})");
+    std::set<std::string> tools_used;
     std::size_t count = 0;
     for (const auto& e : fs::directory_iterator(kCases)) {
         if (e.path().extension() != ".json") continue;
         INFO(e.path().string());
-        CHECK_NOTHROW(verve::cli_test::load_case(e.path()));
+        Case c;
+        REQUIRE_NOTHROW(c = verve::cli_test::load_case(e.path()));
+        std::vector<std::string> commands = c.before;
+        commands.push_back(c.command);
+        for (const auto& command : commands) {
+            for (std::sregex_iterator m(command.begin(), command.end(), placeholder), end; m != end; ++m) {
+                INFO(command);
+                CHECK(known.count(m->str()) == 1);
+                tools_used.insert(m->str());
+            }
+        }
         // The stem names the ctest test: plain characters only (ctest splits names at ';').
         CHECK(std::regex_match(e.path().stem().string(), std::regex("[a-z0-9_]+")));
         ++count;
     }
     CHECK(count > 0);
     CHECK(kRegistered);
+    // Every tool has cases (its main uses and its errors).
+    for (const char* tool : {"{gl_asset_gen}", "{gen_demo_hdr}", "{ltc_fit}", "{vinspect}", "{vpreview}"}) {
+        INFO(tool);
+        CHECK(tools_used.count(tool) == 1);
+    }
+}
+
+TEST_CASE("cli: numbers on a line compare within the case's tolerance", "[cli]") {
+    CHECK(same_within("sh [0.0209808, 8.1015625]", "sh [0.0209808, 8.1015625]", 0));
+    CHECK_FALSE(same_within("sh [0.0209808]", "sh [0.0209809]", 0));
+    CHECK(same_within("sh [0.0209808, 8.1015625]", "sh [0.02098081, 8.10156]", 1e-5));
+    CHECK_FALSE(same_within("sh [0.0209808]", "sh [0.0219808]", 1e-5));
+    CHECK_FALSE(same_within("face 8", "size 8", 1e-5));  // the text around the numbers must match
+    CHECK_FALSE(same_within("1, 2", "1, 2, 3", 1e-5));   // and their count
 }
