@@ -1,16 +1,17 @@
 // The browser tests (ctest label browser): one headless Chromium for the whole run.
-//   - every sample-inputs scene (with lights, morphs, cameras that exercise it) and the corpus's
-//     ReciprocatingSaw: the stream the JavaScript builds is vpreview --stream's,
-//     byte for byte, and the WebGL2 frame agrees with the EGL one within PSNR_MIN dB (128x128);
+//   - every sample-inputs scene (with lights, morphs, cameras that exercise it) and every corpus
+//     model gl_asset_gen compiles, at its defaults (compact geometry, WebP/PNG textures): the
+//     stream the JavaScript builds is vpreview --stream's, byte for byte, and the WebGL2 frame
+//     agrees with the EGL one within PSNR_MIN dB (128x128; a few scenes have their own floor);
 //   - damaged .vmesh, .venv and ltc.bin files fail in the browser with vinspect --verify's codes
 //     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all);
 //   - a context loss forced with WEBGL_lose_context: the next frame equals the one before.
 // Environment (ctest sets it): VERVE_BIN, VERVE_SOURCE_DIR, VERVE_CORPUS_DIR, VERVE_WORK_DIR,
 // VERVE_SHADERS; VERVE_WRITE_WEB_PNG=1 keeps the WebGL2 images beside the EGL ones.
-// Every corpus model (DamagedHelmet's 112 MB among them) is scripts/bench/web's, not CI's.
+// scripts/bench/web renders the same models at 256x256 and times them.
 import assert from 'node:assert/strict';
 import {execFileSync, spawnSync} from 'node:child_process';
-import {existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
+import {mkdtempSync, readFileSync, rmSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
 import test, {after, before} from 'node:test';
 
@@ -20,13 +21,24 @@ import {psnr, readPng, writePng} from '../tools/png.mjs';
 import {startServer} from '../tools/server.mjs';
 
 import {chunksOf, mutations, rehash} from './mutations.js';
-import {compile, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
+import {compile, corpusModels, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
 
 // Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 40..60 dB,
 // except the 256 small cubes of instanced_grid at a distance (32 dB: the two rasterisers' edge
 // coverage differs on every cube edge), which has its own floor. A shading difference (a wrong
 // uniform, a missing map, a wrong colour space) costs far more than these margins.
 export const PSNR_MIN = 38;
+// Corpus models under PSNR_MIN at 128x128 (measured 2026-12-23; all are over 40 dB at 256x256 but
+// the first, scripts/bench/web): 24_gpu_instancing (26.1 dB) for the same reason as
+// instanced_grid, many instances a few pixels wide whose edges the two rasterisers cover
+// differently; NormalTangentTest (37.8) and TextureSettingsTest (37.0), whose high-frequency
+// textures (text, checkers) are minified there, where SwiftShader's and llvmpipe's mip-level
+// selection differ slightly. The streams are identical for every model.
+const CORPUS_PSNR_MIN = new Map([
+  ['blender_24_gpu_instancing.gltf', 24],
+  ['khronos_NormalTangentTest.glb', 35],
+  ['khronos_TextureSettingsTest.glb', 35],
+]);
 
 const env = (name) => {
   const v = process.env[name];
@@ -50,14 +62,21 @@ after(async () => {
 
 const lights = lighting(t, work);
 const cases = sampleCases(t, env('VERVE_SOURCE_DIR'), work, lights);
-for (const name of ['ReciprocatingSaw']) {
-  const gltf = path.join(env('VERVE_CORPUS_DIR'), 'models', 'khronos', name, 'glTF', name + '.gltf');
-  if (!existsSync(gltf)) {
-    console.log(`# skipped corpus model ${name}: ${gltf} is absent`);
+const corpus = corpusModels(env('VERVE_CORPUS_DIR'));
+if (corpus.reason) console.log(`# skipped the corpus models: ${corpus.reason}`);
+for (const gltf of corpus.models) {
+  // "khronos_DamagedHelmet.gltf": the corpus folder and the file name (a file name of its own).
+  const folder = path.relative(path.join(env('VERVE_CORPUS_DIR'), 'models'), gltf).split(path.sep)[0];
+  const name = `${folder}_${path.basename(gltf)}`;
+  const model = path.join(work, name + '.vmesh');
+  // The default (compact) compile, as gl_asset_gen writes it. A model it refuses (the corpus lacks
+  // the negative-scale models' textures) is the conformance test's to judge, not this one's.
+  const run = spawnSync(t.gl_asset_gen, [gltf, '-o', model], {encoding: 'utf8'});
+  if (run.status !== 0) {
+    console.log(`# not rendered: ${name}, which gl_asset_gen refuses: ${run.stderr.trim().split('\n').pop()}`);
     continue;
   }
-  // The default (compact) compile, as gl_asset_gen writes it.
-  cases.push({name, model: compile(t, gltf, path.join(work, name + '.vmesh')), args: ['--env', lights.venv]});
+  cases.push({name, model, args: ['--env', lights.venv], psnrMin: CORPUS_PSNR_MIN.get(name)});
 }
 const measured = [];
 
