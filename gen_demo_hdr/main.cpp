@@ -2,7 +2,10 @@
 // Only flag parsing lives here; everything else is verve::ibl::run_tool (tool.h).
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
@@ -40,7 +43,15 @@ int main(int argc, char** argv) {
         "lin_rec709 (default unless the file says), acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb");
     app.add_option("--clamp", req.options.clamp_luminance,
                    "compress texels above this luminance (hue kept); default: no clamping")
-        ->check(CLI::PositiveNumber);
+        // Not CLI::PositiveNumber: its message prints the range's end, DBL_MAX, in 309 digits.
+        ->check(CLI::Validator(
+            [](const std::string& text) {
+                char* end = nullptr;
+                const double v = std::strtod(text.c_str(), &end);
+                const bool ok = end != text.c_str() && *end == '\0' && std::isfinite(v) && v > 0;
+                return ok ? std::string() : text + " is not a positive number";
+            },
+            "POSITIVE"));
     app.add_option("--report", report,
                    "write per-level error against a brute-force reference and stage times (JSON)");
     app.add_option("--write-source", write_source, "save the source image (e.g. the studio) as OpenEXR");

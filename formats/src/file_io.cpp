@@ -112,7 +112,9 @@ Result<void> write_file_atomic(const std::filesystem::path& path, std::span<cons
     }
 
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) return io_error(tmp, "cannot create");
+    // Named after the file asked for: the temporary's name is ours, not the user's (a missing
+    // folder then reads "cannot write 'dir/out.vmesh': No such file or directory").
+    if (fd < 0) return io_error(path, "cannot write");
     auto fail = [&](FormatError e) -> Result<void> {
         if (fd >= 0) ::close(fd);
         ::unlink(tmp.c_str());

@@ -124,7 +124,12 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     for (const auto& s : sources) {
         if (auto ok = add_source(s, out_dir, true, keep_extension, items); !ok) return ok.error();
     }
-    if (items.empty()) return command_error("BatchNoInput", out_dir.string(), "no .gltf or .glb asset to compile");
+    if (items.empty()) {
+        // Named after what was searched, not where the outputs would have gone.
+        if (sources.size() == 1) return command_error("BatchNoInput", sources.front(), "no .gltf or .glb asset to compile");
+        return command_error("BatchNoInput", "batch",
+                             "no .gltf or .glb asset to compile in its " + std::to_string(sources.size()) + " inputs");
+    }
     std::map<std::string, std::size_t> by_output;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const auto [it, fresh] = by_output.emplace(items[i].output.lexically_normal().string(), i);
