@@ -16,10 +16,11 @@
 #include "verve/gl_asset_gen/depfile.h"
 
 int main(int argc, char** argv) {
-    // Large temporary buffers come and go per stage; keeping freed memory in the heap instead of
-    // returning it to the kernel (and faulting fresh zeroed pages in again) saves ~15% CPU on a
-    // 2M-triangle mesh for ~10% more peak memory (docs/benchmarks.md).
-    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the
+    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold at 128 KiB (no
+    // dynamic growth): larger blocks are still mmapped and returned on free. (An M_MMAP_THRESHOLD of
+    // 1 GiB stood here; glibc refuses anything over 32 MiB, so it never took effect. Raising it to
+    // 32 MiB, as gen_demo_hdr does, is untried here: it trades page faults for peak memory.)
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
