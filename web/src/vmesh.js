@@ -10,6 +10,7 @@
 import {align16, checkChunkRules, parseContainer, recordCount} from './container.js';
 import {morphEncodings, textureEncodings} from './decoders.js';
 import {fail} from './errors.js';
+import {checkPngData, checkWebpLevel} from './image_checks.js';
 import {StringCursor} from './strings.js';
 import {GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
 import {validateMesh} from './vmesh_validate.js';
@@ -336,8 +337,9 @@ export function readVmesh(input) {
  * directory, then each stored file at the next 16-byte boundary. The files are kept in
  * `t.files` ({bytes, offset: file offset}); decoding them needs the browser's image decoder, so
  * it happens at upload (decoders.js: decodeTextures), which also regenerates the other levels.
- * PNG files get here the checks libpng's caller makes first (signature, IHDR, the level's size),
- * at the offsets C++ reports them. Returns the end of the texture's data.
+ * Each file gets here the checks the C++ decoders make before they allocate its texels
+ * (signature, header size, chunk framing; image_checks.js), at the offsets C++ reports them, so
+ * a hostile header never reaches createImageBitmap. Returns the end of the texture's data.
  */
 function readEncodedLevels(texd, index, t, storedLevels, cursor, dataOffset, dataSize, rangeField, regions) {
   const name = `texture ${index}`, payload = texd.payload;
@@ -359,7 +361,10 @@ function readEncodedLevels(texd, index, t, storedLevels, cursor, dataOffset, dat
   files.forEach((f, l) => {
     const w = Math.max(1, t.width >>> l), h = Math.max(1, t.height >>> l);
     const where = `${name} level ${l} (TEXD, ${TEXTURE_ENCODING_NAMES.get(t.encoding)} file at TEXD offset ${f.offset - texd.offset})`;
+    // Before any decode allocates w x h texels: the C++ decoders' checks, at their offsets.
     if (t.encoding === 2) checkPngHeader(f, w, h, where);
+    const bad = t.encoding === 2 ? checkPngData(f.bytes, w, h) : checkWebpLevel(f.bytes, w, h);
+    if (bad) fail('BadValue', f.offset + bad.offset, `${where}: ${bad.message}`);
   });
   t.files = files;
   return at;

@@ -97,10 +97,11 @@ export function mutations(good) {
       INDX: [0, 4],
       VTXD: [0, 8],
       // A compact file's: formats, coded sizes, index coded size, flags, position transform,
-      // uv0 transform, bits, reserved; TEXD: a png/webp texture's level directory, file
-      // signature and (png) IHDR width.
+      // uv0 transform, bits, reserved; TEXD: a png/webp texture's level directory, then in its
+      // first file the signature, RIFF size (png: IHDR length), first chunk's size (png: IHDR
+      // width), VP8X flags or frame tag (png: height), canvas size (png: bit depth, colour type).
       VENC: [0, 4, 24, 28, 48, 52, 56, 68, 76, 104, 112],
-      TEXD: [0, 16, 32]
+      TEXD: [0, 16, 20, 32, 36, 40]
     },
     VENV: {ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], ENVX: [0, 4, 8, 12], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0]},
     VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},
