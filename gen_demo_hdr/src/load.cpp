@@ -1,6 +1,7 @@
 // Environment images in and out through the OpenImageIO module (see load.h, io_module.h).
 #include "verve/gen_demo_hdr/load.h"
 
+#include <exception>
 #include <new>
 
 #include "io_loader.h"
@@ -29,9 +30,11 @@ Result<LoadedImage> load_image_openimageio(const std::filesystem::path& path) {
     // The module decodes into the Image's own buffer (io_module.h).
     const VerveIblAllocFn alloc = [](void* context, std::uint32_t w, std::uint32_t h) -> float* {
         Image& image = *static_cast<Image*>(context);
+        // Any exception stops here: it must not unwind through the module's C interface (a hostile
+        // header's w x h x 3 over vector::max_size() throws length_error, not bad_alloc).
         try {
             image = Image(w, h);
-        } catch (const std::bad_alloc&) {
+        } catch (const std::exception&) {
             return nullptr;
         }
         return image.rgb.data();

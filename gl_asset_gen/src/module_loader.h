@@ -20,18 +20,15 @@ inline constexpr const char* kDracoModuleBuildPath = VERVE_GL_ASSET_GEN_DRACO_MO
 inline constexpr const char* kDracoModuleBuildPath = nullptr;
 #endif
 
-// The module `file_name`, searched at $`env_var`, beside the executable, in ../lib/verve-assets/
-// from it, then at `build_path` (the build tree's copy; may be null). Returns the dlopen handle,
-// or null with every failed candidate appended to `errors`.
-void* open_module(const char* env_var, const char* file_name, const char* build_path, std::string& errors);
-
 // A module's symbols, looked up once it is open.
 struct LoadedModule {
     std::vector<void*> symbols;  // in the order asked for; empty when `error` is set
     std::string error;           // "cannot load the <what> (<file>): <every path tried and why>"
 };
 
-// open_module, then every one of `symbols` (a module that lacks one counts as not loaded).
+// The module `file_name`, searched at $`env_var`, beside the executable, in ../lib/verve-assets/
+// from it, then at `build_path` (the build tree's copy; may be null): the first that opens and
+// has every one of `symbols` (a module that lacks one is passed over).
 LoadedModule load_module(const char* env_var, const char* file_name, const char* build_path,
                          std::initializer_list<const char*> symbols, const char* what);
 

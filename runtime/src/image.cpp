@@ -38,6 +38,13 @@ Result<Image> read_png(const std::filesystem::path& path) {
     Image image;
     image.width = be32(16);
     image.height = be32(20);
+    // The edge limit the PNG writer has too: decode_level's own bound (enough compressed bytes for
+    // the image) would still let a 1 GiB file ask for a terabyte.
+    if (image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384)
+        return make_error("IoError",
+                          path.string() + ": the PNG is " + std::to_string(image.width) + "x" +
+                              std::to_string(image.height) + ", outside 1..16384 per side",
+                          diag::ExitCode::Io);
     auto rgba = vmesh::decode_level(vmesh::ImageFormat::Png, b, image.width, image.height);
     if (!rgba)
         return make_error("IoError", path.string() + ": byte " + std::to_string(rgba.error().offset) + ": " +
