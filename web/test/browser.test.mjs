@@ -23,9 +23,10 @@ import {startServer} from '../tools/server.mjs';
 import {chunksOf, mutations, rehash} from './mutations.js';
 import {compile, corpusModels, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
 
-// Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 40..60 dB,
-// except the 256 small cubes of instanced_grid at a distance (32 dB: the two rasterisers' edge
-// coverage differs on every cube edge), which has its own floor. A shading difference (a wrong
+// Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 39..62 dB,
+// except the 256 small cubes of instanced_grid at a distance (33.5 dB: the two rasterisers' edge
+// coverage differs on every cube edge) and three corpus models (CORPUS_PSNR_MIN), with floors of
+// their own. A shading difference (a wrong
 // uniform, a missing map, a wrong colour space) costs far more than these margins.
 export const PSNR_MIN = 38;
 // Corpus models under PSNR_MIN at 128x128 (measured 2026-12-23; all are over 40 dB at 256x256 but
