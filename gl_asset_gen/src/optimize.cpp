@@ -11,12 +11,6 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-// No overdraw pass (meshopt_optimizeOverdraw). Measured 2026-12-23 on ReciprocatingSaw, compact
-// defaults: threshold 1.05 cuts meshoptimizer's overdraw estimate from 1.128 to 1.060 and costs
-// 13.0 kB (2.1%; its reordered clusters code worse in both meshopt codecs), 1.0 reaches 1.075 for
-// 1.7 kB; with either the file stays above gltfpack -cc's (issue 14's bound), without it below.
-constexpr float kOverdrawThreshold = 0.0f;
-
 void add_stream(std::vector<meshopt_Stream>& streams, const std::vector<float>& s, std::size_t n) {
     if (!s.empty()) streams.push_back({s.data(), n * sizeof(float), n * sizeof(float)});
 }
@@ -111,18 +105,13 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
     g.indices.resize(kept);
     std::vector<unsigned int>().swap(remap);
     if (reorder && !g.indices.empty()) {
-        // 3. Orders on the welded vertices; only the overdraw pass reads positions (through
-        // `source`), so without it none are gathered.
-        std::vector<float> welded_pos;
-        if (kOverdrawThreshold > 0) {
-            welded_pos.resize(unique * 3);
-            for (std::size_t v = 0; v < unique; ++v) {
-                for (std::size_t c = 0; c < 3; ++c)
-                    welded_pos[v * 3 + c] = g.position[std::size_t{source[v]} * 3 + c];
-            }
-        }
-        order_triangles(g.indices, unique, welded_pos.data(), kOverdrawThreshold);
-        std::vector<float>().swap(welded_pos);
+        // 3. Orders on the welded vertices: the vertex-cache pass only, no overdraw pass, so no
+        // positions are needed. Measured 2026-12-23 on ReciprocatingSaw, compact defaults: an
+        // overdraw threshold of 1.05 cuts meshoptimizer's overdraw estimate from 1.128 to 1.060 and
+        // costs 13.0 kB (2.1%; its reordered clusters code worse in both meshopt codecs), 1.0
+        // reaches 1.075 for 1.7 kB; with either the file stays above gltfpack -cc's (issue 14's
+        // bound), without it below.
+        order_triangles(g.indices, unique, nullptr, 0.0f);
         std::vector<unsigned int> fetch(unique);
         const std::size_t used =
             meshopt_optimizeVertexFetchRemap(fetch.data(), g.indices.data(), g.indices.size(), unique);

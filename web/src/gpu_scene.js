@@ -173,6 +173,16 @@ export function uploadScene(gl, scene, decoded) {
   return gpu;
 }
 
+// The variant bits that change a program's vertex stage (instanced | morph): the geometry-only
+// passes (shadows, prepass, pick) key their programs on these alone (runtime/src/gl_scene.h).
+export const GEOMETRY_BITS = 8 | 16;
+
+/** Throws GlError when the bound framebuffer (named `what`) is incomplete. */
+export function checkComplete(gl, what) {
+  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+    throw Object.assign(new Error(`the ${what} framebuffer is incomplete`), {code: 'GlError'});
+}
+
 /** Throws {code: 'GlError'} with the pending gl.getError codes. */
 export function checkGl(gl, where) {
   const codes = [];

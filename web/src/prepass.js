@@ -2,10 +2,8 @@
 // stream's opaque and masked draws into two RGBA8 targets, the world normal (* 0.5 + 0.5, facing
 // the viewer) and the view depth / far packed in four 8-bit channels
 // (runtime/shaders/prepass.frag.glsl); one of them is read back, the depth unpacked to grey.
-import {checkGl} from './gpu_scene.js';
-import {checkComplete} from './shadow_atlas.js';
+import {checkComplete, checkGl, GEOMETRY_BITS} from './gpu_scene.js';
 
-const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 
 export class Prepass {
   constructor(gl) {

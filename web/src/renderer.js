@@ -5,7 +5,7 @@
 import {buildStream} from './draw_stream.js';
 import {frameView} from './frame.js';
 import {imageBitmapDecoder} from './decoders.js';
-import {checkGl, decodeTextures, uploadScene} from './gpu_scene.js';
+import {checkGl, decodeTextures, GEOMETRY_BITS, uploadScene} from './gpu_scene.js';
 import {hasAreaLight} from './lights.js';
 import {invert, normalize, sub} from './math.js';
 import {activeInfluences} from './morph.js';
@@ -29,7 +29,6 @@ const UNIT = {
   morph: 10,
   pointShadow: 11
 };
-const GEOMETRY_BITS = 8 | 16;  // instanced | morph
 const f = Math.fround;
 
 export class Renderer {

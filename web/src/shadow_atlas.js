@@ -4,13 +4,12 @@
 // in tile 6 c + f, each texel the packed distance / far: runtime/shaders/point_distance.frag.glsl),
 // both laid out by shadow_plan.js. Each pass draws only its visible nodes' opaque and masked
 // submeshes, and `bind` sets the PBR program's lookup uniforms exactly as the C++ runtime does.
-import {checkGl, setSampling} from './gpu_scene.js';
+import {checkComplete, checkGl, GEOMETRY_BITS, setSampling} from './gpu_scene.js';
 import {cross, multiply, normalize} from './math.js';
 import {CUBE_FACES, MAX_CASCADES, MAX_POINT_CASTERS, POINT_TILE_SIZE} from './shadow_plan.js';
 
 const f = Math.fround;
 export const MAX_DEPTH_TILES = MAX_CASCADES + 4 + 1;  // cascades, punctual slots, rect
-const GEOMETRY_BITS = 8 | 16;                         // instanced | morph
 
 // Clip space [-1, 1] to [0, 1], then into tile (col, row) of a cols x cols atlas.
 function tileMatrix(viewProjection, tile, cols) {
@@ -18,12 +17,6 @@ function tileMatrix(viewProjection, tile, cols) {
   const bias = new Float32Array([0.5, 0, 0, 0, 0, 0.5, 0, 0, 0, 0, 0.5, 0, 0.5, 0.5, 0.5, 1]);
   const place = new Float32Array([inv, 0, 0, 0, 0, inv, 0, 0, 0, 0, 1, 0, f(col * inv), f(row * inv), 0, 1]);
   return multiply(place, multiply(bias, viewProjection));
-}
-
-/** Throws GlError when the bound framebuffer (named `what`) is incomplete. */
-export function checkComplete(gl, what) {
-  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
-    throw Object.assign(new Error(`the ${what} framebuffer is incomplete`), {code: 'GlError'});
 }
 
 export class DepthAtlas {

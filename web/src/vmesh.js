@@ -12,15 +12,14 @@ import {morphEncodings, textureEncodings} from './decoders.js';
 import {fail} from './errors.js';
 import {checkPngData, checkWebpLevel} from './image_checks.js';
 import {StringCursor} from './strings.js';
-import {GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
+import {ATTRIBUTES, GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
 import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
   major: 1,
   minor: 1
 };
-export const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
-export const ATTRIBUTE_COMPONENTS = [3, 3, 4, 2, 2, 4];
+export {ATTRIBUTES} from './vmesh_geometry.js';
 export const TEXTURE_SLOTS = ['base', 'metallic_roughness', 'normal', 'emissive', 'occlusion'];
 export const VARIANT = {
   pbr: 1,
@@ -64,7 +63,6 @@ const readBool = (v, offset, what) => {
   if (v > 1) fail('BadValue', offset, `${what} must be 0 or 1`);
   return v === 1;
 };
-const TEXTURE_ENCODING_NAMES = new Map([[1, 'rgba8'], [2, 'png'], [3, 'webp']]);
 const floats = (view, at, n) => Array.from({length: n}, (_, i) => view.getFloat32(at + 4 * i, true));
 
 function checkGapsZero(chunk, regions) {
@@ -360,7 +358,7 @@ function readEncodedLevels(texd, index, t, storedLevels, cursor, dataOffset, dat
   if (dataSize !== at - cursor) fail('BadLayout', rangeField, `${name}: data range is not the canonical one`);
   files.forEach((f, l) => {
     const w = Math.max(1, t.width >>> l), h = Math.max(1, t.height >>> l);
-    const where = `${name} level ${l} (TEXD, ${TEXTURE_ENCODING_NAMES.get(t.encoding)} file at TEXD offset ${f.offset - texd.offset})`;
+    const where = `${name} level ${l} (TEXD, ${textureEncodings.get(t.encoding).name} file at TEXD offset ${f.offset - texd.offset})`;
     // Before any decode allocates w x h texels: the C++ decoders' checks, at their offsets.
     if (t.encoding === 2) checkPngHeader(f, w, h, where);
     const bad = t.encoding === 2 ? checkPngData(f.bytes, w, h) : checkWebpLevel(f.bytes, w, h);

@@ -20,8 +20,9 @@ await MeshoptDecoder.ready;
 
 export const GEOMETRY_RECORD_SIZE = 128;
 const FLAG_MESHOPT = 1;
-const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
-const COMPONENTS = [3, 3, 4, 2, 2, 4];
+/** The vertex streams in their vmesh order, and the float components of each. */
+export const ATTRIBUTES = ['position', 'normal', 'tangent', 'uv0', 'uv1', 'color'];
+export const COMPONENTS = [3, 3, 4, 2, 2, 4];
 /** Stream formats of a VENC record (vmesh.md, "Stream formats"). */
 export const STREAM_FORMAT = {float32: 0, unorm16: 1, unorm8: 2, oct8: 3, oct16: 4};
 const FORMAT_NAMES = ['float32', 'unorm16', 'unorm8', 'oct8', 'oct16'];
