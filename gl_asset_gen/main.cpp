@@ -12,8 +12,8 @@
 #include "cli/validate_command.h"
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/depfile.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/output/depfile.h"
 
 int main(int argc, char** argv) {
     // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the

@@ -11,8 +11,8 @@
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/batch.h"
-#include "verve/gl_asset_gen/batch_shards.h"
+#include "verve/gl_asset_gen/batch/batch.h"
+#include "verve/gl_asset_gen/batch/batch_shards.h"
 
 namespace verve::gl_asset_gen::cli {
 namespace {

@@ -1,5 +1,5 @@
 // The catalogue of the project's own diagnostic codes is the "## Codes" table of
-// docs/diagnostics.md; glTF-Validator's codes are kCatalogue in gl_asset_gen/src/validate_issues.cpp.
+// docs/diagnostics.md; glTF-Validator's codes are kCatalogue in gl_asset_gen/src/validate/validate_issues.cpp.
 // This test reads the sources of every tool and of the web library, collects every code they can
 // print, and checks that each is in one of the two catalogues, that the table names no code the
 // sources no longer use, and that its rows are sorted and unique.
@@ -148,7 +148,7 @@ std::vector<std::string> format_error_codes() {
 
 // The codes of gl_asset_gen's glTF-Validator catalogue: its CodeInfo{"CODE", severity} rows.
 std::set<std::string> validator_catalogue() {
-    const std::string src = read_text(kRoot / "gl_asset_gen/src/validate_issues.cpp");
+    const std::string src = read_text(kRoot / "gl_asset_gen/src/validate/validate_issues.cpp");
     const std::regex row(R"rx(CodeInfo\{"([A-Z0-9_]+)")rx");
     std::set<std::string> out;
     for (std::sregex_iterator m(src.begin(), src.end(), row), end; m != end; ++m) out.insert((*m)[1]);

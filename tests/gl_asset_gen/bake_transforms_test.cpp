@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "verve/gl_asset_gen/bake_transforms.h"
+#include "verve/gl_asset_gen/scene/bake_transforms.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -10,7 +10,7 @@
 #include "independent_gltf.h"
 #include "test_gltf.h"
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;

@@ -8,7 +8,7 @@
 
 #include "buildsys_support.h"
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/batch_shards.h"
+#include "verve/gl_asset_gen/batch/batch_shards.h"
 
 namespace fs = std::filesystem;
 using namespace verve::gl_asset_gen;

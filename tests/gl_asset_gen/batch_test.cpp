@@ -5,7 +5,7 @@
 
 #include "buildsys_support.h"
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/batch.h"
+#include "verve/gl_asset_gen/batch/batch.h"
 
 namespace fs = std::filesystem;
 using namespace verve::gl_asset_gen;

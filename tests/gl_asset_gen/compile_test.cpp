@@ -6,7 +6,7 @@
 
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;

@@ -11,7 +11,7 @@
 
 #include "compressed_compare.h"
 #include "corpus.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 using namespace verve::gl_asset_gen::test;

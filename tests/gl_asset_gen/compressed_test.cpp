@@ -14,7 +14,7 @@
 #include "compressed_compare.h"
 #include "test_gltf.h"
 #include "verve/gl_asset_gen/accessors.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 using namespace verve::gl_asset_gen::test;

@@ -13,7 +13,7 @@
 #include "corpus.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include "buildsys_support.h"
-#include "verve/gl_asset_gen/depfile.h"
+#include "verve/gl_asset_gen/output/depfile.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -9,7 +9,7 @@
 #include "corpus.h"
 #include "morph_reference.h"
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/materials.h"
+#include "verve/gl_asset_gen/textures/materials.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/memory_estimate.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/load/memory_estimate.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -11,9 +11,9 @@
 #include "morph_check.h"
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/morph.h"
-#include "verve/gl_asset_gen/optimize.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/scene/morph.h"
+#include "verve/gl_asset_gen/geometry/optimize.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;

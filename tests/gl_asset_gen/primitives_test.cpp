@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/primitives.h"
+#include "verve/gl_asset_gen/geometry/primitives.h"
 
 using namespace verve::gl_asset_gen;
 using verve::gl_asset_gen::test::Bin;

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/validate.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/validate/validate.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;

@@ -6,8 +6,8 @@
 
 #include "buildsys_support.h"
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/load.h"
-#include "verve/gl_asset_gen/sandbox.h"
+#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/load/sandbox.h"
 
 namespace fs = std::filesystem;
 using namespace verve::gl_asset_gen;

@@ -7,8 +7,8 @@
 #include "compressed_compare.h"
 #include "test_gltf.h"
 #include "verve/gl_asset_gen/accessors.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/skin.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/scene/skin.h"
 
 using namespace verve::gl_asset_gen;
 using namespace verve::gl_asset_gen::test;

@@ -8,10 +8,10 @@
 #include <iostream>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/png_encode.h"
-#include "verve/gl_asset_gen/spec_gloss.h"
-#include "verve/gl_asset_gen/textures.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/textures/png_encode.h"
+#include "verve/gl_asset_gen/textures/spec_gloss.h"
+#include "verve/gl_asset_gen/textures/textures.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -14,7 +14,7 @@
 #include "corpus.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/accessors.h"
-#include "verve/gl_asset_gen/tangents.h"
+#include "verve/gl_asset_gen/geometry/tangents.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "verve/gl_asset_gen/tangents.h"
+#include "verve/gl_asset_gen/geometry/tangents.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base64.h"
-#include "verve/gl_asset_gen/load.h"
+#include "verve/gl_asset_gen/load/load.h"
 
 namespace verve::gl_asset_gen::test {
 

@@ -5,8 +5,8 @@
 
 #include "test_gltf.h"
 #include "verve/formats/texture_codec.h"
-#include "verve/gl_asset_gen/compile.h"
-#include "verve/gl_asset_gen/texture_encode.h"
+#include "verve/gl_asset_gen/output/compile.h"
+#include "verve/gl_asset_gen/textures/texture_encode.h"
 
 using namespace verve;
 using namespace verve::gl_asset_gen;

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/textures.h"
+#include "verve/gl_asset_gen/textures/textures.h"
 
 using namespace verve::gl_asset_gen;
 

@@ -9,7 +9,7 @@
 
 #include <meshoptimizer.h>
 
-#include "verve/gl_asset_gen/triangle_order.h"
+#include "verve/gl_asset_gen/geometry/triangle_order.h"
 
 namespace gag = verve::gl_asset_gen;
 

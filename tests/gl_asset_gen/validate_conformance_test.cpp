@@ -20,8 +20,8 @@
 #include <nlohmann/json.hpp>
 
 #include "corpus.h"
-#include "verve/gl_asset_gen/load.h"
-#include "verve/gl_asset_gen/validate.h"
+#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/validate/validate.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;

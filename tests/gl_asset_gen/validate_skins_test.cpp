@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/validate.h"
+#include "verve/gl_asset_gen/validate/validate.h"
 
 using namespace verve::gl_asset_gen;
 using verve::diag::Severity;
