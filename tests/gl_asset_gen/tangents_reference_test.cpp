@@ -15,6 +15,7 @@
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/geometry/tangents.h"
+#include "verve/gl_asset_gen/load/load.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;

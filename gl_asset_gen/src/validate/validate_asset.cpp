@@ -11,6 +11,7 @@
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/validate/validate.h"
+#include "verve/gl_asset_gen/load/load.h"  // load_from_memory (moves out with validate_bytes)
 
 namespace verve::gl_asset_gen {
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "verve/gl_asset_gen/expected.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

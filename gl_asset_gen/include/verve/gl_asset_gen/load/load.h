@@ -15,25 +15,12 @@
 #include <string>
 #include <vector>
 
-#include <tiny_gltf.h>
-
 #include "verve/diag/exit_code.h"
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/options.h"
 
 namespace verve::gl_asset_gen {
-
-struct Document {
-    tinygltf::Model model;
-    std::string file;                // the input as the user named it (diagnostics never make it absolute)
-    bool binary = false;             // .glb container
-    std::uint64_t source_bytes = 0;  // the input file plus every external buffer and image it loaded
-    // Encoded bytes (PNG, JPEG, ...) of image i, or empty when tinygltf could not load them.
-    std::vector<std::vector<std::uint8_t>> image_bytes;
-    // Every file the document was read from, in order: the input itself (as named), then each
-    // external buffer and image (as opened, lexically normalised). What a depfile lists.
-    std::vector<std::string> files_read;
-};
 
 struct LoadFailure {
     diag::ExitCode exit = diag::ExitCode::InvalidInput;  // Io when the input file cannot be read

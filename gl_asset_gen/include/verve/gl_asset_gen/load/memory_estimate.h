@@ -28,7 +28,7 @@
 #include <string>
 #include <utility>
 
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

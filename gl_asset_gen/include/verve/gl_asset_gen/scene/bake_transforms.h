@@ -18,7 +18,7 @@
 
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/geometry.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

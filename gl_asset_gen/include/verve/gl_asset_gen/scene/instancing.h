@@ -24,7 +24,7 @@
 #include "verve/formats/vmesh.h"
 #include "verve/gl_asset_gen/scene/bake_transforms.h"
 #include "verve/gl_asset_gen/expected.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

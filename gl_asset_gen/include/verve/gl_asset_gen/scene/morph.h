@@ -31,7 +31,7 @@
 #include "verve/gl_asset_gen/scene/bake_transforms.h"
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/geometry.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

@@ -34,7 +34,7 @@
 #include <optional>
 
 #include "verve/diag/diagnostics.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/options.h"
 
 namespace verve::gl_asset_gen {

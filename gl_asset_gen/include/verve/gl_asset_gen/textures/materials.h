@@ -16,7 +16,7 @@
 #include <optional>
 
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

@@ -30,7 +30,7 @@
 #include <optional>
 
 #include "verve/diag/diagnostics.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

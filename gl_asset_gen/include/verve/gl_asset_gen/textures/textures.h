@@ -27,7 +27,7 @@
 
 #include "verve/formats/vmesh.h"
 #include "verve/gl_asset_gen/expected.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/options.h"
 
 namespace verve::gl_asset_gen {

@@ -35,7 +35,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "verve/diag/diagnostics.h"
-#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 
