@@ -60,6 +60,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/scene/skin.cpp
     src/output/compile.cpp
     src/output/report.cpp
+    src/output/validation_report.cpp
     src/load/sandbox.cpp
     src/load/memory_estimate.cpp
     src/output/depfile.cpp

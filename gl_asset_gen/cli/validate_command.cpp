@@ -8,6 +8,7 @@
 
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
+#include "verve/gl_asset_gen/output/validation_report.h"
 #include "verve/gl_asset_gen/validate/validate.h"
 
 namespace verve::gl_asset_gen::cli {

@@ -21,6 +21,7 @@
 
 #include "corpus.h"
 #include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/output/validation_report.h"
 #include "verve/gl_asset_gen/validate/validate.h"
 
 using namespace verve::gl_asset_gen;

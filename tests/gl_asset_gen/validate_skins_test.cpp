@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
+#include "verve/gl_asset_gen/output/validation_report.h"
 #include "verve/gl_asset_gen/validate/validate.h"
 
 using namespace verve::gl_asset_gen;

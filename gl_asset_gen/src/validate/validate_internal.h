@@ -277,4 +277,19 @@ std::vector<Influences> influences_of(const tinygltf::Model& model);
 void check_influences(const std::vector<AccessorView>& views, const std::vector<Influences>& influences,
                       Issues& issues);
 
+// The passes in order (validate_asset.cpp), shared by compilation's checks and the validator's
+// report (output/validation_report.cpp).
+// Whether `bytes` is a .glb: its magic, else `name`'s extension.
+bool is_glb(const std::vector<std::uint8_t>& bytes, const std::string& name);
+// The JSON-level passes (GLB container, JSON, schema, extensions, references, layout). Returns
+// the parsed root (null when the file is not readable JSON); `bin` receives a .glb's BIN chunk.
+json json_passes(const std::vector<std::uint8_t>& bytes, bool glb, Issues& issues,
+                 std::optional<std::vector<std::uint8_t>>& bin);
+// The structural passes over a parsed root (schema, extensions, references, skins, animations,
+// object rules, accessor layout).
+void structure_passes(Context& ctx);
+// Views of a loaded (and decoded) model's accessors, all or those `only` lists: the same data
+// checks as the JSON path.
+std::vector<AccessorView> model_views(const tinygltf::Model& m, const std::vector<std::size_t>* only);
+
 }  // namespace verve::gl_asset_gen::validation
