@@ -7,6 +7,11 @@ verve_add_catch_test(gl_asset_gen_unit_tests LABEL unit
           robustness_test.cpp triangle_order_test.cpp spec_gloss_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 
+# The stage folders' layer order (gl_asset_gen/layers.txt) against every include: reads the
+# sources, links nothing of the library.
+verve_add_catch_test(gl_asset_gen_layers_tests LABEL unit
+  SOURCES layers_test.cpp)
+
 verve_add_catch_test(gl_asset_gen_conformance_tests LABEL conformance
   SOURCES conformance_test.cpp baking_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json)
