@@ -100,4 +100,4 @@ verve_gl_asset_gen_module(verve_gl_asset_gen_draco src/load/draco_module.cpp dra
 verve_add_tool(gl_asset_gen
   SOURCES main.cpp cli/validate_command.cpp cli/batch_command.cpp cli/batch_merge_command.cpp
     cli/compile_flags.cpp cli/limits_flags.cpp
-  LIBS verve::gl_asset_gen CLI11::CLI11 TBB::tbb)
+  LIBS verve::gl_asset_gen CLI11::CLI11)

@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
-#include <tbb/global_control.h>
 
 #include "cli/commands.h"
 #include "cli/compile_flags.h"
@@ -63,9 +62,6 @@ int main(int argc, char** argv) {
     gag::Options options;
     gag::cli::apply_compile_flags(compile, options);
     gag::cli::apply_limit_flags(limits, options);
-    // --jobs bounds every TBB loop of the process; the output does not depend on it.
-    std::optional<tbb::global_control> threads;
-    if (limits.jobs > 0) threads.emplace(tbb::global_control::max_allowed_parallelism, limits.jobs);
     verve::diag::Reporter reporter;
     std::optional<std::filesystem::path> report_path;
     if (!report.empty()) report_path = report;

@@ -177,7 +177,7 @@ int batch_main(int argc, char** argv) {
     }
 
     Progress progress(items->size(), ::isatty(STDERR_FILENO) == 1);
-    const auto results = run_batch(*items, options, limits.jobs, [&](std::size_t, const BatchResult& r) {
+    const auto results = run_batch(*items, options, [&](std::size_t, const BatchResult& r) {
         const bool failed = r.exit != ExitCode::Ok;
         if (failed) {
             std::string text;

@@ -58,6 +58,7 @@ void apply_limit_flags(const LimitFlags& flags, Options& options) {
     options.allowed_roots.assign(flags.allow_roots.begin(), flags.allow_roots.end());
     options.max_memory = parse_bytes(flags.max_memory);
     options.max_data_uri = parse_bytes(flags.max_data_uri);
+    options.jobs = flags.jobs;
 }
 
 std::vector<std::string> limit_flag_words(const LimitFlags& flags) {

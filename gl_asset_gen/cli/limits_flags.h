@@ -25,7 +25,7 @@ void add_limit_flags(CLI::App& app, LimitFlags& flags);
 // "123", "64K", "512M", "8G" (binary multiples) to bytes; throws CLI::ValidationError otherwise.
 std::uint64_t parse_bytes(const std::string& text);
 
-// Copies the limits into `options`.
+// Copies the limits and the thread count into `options`.
 void apply_limit_flags(const LimitFlags& flags, Options& options);
 
 // The same flags as command-line words (for the actions batch --emit-ninja writes).

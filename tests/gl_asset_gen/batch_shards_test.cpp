@@ -43,7 +43,7 @@ void run_shards(const fs::path& job) {
     for (const auto& entry : fs::directory_iterator(job / "shards")) {
         const auto items = read_shard_list(entry.path());
         REQUIRE(items);
-        const auto results = run_batch(*items, Options{}, 1, nullptr);
+        const auto results = run_batch(*items, [] { Options o; o.jobs = 1; return o; }(), nullptr);
         test::write_text(job / "reports" / entry.path().filename().replace_extension(".json"),
                          batch_report_json(*items, results));
     }
@@ -113,7 +113,7 @@ TEST_CASE("shards: the merged shard reports equal one local batch's report but f
           "[batch][shards]") {
     const fs::path dir = test::fresh_dir("shards_merge");
     const auto items = library(dir);
-    const std::string local = batch_report_json(items, run_batch(items, Options{}, 2, nullptr));
+    const std::string local = batch_report_json(items, run_batch(items, [] { Options o; o.jobs = 2; return o; }(), nullptr));
 
     SlurmJob job;
     job.dir = dir / "job";

@@ -45,7 +45,7 @@ TEST_CASE("batch: a failing asset does not stop the others, and the summary says
     auto items = plan_batch({(dir / "in").string()}, dir / "out");
     REQUIRE(items);
     std::size_t calls = 0;
-    const auto results = run_batch(*items, Options{}, 2, [&](std::size_t, const BatchResult&) { ++calls; });
+    const auto results = run_batch(*items, [] { Options o; o.jobs = 2; return o; }(), [&](std::size_t, const BatchResult&) { ++calls; });
     CHECK(calls == 3);
     const auto report = nlohmann::json::parse(batch_report_json(*items, results));
     CHECK(report["assets"] == 3);

@@ -145,18 +145,21 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     return items;
 }
 
-std::vector<BatchResult> run_batch(const std::vector<BatchItem>& items, const Options& options, unsigned jobs,
+std::vector<BatchResult> run_batch(const std::vector<BatchItem>& items, const Options& options,
                                    const std::function<void(std::size_t, const BatchResult&)>& on_done) {
     std::vector<BatchResult> results(items.size());
     std::mutex done_mutex;
-    tbb::task_arena arena(jobs == 0 ? tbb::task_arena::automatic : static_cast<int>(jobs));
+    const int jobs = options.jobs == 0 ? tbb::task_arena::automatic : static_cast<int>(options.jobs);
+    tbb::task_arena arena(jobs);
+    Options each = options;
+    each.jobs = 0;  // every asset works in the batch's arena, not in one of its own
     arena.execute([&] {
         // One asset per task; each asset's own parallel loops share the same arena's threads.
         tbb::parallel_for(
             tbb::blocked_range<std::size_t>(0, items.size(), 1),
             [&](const tbb::blocked_range<std::size_t>& range) {
                 for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                    results[i] = compile_one(items[i], options);
+                    results[i] = compile_one(items[i], each);
                     if (on_done) {
                         const std::lock_guard<std::mutex> lock(done_mutex);
                         on_done(i, results[i]);

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "verve/formats/file_io.h"
@@ -31,6 +32,14 @@ using vmesh::Attribute;
 using vmesh::TextureSlot;
 
 constexpr const char* kInternal = "InternalError";
+
+// `work()` in a task arena of `jobs` threads (Options::jobs), or in the caller's arena when 0.
+template <class Work>
+auto in_arena(unsigned jobs, Work&& work) {
+    if (jobs == 0) return work();
+    tbb::task_arena arena(static_cast<int>(jobs));
+    return arena.execute(std::forward<Work>(work));
+}
 
 fmt::Flush flush_of(const Options& options) {
     return options.fsync ? fmt::Flush::ToDisk : fmt::Flush::None;
@@ -490,11 +499,12 @@ static std::optional<Compiled> compile_impl(const Document& input, const Options
 }
 
 std::optional<Compiled> compile(const Document& doc, const Options& options, diag::Reporter& reporter) {
-    return compile_impl(doc, options, reporter, true);
+    return in_arena(options.jobs, [&] { return compile_impl(doc, options, reporter, true); });
 }
 
-RunResult run(const std::filesystem::path& input, const std::filesystem::path& output, const Options& options,
-              const std::optional<std::filesystem::path>& report, diag::Reporter& reporter) {
+static RunResult run_impl(const std::filesystem::path& input, const std::filesystem::path& output,
+                          const Options& options, const std::optional<std::filesystem::path>& report,
+                          diag::Reporter& reporter) {
     RunResult result;
     auto finish = [&](diag::ExitCode exit) {
         result.exit = exit;
@@ -538,6 +548,11 @@ RunResult run(const std::filesystem::path& input, const std::filesystem::path& o
     }
     result.stats.output_bytes = bytes->size();
     return finish(diag::ExitCode::Ok);
+}
+
+RunResult run(const std::filesystem::path& input, const std::filesystem::path& output, const Options& options,
+              const std::optional<std::filesystem::path>& report, diag::Reporter& reporter) {
+    return in_arena(options.jobs, [&] { return run_impl(input, output, options, report, reporter); });
 }
 
 }  // namespace verve::gl_asset_gen

@@ -42,6 +42,10 @@ struct Options {
     // Flush each written file to disk before renaming it into place (--fsync; file_io.h says when
     // that matters). Changes no output byte: not in options_hash.
     bool fsync = false;
+    // Worker threads (--jobs): compile() and run() work in a task arena of this many threads, so
+    // nothing process-wide is set; 0: the caller's arena (every core from a plain thread, the
+    // batch's own arena inside run_batch). Changes no output byte: not in options_hash.
+    unsigned jobs = 0;
 
     // Untrusted input (sandbox.h, memory_estimate.h). These bound what a compilation may read and
     // allocate; they never change the output bytes, so options_hash leaves them out.

@@ -47,11 +47,11 @@ struct BatchResult {
     double seconds = 0;                         // wall-clock time of this asset
 };
 
-// Compiles every item (parallel over items and within each; `jobs` worker threads, 0: every
-// core). Never throws: an exception inside one asset becomes its InternalError (exit 4).
+// Compiles every item (parallel over items and within each; Options::jobs worker threads, 0:
+// every core). Never throws: an exception inside one asset becomes its InternalError (exit 4).
 // `on_done(index, result)` is called once per item as it finishes, serialised (for a progress
 // bar). Results are in item order, whatever the order of completion.
-std::vector<BatchResult> run_batch(const std::vector<BatchItem>& items, const Options& options, unsigned jobs,
+std::vector<BatchResult> run_batch(const std::vector<BatchItem>& items, const Options& options,
                                    const std::function<void(std::size_t, const BatchResult&)>& on_done);
 
 // The JSON summary (--report): {generator, version, assets, succeeded, failed, results[{input,
