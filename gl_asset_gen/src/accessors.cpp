@@ -1,4 +1,4 @@
-// Stage 2, accessors: bounds-checked typed reads (see accessors.h for the rules).
+// Accessors: bounds-checked typed reads (see accessors.h for the rules).
 #include "verve/gl_asset_gen/accessors.h"
 
 #include <algorithm>

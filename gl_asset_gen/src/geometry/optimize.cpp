@@ -1,4 +1,4 @@
-// Stage 9, optimize (see optimize.h).
+// Optimize (see optimize.h).
 #include "verve/gl_asset_gen/geometry/optimize.h"
 
 #include <cstring>

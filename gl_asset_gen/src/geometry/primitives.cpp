@@ -1,4 +1,4 @@
-// Stage 3, primitives (rules in primitives.h).
+// Primitives (rules in primitives.h).
 #include "verve/gl_asset_gen/geometry/primitives.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Stage 5, tangents: MikkTSpace (see tangents.h). Step names and order follow the reference
+// Tangents: MikkTSpace (see tangents.h). Step names and order follow the reference
 // mikktspace.c (genTangSpace): weld, mark degenerates, InitTriInfo, BuildNeighbors,
 // Build4RuleGroups, GenerateTSpaces (EvalTspace), DegenEpilogue. Only triangles enter (no quads),
 // so the reference's quad special cases never apply. Arithmetic is float, as in the reference.

@@ -1,4 +1,4 @@
-// Stage 1b, decompress: the JSON fixups tinygltf needs before parsing, and the driver that runs
+// Decompress: the JSON fixups tinygltf needs before parsing, and the driver that runs
 // the meshopt and Draco decoders after it (see decompress.h).
 #include "verve/gl_asset_gen/load/decompress.h"
 

@@ -1,4 +1,4 @@
-// Stage 1, load: tinygltf parsing with our own image callback (bytes kept, decoded later), behind
+// Load: tinygltf parsing with our own image callback (bytes kept, decoded later), behind
 // the URI sandbox and the memory estimate (see load.h).
 #include "verve/gl_asset_gen/load/load.h"
 

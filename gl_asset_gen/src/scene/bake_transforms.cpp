@@ -1,4 +1,4 @@
-// Stage 4, bake_transforms (the math is in bake_transforms.h).
+// Bake transforms (the math is in bake_transforms.h).
 #include "verve/gl_asset_gen/scene/bake_transforms.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Stage 4b, instancing (rules in instancing.h).
+// Instancing (rules in instancing.h).
 #include "verve/gl_asset_gen/scene/instancing.h"
 
 #include <algorithm>

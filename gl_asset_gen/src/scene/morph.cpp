@@ -1,4 +1,4 @@
-// Stage 3b, morph targets (rules in morph.h).
+// Morph targets (rules in morph.h).
 #include "verve/gl_asset_gen/scene/morph.h"
 
 #include <algorithm>

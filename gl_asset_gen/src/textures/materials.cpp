@@ -1,4 +1,4 @@
-// Stage 6, materials (see materials.h).
+// Materials (see materials.h).
 #include "verve/gl_asset_gen/textures/materials.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Stage 7b, texture encodings (see texture_encode.h).
+// Texture encodings (see texture_encode.h).
 #include "verve/gl_asset_gen/textures/texture_encode.h"
 
 #include <algorithm>

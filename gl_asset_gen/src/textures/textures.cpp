@@ -1,4 +1,4 @@
-// Stage 7, textures (see textures.h).
+// Textures (see textures.h).
 #include "verve/gl_asset_gen/textures/textures.h"
 
 #include <algorithm>

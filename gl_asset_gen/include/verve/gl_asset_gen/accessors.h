@@ -1,4 +1,4 @@
-// Stage 2, accessors: typed reads of glTF accessors, every layout the spec allows.
+// Accessors: typed reads of glTF accessors, every layout the spec allows.
 //
 // Covers every component type (BYTE .. FLOAT), normalized integers (glTF 2.0 section 3.11:
 // signed c -> max(c / (2^(b-1) - 1), -1), unsigned c -> c / (2^b - 1)), non-normalized integers

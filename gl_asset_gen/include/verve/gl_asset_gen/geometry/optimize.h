@@ -1,4 +1,4 @@
-// Stage 9, optimize: meshoptimizer passes on one submesh (zeux/meshoptimizer, 0.18).
+// Optimize: meshoptimizer passes on one submesh (zeux/meshoptimizer, 0.18).
 //
 // 1. Vertices identical in every stream are merged (meshopt_generateVertexRemapMulti); with morph
 //    targets, only vertices whose deltas are identical too (the same rule, our own hash weld).

@@ -1,4 +1,4 @@
-// Stage 3, primitives: one glTF mesh primitive read into a local-space triangle list.
+// Primitives: one glTF mesh primitive read into a local-space triangle list.
 //
 // - Modes: TRIANGLES as they are; TRIANGLE_STRIP and TRIANGLE_FAN converted to lists with the
 //   spec's vertex order (glTF 2.0 section 3.7.2.1), so every triangle keeps its facing; POINTS and

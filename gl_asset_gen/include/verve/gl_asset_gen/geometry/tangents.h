@@ -1,4 +1,4 @@
-// Stage 5, tangents: MikkTSpace tangent generation, our own implementation of the published
+// Tangents: MikkTSpace tangent generation, our own implementation of the published
 // algorithm (M. Mikkelsen, "Simulation of Wrinkled Surfaces Revisited", MSc thesis, 2008, and his
 // reference mikktspace.c, whose structure this follows step by step so results agree).
 //

@@ -1,4 +1,4 @@
-// Triangle order for the GPU (part of stage 9, optimize): meshoptimizer's vertex-cache order
+// Triangle order for the GPU (part of optimize): meshoptimizer's vertex-cache order
 // followed by its overdraw order, on independent chunks of a large index buffer, in parallel.
 //
 // Why chunks: meshopt_optimizeVertexCache is sequential and is most of a big mesh's compile time

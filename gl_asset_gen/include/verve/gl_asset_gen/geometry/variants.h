@@ -1,4 +1,4 @@
-// Stage 8, variants: the per-submesh shader variant (the seed's P9) and the vertex streams it needs.
+// Variants: the per-submesh shader variant (the seed's P9) and the vertex streams it needs.
 //
 // variant = pbr | normal_map (a normal map is bound) | emissive (an emissive map is bound)
 //               | instanced | morph, read from the texture slots with -1 as the "missing map"

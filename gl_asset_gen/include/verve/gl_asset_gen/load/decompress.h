@@ -1,4 +1,4 @@
-// Stage 1b, decompress: KHR_draco_mesh_compression, EXT_meshopt_compression and
+// Decompress: KHR_draco_mesh_compression, EXT_meshopt_compression and
 // KHR_meshopt_compression decoded right after parsing, into plain buffers, buffer views and
 // accessors. Everything after it (validate, the primitive reader, the morph atlas, instancing)
 // sees an ordinary glTF and runs its ordinary checks on the decoded data: index range,

@@ -1,4 +1,4 @@
-// Stage 1, load: reads a .gltf (external files, data: URIs) or .glb into a tinygltf model.
+// Load: reads a .gltf (external files, data: URIs) or .glb into a tinygltf model.
 //
 // Images are not decoded here: their encoded bytes are kept (textures.h decodes the ones a kept
 // submesh uses, with OpenImageIO). Nothing is validated beyond what tinygltf needs to parse;

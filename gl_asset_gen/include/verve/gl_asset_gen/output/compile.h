@@ -1,12 +1,18 @@
 // gl_asset_gen: glTF 2.0 -> .vmesh. The library entry points that the thin main, the tests and
 // the benchmarks all call (like gltfpack's gltfpack(input, output, report, settings)).
 //
-// Pipeline: load -> validate -> once per mesh primitive, in local space: primitives (read, strips
-// and fans to lists, flat normals) -> UV transform baking -> variants (the streams the variant
-// needs) -> tangents (MikkTSpace, only where a normal map is bound and TANGENT is absent) ->
-// optimize (weld, zero-area triangles, meshoptimizer order) -> once per node placing it:
-// bake_transforms (world space, winding) -> textures -> assemble, validate, write atomically.
-// The per-primitive and per-node work runs in parallel; the output does not depend on it.
+// Pipeline (compile.cpp), each step under its stage folder: load/ (validate/'s JSON passes before
+// the parse, tinygltf, decompress) -> validate/ (structure; the data checks run beside what
+// follows) -> textures/spec_gloss and scene/skin (converted copies, only when there is something to
+// convert) -> scene/instancing (which placements stay instances) -> once per mesh primitive, in
+// local space: geometry/primitives (read, strips and fans to lists, flat normals; scene/morph's
+// targets with it), textures/materials (plan, UV transform baking), geometry/variants (the streams
+// the variant needs), geometry/tangents (MikkTSpace, only where a normal map is bound and TANGENT
+// is absent), geometry/optimize (weld, zero-area triangles, meshoptimizer order) -> once per node
+// placing it: scene/bake_transforms (world space, winding, morph deltas) -> assemble, the morph
+// atlas -> textures/ (decode, bake, encode) -> geometry/geometry_encode -> check, write atomically.
+// The per-primitive and per-node work runs in parallel (in a task arena of Options::jobs threads);
+// the output does not depend on it. Which folder may include which: gl_asset_gen/layers.txt.
 #pragma once
 
 #include <cstdint>

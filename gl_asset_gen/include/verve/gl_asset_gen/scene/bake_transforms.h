@@ -1,4 +1,4 @@
-// Stage 4, bake_transforms: the node hierarchy composed and baked into the geometry (the seed's P8).
+// Bake transforms: the node hierarchy composed and baked into the geometry (the seed's P8).
 //
 // Matrices are composed in double precision down the hierarchy (local = T * R * S, or the node's
 // matrix) and applied per vertex in double, rounding to float32 once:

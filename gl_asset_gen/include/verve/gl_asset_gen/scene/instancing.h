@@ -1,4 +1,4 @@
-// Stage 4b, instancing: which scene placements become GPU instances (the seed's instanced draw:
+// Instancing: which scene placements become GPU instances (the seed's instanced draw:
 // one DRAW_PBR_INSTANCED per submesh over an 80-byte-stride instance buffer) and their matrices.
 //
 // Sources of instances:

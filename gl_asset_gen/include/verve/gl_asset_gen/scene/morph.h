@@ -1,4 +1,4 @@
-// Stage 3b, morph targets: glTF morph targets read, kept attached to their vertices, baked and
+// Morph targets: glTF morph targets read, kept attached to their vertices, baked and
 // packed into the vmesh morph atlas (docs/formats/vmesh.md, "Morph atlas"; the seed's morph
 // targets sampled in the vertex shader).
 //

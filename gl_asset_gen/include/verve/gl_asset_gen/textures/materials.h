@@ -1,4 +1,4 @@
-// Stage 6, materials: glTF metallic-roughness materials to vmesh materials.
+// Materials: glTF metallic-roughness materials to vmesh materials.
 //
 // Kept: base colour factor and texture, metallic and roughness factors and their texture, normal
 // texture and scale, occlusion texture and strength, emissive factor and texture with

@@ -1,4 +1,4 @@
-// Stage 7b, texture encodings (--texture-encoding): how each baked texture is stored.
+// Texture encodings (--texture-encoding): how each baked texture is stored.
 //
 // - raw: RGBA8, every level (build_texture's chain).
 // - png: level 0 as a lossless PNG; the reader regenerates levels 1.. with texture_mips.h's filter.

@@ -1,4 +1,4 @@
-// Stage 7, textures: the images kept submeshes sample, decoded and baked to RGBA8 (rows top
+// Textures: the images kept submeshes sample, decoded and baked to RGBA8 (rows top
 // first) with a full mip chain, then stored in the --texture-encoding (texture_encode.h).
 //
 // - Decoding: PNG (8 or 16 bits per channel, grey, grey-alpha, RGB, RGBA), JPEG and WebP
