@@ -8,9 +8,10 @@ verve_add_catch_test(gl_asset_gen_unit_tests LABEL unit
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 
 # The stage folders' layer order (gl_asset_gen/layers.txt) against every include: reads the
-# sources, links nothing of the library.
+# sources, links nothing of gl_asset_gen's library.
 verve_add_catch_test(gl_asset_gen_layers_tests LABEL unit
-  SOURCES layers_test.cpp)
+  SOURCES layers_test.cpp
+  LIBS verve::formats)
 
 verve_add_catch_test(gl_asset_gen_conformance_tests LABEL conformance
   SOURCES conformance_test.cpp baking_test.cpp

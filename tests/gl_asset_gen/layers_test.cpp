@@ -4,13 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "verve/formats/file_io.h"
 
 namespace fs = std::filesystem;
 
@@ -25,10 +26,10 @@ struct Source {
 };
 
 std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
+    const auto bytes = verve::fmt::read_file(p);
+    INFO(p.string());
+    REQUIRE(bytes);
+    return std::string(bytes->begin(), bytes->end());
 }
 
 // The stage names of layers.txt, lowest first.
