@@ -8,6 +8,7 @@ verve_require_config(TBB libtbb-dev)
 # /usr/bin/iconvert) and lists /usr/include/opencv4: its pkg-config file has neither problem.
 verve_require_pkgconfig(OpenImageIO OpenImageIO libopenimageio-dev)
 verve_require_pkgconfig(OpenColorIO OpenColorIO libopencolorio-dev)  # its CMake config is broken on Debian 12
+verve_require_pkgconfig(OpenEXR OpenEXR libopenexr-dev)  # .exr inputs without OpenImageIO (exr.h)
 
 verve_add_library(verve_gen_demo_hdr gen_demo_hdr
   SOURCES
@@ -21,6 +22,7 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/brute.cpp
     src/colorspace.cpp
     src/rgbe.cpp
+    src/exr.cpp
     src/io_loader.cpp
     src/load.cpp
     src/dfg.cpp
@@ -30,7 +32,7 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/tool.cpp
     src/process_memory.cpp
   PUBLIC_LIBS verve::formats TBB::tbb  # public: callers limit threads with tbb::task_arena
-  PRIVATE_LIBS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE_LIBS nlohmann_json::nlohmann_json PkgConfig::OpenEXR ${CMAKE_DL_LIBS})
 
 # The DFG table is integrated once at build time (dfg_table_gen.cpp says why) and embedded.
 add_executable(gen_demo_hdr_dfg_table dfg_table_gen.cpp)

@@ -8,6 +8,7 @@
 //   gen_demo_hdr_bench INPUT|studio [--size N] [--scales 0.25,0.5,1,2] [--repeat R] [--no-error]
 //   gen_demo_hdr_bench INPUT|studio --bilinear 1,2,4,8,16,32   (the smallest face size, docs/ibl.md)
 //   gen_demo_hdr_bench --stress CORPUS_DIR [--size N] [--only NAME]   (the stress table of docs/ibl.md)
+//   gen_demo_hdr_bench --stress CORPUS_DIR --write-inputs DIR [--only NAME]   (its synthetic inputs)
 //
 // --stress runs the full and the fast quality with the reference on every file of CORPUS_DIR and
 // on synthetic inputs (suns of 1e3..1e6 on a face centre, an edge, a corner and the pole; 1x1,
@@ -101,7 +102,9 @@ Image sun_image(std::uint32_t w, const Vec3& dir, float lum) {
     return im;
 }
 
-int stress(const std::string& corpus, std::uint32_t size, const std::string& only) {
+// `write_to` non-empty: only writes the synthetic inputs there (float OpenEXR, as the table reads
+// them) and returns, for timing the command on them.
+int stress(const std::string& corpus, std::uint32_t size, const std::string& only, const std::string& write_to) {
     namespace fs = std::filesystem;
     std::vector<std::pair<std::string, fs::path>> inputs;
     std::vector<fs::path> files;
@@ -109,7 +112,7 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
     std::sort(files.begin(), files.end());
     for (const auto& f : files)
         if (f.filename().string().find(only) != std::string::npos) inputs.emplace_back(f.filename().string(), f);
-    const fs::path tmp = fs::temp_directory_path() / "gen_demo_hdr_stress";
+    const fs::path tmp = write_to.empty() ? fs::temp_directory_path() / "gen_demo_hdr_stress" : fs::path(write_to);
     fs::create_directories(tmp);
     auto add = [&](const std::string& name, const Image& im) {
         if (name.find(only) == std::string::npos) return;  // not asked for: not even written
@@ -139,6 +142,7 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
     for (float& v : flat.rgb) v = 2.0f;
     add("constant_2", flat);
     add("8k_sun_1e5", sun_image(8192, {0.3f, 0.5f, -0.81f}, 1e5f));
+    if (!write_to.empty()) return 0;
     std::cout << "input,width,height,level0_rel_rmse,worst_rel_rmse_levels_1_up,worst_level,worst_p999_stops,"
                  "worst_abs_energy_error,finite,warnings,fast_worst_rel_rmse,fast_worst_level,"
                  "fast_worst_abs_energy_error,full_cpu_seconds,fast_cpu_seconds,full_seconds,fast_seconds\n";
@@ -215,10 +219,12 @@ int main(int argc, char** argv) {
     std::uint32_t brute_max = 0, level1 = 0, max_samples = 0, split_max = 0, min_size = kDefaultMinFaceSize;
     std::string bilinear_sizes;
     std::string modes = "full,fast";
-    std::string stress_dir, stress_only;
+    std::string stress_dir, stress_only, write_inputs;
     app.add_option("INPUT", input, "an HDR/EXR file or 'studio'");
     app.add_option("--stress", stress_dir,
                    "the stress table over this corpus directory and synthetic inputs");
+    app.add_option("--write-inputs", write_inputs,
+                   "--stress: only write the synthetic inputs (float OpenEXR) into this directory");
     app.add_option("--only", stress_only, "--stress: only the inputs whose name contains this");
     app.add_option("--size", size, "face size");
     app.add_option("--scales", scales_text, "sample-count multipliers");
@@ -242,7 +248,7 @@ int main(int argc, char** argv) {
     app.add_option("--modes", modes, "full,fast");
     app.add_option("--split-max", split_max, "override split_max");
     CLI11_PARSE(app, argc, argv);
-    if (!stress_dir.empty()) return stress(stress_dir, size, stress_only);
+    if (!stress_dir.empty()) return stress(stress_dir, size, stress_only, write_inputs);
     if (input.empty()) {
         std::cerr << "gen_demo_hdr_bench: INPUT or --stress DIR is required\n";
         return 2;

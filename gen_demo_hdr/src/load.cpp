@@ -5,6 +5,7 @@
 #include <new>
 
 #include "io_loader.h"
+#include "verve/gen_demo_hdr/exr.h"
 #include "verve/gen_demo_hdr/rgbe.h"
 
 namespace verve::ibl {
@@ -18,6 +19,8 @@ Result<LoadedImage> load_image(const std::filesystem::path& path) {
         out.format = "hdr";
         return out;
     }
+    // OpenEXR through OpenEXR itself: no OpenImageIO start-up either (exr.h).
+    if (std::optional<LoadedImage> exr = read_exr(path)) return std::move(*exr);
     return load_image_openimageio(path);
 }
 

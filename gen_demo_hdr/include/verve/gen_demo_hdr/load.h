@@ -1,7 +1,7 @@
 // Reading environment images: Radiance .hdr in the standard layout through our own decoder
-// (rgbe.h), everything else through OpenImageIO: OpenEXR (scanline or tiled, half or float, any
-// compression OpenEXR decodes, DWAA/DWAB included), the .hdr files rgbe.h declines, and anything
-// else OpenImageIO reads. The first three channels (R, G, B when named so) are read as float; a
+// (rgbe.h), OpenEXR with R, G, B (or one grey channel) through OpenEXR itself (exr.h: scanline or
+// tiled, half or float, any compression OpenEXR decodes, DWAA/DWAB included), everything else
+// through OpenImageIO: the files those two decline and anything else OpenImageIO reads. The first three channels (R, G, B when named so) are read as float; a
 // one- or two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
 // OpenImageIO lives in a module loaded with dlopen on first use (src/io_module.h says why);
 // a missing module is an Internal error.
@@ -27,7 +27,7 @@ struct LoadedImage {
 // Errors: Io (cannot open or read), InvalidInput (no pixels, zero size).
 Result<LoadedImage> load_image(const std::filesystem::path& path);
 
-// load_image without the RGBE decoder: always through OpenImageIO (the decoder's test oracle).
+// load_image without the RGBE and OpenEXR readers: always through OpenImageIO (their test oracle).
 Result<LoadedImage> load_image_openimageio(const std::filesystem::path& path);
 
 // Writes an RGB float image (OpenEXR when the extension is .exr, else whatever OpenImageIO infers).
