@@ -151,8 +151,7 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
         o.input = path;
         o.input_display = name;
         o.face_size = size;
-        o.compare_reference = true;
-        o.reference_texels = 512;
+        o.keep_source = true;
         auto b = build_environment(o);
         if (!b) {
             std::cout << name << ",,,,,,error," << b.error().code << ",\n";
@@ -160,13 +159,31 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
         }
         Options of = o;
         of.fast = true;
+        of.keep_source = false;
         auto bf = build_environment(of);
         if (!bf) return 4;
+        // Both modes against the reference from full's source cube (fast resamples a smaller one):
+        // 512 texels per level, as docs/ibl.md's table.
+        const double mean = b->report.source_energy / (4.0 * std::numbers::pi);
+        for (std::size_t i = 0; i < b->env.levels.size(); ++i) {
+            const auto& level = b->env.levels[i];
+            const LevelReference ref = make_reference(*b->prefilter_source, level.size, level.roughness, 512);
+            for (Built* built : {&*b, &*bf}) {
+                const LevelError e =
+                    compare_to_reference(ref, decode_level(built->env.levels[i], built->env.radiance_scale), mean);
+                built->report.levels[i].rel_rmse = e.rel_rmse;
+                built->report.levels[i].p999_stops = e.p999_stops;
+            }
+            // Fast's energy against full's source too (its own source's resampling included).
+            LevelReport& lf = bf->report.levels[i];
+            if (b->report.source_energy > 0)
+                lf.energy_error = (1.0 + lf.energy_error) * bf->report.source_energy / b->report.source_energy - 1.0;
+        }
         // Times without the reference: the least CPU time of three runs of each mode.
         auto timed = [&](bool fast) {
             Options t = o;
             t.fast = fast;
-            t.compare_reference = false;
+            t.keep_source = false;
             std::pair<double, double> best{1e30, 1e30};  // cpu, wall
             for (int r = 0; r < 3; ++r) {
                 auto run = build_environment(t);

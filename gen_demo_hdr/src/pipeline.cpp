@@ -3,6 +3,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <chrono>
@@ -179,11 +180,17 @@ float max_value(const std::vector<float>& values) {
     return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
-// The largest luminance of RGB triples (0 for none), as max_value.
+// The largest luminance of RGB triples (0 for none), as max_value; in parallel (max is exact,
+// so the split does not change it): it lies between reading the file and resampling.
 float max_luminance(const std::vector<float>& rgb) {
-    float m = 0;
-    for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) m = std::max(m, luminance(rgb[i], rgb[i + 1], rgb[i + 2]));
-    return m;
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, rgb.size() / 3, std::size_t(1) << 15), 0.0f,
+        [&](const tbb::blocked_range<std::size_t>& r, float m) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i)
+                m = std::max(m, luminance(rgb[i * 3], rgb[i * 3 + 1], rgb[i * 3 + 2]));
+            return m;
+        },
+        [](float a, float b) { return std::max(a, b); });
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ void prefer_huge_pages(std::size_t reserve) {
     // Blocks below 32 MB (glibc's largest mmap threshold) come from the heap, and freed memory stays
     // there for the next stage instead of being returned and faulted in again.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    // ... and so do larger ones (an 8k float equirect is 400 MB): a block glibc maps on its own
+    // gets no huge-page advice, and its 100 000 4 KiB first-touch faults cost ~0.6 s of CPU.
+    mallopt(M_MMAP_MAX, 0);
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
     // Grow the heap once by `reserve` (top pad), then advise huge pages over what it spans: brk
     // growth later would make a new mapping without the advice, hence one large growth up front.
