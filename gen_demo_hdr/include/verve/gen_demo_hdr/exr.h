@@ -1,6 +1,6 @@
 // OpenEXR environments read through OpenEXR itself, so that an .exr input no longer pays for
 // OpenImageIO's start-up: its module's ~260 shared libraries cost ~0.25 s of CPU per process, more
-// than a whole fast build (docs/ibl.md); OpenEXR is 4 small libraries linked with the tool. load.cpp
+// than a whole fast build (docs/ibl.md); OpenEXR adds 3 libraries linked with the tool. load.cpp
 // tries it after rgbe.h and hands everything it declines to OpenImageIO, which decodes through the
 // same OpenEXR library, so what is accepted decodes to the same floats
 // (tests/gen_demo_hdr/exr_test.cpp compares them bit for bit, with the metadata).
