@@ -208,8 +208,14 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
     const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
     // The usual case, nothing above the limit once scaled: converted from `input` as it is (a copy
     // of a 256^2 level, 4.7 MB, cost more than the conversion).
-    bool over = false;
-    for (std::size_t i = 0; i < input.rgb.size() && !over; ++i) over = input.rgb[i] * inv > limit;
+    // In parallel: a serial pass over every level (1.2 M floats for 256^2) sat in the critical path.
+    const bool over = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
+        [&](const tbb::blocked_range<std::size_t>& r, bool any) {
+            for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
+            return any;
+        },
+        [](bool a, bool b) { return a || b; });
     CubeMap spread;
     std::uint64_t overflowed = 0;
     if (over) {
