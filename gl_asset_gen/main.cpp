@@ -17,10 +17,8 @@
 
 int main(int argc, char** argv) {
     // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the
-    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold at 128 KiB (no
-    // dynamic growth): larger blocks are still mmapped and returned on free. (An M_MMAP_THRESHOLD of
-    // 1 GiB stood here; glibc refuses anything over 32 MiB, so it never took effect. Raising it to
-    // 32 MiB, as gen_demo_hdr does, is untried here: it trades page faults for peak memory.)
+    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold (no dynamic
+    // growth): 128 KiB unless set below, for a single compile.
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
@@ -35,6 +33,11 @@ int main(int argc, char** argv) {
     // allocations are few and large, so the shared arena's lock costs nothing measurable; batch
     // (many compiles at once, many small allocations) keeps glibc's per-thread arenas.
     mallopt(M_ARENA_MAX, 1);
+    // Blocks up to 32 MiB (glibc's maximum) come from that heap, not from a fresh mmap each: a
+    // stage's freed stream buffers are reused by the next instead of being unmapped and faulted in
+    // anew (the 2M-triangle grid: 106k -> 69k page faults, a quarter less CPU, 3% more peak
+    // memory; docs/benchmarks.md).
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"
