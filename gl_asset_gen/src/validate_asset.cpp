@@ -126,7 +126,7 @@ bool is_glb(const std::vector<std::uint8_t>& bytes, const std::string& name) {
 // The JSON-level passes (GLB container, JSON, schema, extensions, references, layout). Returns
 // the parsed root (null when the file is not readable JSON).
 json json_passes(const std::vector<std::uint8_t>& bytes, bool glb, validation::Issues& issues,
-                 std::optional<std::vector<std::uint8_t>>& bin) {
+                 std::optional<std::span<const std::uint8_t>>& bin) {
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (glb) {
         auto parts = validation::check_glb(bytes, issues);
@@ -300,7 +300,7 @@ ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const st
                                 const std::filesystem::path& base_dir, const ValidateOptions& options) {
     validation::Issues issues(name);
     const bool glb = is_glb(bytes, name);
-    std::optional<std::vector<std::uint8_t>> bin;
+    std::optional<std::span<const std::uint8_t>> bin;
     const json root = json_passes(bytes, glb, issues, bin);
     validation::Context ctx{root, issues};
     ctx.glb = glb;
@@ -408,7 +408,7 @@ std::string validation_report_json(const ValidationReport& r) {
 bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
                           json* root_out, bool strict) {
     validation::Issues issues(file);
-    std::optional<std::vector<std::uint8_t>> bin;
+    std::optional<std::span<const std::uint8_t>> bin;
     const bool glb = is_glb(bytes, file);
     json root = json_passes(bytes, glb, issues, bin);
     if (!root.is_null()) {

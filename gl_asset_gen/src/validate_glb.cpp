@@ -99,7 +99,7 @@ GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues) {
                 issues.at_offset("GLB_DUPLICATE_CHUNK", start, "Chunk of type " + hex(type) + " has already been used.");
             } else {
                 if (chunk_index > 1) issues.at_offset("GLB_UNEXPECTED_BIN_CHUNK", start, "BIN chunk must be the second chunk.");
-                parts.bin = std::vector<std::uint8_t>(data, data + length);
+                parts.bin = std::span<const std::uint8_t>(data, length);
             }
             if (length == 0) issues.at_offset("GLB_EMPTY_BIN_CHUNK", start, "Empty BIN chunk.");
         } else {

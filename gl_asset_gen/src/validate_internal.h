@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,8 +52,10 @@ private:
 // The parts of a .glb (validate_glb.cpp). `json` is empty when no JSON chunk was found.
 struct GlbParts {
     std::string_view json;
-    std::optional<std::vector<std::uint8_t>> bin;  // the BIN chunk, when there is one
-    bool fatal = false;                             // the container is too broken to read on
+    // The BIN chunk, when there is one: a view into the file's bytes (a copy was 13.7k page faults
+    // and a serial 56 MB memcpy on a 56 MB .glb, for a compile that reads it nowhere).
+    std::optional<std::span<const std::uint8_t>> bin;
+    bool fatal = false;  // the container is too broken to read on
 };
 GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues);
 
@@ -146,7 +149,7 @@ struct Context {
     const json& root;
     Issues& issues;
     bool glb = false;
-    const std::vector<std::uint8_t>* bin = nullptr;  // the GLB BIN chunk
+    const std::span<const std::uint8_t>* bin = nullptr;  // the GLB BIN chunk (in the file's bytes)
     std::filesystem::path base_dir;                    // for relative URIs
     bool read_files = true;                            // external buffers and images are read
     // Resolved bytes of buffer i (validate_uris.cpp); nullopt when unavailable.

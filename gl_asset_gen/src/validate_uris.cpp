@@ -245,7 +245,7 @@ struct Uris {
                     ctx.issues.add("BUFFER_MISSING_GLB_DATA", p, "Buffer refers to an unresolved GLB binary chunk.");
                     continue;
                 }
-                data = *ctx.bin;
+                data.emplace(ctx.bin->begin(), ctx.bin->end());
                 if (length != 0 && ctx.bin->size() >= length + 4) {
                     ctx.issues.add("BUFFER_GLB_CHUNK_TOO_BIG", p,
                                    "GLB-stored BIN chunk contains " + std::to_string(ctx.bin->size() - length) +
