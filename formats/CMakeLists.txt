@@ -26,6 +26,7 @@ verve_add_library(verve_formats formats
     src/dfg.cpp
     src/ltc.cpp
     src/diagnostics.cpp
+    src/process_memory.cpp
   PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer TBB::tbb PkgConfig::webp PkgConfig::png)
 
 add_subdirectory(vinspect)

@@ -28,7 +28,6 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/pipeline.cpp
     src/report.cpp
     src/tool.cpp
-    src/process_memory.cpp
   PUBLIC_LIBS verve::formats TBB::tbb  # public: callers limit threads with tbb::task_arena
   PRIVATE_LIBS nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 

@@ -28,9 +28,9 @@
 #include "verve/formats/venv.h"
 #include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/pipeline.h"
-#include "verve/gen_demo_hdr/process_memory.h"
 #include "verve/gen_demo_hdr/projection.h"
 #include "verve/gen_demo_hdr/reference.h"
+#include "verve/process_memory.h"
 
 using namespace verve::ibl;
 
@@ -204,7 +204,7 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
 }  // namespace
 
 int main(int argc, char** argv) {
-    verve::ibl::prefer_huge_pages();  // before any thread: see process_memory.h
+    verve::prefer_huge_pages();  // before any thread: see process_memory.h
     CLI::App app{"gen_demo_hdr_bench: error against time per level, as CSV", "gen_demo_hdr_bench"};
     std::string input;
     std::uint32_t size = 256, repeat = 1, ref_texels = 1024;

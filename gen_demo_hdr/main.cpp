@@ -9,15 +9,15 @@
 
 #include "verve/cli.h"
 #include "verve/diag/exit_code.h"
-#include "verve/gen_demo_hdr/process_memory.h"
 #include "verve/gen_demo_hdr/tool.h"
+#include "verve/process_memory.h"
 
 #ifndef VERVE_GL_IBL_FAST
 #define VERVE_GL_IBL_FAST 0
 #endif
 
 int main(int argc, char** argv) {
-    verve::ibl::prefer_huge_pages();  // before any thread: see process_memory.h
+    verve::prefer_huge_pages();  // before any thread: see process_memory.h
     CLI::App app{
         "gen_demo_hdr: prefilter an equirect (2:1) or cube (6:1, 1:6, 4:3, 3:4) HDR/EXR environment into a "
         ".venv\n"

@@ -14,6 +14,7 @@
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/compile.h"
 #include "verve/gl_asset_gen/depfile.h"
+#include "verve/process_memory.h"
 
 int main(int argc, char** argv) {
     // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the
@@ -29,15 +30,14 @@ int main(int argc, char** argv) {
     if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
     // One compile's threads share one heap arena: a TBB worker's freed stream buffers are then
     // reused by the next stage on any thread instead of staying in that worker's own arena (the
-    // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU; docs/benchmarks.md). Its
-    // allocations are few and large, so the shared arena's lock costs nothing measurable; batch
-    // (many compiles at once, many small allocations) keeps glibc's per-thread arenas.
-    mallopt(M_ARENA_MAX, 1);
-    // Blocks up to 32 MiB (glibc's maximum) come from that heap, not from a fresh mmap each: a
-    // stage's freed stream buffers are reused by the next instead of being unmapped and faulted in
-    // anew (the 2M-triangle grid: 106k -> 69k page faults, a quarter less CPU, 3% more peak
-    // memory; docs/benchmarks.md).
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU). Its allocations are few
+    // and large, so the shared arena's lock costs nothing measurable; batch (many compiles at once,
+    // many small allocations) keeps glibc's per-thread arenas. Every block comes from that heap
+    // (none is mmapped and unmapped per block), and the heap gets transparent huge pages past its
+    // first 4 MiB (a small model's whole heap): the 2M-triangle grid 106k -> 0.8k page faults,
+    // CPU about halved, peak RSS +4% (docs/benchmarks.md).
+    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(4) << 20,
+                              .every_block = true});
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"

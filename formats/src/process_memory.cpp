@@ -1,5 +1,5 @@
-// Heap policy of the gen_demo_hdr processes (see process_memory.h).
-#include "verve/gen_demo_hdr/process_memory.h"
+// Heap policy of the tools' processes (see process_memory.h).
+#include "verve/process_memory.h"
 
 #if defined(__linux__) && defined(__GLIBC__)
 #include <malloc.h>
@@ -11,9 +11,9 @@
 #include <limits>
 #endif
 
-namespace verve::ibl {
+namespace verve {
 
-void prefer_huge_pages(std::size_t reserve) {
+void prefer_huge_pages(const HugePageHeap& heap) {
 #if defined(__linux__) && defined(__GLIBC__)
     // One arena: TBB's worker threads would otherwise allocate from arenas of their own (mmap'd
     // 64 MB heaps the advice below does not cover). The process allocates a few large buffers per
@@ -23,19 +23,22 @@ void prefer_huge_pages(std::size_t reserve) {
     // there for the next stage instead of being returned and faulted in again.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    // Larger blocks too: none is mmapped (should the heap fail to grow, glibc still falls back to
+    // an mmap).
+    if (heap.every_block) mallopt(M_MMAP_MAX, 0);
     // Grow the heap once by `reserve` (top pad), then advise huge pages over what it spans: brk
     // growth later would make a new mapping without the advice, hence one large growth up front.
-    mallopt(M_TOP_PAD, int(reserve));
+    mallopt(M_TOP_PAD, int(heap.reserve));
     const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
     if (void* p = std::malloc(1 << 20)) std::free(p);
     mallopt(M_TOP_PAD, 64 << 20);
     const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
     constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    const std::uintptr_t lo = (before + kHuge - 1) & ~(kHuge - 1), hi = after & ~(kHuge - 1);
+    const std::uintptr_t lo = (before + heap.small_pages + kHuge - 1) & ~(kHuge - 1), hi = after & ~(kHuge - 1);
     if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);  // advice only
 #else
-    (void)reserve;
+    (void)heap;
 #endif
 }
 
-}  // namespace verve::ibl
+}  // namespace verve
