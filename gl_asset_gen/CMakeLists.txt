@@ -96,3 +96,13 @@ verve_add_tool(gl_asset_gen
   SOURCES main.cpp cli/validate_command.cpp cli/batch_command.cpp cli/batch_merge_command.cpp
     cli/compile_flags.cpp cli/limits_flags.cpp
   LIBS verve::gl_asset_gen CLI11::CLI11 TBB::tbb)
+# The C and C++ runtimes first in the tool's DT_NEEDED list: the dynamic loader looks every symbol
+# up in that order, and most of the ~3,000 it binds at start-up (libstdc++'s own, libc's) then
+# stop at the second or third library instead of passing the ten others first. A 200-triangle
+# grid: 6.61M -> 5.64M instructions (docs/benchmarks.md). Link order only: of the other libraries
+# only tinygltf defines symbols the runtimes define too, two inline instantiations of libstdc++
+# templates (the same code), which now bind to libstdc++'s copy.
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(gl_asset_gen PRIVATE "LINKER:--push-state,--no-as-needed" "-lstdc++" "-l:libm.so.6"
+    "-l:libc.so.6" "LINKER:--pop-state")
+endif()
