@@ -34,9 +34,9 @@ int main(int argc, char** argv) {
     // and large, so the shared arena's lock costs nothing measurable; batch (many compiles at once,
     // many small allocations) keeps glibc's per-thread arenas. Every block comes from that heap
     // (none is mmapped and unmapped per block), and the heap gets transparent huge pages past its
-    // first 4 MiB (a small model's whole heap): the 2M-triangle grid 106k -> 0.8k page faults,
+    // first 1 MiB (a small model's whole heap): the 2M-triangle grid 106k -> 1.6k page faults,
     // CPU about halved, peak RSS +4% (docs/benchmarks.md).
-    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(4) << 20,
+    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(1) << 20,
                               .every_block = true});
 
     CLI::App app{
