@@ -32,12 +32,12 @@ int main(int argc, char** argv) {
     // reused by the next stage on any thread instead of staying in that worker's own arena (the
     // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU). Its allocations are few
     // and large, so the shared arena's lock costs nothing measurable; batch (many compiles at once,
-    // many small allocations) keeps glibc's per-thread arenas. Every block comes from that heap
-    // (none is mmapped and unmapped per block), and the heap gets transparent huge pages past its
-    // first 1 MiB (a small model's whole heap): the 2M-triangle grid 106k -> 1.6k page faults,
-    // CPU about halved, peak RSS +4% (docs/benchmarks.md).
-    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(1) << 20,
-                              .every_block = true});
+    // many small allocations) keeps glibc's per-thread arenas. Blocks come from that heap (one
+    // growth of 1 GiB of address space, so a large block is not mmapped and unmapped on its own),
+    // and the heap gets transparent huge pages past its first 1 MiB (a small model's whole heap:
+    // its RSS is unchanged): the 2M-triangle grid 106k -> 1.1k page faults, CPU about halved,
+    // peak RSS +7%; textured models hold up to ~5 MB more (docs/benchmarks.md).
+    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(1) << 20});
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"

@@ -23,11 +23,10 @@ void prefer_huge_pages(const HugePageHeap& heap) {
     // there for the next stage instead of being returned and faulted in again.
     mallopt(M_MMAP_THRESHOLD, 32 << 20);
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
-    // Larger blocks too: none is mmapped (should the heap fail to grow, glibc still falls back to
-    // an mmap).
-    if (heap.every_block) mallopt(M_MMAP_MAX, 0);
     // Grow the heap once by `reserve` (top pad), then advise huge pages over what it spans: brk
     // growth later would make a new mapping without the advice, hence one large growth up front.
+    // While that top lasts, larger blocks come from it too (glibc splits the top chunk before it
+    // considers an mmap).
     mallopt(M_TOP_PAD, int(heap.reserve));
     const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
     if (void* p = std::malloc(1 << 20)) std::free(p);

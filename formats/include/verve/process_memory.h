@@ -2,10 +2,11 @@
 //
 // A build that touches tens of MB of fresh heap pays a 4 KiB page fault per page, each a few
 // microseconds on the team's virtual machines: gen_demo_hdr's 1k -> 256^2 build made ~8500 of them
-// (system time ~30% of a fast build's CPU), gl_asset_gen's 2M-triangle grid ~55,000 (about 40% of
-// its CPU time). prefer_huge_pages() keeps freed memory in the heap (no trimming, no per-block mmap
-// below 32 MB) and asks the kernel for transparent huge pages (2 MiB) for it: gen_demo_hdr's faults
-// ~8500 -> ~1100 (CPU ~0.21 -> ~0.12 s), gl_asset_gen's grid ~55,000 -> ~800 (docs/benchmarks.md).
+// (system time ~30% of a fast build's CPU), gl_asset_gen's 2M-triangle grid ~106,000.
+// prefer_huge_pages() keeps freed memory in the heap (no trimming, no per-block mmap below 32 MB)
+// and asks the kernel for transparent huge pages (2 MiB) for it: gen_demo_hdr's faults ~8500 ->
+// ~1100 (CPU ~0.21 -> ~0.12 s), gl_asset_gen's grid ~106,000 -> ~1,600 (CPU about halved; both
+// in docs/benchmarks.md).
 // Call it once, first thing in main(), before any thread starts. Linux/glibc only (elsewhere a
 // no-op); a kernel without THP (or with THP "never") only loses the huge pages.
 #pragma once
@@ -21,8 +22,6 @@ struct HugePageHeap {
     // The first bytes of that growth are left to 4 KiB pages, so that a small run, whose whole
     // heap fits in them, does not hold a 2 MiB page for a few KiB.
     std::size_t small_pages = 0;
-    // Blocks over 32 MB come from the (advised) heap too instead of an mmap of their own.
-    bool every_block = false;
 };
 
 void prefer_huge_pages(const HugePageHeap& heap = {});
