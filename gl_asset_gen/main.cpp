@@ -13,13 +13,12 @@
 #include "verve/diag/exit_code.h"
 #include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/output/depfile.h"
+#include "verve/process_memory.h"
 
 int main(int argc, char** argv) {
     // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the
-    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold at 128 KiB (no
-    // dynamic growth): larger blocks are still mmapped and returned on free. (An M_MMAP_THRESHOLD of
-    // 1 GiB stood here; glibc refuses anything over 32 MiB, so it never took effect. Raising it to
-    // 32 MiB, as gen_demo_hdr does, is untried here: it trades page faults for peak memory.)
+    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold (no dynamic
+    // growth): 128 KiB unless set below, for a single compile.
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
@@ -30,10 +29,14 @@ int main(int argc, char** argv) {
     if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
     // One compile's threads share one heap arena: a TBB worker's freed stream buffers are then
     // reused by the next stage on any thread instead of staying in that worker's own arena (the
-    // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU; docs/benchmarks.md). Its
-    // allocations are few and large, so the shared arena's lock costs nothing measurable; batch
-    // (many compiles at once, many small allocations) keeps glibc's per-thread arenas.
-    mallopt(M_ARENA_MAX, 1);
+    // 2M-triangle grid at 2 threads: 198 -> 172 MB peak RSS, no more CPU). Its allocations are few
+    // and large, so the shared arena's lock costs nothing measurable; batch (many compiles at once,
+    // many small allocations) keeps glibc's per-thread arenas. Blocks come from that heap (one
+    // growth of 1 GiB of address space, so a large block is not mmapped and unmapped on its own),
+    // and the heap gets transparent huge pages past its first 1 MiB (a small model's whole heap:
+    // its RSS is unchanged): the 2M-triangle grid 106k -> 1.1k page faults, CPU about halved,
+    // peak RSS +7%; textured models hold up to ~5 MB more (docs/benchmarks.md).
+    verve::prefer_huge_pages({.reserve = std::size_t(1) << 30, .small_pages = std::size_t(1) << 20});
 
     CLI::App app{
         "gl_asset_gen: compile a glTF 2.0 asset (.gltf or .glb) into a .vmesh for verve.gl.\n"

@@ -126,7 +126,7 @@ ValidationReport validate_bytes(const std::vector<std::uint8_t>& bytes, const st
                                 const std::filesystem::path& base_dir, const ValidateOptions& options) {
     validation::Issues issues(name);
     const bool glb = validation::is_glb(bytes, name);
-    std::optional<std::vector<std::uint8_t>> bin;
+    std::optional<std::span<const std::uint8_t>> bin;
     const json root = validation::json_passes(bytes, glb, issues, bin);
     validation::Context ctx{root, issues};
     ctx.glb = glb;

@@ -75,7 +75,7 @@ bool is_glb(const std::vector<std::uint8_t>& bytes, const std::string& name) {
 // The JSON-level passes (GLB container, JSON, schema, extensions, references, layout). Returns
 // the parsed root (null when the file is not readable JSON).
 json json_passes(const std::vector<std::uint8_t>& bytes, bool glb, validation::Issues& issues,
-                 std::optional<std::vector<std::uint8_t>>& bin) {
+                 std::optional<std::span<const std::uint8_t>>& bin) {
     std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
     if (glb) {
         auto parts = validation::check_glb(bytes, issues);
@@ -201,7 +201,7 @@ std::vector<validation::AccessorUse> model_uses(const tinygltf::Model& m) {
 bool validate_for_compile(const std::vector<std::uint8_t>& bytes, const std::string& file, diag::Reporter& reporter,
                           json* root_out, bool strict) {
     validation::Issues issues(file);
-    std::optional<std::vector<std::uint8_t>> bin;
+    std::optional<std::span<const std::uint8_t>> bin;
     const bool glb = validation::is_glb(bytes, file);
     json root = validation::json_passes(bytes, glb, issues, bin);
     if (!root.is_null()) {
