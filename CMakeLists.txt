@@ -20,6 +20,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VerveTargetDefaults)
 include(VerveDependencies)
 
+# common/ first: Expected, diagnostics, exit codes, CLI rules, module loading, small math (no formats).
+add_subdirectory(common)
 add_subdirectory(formats)
 # The tools, each a library with a thin main; a part joins the build once it has a CMakeLists.txt.
 set(VERVE_TOOLS "gl_asset_gen;gen_demo_hdr;ltc_fit;runtime" CACHE STRING

@@ -1,5 +1,5 @@
-# formats/: the reader/writer library of .vmesh, .venv and ltc.bin, the shared diagnostics, and
-# the vinspect tool. Every other part links verve::formats.
+# formats/: the reader/writer library of .vmesh, .venv and ltc.bin, and the vinspect tool. Every
+# other part links verve::formats (and through it verve::common: Expected, the diagnostics).
 # meshoptimizer: the vertex and index codecs of compact vmesh geometry (1.1).
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
 # TBB: the writer meshopt-codes streams in parallel (vmesh_venc.cpp).
@@ -25,7 +25,7 @@ verve_add_library(verve_formats formats
     src/venv.cpp
     src/dfg.cpp
     src/ltc.cpp
-    src/diagnostics.cpp
+  PUBLIC_LIBS verve::common
   PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer TBB::tbb PkgConfig::webp PkgConfig::png)
 
 add_subdirectory(vinspect)

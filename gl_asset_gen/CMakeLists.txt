@@ -22,7 +22,6 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/decompress_meshopt.cpp
     src/geometry_encode.cpp
     src/decompress_draco.cpp
-    src/module_loader.cpp
     src/validate.cpp
     src/validate_issues.cpp
     src/validate_glb.cpp
@@ -70,7 +69,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
 target_compile_definitions(verve_gl_asset_gen PUBLIC
   TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE TINYGLTF_NO_EXTERNAL_IMAGE)
 
-# gl_asset_gen's dlopened modules (src/module_loader.h): built beside the tool, installed in
+# gl_asset_gen's dlopened modules (src/module_loader.h: their paths; the search is common/'s): built beside the tool, installed in
 # lib/verve-assets/, and found at their build-tree path by the library's tests.
 function(verve_gl_asset_gen_module name source lib define)
   add_library(${name} MODULE ${source})

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
         result = gag::run(input, output, options, report_path, reporter);
     } catch (const std::exception& e) {
         reporter.print(std::cerr);
-        std::cerr << input << ": error[InternalError]: " << e.what() << "\n";
+        verve::cli::print_internal_error(std::cerr, input, e.what());
         return verve::diag::to_int(ExitCode::Internal);
     }
     if (result.exit == ExitCode::Ok && !depfile.empty()) {

@@ -12,6 +12,7 @@ endif()
 verve_add_library(ltc_fit_math ltc_fit_math
   SOURCES src/ggx.cpp src/ltc.cpp src/lobe_error.cpp src/fit.cpp src/fit_table.cpp
           src/sphere_form_factor.cpp src/cell_stats.cpp
+  PUBLIC_LIBS verve::common  # vec3.h, sequence.h
   PRIVATE_LIBS ${VERVE_NLOPT_TARGET} TBB::tbb)
 
 verve_add_library(ltc_fit_lib ltc_fit

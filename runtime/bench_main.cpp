@@ -11,7 +11,7 @@
 #include <iostream>
 #include <vector>
 
-#include "verve/diag/exit_code.h"
+#include "verve/diag/diagnostics.h"
 #include "verve/runtime/preview.h"
 #include "verve/runtime/renderer.h"
 
@@ -24,7 +24,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 int fail(const rt::Error& e) {
-    std::cerr << "vpreview_bench: error[" << e.code << "]: " << e.message << "\n";
+    verve::diag::print(std::cerr, verve::diag::to_diagnostic(e, "vpreview_bench"));
     return verve::diag::to_int(e.exit);
 }
 

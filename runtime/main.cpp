@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "verve/cli.h"
-#include "verve/diag/exit_code.h"
+#include "verve/diag/diagnostics.h"
 #include "verve/runtime/preview.h"
 #include "webgl2_backend.h"
 
@@ -13,7 +13,7 @@ namespace {
 namespace rt = verve::runtime;
 
 int fail(const rt::Error& e) {
-    std::cerr << "vpreview: error[" << e.code << "]: " << e.message << "\n";
+    verve::diag::print(std::cerr, verve::diag::to_diagnostic(e, "vpreview"));
     return verve::diag::to_int(e.exit);
 }
 

@@ -5,18 +5,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "verve/math/sequence.h"
+
 namespace verve::dfg {
 
 namespace {
-
-double radical_inverse(std::uint32_t bits) {
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
-    return double(bits) * 2.3283064365386963e-10;  // / 2^32
-}
 
 // Smith Lambda of GGX (Heitz 2014, eq. 72) for a direction at cos(theta) = c.
 double smith_lambda(double c, double alpha2) {
@@ -40,7 +33,7 @@ HalfVectors half_vectors(double roughness, std::uint32_t samples) {
     h.hx.resize(samples);
     h.hz.resize(samples);
     for (std::uint32_t i = 0; i < samples; ++i) {
-        const double u1 = (i + 0.5) / samples, u2 = radical_inverse(i);
+        const double u1 = (i + 0.5) / samples, u2 = math::radical_inverse_2(i);
         // GGX half vector (Walter et al. eq. 35-36): cos^2(theta_h) = (1 - u) / (1 + (alpha^2 - 1) u).
         const double cos_h = std::sqrt((1.0 - u1) / (1.0 + (h.alpha2 - 1.0) * u1));
         const double sin_h = std::sqrt(std::max(0.0, 1.0 - cos_h * cos_h));

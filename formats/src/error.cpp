@@ -20,3 +20,17 @@ std::string_view error_code_name(ErrorCode code) {
 }
 
 }  // namespace verve::fmt
+
+namespace verve::diag {
+
+Diagnostic from_format_error(const fmt::FormatError& error, std::string file) {
+    Diagnostic d;
+    d.code = std::string(fmt::error_code_name(error.code));
+    d.severity = Severity::Error;
+    d.file = std::move(file);
+    if (error.code != fmt::ErrorCode::IoError) d.offset = error.offset;
+    d.message = error.message;
+    return d;
+}
+
+}  // namespace verve::diag

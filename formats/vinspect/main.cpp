@@ -19,7 +19,7 @@ template <class Fail>
 int write_textures(const std::vector<std::uint8_t>& bytes, const std::string& path, const std::string& dir,
                    Fail&& fail) {
     if (verve::inspect::detect(bytes) != verve::inspect::FileKind::Vmesh) {
-        std::cerr << path << ": error[BadMagic]: --textures needs a .vmesh file\n";
+        verve::diag::print(std::cerr, verve::diag::error("BadMagic", path, "--textures needs a .vmesh file"));
         return verve::diag::to_int(ExitCode::InvalidInput);
     }
     auto files = verve::inspect::texture_levels_png(bytes);
@@ -27,13 +27,13 @@ int write_textures(const std::vector<std::uint8_t>& bytes, const std::string& pa
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) {
-        std::cerr << dir << ": error[IoError]: cannot create the directory: " << ec.message() << "\n";
+        verve::diag::print(std::cerr, verve::diag::error("IoError", dir, "cannot create the directory: " + ec.message()));
         return verve::diag::to_int(ExitCode::Io);
     }
     for (const auto& f : *files) {
         const auto target = std::filesystem::path(dir) / f.name;
         if (auto w = verve::fmt::write_file_atomic(target, f.bytes); !w) {
-            std::cerr << target.string() << ": error[IoError]: " << w.error().message << "\n";
+            verve::diag::print(std::cerr, verve::diag::from_format_error(w.error(), target.string()));
             return verve::diag::to_int(ExitCode::Io);
         }
     }
@@ -63,11 +63,11 @@ int run(int argc, char** argv) {
 
     auto bytes = verve::fmt::read_file(path);
     if (!bytes) {
-        std::cerr << verve::diag::format(verve::diag::from_format_error(bytes.error(), path)) << "\n";
+        verve::diag::print(std::cerr, verve::diag::from_format_error(bytes.error(), path));
         return verve::diag::to_int(ExitCode::Io);
     }
     auto fail = [&](const verve::fmt::FormatError& e) {
-        std::cerr << verve::diag::format(verve::diag::from_format_error(e, path)) << "\n";
+        verve::diag::print(std::cerr, verve::diag::from_format_error(e, path));
         return verve::diag::to_int(ExitCode::InvalidInput);
     };
     if (verify) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "verve/math/sequence.h"
+
 namespace verve::ibl {
 
 double ggx_d(double cos_h, double alpha) {
@@ -28,14 +30,8 @@ double prefilter_kernel_integral(double alpha2) {
 }
 
 void hammersley(std::uint32_t i, std::uint32_t n, float& u, float& v) {
-    std::uint32_t bits = i;
-    bits = (bits << 16u) | (bits >> 16u);
-    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
-    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
-    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
-    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
     u = float(double(i) / double(n));
-    v = float(double(bits) * 2.3283064365386963e-10);  // / 2^32
+    v = float(math::radical_inverse_2(i));
 }
 
 Vec3 sample_ggx_half(float u, float v, float alpha) {

@@ -13,8 +13,7 @@ namespace verve::ibl {
 namespace {
 
 void print_error(std::ostream& err, const std::string& file, const Error& e) {
-    diag::Diagnostic d{e.code, diag::Severity::Error, file, "", std::nullopt, e.message};
-    err << diag::format(d) << "\n";
+    diag::print(err, diag::to_diagnostic(e, file));
 }
 
 }  // namespace
@@ -26,16 +25,16 @@ int run_tool(const ToolRequest& request, std::ostream& out, std::ostream& err) {
         print_error(err, in_name, built.error());
         return diag::to_int(built.error().exit);
     }
-    for (const diag::Diagnostic& d : built->diagnostics) err << diag::format(d) << "\n";
+    for (const diag::Diagnostic& d : built->diagnostics) diag::print(err, d);
 
     auto bytes = venv::write(built->env);
     if (!bytes) {
         // The environment is ours: a rejected one is a bug, not bad input.
-        err << diag::format(diag::from_format_error(bytes.error(), request.output.string())) << "\n";
+        diag::print(err, diag::from_format_error(bytes.error(), request.output.string()));
         return diag::to_int(diag::ExitCode::Internal);
     }
     if (auto ok = fmt::write_file_atomic(request.output, *bytes); !ok) {
-        err << diag::format(diag::from_format_error(ok.error(), request.output.string())) << "\n";
+        diag::print(err, diag::from_format_error(ok.error(), request.output.string()));
         return diag::to_int(diag::ExitCode::Io);
     }
     if (request.report) {
@@ -43,7 +42,7 @@ int run_tool(const ToolRequest& request, std::ostream& out, std::ostream& err) {
         const std::span<const std::uint8_t> view(reinterpret_cast<const std::uint8_t*>(text.data()),
                                                  text.size());
         if (auto ok = fmt::write_file_atomic(*request.report, view); !ok) {
-            err << diag::format(diag::from_format_error(ok.error(), request.report->string())) << "\n";
+            diag::print(err, diag::from_format_error(ok.error(), request.report->string()));
             return diag::to_int(diag::ExitCode::Io);
         }
     }

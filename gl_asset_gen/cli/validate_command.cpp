@@ -55,7 +55,7 @@ int validate_main(int argc, char** argv) {
         }
         return diag::to_int(report->errors > 0 ? ExitCode::InvalidInput : ExitCode::Ok);
     } catch (const std::exception& e) {
-        std::cerr << input << ": error[InternalError]: " << e.what() << "\n";
+        verve::cli::print_internal_error(std::cerr, input, e.what());
         return diag::to_int(ExitCode::Internal);
     }
 }

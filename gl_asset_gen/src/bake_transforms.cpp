@@ -4,20 +4,15 @@
 #include <cmath>
 #include <functional>
 
+#include "verve/math/vec3.h"
+
 namespace verve::gl_asset_gen {
 namespace {
 
-using Vec3 = std::array<double, 3>;
-
-double length(const Vec3& v) {
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+using Vec3 = std::array<double, 3>;  // common/'s vec3.h gives its dot, cross, length
+using math::cross;
+using math::dot;
+using math::length;
 
 // Column c of the linear part.
 Vec3 column(const Mat4& m, int c) {

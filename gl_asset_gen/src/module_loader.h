@@ -1,10 +1,8 @@
-// dlopen of gl_asset_gen's optional modules (the OpenImageIO image decoder, the Draco decoder):
-// libraries whose load cost (relocations, resident pages) only the inputs that need them pay.
+// gl_asset_gen's optional modules (the OpenImageIO image decoder, the Draco decoder): their
+// build-tree paths. The search itself is common/'s verve::load_module (verve/module_loader.h).
 #pragma once
 
-#include <initializer_list>
-#include <string>
-#include <vector>
+#include "verve/module_loader.h"
 
 namespace verve::gl_asset_gen {
 
@@ -19,17 +17,5 @@ inline constexpr const char* kDracoModuleBuildPath = VERVE_GL_ASSET_GEN_DRACO_MO
 #else
 inline constexpr const char* kDracoModuleBuildPath = nullptr;
 #endif
-
-// A module's symbols, looked up once it is open.
-struct LoadedModule {
-    std::vector<void*> symbols;  // in the order asked for; empty when `error` is set
-    std::string error;           // "cannot load the <what> (<file>): <every path tried and why>"
-};
-
-// The module `file_name`, searched at $`env_var`, beside the executable, in ../lib/verve-assets/
-// from it, then at `build_path` (the build tree's copy; may be null): the first that opens and
-// has every one of `symbols` (a module that lacks one is passed over).
-LoadedModule load_module(const char* env_var, const char* file_name, const char* build_path,
-                         std::initializer_list<const char*> symbols, const char* what);
 
 }  // namespace verve::gl_asset_gen

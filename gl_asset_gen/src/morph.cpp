@@ -8,18 +8,15 @@
 
 #include "verve/formats/half.h"
 #include "verve/gl_asset_gen/accessors.h"
+#include "verve/math/vec3.h"
 
 namespace verve::gl_asset_gen {
 namespace {
 
-using Vec3 = std::array<double, 3>;
+using Vec3 = std::array<double, 3>;  // common/'s vec3.h gives its dot and length
+using math::dot;
+using math::length;
 
-double length(const Vec3& v) {
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-double dot(const Vec3& a, const Vec3& b) {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 Vec3 load3(const float* p) {
     return {p[0], p[1], p[2]};
 }

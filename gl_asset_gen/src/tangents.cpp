@@ -10,35 +10,22 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "verve/math/vec3.h"
+
 namespace verve::gl_asset_gen {
 namespace {
 
-struct V3 {
-    float x = 0, y = 0, z = 0;
-};
-V3 operator+(V3 a, V3 b) {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-V3 operator-(V3 a, V3 b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-V3 operator*(float s, V3 a) {
-    return {s * a.x, s * a.y, s * a.z};
-}
-float dot(V3 a, V3 b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-float length(V3 a) {
-    return std::sqrt(dot(a, a));
-}
+// Float 3-vectors as in the reference (common/'s vec3.h; normalize is only called on non-zero
+// vectors here, as in mikktspace.c).
+using V3 = math::Vec3<float>;
+using math::dot;
+using math::length;
+using math::normalize;
 bool not_zero(float f) {
     return std::fabs(f) > FLT_MIN;
 }
 bool v_not_zero(V3 v) {
     return not_zero(v.x) || not_zero(v.y) || not_zero(v.z);
-}
-V3 normalize(V3 v) {
-    return (1.0f / length(v)) * v;
 }
 bool veq(V3 a, V3 b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;

@@ -58,7 +58,7 @@ double GgxLobe::weight(Vec3 l) const {
 
 Vec3 GgxLobe::sample(double u1, double u2, Vec3* h_out) const {
     // [H18, listing 1], isotropic alpha. 1: the view in the hemisphere configuration.
-    const Vec3 vh = normalize({alpha_ * v_.x, alpha_ * v_.y, v_.z});
+    const Vec3 vh = normalize(Vec3{alpha_ * v_.x, alpha_ * v_.y, v_.z});
     // 2: an orthonormal basis around vh.
     const double lensq = vh.x * vh.x + vh.y * vh.y;
     const Vec3 t1 = lensq > 0 ? (1.0 / std::sqrt(lensq)) * Vec3{-vh.y, vh.x, 0} : Vec3{1, 0, 0};
@@ -73,7 +73,7 @@ Vec3 GgxLobe::sample(double u1, double u2, Vec3* h_out) const {
     // 4: reprojection onto the hemisphere.
     const Vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0, 1.0 - p1 * p1 - p2 * p2)) * vh;
     // 5: back to the ellipsoid configuration.
-    const Vec3 h = normalize({alpha_ * nh.x, alpha_ * nh.y, std::max(1e-300, nh.z)});
+    const Vec3 h = normalize(Vec3{alpha_ * nh.x, alpha_ * nh.y, std::max(1e-300, nh.z)});
     if (h_out) *h_out = h;
     return 2.0 * dot(v_, h) * h - v_;
 }

@@ -27,21 +27,20 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 void print_error(std::ostream& err, const fmt::FormatError& e, const std::filesystem::path& file) {
-    err << diag::format(diag::from_format_error(e, file.string())) << "\n";
+    diag::print(err, diag::from_format_error(e, file.string()));
 }
 
 std::span<const std::uint8_t> as_bytes(const std::string& s) {
     return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
 }
 
-void print_invalid(std::ostream& err, const std::filesystem::path& file, std::string code,
-                   std::optional<std::uint64_t> offset, std::string message) {
-    diag::Diagnostic d;
-    d.code = std::move(code);
-    d.file = file.string();
-    d.offset = offset;
-    d.message = std::move(message);
-    err << diag::format(d) << "\n";
+// An invalid --measure file: the error that ends the run, printed by run().
+diag::Error invalid(const std::filesystem::path& file, std::string code, std::optional<std::uint64_t> offset,
+                    std::string message) {
+    diag::Error e = diag::make_error(std::move(code), std::move(message), diag::ExitCode::InvalidInput);
+    e.file = file.string();
+    e.offset = offset;
+    return e;
 }
 
 float read_f32le(const std::uint8_t* p) {
@@ -52,21 +51,20 @@ float read_f32le(const std::uint8_t* p) {
     return f;
 }
 
-// --measure: another program's tables as a TableFit (no fit statistics), or an exit code after
-// a diagnostic.
-verve::Expected<TableFit, diag::ExitCode> read_measured(const std::filesystem::path& file, std::uint32_t n,
-                                                 std::ostream& err) {
+// --measure: another program's tables as a TableFit (no fit statistics), or the error that says
+// why not.
+verve::Expected<TableFit, diag::Error> read_measured(const std::filesystem::path& file, std::uint32_t n) {
     auto bytes = fmt::read_file(file);
     if (!bytes) {
-        print_error(err, bytes.error(), file);
-        return diag::ExitCode::Io;
+        diag::Error e = diag::make_error("IoError", bytes.error().message, diag::ExitCode::Io);
+        e.file = file.string();
+        return e;
     }
     const std::size_t texels = std::size_t{n} * n, expected = 2 * texels * 4 * sizeof(float);
     if (bytes->size() != expected) {
-        print_invalid(err, file, "BadTableSize", std::nullopt,
-                      "is " + std::to_string(bytes->size()) + " bytes; --size " + std::to_string(n) + " needs " +
-                          std::to_string(expected) + " (two tables of N x N x 4 float32)");
-        return diag::ExitCode::InvalidInput;
+        return invalid(file, "BadTableSize", std::nullopt,
+                       "is " + std::to_string(bytes->size()) + " bytes; --size " + std::to_string(n) + " needs " +
+                           std::to_string(expected) + " (two tables of N x N x 4 float32)");
     }
     TableFit fit;
     fit.size = n;
@@ -84,15 +82,14 @@ verve::Expected<TableFit, diag::ExitCode> read_measured(const std::filesystem::p
         c.fresnel = v[5];
         for (std::size_t k = 0; k < v.size(); ++k) {
             if (!std::isfinite(v[k])) {
-                print_invalid(err, file, "NonFiniteValue", (k < 4 ? 16 * i + 4 * k : texels * 16 + 16 * i + 4 * (k - 4)),
-                              "texel " + std::to_string(i) + " holds a value that is not finite");
-                return diag::ExitCode::InvalidInput;
+                return invalid(file, "NonFiniteValue", (k < 4 ? 16 * i + 4 * k : texels * 16 + 16 * i + 4 * (k - 4)),
+                               "texel " + std::to_string(i) + " holds a value that is not finite");
             }
         }
         if (!Ltc::valid(c.params)) {
-            print_invalid(err, file, "BadDeterminant", 16 * i,
-                          "texel " + std::to_string(i) + ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
-            return diag::ExitCode::InvalidInput;
+            return invalid(file, "BadDeterminant", 16 * i,
+                           "texel " + std::to_string(i) +
+                               ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
         }
     }
     return fit;
@@ -105,8 +102,11 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
     const std::clock_t c0 = std::clock();
     TableFit fit;
     if (o.measure) {
-        auto measured = read_measured(*o.measure, o.table.size, err);
-        if (!measured) return measured.error();
+        auto measured = read_measured(*o.measure, o.table.size);
+        if (!measured) {
+            diag::print(err, diag::to_diagnostic(measured.error(), "ltc_fit"));
+            return measured.error().exit;
+        }
         fit = std::move(*measured);
     } else {
         fit = fit_table(o.table);
@@ -133,7 +133,8 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
     }
 
     if (auto v = ltc::validate(tables); !v) {
-        err << "ltc_fit: error[Internal]: the fitted tables fail validation: " << v.error().message << "\n";
+        diag::print(err, diag::error("InternalError", "ltc_fit",
+                                     "the fitted tables fail validation: " + v.error().message));
         return diag::ExitCode::Internal;
     }
     auto bytes = ltc::write(tables);
@@ -206,7 +207,7 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
                    "and write and report them");
     // Command-line errors in the form of the tool's other diagnostics.
     app.failure_message([](const CLI::App*, const CLI::Error& e) {
-        return "ltc_fit: error[CommandLine]: " + std::string(e.what()) + "\n";
+        return diag::format(diag::error("CommandLine", "ltc_fit", e.what())) + "\n";
     });
     if (const auto parsed = verve::cli::parse(app, argc, argv, [] {}, out, err)) return *parsed;
     o.output = output;

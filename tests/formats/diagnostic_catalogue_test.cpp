@@ -1,6 +1,6 @@
 // The catalogue of the project's own diagnostic codes is the "## Codes" table of
 // docs/diagnostics.md; glTF-Validator's codes are kCatalogue in gl_asset_gen/src/validate_issues.cpp.
-// This test reads the sources of every tool and of the web library, collects every code they can
+// This test reads the sources of every tool, of common/ and of the web library, collects every code they can
 // print, and checks that each is in one of the two catalogues, that the table names no code the
 // sources no longer use, and that its rows are sorted and unique.
 //
@@ -114,8 +114,9 @@ void scan_file(const fs::path& file, Uses& uses) {
 Uses scan_sources() {
     Uses uses;
     const std::vector<std::pair<std::string, std::vector<std::string>>> parts = {
-        {"formats", {".cpp", ".h"}}, {"gl_asset_gen", {".cpp", ".h"}}, {"gen_demo_hdr", {".cpp", ".h"}},
-        {"ltc_fit", {".cpp", ".h"}}, {"runtime", {".cpp", ".h"}},      {"web/src", {".js", ".mjs"}},
+        {"common", {".cpp", ".h"}},  {"formats", {".cpp", ".h"}}, {"gl_asset_gen", {".cpp", ".h"}},
+        {"gen_demo_hdr", {".cpp", ".h"}}, {"ltc_fit", {".cpp", ".h"}}, {"runtime", {".cpp", ".h"}},
+        {"web/src", {".js", ".mjs"}},
     };
     for (const auto& [dir, extensions] : parts) {
         REQUIRE(fs::is_directory(kRoot / dir));

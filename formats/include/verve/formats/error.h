@@ -10,6 +10,7 @@
 #include <string_view>
 #include <utility>
 
+#include "verve/diag/diagnostics.h"
 #include "verve/expected.h"
 
 namespace verve::fmt {
@@ -47,3 +48,11 @@ inline FormatError make_error(ErrorCode code, std::uint64_t offset, std::string 
 }
 
 }  // namespace verve::fmt
+
+namespace verve::diag {
+
+// The diagnostic of a format reader's or writer's error about `file` (the byte offset as its
+// location, except for IoError, where the operating system's message says it all).
+Diagnostic from_format_error(const fmt::FormatError& error, std::string file);
+
+}  // namespace verve::diag

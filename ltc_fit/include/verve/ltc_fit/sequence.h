@@ -1,6 +1,6 @@
 // Deterministic low-discrepancy point sets for the fitter's integrals.
 //
-// A Hammersley set of n points, ((i + 1/2) / n, radical_inverse_2(i)), shifted modulo 1 by a
+// A Hammersley set of n points, ((i + 1/2) / n, math::radical_inverse_2(i)), shifted modulo 1 by a
 // fixed offset (a Cranley-Patterson rotation) so that two integrators with different offsets
 // do not share points. Deterministic: the same points on every machine and thread count, which
 // is what makes the tables reproducible byte for byte, and smooth from cell to cell (every cell
@@ -10,22 +10,14 @@
 #include <cstdint>
 #include <utility>
 
-namespace verve::ltc_fit {
+#include "verve/math/sequence.h"
 
-// Van der Corput's radical inverse of i in base 2, in [0, 1).
-inline double radical_inverse_2(std::uint32_t i) {
-    i = (i << 16) | (i >> 16);
-    i = ((i & 0x55555555u) << 1) | ((i & 0xAAAAAAAAu) >> 1);
-    i = ((i & 0x33333333u) << 2) | ((i & 0xCCCCCCCCu) >> 2);
-    i = ((i & 0x0F0F0F0Fu) << 4) | ((i & 0xF0F0F0F0u) >> 4);
-    i = ((i & 0x00FF00FFu) << 8) | ((i & 0xFF00FF00u) >> 8);
-    return static_cast<double>(i) * (1.0 / 4294967296.0);
-}
+namespace verve::ltc_fit {
 
 // Point i of n (precondition: i < n), rotated by (s1, s2) in [0, 1)^2. Both coordinates in [0, 1).
 inline std::pair<double, double> hammersley(std::uint32_t i, std::uint32_t n, double s1 = 0, double s2 = 0) {
     double u1 = (static_cast<double>(i) + 0.5) / static_cast<double>(n) + s1;
-    double u2 = radical_inverse_2(i) + s2;
+    double u2 = math::radical_inverse_2(i) + s2;
     if (u1 >= 1) u1 -= 1;
     if (u2 >= 1) u2 -= 1;
     return {u1, u2};

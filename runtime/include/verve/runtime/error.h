@@ -4,7 +4,7 @@
 #include <string>
 #include <utility>
 
-#include "verve/diag/exit_code.h"
+#include "verve/diag/diagnostics.h"
 #include "verve/expected.h"
 #include "verve/formats/error.h"
 
@@ -16,15 +16,10 @@ namespace verve::runtime {
 //   "EglUnavailable", "GlContext" when no OpenGL ES 3.0 context can be made,
 //   "ShaderCompile", "ShaderLink", "GlError" for failures of the GL replay (internal),
 //   "BadOption" for an invalid option value, "MissingLtc" for an area light without tables.
-struct Error {
-    std::string code;
-    std::string message;
-    diag::ExitCode exit = diag::ExitCode::Internal;
-};
-
-inline Error make_error(std::string code, std::string message, diag::ExitCode exit) {
-    return Error{std::move(code), std::move(message), exit};
-}
+// common/'s diag::Error: code, message, exit code (and a file where one is known); main prints
+// it through diag::to_diagnostic, as "vpreview: error[CODE]: message" when it names no file.
+using Error = diag::Error;
+using diag::make_error;
 
 // A value, or the runtime error that says why there is none.
 template <class T>

@@ -5,33 +5,15 @@
 #include <array>
 #include <cmath>
 
+#include "verve/math/vec3.h"
+
 namespace verve::runtime {
 
-struct Vec3 {
-    float x = 0, y = 0, z = 0;
-};
-inline Vec3 operator+(Vec3 a, Vec3 b) {
-    return {a.x + b.x, a.y + b.y, a.z + b.z};
-}
-inline Vec3 operator-(Vec3 a, Vec3 b) {
-    return {a.x - b.x, a.y - b.y, a.z - b.z};
-}
-inline Vec3 operator*(Vec3 a, float s) {
-    return {a.x * s, a.y * s, a.z * s};
-}
-inline float dot(Vec3 a, Vec3 b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-inline Vec3 cross(Vec3 a, Vec3 b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-inline float length(Vec3 a) {
-    return std::sqrt(dot(a, a));
-}
-inline Vec3 normalize(Vec3 a) {
-    const float l = length(a);
-    return l > 0 ? a * (1.0f / l) : a;
-}
+using Vec3 = math::Vec3<float>;  // common/'s vec3.h: +, -, scalar *, dot, cross, length, normalize
+using math::cross;
+using math::dot;
+using math::length;
+using math::normalize;  // the zero vector stays zero
 
 // Column-major 4x4: element (row r, column c) is m[c * 4 + r].
 using Mat4 = std::array<float, 16>;

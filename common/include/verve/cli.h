@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "verve/diag/diagnostics.h"
 #include "verve/diag/exit_code.h"
 
 namespace verve::cli {
@@ -41,16 +42,23 @@ inline std::optional<int> parse(CLI::App& app, int argc, const char* const* argv
     return parse(app, argc, argv, [] {});
 }
 
+// Prints an internal error (a bug: an exception where none was expected) about `file` (the
+// input being worked on, or the tool's name) as every tool does: "FILE: error[InternalError]: WHAT".
+inline void print_internal_error(std::ostream& err, std::string_view file, std::string_view what) {
+    diag::print(err, diag::error("InternalError", std::string(file), what.empty() ? "unknown exception" : std::string(what)));
+}
+
 // Runs `body` (returning the exit code) and turns an exception that escapes it into
-// "TOOL: internal error: WHAT" on standard error and exit code 4 (Internal): it is a bug.
+// "TOOL: error[InternalError]: WHAT" on standard error (print_internal_error) and exit code 4
+// (Internal): it is a bug.
 template <class Body>
 int run_guarded(std::string_view tool, Body&& body) {
     try {
         return body();
     } catch (const std::exception& e) {
-        std::cerr << tool << ": internal error: " << e.what() << "\n";
+        print_internal_error(std::cerr, tool, e.what());
     } catch (...) {
-        std::cerr << tool << ": internal error\n";
+        print_internal_error(std::cerr, tool, "");
     }
     return diag::to_int(diag::ExitCode::Internal);
 }

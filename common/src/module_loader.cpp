@@ -1,5 +1,5 @@
 // Module search and dlopen (see module_loader.h).
-#include "module_loader.h"
+#include "verve/module_loader.h"
 
 #include <cstdlib>
 #include <vector>
@@ -7,7 +7,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
-namespace verve::gl_asset_gen {
+namespace verve {
 
 namespace {
 
@@ -58,4 +58,4 @@ LoadedModule load_module(const char* env_var, const char* file_name, const char*
     return m;
 }
 
-}  // namespace verve::gl_asset_gen
+}  // namespace verve

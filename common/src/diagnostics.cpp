@@ -29,13 +29,19 @@ std::string format(const Diagnostic& d) {
     return out;
 }
 
-Diagnostic from_format_error(const fmt::FormatError& error, std::string file) {
+void print(std::ostream& out, const Diagnostic& d) { out << format(d) << '\n'; }
+
+Diagnostic error(std::string code, std::string file, std::string message) {
     Diagnostic d;
-    d.code = std::string(fmt::error_code_name(error.code));
-    d.severity = Severity::Error;
+    d.code = std::move(code);
     d.file = std::move(file);
-    if (error.code != fmt::ErrorCode::IoError) d.offset = error.offset;
-    d.message = error.message;
+    d.message = std::move(message);
+    return d;
+}
+
+Diagnostic to_diagnostic(const Error& e, std::string_view tool) {
+    Diagnostic d = error(e.code, e.file.empty() ? std::string(tool) : e.file, e.message);
+    d.offset = e.offset;
     return d;
 }
 
@@ -70,7 +76,7 @@ std::size_t Reporter::count(Severity s) const {
 }
 
 void Reporter::print(std::ostream& out) const {
-    for (const Diagnostic& d : diagnostics_) out << format(d) << '\n';
+    for (const Diagnostic& d : diagnostics_) diag::print(out, d);
 }
 
 }  // namespace verve::diag

@@ -1,4 +1,4 @@
-// Diagnostics shared by every tool: what went wrong, how bad, where, and in words.
+// Diagnostics shared by every tool (common/): what went wrong, how bad, where, and in words.
 //
 // A diagnostic carries a stable code (glTF-Validator's code where one exists, such as
 // ACCESSOR_INDEX_OOB; ours otherwise, such as BadTexIndex), a severity, the file, a location (a
@@ -13,9 +13,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
-#include "verve/formats/error.h"
+#include "verve/diag/exit_code.h"
 
 namespace verve::diag {
 
@@ -35,8 +36,32 @@ struct Diagnostic {
 // "file: severity[code]: <location> message" (see the file comment).
 std::string format(const Diagnostic& d);
 
-// A diagnostic from a format reader's error.
-Diagnostic from_format_error(const fmt::FormatError& error, std::string file);
+// Prints `d` as one line ("file: severity[code]: ..." and a newline): the one printing path of
+// every tool, for input errors, command-line refusals and internal errors alike.
+void print(std::ostream& out, const Diagnostic& d);
+
+// A diagnostic of severity error for `file` (a tool's name where no file is at fault) with no
+// location.
+Diagnostic error(std::string code, std::string file, std::string message);
+
+// The error that ends a run of a tool's library, as a value: a diagnostic's code and message (and
+// its file and location where the library knows them) and the exit code the tool returns.
+// gen_demo_hdr's ibl::Error and the runtime's Error are this type; format readers return
+// fmt::FormatError, which from_format_error (verve/formats/error.h) turns into a Diagnostic.
+struct Error {
+    std::string code;
+    std::string message;
+    ExitCode exit = ExitCode::Internal;
+    std::string file;                     // "" when the library does not know the file
+    std::optional<std::uint64_t> offset;  // byte offset in `file`, when known
+};
+
+inline Error make_error(std::string code, std::string message, ExitCode exit) {
+    return Error{std::move(code), std::move(message), exit, {}, std::nullopt};
+}
+
+// The diagnostic to print for `e`: its file, or `tool` (the program's name) when it names none.
+Diagnostic to_diagnostic(const Error& e, std::string_view tool);
 
 // Escapes one reference token for a JSON pointer (RFC 6901: '~' -> "~0", '/' -> "~1").
 std::string pointer_token(std::string_view token);
