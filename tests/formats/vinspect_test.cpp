@@ -9,6 +9,7 @@
 #include "verve/formats/file_io.h"
 #include "verve/formats/half.h"
 #include "verve/inspect/inspect.h"
+#include "process.h"
 
 using namespace verve;
 using inspect::Json;
@@ -30,11 +31,7 @@ void require_keys(const Json& j, std::initializer_list<const char*> keys) {
     }
 }
 
-int run(const std::string& args) {
-    const std::string cmd = std::string(VINSPECT_EXE) + " " + args + " >/dev/null 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return verve::test_support::shell(verve::test_support::command(VINSPECT_EXE, args)); }
 
 fs::path write_sample(const char* name, const std::vector<std::uint8_t>& bytes) {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "test-scratch" / "vinspect";

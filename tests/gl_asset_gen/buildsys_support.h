@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "process.h"
+
 namespace verve::gl_asset_gen::test {
 
 // An empty directory under the build tree, named after the test.
@@ -46,25 +48,8 @@ inline void write_bytes(const std::filesystem::path& p, const std::vector<std::u
                                               static_cast<std::streamsize>(bytes.size()));
 }
 
-// One shell word.
-inline std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-// Runs `command` through the shell in `cwd`; stdout and stderr together go to `output`.
-inline int shell(const std::string& command, std::string* output = nullptr,
-                 const std::filesystem::path& cwd = std::filesystem::path(VERVE_BINARY_DIR)) {
-    static int counter = 0;
-    const auto log = std::filesystem::path(VERVE_BINARY_DIR) / "buildsys_tests" /
-                     ("shell." + std::to_string(::getpid()) + "." + std::to_string(counter++) + ".log");
-    std::filesystem::create_directories(log.parent_path());
-    const std::string cmd = "cd " + quote(cwd.string()) + " && (" + command + ") > " + quote(log.string()) + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    if (output != nullptr) *output = read_text(log);
-    std::filesystem::remove(log);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+// The process helpers are tests/support/process.h's.
+using verve::test_support::quote;
+using verve::test_support::shell;
 
 }  // namespace verve::gl_asset_gen::test

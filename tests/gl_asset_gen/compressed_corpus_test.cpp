@@ -12,6 +12,7 @@
 #include "compressed_compare.h"
 #include "corpus.h"
 #include "verve/gl_asset_gen/compile.h"
+#include "process.h"
 
 using namespace verve::gl_asset_gen;
 using namespace verve::gl_asset_gen::test;
@@ -22,7 +23,7 @@ namespace {
 // The CLI that scripts/test installs (build/npm), or one named by $GLTF_TRANSFORM.
 std::string gltf_transform() {
     if (const char* env = std::getenv("GLTF_TRANSFORM")) return env;
-    if (std::system("node --version >/dev/null 2>&1") != 0) return "";
+    if (verve::test_support::shell("node --version") != 0) return "";
     for (const fs::path& p : {fs::path(VERVE_SOURCE_DIR) / "build/npm", fs::path(VERVE_BINARY_DIR) / "npm",
                               fs::path(VERVE_BINARY_DIR) / "../npm"}) {
         const fs::path exe = p / "node_modules/.bin/gltf-transform";
@@ -46,9 +47,10 @@ fs::path work_dir() {
 }
 
 void run_cli(const std::string& exe, const std::string& args) {
-    const std::string cmd = "\"" + exe + "\" " + args + " >/dev/null 2>&1";
-    INFO(cmd);
-    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::string log;
+    const int rc = verve::test_support::shell(verve::test_support::command(exe, args), &log);
+    INFO(args << ":\n" << log);
+    REQUIRE(rc == 0);
 }
 
 verve::vmesh::Mesh compile_file(const fs::path& path) {

@@ -14,6 +14,7 @@
 #include "verve/formats/file_io.h"
 #include "verve/formats/vmesh.h"
 #include "verve/gl_asset_gen/compile.h"
+#include "process.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;
@@ -81,9 +82,7 @@ TEST_CASE("conformance: every corpus model compiles or fails as its content call
             const auto mesh = verve::vmesh::read(*bytes);
             CHECK(mesh.ok());
 #ifdef VINSPECT_EXE
-            const std::string cmd =
-                std::string("\"") + VINSPECT_EXE + "\" --verify \"" + out.string() + "\" > /dev/null 2>&1";
-            CHECK(std::system(cmd.c_str()) == 0);
+            CHECK(verve::test_support::shell(verve::test_support::command(VINSPECT_EXE, "--verify " + verve::test_support::quote(out.string()))) == 0);
 #endif
             ++compiled;
         } else {

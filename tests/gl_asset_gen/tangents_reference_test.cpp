@@ -15,6 +15,7 @@
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/tangents.h"
+#include "process.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;
@@ -30,12 +31,12 @@ bool try_make_reference(const fs::path& model, const fs::path& out) {
     const fs::path oracle = fs::path(VERVE_SOURCE_DIR) / "tests/gl_asset_gen/oracle";
     std::string node_path = std::getenv("NODE_PATH") ? std::getenv("NODE_PATH") : "";
     if (fs::exists(oracle / "node_modules/mikktspace")) node_path = (oracle / "node_modules").string();
-    if (node_path.empty() || std::system("node --version > /dev/null 2>&1") != 0) return false;
+    if (node_path.empty() || verve::test_support::shell("node --version") != 0) return false;
     fs::create_directories(out.parent_path());
-    const std::string cmd = "NODE_PATH=\"" + node_path + "\" node \"" +
-                            (oracle / "mikktspace_reference.cjs").string() + "\" \"" + model.string() +
-                            "\" \"" + out.string() + "\" > /dev/null 2>&1";
-    return std::system(cmd.c_str()) == 0 && fs::exists(out);
+    using verve::test_support::quote;
+    const std::string cmd = "NODE_PATH=" + quote(node_path) + " node " + quote((oracle / "mikktspace_reference.cjs").string()) +
+                            " " + quote(model.string()) + " " + quote(out.string());
+    return verve::test_support::shell(cmd) == 0 && fs::exists(out);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "test_gltf.h"
+#include "process.h"
 
 namespace fs = std::filesystem;
 
@@ -21,17 +22,9 @@ fs::path dir() {
     return d;
 }
 
+// Standard output only (into *out): --json's document must stand alone.
 int run(const std::string& args, std::string* out = nullptr) {
-    const fs::path log = dir() / "stdout.txt";
-    const std::string cmd = std::string("\"") + GL_ASSET_GEN_EXE + "\" " + args + " > \"" + log.string() + "\" 2>/dev/null";
-    const int status = std::system(cmd.c_str());
-    if (out != nullptr) {
-        std::ifstream f(log);
-        std::stringstream s;
-        s << f.rdbuf();
-        *out = s.str();
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return verve::test_support::shell(verve::test_support::command(GL_ASSET_GEN_EXE, args) + " 2>/dev/null", out);
 }
 
 std::string write(const std::string& name, const nlohmann::json& j) {

@@ -14,6 +14,7 @@
 #include "verve/runtime/camera.h"
 #include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
+#include "process.h"
 
 namespace fs = std::filesystem;
 
@@ -35,9 +36,12 @@ fs::path compile(const fs::path& tool, const fs::path& source, const std::string
     fs::create_directories(dir);
     const fs::path out =
         dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
-    const std::string cmd = "\"" + tool.string() + "\" \"" + source.string() + "\" -o \"" + out.string() +
-                            "\" --geometry " + level + " > /dev/null 2>&1";
-    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::string log;
+    const int rc = verve::test_support::shell(verve::test_support::command(tool, verve::test_support::quote(source.string()) + " -o " +
+                                                                     verve::test_support::quote(out.string()) + " --geometry " + level),
+                                      &log);
+    INFO("gl_asset_gen: " << log);
+    REQUIRE(rc == 0);
     return out;
 }
 
@@ -63,11 +67,7 @@ verve::runtime::Image render(const fs::path& file, const verve::runtime::Camera&
 
 TEST_CASE("compact geometry: previews match the float32 ones within the documented PSNR",
           "[corpus][compact]") {
-    const fs::path tool = verve::runtime::test::gl_asset_gen_tool();
-    if (tool.empty()) {
-        WARN("skipped: gl_asset_gen is not built");
-        return;
-    }
+    const fs::path tool = verve::runtime::test::gl_asset_gen_tool();  // fails the test when it is not built
     for (const char* name : {"mixed_materials", "morph_cube", "instanced_grid", "hierarchy",
                              "ReciprocatingSaw", "MorphPrimitivesTest"}) {
         const fs::path source = source_of(name);

@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <string>
 
+#include "process.h"
+
 namespace verve::runtime::test {
 
 // The gl_asset_gen this build made; the test fails when the build has none.
@@ -47,10 +49,11 @@ inline std::filesystem::path compile_sample(const std::string& name) {
     fs::create_directories(dir);
     // Per process: ctest runs test cases in parallel and two may compile the same scene.
     const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
-    const fs::path log = fs::path(out).replace_extension(".log");
-    const std::string cmd = "\"" + tool.string() + "\" \"" + src.string() + "\" -o \"" + out.string() + "\" > \"" +
-                            log.string() + "\" 2>&1";
-    if (std::system(cmd.c_str()) != 0) FAIL("gl_asset_gen failed on " << src.string() << " (its output: " << log.string() << ")");
+    std::string log;
+    if (verve::test_support::shell(verve::test_support::command(tool, verve::test_support::quote(src.string()) + " -o " +
+                                                          verve::test_support::quote(out.string())),
+                           &log) != 0)
+        FAIL("gl_asset_gen failed on " << src.string() << ":\n" << log);
     return out;
 }
 

@@ -13,6 +13,7 @@
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
 #include "verve/runtime/renderer.h"
+#include "process.h"
 
 namespace fs = std::filesystem;
 
@@ -28,16 +29,14 @@ void preview(const std::string& name) {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_corpus";
     fs::create_directories(dir);
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
-    const std::string compile = "\"" + tool.string() + "\" \"" + model.string() + "\" -o \"" +
-                                vmesh.string() + "\" > \"" + (dir / (name + ".gen.log")).string() + "\" 2>&1";
-    if (std::system(compile.c_str()) != 0 || !fs::exists(vmesh))
-        FAIL("gl_asset_gen could not compile " << model.string() << " (see " << (dir / (name + ".gen.log")).string()
-                                               << ")");
-    const std::string render = std::string("\"") + VPREVIEW_EXE + "\" \"" + vmesh.string() +
-                               "\" --size 128x128 -o \"" + png.string() + "\" > \"" +
-                               (dir / (name + ".log")).string() + "\" 2>&1";
-    const int rc = std::system(render.c_str());
-    INFO("vpreview log: " << (dir / (name + ".log")).string());
+    using verve::test_support::quote;
+    std::string log;
+    if (verve::test_support::shell(verve::test_support::command(tool, quote(model.string()) + " -o " + quote(vmesh.string())), &log) != 0 ||
+        !fs::exists(vmesh))
+        FAIL("gl_asset_gen could not compile " << model.string() << ":\n" << log);
+    const int rc = verve::test_support::shell(
+        verve::test_support::command(VPREVIEW_EXE, quote(vmesh.string()) + " --size 128x128 -o " + quote(png.string())), &log);
+    INFO("vpreview: " << log);
     REQUIRE(rc == 0);
     auto img = verve::runtime::read_png(png);
     REQUIRE(img.ok());

@@ -10,6 +10,7 @@
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
 #include "verve/runtime/image.h"
+#include "process.h"
 
 namespace fs = std::filesystem;
 using namespace verve;
@@ -39,20 +40,9 @@ fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
 }
 
 Run vpreview(const std::string& args, const std::string& env = "") {
-    // One log per run: ctest runs the test cases of this file in parallel processes.
-    static int serial = 0;
-    const fs::path log =
-        dir() / ("out_" + std::to_string(getpid()) + "_" + std::to_string(serial++) + ".txt");
-    const std::string cmd = (env.empty() ? std::string() : env + " ") + "\"" + VPREVIEW_EXE + "\" " + args +
-                            " > \"" + log.string() + "\" 2>&1";
     Run r;
-    const int status = std::system(cmd.c_str());
-    r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream in(log);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    r.out = ss.str();
-    fs::remove(log);
+    r.rc = verve::test_support::shell((env.empty() ? std::string() : env + " ") + verve::test_support::command(VPREVIEW_EXE, args),
+                              &r.out);
     return r;
 }
 
