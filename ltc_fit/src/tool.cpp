@@ -205,10 +205,6 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
     app.add_option("--measure", measure,
                    "no fit: read the tables from this raw float32 file (table 1 then table 2, N x N x 4 each) "
                    "and write and report them");
-    // Command-line errors in the form of the tool's other diagnostics.
-    app.failure_message([](const CLI::App*, const CLI::Error& e) {
-        return diag::format(diag::error("CommandLine", "ltc_fit", e.what())) + "\n";
-    });
     if (const auto parsed = verve::cli::parse(app, argc, argv, [] {}, out, err)) return *parsed;
     o.output = output;
     if (!report.empty()) o.report = report;

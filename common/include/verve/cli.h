@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <CLI/CLI.hpp>
@@ -23,12 +24,22 @@ inline int parse_exit_code(const CLI::App& app, const CLI::ParseError& e, std::o
     return app.exit(e, out, err) == 0 ? diag::to_int(diag::ExitCode::Ok) : diag::to_int(diag::ExitCode::CommandLine);
 }
 
+// A refused command line in the form of every other diagnostic, "TOOL: error[CommandLine]: WHAT"
+// (TOOL: the app's name; an app without one is named after argv[0], of which the file name is
+// kept), then CLI11's hint line.
+inline std::string failure_message(const CLI::App* app, const CLI::Error& e) {
+    std::string tool = app->get_name();
+    if (const auto slash = tool.rfind('/'); slash != std::string::npos) tool.erase(0, slash + 1);
+    return diag::format(diag::error("CommandLine", tool, e.what())) + "\nRun with --help for more information.\n";
+}
+
 // Parses argv into `app`, then runs `check` (rules between options; it throws a CLI::ParseError
 // such as CLI::ValidationError to refuse). nullopt: go on; otherwise the exit code to return now
-// (parse_exit_code), the help or the error already printed on `out` or `err`.
+// (parse_exit_code), the help or the error (failure_message) already printed on `out` or `err`.
 template <class Check>
 std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, Check&& check,
                          std::ostream& out = std::cout, std::ostream& err = std::cerr) {
+    app.failure_message(failure_message);
     try {
         app.parse(argc, argv);
         check();
