@@ -47,6 +47,7 @@ function(verve_add_catch_test name)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(formats)
 foreach(part IN LISTS VERVE_TOOLS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
