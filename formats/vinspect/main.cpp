@@ -27,7 +27,8 @@ int write_textures(const std::vector<std::uint8_t>& bytes, const std::string& pa
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) {
-        verve::diag::print(std::cerr, verve::diag::error("IoError", dir, "cannot create the directory: " + ec.message()));
+        verve::diag::print(std::cerr,
+                           verve::diag::error("IoError", dir, "cannot create the directory: " + ec.message()));
         return verve::diag::to_int(ExitCode::Io);
     }
     for (const auto& f : *files) {

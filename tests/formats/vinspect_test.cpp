@@ -31,7 +31,9 @@ void require_keys(const Json& j, std::initializer_list<const char*> keys) {
     }
 }
 
-int run(const std::string& args) { return verve::test_support::shell(verve::test_support::command(VINSPECT_EXE, args)); }
+int run(const std::string& args) {
+    return verve::test_support::shell(verve::test_support::command(VINSPECT_EXE, args));
+}
 
 fs::path write_sample(const char* name, const std::vector<std::uint8_t>& bytes) {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "test-scratch" / "vinspect";

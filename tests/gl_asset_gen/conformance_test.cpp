@@ -82,7 +82,9 @@ TEST_CASE("conformance: every corpus model compiles or fails as its content call
             const auto mesh = verve::vmesh::read(*bytes);
             CHECK(mesh.ok());
 #ifdef VINSPECT_EXE
-            CHECK(verve::test_support::shell(verve::test_support::command(VINSPECT_EXE, "--verify " + verve::test_support::quote(out.string()))) == 0);
+            const std::string verify =
+                verve::test_support::command(VINSPECT_EXE, "--verify " + verve::test_support::quote(out.string()));
+            CHECK(verve::test_support::shell(verify) == 0);
 #endif
             ++compiled;
         } else {

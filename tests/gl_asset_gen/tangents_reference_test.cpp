@@ -34,8 +34,9 @@ bool try_make_reference(const fs::path& model, const fs::path& out) {
     if (node_path.empty() || verve::test_support::shell("node --version") != 0) return false;
     fs::create_directories(out.parent_path());
     using verve::test_support::quote;
-    const std::string cmd = "NODE_PATH=" + quote(node_path) + " node " + quote((oracle / "mikktspace_reference.cjs").string()) +
-                            " " + quote(model.string()) + " " + quote(out.string());
+    const std::string cmd = "NODE_PATH=" + quote(node_path) + " node " +
+                            quote((oracle / "mikktspace_reference.cjs").string()) + " " + quote(model.string()) + " " +
+                            quote(out.string());
     return verve::test_support::shell(cmd) == 0 && fs::exists(out);
 }
 

@@ -36,10 +36,11 @@ fs::path compile(const fs::path& tool, const fs::path& source, const std::string
     fs::create_directories(dir);
     const fs::path out =
         dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
+    using verve::test_support::quote;
     std::string log;
-    const int rc = verve::test_support::shell(verve::test_support::command(tool, verve::test_support::quote(source.string()) + " -o " +
-                                                                     verve::test_support::quote(out.string()) + " --geometry " + level),
-                                      &log);
+    const int rc = verve::test_support::shell(
+        verve::test_support::command(tool, quote(source.string()) + " -o " + quote(out.string()) + " --geometry " + level),
+        &log);
     INFO("gl_asset_gen: " << log);
     REQUIRE(rc == 0);
     return out;

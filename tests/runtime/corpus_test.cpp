@@ -31,11 +31,12 @@ void preview(const std::string& name) {
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
     using verve::test_support::quote;
     std::string log;
-    if (verve::test_support::shell(verve::test_support::command(tool, quote(model.string()) + " -o " + quote(vmesh.string())), &log) != 0 ||
-        !fs::exists(vmesh))
+    const std::string compile = verve::test_support::command(tool, quote(model.string()) + " -o " + quote(vmesh.string()));
+    if (verve::test_support::shell(compile, &log) != 0 || !fs::exists(vmesh))
         FAIL("gl_asset_gen could not compile " << model.string() << ":\n" << log);
-    const int rc = verve::test_support::shell(
-        verve::test_support::command(VPREVIEW_EXE, quote(vmesh.string()) + " --size 128x128 -o " + quote(png.string())), &log);
+    const std::string render =
+        verve::test_support::command(VPREVIEW_EXE, quote(vmesh.string()) + " --size 128x128 -o " + quote(png.string()));
+    const int rc = verve::test_support::shell(render, &log);
     INFO("vpreview: " << log);
     REQUIRE(rc == 0);
     auto img = verve::runtime::read_png(png);

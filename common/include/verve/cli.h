@@ -56,7 +56,8 @@ inline std::optional<int> parse(CLI::App& app, int argc, const char* const* argv
 // Prints an internal error (a bug: an exception where none was expected) about `file` (the
 // input being worked on, or the tool's name) as every tool does: "FILE: error[InternalError]: WHAT".
 inline void print_internal_error(std::ostream& err, std::string_view file, std::string_view what) {
-    diag::print(err, diag::error("InternalError", std::string(file), what.empty() ? "unknown exception" : std::string(what)));
+    diag::print(err, diag::error("InternalError", std::string(file),
+                                 what.empty() ? std::string("unknown exception") : std::string(what)));
 }
 
 // Runs `body` (returning the exit code) and turns an exception that escapes it into
