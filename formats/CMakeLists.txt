@@ -19,6 +19,7 @@ verve_add_library(verve_formats formats
     src/vmesh_quantize.cpp
     src/vmesh_coding.cpp
     src/vmesh_venc.cpp
+    src/vmesh_morph.cpp
     src/texture_codec_png.cpp
     src/texture_codec_webp.cpp
     src/texture_mips.cpp

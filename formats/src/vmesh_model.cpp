@@ -6,6 +6,7 @@
 #include "verve/formats/half.h"
 #include "verve/formats/vmesh.h"
 #include "vmesh_locate.h"
+#include "vmesh_morph_data.h"
 #include "vmesh_venc.h"
 
 namespace verve::vmesh {
@@ -41,6 +42,7 @@ std::string_view morph_encoding_name(MorphEncoding e) {
     switch (e) {
         case MorphEncoding::Rgba16f: return "rgba16f";
         case MorphEncoding::Rgba32f: return "rgba32f";
+        case MorphEncoding::Int16Meshopt: return "int16-meshopt";
     }
     return "unknown";
 }
@@ -242,8 +244,11 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
     } else {
         if (morph.width == 0 || morph.height == 0 || morph.width > kMaxTextureSize || morph.height > kMaxTextureSize)
             return fail(ErrorCode::BadValue, Table::Morph, 0, "morph atlas size is outside 1.." + std::to_string(kMaxTextureSize));
-        if (morph.encoding != MorphEncoding::Rgba16f && morph.encoding != MorphEncoding::Rgba32f)
+        if (morph.encoding != MorphEncoding::Rgba16f && morph.encoding != MorphEncoding::Rgba32f &&
+            morph.encoding != MorphEncoding::Int16Meshopt)
             return fail(ErrorCode::BadValue, Table::Morph, 0, "unknown morph encoding");
+        if (const std::string why = morph_coding_problem(mesh); !why.empty())
+            return fail(ErrorCode::BadValue, Table::MorphData, 0, "morph atlas (int16-meshopt): " + why);
         const std::size_t texel_bytes = morph.encoding == MorphEncoding::Rgba16f ? 8 : 16;
         if (morph.texels.size() != std::uint64_t{morph.width} * morph.height * texel_bytes)
             return fail(ErrorCode::BadValue, Table::Morph, 0, "morph atlas data has the wrong size");

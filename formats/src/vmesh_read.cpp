@@ -9,6 +9,7 @@
 #include "verve/formats/texture_mips.h"
 #include "vmesh_layout.h"
 #include "vmesh_locate.h"
+#include "vmesh_morph_data.h"
 #include "vmesh_venc.h"
 #include "verve/formats/vmesh_geometry.h"
 
@@ -437,7 +438,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         if (mesh.morph.width > kMaxTextureSize || mesh.morph.height > kMaxTextureSize)
             return make_error(ErrorCode::BadValue, mrph_chunk->offset, "morph atlas is larger than " +
                                                                            std::to_string(kMaxTextureSize));
-        mesh.morph.texels.assign(mrpd_chunk->payload.begin(), mrpd_chunk->payload.end());
+        VERVE_TRY(load_morph_data(mesh, *mrpd_chunk, mrph_chunk->offset));
     }
     VERVE_TRY(strings.finish());
 

@@ -6,6 +6,7 @@
 #include "verve/formats/bytes.h"
 #include "vmesh_layout.h"
 #include "vmesh_locate.h"
+#include "vmesh_morph_data.h"
 #include "vmesh_venc.h"
 
 namespace verve::vmesh {
@@ -175,7 +176,7 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     file.add(kIndx, indx.take());
     if (!mesh.morph.targets.empty()) {
         file.add(kMrph, mrph.take());
-        file.add(kMrpd, mesh.morph.texels);
+        file.add(kMrpd, store_morph_data(mesh));
     }
     if (!mesh.instances.empty()) {
         fmt::ByteWriter inst;

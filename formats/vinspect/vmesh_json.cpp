@@ -176,8 +176,12 @@ Json vmesh_json(const Mesh& mesh, const Options& options) {
         j["morph"] = nullptr;
     } else {
         Json targets = Json::array();
-        for (const MorphTarget& t : mesh.morph.targets)
+        for (std::size_t i = 0; i < mesh.morph.targets.size(); ++i) {
+            const MorphTarget& t = mesh.morph.targets[i];
             targets.push_back({{"name", t.name}, {"default_weight", t.default_weight}, {"max_error", t.max_error}});
+            // int16-meshopt: the target's position, normal and tangent steps (delta = code * step).
+            if (i < mesh.morph.steps.size()) targets.back()["steps"] = mesh.morph.steps[i];
+        }
         j["morph"] = {{"targets", mesh.morph.targets.size()},
                       {"atlas_width", mesh.morph.width},
                       {"atlas_height", mesh.morph.height},

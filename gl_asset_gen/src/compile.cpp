@@ -36,15 +36,24 @@ fmt::Flush flush_of(const Options& options) {
     return options.fsync ? fmt::Flush::ToDisk : fmt::Flush::None;
 }
 
+// The float atlas --morph-precision names; at --geometry compressed a default (f16) atlas is
+// coded instead (int16-meshopt within the position budget of the geometry, morph.h).
+MorphAtlasOptions morph_atlas_options(const Options& o) {
+    MorphAtlasOptions m;
+    m.encoding = o.morph_precision == MorphPrecision::F32 ? vmesh::MorphEncoding::Rgba32f : vmesh::MorphEncoding::Rgba16f;
+    m.max_width = o.morph_atlas_width;
+    m.coded = o.geometry.level == GeometryLevel::Compressed && o.morph_precision == MorphPrecision::F16;
+    m.position_budget = o.geometry.quantize.position_budget;
+    return m;
+}
+
 struct Builder {
     Builder(const Document& d, const Options& o, diag::Reporter& r)
         : doc(d),
           options(o),
           reporter(r),
           textures(d, o),
-          atlas({o.morph_precision == MorphPrecision::F32 ? vmesh::MorphEncoding::Rgba32f
-                                                          : vmesh::MorphEncoding::Rgba16f,
-                 o.morph_atlas_width}) {}
+          atlas(morph_atlas_options(o)) {}
 
     const Document& doc;
     const Options& options;

@@ -9,11 +9,6 @@
 
 namespace verve::gl_asset_gen {
 
-namespace {
-
-using vmesh::Attribute;
-
-// The world-space diagonal of every node box (instances and morph extremes included).
 double scene_diagonal(const vmesh::Mesh& mesh) {
     std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
     for (const vmesh::Node& n : mesh.nodes)
@@ -25,6 +20,10 @@ double scene_diagonal(const vmesh::Mesh& mesh) {
     return std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                      (hi[2] - lo[2]) * (hi[2] - lo[2]));
 }
+
+namespace {
+
+using vmesh::Attribute;
 
 // Texels per uv unit of the finest texture sampling each uv set of `s`: the texture's larger edge
 // times the largest scale of the slot's KHR_texture_transform (1 when baked or absent).

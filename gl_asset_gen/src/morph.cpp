@@ -7,7 +7,9 @@
 #include <map>
 
 #include "verve/formats/half.h"
+#include "verve/formats/vmesh_morph.h"
 #include "verve/gl_asset_gen/accessors.h"
+#include "verve/gl_asset_gen/geometry_encode.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -288,7 +290,7 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
     vmesh::MorphAtlas& atlas = mesh.morph;
     atlas.width = static_cast<std::uint32_t>(width);
     atlas.height = static_cast<std::uint32_t>(height);
-    atlas.encoding = options_.encoding;
+    atlas.encoding = encoding();  // a coded atlas starts as the exact floats it is quantized from
     const bool half = atlas.encoding == vmesh::MorphEncoding::Rgba16f;
     const std::size_t texel_bytes = half ? 8 : 16;
     atlas.texels.assign(static_cast<std::size_t>(width * height) * texel_bytes, 0);
@@ -336,21 +338,61 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
             }
         }
     }
-    for (std::size_t t = 0; t < table_.size(); ++t) {
-        table_[t].max_error = static_cast<float>(position_error[t]);
+    for (std::size_t t = 0; t < table_.size(); ++t) table_[t].max_error = static_cast<float>(position_error[t]);
+    atlas.targets = std::move(table_);
+    table_.clear();
+    if (options_.coded) code_atlas(mesh, file, reporter, stats, position_error, normal_error);
+    for (std::size_t t = 0; t < atlas.targets.size(); ++t) {
         stats.max_position_error = std::max(stats.max_position_error, position_error[t]);
         stats.max_normal_error = std::max(stats.max_normal_error, normal_error[t]);
     }
     stats.encoding = std::string(vmesh::morph_encoding_name(atlas.encoding));
     stats.width = atlas.width;
     stats.height = atlas.height;
-    stats.table = table_;
+    stats.table = atlas.targets;
     stats.morphed_submeshes = static_cast<std::uint32_t>(pending_.size());
     stats.target_normal_error = std::move(normal_error);
-    atlas.targets = std::move(table_);
-    table_.clear();
     pending_.clear();
     return std::nullopt;
+}
+
+void MorphAtlasBuilder::code_atlas(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter,
+                                   MorphStats& stats, std::vector<double>& position_error,
+                                   std::vector<double>& normal_error) {
+    vmesh::MorphAtlas& atlas = mesh.morph;
+    stats.scene_diagonal = scene_diagonal(mesh);
+    const std::vector<std::uint8_t> exact = atlas.texels;
+    const auto errors = vmesh::quantize_morph_atlas(mesh, {options_.position_budget * stats.scene_diagonal, 1.0, 2.0});
+    if (!errors) {
+        reporter.warning("MorphAtlasFloat", file, "/meshes",
+                         "the morph deltas cannot be coded within their error budget (1e-4 of the scene diagonal, "
+                         "1 degree for normals, 2 for tangents) with 16-bit codes; the atlas stays RGBA32F");
+        return;
+    }
+    stats.target_tangent_error.assign(atlas.targets.size(), 0.0);
+    stats.target_bits.assign(atlas.targets.size(), {0, 0, 0});
+    for (std::size_t t = 0; t < atlas.targets.size(); ++t) {
+        position_error[t] = (*errors)[t].position;
+        stats.target_tangent_error[t] = (*errors)[t].tangent_degrees;
+        stats.target_bits[t] = (*errors)[t].bits;
+        stats.max_tangent_error = std::max(stats.max_tangent_error, (*errors)[t].tangent_degrees);
+        stats.max_normal_error_degrees = std::max(stats.max_normal_error_degrees, (*errors)[t].normal_degrees);
+    }
+    // The normal deltas' Euclidean error (the unit the float atlases report), decoded against exact.
+    for (const Pending& p : pending_) {
+        const vmesh::Submesh& s = mesh.submeshes[p.submesh];
+        for (std::size_t t = 0; t < s.morph_target_count; ++t)
+            for (std::size_t v = 0; v < s.vertex_count; ++v) {
+                const std::size_t i = s.morph_base_texel + (t * s.vertex_count + v) * s.morph_texels_per_vertex + 1;
+                float a[3], b[3];
+                std::memcpy(a, exact.data() + i * 16, 12);
+                std::memcpy(b, atlas.texels.data() + i * 16, 12);
+                const double e = std::sqrt((double{a[0]} - b[0]) * (double{a[0]} - b[0]) + (double{a[1]} - b[1]) * (double{a[1]} - b[1]) +
+                                           (double{a[2]} - b[2]) * (double{a[2]} - b[2]));
+                double& worst = normal_error[s.morph_first_target + t];
+                worst = std::max(worst, e);
+            }
+    }
 }
 
 }  // namespace verve::gl_asset_gen

@@ -73,20 +73,39 @@ std::string report_json(const std::string& input, const std::string& output, dia
                      {"images_left_out", s.textures.images_unused}};
     j["textures"]["per_texture"] = texture_reports_json(s.textures.reports);
     j["geometry"] = geometry_report_json(s.geometry);
+    const bool coded = !s.morph.target_bits.empty();  // int16-meshopt: bits and angles per target
     auto targets = nlohmann::ordered_json::array();
+    std::array<std::uint32_t, 3> min_bits{99, 99, 99}, max_bits{0, 0, 0};
     for (std::size_t t = 0; t < s.morph.table.size(); ++t) {
         targets.push_back({{"name", s.morph.table[t].name},
                            {"default_weight", s.morph.table[t].default_weight},
                            {"max_error", s.morph.table[t].max_error},
                            {"max_normal_error", t < s.morph.target_normal_error.size() ? s.morph.target_normal_error[t] : 0.0}});
+        if (!coded) continue;
+        targets.back()["bits"] = s.morph.target_bits[t];
+        targets.back()["max_tangent_error_degrees"] = s.morph.target_tangent_error[t];
+        for (std::size_t k = 0; k < 3; ++k) {
+            min_bits[k] = std::min(min_bits[k], s.morph.target_bits[t][k]);
+            max_bits[k] = std::max(max_bits[k], s.morph.target_bits[t][k]);
+        }
     }
     j["morph"] = {{"encoding", s.morph.encoding},
                   {"width", s.morph.width},
                   {"height", s.morph.height},
                   {"submeshes", s.morph.morphed_submeshes},
                   {"max_position_error", s.morph.max_position_error},
-                  {"max_normal_error", s.morph.max_normal_error},
-                  {"targets", targets}};
+                  {"max_normal_error", s.morph.max_normal_error}};
+    if (coded) {
+        // Like the geometry streams: bits [min, max] over targets of position, normal, tangent codes.
+        j["morph"]["bits"] = {{"position", {min_bits[0], max_bits[0]}},
+                              {"normal", {min_bits[1], max_bits[1]}},
+                              {"tangent", {min_bits[2], max_bits[2]}}};
+        j["morph"]["max_position_error_of_diagonal"] =
+            s.morph.scene_diagonal > 0 ? s.morph.max_position_error / s.morph.scene_diagonal : 0.0;
+        j["morph"]["max_normal_error_degrees"] = s.morph.max_normal_error_degrees;
+        j["morph"]["max_tangent_error_degrees"] = s.morph.max_tangent_error;
+    }
+    j["morph"]["targets"] = targets;
     j["instancing"] = {{"instanced_nodes", s.instancing.instanced_nodes},
                        {"instances", s.instancing.instances},
                        {"mirrored_instances", s.instancing.mirrored_instances},

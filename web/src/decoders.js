@@ -110,4 +110,6 @@ export function imageBitmapDecoder(gl) {
 export const morphEncodings = new Map([
   [1, {name: 'rgba16f', texelBytes: 8}],
   [2, {name: 'rgba32f', texelBytes: 16}],
+  // 1.1: steps and meshopt-coded 16-bit codes in the file (vmesh_morph.js), RGBA32F texels decoded
+  [3, {name: 'int16-meshopt', texelBytes: 16}],
 ]);

@@ -9,6 +9,7 @@
 // (decoders.js: decodeTextures), since a browser decodes images asynchronously.
 import {align16, checkChunkRules, parseContainer, recordCount} from './container.js';
 import {morphEncodings, textureEncodings} from './decoders.js';
+import {loadMorphData} from './vmesh_morph.js';
 import {fail} from './errors.js';
 import {checkPngData, checkWebpLevel} from './image_checks.js';
 import {StringCursor} from './strings.js';
@@ -295,7 +296,7 @@ export function readVmesh(input) {
     }
     if (morph.width > MAX_TEXTURE_SIZE || morph.height > MAX_TEXTURE_SIZE)
       fail('BadValue', mrph.offset, `morph atlas is larger than ${MAX_TEXTURE_SIZE}`);
-    morph.texels = mrpd.payload;
+    loadMorphData(mesh, mrpd, mrph.offset);
   }
   strings.finish();
 

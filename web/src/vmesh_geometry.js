@@ -17,6 +17,7 @@ import {MeshoptDecoder} from 'meshoptimizer/meshopt_decoder.module.js';
 import {fail} from './errors.js';
 
 await MeshoptDecoder.ready;
+export {MeshoptDecoder};
 
 export const GEOMETRY_RECORD_SIZE = 128;
 const FLAG_MESHOPT = 1;
@@ -134,7 +135,7 @@ export const storedStreamBytes = (g, a, vertexCount) => (g.meshopt ? g.codedSize
 export const storedIndexBytes = (g, indexCount, indexSize) => (g.meshopt ? g.indexCodedSize : indexCount * indexSize);
 
 // MeshoptDecoder throws "Malformed buffer data: N" with meshopt's return code; the C++ reader's words.
-function decodeFailure(e) {
+export function decodeFailure(e) {
   const code = Number(/(-?\d+)\s*$/.exec(String(e?.message ?? e))?.[1]);
   if (code === -1) return 'the coded bytes are malformed or truncated (meshopt error -1)';
   if (code === -2) return 'the codec version is not supported (meshopt error -2)';

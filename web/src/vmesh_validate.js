@@ -129,7 +129,8 @@ export function validateMesh(mesh, at) {
   } else {
     if (morph.width === 0 || morph.height === 0 || morph.width > 16384 || morph.height > 16384)
       fail('BadValue', at.morph(0), 'morph atlas size is outside 1..16384');
-    if (morph.encoding !== 1 && morph.encoding !== 2) fail('BadValue', at.morph(0), 'unknown morph encoding');
+    if (morph.encoding !== 1 && morph.encoding !== 2 && morph.encoding !== 3) fail('BadValue', at.morph(0), 'unknown morph encoding');
+    // int16-meshopt (3): vmesh_morph.js decoded the texels from the codes, checking them there.
     const texelBytes = morph.encoding === 1 ? 8 : 16;
     if (morph.texels.length !== morph.width * morph.height * texelBytes) fail('BadValue', at.morph(0), 'morph atlas data has the wrong size');
     const b = morph.texels;

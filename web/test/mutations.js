@@ -101,7 +101,9 @@ export function mutations(good) {
       // first file the signature, RIFF size (png: IHDR length), first chunk's size (png: IHDR
       // width), VP8X flags or frame tag (png: height), canvas size (png: bit depth, colour type).
       VENC: [0, 4, 24, 28, 48, 52, 56, 68, 76, 104, 112],
-      TEXD: [0, 16, 20, 32, 36, 40]
+      TEXD: [0, 16, 20, 32, 36, 40],
+      // An int16-meshopt atlas (one target, one submesh): a step, the block's size, its coded bytes.
+      MRPD: [0, 8, 12, 16, 20, 28]
     },
     VENV: {ENVH: [0, 4, 8, 12, 16, 20, 44, 56, 60], ENVX: [0, 4, 8, 12], LVLS: [0, 4, 12, 16], SPEC: [0, 6], SHIR: [0, 16], DFGL: [0]},
     VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},

@@ -181,8 +181,11 @@ struct Texture {
     }
 };
 
-enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2 };
-// "rgba16f", "rgba32f".
+// Rgba16f and Rgba32f store the atlas texels raw; Int16Meshopt (1.1 and later) stores each delta
+// component as a 16-bit code times a step of its target (vmesh_morph.h), the codes of each
+// morphed submesh coded with meshoptimizer's vertex codec, and decodes to RGBA32F texels.
+enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2, Int16Meshopt = 3 };
+// "rgba16f", "rgba32f", "int16-meshopt".
 std::string_view morph_encoding_name(MorphEncoding e);
 
 struct MorphTarget {
@@ -196,8 +199,16 @@ struct MorphAtlas {
     std::uint32_t height = 0;
     MorphEncoding encoding = MorphEncoding::Rgba16f;
     std::vector<MorphTarget> targets;
-    // width * height texels of 4 components: 8 bytes each for Rgba16f, 16 for Rgba32f.
+    // width * height texels of 4 components: 8 bytes each for Rgba16f, 16 (float32) for Rgba32f
+    // and Int16Meshopt: what the runtime uploads (RGBA16F or RGBA32F). Int16Meshopt: the decoded
+    // codes (code * step, A = 0), zero past the morphed submeshes' texels.
     std::vector<std::uint8_t> texels;
+    // Int16Meshopt only (empty otherwise), what the file stores. Per target record: the steps of
+    // its position, normal and tangent delta components (finite, >= 0).
+    std::vector<std::array<float, 3>> steps;
+    // The x, y, z codes of every texel of the morphed submeshes (texel i at 3 i), -32767..32767;
+    // the morphed submeshes are packed back to back from texel 0 in submesh order.
+    std::vector<std::int16_t> codes;
 };
 
 inline constexpr std::uint32_t kInstanceStride = 80;

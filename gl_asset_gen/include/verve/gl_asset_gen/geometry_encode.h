@@ -33,6 +33,10 @@ struct GeometryStats {
     std::uint64_t gpu_vertex_bytes = 0;    // as uploaded
 };
 
+// The world-space diagonal of every node box of `mesh` (instances and morph extremes included):
+// the scale of the position budgets. 0 without nodes.
+double scene_diagonal(const vmesh::Mesh& mesh);
+
 // Quantizes every submesh of `mesh` (textures must be final: uv budgets use their sizes) and
 // sets the meshopt flag at the compressed level. Deterministic whatever the thread count.
 GeometryStats encode_geometry(vmesh::Mesh& mesh, const GeometryOptions& options);

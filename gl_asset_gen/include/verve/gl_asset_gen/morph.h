@@ -22,6 +22,7 @@
 // A zero |N n| or |M t| (degenerate transform) gives a zero delta.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -71,12 +72,17 @@ Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc
 
 // How a compilation stores its atlas.
 struct MorphAtlasOptions {
-    vmesh::MorphEncoding encoding = vmesh::MorphEncoding::Rgba16f;
+    vmesh::MorphEncoding encoding = vmesh::MorphEncoding::Rgba16f;  // the float atlas (Rgba16f or Rgba32f)
     std::uint32_t max_width = 2048;  // texels per row (2048: the WebGL2 minimum MAX_TEXTURE_SIZE)
+    // Code the atlas as int16-meshopt (vmesh_morph.h): position deltas within `position_budget` of
+    // the scene diagonal, normals within 1 degree, tangents within 2 (at weight 1, against the float
+    // delta); an atlas the codes cannot hold within them stays RGBA32F (MorphAtlasFloat warning).
+    bool coded = false;
+    double position_budget = 1e-4;
 };
 
 struct MorphStats {
-    std::string encoding;               // "rgba16f" or "rgba32f"; empty without morph targets
+    std::string encoding;               // "rgba16f", "rgba32f" or "int16-meshopt"; empty without morph targets
     std::uint32_t width = 0;            // atlas texels
     std::uint32_t height = 0;
     std::vector<vmesh::MorphTarget> table;  // the target records (names, weights, max_error)
@@ -84,6 +90,13 @@ struct MorphStats {
     double max_position_error = 0;      // largest quantisation error of any position delta (model units)
     double max_normal_error = 0;        // the same for normal deltas (unitless)
     std::vector<double> target_normal_error;  // per target record
+    // int16-meshopt: per target record, the tangent error (degrees) and the code bits of its
+    // position, normal, tangent deltas; the scene diagonal the position budget is a fraction of.
+    std::vector<double> target_tangent_error;
+    std::vector<std::array<std::uint32_t, 3>> target_bits;
+    double scene_diagonal = 0;
+    double max_normal_error_degrees = 0;
+    double max_tangent_error = 0;  // degrees
 };
 
 // Collects the deltas of each morphed submesh in file order and packs the atlas: submeshes back
@@ -92,7 +105,8 @@ struct MorphStats {
 class MorphAtlasBuilder {
 public:
     explicit MorphAtlasBuilder(MorphAtlasOptions options) : options_(options) {}
-    vmesh::MorphEncoding encoding() const { return options_.encoding; }
+    // The encoding whose rounding bounds must allow for (a coded atlas is quantized from exact floats).
+    vmesh::MorphEncoding encoding() const { return options_.coded ? vmesh::MorphEncoding::Rgba32f : options_.encoding; }
 
     // Appends a target table (a vmesh node's); returns the index of its first record.
     std::uint32_t add_targets(std::vector<vmesh::MorphTarget> table);
@@ -103,13 +117,17 @@ public:
     void add_submesh(vmesh::Submesh& s, std::size_t submesh_index, std::uint32_t first_target,
                      std::vector<Geometry::MorphTarget> targets);
 
-    // Encodes the atlas into `mesh` (sets morph_base_texel of every recorded submesh). Errors:
+    // Encodes the atlas into `mesh` (sets morph_base_texel of every recorded submesh; the coded
+    // form reads the node boxes, final by then, for the scene diagonal). Errors:
     // MorphDeltaOutOfRange (a delta beyond float16's range with RGBA16F), MorphAtlasTooLarge
     // (more rows than vmesh allows); warning MorphAtlasBeyondWebGL2 (more than 2048 rows).
     std::optional<diag::Diagnostic> finish(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter,
                                            MorphStats& stats);
 
 private:
+    // Quantizes the finished RGBA32F atlas into int16-meshopt, or warns and keeps it.
+    void code_atlas(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter, MorphStats& stats,
+                    std::vector<double>& position_error, std::vector<double>& normal_error);
     struct Pending {
         std::size_t submesh = 0;
         std::vector<Geometry::MorphTarget> targets;
