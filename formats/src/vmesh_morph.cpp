@@ -148,10 +148,12 @@ std::optional<std::vector<MorphTargetError>> quantize_morph_atlas(Mesh& mesh, co
             std::optional<double> err;
             float step = 0;
             if (k == 0) {
-                step = static_cast<float>(budget.position / std::sqrt(3.0));
+                const double scale = r < budget.record_scale.size() ? budget.record_scale[r] : 1.0;
+                const double allowed = budget.position / scale;
+                step = static_cast<float>(allowed / std::sqrt(3.0));
                 if (!(step > 0) || !std::isfinite(step)) return std::nullopt;
                 err = try_step(atlas, list, step, false, &codes, max_abs);
-                if (!err || *err > budget.position) return std::nullopt;
+                if (!err || *err > allowed) return std::nullopt;
                 errors[r].position = *err;
             } else {
                 const double degrees = k == 1 ? budget.normal_degrees : budget.tangent_degrees;

@@ -362,7 +362,29 @@ void MorphAtlasBuilder::code_atlas(vmesh::Mesh& mesh, const std::string& file, d
     vmesh::MorphAtlas& atlas = mesh.morph;
     stats.scene_diagonal = scene_diagonal(mesh);
     const std::vector<std::uint8_t> exact = atlas.texels;
-    const auto errors = vmesh::quantize_morph_atlas(mesh, {options_.position_budget * stats.scene_diagonal, 1.0, 2.0});
+    vmesh::MorphBudget budget{options_.position_budget * stats.scene_diagonal, 1.0, 2.0, {}};
+    // Instanced submeshes keep mesh-space deltas: their budget shrinks by the largest instance
+    // matrix norm (Frobenius, >= the largest stretch), so the world-space error stays in budget.
+    budget.record_scale.assign(atlas.targets.size(), 0.0);
+    for (const Pending& p : pending_) {
+        const vmesh::Submesh& s = mesh.submeshes[p.submesh];
+        const vmesh::Node& node = mesh.nodes[s.node];
+        double stretch = node.instance_count == 0 ? 1.0 : 0.0;
+        for (std::uint32_t i = node.first_instance; i < node.first_instance + node.instance_count; ++i) {
+            const auto& m = mesh.instances[i].world;
+            double f = 0;
+            for (std::size_t c = 0; c < 3; ++c)
+                for (std::size_t r = 0; r < 3; ++r) f += double{m[c * 4 + r]} * m[c * 4 + r];
+            stretch = std::max(stretch, std::sqrt(f));
+        }
+        for (std::size_t t = 0; t < s.morph_target_count; ++t) {
+            double& scale = budget.record_scale[s.morph_first_target + t];
+            scale = std::max(scale, stretch);
+        }
+    }
+    for (double& scale : budget.record_scale)
+        if (!(scale > 0)) scale = 1.0;  // unused records, or degenerate instances
+    const auto errors = vmesh::quantize_morph_atlas(mesh, budget);
     if (!errors) {
         reporter.warning("MorphAtlasFloat", file, "/meshes",
                          "the morph deltas cannot be coded within their error budget (1e-4 of the scene diagonal, "

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "morph_reference.h"
@@ -30,6 +32,55 @@ inline V3 delta(const vm::Mesh& mesh, const vm::Submesh& s, std::size_t t, std::
         }
     }
     return r;
+}
+
+// Brute force for a coded atlas (int16-meshopt): every stored delta of `coded` against the same
+// delta of `exact`, the same input compiled with --geometry raw --morph-precision f32 (the same
+// vertex order: quantization comes after optimisation). Positions: the largest Euclidean error
+// (atlas units), also per target record; normals and tangents: the largest angle (degrees)
+// between n + d and n + stored d, n the exact base vector.
+struct DeltaErrors {
+    double position = 0, normal_degrees = 0, tangent_degrees = 0;
+    std::vector<double> record_position;  // per target record
+};
+inline double angle_degrees(const V3& a, const V3& b) {
+    const V3 c{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    const double s = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]), d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    if (s == 0 && d == 0) return 0;
+    return std::atan2(s, d) * 180 / 3.14159265358979323846;
+}
+inline DeltaErrors coded_errors(const vm::Mesh& exact, const vm::Mesh& coded) {
+    REQUIRE(exact.morph.encoding == vm::MorphEncoding::Rgba32f);
+    REQUIRE(coded.morph.encoding == vm::MorphEncoding::Int16Meshopt);
+    REQUIRE(exact.submeshes.size() == coded.submeshes.size());
+    REQUIRE(exact.morph.targets.size() == coded.morph.targets.size());
+    DeltaErrors e;
+    e.record_position.assign(exact.morph.targets.size(), 0.0);
+    for (std::size_t i = 0; i < exact.submeshes.size(); ++i) {
+        const vm::Submesh& a = exact.submeshes[i];
+        const vm::Submesh& b = coded.submeshes[i];
+        REQUIRE(a.vertex_count == b.vertex_count);
+        REQUIRE(a.morph_target_count == b.morph_target_count);
+        REQUIRE(a.morph_texels_per_vertex == b.morph_texels_per_vertex);
+        const auto& N = a.attributes[static_cast<std::size_t>(vm::Attribute::Normal)];
+        const auto& T = a.attributes[static_cast<std::size_t>(vm::Attribute::Tangent)];
+        for (std::size_t t = 0; t < a.morph_target_count; ++t)
+            for (std::size_t v = 0; v < a.vertex_count; ++v)
+                for (std::size_t k = 0; k < a.morph_texels_per_vertex; ++k) {
+                    const V3 d0 = delta(exact, a, t, v, k), d1 = delta(coded, b, t, v, k);
+                    if (k == 0) {
+                        const double err = reference::dist(d0, d1);
+                        e.position = std::max(e.position, err);
+                        double& r = e.record_position[a.morph_first_target + t];
+                        r = std::max(r, err);
+                        continue;
+                    }
+                    const V3 n = k == 1 ? V3{N[v * 3], N[v * 3 + 1], N[v * 3 + 2]} : V3{T[v * 4], T[v * 4 + 1], T[v * 4 + 2]};
+                    const double deg = angle_degrees(reference::add(n, d0, 1), reference::add(n, d1, 1));
+                    (k == 1 ? e.normal_degrees : e.tangent_degrees) = std::max(k == 1 ? e.normal_degrees : e.tangent_degrees, deg);
+                }
+    }
+    return e;
 }
 
 struct Compiled {  // one compiled vertex morphed by the stored deltas

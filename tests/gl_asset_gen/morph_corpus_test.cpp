@@ -10,6 +10,7 @@
 #include "morph_check.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/geometry_encode.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -17,12 +18,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-vm::Mesh compile_to_file(const fs::path& in, const Options& options, const std::string& tag) {
+// `raw_geometry` false: at the options' level (the default codes the atlas, int16-meshopt).
+vm::Mesh compile_to_file(const fs::path& in, const Options& options, const std::string& tag, bool raw_geometry = true) {
     const fs::path out = fs::path(VERVE_BINARY_DIR) / ("morph_corpus_" + tag + ".vmesh");
     // Float32 streams: the deltas are matched to the reference's vertices by position (see
     // morph_test.cpp); compact geometry's own error is checked in geometry_encode_test.cpp.
     Options o = options;
-    o.geometry.level = GeometryLevel::Raw;
+    if (raw_geometry) o.geometry.level = GeometryLevel::Raw;
     verve::diag::Reporter r;
     const auto result = run(in, out, o, std::nullopt, r);
     if (result.exit != verve::diag::ExitCode::Ok) r.print(std::cerr);
@@ -133,4 +135,30 @@ TEST_CASE("morph corpus: AnimatedMorphCube (rotated, scaled 100), MorphPrimitive
         check_model("models/blender/01_morphed_cube/01_morphed_cube.gltf", vm::MorphEncoding::Rgba32f, 1e-5, 2);
     CHECK(cube.morph.targets[0].name == "Bottom");
     CHECK(cube.morph.targets[1].name == "Top");
+}
+
+TEST_CASE("morph corpus: every morph model's coded atlas (the default) is within its budgets, against the exact deltas", "[morph]") {
+    VERVE_REQUIRE_CORPUS("models/morph");
+    for (const char* rel : {"models/khronos/AnimatedMorphSphere/glTF-Binary/AnimatedMorphSphere.glb", kStress,
+                            "models/morph/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+                            "models/morph/MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf",
+                            "models/khronos/SimpleMorph/glTF/SimpleMorph.gltf",
+                            "models/blender/01_morphed_cube/01_morphed_cube.gltf"}) {
+        if (!fs::exists(test::corpus() / rel)) continue;
+        INFO(rel);
+        Options exact;
+        exact.morph_precision = MorphPrecision::F32;
+        const std::string tag = fs::path(rel).stem().string();
+        const vm::Mesh a = compile_to_file(test::corpus() / rel, exact, tag + "_exact");
+        const vm::Mesh b = compile_to_file(test::corpus() / rel, Options{}, tag + "_coded", false);
+        const double diag = scene_diagonal(a);
+        const auto e = morph_check::coded_errors(a, b);
+        WARN(rel << ": coded morph deltas within " << e.position / diag << " of the diagonal, " << e.normal_degrees
+                 << " deg normals, " << e.tangent_degrees << " deg tangents");
+        CHECK(e.position <= 1e-4 * diag);
+        CHECK(e.normal_degrees <= 1.0);
+        CHECK(e.tangent_degrees <= 2.0);
+        for (std::size_t r = 0; r < e.record_position.size(); ++r)
+            CHECK(b.morph.targets[r].max_error == Approx(e.record_position[r]).epsilon(1e-6).margin(1e-12));
+    }
 }

@@ -149,10 +149,11 @@ struct Result {
 };
 
 // Writes the scene as a .gltf file, compiles it to a .vmesh file and reads that back.
-Result compile_scene(const nlohmann::json& j, const std::string& name, Options o = Options{}) {
+// `raw_geometry` false: at o's level (the coded atlas needs the compressed one).
+Result compile_scene(const nlohmann::json& j, const std::string& name, Options o = Options{}, bool raw_geometry = true) {
     // Float32 streams: the deltas are matched to the reference's vertices by position, at 1e-5 of
     // the diagonal; compact geometry's own error is checked in geometry_encode_test.cpp.
-    o.geometry.level = GeometryLevel::Raw;
+    if (raw_geometry) o.geometry.level = GeometryLevel::Raw;
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph";
     fs::create_directories(dir);
     std::ofstream(dir / (name + ".gltf")) << j.dump();
@@ -255,6 +256,40 @@ TEST_CASE("morph: the same scene in RGBA16F within 1e-3", "[morph]") {
     check_scene(vm::MorphEncoding::Rgba16f, 1e-3);
 }
 
+// The scene `j` compiled exactly (--geometry raw --morph-precision f32) and at the defaults
+// (int16-meshopt), every coded delta checked against the exact one: positions within 1e-4 of
+// the scene diagonal (divided by `stretch`, the instance matrices' norm, for mesh-space deltas),
+// normals within 1 degree, tangents within 2; each record's max_error is its largest error.
+void check_coded(const nlohmann::json& j, const std::string& name, double stretch = 1) {
+    Options exact_options;
+    exact_options.morph_precision = MorphPrecision::F32;
+    const Result exact = compile_scene(j, name + "_exact", exact_options);
+    const Result coded = compile_scene(j, name + "_coded", Options{}, false);
+    double diag = 0;
+    {
+        std::ifstream f(fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph" / (name + "_coded.json"));
+        const auto report = nlohmann::json::parse(f);
+        REQUIRE(report["morph"]["encoding"] == "int16-meshopt");
+        diag = report["geometry"]["scene_diagonal"].get<double>();
+        CHECK(report["morph"]["max_position_error_of_diagonal"].get<double>() <= 1e-4);
+        CHECK(report["morph"]["bits"]["position"][1].get<int>() <= 16);
+        CHECK(report["morph"]["max_normal_error_degrees"].get<double>() <= 1.0);
+    }
+    const auto e = morph_check::coded_errors(exact.mesh, coded.mesh);
+    WARN(name << ": coded morph errors " << e.position << " (" << e.position * stretch / diag << " of the diagonal), "
+              << e.normal_degrees << " deg normals, " << e.tangent_degrees << " deg tangents");
+    CHECK(e.position * stretch <= 1e-4 * diag);
+    CHECK(e.normal_degrees <= 1.0);
+    CHECK(e.tangent_degrees <= 2.0);
+    for (std::size_t r = 0; r < e.record_position.size(); ++r)
+        CHECK(coded.mesh.morph.targets[r].max_error == Approx(e.record_position[r]).epsilon(1e-6).margin(1e-12));
+    // The node boxes are those of the exact deltas: stored ones never overshoot them.
+    for (std::size_t n = 0; n < exact.mesh.nodes.size(); ++n) {
+        CHECK(exact.mesh.nodes[n].aabb_min == coded.mesh.nodes[n].aabb_min);
+        CHECK(exact.mesh.nodes[n].aabb_max == coded.mesh.nodes[n].aabb_max);
+    }
+}
+
 TEST_CASE("morph: nodes with equal weights share one instanced node, deltas stay in mesh space", "[morph]") {
     const nlohmann::json w = {0.1, 0.2, 0.3};
     const Result res = compile_scene(morph_scene(w, w), "instanced");
@@ -283,7 +318,9 @@ TEST_CASE("morph: nodes with equal weights share one instanced node, deltas stay
 }
 
 TEST_CASE("morph: the report lists each target with its quantisation error", "[morph]") {
-    (void)compile_scene(morph_scene(nullptr, nullptr), "report");
+    Options raw;
+    raw.geometry.level = GeometryLevel::Raw;
+    (void)compile_scene(morph_scene(nullptr, nullptr), "report", raw);
     std::ifstream f(fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph" / "report.json");
     const auto j = nlohmann::json::parse(f);
     REQUIRE(j["morph"]["encoding"] == "rgba16f");
@@ -364,7 +401,9 @@ TEST_CASE("morph: a baked delta beyond float16's range is an error with RGBA16F,
     verve::diag::Reporter r;
     auto doc = test::load_json(j, r);
     REQUIRE(doc);
-    CHECK_FALSE(compile(*doc, Options{}, r));
+    Options raw;
+    raw.geometry.level = GeometryLevel::Raw;
+    CHECK_FALSE(compile(*doc, raw, r));
     bool found = false;
     for (const auto& d : r.diagnostics()) found = found || d.code == "MorphDeltaOutOfRange";
     CHECK(found);
@@ -374,4 +413,55 @@ TEST_CASE("morph: a baked delta beyond float16's range is an error with RGBA16F,
     const auto c = compile(*doc, f32, r32);
     REQUIRE(c);
     CHECK(c->mesh.morph.encoding == vm::MorphEncoding::Rgba32f);
+}
+
+TEST_CASE("morph: the default codes the atlas (int16-meshopt) within its budgets, against the exact deltas", "[morph]") {
+    check_coded(morph_scene(nlohmann::json{1, 0, 0.5}, nullptr), "coded");
+}
+
+TEST_CASE("morph: instanced mesh-space deltas are coded within the world budget", "[morph]") {
+    // Two instances of one mesh (equal weights); the plain node's matrix stretches by up to ~1.3.
+    const nlohmann::json w = {0.1, 0.2, 0.3};
+    const Result res = compile_scene(morph_scene(w, w), "coded_instanced_probe", Options{}, false);
+    REQUIRE(res.mesh.nodes[0].instance_count == 2);
+    double stretch = 0;
+    for (const auto& inst : res.mesh.instances) {
+        double f = 0;
+        for (std::size_t c = 0; c < 3; ++c)
+            for (std::size_t r = 0; r < 3; ++r) f += double{inst.world[c * 4 + r]} * inst.world[c * 4 + r];
+        stretch = std::max(stretch, std::sqrt(f));
+    }
+    check_coded(morph_scene(w, w), "coded_instanced", stretch);
+}
+
+TEST_CASE("morph: deltas 1000 times the mesh (stiff) are coded within 1e-4 of the diagonal", "[morph]") {
+    // One small triangle whose target moves it 1000 units away and stretches it: the scene
+    // diagonal (which holds every shape) is the deltas' scale, and 16-bit codes still meet it.
+    test::Bin bin;
+    const std::vector<float> pos{0, 0, 0, 1, 0, 0, 0, 1, 0}, d{1000, 0, 0, 1000, 3, -2, 1001, 500, 0.5f};
+    const std::size_t p_at = bin.append(pos), d_at = bin.append(d);
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
+    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", p_at}, {"byteLength", 36}},
+                        {{"buffer", 0}, {"byteOffset", d_at}, {"byteLength", 36}}};
+    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
+                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {1000, 0, -2}}, {"max", {1001, 500, 0.5}}}};
+    j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}, {"weights", {0.5}}}};
+    j["nodes"] = {{{"mesh", 0}}};
+    j["scenes"] = {{{"nodes", {0}}}};
+    j["scene"] = 0;
+    check_coded(j, "coded_stiff");
+}
+
+TEST_CASE("morph: the report of a coded atlas lists its encoding, bits and errors", "[morph]") {
+    (void)compile_scene(morph_scene(nullptr, nullptr), "coded_report", Options{}, false);
+    std::ifstream f(fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph" / "coded_report.json");
+    const auto j = nlohmann::json::parse(f)["morph"];
+    CHECK(j["encoding"] == "int16-meshopt");
+    for (const char* k : {"position", "normal", "tangent"}) CHECK(j["bits"][k].size() == 2);
+    CHECK(j["bits"]["position"][0].get<int>() >= 1);
+    CHECK(j["max_position_error_of_diagonal"].get<double>() > 0);
+    CHECK(j["max_tangent_error_degrees"].get<double>() <= 2.0);
+    CHECK(j["targets"][0]["bits"].size() == 3);
 }

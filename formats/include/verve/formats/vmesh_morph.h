@@ -22,6 +22,10 @@ struct MorphBudget {
     double position = 0;           // Euclidean, in world units (gl_asset_gen: 1e-4 of the scene diagonal)
     double normal_degrees = 1;     // angle between normalize(n + d) and normalize(n + stored d), n the base normal
     double tangent_degrees = 2;    // the same with the base tangent's xyz
+    // Per target record, the largest factor by which the runtime stretches an atlas unit into
+    // world units (the instance matrices' norm for instanced submeshes, whose deltas stay in mesh
+    // space); the record's position budget is `position / scale`. Empty: 1 for every record.
+    std::vector<double> record_scale;
 };
 
 // What the coding of one target record made, over every submesh using it.
