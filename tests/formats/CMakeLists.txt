@@ -4,7 +4,7 @@ target_include_directories(verve_format_samples PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 verve_target_defaults(verve_format_samples)
 
 verve_add_catch_test(formats_unit_tests LABEL unit
-  SOURCES container_test.cpp vmesh_test.cpp vmesh_geometry_test.cpp venv_test.cpp ltc_test.cpp corruption_test.cpp
+  SOURCES container_test.cpp vmesh_test.cpp vmesh_geometry_test.cpp vmesh_morph_test.cpp venv_test.cpp ltc_test.cpp corruption_test.cpp
           file_io_test.cpp diagnostics_test.cpp docs_test.cpp test_names_test.cpp
   LIBS verve_format_samples)
 # Each of these reads its format through `using namespace verve::<format>` (read, write, ...):

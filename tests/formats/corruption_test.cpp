@@ -73,6 +73,7 @@ std::vector<Format> formats() {
     out.push_back({"ltc-half", *ltc::write(samples::sample_ltc(ltc::Encoding::Float16)), ltc_io});
     out.push_back({"vmesh-quantized", *vmesh::write(samples::compact_sample_mesh(false)), vmesh_io});
     out.push_back({"vmesh-meshopt", *vmesh::write(samples::compact_sample_mesh(true)), coded_vmesh_reader()});
+    out.push_back({"vmesh-coded-morph", *vmesh::write(samples::coded_morph_sample_mesh()), coded_vmesh_reader()});
     out.push_back({"vmesh-textures", *vmesh::write(samples::encoded_texture_sample_mesh()), vmesh_io});
     return out;
 }

@@ -1,10 +1,12 @@
 #include "samples.h"
 
+#include <bit>
 #include <cmath>
 
 #include "verve/formats/half.h"
 #include "verve/formats/texture_codec.h"
 #include "verve/formats/vmesh_geometry.h"
+#include "verve/formats/vmesh_morph.h"
 
 namespace verve::samples {
 
@@ -173,6 +175,21 @@ vmesh::Mesh compact_sample_mesh(bool meshopt) {
         quantize_geometry(s, options, context);
         s.geometry.meshopt = meshopt;
     }
+    return m;
+}
+
+Mesh coded_morph_sample_mesh() {
+    Mesh m = compact_sample_mesh(true);
+    // The half atlas as the exact floats it is quantized from, then int16-meshopt.
+    std::vector<std::uint8_t> floats;
+    for (std::size_t k = 0; k + 1 < m.morph.texels.size(); k += 2) {
+        const float f = fmt::half_to_float(static_cast<std::uint16_t>(m.morph.texels[k] | (m.morph.texels[k + 1] << 8)));
+        const auto bits = std::bit_cast<std::uint32_t>(f);
+        for (int b = 0; b < 4; ++b) floats.push_back(static_cast<std::uint8_t>(bits >> (8 * b)));
+    }
+    m.morph.texels = std::move(floats);
+    m.morph.encoding = MorphEncoding::Rgba32f;
+    quantize_morph_atlas(m, {1e-3, 1, 2, {}});
     return m;
 }
 

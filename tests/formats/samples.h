@@ -17,6 +17,9 @@ vmesh::Mesh sample_mesh();
 // (its colours are 16-bit, the others the defaults).
 vmesh::Mesh compact_sample_mesh(bool meshopt);
 
+// compact_sample_mesh(true) with its morph atlas coded (1.1, int16-meshopt, position budget 1e-3).
+vmesh::Mesh coded_morph_sample_mesh();
+
 // sample_mesh() with its textures encoded (1.1): the sRGB one as lossy WebP, level 0 stored and
 // the rest regenerated; the other as PNG with every level stored and content "unit vectors".
 vmesh::Mesh encoded_texture_sample_mesh();

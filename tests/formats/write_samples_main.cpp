@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
         {"sample-textures.vmesh", vmesh::write(samples::encoded_texture_sample_mesh())},
         {"sample-quantized.vmesh", vmesh::write(samples::compact_sample_mesh(false))},
         {"sample-meshopt.vmesh", vmesh::write(samples::compact_sample_mesh(true))},
+        {"sample-morph.vmesh", vmesh::write(samples::coded_morph_sample_mesh())},
         {"sample.venv", venv::write(samples::sample_environment())},
         {"sample.ltc.bin", ltc::write(samples::sample_ltc())},
         {"sample-half.ltc.bin", ltc::write(samples::sample_ltc(ltc::Encoding::Float16))},

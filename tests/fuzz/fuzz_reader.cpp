@@ -3,7 +3,7 @@
 //  - the reader never crashes, hangs or reads out of bounds (ASan/UBSan);
 //  - what the reader accepts is canonical: writing the decoded model gives back the same bytes
 //    (unless the file has a newer minor version, whose unknown chunks the reader skips, or holds
-//    meshopt-coded streams, whose rewrite must then be a fixed point);
+//    meshopt-coded streams or morph atlas, whose rewrite must then be a fixed point);
 //  - vinspect can describe whatever the reader accepts.
 // Each input is tried as is and with its checksums repaired, so that mutations reach the
 // structural and semantic checks behind the checksums.
@@ -23,11 +23,13 @@ namespace format = verve::VERVE_FUZZ_FORMAT;
 
 namespace {
 
-// Whether the file declares a chunk named VENC (vmesh 1.1 compact geometry), whose coded streams
-// are the only bytes with more than one valid form.
+// Whether the file declares a chunk named VENC (vmesh 1.1 compact geometry) or MRPH (whose
+// int16-meshopt atlas is coded too): meshopt-coded bytes are the only ones with more than one
+// valid form.
 bool has_coded_streams(std::span<const std::uint8_t> bytes) {
-    static constexpr std::uint8_t kVenc[4] = {'V', 'E', 'N', 'C'};
-    return std::search(bytes.begin(), bytes.end(), std::begin(kVenc), std::end(kVenc)) != bytes.end();
+    static constexpr std::uint8_t kVenc[4] = {'V', 'E', 'N', 'C'}, kMrph[4] = {'M', 'R', 'P', 'H'};
+    return std::search(bytes.begin(), bytes.end(), std::begin(kVenc), std::end(kVenc)) != bytes.end() ||
+           std::search(bytes.begin(), bytes.end(), std::begin(kMrph), std::end(kMrph)) != bytes.end();
 }
 
 void check(std::span<const std::uint8_t> bytes) {
