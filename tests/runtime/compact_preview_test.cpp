@@ -19,9 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Measured (96 x 96, weights 0.5): mixed_materials 85.6 dB, instanced_grid 87.8, morph_cube identical,
-// MorphPrimitivesTest 50.6, ReciprocatingSaw 70.4; an attribute decode error (a wrong scale, a
-// swapped octahedral axis) gives below 20 dB.
+// Measured (96 x 96, weights 0.5; 2026-12-23, with the coded morph atlas against the raw RGBA16F
+// one): mixed_materials 80.2 dB, instanced_grid 85.6, morph_cube 83.0, MorphPrimitivesTest 45.5,
+// ReciprocatingSaw 66.8, AnimatedMorphSphere 68.6, MorphStressTest 53.9, AnimatedMorphCube 57.2;
+// an attribute decode error (a wrong scale, a swapped octahedral axis) gives below 20 dB.
 constexpr double kMinPsnr = 40.0;
 
 // sample-inputs/NAME or ../shared/corpus/models/*/NAME/glTF/NAME.gltf; empty when absent.
@@ -68,8 +69,10 @@ TEST_CASE("compact geometry: previews match the float32 ones within the document
         WARN("skipped: gl_asset_gen is not built");
         return;
     }
+    // The morph models also compare the raw atlas (RGBA16F) with the coded one (int16-meshopt).
     for (const char* name : {"mixed_materials", "morph_cube", "instanced_grid", "hierarchy",
-                             "ReciprocatingSaw", "MorphPrimitivesTest"}) {
+                             "ReciprocatingSaw", "MorphPrimitivesTest", "AnimatedMorphSphere",
+                             "MorphStressTest", "AnimatedMorphCube"}) {
         const fs::path source = source_of(name);
         if (source.empty()) {
             WARN("skipped: " << name << " is in neither sample-inputs nor " << VERVE_CORPUS_DIR);
@@ -82,6 +85,7 @@ TEST_CASE("compact geometry: previews match the float32 ones within the document
         const auto camera = verve::runtime::auto_camera(verve::runtime::scene_bounds(*raw_mesh), 1.0f);
         const double db = verve::runtime::psnr(render(raw, camera), render(compact, camera));
         INFO(name << ": " << db << " dB");
+        WARN(name << ": raw against compact previews " << db << " dB");
         CHECK(db >= kMinPsnr);
         fs::remove(raw);
         fs::remove(compact);

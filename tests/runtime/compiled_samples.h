@@ -31,6 +31,8 @@ inline std::filesystem::path corpus_model(const std::string& name) {
     for (const auto& collection : fs::directory_iterator(models)) {
         const fs::path candidate = collection.path() / name / "glTF" / (name + ".gltf");
         if (fs::exists(candidate)) return candidate;
+        const fs::path binary = collection.path() / name / "glTF-Binary" / (name + ".glb");
+        if (fs::exists(binary)) return binary;
     }
     return {};
 }
