@@ -178,9 +178,7 @@ vmesh::Mesh compact_sample_mesh(bool meshopt) {
     return m;
 }
 
-Mesh coded_morph_sample_mesh() {
-    Mesh m = compact_sample_mesh(true);
-    // The half atlas as the exact floats it is quantized from, then int16-meshopt.
+void to_float_morph_atlas(Mesh& m) {
     std::vector<std::uint8_t> floats;
     for (std::size_t k = 0; k + 1 < m.morph.texels.size(); k += 2) {
         const float f = fmt::half_to_float(static_cast<std::uint16_t>(m.morph.texels[k] | (m.morph.texels[k + 1] << 8)));
@@ -189,6 +187,11 @@ Mesh coded_morph_sample_mesh() {
     }
     m.morph.texels = std::move(floats);
     m.morph.encoding = MorphEncoding::Rgba32f;
+}
+
+Mesh coded_morph_sample_mesh() {
+    Mesh m = compact_sample_mesh(true);
+    to_float_morph_atlas(m);  // the exact floats the codes are quantized from
     quantize_morph_atlas(m, {1e-3, 1, 2, {}});
     return m;
 }

@@ -19,6 +19,8 @@ vmesh::Mesh compact_sample_mesh(bool meshopt);
 
 // compact_sample_mesh(true) with its morph atlas coded (1.1, int16-meshopt, position budget 1e-3).
 vmesh::Mesh coded_morph_sample_mesh();
+// Turns an RGBA16F morph atlas into the RGBA32F one of the same values.
+void to_float_morph_atlas(vmesh::Mesh& m);
 
 // sample_mesh() with its textures encoded (1.1): the sRGB one as lossy WebP, level 0 stored and
 // the rest regenerated; the other as PNG with every level stored and content "unit vectors".

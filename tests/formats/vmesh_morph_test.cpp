@@ -2,13 +2,11 @@
 // against the float deltas by brute force, the round trip, and damaged MRPD bytes.
 #include <catch2/catch.hpp>
 
-#include <bit>
 #include <cmath>
 #include <cstring>
 
 #include "repair_checksums.h"
 #include "samples.h"
-#include "verve/formats/half.h"
 #include "verve/formats/vmesh_geometry.h"
 #include "verve/formats/vmesh_morph.h"
 
@@ -16,18 +14,6 @@ using namespace verve;
 using namespace verve::vmesh;
 
 namespace {
-
-// The half atlas of `m` as the RGBA32F floats it holds (the exact deltas the coding starts from).
-void to_float_atlas(Mesh& m) {
-    std::vector<std::uint8_t> floats;
-    for (std::size_t k = 0; k + 1 < m.morph.texels.size(); k += 2) {
-        const float f = fmt::half_to_float(static_cast<std::uint16_t>(m.morph.texels[k] | (m.morph.texels[k + 1] << 8)));
-        const auto bits = std::bit_cast<std::uint32_t>(f);
-        for (int b = 0; b < 4; ++b) floats.push_back(static_cast<std::uint8_t>(bits >> (8 * b)));
-    }
-    m.morph.texels = std::move(floats);
-    m.morph.encoding = MorphEncoding::Rgba32f;
-}
 
 // The payload range of chunk `type` in a valid file.
 std::pair<std::size_t, std::size_t> chunk_range(const std::vector<std::uint8_t>& bytes, const char (&type)[5]) {
@@ -42,7 +28,7 @@ std::pair<std::size_t, std::size_t> chunk_range(const std::vector<std::uint8_t>&
 
 TEST_CASE("coded morph: every decoded delta within the budget of its float value (brute force), exact products", "[vmesh][morph]") {
     Mesh exact = samples::compact_sample_mesh(true);
-    to_float_atlas(exact);
+    samples::to_float_morph_atlas(exact);
     Mesh coded = exact;
     const double budget = 1e-3;
     const auto errors = quantize_morph_atlas(coded, {budget, 1, 2, {}});
@@ -142,7 +128,7 @@ TEST_CASE("coded morph: damaged MRPD bytes fail with their chunk and offset, or 
 
 TEST_CASE("coded morph: a 1.0 file with the int16-meshopt encoding is rejected", "[vmesh][morph]") {
     Mesh m = samples::sample_mesh();  // plain geometry: no VENC
-    to_float_atlas(m);
+    samples::to_float_morph_atlas(m);
     REQUIRE(quantize_morph_atlas(m, {1e-3, 1, 2, {}}));
     auto bytes = *write(m);
     REQUIRE(read(bytes));
@@ -156,7 +142,7 @@ TEST_CASE("coded morph: a 1.0 file with the int16-meshopt encoding is rejected",
 
 TEST_CASE("coded morph: deltas the budget cannot code in 16 bits are left to the float atlas", "[vmesh][morph]") {
     Mesh m = samples::compact_sample_mesh(true);
-    to_float_atlas(m);
+    samples::to_float_morph_atlas(m);
     const Mesh before = m;
     // Deltas up to 0.25 with steps of 1e-9 / sqrt(3): codes far beyond 32767.
     CHECK_FALSE(quantize_morph_atlas(m, {1e-9, 1, 2, {}}));
