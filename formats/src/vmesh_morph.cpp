@@ -150,7 +150,8 @@ std::optional<std::vector<MorphTargetError>> quantize_morph_atlas(Mesh& mesh, co
             if (k == 0) {
                 const double scale = r < budget.record_scale.size() ? budget.record_scale[r] : 1.0;
                 const double allowed = budget.position / scale;
-                step = static_cast<float>(allowed / std::sqrt(3.0));
+                // A hair under allowed / sqrt(3): the float32 step never rounds up past the bound.
+                step = static_cast<float>(allowed / std::sqrt(3.0) * (1 - 1e-6));
                 if (!(step > 0) || !std::isfinite(step)) return std::nullopt;
                 err = try_step(atlas, list, step, false, &codes, max_abs);
                 if (!err || *err > allowed) return std::nullopt;
@@ -286,12 +287,22 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
         }
     std::vector<std::uint32_t> sizes(morphed);
     std::uint64_t end = head;
-    for (std::size_t b = 0; b < morphed; ++b) {
+    std::size_t b = 0;
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        const Submesh& s = mesh.submeshes[i];
+        if (s.morph_target_count == 0) continue;
+        const std::uint64_t field = mrpd.offset + 12 * atlas.targets.size() + 4 * b;
         sizes[b] = r.u32();
-        if (sizes[b] == 0)
-            return make_error(ErrorCode::BadValue, mrpd.offset + 12 * atlas.targets.size() + 4 * b,
-                              "MRPD: coded block " + std::to_string(b) + " is empty");
-        end += sizes[b];
+        if (sizes[b] == 0) return make_error(ErrorCode::BadValue, field, "MRPD: coded block " + std::to_string(b) + " is empty");
+        // meshopt's vertex codec spends at least 2 header bits per 16 elements per byte lane, so a
+        // valid coding is never smaller than 1/64 of its data: refuse before allocating anything.
+        const std::uint64_t data = std::uint64_t{s.morph_target_count} * s.vertex_count * element_stride(s.morph_texels_per_vertex);
+        if (data > 64ull * sizes[b])
+            return make_error(ErrorCode::BadValue, field,
+                              "MRPD: coded block " + std::to_string(b) + " of " + std::to_string(sizes[b]) +
+                                  " bytes cannot hold submesh " + std::to_string(i) + "'s " + std::to_string(data) +
+                                  " bytes of codes");
+        end += sizes[b++];
     }
     if (end != mrpd.payload.size())
         return make_error(ErrorCode::BadLayout, mrpd.offset + 12 * atlas.targets.size(),
@@ -299,7 +310,7 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
                               std::to_string(mrpd.payload.size() - head) + " follow the sizes");
     atlas.codes.assign(total * 3, 0);
     std::uint64_t at = head;
-    std::size_t b = 0;
+    b = 0;
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
         const Submesh& s = mesh.submeshes[i];
         if (s.morph_target_count == 0) continue;
@@ -308,11 +319,6 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
         const auto coded = mrpd.payload.subspan(at, sizes[b]);
         const std::string who = "MRPD offset " + std::to_string(at) + ": submesh " + std::to_string(i) +
                                 "'s morph deltas (int16-meshopt, " + std::to_string(sizes[b]) + " bytes)";
-        // meshopt's vertex codec spends at least 2 header bits per 16 elements per byte lane, so a
-        // valid coding is never smaller than 1/64 of its data: refuse before allocating.
-        if (count * stride > 64ull * sizes[b])
-            return make_error(ErrorCode::BadValue, mrpd.offset + at, who + ": too few bytes for " + std::to_string(count) +
-                                                                         " elements of " + std::to_string(stride));
         std::vector<std::uint8_t> plain;
         std::string why;
         if (!decode_vertices(coded, count, stride, plain, why))

@@ -82,13 +82,24 @@ TEST_CASE("geometry stage: morph deltas 1000x the mesh, positions within 1e-4 of
     INFO("position error " << p.max_error << " (" << p.max_error_relative << " of the diagonal), bits "
                            << p.min_bits);
     CHECK(p.max_error_relative <= 1e-4);
-    // The morph delta's error is RGBA16F's, reported per target: recomputed here.
+    // The morph delta is coded (int16-meshopt): its error, recomputed here from the stored code
+    // and step, within 1e-4 of the diagonal (RGBA16F's would be 0.433, 3.5e-4 of it), and reported
+    // per target.
+    REQUIRE(c.mesh.morph.encoding == vm::MorphEncoding::Int16Meshopt);
+    const vm::Submesh& s = c.mesh.submeshes[0];
+    double coded_error = 0;
+    for (std::size_t v = 0; v < s.vertex_count; ++v) {
+        const std::size_t i = s.morph_base_texel + v * s.morph_texels_per_vertex;
+        const float z = static_cast<float>(c.mesh.morph.codes[i * 3 + 2]) * c.mesh.morph.steps[0][0];
+        if (z != 0) coded_error = std::abs(double(z) - double(kDelta));
+    }
     const double half_error =
         std::abs(double(verve::fmt::half_to_float(verve::fmt::float_to_half(kDelta))) - double(kDelta));
-    INFO("morph delta error " << c.stats.morph.max_position_error << " = " << half_error / g.scene_diagonal
-                              << " of the diagonal");
-    CHECK(c.stats.morph.max_position_error == Approx(half_error));
-    CHECK(c.mesh.morph.targets[0].max_error == Approx(half_error));
+    INFO("morph delta error " << c.stats.morph.max_position_error << " = " << coded_error / g.scene_diagonal
+                              << " of the diagonal (RGBA16F: " << half_error / g.scene_diagonal << ")");
+    CHECK(coded_error <= 1e-4 * g.scene_diagonal);
+    CHECK(c.stats.morph.max_position_error == Approx(coded_error));
+    CHECK(c.mesh.morph.targets[0].max_error == Approx(coded_error));
 
     // Written and read back: the decoded positions lie within the reported error of the source.
     auto bytes = vm::write(c.mesh);

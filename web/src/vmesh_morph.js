@@ -53,12 +53,18 @@ export function loadMorphData(mesh, mrpd, mrphOffset) {
   }
   const sizes = [];
   let end = head;
-  for (let b = 0; b < morphed; ++b) {
+  mesh.submeshes.forEach((s, i) => {
+    if (s.morphTargetCount === 0) return;
+    const b = sizes.length, field = mrpd.offset + 12 * T + 4 * b;
     const size = v.getUint32(12 * T + 4 * b, true);
-    if (size === 0) fail('BadValue', mrpd.offset + 12 * T + 4 * b, `MRPD: coded block ${b} is empty`);
+    if (size === 0) fail('BadValue', field, `MRPD: coded block ${b} is empty`);
+    // The vertex codec spends at least 2 header bits per 16 elements per byte lane (>= 1/64 of
+    // its data): refuse before allocating anything.
+    const data = s.morphTargetCount * s.vertexCount * elementStride(s.morphTexelsPerVertex);
+    if (data > 64 * size) fail('BadValue', field, `MRPD: coded block ${b} of ${size} bytes cannot hold submesh ${i}'s ${data} bytes of codes`);
     sizes.push(size);
     end += size;
-  }
+  });
   if (end !== mrpd.size)
     fail('BadLayout', mrpd.offset + 12 * T, `MRPD: its coded blocks take ${end - head} bytes, but ${mrpd.size - head} follow the sizes`);
   const codes = new Int16Array(total * 3);
@@ -69,8 +75,6 @@ export function loadMorphData(mesh, mrpd, mrphOffset) {
     const count = s.morphTargetCount * s.vertexCount;
     const coded = mrpd.payload.subarray(at, at + sizes[b]);
     const who = `MRPD offset ${at}: submesh ${i}'s morph deltas (int16-meshopt, ${sizes[b]} bytes)`;
-    // The vertex codec spends at least 2 header bits per 16 elements per byte lane (>= 1/64).
-    if (count * stride > 64 * sizes[b]) fail('BadValue', mrpd.offset + at, `${who}: too few bytes for ${count} elements of ${stride}`);
     const plain = new Uint8Array(count * stride);
     try {
       MeshoptDecoder.decodeVertexBuffer(plain, count, stride, coded);
