@@ -14,6 +14,7 @@
 
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/bake_transforms.h"
+#include "verve/gl_asset_gen/geometry_encode.h"
 #include "verve/gl_asset_gen/instancing.h"
 #include "verve/gl_asset_gen/materials.h"
 #include "verve/gl_asset_gen/morph.h"
@@ -434,7 +435,7 @@ static std::optional<Compiled> compile_validated(const Document& input, const Op
     }
     b.process_all();
     b.assemble();
-    if (auto e = b.atlas.finish(b.out.mesh, doc.file, reporter, b.out.stats.morph)) {
+    if (auto e = b.atlas.finish(b.out.mesh, doc.file, reporter, b.out.stats.morph, scene_diagonal(b.out.mesh))) {
         reporter.add(*e);
         return std::nullopt;
     }

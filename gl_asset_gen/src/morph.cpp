@@ -9,7 +9,6 @@
 #include "verve/formats/half.h"
 #include "verve/formats/vmesh_morph.h"
 #include "verve/gl_asset_gen/accessors.h"
-#include "verve/gl_asset_gen/geometry_encode.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -264,7 +263,8 @@ void MorphAtlasBuilder::add_submesh(vmesh::Submesh& s, std::size_t submesh_index
 }
 
 std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, const std::string& file,
-                                                          diag::Reporter& reporter, MorphStats& stats) {
+                                                          diag::Reporter& reporter, MorphStats& stats,
+                                                          double scene_diagonal) {
     stats = MorphStats{};
     if (pending_.empty()) return std::nullopt;
     std::uint64_t texels = 0;
@@ -341,6 +341,7 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
     for (std::size_t t = 0; t < table_.size(); ++t) table_[t].max_error = static_cast<float>(position_error[t]);
     atlas.targets = std::move(table_);
     table_.clear();
+    stats.scene_diagonal = scene_diagonal;
     if (options_.coded) code_atlas(mesh, file, reporter, stats, position_error, normal_error);
     for (std::size_t t = 0; t < atlas.targets.size(); ++t) {
         stats.max_position_error = std::max(stats.max_position_error, position_error[t]);
@@ -360,7 +361,6 @@ void MorphAtlasBuilder::code_atlas(vmesh::Mesh& mesh, const std::string& file, d
                                    MorphStats& stats, std::vector<double>& position_error,
                                    std::vector<double>& normal_error) {
     vmesh::MorphAtlas& atlas = mesh.morph;
-    stats.scene_diagonal = scene_diagonal(mesh);
     const std::vector<std::uint8_t> exact = atlas.texels;
     vmesh::MorphBudget budget{options_.position_budget * stats.scene_diagonal, 1.0, 2.0, {}};
     // Instanced submeshes keep mesh-space deltas: their budget shrinks by the largest instance

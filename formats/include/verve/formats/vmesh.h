@@ -20,8 +20,9 @@
 namespace verve::vmesh {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
-// 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
-// texture encodings; read() still reads 1.0 files, write() writes 1.1.
+// 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams), compact
+// texture encodings and the coded morph atlas (MorphEncoding::Int16Meshopt); read() still reads
+// 1.0 files, write() writes 1.1.
 inline constexpr fmt::FormatVersion kVersion{1, 1};
 
 // Shader-variant bits of a submesh (the seed's P9). `pbr` is always set; the others only where

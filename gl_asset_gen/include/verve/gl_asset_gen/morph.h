@@ -117,12 +117,12 @@ public:
     void add_submesh(vmesh::Submesh& s, std::size_t submesh_index, std::uint32_t first_target,
                      std::vector<Geometry::MorphTarget> targets);
 
-    // Encodes the atlas into `mesh` (sets morph_base_texel of every recorded submesh; the coded
-    // form reads the node boxes, final by then, for the scene diagonal). Errors:
+    // Encodes the atlas into `mesh` (sets morph_base_texel of every recorded submesh);
+    // `scene_diagonal` (of the final node boxes) scales the coded form's position budget. Errors:
     // MorphDeltaOutOfRange (a delta beyond float16's range with RGBA16F), MorphAtlasTooLarge
     // (more rows than vmesh allows); warning MorphAtlasBeyondWebGL2 (more than 2048 rows).
     std::optional<diag::Diagnostic> finish(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter,
-                                           MorphStats& stats);
+                                           MorphStats& stats, double scene_diagonal);
 
 private:
     // Quantizes the finished RGBA32F atlas into int16-meshopt, or warns and keeps it.
