@@ -127,6 +127,41 @@ fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::
     return at;
 }
 
+// A 1.2 texture record `t` (index `index`, record at file offset `at`) whose data range is an
+// earlier texture's (docs/formats/vmesh.md, "Shared texture data"): the first earlier texture with
+// exactly this range, which must not share itself, and equal size, mip count, encoding, content
+// and stored levels. `t` takes its levels; only the sampler differs.
+using DataRange = std::pair<std::uint32_t, std::uint32_t>;  // a TEXR record's (data_offset, data_size)
+fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const std::vector<DataRange>& ranges,
+                                     std::size_t index, Texture& t,
+                                     std::uint32_t mip_count, std::uint32_t stored_levels, std::uint32_t data_offset,
+                                     std::uint32_t data_size, std::uint64_t at) {
+    const std::string name = "texture " + std::to_string(index);
+    for (std::size_t j = 0; j < earlier.size(); ++j) {
+        const Texture& e = earlier[j];
+        if (e.shares_data_of >= 0 || ranges[j].first != data_offset) continue;
+        const std::string of = name + " shares texture " + std::to_string(j) + "'s data";
+        if (ranges[j].second != data_size)
+            return make_error(ErrorCode::BadLayout, at + 40, of + " but not its data size");
+        if (e.width != t.width || e.height != t.height)
+            return make_error(ErrorCode::BadValue, at, of + " but not its size");
+        if (e.mip_count() != mip_count) return make_error(ErrorCode::BadValue, at + 8, of + " but not its mip count");
+        if (e.encoding != t.encoding) return make_error(ErrorCode::BadValue, at + 12, of + " but not its encoding");
+        if (e.srgb != t.srgb || e.unit_vectors != t.unit_vectors)
+            return make_error(ErrorCode::BadValue, at + 16, of + " but not its content");
+        const std::uint32_t e_stored = e.encoding == TextureEncoding::Rgba8 ? 0 : static_cast<std::uint32_t>(e.stored.size());
+        if (e_stored != stored_levels) return make_error(ErrorCode::BadValue, at + 44, of + " but not its stored levels");
+        t.mips = e.mips;
+        t.stored = e.stored;
+        t.level_count = e.level_count;
+        t.shares_data_of = static_cast<std::int32_t>(j);
+        return {};
+    }
+    return make_error(ErrorCode::BadLayout, at + 36,
+                      name + ": data range (" + std::to_string(data_offset) + ", " + std::to_string(data_size) +
+                          ") neither continues TEXD nor is an earlier texture's");
+}
+
 }  // namespace
 
 #define VERVE_TRY(expr)                      \
@@ -349,6 +384,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         fmt::ByteReader r(texr_chunk->payload);
         std::uint64_t cursor = 0;
         std::vector<Region> regions;
+        std::vector<DataRange> ranges;
         for (std::size_t i = 0; i < *texture_count; ++i) {
             const std::uint64_t at = texr_chunk->offset + i * kTextureRecordSize;
             Texture t;
@@ -368,11 +404,20 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint32_t data_offset = r.u32();
             const std::uint32_t data_size = r.u32();
             const std::uint32_t stored_levels = r.u32();
+            ranges.emplace_back(data_offset, data_size);  // checked below before the next record reads it
             if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize || mip_count == 0 ||
                 mip_count > 15)
                 return make_error(ErrorCode::BadValue, at, "texture " + std::to_string(i) + " has size " +
                                                                std::to_string(t.width) + "x" + std::to_string(t.height) +
                                                                " with " + std::to_string(mip_count) + " mips");
+            // 1.2: a record whose data range is not the next one may share an earlier texture's data.
+            if (data_offset != fmt::align16(cursor) && mesh.minor_version >= kMinorShared) {
+                auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels,
+                                                 data_offset, data_size, at);
+                if (!shared) return shared.error();
+                mesh.textures.push_back(std::move(t));
+                continue;
+            }
             cursor = fmt::align16(cursor);
             if (t.encoding != TextureEncoding::Rgba8) {
                 if (mesh.minor_version == 0 || (t.encoding != TextureEncoding::Png && t.encoding != TextureEncoding::Webp))

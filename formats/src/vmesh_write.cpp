@@ -1,4 +1,5 @@
 // .vmesh writer: the model -> canonical bytes (docs/formats/vmesh.md).
+#include <algorithm>
 #include <bit>
 #include <limits>
 
@@ -32,7 +33,27 @@ std::vector<SubmeshShape> shapes_of(const std::vector<StoredSubmesh>& stored) {
     return shapes;
 }
 
+bool same_texture_data(const Texture& a, const Texture& b) {
+    if (a.width != b.width || a.height != b.height || a.encoding != b.encoding || a.srgb != b.srgb ||
+        a.unit_vectors != b.unit_vectors || a.mip_count() != b.mip_count())
+        return false;
+    return a.encoding == TextureEncoding::Rgba8 ? a.mips == b.mips : a.stored == b.stored;
+}
+
 }  // namespace
+
+std::vector<std::int32_t> shared_texture_data(const Mesh& mesh) {
+    std::vector<std::int32_t> shares(mesh.textures.size(), -1);
+    for (std::size_t i = 0; i < mesh.textures.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            if (shares[j] < 0 && same_texture_data(mesh.textures[j], mesh.textures[i])) {
+                shares[i] = static_cast<std::int32_t>(j);
+                break;
+            }
+        }
+    }
+    return shares;
+}
 
 fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     if (auto ok = validate(mesh); !ok) return ok.error();
@@ -40,8 +61,11 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     if (mesh.nodes.size() > kU32Max || mesh.submeshes.size() > kU32Max || mesh.textures.size() > kU32Max)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "too many records for 32-bit counts");
 
+    // Textures with equal stored data store it once (a 1.2 file); a file without shares stays 1.1.
+    const std::vector<std::int32_t> shares = shared_texture_data(mesh);
+    const bool any_shared = std::any_of(shares.begin(), shares.end(), [](std::int32_t s) { return s >= 0; });
     fmt::StringTableWriter strings;
-    fmt::ContainerWriter file(kMagic, kVersion);
+    fmt::ContainerWriter file(kMagic, {kVersion.major, any_shared ? kMinorShared : kMinorBase});
 
     fmt::ByteWriter prov;
     put_string(prov, strings, mesh.provenance.generator);
@@ -122,18 +146,26 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     }
 
     fmt::ByteWriter texr, texd;
-    for (const Texture& t : mesh.textures) {
-        texd.align(16);
-        const std::uint64_t start = texd.size();
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;  // each texture's (data_offset, data_size)
+    for (std::size_t i = 0; i < mesh.textures.size(); ++i) {
+        const Texture& t = mesh.textures[i];
         const bool encoded = t.encoding != TextureEncoding::Rgba8;
-        if (encoded) {  // the level directory: each stored file's size, then the files
-            for (const auto& level : t.stored) texd.u32(static_cast<std::uint32_t>(level.size()));
-        }
-        for (const auto& level : encoded ? t.stored : t.mips) {
+        if (shares[i] >= 0) {
+            ranges.push_back(ranges[static_cast<std::size_t>(shares[i])]);
+        } else {
             texd.align(16);
-            texd.raw(level);
+            const std::uint64_t start = texd.size();
+            if (encoded) {  // the level directory: each stored file's size, then the files
+                for (const auto& level : t.stored) texd.u32(static_cast<std::uint32_t>(level.size()));
+            }
+            for (const auto& level : encoded ? t.stored : t.mips) {
+                texd.align(16);
+                texd.raw(level);
+            }
+            if (texd.size() > kU32Max)
+                return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
+            ranges.emplace_back(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(texd.size() - start));
         }
-        if (texd.size() > kU32Max) return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
         texr.u32(t.width);
         texr.u32(t.height);
         texr.u32(t.mip_count());
@@ -143,8 +175,8 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         texr.u32(t.sampler.min_filter);
         texr.u32(t.sampler.wrap_s);
         texr.u32(t.sampler.wrap_t);
-        texr.u32(static_cast<std::uint32_t>(start));
-        texr.u32(static_cast<std::uint32_t>(texd.size() - start));
+        texr.u32(ranges.back().first);
+        texr.u32(ranges.back().second);
         texr.u32(encoded ? static_cast<std::uint32_t>(t.stored.size()) : 0);
     }
 

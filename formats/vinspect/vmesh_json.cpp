@@ -145,6 +145,7 @@ Json vmesh_json(const Mesh& mesh, const Options& options) {
                             {"encoding", texture_encoding_name(t.encoding)},
                             {"stored_levels", t.encoding == TextureEncoding::Rgba8 ? t.mips.size() : t.stored.size()},
                             {"stored_bytes", stored_bytes},
+                            {"shares_data_of", t.shares_data_of >= 0 ? Json(t.shares_data_of) : Json(nullptr)},
                             {"bytes", bytes},
                             {"sampler",
                              {{"mag_filter", t.sampler.mag_filter},
@@ -209,6 +210,7 @@ std::string vmesh_summary(const Mesh& mesh) {
     std::size_t texture_stored = 0;  // bytes in the file: the raw levels, or the PNG / WebP files
     for (const Texture& t : mesh.textures) {
         for (const auto& m : t.mips) texture_bytes += m.size();
+        if (t.shares_data_of >= 0) continue;  // its data are an earlier texture's, counted there
         for (const auto& f : t.stored) texture_stored += f.size();
         if (t.encoding == TextureEncoding::Rgba8)
             for (const auto& m : t.mips) texture_stored += m.size();

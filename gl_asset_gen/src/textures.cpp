@@ -311,7 +311,27 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
     textures_.assign(jobs_.size(), vmesh::Texture{});
     std::vector<std::optional<diag::Diagnostic>> errors(jobs_.size());
     std::vector<TextureReport> reports(jobs_.size());
-    tbb::parallel_for(std::size_t{0}, jobs_.size(), [&](std::size_t i) {
+    // Textures of one image content in one role bake the same texels: each is baked once, by the
+    // first (its "owner"), and the others take its levels with their own sampler, so that the
+    // writer stores the data once (vmesh 1.2, shared texture data).
+    std::vector<std::size_t> owner(jobs_.size());
+    std::vector<std::size_t> owners;
+    {
+        std::map<std::tuple<std::uint64_t, std::size_t, int>, std::size_t> first;
+        for (std::size_t i = 0; i < jobs_.size(); ++i) {
+            if (jobs_[i].image < 0) {  // fails on its own, with its own pointer
+                owner[i] = i;
+                owners.push_back(i);
+                continue;
+            }
+            const auto& bytes = doc_.image_bytes[static_cast<std::size_t>(jobs_[i].image)];
+            const auto [it, added] = first.emplace(std::make_tuple(fnv1a(bytes), bytes.size(), static_cast<int>(jobs_[i].role)), i);
+            owner[i] = it->second;
+            if (added) owners.push_back(i);
+        }
+    }
+    tbb::parallel_for(std::size_t{0}, owners.size(), [&](std::size_t k) {
+        const std::size_t i = owners[k];
         const Job& job = jobs_[i];
         if (job.image < 0) {
             errors[i] = make_error("UnsupportedImage", doc_.file, job.pointer,
@@ -357,6 +377,17 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         }
         textures_[i].sampler = job.sampler;
     });
+    for (std::size_t i = 0; i < jobs_.size(); ++i) {
+        const std::size_t o = owner[i];
+        if (o == i) continue;
+        errors[i] = errors[o];
+        if (errors[i]) continue;
+        textures_[i] = textures_[o];
+        textures_[i].sampler = jobs_[i].sampler;
+        reports[i] = reports[o];
+        reports[i].bytes = 0;  // stored once, counted at its owner
+        reports[i].reason = "shares the data of texture " + std::to_string(o) + " (same image and role)";
+    }
     bool ok = true;
     std::vector<bool> image_used(doc_.model.images.size(), false);
     std::map<std::pair<std::uint64_t, std::size_t>, bool> counted;  // distinct image contents

@@ -195,4 +195,18 @@ Mesh encoded_texture_sample_mesh() {
     return m;
 }
 
+Mesh shared_texture_sample_mesh() {
+    Mesh m = encoded_texture_sample_mesh();
+    Texture clamped = m.textures[0];
+    clamped.sampler.wrap_s = clamped.sampler.wrap_t = 0x812F;  // CLAMP_TO_EDGE
+    m.textures.push_back(clamped);
+    Texture raw = sample_mesh().textures[0];
+    m.textures.push_back(raw);
+    raw.sampler.wrap_s = 0x8370;  // MIRRORED_REPEAT
+    raw.sampler.mag_filter = 0x2600;
+    m.textures.push_back(raw);
+    m.submeshes[1].textures[static_cast<std::size_t>(TextureSlot::Base)] = 2;
+    return m;
+}
+
 }  // namespace verve::samples

@@ -21,6 +21,11 @@ vmesh::Mesh compact_sample_mesh(bool meshopt);
 // the rest regenerated; the other as PNG with every level stored and content "unit vectors".
 vmesh::Mesh encoded_texture_sample_mesh();
 
+// encoded_texture_sample_mesh() plus three textures that share data (1.2): texture 2 is texture
+// 0's WebP data with a clamping sampler, texture 3 a raw (rgba8) texture and texture 4 its data
+// with a mirroring sampler. The base slot of submesh 1 samples texture 2.
+vmesh::Mesh shared_texture_sample_mesh();
+
 // An 8^2 cube with 4 levels, SH and a 4^2 DFG table.
 venv::Environment sample_environment();
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     const std::pair<const char*, fmt::Result<std::vector<std::uint8_t>>> files[] = {
         {"sample.vmesh", vmesh::write(samples::sample_mesh())},
         {"sample-textures.vmesh", vmesh::write(samples::encoded_texture_sample_mesh())},
+        {"sample-shared-textures.vmesh", vmesh::write(samples::shared_texture_sample_mesh())},
         {"sample-quantized.vmesh", vmesh::write(samples::compact_sample_mesh(false))},
         {"sample-meshopt.vmesh", vmesh::write(samples::compact_sample_mesh(true))},
         {"sample.venv", venv::write(samples::sample_environment())},

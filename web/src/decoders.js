@@ -65,8 +65,11 @@ export async function decodeTextures(mesh, decodeImage) {
   mesh.textures.forEach((t, i) => {
     if (t.encoding !== 1 && !decodeImage) throw new Error(`texture ${i} is ${textureEncodings.get(t.encoding).name}: an image decoder is needed`);
   });
-  // Decoded side by side; the first failure in texture order is reported (deterministic).
-  const settled = await Promise.allSettled(mesh.textures.map((t, i) => textureEncodings.get(t.encoding).decode(t, decodeImage, i)));
+  // Decoded side by side; the first failure in texture order is reported (deterministic). A texture
+  // that shares an earlier one's data (vmesh 1.2) takes that decode: the same levels, decoded once.
+  const pending = [];
+  mesh.textures.forEach((t, i) => pending.push(t.sharesDataOf >= 0 ? pending[t.sharesDataOf] : textureEncodings.get(t.encoding).decode(t, decodeImage, i)));
+  const settled = await Promise.allSettled(pending);
   const failed = settled.find((r) => r.status === 'rejected');
   if (failed) throw failed.reason;
   return settled.map((r) => r.value);

@@ -3,6 +3,7 @@
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
 //
+// vmesh 1.2 adds shared texture data (a TEXR record pointing at an earlier texture's data).
 // vmesh 1.1: the raw layout reads exactly as in C++; compact geometry (VENC: unorm16/oct
 // streams, meshopt coding) is decoded here by vmesh_geometry.js, with C++'s checks; png/webp
 // texture levels are checked here (directory, layout, PNG header) and decoded at upload
@@ -17,8 +18,10 @@ import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
   major: 1,
-  minor: 1
+  minor: 2
 };
+/** The first minor whose TEXR records may share an earlier texture's data (vmesh.md, "Shared texture data"). */
+const MINOR_SHARED = 2;
 export {ATTRIBUTES} from './vmesh_geometry.js';
 export const TEXTURE_SLOTS = ['base', 'metallic_roughness', 'normal', 'emissive', 'occlusion'];
 export const VARIANT = {
@@ -217,7 +220,7 @@ export function readVmesh(input) {
     const count = recordCount(texr, TEXTURE_SIZE);
     if (count === 0) fail('BadLayout', texr.offset, 'TEXR is present but empty');
     let cursor = 0;
-    const regions = [];
+    const regions = [], ranges = [];
     for (let i = 0; i < count; ++i) {
       const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
       const content = v.getUint32(at + 16, true);
@@ -242,6 +245,13 @@ export function readVmesh(input) {
       const storedLevels = v.getUint32(at + 44, true);
       if (t.width === 0 || t.height === 0 || t.width > MAX_TEXTURE_SIZE || t.height > MAX_TEXTURE_SIZE || mipCount === 0 || mipCount > 15)
         fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
+      ranges.push([dataOffset, dataSize]);
+      if (dataOffset !== align16(cursor) && file.minor >= MINOR_SHARED) {
+        shareTextureData(mesh.textures, ranges, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
+        mesh.textures.push(t);
+        continue;
+      }
+      t.sharesDataOf = -1;
       cursor = align16(cursor);
       if (t.encoding !== 1) {
         if (file.minor === 0 || (t.encoding !== 2 && t.encoding !== 3))
@@ -328,6 +338,34 @@ export function readVmesh(input) {
   validateMesh(mesh, locate);
   mesh.submeshes.forEach(narrowIndices);
   return mesh;
+}
+
+/**
+ * A 1.2 TEXR record whose data range is an earlier texture's (vmesh_read.cpp: share_texture_data,
+ * same checks, codes and offsets): the first earlier texture with exactly this range, not itself
+ * sharing, with equal size, mip count, encoding, content and stored levels. `t` takes its levels.
+ */
+function shareTextureData(earlier, ranges, index, t, mipCount, storedLevels, dataOffset, dataSize, at) {
+  const name = `texture ${index}`;
+  for (let j = 0; j < earlier.length; ++j) {
+    const e = earlier[j];
+    if (e.sharesDataOf >= 0 || ranges[j][0] !== dataOffset) continue;
+    const of = `${name} shares texture ${j}'s data`;
+    if (ranges[j][1] !== dataSize) fail('BadLayout', at + 40, `${of} but not its data size`);
+    if (e.width !== t.width || e.height !== t.height) fail('BadValue', at, `${of} but not its size`);
+    if (e.mipCount !== mipCount) fail('BadValue', at + 8, `${of} but not its mip count`);
+    if (e.encoding !== t.encoding) fail('BadValue', at + 12, `${of} but not its encoding`);
+    if (e.content !== t.content) fail('BadValue', at + 16, `${of} but not its content`);
+    const eStored = e.encoding === 1 ? 0 : e.storedLevels;
+    if (eStored !== storedLevels) fail('BadValue', at + 44, `${of} but not its stored levels`);
+    t.storedLevels = e.storedLevels;
+    t.mipCount = e.mipCount;
+    t.mips = e.mips;
+    if (e.files) t.files = e.files;
+    t.sharesDataOf = j;
+    return;
+  }
+  fail('BadLayout', at + 36, `${name}: data range (${dataOffset}, ${dataSize}) neither continues TEXD nor is an earlier texture's`);
 }
 
 /**

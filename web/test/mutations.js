@@ -89,7 +89,7 @@ export function mutations(good) {
       NODE: [8, 20, 32, 36, 44],
       SUBM: [0, 4, 8, 12, 16, 20, 24, 28, 32, 40, 44, 52, 64, 76, 100],
       MATL: [0, 28, 52, 56, 60, 64, 68],
-      TEXR: [0, 8, 12, 16, 20, 24, 28, 36, 44],
+      TEXR: [0, 8, 12, 16, 20, 24, 28, 36, 40, 44],
       MRPH: [0, 8, 12, 24],
       INST: [0, 40, 68, 72],
       STRS: [0],
@@ -107,8 +107,12 @@ export function mutations(good) {
     VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},
   }[magic] ??
       {};
+  // TEXR: the last record's fields too (in a 1.2 file that shares data, a sharing record).
+  const lastRecord = {TEXR: 48};
   for (const c of chunks) {
-    for (const field of fields[c.type] ?? []) {
+    const starts = [0];
+    if (lastRecord[c.type] && c.size > lastRecord[c.type]) starts.push(c.size - lastRecord[c.type]);
+    for (const field of starts.flatMap((r) => (fields[c.type] ?? []).map((f) => r + f))) {
       if (field + 4 > c.size) continue;
       for (const [label, value] of [['0xffffffff', 0xffffffff], ['NaN', 0x7fc00000], ['7', 7], ['0', 0]]) {
         b = copy();

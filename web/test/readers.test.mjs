@@ -21,7 +21,7 @@ import {xxh64} from '../src/xxh64.js';
 import {readPngBytes} from '../tools/png.mjs';
 
 import {chunksOf, mutations} from './mutations.js';
-import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, tools} from './scenes.mjs';
+import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, sharedTextureSample, tools} from './scenes.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -66,6 +66,8 @@ if (process.env.VERVE_BIN) {
   files.push(compile(t, sample('mixed_materials'), path.join(work, 'mixed_materials.png.vmesh'), ['--texture-encoding', 'png']));
   for (const name of ['morph_cube', 'instanced_grid']) files.push(compile(t, sample(name), path.join(work, `${name}.vmesh`)));
   files.push(compile(t, sample('mixed_materials'), path.join(work, 'mixed_materials.raw.vmesh'), RAW_LAYOUT_FLAGS));
+  // vmesh 1.2: its last texture shares the first's data (mutations.js damages the last TEXR record too).
+  files.push(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png']));
   files.push(venv, ltc);
 }
 

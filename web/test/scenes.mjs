@@ -3,7 +3,7 @@
 // vpreview's own option parsing makes the WebGL2 configuration: vpreview --backend webgl2 is run
 // with VERVE_NODE pointing at a script that only keeps the JSON it is handed.
 import {execFileSync} from 'node:child_process';
-import {chmodSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync} from 'node:fs';
+import {chmodSync, cpSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
 
 export function tools(bin) {
@@ -21,6 +21,26 @@ export function tools(bin) {
  * raw case each, so both paths of the readers and the renderer stay covered.
  */
 export const RAW_LAYOUT_FLAGS = ['--geometry', 'raw', '--texture-encoding', 'raw'];
+
+/**
+ * sample-inputs/mixed_materials.gltf with a second sampler (nearest, clamp / mirror) on its base
+ * colour image, sampled by its second material: two textures of one image, which gl_asset_gen
+ * stores once (vmesh 1.2, shared texture data). Written with its buffer and images into
+ * `work`/shared_textures; returns the .gltf's path.
+ */
+export function sharedTextureSample(sourceDir, work) {
+  const src = path.join(sourceDir, 'sample-inputs'), dir = ensureDir(path.join(work, 'shared_textures'));
+  cpSync(path.join(src, 'textures'), path.join(dir, 'textures'), {recursive: true});
+  cpSync(path.join(src, 'mixed_materials.bin'), path.join(dir, 'mixed_materials.bin'));
+  const gltf = JSON.parse(readFileSync(path.join(src, 'mixed_materials.gltf'), 'utf8'));
+  const base = gltf.materials[1].pbrMetallicRoughness.baseColorTexture;
+  gltf.samplers.push({magFilter: 9728, minFilter: 9729, wrapS: 33071, wrapT: 33648});
+  gltf.textures.push({sampler: gltf.samplers.length - 1, source: gltf.textures[base.index].source});
+  base.index = gltf.textures.length - 1;
+  const file = path.join(dir, 'shared.gltf');
+  writeFileSync(file, JSON.stringify(gltf));
+  return file;
+}
 
 /** Compiles `src` to `out` with gl_asset_gen, its default encodings unless `flags` say (errors: its stderr). */
 export function compile(t, src, out, flags = []) {

@@ -21,8 +21,12 @@ namespace verve::vmesh {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
 // 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
-// texture encodings; read() still reads 1.0 files, write() writes 1.1.
-inline constexpr fmt::FormatVersion kVersion{1, 1};
+// texture encodings; 1.2 (issue 14s) lets a texture record point at an earlier texture's data
+// (shared texture data). read() reads 1.0 to 1.2; write() writes the lowest minor that holds the
+// model: 1.2 where two textures share data, else 1.1 (kMinorShared, kMinorBase).
+inline constexpr fmt::FormatVersion kVersion{1, 2};
+inline constexpr std::uint16_t kMinorBase = 1;
+inline constexpr std::uint16_t kMinorShared = 2;
 
 // Shader-variant bits of a submesh (the seed's P9). `pbr` is always set; the others only where
 // the submesh needs them, so the runtime builds the leanest program per submesh.
@@ -175,6 +179,10 @@ struct Texture {
     std::vector<std::vector<std::uint8_t>> stored;
     // Png/Webp: the number of levels (stored + regenerated), 1..max_mip_count; Rgba8: 0 (mips.size()).
     std::uint32_t level_count = 0;
+    // read(): the earlier texture whose stored data this record shares (a 1.2 file), else -1.
+    // write() ignores it: it shares the data of any two textures whose stored data are equal
+    // (shared_texture_data), whatever this says.
+    std::int32_t shares_data_of = -1;
 
     std::uint32_t mip_count() const {
         return encoding == TextureEncoding::Rgba8 ? static_cast<std::uint32_t>(mips.size()) : level_count;
@@ -217,7 +225,7 @@ struct Provenance {
 };
 
 struct Mesh {
-    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0 or 1); write() writes kVersion
+    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0..2); write(): see kVersion
     Provenance provenance;
     std::vector<Node> nodes;
     std::vector<Submesh> submeshes;
@@ -226,6 +234,11 @@ struct Mesh {
     MorphAtlas morph;                // empty when no submesh has morph targets
     std::vector<Instance> instances; // empty when nothing is instanced
 };
+
+// Per texture, the first earlier texture whose stored data (size, mip count, encoding, content,
+// stored files or raw levels) equal its own, so that write() stores them once; -1 for the others.
+// Only the sampler may differ between the two.
+std::vector<std::int32_t> shared_texture_data(const Mesh& mesh);
 
 // Serialises `mesh`. Fails with BadValue/BadReference when the model breaks an invariant the
 // reader enforces (so a writer can never produce a file its reader rejects).

@@ -15,8 +15,10 @@
 //   sRGB format, no pow(2.2) in the shader); their RGB is filtered in linear light (IEC 61966-2-1
 //   transfer functions, alpha linear). Normal maps are filtered as vectors (2c - 1) and
 //   renormalised. Level 0 of an image that is not resized keeps the source texels exactly.
-// - Dedup: one stored texture per (identical encoded image bytes, colour role, sampler); a glTF
-//   image no kept submesh samples is never decoded nor stored.
+// - Dedup: one vmesh texture per (identical encoded image bytes, colour role, sampler); a glTF
+//   image no kept submesh samples is never decoded nor stored. Textures that differ only by their
+//   sampler are baked and encoded once and share their stored data (vmesh 1.2, "Shared texture
+//   data"): each keeps its own sampler state, the file holds the data once.
 #pragma once
 
 #include <cstdint>

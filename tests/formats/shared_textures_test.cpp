@@ -1,0 +1,137 @@
+// vmesh 1.2 shared texture data (docs/formats/vmesh.md, "Shared texture data"): textures whose
+// stored data are equal are stored once, the later records pointing at the earlier one's range;
+// a record that points anywhere else, or shares data it does not match, is an error at the field.
+#include <catch2/catch.hpp>
+
+#include "repair_checksums.h"
+#include "samples.h"
+#include "verve/formats/bytes.h"
+#include "verve/formats/vmesh.h"
+
+using namespace verve;
+
+namespace {
+
+// The file offset of texture record `i` (TEXR) and the TEXD payload size.
+struct TexrAt {
+    std::uint64_t record = 0;
+    std::uint64_t texd_size = 0;
+};
+TexrAt texr_at(const std::vector<std::uint8_t>& bytes, std::size_t i) {
+    auto parsed = fmt::parse_container(bytes, vmesh::kMagic, vmesh::kVersion.major);
+    REQUIRE(parsed);
+    const fmt::ChunkView* texr = parsed->find(fmt::fourcc("TEXR"));
+    const fmt::ChunkView* texd = parsed->find(fmt::fourcc("TEXD"));
+    REQUIRE(texr);
+    REQUIRE(texd);
+    return {texr->offset + 48 * i, texd->payload.size()};
+}
+
+std::uint32_t get_u32(const std::vector<std::uint8_t>& b, std::uint64_t at) {
+    return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (std::uint32_t{b[at + 3]} << 24);
+}
+void set_u32(std::vector<std::uint8_t>& b, std::uint64_t at, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) b[at + k] = static_cast<std::uint8_t>(v >> (8 * k));
+}
+
+// Changes field `field` (byte offset in the record) of texture record `i` and reads the result.
+fmt::Result<vmesh::Mesh> read_with(std::vector<std::uint8_t> bytes, std::size_t i, std::uint32_t field,
+                                   std::uint32_t value) {
+    set_u32(bytes, texr_at(bytes, i).record + field, value);
+    samples::repair_checksums(bytes);
+    return vmesh::read(bytes);
+}
+
+}  // namespace
+
+TEST_CASE("shared texture data: equal data are stored once, in a 1.2 file that reads back canonical", "[textures]") {
+    const vmesh::Mesh mesh = samples::shared_texture_sample_mesh();
+    CHECK(vmesh::shared_texture_data(mesh) == std::vector<std::int32_t>{-1, -1, 0, -1, 3});
+    auto bytes = vmesh::write(mesh);
+    REQUIRE(bytes);
+    CHECK((*bytes)[6] == vmesh::kMinorShared);
+    // A model without equal textures is still written as 1.1.
+    auto separate = vmesh::write(samples::encoded_texture_sample_mesh());
+    REQUIRE(separate);
+    CHECK((*separate)[6] == vmesh::kMinorBase);
+    // Records 2 and 4 point at records 0 and 3.
+    for (auto [sharer, owner] : {std::pair{2, 0}, std::pair{4, 3}}) {
+        const auto s = texr_at(*bytes, static_cast<std::size_t>(sharer)).record;
+        const auto o = texr_at(*bytes, static_cast<std::size_t>(owner)).record;
+        CHECK(get_u32(*bytes, s + 36) == get_u32(*bytes, o + 36));
+        CHECK(get_u32(*bytes, s + 40) == get_u32(*bytes, o + 40));
+    }
+    // TEXD holds textures 0, 1 and 3 back to back and ends with 3's data: nothing for 2 and 4.
+    const auto t1 = texr_at(*bytes, 1), t3 = texr_at(*bytes, 3);
+    CHECK(get_u32(*bytes, t3.record + 36) == fmt::align16(get_u32(*bytes, t1.record + 36) + get_u32(*bytes, t1.record + 40)));
+    CHECK(get_u32(*bytes, t3.record + 36) + get_u32(*bytes, t3.record + 40) == t3.texd_size);
+
+    auto back = vmesh::read(*bytes);
+    REQUIRE(back);
+    CHECK(back->minor_version == vmesh::kMinorShared);
+    REQUIRE(back->textures.size() == 5);
+    const std::vector<std::int32_t> shares{-1, -1, 0, -1, 3};
+    for (std::size_t i = 0; i < 5; ++i) {
+        INFO("texture " << i);
+        CHECK(back->textures[i].shares_data_of == shares[i]);
+        const std::size_t source = shares[i] < 0 ? i : static_cast<std::size_t>(shares[i]);
+        CHECK(back->textures[i].mips == back->textures[source].mips);
+        CHECK(back->textures[i].stored == back->textures[source].stored);
+        CHECK(back->textures[i].sampler.wrap_s == mesh.textures[i].sampler.wrap_s);
+        CHECK(back->textures[i].sampler.mag_filter == mesh.textures[i].sampler.mag_filter);
+    }
+    auto again = vmesh::write(*back);
+    REQUIRE(again);
+    CHECK(*again == *bytes);
+}
+
+TEST_CASE("shared texture data: a damaged sharing record names its texture and field", "[textures]") {
+    const auto bytes = *vmesh::write(samples::shared_texture_sample_mesh());
+    const auto at2 = texr_at(bytes, 2).record;
+    const std::uint32_t offset0 = get_u32(bytes, texr_at(bytes, 0).record + 36);
+    const std::uint32_t offset1 = get_u32(bytes, texr_at(bytes, 1).record + 36);
+
+    // An offset that is neither the next data nor an earlier texture's.
+    auto r = read_with(bytes, 2, 36, offset0 + 16);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadLayout);
+    CHECK(r.error().offset == at2 + 36);
+    CHECK_THAT(r.error().message, Catch::Contains("texture 2") && Catch::Contains("earlier texture"));
+    // Another earlier texture's range, whose data it does not match (a PNG normal map of 4 x 4).
+    r = read_with(bytes, 2, 36, offset1);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadLayout);
+    CHECK(r.error().offset == at2 + 40);
+    CHECK_THAT(r.error().message, Catch::Contains("texture 2 shares texture 1's data"));
+    // The owner's range with another size, mip count, encoding, content or stored level count.
+    for (auto [field, value, code] : {std::tuple{0u, 4u, fmt::ErrorCode::BadValue},
+                                      std::tuple{8u, 2u, fmt::ErrorCode::BadValue},
+                                      std::tuple{12u, 2u, fmt::ErrorCode::BadValue},
+                                      std::tuple{16u, 0u, fmt::ErrorCode::BadValue},
+                                      std::tuple{44u, 2u, fmt::ErrorCode::BadValue},
+                                      std::tuple{40u, 8u, fmt::ErrorCode::BadLayout}}) {
+        INFO("field " << field);
+        r = read_with(bytes, 2, field, value);
+        REQUIRE_FALSE(r);
+        CHECK(r.error().code == code);
+        CHECK(r.error().offset == at2 + field);
+        CHECK_THAT(r.error().message, Catch::Contains("texture 2 shares texture 0's data"));
+    }
+    // Record 4 (rgba8) pointed at texture 0's range (texture 2's too, but a sharer is never an
+    // owner): the first owner of that offset is 0, whose data size differs.
+    r = read_with(bytes, 4, 36, offset0);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadLayout);
+    CHECK(r.error().offset == texr_at(bytes, 4).record + 40);
+    CHECK_THAT(r.error().message, Catch::Contains("texture 4 shares texture 0's data"));
+}
+
+TEST_CASE("shared texture data: a 1.1 file cannot share", "[textures]") {
+    auto bytes = *vmesh::write(samples::shared_texture_sample_mesh());
+    bytes[6] = static_cast<std::uint8_t>(vmesh::kMinorBase);
+    samples::repair_checksums(bytes);
+    auto r = vmesh::read(bytes);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadLayout);
+    CHECK(r.error().offset == texr_at(bytes, 2).record + 36);
+}
