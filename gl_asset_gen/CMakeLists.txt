@@ -58,6 +58,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/triangle_order.cpp
     src/skin.cpp
     src/compile.cpp
+    src/submesh_merge.cpp
     src/report.cpp
     src/sandbox.cpp
     src/memory_estimate.cpp

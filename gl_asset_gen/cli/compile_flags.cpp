@@ -107,6 +107,9 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
     app.add_flag("--flatten-instances", flags.flatten,
                  "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
                  "each EXT_mesh_gpu_instancing instance)");
+    app.add_flag("--keep-submeshes", flags.keep_submeshes,
+                 "keep every primitive its own submesh instead of merging the primitives of a node that "
+                 "draw with the same material, textures and streams (as gltfpack -km)");
     app.add_flag("--strict", flags.strict,
                  "make what vmesh cannot store an error instead of a warning: skinned meshes "
                  "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored); and "
@@ -129,6 +132,7 @@ void apply_compile_flags(const CompileFlags& flags, Options& options) {
     parse_texture_encoding(flags.texture_encoding, options);
     options.optimize = !flags.no_optimize;
     options.flatten_instances = flags.flatten;
+    options.keep_submeshes = flags.keep_submeshes;
     options.strict = flags.strict;
     options.morph_precision = flags.morph_precision == "f32" ? MorphPrecision::F32 : MorphPrecision::F16;
     options.morph_atlas_width = flags.morph_atlas_width;
@@ -142,6 +146,7 @@ std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
     if (flags.texture_encoding != "webp") words.insert(words.end(), {"--texture-encoding", flags.texture_encoding});
     if (flags.no_optimize) words.push_back("--no-optimize");
     if (flags.flatten) words.push_back("--flatten-instances");
+    if (flags.keep_submeshes) words.push_back("--keep-submeshes");
     if (flags.strict) words.push_back("--strict");
     if (flags.morph_precision != "f16") words.insert(words.end(), {"--morph-precision", flags.morph_precision});
     if (flags.morph_atlas_width != 2048)

@@ -20,6 +20,7 @@
 #include "verve/gl_asset_gen/report.h"
 #include "verve/gl_asset_gen/skin.h"
 #include "verve/gl_asset_gen/spec_gloss.h"
+#include "verve/gl_asset_gen/submesh_merge.h"
 #include "verve/gl_asset_gen/tangents.h"
 #include "verve/gl_asset_gen/validate.h"
 #include "verve/gl_asset_gen/variants.h"
@@ -252,10 +253,10 @@ struct Builder {
             const bool instanced = !pn.instances.empty();
             std::optional<std::uint32_t> first_target;  // the node's target table, once it is used
             std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+            std::vector<std::size_t> kept;  // the node's placed items with triangles, in order
             for (std::size_t i = pn.first; i < pn.first + pn.count; ++i) {
                 Placed& item = placed[i];
-                Geometry& g = item.g;
-                if (g.indices.empty()) {
+                if (item.g.indices.empty()) {
                     if (!warned[item.local]) {
                         reporter.warning("EmptyPrimitive", doc.file, locals[item.local].pointer,
                                          "the primitive has no triangle left and is skipped");
@@ -267,6 +268,16 @@ struct Builder {
                     lo[k] = std::min(lo[k], item.lo[k]);
                     hi[k] = std::max(hi[k], item.hi[k]);
                 }
+                kept.push_back(i);
+            }
+            for (const auto& group : node_submeshes(kept, instanced)) {
+                Placed& item = placed[group.front()];
+                Geometry& g = item.g;
+                for (std::size_t k = 1; k < group.size(); ++k) {
+                    append_geometry(g, placed[group[k]].g);
+                    placed[group[k]].g = Geometry{};
+                }
+                out.stats.submeshes_merged += static_cast<std::uint32_t>(group.size() - 1);
                 vmesh::Submesh s = locals[item.local].s;
                 s.node = index;
                 s.vertex_count = g.vertex_count;
@@ -303,6 +314,28 @@ struct Builder {
         }
         placed.clear();
         locals.clear();
+    }
+
+    // The node's submeshes: groups of its placed items (submesh_merge.h has the rules), each
+    // item on its own with --keep-submeshes.
+    std::vector<std::vector<std::size_t>> node_submeshes(const std::vector<std::size_t>& items, bool instanced) const {
+        if (options.keep_submeshes) {
+            std::vector<std::vector<std::size_t>> each;
+            for (std::size_t i : items) each.push_back({i});
+            return each;
+        }
+        std::vector<MergeKey> keys;
+        std::vector<std::uint32_t> counts;
+        for (std::size_t i : items) {
+            const Local& l = locals[placed[i].local];
+            const bool blended = out.mesh.materials[l.s.material].alpha_mode == vmesh::AlphaMode::Blend;
+            keys.push_back(merge_key(placed[i].g, l.s.material, blended, l.s.textures, instanced));
+            counts.push_back(placed[i].g.vertex_count);
+        }
+        auto groups = merge_groups(keys, counts);
+        for (auto& group : groups)
+            for (std::size_t& k : group) k = items[k];
+        return groups;
     }
 
     // The mesh's box [lo, hi] (model space) under every instance matrix: its 8 corners each.
@@ -376,6 +409,7 @@ std::uint64_t options_hash(const Options& o) {
     mix(static_cast<std::uint64_t>(o.texture_quality));
     mix(o.optimize ? 1 : 0);
     mix(o.flatten_instances ? 1 : 0);
+    if (o.keep_submeshes) mix(0x6b73);  // mixed only when set: default outputs keep their hash
     mix(o.morph_precision == MorphPrecision::F32 ? 1 : 0);
     mix(o.morph_atlas_width);
     mix(static_cast<std::uint64_t>(o.geometry.level));

@@ -52,6 +52,7 @@ std::string report_json(const std::string& input, const std::string& output, dia
                   {"output_bytes", s.output_bytes},
                   {"nodes", s.nodes},
                   {"submeshes", s.submeshes},
+                  {"submeshes_merged", s.submeshes_merged},
                   {"materials", s.materials},
                   {"triangles_in", s.triangles_in},
                   {"triangles_out", s.triangles_out},

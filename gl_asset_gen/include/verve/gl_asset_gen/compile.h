@@ -34,6 +34,7 @@ struct CompileStats {
     std::uint64_t output_bytes = 0;  // the .vmesh written (0 before writing)
     std::uint32_t nodes = 0;         // vmesh nodes
     std::uint32_t submeshes = 0;
+    std::uint32_t submeshes_merged = 0;  // primitives drawn as part of another's submesh (submesh_merge.h)
     std::uint32_t materials = 0;
     std::uint64_t triangles_in = 0;  // after strip/fan conversion, before dropping
     std::uint64_t triangles_out = 0;

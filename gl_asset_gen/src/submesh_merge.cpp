@@ -1,0 +1,58 @@
+// Submesh merging (see submesh_merge.h).
+#include "verve/gl_asset_gen/submesh_merge.h"
+
+namespace verve::gl_asset_gen {
+
+MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended,
+                   const std::array<std::int32_t, 5>& textures, bool instanced) {
+    MergeKey key;
+    key.mergeable = !instanced && !blended && g.targets.empty();
+    key.material = material;
+    key.textures = textures;
+    const std::vector<float>* streams[] = {&g.position, &g.normal, &g.tangent, &g.uv0, &g.uv1, &g.color};
+    for (std::uint32_t a = 0; a < 6; ++a)
+        if (!streams[a]->empty()) key.streams |= 1u << a;
+    return key;
+}
+
+std::vector<std::vector<std::size_t>> merge_groups(const std::vector<MergeKey>& keys,
+                                                   const std::vector<std::uint32_t>& vertex_counts,
+                                                   std::uint32_t max_vertices) {
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<std::uint64_t> totals;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        std::size_t joined = groups.size();
+        if (keys[i].mergeable) {
+            for (std::size_t g = 0; g < groups.size(); ++g) {
+                const MergeKey& first = keys[groups[g].front()];
+                if (first.mergeable && first == keys[i] && totals[g] + vertex_counts[i] <= max_vertices) {
+                    joined = g;
+                    break;
+                }
+            }
+        }
+        if (joined == groups.size()) {
+            groups.emplace_back();
+            totals.push_back(0);
+        }
+        groups[joined].push_back(i);
+        totals[joined] += vertex_counts[i];
+    }
+    return groups;
+}
+
+void append_geometry(Geometry& into, const Geometry& part) {
+    const std::uint32_t base = into.vertex_count;
+    auto add = [](std::vector<float>& to, const std::vector<float>& from) { to.insert(to.end(), from.begin(), from.end()); };
+    add(into.position, part.position);
+    add(into.normal, part.normal);
+    add(into.tangent, part.tangent);
+    add(into.uv0, part.uv0);
+    add(into.uv1, part.uv1);
+    add(into.color, part.color);
+    into.indices.reserve(into.indices.size() + part.indices.size());
+    for (std::uint32_t i : part.indices) into.indices.push_back(base + i);
+    into.vertex_count += part.vertex_count;
+}
+
+}  // namespace verve::gl_asset_gen

@@ -1,0 +1,182 @@
+// Submesh merging (submesh_merge.h): the rules against brute-force expectations. A model
+// compiled with merging and with --keep-submeshes draws the same world-space triangles (every
+// corner's position, normal, uv and colour) per material and stream set; only the grouping differs.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <iostream>
+#include <map>
+
+#include "test_gltf.h"
+#include "verve/gl_asset_gen/compile.h"
+#include "verve/gl_asset_gen/submesh_merge.h"
+
+using namespace verve::gl_asset_gen;
+namespace vm = verve::vmesh;
+
+namespace {
+
+// Node 0 (translated, rotated, scaled) draws mesh 0 with six primitives, quads each at its own
+// place: materials 0, 1, 0, 0 with COLOR_0, none, and 2 (BLEND) twice. Node 1 draws mesh 1, two
+// primitives of material 0. Node 2 draws mesh 2, two morphed primitives of material 0.
+nlohmann::json merge_document() {
+    test::Bin bin;
+    nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
+    auto accessor = [&](const auto& values, int count, const char* type, int component) {
+        const auto offset = bin.append(values);
+        views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(values[0])}});
+        nlohmann::json a = {{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
+        accessors.push_back(a);
+        return static_cast<int>(accessors.size() - 1);
+    };
+    const std::vector<std::uint16_t> idx{0, 1, 2, 0, 2, 3};
+    const int indices = accessor(idx, 6, "SCALAR", 5123);
+    const int normals = accessor(std::vector<float>{0, 0, 1, 0, 0.6f, 0.8f, 0, 0, 1, 0.6f, 0, 0.8f}, 4, "VEC3", 5126);
+    const int uvs = accessor(std::vector<float>{0, 1, 1, 1, 1, 0, 0.5f, 0.25f}, 4, "VEC2", 5126);
+    const int colors = accessor(std::vector<float>{1, 0, 0, 1, 0, 1, 0, 1, 0, 0, 1, 0.5f, 1, 1, 1, 1}, 4, "VEC4", 5126);
+    auto primitive = [&](int k, int material, bool color) {
+        const float x = static_cast<float>(k) * 1.5f, y = static_cast<float>(k % 3) * 0.25f;
+        const std::vector<float> pos{x, y, 0, x + 1, y, 0.1f, x + 1, y + 1, 0, x, y + 1, -0.2f};
+        const int p = accessor(pos, 4, "VEC3", 5126);
+        accessors[static_cast<std::size_t>(p)]["min"] = {x, y, -0.2f};
+        accessors[static_cast<std::size_t>(p)]["max"] = {x + 1, y + 1, 0.1f};
+        nlohmann::json prim = {{"attributes", {{"POSITION", p}, {"NORMAL", normals}, {"TEXCOORD_0", uvs}}},
+                               {"indices", indices}};
+        if (color) prim["attributes"]["COLOR_0"] = colors;
+        if (material >= 0) prim["material"] = material;
+        return prim;
+    };
+    nlohmann::json mesh0 = {{"primitives",
+                             {primitive(0, 0, false), primitive(1, 1, false), primitive(2, 0, false),
+                              primitive(3, 0, true), primitive(4, -1, false), primitive(5, 2, false),
+                              primitive(6, 2, false)}}};
+    nlohmann::json mesh1 = {{"primitives", {primitive(7, 0, false), primitive(8, 0, false)}}};
+    const int delta = accessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, 4, "VEC3", 5126);
+    nlohmann::json morphed0 = primitive(9, 0, false), morphed1 = primitive(10, 0, false);
+    morphed0["targets"] = morphed1["targets"] = {{{"POSITION", delta}}};
+    nlohmann::json mesh2 = {{"primitives", {morphed0, morphed1}}, {"weights", {0.5}}};
+    nlohmann::json j;
+    j["asset"] = {{"version", "2.0"}};
+    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
+    j["bufferViews"] = views;
+    j["accessors"] = accessors;
+    j["materials"] = {{{"name", "a"}, {"pbrMetallicRoughness", {{"roughnessFactor", 0.25}}}},
+                      {{"name", "b"}, {"pbrMetallicRoughness", {{"roughnessFactor", 0.75}}}},
+                      {{"name", "c"}, {"alphaMode", "BLEND"}}};
+    j["meshes"] = {mesh0, mesh1, mesh2};
+    j["nodes"] = {{{"name", "n0"}, {"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0.6, 0, 0.8}}, {"scale", {2, 2, 2}}},
+                  {{"name", "n1"}, {"mesh", 1}, {"translation", {0, -3, 0}}},
+                  {{"name", "n2"}, {"mesh", 2}, {"translation", {0, 3, 0}}}};
+    j["scenes"] = {{{"nodes", {0, 1, 2}}}};
+    j["scene"] = 0;
+    return j;
+}
+
+vm::Mesh compile_merge_document(bool keep) {
+    verve::diag::Reporter r;
+    auto doc = test::load_json(merge_document(), r);
+    REQUIRE(doc);
+    Options o;
+    o.keep_submeshes = keep;
+    o.geometry.level = GeometryLevel::Raw;  // float streams: the triangles compare exactly
+    auto c = compile(*doc, o, r);
+    if (!c) r.print(std::cerr);
+    REQUIRE(c);
+    CHECK(c->stats.submeshes_merged == (keep ? 0u : 2u));
+    return std::move(c->mesh);
+}
+
+// Per (node, material, stream set): the sorted list of triangles, each its 3 corners' every value.
+using Triangles = std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::vector<std::vector<float>>>;
+Triangles triangles_of(const vm::Mesh& m) {
+    Triangles out;
+    for (const vm::Submesh& s : m.submeshes) {
+        std::uint32_t streams = 0;
+        for (std::size_t a = 0; a < vm::kAttributeCount; ++a)
+            if (!s.attributes[a].empty()) streams |= 1u << a;
+        auto& list = out[{s.node, s.material, streams}];
+        for (std::size_t t = 0; t + 2 < s.indices.size(); t += 3) {
+            std::vector<float> tri;
+            for (std::size_t c = 0; c < 3; ++c) {
+                const std::uint32_t v = s.indices[t + c];
+                for (std::size_t a = 0; a < vm::kAttributeCount; ++a) {
+                    const std::size_t n = s.attributes[a].size() / s.vertex_count;
+                    for (std::size_t k = 0; k < n; ++k) tri.push_back(s.attributes[a][v * n + k]);
+                }
+            }
+            list.push_back(tri);
+        }
+        std::sort(list.begin(), list.end());
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("merge: the merged submeshes draw exactly the union of the kept ones' world-space triangles", "[merge]") {
+    const vm::Mesh kept = compile_merge_document(true), merged = compile_merge_document(false);
+    // Kept: 7 + 2 + 2 submeshes. Merged: node 0 has materials 0 (two parts), 1, 0 with colours,
+    // none, and the two BLEND ones apart; node 1 one; node 2's morphed parts stay apart.
+    CHECK(kept.submeshes.size() == 11);
+    CHECK(merged.submeshes.size() == 9);
+    REQUIRE(merged.nodes.size() == 3);
+    CHECK(merged.nodes[0].submesh_count == 6);
+    CHECK(merged.nodes[1].submesh_count == 1);
+    CHECK(merged.nodes[2].submesh_count == 2);
+    for (std::size_t n = 0; n < 3; ++n) {
+        CHECK(merged.nodes[n].name == kept.nodes[n].name);
+        CHECK(merged.nodes[n].aabb_min == kept.nodes[n].aabb_min);
+        CHECK(merged.nodes[n].aabb_max == kept.nodes[n].aabb_max);
+    }
+    CHECK(triangles_of(merged) == triangles_of(kept));
+    // The morphed parts keep their targets; the BLEND parts stay two.
+    std::size_t morphed = 0, blended = 0;
+    for (const vm::Submesh& s : merged.submeshes) {
+        morphed += s.morph_target_count > 0;
+        blended += merged.materials[s.material].alpha_mode == vm::AlphaMode::Blend;
+    }
+    CHECK(morphed == 2);
+    CHECK(blended == 2);
+}
+
+TEST_CASE("merge: groups follow the key and the vertex limit, in order of their first part", "[merge]") {
+    MergeKey a{true, 0, {0, -1, -1, -1, -1}, 0b1011};
+    MergeKey b = a;
+    b.material = 1;
+    MergeKey apart = a;
+    apart.mergeable = false;
+    using Groups = std::vector<std::vector<std::size_t>>;
+    CHECK(merge_groups({a, b, a, apart, apart, a}, {4, 4, 4, 4, 4, 4}) == Groups{{0, 2, 5}, {1}, {3}, {4}});
+    // The u16 limit: a part that would take a group past it starts (or joins) another.
+    CHECK(merge_groups({a, a, a, a}, {40000, 30000, 20000, 30000}) == Groups{{0, 2}, {1, 3}});
+    CHECK(merge_groups({a, a}, {65535, 1}) == Groups{{0}, {1}});
+    // The key: streams, textures and instancing all part of it.
+    verve::gl_asset_gen::Geometry g;
+    g.vertex_count = 1;
+    g.position = {0, 0, 0};
+    g.normal = {0, 0, 1};
+    const std::array<std::int32_t, 5> none{-1, -1, -1, -1, -1};
+    CHECK(merge_key(g, 0, false, none, false).streams == 0b11);
+    CHECK(merge_key(g, 0, false, none, false).mergeable);
+    CHECK_FALSE(merge_key(g, 0, false, none, true).mergeable);
+    CHECK_FALSE(merge_key(g, 0, true, none, false).mergeable);
+    g.targets.emplace_back();
+    CHECK_FALSE(merge_key(g, 0, false, none, false).mergeable);
+}
+
+TEST_CASE("merge: appended geometry keeps every vertex and offsets the indices", "[merge]") {
+    Geometry a, b;
+    a.vertex_count = 2;
+    a.position = {0, 0, 0, 1, 0, 0};
+    a.uv0 = {0, 0, 1, 0};
+    a.indices = {0, 1, 1};
+    b.vertex_count = 3;
+    b.position = {5, 5, 5, 6, 5, 5, 6, 6, 5};
+    b.uv0 = {0, 1, 1, 1, 1, 0};
+    b.indices = {0, 1, 2};
+    append_geometry(a, b);
+    CHECK(a.vertex_count == 5);
+    CHECK(a.position.size() == 15);
+    CHECK(a.uv0 == std::vector<float>{0, 0, 1, 0, 0, 1, 1, 1, 1, 0});
+    CHECK(a.indices == std::vector<std::uint32_t>{0, 1, 1, 2, 3, 4});
+}
