@@ -7,6 +7,12 @@ namespace verve::vmesh {
 BlobLayout layout_blobs(const std::vector<SubmeshShape>& shapes) {
     BlobLayout out;
     for (const SubmeshShape& s : shapes) {
+        if (s.geometry_source >= 0) {  // the source's bytes: nothing stored, its offsets
+            const auto k = static_cast<std::size_t>(s.geometry_source);
+            out.attribute_offsets.push_back(out.attribute_offsets[k]);
+            out.index_offsets.push_back(out.index_offsets[k]);
+            continue;
+        }
         std::array<std::uint32_t, kAttributeCount> offsets{};
         for (std::size_t a = 0; a < kAttributeCount; ++a) {
             if (!s.present[a]) {

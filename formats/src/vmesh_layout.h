@@ -39,6 +39,9 @@ struct SubmeshShape {
     std::array<bool, kAttributeCount> present{};
     std::array<std::uint64_t, kAttributeCount> stream_bytes{};
     std::uint64_t index_bytes = 0;
+    // 1.2 shared geometry: the earlier submesh whose stored streams and indices this one uses
+    // (it stores none; its offsets are the source's), else -1.
+    std::int64_t geometry_source = -1;
 };
 BlobLayout layout_blobs(const std::vector<SubmeshShape>& shapes);
 

@@ -258,6 +258,15 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             for (auto& t : s.textures) t = r.i32();
             std::array<std::uint32_t, kAttributeCount> offsets{};
             for (auto& o : offsets) o = r.u32();
+            // 1.2: geometry_source at +88 (0: own geometry, k + 1: submesh k's); padding before.
+            const std::uint32_t source = r.u32();
+            if (source != 0 && mesh.minor_version < kMinorShared)
+                return make_error(ErrorCode::BadValue, at + 88, "submesh padding is reserved and must be zero");
+            if (source != 0 && (source - 1 >= i || mesh.submeshes[source - 1].geometry_source >= 0))
+                return make_error(ErrorCode::BadValue, at + 88,
+                                  "submesh " + std::to_string(i) + ": geometry source " + std::to_string(source) +
+                                      " is not an earlier submesh that stores its own geometry (1 + its index)");
+            s.geometry_source = static_cast<std::int32_t>(source) - 1;
             for (std::size_t k = r.position() % kSubmeshRecordSize; k < kSubmeshRecordSize; k += 4)
                 VERVE_TRY(expect_zero(r.u32(), at + k, "submesh padding"));
             if (index_size != 2 && index_size != 4)
@@ -293,6 +302,33 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         if (!compact)
             return make_error(ErrorCode::BadLayout, venc_chunk->offset,
                               "VENC is present but every submesh is plain float32 (the chunk is left out then)");
+        // A sharing submesh's record equals its source's but for position_offset.
+        for (std::size_t i = 0; i < *count; ++i) {
+            const std::int32_t src = mesh.submeshes[i].geometry_source;
+            if (src < 0) continue;
+            const auto mine = venc_chunk->payload.subspan(i * kGeometryRecordSize, kGeometryRecordSize);
+            const auto theirs = venc_chunk->payload.subspan(static_cast<std::size_t>(src) * kGeometryRecordSize,
+                                                            kGeometryRecordSize);
+            for (std::size_t k = 0; k < kGeometryRecordSize; ++k)
+                if ((k < kPositionOffsetField || k >= kPositionOffsetField + 12) && mine[k] != theirs[k])
+                    return make_error(ErrorCode::BadValue, venc_chunk->offset + i * kGeometryRecordSize + (k & ~3u),
+                                      "submesh " + std::to_string(i) + " (VENC) shares submesh " + std::to_string(src) +
+                                          "'s geometry but its record differs beyond position_offset");
+        }
+    }
+    // A sharing submesh has its source's vertex and index counts and index size.
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        const Submesh& s = mesh.submeshes[i];
+        if (s.geometry_source < 0) continue;
+        const auto src = static_cast<std::size_t>(s.geometry_source);
+        const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
+        const std::string of = "submesh " + std::to_string(i) + " shares submesh " + std::to_string(src) + "'s geometry";
+        if (s.vertex_count != mesh.submeshes[src].vertex_count)
+            return make_error(ErrorCode::BadValue, at + 12, of + " but not its vertex count");
+        if (s.index_type != mesh.submeshes[src].index_type)
+            return make_error(ErrorCode::BadValue, at + 16, of + " but not its index size");
+        if (index_counts[i] != index_counts[src])
+            return make_error(ErrorCode::BadValue, at + 20, of + " but not its index count");
     }
     std::vector<SubmeshShape> shapes;
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
@@ -304,6 +340,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         }
         shape.index_bytes = stored_index_bytes(geometry[i], index_counts[i],
                                                static_cast<std::uint32_t>(mesh.submeshes[i].index_type));
+        shape.geometry_source = mesh.submeshes[i].geometry_source;
         shapes.push_back(shape);
     }
     const BlobLayout blobs = layout_blobs(shapes);
@@ -330,7 +367,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint64_t n = shapes[i].stream_bytes[a];
             VERVE_TRY(load_stream(s, i, Attribute(a), geometry[i], vtxd_chunk.payload.subspan(off, n),
                                   vtxd_chunk.offset + off));
-            vertex_regions.push_back({off, off + n});
+            if (s.geometry_source < 0) vertex_regions.push_back({off, off + n});
         }
         if (stored_index_offsets[i] != blobs.index_offsets[i])
             return make_error(ErrorCode::BadLayout, at + 24,
@@ -339,7 +376,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         const std::uint64_t size = shapes[i].index_bytes;
         VERVE_TRY(load_indices(s, i, geometry[i], index_counts[i], indx_chunk.payload.subspan(off, size),
                                indx_chunk.offset + off));
-        index_regions.push_back({off, off + size});
+        if (s.geometry_source < 0) index_regions.push_back({off, off + size});
         dequantize_geometry(s);
     }
     VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));

@@ -26,6 +26,10 @@ struct StoredSubmesh {
 // the same bytes on any number of threads.
 std::vector<StoredSubmesh> store_submeshes(const std::vector<Submesh>& submeshes);
 
+// The byte offset of position_offset (f32[3]) in a VENC record: the one field a submesh that
+// shares another's geometry (1.2) may differ in.
+inline constexpr std::size_t kPositionOffsetField = 56;
+
 // One VENC record (kGeometryRecordSize bytes) for `s` and its stored bytes.
 void write_geometry_record(fmt::ByteWriter& w, const Submesh& s, const StoredSubmesh& stored);
 

@@ -33,6 +33,33 @@ std::vector<SubmeshShape> shapes_of(const std::vector<StoredSubmesh>& stored) {
     return shapes;
 }
 
+// Per submesh, the first earlier submesh (not itself sharing) with the same vertex and index
+// counts, index size, stored streams and indices, and VENC record but for the position offset:
+// the same codes under another translation (docs/formats/vmesh.md, "Shared geometry"); else -1.
+std::vector<std::int32_t> shared_geometry(const std::vector<Submesh>& submeshes,
+                                          const std::vector<StoredSubmesh>& stored,
+                                          const std::vector<std::vector<std::uint8_t>>& records) {
+    std::vector<std::int32_t> sources(submeshes.size(), -1);
+    const auto same_record = [&](std::size_t a, std::size_t b) {
+        for (std::size_t k = 0; k < records[a].size(); ++k)
+            if ((k < kPositionOffsetField || k >= kPositionOffsetField + 12) && records[a][k] != records[b][k])
+                return false;
+        return true;
+    };
+    for (std::size_t i = 0; i < submeshes.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+            const Submesh &a = submeshes[j], &b = submeshes[i];
+            if (sources[j] >= 0 || a.vertex_count != b.vertex_count || a.index_type != b.index_type ||
+                a.indices.size() != b.indices.size() || !same_record(j, i) || stored[j].indices != stored[i].indices ||
+                stored[j].streams != stored[i].streams)
+                continue;
+            sources[i] = static_cast<std::int32_t>(j);
+            break;
+        }
+    }
+    return sources;
+}
+
 bool same_texture_data(const Texture& a, const Texture& b) {
     if (a.width != b.width || a.height != b.height || a.encoding != b.encoding || a.srgb != b.srgb ||
         a.unit_vectors != b.unit_vectors || a.mip_count() != b.mip_count())
@@ -61,9 +88,28 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     if (mesh.nodes.size() > kU32Max || mesh.submeshes.size() > kU32Max || mesh.textures.size() > kU32Max)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "too many records for 32-bit counts");
 
-    // Textures with equal stored data store it once (a 1.2 file); a file without shares stays 1.1.
+    // Each submesh's streams and indices as stored (plain or meshopt-coded), and their VENC
+    // records, present when any submesh is not in the 1.0 layout. A submesh whose stored bytes and
+    // record (but its position offset) equal an earlier one's uses that one's bytes (1.2).
+    std::vector<StoredSubmesh> stored = store_submeshes(mesh.submeshes);
+    std::vector<std::vector<std::uint8_t>> records;
+    bool compact = false;
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        fmt::ByteWriter record;
+        write_geometry_record(record, mesh.submeshes[i], stored[i]);
+        records.push_back(record.take());
+        compact = compact || !mesh.submeshes[i].geometry.is_plain();
+    }
+    std::vector<SubmeshShape> shapes = shapes_of(stored);
+    const std::vector<std::int32_t> sources = shared_geometry(mesh.submeshes, stored, records);
+    for (std::size_t i = 0; i < shapes.size(); ++i) shapes[i].geometry_source = sources[i];
+
+    // Textures with equal stored data store it once (1.2), and so does shared geometry; a file
+    // with neither stays 1.1.
     const std::vector<std::int32_t> shares = shared_texture_data(mesh);
-    const bool any_shared = std::any_of(shares.begin(), shares.end(), [](std::int32_t s) { return s >= 0; });
+    const auto is_shared = [](std::int32_t s) { return s >= 0; };
+    const bool any_shared = std::any_of(shares.begin(), shares.end(), is_shared) ||
+                            std::any_of(sources.begin(), sources.end(), is_shared);
     fmt::StringTableWriter strings;
     fmt::ContainerWriter file(kMagic, {kVersion.major, any_shared ? kMinorShared : kMinorBase});
 
@@ -84,16 +130,9 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         nodes.u32(n.instance_count);
     }
 
-    // Each submesh's streams and indices as stored (plain or meshopt-coded), and their VENC
-    // records, present when any submesh is not in the 1.0 layout.
-    std::vector<StoredSubmesh> stored = store_submeshes(mesh.submeshes);
-    bool compact = false;
     fmt::ByteWriter venc;
-    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
-        write_geometry_record(venc, mesh.submeshes[i], stored[i]);
-        compact = compact || !mesh.submeshes[i].geometry.is_plain();
-    }
-    const BlobLayout blobs = layout_blobs(shapes_of(stored));
+    for (const auto& record : records) venc.raw(record);
+    const BlobLayout blobs = layout_blobs(shapes);
     if (blobs.vertex_bytes > kU32Max || blobs.index_bytes > kU32Max)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "vertex or index data exceed 4 GiB");
     fmt::ByteWriter subm, vtxd, indx;
@@ -112,7 +151,9 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
         subm.u32(s.morph_texels_per_vertex);
         for (std::int32_t t : s.textures) subm.i32(t);
         for (std::uint32_t off : blobs.attribute_offsets[i]) subm.u32(off);
-        subm.zeros(kSubmeshRecordSize - (11 * 4 + kTextureSlotCount * 4 + kAttributeCount * 4));
+        subm.u32(static_cast<std::uint32_t>(sources[i] + 1));  // geometry_source (1.2)
+        subm.zeros(kSubmeshRecordSize - (12 * 4 + kTextureSlotCount * 4 + kAttributeCount * 4));
+        if (sources[i] >= 0) continue;  // stores nothing
 
         for (auto& stream : stored[i].streams) {
             if (stream.empty()) continue;

@@ -80,6 +80,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
         if (!s.attributes[a].empty()) attributes.push_back(attribute_name(static_cast<Attribute>(a)));
     j["attributes"] = attributes;
     j["geometry"] = geometry_json(s);
+    j["geometry_source"] = s.geometry_source >= 0 ? Json(s.geometry_source) : Json(nullptr);
     Json textures;
     for (std::size_t t = 0; t < kTextureSlotCount; ++t)
         textures[std::string(texture_slot_name(static_cast<TextureSlot>(t)))] = s.textures[t];

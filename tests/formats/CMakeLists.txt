@@ -13,7 +13,7 @@ set_source_files_properties(venv_test.cpp ltc_test.cpp PROPERTIES SKIP_UNITY_BUI
 
 # Texture level encodings (PNG, WebP) and the mip filter (issue 14, textures).
 verve_add_catch_test(formats_texture_tests LABEL unit
-  SOURCES texture_codec_test.cpp shared_textures_test.cpp
+  SOURCES texture_codec_test.cpp vmesh_sharing_test.cpp
   LIBS verve_format_samples)
 
 verve_add_catch_test(vinspect_tests LABEL unit

@@ -209,4 +209,17 @@ Mesh shared_texture_sample_mesh() {
     return m;
 }
 
+Mesh shared_geometry_sample_mesh() {
+    Mesh m = compact_sample_mesh(true);
+    Submesh moved = m.submeshes[1];
+    moved.geometry.position_offset[0] += 8;
+    auto& p = moved.attributes[static_cast<std::size_t>(Attribute::Position)];
+    for (std::size_t i = 0; i < p.size(); i += 3) p[i] += 8;
+    m.submeshes.insert(m.submeshes.begin() + 2, moved);
+    m.nodes[0].submesh_count = 3;
+    m.nodes[0].aabb_max[0] += 8;
+    m.nodes[1].first_submesh = 3;
+    return m;
+}
+
 }  // namespace verve::samples

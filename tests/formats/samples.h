@@ -26,6 +26,10 @@ vmesh::Mesh encoded_texture_sample_mesh();
 // with a mirroring sampler. The base slot of submesh 1 samples texture 2.
 vmesh::Mesh shared_texture_sample_mesh();
 
+// compact_sample_mesh(true) plus submesh 2: submesh 1's codes moved by +8 in x (its own
+// position_offset), which the writer stores as shared geometry (1.2). Node 0 has 3 submeshes.
+vmesh::Mesh shared_geometry_sample_mesh();
+
 // An 8^2 cube with 4 levels, SH and a 4^2 DFG table.
 venv::Environment sample_environment();
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
         {"sample.vmesh", vmesh::write(samples::sample_mesh())},
         {"sample-textures.vmesh", vmesh::write(samples::encoded_texture_sample_mesh())},
         {"sample-shared-textures.vmesh", vmesh::write(samples::shared_texture_sample_mesh())},
+        {"sample-shared-geometry.vmesh", vmesh::write(samples::shared_geometry_sample_mesh())},
         {"sample-quantized.vmesh", vmesh::write(samples::compact_sample_mesh(false))},
         {"sample-meshopt.vmesh", vmesh::write(samples::compact_sample_mesh(true))},
         {"sample.venv", venv::write(samples::sample_environment())},

@@ -146,14 +146,26 @@ export function readVmesh(input) {
       indices: null,
     };
     const offsets = Array.from({length: 6}, (_, k) => v.getUint32(at + 64 + 4 * k, true));
-    for (let k = 88; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
+    // 1.2: geometry_source at +88 (0: own geometry, k + 1: submesh k's), as vmesh_read.cpp.
+    const source = v.getUint32(at + 88, true);
+    if (source !== 0 && file.minor < MINOR_SHARED) fail('BadValue', fileAt + 88, 'submesh padding is reserved and must be zero');
+    if (source !== 0 && (source - 1 >= i || mesh.submeshes[source - 1].geometrySource >= 0))
+      fail('BadValue', fileAt + 88, `submesh ${i}: geometry source ${source} is not an earlier submesh that stores its own geometry (1 + its index)`);
+    s.geometrySource = source - 1;
+    for (let k = 92; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
     if (s.indexSize !== 2 && s.indexSize !== 4) fail('BadValue', fileAt + 16, `index size ${s.indexSize} is neither 2 nor 4`);
     stored.push({offsets, indexOffset: v.getUint32(at + 24, true), indexCount: v.getUint32(at + 20, true)});
     mesh.submeshes.push(s);
   }
   const geometry = readGeometryRecords(file, stored);
+  checkSharedGeometry(file, mesh, stored, submChunk);
   let vertexBytes = 0, indexBytes = 0;
-  const layout = mesh.submeshes.map((s, i) => {
+  const layout = [];
+  mesh.submeshes.forEach((s, i) => {
+    if (s.geometrySource >= 0) {  // the source's bytes: nothing stored, its offsets
+      layout.push(layout[s.geometrySource]);
+      return;
+    }
     const attributeOffsets = stored[i].offsets.map((o, a) => {
       if (o === ABSENT) return ABSENT;
       vertexBytes = align16(vertexBytes);
@@ -164,7 +176,7 @@ export function readVmesh(input) {
     indexBytes = align16(indexBytes);
     const indexOffset = indexBytes;
     indexBytes += storedIndexBytes(geometry[i], stored[i].indexCount, s.indexSize);
-    return {attributeOffsets, indexOffset};
+    layout.push({attributeOffsets, indexOffset});
   });
   if (vertexBytes !== vtxd.size) fail('BadLayout', vtxd.offset, `VTXD is ${vtxd.size} bytes, the submeshes need ${vertexBytes}`);
   if (indexBytes !== indx.size) fail('BadLayout', indx.offset, `INDX is ${indx.size} bytes, the submeshes need ${indexBytes}`);
@@ -181,12 +193,12 @@ export function readVmesh(input) {
       const {packed, floats} = loadStream(s, i, a, g, vtxd.payload.subarray(off, off + n), vtxd.offset + off);
       s.attributes[a] = floats;
       g.packed[a] = packed;
-      vertexRegions.push([off, off + n]);
+      if (s.geometrySource < 0) vertexRegions.push([off, off + n]);
     }
     if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
     const off = layout[i].indexOffset, size = storedIndexBytes(g, stored[i].indexCount, s.indexSize);
     s.indices = loadIndices(s, i, g, stored[i].indexCount, indx.payload.subarray(off, off + size), indx.offset + off);
-    indexRegions.push([off, off + size]);
+    if (s.geometrySource < 0) indexRegions.push([off, off + size]);
   });
   checkGapsZero(vtxd, vertexRegions);
   checkGapsZero(indx, indexRegions);
@@ -338,6 +350,33 @@ export function readVmesh(input) {
   validateMesh(mesh, locate);
   mesh.submeshes.forEach(narrowIndices);
   return mesh;
+}
+
+/**
+ * 1.2 shared geometry (vmesh_read.cpp, same checks, codes and offsets): a sharing submesh's VENC
+ * record equals its source's but for position_offset (+56..67), then its vertex count, index size
+ * and index count equal the source's.
+ */
+function checkSharedGeometry(file, mesh, stored, submChunk) {
+  const venc = file.find('VENC');
+  if (venc) {
+    mesh.submeshes.forEach((s, i) => {
+      const src = s.geometrySource;
+      if (src < 0) return;
+      const mine = venc.payload.subarray(i * GEOMETRY_RECORD_SIZE), theirs = venc.payload.subarray(src * GEOMETRY_RECORD_SIZE);
+      for (let k = 0; k < GEOMETRY_RECORD_SIZE; ++k)
+        if ((k < 56 || k >= 68) && mine[k] !== theirs[k])
+          fail('BadValue', venc.offset + i * GEOMETRY_RECORD_SIZE + (k & ~3), `submesh ${i} (VENC) shares submesh ${src}'s geometry but its record differs beyond position_offset`);
+    });
+  }
+  mesh.submeshes.forEach((s, i) => {
+    const src = s.geometrySource;
+    if (src < 0) return;
+    const at = submChunk.offset + i * SUBMESH_SIZE, of = `submesh ${i} shares submesh ${src}'s geometry`, o = mesh.submeshes[src];
+    if (s.vertexCount !== o.vertexCount) fail('BadValue', at + 12, `${of} but not its vertex count`);
+    if (s.indexSize !== o.indexSize) fail('BadValue', at + 16, `${of} but not its index size`);
+    if (stored[i].indexCount !== stored[src].indexCount) fail('BadValue', at + 20, `${of} but not its index count`);
+  });
 }
 
 /**

@@ -107,8 +107,13 @@ export function mutations(good) {
     VLTC: {LTCH: [0, 4, 8, 20, 24, 28], LTC1: [0, 4, 12], LTC2: [8], LTCS: [0, 4]},
   }[magic] ??
       {};
-  // TEXR: the last record's fields too (in a 1.2 file that shares data, a sharing record).
+  // TEXR: the last record's fields too; in a vmesh 1.2 file (which shares texture data or
+  // geometry) also SUBM's (with geometry_source, +88) and VENC's: there the last record shares.
   const lastRecord = {TEXR: 48};
+  if (magic === 'VMSH' && good[6] >= 2) {
+    Object.assign(lastRecord, {SUBM: 128, VENC: 128});
+    fields.SUBM = [...fields.SUBM, 88];
+  }
   for (const c of chunks) {
     const starts = [0];
     if (lastRecord[c.type] && c.size > lastRecord[c.type]) starts.push(c.size - lastRecord[c.type]);

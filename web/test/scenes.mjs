@@ -25,7 +25,8 @@ export const RAW_LAYOUT_FLAGS = ['--geometry', 'raw', '--texture-encoding', 'raw
 /**
  * sample-inputs/mixed_materials.gltf with a second sampler (nearest, clamp / mirror) on its base
  * colour image, sampled by its second material: two textures of one image, which gl_asset_gen
- * stores once (vmesh 1.2, shared texture data). Written with its buffer and images into
+ * stores once (vmesh 1.2, shared texture data); and a third node drawing a copy of the second
+ * mesh 2 units higher (shared geometry). Written with its buffer and images into
  * `work`/shared_textures; returns the .gltf's path.
  */
 export function sharedTextureSample(sourceDir, work) {
@@ -37,6 +38,11 @@ export function sharedTextureSample(sourceDir, work) {
   gltf.samplers.push({magFilter: 9728, minFilter: 9729, wrapS: 33071, wrapT: 33648});
   gltf.textures.push({sampler: gltf.samplers.length - 1, source: gltf.textures[base.index].source});
   base.index = gltf.textures.length - 1;
+  // Shared geometry: a copy of mesh 1 (same accessors and material, another mesh, so no instancing)
+  // on a node 2 units above node 1: the same codes under another position offset.
+  gltf.meshes.push(structuredClone(gltf.meshes[1]));
+  gltf.nodes.push({mesh: gltf.meshes.length - 1, name: 'BaseOnlyCubeAbove', translation: [0.8, 2, 0]});
+  gltf.scenes[0].nodes.push(gltf.nodes.length - 1);
   const file = path.join(dir, 'shared.gltf');
   writeFileSync(file, JSON.stringify(gltf));
   return file;

@@ -62,7 +62,7 @@ async function sameAsVinspect(file, geometryMode, minor = 1) {
   assert.equal(mesh.submeshes.length, want.submeshes.length);
   want.submeshes.forEach((s, i) => {
     const got = mesh.submeshes[i];
-    assert.deepEqual([got.node, got.material, got.variantBits, got.vertexCount], [s.node, s.material, s.variant_bits, s.vertex_count]);
+    assert.deepEqual([got.node, got.material, got.variantBits, got.vertexCount, got.geometrySource], [s.node, s.material, s.variant_bits, s.vertex_count, s.geometry_source ?? -1]);
     assert.equal(s.geometry.meshopt, got.geometry.meshopt);
     assert.equal(got.geometry.meshopt, geometryMode === 'compressed', `submesh ${i} meshopt`);
     if (s.geometry.streams) {
@@ -123,7 +123,7 @@ test('compact geometry and png levels read as C++ reads them: dequantised floats
   await sameAsVinspect(compile(t, sample, path.join(work, 'mixed_materials.q.vmesh'), ['--geometry', 'quantized', '--texture-encoding', 'png']), 'quantized');
 });
 
-test('a vmesh 1.2 file with shared texture data reads as C++ reads it; the shared levels decode once', async () => {
+test('a vmesh 1.2 file with shared texture data and geometry reads as C++ reads it; the shared levels decode once', async () => {
   const mesh = await sameAsVinspect(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png']), 'compressed', 2);
   const sharing = mesh.textures.findIndex((x) => x.sharesDataOf >= 0);
   assert.ok(sharing > 0, 'one texture shares');
@@ -134,6 +134,13 @@ test('a vmesh 1.2 file with shared texture data reads as C++ reads it; the share
   const decoded = await decodeTextures(mesh, async (bytes) => (++decodes, pngDecoder(bytes)));
   assert.equal(decodes, mesh.textures.length - 1);
   assert.equal(decoded[sharing].mips, decoded[owner].mips);
+  // Shared geometry: the third node's submesh uses the second's bytes under its own offset.
+  const user = mesh.submeshes.findIndex((s) => s.geometrySource >= 0);
+  assert.ok(user > 0, 'one submesh shares geometry');
+  const source = mesh.submeshes[mesh.submeshes[user].geometrySource];
+  assert.deepEqual(mesh.submeshes[user].geometry.packed[0], source.geometry.packed[0]);
+  const [p, q] = [mesh.submeshes[user].attributes[0], source.attributes[0]];
+  p.forEach((v, k) => assert.ok(Math.abs(v - q[k] - (k % 3 === 1 ? 2 : 0)) < 1e-5, `position ${k}`));
   // (Damaged sharing records: readers.test.mjs mutates this file's last TEXR record against vinspect.)
 });
 

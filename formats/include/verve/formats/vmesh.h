@@ -22,8 +22,9 @@ namespace verve::vmesh {
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
 // 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
 // texture encodings; 1.2 (issue 14s) lets a texture record point at an earlier texture's data
-// (shared texture data). read() reads 1.0 to 1.2; write() writes the lowest minor that holds the
-// model: 1.2 where two textures share data, else 1.1 (kMinorShared, kMinorBase).
+// (shared texture data) and a submesh use an earlier submesh's stored streams and indices under
+// its own position offset (shared geometry). read() reads 1.0 to 1.2; write() writes the lowest
+// minor that holds the model: 1.2 where something is shared, else 1.1 (kMinorShared, kMinorBase).
 inline constexpr fmt::FormatVersion kVersion{1, 2};
 inline constexpr std::uint16_t kMinorBase = 1;
 inline constexpr std::uint16_t kMinorShared = 2;
@@ -126,6 +127,9 @@ struct Submesh {
     std::uint32_t morph_base_texel = 0;
     std::uint32_t morph_texels_per_vertex = 0;  // 2 (position, normal) or 3 (+ tangent); 0 without morphs
     GeometryEncoding geometry;  // how the streams are stored; the default is float32, uncoded
+    // read(): the earlier submesh whose stored streams and indices this one uses (a 1.2 file,
+    // "Shared geometry"), else -1. write() ignores it and shares whenever the stored bytes allow.
+    std::int32_t geometry_source = -1;
 };
 
 struct TextureTransform {  // KHR_texture_transform kept per slot, as a 2x3 affine matrix

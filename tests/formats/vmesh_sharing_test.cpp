@@ -1,4 +1,4 @@
-// vmesh 1.2 shared texture data (docs/formats/vmesh.md, "Shared texture data"): textures whose
+// vmesh 1.2 sharing (docs/formats/vmesh.md, "Shared texture data", "Shared geometry"): textures whose
 // stored data are equal are stored once, the later records pointing at the earlier one's range;
 // a record that points anywhere else, or shares data it does not match, is an error at the field.
 #include <catch2/catch.hpp>
@@ -134,4 +134,90 @@ TEST_CASE("shared texture data: a 1.1 file cannot share", "[textures]") {
     REQUIRE_FALSE(r);
     CHECK(r.error().code == fmt::ErrorCode::BadLayout);
     CHECK(r.error().offset == texr_at(bytes, 2).record + 36);
+}
+
+namespace {
+
+// The file offset of submesh record `i` (SUBM) and of VENC record `i`.
+std::pair<std::uint64_t, std::uint64_t> subm_venc_at(const std::vector<std::uint8_t>& bytes, std::size_t i) {
+    auto parsed = fmt::parse_container(bytes, vmesh::kMagic, vmesh::kVersion.major);
+    REQUIRE(parsed);
+    return {parsed->find(fmt::fourcc("SUBM"))->offset + 128 * i, parsed->find(fmt::fourcc("VENC"))->offset + 128 * i};
+}
+
+}  // namespace
+
+TEST_CASE("shared geometry: equal codes under another position offset are stored once (1.2)", "[geometry]") {
+    const vmesh::Mesh mesh = samples::shared_geometry_sample_mesh();
+    auto bytes = vmesh::write(mesh);
+    REQUIRE(bytes);
+    CHECK((*bytes)[6] == vmesh::kMinorShared);
+    auto plain = vmesh::write(samples::compact_sample_mesh(true));
+    REQUIRE(plain);
+    CHECK((*plain)[6] == vmesh::kMinorBase);
+    const auto [subm2, venc2] = subm_venc_at(*bytes, 2);
+    CHECK(get_u32(*bytes, subm2 + 88) == 2);  // submesh 1's, plus one
+    const auto [subm1, venc1] = subm_venc_at(*bytes, 1);
+    for (std::uint64_t k = 0; k < 6; ++k) CHECK(get_u32(*bytes, subm2 + 64 + 4 * k) == get_u32(*bytes, subm1 + 64 + 4 * k));
+    CHECK(get_u32(*bytes, subm2 + 24) == get_u32(*bytes, subm1 + 24));
+    // Brute force: the file is the 1.1 file of the model without the copy plus two records.
+    vmesh::Mesh without = mesh;
+    without.submeshes.erase(without.submeshes.begin() + 2);
+    without.nodes[0].submesh_count = 2;
+    without.nodes[1].first_submesh = 2;
+    auto smaller = vmesh::write(without);
+    REQUIRE(smaller);
+    CHECK(bytes->size() == smaller->size() + 2 * 128);
+
+    auto back = vmesh::read(*bytes);
+    REQUIRE(back);
+    CHECK(back->submeshes[2].geometry_source == 1);
+    CHECK(back->submeshes[1].geometry_source == -1);
+    // Decoded with its own offset: the copy's positions are the source's moved by +8 in x.
+    const auto& p1 = back->submeshes[1].attributes[static_cast<std::size_t>(vmesh::Attribute::Position)];
+    const auto& p2 = back->submeshes[2].attributes[static_cast<std::size_t>(vmesh::Attribute::Position)];
+    REQUIRE(p1.size() == p2.size());
+    for (std::size_t i = 0; i < p1.size(); ++i) CHECK(p2[i] == Approx(i % 3 == 0 ? p1[i] + 8 : p1[i]).margin(1e-5));
+    auto again = vmesh::write(*back);
+    REQUIRE(again);
+    CHECK(*again == *bytes);
+}
+
+TEST_CASE("shared geometry: a damaged sharing submesh names its submesh and field", "[geometry]") {
+    const auto bytes = *vmesh::write(samples::shared_geometry_sample_mesh());
+    const auto [subm2, venc2] = subm_venc_at(bytes, 2);
+    auto with = [&](std::uint64_t at, std::uint32_t v) {
+        auto b = bytes;
+        set_u32(b, at, v);
+        samples::repair_checksums(b);
+        return vmesh::read(b);
+    };
+    for (std::uint32_t source : {3u, 4u, 100u}) {  // itself, a later one, none
+        auto r = with(subm2 + 88, source);
+        REQUIRE_FALSE(r);
+        CHECK(r.error().code == fmt::ErrorCode::BadValue);
+        CHECK(r.error().offset == subm2 + 88);
+    }
+    // Submesh 0's geometry (another stream set): its VENC record differs beyond the offset.
+    auto r = with(subm2 + 88, 1);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadValue);
+    CHECK(r.error().offset >= venc2);
+    CHECK(r.error().offset < venc2 + 128);
+    CHECK_THAT(r.error().message, Catch::Contains("shares submesh 0's geometry"));
+    // Another scale in the sharing record; another vertex count.
+    r = with(venc2 + 68, 0x40000000);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().offset == venc2 + 68);
+    r = with(subm2 + 12, 5);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().code == fmt::ErrorCode::BadValue);
+    CHECK(r.error().offset == subm2 + 12);
+    // A 1.1 file has no geometry source.
+    auto old = bytes;
+    old[6] = static_cast<std::uint8_t>(vmesh::kMinorBase);
+    samples::repair_checksums(old);
+    r = vmesh::read(old);
+    REQUIRE_FALSE(r);
+    CHECK(r.error().offset == subm2 + 88);
 }
