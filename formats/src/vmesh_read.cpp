@@ -128,6 +128,41 @@ fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::
     return at;
 }
 
+// A 1.2 texture record `t` (index `index`, record at file offset `at`) whose data range is an
+// earlier texture's (docs/formats/vmesh.md, "Shared texture data"): the first earlier texture with
+// exactly this range, which must not share itself, and equal size, mip count, encoding, content
+// and stored levels. `t` takes its levels; only the sampler differs.
+using DataRange = std::pair<std::uint32_t, std::uint32_t>;  // a TEXR record's (data_offset, data_size)
+fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const std::vector<DataRange>& ranges,
+                                     std::size_t index, Texture& t,
+                                     std::uint32_t mip_count, std::uint32_t stored_levels, std::uint32_t data_offset,
+                                     std::uint32_t data_size, std::uint64_t at) {
+    const std::string name = "texture " + std::to_string(index);
+    for (std::size_t j = 0; j < earlier.size(); ++j) {
+        const Texture& e = earlier[j];
+        if (e.shares_data_of >= 0 || ranges[j].first != data_offset) continue;
+        const std::string of = name + " shares texture " + std::to_string(j) + "'s data";
+        if (ranges[j].second != data_size)
+            return make_error(ErrorCode::BadLayout, at + 40, of + " but not its data size");
+        if (e.width != t.width || e.height != t.height)
+            return make_error(ErrorCode::BadValue, at, of + " but not its size");
+        if (e.mip_count() != mip_count) return make_error(ErrorCode::BadValue, at + 8, of + " but not its mip count");
+        if (e.encoding != t.encoding) return make_error(ErrorCode::BadValue, at + 12, of + " but not its encoding");
+        if (e.srgb != t.srgb || e.unit_vectors != t.unit_vectors)
+            return make_error(ErrorCode::BadValue, at + 16, of + " but not its content");
+        const std::uint32_t e_stored = e.encoding == TextureEncoding::Rgba8 ? 0 : static_cast<std::uint32_t>(e.stored.size());
+        if (e_stored != stored_levels) return make_error(ErrorCode::BadValue, at + 44, of + " but not its stored levels");
+        t.mips = e.mips;
+        t.stored = e.stored;
+        t.level_count = e.level_count;
+        t.shares_data_of = static_cast<std::int32_t>(j);
+        return {};
+    }
+    return make_error(ErrorCode::BadLayout, at + 36,
+                      name + ": data range (" + std::to_string(data_offset) + ", " + std::to_string(data_size) +
+                          ") neither continues TEXD nor is an earlier texture's");
+}
+
 }  // namespace
 
 #define VERVE_TRY(expr)                      \
@@ -224,6 +259,15 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             for (auto& t : s.textures) t = r.i32();
             std::array<std::uint32_t, kAttributeCount> offsets{};
             for (auto& o : offsets) o = r.u32();
+            // 1.2: geometry_source at +88 (0: own geometry, k + 1: submesh k's); padding before.
+            const std::uint32_t source = r.u32();
+            if (source != 0 && mesh.minor_version < kMinorShared)
+                return make_error(ErrorCode::BadValue, at + 88, "submesh padding is reserved and must be zero");
+            if (source != 0 && (source - 1 >= i || mesh.submeshes[source - 1].geometry_source >= 0))
+                return make_error(ErrorCode::BadValue, at + 88,
+                                  "submesh " + std::to_string(i) + ": geometry source " + std::to_string(source) +
+                                      " is not an earlier submesh that stores its own geometry (1 + its index)");
+            s.geometry_source = static_cast<std::int32_t>(source) - 1;
             for (std::size_t k = r.position() % kSubmeshRecordSize; k < kSubmeshRecordSize; k += 4)
                 VERVE_TRY(expect_zero(r.u32(), at + k, "submesh padding"));
             if (index_size != 2 && index_size != 4)
@@ -259,6 +303,33 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         if (!compact)
             return make_error(ErrorCode::BadLayout, venc_chunk->offset,
                               "VENC is present but every submesh is plain float32 (the chunk is left out then)");
+        // A sharing submesh's record equals its source's but for position_offset.
+        for (std::size_t i = 0; i < *count; ++i) {
+            const std::int32_t src = mesh.submeshes[i].geometry_source;
+            if (src < 0) continue;
+            const auto mine = venc_chunk->payload.subspan(i * kGeometryRecordSize, kGeometryRecordSize);
+            const auto theirs = venc_chunk->payload.subspan(static_cast<std::size_t>(src) * kGeometryRecordSize,
+                                                            kGeometryRecordSize);
+            for (std::size_t k = 0; k < kGeometryRecordSize; ++k)
+                if ((k < kPositionOffsetField || k >= kPositionOffsetField + 12) && mine[k] != theirs[k])
+                    return make_error(ErrorCode::BadValue, venc_chunk->offset + i * kGeometryRecordSize + (k & ~3u),
+                                      "submesh " + std::to_string(i) + " (VENC) shares submesh " + std::to_string(src) +
+                                          "'s geometry but its record differs beyond position_offset");
+        }
+    }
+    // A sharing submesh has its source's vertex and index counts and index size.
+    for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
+        const Submesh& s = mesh.submeshes[i];
+        if (s.geometry_source < 0) continue;
+        const auto src = static_cast<std::size_t>(s.geometry_source);
+        const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
+        const std::string of = "submesh " + std::to_string(i) + " shares submesh " + std::to_string(src) + "'s geometry";
+        if (s.vertex_count != mesh.submeshes[src].vertex_count)
+            return make_error(ErrorCode::BadValue, at + 12, of + " but not its vertex count");
+        if (s.index_type != mesh.submeshes[src].index_type)
+            return make_error(ErrorCode::BadValue, at + 16, of + " but not its index size");
+        if (index_counts[i] != index_counts[src])
+            return make_error(ErrorCode::BadValue, at + 20, of + " but not its index count");
     }
     std::vector<SubmeshShape> shapes;
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
@@ -270,6 +341,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         }
         shape.index_bytes = stored_index_bytes(geometry[i], index_counts[i],
                                                static_cast<std::uint32_t>(mesh.submeshes[i].index_type));
+        shape.geometry_source = mesh.submeshes[i].geometry_source;
         shapes.push_back(shape);
     }
     const BlobLayout blobs = layout_blobs(shapes);
@@ -296,7 +368,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint64_t n = shapes[i].stream_bytes[a];
             VERVE_TRY(load_stream(s, i, Attribute(a), geometry[i], vtxd_chunk.payload.subspan(off, n),
                                   vtxd_chunk.offset + off));
-            vertex_regions.push_back({off, off + n});
+            if (s.geometry_source < 0) vertex_regions.push_back({off, off + n});
         }
         if (stored_index_offsets[i] != blobs.index_offsets[i])
             return make_error(ErrorCode::BadLayout, at + 24,
@@ -305,7 +377,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         const std::uint64_t size = shapes[i].index_bytes;
         VERVE_TRY(load_indices(s, i, geometry[i], index_counts[i], indx_chunk.payload.subspan(off, size),
                                indx_chunk.offset + off));
-        index_regions.push_back({off, off + size});
+        if (s.geometry_source < 0) index_regions.push_back({off, off + size});
         dequantize_geometry(s);
     }
     VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));
@@ -350,6 +422,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         fmt::ByteReader r(texr_chunk->payload);
         std::uint64_t cursor = 0;
         std::vector<Region> regions;
+        std::vector<DataRange> ranges;
         for (std::size_t i = 0; i < *texture_count; ++i) {
             const std::uint64_t at = texr_chunk->offset + i * kTextureRecordSize;
             Texture t;
@@ -369,11 +442,20 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint32_t data_offset = r.u32();
             const std::uint32_t data_size = r.u32();
             const std::uint32_t stored_levels = r.u32();
+            ranges.emplace_back(data_offset, data_size);  // checked below before the next record reads it
             if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize || mip_count == 0 ||
                 mip_count > 15)
                 return make_error(ErrorCode::BadValue, at, "texture " + std::to_string(i) + " has size " +
                                                                std::to_string(t.width) + "x" + std::to_string(t.height) +
                                                                " with " + std::to_string(mip_count) + " mips");
+            // 1.2: a record whose data range is not the next one may share an earlier texture's data.
+            if (data_offset != fmt::align16(cursor) && mesh.minor_version >= kMinorShared) {
+                auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels,
+                                                 data_offset, data_size, at);
+                if (!shared) return shared.error();
+                mesh.textures.push_back(std::move(t));
+                continue;
+            }
             cursor = fmt::align16(cursor);
             if (t.encoding != TextureEncoding::Rgba8) {
                 if (mesh.minor_version == 0 || (t.encoding != TextureEncoding::Png && t.encoding != TextureEncoding::Webp))

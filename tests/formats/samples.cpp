@@ -215,4 +215,31 @@ Mesh encoded_texture_sample_mesh() {
     return m;
 }
 
+Mesh shared_texture_sample_mesh() {
+    Mesh m = encoded_texture_sample_mesh();
+    Texture clamped = m.textures[0];
+    clamped.sampler.wrap_s = clamped.sampler.wrap_t = 0x812F;  // CLAMP_TO_EDGE
+    m.textures.push_back(clamped);
+    Texture raw = sample_mesh().textures[0];
+    m.textures.push_back(raw);
+    raw.sampler.wrap_s = 0x8370;  // MIRRORED_REPEAT
+    raw.sampler.mag_filter = 0x2600;
+    m.textures.push_back(raw);
+    m.submeshes[1].textures[static_cast<std::size_t>(TextureSlot::Base)] = 2;
+    return m;
+}
+
+Mesh shared_geometry_sample_mesh() {
+    Mesh m = compact_sample_mesh(true);
+    Submesh moved = m.submeshes[1];
+    moved.geometry.position_offset[0] += 8;
+    auto& p = moved.attributes[static_cast<std::size_t>(Attribute::Position)];
+    for (std::size_t i = 0; i < p.size(); i += 3) p[i] += 8;
+    m.submeshes.insert(m.submeshes.begin() + 2, moved);
+    m.nodes[0].submesh_count = 3;
+    m.nodes[0].aabb_max[0] += 8;
+    m.nodes[1].first_submesh = 3;
+    return m;
+}
+
 }  // namespace verve::samples

@@ -3,6 +3,7 @@
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
 //
+// vmesh 1.2 adds shared texture data (a TEXR record pointing at an earlier texture's data).
 // vmesh 1.1: the raw layout reads exactly as in C++; compact geometry (VENC: unorm16/oct
 // streams, meshopt coding) is decoded here by vmesh_geometry.js, with C++'s checks; png/webp
 // texture levels are checked here (directory, layout, PNG header) and decoded at upload
@@ -18,8 +19,10 @@ import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
   major: 1,
-  minor: 1
+  minor: 2
 };
+/** The first minor whose TEXR records may share an earlier texture's data (vmesh.md, "Shared texture data"). */
+const MINOR_SHARED = 2;
 export {ATTRIBUTES} from './vmesh_geometry.js';
 export const TEXTURE_SLOTS = ['base', 'metallic_roughness', 'normal', 'emissive', 'occlusion'];
 export const VARIANT = {
@@ -144,14 +147,26 @@ export function readVmesh(input) {
       indices: null,
     };
     const offsets = Array.from({length: 6}, (_, k) => v.getUint32(at + 64 + 4 * k, true));
-    for (let k = 88; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
+    // 1.2: geometry_source at +88 (0: own geometry, k + 1: submesh k's), as vmesh_read.cpp.
+    const source = v.getUint32(at + 88, true);
+    if (source !== 0 && file.minor < MINOR_SHARED) fail('BadValue', fileAt + 88, 'submesh padding is reserved and must be zero');
+    if (source !== 0 && (source - 1 >= i || mesh.submeshes[source - 1].geometrySource >= 0))
+      fail('BadValue', fileAt + 88, `submesh ${i}: geometry source ${source} is not an earlier submesh that stores its own geometry (1 + its index)`);
+    s.geometrySource = source - 1;
+    for (let k = 92; k < SUBMESH_SIZE; k += 4) expectZero(v.getUint32(at + k, true), fileAt + k, 'submesh padding');
     if (s.indexSize !== 2 && s.indexSize !== 4) fail('BadValue', fileAt + 16, `index size ${s.indexSize} is neither 2 nor 4`);
     stored.push({offsets, indexOffset: v.getUint32(at + 24, true), indexCount: v.getUint32(at + 20, true)});
     mesh.submeshes.push(s);
   }
   const geometry = readGeometryRecords(file, stored);
+  checkSharedGeometry(file, mesh, stored, submChunk);
   let vertexBytes = 0, indexBytes = 0;
-  const layout = mesh.submeshes.map((s, i) => {
+  const layout = [];
+  mesh.submeshes.forEach((s, i) => {
+    if (s.geometrySource >= 0) {  // the source's bytes: nothing stored, its offsets
+      layout.push(layout[s.geometrySource]);
+      return;
+    }
     const attributeOffsets = stored[i].offsets.map((o, a) => {
       if (o === ABSENT) return ABSENT;
       vertexBytes = align16(vertexBytes);
@@ -162,7 +177,7 @@ export function readVmesh(input) {
     indexBytes = align16(indexBytes);
     const indexOffset = indexBytes;
     indexBytes += storedIndexBytes(geometry[i], stored[i].indexCount, s.indexSize);
-    return {attributeOffsets, indexOffset};
+    layout.push({attributeOffsets, indexOffset});
   });
   if (vertexBytes !== vtxd.size) fail('BadLayout', vtxd.offset, `VTXD is ${vtxd.size} bytes, the submeshes need ${vertexBytes}`);
   if (indexBytes !== indx.size) fail('BadLayout', indx.offset, `INDX is ${indx.size} bytes, the submeshes need ${indexBytes}`);
@@ -179,12 +194,12 @@ export function readVmesh(input) {
       const {packed, floats} = loadStream(s, i, a, g, vtxd.payload.subarray(off, off + n), vtxd.offset + off);
       s.attributes[a] = floats;
       g.packed[a] = packed;
-      vertexRegions.push([off, off + n]);
+      if (s.geometrySource < 0) vertexRegions.push([off, off + n]);
     }
     if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
     const off = layout[i].indexOffset, size = storedIndexBytes(g, stored[i].indexCount, s.indexSize);
     s.indices = loadIndices(s, i, g, stored[i].indexCount, indx.payload.subarray(off, off + size), indx.offset + off);
-    indexRegions.push([off, off + size]);
+    if (s.geometrySource < 0) indexRegions.push([off, off + size]);
   });
   checkGapsZero(vtxd, vertexRegions);
   checkGapsZero(indx, indexRegions);
@@ -218,7 +233,7 @@ export function readVmesh(input) {
     const count = recordCount(texr, TEXTURE_SIZE);
     if (count === 0) fail('BadLayout', texr.offset, 'TEXR is present but empty');
     let cursor = 0;
-    const regions = [];
+    const regions = [], ranges = [];
     for (let i = 0; i < count; ++i) {
       const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
       const content = v.getUint32(at + 16, true);
@@ -243,6 +258,13 @@ export function readVmesh(input) {
       const storedLevels = v.getUint32(at + 44, true);
       if (t.width === 0 || t.height === 0 || t.width > MAX_TEXTURE_SIZE || t.height > MAX_TEXTURE_SIZE || mipCount === 0 || mipCount > 15)
         fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
+      ranges.push([dataOffset, dataSize]);
+      if (dataOffset !== align16(cursor) && file.minor >= MINOR_SHARED) {
+        shareTextureData(mesh.textures, ranges, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
+        mesh.textures.push(t);
+        continue;
+      }
+      t.sharesDataOf = -1;
       cursor = align16(cursor);
       if (t.encoding !== 1) {
         if (file.minor === 0 || (t.encoding !== 2 && t.encoding !== 3))
@@ -329,6 +351,61 @@ export function readVmesh(input) {
   validateMesh(mesh, locate);
   mesh.submeshes.forEach(narrowIndices);
   return mesh;
+}
+
+/**
+ * 1.2 shared geometry (vmesh_read.cpp, same checks, codes and offsets): a sharing submesh's VENC
+ * record equals its source's but for position_offset (+56..67), then its vertex count, index size
+ * and index count equal the source's.
+ */
+function checkSharedGeometry(file, mesh, stored, submChunk) {
+  const venc = file.find('VENC');
+  if (venc) {
+    mesh.submeshes.forEach((s, i) => {
+      const src = s.geometrySource;
+      if (src < 0) return;
+      const mine = venc.payload.subarray(i * GEOMETRY_RECORD_SIZE), theirs = venc.payload.subarray(src * GEOMETRY_RECORD_SIZE);
+      for (let k = 0; k < GEOMETRY_RECORD_SIZE; ++k)
+        if ((k < 56 || k >= 68) && mine[k] !== theirs[k])
+          fail('BadValue', venc.offset + i * GEOMETRY_RECORD_SIZE + (k & ~3), `submesh ${i} (VENC) shares submesh ${src}'s geometry but its record differs beyond position_offset`);
+    });
+  }
+  mesh.submeshes.forEach((s, i) => {
+    const src = s.geometrySource;
+    if (src < 0) return;
+    const at = submChunk.offset + i * SUBMESH_SIZE, of = `submesh ${i} shares submesh ${src}'s geometry`, o = mesh.submeshes[src];
+    if (s.vertexCount !== o.vertexCount) fail('BadValue', at + 12, `${of} but not its vertex count`);
+    if (s.indexSize !== o.indexSize) fail('BadValue', at + 16, `${of} but not its index size`);
+    if (stored[i].indexCount !== stored[src].indexCount) fail('BadValue', at + 20, `${of} but not its index count`);
+  });
+}
+
+/**
+ * A 1.2 TEXR record whose data range is an earlier texture's (vmesh_read.cpp: share_texture_data,
+ * same checks, codes and offsets): the first earlier texture with exactly this range, not itself
+ * sharing, with equal size, mip count, encoding, content and stored levels. `t` takes its levels.
+ */
+function shareTextureData(earlier, ranges, index, t, mipCount, storedLevels, dataOffset, dataSize, at) {
+  const name = `texture ${index}`;
+  for (let j = 0; j < earlier.length; ++j) {
+    const e = earlier[j];
+    if (e.sharesDataOf >= 0 || ranges[j][0] !== dataOffset) continue;
+    const of = `${name} shares texture ${j}'s data`;
+    if (ranges[j][1] !== dataSize) fail('BadLayout', at + 40, `${of} but not its data size`);
+    if (e.width !== t.width || e.height !== t.height) fail('BadValue', at, `${of} but not its size`);
+    if (e.mipCount !== mipCount) fail('BadValue', at + 8, `${of} but not its mip count`);
+    if (e.encoding !== t.encoding) fail('BadValue', at + 12, `${of} but not its encoding`);
+    if (e.content !== t.content) fail('BadValue', at + 16, `${of} but not its content`);
+    const eStored = e.encoding === 1 ? 0 : e.storedLevels;
+    if (eStored !== storedLevels) fail('BadValue', at + 44, `${of} but not its stored levels`);
+    t.storedLevels = e.storedLevels;
+    t.mipCount = e.mipCount;
+    t.mips = e.mips;
+    if (e.files) t.files = e.files;
+    t.sharesDataOf = j;
+    return;
+  }
+  fail('BadLayout', at + 36, `${name}: data range (${dataOffset}, ${dataSize}) neither continues TEXD nor is an earlier texture's`);
 }
 
 /**
