@@ -78,7 +78,7 @@ int emit_slurm(const std::vector<BatchItem>& items, const Options& options, std:
     job.shards = shards;
     const auto written = write_slurm_job(items, options, job);
     if (!written) {
-        std::cerr << diag::format(written.error()) << "\n";
+        diag::print(std::cerr, written.error());
         return diag::to_int(written.error().code == "IoError" ? ExitCode::Io : ExitCode::CommandLine);
     }
     std::cerr << "gl_asset_gen batch: " << written->assets << " assets in " << written->shards
@@ -135,19 +135,20 @@ int batch_main(int argc, char** argv) {
     apply_limit_flags(limits, options);
 
     if (shard_list.empty() && (sources.empty() || out_dir.empty())) {
-        std::cerr << "gl_asset_gen batch: INPUT... and --out-dir are required (or --shard LIST)\n"
-                  << "Run with --help for more information.\n";
+        diag::print(std::cerr, diag::error("CommandLine", "gl_asset_gen batch",
+                                           "INPUT... and --out-dir are required (or --shard LIST)"));
+        std::cerr << "Run with --help for more information.\n";
         return diag::to_int(ExitCode::CommandLine);
     }
     if (!shard_list.empty() && (!sources.empty() || !out_dir.empty())) {
-        std::cerr
-            << "gl_asset_gen batch: --shard names the inputs and outputs itself: no INPUT or --out-dir\n";
+        diag::print(std::cerr, diag::error("CommandLine", "gl_asset_gen batch",
+                                           "--shard names the inputs and outputs itself: no INPUT or --out-dir"));
         return diag::to_int(ExitCode::CommandLine);
     }
     auto items =
         shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
     if (!items) {
-        std::cerr << diag::format(items.error()) << "\n";
+        diag::print(std::cerr, items.error());
         return diag::to_int(ExitCode::CommandLine);
     }
 
@@ -163,14 +164,14 @@ int batch_main(int argc, char** argv) {
         auto text = ninja_file(*items, self_executable(argv[0]), words,
                                ninja_path.has_parent_path() ? ninja_path.parent_path() : fs::path("."), options);
         if (!text) {
-            std::cerr << diag::format(text.error()) << "\n";
+            diag::print(std::cerr, text.error());
             return diag::to_int(ExitCode::CommandLine);
         }
         const std::vector<std::uint8_t> bytes(text->begin(), text->end());
         std::error_code ec;
         if (ninja_path.has_parent_path()) fs::create_directories(ninja_path.parent_path(), ec);
         if (auto w = fmt::write_file_atomic(ninja_path, bytes); !w) {
-            std::cerr << emit_ninja << ": error[IoError]: " << w.error().message << "\n";
+            diag::print(std::cerr, diag::error("IoError", emit_ninja, w.error().message));
             return diag::to_int(ExitCode::Io);
         }
         return 0;
@@ -197,7 +198,7 @@ int batch_main(int argc, char** argv) {
         const std::string json = batch_report_json(*items, results);
         const std::vector<std::uint8_t> bytes(json.begin(), json.end());
         if (auto w = fmt::write_file_atomic(report, bytes); !w) {
-            std::cerr << report << ": error[IoError]: " << w.error().message << "\n";
+            diag::print(std::cerr, diag::error("IoError", report, w.error().message));
             if (exit == 0) exit = diag::to_int(ExitCode::Io);
         }
     }

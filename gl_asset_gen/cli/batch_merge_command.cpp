@@ -27,14 +27,14 @@ int batch_merge_main(int argc, char** argv) {
 
     const auto merged = merge_shard_reports(dir);
     if (!merged) {
-        std::cerr << diag::format(merged.error()) << "\n";
+        diag::print(std::cerr, merged.error());
         const std::string& code = merged.error().code;
         if (code == "BatchShardMissing" || code == "IoError") return diag::to_int(diag::ExitCode::Io);
         return diag::to_int(diag::ExitCode::InvalidInput);
     }
     const std::vector<std::uint8_t> bytes(merged->json.begin(), merged->json.end());
     if (auto w = fmt::write_file_atomic(report, bytes); !w) {
-        std::cerr << report << ": error[IoError]: " << w.error().message << "\n";
+        diag::print(std::cerr, diag::error("IoError", report, w.error().message));
         return diag::to_int(diag::ExitCode::Io);
     }
     std::cerr << "gl_asset_gen batch-merge: " << merged->assets << " assets from " << merged->shards
