@@ -1,6 +1,7 @@
 // ltc.bin: round trip, half storage and invariants.
 #include <catch2/catch.hpp>
 
+#include "round_trip.h"
 #include "samples.h"
 
 using namespace verve;
@@ -9,18 +10,11 @@ using namespace verve::ltc;
 TEST_CASE("ltc: write -> read -> write is byte-identical in both encodings", "[ltc]") {
     for (Encoding e : {Encoding::Float32, Encoding::Float16}) {
         const Tables t = samples::sample_ltc(e);
-        auto first = write(t);
-        REQUIRE(first.ok());
-        auto back = read(*first);
-        INFO((back.ok() ? "" : back.error().message));
-        REQUIRE(back.ok());
-        auto second = write(*back);
-        REQUIRE(second.ok());
-        CHECK(*second == *first);
-        CHECK(back->size == 4);
-        CHECK(back->stats.size() == 16);
-        if (e == Encoding::Float32) CHECK(back->ltc1 == t.ltc1);
-        if (e == Encoding::Float16) CHECK(back->ltc1[5][0] == Approx(t.ltc1[5][0]).epsilon(1e-3));
+        const Tables back = samples::rewrite_identical(t, &ltc::read);
+        CHECK(back.size == 4);
+        CHECK(back.stats.size() == 16);
+        if (e == Encoding::Float32) CHECK(back.ltc1 == t.ltc1);
+        if (e == Encoding::Float16) CHECK(back.ltc1[5][0] == Approx(t.ltc1[5][0]).epsilon(1e-3));
     }
 }
 

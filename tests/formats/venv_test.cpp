@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "repair_checksums.h"
+#include "round_trip.h"
 #include "samples.h"
 #include "verve/formats/half.h"
 
@@ -13,20 +14,13 @@ using namespace verve::venv;
 
 TEST_CASE("venv: write -> read -> write is byte-identical", "[venv]") {
     const Environment env = samples::sample_environment();
-    auto first = write(env);
-    REQUIRE(first.ok());
-    auto back = read(*first);
-    INFO((back.ok() ? "" : back.error().message));
-    REQUIRE(back.ok());
-    auto second = write(*back);
-    REQUIRE(second.ok());
-    CHECK(*second == *first);
-    CHECK(back->fast);
-    CHECK(back->levels.size() == 4);
-    CHECK(back->levels[3].texels == env.levels[3].texels);
-    CHECK(back->sh == env.sh);
-    CHECK(back->dfg.texels == env.dfg.texels);
-    CHECK(back->source.nan_count == 3);
+    const Environment back = samples::rewrite_identical(env, &venv::read);
+    CHECK(back.fast);
+    CHECK(back.levels.size() == 4);
+    CHECK(back.levels[3].texels == env.levels[3].texels);
+    CHECK(back.sh == env.sh);
+    CHECK(back.dfg.texels == env.dfg.texels);
+    CHECK(back.source.nan_count == 3);
 }
 
 TEST_CASE("venv: the DFG table is optional", "[venv]") {
