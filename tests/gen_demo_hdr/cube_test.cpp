@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cube_fill.h"
 #include "verve/gen_demo_hdr/cube.h"
 #include "verve/gen_demo_hdr/projection.h"
 
@@ -57,14 +58,7 @@ TEST_CASE("downsampling preserves the integral", "[cube]") {
 TEST_CASE("bilinear lookups are continuous across face edges and corners", "[cube]") {
     // A smooth function of direction sampled on an 8^2 cube: lookups on either side of an edge or
     // corner must agree to the resolution of the map.
-    CubeMap c(8);
-    for (int f = 0; f < kFaces; ++f)
-        for (std::uint32_t y = 0; y < 8; ++y)
-            for (std::uint32_t x = 0; x < 8; ++x) {
-                const Vec3 d = texel_direction(f, 8, x, y);
-                float* p = &c.rgb[c.texel_index(f, x, y)];
-                p[0] = 1 + d[0], p[1] = 1 + d[1], p[2] = 1 + d[2];
-            }
+    const CubeMap c = test::cube_of(8, [](const Vec3& d) { return Vec3{1 + d[0], 1 + d[1], 1 + d[2]}; });
     const CubeSampler s(std::vector<CubeMap>{c});
     for (const Vec3 d :
          {Vec3{1, 1, 0.3f}, Vec3{1, -0.2f, 1}, Vec3{-1, 1, 1}, Vec3{0.4f, -1, -1}, Vec3{1, 1, 1}}) {

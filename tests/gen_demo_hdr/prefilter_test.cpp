@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cube_energy.h"
+#include "cube_fill.h"
 #include "verve/gen_demo_hdr/prefilter.h"
 
 using namespace verve::ibl;
@@ -25,14 +26,8 @@ double rel_rmse(const CubeMap& a, const CubeMap& b) {
 
 // A smooth sky with a bright 2 x 2 spot near a cube edge (the near/far split's hard case).
 CubeMap spot_sky(std::uint32_t n) {
-    CubeMap c(n);
-    for (int f = 0; f < kFaces; ++f)
-        for (std::uint32_t y = 0; y < n; ++y)
-            for (std::uint32_t x = 0; x < n; ++x) {
-                const Vec3 d = texel_direction(f, n, x, y);
-                float* q = &c.rgb[c.texel_index(f, x, y)];
-                q[0] = 1.0f + d[0] * d[1] * 3, q[1] = 2.0f + 1.5f * d[2], q[2] = std::exp(2 * d[1]);
-            }
+    CubeMap c = test::cube_of(
+        n, [](const Vec3& d) { return Vec3{1.0f + d[0] * d[1] * 3, 2.0f + 1.5f * d[2], std::exp(2 * d[1])}; });
     for (std::uint32_t y = 10; y < 12; ++y)
         for (std::uint32_t x = n - 2; x < n; ++x)
             for (int k = 0; k < 3; ++k) c.rgb[c.texel_index(4, x, y) + std::size_t(k)] = 500.0f;

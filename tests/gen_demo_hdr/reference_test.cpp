@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cube_fill.h"
 #include "verve/formats/half.h"
 #include "verve/gen_demo_hdr/ggx.h"
 #include "verve/gen_demo_hdr/pipeline.h"
@@ -34,14 +35,8 @@ double first_moment(float roughness) {
 
 TEST_CASE("reference: the brute-force integral of a linear environment has the closed form", "[reference]") {
     // L(l) = (1 + l.x, 2 + 0.5 l.y, 1 - 0.75 l.z), set at the texel centres of a 128^2 cube.
-    CubeMap c(128);
-    for (int f = 0; f < kFaces; ++f)
-        for (std::uint32_t y = 0; y < 128; ++y)
-            for (std::uint32_t x = 0; x < 128; ++x) {
-                const Vec3 d = texel_direction(f, 128, x, y);
-                float* p = &c.rgb[c.texel_index(f, x, y)];
-                p[0] = 1 + d[0], p[1] = 2 + 0.5f * d[1], p[2] = 1 - 0.75f * d[2];
-            }
+    const CubeMap c =
+        test::cube_of(128, [](const Vec3& d) { return Vec3{1 + d[0], 2 + 0.5f * d[1], 1 - 0.75f * d[2]}; });
     const std::vector<Vec3> dirs = {
         {1, 0, 0}, {0, -1, 0}, {0.6f, 0.48f, -0.64f}, {0.57735f, 0.57735f, 0.57735f}};
     for (const float r : {0.25f, 0.5f, 1.0f}) {

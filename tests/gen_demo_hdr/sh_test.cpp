@@ -4,22 +4,19 @@
 
 #include <cmath>
 
+#include "cube_fill.h"
 #include "verve/gen_demo_hdr/sh.h"
 
 using namespace verve::ibl;
 
 namespace {
 
+// A grey cube map: f(direction) in every channel.
 CubeMap fill(std::uint32_t n, float (*f)(const Vec3&)) {
-    CubeMap c(n);
-    for (int face = 0; face < kFaces; ++face)
-        for (std::uint32_t y = 0; y < n; ++y)
-            for (std::uint32_t x = 0; x < n; ++x) {
-                const float v = f(texel_direction(face, n, x, y));
-                float* p = &c.rgb[c.texel_index(face, x, y)];
-                p[0] = p[1] = p[2] = v;
-            }
-    return c;
+    return test::cube_of(n, [f](const Vec3& d) {
+        const float v = f(d);
+        return Vec3{v, v, v};
+    });
 }
 
 }  // namespace
