@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cube_energy.h"
+#include "scratch_dir.h"
 #include "verve/formats/dfg.h"
 #include "verve/formats/half.h"
 #include "verve/formats/venv.h"
@@ -26,11 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir() {
-    const fs::path d = fs::path(VERVE_BINARY_DIR) / "gen_demo_hdr_test_tmp";
-    fs::create_directories(d);
-    return d;
-}
+fs::path temp_dir() { return verve::test_support::scratch_dir("gen_demo_hdr_test_tmp"); }
 
 fs::path write_exr(const std::string& name, const Image& image) {
     const fs::path p = temp_dir() / name;

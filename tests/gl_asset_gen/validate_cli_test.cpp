@@ -11,16 +11,13 @@
 
 #include "test_gltf.h"
 #include "process.h"
+#include "scratch_dir.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir() {
-    const fs::path d = fs::path(VERVE_BINARY_DIR) / "validate_cli_test";
-    fs::create_directories(d);
-    return d;
-}
+fs::path dir() { return verve::test_support::scratch_dir("validate_cli_test"); }
 
 // Standard output only (into *out): --json's document must stand alone.
 int run(const std::string& args, std::string* out = nullptr) {
