@@ -209,8 +209,25 @@ MeshoptAsset meshopt_asset(const Grid& g, const char* ext, Fallback fallback) {
     return a;
 }
 
-std::optional<Document> load_text(const std::string& text, verve::diag::Reporter& r) {
-    return load_from_memory(std::vector<std::uint8_t>(text.begin(), text.end()), "test.gltf", ".", r);
+// `base` with buffer 0's bytes replaced by `buffer` (a damaged stream), loaded: a failed decode
+// must be an error with a pointer, and whatever decodes goes through compile() like plain data
+// (never a crash). Returns whether it loaded.
+bool load_damaged(const json& base, std::vector<std::uint8_t> buffer) {
+    json j = base;
+    Bin bin;
+    bin.bytes = std::move(buffer);
+    j["buffers"][0]["uri"] = bin.uri();
+    verve::diag::Reporter r;
+    auto doc = load_json(j, r);
+    if (!doc) {
+        REQUIRE(r.has_errors());
+        CHECK(!r.diagnostics().front().pointer.empty());
+        return false;
+    }
+    Options o;
+    o.optimize = false;
+    (void)compile(*doc, o, r);
+    return true;
 }
 
 // A .glb of `j` whose BIN chunk is `bin` (buffer 0 then has no uri).
@@ -311,7 +328,7 @@ TEST_CASE("meshopt: every mode and filter decodes, with and without fallback buf
             INFO(ext << " fallback " << int(fb));
             const MeshoptAsset a = meshopt_asset(g, ext, fb);
             verve::diag::Reporter r;
-            auto doc = load_text(a.j.dump(), r);
+            auto doc = load_json(a.j, r);
             INFO(first_error(r));
             REQUIRE(doc);
             check_decoded_grid(*doc, g);
@@ -338,7 +355,7 @@ TEST_CASE("meshopt: parameters that break the extension's rules are errors at th
         j["bufferViews"][1]["extensions"]["EXT_meshopt_compression"][key.substr(1)] = value;
         verve::diag::Reporter r;
         INFO(key << " = " << value.dump());
-        CHECK_FALSE(load_text(j.dump(), r));
+        CHECK_FALSE(load_json(j, r));
         REQUIRE(r.has_errors());
         // Either validate() or the decoder (which then names the accessors) catches it first.
         const auto& d = r.diagnostics().front();
@@ -350,7 +367,7 @@ TEST_CASE("meshopt: parameters that break the extension's rules are errors at th
     json j = meshopt_asset(g, "KHR_meshopt_compression", Fallback::None).j;
     j["bufferViews"][1]["extensions"]["KHR_meshopt_compression"]["filter"] = "COLOR";
     verve::diag::Reporter r;
-    CHECK_FALSE(load_text(j.dump(), r));
+    CHECK_FALSE(load_json(j, r));
     CHECK(first_error(r) == "MeshoptUnsupported");
 }
 
@@ -366,7 +383,7 @@ TEST_CASE("meshopt: every truncation and bit flip of every stream is an error or
             json j = a.j;
             j["bufferViews"][view]["extensions"]["EXT_meshopt_compression"]["byteLength"] = len;
             verve::diag::Reporter r;
-            CHECK_FALSE(load_text(j.dump(), r));
+            CHECK_FALSE(load_json(j, r));
             REQUIRE(r.has_errors());
             CHECK(r.diagnostics().front().code == "MeshoptDecodeFailed");
             CHECK(r.diagnostics().front().pointer == ext);
@@ -377,22 +394,8 @@ TEST_CASE("meshopt: every truncation and bit flip of every stream is an error or
             for (int bit = 0; bit < 8; ++bit) {
                 std::vector<std::uint8_t> c = a.compressed;
                 c[a.stream_offset[view] + byte] ^= std::uint8_t(1u << bit);
-                json j = a.j;
-                Bin bin;
-                bin.bytes = c;
-                j["buffers"][0]["uri"] = bin.uri();
-                verve::diag::Reporter r;
-                auto doc = load_text(j.dump(), r);
                 ++runs;
-                if (!doc) {
-                    ++errors;
-                    REQUIRE(r.has_errors());
-                    CHECK(!r.diagnostics().front().pointer.empty());
-                    continue;
-                }
-                Options o;
-                o.optimize = false;
-                (void)compile(*doc, o, r);
+                if (!load_damaged(a.j, std::move(c))) ++errors;
             }
         }
     }
@@ -492,7 +495,7 @@ TEST_CASE("Draco: a stream of ours decodes to the encoded triangles within its q
         INFO("method " << method);
         const DracoAsset a = draco_asset(g, 14, method);
         verve::diag::Reporter r;
-        auto doc = load_text(a.j.dump(), r);
+        auto doc = load_json(a.j, r);
         INFO(first_error(r));
         REQUIRE(doc);
         Options o;
@@ -518,7 +521,7 @@ TEST_CASE("Draco: counts, ids and attributes that disagree with the stream are e
     const DracoAsset a = draco_asset(g, 12, draco::MESH_EDGEBREAKER_ENCODING);
     auto run = [](const json& j) {
         verve::diag::Reporter r;
-        CHECK_FALSE(load_text(j.dump(), r));
+        CHECK_FALSE(load_json(j, r));
         REQUIRE(r.has_errors());
         return r.diagnostics().front();
     };
@@ -554,7 +557,7 @@ TEST_CASE("Draco: every truncation and bit flip is an error naming the accessors
             json j = a.j;
             j["bufferViews"][0]["byteLength"] = len;
             verve::diag::Reporter r;
-            auto doc = load_text(j.dump(), r);
+            auto doc = load_json(j, r);
             if (doc) {  // a prefix that still decodes must then be caught by the counts
                 FAIL("truncated to " << len << " bytes, the stream still loaded");
             }
@@ -566,21 +569,9 @@ TEST_CASE("Draco: every truncation and bit flip is an error naming the accessors
         }
         for (std::size_t byte = 0; byte < a.stream.size(); ++byte) {
             for (int bit = 0; bit < 8; ++bit) {
-                json j = a.j;
-                Bin bin;
-                bin.bytes = a.stream;
-                bin.bytes[byte] ^= std::uint8_t(1u << bit);
-                j["buffers"][0]["uri"] = bin.uri();
-                verve::diag::Reporter r;
-                auto doc = load_text(j.dump(), r);
-                if (!doc) {
-                    REQUIRE(r.has_errors());
-                    CHECK(!r.diagnostics().front().pointer.empty());
-                    continue;
-                }
-                Options o;
-                o.optimize = false;
-                (void)compile(*doc, o, r);
+                std::vector<std::uint8_t> c = a.stream;
+                c[byte] ^= std::uint8_t(1u << bit);
+                (void)load_damaged(a.j, std::move(c));
             }
         }
     }
