@@ -15,14 +15,19 @@ Image two_texels(std::array<float, 4> a, std::array<float, 4> b) {
     return img;
 }
 
+// A width x height image of one value in every channel.
+Image uniform_image(std::uint32_t width, std::uint32_t height, float value) {
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.assign(std::size_t(width) * height * 4, value);
+    return img;
+}
+
 }  // namespace
 
 TEST_CASE("mip chains go down to 1x1 with the vmesh sizes", "[textures]") {
-    Image img;
-    img.width = 5;
-    img.height = 3;
-    img.rgba.assign(5 * 3 * 4, 0.5f);
-    const auto t = build_texture(img, ColorRole::Linear, 0);
+    const auto t = build_texture(uniform_image(5, 3, 0.5f), ColorRole::Linear, 0);
     REQUIRE(t.mips.size() == 3);  // 5x3, 2x1, 1x1
     CHECK(t.mips[0].size() == 5 * 3 * 4);
     CHECK(t.mips[1].size() == 2 * 1 * 4);
@@ -55,11 +60,7 @@ TEST_CASE("normal-map mips are renormalised", "[textures]") {
 }
 
 TEST_CASE("textures larger than the maximum size are downscaled, aspect ratio kept", "[textures]") {
-    Image img;
-    img.width = 64;
-    img.height = 16;
-    img.rgba.assign(64 * 16 * 4, 1.0f);
-    const auto t = build_texture(img, ColorRole::Linear, 16);
+    const auto t = build_texture(uniform_image(64, 16, 1.0f), ColorRole::Linear, 16);
     CHECK(t.width == 16);
     CHECK(t.height == 4);
     CHECK(t.mips.size() == 5);  // 16x4, 8x2, 4x1, 2x1, 1x1
