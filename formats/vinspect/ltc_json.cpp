@@ -9,9 +9,7 @@ namespace verve::inspect {
 using namespace ltc;
 
 Json ltc_json(const Tables& t, const Options& options) {
-    Json j;
-    j["format"] = "ltc";
-    j["version"] = std::to_string(ltc::kVersion.major) + "." + std::to_string(ltc::kVersion.minor);
+    Json j = format_head("ltc", ltc::kVersion.major, ltc::kVersion.minor);
     j["size"] = t.size;
     j["encoding"] = encoding_name(t.encoding);
     j["axes"] = {{"x", roughness_axis_name(t.roughness_axis)}, {"y", theta_axis_name(t.theta_axis)}};

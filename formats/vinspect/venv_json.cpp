@@ -74,9 +74,7 @@ Json faces_json(const Level& level, float scale) {
 }  // namespace
 
 Json venv_json(const Environment& env, const Options& options) {
-    Json j;
-    j["format"] = "venv";
-    j["version"] = std::to_string(venv::kVersion.major) + "." + std::to_string(env.minor_version);
+    Json j = format_head("venv", venv::kVersion.major, env.minor_version);
     j["face_size"] = env.face_size;
     j["radiance_scale"] = env.radiance_scale;
     j["fast"] = env.fast;

@@ -109,9 +109,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
 }  // namespace
 
 Json vmesh_json(const Mesh& mesh, const Options& options) {
-    Json j;
-    j["format"] = "vmesh";
-    j["version"] = std::to_string(vmesh::kVersion.major) + "." + std::to_string(mesh.minor_version);
+    Json j = format_head("vmesh", vmesh::kVersion.major, mesh.minor_version);
     j["provenance"] = {{"generator", mesh.provenance.generator},
                        {"generator_version", mesh.provenance.generator_version},
                        {"options_hash", mesh.provenance.options_hash}};
