@@ -4,6 +4,8 @@
 // are free (the optimizer and the codecs reorder them).
 #pragma once
 
+#include <catch2/catch.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,9 +17,29 @@
 #include <tuple>
 #include <vector>
 
+#include "verve/diag/diagnostics.h"
 #include "verve/formats/vmesh.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 namespace verve::gl_asset_gen::test {
+
+// Every diagnostic of `reporter`, one formatted line each (for INFO when a compilation fails).
+inline std::string all_diagnostics(const diag::Reporter& reporter) {
+    std::string out;
+    for (const auto& d : reporter.diagnostics()) out += diag::format(d) + "\n";
+    return out;
+}
+
+// The mesh of `doc` compiled with meshoptimizer's passes off (Options::optimize), as these
+// comparisons compile it; REQUIREs success, with every diagnostic in the failure's message.
+inline vmesh::Mesh compile_unoptimized(const Document& doc, diag::Reporter& reporter) {
+    Options o;
+    o.optimize = false;
+    auto c = compile(doc, o, reporter);
+    INFO(all_diagnostics(reporter));
+    REQUIRE(c);
+    return std::move(c->mesh);
+}
 
 struct Corner {
     std::array<double, 3> p{};

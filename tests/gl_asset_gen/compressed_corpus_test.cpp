@@ -57,17 +57,9 @@ verve::vmesh::Mesh compile_file(const fs::path& path) {
     verve::diag::Reporter r;
     LoadFailure failure;
     auto doc = load(path, r, failure);
-    std::string errors;
-    for (const auto& d : r.diagnostics()) errors += verve::diag::format(d) + "\n";
-    INFO(errors);
+    INFO(all_diagnostics(r));
     REQUIRE(doc);
-    Options o;
-    o.optimize = false;
-    auto c = compile(*doc, o, r);
-    for (const auto& d : r.diagnostics()) errors += verve::diag::format(d) + "\n";
-    INFO(errors);
-    REQUIRE(c);
-    return std::move(c->mesh);
+    return compile_unoptimized(*doc, r);
 }
 
 // Ours on `compressed` against ours on glTF-Transform's plain rewrite of it (which our decoders

@@ -304,12 +304,8 @@ void check_decoded_grid(const Document& doc, const Grid& g) {
 }
 
 void check_compiles_to_grid(const Document& doc, const Grid& g) {
-    Options o;
-    o.optimize = false;
     verve::diag::Reporter r;
-    auto c = compile(doc, o, r);
-    REQUIRE(c);
-    const auto got = triangles_of(c->mesh);
+    const auto got = triangles_of(compile_unoptimized(doc, r));
     auto ref = reference_triangles(g);
     const auto twice = ref;
     ref.insert(ref.end(), twice.begin(), twice.end());  // two primitives over the same grid
@@ -498,14 +494,7 @@ TEST_CASE("Draco: a stream of ours decodes to the encoded triangles within its q
         auto doc = load_json(a.j, r);
         INFO(first_error(r));
         REQUIRE(doc);
-        Options o;
-        o.optimize = false;
-        auto c = compile(*doc, o, r);
-        std::string all;
-        for (const auto& d : r.diagnostics()) all += verve::diag::format(d) + "\n";
-        INFO(all);
-        REQUIRE(c);
-        const auto got = triangles_of(c->mesh);
+        const auto got = triangles_of(compile_unoptimized(*doc, r));
         const auto ref = reference_triangles(g);
         REQUIRE(got.size() == ref.size());
         // 14 bits over the grid's 2-unit extent; normals 10 bits (octahedral).

@@ -204,16 +204,6 @@ std::vector<Triangle> reference(const Scene& s) {
     return out;
 }
 
-std::optional<Document> load_scene(const json& j, verve::diag::Reporter& r) {
-    return load_json(j, r);
-}
-
-std::string all(const verve::diag::Reporter& r) {
-    std::string out;
-    for (const auto& d : r.diagnostics()) out += verve::diag::format(d) + "\n";
-    return out;
-}
-
 bool has(const verve::diag::Reporter& r, const std::string& code, verve::diag::Severity sev,
          const std::string& pointer) {
     for (const auto& d : r.diagnostics())
@@ -226,29 +216,26 @@ bool has(const verve::diag::Reporter& r, const std::string& code, verve::diag::S
 TEST_CASE("skin: a skinned strip bakes to independent linear blend skinning, node transform ignored", "[skin]") {
     const Scene s = make_scene();
     verve::diag::Reporter r;
-    auto doc = load_scene(s.j, r);
-    INFO(all(r));
+    auto doc = load_json(s.j, r);
+    INFO(all_diagnostics(r));
     REQUIRE(doc);
-    Options o;
-    o.optimize = false;
-    auto c = compile(*doc, o, r);
-    REQUIRE(c);
+    const verve::vmesh::Mesh mesh = compile_unoptimized(*doc, r);
     CHECK(has(r, "SkinBaked", verve::diag::Severity::Warning, "/nodes/0/skin"));
-    const auto got = triangles_of(c->mesh);
+    const auto got = triangles_of(mesh);
     const auto ref = reference(s);
     REQUIRE(got.size() == ref.size());
     const Match m = match_triangles(got, ref, 1e-5, 1e-5);
     INFO("max position error " << m.max_position_error << ", normal " << m.max_normal_error);
     CHECK(m.unmatched == 0);
-    REQUIRE(c->mesh.nodes.size() == 1);
-    CHECK(c->mesh.nodes[0].name == "skinned");
+    REQUIRE(mesh.nodes.size() == 1);
+    CHECK(mesh.nodes[0].name == "skinned");
 }
 
 TEST_CASE("skin: morph deltas of a skinned mesh take the blended linear part", "[skin]") {
     const Scene s = make_scene();
     verve::diag::Reporter r;
-    auto doc = load_scene(s.j, r);
-    INFO(all(r));
+    auto doc = load_json(s.j, r);
+    INFO(all_diagnostics(r));
     REQUIRE(doc);
     auto baked = bake_skins(*doc, Options{}, r);
     REQUIRE(baked);
@@ -281,16 +268,16 @@ TEST_CASE("skin and animations: warnings, errors with --strict", "[skin]") {
                           {"samplers", {{{"input", 7}, {"output", 8}}}}}};
     {
         verve::diag::Reporter r;
-        auto doc = load_scene(s.j, r);
+        auto doc = load_json(s.j, r);
         REQUIRE(doc);
         const bool ok = compile(*doc, Options{}, r).has_value();
-        INFO(all(r));
+        INFO(all_diagnostics(r));
         CHECK(ok);
         CHECK(has(r, "AnimationIgnored", verve::diag::Severity::Warning, "/animations/0"));
     }
     verve::diag::Reporter r;
-    auto doc = load_scene(s.j, r);
-    INFO(all(r));
+    auto doc = load_json(s.j, r);
+    INFO(all_diagnostics(r));
     REQUIRE(doc);
     Options strict;
     strict.strict = true;
@@ -302,12 +289,12 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
     Scene s = make_scene();
     {
         verve::diag::Reporter r;
-        auto doc = load_scene(s.j, r);
+        auto doc = load_json(s.j, r);
         REQUIRE(doc);
         Options strict;
         strict.strict = true;
         CHECK_FALSE(compile(*doc, strict, r));
-        INFO(all(r));
+        INFO(all_diagnostics(r));
         // The scene's weights do not sum to 1 on purpose: --strict refuses that validator Error
         // first (compilation tolerates it otherwise), and the compiler's own findings wait for it.
         CHECK(has(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", verve::diag::Severity::Error,
@@ -316,7 +303,7 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
     {
         // The skin baking itself, on its own: with --strict a skinned node is an error.
         verve::diag::Reporter r;
-        auto doc = load_scene(s.j, r);
+        auto doc = load_json(s.j, r);
         REQUIRE(doc);
         Options strict;
         strict.strict = true;
@@ -332,8 +319,8 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
     bin.bytes = bytes;
     s.j["buffers"][0]["uri"] = bin.uri();
     verve::diag::Reporter r;
-    auto doc = load_scene(s.j, r);
-    INFO(all(r));
+    auto doc = load_json(s.j, r);
+    INFO(all_diagnostics(r));
     REQUIRE(doc);
     CHECK_FALSE(compile(*doc, Options{}, r));
     // The validator's data pass finds it first, at the attribute that names the accessor (as
