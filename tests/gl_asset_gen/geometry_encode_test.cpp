@@ -19,43 +19,23 @@ namespace {
 
 constexpr float kDelta = 1234.567f;  // the morph target lifts one corner 1234 units: 1000x the mesh
 
-// A 1 x 1 quad (z = 0, normals +Z) with one morph target moving vertex 2 by kDelta along z.
+// test_gltf.h's 1 x 1 quad (z = 0, normals +Z, UVs) with one morph target moving vertex 2 by
+// kDelta along z (its deltas in a second buffer).
 nlohmann::json morphed_quad() {
+    nlohmann::json j = test::quad_document();
     test::Bin bin;
-    const std::vector<float> pos{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
-    const std::vector<float> nrm{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-    const std::vector<float> delta{0, 0, 0, 0, 0, 0, 0, 0, kDelta, 0, 0, 0};
-    const std::vector<std::uint16_t> idx{0, 1, 2, 0, 2, 3};
-    const std::size_t p = bin.append(pos), n = bin.append(nrm), d = bin.append(delta), i = bin.append(idx);
-    nlohmann::json j;
-    j["asset"] = {{"version", "2.0"}};
-    j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
-    j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", p}, {"byteLength", 48}},
-                        {{"buffer", 0}, {"byteOffset", n}, {"byteLength", 48}},
-                        {{"buffer", 0}, {"byteOffset", d}, {"byteLength", 48}},
-                        {{"buffer", 0}, {"byteOffset", i}, {"byteLength", 12}}};
-    j["accessors"] = {{{"bufferView", 0},
-                       {"componentType", 5126},
-                       {"count", 4},
-                       {"type", "VEC3"},
-                       {"min", {0, 0, 0}},
-                       {"max", {1, 1, 0}}},
-                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
-                      {{"bufferView", 2},
-                       {"componentType", 5126},
-                       {"count", 4},
-                       {"type", "VEC3"},
-                       {"min", {0, 0, 0}},
-                       {"max", {0, 0, kDelta}}},
-                      {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
-    j["meshes"] = {{{"primitives",
-                     {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}},
-                       {"indices", 3},
-                       {"targets", {{{"POSITION", 2}}}}}}},
-                    {"weights", {0.5}}}};
-    j["nodes"] = {{{"mesh", 0}}};
-    j["scenes"] = {{{"nodes", {0}}}};
-    j["scene"] = 0;
+    bin.append(std::vector<float>{0, 0, 0, 0, 0, 0, 0, 0, kDelta, 0, 0, 0});
+    j["buffers"].push_back({{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}});
+    const std::size_t view = j["bufferViews"].size(), accessor = j["accessors"].size();
+    j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", 48}});
+    j["accessors"].push_back({{"bufferView", view},
+                              {"componentType", 5126},
+                              {"count", 4},
+                              {"type", "VEC3"},
+                              {"min", {0, 0, 0}},
+                              {"max", {0, 0, kDelta}}});
+    j["meshes"][0]["primitives"][0]["targets"] = {{{"POSITION", accessor}}};
+    j["meshes"][0]["weights"] = {0.5};
     return j;
 }
 
