@@ -50,14 +50,12 @@ Quality scaled(Quality q, double s) {
 // The error of bilinear lookups between texel centres: `count` fixed quasi-random directions
 // (a Fibonacci sphere), each level read with the seamless bilinear sampler as a GPU reads it,
 // against the reference integral there. One CSV row per level.
-void bilinear_rows(const std::string& label, const Built& b, const PrefilterSource& source,
-                   std::size_t count) {
+void bilinear_rows(const std::string& label, const Built& b, const PrefilterSource& source, std::size_t count) {
     std::vector<Vec3> dirs(count);
     const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
     for (std::size_t i = 0; i < count; ++i) {
         const double y = 1.0 - 2.0 * (double(i) + 0.5) / double(count), r = std::sqrt(1.0 - y * y);
-        dirs[i] = {float(r * std::cos(golden * double(i))), float(y),
-                   float(r * std::sin(golden * double(i)))};
+        dirs[i] = {float(r * std::cos(golden * double(i))), float(y), float(r * std::sin(golden * double(i)))};
     }
     for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
         const auto& level = b.env.levels[i];
@@ -73,8 +71,8 @@ void bilinear_rows(const std::string& label, const Built& b, const PrefilterSour
             const double y = luminance(v[0], v[1], v[2]), yr = luminance(ref[k][0], ref[k][1], ref[k][2]);
             num += (y - yr) * (y - yr), den += yr * yr;
         }
-        std::cout << "bilinear," << label << ",," << i << "," << level.size << "," << level.roughness
-                  << ",,,,," << (den > 0 ? std::sqrt(num / den) : 0.0) << ",,\n";
+        std::cout << "bilinear," << label << ",," << i << "," << level.size << "," << level.roughness << ",,,,,"
+                  << (den > 0 ? std::sqrt(num / den) : 0.0) << ",,\n";
     }
 }
 
@@ -93,8 +91,7 @@ Image sun_image(std::uint32_t w, const Vec3& dir, float lum) {
                     const double c = (d[0] * dir[0] + d[1] * dir[1] + d[2] * dir[2]) / len;
                     acc += c > cos_r ? lum : 0.0;
                 }
-            const Vec3 d =
-                equirect_direction((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(im.height));
+            const Vec3 d = equirect_direction((float(x) + 0.5f) / float(w), (float(y) + 0.5f) / float(im.height));
             const float sky = 0.05f + 0.2f * std::max(0.0f, d[1]);
             float* p = &im.rgb[(std::size_t(y) * w + x) * 3];
             p[0] = p[1] = p[2] = float(acc / 16) + sky;
@@ -212,11 +209,11 @@ int stress(const std::string& corpus, std::uint32_t size, const std::string& onl
         const bool finite = verve::venv::validate(b->env).ok() && verve::venv::validate(bf->env).ok();
         std::string warnings;
         for (const auto& d : b->diagnostics) warnings += (warnings.empty() ? "" : " ") + d.code;
-        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << ","
-                  << full.rmse << "," << full.level << "," << full.stops << "," << full.energy << ","
-                  << (finite ? "yes" : "no") << "," << warnings << "," << fast.rmse << "," << fast.level
-                  << "," << fast.energy << "," << full_time.first << "," << fast_time.first << ","
-                  << full_time.second << "," << fast_time.second << "\n";
+        std::cout << name << "," << b->report.width << "," << b->report.height << "," << rmse0 << "," << full.rmse
+                  << "," << full.level << "," << full.stops << "," << full.energy << "," << (finite ? "yes" : "no")
+                  << "," << warnings << "," << fast.rmse << "," << fast.level << "," << fast.energy << ","
+                  << full_time.first << "," << fast_time.first << "," << full_time.second << "," << fast_time.second
+                  << "\n";
         if (path.parent_path() == tmp) fs::remove(path);
     }
     return 0;
@@ -238,8 +235,7 @@ int main(int argc, char** argv) {
     std::string modes = "full,fast";
     std::string stress_dir, stress_only, write_inputs;
     app.add_option("INPUT", input, "an HDR/EXR file or 'studio'");
-    app.add_option("--stress", stress_dir,
-                   "the stress table over this corpus directory and synthetic inputs");
+    app.add_option("--stress", stress_dir, "the stress table over this corpus directory and synthetic inputs");
     app.add_option("--write-inputs", write_inputs,
                    "--stress: only write the synthetic inputs (float OpenEXR) into this directory");
     app.add_option("--only", stress_only, "--stress: only the inputs whose name contains this");
@@ -257,9 +253,8 @@ int main(int argc, char** argv) {
     app.add_option("--cluster-min", cluster_min, "override cluster_min_source");
     app.add_option("--half-above", half_above, "override half_resolution_above");
     app.add_option("--min-size", min_size, "the chain's smallest face size");
-    app.add_option(
-        "--bilinear", bilinear_sizes,
-        "only: bilinear-lookup error of every level for these smallest face sizes (e.g. 1,2,4,8,16,32)");
+    app.add_option("--bilinear", bilinear_sizes,
+                   "only: bilinear-lookup error of every level for these smallest face sizes (e.g. 1,2,4,8,16,32)");
     app.add_option("--level1", level1, "override level1_samples (before scaling)");
     app.add_option("--max-samples", max_samples, "override max_samples (before scaling)");
     app.add_option("--modes", modes, "full,fast");
@@ -312,11 +307,11 @@ int main(int argc, char** argv) {
             CubeMap q(l.size);
             for (std::size_t i = 0; i < refs.back().texels.size(); ++i)
                 for (int c = 0; c < 3; ++c)
-                    q.rgb[refs.back().texels[i] * 3 + std::size_t(c)] = verve::fmt::half_to_float(
-                        verve::fmt::float_to_half(refs.back().values[i][std::size_t(c)]));
+                    q.rgb[refs.back().texels[i] * 3 + std::size_t(c)] =
+                        verve::fmt::half_to_float(verve::fmt::float_to_half(refs.back().values[i][std::size_t(c)]));
             const LevelError e = compare_to_reference(refs.back(), q, mean);
-            std::cout << "floor,,," << refs.size() - 1 << "," << l.size << "," << l.roughness
-                      << ",reference,0," << secs << ",," << e.rel_rmse << "," << e.p999_stops << ",0\n";
+            std::cout << "floor,,," << refs.size() - 1 << "," << l.size << "," << l.roughness << ",reference,0," << secs
+                      << ",," << e.rel_rmse << "," << e.p999_stops << ",0\n";
         }
     }
     for (const bool fast : {false, true})
@@ -342,18 +337,18 @@ int main(int argc, char** argv) {
             for (std::uint32_t r = 0; r < repeat; ++r) {  // keep the run of least CPU time
                 auto b = build_environment(o);
                 if (!b) return 4;
-                if (!best || b->report.total_cpu_seconds < best->report.total_cpu_seconds)
-                    best = std::move(b.value());
+                if (!best || b->report.total_cpu_seconds < best->report.total_cpu_seconds) best = std::move(b.value());
             }
             const char* mode = fast ? "fast" : "full";
             for (std::size_t i = 0; i < best->report.levels.size(); ++i) {
                 const LevelReport& l = best->report.levels[i];
                 LevelError e;
-                if (!no_error) e = compare_to_reference(refs[i], decode_level(best->env.levels[i], best->env.radiance_scale), mean);
-                std::cout << "level," << mode << "," << s << "," << i << "," << l.size << "," << l.roughness
-                          << "," << method_name(l.method) << "," << l.samples << "," << l.seconds << ","
-                          << l.cpu_seconds << "," << e.rel_rmse << "," << e.p999_stops << ","
-                          << l.energy_error << "\n";
+                if (!no_error)
+                    e = compare_to_reference(refs[i], decode_level(best->env.levels[i], best->env.radiance_scale),
+                                             mean);
+                std::cout << "level," << mode << "," << s << "," << i << "," << l.size << "," << l.roughness << ","
+                          << method_name(l.method) << "," << l.samples << "," << l.seconds << "," << l.cpu_seconds
+                          << "," << e.rel_rmse << "," << e.p999_stops << "," << l.energy_error << "\n";
             }
             std::cout << "total," << mode << "," << s << ",,,,,," << best->report.total_seconds << ","
                       << best->report.total_cpu_seconds << ",,,\n";

@@ -38,9 +38,8 @@ int main(int argc, char** argv) {
     app.add_option("--min-size", req.options.min_face_size,
                    "smallest face size of the chain, a power of two (default 16: bilinear lookups need it)")
         ->check(CLI::Range(1u, 8192u));
-    app.add_option(
-        "--input-colorspace", req.options.input_colorspace,
-        "lin_rec709 (default unless the file says), acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb");
+    app.add_option("--input-colorspace", req.options.input_colorspace,
+                   "lin_rec709 (default unless the file says), acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb");
     app.add_option("--clamp", req.options.clamp_luminance,
                    "compress texels above this luminance (hue kept); default: no clamping")
         // Not CLI::PositiveNumber: its message prints the range's end, DBL_MAX, in 309 digits.
@@ -52,15 +51,13 @@ int main(int argc, char** argv) {
                 return ok ? std::string() : text + " is not a positive number";
             },
             "POSITIVE"));
-    app.add_option("--report", report,
-                   "write per-level error against a brute-force reference and stage times (JSON)");
+    app.add_option("--report", report, "write per-level error against a brute-force reference and stage times (JSON)");
     app.add_option("--write-source", write_source, "save the source image (e.g. the studio) as OpenEXR");
     app.add_flag("--sun", req.options.studio.sun, "built-in studio: add a sun of luminance ~5e4");
     app.add_flag("-q,--quiet", req.quiet, "no summary line");
     app.footer(verve::diag::kExitCodeHelp);
     const auto parsed = verve::cli::parse(app, argc, argv, [&] {
-        if (fast && full && !VERVE_GL_IBL_FAST)
-            throw CLI::ValidationError("--full", "cannot be combined with --fast");
+        if (fast && full && !VERVE_GL_IBL_FAST) throw CLI::ValidationError("--full", "cannot be combined with --fast");
     });
     if (parsed) return *parsed;
     if (!input.empty()) {

@@ -24,8 +24,7 @@ int main(int argc, char** argv) {
     namespace gag = verve::gl_asset_gen;
     // Subcommands, each in its own file (cli/commands.h); without one, compile a single asset.
     if (argc > 1 && std::string_view(argv[1]) == "batch") return gag::cli::batch_main(argc - 1, argv + 1);
-    if (argc > 1 && std::string_view(argv[1]) == "batch-merge")
-        return gag::cli::batch_merge_main(argc - 1, argv + 1);
+    if (argc > 1 && std::string_view(argv[1]) == "batch-merge") return gag::cli::batch_merge_main(argc - 1, argv + 1);
     if (argc > 1 && std::string_view(argv[1]) == "validate") return gag::cli::validate_main(argc - 1, argv + 1);
     // One compile's threads share one heap arena: a TBB worker's freed stream buffers are then
     // reused by the next stage on any thread instead of staying in that worker's own arena (the
@@ -46,13 +45,10 @@ int main(int argc, char** argv) {
         "delta atlas; EXT_mesh_gpu_instancing and meshes used by several nodes become GPU instances."};
     app.footer(verve::diag::kExitCodeHelp);
     std::string input, output, report;
-    app.add_option("input", input, "the glTF asset (.gltf with external files or data: URIs, or .glb)")
+    app.add_option("input", input, "the glTF asset (.gltf with external files or data: URIs, or .glb)")->required();
+    app.add_option("-o,--output", output, "the .vmesh to write (atomically: a failure leaves no partial file)")
         ->required();
-    app.add_option("-o,--output", output,
-                   "the .vmesh to write (atomically: a failure leaves no partial file)")
-        ->required();
-    app.add_option("--report", report,
-                   "also write a JSON report (statistics and every diagnostic) to this file");
+    app.add_option("--report", report, "also write a JSON report (statistics and every diagnostic) to this file");
     gag::cli::CompileFlags compile;
     gag::cli::add_compile_flags(app, compile);
     std::string depfile;
@@ -79,7 +75,8 @@ int main(int argc, char** argv) {
     }
     if (result.exit == ExitCode::Ok && !depfile.empty()) {
         if (auto d = gag::write_depfile(depfile, output, result.files_read,
-                                            options.fsync ? verve::fmt::Flush::ToDisk : verve::fmt::Flush::None); !d) {
+                                        options.fsync ? verve::fmt::Flush::ToDisk : verve::fmt::Flush::None);
+            !d) {
             reporter.add(d.error());
             result.exit = ExitCode::Io;
         }

@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
     app.add_option("--fog", fog, "fog as vpreview's --fog");
     app.add_option("--debug", debug, "depth or normals: time the prepass frame");
     app.add_option("--shadow-map", shadow_map, "depth atlas tile size")->check(CLI::Range(16u, 4096u));
-    app.add_option("--cascades", cascades, "at most this many cascades")
-        ->check(CLI::Range(1, rt::kMaxCascades));
+    app.add_option("--cascades", cascades, "at most this many cascades")->check(CLI::Range(1, rt::kMaxCascades));
     CLI11_PARSE(app, argc, argv);
     auto wh = rt::parse_size(size);
     if (!wh) return fail(wh.error());
@@ -130,8 +129,8 @@ int main(int argc, char** argv) {
               << ", \"programs\": " << stats.programs << ", \"shadow_passes\": " << stats.shadow_passes
               << ", \"shadow_draws\": " << stats.shadow_draws << ", \"load_ms\": " << load_ms
               << ", \"context_upload_ms\": " << upload_ms << ", \"first_frame_ms\": " << first_ms
-              << ", \"median_ms\": " << times[times.size() / 2]
-              << ", \"median_cpu_ms\": " << cpu[cpu.size() / 2] << ", \"min_ms\": " << times.front()
-              << ", \"max_ms\": " << times.back() << ", \"frames\": " << frames << "}\n";
+              << ", \"median_ms\": " << times[times.size() / 2] << ", \"median_cpu_ms\": " << cpu[cpu.size() / 2]
+              << ", \"min_ms\": " << times.front() << ", \"max_ms\": " << times.back() << ", \"frames\": " << frames
+              << "}\n";
     return 0;
 }

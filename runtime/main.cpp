@@ -18,12 +18,10 @@ int fail(const rt::Error& e) {
 }
 
 int run(int argc, char** argv) {
-    CLI::App app{
-        "vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
-        "vpreview"};
+    CLI::App app{"vpreview: render a lit preview of a .vmesh on headless OpenGL ES 3.0 (Mesa EGL, surfaceless).",
+                 "vpreview"};
     rt::PreviewOptions o;
-    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick, fog, debug,
-        backend = "egl";
+    std::string model, env, ltc, output, camera = "auto", size = "512x512", morph, pick, fog, debug, backend = "egl";
     std::vector<std::string> lights;
     app.add_option("MODEL", model, "the .vmesh to render")->required();
     app.add_option("--env", env, "prefiltered environment (.venv); default: uniform radiance 0.5");
@@ -88,9 +86,8 @@ int run(int argc, char** argv) {
             const std::size_t end = std::min(morph.find(',', start), morph.size());
             const std::string entry = morph.substr(start, end - start);
             const std::size_t eq = entry.rfind('=');
-            const auto bad_entry =
-                rt::make_error("BadOption", "--morph entry '" + entry + "' is not NAME=WEIGHT",
-                               verve::diag::ExitCode::CommandLine);
+            const auto bad_entry = rt::make_error("BadOption", "--morph entry '" + entry + "' is not NAME=WEIGHT",
+                                                  verve::diag::ExitCode::CommandLine);
             if (eq == std::string::npos || eq == 0) return fail(bad_entry);
             auto w = rt::parse_floats(entry.substr(eq + 1));
             if (!w || w->size() != 1) return fail(bad_entry);
@@ -127,8 +124,8 @@ int run(int argc, char** argv) {
     if (o.print_stream) std::cout << report->stream_text;
     if (o.pick) {
         if (report->picked)
-            std::cout << "pick " << o.pick->first << "," << o.pick->second << ": node " << report->picked_node
-                      << " \"" << *report->picked << "\"\n";
+            std::cout << "pick " << o.pick->first << "," << o.pick->second << ": node " << report->picked_node << " \""
+                      << *report->picked << "\"\n";
         else
             std::cout << "pick " << o.pick->first << "," << o.pick->second << ": none\n";
     }

@@ -59,10 +59,8 @@ int main(int argc, char** argv) {
         for (std::uint32_t f = 0; f < 16; ++f) {
             const rt::SceneFeatures features{(f & 1) != 0, (f & 2) != 0, (f & 4) != 0, (f & 8) != 0};
             const rt::ShaderSource s = rt::pbr_shader(bits, features);
-            if (body(s.vertex, s.defines) != out["vertex"] ||
-                body(s.fragment, s.defines) != out["pbr_fragment"]) {
-                std::cerr << "vshader_export: variant " << bits << "/" << f
-                          << " is not the shared text plus defines\n";
+            if (body(s.vertex, s.defines) != out["vertex"] || body(s.fragment, s.defines) != out["pbr_fragment"]) {
+                std::cerr << "vshader_export: variant " << bits << "/" << f << " is not the shared text plus defines\n";
                 return 4;
             }
             pbr[std::to_string(bits) + "/" + std::to_string(f)] = s.defines;

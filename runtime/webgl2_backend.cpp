@@ -23,14 +23,10 @@ ordered_json vec(const rt::Vec3& v) {
 
 const char* kind_name(rt::LightKind k) {
     switch (k) {
-        case rt::LightKind::Directional:
-            return "directional";
-        case rt::LightKind::Point:
-            return "point";
-        case rt::LightKind::Spot:
-            return "spot";
-        case rt::LightKind::Rect:
-            return "rect";
+        case rt::LightKind::Directional: return "directional";
+        case rt::LightKind::Point: return "point";
+        case rt::LightKind::Spot: return "spot";
+        case rt::LightKind::Rect: return "rect";
     }
     return "directional";
 }
@@ -48,11 +44,9 @@ ordered_json to_json(const rt::PreviewOptions& o) {
     j["modelName"] = o.model.string();
     j["envName"] = o.environment ? ordered_json(o.environment->string()) : ordered_json();
     j["ltcName"] = o.ltc ? ordered_json(o.ltc->string()) : ordered_json();
-    j["env"] =
-        o.environment ? ordered_json(std::filesystem::absolute(*o.environment).string()) : ordered_json();
+    j["env"] = o.environment ? ordered_json(std::filesystem::absolute(*o.environment).string()) : ordered_json();
     j["ltc"] = o.ltc ? ordered_json(std::filesystem::absolute(*o.ltc).string()) : ordered_json();
-    j["output"] =
-        o.output.empty() ? ordered_json() : ordered_json(std::filesystem::absolute(o.output).string());
+    j["output"] = o.output.empty() ? ordered_json() : ordered_json(std::filesystem::absolute(o.output).string());
     j["width"] = o.width;
     j["height"] = o.height;
     j["camera"] = o.camera ? ordered_json{{"yawDeg", o.camera->yaw_deg},
@@ -102,14 +96,12 @@ rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
     const std::string node = env_or("VERVE_NODE", "node");
     const std::string driver = web + "/tools/vpreview_webgl2.mjs";
     if (!std::filesystem::exists(driver))
-        return rt::make_error("BackendUnavailable",
-                              "the WebGL2 backend's driver " + driver + " does not exist",
+        return rt::make_error("BackendUnavailable", "the WebGL2 backend's driver " + driver + " does not exist",
                               diag::ExitCode::Internal);
     std::string config = (std::filesystem::temp_directory_path() / "vpreview-webgl2-XXXXXX").string();
     const int fd = mkstemp(config.data());
     if (fd < 0)
-        return rt::make_error("IoError", "cannot create a temporary file for the browser backend",
-                              diag::ExitCode::Io);
+        return rt::make_error("IoError", "cannot create a temporary file for the browser backend", diag::ExitCode::Io);
     close(fd);
     {
         std::ofstream out(config);
@@ -126,12 +118,10 @@ rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
     if (spawned == 0) waitpid(pid, &status, 0);
     std::filesystem::remove(config);
     if (spawned != 0)
-        return rt::make_error("BackendUnavailable",
-                              "cannot run '" + node + "' (install Node.js 20 or set VERVE_NODE)",
+        return rt::make_error("BackendUnavailable", "cannot run '" + node + "' (install Node.js 20 or set VERVE_NODE)",
                               diag::ExitCode::Internal);
     if (!WIFEXITED(status))
-        return rt::make_error("BackendUnavailable", "the browser driver was killed",
-                              diag::ExitCode::Internal);
+        return rt::make_error("BackendUnavailable", "the browser driver was killed", diag::ExitCode::Internal);
     return WEXITSTATUS(status);
 }
 

@@ -29,7 +29,9 @@ std::string format(const Diagnostic& d) {
     return out;
 }
 
-void print(std::ostream& out, const Diagnostic& d) { out << format(d) << '\n'; }
+void print(std::ostream& out, const Diagnostic& d) {
+    out << format(d) << '\n';
+}
 
 Diagnostic error(std::string code, std::string file, std::string message) {
     Diagnostic d;
@@ -58,7 +60,9 @@ std::string pointer_token(std::string_view token) {
     return out;
 }
 
-void Reporter::add(Diagnostic d) { diagnostics_.push_back(std::move(d)); }
+void Reporter::add(Diagnostic d) {
+    diagnostics_.push_back(std::move(d));
+}
 
 void Reporter::error(std::string code, std::string file, std::string pointer, std::string message) {
     add(Diagnostic{std::move(code), Severity::Error, std::move(file), std::move(pointer), std::nullopt,

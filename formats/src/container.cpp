@@ -26,7 +26,9 @@ std::string fourcc_string(const FourCC& tag) {
     return out;
 }
 
-std::uint64_t checksum(std::span<const std::uint8_t> data) { return XXH64(data.data(), data.size(), 0); }
+std::uint64_t checksum(std::span<const std::uint8_t> data) {
+    return XXH64(data.data(), data.size(), 0);
+}
 
 const ChunkView* ParsedContainer::find(const FourCC& type) const {
     for (const ChunkView& c : chunks)
@@ -100,13 +102,12 @@ Result<ParsedContainer> parse_container(std::span<const std::uint8_t> file, Four
                                         std::uint16_t supported_major) {
     const std::string want = fourcc_string(magic);
     if (file.size() < 4)
-        return make_error(ErrorCode::Truncated, file.size(), "file is " + std::to_string(file.size()) +
-                                                                  " bytes, shorter than the " + want + " magic");
+        return make_error(ErrorCode::Truncated, file.size(),
+                          "file is " + std::to_string(file.size()) + " bytes, shorter than the " + want + " magic");
     if (!std::equal(magic.begin(), magic.end(), file.begin()))
-        return make_error(ErrorCode::BadMagic, 0, "not a " + want + " file (magic is '" +
-                                                      fourcc_string({char(file[0]), char(file[1]), char(file[2]),
-                                                                     char(file[3])}) +
-                                                      "')");
+        return make_error(ErrorCode::BadMagic, 0,
+                          "not a " + want + " file (magic is '" +
+                              fourcc_string({char(file[0]), char(file[1]), char(file[2]), char(file[3])}) + "')");
     if (file.size() < kHeaderSize)
         return make_error(ErrorCode::Truncated, file.size(),
                           "file ends inside the " + std::to_string(kHeaderSize) + "-byte header");
@@ -127,9 +128,9 @@ Result<ParsedContainer> parse_container(std::span<const std::uint8_t> file, Four
                               std::to_string(out.version.minor) + " is not supported (this reader knows major " +
                               std::to_string(supported_major) + ")");
     if (chunk_count > kMaxChunks)
-        return make_error(ErrorCode::BadLayout, 8,
-                          "chunk count " + std::to_string(chunk_count) + " exceeds the limit of " +
-                              std::to_string(kMaxChunks));
+        return make_error(
+            ErrorCode::BadLayout, 8,
+            "chunk count " + std::to_string(chunk_count) + " exceeds the limit of " + std::to_string(kMaxChunks));
     const std::uint64_t table_end = kHeaderSize + std::uint64_t{kDirectoryEntrySize} * chunk_count;
     if (file.size() < table_end)
         return make_error(ErrorCode::Truncated, file.size(),
@@ -139,9 +140,9 @@ Result<ParsedContainer> parse_container(std::span<const std::uint8_t> file, Four
         return make_error(ErrorCode::BadChecksum, 24, "header and chunk directory do not match their checksum");
     if (flags != 0) return make_error(ErrorCode::BadValue, 12, "reserved header flags are not zero");
     if (file.size() < file_size)
-        return make_error(ErrorCode::Truncated, file.size(),
-                          "file is " + std::to_string(file.size()) + " bytes but declares " +
-                              std::to_string(file_size));
+        return make_error(
+            ErrorCode::Truncated, file.size(),
+            "file is " + std::to_string(file.size()) + " bytes but declares " + std::to_string(file_size));
     if (file.size() > file_size)
         return make_error(ErrorCode::TrailingBytes, file_size,
                           std::to_string(file.size() - file_size) + " bytes follow the declared end of the file");
@@ -168,8 +169,8 @@ Result<ParsedContainer> parse_container(std::span<const std::uint8_t> file, Four
                                   std::to_string(expected_offset) + " (chunks are 16-byte aligned, in order)");
         if (size > file_size - offset)
             return make_error(ErrorCode::Truncated, entry_at + 16,
-                              "chunk " + name + " (" + std::to_string(size) + " bytes at " +
-                                  std::to_string(offset) + ") runs past the end of the file");
+                              "chunk " + name + " (" + std::to_string(size) + " bytes at " + std::to_string(offset) +
+                                  ") runs past the end of the file");
         // Padding between the previous structure and this chunk must be zero.
         for (std::uint64_t p = previous_end; p < offset; ++p)
             if (file[p] != 0) return make_error(ErrorCode::BadLayout, p, "padding byte is not zero");

@@ -32,8 +32,9 @@ Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, s
     Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
     if (file.fd < 0) return io_error(path, "cannot open");
     const auto too_large = [&](std::uint64_t at) {
-        return make_error(ErrorCode::IoError, at,
-                          "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) + " bytes");
+        return make_error(
+            ErrorCode::IoError, at,
+            "'" + path.string() + "' is larger than the limit of " + std::to_string(max_bytes) + " bytes");
     };
     // Read until end of file instead of trusting st_size (pipes and /proc files report 0, devices
     // lie). A regular file's size only sizes the buffer (one byte more, to see the end), so it is
@@ -51,7 +52,8 @@ Result<std::vector<std::uint8_t>> read_file(const std::filesystem::path& path, s
     for (;;) {
         if (at == bytes.size()) {
             if (at >= limit) return too_large(at);
-            bytes.resize(static_cast<std::size_t>(std::min<std::uint64_t>(at + std::max<std::size_t>(at, 1 << 20), limit)));
+            bytes.resize(
+                static_cast<std::size_t>(std::min<std::uint64_t>(at + std::max<std::size_t>(at, 1 << 20), limit)));
         }
         const ssize_t n = ::read(file.fd, bytes.data() + at, bytes.size() - at);
         if (n < 0) {

@@ -4,7 +4,9 @@
 
 namespace verve::fmt {
 
-std::uint16_t float_to_half(float value) { return Imath::half(value).bits(); }
+std::uint16_t float_to_half(float value) {
+    return Imath::half(value).bits();
+}
 
 float half_to_float(std::uint16_t bits) {
     Imath::half h;
@@ -12,6 +14,8 @@ float half_to_float(std::uint16_t bits) {
     return static_cast<float>(h);
 }
 
-bool half_is_finite(std::uint16_t bits) { return (bits & 0x7c00) != 0x7c00; }
+bool half_is_finite(std::uint16_t bits) {
+    return (bits & 0x7c00) != 0x7c00;
+}
 
 }  // namespace verve::fmt

@@ -19,12 +19,14 @@ struct Where {
     std::uint64_t header = 0, ltc1 = 0, ltc2 = 0, stats = 0;
 };
 
-std::size_t value_bytes(Encoding e) { return e == Encoding::Float16 ? 2 : 4; }
+std::size_t value_bytes(Encoding e) {
+    return e == Encoding::Float16 ? 2 : 4;
+}
 
 fmt::Result<void> validate_at(const Tables& t, const Where& at) {
     if (t.size < 2 || t.size > kMaxSize)
-        return make_error(ErrorCode::BadValue, at.header, "table size " + std::to_string(t.size) + " is outside 2.." +
-                                                              std::to_string(kMaxSize));
+        return make_error(ErrorCode::BadValue, at.header,
+                          "table size " + std::to_string(t.size) + " is outside 2.." + std::to_string(kMaxSize));
     if (t.encoding != Encoding::Float32 && t.encoding != Encoding::Float16)
         return make_error(ErrorCode::BadValue, at.header + 4, "unknown encoding");
     if (t.roughness_axis != RoughnessAxis::PerceptualRoughness || t.theta_axis != ThetaAxis::SqrtOneMinusCos ||
@@ -41,16 +43,16 @@ fmt::Result<void> validate_at(const Tables& t, const Where& at) {
         const auto& m = t.ltc1[i];
         for (float v : m)
             if (!std::isfinite(v))
-                return make_error(ErrorCode::BadValue, at.ltc1 + i * 4 * vb, "ltc1 texel " + std::to_string(i) +
-                                                                                 " is not finite");
+                return make_error(ErrorCode::BadValue, at.ltc1 + i * 4 * vb,
+                                  "ltc1 texel " + std::to_string(i) + " is not finite");
         // Inverse matrix [[m00 0 m02] [0 1 0] [m20 0 m22]]: its determinant must be positive.
         if (!(double(m[0]) * m[3] - double(m[1]) * m[2] > 0))
             return make_error(ErrorCode::BadValue, at.ltc1 + i * 4 * vb,
                               "ltc1 texel " + std::to_string(i) + " has a non-positive determinant");
         for (float v : t.ltc2[i])
             if (!std::isfinite(v))
-                return make_error(ErrorCode::BadValue, at.ltc2 + i * 4 * vb, "ltc2 texel " + std::to_string(i) +
-                                                                                 " is not finite");
+                return make_error(ErrorCode::BadValue, at.ltc2 + i * 4 * vb,
+                                  "ltc2 texel " + std::to_string(i) + " is not finite");
     }
     if (!t.stats.empty() && t.stats.size() != cells)
         return make_error(ErrorCode::BadValue, at.stats, "statistics do not hold one record per cell");
@@ -87,15 +89,25 @@ fmt::Result<std::vector<std::array<float, 4>>> get_table(const fmt::ChunkView& c
 
 }  // namespace
 
-std::string_view encoding_name(Encoding e) { return e == Encoding::Float16 ? "float16" : "float32"; }
-std::string_view roughness_axis_name(RoughnessAxis) { return "perceptual_roughness"; }
-std::string_view theta_axis_name(ThetaAxis) { return "sqrt_one_minus_cos_theta"; }
-std::array<std::string_view, 4> ltc1_channel_names(Ltc1Layout) { return {"m00", "m20", "m02", "m22"}; }
+std::string_view encoding_name(Encoding e) {
+    return e == Encoding::Float16 ? "float16" : "float32";
+}
+std::string_view roughness_axis_name(RoughnessAxis) {
+    return "perceptual_roughness";
+}
+std::string_view theta_axis_name(ThetaAxis) {
+    return "sqrt_one_minus_cos_theta";
+}
+std::array<std::string_view, 4> ltc1_channel_names(Ltc1Layout) {
+    return {"m00", "m20", "m02", "m22"};
+}
 std::array<std::string_view, 4> ltc2_channel_names(Ltc2Layout) {
     return {"magnitude", "fresnel", "form_factor", "zero"};
 }
 
-fmt::Result<void> validate(const Tables& t) { return validate_at(t, Where{}); }
+fmt::Result<void> validate(const Tables& t) {
+    return validate_at(t, Where{});
+}
 
 fmt::Result<std::vector<std::uint8_t>> write(const Tables& t) {
     if (auto ok = validate(t); !ok) return ok.error();
@@ -145,7 +157,8 @@ fmt::Result<Tables> read(std::span<const std::uint8_t> bytes) {
     const fmt::ChunkView& c2 = *parsed->find(kLtc2);
     const fmt::ChunkView* cs = parsed->find(kLtcs);
     if (ltch.payload.size() != kHeaderRecordSize)
-        return make_error(ErrorCode::BadLayout, ltch.offset, "LTCH must be " + std::to_string(kHeaderRecordSize) + " bytes");
+        return make_error(ErrorCode::BadLayout, ltch.offset,
+                          "LTCH must be " + std::to_string(kHeaderRecordSize) + " bytes");
     Tables t;
     fmt::ByteReader h(ltch.payload);
     t.size = h.u32();
@@ -157,8 +170,8 @@ fmt::Result<Tables> read(std::span<const std::uint8_t> bytes) {
     t.min_alpha = h.f32();
     t.max_theta_deg = h.f32();
     if (t.size < 2 || t.size > kMaxSize)
-        return make_error(ErrorCode::BadValue, ltch.offset, "table size " + std::to_string(t.size) + " is outside 2.." +
-                                                                std::to_string(kMaxSize));
+        return make_error(ErrorCode::BadValue, ltch.offset,
+                          "table size " + std::to_string(t.size) + " is outside 2.." + std::to_string(kMaxSize));
     if (t.encoding != Encoding::Float32 && t.encoding != Encoding::Float16)
         return make_error(ErrorCode::BadValue, ltch.offset + 4, "unknown encoding");
     const std::size_t cells = std::size_t{t.size} * t.size;

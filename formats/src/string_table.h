@@ -16,7 +16,7 @@ struct StringRef {
 };
 
 class StringTableWriter {
-public:
+  public:
     StringRef add(std::string_view s) {
         StringRef ref{static_cast<std::uint32_t>(bytes_.size()), static_cast<std::uint32_t>(s.size())};
         bytes_.insert(bytes_.end(), s.begin(), s.end());
@@ -24,7 +24,7 @@ public:
     }
     std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
-private:
+  private:
     std::vector<std::uint8_t> bytes_;
 };
 

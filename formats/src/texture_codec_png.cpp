@@ -44,11 +44,10 @@ void read_bytes(png_structp png, png_bytep out, png_size_t n) {
 
 // Decodes into `rows` (height pointers to width * 4 bytes). Returns 0, or 1 with `message` set and
 // `*at` the input position libpng had reached.
-int decode_rows(ReadSource* source, std::uint32_t width, std::uint32_t height, png_bytep* rows,
-                PngMessage* message, std::size_t* at) {
+int decode_rows(ReadSource* source, std::uint32_t width, std::uint32_t height, png_bytep* rows, PngMessage* message,
+                std::size_t* at) {
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, message, on_error, on_warning);
-    if (png == nullptr)
-        return std::snprintf(message->text, sizeof message->text, "libpng is out of memory"), 1;
+    if (png == nullptr) return std::snprintf(message->text, sizeof message->text, "libpng is out of memory"), 1;
     png_infop info = png_create_info_struct(png);
     if (info == nullptr || setjmp(png_jmpbuf(png))) {
         png_destroy_read_struct(&png, &info, nullptr);
@@ -100,8 +99,7 @@ void flush_bytes(png_structp) {}
 int encode_rows(WriteSink* sink, std::uint32_t width, std::uint32_t height, bool alpha, png_bytep* rows,
                 PngMessage* message) {
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, message, on_error, on_warning);
-    if (png == nullptr)
-        return std::snprintf(message->text, sizeof message->text, "libpng is out of memory"), 1;
+    if (png == nullptr) return std::snprintf(message->text, sizeof message->text, "libpng is out of memory"), 1;
     png_infop info = png_create_info_struct(png);
     if (info == nullptr || setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
@@ -109,8 +107,8 @@ int encode_rows(WriteSink* sink, std::uint32_t width, std::uint32_t height, bool
     }
     png_set_write_fn(png, sink, write_bytes, flush_bytes);
     png_set_compression_level(png, 6);
-    png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_IHDR(png, info, width, height, 8, alpha ? PNG_COLOR_TYPE_RGBA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
     if (!alpha) png_set_filler(png, 0, PNG_FILLER_AFTER);  // rows stay RGBA; the filler byte is dropped
     png_write_image(png, rows);
@@ -135,7 +133,8 @@ fmt::Result<bool> check_png_data(std::span<const std::uint8_t> bytes, std::uint3
     const std::uint32_t depth = bytes[24], colour = bytes[25];
     const std::uint32_t channels = colour == 0 ? 1 : colour == 2 ? 3 : colour == 3 ? 1 : colour == 4 ? 2 : 4;
     if (depth == 0 || depth > 16)
-        return fmt::make_error(fmt::ErrorCode::BadValue, 24, "the PNG bit depth " + std::to_string(depth) + " is invalid");
+        return fmt::make_error(fmt::ErrorCode::BadValue, 24,
+                               "the PNG bit depth " + std::to_string(depth) + " is invalid");
     // The smallest filtered image (non-interlaced; interlacing only adds filter bytes).
     const std::uint64_t row_bytes = (std::uint64_t{width} * channels * depth + 7) / 8;
     const std::uint64_t raw = std::uint64_t{height} * (1 + row_bytes);
@@ -167,8 +166,7 @@ fmt::Result<bool> check_png_data(std::span<const std::uint8_t> bytes, std::uint3
 
 fmt::Result<std::vector<std::uint8_t>> encode_png(std::span<const std::uint8_t> rgba, std::uint32_t width,
                                                   std::uint32_t height) {
-    if (width == 0 || height == 0 || width > 16384 || height > 16384 ||
-        rgba.size() != std::size_t{width} * height * 4)
+    if (width == 0 || height == 0 || width > 16384 || height > 16384 || rgba.size() != std::size_t{width} * height * 4)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "PNG level of an invalid size");
     bool alpha = false;
     for (std::size_t i = 3; i < rgba.size() && !alpha; i += 4) alpha = rgba[i] != 255;
@@ -182,13 +180,12 @@ fmt::Result<std::vector<std::uint8_t>> encode_png(std::span<const std::uint8_t> 
     if (status == 0) out.assign(sink.data, sink.data + sink.size);
     std::free(sink.data);
     if (status != 0)
-        return fmt::make_error(fmt::ErrorCode::BadValue, 0,
-                               std::string("PNG encoding failed: ") + message.text);
+        return fmt::make_error(fmt::ErrorCode::BadValue, 0, std::string("PNG encoding failed: ") + message.text);
     return out;
 }
 
-fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uint8_t> bytes,
-                                                        std::uint32_t width, std::uint32_t height) {
+fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uint8_t> bytes, std::uint32_t width,
+                                                        std::uint32_t height) {
     // The signature and IHDR are checked here, so that the output is sized from the level, never
     // from what a hostile file declares.
     static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -208,8 +205,7 @@ fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uin
     PngMessage message;
     std::size_t at = 0;
     if (decode_rows(&source, width, height, rows.data(), &message, &at) != 0)
-        return fmt::make_error(fmt::ErrorCode::BadValue, at,
-                               std::string("PNG data do not decode: ") + message.text);
+        return fmt::make_error(fmt::ErrorCode::BadValue, at, std::string("PNG data do not decode: ") + message.text);
     return out;
 }
 

@@ -5,7 +5,7 @@
 
 namespace verve::vmesh {
 
-fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uint8_t> bytes,
-                                                        std::uint32_t width, std::uint32_t height);
+fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uint8_t> bytes, std::uint32_t width,
+                                                        std::uint32_t height);
 
 }  // namespace verve::vmesh

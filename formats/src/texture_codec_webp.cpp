@@ -12,22 +12,14 @@ namespace {
 
 const char* status_name(VP8StatusCode s) {
     switch (s) {
-        case VP8_STATUS_OK:
-            return "ok";
-        case VP8_STATUS_OUT_OF_MEMORY:
-            return "out of memory";
-        case VP8_STATUS_INVALID_PARAM:
-            return "invalid parameter";
-        case VP8_STATUS_BITSTREAM_ERROR:
-            return "bitstream error";
-        case VP8_STATUS_UNSUPPORTED_FEATURE:
-            return "unsupported feature (animation?)";
-        case VP8_STATUS_SUSPENDED:
-            return "suspended";
-        case VP8_STATUS_USER_ABORT:
-            return "aborted";
-        case VP8_STATUS_NOT_ENOUGH_DATA:
-            return "the data end early";
+        case VP8_STATUS_OK: return "ok";
+        case VP8_STATUS_OUT_OF_MEMORY: return "out of memory";
+        case VP8_STATUS_INVALID_PARAM: return "invalid parameter";
+        case VP8_STATUS_BITSTREAM_ERROR: return "bitstream error";
+        case VP8_STATUS_UNSUPPORTED_FEATURE: return "unsupported feature (animation?)";
+        case VP8_STATUS_SUSPENDED: return "suspended";
+        case VP8_STATUS_USER_ABORT: return "aborted";
+        case VP8_STATUS_NOT_ENOUGH_DATA: return "the data end early";
     }
     return "unknown error";
 }
@@ -35,15 +27,11 @@ const char* status_name(VP8StatusCode s) {
 const char* encoder_error(WebPEncodingError e) {
     switch (e) {
         case VP8_ENC_ERROR_OUT_OF_MEMORY:
-        case VP8_ENC_ERROR_BITSTREAM_OUT_OF_MEMORY:
-            return "out of memory";
-        case VP8_ENC_ERROR_BAD_DIMENSION:
-            return "bad dimension";
+        case VP8_ENC_ERROR_BITSTREAM_OUT_OF_MEMORY: return "out of memory";
+        case VP8_ENC_ERROR_BAD_DIMENSION: return "bad dimension";
         case VP8_ENC_ERROR_PARTITION0_OVERFLOW:
-        case VP8_ENC_ERROR_PARTITION_OVERFLOW:
-            return "partition overflow";
-        default:
-            return "encoder error";
+        case VP8_ENC_ERROR_PARTITION_OVERFLOW: return "partition overflow";
+        default: return "encoder error";
     }
 }
 
@@ -108,8 +96,7 @@ fmt::Result<std::vector<std::uint8_t>> encode_webp(std::span<const std::uint8_t>
     for (std::size_t i = 3; i < rgba.size() && !alpha; i += 4) alpha = rgba[i] != 255;
 
     WebPPicture picture;
-    if (!WebPPictureInit(&picture))
-        return fmt::make_error(ErrorCode::BadValue, 0, "libwebp version mismatch");
+    if (!WebPPictureInit(&picture)) return fmt::make_error(ErrorCode::BadValue, 0, "libwebp version mismatch");
     picture.width = static_cast<int>(width);
     picture.height = static_cast<int>(height);
     picture.use_argb = settings.lossless ? 1 : 0;
@@ -135,8 +122,7 @@ fmt::Result<std::vector<std::uint8_t>> encode_webp(std::span<const std::uint8_t>
     if (ok) out.assign(writer.mem, writer.mem + writer.size);
     WebPMemoryWriterClear(&writer);
     if (!ok)
-        return fmt::make_error(ErrorCode::BadValue, 0,
-                               std::string("WebP encoding failed: ") + encoder_error(error));
+        return fmt::make_error(ErrorCode::BadValue, 0, std::string("WebP encoding failed: ") + encoder_error(error));
     return out;
 }
 
@@ -144,8 +130,7 @@ static fmt::Result<std::vector<std::uint8_t>> decode_webp_level(std::span<const 
                                                                 std::uint32_t width, std::uint32_t height) {
     using fmt::ErrorCode;
     WebPDecoderConfig config;
-    if (!WebPInitDecoderConfig(&config))
-        return fmt::make_error(ErrorCode::BadValue, 0, "libwebp version mismatch");
+    if (!WebPInitDecoderConfig(&config)) return fmt::make_error(ErrorCode::BadValue, 0, "libwebp version mismatch");
     VP8StatusCode status = WebPGetFeatures(bytes.data(), bytes.size(), &config.input);
     if (status != VP8_STATUS_OK)
         return fmt::make_error(ErrorCode::BadValue, 0,
@@ -156,8 +141,8 @@ static fmt::Result<std::vector<std::uint8_t>> decode_webp_level(std::span<const 
         static_cast<std::uint32_t>(config.input.height) != height)
         return fmt::make_error(ErrorCode::BadValue, 0,
                                "the WebP is " + std::to_string(config.input.width) + "x" +
-                                   std::to_string(config.input.height) + ", the level " +
-                                   std::to_string(width) + "x" + std::to_string(height));
+                                   std::to_string(config.input.height) + ", the level " + std::to_string(width) + "x" +
+                                   std::to_string(height));
     if (auto framed = check_webp_framing(bytes); !framed) return framed.error();
     std::vector<std::uint8_t> out(std::size_t{width} * height * 4);
     config.output.colorspace = MODE_RGBA;  // straight alpha, as stored
@@ -168,8 +153,7 @@ static fmt::Result<std::vector<std::uint8_t>> decode_webp_level(std::span<const 
     status = WebPDecode(bytes.data(), bytes.size(), &config);
     WebPFreeDecBuffer(&config.output);
     if (status != VP8_STATUS_OK)
-        return fmt::make_error(ErrorCode::BadValue, 0,
-                               std::string("WebP data do not decode: ") + status_name(status));
+        return fmt::make_error(ErrorCode::BadValue, 0, std::string("WebP data do not decode: ") + status_name(status));
     return out;
 }
 

@@ -8,8 +8,7 @@
 namespace verve::vmesh {
 
 float srgb_to_linear(float c) {
-    return c <= 0.04045f ? c / 12.92f
-                         : static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
+    return c <= 0.04045f ? c / 12.92f : static_cast<float>(std::pow((static_cast<double>(c) + 0.055) / 1.055, 2.4));
 }
 
 float linear_to_srgb(float c) {
@@ -58,16 +57,14 @@ void encode_working_row(const float* working, std::size_t texels, MipFilter filt
     }
 }
 
-std::vector<std::uint8_t> next_mip_level(std::span<const std::uint8_t> level, std::uint32_t width,
-                                         std::uint32_t height, MipFilter filter) {
+std::vector<std::uint8_t> next_mip_level(std::span<const std::uint8_t> level, std::uint32_t width, std::uint32_t height,
+                                         MipFilter filter) {
     // 8-bit value -> working space, per channel kind (RGB in the filter's space, alpha linear).
     std::array<float, 256> rgb{}, alpha{};
     for (int i = 0; i < 256; ++i) {
         const float c = static_cast<float>(i) / 255.0f;
         alpha[i] = c;
-        rgb[i] = filter == MipFilter::Srgb         ? srgb_to_linear(c)
-                 : filter == MipFilter::UnitVector ? c * 2.0f - 1.0f
-                                                   : c;
+        rgb[i] = filter == MipFilter::Srgb ? srgb_to_linear(c) : filter == MipFilter::UnitVector ? c * 2.0f - 1.0f : c;
     }
     const std::uint32_t dw = std::max(1u, width >> 1), dh = std::max(1u, height >> 1);
     const auto tx = box_taps(width, dw), ty = box_taps(height, dh);

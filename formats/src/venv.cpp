@@ -32,14 +32,14 @@ struct Where {
 
 fmt::Result<void> validate_at(const Environment& env, const Where& at) {
     if (env.face_size == 0 || env.face_size > kMaxFaceSize)
-        return make_error(ErrorCode::BadValue, at.header, "face size " + std::to_string(env.face_size) +
-                                                              " is outside 1.." + std::to_string(kMaxFaceSize));
+        return make_error(
+            ErrorCode::BadValue, at.header,
+            "face size " + std::to_string(env.face_size) + " is outside 1.." + std::to_string(kMaxFaceSize));
     if (env.mapping != RoughnessMapping::Linear)
         return make_error(ErrorCode::BadValue, at.header + 12, "unknown roughness mapping");
     if (env.level_texels != LevelTexels::FootprintMean && env.level_texels != LevelTexels::CentreValue)
         return make_error(ErrorCode::BadValue, at.extension + 4, "unknown level texel meaning");
-    if (env.dfg_geometry != DfgGeometry::SmithSchlick &&
-        env.dfg_geometry != DfgGeometry::HeightCorrelatedSmith)
+    if (env.dfg_geometry != DfgGeometry::SmithSchlick && env.dfg_geometry != DfgGeometry::HeightCorrelatedSmith)
         return make_error(ErrorCode::BadValue, at.extension + 8, "unknown DFG geometry term");
     if (env.sh_convention != ShConvention::LambertRadiance)
         return make_error(ErrorCode::BadValue, at.header + 16, "unknown SH convention");
@@ -55,25 +55,27 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
         return make_error(ErrorCode::BadValue, at.header + 44, "source statistics are negative or not finite");
     const std::size_t n = env.levels.size();
     if (n == 0 || n > max_levels(env.face_size))
-        return make_error(ErrorCode::BadValue, at.header + 4, std::to_string(n) + " levels for face size " +
-                                                                  std::to_string(env.face_size));
+        return make_error(ErrorCode::BadValue, at.header + 4,
+                          std::to_string(n) + " levels for face size " + std::to_string(env.face_size));
     std::uint64_t texel_at = at.spec;
     for (std::size_t i = 0; i < n; ++i) {
         const Level& level = env.levels[i];
         const std::uint64_t rec = at.levels + i * kLevelRecordSize;
         const std::string who = "level " + std::to_string(i);
         if (level.size != std::max(1u, env.face_size >> i))
-            return make_error(ErrorCode::BadValue, rec, who + " has size " + std::to_string(level.size) +
-                                                            ", expected " + std::to_string(std::max(1u, env.face_size >> i)));
+            return make_error(ErrorCode::BadValue, rec,
+                              who + " has size " + std::to_string(level.size) + ", expected " +
+                                  std::to_string(std::max(1u, env.face_size >> i)));
         const float want = n == 1 ? 0.0f : static_cast<float>(i) / static_cast<float>(n - 1);
         if (!(std::fabs(level.roughness - want) <= 1e-6f))
-            return make_error(ErrorCode::BadValue, rec + 4, who + " roughness " + std::to_string(level.roughness) +
-                                                                " does not follow the linear mapping (" +
-                                                                std::to_string(want) + ")");
+            return make_error(ErrorCode::BadValue, rec + 4,
+                              who + " roughness " + std::to_string(level.roughness) +
+                                  " does not follow the linear mapping (" + std::to_string(want) + ")");
         const std::uint64_t count = kFaceCount * std::uint64_t{level.size} * level.size * 4;
         if (level.texels.size() != count)
-            return make_error(ErrorCode::BadValue, rec, who + " holds " + std::to_string(level.texels.size()) +
-                                                            " halves, expected " + std::to_string(count));
+            return make_error(
+                ErrorCode::BadValue, rec,
+                who + " holds " + std::to_string(level.texels.size()) + " halves, expected " + std::to_string(count));
         // Radiance is finite and non-negative (-0 is allowed: it is zero): exponent bits not all
         // set, and no sign bit on a non-zero value. A branch-free count first (vectorised), the
         // position only when there is one.
@@ -90,10 +92,9 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
     for (std::size_t i = 0; i < 9; ++i)
         for (float c : env.sh[i])
             if (!std::isfinite(c))
-                return make_error(ErrorCode::BadValue, at.sh + 12 * i, "SH coefficient " + std::to_string(i) +
-                                                                           " is not finite");
-    if (env.dfg.size > 1024)
-        return make_error(ErrorCode::BadValue, at.header, "DFG table size is larger than 1024");
+                return make_error(ErrorCode::BadValue, at.sh + 12 * i,
+                                  "SH coefficient " + std::to_string(i) + " is not finite");
+    if (env.dfg.size > 1024) return make_error(ErrorCode::BadValue, at.header, "DFG table size is larger than 1024");
     if (env.dfg.texels.size() != std::uint64_t{env.dfg.size} * env.dfg.size * 2)
         return make_error(ErrorCode::BadValue, at.dfg, "DFG table has the wrong number of texels");
     for (std::size_t k = 0; k < env.dfg.texels.size(); ++k)
@@ -104,22 +105,20 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
 
 }  // namespace
 
-std::string_view roughness_mapping_name(RoughnessMapping m) { return m == RoughnessMapping::Linear ? "linear" : "unknown"; }
+std::string_view roughness_mapping_name(RoughnessMapping m) {
+    return m == RoughnessMapping::Linear ? "linear" : "unknown";
+}
 std::string_view level_texels_name(LevelTexels t) {
     switch (t) {
-        case LevelTexels::FootprintMean:
-            return "footprint_mean";
-        case LevelTexels::CentreValue:
-            return "centre_value";
+        case LevelTexels::FootprintMean: return "footprint_mean";
+        case LevelTexels::CentreValue: return "centre_value";
     }
     return "unknown";
 }
 std::string_view dfg_geometry_name(DfgGeometry g) {
     switch (g) {
-        case DfgGeometry::SmithSchlick:
-            return "smith_schlick";
-        case DfgGeometry::HeightCorrelatedSmith:
-            return "height_correlated_smith";
+        case DfgGeometry::SmithSchlick: return "smith_schlick";
+        case DfgGeometry::HeightCorrelatedSmith: return "height_correlated_smith";
     }
     return "unknown";
 }
@@ -137,7 +136,9 @@ std::string_view sh_convention_name(ShConvention c) {
     return c == ShConvention::LambertRadiance ? "lambert_radiance" : "unknown";
 }
 
-fmt::Result<void> validate(const Environment& env) { return validate_at(env, Where{}); }
+fmt::Result<void> validate(const Environment& env) {
+    return validate_at(env, Where{});
+}
 
 fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
     if (auto ok = validate(env); !ok) return ok.error();
@@ -217,7 +218,8 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
     Where where{envh.offset, 0, lvls.offset, spec.offset, shir.offset, dfgl ? dfgl->offset : 0};
 
     if (envh.payload.size() != kHeaderRecordSize)
-        return make_error(ErrorCode::BadLayout, envh.offset, "ENVH must be " + std::to_string(kHeaderRecordSize) + " bytes");
+        return make_error(ErrorCode::BadLayout, envh.offset,
+                          "ENVH must be " + std::to_string(kHeaderRecordSize) + " bytes");
     const std::uint16_t minor = parsed->version.minor;
     const fmt::ChunkView* envx = parsed->find(kEnvx);
     if (minor >= 2 && !envx)
@@ -258,17 +260,18 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
         stored_min_face = x.u32();
         env.level_texels = static_cast<LevelTexels>(x.u32());
         env.dfg_geometry = static_cast<DfgGeometry>(x.u32());
-        if (x.u32() != 0)
-            return make_error(ErrorCode::BadValue, envx->offset + 12, "ENVX reserved field is not zero");
+        if (x.u32() != 0) return make_error(ErrorCode::BadValue, envx->offset + 12, "ENVX reserved field is not zero");
     } else {
         env.level_texels = LevelTexels::FootprintMean;
         env.dfg_geometry = DfgGeometry::SmithSchlick;
     }
     if ((flags & ~kFlagFast) != 0) return make_error(ErrorCode::BadValue, envh.offset + 8, "unknown ENVH flags");
     env.fast = (flags & kFlagFast) != 0;
-    if (env.face_size == 0 || env.face_size > kMaxFaceSize || level_count == 0 || level_count > max_levels(env.face_size))
-        return make_error(ErrorCode::BadValue, envh.offset, "face size " + std::to_string(env.face_size) + " with " +
-                                                                std::to_string(level_count) + " levels");
+    if (env.face_size == 0 || env.face_size > kMaxFaceSize || level_count == 0 ||
+        level_count > max_levels(env.face_size))
+        return make_error(
+            ErrorCode::BadValue, envh.offset,
+            "face size " + std::to_string(env.face_size) + " with " + std::to_string(level_count) + " levels");
     if (lvls.payload.size() != std::uint64_t{level_count} * kLevelRecordSize)
         return make_error(ErrorCode::BadLayout, lvls.offset, "LVLS does not hold one record per level");
     fmt::ByteReader lr(lvls.payload);
@@ -279,7 +282,8 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
         level.roughness = lr.f32();
         level.samples = lr.u32();
         if (lr.u32() != 0)
-            return make_error(ErrorCode::BadValue, lvls.offset + i * kLevelRecordSize + 12, "level reserved field is not zero");
+            return make_error(ErrorCode::BadValue, lvls.offset + i * kLevelRecordSize + 12,
+                              "level reserved field is not zero");
         if (level.size != std::max(1u, env.face_size >> i))
             return make_error(ErrorCode::BadValue, lvls.offset + i * kLevelRecordSize,
                               "level " + std::to_string(i) + " has size " + std::to_string(level.size));
@@ -292,15 +296,17 @@ fmt::Result<Environment> read(std::span<const std::uint8_t> bytes) {
                               std::to_string(level_count) + " levels of a " + std::to_string(env.face_size) +
                               "^2 chain (" + std::to_string(min_face_size(env)) + ")");
     if (spec.payload.size() != spec_halves * 2)
-        return make_error(ErrorCode::BadLayout, spec.offset, "SPEC is " + std::to_string(spec.payload.size()) +
-                                                                 " bytes, the levels need " + std::to_string(spec_halves * 2));
+        return make_error(ErrorCode::BadLayout, spec.offset,
+                          "SPEC is " + std::to_string(spec.payload.size()) + " bytes, the levels need " +
+                              std::to_string(spec_halves * 2));
     fmt::ByteReader sr(spec.payload);
     for (Level& level : env.levels) {
         level.texels.resize(kFaceCount * std::size_t{level.size} * level.size * 4);
         for (auto& t : level.texels) t = sr.u16();
     }
     if (shir.payload.size() != kShRecordSize)
-        return make_error(ErrorCode::BadLayout, shir.offset, "SHIR must be " + std::to_string(kShRecordSize) + " bytes");
+        return make_error(ErrorCode::BadLayout, shir.offset,
+                          "SHIR must be " + std::to_string(kShRecordSize) + " bytes");
     fmt::ByteReader shr(shir.payload);
     for (auto& c : env.sh) c = shr.f32s<3>();
     if ((env.dfg.size == 0) != (dfgl == nullptr))

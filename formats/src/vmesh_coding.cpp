@@ -21,21 +21,16 @@ void pin_codec_versions() {
 
 std::string decode_failure(int code) {
     switch (code) {
-        case -1:
-            return "the coded bytes are malformed or truncated (meshopt error -1)";
-        case -2:
-            return "the codec version is not supported (meshopt error -2)";
-        case -3:
-            return "the coded bytes do not end where the data does (meshopt error -3)";
-        default:
-            return "meshopt error " + std::to_string(code);
+        case -1: return "the coded bytes are malformed or truncated (meshopt error -1)";
+        case -2: return "the codec version is not supported (meshopt error -2)";
+        case -3: return "the coded bytes do not end where the data does (meshopt error -3)";
+        default: return "meshopt error " + std::to_string(code);
     }
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_vertices(std::span<const std::uint8_t> plain, std::size_t count,
-                                          std::size_t stride) {
+std::vector<std::uint8_t> encode_vertices(std::span<const std::uint8_t> plain, std::size_t count, std::size_t stride) {
     pin_codec_versions();
     std::vector<std::uint8_t> out(meshopt_encodeVertexBufferBound(count, stride));
     out.resize(meshopt_encodeVertexBuffer(out.data(), out.size(), plain.data(), count, stride));

@@ -10,8 +10,7 @@
 namespace verve::vmesh {
 
 // meshopt_encodeVertexBuffer of `count` vertices of `stride` bytes (a multiple of 4, at most 256).
-std::vector<std::uint8_t> encode_vertices(std::span<const std::uint8_t> plain, std::size_t count,
-                                          std::size_t stride);
+std::vector<std::uint8_t> encode_vertices(std::span<const std::uint8_t> plain, std::size_t count, std::size_t stride);
 // meshopt_encodeIndexBuffer of a triangle list.
 std::vector<std::uint8_t> encode_indices(std::span<const std::uint32_t> indices, std::size_t vertex_count);
 

@@ -18,8 +18,19 @@ inline constexpr fmt::FourCC kProv = fmt::fourcc("PROV"), kStrs = fmt::fourcc("S
                              kVenc = fmt::fourcc("VENC");  // 1.1: per-submesh geometry encodings
 
 inline constexpr std::array<fmt::ChunkRule, 13> kRules{{
-    {kProv, true}, {kStrs, true}, {kNode, true}, {kSubm, true}, {kVenc, false}, {kMatl, true}, {kTexr, false},
-    {kTexd, false}, {kVtxd, true}, {kIndx, true}, {kMrph, false}, {kMrpd, false}, {kInst, false},
+    {kProv, true},
+    {kStrs, true},
+    {kNode, true},
+    {kSubm, true},
+    {kVenc, false},
+    {kMatl, true},
+    {kTexr, false},
+    {kTexd, false},
+    {kVtxd, true},
+    {kIndx, true},
+    {kMrph, false},
+    {kMrpd, false},
+    {kInst, false},
 }};
 
 inline constexpr std::uint32_t kAbsent = 0xffffffffu;  // attribute offset of an absent stream

@@ -76,7 +76,9 @@ bool known_filter(std::uint32_t f, bool min) {
     if (f == 0x2600 || f == 0x2601) return true;  // NEAREST, LINEAR
     return min && f >= 0x2700 && f <= 0x2703;     // the four *_MIPMAP_* filters
 }
-bool known_wrap(std::uint32_t w) { return w == 0x2901 || w == 0x812F || w == 0x8370; }  // REPEAT, CLAMP, MIRRORED
+bool known_wrap(std::uint32_t w) {
+    return w == 0x2901 || w == 0x812F || w == 0x8370;
+}  // REPEAT, CLAMP, MIRRORED
 
 double det3(const std::array<float, 16>& m) {
     // Determinant of the upper-left 3x3 of a column-major 4x4.
@@ -108,15 +110,18 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         for (std::uint32_t s = node.first_submesh; s < node.first_submesh + node.submesh_count; ++s)
             if (mesh.submeshes[s].node != n)
                 return fail(ErrorCode::BadReference, Table::Submesh, s,
-                            "submesh " + std::to_string(s) + " lies in the range of " + who +
-                                " but names node " + std::to_string(mesh.submeshes[s].node));
+                            "submesh " + std::to_string(s) + " lies in the range of " + who + " but names node " +
+                                std::to_string(mesh.submeshes[s].node));
     }
 
     for (std::size_t i = 0; i < submesh_count; ++i) {
         const Submesh& s = mesh.submeshes[i];
         const std::string who = "submesh " + std::to_string(i);
-        auto bad = [&](ErrorCode code, const std::string& what) { return fail(code, Table::Submesh, i, who + ": " + what); };
-        if (s.node >= node_count) return bad(ErrorCode::BadReference, "node " + std::to_string(s.node) + " does not exist");
+        auto bad = [&](ErrorCode code, const std::string& what) {
+            return fail(code, Table::Submesh, i, who + ": " + what);
+        };
+        if (s.node >= node_count)
+            return bad(ErrorCode::BadReference, "node " + std::to_string(s.node) + " does not exist");
         const Node& node = mesh.nodes[s.node];
         if (i < node.first_submesh || i >= std::size_t{node.first_submesh} + node.submesh_count)
             return bad(ErrorCode::BadReference, "is not in the submesh range of its node");
@@ -151,25 +156,26 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         if (s.index_type == IndexType::U16 && s.vertex_count > 65535)
             return bad(ErrorCode::BadValue, "u16 indices need at most 65535 vertices");
         if (s.indices.empty() || s.indices.size() % 3 != 0)
-            return bad(ErrorCode::BadValue, "index count " + std::to_string(s.indices.size()) +
-                                                " is not a positive multiple of 3");
+            return bad(ErrorCode::BadValue,
+                       "index count " + std::to_string(s.indices.size()) + " is not a positive multiple of 3");
         for (std::size_t k = 0; k < s.indices.size(); ++k)
             if (s.indices[k] >= s.vertex_count)
-                return bad(ErrorCode::BadReference, "index " + std::to_string(k) + " is " + std::to_string(s.indices[k]) +
-                                                        ", but the submesh has " + std::to_string(s.vertex_count) +
-                                                        " vertices");
+                return bad(ErrorCode::BadReference, "index " + std::to_string(k) + " is " +
+                                                        std::to_string(s.indices[k]) + ", but the submesh has " +
+                                                        std::to_string(s.vertex_count) + " vertices");
         for (std::size_t t = 0; t < kTextureSlotCount; ++t) {
             const std::int32_t tex = s.textures[t];
             const std::string slot(texture_slot_name(static_cast<TextureSlot>(t)));
             if (tex == kNoTexture) continue;
             if (tex < 0 || static_cast<std::size_t>(tex) >= mesh.textures.size())
-                return bad(ErrorCode::BadReference, slot + " texture is " + std::to_string(tex) + ", but the file has " +
-                                                        std::to_string(mesh.textures.size()) + " textures");
+                return bad(ErrorCode::BadReference, slot + " texture is " + std::to_string(tex) +
+                                                        ", but the file has " + std::to_string(mesh.textures.size()) +
+                                                        " textures");
             const std::uint32_t set = mesh.materials[s.material].slots[t].texcoord;
             const Attribute uv = set == 0 ? Attribute::Uv0 : Attribute::Uv1;
             if (s.attributes[static_cast<std::size_t>(uv)].empty())
-                return bad(ErrorCode::BadValue, slot + " texture samples uv" + std::to_string(set) +
-                                                    ", which the submesh does not store");
+                return bad(ErrorCode::BadValue,
+                           slot + " texture samples uv" + std::to_string(set) + ", which the submesh does not store");
         }
         if (s.morph_target_count == 0) {
             if (s.morph_first_target != 0 || s.morph_base_texel != 0 || s.morph_texels_per_vertex != 0)
@@ -193,11 +199,12 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         auto bad = [&](const std::string& what) {
             return fail(ErrorCode::BadValue, Table::Material, m, "material " + std::to_string(m) + ": " + what);
         };
-        const float scalars[] = {mat.emissive_strength, mat.metallic_factor, mat.roughness_factor,
-                                 mat.normal_scale, mat.occlusion_strength, mat.alpha_cutoff};
+        const float scalars[] = {mat.emissive_strength, mat.metallic_factor,    mat.roughness_factor,
+                                 mat.normal_scale,      mat.occlusion_strength, mat.alpha_cutoff};
         if (!all_finite(mat.base_color_factor) || !all_finite(mat.emissive_factor) || !all_finite(scalars))
             return bad("a factor is NaN or Inf");
-        if (mat.alpha_mode != AlphaMode::Opaque && mat.alpha_mode != AlphaMode::Mask && mat.alpha_mode != AlphaMode::Blend)
+        if (mat.alpha_mode != AlphaMode::Opaque && mat.alpha_mode != AlphaMode::Mask &&
+            mat.alpha_mode != AlphaMode::Blend)
             return bad("unknown alpha mode");
         for (const TextureTransform& slot : mat.slots) {
             if (slot.texcoord > 1) return bad("texcoord set must be 0 or 1");
@@ -243,7 +250,8 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
             return fail(ErrorCode::BadValue, Table::Morph, 0, "morph atlas without targets");
     } else {
         if (morph.width == 0 || morph.height == 0 || morph.width > kMaxTextureSize || morph.height > kMaxTextureSize)
-            return fail(ErrorCode::BadValue, Table::Morph, 0, "morph atlas size is outside 1.." + std::to_string(kMaxTextureSize));
+            return fail(ErrorCode::BadValue, Table::Morph, 0,
+                        "morph atlas size is outside 1.." + std::to_string(kMaxTextureSize));
         if (morph.encoding != MorphEncoding::Rgba16f && morph.encoding != MorphEncoding::Rgba32f &&
             morph.encoding != MorphEncoding::Int16Meshopt)
             return fail(ErrorCode::BadValue, Table::Morph, 0, "unknown morph encoding");

@@ -128,8 +128,10 @@ std::optional<std::vector<MorphTargetError>> quantize_morph_atlas(Mesh& mesh, co
         for (std::size_t t = 0; t < s.morph_target_count; ++t)
             for (std::size_t v = 0; v < s.vertex_count; ++v)
                 for (std::size_t k = 0; k < s.morph_texels_per_vertex; ++k) {
-                    const std::uint64_t i = s.morph_base_texel + (t * s.vertex_count + v) * s.morph_texels_per_vertex + k;
-                    items[s.morph_first_target + t][k].push_back({i, k == 0 ? std::array<float, 3>{} : base_vector(s, k, v)});
+                    const std::uint64_t i =
+                        s.morph_base_texel + (t * s.vertex_count + v) * s.morph_texels_per_vertex + k;
+                    items[s.morph_first_target + t][k].push_back(
+                        {i, k == 0 ? std::array<float, 3>{} : base_vector(s, k, v)});
                 }
         cursor += std::uint64_t{s.morph_target_count} * s.vertex_count * s.morph_texels_per_vertex;
     }
@@ -176,7 +178,8 @@ std::optional<std::vector<MorphTargetError>> quantize_morph_atlas(Mesh& mesh, co
     atlas.encoding = MorphEncoding::Int16Meshopt;
     atlas.steps = std::move(steps);
     atlas.codes = std::move(codes);
-    for (std::size_t r = 0; r < atlas.targets.size(); ++r) atlas.targets[r].max_error = static_cast<float>(errors[r].position);
+    for (std::size_t r = 0; r < atlas.targets.size(); ++r)
+        atlas.targets[r].max_error = static_cast<float>(errors[r].position);
     dequantize_morph_atlas(mesh);
     return errors;
 }
@@ -226,7 +229,8 @@ std::vector<std::uint8_t> store_morph_data(const Mesh& mesh) {
         for (std::size_t e = 0; e < count; ++e)
             for (std::size_t k = 0; k < s.morph_texels_per_vertex; ++k)
                 for (std::size_t c = 0; c < 3; ++c) {
-                    const auto q = static_cast<std::uint16_t>(atlas.codes[(s.morph_base_texel + e * s.morph_texels_per_vertex + k) * 3 + c]);
+                    const auto q = static_cast<std::uint16_t>(
+                        atlas.codes[(s.morph_base_texel + e * s.morph_texels_per_vertex + k) * 3 + c]);
                     plain[e * stride + k * 6 + c * 2] = static_cast<std::uint8_t>(q & 0xff);
                     plain[e * stride + k * 6 + c * 2 + 1] = static_cast<std::uint8_t>(q >> 8);
                 }
@@ -246,15 +250,16 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
         return {};
     }
     if (mesh.minor_version == 0)
-        return make_error(ErrorCode::BadValue, mrph_offset + 8, "MRPH: the int16-meshopt encoding in a version 1.0 file");
+        return make_error(ErrorCode::BadValue, mrph_offset + 8,
+                          "MRPH: the int16-meshopt encoding in a version 1.0 file");
     std::uint64_t total = 0, morphed = 0;
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
         const Submesh& s = mesh.submeshes[i];
         if (s.morph_target_count == 0) continue;
         if (s.morph_texels_per_vertex != 2 && s.morph_texels_per_vertex != 3)
             return make_error(ErrorCode::BadValue, mrpd.offset,
-                              "MRPD: submesh " + std::to_string(i) + " has " + std::to_string(s.morph_texels_per_vertex) +
-                                  " morph texels per vertex (2 or 3)");
+                              "MRPD: submesh " + std::to_string(i) + " has " +
+                                  std::to_string(s.morph_texels_per_vertex) + " morph texels per vertex (2 or 3)");
         if (std::uint64_t{s.morph_first_target} + s.morph_target_count > atlas.targets.size())
             return make_error(ErrorCode::BadReference, mrpd.offset,
                               "MRPD: submesh " + std::to_string(i) + "'s morph targets run past the target table");
@@ -267,13 +272,14 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
     }
     if (atlas.width == 0 || total == 0 || atlas.height != (total + atlas.width - 1) / atlas.width)
         return make_error(ErrorCode::BadValue, mrph_offset,
-                          "MRPH (int16-meshopt): a " + std::to_string(atlas.width) + " x " + std::to_string(atlas.height) +
-                              " atlas for " + std::to_string(total) + " texels (the rows they fill are required)");
+                          "MRPH (int16-meshopt): a " + std::to_string(atlas.width) + " x " +
+                              std::to_string(atlas.height) + " atlas for " + std::to_string(total) +
+                              " texels (the rows they fill are required)");
     const std::uint64_t head = 12ull * atlas.targets.size() + 4 * morphed;
     if (mrpd.payload.size() < head)
         return make_error(ErrorCode::Truncated, mrpd.offset,
-                          "MRPD (int16-meshopt) is " + std::to_string(mrpd.payload.size()) + " bytes, its steps and sizes need " +
-                              std::to_string(head));
+                          "MRPD (int16-meshopt) is " + std::to_string(mrpd.payload.size()) +
+                              " bytes, its steps and sizes need " + std::to_string(head));
     fmt::ByteReader r(mrpd.payload);
     atlas.steps.assign(atlas.targets.size(), {0, 0, 0});
     for (std::size_t t = 0; t < atlas.targets.size(); ++t)
@@ -293,10 +299,12 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
         if (s.morph_target_count == 0) continue;
         const std::uint64_t field = mrpd.offset + 12 * atlas.targets.size() + 4 * b;
         sizes[b] = r.u32();
-        if (sizes[b] == 0) return make_error(ErrorCode::BadValue, field, "MRPD: coded block " + std::to_string(b) + " is empty");
+        if (sizes[b] == 0)
+            return make_error(ErrorCode::BadValue, field, "MRPD: coded block " + std::to_string(b) + " is empty");
         // meshopt's vertex codec spends at least 2 header bits per 16 elements per byte lane, so a
         // valid coding is never smaller than 1/64 of its data: refuse before allocating anything.
-        const std::uint64_t data = std::uint64_t{s.morph_target_count} * s.vertex_count * element_stride(s.morph_texels_per_vertex);
+        const std::uint64_t data =
+            std::uint64_t{s.morph_target_count} * s.vertex_count * element_stride(s.morph_texels_per_vertex);
         if (data > 64ull * sizes[b])
             return make_error(ErrorCode::BadValue, field,
                               "MRPD: coded block " + std::to_string(b) + " of " + std::to_string(sizes[b]) +
@@ -329,7 +337,8 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
                     return make_error(ErrorCode::BadValue, mrpd.offset + at,
                                       who + ": element " + std::to_string(e) + " has non-zero padding");
             for (std::size_t k = 0; k < tpv * 3; ++k) {
-                const auto q = static_cast<std::int16_t>(plain[e * stride + 2 * k] | (plain[e * stride + 2 * k + 1] << 8));
+                const auto q =
+                    static_cast<std::int16_t>(plain[e * stride + 2 * k] | (plain[e * stride + 2 * k + 1] << 8));
                 if (q == -32768)
                     return make_error(ErrorCode::BadValue, mrpd.offset + at,
                                       who + ": element " + std::to_string(e) + " holds the code -32768");

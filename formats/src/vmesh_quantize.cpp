@@ -11,16 +11,11 @@ namespace verve::vmesh {
 
 std::string_view stream_format_name(StreamFormat f) {
     switch (f) {
-        case StreamFormat::Float32:
-            return "float32";
-        case StreamFormat::Unorm16:
-            return "unorm16";
-        case StreamFormat::Unorm8:
-            return "unorm8";
-        case StreamFormat::Oct8:
-            return "oct8";
-        case StreamFormat::Oct16:
-            return "oct16";
+        case StreamFormat::Float32: return "float32";
+        case StreamFormat::Unorm16: return "unorm16";
+        case StreamFormat::Unorm8: return "unorm8";
+        case StreamFormat::Oct8: return "oct8";
+        case StreamFormat::Oct16: return "oct16";
     }
     return "unknown";
 }
@@ -28,15 +23,12 @@ std::string_view stream_format_name(StreamFormat f) {
 std::uint32_t stream_stride(Attribute a, StreamFormat f) {
     const std::uint32_t floats = kAttributeComponents[static_cast<std::size_t>(a)] * 4;
     switch (f) {
-        case StreamFormat::Float32:
-            return floats;
+        case StreamFormat::Float32: return floats;
         case StreamFormat::Unorm16:
             if (a == Attribute::Position || a == Attribute::Color) return 8;
             return a == Attribute::Uv0 || a == Attribute::Uv1 ? 4 : 0;
-        case StreamFormat::Unorm8:
-            return a == Attribute::Color ? 4 : 0;
-        case StreamFormat::Oct8:
-            return a == Attribute::Normal || a == Attribute::Tangent ? 4 : 0;
+        case StreamFormat::Unorm8: return a == Attribute::Color ? 4 : 0;
+        case StreamFormat::Oct8: return a == Attribute::Normal || a == Attribute::Tangent ? 4 : 0;
         case StreamFormat::Oct16:
             if (a == Attribute::Normal) return 4;
             return a == Attribute::Tangent ? 8 : 0;
@@ -123,8 +115,7 @@ double auto_steps(double extent, double budget, double axes) {
     return std::max(steps, 1.0);
 }
 
-GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions& o,
-                                              const QuantizeContext& c) {
+GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions& o, const QuantizeContext& c) {
     constexpr auto kP = static_cast<std::size_t>(Attribute::Position);
     const std::vector<float>& p = s.attributes[kP];
     std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
@@ -202,8 +193,7 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
     return e;
 }
 
-GeometryErrors::value_type quantize_uvs(Submesh& s, Attribute a, const QuantizeOptions& o,
-                                        std::uint32_t texels) {
+GeometryErrors::value_type quantize_uvs(Submesh& s, Attribute a, const QuantizeOptions& o, std::uint32_t texels) {
     const auto ai = static_cast<std::size_t>(a);
     const std::size_t set = a == Attribute::Uv0 ? 0 : 1;
     const std::vector<float>& uv = s.attributes[ai];
@@ -327,16 +317,14 @@ GeometryErrors::value_type quantize_directions(Submesh& s, Attribute a, std::uin
             put_s(out, 0, false);
         }
         const double len = std::sqrt(double(d[0]) * d[0] + double(d[1]) * d[1] + double(d[2]) * d[2]);
-        const double c =
-            len > 0 ? (back[0] * double(d[0]) + back[1] * double(d[1]) + back[2] * double(d[2])) / len : 1;
+        const double c = len > 0 ? (back[0] * double(d[0]) + back[1] * double(d[1]) + back[2] * double(d[2])) / len : 1;
         if (c < worst_cos) {
             worst_cos = c;
             worst = v;
             worst_back = back;
         }
     }
-    if (s.vertex_count > 0)
-        e.max_error = angle_degrees(worst_back, std::span<const float, 3>(&src[worst * n], 3));
+    if (s.vertex_count > 0) e.max_error = angle_degrees(worst_back, std::span<const float, 3>(&src[worst * n], 3));
     return e;
 }
 
@@ -397,28 +385,20 @@ double angle_degrees(std::span<const float, 3> a, std::span<const float, 3> b) {
 StreamError quantize_stream(Submesh& s, Attribute a, const QuantizeOptions& o, const QuantizeContext& c) {
     if (s.attributes[static_cast<std::size_t>(a)].empty()) return {};
     switch (a) {
-        case Attribute::Position:
-            return quantize_positions(s, o, c);
-        case Attribute::Normal:
-            return quantize_directions(s, a, o.normal_bits);
-        case Attribute::Tangent:
-            return quantize_directions(s, a, o.tangent_bits);
-        case Attribute::Uv0:
-            return quantize_uvs(s, a, o, c.uv_texels[0]);
-        case Attribute::Uv1:
-            return quantize_uvs(s, a, o, c.uv_texels[1]);
-        case Attribute::Color:
-            return quantize_colors(s, o.color_bits);
-        case Attribute::Count:
-            break;
+        case Attribute::Position: return quantize_positions(s, o, c);
+        case Attribute::Normal: return quantize_directions(s, a, o.normal_bits);
+        case Attribute::Tangent: return quantize_directions(s, a, o.tangent_bits);
+        case Attribute::Uv0: return quantize_uvs(s, a, o, c.uv_texels[0]);
+        case Attribute::Uv1: return quantize_uvs(s, a, o, c.uv_texels[1]);
+        case Attribute::Color: return quantize_colors(s, o.color_bits);
+        case Attribute::Count: break;
     }
     return {};
 }
 
 GeometryErrors quantize_geometry(Submesh& s, const QuantizeOptions& o, const QuantizeContext& c) {
     GeometryErrors errors{};
-    for (std::size_t a = 0; a < kAttributeCount; ++a)
-        errors[a] = quantize_stream(s, static_cast<Attribute>(a), o, c);
+    for (std::size_t a = 0; a < kAttributeCount; ++a) errors[a] = quantize_stream(s, static_cast<Attribute>(a), o, c);
     return errors;
 }
 
@@ -439,8 +419,8 @@ void dequantize_geometry(Submesh& s) {
             switch (attribute) {
                 case Attribute::Position:
                     for (std::size_t k = 0; k < 3; ++k)
-                        o[k] = static_cast<float>(
-                            unorm_value(get_u16(p + 2 * k), g.position_offset[k], g.position_scale));
+                        o[k] =
+                            static_cast<float>(unorm_value(get_u16(p + 2 * k), g.position_offset[k], g.position_scale));
                     break;
                 case Attribute::Uv0:
                 case Attribute::Uv1: {
@@ -464,8 +444,7 @@ void dequantize_geometry(Submesh& s) {
                         o[k] = f == StreamFormat::Unorm16 ? static_cast<float>(get_u16(p + 2 * k) / 65535.0)
                                                           : static_cast<float>(p[k] / 255.0);
                     break;
-                case Attribute::Count:
-                    break;
+                case Attribute::Count: break;
             }
         }
     }

@@ -7,11 +7,11 @@
 #include "verve/formats/bytes.h"
 #include "verve/formats/texture_codec.h"
 #include "verve/formats/texture_mips.h"
+#include "verve/formats/vmesh_geometry.h"
 #include "vmesh_layout.h"
 #include "vmesh_locate.h"
 #include "vmesh_morph_data.h"
 #include "vmesh_venc.h"
-#include "verve/formats/vmesh_geometry.h"
 
 namespace verve::vmesh {
 
@@ -22,7 +22,7 @@ using fmt::make_error;
 
 // Reads string references in file order and checks they tile the string table exactly.
 class StringCursor {
-public:
+  public:
     explicit StringCursor(const fmt::ChunkView& chunk) : chunk_(chunk) {}
 
     fmt::Result<std::string> next(fmt::ByteReader& r, std::uint64_t field_offset) {
@@ -45,7 +45,7 @@ public:
         return {};
     }
 
-private:
+  private:
     const fmt::ChunkView& chunk_;
     std::uint32_t cursor_ = 0;
 };
@@ -80,9 +80,8 @@ fmt::Result<void> check_gaps_zero(const fmt::ChunkView& blob, std::vector<Region
 // and regenerates the others into `t.mips`; returns the end of the texture's data.
 fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::size_t index, Texture& t,
                                                std::uint32_t mip_count, std::uint32_t stored_levels,
-                                               std::uint64_t cursor, std::uint32_t data_offset,
-                                               std::uint32_t data_size, std::uint64_t range_field,
-                                               std::vector<Region>& regions) {
+                                               std::uint64_t cursor, std::uint32_t data_offset, std::uint32_t data_size,
+                                               std::uint64_t range_field, std::vector<Region>& regions) {
     const std::string name = "texture " + std::to_string(index);
     const auto& payload = texd.payload;
     if (data_offset != cursor || cursor + 4ull * stored_levels > payload.size())
@@ -95,9 +94,9 @@ fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::
         const std::uint32_t size = dir.u32();
         at = fmt::align16(at);
         if (size == 0 || at + size > payload.size())
-            return make_error(ErrorCode::BadLayout, texd.offset + cursor + 4ull * l,
-                              name + " level " + std::to_string(l) + ": file of " + std::to_string(size) +
-                                  " bytes runs past TEXD");
+            return make_error(
+                ErrorCode::BadLayout, texd.offset + cursor + 4ull * l,
+                name + " level " + std::to_string(l) + ": file of " + std::to_string(size) + " bytes runs past TEXD");
         files.emplace_back(at, size);
         regions.push_back({at, at + size});
         at += size;
@@ -134,9 +133,9 @@ fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::
 // and stored levels. `t` takes its levels; only the sampler differs.
 using DataRange = std::pair<std::uint32_t, std::uint32_t>;  // a TEXR record's (data_offset, data_size)
 fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const std::vector<DataRange>& ranges,
-                                     std::size_t index, Texture& t,
-                                     std::uint32_t mip_count, std::uint32_t stored_levels, std::uint32_t data_offset,
-                                     std::uint32_t data_size, std::uint64_t at) {
+                                     std::size_t index, Texture& t, std::uint32_t mip_count,
+                                     std::uint32_t stored_levels, std::uint32_t data_offset, std::uint32_t data_size,
+                                     std::uint64_t at) {
     const std::string name = "texture " + std::to_string(index);
     for (std::size_t j = 0; j < earlier.size(); ++j) {
         const Texture& e = earlier[j];
@@ -150,8 +149,10 @@ fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const 
         if (e.encoding != t.encoding) return make_error(ErrorCode::BadValue, at + 12, of + " but not its encoding");
         if (e.srgb != t.srgb || e.unit_vectors != t.unit_vectors)
             return make_error(ErrorCode::BadValue, at + 16, of + " but not its content");
-        const std::uint32_t e_stored = e.encoding == TextureEncoding::Rgba8 ? 0 : static_cast<std::uint32_t>(e.stored.size());
-        if (e_stored != stored_levels) return make_error(ErrorCode::BadValue, at + 44, of + " but not its stored levels");
+        const std::uint32_t e_stored =
+            e.encoding == TextureEncoding::Rgba8 ? 0 : static_cast<std::uint32_t>(e.stored.size());
+        if (e_stored != stored_levels)
+            return make_error(ErrorCode::BadValue, at + 44, of + " but not its stored levels");
         t.mips = e.mips;
         t.stored = e.stored;
         t.level_count = e.level_count;
@@ -165,8 +166,8 @@ fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const 
 
 }  // namespace
 
-#define VERVE_TRY(expr)                      \
-    do {                                     \
+#define VERVE_TRY(expr)                               \
+    do {                                              \
         if (auto r_ = (expr); !r_) return r_.error(); \
     } while (0)
 
@@ -178,8 +179,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     for (const auto& [a, b] : {std::pair{kTexr, kTexd}, std::pair{kMrph, kMrpd}})
         if ((file.find(a) == nullptr) != (file.find(b) == nullptr))
             return make_error(ErrorCode::MissingChunk, 8,
-                              "chunks " + fmt::fourcc_string(a) + " and " + fmt::fourcc_string(b) +
-                                  " come together");
+                              "chunks " + fmt::fourcc_string(a) + " and " + fmt::fourcc_string(b) + " come together");
 
     const fmt::ChunkView& prov_chunk = *file.find(kProv);
     const fmt::ChunkView& strs_chunk = *file.find(kStrs);
@@ -200,8 +200,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
 
     // PROV
     if (prov_chunk.payload.size() != kProvenanceRecordSize)
-        return make_error(ErrorCode::BadLayout, prov_chunk.offset, "PROV chunk must be " +
-                                                                       std::to_string(kProvenanceRecordSize) + " bytes");
+        return make_error(ErrorCode::BadLayout, prov_chunk.offset,
+                          "PROV chunk must be " + std::to_string(kProvenanceRecordSize) + " bytes");
     {
         fmt::ByteReader r(prov_chunk.payload);
         auto gen = strings.next(r, prov_chunk.offset);
@@ -211,7 +211,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         mesh.provenance.generator = std::move(*gen);
         mesh.provenance.generator_version = std::move(*ver);
         mesh.provenance.options_hash = r.u64();
-        if (r.u64() != 0) return make_error(ErrorCode::BadValue, prov_chunk.offset + 24, "PROV reserved field is not zero");
+        if (r.u64() != 0)
+            return make_error(ErrorCode::BadValue, prov_chunk.offset + 24, "PROV reserved field is not zero");
     }
 
     // NODE
@@ -271,8 +272,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             for (std::size_t k = r.position() % kSubmeshRecordSize; k < kSubmeshRecordSize; k += 4)
                 VERVE_TRY(expect_zero(r.u32(), at + k, "submesh padding"));
             if (index_size != 2 && index_size != 4)
-                return make_error(ErrorCode::BadValue, at + 16, "index size " + std::to_string(index_size) +
-                                                                    " is neither 2 nor 4");
+                return make_error(ErrorCode::BadValue, at + 16,
+                                  "index size " + std::to_string(index_size) + " is neither 2 nor 4");
             s.index_type = static_cast<IndexType>(index_size);
             index_counts.push_back(index_count);
             stored_attribute_offsets.push_back(offsets);
@@ -308,8 +309,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::int32_t src = mesh.submeshes[i].geometry_source;
             if (src < 0) continue;
             const auto mine = venc_chunk->payload.subspan(i * kGeometryRecordSize, kGeometryRecordSize);
-            const auto theirs = venc_chunk->payload.subspan(static_cast<std::size_t>(src) * kGeometryRecordSize,
-                                                            kGeometryRecordSize);
+            const auto theirs =
+                venc_chunk->payload.subspan(static_cast<std::size_t>(src) * kGeometryRecordSize, kGeometryRecordSize);
             for (std::size_t k = 0; k < kGeometryRecordSize; ++k)
                 if ((k < kPositionOffsetField || k >= kPositionOffsetField + 12) && mine[k] != theirs[k])
                     return make_error(ErrorCode::BadValue, venc_chunk->offset + i * kGeometryRecordSize + (k & ~3u),
@@ -323,7 +324,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         if (s.geometry_source < 0) continue;
         const auto src = static_cast<std::size_t>(s.geometry_source);
         const std::uint64_t at = subm_chunk.offset + i * kSubmeshRecordSize;
-        const std::string of = "submesh " + std::to_string(i) + " shares submesh " + std::to_string(src) + "'s geometry";
+        const std::string of =
+            "submesh " + std::to_string(i) + " shares submesh " + std::to_string(src) + "'s geometry";
         if (s.vertex_count != mesh.submeshes[src].vertex_count)
             return make_error(ErrorCode::BadValue, at + 12, of + " but not its vertex count");
         if (s.index_type != mesh.submeshes[src].index_type)
@@ -339,8 +341,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             if (shape.present[a])
                 shape.stream_bytes[a] = stored_stream_bytes(geometry[i], Attribute(a), mesh.submeshes[i].vertex_count);
         }
-        shape.index_bytes = stored_index_bytes(geometry[i], index_counts[i],
-                                               static_cast<std::uint32_t>(mesh.submeshes[i].index_type));
+        shape.index_bytes =
+            stored_index_bytes(geometry[i], index_counts[i], static_cast<std::uint32_t>(mesh.submeshes[i].index_type));
         shape.geometry_source = mesh.submeshes[i].geometry_source;
         shapes.push_back(shape);
     }
@@ -432,7 +434,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             t.encoding = static_cast<TextureEncoding>(r.u32());
             const std::uint32_t content = r.u32();
             if (content > (mesh.minor_version == 0 ? 1u : 2u))
-                return make_error(ErrorCode::BadValue, at + 16, "texture content must be 0 (linear), 1 (sRGB) or 2 (unit vectors)");
+                return make_error(ErrorCode::BadValue, at + 16,
+                                  "texture content must be 0 (linear), 1 (sRGB) or 2 (unit vectors)");
             t.srgb = content == 1;
             t.unit_vectors = content == 2;
             t.sampler.mag_filter = r.u32();
@@ -443,22 +446,23 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             const std::uint32_t data_size = r.u32();
             const std::uint32_t stored_levels = r.u32();
             ranges.emplace_back(data_offset, data_size);  // checked below before the next record reads it
-            if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize || mip_count == 0 ||
-                mip_count > 15)
-                return make_error(ErrorCode::BadValue, at, "texture " + std::to_string(i) + " has size " +
-                                                               std::to_string(t.width) + "x" + std::to_string(t.height) +
-                                                               " with " + std::to_string(mip_count) + " mips");
+            if (t.width == 0 || t.height == 0 || t.width > kMaxTextureSize || t.height > kMaxTextureSize ||
+                mip_count == 0 || mip_count > 15)
+                return make_error(ErrorCode::BadValue, at,
+                                  "texture " + std::to_string(i) + " has size " + std::to_string(t.width) + "x" +
+                                      std::to_string(t.height) + " with " + std::to_string(mip_count) + " mips");
             // 1.2: a record whose data range is not the next one may share an earlier texture's data.
             if (data_offset != fmt::align16(cursor) && mesh.minor_version >= kMinorShared) {
-                auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels,
-                                                 data_offset, data_size, at);
+                auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels, data_offset,
+                                                 data_size, at);
                 if (!shared) return shared.error();
                 mesh.textures.push_back(std::move(t));
                 continue;
             }
             cursor = fmt::align16(cursor);
             if (t.encoding != TextureEncoding::Rgba8) {
-                if (mesh.minor_version == 0 || (t.encoding != TextureEncoding::Png && t.encoding != TextureEncoding::Webp))
+                if (mesh.minor_version == 0 ||
+                    (t.encoding != TextureEncoding::Png && t.encoding != TextureEncoding::Webp))
                     return make_error(ErrorCode::BadValue, at + 12,
                                       "texture " + std::to_string(i) + ": unknown encoding for this version");
                 if (stored_levels == 0 || stored_levels > mip_count)
@@ -518,8 +522,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
             mesh.morph.targets.push_back(std::move(target));
         }
         if (mesh.morph.width > kMaxTextureSize || mesh.morph.height > kMaxTextureSize)
-            return make_error(ErrorCode::BadValue, mrph_chunk->offset, "morph atlas is larger than " +
-                                                                           std::to_string(kMaxTextureSize));
+            return make_error(ErrorCode::BadValue, mrph_chunk->offset,
+                              "morph atlas is larger than " + std::to_string(kMaxTextureSize));
         VERVE_TRY(load_morph_data(mesh, *mrpd_chunk, mrph_chunk->offset));
     }
     VERVE_TRY(strings.finish());

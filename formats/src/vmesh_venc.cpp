@@ -24,15 +24,11 @@ constexpr std::array<float, 4> kIdentityUv{0, 0, 1, 1};
 // unorm16 positions and uvs 1..16.
 bool bits_allowed(Attribute a, StreamFormat f, std::uint32_t bits) {
     switch (f) {
-        case StreamFormat::Float32:
-            return bits == 32;
+        case StreamFormat::Float32: return bits == 32;
         case StreamFormat::Oct8:
-        case StreamFormat::Unorm8:
-            return bits == 8;
-        case StreamFormat::Oct16:
-            return bits == 16;
-        case StreamFormat::Unorm16:
-            return a == Attribute::Color ? bits == 16 : bits >= 1 && bits <= 16;
+        case StreamFormat::Unorm8: return bits == 8;
+        case StreamFormat::Oct16: return bits == 16;
+        case StreamFormat::Unorm16: return a == Attribute::Color ? bits == 16 : bits >= 1 && bits <= 16;
     }
     return false;
 }
@@ -51,8 +47,7 @@ std::vector<std::uint8_t> plain_bytes(const Submesh& s, std::size_t a) {
 
 // The integer streams have fields whose value the format fixes (padding, the tangent sign's
 // magnitude); any other value is a corrupt or non-canonical file.
-std::string packed_problem(Attribute a, StreamFormat f, std::span<const std::uint8_t> p,
-                           std::uint32_t count) {
+std::string packed_problem(Attribute a, StreamFormat f, std::span<const std::uint8_t> p, std::uint32_t count) {
     const std::uint32_t stride = stream_stride(a, f);
     for (std::uint32_t v = 0; v < count; ++v) {
         const std::uint8_t* x = p.data() + std::size_t{v} * stride;
@@ -62,8 +57,7 @@ std::string packed_problem(Attribute a, StreamFormat f, std::span<const std::uin
             return bad("normal padding is not zero");
         if (a == Attribute::Tangent) {
             if (f == StreamFormat::Oct8) {
-                if ((x[2] != 127 && x[2] != 129) || x[3] != 0)
-                    return bad("tangent sign is not +-127 followed by 0");
+                if ((x[2] != 127 && x[2] != 129) || x[3] != 0) return bad("tangent sign is not +-127 followed by 0");
             } else {
                 const unsigned sign = x[4] | (x[5] << 8);
                 if ((sign != 32767 && sign != 32769) || (x[6] | x[7]) != 0)
@@ -88,8 +82,7 @@ std::string transform_problem(const GeometryEncoding& g) {
         if (g.formats[static_cast<std::size_t>(Attribute::Uv0) + set] == StreamFormat::Unorm16
                 ? !(ok && t[2] >= 0 && t[3] >= 0)
                 : t != kIdentityUv)
-            return "uv" + std::to_string(set) +
-                   " transform must be finite with scales >= 0 (unorm16) or {0, 0, 1, 1}";
+            return "uv" + std::to_string(set) + " transform must be finite with scales >= 0 (unorm16) or {0, 0, 1, 1}";
     }
     return {};
 }
@@ -176,8 +169,7 @@ fmt::Result<GeometryRecord> read_geometry_record(fmt::ByteReader& r, std::uint64
     for (auto& b : bits) b = r.u8();
     for (std::size_t k = 110; k < kGeometryRecordSize; ++k)
         if (r.u8() != 0) return make_error(ErrorCode::BadValue, at + k, who + ": reserved byte is not zero");
-    if ((flags & ~kFlagMeshopt) != 0)
-        return make_error(ErrorCode::BadValue, at + 52, who + ": unknown flags set");
+    if ((flags & ~kFlagMeshopt) != 0) return make_error(ErrorCode::BadValue, at + 52, who + ": unknown flags set");
     g.meshopt = (flags & kFlagMeshopt) != 0;
     for (std::size_t a = 0; a < kAttributeCount; ++a) {
         const auto attribute = static_cast<Attribute>(a);
@@ -190,9 +182,8 @@ fmt::Result<GeometryRecord> read_geometry_record(fmt::ByteReader& r, std::uint64
         }
         if (formats[a] > static_cast<std::uint32_t>(StreamFormat::Oct16) ||
             stream_stride(attribute, static_cast<StreamFormat>(formats[a])) == 0)
-            return make_error(
-                ErrorCode::BadValue, at + 4 * a,
-                name + ": format " + std::to_string(formats[a]) + " is not one this attribute takes");
+            return make_error(ErrorCode::BadValue, at + 4 * a,
+                              name + ": format " + std::to_string(formats[a]) + " is not one this attribute takes");
         g.formats[a] = static_cast<StreamFormat>(formats[a]);
         if (!bits_allowed(attribute, g.formats[a], bits[a]))
             return make_error(ErrorCode::BadValue, at + 104 + a,
@@ -204,8 +195,7 @@ fmt::Result<GeometryRecord> read_geometry_record(fmt::ByteReader& r, std::uint64
                               name + ": a coded size is given exactly when the submesh is meshopt-coded");
     }
     if (g.meshopt != (out.index_coded_size != 0))
-        return make_error(ErrorCode::BadValue, at + 48,
-                          who + ": index coded size is given exactly when meshopt-coded");
+        return make_error(ErrorCode::BadValue, at + 48, who + ": index coded size is given exactly when meshopt-coded");
     if (const std::string why = transform_problem(g); !why.empty())
         return make_error(ErrorCode::BadValue, at + 56, who + ": " + why);
     return out;
@@ -217,8 +207,7 @@ std::uint64_t stored_stream_bytes(const GeometryRecord& g, Attribute a, std::uin
     return std::uint64_t{vertex_count} * stream_stride(a, g.encoding.formats[ai]);
 }
 
-std::uint64_t stored_index_bytes(const GeometryRecord& g, std::uint32_t index_count,
-                                 std::uint32_t index_size) {
+std::uint64_t stored_index_bytes(const GeometryRecord& g, std::uint32_t index_count, std::uint32_t index_size) {
     if (g.encoding.meshopt) return g.index_coded_size;
     return std::uint64_t{index_count} * index_size;
 }
@@ -240,8 +229,8 @@ fmt::Result<void> load_stream(Submesh& s, std::size_t index, Attribute a, const 
         std::string why;
         if (!decode_vertices(stored, s.vertex_count, stride, plain, why))
             return make_error(ErrorCode::BadValue, at,
-                              "VTXD offset " + std::to_string(at) + ": " + stream_name(index, a) +
-                                  " (meshopt, " + std::to_string(stored.size()) + " bytes): " + why);
+                              "VTXD offset " + std::to_string(at) + ": " + stream_name(index, a) + " (meshopt, " +
+                                  std::to_string(stored.size()) + " bytes): " + why);
     } else {
         plain.assign(stored.begin(), stored.end());
     }
@@ -258,11 +247,9 @@ fmt::Result<void> load_stream(Submesh& s, std::size_t index, Attribute a, const 
     return {};
 }
 
-fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryRecord& g,
-                               std::uint32_t index_count, std::span<const std::uint8_t> stored,
-                               std::uint64_t at) {
-    const std::string who =
-        "INDX offset " + std::to_string(at) + ": submesh " + std::to_string(index) + " indices";
+fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryRecord& g, std::uint32_t index_count,
+                               std::span<const std::uint8_t> stored, std::uint64_t at) {
+    const std::string who = "INDX offset " + std::to_string(at) + ": submesh " + std::to_string(index) + " indices";
     if (!g.encoding.meshopt) {
         fmt::ByteReader r(stored);
         s.indices.resize(index_count);
@@ -292,8 +279,7 @@ std::string geometry_problem(const Submesh& s) {
         const std::string name(attribute_name(attribute));
         const StreamFormat f = g.formats[a];
         if (s.attributes[a].empty()) {
-            if (f != StreamFormat::Float32 || !g.packed[a].empty())
-                return "absent " + name + " stream has an encoding";
+            if (f != StreamFormat::Float32 || !g.packed[a].empty()) return "absent " + name + " stream has an encoding";
             continue;
         }
         const std::uint32_t stride = stream_stride(attribute, f);

@@ -47,8 +47,7 @@ fmt::Result<GeometryRecord> read_geometry_record(fmt::ByteReader& r, std::uint64
 
 // Bytes the stream (or the indices) of a submesh takes in VTXD (INDX), as its record declares.
 std::uint64_t stored_stream_bytes(const GeometryRecord& g, Attribute a, std::uint32_t vertex_count);
-std::uint64_t stored_index_bytes(const GeometryRecord& g, std::uint32_t index_count,
-                                 std::uint32_t index_size);
+std::uint64_t stored_index_bytes(const GeometryRecord& g, std::uint32_t index_count, std::uint32_t index_size);
 
 // Loads stream `a` of submesh `index` from its stored bytes (`stored` at absolute file offset
 // `at`, inside chunk VTXD): decodes meshopt, keeps the packed bytes, dequantises. A coding that
@@ -56,9 +55,8 @@ std::uint64_t stored_index_bytes(const GeometryRecord& g, std::uint32_t index_co
 fmt::Result<void> load_stream(Submesh& s, std::size_t index, Attribute a, const GeometryRecord& g,
                               std::span<const std::uint8_t> stored, std::uint64_t at);
 // The same for the indices (chunk INDX).
-fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryRecord& g,
-                               std::uint32_t index_count, std::span<const std::uint8_t> stored,
-                               std::uint64_t at);
+fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryRecord& g, std::uint32_t index_count,
+                               std::span<const std::uint8_t> stored, std::uint64_t at);
 
 }  // namespace verve::vmesh
 

@@ -109,8 +109,8 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     // with neither stays 1.1.
     const std::vector<std::int32_t> shares = shared_texture_data(mesh);
     const auto is_shared = [](std::int32_t s) { return s >= 0; };
-    const bool any_shared = std::any_of(shares.begin(), shares.end(), is_shared) ||
-                            std::any_of(sources.begin(), sources.end(), is_shared);
+    const bool any_shared =
+        std::any_of(shares.begin(), shares.end(), is_shared) || std::any_of(sources.begin(), sources.end(), is_shared);
     fmt::StringTableWriter strings;
     fmt::ContainerWriter file(kMagic, {kVersion.major, any_shared ? kMinorShared : kMinorBase});
 
@@ -204,8 +204,7 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
                 texd.align(16);
                 texd.raw(level);
             }
-            if (texd.size() > kU32Max)
-                return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
+            if (texd.size() > kU32Max) return fmt::make_error(fmt::ErrorCode::BadValue, 0, "texture data exceed 4 GiB");
             ranges.emplace_back(static_cast<std::uint32_t>(start), static_cast<std::uint32_t>(texd.size() - start));
         }
         texr.u32(t.width);

@@ -10,7 +10,7 @@ namespace {
 
 bool has_magic(std::span<const std::uint8_t> file, const fmt::FourCC& magic) {
     return file.size() >= 4 && std::equal(magic.begin(), magic.end(), file.begin(),
-                                           [](char m, std::uint8_t b) { return static_cast<std::uint8_t>(m) == b; });
+                                          [](char m, std::uint8_t b) { return static_cast<std::uint8_t>(m) == b; });
 }
 
 fmt::FormatError unknown_kind(std::span<const std::uint8_t> file) {
@@ -92,7 +92,9 @@ fmt::Result<Json> to_json(std::span<const std::uint8_t> file, const Options& opt
     return j;
 }
 
-fmt::Result<std::string> summary(std::span<const std::uint8_t> file) { return with_model(file, SummaryOf{}); }
+fmt::Result<std::string> summary(std::span<const std::uint8_t> file) {
+    return with_model(file, SummaryOf{});
+}
 
 fmt::Result<void> verify(std::span<const std::uint8_t> file) {
     auto r = with_model(file, [](const auto&) { return true; });

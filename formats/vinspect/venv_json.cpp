@@ -82,8 +82,12 @@ Json venv_json(const Environment& env, const Options& options) {
     Json mips = Json::array();
     for (const Level& level : env.levels) {
         const ChannelStats s = level_stats(level, env.radiance_scale);
-        Json m = {{"size", level.size},     {"roughness", level.roughness}, {"samples", level.samples},
-                  {"min", s.min},           {"max", s.max},                 {"mean", s.mean}};
+        Json m = {{"size", level.size},
+                  {"roughness", level.roughness},
+                  {"samples", level.samples},
+                  {"min", s.min},
+                  {"max", s.max},
+                  {"mean", s.mean}};
         if (options.data) m["faces"] = faces_json(level, env.radiance_scale);
         mips.push_back(std::move(m));
     }
@@ -118,12 +122,11 @@ std::string venv_summary(const Environment& env) {
     std::ostringstream out;
     out << "venv " << venv::kVersion.major << "." << env.minor_version << ": " << env.face_size << "^2 cube, "
         << env.levels.size() << " levels (" << (env.fast ? "fast" : "full") << " build), radiance scale "
-        << env.radiance_scale << ", SH "
-        << sh_convention_name(env.sh_convention) << (env.dfg.size ? ", DFG table " + std::to_string(env.dfg.size) : "")
-        << "\n";
-    out << "  source " << env.source.width << "x" << env.source.height << ", max luminance "
-        << env.source.max_luminance << ", " << env.source.nan_count << " NaN, " << env.source.inf_count << " Inf, "
-        << env.source.negative_count << " negative texels\n";
+        << env.radiance_scale << ", SH " << sh_convention_name(env.sh_convention)
+        << (env.dfg.size ? ", DFG table " + std::to_string(env.dfg.size) : "") << "\n";
+    out << "  source " << env.source.width << "x" << env.source.height << ", max luminance " << env.source.max_luminance
+        << ", " << env.source.nan_count << " NaN, " << env.source.inf_count << " Inf, " << env.source.negative_count
+        << " negative texels\n";
     for (std::size_t i = 0; i < env.levels.size(); ++i) {
         const Level& l = env.levels[i];
         const ChannelStats s = level_stats(l, env.radiance_scale);

@@ -56,14 +56,15 @@ Json gpu_bytes_json(const Mesh& mesh) {
     for (const Submesh& s : mesh.submeshes) {
         for (std::size_t a = 0; a < kAttributeCount; ++a)
             if (!s.attributes[a].empty())
-                vertex += std::uint64_t{s.vertex_count} * stream_stride(static_cast<Attribute>(a), s.geometry.formats[a]);
+                vertex +=
+                    std::uint64_t{s.vertex_count} * stream_stride(static_cast<Attribute>(a), s.geometry.formats[a]);
         index += s.indices.size() * static_cast<std::uint64_t>(s.index_type);
     }
     for (const Texture& t : mesh.textures)
         for (const auto& m : t.mips) texture += m.size();
     const std::uint64_t morph = mesh.morph.texels.size(), instances = mesh.instances.size() * kInstanceStride;
-    return {{"vertex", vertex},         {"index", index},         {"textures", texture},
-            {"morph_atlas", morph},     {"instances", instances}, {"total", vertex + index + texture + morph + instances}};
+    return {{"vertex", vertex},     {"index", index},         {"textures", texture},
+            {"morph_atlas", morph}, {"instances", instances}, {"total", vertex + index + texture + morph + instances}};
 }
 
 Json submesh_json(const Submesh& s, const Options& options) {
@@ -95,9 +96,12 @@ Json submesh_json(const Submesh& s, const Options& options) {
         static const struct {
             Attribute attribute;
             const char* key;
-        } kStreams[] = {{Attribute::Position, "positions"}, {Attribute::Normal, "normals"},
-                        {Attribute::Tangent, "tangents"},   {Attribute::Uv0, "uv0"},
-                        {Attribute::Uv1, "uv1"},            {Attribute::Color, "colors"}};
+        } kStreams[] = {{Attribute::Position, "positions"},
+                        {Attribute::Normal, "normals"},
+                        {Attribute::Tangent, "tangents"},
+                        {Attribute::Uv0, "uv0"},
+                        {Attribute::Uv1, "uv1"},
+                        {Attribute::Color, "colors"}};
         for (const auto& stream : kStreams) {
             const auto a = static_cast<std::size_t>(stream.attribute);
             j[stream.key] = s.attributes[a].empty() ? Json(nullptr) : tuples(s.attributes[a], kAttributeComponents[a]);
@@ -157,8 +161,8 @@ Json vmesh_json(const Mesh& mesh, const Options& options) {
     for (const Material& m : mesh.materials) {
         Json slots;
         for (std::size_t t = 0; t < kTextureSlotCount; ++t)
-            slots[std::string(texture_slot_name(static_cast<TextureSlot>(t)))] = {
-                {"texcoord", m.slots[t].texcoord}, {"transform", m.slots[t].matrix}};
+            slots[std::string(texture_slot_name(static_cast<TextureSlot>(t)))] = {{"texcoord", m.slots[t].texcoord},
+                                                                                  {"transform", m.slots[t].matrix}};
         materials.push_back({{"base_color_factor", m.base_color_factor},
                              {"emissive_factor", m.emissive_factor},
                              {"emissive_strength", m.emissive_strength},
@@ -227,7 +231,8 @@ std::string vmesh_summary(const Mesh& mesh) {
     if (!mesh.morph.targets.empty())
         out << "  morph atlas " << mesh.morph.width << "x" << mesh.morph.height << " "
             << morph_encoding_name(mesh.morph.encoding) << ", " << mesh.morph.targets.size() << " targets\n";
-    if (!mesh.instances.empty()) out << "  " << mesh.instances.size() << " instances (stride " << kInstanceStride << ")\n";
+    if (!mesh.instances.empty())
+        out << "  " << mesh.instances.size() << " instances (stride " << kInstanceStride << ")\n";
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
         const Submesh& s = mesh.submeshes[i];
         out << "  submesh " << i << ": node '" << mesh.nodes[s.node].name << "', material " << s.material << ", "

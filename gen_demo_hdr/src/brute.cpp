@@ -30,12 +30,10 @@ struct BruteTable {
 void resize_table(KernelTable& t, std::size_t count) {
     t.count = count;
     const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
-    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w})
-        v->assign(padded, 0.0f);
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w}) v->assign(padded, 0.0f);
 }
 
-void set_entry(KernelTable& t, std::size_t at, const Vec3& d, const Vec3& g, const double rgb_omega[3],
-               double omega) {
+void set_entry(KernelTable& t, std::size_t at, const Vec3& d, const Vec3& g, const double rgb_omega[3], double omega) {
     t.dx[at] = d[0], t.dy[at] = d[1], t.dz[at] = d[2];
     t.gx[at] = g[0], t.gy[at] = g[1], t.gz[at] = g[2];
     t.lr[at] = float(rgb_omega[0]), t.lg[at] = float(rgb_omega[1]), t.lb[at] = float(rgb_omega[2]);
@@ -68,8 +66,7 @@ BruteTable make_table(const PrefilterSource& source, std::uint32_t size, std::ui
                         const std::uint32_t x = cx * ratio + i, y = cy * ratio + j;
                         const std::size_t texel = (std::size_t(f) * size + y) * size + x;
                         const double o = omega[std::size_t(y) * size + x];
-                        const double lo[3] = {m.rgb[texel * 3] * o, m.rgb[texel * 3 + 1] * o,
-                                              m.rgb[texel * 3 + 2] * o};
+                        const double lo[3] = {m.rgb[texel * 3] * o, m.rgb[texel * 3 + 1] * o, m.rgb[texel * 3 + 2] * o};
                         set_entry(t.fine, at++, dirs[texel], geo[texel], lo, o);
                         for (int k = 0; k < 3; ++k) sum[k] += lo[k];
                         sum_omega += o;
@@ -91,8 +88,7 @@ void add_far_lanes(const KernelTable& t, const KernelLanes& kernel, float cos_ne
     for (std::size_t j = 0; j < t.dx.size(); j += kLanes)
         for (std::size_t h = 0; h < 2; ++h) {
             const std::size_t o = j + 4 * h;
-            const F4 c =
-                kernel.nx * load4(&t.gx[o]) + kernel.ny * load4(&t.gy[o]) + kernel.nz * load4(&t.gz[o]);
+            const F4 c = kernel.nx * load4(&t.gx[o]) + kernel.ny * load4(&t.gy[o]) + kernel.nz * load4(&t.gz[o]);
             const I4 far = c <= limit;
             const F4 k = std::bit_cast<F4>(std::bit_cast<I4>(kernel(&t.dx[o], &t.dy[o], &t.dz[o])) & far);
             const F4 w = std::bit_cast<F4>(std::bit_cast<I4>(load4(&t.w[o])) & far);
@@ -114,8 +110,7 @@ void add_far_lanes(const KernelTable& t, const KernelLanes& kernel, float cos_ne
 // coincide, so a constant environment stays exactly constant (also with clusters: a cluster's
 // two centroids then coincide too). Float lanes: at most a few thousand entries per output (the
 // far clusters, then the near texels, each in a fixed order), then double.
-Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2, float cos_near,
-               std::vector<std::uint32_t>& near) {
+Vec3 brute_one(const BruteTable& t, const Vec3& n, float alpha2, float cos_near, std::vector<std::uint32_t>& near) {
     std::array<double, 4> sums{};  // r, g, b, w
     const KernelLanes kernel(n, alpha2);
     if (t.ratio == 1) {
@@ -158,9 +153,8 @@ CubeMap brute_at(const BruteTable& table, std::uint32_t n, float alpha2, float c
 
 CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan, const Quality& quality) {
     // Clusters of 4 x 4 or 8 x 8 texels: whole multiples of the kLanes float lanes.
-    const std::uint32_t ratio = plan.brute_source >= quality.cluster_min_source
-                                    ? std::clamp(quality.cluster_ratio, 4u, 8u) & ~3u
-                                    : 1u;
+    const std::uint32_t ratio =
+        plan.brute_source >= quality.cluster_min_source ? std::clamp(quality.cluster_ratio, 4u, 8u) & ~3u : 1u;
     const BruteTable table = make_table(source, plan.brute_source, ratio);
     const float alpha = alpha_from_roughness(plan.roughness);
     const float alpha2 = alpha * alpha;
@@ -168,8 +162,7 @@ CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan, const 
     // radii (a cluster's half diagonal at a face centre, atan(sqrt 2 r / s)), where a cluster
     // summed as one entry would misplace the kernel's curvature.
     const double cluster_radius = std::atan(std::sqrt(2.0) * ratio / plan.brute_source);
-    const double near =
-        std::max(quality.near_fwhm * lobe_fwhm(plan.roughness), quality.near_clusters * cluster_radius);
+    const double near = std::max(quality.near_fwhm * lobe_fwhm(plan.roughness), quality.near_clusters * cluster_radius);
     const float cos_near = near >= std::numbers::pi ? -2.0f : float(std::cos(near));
     if (quality.half_resolution_above == 0 || plan.size <= quality.half_resolution_above)
         return brute_at(table, plan.size, alpha2, cos_near);
@@ -177,15 +170,13 @@ CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan, const 
     const CubeSampler half(std::vector<CubeMap>{brute_at(table, plan.size / 2, alpha2, cos_near)});
     const std::uint32_t n = plan.size;
     CubeMap out(n);
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, std::size_t(6) * n * n, 256), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                const int f = int(i / (std::size_t(n) * n));
-                const Vec3 v =
-                    half.bilinear(texel_direction(f, n, std::uint32_t(i % n), std::uint32_t((i / n) % n)), 0);
-                for (int c = 0; c < 3; ++c) out.rgb[i * 3 + std::size_t(c)] = v[std::size_t(c)];
-            }
-        });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n * n, 256), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            const int f = int(i / (std::size_t(n) * n));
+            const Vec3 v = half.bilinear(texel_direction(f, n, std::uint32_t(i % n), std::uint32_t((i / n) % n)), 0);
+            for (int c = 0; c < 3; ++c) out.rgb[i * 3 + std::size_t(c)] = v[std::size_t(c)];
+        }
+    });
     return out;
 }
 

@@ -41,8 +41,7 @@ M3 rgb_to_xyz(const Chromaticities& c) {
     const M3 pi = inverse(p);
     double s[3];
     for (int i = 0; i < 3; ++i)
-        s[i] = pi[std::size_t(i * 3)] * w[0] + pi[std::size_t(i * 3 + 1)] * w[1] +
-               pi[std::size_t(i * 3 + 2)] * w[2];
+        s[i] = pi[std::size_t(i * 3)] * w[0] + pi[std::size_t(i * 3 + 1)] * w[1] + pi[std::size_t(i * 3 + 2)] * w[2];
     M3 out = p;
     for (int row = 0; row < 3; ++row)
         for (int col = 0; col < 3; ++col) out[std::size_t(row * 3 + col)] *= s[col];
@@ -55,10 +54,8 @@ M3 bradford(double wsx, double wsy, double wdx, double wdy) {
     const auto s = xy_to_xyz(wsx, wsy), d = xy_to_xyz(wdx, wdy);
     double cs[3], cd[3];
     for (int i = 0; i < 3; ++i) {
-        cs[i] = b[std::size_t(i * 3)] * s[0] + b[std::size_t(i * 3 + 1)] * s[1] +
-                b[std::size_t(i * 3 + 2)] * s[2];
-        cd[i] = b[std::size_t(i * 3)] * d[0] + b[std::size_t(i * 3 + 1)] * d[1] +
-                b[std::size_t(i * 3 + 2)] * d[2];
+        cs[i] = b[std::size_t(i * 3)] * s[0] + b[std::size_t(i * 3 + 1)] * s[1] + b[std::size_t(i * 3 + 2)] * s[2];
+        cd[i] = b[std::size_t(i * 3)] * d[0] + b[std::size_t(i * 3 + 1)] * d[1] + b[std::size_t(i * 3 + 2)] * d[2];
     }
     const M3 scale = {cd[0] / cs[0], 0, 0, 0, cd[1] / cs[1], 0, 0, 0, cd[2] / cs[2]};
     return mul(inverse(b), mul(scale, b));
@@ -66,8 +63,7 @@ M3 bradford(double wsx, double wsy, double wdx, double wdy) {
 
 std::string lower(std::string_view s) {
     std::string out(s);
-    std::transform(out.begin(), out.end(), out.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     return out;
 }
 
@@ -100,8 +96,7 @@ std::array<double, 9> to_rec709_matrix(const Chromaticities& from) {
 Result<bool> convert_to_working_space(Image& image, const ColorSpace& space) {
     const M3 m = to_rec709_matrix(space.primaries);
     bool identity = !space.srgb_encoded;
-    for (int i = 0; i < 9; ++i)
-        identity = identity && std::fabs(m[std::size_t(i)] - (i % 4 == 0 ? 1.0 : 0.0)) < 1e-9;
+    for (int i = 0; i < 9; ++i) identity = identity && std::fabs(m[std::size_t(i)] - (i % 4 == 0 ? 1.0 : 0.0)) < 1e-9;
     if (identity || image.rgb.empty()) return false;
     const IoModule& io = io_module();
     if (!io.convert) return Error{diag::ExitCode::Internal, "MissingModule", io.error};

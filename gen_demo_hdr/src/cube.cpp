@@ -28,18 +28,12 @@ double corner_area(double a, double b) {
 Vec3 face_direction(int face, float a, float b) {
     // The inverse of the table in cube.h: sc = a |ma|, tc = b |ma| with |ma| = 1.
     switch (face) {
-        case 0:
-            return normalize({1.0f, -b, -a});
-        case 1:
-            return normalize({-1.0f, -b, a});
-        case 2:
-            return normalize({a, 1.0f, b});
-        case 3:
-            return normalize({a, -1.0f, -b});
-        case 4:
-            return normalize({a, -b, 1.0f});
-        default:
-            return normalize({-a, -b, -1.0f});
+        case 0: return normalize({1.0f, -b, -a});
+        case 1: return normalize({-1.0f, -b, a});
+        case 2: return normalize({a, 1.0f, b});
+        case 3: return normalize({a, -1.0f, -b});
+        case 4: return normalize({a, -b, 1.0f});
+        default: return normalize({-a, -b, -1.0f});
     }
 }
 
@@ -195,10 +189,8 @@ CubeSampler::CubeSampler(const std::vector<CubeMap>& mips) {
                         const float a = (float(x) - 0.5f) * inv - 1.0f;
                         const float bb = (float(y) - 0.5f) * inv - 1.0f;
                         const FaceCoord fc = direction_to_face(face_direction(f, a, bb));
-                        const auto tx =
-                            std::uint32_t(std::clamp(int((fc.a + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
-                        const auto ty =
-                            std::uint32_t(std::clamp(int((fc.b + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                        const auto tx = std::uint32_t(std::clamp(int((fc.a + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                        const auto ty = std::uint32_t(std::clamp(int((fc.b + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
                         src = m.texel_index(fc.face, tx, ty);
                     }
                     float* dst = &data[((std::size_t(f) * b + y) * b + x) * 3];

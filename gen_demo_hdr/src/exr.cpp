@@ -81,12 +81,14 @@ std::optional<LoadedImage> decode_exr(const std::filesystem::path& path) {
     file.setFrameBuffer(fb);
     file.readPixels(dw.min.y, dw.max.y);
     if (!rgb)
-        for (std::size_t i = 0; i < out.image.rgb.size(); i += 3) out.image.rgb[i + 1] = out.image.rgb[i + 2] = out.image.rgb[i];
+        for (std::size_t i = 0; i < out.image.rgb.size(); i += 3)
+            out.image.rgb[i + 1] = out.image.rgb[i + 2] = out.image.rgb[i];
     out.format = "openexr";
     out.compression = compression_name(header.compression());
     if (Imf::hasChromaticities(header)) {
         const Imf::Chromaticities& ch = Imf::chromaticitiesAttribute(header).value();
-        const Chromaticities c{ch.red.x, ch.red.y, ch.green.x, ch.green.y, ch.blue.x, ch.blue.y, ch.white.x, ch.white.y};
+        const Chromaticities c{ch.red.x,  ch.red.y,  ch.green.x, ch.green.y,
+                               ch.blue.x, ch.blue.y, ch.white.x, ch.white.y};
         out.metadata_space = ColorSpace{"exr_chromaticities", c, false};
     } else {
         // OpenImageIO calls every other OpenEXR file linear (its "Linear": linear Rec.709 here)

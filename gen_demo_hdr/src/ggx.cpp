@@ -23,9 +23,7 @@ double lobe_fwhm(float roughness) {
 double prefilter_kernel_integral(double alpha2) {
     const double a = alpha2 - 1.0;
     if (std::fabs(a) < 1e-9) return 4.0 * std::numbers::pi * ((1.0 - 1.0) - (0.25 - 0.5));
-    auto f = [a](double x) {
-        return 2.0 / (a * a) * std::log(a * x + 1.0) + (2.0 / a + 1.0) / (a * (a * x + 1.0));
-    };
+    auto f = [a](double x) { return 2.0 / (a * a) * std::log(a * x + 1.0) + (2.0 / a + 1.0) / (a * (a * x + 1.0)); };
     return 4.0 * std::numbers::pi * (f(1.0) - f(0.5));
 }
 

@@ -81,8 +81,7 @@ __attribute__((visibility("default"))) int verve_gen_demo_hdr_load_into(const ch
     copy_text(out->format, sizeof out->format, in->format_name());
     copy_text(out->compression, sizeof out->compression, spec.get_string_attribute("compression"));
     copy_text(out->colorspace, sizeof out->colorspace, spec.get_string_attribute("oiio:ColorSpace"));
-    if (const OIIO::ParamValue* p =
-            spec.find_attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8))) {
+    if (const OIIO::ParamValue* p = spec.find_attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8))) {
         out->has_chromaticities = 1;
         std::memcpy(out->chromaticities, p->data(), 8 * sizeof(float));
     }
@@ -126,8 +125,8 @@ __attribute__((visibility("default"))) int verve_gen_demo_hdr_convert(float* rgb
         group->appendTransform(mt);
         OCIO::ConstConfigRcPtr config = OCIO::Config::CreateRaw();
         OCIO::ConstProcessorRcPtr proc = config->getProcessor(group);
-        OCIO::ConstCPUProcessorRcPtr cpu = proc->getOptimizedCPUProcessor(
-            OCIO::BIT_DEPTH_F32, OCIO::BIT_DEPTH_F32, OCIO::OPTIMIZATION_DEFAULT);
+        OCIO::ConstCPUProcessorRcPtr cpu =
+            proc->getOptimizedCPUProcessor(OCIO::BIT_DEPTH_F32, OCIO::BIT_DEPTH_F32, OCIO::OPTIMIZATION_DEFAULT);
         OCIO::PackedImageDesc desc(rgb, long(width), long(height), 3);
         cpu->apply(desc);
     } catch (const OCIO::Exception& e) {

@@ -127,10 +127,8 @@ std::uint64_t diffuse_overflow(CubeMap& level) {
             double nb_omega = 0;
             for (std::int64_t dy = -1; dy <= 1; ++dy)
                 for (std::int64_t dx = -1; dx <= 1; ++dx) {
-                    if ((dx == 0 && dy == 0) || x + dx < 0 || y + dy < 0 || x + dx >= n || y + dy >= n)
-                        continue;
-                    const std::size_t j =
-                        level.texel_index(f, std::uint32_t(x + dx), std::uint32_t(y + dy)) / 3;
+                    if ((dx == 0 && dy == 0) || x + dx < 0 || y + dy < 0 || x + dx >= n || y + dy >= n) continue;
+                    const std::size_t j = level.texel_index(f, std::uint32_t(x + dx), std::uint32_t(y + dy)) / 3;
                     nb[count++] = j;
                     nb_omega += omega[j % (std::size_t(n) * n)];
                 }
@@ -238,8 +236,7 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
                 const float s = fmt::kHalfMax / m;
                 for (float& c : rgb) c = std::min(c * s, fmt::kHalfMax);
             }
-            for (int c = 0; c < 3; ++c)
-                texels[i * 4 + std::size_t(c)] = fmt::float_to_half(std::max(0.0f, rgb[c]));
+            for (int c = 0; c < 3; ++c) texels[i * 4 + std::size_t(c)] = fmt::float_to_half(std::max(0.0f, rgb[c]));
             texels[i * 4 + 3] = one;
         }
     });
@@ -268,9 +265,8 @@ Result<Built> build_environment(const Options& options) {
         return Error{diag::ExitCode::CommandLine, "BadFaceSize",
                      "--size " + std::to_string(options.face_size) + " is not a power of two in 1..8192"};
     if (!is_pow2(options.min_face_size) || options.min_face_size > venv::kMaxFaceSize)
-        return Error{
-            diag::ExitCode::CommandLine, "BadMinFaceSize",
-            "--min-size " + std::to_string(options.min_face_size) + " is not a power of two in 1..8192"};
+        return Error{diag::ExitCode::CommandLine, "BadMinFaceSize",
+                     "--min-size " + std::to_string(options.min_face_size) + " is not a power of two in 1..8192"};
     if (!(options.clamp_luminance >= 0) || !std::isfinite(options.clamp_luminance))
         return Error{diag::ExitCode::CommandLine, "BadClamp", "--clamp must be a positive luminance"};
     std::optional<ColorSpace> forced;
@@ -304,13 +300,11 @@ Result<Built> build_environment(const Options& options) {
     const std::optional<Layout> layout = detect_layout(image.width, image.height);
     if (!layout) return Error{diag::ExitCode::InvalidInput, "EmptyImage", "the image has no pixels"};
     rep.layout = std::string(layout_name(*layout));
-    if (*layout == Layout::Equirect && image.width != 2 * image.height &&
-        !(image.width == 1 && image.height == 1))
-        built.diagnostics.push_back(
-            {"NonStandardAspect", diag::Severity::Warning, who, "", std::nullopt,
-             "a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                 " image is neither 2:1 nor a cube strip (6:1, 1:6) or cross (4:3, 3:4);"
-                 " it is read as an equirect stretched over the whole sphere"});
+    if (*layout == Layout::Equirect && image.width != 2 * image.height && !(image.width == 1 && image.height == 1))
+        built.diagnostics.push_back({"NonStandardAspect", diag::Severity::Warning, who, "", std::nullopt,
+                                     "a " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                         " image is neither 2:1 nor a cube strip (6:1, 1:6) or cross (4:3, 3:4);"
+                                         " it is read as an equirect stretched over the whole sphere"});
 
     // Sanitise first (NaN would poison the colour matrix), convert, sanitise what the matrix made
     // negative (out-of-gamut colours), clamp.
@@ -329,9 +323,8 @@ Result<Built> build_environment(const Options& options) {
                                          std::to_string(rep.sanitized.negative) + " with negative channels"});
     if (gamut.total() > 0)
         built.diagnostics.push_back({"OutOfGamut", diag::Severity::Warning, who, "", std::nullopt,
-                                     std::to_string(gamut.total()) +
-                                         " texels fell outside linear Rec.709 after the " + space.name +
-                                         " conversion; their negative channels were set to 0"});
+                                     std::to_string(gamut.total()) + " texels fell outside linear Rec.709 after the " +
+                                         space.name + " conversion; their negative channels were set to 0"});
     if (options.clamp_luminance > 0) {
         rep.clamped = clamp_luminance(image, options.clamp_luminance);
         if (rep.clamped > 0)
@@ -363,8 +356,7 @@ Result<Built> build_environment(const Options& options) {
         cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);
     } else {
         cube = layout_to_cube(image, *layout);
-        if (!is_pow2(cube.size) || cube.size < options.face_size)
-            cube = resample_cube(cube, options.face_size);
+        if (!is_pow2(cube.size) || cube.size < options.face_size) cube = resample_cube(cube, options.face_size);
         while (cube.size > 2 * options.face_size) cube = downsample(cube);
     }
     rep.source_face_size = cube.size;
@@ -373,10 +365,9 @@ Result<Built> build_environment(const Options& options) {
     rep.stages.push_back({"cube", seconds_since(t), cpu_since(t)});
 
     t = Mark{};
-    const std::vector<LevelPlan> plan =
-        plan_levels(options.face_size, options.min_face_size, cube.size, quality);
-    const bool sampled = std::any_of(plan.begin(), plan.end(),
-                                     [](const LevelPlan& p) { return p.method == Method::Importance; });
+    const std::vector<LevelPlan> plan = plan_levels(options.face_size, options.min_face_size, cube.size, quality);
+    const bool sampled =
+        std::any_of(plan.begin(), plan.end(), [](const LevelPlan& p) { return p.method == Method::Importance; });
     std::uint32_t largest_brute = 4;  // the centroids a plan reads (smaller ones are cluster sizes)
     for (const LevelPlan& p : plan) largest_brute = std::max(largest_brute, p.brute_source);
     auto source_ptr =
@@ -422,8 +413,8 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i],
-                                        env.radiance_scale, level.texels);
+        lr.half_overflow =
+            encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale, level.texels);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);

@@ -8,8 +8,8 @@
 #include <array>
 #include <bit>
 #include <cassert>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <numbers>
 
@@ -22,12 +22,9 @@ namespace verve::ibl {
 
 std::string_view method_name(Method m) {
     switch (m) {
-        case Method::Copy:
-            return "copy";
-        case Method::Importance:
-            return "importance";
-        case Method::Brute:
-            return "brute";
+        case Method::Copy: return "copy";
+        case Method::Importance: return "importance";
+        case Method::Brute: return "brute";
     }
     return "unknown";
 }
@@ -70,8 +67,8 @@ std::uint32_t chain_levels(std::uint32_t face_size, std::uint32_t min_face_size)
     return levels;
 }
 
-std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size,
-                                   std::uint32_t source_size, const Quality& q) {
+std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size, std::uint32_t source_size,
+                                   const Quality& q) {
     const std::uint32_t levels = chain_levels(face_size, min_face_size);
     std::vector<LevelPlan> plan;
     double samples = q.level1_samples;
@@ -327,12 +324,9 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, c
 
 CubeMap prefilter_level(const PrefilterSource& source, const LevelPlan& plan, const Quality& quality) {
     switch (plan.method) {
-        case Method::Copy:
-            return copy_level(source, plan.size);
-        case Method::Brute:
-            return brute_level(source, plan, quality);
-        case Method::Importance:
-            return importance_level(source, plan, quality);
+        case Method::Copy: return copy_level(source, plan.size);
+        case Method::Brute: return brute_level(source, plan, quality);
+        case Method::Importance: return importance_level(source, plan, quality);
     }
     return {};
 }

@@ -129,14 +129,12 @@ Image render_studio(std::uint32_t height, const StudioOptions& options) {
                     std::array<double, 3> rgb = grad[j];
                     for (std::size_t b = 0; b < seen_count; ++b) {
                         const std::size_t k = seen[b];
-                        const double v =
-                            box_value(kBoxes[k], col_dx[c * kBoxCount + k], row_dy[r * kBoxCount + k]);
+                        const double v = box_value(kBoxes[k], col_dx[c * kBoxCount + k], row_dy[r * kBoxCount + k]);
                         rgb[0] += kBoxes[k].r * v, rgb[1] += kBoxes[k].g * v, rgb[2] += kBoxes[k].b * v;
                     }
                     if (options.sun) {
                         const double st = std::cos(row_el[r]);
-                        const Vec3 d = {float(st * col_sin[c]), float(std::sin(row_el[r])),
-                                        float(-st * col_cos[c])};
+                        const Vec3 d = {float(st * col_sin[c]), float(std::sin(row_el[r])), float(-st * col_cos[c])};
                         add_sun(d, rgb);
                     }
                     for (int k = 0; k < 3; ++k) acc[k] += rgb[std::size_t(k)];

@@ -14,16 +14,11 @@ namespace verve::ibl {
 
 std::string_view layout_name(Layout l) {
     switch (l) {
-        case Layout::Equirect:
-            return "equirect";
-        case Layout::StripHorizontal:
-            return "strip_horizontal";
-        case Layout::StripVertical:
-            return "strip_vertical";
-        case Layout::CrossHorizontal:
-            return "cross_horizontal";
-        case Layout::CrossVertical:
-            return "cross_vertical";
+        case Layout::Equirect: return "equirect";
+        case Layout::StripHorizontal: return "strip_horizontal";
+        case Layout::StripVertical: return "strip_vertical";
+        case Layout::CrossHorizontal: return "cross_horizontal";
+        case Layout::CrossVertical: return "cross_vertical";
     }
     return "unknown";
 }
@@ -306,8 +301,7 @@ CubeMap layout_to_cube(const Image& image, Layout layout) {
             n = image.width / 3;
             cells = {{1, 0, 2}, {0, 1, 1}, {1, 1, 4}, {2, 1, 0}, {1, 2, 3}, {1, 3, 6}};
             break;
-        case Layout::Equirect:
-            return {};
+        case Layout::Equirect: return {};
     }
     CubeMap cube(n);
     for (const Cell& cell : cells)
@@ -317,10 +311,8 @@ CubeMap layout_to_cube(const Image& image, Layout layout) {
                 const float b = 2.0f * (float(y) + 0.5f) / float(n) - 1.0f;
                 // A texel centre maps onto a texel centre of the GL face: an exact permutation.
                 const FaceCoord fc = direction_to_face(cell_direction(cell.kind, a, b));
-                const auto tx =
-                    std::uint32_t(std::clamp(int((fc.a + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
-                const auto ty =
-                    std::uint32_t(std::clamp(int((fc.b + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                const auto tx = std::uint32_t(std::clamp(int((fc.a + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
+                const auto ty = std::uint32_t(std::clamp(int((fc.b + 1.0f) * 0.5f * float(n)), 0, int(n) - 1));
                 const std::size_t src = (std::size_t(cell.row * n + y) * image.width + cell.col * n + x) * 3;
                 float* dst = &cube.rgb[cube.texel_index(fc.face, tx, ty)];
                 for (int c = 0; c < 3; ++c) dst[c] = image.rgb[src + std::size_t(c)];

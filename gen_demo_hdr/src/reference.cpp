@@ -34,9 +34,7 @@ LevelReference make_reference(const PrefilterSource& source, std::uint32_t n, fl
     } else {
         std::vector<std::size_t> order(total);
         std::iota(order.begin(), order.end(), 0);
-        auto lum = [&](std::size_t i) {
-            return luminance(mip.rgb[i * 3], mip.rgb[i * 3 + 1], mip.rgb[i * 3 + 2]);
-        };
+        auto lum = [&](std::size_t i) { return luminance(mip.rgb[i * 3], mip.rgb[i * 3 + 1], mip.rgb[i * 3 + 2]); };
         const std::size_t bright = max_texels / 3;
         std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(bright), order.end(),
                           [&](std::size_t a, std::size_t b) {
@@ -64,8 +62,7 @@ LevelReference make_reference(const PrefilterSource& source, std::uint32_t n, fl
     ref.values.resize(ref.texels.size());
     if (roughness <= 0.0f) {
         for (std::size_t i = 0; i < ref.texels.size(); ++i)
-            for (int c = 0; c < 3; ++c)
-                ref.values[i][std::size_t(c)] = mip.rgb[ref.texels[i] * 3 + std::size_t(c)];
+            for (int c = 0; c < 3; ++c) ref.values[i][std::size_t(c)] = mip.rgb[ref.texels[i] * 3 + std::size_t(c)];
         return ref;
     }
     std::vector<Vec3> dirs;
@@ -79,8 +76,7 @@ LevelReference make_reference(const PrefilterSource& source, std::uint32_t n, fl
     return ref;
 }
 
-std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
-                                   const std::vector<Vec3>& directions) {
+std::vector<Vec3> reference_values(const CubeMap& source, float roughness, const std::vector<Vec3>& directions) {
     // Every source texel at its centre direction, with radiance x solid angle and solid angle:
     // the numerator and the normaliser of one quadrature (a constant stays exactly constant).
     const std::uint32_t q = source.size;
@@ -88,8 +84,7 @@ std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
     detail::KernelTable t;
     t.count = source.texel_count();
     const std::size_t padded = (t.count + detail::kLanes - 1) / detail::kLanes * detail::kLanes;
-    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w})
-        v->assign(padded, 0.0f);
+    for (auto* v : {&t.dx, &t.dy, &t.dz, &t.lr, &t.lg, &t.lb, &t.gx, &t.gy, &t.gz, &t.w}) v->assign(padded, 0.0f);
     for (int f = 0; f < kFaces; ++f)
         for (std::uint32_t y = 0; y < q; ++y)
             for (std::uint32_t x = 0; x < q; ++x) {
@@ -109,16 +104,14 @@ std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
             const detail::KernelLanes kernel(directions[k], alpha * alpha);
             for (std::size_t start = 0; start < padded; start += 1024)
                 detail::add_kernel_sums<true>(t, kernel, start, std::min(padded, start + 1024), sums);
-            out[k] = sums[3] > 0
-                         ? Vec3{float(sums[0] / sums[3]), float(sums[1] / sums[3]), float(sums[2] / sums[3])}
-                         : Vec3{0, 0, 0};
+            out[k] = sums[3] > 0 ? Vec3{float(sums[0] / sums[3]), float(sums[1] / sums[3]), float(sums[2] / sums[3])}
+                                 : Vec3{0, 0, 0};
         }
     });
     return out;
 }
 
-LevelError compare_to_reference(const LevelReference& ref, const CubeMap& output,
-                                double mean_source_luminance) {
+LevelError compare_to_reference(const LevelReference& ref, const CubeMap& output, double mean_source_luminance) {
     LevelError err;
     const std::uint32_t n = output.size;
     const std::vector<float> omega = face_solid_angles(n);

@@ -91,8 +91,10 @@ std::optional<Image> decode_rgbe(std::span<const std::uint8_t> f) {
     if (std::uint64_t(w) * h > kMaxTexels) return std::nullopt;
     // Each scanline takes at least 4 bytes, or with RLE 4 + 8 * ceil(w / 127): refuse a size the
     // data cannot hold before allocating for it.
-    const std::uint64_t min_line = (w >= 8 && w < 32768) ? 4 + 8 * ((std::uint64_t(w) + 126) / 127) : 4 * std::uint64_t(w);
-    if (std::uint64_t(h) * std::min<std::uint64_t>(min_line, 4 * std::uint64_t(w)) > f.size() - pos) return std::nullopt;
+    const std::uint64_t min_line =
+        (w >= 8 && w < 32768) ? 4 + 8 * ((std::uint64_t(w) + 126) / 127) : 4 * std::uint64_t(w);
+    if (std::uint64_t(h) * std::min<std::uint64_t>(min_line, 4 * std::uint64_t(w)) > f.size() - pos)
+        return std::nullopt;
 
     // m * 2^(e - 136) is exact in float for every m, e (m has 8 bits; 2^-136 * m is a float subnormal
     // at worst, on the 2^-149 grid), so a table of the 256 factors gives the exact products.

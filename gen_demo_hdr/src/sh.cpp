@@ -89,8 +89,7 @@ WindowedSh sh_irradiance(const CubeMap& radiance) {
     basis.reserve(6 * kTest * kTest);
     for (int f = 0; f < kFaces; ++f)
         for (std::uint32_t y = 0; y < kTest; ++y)
-            for (std::uint32_t x = 0; x < kTest; ++x)
-                basis.push_back(sh_basis(texel_direction(f, kTest, x, y)));
+            for (std::uint32_t x = 0; x < kTest; ++x) basis.push_back(sh_basis(texel_direction(f, kTest, x, y)));
     ShCoeffs sh = sh_lambert(projected, 0.0);
     if (non_negative(sh, basis)) return {sh, 0.0f};
     // Non-negativity is monotone enough in the strength for bisection; strength 1 always works.

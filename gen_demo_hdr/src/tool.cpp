@@ -39,8 +39,7 @@ int run_tool(const ToolRequest& request, std::ostream& out, std::ostream& err) {
     }
     if (request.report) {
         const std::string text = report_json(built->report);
-        const std::span<const std::uint8_t> view(reinterpret_cast<const std::uint8_t*>(text.data()),
-                                                 text.size());
+        const std::span<const std::uint8_t> view(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
         if (auto ok = fmt::write_file_atomic(*request.report, view); !ok) {
             diag::print(err, diag::from_format_error(ok.error(), request.report->string()));
             return diag::to_int(diag::ExitCode::Io);
@@ -54,10 +53,9 @@ int run_tool(const ToolRequest& request, std::ostream& out, std::ostream& err) {
     }
     if (!request.quiet) {
         const Report& r = built->report;
-        out << request.output.string() << ": " << r.levels.size() << " levels, face " << built->env.face_size
-            << ", " << (r.fast ? "fast" : "full") << " quality, from " << in_name << " (" << r.layout << " "
-            << r.width << "x" << r.height << ") in " << std::fixed << std::setprecision(2) << r.total_seconds
-            << " s\n";
+        out << request.output.string() << ": " << r.levels.size() << " levels, face " << built->env.face_size << ", "
+            << (r.fast ? "fast" : "full") << " quality, from " << in_name << " (" << r.layout << " " << r.width << "x"
+            << r.height << ") in " << std::fixed << std::setprecision(2) << r.total_seconds << " s\n";
     }
     return diag::to_int(diag::ExitCode::Ok);
 }

@@ -114,17 +114,15 @@ int batch_main(int argc, char** argv) {
     app.add_option("--emit-ninja", emit_ninja,
                    "compile nothing: write a Ninja file of the per-asset actions (each with a depfile) to run "
                    "with ninja or any engine that executes Ninja graphs");
-    auto* slurm =
-        app.add_option("--emit-slurm", emit_slurm_dir,
-                       "compile nothing: write a Slurm array job to DIR (shard lists, array.sbatch; "
-                       "docs/scale-out.md)");
+    auto* slurm = app.add_option("--emit-slurm", emit_slurm_dir,
+                                 "compile nothing: write a Slurm array job to DIR (shard lists, array.sbatch; "
+                                 "docs/scale-out.md)");
     app.add_option("--shards", shards, "with --emit-slurm: the most array tasks (default 16)")
         ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
         ->needs(slurm);
-    auto* shard =
-        app.add_option("--shard", shard_list,
-                       "compile the assets of a shard list that --emit-slurm wrote (INPUT<TAB>OUTPUT "
-                       "lines) instead of INPUTs and --out-dir: what each array task runs");
+    auto* shard = app.add_option("--shard", shard_list,
+                                 "compile the assets of a shard list that --emit-slurm wrote (INPUT<TAB>OUTPUT "
+                                 "lines) instead of INPUTs and --out-dir: what each array task runs");
     shard->excludes(slurm)->excludes("--keep-extension");
     app.get_option("--emit-ninja")->excludes(slurm)->excludes(shard);
     add_compile_flags(app, compile);
@@ -145,8 +143,7 @@ int batch_main(int argc, char** argv) {
                                            "--shard names the inputs and outputs itself: no INPUT or --out-dir"));
         return diag::to_int(ExitCode::CommandLine);
     }
-    auto items =
-        shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
+    auto items = shard_list.empty() ? plan_batch(sources, out_dir, keep_extension) : read_shard_list(shard_list);
     if (!items) {
         diag::print(std::cerr, items.error());
         return diag::to_int(ExitCode::CommandLine);
@@ -202,8 +199,8 @@ int batch_main(int argc, char** argv) {
             if (exit == 0) exit = diag::to_int(ExitCode::Io);
         }
     }
-    std::cerr << "gl_asset_gen batch: " << items->size() << " assets, " << items->size() - failed << " ok, "
-              << failed << " failed\n";
+    std::cerr << "gl_asset_gen batch: " << items->size() << " assets, " << items->size() - failed << " ok, " << failed
+              << " failed\n";
     return exit;
 }
 

@@ -37,8 +37,8 @@ int batch_merge_main(int argc, char** argv) {
         diag::print(std::cerr, diag::error("IoError", report, w.error().message));
         return diag::to_int(diag::ExitCode::Io);
     }
-    std::cerr << "gl_asset_gen batch-merge: " << merged->assets << " assets from " << merged->shards
-              << " shards, " << merged->assets - merged->failed << " ok, " << merged->failed << " failed\n";
+    std::cerr << "gl_asset_gen batch-merge: " << merged->assets << " assets from " << merged->shards << " shards, "
+              << merged->assets - merged->failed << " ok, " << merged->failed << " failed\n";
     return merged->failed > 0 ? diag::to_int(diag::ExitCode::InvalidInput) : 0;
 }
 

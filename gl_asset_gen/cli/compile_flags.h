@@ -32,7 +32,8 @@ struct CompileFlags {
     std::uint32_t color_bits = 8;
 };
 
-// --max-texture-size N, --texture-encoding raw|png|webp[:QUALITY], --no-optimize, --flatten-instances, --keep-submeshes, --strict, --morph-precision f16|f32,
+// --max-texture-size N, --texture-encoding raw|png|webp[:QUALITY], --no-optimize, --flatten-instances,
+// --keep-submeshes, --strict, --morph-precision f16|f32,
 // --morph-atlas-width N, --fsync, --geometry raw|quantized|compressed, --position-bits auto|8..16,
 // --normal-bits 8|16, --tangent-bits 8|16, --uv-bits auto|8..16, --color-bits 8|16.
 void add_compile_flags(CLI::App& app, CompileFlags& flags);

@@ -17,10 +17,14 @@ std::uint64_t parse_bytes(const std::string& text) {
         throw CLI::ValidationError("byte size", "'" + text + "' is not a byte count (e.g. 1048576, 512M, 8G)");
     const std::string suffix = text.substr(used);
     unsigned shift = 0;
-    if (suffix == "K" || suffix == "k") shift = 10;
-    else if (suffix == "M" || suffix == "m") shift = 20;
-    else if (suffix == "G" || suffix == "g") shift = 30;
-    else if (suffix == "T" || suffix == "t") shift = 40;
+    if (suffix == "K" || suffix == "k")
+        shift = 10;
+    else if (suffix == "M" || suffix == "m")
+        shift = 20;
+    else if (suffix == "G" || suffix == "g")
+        shift = 30;
+    else if (suffix == "T" || suffix == "t")
+        shift = 40;
     else if (!suffix.empty())
         throw CLI::ValidationError("byte size", "'" + text + "': the suffix must be K, M, G or T");
     if (shift > 0 && value > (std::numeric_limits<std::uint64_t>::max() >> shift))

@@ -22,8 +22,9 @@ int validate_main(int argc, char** argv) {
         "NaN/Inf, index range, unit normals and rotations), also inside Draco and meshopt data and on\n"
         "EXT_mesh_gpu_instancing accessors. Compilation runs the same checks first.",
         "gl_asset_gen validate"};
-    app.footer("Exit codes: 0 no error (warnings may have been printed), 1 an Error was reported, 2 command line, "
-               "3 I/O error, 4 internal error.");
+    app.footer(
+        "Exit codes: 0 no error (warnings may have been printed), 1 an Error was reported, 2 command line, "
+        "3 I/O error, 4 internal error.");
     std::string input;
     bool as_json = false;
     std::vector<std::string> ignore;

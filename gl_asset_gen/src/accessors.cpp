@@ -64,8 +64,7 @@ T decode_component(const std::uint8_t* p, int component_type, bool normalized) {
             std::memcpy(&v, p, 8);
             return static_cast<T>(v);
         }
-        default:
-            return T{};
+        default: return T{};
     }
 }
 
@@ -124,9 +123,9 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
     const auto& bv = m.bufferViews[static_cast<std::size_t>(view_index)];
     const std::string bv_ptr = "/bufferViews/" + std::to_string(view_index);
     if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size()) {
-        return make_error("UNRESOLVED_REFERENCE", doc.file, bv_ptr + "/buffer",
-                          "is " + std::to_string(bv.buffer) + ", but the asset has " +
-                              std::to_string(m.buffers.size()) + " buffers");
+        return make_error(
+            "UNRESOLVED_REFERENCE", doc.file, bv_ptr + "/buffer",
+            "is " + std::to_string(bv.buffer) + ", but the asset has " + std::to_string(m.buffers.size()) + " buffers");
     }
     const auto& buffer = m.buffers[static_cast<std::size_t>(bv.buffer)];
     if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset) {
@@ -139,8 +138,8 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
     if (allow_stride && bv.byteStride != 0) {
         if (bv.byteStride < element_size || bv.byteStride > 252 || bv.byteStride % 4 != 0) {
             return make_error("BadByteStride", doc.file, bv_ptr + "/byteStride",
-                              "is " + std::to_string(bv.byteStride) + ", but the element of " + owner +
-                                  " is " + std::to_string(element_size) +
+                              "is " + std::to_string(bv.byteStride) + ", but the element of " + owner + " is " +
+                                  std::to_string(element_size) +
                                   " bytes (a stride is a multiple of 4 in [element size, 252])");
         }
         stride = bv.byteStride;
@@ -148,9 +147,8 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
     if (count > 0) {
         // byte_offset + stride * (count - 1) + element_size <= byteLength, without overflow.
         const std::size_t len = bv.byteLength;
-        const bool fits =
-            byte_offset <= len && element_size <= len - byte_offset &&
-            (count - 1) <= (len - byte_offset - element_size) / std::max<std::size_t>(stride, 1);
+        const bool fits = byte_offset <= len && element_size <= len - byte_offset &&
+                          (count - 1) <= (len - byte_offset - element_size) / std::max<std::size_t>(stride, 1);
         if (!fits) {
             return make_error("ACCESSOR_TOO_LONG", doc.file, owner,
                               std::to_string(count) + " elements of " + std::to_string(element_size) +
@@ -173,8 +171,7 @@ void read_elements(const View& v, const Layout& l, int ctype, bool normalized, s
                 std::memcpy(out, v.base, bytes * count);
                 return;
             }
-            for (std::size_t i = 0; i < count; ++i)
-                std::memcpy(out + i * comps, v.base + i * v.stride, bytes);
+            for (std::size_t i = 0; i < count; ++i) std::memcpy(out + i * comps, v.base + i * v.stride, bytes);
             return;
         }
     }
@@ -193,23 +190,12 @@ void read_elements(const View& v, const Layout& l, int ctype, bool normalized, s
             }
         };
         switch (ctype) {
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-                plain(std::uint8_t{});
-                return;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-                plain(std::uint16_t{});
-                return;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-                plain(std::uint32_t{});
-                return;
-            case TINYGLTF_COMPONENT_TYPE_BYTE:
-                plain(std::int8_t{});
-                return;
-            case TINYGLTF_COMPONENT_TYPE_SHORT:
-                plain(std::int16_t{});
-                return;
-            default:
-                break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: plain(std::uint8_t{}); return;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: plain(std::uint16_t{}); return;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: plain(std::uint32_t{}); return;
+            case TINYGLTF_COMPONENT_TYPE_BYTE: plain(std::int8_t{}); return;
+            case TINYGLTF_COMPONENT_TYPE_SHORT: plain(std::int16_t{}); return;
+            default: break;
         }
     }
     for (std::size_t i = 0; i < count; ++i) {
@@ -228,9 +214,9 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
                                     std::uint32_t& components_out) {
     const auto& m = doc.model;
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) {
-        return make_error("UNRESOLVED_REFERENCE", doc.file, reference,
-                          "is " + std::to_string(index) + ", but the asset has " +
-                              std::to_string(m.accessors.size()) + " accessors");
+        return make_error(
+            "UNRESOLVED_REFERENCE", doc.file, reference,
+            "is " + std::to_string(index) + ", but the asset has " + std::to_string(m.accessors.size()) + " accessors");
     }
     const auto& a = m.accessors[static_cast<std::size_t>(index)];
     const std::string ptr = acc_ptr(index);
@@ -241,8 +227,7 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
     }
     const std::uint32_t comps = type_components(a.type);
     if (comps == 0)
-        return make_error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type",
-                          "is not a glTF 2.0 accessor type");
+        return make_error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type", "is not a glTF 2.0 accessor type");
     if (a.count > std::numeric_limits<std::uint32_t>::max() / 16) {
         return make_error("ACCESSOR_TOO_LONG", doc.file, ptr + "/count",
                           "is " + std::to_string(a.count) + ", too many elements");
@@ -251,8 +236,8 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
     components_out = comps;
     std::vector<T> out;
     if (a.bufferView >= 0) {
-        auto view = resolve_view(doc, a.bufferView, a.byteOffset, a.count, layout.element_size, true, ptr,
-                                 ptr + "/bufferView");
+        auto view =
+            resolve_view(doc, a.bufferView, a.byteOffset, a.count, layout.element_size, true, ptr, ptr + "/bufferView");
         if (!view) return view.error();
         // Tightly packed values of the output type, suitably aligned: one copy, no zero-fill first.
         const bool same_type =
@@ -281,9 +266,8 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
         const int ict = a.sparse.indices.componentType;
         if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-            return make_error(
-                "INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
-                "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
+            return make_error("INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
+                              "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
         }
         const Layout ilayout = layout_of(TINYGLTF_TYPE_SCALAR, component_size(ict));
         auto iview = resolve_view(doc, a.sparse.indices.bufferView,
@@ -315,41 +299,28 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
 
 std::uint32_t type_components(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR:
-            return 1;
-        case TINYGLTF_TYPE_VEC2:
-            return 2;
-        case TINYGLTF_TYPE_VEC3:
-            return 3;
-        case TINYGLTF_TYPE_VEC4:
-            return 4;
-        case TINYGLTF_TYPE_MAT2:
-            return 4;
-        case TINYGLTF_TYPE_MAT3:
-            return 9;
-        case TINYGLTF_TYPE_MAT4:
-            return 16;
-        default:
-            return 0;
+        case TINYGLTF_TYPE_SCALAR: return 1;
+        case TINYGLTF_TYPE_VEC2: return 2;
+        case TINYGLTF_TYPE_VEC3: return 3;
+        case TINYGLTF_TYPE_VEC4: return 4;
+        case TINYGLTF_TYPE_MAT2: return 4;
+        case TINYGLTF_TYPE_MAT3: return 9;
+        case TINYGLTF_TYPE_MAT4: return 16;
+        default: return 0;
     }
 }
 
 std::uint32_t component_size(int component_type) {
     switch (component_type) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-            return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
         case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-            return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
         case TINYGLTF_COMPONENT_TYPE_INT:
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT:
-            return 4;
-        case TINYGLTF_COMPONENT_TYPE_DOUBLE:
-            return 8;
-        default:
-            return 0;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
+        case TINYGLTF_COMPONENT_TYPE_DOUBLE: return 8;
+        default: return 0;
     }
 }
 
@@ -364,8 +335,7 @@ Expected<AccessorData> read_accessor(const Document& doc, int index, const std::
     return data;
 }
 
-Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index,
-                                                  const std::string& reference) {
+Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index, const std::string& reference) {
     const auto& m = doc.model;
     if (index >= 0 && static_cast<std::size_t>(index) < m.accessors.size()) {
         const auto& a = m.accessors[static_cast<std::size_t>(index)];

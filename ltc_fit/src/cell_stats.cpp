@@ -55,8 +55,8 @@ std::vector<CellQuality> evaluate_cells(std::span<const LtcParams> params, std::
                                         ? LobeError(lobe, ref.magnitude, settings.samples, kReferenceShift)(params[i])
                                         : 2.0;
                 if (a + 1 < n && t + 1 < n) {
-                    const LtcParams mid = lerp(lerp(params[i], params[i + 1], 0.5),
-                                               lerp(params[i + n], params[i + n + 1], 0.5), 0.5);
+                    const LtcParams mid =
+                        lerp(lerp(params[i], params[i + 1], 0.5), lerp(params[i + n], params[i + n + 1], 0.5), 0.5);
                     q.lobe_error_mid = lobe_error_at(mid, (a + 0.5) / (n - 1), (t + 0.5) / (n - 1), table, settings);
                 }
             }

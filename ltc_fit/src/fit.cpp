@@ -86,8 +86,7 @@ LtcParams optimise(const LobeError& error, const LtcParams& start, bool isotropi
 
 }  // namespace
 
-CellFit fit_cell(double alpha, Vec3 v, std::span<const LtcParams> starts, bool isotropic,
-                 const FitSettings& settings) {
+CellFit fit_cell(double alpha, Vec3 v, std::span<const LtcParams> starts, bool isotropic, const FitSettings& settings) {
     assert(!starts.empty());
     const GgxLobe lobe(alpha, v);
     const Moments mom = integrate_moments(lobe, settings.moment_samples);

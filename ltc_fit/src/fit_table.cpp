@@ -13,7 +13,9 @@
 
 namespace verve::ltc_fit {
 
-double alpha_at(double x, const TableSettings& s) { return std::max(s.min_alpha, x * x); }
+double alpha_at(double x, const TableSettings& s) {
+    return std::max(s.min_alpha, x * x);
+}
 
 double cos_theta_at(double y, const TableSettings& s) {
     const double c = 1.0 - y * y;

@@ -20,7 +20,9 @@ Vec3 Ltc::apply_inverse(Vec3 w) const {
     return {p_.m00 * w.x + p_.m02 * w.z, w.y, p_.m20 * w.x + p_.m22 * w.z};
 }
 
-Vec3 Ltc::apply(Vec3 w) const { return {a_ * w.x + b_ * w.z, w.y, c_ * w.x + d_ * w.z}; }
+Vec3 Ltc::apply(Vec3 w) const {
+    return {a_ * w.x + b_ * w.z, w.y, c_ * w.x + d_ * w.z};
+}
 
 double Ltc::eval(Vec3 w) const {
     // [HDHN16 eq. 1-2]: D(w) = Do(u / |u|) * |det M^-1| / |u|^3 with u = M^-1 w, and

@@ -3,4 +3,6 @@
 
 #include "verve/ltc_fit/tool.h"
 
-int main(int argc, char** argv) { return verve::ltc_fit::main_with_args(argc, argv, std::cout, std::cerr); }
+int main(int argc, char** argv) {
+    return verve::ltc_fit::main_with_args(argc, argv, std::cout, std::cerr);
+}

@@ -22,7 +22,9 @@ constexpr double kPublishedMeasured[2][4][3] = {
     {{0.0014, 0.0308, 0.0477}, {0.0126, 0.1678, 0.1628}, {0.0358, 0.3940, 0.2185}, {0.0831, 0.5675, 0.2630}},
     {{0.0088, 0.0319, 0.0483}, {0.0319, 0.1673, 0.1599}, {0.0901, 0.3835, 0.2155}, {0.2777, 0.5706, 0.2623}}};
 
-double theta_deg(double y) { return std::acos(std::clamp(1.0 - y * y, -1.0, 1.0)) * 180.0 / kPi; }
+double theta_deg(double y) {
+    return std::acos(std::clamp(1.0 - y * y, -1.0, 1.0)) * 180.0 / kPi;
+}
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0;
@@ -58,8 +60,13 @@ std::vector<Band> band_medians(std::span<const CellQuality> quality, std::uint32
     std::vector<Band> out;
     for (std::size_t tb = 0; tb < 4; ++tb) {
         for (std::size_t rb = 0; rb < 3; ++rb) {
-            Band b{kThetaEdges[tb], kThetaEnds[tb], kRoughLo[rb], std::min(1.0, kRoughHi[rb]), kPublished[tb][rb],
-                   kPublishedMeasured[0][tb][rb], kPublishedMeasured[1][tb][rb]};
+            Band b{kThetaEdges[tb],
+                   kThetaEnds[tb],
+                   kRoughLo[rb],
+                   std::min(1.0, kRoughHi[rb]),
+                   kPublished[tb][rb],
+                   kPublishedMeasured[0][tb][rb],
+                   kPublishedMeasured[1][tb][rb]};
             b.nodes = node[tb * 3 + rb].size();
             b.mids = mid[tb * 3 + rb].size();
             b.node_median = median(node[tb * 3 + rb]);

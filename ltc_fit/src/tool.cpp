@@ -44,8 +44,8 @@ diag::Error invalid(const std::filesystem::path& file, std::string code, std::op
 }
 
 float read_f32le(const std::uint8_t* p) {
-    const std::uint32_t u = std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 |
-                            std::uint32_t{p[3]} << 24;
+    const std::uint32_t u =
+        std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
     float f;
     std::memcpy(&f, &u, sizeof f);
     return f;
@@ -87,9 +87,9 @@ verve::Expected<TableFit, diag::Error> read_measured(const std::filesystem::path
             }
         }
         if (!Ltc::valid(c.params)) {
-            return invalid(file, "BadDeterminant", 16 * i,
-                           "texel " + std::to_string(i) +
-                               ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
+            return invalid(
+                file, "BadDeterminant", 16 * i,
+                "texel " + std::to_string(i) + ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
         }
     }
     return fit;
@@ -133,8 +133,8 @@ diag::ExitCode run(const Options& o, std::ostream& out, std::ostream& err) {
     }
 
     if (auto v = ltc::validate(tables); !v) {
-        diag::print(err, diag::error("InternalError", "ltc_fit",
-                                     "the fitted tables fail validation: " + v.error().message));
+        diag::print(err,
+                    diag::error("InternalError", "ltc_fit", "the fitted tables fail validation: " + v.error().message));
         return diag::ExitCode::Internal;
     }
     auto bytes = ltc::write(tables);
@@ -205,7 +205,9 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
     app.add_option("--measure", measure,
                    "no fit: read the tables from this raw float32 file (table 1 then table 2, N x N x 4 each) "
                    "and write and report them");
-    if (const auto parsed = verve::cli::parse(app, argc, argv, [] {}, out, err)) return *parsed;
+    if (const auto parsed = verve::cli::parse(
+            app, argc, argv, [] {}, out, err))
+        return *parsed;
     o.output = output;
     if (!report.empty()) o.report = report;
     if (!measure.empty()) o.measure = measure;

@@ -19,10 +19,8 @@ Bounds scene_bounds(const vmesh::Mesh& mesh) {
     Bounds b;
     for (const vmesh::Node& n : mesh.nodes) {
         if (n.submesh_count == 0) continue;
-        b.min = {std::min(b.min.x, n.aabb_min[0]), std::min(b.min.y, n.aabb_min[1]),
-                 std::min(b.min.z, n.aabb_min[2])};
-        b.max = {std::max(b.max.x, n.aabb_max[0]), std::max(b.max.y, n.aabb_max[1]),
-                 std::max(b.max.z, n.aabb_max[2])};
+        b.min = {std::min(b.min.x, n.aabb_min[0]), std::min(b.min.y, n.aabb_min[1]), std::min(b.min.z, n.aabb_min[2])};
+        b.max = {std::max(b.max.x, n.aabb_max[0]), std::max(b.max.y, n.aabb_max[1]), std::max(b.max.z, n.aabb_max[2])};
     }
     return b;
 }
@@ -72,9 +70,9 @@ std::optional<float> nearest_depth_in_view(const Frustum& f, Vec3 lo, Vec3 hi, V
                 const float det = dot(na, cross(nb, nc));
                 if (std::abs(det) < 1e-6f) continue;
                 // n_i . p = -d_i for the three planes (Cramer's rule as cross products).
-                const Vec3 p = (cross(nb, nc) * -planes[a][3] + cross(nc, na) * -planes[b][3] +
-                                cross(na, nb) * -planes[c][3]) *
-                               (1.0f / det);
+                const Vec3 p =
+                    (cross(nb, nc) * -planes[a][3] + cross(nc, na) * -planes[b][3] + cross(na, nb) * -planes[c][3]) *
+                    (1.0f / det);
                 bool inside = true;
                 for (const auto& q : planes)
                     if (q[0] * p.x + q[1] * p.y + q[2] * p.z + q[3] < -1e-5f * scale) {

@@ -32,8 +32,7 @@ bool box_visible(const Frustum& frustum, Vec3 lo, Vec3 hi) {
     return true;
 }
 
-std::vector<bool> visible_nodes(const vmesh::Mesh& mesh, const Frustum& frustum, bool cull,
-                                std::uint32_t& culled) {
+std::vector<bool> visible_nodes(const vmesh::Mesh& mesh, const Frustum& frustum, bool cull, std::uint32_t& culled) {
     culled = 0;
     std::vector<bool> visible(mesh.nodes.size(), true);
     if (!cull) return visible;

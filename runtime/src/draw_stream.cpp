@@ -10,16 +10,11 @@ namespace verve::runtime {
 
 const char* op_name(Op op) {
     switch (op) {
-        case Op::SetPipeline:
-            return "SET_PIPELINE";
-        case Op::SetLights:
-            return "SET_LIGHTS";
-        case Op::BindIbl:
-            return "BIND_IBL";
-        case Op::DrawPbr:
-            return "DRAW_PBR";
-        case Op::DrawPbrInstanced:
-            return "DRAW_PBR_INSTANCED";
+        case Op::SetPipeline: return "SET_PIPELINE";
+        case Op::SetLights: return "SET_LIGHTS";
+        case Op::BindIbl: return "BIND_IBL";
+        case Op::DrawPbr: return "DRAW_PBR";
+        case Op::DrawPbrInstanced: return "DRAW_PBR_INSTANCED";
     }
     return "?";
 }
@@ -125,14 +120,10 @@ std::string variant_text(std::uint32_t bits) {
 
 const char* light_kind_name(LightKind k) {
     switch (k) {
-        case LightKind::Directional:
-            return "directional";
-        case LightKind::Point:
-            return "point";
-        case LightKind::Spot:
-            return "spot";
-        case LightKind::Rect:
-            return "rect";
+        case LightKind::Directional: return "directional";
+        case LightKind::Point: return "point";
+        case LightKind::Spot: return "spot";
+        case LightKind::Rect: return "rect";
     }
     return "?";
 }
@@ -151,9 +142,7 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
     for (const Command& c : stream.commands) {
         out << op_name(c.op);
         switch (c.op) {
-            case Op::SetPipeline:
-                out << " program=" << c.program << " variant=" << variant_text(c.variant_bits);
-                break;
+            case Op::SetPipeline: out << " program=" << c.program << " variant=" << variant_text(c.variant_bits); break;
             case Op::SetLights: {
                 out << " count=" << stream.lights.size() << " kinds=";
                 std::string kinds;
@@ -163,13 +152,11 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
                     << " area=" << (stream.features.area_light ? 1 : 0);
                 break;
             }
-            case Op::BindIbl:
-                out << " levels=" << stream.ibl_levels;
-                break;
+            case Op::BindIbl: out << " levels=" << stream.ibl_levels; break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced:
-                out << " node=" << c.node << " name=" << quoted(mesh.nodes[c.node].name)
-                    << " submesh=" << c.submesh << " indices=" << c.index_count;
+                out << " node=" << c.node << " name=" << quoted(mesh.nodes[c.node].name) << " submesh=" << c.submesh
+                    << " indices=" << c.index_count;
                 if (c.op == Op::DrawPbrInstanced) out << " instances=" << c.instance_count;
                 break;
         }
@@ -179,8 +166,8 @@ std::string dump(const Stream& stream, const vmesh::Mesh& mesh) {
 }
 
 std::size_t count(const Stream& stream, Op op) {
-    return static_cast<std::size_t>(std::count_if(stream.commands.begin(), stream.commands.end(),
-                                                  [op](const Command& c) { return c.op == op; }));
+    return static_cast<std::size_t>(
+        std::count_if(stream.commands.begin(), stream.commands.end(), [op](const Command& c) { return c.op == op; }));
 }
 
 }  // namespace verve::runtime

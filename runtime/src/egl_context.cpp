@@ -23,8 +23,7 @@ std::string egl_error_text() {
 EGLDisplay open_display(std::string& tried) {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     const std::string_view ext = client ? client : "";
-    auto get_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!get_display) {
         tried = "eglGetPlatformDisplayEXT is missing";
         return EGL_NO_DISPLAY;
@@ -48,8 +47,8 @@ EGLDisplay open_display(std::string& tried) {
         EGLDisplay d = use_device ? device() : surfaceless();
         EGLint major = 0, minor = 0;
         if (d != EGL_NO_DISPLAY && eglInitialize(d, &major, &minor)) return d;
-        tried += std::string(tried.empty() ? "" : "; ") + (use_device ? "device" : "surfaceless") +
-                 " platform unavailable";
+        tried +=
+            std::string(tried.empty() ? "" : "; ") + (use_device ? "device" : "surfaceless") + " platform unavailable";
     }
     tried += " (install libegl-mesa0 for EGL_MESA_platform_surfaceless)";
     return EGL_NO_DISPLAY;
@@ -62,16 +61,14 @@ Result<std::unique_ptr<GlContext>> GlContext::create() {
     EGLDisplay display = open_display(tried);
     if (display == EGL_NO_DISPLAY) return make_error("EglUnavailable", tried, diag::ExitCode::Internal);
     if (!eglBindAPI(EGL_OPENGL_ES_API))
-        return make_error("GlContext", "eglBindAPI(EGL_OPENGL_ES_API): " + egl_error_text(),
-                          diag::ExitCode::Internal);
+        return make_error("GlContext", "eglBindAPI(EGL_OPENGL_ES_API): " + egl_error_text(), diag::ExitCode::Internal);
     // ES 3.0 exactly: the WebGL2 level. Mesa may give a higher compatible version; we use only 3.0.
     const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 0, EGL_NONE};
     EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
     if (context == EGL_NO_CONTEXT) {
         const std::string why = egl_error_text();
         eglTerminate(display);
-        return make_error("GlContext", "cannot create an OpenGL ES 3.0 context: " + why,
-                          diag::ExitCode::Internal);
+        return make_error("GlContext", "cannot create an OpenGL ES 3.0 context: " + why, diag::ExitCode::Internal);
     }
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
         const std::string why = egl_error_text();

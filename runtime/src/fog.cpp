@@ -10,7 +10,9 @@ namespace verve::runtime {
 
 namespace {
 
-Error bad_fog(std::string_view text, const std::string& why) { return detail::bad_option("--fog", text, why); }
+Error bad_fog(std::string_view text, const std::string& why) {
+    return detail::bad_option("--fog", text, why);
+}
 
 }  // namespace
 
@@ -31,8 +33,7 @@ Result<Fog> parse_fog(std::string_view text) {
     else
         return bad_fog(text, "unknown mode '" + std::string(mode) + "' (none, linear, exp, exp2 or 0..3)");
     const auto v = detail::split_floats(text.substr(comma + 1));
-    if (!v || v->size() != 6)
-        return bad_fog(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
+    if (!v || v->size() != 6) return bad_fog(text, "expected MODE then six finite numbers R,G,B,NEAR,FAR,DENSITY");
     const std::vector<float>& f = *v;
     if (f[0] < 0 || f[1] < 0 || f[2] < 0) return bad_fog(text, "the colour must be non-negative");
     fog.color = {f[0], f[1], f[2]};
@@ -48,14 +49,10 @@ Result<Fog> parse_fog(std::string_view text) {
 
 float fog_fraction(const Fog& fog, float d) {
     switch (fog.mode) {
-        case FogMode::None:
-            return 0;
-        case FogMode::Linear:
-            return std::clamp((d - fog.near) / (fog.far - fog.near), 0.0f, 1.0f);
-        case FogMode::Exp:
-            return 1 - std::exp(-fog.density * d);
-        case FogMode::Exp2:
-            return 1 - std::exp(-(fog.density * d) * (fog.density * d));
+        case FogMode::None: return 0;
+        case FogMode::Linear: return std::clamp((d - fog.near) / (fog.far - fog.near), 0.0f, 1.0f);
+        case FogMode::Exp: return 1 - std::exp(-fog.density * d);
+        case FogMode::Exp2: return 1 - std::exp(-(fog.density * d) * (fog.density * d));
     }
     return 0;
 }

@@ -9,8 +9,7 @@ namespace {
 
 std::string info_log(GLuint object, bool program) {
     GLint length = 0;
-    program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length)
-            : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
     std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
     program ? glGetProgramInfoLog(object, length, nullptr, log.data())
             : glGetShaderInfoLog(object, length, nullptr, log.data());

@@ -39,9 +39,8 @@ GLuint upload_texture(const vmesh::Texture& t) {
                      GL_UNSIGNED_BYTE, t.mips[l].data());
     }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t.mips.size()) - 1);
-    set_sampling(GL_TEXTURE_2D, static_cast<GLint>(t.sampler.min_filter),
-                 static_cast<GLint>(t.sampler.mag_filter), static_cast<GLint>(t.sampler.wrap_s),
-                 static_cast<GLint>(t.sampler.wrap_t));
+    set_sampling(GL_TEXTURE_2D, static_cast<GLint>(t.sampler.min_filter), static_cast<GLint>(t.sampler.mag_filter),
+                 static_cast<GLint>(t.sampler.wrap_s), static_cast<GLint>(t.sampler.wrap_t));
     return id;
 }
 
@@ -51,8 +50,8 @@ GLuint upload_rgba16f(std::uint32_t width, std::uint32_t height, const std::vect
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0,
-                 GL_RGBA, GL_HALF_FLOAT, texels.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0, GL_RGBA,
+                 GL_HALF_FLOAT, texels.data());
     set_sampling(GL_TEXTURE_2D, filter, filter, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     return id;
 }
@@ -62,8 +61,8 @@ GLuint upload_rgba32f(std::uint32_t width, std::uint32_t height, const float* te
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0,
-                 GL_RGBA, GL_FLOAT, texels);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0, GL_RGBA,
+                 GL_FLOAT, texels);
     set_sampling(GL_TEXTURE_2D, filter, filter, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     return id;
 }
@@ -92,7 +91,8 @@ AttributeLayout attribute_layout(vmesh::Attribute a, vmesh::StreamFormat f) {
     switch (f) {
         case StreamFormat::Float32:
             return {static_cast<GLint>(vmesh::kAttributeComponents[static_cast<std::size_t>(a)]), GL_FLOAT, GL_FALSE};
-        case StreamFormat::Unorm16: return {a == Attribute::Position ? 3 : a == Attribute::Color ? 4 : 2, GL_UNSIGNED_SHORT, GL_TRUE};
+        case StreamFormat::Unorm16:
+            return {a == Attribute::Position ? 3 : a == Attribute::Color ? 4 : 2, GL_UNSIGNED_SHORT, GL_TRUE};
         case StreamFormat::Unorm8: return {4, GL_UNSIGNED_BYTE, GL_TRUE};
         case StreamFormat::Oct8: return {a == Attribute::Tangent ? 3 : 2, GL_BYTE, GL_TRUE};
         case StreamFormat::Oct16: return {a == Attribute::Tangent ? 3 : 2, GL_SHORT, GL_TRUE};
@@ -144,8 +144,7 @@ void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint ins
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     if (s.index_type == vmesh::IndexType::U16) {
         std::vector<std::uint16_t> small(s.indices.begin(), s.indices.end());
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(small.size() * 2), small.data(),
-                     GL_STATIC_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(small.size() * 2), small.data(), GL_STATIC_DRAW);
         g.index_type = GL_UNSIGNED_SHORT;
     } else {
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(s.indices.size() * 4), s.indices.data(),
@@ -164,9 +163,7 @@ Result<void> check_gl(const char* where) {
         codes << (any ? ", " : "") << "0x" << std::hex << e;
         any = true;
     }
-    if (any)
-        return make_error("GlError", std::string(where) + ": glGetError " + codes.str(),
-                          diag::ExitCode::Internal);
+    if (any) return make_error("GlError", std::string(where) + ": glGetError " + codes.str(), diag::ExitCode::Internal);
     return {};
 }
 
@@ -216,9 +213,9 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         glBindTexture(GL_TEXTURE_2D, gpu.morph_atlas);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         const bool half_texels = mesh.morph.encoding == vmesh::MorphEncoding::Rgba16f;
-        glTexImage2D(GL_TEXTURE_2D, 0, half_texels ? GL_RGBA16F : GL_RGBA32F,
-                     static_cast<GLsizei>(mesh.morph.width), static_cast<GLsizei>(mesh.morph.height), 0,
-                     GL_RGBA, half_texels ? GL_HALF_FLOAT : GL_FLOAT, mesh.morph.texels.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, half_texels ? GL_RGBA16F : GL_RGBA32F, static_cast<GLsizei>(mesh.morph.width),
+                     static_cast<GLsizei>(mesh.morph.height), 0, GL_RGBA, half_texels ? GL_HALF_FLOAT : GL_FLOAT,
+                     mesh.morph.texels.data());
         set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     }
 
@@ -230,9 +227,9 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         const venv::Level& level = env.levels[l];
         const std::size_t face = std::size_t{level.size} * level.size * 4;
         for (std::size_t f = 0; f < venv::kFaceCount; ++f)
-            glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), static_cast<GLint>(l),
-                         GL_RGBA16F, static_cast<GLsizei>(level.size), static_cast<GLsizei>(level.size), 0,
-                         GL_RGBA, GL_HALF_FLOAT, level.texels.data() + f * face);
+            glTexImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), static_cast<GLint>(l), GL_RGBA16F,
+                         static_cast<GLsizei>(level.size), static_cast<GLsizei>(level.size), 0, GL_RGBA, GL_HALF_FLOAT,
+                         level.texels.data() + f * face);
     }
     gpu.env_levels = static_cast<std::uint32_t>(env.levels.size());
     glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(env.levels.size()) - 1);
@@ -255,8 +252,8 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         glGenTextures(1, &gpu.dfg);
         glBindTexture(GL_TEXTURE_2D, gpu.dfg);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, static_cast<GLsizei>(size), static_cast<GLsizei>(size), 0,
-                     GL_RG, GL_HALF_FLOAT, rg.data());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RG16F, static_cast<GLsizei>(size), static_cast<GLsizei>(size), 0, GL_RG,
+                     GL_HALF_FLOAT, rg.data());
         set_sampling(GL_TEXTURE_2D, GL_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     }
 

@@ -47,8 +47,8 @@ Result<Image> read_png(const std::filesystem::path& path) {
                           diag::ExitCode::Io);
     auto rgba = vmesh::decode_level(vmesh::ImageFormat::Png, b, image.width, image.height);
     if (!rgba)
-        return make_error("IoError", path.string() + ": byte " + std::to_string(rgba.error().offset) + ": " +
-                                         rgba.error().message,
+        return make_error("IoError",
+                          path.string() + ": byte " + std::to_string(rgba.error().offset) + ": " + rgba.error().message,
                           diag::ExitCode::Io);
     image.rgba = std::move(*rgba);
     return image;

@@ -8,7 +8,9 @@ namespace verve::runtime {
 
 namespace {
 
-Error bad_light(std::string_view text, const std::string& why) { return detail::bad_option("--light", text, why); }
+Error bad_light(std::string_view text, const std::string& why) {
+    return detail::bad_option("--light", text, why);
+}
 
 }  // namespace
 
@@ -75,8 +77,7 @@ Result<Light> parse_light(std::string_view text) {
     }
     if (light.intensity < 0) return bad_light(text, "intensity must be >= 0");
     if (light.range < 0) return bad_light(text, "range must be >= 0");
-    if ((light.kind == LightKind::Directional || light.kind == LightKind::Spot) &&
-        length(light.direction) <= 0)
+    if ((light.kind == LightKind::Directional || light.kind == LightKind::Spot) && length(light.direction) <= 0)
         return bad_light(text, "direction must not be zero");
     light.direction = normalize(light.direction);
     return light;

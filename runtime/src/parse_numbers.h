@@ -25,8 +25,7 @@ inline std::optional<std::vector<float>> split_floats(std::string_view text) {
     std::size_t start = 0;
     while (true) {
         const std::size_t comma = text.find(',', start);
-        const std::string_view field =
-            text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
+        const std::string_view field = text.substr(start, comma == std::string_view::npos ? text.npos : comma - start);
         float v = 0;
         const char* first = field.data();
         const char* last = field.data() + field.size();

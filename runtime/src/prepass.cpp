@@ -77,8 +77,8 @@ void Prepass::select(bool depth) const {
 
 void unpack_depth_image(Image& image) {
     for (std::size_t i = 0; i + 3 < image.rgba.size(); i += 4) {
-        const double v = image.rgba[i] / 255.0 + image.rgba[i + 1] / 65025.0 +
-                         image.rgba[i + 2] / 16581375.0 + image.rgba[i + 3] / 4228250625.0;
+        const double v = image.rgba[i] / 255.0 + image.rgba[i + 1] / 65025.0 + image.rgba[i + 2] / 16581375.0 +
+                         image.rgba[i + 3] / 4228250625.0;
         const auto grey = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
         image.rgba[i] = image.rgba[i + 1] = image.rgba[i + 2] = grey;
         image.rgba[i + 3] = 255;

@@ -23,14 +23,12 @@ std::optional<std::uint32_t> parse_uint(std::string_view s) {
     return v;
 }
 
-Result<std::pair<std::uint32_t, std::uint32_t>> parse_pair(std::string_view text, char sep,
-                                                           const char* what) {
+Result<std::pair<std::uint32_t, std::uint32_t>> parse_pair(std::string_view text, char sep, const char* what) {
     const std::size_t at = text.find(sep);
     if (at == std::string_view::npos)
         return bad(std::string(what) + ": expected two integers separated by '" + sep + "'");
     const auto a = parse_uint(text.substr(0, at)), b = parse_uint(text.substr(at + 1));
-    if (!a || !b)
-        return bad(std::string(what) + " '" + std::string(text) + "': not two non-negative integers");
+    if (!a || !b) return bad(std::string(what) + " '" + std::string(text) + "': not two non-negative integers");
     return std::pair{*a, *b};
 }
 
@@ -40,8 +38,7 @@ Result<std::optional<Camera>> parse_camera(std::string_view text) {
     if (text == "auto") return std::optional<Camera>{};
     const auto v = detail::split_floats(text);
     if (!v || v->size() != 3 || (*v)[2] <= 0)
-        return bad("--camera '" + std::string(text) +
-                   "': expected auto or YAW,PITCH,DISTANCE with DISTANCE > 0");
+        return bad("--camera '" + std::string(text) + "': expected auto or YAW,PITCH,DISTANCE with DISTANCE > 0");
     if (std::abs((*v)[1]) >= 90) return bad("--camera: pitch must lie strictly between -90 and 90 degrees");
     Camera c;
     c.yaw_deg = (*v)[0];
@@ -71,8 +68,7 @@ Result<std::pair<std::uint32_t, std::uint32_t>> parse_pixel(std::string_view tex
 
 Result<std::vector<float>> parse_floats(std::string_view text) {
     const auto v = detail::split_floats(text);
-    if (!v || v->empty())
-        return bad("'" + std::string(text) + "': expected finite numbers separated by commas");
+    if (!v || v->empty()) return bad("'" + std::string(text) + "': expected finite numbers separated by commas");
     return *v;
 }
 
@@ -106,8 +102,7 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
                    std::to_string(scene.mesh.morph.targets.size()) + " morph targets");
     // The LTC tables are read only when an area light needs them.
     if (has_area_light(frame.lights)) {
-        if (!o.ltc)
-            return make_error("MissingLtc", "a rect light needs --ltc ltc.bin", diag::ExitCode::CommandLine);
+        if (!o.ltc) return make_error("MissingLtc", "a rect light needs --ltc ltc.bin", diag::ExitCode::CommandLine);
         auto t = load_ltc(*o.ltc);
         if (!t) return t.error();
         scene.ltc = std::move(*t);
@@ -148,15 +143,13 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
         std::vector<Image> tiles;
         for (std::uint32_t i = 0; i < o.turntable; ++i) {
             FrameOptions f = frame;
-            f.camera =
-                rotated(frame.camera, 360.0f * static_cast<float>(i) / static_cast<float>(o.turntable));
+            f.camera = rotated(frame.camera, 360.0f * static_cast<float>(i) / static_cast<float>(o.turntable));
             if (o.camera) f.camera = fit_clip_planes(f.camera, scene.mesh, aspect);  // each view its own
             auto img = (*renderer)->render(f);
             if (!img) return img.error();
             tiles.push_back(std::move(*img));
         }
-        const auto columns =
-            static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
+        const auto columns = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
         out = contact_sheet(tiles, columns);
     } else {
         auto img = (*renderer)->render(frame);

@@ -71,8 +71,8 @@ Mat4 inverse(const Mat4& m) {
              m[8] * m[2] * m[7] - m[8] * m[3] * m[6];
     inv[11] = -m[0] * m[5] * m[11] + m[0] * m[7] * m[9] + m[4] * m[1] * m[11] - m[4] * m[3] * m[9] -
               m[8] * m[1] * m[7] + m[8] * m[3] * m[5];
-    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] +
-              m[8] * m[1] * m[6] - m[8] * m[2] * m[5];
+    inv[15] = m[0] * m[5] * m[10] - m[0] * m[6] * m[9] - m[4] * m[1] * m[10] + m[4] * m[2] * m[9] + m[8] * m[1] * m[6] -
+              m[8] * m[2] * m[5];
     const float det = m[0] * inv[0] + m[1] * inv[4] + m[2] * inv[8] + m[3] * inv[12];
     for (float& v : inv) v /= det;
     return inv;
@@ -110,8 +110,7 @@ struct Renderer::Impl {
 
     Result<Program*> pbr(std::uint32_t bits, const SceneFeatures& f) {
         const std::pair<std::uint32_t, std::uint32_t> key{
-            bits,
-            (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.point_shadow ? 4u : 0u) | (f.fog ? 8u : 0u)};
+            bits, (f.shadow ? 1u : 0u) | (f.area_light ? 2u : 0u) | (f.point_shadow ? 4u : 0u) | (f.fog ? 8u : 0u)};
         auto it = pbr_programs.find(key);
         if (it == pbr_programs.end()) {
             auto p = Program::build(pbr_shader(bits, f));
@@ -134,8 +133,7 @@ struct Renderer::Impl {
         glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
         glRenderbufferStorage(GL_RENDERBUFFER, format, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
         glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(w),
-                              static_cast<GLsizei>(h));
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
         glBindFramebuffer(GL_FRAMEBUFFER, fbo);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
@@ -184,8 +182,8 @@ struct Renderer::Impl {
         using vmesh::Attribute;
         using vmesh::StreamFormat;
         const vmesh::GeometryEncoding& g = s.geometry;
-        glUniform4f(p.uniform("u_position_decode"), g.position_offset[0], g.position_offset[1],
-                    g.position_offset[2], g.position_scale);
+        glUniform4f(p.uniform("u_position_decode"), g.position_offset[0], g.position_offset[1], g.position_offset[2],
+                    g.position_scale);
         glUniform4fv(p.uniform("u_uv_decode"), 2, g.uv_transform[0].data());
         const auto oct = [&](Attribute a) {
             const StreamFormat f = g.formats[static_cast<std::size_t>(a)];
@@ -201,14 +199,12 @@ struct Renderer::Impl {
         if (s.attributes[static_cast<int>(Attribute::Color)].empty()) glVertexAttrib4f(kLocColor, 1, 1, 1, 1);
         if (s.attributes[static_cast<int>(Attribute::Uv0)].empty()) glVertexAttrib4f(kLocUv0, 0, 0, 0, 1);
         if (s.attributes[static_cast<int>(Attribute::Uv1)].empty()) glVertexAttrib4f(kLocUv1, 0, 0, 0, 1);
-        if (s.attributes[static_cast<int>(Attribute::Normal)].empty())
-            glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
+        if (s.attributes[static_cast<int>(Attribute::Normal)].empty()) glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
     }
 
     void bind_map(Program& p, const char* name, GLint unit, std::int32_t texture) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-        glBindTexture(GL_TEXTURE_2D,
-                      texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
+        glBindTexture(GL_TEXTURE_2D, texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
         glUniform1i(p.uniform(name), unit);
     }
 
@@ -314,8 +310,7 @@ struct Renderer::Impl {
         GLfloat sh[27];
         for (int i = 0; i < 9; ++i)
             for (int c = 0; c < 3; ++c)
-                sh[3 * i + c] =
-                    scene->environment.sh[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+                sh[3 * i + c] = scene->environment.sh[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
         glUniform3fv(p.uniform("u_sh"), 9, sh);
         glActiveTexture(GL_TEXTURE0 + kUnitDfg);
         glBindTexture(GL_TEXTURE_2D, gpu.dfg);
@@ -368,15 +363,13 @@ namespace {
 
 Result<void> check_frame(const FrameOptions& frame, bool has_ltc) {
     if (frame.width < 1 || frame.width > 8192 || frame.height < 1 || frame.height > 8192)
-        return make_error("BadOption", "the frame size must be 1..8192 on each side",
-                          diag::ExitCode::CommandLine);
+        return make_error("BadOption", "the frame size must be 1..8192 on each side", diag::ExitCode::CommandLine);
     if (frame.shadow_map_size < 16 || frame.shadow_map_size > 4096)
         return make_error("BadOption", "the shadow map size must be 16..4096", diag::ExitCode::CommandLine);
     if (frame.max_cascades < 1 || frame.max_cascades > kMaxCascades)
         return make_error("BadOption", "the cascade count must be 1..4", diag::ExitCode::CommandLine);
     if (has_area_light(frame.lights) && !has_ltc)
-        return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)",
-                          diag::ExitCode::CommandLine);
+        return make_error("MissingLtc", "a rect light needs LTC tables (--ltc ltc.bin)", diag::ExitCode::CommandLine);
     return {};
 }
 
@@ -387,12 +380,10 @@ Image read_back(std::uint32_t w, std::uint32_t h) {
     image.rgba.resize(std::size_t{w} * h * 4);
     std::vector<std::uint8_t> rows(image.rgba.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_RGBA, GL_UNSIGNED_BYTE,
-                 rows.data());
+    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
     // GL's row 0 is the bottom; images are stored top first.
     for (std::uint32_t y = 0; y < h; ++y)
-        std::copy_n(&rows[std::size_t{h - 1 - y} * w * 4], std::size_t{w} * 4,
-                    &image.rgba[std::size_t{y} * w * 4]);
+        std::copy_n(&rows[std::size_t{h - 1 - y} * w * 4], std::size_t{w} * 4, &image.rgba[std::size_t{y} * w * 4]);
     return image;
 }
 
@@ -424,8 +415,7 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
     };
     if (frame.debug != DebugView::None) {  // the prepass alone: no shadow is seen
         const detail::Prepass::View view{view_proj, eye, forward, frame.camera.far};
-        if (auto pp = m.prepass.render(s, m.scene->mesh, frame.width, frame.height, view, draw); !pp)
-            return pp.error();
+        if (auto pp = m.prepass.render(s, m.scene->mesh, frame.width, frame.height, view, draw); !pp) return pp.error();
         m.prepass.select(frame.debug == DebugView::Depth);
         Image image = read_back(frame.width, frame.height);
         if (auto e = detail::check_gl("prepass read back"); !e) return e.error();
@@ -489,12 +479,8 @@ Result<Image> Renderer::render(const FrameOptions& frame) {
                 ++m.stats.programs;
                 break;
             }
-            case Op::SetLights:
-                m.set_lights(*program, s.lights);
-                break;
-            case Op::BindIbl:
-                m.bind_ibl(*program, s, forward);
-                break;
+            case Op::SetLights: m.set_lights(*program, s.lights); break;
+            case Op::BindIbl: m.bind_ibl(*program, s, forward); break;
             case Op::DrawPbr:
             case Op::DrawPbrInstanced: {
                 const vmesh::Submesh& sub = m.scene->mesh.submeshes[c.submesh];
@@ -550,8 +536,7 @@ Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint
     }
     std::uint8_t px[4] = {};
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(static_cast<GLint>(x), static_cast<GLint>(f.height - 1 - y), 1, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                 px);
+    glReadPixels(static_cast<GLint>(x), static_cast<GLint>(f.height - 1 - y), 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     if (auto e = detail::check_gl("pick pass"); !e) return e.error();
     const int id = px[0] | (px[1] << 8) | (px[2] << 16);
     return id - 1;

@@ -10,8 +10,7 @@ namespace {
 template <class T, class ReadFn>
 Result<T> load(const std::filesystem::path& path, ReadFn read) {
     auto bytes = fmt::read_file(path);
-    if (!bytes)
-        return make_error("IoError", path.string() + ": " + bytes.error().message, diag::ExitCode::Io);
+    if (!bytes) return make_error("IoError", path.string() + ": " + bytes.error().message, diag::ExitCode::Io);
     auto model = read(*bytes);
     if (!model) {
         const fmt::FormatError& e = model.error();
@@ -47,8 +46,7 @@ venv::Environment constant_environment(float radiance, std::uint32_t face_size) 
         level.samples = 0;  // exact: a constant stays constant under any filter
         const std::size_t texels = venv::kFaceCount * level.size * level.size;
         level.texels.reserve(texels * 4);
-        for (std::size_t t = 0; t < texels; ++t)
-            level.texels.insert(level.texels.end(), {value, value, value, one});
+        for (std::size_t t = 0; t < texels; ++t) level.texels.insert(level.texels.end(), {value, value, value, one});
         env.levels.push_back(std::move(level));
     }
     // lambert_radiance: radiance L everywhere gives L = sh[0] * Y0 with Y0 = 0.282095.

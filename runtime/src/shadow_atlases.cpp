@@ -47,8 +47,8 @@ Result<void> ShadowAtlases::depth_target(std::uint32_t side) {
         glGenTextures(1, &depth_tex_);
     }
     glBindTexture(GL_TEXTURE_2D, depth_tex_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(side),
-                 static_cast<GLsizei>(side), 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, static_cast<GLsizei>(side), static_cast<GLsizei>(side), 0,
+                 GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
@@ -77,8 +77,8 @@ Result<void> ShadowAtlases::point_target(std::uint32_t casters) {
         glGenRenderbuffers(1, &point_depth_);
     }
     glBindTexture(GL_TEXTURE_2D, point_tex_);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0,
-                 GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, static_cast<GLsizei>(width), static_cast<GLsizei>(height), 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, nullptr);
     // Packed distances must not be filtered: nearest, PCF in the shader.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -140,8 +140,7 @@ Result<void> ShadowAtlases::render(const ShadowPlan& plan, const vmesh::Mesh& me
             if (!p) return p.error();
             glUseProgram((*p)->id());
             glUniformMatrix4fv((*p)->uniform("u_view_proj"), 1, GL_FALSE, pass.view_projection.data());
-            if (point)
-                glUniform4f((*p)->uniform("u_point_light"), pass.eye.x, pass.eye.y, pass.eye.z, pass.far);
+            if (point) glUniform4f((*p)->uniform("u_point_light"), pass.eye.x, pass.eye.y, pass.eye.z, pass.far);
             draw(**p, s);
             ++draws_;
         }
@@ -150,16 +149,13 @@ Result<void> ShadowAtlases::render(const ShadowPlan& plan, const vmesh::Mesh& me
     return check_gl("shadow passes");
 }
 
-void ShadowAtlases::bind(Program& p, const ShadowPlan& plan, Vec3 forward, GLint depth_unit,
-                         GLint point_unit) const {
+void ShadowAtlases::bind(Program& p, const ShadowPlan& plan, Vec3 forward, GLint depth_unit, GLint point_unit) const {
     if (plan.depth_tiles > 0) {
-        GLfloat matrices[16 * kMaxDepthTiles] = {}, rects[4 * kMaxDepthTiles] = {},
-                              bias[2 * kMaxDepthTiles] = {};
+        GLfloat matrices[16 * kMaxDepthTiles] = {}, rects[4 * kMaxDepthTiles] = {}, bias[2 * kMaxDepthTiles] = {};
         GLfloat cascade_far[kMaxCascades] = {};
         const float inv = 1.0f / static_cast<float>(plan.depth_columns);
         for (const ShadowPass& pass : plan.passes) {
-            if (pass.kind == LightKind::Point || pass.tile >= static_cast<std::uint32_t>(kMaxDepthTiles))
-                continue;
+            if (pass.kind == LightKind::Point || pass.tile >= static_cast<std::uint32_t>(kMaxDepthTiles)) continue;
             const std::uint32_t t = pass.tile;
             const Mat4 m = tile_matrix(pass.view_projection, t, plan.depth_columns);
             std::copy(m.begin(), m.end(), matrices + 16 * t);

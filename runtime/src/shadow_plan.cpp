@@ -96,8 +96,7 @@ std::vector<Vec3> slice_corners(const Camera& cam, float aspect, float a, float 
     for (int k = 0; k < 8; ++k) {
         const float d = (k & 4) ? b : a;
         const float sx = (k & 1) ? 1.0f : -1.0f, sy = (k & 2) ? 1.0f : -1.0f;
-        corners[static_cast<std::size_t>(k)] =
-            eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
+        corners[static_cast<std::size_t>(k)] = eye + fwd * d + right * (sx * d * t * aspect) + up * (sy * d * t);
     }
     return corners;
 }
@@ -238,8 +237,8 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
             const Vec3 axis = spot ? l.direction : normalize(cross(l.ex, l.ey));
             perspective_planes(l.position, spot ? l.range : 0.0f, scene, p.near, p.far);
             const float fov = spot ? std::min(2.0f * l.outer_deg, 170.0f) * kDeg : kRectShadowFovDeg * kDeg;
-            p.view_projection = multiply(perspective(fov, 1.0f, p.near, p.far),
-                                         look_at(l.position, l.position + axis, up_for(axis)));
+            p.view_projection =
+                multiply(perspective(fov, 1.0f, p.near, p.far), look_at(l.position, l.position + axis, up_for(axis)));
             p.texel_world = 2 * std::tan(fov / 2);
         }
         const int tile = static_cast<int>(depth.size());
@@ -252,8 +251,7 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
 
     plan.depth_tiles = static_cast<std::uint32_t>(depth.size());
     if (plan.depth_tiles > 0) {
-        plan.depth_columns =
-            static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(plan.depth_tiles))));
+        plan.depth_columns = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(plan.depth_tiles))));
         plan.depth_tile_size = std::min(in.tile_size, kMaxAtlasSide / plan.depth_columns);
     }
     for (std::size_t i = 0; i < depth.size(); ++i) {
@@ -263,8 +261,7 @@ ShadowPlan plan_shadows(const ShadowPlanInput& in) {
     for (ShadowPass& p : depth) finish_pass(p, mesh, in.cull);
     for (ShadowPass& p : point) finish_pass(p, mesh, in.cull);
     plan.passes = std::move(depth);
-    plan.passes.insert(plan.passes.end(), std::make_move_iterator(point.begin()),
-                       std::make_move_iterator(point.end()));
+    plan.passes.insert(plan.passes.end(), std::make_move_iterator(point.begin()), std::make_move_iterator(point.end()));
     return plan;
 }
 

@@ -96,8 +96,7 @@ Case load_case(const fs::path& file) {
                 dm.offset = d.value("offset", std::int64_t{-1});
                 dm.size = d.value("size", std::int64_t{-1});
                 dm.xor_mask = d.value("xor", 0);
-                if ((dm.offset < 0) == (dm.size < 0))
-                    throw std::runtime_error("a damage names an offset or a size");
+                if ((dm.offset < 0) == (dm.size < 0)) throw std::runtime_error("a damage names an offset or a size");
                 c.damage.push_back(dm);
             }
         }
@@ -181,8 +180,8 @@ Result run_case(const Case& c, const std::string& name) {
     r.command = substitute(c.command);
     const fs::path err = root / (name + ".stderr");
     std::string out;
-    r.exit = gl_asset_gen::test::shell("(" + r.command + ") 2> " + gl_asset_gen::test::quote(err.string()),
-                                       &out, scratch);
+    r.exit =
+        gl_asset_gen::test::shell("(" + r.command + ") 2> " + gl_asset_gen::test::quote(err.string()), &out, scratch);
     r.stdout_lines = normalise(out, scratch);
     r.stderr_lines = normalise(gl_asset_gen::test::read_text(err), scratch);
     fs::remove(err);

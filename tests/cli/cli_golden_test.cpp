@@ -56,13 +56,12 @@ bool same_within(const std::string& expected, const std::string& got, double tol
     split(got, text_b, b);
     if (text_a != text_b || a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::abs(a[i] - b[i]) > tolerance * std::max(1.0, std::max(std::abs(a[i]), std::abs(b[i]))))
-            return false;
+        if (std::abs(a[i] - b[i]) > tolerance * std::max(1.0, std::max(std::abs(a[i]), std::abs(b[i])))) return false;
     return true;
 }
 
-void check_lines(const char* stream, const std::vector<std::string>& expected,
-                 const std::vector<std::string>& got, double tolerance = 0) {
+void check_lines(const char* stream, const std::vector<std::string>& expected, const std::vector<std::string>& got,
+                 double tolerance = 0) {
     INFO(stream << " expected:\n" << joined(expected) << stream << " got:\n" << joined(got));
     CHECK(expected.size() == got.size());
     for (std::size_t i = 0; i < std::min(expected.size(), got.size()); ++i) {
@@ -102,9 +101,9 @@ const bool kRegistered = [] {
     for (const auto& f : files) {
         if (!verve::cli_test::tools_built(f)) continue;
         const std::string name = "cli: " + f.stem().string();
-        Catch::getMutableRegistryHub().registerTest(
-            Catch::makeTestCase(new CaseInvoker(f), "", Catch::NameAndTags(name.c_str(), "[cli]"),
-                                Catch::SourceLineInfo(__FILE__, __LINE__)));
+        Catch::getMutableRegistryHub().registerTest(Catch::makeTestCase(new CaseInvoker(f), "",
+                                                                        Catch::NameAndTags(name.c_str(), "[cli]"),
+                                                                        Catch::SourceLineInfo(__FILE__, __LINE__)));
     }
     return true;
 }();

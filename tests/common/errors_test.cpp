@@ -13,11 +13,11 @@ using namespace verve;
 
 TEST_CASE("diag::Error: printed with the tool's name when it names no file", "[common][diag]") {
     std::ostringstream out;
-    diag::print(out, diag::to_diagnostic(diag::make_error("BadOption", "--size 0x0", diag::ExitCode::CommandLine),
-                                         "vpreview"));
+    diag::print(
+        out, diag::to_diagnostic(diag::make_error("BadOption", "--size 0x0", diag::ExitCode::CommandLine), "vpreview"));
     CHECK(out.str() == "vpreview: error[BadOption]: --size 0x0\n");
-    diag::Error e = diag::make_error("NonFiniteValue", "texel 3 holds a value that is not finite",
-                                     diag::ExitCode::InvalidInput);
+    diag::Error e =
+        diag::make_error("NonFiniteValue", "texel 3 holds a value that is not finite", diag::ExitCode::InvalidInput);
     e.file = "tables.f32";
     e.offset = 48;
     out.str("");
@@ -31,7 +31,8 @@ TEST_CASE("cli: a refused command line and an internal error read like every dia
     app.add_option("--size", size)->required();
     const char* argv[] = {"/some/dir/tool"};
     std::ostringstream out, err;
-    const auto code = cli::parse(app, 1, argv, [] {}, out, err);
+    const auto code = cli::parse(
+        app, 1, argv, [] {}, out, err);
     REQUIRE(code.has_value());
     CHECK(*code == 2);
     CHECK(err.str() == "tool: error[CommandLine]: --size is required\nRun with --help for more information.\n");
@@ -40,7 +41,8 @@ TEST_CASE("cli: a refused command line and an internal error read like every dia
     CLI::App unnamed{"a tool"};
     unnamed.add_option("--size", size)->required();
     err.str("");
-    CHECK(cli::parse(unnamed, 1, argv, [] {}, out, err) == 2);
+    CHECK(cli::parse(
+              unnamed, 1, argv, [] {}, out, err) == 2);
     CHECK(err.str().rfind("tool: error[CommandLine]: ", 0) == 0);
 
     err.str("");

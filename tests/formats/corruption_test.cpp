@@ -76,7 +76,8 @@ std::vector<Format> formats() {
     out.push_back({"vmesh-coded-morph", *vmesh::write(samples::coded_morph_sample_mesh()), coded_vmesh_reader()});
     out.push_back({"vmesh-textures", *vmesh::write(samples::encoded_texture_sample_mesh()), vmesh_io});
     out.push_back({"vmesh-shared-textures", *vmesh::write(samples::shared_texture_sample_mesh()), vmesh_io});
-    out.push_back({"vmesh-shared-geometry", *vmesh::write(samples::shared_geometry_sample_mesh()), coded_vmesh_reader()});
+    out.push_back(
+        {"vmesh-shared-geometry", *vmesh::write(samples::shared_geometry_sample_mesh()), coded_vmesh_reader()});
     return out;
 }
 

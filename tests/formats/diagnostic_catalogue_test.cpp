@@ -33,8 +33,7 @@ namespace {
 const fs::path kRoot = VERVE_SOURCE_DIR;
 
 // CamelCase literals in the sources that name something else (GL usages, algorithms, formats).
-const std::set<std::string> kNotCodes = {"FormatError", "IndexBuffer",  "MikkTSpace",
-                                         "NaN",         "VertexBuffer", "WxH"};
+const std::set<std::string> kNotCodes = {"FormatError", "IndexBuffer", "MikkTSpace", "NaN", "VertexBuffer", "WxH"};
 
 std::string read_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
@@ -65,8 +64,7 @@ void split_source(const std::string& src, std::vector<Literal>& literals, std::s
         } else if (c == '"' || c == '\'' || c == '`') {
             // A C++ char literal such as '"' or '\'' is one of these too; it is short and harmless.
             std::size_t k = i + 1;
-            while (k < src.size() && src[k] != c && !(c != '`' && src[k] == '\n'))
-                k += src[k] == '\\' ? 2 : 1;
+            while (k < src.size() && src[k] != c && !(c != '`' && src[k] == '\n')) k += src[k] == '\\' ? 2 : 1;
             const std::size_t start = code.size() > 120 ? code.size() - 120 : 0;
             literals.push_back({src.substr(i + 1, std::min(k, src.size()) - i - 1), code.substr(start)});
             code += c == '`' ? "``" : "\"\"";
@@ -101,20 +99,18 @@ void scan_file(const fs::path& file, Uses& uses) {
     split_source(read_text(file), literals, code);
     for (const Literal& l : literals) {
         if (std::regex_match(l.text, camel) && kNotCodes.count(l.text) == 0) uses.add(l.text, file);
-        for (std::sregex_iterator m(l.text.begin(), l.text.end(), printed), end; m != end; ++m)
-            uses.add((*m)[1], file);
+        for (std::sregex_iterator m(l.text.begin(), l.text.end(), printed), end; m != end; ++m) uses.add((*m)[1], file);
         if (std::regex_match(l.text, word) &&
             (std::regex_search(l.before, call) || std::regex_search(l.before, js_code_property)))
             uses.add(l.text, file);
     }
-    for (std::sregex_iterator m(code.begin(), code.end(), enumerator), end; m != end; ++m)
-        uses.add((*m)[1], file);
+    for (std::sregex_iterator m(code.begin(), code.end(), enumerator), end; m != end; ++m) uses.add((*m)[1], file);
 }
 
 Uses scan_sources() {
     Uses uses;
     const std::vector<std::pair<std::string, std::vector<std::string>>> parts = {
-        {"common", {".cpp", ".h"}},  {"formats", {".cpp", ".h"}}, {"gl_asset_gen", {".cpp", ".h"}},
+        {"common", {".cpp", ".h"}},       {"formats", {".cpp", ".h"}}, {"gl_asset_gen", {".cpp", ".h"}},
         {"gen_demo_hdr", {".cpp", ".h"}}, {"ltc_fit", {".cpp", ".h"}}, {"runtime", {".cpp", ".h"}},
         {"web/src", {".js", ".mjs"}},
     };
@@ -123,8 +119,7 @@ Uses scan_sources() {
         std::vector<fs::path> files;
         for (const auto& e : fs::recursive_directory_iterator(kRoot / dir)) {
             const std::string ext = e.path().extension().string();
-            if (e.is_regular_file() &&
-                std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
+            if (e.is_regular_file() && std::find(extensions.begin(), extensions.end(), ext) != extensions.end())
                 files.push_back(e.path());
         }
         INFO(dir);
@@ -142,8 +137,7 @@ std::vector<std::string> format_error_codes() {
     const std::string body = src.substr(begin, src.find("};", begin) - begin);
     const std::regex enumerator(R"(\n\s+([A-Z][A-Za-z0-9]*),)");
     std::vector<std::string> out;
-    for (std::sregex_iterator m(body.begin(), body.end(), enumerator), end; m != end; ++m)
-        out.push_back((*m)[1]);
+    for (std::sregex_iterator m(body.begin(), body.end(), enumerator), end; m != end; ++m) out.push_back((*m)[1]);
     return out;
 }
 

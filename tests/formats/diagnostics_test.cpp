@@ -11,8 +11,8 @@ TEST_CASE("diagnostics: printed with file, severity, code, location and message"
     diag::Reporter r;
     r.error("BadTexIndex", "model.gltf", "/materials/2/normalTexture/index", "is 7, but the asset has 3 textures");
     r.warning("UNUSED_OBJECT", "model.gltf", "/images/0", "is not used");
-    r.add(diag::from_format_error(fmt::make_error(fmt::ErrorCode::BadChecksum, 1184, "chunk VTXD does not match its checksum"),
-                                  "model.vmesh"));
+    r.add(diag::from_format_error(
+        fmt::make_error(fmt::ErrorCode::BadChecksum, 1184, "chunk VTXD does not match its checksum"), "model.vmesh"));
     std::ostringstream out;
     r.print(out);
     CHECK(out.str() ==

@@ -33,7 +33,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 
 // Size in bytes of a field type as the docs write it: u8, u16, u32, i32, u64, f32, optionally [n].
 std::size_t type_size(const std::string& type) {
-    static const std::map<std::string, std::size_t> kBase{{"u8", 1}, {"u16", 2}, {"u32", 4}, {"i32", 4},
+    static const std::map<std::string, std::size_t> kBase{{"u8", 1},  {"u16", 2}, {"u32", 4},  {"i32", 4},
                                                           {"u64", 8}, {"f32", 4}, {"slot", 32}};
     const std::smatch m = [&] {
         std::smatch r;
@@ -118,7 +118,8 @@ TEST_CASE("docs: vmesh.md matches the vmesh code", "[docs]") {
     check_chunks(doc, vmesh::kRules);
     // The variant bit table names the bits the code derives.
     for (std::uint32_t bit = 1; bit <= vmesh::kKnownVariantBits; bit <<= 1)
-        CHECK(doc.find("| " + std::to_string(bit) + " | `" + vmesh::variant_names(bit)[0] + "` |") != std::string::npos);
+        CHECK(doc.find("| " + std::to_string(bit) + " | `" + vmesh::variant_names(bit)[0] + "` |") !=
+              std::string::npos);
 }
 
 TEST_CASE("docs: venv.md matches the venv code", "[docs]") {

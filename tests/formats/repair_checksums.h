@@ -31,7 +31,8 @@ inline void repair_checksums(std::vector<std::uint8_t>& b) {
         put_u64(b, e + 24, checksum(std::span(b).subspan(offset, size)));
     }
     std::vector<std::uint8_t> directory(b.begin(), b.begin() + 24);
-    directory.insert(directory.end(), b.begin() + kHeaderSize, b.begin() + kHeaderSize + std::size_t{count} * kDirectoryEntrySize);
+    directory.insert(directory.end(), b.begin() + kHeaderSize,
+                     b.begin() + kHeaderSize + std::size_t{count} * kDirectoryEntrySize);
     put_u64(b, 24, checksum(directory));
 }
 

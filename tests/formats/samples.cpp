@@ -181,7 +181,8 @@ vmesh::Mesh compact_sample_mesh(bool meshopt) {
 void to_float_morph_atlas(Mesh& m) {
     std::vector<std::uint8_t> floats;
     for (std::size_t k = 0; k + 1 < m.morph.texels.size(); k += 2) {
-        const float f = fmt::half_to_float(static_cast<std::uint16_t>(m.morph.texels[k] | (m.morph.texels[k + 1] << 8)));
+        const float f =
+            fmt::half_to_float(static_cast<std::uint16_t>(m.morph.texels[k] | (m.morph.texels[k + 1] << 8)));
         const auto bits = std::bit_cast<std::uint32_t>(f);
         for (int b = 0; b < 4; ++b) floats.push_back(static_cast<std::uint8_t>(bits >> (8 * b)));
     }

@@ -42,9 +42,7 @@ std::vector<std::uint8_t> gradient(std::uint32_t w, std::uint32_t h, int alpha) 
             p[0] = static_cast<std::uint8_t>(x * 255 / std::max(1u, w - 1));
             p[1] = static_cast<std::uint8_t>(y * 255 / std::max(1u, h - 1));
             p[2] = static_cast<std::uint8_t>(128 + 100 * std::sin(0.2 * (x + y)));
-            p[3] = alpha == 0   ? 255
-                   : alpha == 1 ? ((x / 4 + y / 4) % 2 ? 255 : 0)
-                                : static_cast<std::uint8_t>(x * 8);
+            p[3] = alpha == 0 ? 255 : alpha == 1 ? ((x / 4 + y / 4) % 2 ? 255 : 0) : static_cast<std::uint8_t>(x * 8);
         }
     return out;
 }
@@ -130,8 +128,7 @@ TEST_CASE("level decoders refuse truncated, flipped and mis-sized files without 
         CHECK_FALSE(decode_level(format, *file, 16, 8));  // not the level's size
         CHECK_FALSE(decode_level(format, *file, 8, 16));
         for (std::size_t n = 0; n < file->size(); ++n) {
-            const std::vector<std::uint8_t> cut(file->begin(),
-                                                file->begin() + static_cast<std::ptrdiff_t>(n));
+            const std::vector<std::uint8_t> cut(file->begin(), file->begin() + static_cast<std::ptrdiff_t>(n));
             auto r = decode_level(format, cut, 16, 16);
             if (r) CHECK(r->size() == texels.size());  // a truncation past the image data may still decode
             if (n < file->size() / 2) CHECK_FALSE(r);
@@ -229,8 +226,7 @@ TEST_CASE("a corrupted texture file is an error naming its texture, level and of
     }
     // A level directory entry pointing past TEXD is a layout error, not a read out of bounds.
     auto bad = *bytes;
-    const std::size_t dir =
-        static_cast<std::size_t>(at) - 16;  // the one u32 entry, 16-aligned before the file
+    const std::size_t dir = static_cast<std::size_t>(at) - 16;  // the one u32 entry, 16-aligned before the file
     bad[dir + 3] = 0x7f;
     samples::repair_checksums(bad);
     auto r = read(bad);

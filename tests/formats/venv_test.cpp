@@ -84,8 +84,7 @@ std::vector<std::uint8_t> as_older(const std::vector<std::uint8_t>& bytes, std::
     REQUIRE(parsed.ok());
     fmt::ContainerWriter w(kMagic, fmt::FormatVersion{kVersion.major, minor});
     for (const fmt::ChunkView& c : parsed->chunks)
-        if (c.type != fmt::fourcc("ENVX"))
-            w.add(c.type, std::vector<std::uint8_t>(c.payload.begin(), c.payload.end()));
+        if (c.type != fmt::fourcc("ENVX")) w.add(c.type, std::vector<std::uint8_t>(c.payload.begin(), c.payload.end()));
     return w.finish();
 }
 
@@ -191,8 +190,8 @@ TEST_CASE("venv 1.2: ENVX records the smallest face, the texel meaning and the D
 
 TEST_CASE("venv: invalid radiance scales", "[venv]") {
     Environment env = samples::sample_environment();
-    for (const float bad : {0.0f, -0.0f, -2.0f, std::numeric_limits<float>::quiet_NaN(),
-                            std::numeric_limits<float>::infinity(), 1e35f}) {
+    for (const float bad :
+         {0.0f, -0.0f, -2.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 1e35f}) {
         INFO(bad);
         env.radiance_scale = bad;
         CHECK(write(env).error().code == fmt::ErrorCode::BadValue);

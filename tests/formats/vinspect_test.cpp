@@ -1,15 +1,15 @@
 // vinspect: JSON keys (a contract with scripts and other tools) and exit codes.
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
-#include <sys/wait.h>
 
+#include "process.h"
 #include "samples.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/half.h"
 #include "verve/inspect/inspect.h"
-#include "process.h"
 
 using namespace verve;
 using inspect::Json;

@@ -132,9 +132,7 @@ TEST_CASE("geometry: stiff cases keep positions within 1e-4 of the diagonal and 
     };
     for (const Case& c : cases) {
         INFO(c.name);
-        Submesh s = grid(12, c.p, [](float i, float j) {
-            return std::array<float, 2>{i / 11.0f, j / 11.0f};
-        });
+        Submesh s = grid(12, c.p, [](float i, float j) { return std::array<float, 2>{i / 11.0f, j / 11.0f}; });
         const std::vector<float> source = s.attributes[kP];
         QuantizeContext context;
         context.scene_diagonal = diagonal_of(source);
@@ -143,9 +141,9 @@ TEST_CASE("geometry: stiff cases keep positions within 1e-4 of the diagonal and 
         const double worst = position_error(s, source);
         // Printed: the issue asks for each stiff case's error.
         WARN(c.name << ": position error " << e[kP].max_error << " (recomputed " << worst << ", "
-                    << e[kP].max_error / context.scene_diagonal << " of the diagonal "
-                    << context.scene_diagonal << ") with " << e[kP].bits << " bits; uv "
-                    << e[kUv0].max_error * 4096 << " texels; normals " << e[kN].max_error << " deg");
+                    << e[kP].max_error / context.scene_diagonal << " of the diagonal " << context.scene_diagonal
+                    << ") with " << e[kP].bits << " bits; uv " << e[kUv0].max_error * 4096 << " texels; normals "
+                    << e[kN].max_error << " deg");
         CHECK(e[kP].format == StreamFormat::Unorm16);
         CHECK(worst == Approx(e[kP].max_error).margin(1e-12 * (1 + context.scene_diagonal)));
         CHECK(worst <= 1e-4 * context.scene_diagonal + 1e-30);
@@ -154,8 +152,7 @@ TEST_CASE("geometry: stiff cases keep positions within 1e-4 of the diagonal and 
     }
 }
 
-TEST_CASE("geometry: uvs tiling far outside [0, 1] keep a quarter texel, float32 where 16 bits cannot",
-          "[geometry]") {
+TEST_CASE("geometry: uvs tiling far outside [0, 1] keep a quarter texel, float32 where 16 bits cannot", "[geometry]") {
     const auto flat = [](float i, float j) { return std::array<float, 3>{i, j, 0}; };
     // 8 tiles of a 1024 texture: 8192 texels of range, within 16 bits.
     Submesh tiled = grid(6, flat, [](float i, float j) {
@@ -167,16 +164,13 @@ TEST_CASE("geometry: uvs tiling far outside [0, 1] keep a quarter texel, float32
     CHECK(e[kUv0].format == StreamFormat::Unorm16);
     CHECK(e[kUv0].max_error * 1024 <= 0.25);
     // 1000 tiles of a 4096 texture: no 16-bit grid holds a quarter texel, the stream stays float.
-    Submesh far = grid(6, flat, [](float i, float j) {
-        return std::array<float, 2>{i * 200.0f, -j * 200.0f};
-    });
+    Submesh far = grid(6, flat, [](float i, float j) { return std::array<float, 2>{i * 200.0f, -j * 200.0f}; });
     const GeometryErrors f = quantize_geometry(far, {}, {10, {4096, 0}});
     CHECK(f[kUv0].format == StreamFormat::Float32);
     CHECK(far.geometry.formats[kUv0] == StreamFormat::Float32);
 }
 
-TEST_CASE("geometry: compact files round-trip, decode within the errors and rewrite byte-identically",
-          "[geometry]") {
+TEST_CASE("geometry: compact files round-trip, decode within the errors and rewrite byte-identically", "[geometry]") {
     for (const bool meshopt : {false, true}) {
         INFO((meshopt ? "meshopt" : "quantized"));
         const Mesh source = samples::sample_mesh();

@@ -26,7 +26,8 @@ std::pair<std::size_t, std::size_t> chunk_range(const std::vector<std::uint8_t>&
 
 }  // namespace
 
-TEST_CASE("coded morph: every decoded delta within the budget of its float value (brute force), exact products", "[vmesh][morph]") {
+TEST_CASE("coded morph: every decoded delta within the budget of its float value (brute force), exact products",
+          "[vmesh][morph]") {
     Mesh exact = samples::compact_sample_mesh(true);
     samples::to_float_morph_atlas(exact);
     Mesh coded = exact;
@@ -47,7 +48,8 @@ TEST_CASE("coded morph: every decoded delta within the budget of its float value
                     CHECK(std::abs(b[c]) <= std::abs(a[c]));
                     CHECK((a[c] >= 0) == (b[c] >= 0 || b[c] == 0));
                     const std::size_t i = s.morph_base_texel + (t * s.vertex_count + v) * s.morph_texels_per_vertex;
-                    CHECK(b[c] == static_cast<float>(coded.morph.codes[i * 3 + c]) * coded.morph.steps[s.morph_first_target + t][0]);
+                    CHECK(b[c] == static_cast<float>(coded.morph.codes[i * 3 + c]) *
+                                      coded.morph.steps[s.morph_first_target + t][0]);
                 }
                 worst = std::max(worst, std::sqrt(e2));
                 // The normal deltas (no base normal here: the angle between the deltas themselves).

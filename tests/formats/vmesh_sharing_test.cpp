@@ -63,7 +63,8 @@ TEST_CASE("shared texture data: equal data are stored once, in a 1.2 file that r
     }
     // TEXD holds textures 0, 1 and 3 back to back and ends with 3's data: nothing for 2 and 4.
     const auto t1 = texr_at(*bytes, 1), t3 = texr_at(*bytes, 3);
-    CHECK(get_u32(*bytes, t3.record + 36) == fmt::align16(get_u32(*bytes, t1.record + 36) + get_u32(*bytes, t1.record + 40)));
+    CHECK(get_u32(*bytes, t3.record + 36) ==
+          fmt::align16(get_u32(*bytes, t1.record + 36) + get_u32(*bytes, t1.record + 40)));
     CHECK(get_u32(*bytes, t3.record + 36) + get_u32(*bytes, t3.record + 40) == t3.texd_size);
 
     auto back = vmesh::read(*bytes);
@@ -104,12 +105,10 @@ TEST_CASE("shared texture data: a damaged sharing record names its texture and f
     CHECK(r.error().offset == at2 + 40);
     CHECK_THAT(r.error().message, Catch::Contains("texture 2 shares texture 1's data"));
     // The owner's range with another size, mip count, encoding, content or stored level count.
-    for (auto [field, value, code] : {std::tuple{0u, 4u, fmt::ErrorCode::BadValue},
-                                      std::tuple{8u, 2u, fmt::ErrorCode::BadValue},
-                                      std::tuple{12u, 2u, fmt::ErrorCode::BadValue},
-                                      std::tuple{16u, 0u, fmt::ErrorCode::BadValue},
-                                      std::tuple{44u, 2u, fmt::ErrorCode::BadValue},
-                                      std::tuple{40u, 8u, fmt::ErrorCode::BadLayout}}) {
+    for (auto [field, value, code] :
+         {std::tuple{0u, 4u, fmt::ErrorCode::BadValue}, std::tuple{8u, 2u, fmt::ErrorCode::BadValue},
+          std::tuple{12u, 2u, fmt::ErrorCode::BadValue}, std::tuple{16u, 0u, fmt::ErrorCode::BadValue},
+          std::tuple{44u, 2u, fmt::ErrorCode::BadValue}, std::tuple{40u, 8u, fmt::ErrorCode::BadLayout}}) {
         INFO("field " << field);
         r = read_with(bytes, 2, field, value);
         REQUIRE_FALSE(r);
@@ -158,7 +157,8 @@ TEST_CASE("shared geometry: equal codes under another position offset are stored
     const auto [subm2, venc2] = subm_venc_at(*bytes, 2);
     CHECK(get_u32(*bytes, subm2 + 88) == 2);  // submesh 1's, plus one
     const auto [subm1, venc1] = subm_venc_at(*bytes, 1);
-    for (std::uint64_t k = 0; k < 6; ++k) CHECK(get_u32(*bytes, subm2 + 64 + 4 * k) == get_u32(*bytes, subm1 + 64 + 4 * k));
+    for (std::uint64_t k = 0; k < 6; ++k)
+        CHECK(get_u32(*bytes, subm2 + 64 + 4 * k) == get_u32(*bytes, subm1 + 64 + 4 * k));
     CHECK(get_u32(*bytes, subm2 + 24) == get_u32(*bytes, subm1 + 24));
     // Brute force: the file is the 1.1 file of the model without the copy plus two records.
     vmesh::Mesh without = mesh;

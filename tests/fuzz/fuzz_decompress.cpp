@@ -15,8 +15,8 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_decompress.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < 3) return 0;

@@ -49,8 +49,12 @@ inline std::vector<std::uint8_t> wrap_stream(std::uint8_t route, std::uint32_t c
         json acc = {{"bufferView", 0}, {"componentType", ctypes[r]}, {"count", n}, {"type", types[r]}};
         if (r == 0) acc.update({{"min", {-1e30, -1e30, -1e30}}, {"max", {1e30, 1e30, 1e30}}});
         if (r == 1 || r == 2) acc["normalized"] = true;
-        j["accessors"] = {acc, {{"componentType", 5126}, {"count", r >= 4 ? vertices : n}, {"type", "VEC3"},
-                                {"min", {0, 0, 0}}, {"max", {0, 0, 0}}}};
+        j["accessors"] = {acc,
+                          {{"componentType", 5126},
+                           {"count", r >= 4 ? vertices : n},
+                           {"type", "VEC3"},
+                           {"min", {0, 0, 0}},
+                           {"max", {0, 0, 0}}}};
         if (r == 0) prim = {{"attributes", {{"POSITION", 0}}}};
         if (r == 1) prim = {{"attributes", {{"POSITION", 1}, {"NORMAL", 0}}}};
         if (r == 2 || r == 3) prim = {{"attributes", {{"POSITION", 1}}}};
@@ -60,13 +64,17 @@ inline std::vector<std::uint8_t> wrap_stream(std::uint8_t route, std::uint32_t c
         j["buffers"] = {{{"byteLength", stream.size()}}};
         j["bufferViews"] = {{{"buffer", 0}, {"byteLength", stream.size()}}};
         j["accessors"] = {{{"componentType", 5125}, {"count", count * 3}, {"type", "SCALAR"}},
-                          {{"componentType", 5126}, {"count", count}, {"type", "VEC3"},
-                           {"min", {-1e30, -1e30, -1e30}}, {"max", {1e30, 1e30, 1e30}}},
+                          {{"componentType", 5126},
+                           {"count", count},
+                           {"type", "VEC3"},
+                           {"min", {-1e30, -1e30, -1e30}},
+                           {"max", {1e30, 1e30, 1e30}}},
                           {{"componentType", 5126}, {"count", count}, {"type", "VEC3"}}};
-        prim = {{"attributes", {{"POSITION", 1}, {"NORMAL", 2}}},
-                {"indices", 0},
-                {"extensions",
-                 {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}}}}}};
+        prim = {
+            {"attributes", {{"POSITION", 1}, {"NORMAL", 2}}},
+            {"indices", 0},
+            {"extensions",
+             {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}}}}}};
     }
     j["meshes"] = {{{"primitives", {prim}}}};
     j["nodes"] = {{{"mesh", 0}}};

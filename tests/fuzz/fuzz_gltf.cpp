@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const char* base = std::getenv("VERVE_FUZZ_GLTF_DIR");

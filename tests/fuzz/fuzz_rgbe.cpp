@@ -17,8 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto image = verve::ibl::decode_rgbe(bytes);
     if (!image) return 0;
     const std::uint64_t texels = std::uint64_t(image->width) * image->height;
-    if (image->width == 0 || image->height == 0 || texels > (std::uint64_t(1) << 27) ||
-        image->rgb.size() != texels * 3)
+    if (image->width == 0 || image->height == 0 || texels > (std::uint64_t(1) << 27) || image->rgb.size() != texels * 3)
         std::abort();
     const float largest = std::ldexp(255.0f, 119);
     for (const float v : image->rgb)

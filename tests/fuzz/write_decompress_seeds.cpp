@@ -2,11 +2,11 @@
 // Draco's own encoders over a small wavy grid), so mutations start from real streams.
 #include <meshoptimizer.h>
 
+#include <draco/compression/encode.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <draco/compression/encode.h>
-#include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <fstream>
 #include <string>
 #include <vector>

@@ -76,8 +76,7 @@ TEST_CASE("every real corpus environment meets the error budget at every level",
     // at 128^2 (levels 128, 64, 32, 16: roughness 0, 1/3, 2/3, 1): relative RMSE at most 1% full and
     // 3% fast, energy within 1%. (The built-in studio: reference_test.cpp.)
     if (!have_corpus()) return;
-    for (const char* name :
-         {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr", "studio_small_03_1k.hdr", "sky_dwab.exr"})
+    for (const char* name : {"royal_esplanade_1k.hdr", "rooitou_park_1k.hdr", "studio_small_03_1k.hdr", "sky_dwab.exr"})
         for (const bool fast : {false, true}) {
             const Built b = build(name, 128, fast, true);
             REQUIRE(b.report.levels.size() == 4);

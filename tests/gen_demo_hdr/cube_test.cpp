@@ -50,8 +50,7 @@ TEST_CASE("downsampling preserves the integral", "[cube]") {
     REQUIRE(mips.size() == 5);
     for (const CubeMap& m : mips) {
         const auto after = cube_integral(m);
-        for (int ch = 0; ch < 3; ++ch)
-            CHECK(after[std::size_t(ch)] == Approx(before[std::size_t(ch)]).epsilon(1e-6));
+        for (int ch = 0; ch < 3; ++ch) CHECK(after[std::size_t(ch)] == Approx(before[std::size_t(ch)]).epsilon(1e-6));
     }
 }
 
@@ -60,8 +59,7 @@ TEST_CASE("bilinear lookups are continuous across face edges and corners", "[cub
     // corner must agree to the resolution of the map.
     const CubeMap c = test::cube_of(8, [](const Vec3& d) { return Vec3{1 + d[0], 1 + d[1], 1 + d[2]}; });
     const CubeSampler s(std::vector<CubeMap>{c});
-    for (const Vec3 d :
-         {Vec3{1, 1, 0.3f}, Vec3{1, -0.2f, 1}, Vec3{-1, 1, 1}, Vec3{0.4f, -1, -1}, Vec3{1, 1, 1}}) {
+    for (const Vec3 d : {Vec3{1, 1, 0.3f}, Vec3{1, -0.2f, 1}, Vec3{-1, 1, 1}, Vec3{0.4f, -1, -1}, Vec3{1, 1, 1}}) {
         const float e = 1e-4f;
         const Vec3 a = s.bilinear({d[0] + e, d[1], d[2]}, 0);
         const Vec3 b = s.bilinear({d[0], d[1] + e, d[2] - e}, 0);

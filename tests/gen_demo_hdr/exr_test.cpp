@@ -78,8 +78,8 @@ fs::path write_test_exr(const std::string& name, const ExrSpec& s, int w = 37, i
     header.compression() = s.compression;
     for (const std::string& c : s.channels) header.channels().insert(c, Imf::Channel(s.type));
     if (s.chromaticities)
-        Imf::addChromaticities(header, Imf::Chromaticities({0.713f, 0.293f}, {0.165f, 0.830f}, {0.128f, 0.044f},
-                                                           {0.32168f, 0.33767f}));
+        Imf::addChromaticities(
+            header, Imf::Chromaticities({0.713f, 0.293f}, {0.165f, 0.830f}, {0.128f, 0.044f}, {0.32168f, 0.33767f}));
     const std::size_t nc = s.channels.size();
     std::vector<float> f(std::size_t(w) * h * nc);
     std::vector<Imath::half> hv(f.size());
@@ -113,11 +113,12 @@ fs::path write_test_exr(const std::string& name, const ExrSpec& s, int w = 37, i
 TEST_CASE("exr: the same floats and metadata as OpenImageIO", "[exr]") {
     check_same_as_openimageio(write_test_exr("float_zip.exr", {}));
     check_same_as_openimageio(write_test_exr("half_piz.exr", {.type = Imf::HALF, .compression = Imf::PIZ_COMPRESSION}));
-    check_same_as_openimageio(write_test_exr("rgba_half_dwab.exr", {.channels = {"A", "B", "G", "R"},
-                                                               .type = Imf::HALF,
-                                                               .compression = Imf::DWAB_COMPRESSION}));
+    check_same_as_openimageio(
+        write_test_exr("rgba_half_dwab.exr",
+                       {.channels = {"A", "B", "G", "R"}, .type = Imf::HALF, .compression = Imf::DWAB_COMPRESSION}));
     check_same_as_openimageio(write_test_exr("tiled_float.exr", {.tiled = true}));
-    check_same_as_openimageio(write_test_exr("offset_window.exr", {.compression = Imf::NO_COMPRESSION, .x0 = -5, .y0 = 9}));
+    check_same_as_openimageio(
+        write_test_exr("offset_window.exr", {.compression = Imf::NO_COMPRESSION, .x0 = -5, .y0 = 9}));
     check_same_as_openimageio(write_test_exr("grey_y.exr", {.channels = {"Y"}, .type = Imf::HALF}));
     check_same_as_openimageio(write_test_exr("chromaticities.exr", {.chromaticities = true}));
     // The stress table's synthetic inputs are written this way (save_image: float, zip).

@@ -27,7 +27,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir() { return verve::test_support::scratch_dir("gen_demo_hdr_test_tmp"); }
+fs::path temp_dir() {
+    return verve::test_support::scratch_dir("gen_demo_hdr_test_tmp");
+}
 
 fs::path write_exr(const std::string& name, const Image& image) {
     const fs::path p = temp_dir() / name;
@@ -85,8 +87,7 @@ TEST_CASE("single very bright texels keep their energy at every level, never Inf
         std::uint32_t x, y;
         const char* what;
     };
-    const Where places[] = {
-        {4, 16, 16, "face centre"}, {0, 31, 16, "edge"}, {0, 31, 0, "corner"}, {2, 16, 16, "pole"}};
+    const Where places[] = {{4, 16, 16, "face centre"}, {0, 31, 16, "edge"}, {0, 31, 0, "corner"}, {2, 16, 16, "pole"}};
     for (const float value : {1e3f, 1e5f, 1e6f})
         for (const Where& w : places) {
             Image im(6 * n, n);
@@ -97,12 +98,14 @@ TEST_CASE("single very bright texels keep their energy at every level, never Inf
             const double e0 = b.report.source_energy;
             for (std::size_t i = 0; i < b.env.levels.size(); ++i) {
                 INFO(w.what << " value " << value << " level " << i);
-                CHECK(luminance_energy(decode_level(b.env.levels[i], b.env.radiance_scale)) == Approx(e0).epsilon(0.01));
+                CHECK(luminance_energy(decode_level(b.env.levels[i], b.env.radiance_scale)) ==
+                      Approx(e0).epsilon(0.01));
             }
         }
 }
 
-TEST_CASE("the radiance scale: bright environments are stored exactly, ordinary ones keep scale 1", "[pipeline][energy]") {
+TEST_CASE("the radiance scale: bright environments are stored exactly, ordinary ones keep scale 1",
+          "[pipeline][energy]") {
     CHECK(radiance_scale_for(0.0f) == 1.0f);
     CHECK(radiance_scale_for(32752.0f) == 1.0f);
     CHECK(radiance_scale_for(32753.0f) == 2.0f);
@@ -141,7 +144,8 @@ TEST_CASE("a 1e5 texel on a black equirect keeps its energy", "[pipeline][energy
     // The equirect -> cube resampling is reported separately from the prefilter.
     CHECK(std::fabs(b.report.resample_energy_error) < 0.05);
     for (const auto& level : b.env.levels)
-        CHECK(luminance_energy(decode_level(level, b.env.radiance_scale)) == Approx(b.report.source_energy).epsilon(0.01));
+        CHECK(luminance_energy(decode_level(level, b.env.radiance_scale)) ==
+              Approx(b.report.source_energy).epsilon(0.01));
 }
 
 TEST_CASE("all-black, 1x1 and 64x32 inputs", "[pipeline]") {
@@ -213,8 +217,7 @@ TEST_CASE("the environment does not depend on the thread count", "[pipeline][det
     // The stored DFG table is formats/dfg.h's, the one the runtime integrates when a file has none.
     const std::vector<float> table = verve::dfg::table(verve::dfg::kTableSize, verve::dfg::kTableSamples);
     REQUIRE(env->dfg.texels.size() == table.size());
-    for (std::size_t i = 0; i < table.size(); ++i)
-        REQUIRE(env->dfg.texels[i] == verve::fmt::float_to_half(table[i]));
+    for (std::size_t i = 0; i < table.size(); ++i) REQUIRE(env->dfg.texels[i] == verve::fmt::float_to_half(table[i]));
 }
 
 TEST_CASE("the command line: exit codes and outputs", "[tool]") {

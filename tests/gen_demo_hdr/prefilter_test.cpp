@@ -26,8 +26,9 @@ double rel_rmse(const CubeMap& a, const CubeMap& b) {
 
 // A smooth sky with a bright 2 x 2 spot near a cube edge (the near/far split's hard case).
 CubeMap spot_sky(std::uint32_t n) {
-    CubeMap c = test::cube_of(
-        n, [](const Vec3& d) { return Vec3{1.0f + d[0] * d[1] * 3, 2.0f + 1.5f * d[2], std::exp(2 * d[1])}; });
+    CubeMap c = test::cube_of(n, [](const Vec3& d) {
+        return Vec3{1.0f + d[0] * d[1] * 3, 2.0f + 1.5f * d[2], std::exp(2 * d[1])};
+    });
     for (std::uint32_t y = 10; y < 12; ++y)
         for (std::uint32_t x = n - 2; x < n; ++x)
             for (int k = 0; k < 3; ++k) c.rgb[c.texel_index(4, x, y) + std::size_t(k)] = 500.0f;
@@ -96,8 +97,7 @@ TEST_CASE("Brute's near/far split and Importance agree with the plain brute-forc
     const CubeMap split = prefilter_level(src, level, full_quality());
     CHECK(rel_rmse(split, exact) < 0.002);
     CHECK(rel_rmse(split, exact) > 0);  // the split did take place
-    const CubeMap sampled =
-        prefilter_level(src, LevelPlan{32, 0.25f, Method::Importance, 256, 0}, full_quality());
+    const CubeMap sampled = prefilter_level(src, LevelPlan{32, 0.25f, Method::Importance, 256, 0}, full_quality());
     CHECK(rel_rmse(sampled, exact) < 0.01);
 }
 

@@ -35,10 +35,10 @@ double first_moment(float roughness) {
 
 TEST_CASE("reference: the brute-force integral of a linear environment has the closed form", "[reference]") {
     // L(l) = (1 + l.x, 2 + 0.5 l.y, 1 - 0.75 l.z), set at the texel centres of a 128^2 cube.
-    const CubeMap c =
-        test::cube_of(128, [](const Vec3& d) { return Vec3{1 + d[0], 2 + 0.5f * d[1], 1 - 0.75f * d[2]}; });
-    const std::vector<Vec3> dirs = {
-        {1, 0, 0}, {0, -1, 0}, {0.6f, 0.48f, -0.64f}, {0.57735f, 0.57735f, 0.57735f}};
+    const CubeMap c = test::cube_of(128, [](const Vec3& d) {
+        return Vec3{1 + d[0], 2 + 0.5f * d[1], 1 - 0.75f * d[2]};
+    });
+    const std::vector<Vec3> dirs = {{1, 0, 0}, {0, -1, 0}, {0.6f, 0.48f, -0.64f}, {0.57735f, 0.57735f, 0.57735f}};
     for (const float r : {0.25f, 0.5f, 1.0f}) {
         const double m1 = first_moment(r);
         const std::vector<Vec3> got = reference_values(c, r, dirs);
@@ -61,8 +61,7 @@ TEST_CASE("reference: every level as a shader reads it is within the error budge
         o.studio.sun = true;
         o.fast = fast;
         o.compare_reference = true;
-        o.reference_texels =
-            6 * 16 * 16;  // every texel of the roughest level, a stratified subset of the others
+        o.reference_texels = 6 * 16 * 16;  // every texel of the roughest level, a stratified subset of the others
         o.keep_source = true;
         auto b = build_environment(o);
         REQUIRE(b.ok());

@@ -92,7 +92,8 @@ fs::path write_temp(const std::string& name, const Bytes& bytes) {
     const fs::path dir = fs::temp_directory_path() / "verve_rgbe_test";
     fs::create_directories(dir);
     const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     return p;
 }
 

@@ -45,8 +45,7 @@ TEST_CASE("normalized integers follow the glTF formulas", "[accessors]") {
     bin.append(std::vector<std::uint16_t>{0, 32768, 65535, 1});
     const auto doc = doc_with(
         bin,
-        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}},
-         {{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 8}}},
+        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}}, {{"buffer", 0}, {"byteOffset", 4}, {"byteLength", 8}}},
         {{{"bufferView", 0}, {"componentType", 5120}, {"normalized", true}, {"count", 4}, {"type", "SCALAR"}},
          {{"bufferView", 1}, {"componentType", 5123}, {"normalized", true}, {"count", 2}, {"type", "VEC2"}},
          {{"bufferView", 1}, {"componentType", 5123}, {"count", 4}, {"type", "SCALAR"}}});
@@ -69,13 +68,13 @@ TEST_CASE("byteStride interleaving and matrix column padding", "[accessors]") {
     bin.append(std::vector<float>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12});
     // A MAT2 of bytes: each 2-byte column padded to 4 bytes.
     bin.append(std::vector<std::uint8_t>{1, 2, 0, 0, 3, 4, 0, 0});
-    const auto doc = doc_with(
-        bin,
-        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}, {"byteStride", 24}},
-         {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 8}}},
-        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
-         {{"bufferView", 0}, {"byteOffset", 12}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
-         {{"bufferView", 1}, {"componentType", 5121}, {"count", 1}, {"type", "MAT2"}}});
+    const auto doc =
+        doc_with(bin,
+                 {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 48}, {"byteStride", 24}},
+                  {{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 8}}},
+                 {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
+                  {{"bufferView", 0}, {"byteOffset", 12}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
+                  {{"bufferView", 1}, {"componentType", 5121}, {"count", 1}, {"type", "MAT2"}}});
     auto a = read_accessor(doc, 0, "/x");
     auto b = read_accessor(doc, 1, "/x");
     auto m = read_accessor(doc, 2, "/x");
@@ -92,16 +91,15 @@ TEST_CASE("sparse accessors, with and without a base buffer view", "[accessors]"
     bin.append(std::vector<float>{1, 1, 1, 1});
     const auto oi = bin.append(std::vector<std::uint16_t>{3, 1});
     const auto ov = bin.append(std::vector<float>{9, 7});
-    const nlohmann::json sparse = {{"count", 2},
-                                   {"indices", {{"bufferView", 1}, {"componentType", 5123}}},
-                                   {"values", {{"bufferView", 2}}}};
-    const auto doc = doc_with(
-        bin,
-        {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 16}},
-         {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", 4}},
-         {{"buffer", 0}, {"byteOffset", ov}, {"byteLength", 8}}},
-        {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}, {"sparse", sparse}},
-         {{"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}, {"sparse", sparse}}});
+    const nlohmann::json sparse = {
+        {"count", 2}, {"indices", {{"bufferView", 1}, {"componentType", 5123}}}, {"values", {{"bufferView", 2}}}};
+    const auto doc =
+        doc_with(bin,
+                 {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 16}},
+                  {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", 4}},
+                  {{"buffer", 0}, {"byteOffset", ov}, {"byteLength", 8}}},
+                 {{{"bufferView", 0}, {"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}, {"sparse", sparse}},
+                  {{"componentType", 5126}, {"count", 4}, {"type", "SCALAR"}, {"sparse", sparse}}});
     auto a = read_accessor(doc, 0, "/x");
     REQUIRE(a);
     CHECK(a->values == std::vector<float>{1, 7, 1, 9});
@@ -114,16 +112,16 @@ TEST_CASE("bounds are checked before reading, with pointers", "[accessors]") {
     Bin bin;
     bin.append(std::vector<float>{1, 2, 3});
     const auto doc = unvalidated_doc_with(bin, {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 12}}},
-                              {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
-                               {{"bufferView", 4}, {"componentType", 5126}, {"count", 1}, {"type", "VEC3"}},
-                               {{"bufferView", 0},
-                                {"componentType", 5126},
-                                {"count", 1},
-                                {"type", "SCALAR"},
-                                {"sparse",
-                                 {{"count", 1},
-                                  {"indices", {{"bufferView", 0}, {"componentType", 5125}}},
-                                  {"values", {{"bufferView", 0}}}}}}});
+                                          {{{"bufferView", 0}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}},
+                                           {{"bufferView", 4}, {"componentType", 5126}, {"count", 1}, {"type", "VEC3"}},
+                                           {{"bufferView", 0},
+                                            {"componentType", 5126},
+                                            {"count", 1},
+                                            {"type", "SCALAR"},
+                                            {"sparse",
+                                             {{"count", 1},
+                                              {"indices", {{"bufferView", 0}, {"componentType", 5125}}},
+                                              {"values", {{"bufferView", 0}}}}}}});
     auto a = read_accessor(doc, 0, "/meshes/0/primitives/0/attributes/POSITION");
     REQUIRE_FALSE(a);
     CHECK(a.error().code == "ACCESSOR_TOO_LONG");
@@ -144,10 +142,9 @@ TEST_CASE("bounds are checked before reading, with pointers", "[accessors]") {
 TEST_CASE("index accessors must be unsigned integers", "[accessors]") {
     Bin bin;
     bin.append(std::vector<std::uint8_t>{0, 1, 2, 0});
-    const auto doc =
-        doc_with(bin, {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}}},
-                 {{{"bufferView", 0}, {"componentType", 5121}, {"count", 3}, {"type", "SCALAR"}},
-                  {{"bufferView", 0}, {"componentType", 5120}, {"count", 3}, {"type", "SCALAR"}}});
+    const auto doc = doc_with(bin, {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 4}}},
+                              {{{"bufferView", 0}, {"componentType", 5121}, {"count", 3}, {"type", "SCALAR"}},
+                               {{"bufferView", 0}, {"componentType", 5120}, {"count", 3}, {"type", "SCALAR"}}});
     auto a = read_indices(doc, 0, "/i");
     REQUIRE(a);
     CHECK(*a == std::vector<std::uint32_t>{0, 1, 2});

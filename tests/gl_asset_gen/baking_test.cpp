@@ -115,9 +115,9 @@ void check_model(const std::filesystem::path& path) {
     }
     CHECK(worst_pos <= pos_tol);
     CHECK(worst_angle <= 1e-4);
-    WARN(path.filename().string() << ": " << corners << " corners, worst position error " << worst_pos
-                                  << " (tolerance " << pos_tol << "), worst normal error " << worst_angle
-                                  << " rad, " << mirrored_triangles << " mirrored triangles front-facing");
+    WARN(path.filename().string() << ": " << corners << " corners, worst position error " << worst_pos << " (tolerance "
+                                  << pos_tol << "), worst normal error " << worst_angle << " rad, "
+                                  << mirrored_triangles << " mirrored triangles front-facing");
 }
 
 }  // namespace

@@ -43,7 +43,14 @@ void run_shards(const fs::path& job) {
     for (const auto& entry : fs::directory_iterator(job / "shards")) {
         const auto items = read_shard_list(entry.path());
         REQUIRE(items);
-        const auto results = run_batch(*items, [] { Options o; o.jobs = 1; return o; }(), nullptr);
+        const auto results = run_batch(
+            *items,
+            [] {
+                Options o;
+                o.jobs = 1;
+                return o;
+            }(),
+            nullptr);
         test::write_text(job / "reports" / entry.path().filename().replace_extension(".json"),
                          batch_report_json(*items, results));
     }
@@ -76,8 +83,7 @@ TEST_CASE("shards: every item once, balanced by weight, in batch order, determin
     CHECK(split_shards({}, 4).size() == 1);
 }
 
-TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hold are refused",
-          "[batch][shards]") {
+TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hold are refused", "[batch][shards]") {
     const fs::path dir = test::fresh_dir("shards_lists");
     const std::vector<BatchItem> items{{"lib/a b.gltf", "out/a b.vmesh"}, {"lib/c.glb", "out/c.vmesh"}};
     const auto text = shard_list_text(items, {1, 0});
@@ -109,11 +115,17 @@ TEST_CASE("shards: lists round-trip, and paths a list or #SBATCH line cannot hol
     CHECK(refused.error().code == "BatchShardUnrepresentable");
 }
 
-TEST_CASE("shards: the merged shard reports equal one local batch's report but for seconds",
-          "[batch][shards]") {
+TEST_CASE("shards: the merged shard reports equal one local batch's report but for seconds", "[batch][shards]") {
     const fs::path dir = test::fresh_dir("shards_merge");
     const auto items = library(dir);
-    const std::string local = batch_report_json(items, run_batch(items, [] { Options o; o.jobs = 2; return o; }(), nullptr));
+    const std::string local = batch_report_json(items, run_batch(
+                                                           items,
+                                                           [] {
+                                                               Options o;
+                                                               o.jobs = 2;
+                                                               return o;
+                                                           }(),
+                                                           nullptr));
 
     SlurmJob job;
     job.dir = dir / "job";
@@ -131,8 +143,7 @@ TEST_CASE("shards: the merged shard reports equal one local batch's report but f
     CHECK(script.find("#SBATCH --chdir=" + dir.string() + "\n") != std::string::npos);
     CHECK(script.find("'/opt/verve/bin/gl_asset_gen' batch --shard '" + (dir / "job").string() +
                       "/shards/'\"$shard.list\" --report") != std::string::npos);
-    CHECK(script.find(" '--max-texture-size' '1024' --jobs \"${SLURM_CPUS_PER_TASK:-1}\"") !=
-          std::string::npos);
+    CHECK(script.find(" '--max-texture-size' '1024' --jobs \"${SLURM_CPUS_PER_TASK:-1}\"") != std::string::npos);
     CHECK(script.find("scontrol requeue \"$SLURM_JOB_ID\"") != std::string::npos);
 
     // Before any task has run, the merge names the first shard without a report.
@@ -157,8 +168,7 @@ TEST_CASE("shards: the merged shard reports equal one local batch's report but f
     CHECK(a.dump(2) == b.dump(2));
 
     // A report that belongs to another shard is refused, and so is one from another version.
-    fs::copy_file(dir / "job/reports/0001.json", dir / "job/reports/0002.json",
-                  fs::copy_options::overwrite_existing);
+    fs::copy_file(dir / "job/reports/0001.json", dir / "job/reports/0002.json", fs::copy_options::overwrite_existing);
     const auto swapped = merge_shard_reports(dir / "job");
     REQUIRE_FALSE(swapped);
     CHECK(swapped.error().code == "BatchShardMismatch");

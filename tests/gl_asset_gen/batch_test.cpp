@@ -27,7 +27,8 @@ TEST_CASE("batch: directories keep their subdirectories, lists and files their n
     CHECK((*items)[2].input == dir / "one.gltf");
     CHECK((*items)[2].output == dir / "out/one.vmesh");
 
-    const auto collision = plan_batch({(dir / "lib/a/scene.GLTF").string(), (dir / "lib/b/scene.gltf").string()}, dir / "out");
+    const auto collision =
+        plan_batch({(dir / "lib/a/scene.GLTF").string(), (dir / "lib/b/scene.gltf").string()}, dir / "out");
     REQUIRE_FALSE(collision);
     CHECK(collision.error().code == "BatchOutputCollision");
     const auto missing = plan_batch({(dir / "nope.gltf").string()}, dir / "out");
@@ -45,7 +46,14 @@ TEST_CASE("batch: a failing asset does not stop the others, and the summary says
     auto items = plan_batch({(dir / "in").string()}, dir / "out");
     REQUIRE(items);
     std::size_t calls = 0;
-    const auto results = run_batch(*items, [] { Options o; o.jobs = 2; return o; }(), [&](std::size_t, const BatchResult&) { ++calls; });
+    const auto results = run_batch(
+        *items,
+        [] {
+            Options o;
+            o.jobs = 2;
+            return o;
+        }(),
+        [&](std::size_t, const BatchResult&) { ++calls; });
     CHECK(calls == 3);
     const auto report = nlohmann::json::parse(batch_report_json(*items, results));
     CHECK(report["assets"] == 3);
@@ -66,9 +74,9 @@ TEST_CASE("batch: a failing asset does not stop the others, and the summary says
 TEST_CASE("batch: the Ninja graph is deterministic and names every input of each action", "[batch]") {
     const fs::path dir = test::fresh_dir("batch_ninja");
     fs::copy(fs::path(VERVE_SOURCE_DIR) / "sample-inputs", dir / "in my assets", fs::copy_options::recursive);
-    auto items = plan_batch({(dir / "in my assets/mixed_materials.gltf").string(),
-                             (dir / "in my assets/hierarchy.glb").string()},
-                            dir / "out");
+    auto items = plan_batch(
+        {(dir / "in my assets/mixed_materials.gltf").string(), (dir / "in my assets/hierarchy.glb").string()},
+        dir / "out");
     REQUIRE(items);
     const auto a = ninja_file(*items, dir / "bin/gl_asset_gen", {"--no-optimize"}, dir, Options{});
     const auto b = ninja_file(*items, dir / "bin/gl_asset_gen", {"--no-optimize"}, dir, Options{});

@@ -42,9 +42,11 @@ void write_grid(const fs::path& dir, std::uint32_t n) {
     std::vector<std::uint32_t> idx;
     for (std::uint32_t y = 0; y <= n; ++y) {
         for (std::uint32_t x = 0; x <= n; ++x) {
-            pos.insert(pos.end(), {static_cast<float>(x), static_cast<float>(y), 0.001f * static_cast<float>((x * 7 + y * 13) % 17)});
+            pos.insert(pos.end(), {static_cast<float>(x), static_cast<float>(y),
+                                   0.001f * static_cast<float>((x * 7 + y * 13) % 17)});
             nrm.insert(nrm.end(), {0, 0, 1});
-            uv.insert(uv.end(), {static_cast<float>(x) / static_cast<float>(n), static_cast<float>(y) / static_cast<float>(n)});
+            uv.insert(uv.end(),
+                      {static_cast<float>(x) / static_cast<float>(n), static_cast<float>(y) / static_cast<float>(n)});
         }
     }
     for (std::uint32_t y = 0; y < n; ++y) {
@@ -62,12 +64,17 @@ void write_grid(const fs::path& dir, std::uint32_t n) {
                         {{"buffer", 0}, {"byteOffset", on}, {"byteLength", nrm.size() * 4}},
                         {{"buffer", 0}, {"byteOffset", ou}, {"byteLength", uv.size() * 4}},
                         {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", idx.size() * 4}}};
-    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", v}, {"type", "VEC3"},
-                       {"min", {0, 0, 0}}, {"max", {n, n, 0.016}}},
+    j["accessors"] = {{{"bufferView", 0},
+                       {"componentType", 5126},
+                       {"count", v},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, 0}},
+                       {"max", {n, n, 0.016}}},
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", v}, {"type", "VEC3"}},
                       {{"bufferView", 2}, {"componentType", 5126}, {"count", v}, {"type", "VEC2"}},
                       {{"bufferView", 3}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}}};
-    j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}}}}}};
+    j["meshes"] = {
+        {{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}}}}}};
     j["nodes"] = {{{"mesh", 0}}};
     j["scenes"] = {{{"nodes", {0}}}};
     j["scene"] = 0;
@@ -102,9 +109,9 @@ TEST_CASE("buildsys cli: the depfile names the output and every file read, escap
         WARN("SKIPPED the ninja half: ninja is not installed");
         return;
     }
-    test::write_text(dir / "build.ninja",
-                     "rule gag\n  command = " + kExe + " $in -o $out --depfile $out.d\n  depfile = $out.d\n  deps = gcc\n"
-                     "build out.vmesh: gag my$ assets#1/mixed_materials.gltf\n");
+    test::write_text(dir / "build.ninja", "rule gag\n  command = " + kExe +
+                                              " $in -o $out --depfile $out.d\n  depfile = $out.d\n  deps = gcc\n"
+                                              "build out.vmesh: gag my$ assets#1/mixed_materials.gltf\n");
     std::string out;
     REQUIRE(test::shell("ninja", &out, dir) == 0);
     CHECK(test::shell("ninja -n", &out, dir) == 0);
@@ -148,11 +155,17 @@ TEST_CASE("buildsys cli: SIGKILL at any moment leaves no output, or the previous
     int untouched = 0, finished = 0;
     for (int i = 0; i < 14; ++i) {
         const bool had_previous = i % 2 == 1;
-        if (had_previous) test::write_bytes(out, previous);
-        else fs::remove(out);
+        if (had_previous)
+            test::write_bytes(out, previous);
+        else
+            fs::remove(out);
         const std::string in = (dir / "grid.gltf").string(), o = out.string();
-        char* argv[] = {const_cast<char*>(kExe.c_str()), const_cast<char*>(in.c_str()), const_cast<char*>("-o"),
-                        const_cast<char*>(o.c_str()), const_cast<char*>("--geometry"), const_cast<char*>("raw"),
+        char* argv[] = {const_cast<char*>(kExe.c_str()),
+                        const_cast<char*>(in.c_str()),
+                        const_cast<char*>("-o"),
+                        const_cast<char*>(o.c_str()),
+                        const_cast<char*>("--geometry"),
+                        const_cast<char*>("raw"),
                         nullptr};
         pid_t pid = 0;
         REQUIRE(::posix_spawn(&pid, kExe.c_str(), nullptr, nullptr, argv, environ) == 0);

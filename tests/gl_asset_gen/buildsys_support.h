@@ -44,8 +44,8 @@ inline void write_text(const std::filesystem::path& p, const std::string& text) 
 
 inline void write_bytes(const std::filesystem::path& p, const std::vector<std::uint8_t>& bytes) {
     std::filesystem::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
-                                              static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(p, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
 }
 
 // The process helpers are tests/support/process.h's.

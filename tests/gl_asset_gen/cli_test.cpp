@@ -21,9 +21,8 @@ int run_cli(const std::string& args, std::string* output = nullptr) {
 TEST_CASE("cli: --help documents the options and the exit codes", "[cli]") {
     std::string out;
     CHECK(run_cli("--help", &out) == 0);
-    for (const char* s :
-         {"--output", "--report", "--max-texture-size", "--no-optimize", "--flatten-instances",
-          "Exit codes: 0 ok, 1 invalid input, 2 command line, 3 I/O error, 4 internal error."}) {
+    for (const char* s : {"--output", "--report", "--max-texture-size", "--no-optimize", "--flatten-instances",
+                          "Exit codes: 0 ok, 1 invalid input, 2 command line, 3 I/O error, 4 internal error."}) {
         CHECK(out.find(s) != std::string::npos);
     }
 }
@@ -45,9 +44,8 @@ TEST_CASE("cli: exit codes", "[cli]") {
     CHECK(text.find("bad.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 2, but the asset has "
                     "0 textures") != std::string::npos);
     CHECK(run_cli("\"" + (dir / "missing.gltf").string() + "\" " + out) == 3);
-    CHECK(run_cli("\"" + good.string() + "\"") == 2);  // no -o
-    CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 0") ==
-          2);  // rejected, not clamped
+    CHECK(run_cli("\"" + good.string() + "\"") == 2);                                   // no -o
+    CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 0") == 2);  // rejected, not clamped
     CHECK(run_cli("\"" + good.string() + "\" " + out + " --max-texture-size 99999") == 2);
     CHECK(run_cli("\"" + good.string() + "\" " + out + " --bogus") == 2);
     CHECK(run_cli("\"" + good.string() + "\" -o \"" + (dir / "no/such/dir/out.vmesh").string() + "\"") == 3);
@@ -61,8 +59,8 @@ TEST_CASE("cli: a tolerated validator Error compiles with a warning, --strict re
     std::ofstream(input) << verve::gl_asset_gen::test::quad_document({{"children", nlohmann::json::array()}}).dump();
     const fs::path output = dir / "empty_children.vmesh", report = dir / "empty_children.json";
     fs::remove(output);
-    const std::string args = "\"" + input.string() + "\" -o \"" + output.string() + "\" --report \"" +
-                             report.string() + "\"";
+    const std::string args =
+        "\"" + input.string() + "\" -o \"" + output.string() + "\" --report \"" + report.string() + "\"";
     std::string text;
     CHECK(run_cli(args, &text) == 0);
     CHECK(text.find("empty_children.gltf: warning[EMPTY_ENTITY]: /nodes/0/children") != std::string::npos);

@@ -75,8 +75,8 @@ TEST_CASE("without a normal map there are no tangents and no uv0", "[compile]") 
 
 TEST_CASE("a mirrored node: world positions, flipped winding, flipped handedness", "[compile]") {
     verve::diag::Reporter r;
-    const auto c = compile_json(with_normal_map(test::quad_document({{"scale", {-1, 1, 1}}}, 0)), r,
-                                with(false, false));
+    const auto c =
+        compile_json(with_normal_map(test::quad_document({{"scale", {-1, 1, 1}}}, 0)), r, with(false, false));
     const auto& s = c.mesh.submeshes[0];
     const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
     const auto& n = s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)];
@@ -108,8 +108,7 @@ TEST_CASE("a mesh used by two nodes becomes two instances, --flatten-instances b
     CHECK(c.mesh.nodes[0].aabb_max[0] == 6.0f);  // over both instances
     CHECK(c.stats.flattened_copies == 0);
     verve::diag::Reporter quiet;
-    const auto flat =
-        compile_json(j, quiet, with(true, true));
+    const auto flat = compile_json(j, quiet, with(true, true));
     REQUIRE(flat.mesh.nodes.size() == 2);
     CHECK(flat.mesh.nodes[1].name == "b");
     CHECK(flat.mesh.nodes[1].aabb_min[0] == 5.0f);
@@ -170,10 +169,8 @@ TEST_CASE("run: exit codes, atomic output, report", "[compile]") {
 
 TEST_CASE("KHR_mesh_quantization: integer positions, normalized byte normals and texcoords", "[compile]") {
     test::Bin bin;
-    const auto op =
-        bin.append(std::vector<std::int16_t>{0, 0, 0, 0, 100, 0, 0, 0, 100, 100, 0, 0, 0, 100, 0, 0});
-    const auto on =
-        bin.append(std::vector<std::int8_t>{0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0});
+    const auto op = bin.append(std::vector<std::int16_t>{0, 0, 0, 0, 100, 0, 0, 0, 100, 100, 0, 0, 0, 100, 0, 0});
+    const auto on = bin.append(std::vector<std::int8_t>{0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0});
     const auto ou = bin.append(std::vector<std::uint8_t>{0, 255, 255, 255, 255, 0, 0, 0});
     const auto oi = bin.append(std::vector<std::uint8_t>{0, 1, 2, 0, 2, 3});
     nlohmann::json j;
@@ -190,10 +187,9 @@ TEST_CASE("KHR_mesh_quantization: integer positions, normalized byte normals and
         {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", 4}, {"type", "VEC3"}},
         {{"bufferView", 2}, {"componentType", 5121}, {"normalized", true}, {"count", 4}, {"type", "VEC2"}},
         {{"bufferView", 3}, {"componentType", 5121}, {"count", 6}, {"type", "SCALAR"}}};
-    j["meshes"] = {{{"primitives",
-                     {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
-                       {"indices", 3},
-                       {"material", 0}}}}}};
+    j["meshes"] = {
+        {{"primitives",
+          {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}, {"material", 0}}}}}};
     j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}};
@@ -203,8 +199,7 @@ TEST_CASE("KHR_mesh_quantization: integer positions, normalized byte normals and
     const auto c = compile_json(j, r);
     const auto& s = c.mesh.submeshes[0];
     CHECK(c.mesh.nodes[0].aabb_max == std::array<float, 3>{1, 1, 0});
-    for (float v : s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)])
-        CHECK((v == 0.0f || v == 1.0f));
+    for (float v : s.attributes[static_cast<std::size_t>(vm::Attribute::Normal)]) CHECK((v == 0.0f || v == 1.0f));
     const auto& uv = s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)];
     for (float v : uv) CHECK((v == 0.0f || v == 1.0f));
 }
@@ -251,10 +246,10 @@ TEST_CASE("the same input gives the same bytes", "[compile]") {
 
 TEST_CASE("identical images are stored once, images nothing samples are left out", "[compile]") {
     auto j = test::quad_document({}, 0);
-    j["materials"] = {{{"pbrMetallicRoughness",
-                        {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},
-                       {"occlusionTexture", {{"index", 2}}},
-                       {"emissiveTexture", {{"index", 3}}}}};
+    j["materials"] = {
+        {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicRoughnessTexture", {{"index", 1}}}}},
+         {"occlusionTexture", {{"index", 2}}},
+         {"emissiveTexture", {{"index", 3}}}}};
     // Images 0 and 1 hold the same bytes; image 2 is referenced by no material.
     j["images"] = {{{"uri", test::kPngDataUri}}, {{"uri", test::kPngDataUri}}, {{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}, {{"source", 1}}, {{"source", 0}}, {{"source", 1}}, {{"source", 2}}};

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <optional>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -82,8 +82,8 @@ inline double diagonal(const std::vector<Triangle>& tris) {
 }
 
 struct Match {
-    std::size_t unmatched = 0;       // triangles of `a` with no partner in `b`
-    double max_position_error = 0;   // over the matched corners
+    std::size_t unmatched = 0;      // triangles of `a` with no partner in `b`
+    double max_position_error = 0;  // over the matched corners
     double max_normal_error = 0;
 };
 

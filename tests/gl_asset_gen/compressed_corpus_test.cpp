@@ -11,8 +11,8 @@
 
 #include "compressed_compare.h"
 #include "corpus.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "process.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 using namespace verve::gl_asset_gen::test;
@@ -32,12 +32,13 @@ std::string gltf_transform() {
     return "";
 }
 
-#define REQUIRE_GLTF_TRANSFORM(exe)                                                                       \
+#define REQUIRE_GLTF_TRANSFORM(exe)                                                                     \
     const std::string exe = gltf_transform();                                                           \
-    if (exe.empty()) {                                                                                   \
-        WARN("SKIPPED: node or @gltf-transform/cli is absent (scripts/test installs it into build/npm; " \
-             "or set GLTF_TRANSFORM)");                                                                  \
-        return;                                                                                          \
+    if (exe.empty()) {                                                                                  \
+        WARN(                                                                                           \
+            "SKIPPED: node or @gltf-transform/cli is absent (scripts/test installs it into build/npm; " \
+            "or set GLTF_TRANSFORM)");                                                                  \
+        return;                                                                                         \
     }
 
 fs::path work_dir() {

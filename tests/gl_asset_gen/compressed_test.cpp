@@ -4,12 +4,12 @@
 // streams: an error naming the compressed view or primitive and its accessors, never a crash.
 #include <meshoptimizer.h>
 
-#include <catch2/catch.hpp>
-#include <cmath>
-#include <cstring>
 #include <draco/compression/decode.h>
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
 
 #include "compressed_compare.h"
 #include "test_gltf.h"
@@ -101,7 +101,7 @@ json uv_max(const Grid& g) {
 
 struct MeshoptAsset {
     json j;
-    std::vector<std::uint8_t> compressed;  // buffer 0
+    std::vector<std::uint8_t> compressed;                   // buffer 0
     std::vector<std::size_t> stream_offset, stream_length;  // per compressed view
 };
 
@@ -191,18 +191,28 @@ MeshoptAsset meshopt_asset(const Grid& g, const char* ext, Fallback fallback) {
     j["buffers"] = {{{"byteLength", c.bytes.size()}, {"uri", c.uri()}}, fb};
     j["bufferViews"] = jviews;
     j["accessors"] = {
-        {{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", bounds(g.pos)["min"]}, {"max", bounds(g.pos)["max"]}},
+        {{"bufferView", 0},
+         {"componentType", 5126},
+         {"count", n},
+         {"type", "VEC3"},
+         {"min", bounds(g.pos)["min"]},
+         {"max", bounds(g.pos)["max"]}},
         {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", n}, {"type", "VEC3"}},
         {{"bufferView", 2}, {"componentType", 5122}, {"normalized", true}, {"count", n}, {"type", "VEC4"}},
         // Bounds of the original UVs: exact for the fallback, not for the EXPONENTIAL decode (the
         // extension allows it; the decoder re-bounds the accessor so validate() accepts it).
-        {{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "VEC2"},
-         {"min", {0, 0}}, {"max", uv_max(g)}},
+        {{"bufferView", 3},
+         {"componentType", 5126},
+         {"count", n},
+         {"type", "VEC2"},
+         {"min", {0, 0}},
+         {"max", uv_max(g)}},
         {{"bufferView", 4}, {"componentType", 5123}, {"count", g.idx.size()}, {"type", "SCALAR"}},
         {{"bufferView", 5}, {"componentType", 5125}, {"count", g.idx.size()}, {"type", "SCALAR"}},
         {{"bufferView", 6}, {"componentType", 5122}, {"normalized", true}, {"count", 16}, {"type", "VEC4"}}};
     const json attrs = {{"POSITION", 0}, {"NORMAL", 1}, {"TANGENT", 2}, {"TEXCOORD_0", 3}};
-    j["meshes"] = {{{"primitives", {{{"attributes", attrs}, {"indices", 4}}, {{"attributes", attrs}, {"indices", 5}}}}}};
+    j["meshes"] = {
+        {{"primitives", {{{"attributes", attrs}, {"indices", 4}}, {{"attributes", attrs}, {"indices", 5}}}}}};
     j["nodes"] = {{{"mesh", 0}}};
     j["scenes"] = {{{"nodes", {0}}}};
     j["scene"] = 0;
@@ -271,8 +281,8 @@ void check_decoded_grid(const Document& doc, const Grid& g) {
     REQUIRE(pos == g.pos);  // float ATTRIBUTES without a filter are lossless
     for (std::size_t v = 0; v < g.vertices; ++v) {
         for (std::size_t c = 0; c < 3; ++c) {
-            CHECK(std::abs(nrm[v * 3 + c] - g.nrm[v * 3 + c]) < 0.02);         // 8-bit octahedral
-            CHECK(std::abs(tan[v * 4 + c] - g.tan[v * 4 + c]) < 2e-3);         // 12-bit octahedral
+            CHECK(std::abs(nrm[v * 3 + c] - g.nrm[v * 3 + c]) < 0.02);  // 8-bit octahedral
+            CHECK(std::abs(tan[v * 4 + c] - g.tan[v * 4 + c]) < 2e-3);  // 12-bit octahedral
         }
         CHECK(tan[v * 4 + 3] == g.tan[v * 4 + 3]);
         // 15-bit mantissa, the exponent shared by the element's components.
@@ -343,9 +353,10 @@ TEST_CASE("meshopt: parameters that break the extension's rules are errors at th
     const MeshoptAsset a = meshopt_asset(g, "EXT_meshopt_compression", Fallback::None);
     const std::string ext = "/bufferViews/1/extensions/EXT_meshopt_compression";
     const std::vector<std::pair<std::string, json>> cases = {
-        {"/byteStride", 6},        {"/byteStride", 12},        {"/count", 1u << 30}, {"/mode", "STRIPS"},
-        {"/filter", "COLOR"},      {"/filter", "QUATERNION"},  {"/buffer", 7},       {"/byteOffset", 1u << 30},
-        {"/byteLength", 1u << 30}, {"/buffer", 1}};
+        {"/byteStride", 6},  {"/byteStride", 12},       {"/count", 1u << 30},
+        {"/mode", "STRIPS"}, {"/filter", "COLOR"},      {"/filter", "QUATERNION"},
+        {"/buffer", 7},      {"/byteOffset", 1u << 30}, {"/byteLength", 1u << 30},
+        {"/buffer", 1}};
     for (const auto& [key, value] : cases) {
         json j = a.j;
         j["bufferViews"][1]["extensions"]["EXT_meshopt_compression"][key.substr(1)] = value;
@@ -484,8 +495,7 @@ DracoAsset draco_asset(const Grid& g, int bits, int method) {
 
 }  // namespace
 
-TEST_CASE("Draco: a stream of ours decodes to the encoded triangles within its quantisation",
-          "[decompress][draco]") {
+TEST_CASE("Draco: a stream of ours decodes to the encoded triangles within its quantisation", "[decompress][draco]") {
     const Grid g = make_grid(9);
     for (int method : {draco::MESH_SEQUENTIAL_ENCODING, draco::MESH_EDGEBREAKER_ENCODING}) {
         INFO("method " << method);
@@ -518,7 +528,8 @@ TEST_CASE("Draco: counts, ids and attributes that disagree with the stream are e
     for (int k = 1; k <= 3; ++k) j["accessors"][k]["count"] = a.points + 1;
     auto d = run(j);
     CHECK(d.code == "DracoCountMismatch");
-    CHECK((d.pointer == "/accessors/1/count" || d.pointer == "/accessors/2/count" || d.pointer == "/accessors/3/count"));
+    CHECK(
+        (d.pointer == "/accessors/1/count" || d.pointer == "/accessors/2/count" || d.pointer == "/accessors/3/count"));
     j = a.j;
     j["accessors"][0]["count"] = 3;
     CHECK(run(j).pointer == "/accessors/0/count");

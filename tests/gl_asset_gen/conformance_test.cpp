@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "corpus.h"
+#include "process.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/vmesh.h"
 #include "verve/gl_asset_gen/output/compile.h"
-#include "process.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;
@@ -98,8 +98,7 @@ TEST_CASE("conformance: every corpus model compiles or fails as its content call
                        << " failed with the expected error");
 }
 
-TEST_CASE("conformance: unresolved_* validator fixtures give BadTexIndex at the right pointer",
-          "[conformance]") {
+TEST_CASE("conformance: unresolved_* validator fixtures give BadTexIndex at the right pointer", "[conformance]") {
     VERVE_REQUIRE_CORPUS("validator/test/base/data/material");
     const fs::path base = test::corpus() / "validator/test/base/data";
     std::size_t checked = 0;

@@ -35,7 +35,8 @@ TEST_CASE("depfile: written atomically, readable by make", "[depfile]") {
     // Make reads the rule: the output is up to date, then out of date once the input is newer.
     test::write_text(dir / "Makefile", "out.vmesh:\n\ttouch out.vmesh\n-include out.d\n");
     std::string out;
-    CHECK(test::shell("touch -d '2000-01-01' " + test::quote("in put#1.bin") + " && make -q out.vmesh", &out, dir) == 0);
+    CHECK(test::shell("touch -d '2000-01-01' " + test::quote("in put#1.bin") + " && make -q out.vmesh", &out, dir) ==
+          0);
     CHECK(test::shell("touch " + test::quote("in put#1.bin") + " && make -q out.vmesh", &out, dir) == 1);
     std::size_t entries = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) entries += e.path().filename() == "out.d" ? 1 : 0;

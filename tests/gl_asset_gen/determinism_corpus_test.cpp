@@ -11,12 +11,12 @@ namespace test = verve::gl_asset_gen::test;
 TEST_CASE("determinism: corpus models compile to identical bytes across runs and --jobs", "[buildsys][corpus]") {
     VERVE_REQUIRE_CORPUS("models");
     const fs::path dir = test::fresh_dir("determinism_corpus");
-    for (const char* model : {"khronos/CesiumMilkTruck/glTF/CesiumMilkTruck.gltf",
-                              "khronos/ReciprocatingSaw/glTF/ReciprocatingSaw.gltf",
-                              "khronos/BoxTexturedNonPowerOfTwo/glTF-Binary/BoxTextured.glb",
-                              "khronos/AnimatedMorphSphere/glTF-Binary/AnimatedMorphSphere.glb",
-                              "blender/12_orm_two_uvmaps/12_orm_two_uvmaps.gltf",
-                              "blender/24_gpu_instancing/24_gpu_instancing.gltf", "compressed/BoxMeshopt.glb"}) {
+    for (const char* model :
+         {"khronos/CesiumMilkTruck/glTF/CesiumMilkTruck.gltf", "khronos/ReciprocatingSaw/glTF/ReciprocatingSaw.gltf",
+          "khronos/BoxTexturedNonPowerOfTwo/glTF-Binary/BoxTextured.glb",
+          "khronos/AnimatedMorphSphere/glTF-Binary/AnimatedMorphSphere.glb",
+          "blender/12_orm_two_uvmaps/12_orm_two_uvmaps.gltf", "blender/24_gpu_instancing/24_gpu_instancing.gltf",
+          "compressed/BoxMeshopt.glb"}) {
         const fs::path in = test::corpus() / "models" / model;
         INFO(model);
         if (!fs::exists(in)) {

@@ -51,16 +51,14 @@ Compiled compile_json(const nlohmann::json& j, const Options& o) {
 
 }  // namespace
 
-TEST_CASE("geometry stage: morph deltas 1000x the mesh, positions within 1e-4 of the diagonal",
-          "[geometry]") {
+TEST_CASE("geometry stage: morph deltas 1000x the mesh, positions within 1e-4 of the diagonal", "[geometry]") {
     const Compiled c = compile_json(morphed_quad(), Options{});
     const GeometryStats& g = c.stats.geometry;
     CHECK(g.level == "compressed");
     // The diagonal holds the morphed shape (node boxes cover every weight in [0, 1]).
     CHECK(g.scene_diagonal >= kDelta);
     const StreamSummary& p = g.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
-    INFO("position error " << p.max_error << " (" << p.max_error_relative << " of the diagonal), bits "
-                           << p.min_bits);
+    INFO("position error " << p.max_error << " (" << p.max_error_relative << " of the diagonal), bits " << p.min_bits);
     CHECK(p.max_error_relative <= 1e-4);
     // The morph delta is coded (int16-meshopt): its error, recomputed here from the stored code
     // and step, within 1e-4 of the diagonal (RGBA16F's would be 0.433, 3.5e-4 of it), and reported
@@ -99,8 +97,7 @@ TEST_CASE("geometry stage: morph deltas 1000x the mesh, positions within 1e-4 of
     CHECK(back->morph.texels == c.mesh.morph.texels);
 }
 
-TEST_CASE("geometry stage: raw writes the 1.0 layout, quantized and compressed the same GPU bytes",
-          "[geometry]") {
+TEST_CASE("geometry stage: raw writes the 1.0 layout, quantized and compressed the same GPU bytes", "[geometry]") {
     Options o;
     o.geometry.level = GeometryLevel::Raw;
     const Compiled raw = compile_json(morphed_quad(), o);

@@ -32,14 +32,11 @@ TEST_CASE("hermetic: every emitted action gives the same bytes in a sandbox of i
     INFO(log);
     CHECK(status == 0);
     CHECK(log.find("hermetic-actions: " + std::to_string(assets) + " actions: " + std::to_string(assets - 1) +
-                   " built byte-identical in the sandbox, 1 failed alike, 0 mismatched") !=
-          std::string::npos);
+                   " built byte-identical in the sandbox, 1 failed alike, 0 mismatched") != std::string::npos);
     // The asset whose URI names a file outside its directory (and so outside its declared inputs)
     // fails in the sandbox exactly as it does unsandboxed.
-    CHECK(log.find("failed alike out/refused/escape.gltf.vmesh: exit 1, error[UriEscapesRoot]") !=
-          std::string::npos);
-    CHECK(fs::exists(dir /
-                     "out/samples/mixed_materials.gltf.vmesh"));  // the unsandboxed outputs stay, as ninja's
+    CHECK(log.find("failed alike out/refused/escape.gltf.vmesh: exit 1, error[UriEscapesRoot]") != std::string::npos);
+    CHECK(fs::exists(dir / "out/samples/mixed_materials.gltf.vmesh"));  // the unsandboxed outputs stay, as ninja's
 }
 
 TEST_CASE("hermetic: the sandbox catches an input the graph does not declare", "[scale][hermetic]") {
@@ -57,7 +54,6 @@ TEST_CASE("hermetic: the sandbox catches an input the graph does not declare", "
     std::string log;
     CHECK(test::shell(hermetic_actions(dir / "assets.ninja"), &log, dir) == 1);
     INFO(log);
-    CHECK(log.find("MISMATCH out/mixed_materials.gltf.vmesh: exit status 0 unsandboxed") !=
-          std::string::npos);
+    CHECK(log.find("MISMATCH out/mixed_materials.gltf.vmesh: exit status 0 unsandboxed") != std::string::npos);
     CHECK(log.find(" 1 mismatched") != std::string::npos);
 }

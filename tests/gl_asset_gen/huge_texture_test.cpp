@@ -9,8 +9,8 @@
 
 #include <cstdio>
 
-#include <sys/resource.h>
 #include <jpeglib.h>
+#include <sys/resource.h>
 #include <zlib.h>
 
 #include "buildsys_support.h"
@@ -144,8 +144,10 @@ TEST_CASE("a real 16384^2 source compiles with --max-texture-size in bounded mem
         .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
     write_textured_quad(dir / "quad.gltf", "checker.png");
     std::string text;
-    const int rc = t::shell(t::quote(GL_ASSET_GEN_EXE) + " quad.gltf -o quad.vmesh --max-texture-size 1024 "
-                            "--texture-encoding png --jobs 1", &text, dir);
+    const int rc = t::shell(t::quote(GL_ASSET_GEN_EXE) +
+                                " quad.gltf -o quad.vmesh --max-texture-size 1024 "
+                                "--texture-encoding png --jobs 1",
+                            &text, dir);
     INFO(text);
     REQUIRE(rc == 0);
     // 16384^2 decoded RGBA8 is 1 GiB, held once; the downscale streams rows (no float copy of the

@@ -47,8 +47,7 @@ inline std::vector<Prim> world_primitives(const reference::Gltf& g) {
         if (node.contains("children")) {
             const auto& ch = node["children"];
             for (auto it = ch.rbegin(); it != ch.rend(); ++it)
-                todo.push_back(
-                    {it->get<int>(), reference::mul(item.world, g.local(g.j["nodes"][it->get<int>()]))});
+                todo.push_back({it->get<int>(), reference::mul(item.world, g.local(g.j["nodes"][it->get<int>()]))});
         }
         if (!node.contains("mesh")) continue;
         const auto& w = item.world;
@@ -74,16 +73,15 @@ inline std::vector<Prim> world_primitives(const reference::Gltf& g) {
                 return reference::point(w, {pos[v * 3], pos[v * 3 + 1], pos[v * 3 + 2]});
             };
             for (std::size_t t = 0; t + 2 < idx.size(); t += 3) {
-                std::array<std::size_t, 3> v{static_cast<std::size_t>(idx[t]),
-                                             static_cast<std::size_t>(idx[t + 1]),
+                std::array<std::size_t, 3> v{static_cast<std::size_t>(idx[t]), static_cast<std::size_t>(idx[t + 1]),
                                              static_cast<std::size_t>(idx[t + 2])};
                 std::array<std::array<double, 3>, 3> p{world_p(v[0]), world_p(v[1]), world_p(v[2])};
                 std::array<double, 3> flat{};
                 if (nrm.empty()) {  // flat normal of the world triangle, facing as the source did
                     const double e1[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
                     const double e2[3] = {p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]};
-                    flat = reference::unit({e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                                            e1[0] * e2[1] - e1[1] * e2[0]});
+                    flat = reference::unit(
+                        {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]});
                     if (det < 0) flat = {-flat[0], -flat[1], -flat[2]};
                 }
                 for (int k = 0; k < 3; ++k) {

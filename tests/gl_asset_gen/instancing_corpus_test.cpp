@@ -44,7 +44,8 @@ TEST_CASE("instancing corpus: Blender's GPU-instancing sample matches the glTF's
         dfs.push_back(n);
         const auto& node = g.j["nodes"][n];
         if (node.contains("children"))
-            for (auto it = node["children"].rbegin(); it != node["children"].rend(); ++it) todo.push_back(it->get<int>());
+            for (auto it = node["children"].rbegin(); it != node["children"].rend(); ++it)
+                todo.push_back(it->get<int>());
     }
     for (int n : dfs) {
         const auto& node = g.j["nodes"][n];
@@ -86,7 +87,8 @@ TEST_CASE("instancing corpus: every corpus model with morph targets or GPU insta
         if (j.is_discarded()) continue;
         bool targets = false, gpu = false;
         for (const auto& m : j.value("meshes", nlohmann::json::array()))
-            for (const auto& p : m.value("primitives", nlohmann::json::array())) targets = targets || p.contains("targets");
+            for (const auto& p : m.value("primitives", nlohmann::json::array()))
+                targets = targets || p.contains("targets");
         for (const auto& n : j.value("nodes", nlohmann::json::array()))
             gpu = gpu || (n.contains("extensions") && n["extensions"].contains("EXT_mesh_gpu_instancing"));
         if (!targets && !gpu) continue;
@@ -96,7 +98,8 @@ TEST_CASE("instancing corpus: every corpus model with morph targets or GPU insta
         const fs::path out = fs::path(VERVE_BINARY_DIR) / "instancing_corpus_any.vmesh";
         const auto result = run(e.path(), out, Options{}, std::nullopt, r);
         if (result.exit != verve::diag::ExitCode::Ok) {
-            WARN(rel << " does not compile (exit " << verve::diag::to_int(result.exit) << "): left to the conformance test");
+            WARN(rel << " does not compile (exit " << verve::diag::to_int(result.exit)
+                     << "): left to the conformance test");
             continue;
         }
         auto bytes = verve::fmt::read_file(out);

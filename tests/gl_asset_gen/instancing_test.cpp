@@ -74,16 +74,19 @@ nlohmann::json gpu_instanced_quad(bool float_rotation) {
     const int a0 = static_cast<int>(j["accessors"].size());
     j["accessors"].push_back({{"bufferView", v0}, {"componentType", 5126}, {"count", 5}, {"type", "VEC3"}});
     j["accessors"].push_back({{"bufferView", v0 + 1}, {"componentType", 5126}, {"count", 5}, {"type", "VEC3"}});
-    nlohmann::json rot = {{"bufferView", v0 + 2}, {"componentType", float_rotation ? 5126 : 5122}, {"count", 5}, {"type", "VEC4"}};
+    nlohmann::json rot = {
+        {"bufferView", v0 + 2}, {"componentType", float_rotation ? 5126 : 5122}, {"count", 5}, {"type", "VEC4"}};
     if (!float_rotation) rot["normalized"] = true;
     j["accessors"].push_back(rot);
     j["extensionsUsed"] = {"EXT_mesh_gpu_instancing"};
-    j["nodes"] = {{{"name", "Parent"}, {"rotation", {0, 0.3826834, 0, 0.9238795}}, {"translation", {1, 2, 3}}, {"children", {1}}},
-                  {{"name", "Quads"},
-                   {"mesh", 0},
-                   {"scale", {1, 1.5, 1}},
-                   {"extensions",
-                    {{"EXT_mesh_gpu_instancing", {{"attributes", {{"TRANSLATION", a0}, {"SCALE", a0 + 1}, {"ROTATION", a0 + 2}}}}}}}}};
+    j["nodes"] = {
+        {{"name", "Parent"}, {"rotation", {0, 0.3826834, 0, 0.9238795}}, {"translation", {1, 2, 3}}, {"children", {1}}},
+        {{"name", "Quads"},
+         {"mesh", 0},
+         {"scale", {1, 1.5, 1}},
+         {"extensions",
+          {{"EXT_mesh_gpu_instancing",
+            {{"attributes", {{"TRANSLATION", a0}, {"SCALE", a0 + 1}, {"ROTATION", a0 + 2}}}}}}}}};
     j["scenes"] = {{{"nodes", {0}}}};
     return j;
 }

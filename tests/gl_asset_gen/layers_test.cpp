@@ -59,7 +59,9 @@ std::string stage_of(const std::string& path) {
     return "";
 }
 
-std::string normal(const fs::path& p) { return p.lexically_normal().generic_string(); }
+std::string normal(const fs::path& p) {
+    return p.lexically_normal().generic_string();
+}
 
 // Every include of `sources` that runs to a later stage, and every file or include whose stage is
 // not in `order`, one message each. Quoted includes resolve as the compiler would: beside the file,
@@ -89,9 +91,12 @@ std::vector<std::string> layer_violations(const std::vector<std::string>& order,
                 target = "include/" + name;
             } else {
                 const std::string beside = normal(fs::path(s.path).parent_path() / name);
-                if (known.count(beside)) target = beside;
-                else if (known.count("src/" + name)) target = "src/" + name;
-                else continue;  // another library's header, or the system's
+                if (known.count(beside))
+                    target = beside;
+                else if (known.count("src/" + name))
+                    target = "src/" + name;
+                else
+                    continue;  // another library's header, or the system's
             }
             const std::string to = stage_of(target);
             if (!level.count(to)) {
@@ -143,8 +148,9 @@ TEST_CASE("layers: a back edge, an unknown stage and a private header of a later
     const std::vector<Source> ok = {
         {"include/verve/gl_asset_gen/document.h", "#include <tiny_gltf.h>\n"},
         {"include/verve/gl_asset_gen/load/load.h", "#include \"verve/gl_asset_gen/document.h\"\n"},
-        {"src/load/load.cpp", "#include \"verve/gl_asset_gen/load/load.h\"\n#include \"helper.h\"\n"
-                              "#include \"module_loader.h\"\n#include \"verve/formats/vmesh.h\"\n"},
+        {"src/load/load.cpp",
+         "#include \"verve/gl_asset_gen/load/load.h\"\n#include \"helper.h\"\n"
+         "#include \"module_loader.h\"\n#include \"verve/formats/vmesh.h\"\n"},
         {"src/load/helper.h", "#pragma once\n"},
         {"src/module_loader.h", "#pragma once\n"},
         {"include/verve/gl_asset_gen/output/compile.h", "#include \"verve/gl_asset_gen/load/load.h\"\n"},

@@ -68,8 +68,7 @@ TEST_CASE("factors, alpha, emissive strength and a shared transform", "[material
 TEST_CASE("different transforms per slot are kept per slot", "[materials]") {
     const auto plan = plan_on_textured_quad(
         {{"pbrMetallicRoughness",
-          {{"baseColorTexture",
-            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0}}}}}}}}}},
+          {{"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0}}}}}}}}}},
          {"normalTexture", {{"index", 0}}}});
     CHECK_FALSE(plan.baked_transform);
     CHECK(plan.material.slots[0].matrix[4] == 0.5f);

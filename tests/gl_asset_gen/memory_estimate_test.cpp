@@ -3,8 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/load/memory_estimate.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 
@@ -23,8 +23,8 @@ std::vector<std::uint8_t> png_header(std::uint32_t w, std::uint32_t h) {
 // SOI, an APP0 segment, then SOF2 (progressive) with height h and width w.
 std::vector<std::uint8_t> jpeg_header(std::uint16_t w, std::uint16_t h) {
     std::vector<std::uint8_t> b = {0xff, 0xd8, 0xff, 0xe0, 0, 6, 'J', 'F', 'I', 'F', 0xff, 0xc2, 0, 11, 8};
-    b.insert(b.end(), {static_cast<std::uint8_t>(h >> 8), static_cast<std::uint8_t>(h), static_cast<std::uint8_t>(w >> 8),
-                       static_cast<std::uint8_t>(w), 1, 1, 0x11, 0});
+    b.insert(b.end(), {static_cast<std::uint8_t>(h >> 8), static_cast<std::uint8_t>(h),
+                       static_cast<std::uint8_t>(w >> 8), static_cast<std::uint8_t>(w), 1, 1, 0x11, 0});
     return b;
 }
 
@@ -66,7 +66,7 @@ TEST_CASE("memory: a tiny file claiming a 65536 x 65536 texture is refused befor
 TEST_CASE("memory: huge accessor counts are refused by the estimate, or before allocating", "[memory]") {
     auto j = test::quad_document();
     for (int a = 0; a < 3; ++a) {
-        j["accessors"][a].erase("bufferView");  // zeros, which the reader would allocate...
+        j["accessors"][a].erase("bufferView");   // zeros, which the reader would allocate...
         j["accessors"][a]["count"] = 200000000;  // ...for 200M vertices
     }
     verve::diag::Reporter r;

@@ -75,9 +75,11 @@ inline DeltaErrors coded_errors(const vm::Mesh& exact, const vm::Mesh& coded) {
                         r = std::max(r, err);
                         continue;
                     }
-                    const V3 n = k == 1 ? V3{N[v * 3], N[v * 3 + 1], N[v * 3 + 2]} : V3{T[v * 4], T[v * 4 + 1], T[v * 4 + 2]};
+                    const V3 n =
+                        k == 1 ? V3{N[v * 3], N[v * 3 + 1], N[v * 3 + 2]} : V3{T[v * 4], T[v * 4 + 1], T[v * 4 + 2]};
                     const double deg = angle_degrees(reference::add(n, d0, 1), reference::add(n, d1, 1));
-                    (k == 1 ? e.normal_degrees : e.tangent_degrees) = std::max(k == 1 ? e.normal_degrees : e.tangent_degrees, deg);
+                    (k == 1 ? e.normal_degrees : e.tangent_degrees) =
+                        std::max(k == 1 ? e.normal_degrees : e.tangent_degrees, deg);
                 }
     }
     return e;
@@ -132,7 +134,8 @@ inline Errors compare(const vm::Mesh& mesh, const vm::Submesh& s, const referenc
     };
     std::vector<Corner> corners;
     const std::vector<double> zero(prim.dp.size(), 0.0);
-    for (std::size_t c = 0; c < prim.indices.size(); ++c) corners.push_back({c, prim.position_at(prim.indices[c], zero, world)});
+    for (std::size_t c = 0; c < prim.indices.size(); ++c)
+        corners.push_back({c, prim.position_at(prim.indices[c], zero, world)});
     std::sort(corners.begin(), corners.end(), [](const Corner& a, const Corner& b) { return a.p[0] < b.p[0]; });
     const double match = 1e-4 * diag;
     const auto& uv = s.attributes[static_cast<std::size_t>(vm::Attribute::Uv0)];
@@ -142,7 +145,8 @@ inline Errors compare(const vm::Mesh& mesh, const vm::Submesh& s, const referenc
         const V3 a = prim.position_at(prim.indices[t], w, world), b = prim.position_at(prim.indices[t + 1], w, world),
                  d = prim.position_at(prim.indices[t + 2], w, world);
         const V3 e1{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, e2{d[0] - a[0], d[1] - a[1], d[2] - a[2]};
-        V3 n = reference::unit({e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]});
+        V3 n = reference::unit(
+            {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]});
         if (det_negative) n = {-n[0], -n[1], -n[2]};
         return n;
     };
@@ -156,13 +160,15 @@ inline Errors compare(const vm::Mesh& mesh, const vm::Submesh& s, const referenc
             if (reference::dist(it->p, base.p) > match) continue;
             const std::size_t rv = prim.indices[it->corner];
             if (!uv.empty() && !prim.uv0.empty() &&
-                (std::abs(uv[v * 2] - prim.uv0[rv * 2]) > 1e-6 || std::abs(uv[v * 2 + 1] - prim.uv0[rv * 2 + 1]) > 1e-6))
+                (std::abs(uv[v * 2] - prim.uv0[rv * 2]) > 1e-6 ||
+                 std::abs(uv[v * 2 + 1] - prim.uv0[rv * 2 + 1]) > 1e-6))
                 continue;
             Errors here;
             for (const auto& w : weights) {
                 const Compiled c = morphed(mesh, s, v, w);
                 here.position = std::max(here.position, reference::dist(c.p, prim.position_at(rv, w, world)));
-                if (!flat || one_hot(w)) here.normal = std::max(here.normal, reference::dist(c.n, ref_normal(it->corner, w)));
+                if (!flat || one_hot(w))
+                    here.normal = std::max(here.normal, reference::dist(c.n, ref_normal(it->corner, w)));
                 if (!prim.tangent.empty())
                     here.tangent = std::max(here.tangent, reference::dist(c.t, prim.tangent_at(rv, w, world)));
             }

@@ -9,8 +9,8 @@
 #include "corpus.h"
 #include "morph_check.h"
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/geometry/geometry_encode.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -61,8 +61,8 @@ vm::Mesh check_model(const std::string& rel, vm::MorphEncoding encoding, double 
     const fs::path path = test::corpus() / rel;
     Options o;
     o.morph_precision = encoding == vm::MorphEncoding::Rgba32f ? MorphPrecision::F32 : MorphPrecision::F16;
-    vm::Mesh mesh = compile_to_file(path, o, fs::path(rel).stem().string() + "_" +
-                                                 std::string(vm::morph_encoding_name(encoding)));
+    vm::Mesh mesh =
+        compile_to_file(path, o, fs::path(rel).stem().string() + "_" + std::string(vm::morph_encoding_name(encoding)));
     INFO(rel);
     REQUIRE(mesh.morph.encoding == encoding);
     REQUIRE(mesh.morph.targets.size() == targets);
@@ -126,9 +126,10 @@ TEST_CASE("morph corpus: MorphStressTest, RGBA32F atlas, within 1e-5 of the diag
 
 TEST_CASE("morph corpus: AnimatedMorphCube (rotated, scaled 100), MorphPrimitivesTest, Blender's cube", "[morph]") {
     VERVE_REQUIRE_CORPUS("models/morph");
-    (void)check_model("models/morph/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", vm::MorphEncoding::Rgba16f, 1e-3, 2);
-    const vm::Mesh prims =
-        check_model("models/morph/MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf", vm::MorphEncoding::Rgba16f, 1e-3, 1);
+    (void)check_model("models/morph/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf", vm::MorphEncoding::Rgba16f, 1e-3,
+                      2);
+    const vm::Mesh prims = check_model("models/morph/MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf",
+                                       vm::MorphEncoding::Rgba16f, 1e-3, 1);
     CHECK(prims.morph.targets[0].default_weight == 0.5f);  // mesh.weights
     if (!test::corpus_present("models/blender/01_morphed_cube")) return;
     const vm::Mesh cube =
@@ -137,13 +138,14 @@ TEST_CASE("morph corpus: AnimatedMorphCube (rotated, scaled 100), MorphPrimitive
     CHECK(cube.morph.targets[1].name == "Top");
 }
 
-TEST_CASE("morph corpus: every morph model's coded atlas (the default) is within its budgets, against the exact deltas", "[morph]") {
+TEST_CASE("morph corpus: every morph model's coded atlas (the default) is within its budgets, against the exact deltas",
+          "[morph]") {
     VERVE_REQUIRE_CORPUS("models/morph");
-    for (const char* rel : {"models/khronos/AnimatedMorphSphere/glTF-Binary/AnimatedMorphSphere.glb", kStress,
-                            "models/morph/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
-                            "models/morph/MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf",
-                            "models/khronos/SimpleMorph/glTF/SimpleMorph.gltf",
-                            "models/blender/01_morphed_cube/01_morphed_cube.gltf"}) {
+    for (const char* rel :
+         {"models/khronos/AnimatedMorphSphere/glTF-Binary/AnimatedMorphSphere.glb", kStress,
+          "models/morph/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+          "models/morph/MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf",
+          "models/khronos/SimpleMorph/glTF/SimpleMorph.gltf", "models/blender/01_morphed_cube/01_morphed_cube.gltf"}) {
         if (!fs::exists(test::corpus() / rel)) continue;
         INFO(rel);
         Options exact;

@@ -11,9 +11,9 @@
 #include "morph_check.h"
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
+#include "verve/gl_asset_gen/geometry/optimize.h"
 #include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/scene/morph.h"
-#include "verve/gl_asset_gen/geometry/optimize.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -72,8 +72,10 @@ nlohmann::json morph_scene(const nlohmann::json& child_weights, const nlohmann::
     acc[static_cast<std::size_t>(a_pos)]["min"] = {-1, -1, -0.1};
     acc[static_cast<std::size_t>(a_pos)]["max"] = {1, 1, 0.1};
     const int a_nrm = floats(nrm, "VEC3", 3), a_tan = floats(tan, "VEC4", 4), a_uv = floats(uv, "VEC2", 2);
-    const int a_idx = accessor(
-        {{"bufferView", view(bin.append(idx), idx.size() * 2)}, {"componentType", 5123}, {"count", idx.size()}, {"type", "SCALAR"}});
+    const int a_idx = accessor({{"bufferView", view(bin.append(idx), idx.size() * 2)},
+                                {"componentType", 5123},
+                                {"count", idx.size()},
+                                {"type", "SCALAR"}});
     const int a_d0p = floats(d0p, "VEC3", 3), a_d0n = floats(d0n, "VEC3", 3), a_d0t = floats(d0t, "VEC3", 3);
     const int si = view(bin.append(sparse_idx), 3), sv = view(bin.append(sparse_val), sparse_val.size() * 4);
     const int a_d1p = accessor({{"componentType", 5126},
@@ -96,7 +98,8 @@ nlohmann::json morph_scene(const nlohmann::json& child_weights, const nlohmann::
     // POSITION deltas need their bounds (glTF 2.0 section 3.7.2.2).
     auto bounds = [&](int a, const std::vector<float>& v) {
         std::vector<float> lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
-        for (std::size_t i = 0; i < v.size(); ++i) lo[i % 3] = std::min(lo[i % 3], v[i]), hi[i % 3] = std::max(hi[i % 3], v[i]);
+        for (std::size_t i = 0; i < v.size(); ++i)
+            lo[i % 3] = std::min(lo[i % 3], v[i]), hi[i % 3] = std::max(hi[i % 3], v[i]);
         acc[static_cast<std::size_t>(a)]["min"] = lo;
         acc[static_cast<std::size_t>(a)]["max"] = hi;
     };
@@ -127,15 +130,18 @@ nlohmann::json morph_scene(const nlohmann::json& child_weights, const nlohmann::
             {"indices", a_idx},
             {"material", 0},
             {"targets",
-             {{{"POSITION", a_d0p}, {"NORMAL", a_d0n}, {"TANGENT", a_d0t}}, {{"POSITION", a_d1p}}, {{"NORMAL", a_d2n}}}}},
+             {{{"POSITION", a_d0p}, {"NORMAL", a_d0n}, {"TANGENT", a_d0t}},
+              {{"POSITION", a_d1p}},
+              {{"NORMAL", a_d2n}}}}},
            {{"attributes", {{"POSITION", f_pos}}},
             {"targets", {{{"POSITION", f_d0}}, {{"POSITION", f_d2}}, {{"POSITION", f_d0}}}}}}}}};
-    j["nodes"] = {{{"name", "Parent"},
-                   {"rotation", {0.2 / ql, 0.5 / ql, 0.1 / ql, 0.8 / ql}},
-                   {"translation", {1, 2, 3}},
-                   {"children", {1}}},
-                  {{"name", "Child"}, {"mesh", 0}, {"scale", {-1, 2, 0.5}}, {"translation", {0.5, 0, 0}}},
-                  {{"name", "Plain"}, {"mesh", 0}, {"matrix", {1, 0.2, 0, 0, 0, 1, 0, 0, 0.3, 0, 0.8, 0, -3, 0, 0, 1}}}};
+    j["nodes"] = {
+        {{"name", "Parent"},
+         {"rotation", {0.2 / ql, 0.5 / ql, 0.1 / ql, 0.8 / ql}},
+         {"translation", {1, 2, 3}},
+         {"children", {1}}},
+        {{"name", "Child"}, {"mesh", 0}, {"scale", {-1, 2, 0.5}}, {"translation", {0.5, 0, 0}}},
+        {{"name", "Plain"}, {"mesh", 0}, {"matrix", {1, 0.2, 0, 0, 0, 1, 0, 0, 0.3, 0, 0.8, 0, -3, 0, 0, 1}}}};
     if (!child_weights.is_null()) j["nodes"][1]["weights"] = child_weights;
     if (!plain_weights.is_null()) j["nodes"][2]["weights"] = plain_weights;
     j["scenes"] = {{{"nodes", {0, 2}}}};
@@ -150,7 +156,8 @@ struct Result {
 
 // Writes the scene as a .gltf file, compiles it to a .vmesh file and reads that back.
 // `raw_geometry` false: at o's level (the coded atlas needs the compressed one).
-Result compile_scene(const nlohmann::json& j, const std::string& name, Options o = Options{}, bool raw_geometry = true) {
+Result compile_scene(const nlohmann::json& j, const std::string& name, Options o = Options{},
+                     bool raw_geometry = true) {
     // Float32 streams: the deltas are matched to the reference's vertices by position, at 1e-5 of
     // the diagonal; compact geometry's own error is checked in geometry_encode_test.cpp.
     if (raw_geometry) o.geometry.level = GeometryLevel::Raw;
@@ -196,7 +203,7 @@ void check_scene(vm::MorphEncoding encoding, double tolerance) {
     for (std::size_t t = 0; t < 3; ++t) {
         CHECK(mesh.morph.targets[t].name == std::vector<std::string>{"lift", "pinch", "turn"}[t]);
         CHECK(mesh.morph.targets[t + 3].name == mesh.morph.targets[t].name);
-        CHECK(mesh.morph.targets[t].default_weight == child[t]);  // node.weights
+        CHECK(mesh.morph.targets[t].default_weight == child[t]);      // node.weights
         CHECK(mesh.morph.targets[t + 3].default_weight == plain[t]);  // mesh.weights
     }
     for (std::size_t n = 0; n < 2; ++n) {
@@ -303,7 +310,8 @@ TEST_CASE("morph: nodes with equal weights share one instanced node, deltas stay
     const auto world = g.world_matrices();
     for (std::size_t p = 0; p < 2; ++p) {
         const vm::Submesh& s = mesh.submeshes[p];
-        CHECK((s.variant_bits & (vm::kVariantInstanced | vm::kVariantMorph)) == (vm::kVariantInstanced | vm::kVariantMorph));
+        CHECK((s.variant_bits & (vm::kVariantInstanced | vm::kVariantMorph)) ==
+              (vm::kVariantInstanced | vm::kVariantMorph));
         const reference::MorphPrimitive ref(g, g.j["meshes"][0]["primitives"][p]);
         const auto e = morph_check::compare(mesh, s, ref, reference::identity(), weights3(), 2.0);
         CHECK(e.unmatched == 0);
@@ -337,7 +345,8 @@ TEST_CASE("morph: the atlas wraps rows at --morph-atlas-width", "[morph]") {
     const Result res = compile_scene(morph_scene(nullptr, nullptr), "narrow", o);
     CHECK(res.mesh.morph.width == 7);
     std::uint64_t texels = 0;
-    for (const auto& s : res.mesh.submeshes) texels += std::uint64_t{s.morph_target_count} * s.vertex_count * s.morph_texels_per_vertex;
+    for (const auto& s : res.mesh.submeshes)
+        texels += std::uint64_t{s.morph_target_count} * s.vertex_count * s.morph_texels_per_vertex;
     CHECK(res.mesh.morph.height == (texels + 6) / 7);
 }
 
@@ -367,8 +376,10 @@ TEST_CASE("morph: welding merges vertices only when their deltas match too", "[m
     CHECK(stats.vertices_merged == 1);
     // Every surviving vertex keeps the delta it came with.
     for (std::size_t v = 0; v < g.vertex_count; ++v) {
-        if (g.position[v * 3] == 0) CHECK(g.targets[0].position[v * 3 + 2] == 1.0f);
-        else CHECK((g.targets[0].position[v * 3 + 2] == 2.0f || g.targets[0].position[v * 3 + 2] == 3.0f));
+        if (g.position[v * 3] == 0)
+            CHECK(g.targets[0].position[v * 3 + 2] == 1.0f);
+        else
+            CHECK((g.targets[0].position[v * 3 + 2] == 2.0f || g.targets[0].position[v * 3 + 2] == 3.0f));
     }
 }
 
@@ -382,8 +393,8 @@ TEST_CASE("morph: baking takes the linear part, and normal deltas are not renorm
     g.targets[0].position = {1, 0, 0};
     g.targets[0].normal = {0.1f, 0, 0};
     Mat4 m = kIdentity;
-    m[0] = 2;  // scale x by 2
-    m[10] = 4;  // scale z by 4
+    m[0] = 2;    // scale x by 2
+    m[10] = 4;   // scale z by 4
     m[12] = 10;  // translate
     const BakeTransform t = make_bake_transform(m);
     bake_morph_targets(g, t);
@@ -415,7 +426,8 @@ TEST_CASE("morph: a baked delta beyond float16's range is an error with RGBA16F,
     CHECK(c->mesh.morph.encoding == vm::MorphEncoding::Rgba32f);
 }
 
-TEST_CASE("morph: the default codes the atlas (int16-meshopt) within its budgets, against the exact deltas", "[morph]") {
+TEST_CASE("morph: the default codes the atlas (int16-meshopt) within its budgets, against the exact deltas",
+          "[morph]") {
     check_coded(morph_scene(nlohmann::json{1, 0, 0.5}, nullptr), "coded");
 }
 
@@ -445,9 +457,20 @@ TEST_CASE("morph: deltas 1000 times the mesh (stiff) are coded within 1e-4 of th
     j["buffers"] = {{{"byteLength", bin.bytes.size()}, {"uri", bin.uri()}}};
     j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", p_at}, {"byteLength", 36}},
                         {{"buffer", 0}, {"byteOffset", d_at}, {"byteLength", 36}}};
-    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}},
-                      {{"bufferView", 1}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {1000, 0, -2}}, {"max", {1001, 500, 0.5}}}};
-    j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}, {"weights", {0.5}}}};
+    j["accessors"] = {{{"bufferView", 0},
+                       {"componentType", 5126},
+                       {"count", 3},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, 0}},
+                       {"max", {1, 1, 0}}},
+                      {{"bufferView", 1},
+                       {"componentType", 5126},
+                       {"count", 3},
+                       {"type", "VEC3"},
+                       {"min", {1000, 0, -2}},
+                       {"max", {1001, 500, 0.5}}}};
+    j["meshes"] = {
+        {{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"targets", {{{"POSITION", 1}}}}}}}, {"weights", {0.5}}}};
     j["nodes"] = {{{"mesh", 0}}};
     j["scenes"] = {{{"nodes", {0}}}};
     j["scene"] = 0;

@@ -159,7 +159,8 @@ struct Gltf {
         const auto& buf = buffers[bv["buffer"].get<int>()];
         std::vector<double> out(count * comps);
         for (std::size_t i = 0; i < count; ++i)
-            for (int c = 0; c < comps; ++c) out[i * comps + c] = component(buf.data() + base + i * stride + c * csize, ct, normalized);
+            for (int c = 0; c < comps; ++c)
+                out[i * comps + c] = component(buf.data() + base + i * stride + c * csize, ct, normalized);
         return out;
     }
 
@@ -171,14 +172,15 @@ struct Gltf {
         const bool normalized = acc.value("normalized", false);
         const std::size_t count = acc["count"];
         std::vector<double> out(count * comps, 0.0);
-        if (acc.contains("bufferView")) out = read_view(acc["bufferView"], acc.value("byteOffset", 0), count, comps, ct, normalized);
+        if (acc.contains("bufferView"))
+            out = read_view(acc["bufferView"], acc.value("byteOffset", 0), count, comps, ct, normalized);
         if (acc.contains("sparse")) {
             const auto& sp = acc["sparse"];
             const std::size_t n = sp["count"];
             const auto idx = read_view(sp["indices"]["bufferView"], sp["indices"].value("byteOffset", 0), n, 1,
                                        sp["indices"]["componentType"], false);
-            const auto val = read_view(sp["values"]["bufferView"], sp["values"].value("byteOffset", 0), n, comps, ct,
-                                       normalized);
+            const auto val =
+                read_view(sp["values"]["bufferView"], sp["values"].value("byteOffset", 0), n, comps, ct, normalized);
             for (std::size_t k = 0; k < n; ++k)
                 for (int c = 0; c < comps; ++c) out[static_cast<std::size_t>(idx[k]) * comps + c] = val[k * comps + c];
         }
@@ -211,7 +213,8 @@ struct Gltf {
             world[static_cast<std::size_t>(node)] = m;
             const auto& n = j["nodes"][node];
             if (n.contains("children"))
-                for (const auto& c : n["children"]) todo.push_back({c.get<int>(), mul(m, local(j["nodes"][c.get<int>()]))});
+                for (const auto& c : n["children"])
+                    todo.push_back({c.get<int>(), mul(m, local(j["nodes"][c.get<int>()]))});
         }
         return world;
     }

@@ -27,8 +27,7 @@ void try_compile(const std::vector<std::uint8_t>& bytes) {
 }  // namespace
 
 TEST_CASE("corrupted .glb files give diagnostics, never a crash", "[robustness]") {
-    const auto file =
-        verve::fmt::read_file(std::filesystem::path(VERVE_SOURCE_DIR) / "sample-inputs/hierarchy.glb");
+    const auto file = verve::fmt::read_file(std::filesystem::path(VERVE_SOURCE_DIR) / "sample-inputs/hierarchy.glb");
     REQUIRE(file);
     const std::vector<std::uint8_t>& good = *file;
     for (std::size_t n = 0; n < good.size(); n += 13) {

@@ -13,8 +13,8 @@ namespace {
 
 vm::Mesh compile_sample(const std::string& name, const Options& options = Options{}) {
     const fs::path in = fs::path(VERVE_SOURCE_DIR) / "sample-inputs" / name;
-    const fs::path out = fs::path(VERVE_BINARY_DIR) /
-                         ("sample_" + fs::path(name).stem().string() + (options.flatten_instances ? "_flat" : "") + ".vmesh");
+    const fs::path out = fs::path(VERVE_BINARY_DIR) / ("sample_" + fs::path(name).stem().string() +
+                                                       (options.flatten_instances ? "_flat" : "") + ".vmesh");
     verve::diag::Reporter r;
     const auto result = run(in, out, options, std::nullopt, r);
     INFO(name);

@@ -130,10 +130,9 @@ TEST_CASE("sandbox: the files read are recorded, input first", "[sandbox]") {
     std::vector<std::string> rest(doc->files_read.begin() + 1, doc->files_read.end());
     std::sort(rest.begin(), rest.end());
     const fs::path dir = sample.parent_path();
-    CHECK(rest == std::vector<std::string>{(dir / "mixed_materials.bin").string(),
-                                           (dir / "textures/mixed_base.png").string(),
-                                           (dir / "textures/mixed_emissive.png").string(),
-                                           (dir / "textures/mixed_mr.png").string(),
-                                           (dir / "textures/mixed_normal.png").string()});
+    CHECK(rest == std::vector<std::string>{
+                      (dir / "mixed_materials.bin").string(), (dir / "textures/mixed_base.png").string(),
+                      (dir / "textures/mixed_emissive.png").string(), (dir / "textures/mixed_mr.png").string(),
+                      (dir / "textures/mixed_normal.png").string()});
     CHECK(decode_uri_like_tinygltf("a+b%41%2f") == "a bA/");
 }

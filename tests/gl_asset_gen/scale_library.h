@@ -49,15 +49,14 @@ inline void write_heavy_grid(const std::filesystem::path& gltf, std::uint32_t n)
     j["bufferViews"] = {{{"buffer", 0}, {"byteOffset", op}, {"byteLength", pos.size() * 4}},
                         {{"buffer", 0}, {"byteOffset", on}, {"byteLength", nrm.size() * 4}},
                         {{"buffer", 0}, {"byteOffset", oi}, {"byteLength", idx.size() * 4}}};
-    j["accessors"] = {
-        {{"bufferView", 0},
-         {"componentType", 5126},
-         {"count", n * n},
-         {"type", "VEC3"},
-         {"min", {0, 0, -0.05}},
-         {"max", {1, 1, 0.05}}},
-        {{"bufferView", 1}, {"componentType", 5126}, {"count", n * n}, {"type", "VEC3"}},
-        {{"bufferView", 2}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}}};
+    j["accessors"] = {{{"bufferView", 0},
+                       {"componentType", 5126},
+                       {"count", n * n},
+                       {"type", "VEC3"},
+                       {"min", {0, 0, -0.05}},
+                       {"max", {1, 1, 0.05}}},
+                      {{"bufferView", 1}, {"componentType", 5126}, {"count", n * n}, {"type", "VEC3"}},
+                      {{"bufferView", 2}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}}};
     j["meshes"] = {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"indices", 2}}}}}};
     j["nodes"] = {{{"mesh", 0}}};
     j["scenes"] = {{{"nodes", {0}}}};
@@ -74,8 +73,7 @@ inline std::size_t write_scale_library(const std::filesystem::path& dir, bool he
     escape["buffers"][0]["uri"] = "../samples/mixed_materials.bin";  // a real file, outside its directory
     write_text(dir / "refused/escape.gltf", escape.dump());
     if (heavy) write_heavy_grid(dir / "heavy/grid.gltf", 700);
-    const std::vector<std::string> picks{"models/khronos/CesiumMilkTruck",
-                                         "models/khronos/BoxTexturedNonPowerOfTwo",
+    const std::vector<std::string> picks{"models/khronos/CesiumMilkTruck", "models/khronos/BoxTexturedNonPowerOfTwo",
                                          "models/morph/AnimatedMorphCube", "models/compressed"};
     if (corpus_present("models")) {
         for (const auto& p : picks) {
@@ -84,9 +82,8 @@ inline std::size_t write_scale_library(const std::filesystem::path& dir, bool he
             }
         }
     } else {
-        WARN("SKIPPED the corpus models: "
-             << (corpus() / "models").string()
-             << " is absent (the shared corpus is not checked out beside the project)");
+        WARN("SKIPPED the corpus models: " << (corpus() / "models").string()
+                                           << " is absent (the shared corpus is not checked out beside the project)");
     }
     std::size_t assets = 0;
     for (const auto& e : fs::recursive_directory_iterator(dir)) {

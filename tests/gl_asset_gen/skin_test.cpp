@@ -143,23 +143,29 @@ Scene make_scene() {
         lo[i % 3] = std::min(lo[i % 3].get<float>(), s.pos[i]);
         hi[i % 3] = std::max(hi[i % 3].get<float>(), s.pos[i]);
     }
-    j["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", lo}, {"max", hi}},
-                      {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}},
-                      {{"bufferView", 2}, {"componentType", 5121}, {"count", n}, {"type", "VEC4"}},
-                      {{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "VEC4"}},
-                      {{"bufferView", 4}, {"componentType", 5123}, {"count", s.idx.size()}, {"type", "SCALAR"}},
-                      {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}},
-                      {{"bufferView", 6}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"},
-                       {"min", {0, 0, 0}}, {"max", {0, 0, 0.2}}}};
+    j["accessors"] = {
+        {{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}, {"min", lo}, {"max", hi}},
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}},
+        {{"bufferView", 2}, {"componentType", 5121}, {"count", n}, {"type", "VEC4"}},
+        {{"bufferView", 3}, {"componentType", 5126}, {"count", n}, {"type", "VEC4"}},
+        {{"bufferView", 4}, {"componentType", 5123}, {"count", s.idx.size()}, {"type", "SCALAR"}},
+        {{"bufferView", 5}, {"componentType", 5126}, {"count", 2}, {"type", "MAT4"}},
+        {{"bufferView", 6},
+         {"componentType", 5126},
+         {"count", n},
+         {"type", "VEC3"},
+         {"min", {0, 0, 0}},
+         {"max", {0, 0, 0.2}}}};
     j["meshes"] = {{{"primitives",
                      {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"JOINTS_0", 2}, {"WEIGHTS_0", 3}}},
                        {"indices", 4},
                        {"targets", {{{"POSITION", 6}}}}}}},
                     {"name", "strip"}}};
     j["skins"] = {{{"joints", {1, 2}}, {"inverseBindMatrices", 5}}};
-    j["nodes"] = {{{"mesh", 0}, {"skin", 0}, {"name", "skinned"}, {"translation", {100, 0, 0}}},
-                  {{"children", {2}}, {"translation", {1, 0.5, 0}}, {"rotation", {0, 0, std::sin(0.25), std::cos(0.25)}}},
-                  {{"translation", {0, 1, 0}}, {"rotation", {std::sin(0.35), 0, 0, std::cos(0.35)}}, {"scale", {1, 2, 0.5}}}};
+    j["nodes"] = {
+        {{"mesh", 0}, {"skin", 0}, {"name", "skinned"}, {"translation", {100, 0, 0}}},
+        {{"children", {2}}, {"translation", {1, 0.5, 0}}, {"rotation", {0, 0, std::sin(0.25), std::cos(0.25)}}},
+        {{"translation", {0, 1, 0}}, {"rotation", {std::sin(0.35), 0, 0, std::cos(0.35)}}, {"scale", {1, 2, 0.5}}}};
     j["scenes"] = {{{"nodes", {0, 1}}}};
     j["scene"] = 0;
     return s;
@@ -260,8 +266,13 @@ TEST_CASE("skin: morph deltas of a skinned mesh take the blended linear part", "
 TEST_CASE("skin and animations: warnings, errors with --strict", "[skin]") {
     Scene s = make_scene();
     // Times 0, 0.1 (position floats 4 and 5), translations from the normals' view.
-    s.j["accessors"].push_back({{"bufferView", 0}, {"byteOffset", 16}, {"componentType", 5126}, {"count", 2},
-                                {"type", "SCALAR"}, {"min", {0}}, {"max", {0.1f}}});
+    s.j["accessors"].push_back({{"bufferView", 0},
+                                {"byteOffset", 16},
+                                {"componentType", 5126},
+                                {"count", 2},
+                                {"type", "SCALAR"},
+                                {"min", {0}},
+                                {"max", {0.1f}}});
     s.j["accessors"].push_back({{"bufferView", 1}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
     s.j["animations"] = {{{"name", "wave"},
                           {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "translation"}}}}}},
@@ -325,5 +336,6 @@ TEST_CASE("skin: --strict makes a skinned mesh an error, and bad joints are erro
     CHECK_FALSE(compile(*doc, Options{}, r));
     // The validator's data pass finds it first, at the attribute that names the accessor (as
     // glTF-Validator reports it), so the baking never sees it.
-    CHECK(has(r, "ACCESSOR_JOINTS_INDEX_OOB", verve::diag::Severity::Error, "/meshes/0/primitives/0/attributes/JOINTS_0"));
+    CHECK(has(r, "ACCESSOR_JOINTS_INDEX_OOB", verve::diag::Severity::Error,
+              "/meshes/0/primitives/0/attributes/JOINTS_0"));
 }

@@ -24,8 +24,7 @@ using Rgb = std::array<double, 3>;
 Rgb shade(const Rgb& c_diff, const Rgb& f0, double roughness, double nl, double nv, double nh, double vh) {
     const double a2 = std::max(roughness * roughness, 1e-3) * std::max(roughness * roughness, 1e-3);
     const double d = a2 / (M_PI * std::pow(nh * nh * (a2 - 1) + 1, 2));
-    const double v =
-        0.5 / (nl * std::sqrt(nv * nv * (1 - a2) + a2) + nv * std::sqrt(nl * nl * (1 - a2) + a2));
+    const double v = 0.5 / (nl * std::sqrt(nv * nv * (1 - a2) + a2) + nv * std::sqrt(nl * nl * (1 - a2) + a2));
     Rgb out{};
     for (std::size_t c = 0; c < 3; ++c) {
         const double f = f0[c] + (1 - f0[c]) * std::pow(1 - vh, 5);
@@ -85,9 +84,8 @@ TEST_CASE("spec-gloss to metallic-roughness: shading error over a sweep", "[spec
     const double levels[] = {0.0, 0.02, 0.04, 0.1, 0.25, 0.5, 0.75, 1.0};
     // Families: 0 grey F0 = 0.04 (a dielectric), 1 grey F0 < 0.04, 2 grey F0 > 0.04 over black
     // diffuse (a metal), 3 other grey F0, 4 coloured F0; 5 all.
-    const char* names[] = {
-        "grey F0 0.04 (dielectric)", "grey F0 < 0.04", "grey F0 > 0.04, black diffuse (metal)",
-        "grey F0 > 0.04, other",     "coloured F0",    "all"};
+    const char* names[] = {"grey F0 0.04 (dielectric)", "grey F0 < 0.04", "grey F0 > 0.04, black diffuse (metal)",
+                           "grey F0 > 0.04, other",     "coloured F0",    "all"};
     Stats ours[6], naive[6];
     for (double dr : levels) {
         for (double dg : {0.0, 0.5, 1.0}) {
@@ -105,11 +103,7 @@ TEST_CASE("spec-gloss to metallic-roughness: shading error over a sweep", "[spec
                         MetalRoughValue plain;
                         plain.base = v.diffuse;
                         plain.roughness = 1 - g;
-                        const std::size_t family = tint != 1.0 ? 4
-                                                   : s == 0.04 ? 0
-                                                   : s < 0.04  ? 1
-                                                   : dr == 0.0 ? 2
-                                                               : 3;
+                        const std::size_t family = tint != 1.0 ? 4 : s == 0.04 ? 0 : s < 0.04 ? 1 : dr == 0.0 ? 2 : 3;
                         for (std::size_t f : {family, std::size_t{5}}) {
                             ours[f].add(shading_error(v, mr));
                             naive[f].add(shading_error(v, plain));
@@ -119,13 +113,12 @@ TEST_CASE("spec-gloss to metallic-roughness: shading error over a sweep", "[spec
             }
         }
     }
-    std::cout
-        << "\nspec-gloss -> metal-rough: radiance error relative to the peak, max / mean over the materials "
-           "(48 light-view pairs each); ours | base = diffuse, metallic 0 (glTF-Transform's output "
-           "without KHR_materials_specular):\n";
+    std::cout << "\nspec-gloss -> metal-rough: radiance error relative to the peak, max / mean over the materials "
+                 "(48 light-view pairs each); ours | base = diffuse, metallic 0 (glTF-Transform's output "
+                 "without KHR_materials_specular):\n";
     for (std::size_t f = 0; f < 6; ++f) {
-        std::cout << "  " << names[f] << " (" << ours[f].n << "): " << ours[f].max << " / " << ours[f].mean()
-                  << " | " << naive[f].max << " / " << naive[f].mean() << "\n";
+        std::cout << "  " << names[f] << " (" << ours[f].n << "): " << ours[f].max << " / " << ours[f].mean() << " | "
+                  << naive[f].max << " / " << naive[f].mean() << "\n";
     }
     // A dielectric with grey F0 0.04 and a pure metal are representable exactly.
     CHECK(ours[0].max < 1e-6);
@@ -177,9 +170,8 @@ std::string png_uri(const std::vector<std::uint8_t>& rgba, std::uint32_t w, std:
 }  // namespace
 
 TEST_CASE("spec-gloss factors compile to the converted metallic-roughness material", "[spec_gloss]") {
-    const auto j = spec_gloss_document({{"diffuseFactor", {0.6, 0.3, 0.2, 0.9}},
-                                        {"specularFactor", {0.5, 0.5, 0.5}},
-                                        {"glossinessFactor", 0.7}});
+    const auto j = spec_gloss_document(
+        {{"diffuseFactor", {0.6, 0.3, 0.2, 0.9}}, {"specularFactor", {0.5, 0.5, 0.5}}, {"glossinessFactor", 0.7}});
     verve::diag::Reporter r;
     auto doc = test::load_json(j, r);
     REQUIRE(doc);
@@ -202,12 +194,10 @@ TEST_CASE("spec-gloss factors compile to the converted metallic-roughness materi
 
 TEST_CASE("spec-gloss textures are converted texel by texel", "[spec_gloss]") {
     // 2x2 diffuse (sRGB) and spec-gloss (sRGB specular, linear gloss) textures.
-    const std::vector<std::uint8_t> diffuse{200, 100, 50,  255, 0,  0,  0,  255,
-                                            255, 255, 255, 128, 30, 60, 90, 255};
+    const std::vector<std::uint8_t> diffuse{200, 100, 50, 255, 0, 0, 0, 255, 255, 255, 255, 128, 30, 60, 90, 255};
     const std::vector<std::uint8_t> sg{10, 10, 10, 255, 255, 200, 80, 128, 50, 50, 50, 0, 128, 128, 128, 64};
-    auto j = spec_gloss_document({{"diffuseTexture", {{"index", 0}}},
-                                  {"specularGlossinessTexture", {{"index", 1}}},
-                                  {"glossinessFactor", 0.5}});
+    auto j = spec_gloss_document(
+        {{"diffuseTexture", {{"index", 0}}}, {"specularGlossinessTexture", {{"index", 1}}}, {"glossinessFactor", 0.5}});
     j["images"] = {{{"uri", png_uri(diffuse, 2, 2)}}, {{"uri", png_uri(sg, 2, 2)}}};
     j["textures"] = {{{"source", 0}}, {{"source", 1}}};
     verve::diag::Reporter r;
@@ -259,8 +249,7 @@ TEST_CASE("spec-gloss textures are converted texel by texel", "[spec_gloss]") {
 }
 
 TEST_CASE("a dielectric diffuse texture keeps its image", "[spec_gloss]") {
-    auto j =
-        spec_gloss_document({{"diffuseTexture", {{"index", 0}}}, {"specularFactor", {0.04, 0.04, 0.04}}});
+    auto j = spec_gloss_document({{"diffuseTexture", {{"index", 0}}}, {"specularFactor", {0.04, 0.04, 0.04}}});
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}};
     verve::diag::Reporter r;

@@ -8,8 +8,8 @@
 #include <map>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -25,7 +25,8 @@ nlohmann::json merge_document() {
     auto accessor = [&](const auto& values, int count, const char* type, int component) {
         const auto offset = bin.append(values);
         views.push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", values.size() * sizeof(values[0])}});
-        nlohmann::json a = {{"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
+        nlohmann::json a = {
+            {"bufferView", views.size() - 1}, {"componentType", component}, {"count", count}, {"type", type}};
         accessors.push_back(a);
         return static_cast<int>(accessors.size() - 1);
     };
@@ -46,10 +47,10 @@ nlohmann::json merge_document() {
         if (material >= 0) prim["material"] = material;
         return prim;
     };
-    nlohmann::json mesh0 = {{"primitives",
-                             {primitive(0, 0, false), primitive(1, 1, false), primitive(2, 0, false),
-                              primitive(3, 0, true), primitive(4, -1, false), primitive(5, 2, false),
-                              primitive(6, 2, false)}}};
+    nlohmann::json mesh0 = {
+        {"primitives",
+         {primitive(0, 0, false), primitive(1, 1, false), primitive(2, 0, false), primitive(3, 0, true),
+          primitive(4, -1, false), primitive(5, 2, false), primitive(6, 2, false)}}};
     nlohmann::json mesh1 = {{"primitives", {primitive(7, 0, false), primitive(8, 0, false)}}};
     const int delta = accessor(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, 4, "VEC3", 5126);
     nlohmann::json morphed0 = primitive(9, 0, false), morphed1 = primitive(10, 0, false);
@@ -64,9 +65,10 @@ nlohmann::json merge_document() {
                       {{"name", "b"}, {"pbrMetallicRoughness", {{"roughnessFactor", 0.75}}}},
                       {{"name", "c"}, {"alphaMode", "BLEND"}}};
     j["meshes"] = {mesh0, mesh1, mesh2};
-    j["nodes"] = {{{"name", "n0"}, {"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0.6, 0, 0.8}}, {"scale", {2, 2, 2}}},
-                  {{"name", "n1"}, {"mesh", 1}, {"translation", {0, -3, 0}}},
-                  {{"name", "n2"}, {"mesh", 2}, {"translation", {0, 3, 0}}}};
+    j["nodes"] = {
+        {{"name", "n0"}, {"mesh", 0}, {"translation", {1, 2, 3}}, {"rotation", {0, 0.6, 0, 0.8}}, {"scale", {2, 2, 2}}},
+        {{"name", "n1"}, {"mesh", 1}, {"translation", {0, -3, 0}}},
+        {{"name", "n2"}, {"mesh", 2}, {"translation", {0, 3, 0}}}};
     j["scenes"] = {{{"nodes", {0, 1, 2}}}};
     j["scene"] = 0;
     return j;

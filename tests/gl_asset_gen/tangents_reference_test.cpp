@@ -12,11 +12,11 @@
 #include <cstring>
 
 #include "corpus.h"
+#include "process.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/accessors.h"
 #include "verve/gl_asset_gen/geometry/tangents.h"
 #include "verve/gl_asset_gen/load/load.h"
-#include "process.h"
 
 using namespace verve::gl_asset_gen;
 namespace fs = std::filesystem;
@@ -80,8 +80,7 @@ TEST_CASE("tangents: MikkTSpace reference on DamagedHelmet", "[tangents][golden]
     double worst = 0;
     for (std::size_t c = 0; c < corners; ++c) {
         double err = 0;
-        for (std::size_t k = 0; k < 4; ++k)
-            err = std::max(err, std::abs(double{mine[c * 4 + k]} - ref[c * 4 + k]));
+        for (std::size_t k = 0; k < 4; ++k) err = std::max(err, std::abs(double{mine[c * 4 + k]} - ref[c * 4 + k]));
         worst = std::max(worst, err);
         if (err <= 1e-3) ++within;
     }

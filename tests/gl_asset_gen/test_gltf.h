@@ -14,7 +14,9 @@
 namespace verve::gl_asset_gen::test {
 
 // Base64 text of `in` (base64.h, shared with the reference reader).
-inline std::string base64(const std::vector<std::uint8_t>& in) { return b64::encode(in); }
+inline std::string base64(const std::vector<std::uint8_t>& in) {
+    return b64::encode(in);
+}
 
 // A 1x1 RGBA PNG (red, alpha 127), as a data URI.
 inline const char* kPngDataUri =
@@ -23,7 +25,9 @@ inline const char* kPngDataUri =
     "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8z8BQDwAEhQGAhKmMIQAAAABJRU5ErkJggg==";
 
 // The bytes of base64 text (base64.h).
-inline std::vector<std::uint8_t> unbase64(const std::string& text) { return b64::decode(text); }
+inline std::vector<std::uint8_t> unbase64(const std::string& text) {
+    return b64::decode(text);
+}
 
 // The bytes of kPngDataUri.
 inline std::vector<std::uint8_t> png_bytes() {
@@ -54,8 +58,7 @@ inline std::optional<Document> load_json(const nlohmann::json& j, diag::Reporter
 
 // One quad (two triangles) in the z = 0 plane with normals +Z and UVs (u = x, v = 1 - y), as a
 // glTF JSON document: mesh 0 used by node 0, with `node` merged into the node object.
-inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json::object(),
-                                    int material = -1) {
+inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json::object(), int material = -1) {
     Bin bin;
     const std::vector<float> pos{0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
     const std::vector<float> nrm{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
@@ -78,8 +81,7 @@ inline nlohmann::json quad_document(const nlohmann::json& node = nlohmann::json:
                       {{"bufferView", 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}},
                       {{"bufferView", 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}},
                       {{"bufferView", 3}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}}};
-    nlohmann::json prim = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
-                           {"indices", 3}};
+    nlohmann::json prim = {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}}, {"indices", 3}};
     if (material >= 0) prim["material"] = material;
     j["meshes"] = {{{"primitives", {prim}}}};
     nlohmann::json n = node;

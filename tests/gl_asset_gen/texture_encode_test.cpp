@@ -45,8 +45,8 @@ std::vector<std::uint8_t> noisy_normals(std::uint32_t w, std::uint32_t h) {
     return out;
 }
 
-vmesh::Texture encode(const std::vector<std::uint8_t>& level0, std::uint32_t w, std::uint32_t h,
-                      ColorRole role, TextureReport& report, TextureCodec codec = TextureCodec::Webp) {
+vmesh::Texture encode(const std::vector<std::uint8_t>& level0, std::uint32_t w, std::uint32_t h, ColorRole role,
+                      TextureReport& report, TextureCodec codec = TextureCodec::Webp) {
     Options options;
     options.texture_codec = codec;
     auto t = encode_texture(level0, w, h, role, options, report);
@@ -56,8 +56,8 @@ vmesh::Texture encode(const std::vector<std::uint8_t>& level0, std::uint32_t w, 
 
 std::vector<std::uint8_t> decoded(const vmesh::Texture& t) {
     auto d = vmesh::decode_level(
-        t.encoding == vmesh::TextureEncoding::Png ? vmesh::ImageFormat::Png : vmesh::ImageFormat::Webp,
-        t.stored[0], t.width, t.height);
+        t.encoding == vmesh::TextureEncoding::Png ? vmesh::ImageFormat::Png : vmesh::ImageFormat::Webp, t.stored[0],
+        t.width, t.height);
     REQUIRE(d);
     return std::move(*d);
 }
@@ -138,8 +138,8 @@ TEST_CASE("measured levels: the regenerated chain is close to the raw baked one"
     auto t = encode(raw.mips[0], 64, 64, ColorRole::Srgb, report, TextureCodec::Png);
     measure_levels(t, raw, report);
     REQUIRE(report.errors.size() == raw.mips.size());
-    CHECK(std::isinf(report.errors[0].psnr));  // PNG: level 0 exact
-    CHECK(report.errors[1].max_error == 0);    // level 1 from the same 8-bit texels: identical
+    CHECK(std::isinf(report.errors[0].psnr));                     // PNG: level 0 exact
+    CHECK(report.errors[1].max_error == 0);                       // level 1 from the same 8-bit texels: identical
     for (const auto& e : report.errors) CHECK(e.max_error <= 2);  // deeper: 8-bit chain vs float chain
 }
 
@@ -151,8 +151,8 @@ TEST_CASE("EXT_texture_webp sources are read: required extension accepted, WebP 
     auto webp = vmesh::encode_webp(texels, 4, 4, lossless);
     REQUIRE(webp);
     nlohmann::json j = test::quad_document({}, 0);
-    j["buffers"].push_back({{"byteLength", webp->size()},
-                            {"uri", "data:application/octet-stream;base64," + test::base64(*webp)}});
+    j["buffers"].push_back(
+        {{"byteLength", webp->size()}, {"uri", "data:application/octet-stream;base64," + test::base64(*webp)}});
     j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", 0}, {"byteLength", webp->size()}});
     j["images"] = {{{"bufferView", 4}, {"mimeType", "image/webp"}}};
     j["textures"] = {{{"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}}};

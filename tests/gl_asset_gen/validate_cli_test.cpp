@@ -9,15 +9,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "test_gltf.h"
 #include "process.h"
 #include "scratch_dir.h"
+#include "test_gltf.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir() { return verve::test_support::scratch_dir("validate_cli_test"); }
+fs::path dir() {
+    return verve::test_support::scratch_dir("validate_cli_test");
+}
 
 // Standard output only (into *out): --json's document must stand alone.
 int run(const std::string& args, std::string* out = nullptr) {

@@ -76,7 +76,7 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     for (auto c : validator_codes()) implemented.insert(std::string(c));
 
     std::map<std::string, std::pair<std::size_t, std::size_t>> per_code;  // code -> (upstream, ours)
-    std::map<std::string, std::size_t> per_code_matched;  // code -> fixtures both flag with it
+    std::map<std::string, std::size_t> per_code_matched;                  // code -> fixtures both flag with it
     std::size_t with_error = 0, matched = 0, clean = 0, exact = 0;
     std::vector<std::string> false_errors, missed, failures, inexact;
     ValidateOptions every_message;
@@ -131,8 +131,10 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
             ++with_error;
             bool hit = false;
             for (const auto& c : wanted) hit = hit || ours_errors.count(c) > 0;
-            if (hit) ++matched;
-            else missed.push_back(rel + ": expected " + *wanted.begin());
+            if (hit)
+                ++matched;
+            else
+                missed.push_back(rel + ": expected " + *wanted.begin());
         }
     }
     std::cout << "\nvalidate conformance: " << all.size() << " fixtures; per implemented code, fixtures flagged by "
@@ -155,17 +157,35 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     CHECK(static_cast<double>(matched) >= 0.95 * static_cast<double>(with_error));
     // The skin, animation, influence, unused-object and image-header checks: every fixture upstream flags with
     // one of these codes, we flag with it too (whatever the severity).
-    for (const char* code :
-         {"SKIN_IBM_INVALID_FORMAT", "INVALID_IBM_ACCESSOR_COUNT", "SKIN_NO_COMMON_ROOT", "SKIN_SKELETON_INVALID",
-          "NODE_SKIN_NO_SCENE", "NODE_SKIN_WITH_NON_SKINNED_MESH", "NODE_SKINNED_MESH_WITHOUT_SKIN",
-          "NODE_SKINNED_MESH_LOCAL_TRANSFORMS", "NODE_SKINNED_MESH_PARENT_TRANSFORMS", "NODE_SKINNED_MESH_NON_ROOT",
-          "ANIMATION_CHANNEL_TARGET_NODE_MATRIX", "ANIMATION_CHANNEL_TARGET_NODE_SKIN",
-          "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "ANIMATION_DUPLICATE_TARGETS",
-          "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS",
-          "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT",
-          "ACCESSOR_INVALID_IBM", "ACCESSOR_JOINTS_INDEX_OOB", "ACCESSOR_JOINTS_INDEX_DUPLICATE",
-          "ACCESSOR_JOINTS_USED_ZERO_WEIGHT", "ACCESSOR_WEIGHTS_NON_NORMALIZED", "UNUSED_OBJECT",
-          "IMAGE_NPOT_DIMENSIONS", "IMAGE_DATA_INVALID", "NODE_EMPTY", "NODE_MATRIX_DEFAULT", "NODE_MATRIX_NON_TRS"}) {
+    for (const char* code : {"SKIN_IBM_INVALID_FORMAT",
+                             "INVALID_IBM_ACCESSOR_COUNT",
+                             "SKIN_NO_COMMON_ROOT",
+                             "SKIN_SKELETON_INVALID",
+                             "NODE_SKIN_NO_SCENE",
+                             "NODE_SKIN_WITH_NON_SKINNED_MESH",
+                             "NODE_SKINNED_MESH_WITHOUT_SKIN",
+                             "NODE_SKINNED_MESH_LOCAL_TRANSFORMS",
+                             "NODE_SKINNED_MESH_PARENT_TRANSFORMS",
+                             "NODE_SKINNED_MESH_NON_ROOT",
+                             "ANIMATION_CHANNEL_TARGET_NODE_MATRIX",
+                             "ANIMATION_CHANNEL_TARGET_NODE_SKIN",
+                             "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS",
+                             "ANIMATION_DUPLICATE_TARGETS",
+                             "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT",
+                             "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS",
+                             "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT",
+                             "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT",
+                             "ACCESSOR_INVALID_IBM",
+                             "ACCESSOR_JOINTS_INDEX_OOB",
+                             "ACCESSOR_JOINTS_INDEX_DUPLICATE",
+                             "ACCESSOR_JOINTS_USED_ZERO_WEIGHT",
+                             "ACCESSOR_WEIGHTS_NON_NORMALIZED",
+                             "UNUSED_OBJECT",
+                             "IMAGE_NPOT_DIMENSIONS",
+                             "IMAGE_DATA_INVALID",
+                             "NODE_EMPTY",
+                             "NODE_MATRIX_DEFAULT",
+                             "NODE_MATRIX_NON_TRS"}) {
         INFO(code);
         CHECK(implemented.count(code) == 1);
         CHECK(per_code[code].first > 0);
@@ -173,7 +193,8 @@ TEST_CASE("validate conformance: glTF-Validator's fixtures and expected reports"
     }
 }
 
-TEST_CASE("validate conformance: the compiler refuses what the validator finds an Error in", "[conformance][validate]") {
+TEST_CASE("validate conformance: the compiler refuses what the validator finds an Error in",
+          "[conformance][validate]") {
     VERVE_REQUIRE_CORPUS("validator/test");
     std::set<std::string> implemented;
     for (auto c : validator_codes()) implemented.insert(std::string(c));

@@ -21,7 +21,8 @@ ValidationReport check_skins(const nlohmann::json& j) {
 // The severity of the first issue with `code` at `pointer` ("" = any pointer), nullopt if none.
 std::optional<Severity> issue(const ValidationReport& r, const std::string& code, const std::string& pointer = "") {
     for (const auto& i : r.issues) {
-        if (i.diagnostic.code == code && (pointer.empty() || i.diagnostic.pointer == pointer)) return i.diagnostic.severity;
+        if (i.diagnostic.code == code && (pointer.empty() || i.diagnostic.pointer == pointer))
+            return i.diagnostic.severity;
     }
     return std::nullopt;
 }
@@ -43,7 +44,9 @@ bool compiles(const nlohmann::json& j, bool strict = false) {
     return doc && !r.has_errors();
 }
 
-std::vector<float> identity4() { return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}; }
+std::vector<float> identity4() {
+    return {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+}
 
 // The quad (test_gltf.h) skinned to two joints: node 0 draws mesh 0 with skin 0, node 1 is the
 // root joint and node 2 its child joint; both joints' inverse bind matrices (accessor 6) are the
@@ -70,7 +73,8 @@ nlohmann::json skinned(const std::vector<std::uint8_t>& joints = kJoints, const 
         j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", r.first}, {"byteLength", r.second}});
     j["accessors"].push_back({{"bufferView", v}, {"componentType", 5121}, {"count", 4}, {"type", "VEC4"}});
     j["accessors"].push_back({{"bufferView", v + 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC4"}});
-    j["accessors"].push_back({{"bufferView", v + 2}, {"componentType", 5126}, {"count", matrices.size() / 16}, {"type", "MAT4"}});
+    j["accessors"].push_back(
+        {{"bufferView", v + 2}, {"componentType", 5126}, {"count", matrices.size() / 16}, {"type", "MAT4"}});
     auto& attrs = j["meshes"][0]["primitives"][0]["attributes"];
     attrs["JOINTS_0"] = 4;
     attrs["WEIGHTS_0"] = 5;
@@ -96,7 +100,8 @@ nlohmann::json animated(const std::string& path, const std::string& type, std::s
     const std::size_t view = j["bufferViews"].size(), acc = j["accessors"].size();
     j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", ot}, {"byteLength", 8}});
     j["bufferViews"].push_back({{"buffer", 1}, {"byteOffset", ov}, {"byteLength", values.size() * 4}});
-    j["accessors"].push_back({{"bufferView", view}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
+    j["accessors"].push_back(
+        {{"bufferView", view}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
     j["accessors"].push_back({{"bufferView", view + 1}, {"componentType", 5126}, {"count", outputs}, {"type", type}});
     j["animations"] = {{{"samplers", {{{"input", acc}, {"output", acc + 1}, {"interpolation", interpolation}}}},
                         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", path}}}}}}}};
@@ -107,7 +112,8 @@ nlohmann::json animated(const std::string& path, const std::string& type, std::s
 
 TEST_CASE("a valid skinned document has no error and compiles", "[validate][skin]") {
     const auto r = check_skins(skinned());
-    for (const auto& i : r.issues) INFO(i.diagnostic.code << " " << i.diagnostic.pointer << " " << i.diagnostic.message);
+    for (const auto& i : r.issues)
+        INFO(i.diagnostic.code << " " << i.diagnostic.pointer << " " << i.diagnostic.message);
     CHECK(r.errors == 0);
     CHECK(r.warnings == 0);
     CHECK(compiles(skinned()));
@@ -135,7 +141,8 @@ TEST_CASE("skins: an inverse bind matrix whose last row is not (0, 0, 0, 1)", "[
     const auto j = skinned(kJoints, kWeights, m);
     const auto r = check_skins(j);
     CHECK(issue(r, "ACCESSOR_INVALID_IBM", "/skins/0/inverseBindMatrices") == Severity::Error);
-    CHECK(find(r, "ACCESSOR_INVALID_IBM")->message == "Matrix element at index 7 (component index 7) contains invalid value: 2.0.");
+    CHECK(find(r, "ACCESSOR_INVALID_IBM")->message ==
+          "Matrix element at index 7 (component index 7) contains invalid value: 2.0.");
     CHECK(r.errors == 1);
     CHECK_FALSE(compiles(j));  // the compiler's data pass (validate_model_data) reads the same matrices
 }
@@ -193,10 +200,12 @@ TEST_CASE("skins: influences of each vertex over all JOINTS_n / WEIGHTS_n sets",
     const std::vector<std::uint8_t> joints{0, 5, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0};
     const std::vector<float> weights{0.5f, 0.5f, 0, 0, 0.5f, 0.5f, 0, 0, 0.5f, 0, 0, 0, 1, 0, 0, 0};
     const auto r = check_skins(skinned(joints, weights));
-    const std::string jp = "/meshes/0/primitives/0/attributes/JOINTS_0", wp = "/meshes/0/primitives/0/attributes/WEIGHTS_0";
+    const std::string jp = "/meshes/0/primitives/0/attributes/JOINTS_0",
+                      wp = "/meshes/0/primitives/0/attributes/WEIGHTS_0";
     CHECK(issue(r, "ACCESSOR_JOINTS_INDEX_OOB", jp) == Severity::Error);
     CHECK(find(r, "ACCESSOR_JOINTS_INDEX_OOB")->message ==
-          "Joints accessor element at index 1 (component index 1) has value 5 that is greater than the maximum joint index (1) "
+          "Joints accessor element at index 1 (component index 1) has value 5 that is greater than the maximum joint "
+          "index (1) "
           "set by skin 0.");
     CHECK(issue(r, "ACCESSOR_JOINTS_INDEX_DUPLICATE", jp) == Severity::Error);
     CHECK(find(r, "ACCESSOR_JOINTS_INDEX_DUPLICATE")->message ==
@@ -218,13 +227,15 @@ TEST_CASE("animations: sampler accessors against the interpolation and the targe
     CHECK(check_skins(animated("rotation", "VEC4", 6, "CUBICSPLINE")).errors == 0);
 
     auto r = check_skins(animated("scale", "VEC4", 2));
-    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/channels/0/sampler") == Severity::Error);
+    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/channels/0/sampler") ==
+          Severity::Error);
     CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_FORMAT")->message ==
           "Invalid animation sampler output accessor format '{VEC4, FLOAT}' for path 'scale'. Must be one of "
           "('{VEC3, FLOAT}').");
 
     r = check_skins(animated("translation", "VEC3", 3));
-    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "/animations/0/channels/0/sampler") == Severity::Error);
+    CHECK(issue(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT", "/animations/0/channels/0/sampler") ==
+          Severity::Error);
     CHECK(find(r, "ANIMATION_SAMPLER_OUTPUT_ACCESSOR_INVALID_COUNT")->message ==
           "Animation sampler output accessor of count 2 expected. Found 3.");
     r = check_skins(animated("translation", "VEC3", 2, "CUBICSPLINE"));  // 3 per key frame
@@ -234,14 +245,16 @@ TEST_CASE("animations: sampler accessors against the interpolation and the targe
     auto j = animated("translation", "VEC3", 2);
     j["accessors"][4]["componentType"] = 5125;
     r = check_skins(j);
-    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/samplers/0/input") == Severity::Error);
+    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_INVALID_FORMAT", "/animations/0/samplers/0/input") ==
+          Severity::Error);
 
     j = animated("translation", "VEC3", 3, "CUBICSPLINE");
     j["accessors"][4]["count"] = 1;
     j["bufferViews"][4]["byteLength"] = 4;
     j["accessors"][4]["max"] = {0};
     r = check_skins(j);
-    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", "/animations/0/samplers/0/input") == Severity::Error);
+    CHECK(issue(r, "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", "/animations/0/samplers/0/input") ==
+          Severity::Error);
     // Animations are not compiled: the compiler tolerates the Error; --strict refuses it.
     CHECK(compiles(j));
     CHECK_FALSE(compiles(j, true));
@@ -254,7 +267,8 @@ TEST_CASE("animations: channel targets", "[validate][animation]") {
     CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_MATRIX", "/animations/0/channels/0/target") == Severity::Error);
 
     r = check_skins(animated("weights", "SCALAR", 2));  // the quad has no morph targets
-    CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "/animations/0/channels/0/target") == Severity::Error);
+    CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_WEIGHTS_NO_MORPHS", "/animations/0/channels/0/target") ==
+          Severity::Error);
 
     j = animated("translation", "VEC3", 2);
     j["animations"][0]["channels"].push_back(j["animations"][0]["channels"][0]);
@@ -269,9 +283,11 @@ TEST_CASE("animations: channel targets", "[validate][animation]") {
     j["buffers"].push_back(a["buffers"][1]);
     j["bufferViews"].push_back({{"buffer", 2}, {"byteLength", 8}});
     j["bufferViews"].push_back({{"buffer", 2}, {"byteOffset", 8}, {"byteLength", 24}});
-    j["accessors"].push_back({{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
+    j["accessors"].push_back(
+        {{"bufferView", 7}, {"componentType", 5126}, {"count", 2}, {"type", "SCALAR"}, {"min", {0}}, {"max", {1}}});
     j["accessors"].push_back({{"bufferView", 8}, {"componentType", 5126}, {"count", 2}, {"type", "VEC3"}});
-    j["animations"] = {{{"samplers", {{{"input", 7}, {"output", 8}}}}, {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
+    j["animations"] = {{{"samplers", {{{"input", 7}, {"output", 8}}}},
+                        {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}}};
     r = check_skins(j);
     CHECK(issue(r, "ANIMATION_CHANNEL_TARGET_NODE_SKIN", "/animations/0/channels/0/target/path") == Severity::Warning);
     CHECK(r.errors == 0);
@@ -279,9 +295,9 @@ TEST_CASE("animations: channel targets", "[validate][animation]") {
 
 TEST_CASE("UNUSED_OBJECT: objects nothing refers to are infos", "[validate][unused]") {
     auto j = test::quad_document();
-    j["materials"] = {nlohmann::json::object()};                       // no primitive uses it
+    j["materials"] = {nlohmann::json::object()};  // no primitive uses it
     j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}};
-    j["nodes"].push_back(nlohmann::json::object());                    // in no scene, nobody's child
+    j["nodes"].push_back(nlohmann::json::object());  // in no scene, nobody's child
     auto r = check_skins(j);
     CHECK(r.errors == 0);
     CHECK(r.warnings == 0);
@@ -338,7 +354,8 @@ TEST_CASE("images: non-power-of-two dimensions, a JPEG whose segments cannot be 
     CHECK_FALSE(issue(check_skins(with_image(png_header(4, 256), "image/png")), "IMAGE_NPOT_DIMENSIONS"));
 
     // SOI, APP0 (length 4), SOF0 of 3 rows x 6 columns.
-    const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0, 11, 8, 0, 3, 0, 6, 1, 1, 0x11, 0};
+    const std::vector<std::uint8_t> jpeg{0xFF, 0xD8, 0xFF, 0xE0, 0, 4, 0, 0, 0xFF, 0xC0, 0,
+                                         11,   8,    0,    3,    0, 6, 1, 1, 0x11, 0};
     r = check_skins(with_image(jpeg, "image/jpeg"));
     CHECK(find(r, "IMAGE_NPOT_DIMENSIONS")->message == "Image has non-power-of-two dimensions: 6x3.");
     CHECK_FALSE(issue(r, "IMAGE_DATA_INVALID"));
@@ -356,7 +373,8 @@ TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[
     j["asset"] = {{"version", "2.0"}};
     const std::size_t n = 20000;
     j["nodes"] = nlohmann::json::array();
-    for (std::size_t i = 0; i < n; ++i) j["nodes"].push_back(i + 1 < n ? nlohmann::json{{"children", {i + 1}}} : nlohmann::json::object());
+    for (std::size_t i = 0; i < n; ++i)
+        j["nodes"].push_back(i + 1 < n ? nlohmann::json{{"children", {i + 1}}} : nlohmann::json::object());
     nlohmann::json joints = nlohmann::json::array();
     for (std::size_t i = 0; i < n; ++i) joints.push_back(i);
     j["skins"] = {{{"joints", joints}, {"skeleton", 0}}};
@@ -380,12 +398,14 @@ TEST_CASE("skins and animations: hostile graphs stay linear and never crash", "[
     CHECK(duplicates == 2999);  // each channel names the next one
 }
 
-TEST_CASE("skins: weights that do not sum to 1 are an Error to the validator, a warning to the compiler", "[validate][skin]") {
+TEST_CASE("skins: weights that do not sum to 1 are an Error to the validator, a warning to the compiler",
+          "[validate][skin]") {
     // The baking divides each vertex's weights by their sum (skin.cpp), so it tolerates them.
     const std::vector<float> weights{0.25f, 0.25f, 0, 0, 0.5f, 0.75f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0};
     const auto j = skinned(kJoints, weights);
     const auto r = check_skins(j);
-    CHECK(issue(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", "/meshes/0/primitives/0/attributes/WEIGHTS_0") == Severity::Error);
+    CHECK(issue(r, "ACCESSOR_WEIGHTS_NON_NORMALIZED", "/meshes/0/primitives/0/attributes/WEIGHTS_0") ==
+          Severity::Error);
     CHECK(r.errors == 2);  // vertices 0 and 1
     CHECK(compile_tolerates("ACCESSOR_WEIGHTS_NON_NORMALIZED"));
     CHECK(compiles(j));

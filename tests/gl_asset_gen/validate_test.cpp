@@ -77,17 +77,16 @@ TEST_CASE("a valid document has no issue", "[validate]") {
 
 TEST_CASE("BadTexIndex names the textureInfo and the texture count", "[validate]") {
     auto j = test::quad_document({}, 0);
-    j["materials"] = {{{"normalTexture", {{"index", 7}}},
-                       {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
+    j["materials"] = {
+        {{"normalTexture", {{"index", 7}}}, {"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
     j["images"] = {{{"uri", test::kPngDataUri}}};
     j["textures"] = {{{"source", 0}}, {{"source", 0}}, {{"source", 0}}};
     const auto e = compile_errors(j);
     REQUIRE(e.size() == 1);
     CHECK(e[0].code == "BadTexIndex");
     CHECK(e[0].pointer == "/materials/0/normalTexture/index");
-    CHECK(
-        verve::diag::format(e[0]) ==
-        "test.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 7, but the asset has 3 textures");
+    CHECK(verve::diag::format(e[0]) ==
+          "test.gltf: error[BadTexIndex]: /materials/0/normalTexture/index is 7, but the asset has 3 textures");
     // The validator reports the same issue under glTF-Validator's code.
     const auto r = check(j);
     CHECK(r.errors == 1);
@@ -260,8 +259,7 @@ TEST_CASE("an image buffer view beyond its buffer is refused before parsing", "[
 
 TEST_CASE("image content against its declared type", "[validate]") {
     auto j = test::quad_document();
-    j["images"] = {{{"uri", test::kPngDataUri}, {"mimeType", "image/jpeg"}},
-                   {{"uri", "data:image/png;base64,AAAA"}}};
+    j["images"] = {{{"uri", test::kPngDataUri}, {"mimeType", "image/jpeg"}}, {{"uri", "data:image/png;base64,AAAA"}}};
     const auto r = check(j);
     CHECK(has(r, "IMAGE_MIME_TYPE_INVALID", "/images/0/uri"));
     CHECK(has(r, "IMAGE_UNRECOGNIZED_FORMAT", "/images/1"));
@@ -307,7 +305,7 @@ TEST_CASE("repeated issues are aggregated, --ignore and --max-issues", "[validat
     }
     CHECK(nan_messages == 11);  // 10 in full, then one for the other 2
     CHECK(summarized == 2);
-    CHECK(r.errors >= 12);      // the counts keep every occurrence
+    CHECK(r.errors >= 12);  // the counts keep every occurrence
     ValidateOptions ignore;
     ignore.ignore = {"ACCESSOR_INVALID_FLOAT", "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS"};
     r = check(j, ignore);
@@ -392,7 +390,8 @@ TEST_CASE("hostile bytes: truncated and bit-flipped files never throw or crash t
         if (round % 4 == 0) {
             bytes.resize(next() % bytes.size());
         } else {
-            for (int f = 0; f < 1 + round % 7; ++f) bytes[next() % bytes.size()] ^= static_cast<std::uint8_t>(1u << (next() % 8));
+            for (int f = 0; f < 1 + round % 7; ++f)
+                bytes[next() % bytes.size()] ^= static_cast<std::uint8_t>(1u << (next() % 8));
         }
         ValidationReport r;
         REQUIRE_NOTHROW(r = validate_bytes(bytes, "q.glb", ".", {}));

@@ -12,9 +12,7 @@ using namespace verve::ltc_fit;
 using verve::ltc_fit::test::uniform_sphere;
 using verve::ltc_fit::test::view;
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("GGX D is normalised: the projected microfacet area is 1", "[ltc_fit][ggx]") {
     for (double alpha : {0.05, 0.3, 1.0}) {
@@ -114,8 +112,7 @@ TEST_CASE("the albedo at alpha = 1, N.V = 1 is 1 - ln 2", "[ltc_fit][ggx]") {
 TEST_CASE("G2 is height-correlated Smith and the lobe is finite in the stiff limits", "[ltc_fit][ggx]") {
     const double alpha = 0.5;
     const Vec3 v = view(30.0), l = view(-50.0);
-    CHECK(ggx_g2(alpha, v, l) ==
-          Approx(1.0 / (1.0 + ggx_lambda(alpha, v) + ggx_lambda(alpha, l))).epsilon(1e-12));
+    CHECK(ggx_g2(alpha, v, l) == Approx(1.0 / (1.0 + ggx_lambda(alpha, v) + ggx_lambda(alpha, l))).epsilon(1e-12));
     // Lambda = (-1 + sqrt(1 + a^2 tan^2)) / 2 in its textbook form, where it is well conditioned.
     const double t2 = std::pow(std::tan(50.0 * kPi / 180.0), 2);
     CHECK(ggx_lambda(alpha, l) == Approx((-1.0 + std::sqrt(1.0 + alpha * alpha * t2)) / 2.0).epsilon(1e-12));

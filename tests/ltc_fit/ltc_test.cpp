@@ -2,8 +2,8 @@
 // horizon energy, each against brute force.
 #include <catch2/catch.hpp>
 
-#include "ray_hits.h"
 #include "directions.h"
+#include "ray_hits.h"
 
 #include <array>
 #include <cmath>

@@ -33,10 +33,10 @@ TEST_CASE("brute-force GGX over rectangles matches the LTC polygon integral with
         double x, y;  // table coordinates
     };
     const std::array<Quad, 4> quads{{
-        {{-0.5, -0.5, 1.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}},    // overhead
-        {{-3.0, -1.0, 0.2}, {0.0, 2.0, 0.0}, {0.0, 0.0, 1.5}},    // a wall on the mirror side
-        {{-1.5, -0.3, 0.05}, {1.2, 0.0, 0.0}, {0.0, 0.6, 0.4}},   // low, near the grazing mirror lobe
-        {{1.0, -2.0, 0.3}, {1.5, 0.0, 0.0}, {0.0, 4.0, 1.0}},     // behind, on the view side
+        {{-0.5, -0.5, 1.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}},   // overhead
+        {{-3.0, -1.0, 0.2}, {0.0, 2.0, 0.0}, {0.0, 0.0, 1.5}},   // a wall on the mirror side
+        {{-1.5, -0.3, 0.05}, {1.2, 0.0, 0.0}, {0.0, 0.6, 0.4}},  // low, near the grazing mirror lobe
+        {{1.0, -2.0, 0.3}, {1.5, 0.0, 0.0}, {0.0, 4.0, 1.0}},    // behind, on the view side
     }};
     for (const Cell c : {Cell{0.3, 0.3}, Cell{0.6, 0.7}, Cell{0.25, 0.9}, Cell{1.0, 0.5}}) {
         const double alpha = alpha_at(c.x, table);

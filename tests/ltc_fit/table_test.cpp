@@ -65,12 +65,12 @@ TEST_CASE("the fitted 32x32 table: stiff cells, normal incidence, smoothness, ma
         if (alpha < 0.05) CHECK(p.m22 / (2.0 * alpha) == Approx(1.0).margin(0.1));
     }
 
-    // Smoothness: no cell sticks out of its neighbours. For each channel and axis, the amount by which a cell leaves the interval spanned by its
-    // two neighbours' mean +- half their difference, relative to the channel's range. A smooth
-    // function gives about h^2 |f''| / range; a jump gives the jump. m20 tilts the LTC's own
-    // horizon and is the least determined entry (docs/ltc.md): its bound is looser. The
-    // magnitude has a real minimum just before grazing (height-correlated Smith's albedo rises
-    // again as v.z -> 0), so it is checked against the reference instead (next test case).
+    // Smoothness: no cell sticks out of its neighbours. For each channel and axis, the amount by which a cell leaves
+    // the interval spanned by its two neighbours' mean +- half their difference, relative to the channel's range. A
+    // smooth function gives about h^2 |f''| / range; a jump gives the jump. m20 tilts the LTC's own horizon and is the
+    // least determined entry (docs/ltc.md): its bound is looser. The magnitude has a real minimum just before grazing
+    // (height-correlated Smith's albedo rises again as v.z -> 0), so it is checked against the reference instead (next
+    // test case).
     const std::array<double, 6> bound{0.05, 0.2, 0.05, 0.05, 1.0, 0.05};
     for (int c = 0; c < 6; ++c) {
         if (c == 4) continue;
@@ -98,8 +98,8 @@ TEST_CASE("the fitted 32x32 table: stiff cells, normal incidence, smoothness, ma
         for (std::uint32_t a = 1; a + 1 < kN; ++a) {
             const std::size_t i = a + kN * t;
             const double e = f.cells[i].error;
-            const double around = std::max({f.cells[i - 1].error, f.cells[i + 1].error, f.cells[i - kN].error,
-                                            f.cells[i + kN].error});
+            const double around =
+                std::max({f.cells[i - 1].error, f.cells[i + 1].error, f.cells[i - kN].error, f.cells[i + kN].error});
             INFO("cell a=" << a << " t=" << t);
             CHECK(e <= 1.5 * around + 0.005);
         }

@@ -81,7 +81,8 @@ TEST_CASE("ltc_fit writes a valid ltc.bin, the same bytes whatever --jobs", "[lt
     CHECK(tables->ltc2[7][0] == Approx(1.0 - std::log(2.0)).epsilon(0.005));
 }
 
-TEST_CASE("ltc_fit stores float16 with --half and writes the report and per-cell statistics with --report", "[ltc_fit][tool]") {
+TEST_CASE("ltc_fit stores float16 with --half and writes the report and per-cell statistics with --report",
+          "[ltc_fit][tool]") {
     const fs::path bin = scratch_dir() / "half.bin", report = scratch_dir() / "half.json";
     REQUIRE(run_tool({"-o", bin.string(), "--size", "6", "--half", "--report", report.string(), "--report-samples",
                       "256"}) == 0);

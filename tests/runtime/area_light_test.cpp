@@ -23,8 +23,7 @@ FrameOptions frame() {
 }
 
 Light rect(float ny) {
-    auto l =
-        parse_light(ny < 0 ? "rect:1.5,1.5,1.5,0.5,0,0,0,0,0.5,6" : "rect:1.5,1.5,1.5,0,0,0.5,0.5,0,0,6");
+    auto l = parse_light(ny < 0 ? "rect:1.5,1.5,1.5,0.5,0,0,0,0,0.5,6" : "rect:1.5,1.5,1.5,0,0,0.5,0.5,0,0,6");
     REQUIRE(l.ok());
     return *l;
 }

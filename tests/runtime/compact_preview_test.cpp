@@ -11,10 +11,10 @@
 #include <string>
 
 #include "compiled_samples.h"
+#include "process.h"
 #include "verve/runtime/camera.h"
 #include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
-#include "process.h"
 
 namespace fs = std::filesystem;
 
@@ -35,13 +35,13 @@ fs::path source_of(const std::string& name) {
 fs::path compile(const fs::path& tool, const fs::path& source, const std::string& level) {
     const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_compact";
     fs::create_directories(dir);
-    const fs::path out =
-        dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
+    const fs::path out = dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
     using verve::test_support::quote;
     std::string log;
-    const int rc = verve::test_support::shell(
-        verve::test_support::command(tool, quote(source.string()) + " -o " + quote(out.string()) + " --geometry " + level),
-        &log);
+    const int rc =
+        verve::test_support::shell(verve::test_support::command(tool, quote(source.string()) + " -o " +
+                                                                          quote(out.string()) + " --geometry " + level),
+                                   &log);
     INFO("gl_asset_gen: " << log);
     REQUIRE(rc == 0);
     return out;
@@ -67,13 +67,11 @@ verve::runtime::Image render(const fs::path& file, const verve::runtime::Camera&
 
 }  // namespace
 
-TEST_CASE("compact geometry: previews match the float32 ones within the documented PSNR",
-          "[corpus][compact]") {
+TEST_CASE("compact geometry: previews match the float32 ones within the documented PSNR", "[corpus][compact]") {
     const fs::path tool = verve::runtime::test::gl_asset_gen_tool();  // fails the test when it is not built
     // The morph models also compare the raw atlas (RGBA16F) with the coded one (int16-meshopt).
-    for (const char* name : {"mixed_materials", "morph_cube", "instanced_grid", "hierarchy",
-                             "ReciprocatingSaw", "MorphPrimitivesTest", "AnimatedMorphSphere",
-                             "MorphStressTest", "AnimatedMorphCube"}) {
+    for (const char* name : {"mixed_materials", "morph_cube", "instanced_grid", "hierarchy", "ReciprocatingSaw",
+                             "MorphPrimitivesTest", "AnimatedMorphSphere", "MorphStressTest", "AnimatedMorphCube"}) {
         const fs::path source = source_of(name);
         if (source.empty()) {
             WARN("skipped: " << name << " is in neither sample-inputs nor " << VERVE_CORPUS_DIR);

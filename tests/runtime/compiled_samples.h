@@ -53,8 +53,8 @@ inline std::filesystem::path compile_sample(const std::string& name) {
     const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
     using verve::test_support::quote;
     std::string log;
-    if (verve::test_support::shell(verve::test_support::command(tool, quote(src.string()) + " -o " + quote(out.string())),
-                                   &log) != 0)
+    if (verve::test_support::shell(
+            verve::test_support::command(tool, quote(src.string()) + " -o " + quote(out.string())), &log) != 0)
         FAIL("gl_asset_gen failed on " << src.string() << ":\n" << log);
     return out;
 }

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "compiled_samples.h"
+#include "process.h"
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
 #include "verve/runtime/renderer.h"
-#include "process.h"
 
 namespace fs = std::filesystem;
 
@@ -31,7 +31,8 @@ void preview(const std::string& name) {
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
     using verve::test_support::quote;
     std::string log;
-    const std::string compile = verve::test_support::command(tool, quote(model.string()) + " -o " + quote(vmesh.string()));
+    const std::string compile =
+        verve::test_support::command(tool, quote(model.string()) + " -o " + quote(vmesh.string()));
     if (verve::test_support::shell(compile, &log) != 0 || !fs::exists(vmesh))
         FAIL("gl_asset_gen could not compile " << model.string() << ":\n" << log);
     const std::string render =
@@ -45,8 +46,7 @@ void preview(const std::string& name) {
     // Something was drawn over the background.
     std::size_t distinct = 0;
     for (std::size_t i = 4; i < img->rgba.size(); i += 4)
-        if (img->rgba[i] != img->rgba[0] || img->rgba[i + 1] != img->rgba[1] ||
-            img->rgba[i + 2] != img->rgba[2])
+        if (img->rgba[i] != img->rgba[0] || img->rgba[i + 1] != img->rgba[1] || img->rgba[i + 2] != img->rgba[2])
             ++distinct;
     CHECK(distinct > 500);
 }
@@ -112,8 +112,7 @@ TEST_CASE("sample mixed_materials: two SET_PIPELINE, the base-only submesh witho
     CHECK(std::find(s.programs.begin(), s.programs.end(), verve::vmesh::kVariantPbr) != s.programs.end());
 }
 
-TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of 256 instances",
-          "[samples]") {
+TEST_CASE("sample instanced_grid: gl_asset_gen's output is one instanced draw of 256 instances", "[samples]") {
     using namespace verve::runtime;
     const auto mesh = compiled_mesh("instanced_grid");
     if (!mesh) return;
@@ -160,8 +159,7 @@ TEST_CASE("sample morph_cube: previews at weights (0) and (1) differ where the t
 
 TEST_CASE("every sample scene renders without GL errors, morph weights 0 and 1 differ", "[samples]") {
     using namespace verve::runtime;
-    for (const char* name :
-         {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
+    for (const char* name : {"mixed_materials", "shadow", "instanced_grid", "morph_cube", "area_light", "hierarchy"}) {
         const auto scene = sample_scene(name);
         if (!scene) continue;
         auto r = Renderer::create(*scene);

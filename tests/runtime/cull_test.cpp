@@ -30,8 +30,8 @@ TEST_CASE("auto camera frames the bounds looking slightly down", "[camera]") {
     const Mat4 vp = multiply(projection_matrix(c, 1.0f), view_matrix(c));
     // Every corner projects inside the view.
     for (int i = 0; i < 8; ++i) {
-        const std::array<float, 4> p{i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y,
-                                     i & 4 ? b.max.z : b.min.z, 1};
+        const std::array<float, 4> p{i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z,
+                                     1};
         const auto q = transform(vp, p);
         CHECK(std::abs(q[0] / q[3]) < 1);
         CHECK(std::abs(q[1] / q[3]) < 1);

@@ -28,8 +28,7 @@ TEST_CASE("DFG: the albedo stays in [0, 1] and falls with roughness away from gr
             CHECK(e[0] >= 0);
             CHECK(e[1] >= 0);
             CHECK(e[0] + e[1] <= 1.001f);
-            if (y > 0 && x >= 4)
-                CHECK(e[0] + e[1] <= table[x + 16 * (y - 1)][0] + table[x + 16 * (y - 1)][1] + 0.01f);
+            if (y > 0 && x >= 4) CHECK(e[0] + e[1] <= table[x + 16 * (y - 1)][0] + table[x + 16 * (y - 1)][1] + 0.01f);
         }
 }
 

@@ -36,8 +36,7 @@ struct SphereError {
     int samples = 0;
 };
 
-SphereError measure(Renderer& r, const FrameOptions& f, const vmesh::Mesh& mesh, const Image& img,
-                    int sphere) {
+SphereError measure(Renderer& r, const FrameOptions& f, const vmesh::Mesh& mesh, const Image& img, int sphere) {
     SphereError e;
     const auto& aabb_min = mesh.nodes[static_cast<std::size_t>(sphere)].aabb_min;
     const Vec3 centre{aabb_min[0] + 0.4f, aabb_min[1] + 0.4f, 0};
@@ -70,9 +69,8 @@ TEST_CASE("white furnace: spheres of roughness 0..1, metal and dielectric, withi
     REQUIRE(img.ok());
     for (int s = 0; s < 2 * kColumns; ++s) {
         const SphereError e = measure(**r, f, scene.mesh, *img, s);
-        INFO("sphere " << s << " metallic "
-                       << scene.mesh.materials[static_cast<std::size_t>(s)].metallic_factor << " roughness "
-                       << scene.mesh.materials[static_cast<std::size_t>(s)].roughness_factor
+        INFO("sphere " << s << " metallic " << scene.mesh.materials[static_cast<std::size_t>(s)].metallic_factor
+                       << " roughness " << scene.mesh.materials[static_cast<std::size_t>(s)].roughness_factor
                        << ": worst relative error " << e.worst << " over " << e.samples << " pixels");
         CHECK(e.samples > 20);
         CHECK(e.worst < 0.02f);

@@ -38,8 +38,7 @@ void check_golden(const std::string& name, Scene scene, const FrameOptions& f) {
         return;
     }
     auto golden = read_png(path);
-    if (!golden.ok())
-        FAIL("no golden " << path.string() << ": run with VERVE_REGENERATE_GOLDENS=1 to create it");
+    if (!golden.ok()) FAIL("no golden " << path.string() << ": run with VERVE_REGENERATE_GOLDENS=1 to create it");
     const double p = psnr(*img, *golden);
     INFO(name << ": PSNR " << p << " dB against " << path.string());
     if (p < kMinPsnr) {
@@ -57,8 +56,7 @@ FrameOptions frame(float yaw, float pitch, float distance, Vec3 target) {
 }  // namespace
 
 TEST_CASE("golden: mixed materials", "[golden]") {
-    check_golden("mixed_materials", test::scene_of(test::mixed_materials()),
-                 frame(20, -25, 4.5f, {0, 0.6f, 0}));
+    check_golden("mixed_materials", test::scene_of(test::mixed_materials()), frame(20, -25, 4.5f, {0, 0.6f, 0}));
 }
 
 TEST_CASE("golden: cube on floor with its shadow", "[golden]") {

@@ -24,9 +24,9 @@ TEST_CASE("lights parse and reject bad values", "[options]") {
     REQUIRE(r.ok());
     CHECK(r->kind == LightKind::Rect);
     CHECK(parse_light("point:1,2,3,4").ok());
-    for (const char* bad : {"dir:0,0,0,1", "dir:0,-1,0", "sun:0,-1,0,1", "point:1,2,3,-4", "point:1,2,x,4",
-                            "spot:0,3,0,0,-1,0,10,30,20", "rect:0,0,0,1,0,0,2,0,0,1", "dir:0,-1,0,1@1,1",
-                            "dir:0,-1,0,nan", "point:1,,3,4", "dir"}) {
+    for (const char* bad :
+         {"dir:0,0,0,1", "dir:0,-1,0", "sun:0,-1,0,1", "point:1,2,3,-4", "point:1,2,x,4", "spot:0,3,0,0,-1,0,10,30,20",
+          "rect:0,0,0,1,0,0,2,0,0,1", "dir:0,-1,0,1@1,1", "dir:0,-1,0,nan", "point:1,,3,4", "dir"}) {
         auto e = parse_light(bad);
         CHECK_FALSE(e.ok());
         if (!e.ok()) CHECK(e.error().code == "BadOption");
@@ -75,10 +75,9 @@ TEST_CASE("fog parses the seed's seven scalars strictly and follows its formulas
     CHECK(e->density == 0.3f);
     CHECK(parse_fog("exp2,0,0,0,0,0,1")->mode == FogMode::Exp2);
     CHECK(parse_fog("none")->mode == FogMode::None);
-    for (const char* bad :
-         {"linear,0.5,0.5,0.5,10,2,0", "linear,0.5,0.5,0.5,-1,2,0", "exp,0.5,0.5,0.5,0,0,-1",
-          "fogg,0.5,0.5,0.5,0,1,0", "4,0.5,0.5,0.5,0,1,0", "linear,0.5,0.5,0.5,0,1",
-          "linear,-0.5,0.5,0.5,0,1,0", "exp,0.5,0.5,0.5,0,0,nan", "linear", ""}) {
+    for (const char* bad : {"linear,0.5,0.5,0.5,10,2,0", "linear,0.5,0.5,0.5,-1,2,0", "exp,0.5,0.5,0.5,0,0,-1",
+                            "fogg,0.5,0.5,0.5,0,1,0", "4,0.5,0.5,0.5,0,1,0", "linear,0.5,0.5,0.5,0,1",
+                            "linear,-0.5,0.5,0.5,0,1,0", "exp,0.5,0.5,0.5,0,0,nan", "linear", ""}) {
         INFO(bad);
         auto f = parse_fog(bad);
         CHECK_FALSE(f.ok());

@@ -177,8 +177,7 @@ TEST_CASE("sRGB maps are decoded by the sampler: sRGB 188 renders like linear 12
         const auto [x, y] = project(f, {1, 0.6f, 0.6f});  // the base-only cube's front face
         return srgb_to_linear(img->pixel(x, y)[1]);
     };
-    const float srgb = render_with(188, true), linear = render_with(128, false),
-                wrong = render_with(188, false);
+    const float srgb = render_with(188, true), linear = render_with(128, false), wrong = render_with(188, false);
     INFO("sRGB map " << srgb << ", linear map " << linear << ", sRGB bytes read as linear " << wrong);
     CHECK(std::abs(srgb - linear) < 0.01f);
     CHECK(wrong > linear * 1.2f);
@@ -244,8 +243,7 @@ TEST_CASE("the first spot light casts a perspective shadow map", "[gl][shadow]")
     const Stream s = (*r)->stream(f);
     CHECK(s.features.shadow);  // the first spot casts without ,shadow (no light is marked)
     CHECK(dump(s, scene.mesh).find("SET_LIGHTS count=1 kinds=spot shadow=1 area=0") != std::string::npos);
-    CHECK(dump(s, scene.mesh).find("SHADOW_PASS light=0 kind=spot tile=0 culled=0 draws=2") !=
-          std::string::npos);
+    CHECK(dump(s, scene.mesh).find("SHADOW_PASS light=0 kind=spot tile=0 culled=0 draws=2") != std::string::npos);
     auto img = (*r)->render(f);
     REQUIRE(img.ok());
     const auto [sx, sy] = project(f, {1.3f, 0, 0});     // behind the cube, 4.7 degrees off axis

@@ -46,12 +46,11 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
 
 }  // namespace
 
-TEST_CASE("`,shadow` marks a light of every kind as casting, and unmarked the old defaults cast",
-          "[options][shadow]") {
-    for (const char* text : {"dir:0,-1,0,2,shadow", "point:0,2,0,5,shadow", "point:0,2,0,5,8,shadow",
-                             "spot:0,3,0,0,-1,0,10,15,25,shadow", "spot:0,3,0,0,-1,0,10,15,25,8,shadow",
-                             "rect:0,2,0,0.5,0,0,0,0,0.5,4,shadow", "point:0,2,0,5,shadow@1,0.5,0.5",
-                             "point:0,2,0,5@1,0.5,0.5,shadow"}) {
+TEST_CASE("`,shadow` marks a light of every kind as casting, and unmarked the old defaults cast", "[options][shadow]") {
+    for (const char* text :
+         {"dir:0,-1,0,2,shadow", "point:0,2,0,5,shadow", "point:0,2,0,5,8,shadow", "spot:0,3,0,0,-1,0,10,15,25,shadow",
+          "spot:0,3,0,0,-1,0,10,15,25,8,shadow", "rect:0,2,0,0.5,0,0,0,0,0.5,4,shadow",
+          "point:0,2,0,5,shadow@1,0.5,0.5", "point:0,2,0,5@1,0.5,0.5,shadow"}) {
         INFO(text);
         const Light l = light(text);
         CHECK(l.casts_shadow);
@@ -78,10 +77,9 @@ TEST_CASE("`,shadow` marks a light of every kind as casting, and unmarked the ol
 TEST_CASE("each casting light gets its own passes and tiles", "[shadow]") {
     const vmesh::Mesh mesh = test::cube_on_floor();
     const Camera cam = auto_camera(scene_bounds(mesh), 1.0f);
-    const Stream s =
-        stream_with(mesh, cam,
-                    {light("dir:0.3,-1,0.2,2,shadow"), light("spot:-2,3,0,1,-1,0,8,20,30,shadow"),
-                     light("point:1,2.5,1,6,shadow"), light("point:-1,2.5,1,6")});
+    const Stream s = stream_with(mesh, cam,
+                                 {light("dir:0.3,-1,0.2,2,shadow"), light("spot:-2,3,0,1,-1,0,8,20,30,shadow"),
+                                  light("point:1,2.5,1,6,shadow"), light("point:-1,2.5,1,6")});
     const ShadowPlan& p = s.shadows;
     CHECK(p.sun_cascades == 1);  // a compact scene: far / near inside the scene <= 8
     CHECK(p.depth_tiles == 2);   // the cascade, the spot
@@ -100,8 +98,7 @@ TEST_CASE("each casting light gets its own passes and tiles", "[shadow]") {
     CHECK(passes[7].rfind("SHADOW_PASS light=2 kind=point face=-z tile=5 ", 0) == 0);
     // Shadow passes come first, then the main stream; SET_LIGHTS counts the casters.
     CHECK(text.find("SHADOW_PASS") < text.find("SET_PIPELINE"));
-    CHECK(text.find("SET_LIGHTS count=4 kinds=directional,spot,point,point shadow=3 area=0") !=
-          std::string::npos);
+    CHECK(text.find("SET_LIGHTS count=4 kinds=directional,spot,point,point shadow=3 area=0") != std::string::npos);
 }
 
 TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[stream][cull][shadow]") {
@@ -120,11 +117,9 @@ TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[s
     CHECK(spot.visible == std::vector<bool>{true, true, false});
     CHECK(spot.draws == 2);
     // The frustum test agrees with the geometry: the spot's frustum does not hold Aside's box.
-    CHECK_FALSE(
-        box_visible(frustum_from_matrix(spot.view_projection), {-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}));
+    CHECK_FALSE(box_visible(frustum_from_matrix(spot.view_projection), {-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}));
     const std::string text = dump(s, mesh);
-    CHECK(text.find("SHADOW_PASS light=0 kind=directional cascade=0/1 tile=0 culled=0 draws=3\n") !=
-          std::string::npos);
+    CHECK(text.find("SHADOW_PASS light=0 kind=directional cascade=0/1 tile=0 culled=0 draws=3\n") != std::string::npos);
     CHECK(text.find("SHADOW_PASS light=1 kind=spot tile=1 culled=1 draws=2\n") != std::string::npos);
     CHECK(text.find("DRAW_PBR node=2 name=\"Aside\"") != std::string::npos);  // still in the main pass
     // With culling off, every pass draws everything.
@@ -135,8 +130,7 @@ TEST_CASE("a caster outside a shadow frustum is culled from that pass only", "[s
     CHECK(build_stream(in).shadows.passes[0].culled_nodes == 0);
 }
 
-TEST_CASE("a point light's faces cull what lies on the other side, with four point casters at most",
-          "[cull][shadow]") {
+TEST_CASE("a point light's faces cull what lies on the other side, with four point casters at most", "[cull][shadow]") {
     const vmesh::Mesh mesh = test::near_and_far();  // Near at the origin, Far at x = 1000
     StreamInput in;
     in.mesh = &mesh;
@@ -149,8 +143,7 @@ TEST_CASE("a point light's faces cull what lies on the other side, with four poi
     CHECK(nx.visible == std::vector<bool>{true, false});
     for (std::size_t f = 2; f < 6; ++f) CHECK(s.shadows.passes[f].culled_nodes == 2);
     // The far distance is the far side of the scene's sphere from the light.
-    CHECK(px.far ==
-          Approx(length(scene_bounds(mesh).center() - Vec3{500, 0, 0}) + scene_bounds(mesh).radius()));
+    CHECK(px.far == Approx(length(scene_bounds(mesh).center() - Vec3{500, 0, 0}) + scene_bounds(mesh).radius()));
     // At most four point lights cast: the seed's 3 x 8 tile atlas.
     const vmesh::Mesh floor = test::cube_on_floor();
     in = StreamInput{};
@@ -193,8 +186,7 @@ TEST_CASE("a long view gets cascades, each covering a depth slice, the nearest f
     CHECK(p.passes.front().texel_world < scene_texel / 5);
     // The cube scene from its auto camera keeps the single scene-wide cascade.
     const vmesh::Mesh small = test::cube_on_floor();
-    CHECK(stream_with(small, auto_camera(scene_bounds(small), 1.0f), default_lights()).shadows.sun_cascades ==
-          1);
+    CHECK(stream_with(small, auto_camera(scene_bounds(small), 1.0f), default_lights()).shadows.sun_cascades == 1);
 }
 
 TEST_CASE("an explicit camera close to a small cube in a huge scene keeps the cube", "[camera][cull]") {
@@ -241,11 +233,10 @@ TEST_CASE("extreme lights and scenes give finite shadow cameras", "[shadow]") {
             Camera flat = cam;
             flat.far = flat.near;
             for (const Camera& c : {cam, flat}) {
-                const Stream s =
-                    stream_with(m, c,
-                                {light("dir:0,-1,0,2,shadow"), light("point:0,0.5,0,5,shadow"),
-                                 light("point:0,1,0,5,shadow"), light("spot:0,3,0,0,1,0,8,15,20,shadow"),
-                                 light("rect:0,0,0,0.5,0,0,0,0,0.5,4,shadow")});
+                const Stream s = stream_with(
+                    m, c,
+                    {light("dir:0,-1,0,2,shadow"), light("point:0,0.5,0,5,shadow"), light("point:0,1,0,5,shadow"),
+                     light("spot:0,3,0,0,1,0,8,15,20,shadow"), light("rect:0,0,0,0.5,0,0,0,0,0.5,4,shadow")});
                 CHECK(s.shadows.passes.size() == 1 + 6 + 6 + 1 + 1);
                 for (const ShadowPass& p : s.shadows.passes) {
                     for (const float v : p.view_projection) REQUIRE(std::isfinite(v));

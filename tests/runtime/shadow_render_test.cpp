@@ -128,8 +128,7 @@ TEST_CASE("fog blends towards its colour by the seed's formulas of the radial di
     f.tonemap = false;  // linear radiance out: the blend is measurable
     const Image clear = render(scene, f);
     const Vec3 eye = eye_position(f.camera);
-    for (const char* text :
-         {"linear,1,0.1,0.1,4,12,0", "exp,1,0.1,0.1,0,0,0.12", "exp2,1,0.1,0.1,0,0,0.12"}) {
+    for (const char* text : {"linear,1,0.1,0.1,4,12,0", "exp,1,0.1,0.1,0,0,0.12", "exp2,1,0.1,0.1,0,0,0.12"}) {
         auto fog = parse_fog(text);
         REQUIRE(fog.ok());
         f.fog = *fog;
@@ -139,8 +138,7 @@ TEST_CASE("fog blends towards its colour by the seed's formulas of the radial di
             const float c0 = srgb_to_linear(clear.pixel(x, y)[0]), c = srgb_to_linear(fogged.pixel(x, y)[0]);
             const float measured = (c - c0) / (1.0f - c0);
             const float expected = fog_fraction(*fog, length(p - eye));
-            INFO(text << " at distance " << length(p - eye) << ": measured " << measured << " expected "
-                      << expected);
+            INFO(text << " at distance " << length(p - eye) << ": measured " << measured << " expected " << expected);
             CHECK(measured == Approx(expected).margin(0.03));
         }
         // The background is not fogged.

@@ -122,9 +122,8 @@ TEST_CASE("16x16 instanced grid: one instanced draw of 256 instances", "[stream]
     CHECK(it->instance_count == 256);
     CHECK(it->first_instance == 0);
     CHECK((it->variant_bits & vmesh::kVariantInstanced) != 0);
-    CHECK(
-        dump(s, mesh).find("DRAW_PBR_INSTANCED node=0 name=\"Grid\" submesh=0 indices=36 instances=256\n") !=
-        std::string::npos);
+    CHECK(dump(s, mesh).find("DRAW_PBR_INSTANCED node=0 name=\"Grid\" submesh=0 indices=36 instances=256\n") !=
+          std::string::npos);
 }
 
 TEST_CASE("an area light sets the area feature and shows in SET_LIGHTS", "[stream]") {

@@ -34,8 +34,7 @@ Submesh box(std::array<float, 3> lo, std::array<float, 3> hi, bool tangents) {
         const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
         const auto base = static_cast<std::uint32_t>(f * 4);
         for (const auto& k : corners) {
-            for (int a = 0; a < 3; ++a)
-                s.attributes[kPos].push_back(c[a] + h[a] * (n[a] + k[0] * u[a] + k[1] * v[a]));
+            for (int a = 0; a < 3; ++a) s.attributes[kPos].push_back(c[a] + h[a] * (n[a] + k[0] * u[a] + k[1] * v[a]));
             for (int a = 0; a < 3; ++a) s.attributes[kNrm].push_back(n[a]);
             s.attributes[kUv0].push_back((k[0] + 1) / 2);
             s.attributes[kUv0].push_back((1 - k[1]) / 2);
@@ -55,10 +54,8 @@ Submesh sphere(std::array<float, 3> centre, float radius, int rings, int segment
     for (int r = 0; r <= rings; ++r) {
         const float theta = std::numbers::pi_v<float> * static_cast<float>(r) / static_cast<float>(rings);
         for (int g = 0; g <= segments; ++g) {
-            const float phi =
-                2 * std::numbers::pi_v<float> * static_cast<float>(g) / static_cast<float>(segments);
-            const float n[3] = {std::sin(theta) * std::cos(phi), std::cos(theta),
-                                -std::sin(theta) * std::sin(phi)};
+            const float phi = 2 * std::numbers::pi_v<float> * static_cast<float>(g) / static_cast<float>(segments);
+            const float n[3] = {std::sin(theta) * std::cos(phi), std::cos(theta), -std::sin(theta) * std::sin(phi)};
             for (int a = 0; a < 3; ++a) {
                 s.attributes[kPos].push_back(centre[static_cast<std::size_t>(a)] + radius * n[a]);
                 s.attributes[kNrm].push_back(n[a]);
@@ -246,9 +243,9 @@ Mesh furnace_spheres(int columns) {
             m.materials.push_back(
                 factors({1, 1, 1, 1}, row == 0 ? 1.0f : 0.0f,
                         columns > 1 ? static_cast<float>(c) / static_cast<float>(columns - 1) : 0.5f));
-            Submesh s = sphere(
-                {static_cast<float>(c) - 0.5f * static_cast<float>(columns - 1), row == 0 ? 0.5f : -0.5f, 0},
-                0.4f, 16, 24);
+            Submesh s =
+                sphere({static_cast<float>(c) - 0.5f * static_cast<float>(columns - 1), row == 0 ? 0.5f : -0.5f, 0},
+                       0.4f, 16, 24);
             s.node = static_cast<std::uint32_t>(m.nodes.size());
             s.material = static_cast<std::uint32_t>(m.materials.size() - 1);
             m.submeshes.push_back(s);
@@ -289,8 +286,7 @@ Mesh cube_floor_wall() {
     m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
     Submesh floor = box({-3, -0.05f, -3}, {3, 0, 3}, false), wall = box({-3, 0, -3.05f}, {3, 3, -3}, false);
     floor.material = wall.material = 1;
-    nodes_of(m, {box({-0.5f, 0.6f, -1.5f}, {0.5f, 1.6f, -0.5f}, false), floor, wall},
-             {"Cube", "Floor", "Wall"});
+    nodes_of(m, {box({-0.5f, 0.6f, -1.5f}, {0.5f, 1.6f, -0.5f}, false), floor, wall}, {"Cube", "Floor", "Wall"});
     return m;
 }
 
@@ -299,10 +295,9 @@ Mesh cube_floor_aside() {
     m.materials = {factors({0.8f, 0.2f, 0.2f, 1}, 0, 0.4f), factors({0.8f, 0.8f, 0.8f, 1}, 0, 0.8f)};
     Submesh floor = box({-3, -0.05f, -3}, {3, 0, 3}, false);
     floor.material = 1;
-    nodes_of(m,
-             {box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false), floor,
-              box({-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}, false)},
-             {"Cube", "Floor", "Aside"});
+    nodes_of(
+        m, {box({-0.5f, 0, -0.5f}, {0.5f, 1, 0.5f}, false), floor, box({-2.8f, 0, -0.3f}, {-2.2f, 0.6f, 0.3f}, false)},
+        {"Cube", "Floor", "Aside"});
     return m;
 }
 

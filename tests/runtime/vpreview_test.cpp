@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "process.h"
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
 #include "verve/runtime/image.h"
-#include "process.h"
 
 namespace fs = std::filesystem;
 using namespace verve;
@@ -41,8 +41,8 @@ fs::path write_mesh(const std::string& name, const vmesh::Mesh& mesh) {
 
 Run vpreview(const std::string& args, const std::string& env = "") {
     Run r;
-    r.rc = verve::test_support::shell((env.empty() ? std::string() : env + " ") + verve::test_support::command(VPREVIEW_EXE, args),
-                              &r.out);
+    r.rc = verve::test_support::shell(
+        (env.empty() ? std::string() : env + " ") + verve::test_support::command(VPREVIEW_EXE, args), &r.out);
     return r;
 }
 
@@ -54,8 +54,7 @@ TEST_CASE("vpreview --stream prints the stream of the mixed-materials pair", "[v
     INFO(r.out);
     REQUIRE(r.rc == 0);
     std::size_t pipelines = 0;
-    for (std::size_t at = r.out.find("SET_PIPELINE"); at != std::string::npos;
-         at = r.out.find("SET_PIPELINE", at + 1))
+    for (std::size_t at = r.out.find("SET_PIPELINE"); at != std::string::npos; at = r.out.find("SET_PIPELINE", at + 1))
         ++pipelines;
     CHECK(pipelines == 2);
     CHECK(r.out.find("DRAW_PBR node=1 name=\"BaseOnly\"") != std::string::npos);
@@ -119,12 +118,10 @@ TEST_CASE("vpreview exit codes: command line 2, invalid input 1, I/O 3", "[vprev
 TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][morph]") {
     const fs::path m = write_mesh("morph", runtime::test::morph_cube());
     const fs::path a = dir() / "m0.png", b = dir() / "m1.png";
-    REQUIRE(
-        vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 0 -o \"" + a.string() + "\"")
-            .rc == 0);
-    REQUIRE(
-        vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 1 -o \"" + b.string() + "\"")
-            .rc == 0);
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 0 -o \"" + a.string() + "\"").rc ==
+            0);
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 48x48 --camera 30,-20,4 --morph 1 -o \"" + b.string() + "\"").rc ==
+            0);
     auto i0 = runtime::read_png(a), i1 = runtime::read_png(b);
     REQUIRE(i0.ok());
     REQUIRE(i1.ok());
@@ -151,12 +148,8 @@ TEST_CASE("vpreview --morph NAME=W addresses a target by name or index", "[vprev
 TEST_CASE("vpreview writes the same image whatever llvmpipe's thread count", "[vpreview]") {
     const fs::path m = write_mesh("threads", runtime::test::mixed_materials());
     const fs::path a = dir() / "t1.png", b = dir() / "t4.png";
-    REQUIRE(
-        vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + a.string() + "\"", "LP_NUM_THREADS=1").rc ==
-        0);
-    REQUIRE(
-        vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + b.string() + "\"", "LP_NUM_THREADS=4").rc ==
-        0);
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + a.string() + "\"", "LP_NUM_THREADS=1").rc == 0);
+    REQUIRE(vpreview("\"" + m.string() + "\" --size 64x64 -o \"" + b.string() + "\"", "LP_NUM_THREADS=4").rc == 0);
     auto i1 = runtime::read_png(a), i4 = runtime::read_png(b);
     REQUIRE(i1.ok());
     REQUIRE(i4.ok());
@@ -178,8 +171,8 @@ TEST_CASE("vpreview: lights marked shadow print SHADOW_PASS lines first, and --f
           "[vpreview][shadow]") {
     const fs::path m = write_mesh("shadow_lights", runtime::test::cube_on_floor());
     const std::string q = "\"" + m.string() + "\"";
-    const Run r = vpreview(
-        q + " --size 64x64 --stream --light point:0,2.5,1,6,shadow --light spot:-2,3,0,1,-1,0,8,20,30");
+    const Run r =
+        vpreview(q + " --size 64x64 --stream --light point:0,2.5,1,6,shadow --light spot:-2,3,0,1,-1,0,8,20,30");
     INFO(r.out);
     REQUIRE(r.rc == 0);
     // Only the marked point light casts (the spot would by default): six faces, then the stream.
@@ -188,9 +181,8 @@ TEST_CASE("vpreview: lights marked shadow print SHADOW_PASS lines first, and --f
     CHECK(r.out.find("SET_LIGHTS count=2 kinds=point,spot shadow=1 area=0") != std::string::npos);
     // --fog's values reach the renderer (fog itself: shadow_render_test.cpp); --debug writes the prepass.
     const fs::path depth = dir() / "depth.png";
-    CHECK(vpreview(q + " --size 32x32 --fog exp2,0.5,0.5,0.5,0,0,0.2 --debug depth -o \"" + depth.string() +
-                   "\"")
-              .rc == 0);
+    CHECK(vpreview(q + " --size 32x32 --fog exp2,0.5,0.5,0.5,0,0,0.2 --debug depth -o \"" + depth.string() + "\"").rc ==
+          0);
     auto d = runtime::read_png(depth);
     REQUIRE(d.ok());
     CHECK(d->pixel(0, 0)[0] == 255);  // the background is at the far plane

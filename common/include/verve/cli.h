@@ -37,8 +37,8 @@ inline std::string failure_message(const CLI::App* app, const CLI::Error& e) {
 // such as CLI::ValidationError to refuse). nullopt: go on; otherwise the exit code to return now
 // (parse_exit_code), the help or the error (failure_message) already printed on `out` or `err`.
 template <class Check>
-std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, Check&& check,
-                         std::ostream& out = std::cout, std::ostream& err = std::cerr) {
+std::optional<int> parse(CLI::App& app, int argc, const char* const* argv, Check&& check, std::ostream& out = std::cout,
+                         std::ostream& err = std::cerr) {
     app.failure_message(failure_message);
     try {
         app.parse(argc, argv);

@@ -9,7 +9,7 @@ namespace verve {
 
 template <class T, class E>
 class [[nodiscard]] Expected {
-public:
+  public:
     Expected(T value) : value_(std::move(value)) {}  // NOLINT: implicit by design
     Expected(E error) : error_(std::move(error)) {}  // NOLINT
 
@@ -27,14 +27,14 @@ public:
     // Only valid when !ok().
     const E& error() const { return *error_; }
 
-private:
+  private:
     std::optional<T> value_;
     std::optional<E> error_;
 };
 
 template <class E>
 class [[nodiscard]] Expected<void, E> {
-public:
+  public:
     Expected() = default;
     Expected(E error) : error_(std::move(error)) {}  // NOLINT
 
@@ -43,7 +43,7 @@ public:
     // Only valid when !ok().
     const E& error() const { return *error_; }
 
-private:
+  private:
     std::optional<E> error_;
 };
 

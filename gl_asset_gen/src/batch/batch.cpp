@@ -6,11 +6,11 @@
 #include <map>
 #include <mutex>
 
-#include <nlohmann/json.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <nlohmann/json.hpp>
 
 #include "batch_internal.h"
 #include "verve/gl_asset_gen/output/compile.h"
@@ -21,7 +21,8 @@ namespace {
 
 bool is_asset(const fs::path& p) {
     std::string ext = p.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext == ".gltf" || ext == ".glb";
 }
 
@@ -36,8 +37,8 @@ fs::path output_name(fs::path rel, bool keep_extension) {
 }
 
 // Adds the assets of one source (no @LIST expansion inside a list).
-Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list,
-                          bool keep_extension, std::vector<BatchItem>& items) {
+Expected<void> add_source(const std::string& source, const fs::path& out_dir, bool allow_list, bool keep_extension,
+                          std::vector<BatchItem>& items) {
     if (allow_list && !source.empty() && source[0] == '@') {
         const std::string list = source.substr(1);
         std::ifstream in(list);
@@ -100,7 +101,8 @@ Expected<std::string> ninja_escape(const std::string& s, bool path) {
     std::string out;
     for (const char c : s) {
         if (c == '\n' || c == '\r' || c == '\0') {
-            return make_error("NinjaUnrepresentable", s, "", "a Ninja file cannot name a path holding a newline or NUL");
+            return make_error("NinjaUnrepresentable", s, "",
+                              "a Ninja file cannot name a path holding a newline or NUL");
         }
         if (c == '$' || (path && (c == ' ' || c == ':'))) out += '$';
         out += c;
@@ -126,7 +128,8 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     }
     if (items.empty()) {
         // Named after what was searched, not where the outputs would have gone.
-        if (sources.size() == 1) return command_error("BatchNoInput", sources.front(), "no .gltf or .glb asset to compile");
+        if (sources.size() == 1)
+            return command_error("BatchNoInput", sources.front(), "no .gltf or .glb asset to compile");
         return command_error("BatchNoInput", "batch",
                              "no .gltf or .glb asset to compile in its " + std::to_string(sources.size()) + " inputs");
     }
@@ -134,12 +137,12 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     for (std::size_t i = 0; i < items.size(); ++i) {
         const auto [it, fresh] = by_output.emplace(items[i].output.lexically_normal().string(), i);
         if (!fresh) {
-            return command_error(
-                "BatchOutputCollision", items[i].input.string(),
-                "would write " + items[i].output.string() + ", as " + items[it->second].input.string() +
-                    " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
-                    "files from different directories: name their directory, outputs then keep "
-                    "subdirectories)");
+            return command_error("BatchOutputCollision", items[i].input.string(),
+                                 "would write " + items[i].output.string() + ", as " +
+                                     items[it->second].input.string() +
+                                     " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
+                                     "files from different directories: name their directory, outputs then keep "
+                                     "subdirectories)");
         }
     }
     return items;
@@ -252,8 +255,12 @@ Expected<std::string> ninja_file(const std::vector<BatchItem>& items, const fs::
         "# build line names (the depfile it writes confirms them) and writes only its output and depfile.\n"
         "# Run it from this directory: ninja -f <this file>.\n"
         "ninja_required_version = 1.10\n\n"
-        "tool = " + *tool_value + "\n"
-        "flags = " + *flags_value + "\n\n"
+        "tool = " +
+        *tool_value +
+        "\n"
+        "flags = " +
+        *flags_value +
+        "\n\n"
         "rule gl_asset_gen\n"
         "  command = $tool $in_q -o $out_q --depfile $out_q.d $flags\n"
         "  description = gl_asset_gen $in\n"

@@ -25,8 +25,7 @@ diag::Diagnostic error(const std::string& code, const std::string& file, const s
 // A shard's file name without extension: its index, zero-padded to `width` digits.
 std::string shard_name(std::size_t index, int width) {
     std::string digits = std::to_string(index);
-    if (static_cast<int>(digits.size()) < width)
-        digits.insert(0, static_cast<std::size_t>(width) - digits.size(), '0');
+    if (static_cast<int>(digits.size()) < width) digits.insert(0, static_cast<std::size_t>(width) - digits.size(), '0');
     return digits;
 }
 
@@ -40,8 +39,8 @@ int shard_width(std::size_t shards) {
 Expected<std::string> sbatch_path(const fs::path& p) {
     const std::string s = p.string();
     for (const char c : s) {
-        if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0' || c == '%' || c == '\\' ||
-            c == '"' || c == '\'') {
+        if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0' || c == '%' || c == '\\' || c == '"' ||
+            c == '\'') {
             return error("BatchShardUnrepresentable", s,
                          "an #SBATCH line cannot name a path holding whitespace, quotes, '%' or '\\'");
         }
@@ -51,8 +50,7 @@ Expected<std::string> sbatch_path(const fs::path& p) {
 
 Expected<void> check_list_path(const std::string& s) {
     if (s.find_first_of(std::string("\t\n\r\0", 4)) != std::string::npos) {
-        return error("BatchShardUnrepresentable", s,
-                     "a shard list cannot name a path holding a tab, newline or NUL");
+        return error("BatchShardUnrepresentable", s, "a shard list cannot name a path holding a tab, newline or NUL");
     }
     return {};
 }
@@ -74,8 +72,7 @@ std::uint64_t asset_weight(const BatchItem& item, const Options& options) {
 
 Expected<void> write_text(const fs::path& path, const std::string& text) {
     const std::vector<std::uint8_t> bytes(text.begin(), text.end());
-    if (auto w = fmt::write_file_atomic(path, bytes); !w)
-        return error("IoError", path.string(), w.error().message);
+    if (auto w = fmt::write_file_atomic(path, bytes); !w) return error("IoError", path.string(), w.error().message);
     return {};
 }
 
@@ -84,16 +81,14 @@ Expected<void> remove_stale(const fs::path& dir, const std::string& extension) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         if (it->is_regular_file(ec) && it->path().extension() == extension) fs::remove(it->path(), ec);
-        if (ec)
-            return error("IoError", it->path().string(),
-                         "cannot remove a previous job's file: " + ec.message());
+        if (ec) return error("IoError", it->path().string(), "cannot remove a previous job's file: " + ec.message());
     }
     if (ec) return error("IoError", dir.string(), "cannot list the directory: " + ec.message());
     return {};
 }
 
-std::string sbatch_script(const SlurmJob& job, const std::string& dir, const std::string& workdir,
-                          std::size_t assets, std::size_t shards) {
+std::string sbatch_script(const SlurmJob& job, const std::string& dir, const std::string& workdir, std::size_t assets,
+                          std::size_t shards) {
     std::string flags;
     for (const auto& f : job.flags) flags += " " + shell_quote(f);
     const int width = shard_width(shards);
@@ -174,8 +169,7 @@ Expected<std::vector<std::vector<std::string>>> read_fields(const fs::path& file
     std::vector<std::string> row;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
         if (!split_fields(line, fields, row)) {
-            return error("BatchShardList", file.string() + ":" + std::to_string(number),
-                         "expected " + layout);
+            return error("BatchShardList", file.string() + ":" + std::to_string(number), "expected " + layout);
         }
         rows.push_back(row);
     }
@@ -190,8 +184,7 @@ Expected<std::vector<PlannedItem>> read_plan(const fs::path& file) {
     for (std::size_t i = 0; i < rows->size(); ++i) {
         const auto& r = (*rows)[i];
         if (r[0].find_first_not_of("0123456789") != std::string::npos || r[0].size() > 9) {
-            return error("BatchShardList", file.string() + ":" + std::to_string(i + 1),
-                         "the shard is not a number");
+            return error("BatchShardList", file.string() + ":" + std::to_string(i + 1), "the shard is not a number");
         }
         plan.push_back({std::stoul(r[0]), {r[1], r[2]}});
     }
@@ -200,13 +193,11 @@ Expected<std::vector<PlannedItem>> read_plan(const fs::path& file) {
 
 }  // namespace
 
-std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights,
-                                                   std::size_t shards) {
+std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights, std::size_t shards) {
     const std::size_t count = std::max<std::size_t>(1, std::min(shards, weights.size()));
     std::vector<std::size_t> order(weights.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
     std::vector<std::vector<std::size_t>> out(count);
     std::vector<std::uint64_t> load(count, 0);
     for (const std::size_t i : order) {
@@ -219,8 +210,7 @@ std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64
     return out;
 }
 
-Expected<std::string> shard_list_text(const std::vector<BatchItem>& items,
-                                      const std::vector<std::size_t>& indices) {
+Expected<std::string> shard_list_text(const std::vector<BatchItem>& items, const std::vector<std::size_t>& indices) {
     std::string text;
     for (const std::size_t i : indices) {
         const std::string in = items[i].input.string(), out = items[i].output.string();
@@ -268,20 +258,17 @@ Expected<SlurmJobSummary> write_slurm_job(const std::vector<BatchItem>& items, c
     for (std::size_t s = 0; s < shards.size(); ++s) {
         auto text = shard_list_text(items, shards[s]);
         if (!text) return text.error();
-        if (auto ok = write_text(dir / "shards" / (shard_name(s, width) + ".list"), *text); !ok)
-            return ok.error();
+        if (auto ok = write_text(dir / "shards" / (shard_name(s, width) + ".list"), *text); !ok) return ok.error();
     }
     std::string plan;
     for (std::size_t i = 0; i < items.size(); ++i) {
-        plan += std::to_string(shard_of[i]) + "\t" + items[i].input.string() + "\t" +
-                items[i].output.string() + "\n";
+        plan += std::to_string(shard_of[i]) + "\t" + items[i].input.string() + "\t" + items[i].output.string() + "\n";
     }
     if (auto ok = write_text(dir / "assets.list", plan); !ok) return ok.error();
     SlurmJob absolute = job;
     absolute.tool = fs::absolute(job.tool).lexically_normal();
     const fs::path script = dir / "array.sbatch";
-    if (auto ok = write_text(script,
-                             sbatch_script(absolute, *dir_word, *workdir_word, items.size(), shards.size()));
+    if (auto ok = write_text(script, sbatch_script(absolute, *dir_word, *workdir_word, items.size(), shards.size()));
         !ok) {
         return ok.error();
     }
@@ -315,15 +302,14 @@ Expected<MergedReport> merge_shard_reports(const fs::path& job_dir) {
         }
         auto bytes = fmt::read_file(report, std::uint64_t{1} << 30);
         if (!bytes) return error("IoError", report.string(), bytes.error().message);
-        nlohmann::ordered_json doc =
-            nlohmann::ordered_json::parse(bytes->begin(), bytes->end(), nullptr, false);
+        nlohmann::ordered_json doc = nlohmann::ordered_json::parse(bytes->begin(), bytes->end(), nullptr, false);
         const auto mismatch = [&](const std::string& why) {
             return error("BatchShardMismatch", report.string(),
                          "not the report of shard " + std::to_string(s) + ": " + why);
         };
-        if (doc.is_discarded() || !doc.is_object() || !doc.contains("results") ||
-            !doc["results"].is_array() || !doc.contains("generator") || !doc["generator"].is_string() ||
-            !doc.contains("version") || !doc["version"].is_string()) {
+        if (doc.is_discarded() || !doc.is_object() || !doc.contains("results") || !doc["results"].is_array() ||
+            !doc.contains("generator") || !doc["generator"].is_string() || !doc.contains("version") ||
+            !doc["version"].is_string()) {
             return mismatch("not a batch report");
         }
         const auto shard_generator = doc["generator"].get<std::string>();
@@ -332,13 +318,13 @@ Expected<MergedReport> merge_shard_reports(const fs::path& job_dir) {
             generator = shard_generator;
             version = shard_version;
         } else if (shard_generator != generator || shard_version != version) {
-            return mismatch("written by " + shard_generator + " " + shard_version + ", shard 0 by " +
-                            generator + " " + version);
+            return mismatch("written by " + shard_generator + " " + shard_version + ", shard 0 by " + generator + " " +
+                            version);
         }
         auto& list = doc["results"];
         if (list.size() != members[s].size()) {
-            return mismatch(std::to_string(list.size()) + " results for " +
-                            std::to_string(members[s].size()) + " assets");
+            return mismatch(std::to_string(list.size()) + " results for " + std::to_string(members[s].size()) +
+                            " assets");
         }
         for (std::size_t k = 0; k < list.size(); ++k) {
             const BatchItem& expected = (*plan)[members[s][k]].item;

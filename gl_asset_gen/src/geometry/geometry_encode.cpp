@@ -34,8 +34,7 @@ std::array<std::uint32_t, 2> uv_texels(const vmesh::Mesh& mesh, const vmesh::Sub
         if (s.textures[slot] < 0) continue;
         const vmesh::Texture& t = mesh.textures[static_cast<std::size_t>(s.textures[slot])];
         const auto& x = m.slots[slot].matrix;
-        const double scale =
-            std::max({1e-30, double(std::hypot(x[0], x[1])), double(std::hypot(x[2], x[3]))});
+        const double scale = std::max({1e-30, double(std::hypot(x[0], x[1])), double(std::hypot(x[2], x[3]))});
         const std::uint32_t set = m.slots[slot].texcoord;
         texels[set] = std::max(texels[set], std::max(t.width, t.height) * scale);
     }
@@ -47,12 +46,9 @@ std::array<std::uint32_t, 2> uv_texels(const vmesh::Mesh& mesh, const vmesh::Sub
 
 const char* geometry_level_name(GeometryLevel level) {
     switch (level) {
-        case GeometryLevel::Raw:
-            return "raw";
-        case GeometryLevel::Quantized:
-            return "quantized";
-        case GeometryLevel::Compressed:
-            return "compressed";
+        case GeometryLevel::Raw: return "raw";
+        case GeometryLevel::Quantized: return "quantized";
+        case GeometryLevel::Compressed: return "compressed";
     }
     return "unknown";
 }
@@ -75,8 +71,8 @@ GeometryStats encode_geometry(vmesh::Mesh& mesh, const GeometryOptions& options)
         // of one large submesh uses every core too.
         tbb::parallel_for(std::size_t{0}, count * vmesh::kAttributeCount, [&](std::size_t k) {
             const std::size_t i = k / vmesh::kAttributeCount, a = k % vmesh::kAttributeCount;
-            errors[i][a] = vmesh::quantize_stream(mesh.submeshes[i], static_cast<Attribute>(a),
-                                                  options.quantize, contexts[i]);
+            errors[i][a] =
+                vmesh::quantize_stream(mesh.submeshes[i], static_cast<Attribute>(a), options.quantize, contexts[i]);
         });
     }
     // Summaries in submesh order (the same numbers whatever the thread count).
@@ -87,8 +83,7 @@ GeometryStats encode_geometry(vmesh::Mesh& mesh, const GeometryOptions& options)
             StreamSummary& sum = stats.attributes[a];
             const vmesh::StreamFormat f = s.geometry.formats[a];
             ++sum.streams;
-            const std::uint64_t float_bytes =
-                std::uint64_t{s.vertex_count} * vmesh::kAttributeComponents[a] * 4;
+            const std::uint64_t float_bytes = std::uint64_t{s.vertex_count} * vmesh::kAttributeComponents[a] * 4;
             stats.float_vertex_bytes += float_bytes;
             stats.gpu_vertex_bytes += std::uint64_t{s.vertex_count} * vmesh::stream_stride(Attribute(a), f);
             if (f == vmesh::StreamFormat::Float32) {
@@ -102,8 +97,7 @@ GeometryStats encode_geometry(vmesh::Mesh& mesh, const GeometryOptions& options)
             double relative = 0;
             if (a == static_cast<std::size_t>(Attribute::Position) && stats.scene_diagonal > 0)
                 relative = e.max_error / stats.scene_diagonal;
-            if (a == static_cast<std::size_t>(Attribute::Uv0) ||
-                a == static_cast<std::size_t>(Attribute::Uv1))
+            if (a == static_cast<std::size_t>(Attribute::Uv0) || a == static_cast<std::size_t>(Attribute::Uv1))
                 relative = e.max_error * texels[i][a - static_cast<std::size_t>(Attribute::Uv0)];
             sum.max_error_relative = std::max(sum.max_error_relative, relative);
         }
@@ -125,8 +119,8 @@ nlohmann::ordered_json geometry_report_json(const GeometryStats& stats) {
         e["streams"] = s.streams;
         e["float32_streams"] = s.float_streams;
         const bool quantized = s.streams > s.float_streams;
-        e["bits"] = quantized ? nlohmann::ordered_json::array({s.min_bits, s.max_bits})
-                              : nlohmann::ordered_json(nullptr);
+        e["bits"] =
+            quantized ? nlohmann::ordered_json::array({s.min_bits, s.max_bits}) : nlohmann::ordered_json(nullptr);
         const auto attribute = static_cast<Attribute>(a);
         switch (attribute) {
             case Attribute::Position:
@@ -149,8 +143,7 @@ nlohmann::ordered_json geometry_report_json(const GeometryStats& stats) {
                 e["encoding"] = quantized ? (s.max_bits > 8 ? "unorm16" : "unorm8") : "float32";
                 e["max_error"] = s.max_error;
                 break;
-            case Attribute::Count:
-                break;
+            case Attribute::Count: break;
         }
         streams[std::string(vmesh::attribute_name(attribute))] = std::move(e);
     }

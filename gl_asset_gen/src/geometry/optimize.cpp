@@ -81,10 +81,10 @@ void optimize(Geometry& g, bool reorder, OptimizeStats& stats) {
     add_stream(streams, g.color, 4);
     // 1. Weld: remap[old] = new, in order of first use by the index buffer.
     std::vector<unsigned int> remap(g.vertex_count, ~0u);
-    const std::size_t unique =
-        g.targets.empty() ? meshopt_generateVertexRemapMulti(remap.data(), g.indices.data(), g.indices.size(),
-                                                             g.vertex_count, streams.data(), streams.size())
-                          : weld_morphed(remap, g);
+    const std::size_t unique = g.targets.empty()
+                                   ? meshopt_generateVertexRemapMulti(remap.data(), g.indices.data(), g.indices.size(),
+                                                                      g.vertex_count, streams.data(), streams.size())
+                                   : weld_morphed(remap, g);
     std::vector<std::uint32_t> source(unique, 0);  // welded vertex -> original vertex
     for (std::size_t v = 0; v < g.vertex_count; ++v) {
         if (remap[v] != ~0u) source[remap[v]] = static_cast<std::uint32_t>(v);

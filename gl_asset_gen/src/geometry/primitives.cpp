@@ -13,8 +13,8 @@ namespace {
 // `allowed` (component counts). Leaves `out` empty when the attribute is absent.
 std::optional<diag::Diagnostic> read_attribute(const Document& doc, const tinygltf::Primitive& prim,
                                                const std::string& prim_ptr, const std::string& name,
-                                               std::initializer_list<std::uint32_t> allowed,
-                                               AccessorData& out, diag::Reporter& reporter) {
+                                               std::initializer_list<std::uint32_t> allowed, AccessorData& out,
+                                               diag::Reporter& reporter) {
     const auto it = prim.attributes.find(name);
     if (it == prim.attributes.end()) return std::nullopt;
     const std::string ptr = prim_ptr + "/attributes/" + diag::pointer_token(name);
@@ -25,9 +25,8 @@ std::optional<diag::Diagnostic> read_attribute(const Document& doc, const tinygl
     const auto& a = doc.model.accessors[static_cast<std::size_t>(it->second)];
     if (!ok || a.type == TINYGLTF_TYPE_MAT2) {
         return make_error("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", doc.file, ptr,
-                          "accessor " + std::to_string(it->second) + " has " +
-                              std::to_string(data->components) + " components, which " + name +
-                              " does not allow");
+                          "accessor " + std::to_string(it->second) + " has " + std::to_string(data->components) +
+                              " components, which " + name + " does not allow");
     }
     const std::uint64_t bad = zero_non_finite(*data);
     if (bad > 0) {
@@ -85,10 +84,9 @@ void generate_flat_normals(Geometry& g) {
 
 Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_index, int prim_index,
                                                  diag::Reporter& reporter, PrimitiveStats& stats) {
-    const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh_index)]
-                           .primitives[static_cast<std::size_t>(prim_index)];
-    const std::string ptr =
-        "/meshes/" + std::to_string(mesh_index) + "/primitives/" + std::to_string(prim_index);
+    const auto& prim =
+        doc.model.meshes[static_cast<std::size_t>(mesh_index)].primitives[static_cast<std::size_t>(prim_index)];
+    const std::string ptr = "/meshes/" + std::to_string(mesh_index) + "/primitives/" + std::to_string(prim_index);
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP ||
         mode == TINYGLTF_MODE_LINE_STRIP) {
@@ -96,8 +94,7 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
                          "points and lines are not compiled (vmesh stores triangles only)");
         return std::optional<Geometry>{};
     }
-    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
         return make_error("INVALID_PRIMITIVE_MODE", doc.file, ptr + "/mode",
                           "is " + std::to_string(mode) + ", not a glTF 2.0 primitive mode");
     }
@@ -118,10 +115,9 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
     for (const auto& w : wants) {
         if (auto err = read_attribute(doc, prim, ptr, w.name, w.comps, *w.out, reporter)) return *err;
         if (w.out != &pos && !w.out->values.empty() && w.out->count != pos.count) {
-            return make_error("MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file,
-                              ptr + "/attributes/" + std::string(w.name),
-                              "has " + std::to_string(w.out->count) + " elements, but POSITION has " +
-                                  std::to_string(pos.count));
+            return make_error(
+                "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file, ptr + "/attributes/" + std::string(w.name),
+                "has " + std::to_string(w.out->count) + " elements, but POSITION has " + std::to_string(pos.count));
         }
     }
 
@@ -152,8 +148,7 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
             if ((*idx)[i] >= g.vertex_count) {
                 return make_error("ACCESSOR_INDEX_OOB", doc.file, ptr + "/indices",
                                   "index " + std::to_string(i) + " is " + std::to_string((*idx)[i]) +
-                                      ", but the primitive has " + std::to_string(g.vertex_count) +
-                                      " vertices");
+                                      ", but the primitive has " + std::to_string(g.vertex_count) + " vertices");
             }
         }
         list = std::move(*idx);

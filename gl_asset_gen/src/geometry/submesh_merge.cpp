@@ -3,8 +3,8 @@
 
 namespace verve::gl_asset_gen {
 
-MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended,
-                   const std::array<std::int32_t, 5>& textures, bool instanced) {
+MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended, const std::array<std::int32_t, 5>& textures,
+                   bool instanced) {
     MergeKey key;
     key.mergeable = !instanced && !blended && g.targets.empty();
     key.material = material;
@@ -43,7 +43,9 @@ std::vector<std::vector<std::size_t>> merge_groups(const std::vector<MergeKey>& 
 
 void append_geometry(Geometry& into, const Geometry& part) {
     const std::uint32_t base = into.vertex_count;
-    auto add = [](std::vector<float>& to, const std::vector<float>& from) { to.insert(to.end(), from.begin(), from.end()); };
+    auto add = [](std::vector<float>& to, const std::vector<float>& from) {
+        to.insert(to.end(), from.begin(), from.end());
+    };
     add(into.position, part.position);
     add(into.normal, part.normal);
     add(into.tangent, part.tangent);

@@ -31,7 +31,8 @@ bool veq(V3 a, V3 b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
-[[maybe_unused]] constexpr int kMarkDegenerate = 1;  // MikkTSpace's flag, kept for the set; clang -Wunused-const-variable
+[[maybe_unused]] constexpr int kMarkDegenerate =
+    1;  // MikkTSpace's flag, kept for the set; clang -Wunused-const-variable
 constexpr int kOrientPreserving = 8;
 constexpr int kGroupWithAny = 4;
 
@@ -194,8 +195,7 @@ int corner_of(const int* t, int vertex) {
 
 // Build4RuleGroups with AssignRecur as an explicit stack (same visiting order: the left
 // neighbour's whole walk before the right one), so large meshes cannot overflow the call stack.
-std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo>& info,
-                                std::vector<int>& faces) {
+std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo>& info, std::vector<int>& faces) {
     std::vector<Group> groups;
     faces.clear();
     faces.reserve(info.size() * 3);
@@ -222,8 +222,7 @@ std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo
                 TriInfo& my = info[static_cast<std::size_t>(t)];
                 const int k = corner_of(&tri[static_cast<std::size_t>(t) * 3], g.vertex);
                 if (my.group[k] != -1) continue;
-                if ((my.flag & kGroupWithAny) != 0 && my.group[0] == -1 && my.group[1] == -1 &&
-                    my.group[2] == -1) {
+                if ((my.flag & kGroupWithAny) != 0 && my.group[0] == -1 && my.group[1] == -1 && my.group[2] == -1) {
                     // The first group to reach a group-with-anything triangle decides its orientation.
                     my.flag &= ~kOrientPreserving;
                     my.flag |= g.orient_preserving ? kOrientPreserving : 0;
@@ -236,8 +235,7 @@ std::vector<Group> build_groups(const std::vector<int>& tri, std::vector<TriInfo
                 if (r >= 0) stack.push_back(r);
                 if (l >= 0) stack.push_back(l);
             }
-            groups[static_cast<std::size_t>(gi)].count =
-                faces.size() - groups[static_cast<std::size_t>(gi)].first;
+            groups[static_cast<std::size_t>(gi)].count = faces.size() - groups[static_cast<std::size_t>(gi)].first;
         }
     }
     return groups;
@@ -286,8 +284,7 @@ TSpace eval_tspace(const Input& in, const std::vector<int>& members, const std::
 
 // GenerateTSpaces with the reference's default angular threshold (180 degrees: cos = -1).
 void generate_tspaces(const Input& in, const std::vector<Group>& groups, const std::vector<int>& faces,
-                      const std::vector<int>& tri, const std::vector<TriInfo>& info,
-                      std::vector<TSpace>& out) {
+                      const std::vector<int>& tri, const std::vector<TriInfo>& info, std::vector<TSpace>& out) {
     constexpr float kThresCos = -1.0f;
     std::vector<int> members;
     std::vector<std::vector<int>> unique_members;
@@ -308,9 +305,7 @@ void generate_tspaces(const Input& in, const std::vector<Group>& groups, const s
         for (std::size_t i = 0; i < g.count; ++i) {
             const int f = faces[g.first + i];
             const TriInfo& tf = info[static_cast<std::size_t>(f)];
-            const int corner = tf.group[0] == static_cast<int>(gi)   ? 0
-                               : tf.group[1] == static_cast<int>(gi) ? 1
-                                                                     : 2;
+            const int corner = tf.group[0] == static_cast<int>(gi) ? 0 : tf.group[1] == static_cast<int>(gi) ? 1 : 2;
             members.clear();
             for (std::size_t j = 0; j < g.count; ++j) {
                 const int t = faces[g.first + j];
@@ -343,9 +338,8 @@ V3 orthogonal_unit(V3 n) {
 
 }  // namespace
 
-std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position,
-                                              const std::vector<float>& normal, const std::vector<float>& uv,
-                                              const std::vector<std::uint32_t>& indices) {
+std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position, const std::vector<float>& normal,
+                                              const std::vector<float>& uv, const std::vector<std::uint32_t>& indices) {
     const Input in{position, normal, uv};
     const std::size_t tri_count = indices.size() / 3;
     const std::vector<int> welded = weld(in, indices);

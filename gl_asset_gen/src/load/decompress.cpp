@@ -12,8 +12,8 @@
 namespace verve::gl_asset_gen {
 namespace {
 
-using nlohmann::json;
 using decompress_detail::kDraco;
+using nlohmann::json;
 
 constexpr const char* kMeshoptNames[] = {"EXT_meshopt_compression", "KHR_meshopt_compression"};
 // Three zero bytes: tinygltf rejects an empty data: URI, and a buffer without a uri in a .gltf.
@@ -74,8 +74,7 @@ bool fix_for_parser(json& j, bool binary, ParserFixups& fixups) {
     // Draco index accessors without a buffer view (tinygltf requires one for primitive.indices).
     auto meshes = j.find("meshes");
     auto accessors = j.find("accessors");
-    if (meshes == j.end() || !meshes->is_array() || accessors == j.end() || !accessors->is_array())
-        return changed;
+    if (meshes == j.end() || !meshes->is_array() || accessors == j.end() || !accessors->is_array()) return changed;
     for (const auto& mesh : *meshes) {
         if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
         for (const auto& prim : mesh["primitives"]) {
@@ -84,8 +83,7 @@ bool fix_for_parser(json& j, bool binary, ParserFixups& fixups) {
                 !prim["indices"].is_number_unsigned())
                 continue;
             const auto a = prim["indices"].get<std::size_t>();
-            if (a >= accessors->size() || !(*accessors)[a].is_object() ||
-                (*accessors)[a].contains("bufferView"))
+            if (a >= accessors->size() || !(*accessors)[a].is_object() || (*accessors)[a].contains("bufferView"))
                 continue;
             if (views == j.end() || !views->is_array()) {
                 j["bufferViews"] = json::array();
@@ -123,8 +121,7 @@ std::optional<ParserFixups> prepare_compressed(const std::vector<std::uint8_t>& 
         text = text.substr(20, length);
         json_end = 20 + std::size_t{length};
     }
-    if (text.find("meshopt_compression") == std::string_view::npos &&
-        text.find(kDraco) == std::string_view::npos)
+    if (text.find("meshopt_compression") == std::string_view::npos && text.find(kDraco) == std::string_view::npos)
         return fixups;
     json j = json::parse(text.begin(), text.end(), nullptr, false);
     if (j.is_discarded() || !j.is_object()) return fixups;

@@ -42,9 +42,9 @@ inline std::string readers_of_view(const tinygltf::Model& m, int view) {
     std::size_t n = 0;
     for (std::size_t a = 0; a < m.accessors.size(); ++a) {
         const auto& acc = m.accessors[a];
-        const bool reads = acc.bufferView == view ||
-                           (acc.sparse.isSparse &&
-                            (acc.sparse.indices.bufferView == view || acc.sparse.values.bufferView == view));
+        const bool reads =
+            acc.bufferView == view ||
+            (acc.sparse.isSparse && (acc.sparse.indices.bufferView == view || acc.sparse.values.bufferView == view));
         if (!reads) continue;
         if (n < 4) out += (n ? ", /accessors/" : "/accessors/") + std::to_string(a);
         ++n;

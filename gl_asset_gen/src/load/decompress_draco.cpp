@@ -102,8 +102,8 @@ struct PrimitiveDecoder {
                             std::to_string(id) + " has " + std::to_string(att_components));
         if (a.count != points)
             return fail("DracoCountMismatch", ptr + "/count",
-                        "is " + std::to_string(a.count) + ", but the Draco stream decodes " +
-                            std::to_string(points) + " points for " + name);
+                        "is " + std::to_string(a.count) + ", but the Draco stream decodes " + std::to_string(points) +
+                            " points for " + name);
         unsigned char* out = new_view(a, std::size_t{points} * comps * csize);
         const bool ok = mesh.api->convert_attribute(mesh.mesh, id, a.componentType, comps, out) != 0;
         a.sparse.isSparse = false;
@@ -141,24 +141,17 @@ struct PrimitiveDecoder {
         const std::string ptr = "/accessors/" + std::to_string(prim.indices);
         std::uint64_t max = 0;
         switch (a.componentType) {
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
-                max = 0xff;
-                break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
-                max = 0xffff;
-                break;
-            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-                max = 0xffffffffu;
-                break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: max = 0xff; break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: max = 0xffff; break;
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: max = 0xffffffffu; break;
             default:
                 return fail("INVALID_INDEX_ACCESSOR", ptr + "/componentType",
-                            "is " + std::to_string(a.componentType) +
-                                ", but indices are unsigned byte, short or int");
+                            "is " + std::to_string(a.componentType) + ", but indices are unsigned byte, short or int");
         }
         if (a.count != n)
             return fail("DracoCountMismatch", ptr + "/count",
-                        "is " + std::to_string(a.count) + ", but the Draco stream decodes " +
-                            std::to_string(faces) + " triangles (" + std::to_string(n) + " indices)");
+                        "is " + std::to_string(a.count) + ", but the Draco stream decodes " + std::to_string(faces) +
+                            " triangles (" + std::to_string(n) + " indices)");
         const std::uint32_t csize = component_size(a.componentType);
         unsigned char* out = new_view(a, static_cast<std::size_t>(n) * csize);
         a.sparse.isSparse = false;
@@ -201,27 +194,29 @@ struct PrimitiveDecoder {
         const tinygltf::Value attributes = ext.Get("attributes");
         if (view >= m.bufferViews.size())
             return fail("UNRESOLVED_REFERENCE", ptr + "/bufferView",
-                        "is " + std::to_string(view) + ", but the asset has " +
-                            std::to_string(m.bufferViews.size()) + " buffer views");
+                        "is " + std::to_string(view) + ", but the asset has " + std::to_string(m.bufferViews.size()) +
+                            " buffer views");
         const auto& bv = m.bufferViews[view];
         if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size())
             return fail("UNRESOLVED_REFERENCE", "/bufferViews/" + std::to_string(view) + "/buffer",
-                        "is " + std::to_string(bv.buffer) + ", but the asset has " +
-                            std::to_string(m.buffers.size()) + " buffers");
+                        "is " + std::to_string(bv.buffer) + ", but the asset has " + std::to_string(m.buffers.size()) +
+                            " buffers");
         const auto& data = m.buffers[static_cast<std::size_t>(bv.buffer)].data;
         if (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset)
             return fail("BUFFER_VIEW_TOO_LONG", "/bufferViews/" + std::to_string(view),
                         "byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                            std::to_string(bv.byteLength) + " exceeds the buffer's " +
-                            std::to_string(data.size()) + " loaded bytes");
+                            std::to_string(bv.byteLength) + " exceeds the buffer's " + std::to_string(data.size()) +
+                            " loaded bytes");
         const std::string readers = fed(prim, attributes);
 
         const DracoModule& module = draco_module();
         if (module.api == nullptr) return fail("DracoDecodeFailed", ptr, module.error);
         char why[512] = {0};
-        const DracoMesh mesh{module.api, module.api->decode(data.data() + bv.byteOffset, bv.byteLength, why, sizeof why)};
+        const DracoMesh mesh{module.api,
+                             module.api->decode(data.data() + bv.byteOffset, bv.byteLength, why, sizeof why)};
         if (mesh.mesh == nullptr)
-            return fail("DracoDecodeFailed", ptr, "does not decode (" + std::string(why) + "), so " + readers + " have no data");
+            return fail("DracoDecodeFailed", ptr,
+                        "does not decode (" + std::string(why) + "), so " + readers + " have no data");
         // Every decoded accessor below is at most this large; checked before any allocation.
         if (std::uint64_t{module.api->num_points(mesh.mesh)} * 64 > kMaxDecodedBytes ||
             std::uint64_t{module.api->num_faces(mesh.mesh)} * 12 > kMaxDecodedBytes)
@@ -233,23 +228,27 @@ struct PrimitiveDecoder {
             const auto it = prim.attributes.find(key);
             if (it == prim.attributes.end()) {
                 ok = fail("DracoAttributeMissing", ptr + "/attributes/" + diag::pointer_token(key),
-                          "names " + key + ", which the primitive's attributes lack") && ok;
+                          "names " + key + ", which the primitive's attributes lack") &&
+                     ok;
                 continue;
             }
             if (!id.IsInt() || id.Get<int>() < 0) {
                 ok = fail("DracoAttributeMissing", ptr + "/attributes/" + diag::pointer_token(key),
-                          "is not a Draco attribute id") && ok;
+                          "is not a Draco attribute id") &&
+                     ok;
                 continue;
             }
             const auto unique_id = static_cast<std::uint32_t>(id.Get<int>());
             const int att_components = module.api->attribute_components(mesh.mesh, unique_id);
             if (att_components < 0) {
                 ok = fail("DracoAttributeMissing", ptr + "/attributes/" + diag::pointer_token(key),
-                          "is " + std::to_string(id.Get<int>()) + ", but the Draco stream has no attribute with that id") &&
+                          "is " + std::to_string(id.Get<int>()) +
+                              ", but the Draco stream has no attribute with that id") &&
                      ok;
                 continue;
             }
-            if (it->second < 0 || static_cast<std::size_t>(it->second) >= m.accessors.size()) continue;  // the reader reports it
+            if (it->second < 0 || static_cast<std::size_t>(it->second) >= m.accessors.size())
+                continue;  // the reader reports it
             ok = attribute(mesh, unique_id, static_cast<std::uint32_t>(att_components), it->second, key) && ok;
         }
         ok = ok && indices(mesh, prim);

@@ -45,9 +45,9 @@ struct ViewDecoder {
     std::vector<int> filtered;  // views decoded through a filter
 
     bool fail(const char* code, const std::string& ptr, int view, const std::string& what) {
-        reporter.error(code, doc.file, ptr,
-                       what + " (buffer view " + std::to_string(view) + ", read by " +
-                           readers_of_view(doc.model, view) + ")");
+        reporter.error(
+            code, doc.file, ptr,
+            what + " (buffer view " + std::to_string(view) + ", read by " + readers_of_view(doc.model, view) + ")");
         return false;
     }
 
@@ -100,8 +100,8 @@ struct ViewDecoder {
         const auto& m = doc.model;
         if (p.buffer >= m.buffers.size())
             return fail("UNRESOLVED_REFERENCE", ptr + "/buffer", view,
-                        "is " + std::to_string(p.buffer) + ", but the asset has " +
-                            std::to_string(m.buffers.size()) + " buffers");
+                        "is " + std::to_string(p.buffer) + ", but the asset has " + std::to_string(m.buffers.size()) +
+                            " buffers");
         if (p.buffer < placeholder.size() && placeholder[p.buffer])
             return fail("MeshoptDecodeFailed", ptr + "/buffer", view,
                         "names a fallback buffer, which holds no compressed data");
@@ -121,9 +121,9 @@ struct ViewDecoder {
                         "byteStride " + std::to_string(p.stride) + " * count " + std::to_string(p.count) +
                             " is not the buffer view's byteLength " + std::to_string(bv.byteLength));
         if (bytes > kMaxExpansion * p.length + 1024)
-            return fail("MeshoptDecodeFailed", ptr, view,
-                        std::to_string(bytes) + " bytes cannot decode from " + std::to_string(p.length) +
-                            " compressed bytes");
+            return fail(
+                "MeshoptDecodeFailed", ptr, view,
+                std::to_string(bytes) + " bytes cannot decode from " + std::to_string(p.length) + " compressed bytes");
         switch (p.mode) {
             case Mode::Attributes:
                 if (p.stride % 4 != 0)
@@ -172,38 +172,25 @@ struct ViewDecoder {
         int rc = 0;
         if (count > 0) {
             switch (p.mode) {
-                case Mode::Attributes:
-                    rc = meshopt_decodeVertexBuffer(dst, count, stride, src, src_size);
-                    break;
-                case Mode::Triangles:
-                    rc = meshopt_decodeIndexBuffer(dst, count, stride, src, src_size);
-                    break;
-                case Mode::Indices:
-                    rc = meshopt_decodeIndexSequence(dst, count, stride, src, src_size);
-                    break;
+                case Mode::Attributes: rc = meshopt_decodeVertexBuffer(dst, count, stride, src, src_size); break;
+                case Mode::Triangles: rc = meshopt_decodeIndexBuffer(dst, count, stride, src, src_size); break;
+                case Mode::Indices: rc = meshopt_decodeIndexSequence(dst, count, stride, src, src_size); break;
             }
         }
         if (rc != 0) {
             decoded.resize(at);
-            return fail("MeshoptDecodeFailed", ptr, view,
-                        std::string(rc == -2 ? "the stream is truncated or has trailing bytes"
-                                             : "the stream is malformed") +
-                            " (meshoptimizer error " + std::to_string(rc) + ")");
+            return fail(
+                "MeshoptDecodeFailed", ptr, view,
+                std::string(rc == -2 ? "the stream is truncated or has trailing bytes" : "the stream is malformed") +
+                    " (meshoptimizer error " + std::to_string(rc) + ")");
         }
         if (count > 0) {
             switch (p.filter) {
-                case Filter::Octahedral:
-                    meshopt_decodeFilterOct(dst, count, stride);
-                    break;
-                case Filter::Quaternion:
-                    meshopt_decodeFilterQuat(dst, count, stride);
-                    break;
-                case Filter::Exponential:
-                    meshopt_decodeFilterExp(dst, count, stride);
-                    break;
+                case Filter::Octahedral: meshopt_decodeFilterOct(dst, count, stride); break;
+                case Filter::Quaternion: meshopt_decodeFilterQuat(dst, count, stride); break;
+                case Filter::Exponential: meshopt_decodeFilterExp(dst, count, stride); break;
                 case Filter::None:
-                case Filter::Color:
-                    break;
+                case Filter::Color: break;
             }
         }
         bv.buffer = decoded_buffer;
@@ -236,12 +223,37 @@ struct ViewDecoder {
                     const unsigned char* e = decoded.data() + base + i * stride + c * csize;
                     double v = 0;
                     switch (a.componentType) {
-                        case TINYGLTF_COMPONENT_TYPE_FLOAT: { float f; std::memcpy(&f, e, 4); v = f; break; }
-                        case TINYGLTF_COMPONENT_TYPE_BYTE: { std::int8_t x; std::memcpy(&x, e, 1); v = x; break; }
+                        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+                            float f;
+                            std::memcpy(&f, e, 4);
+                            v = f;
+                            break;
+                        }
+                        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+                            std::int8_t x;
+                            std::memcpy(&x, e, 1);
+                            v = x;
+                            break;
+                        }
                         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = *e; break;
-                        case TINYGLTF_COMPONENT_TYPE_SHORT: { std::int16_t x; std::memcpy(&x, e, 2); v = x; break; }
-                        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { std::uint16_t x; std::memcpy(&x, e, 2); v = x; break; }
-                        default: { std::uint32_t x; std::memcpy(&x, e, 4); v = x; break; }
+                        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+                            std::int16_t x;
+                            std::memcpy(&x, e, 2);
+                            v = x;
+                            break;
+                        }
+                        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+                            std::uint16_t x;
+                            std::memcpy(&x, e, 2);
+                            v = x;
+                            break;
+                        }
+                        default: {
+                            std::uint32_t x;
+                            std::memcpy(&x, e, 4);
+                            v = x;
+                            break;
+                        }
                     }
                     a.minValues[c] = std::min(a.minValues[c], v);
                     a.maxValues[c] = std::max(a.maxValues[c], v);
@@ -258,8 +270,8 @@ bool decode_meshopt(Document& doc, const std::vector<bool>& placeholder, diag::R
     ViewDecoder d{doc, placeholder, reporter, {}, static_cast<int>(m.buffers.size()), {}};
     bool ok = true, any = false;
     for (std::size_t v = 0; v < m.bufferViews.size(); ++v) {
-        for (const auto& [name, khr] : {std::pair{"EXT_meshopt_compression", false},
-                                        std::pair{"KHR_meshopt_compression", true}}) {
+        for (const auto& [name, khr] :
+             {std::pair{"EXT_meshopt_compression", false}, std::pair{"KHR_meshopt_compression", true}}) {
             if (m.bufferViews[v].extensions.count(name) == 0) continue;
             any = true;
             ok = d.decode_one(static_cast<int>(v), name, khr) && ok;

@@ -22,7 +22,9 @@ void copy_message(const std::string& message, char* error, std::size_t error_siz
     error[n] = '\0';
 }
 
-const draco::Mesh& mesh_of(const VerveDracoMesh* m) { return *reinterpret_cast<const draco::Mesh*>(m); }
+const draco::Mesh& mesh_of(const VerveDracoMesh* m) {
+    return *reinterpret_cast<const draco::Mesh*>(m);
+}
 
 VerveDracoMesh* decode(const unsigned char* data, std::size_t size, char* error, std::size_t error_size) {
     std::string why;
@@ -47,11 +49,17 @@ VerveDracoMesh* decode(const unsigned char* data, std::size_t size, char* error,
     return nullptr;
 }
 
-void release(VerveDracoMesh* m) { delete reinterpret_cast<draco::Mesh*>(m); }
+void release(VerveDracoMesh* m) {
+    delete reinterpret_cast<draco::Mesh*>(m);
+}
 
-std::uint32_t num_points(const VerveDracoMesh* m) { return mesh_of(m).num_points(); }
+std::uint32_t num_points(const VerveDracoMesh* m) {
+    return mesh_of(m).num_points();
+}
 
-std::uint32_t num_faces(const VerveDracoMesh* m) { return mesh_of(m).num_faces(); }
+std::uint32_t num_faces(const VerveDracoMesh* m) {
+    return mesh_of(m).num_faces();
+}
 
 int attribute_components(const VerveDracoMesh* m, std::uint32_t unique_id) {
     const draco::PointAttribute* att = mesh_of(m).GetAttributeByUniqueId(unique_id);

@@ -147,14 +147,13 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
     if (doc.binary) {
         ok = loader.LoadBinaryFromMemory(&doc.model, &err, &warn, parsed.data(), length, base);
     } else {
-        ok = loader.LoadASCIIFromString(&doc.model, &err, &warn, reinterpret_cast<const char*>(parsed.data()),
-                                        length, base);
+        ok = loader.LoadASCIIFromString(&doc.model, &err, &warn, reinterpret_cast<const char*>(parsed.data()), length,
+                                        base);
     }
     if (!warn.empty()) reporter.warning("GltfLoadWarning", file, "", first_line_trimmed(warn));
     if (!ok) {
-        reporter.error(
-            "GltfParseError", file, "",
-            err.empty() ? std::string("tinygltf could not parse the file") : first_line_trimmed(err));
+        reporter.error("GltfParseError", file, "",
+                       err.empty() ? std::string("tinygltf could not parse the file") : first_line_trimmed(err));
         return std::nullopt;
     }
     if (!decompress(doc, *fixups, reporter)) return std::nullopt;
@@ -183,8 +182,7 @@ std::optional<Document> load_from_memory(const std::vector<std::uint8_t>& bytes,
     return doc;
 }
 
-std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter,
-                             LoadFailure& failure) {
+std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter, LoadFailure& failure) {
     return load(path, Options{}, reporter, failure);
 }
 
@@ -200,16 +198,15 @@ std::optional<std::vector<std::string>> referenced_files(const std::filesystem::
     SandboxedFiles files(path.parent_path(), no_memory_limit, 0);
     const std::string_view text = json_text(*bytes);
     const auto root = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
-    if (!check_before_loading(root, bytes->size(), path.string(), path.parent_path(), no_memory_limit, files,
-                              reporter))
+    if (!check_before_loading(root, bytes->size(), path.string(), path.parent_path(), no_memory_limit, files, reporter))
         return std::nullopt;
     std::vector<std::string> out;
     for (const auto& f : files.allowed()) out.push_back(std::filesystem::path(f).lexically_normal().string());
     return out;
 }
 
-std::optional<Document> load(const std::filesystem::path& path, const Options& options,
-                             diag::Reporter& reporter, LoadFailure& failure) {
+std::optional<Document> load(const std::filesystem::path& path, const Options& options, diag::Reporter& reporter,
+                             LoadFailure& failure) {
     const std::string file = path.string();
     auto bytes = fmt::read_file(path);  // an input over the memory limit is refused with MemoryLimit
     if (!bytes) {

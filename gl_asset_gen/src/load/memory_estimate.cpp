@@ -142,7 +142,8 @@ MemoryEstimate estimate_memory(const Document& doc, std::uint64_t input_bytes, s
             const std::uint64_t indices = p.indices >= 0 ? accessor_count(m, p.indices) : vertices;
             if (p.attributes.count("NORMAL") == 0) vertices = std::max(vertices, indices);  // flat normals unweld
             std::uint64_t attribute_bytes = 0, target_bytes = 0;
-            for (const auto& [name, acc] : p.attributes) attribute_bytes = add(attribute_bytes, accessor_float_bytes(m, acc));
+            for (const auto& [name, acc] : p.attributes)
+                attribute_bytes = add(attribute_bytes, accessor_float_bytes(m, acc));
             for (const auto& target : p.targets) {
                 for (const auto& [name, acc] : target) target_bytes = add(target_bytes, accessor_float_bytes(m, acc));
             }

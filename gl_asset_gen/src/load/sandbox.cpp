@@ -23,9 +23,8 @@ bool has_scheme(const std::string& uri) {
     if (colon == std::string::npos || colon == 0) return false;
     const auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
     if (!alpha(uri[0])) return false;
-    return std::all_of(uri.begin(), uri.begin() + static_cast<std::ptrdiff_t>(colon), [&](char c) {
-        return alpha(c) || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
-    });
+    return std::all_of(uri.begin(), uri.begin() + static_cast<std::ptrdiff_t>(colon),
+                       [&](char c) { return alpha(c) || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.'; });
 }
 
 // tinygltf's JoinPath.
@@ -64,23 +63,19 @@ fs::path canonical_or_normal(const fs::path& p) {
 std::vector<fs::path> roots_of(const fs::path& base_dir, const Options& options, bool canonical) {
     std::vector<fs::path> roots;
     roots.push_back(canonical ? canonical_or_normal(base_dir) : absolute_normal(base_dir));
-    for (const auto& r : options.allowed_roots) roots.push_back(canonical ? canonical_or_normal(r) : absolute_normal(r));
+    for (const auto& r : options.allowed_roots)
+        roots.push_back(canonical ? canonical_or_normal(r) : absolute_normal(r));
     return roots;
 }
 
 std::string describe(fs::file_type t) {
     switch (t) {
-        case fs::file_type::directory:
-            return "a directory";
-        case fs::file_type::fifo:
-            return "a FIFO";
-        case fs::file_type::socket:
-            return "a socket";
+        case fs::file_type::directory: return "a directory";
+        case fs::file_type::fifo: return "a FIFO";
+        case fs::file_type::socket: return "a socket";
         case fs::file_type::block:
-        case fs::file_type::character:
-            return "a device";
-        default:
-            return "not a regular file";
+        case fs::file_type::character: return "a device";
+        default: return "not a regular file";
     }
 }
 
@@ -115,8 +110,8 @@ Expected<ResolvedUri> resolve_uri(const std::string& uri, const fs::path& base_d
         if (!tinygltf::IsDataURI(uri)) {
             return make_error("UriScheme", file, pointer,
                               "a data: URI must be base64 of application/octet-stream, application/gltf-buffer, "
-                              "image/png or image/jpeg (\"" + uri.substr(0, std::min<std::size_t>(uri.size(), 40)) +
-                                  "...\")");
+                              "image/png or image/jpeg (\"" +
+                                  uri.substr(0, std::min<std::size_t>(uri.size(), 40)) + "...\")");
         }
         r.data = true;
         return r;
@@ -147,8 +142,9 @@ Expected<ResolvedUri> resolve_uri(const std::string& uri, const fs::path& base_d
     const fs::path real = fs::canonical(r.open_path, ec);
     if (ec || !inside_any(real, roots_of(base_dir, options, true))) {
         return make_error("UriEscapesRoot", file, pointer,
-                          "\"" + uri + "\" resolves, through a symlink, outside the asset's directory "
-                          "(allow another directory with --allow-root)");
+                          "\"" + uri +
+                              "\" resolves, through a symlink, outside the asset's directory "
+                              "(allow another directory with --allow-root)");
     }
     if (!fs::is_regular_file(status)) {
         return make_error("UriNotAFile", file, pointer, "\"" + uri + "\" is " + describe(status.type()));

@@ -14,18 +14,18 @@
 #include <tbb/task_group.h>
 
 #include "verve/formats/file_io.h"
-#include "verve/gl_asset_gen/scene/bake_transforms.h"
-#include "verve/gl_asset_gen/scene/instancing.h"
-#include "verve/gl_asset_gen/textures/materials.h"
-#include "verve/gl_asset_gen/scene/morph.h"
-#include "verve/gl_asset_gen/output/report.h"
-#include "verve/gl_asset_gen/scene/skin.h"
-#include "verve/gl_asset_gen/textures/spec_gloss.h"
-#include "verve/gl_asset_gen/geometry/tangents.h"
-#include "verve/gl_asset_gen/validate/validate.h"
-#include "verve/gl_asset_gen/geometry/variants.h"
 #include "verve/gl_asset_gen/geometry/geometry_encode.h"
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
+#include "verve/gl_asset_gen/geometry/tangents.h"
+#include "verve/gl_asset_gen/geometry/variants.h"
+#include "verve/gl_asset_gen/output/report.h"
+#include "verve/gl_asset_gen/scene/bake_transforms.h"
+#include "verve/gl_asset_gen/scene/instancing.h"
+#include "verve/gl_asset_gen/scene/morph.h"
+#include "verve/gl_asset_gen/scene/skin.h"
+#include "verve/gl_asset_gen/textures/materials.h"
+#include "verve/gl_asset_gen/textures/spec_gloss.h"
+#include "verve/gl_asset_gen/validate/validate.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -51,7 +51,8 @@ fmt::Flush flush_of(const Options& options) {
 // coded instead (int16-meshopt within the position budget of the geometry, morph.h).
 MorphAtlasOptions morph_atlas_options(const Options& o) {
     MorphAtlasOptions m;
-    m.encoding = o.morph_precision == MorphPrecision::F32 ? vmesh::MorphEncoding::Rgba32f : vmesh::MorphEncoding::Rgba16f;
+    m.encoding =
+        o.morph_precision == MorphPrecision::F32 ? vmesh::MorphEncoding::Rgba32f : vmesh::MorphEncoding::Rgba16f;
     m.max_width = o.morph_atlas_width;
     m.coded = o.geometry.level == GeometryLevel::Compressed && o.morph_precision == MorphPrecision::F16;
     m.position_budget = o.geometry.quantize.position_budget;
@@ -60,11 +61,7 @@ MorphAtlasOptions morph_atlas_options(const Options& o) {
 
 struct Builder {
     Builder(const Document& d, const Options& o, diag::Reporter& r)
-        : doc(d),
-          options(o),
-          reporter(r),
-          textures(d, o),
-          atlas(morph_atlas_options(o)) {}
+        : doc(d), options(o), reporter(r), textures(d, o), atlas(morph_atlas_options(o)) {}
 
     const Document& doc;
     const Options& options;
@@ -139,7 +136,7 @@ struct Builder {
         vmesh::Node node;
         std::size_t first = 0;  // into placed
         std::size_t count = 0;
-        std::vector<vmesh::Instance> instances;  // non-empty: drawn instanced
+        std::vector<vmesh::Instance> instances;       // non-empty: drawn instanced
         std::vector<vmesh::MorphTarget> morph_table;  // the mesh's targets as this node weights them
     };
     std::vector<Local> locals;
@@ -195,8 +192,7 @@ struct Builder {
             }
             Local item;
             item.g = std::move(**read);
-            const auto& prim =
-                doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
+            const auto& prim = doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
             item.pointer = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
             const MaterialPlan& mp = plan(prim.material);
             if (mp.baked_transform) {
@@ -214,8 +210,8 @@ struct Builder {
             const StreamNeeds needs = stream_needs(s.textures, mp.material);
             if (needs.tangent) {
                 if (item.g.tangent.empty()) {
-                    item.tangent_set = static_cast<int>(
-                        mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord);
+                    item.tangent_set =
+                        static_cast<int>(mp.material.slots[static_cast<std::size_t>(TextureSlot::Normal)].texcoord);
                     ++out.stats.tangents_generated;
                 } else {
                     ++out.stats.tangents_kept;
@@ -387,9 +383,8 @@ struct Builder {
             xf = transforms.back().get();
             if (xf->degenerate) {
                 ++out.stats.degenerate_nodes;
-                reporter.warning(
-                    "DegenerateTransform", doc.file, ptr,
-                    "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
+                reporter.warning("DegenerateTransform", doc.file, ptr,
+                                 "the node's world transform has a zero (or near-zero) scale; its geometry collapses");
             }
             if (xf->mirrored) ++out.stats.mirrored_nodes;
             if (uses[n.mesh]++ > 0) ++out.stats.flattened_copies;
@@ -409,8 +404,7 @@ struct Builder {
         pn.instances = plan.instances;
         pn.morph_table = std::move(*table);
         pn.first = placed.size();
-        for (std::size_t p = 0; p < mesh.primitives.size(); ++p)
-            gather_primitive(n.mesh, static_cast<int>(p), xf);
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) gather_primitive(n.mesh, static_cast<int>(p), xf);
         pn.count = placed.size() - pn.first;
         if (pn.count > 0) pending_nodes.push_back(std::move(pn));
     }
@@ -509,14 +503,13 @@ static std::optional<Compiled> compile_validated(const Document& input, const Op
     return std::move(b.out);
 }
 
-
 // Validation, then the pipeline. The data checks (validate_model_data) read every accessor, and so
 // does the compilation, which trusts none of them (primitives.cpp checks every index,
 // accessors.cpp every sparse substitution, non-finite values are zeroed): so the two run side by
 // side, and the report lists the checks' findings first, then the compilation's only when the
 // checks found no error, exactly as if they had run one after the other.
-static std::optional<Compiled> compile_impl(const Document& input, const Options& options,
-                                            diag::Reporter& reporter, bool check_model) {
+static std::optional<Compiled> compile_impl(const Document& input, const Options& options, diag::Reporter& reporter,
+                                            bool check_model) {
     validate_structure(input, reporter);
     if (reporter.has_errors()) {
         report_ignored_animations(input, options, reporter);
@@ -553,8 +546,8 @@ static RunResult run_impl(const std::filesystem::path& input, const std::filesys
     auto finish = [&](diag::ExitCode exit) {
         result.exit = exit;
         if (report) {
-            const std::string json = report_json(input.filename().string(), output.filename().string(), exit,
-                                                 result.stats, reporter);
+            const std::string json =
+                report_json(input.filename().string(), output.filename().string(), exit, result.stats, reporter);
             const std::vector<std::uint8_t> bytes(json.begin(), json.end());
             if (auto w = fmt::write_file_atomic(*report, bytes, flush_of(options)); !w) {
                 reporter.error("IoError", report->string(), "", w.error().message);

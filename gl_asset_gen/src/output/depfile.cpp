@@ -18,9 +18,7 @@ Expected<std::string> depfile_escape(const std::string& path) {
                 out += '\\';
                 out += c;
                 break;
-            case '$':
-                out += "$$";
-                break;
+            case '$': out += "$$"; break;
             case '\n':
             case '\r':
             case '\t':
@@ -29,8 +27,7 @@ Expected<std::string> depfile_escape(const std::string& path) {
                 return make_error("DepfileUnrepresentable", path, "",
                                   "a depfile cannot name a path holding a newline, tab, carriage return, "
                                   "backslash or NUL so that both Make and Ninja read it back");
-            default:
-                out += c;
+            default: out += c;
         }
     }
     return out;

@@ -27,8 +27,8 @@ nlohmann::ordered_json texture_reports_json(const std::vector<TextureReport>& re
                               {"psnr_db", psnr},
                               {"max_error", e.max_error}});
         }
-        nlohmann::ordered_json t = {{"role", r.role},       {"encoding", r.encoding}, {"quality", r.quality},
-                                    {"width", r.width},     {"height", r.height},     {"levels", r.levels},
+        nlohmann::ordered_json t = {{"role", r.role},          {"encoding", r.encoding}, {"quality", r.quality},
+                                    {"width", r.width},        {"height", r.height},     {"levels", r.levels},
                                     {"stored_bytes", r.bytes}, {"reason", r.reason}};
         if (r.role == "normal" && r.lossy_error > 0) t["lossy_rms_degrees"] = r.lossy_error;
         if (r.role == "linear" && r.lossy_error > 0) t["lossy_psnr_db"] = r.lossy_error;
@@ -40,8 +40,8 @@ nlohmann::ordered_json texture_reports_json(const std::vector<TextureReport>& re
 
 }  // namespace
 
-std::string report_json(const std::string& input, const std::string& output, diag::ExitCode exit,
-                        const CompileStats& s, const diag::Reporter& reporter) {
+std::string report_json(const std::string& input, const std::string& output, diag::ExitCode exit, const CompileStats& s,
+                        const diag::Reporter& reporter) {
     nlohmann::ordered_json j;
     j["generator"] = kGeneratorName;
     j["version"] = kGeneratorVersion;
@@ -78,10 +78,11 @@ std::string report_json(const std::string& input, const std::string& output, dia
     auto targets = nlohmann::ordered_json::array();
     std::array<std::uint32_t, 3> min_bits{99, 99, 99}, max_bits{0, 0, 0};
     for (std::size_t t = 0; t < s.morph.table.size(); ++t) {
-        targets.push_back({{"name", s.morph.table[t].name},
-                           {"default_weight", s.morph.table[t].default_weight},
-                           {"max_error", s.morph.table[t].max_error},
-                           {"max_normal_error", t < s.morph.target_normal_error.size() ? s.morph.target_normal_error[t] : 0.0}});
+        targets.push_back(
+            {{"name", s.morph.table[t].name},
+             {"default_weight", s.morph.table[t].default_weight},
+             {"max_error", s.morph.table[t].max_error},
+             {"max_normal_error", t < s.morph.target_normal_error.size() ? s.morph.target_normal_error[t] : 0.0}});
         if (!coded) continue;
         targets.back()["bits"] = s.morph.target_bits[t];
         targets.back()["max_tangent_error_degrees"] = s.morph.target_tangent_error[t];
@@ -124,8 +125,7 @@ std::string report_json(const std::string& input, const std::string& output, dia
             diags.back()["tolerated_error"] = true;
             ++tolerated;
         }
-        if (d.code == "UNSUPPORTED_EXTENSION")
-            unsupported.push_back(d.message.substr(0, d.message.find(' ')));
+        if (d.code == "UNSUPPORTED_EXTENSION") unsupported.push_back(d.message.substr(0, d.message.find(' ')));
     }
     j["diagnostics"] = diags;
     j["tolerated_errors"] = tolerated;

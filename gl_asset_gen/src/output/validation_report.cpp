@@ -21,7 +21,8 @@ std::string info_json(const json& root) {
     const auto asset = root.find("asset");
     if (asset != root.end() && asset->is_object()) {
         if (asset->contains("version") && (*asset)["version"].is_string()) info["version"] = (*asset)["version"];
-        if (asset->contains("generator") && (*asset)["generator"].is_string()) info["generator"] = (*asset)["generator"];
+        if (asset->contains("generator") && (*asset)["generator"].is_string())
+            info["generator"] = (*asset)["generator"];
     }
     for (const char* k : {"extensionsUsed", "extensionsRequired"}) {
         if (root.contains(k) && root[k].is_array()) info[k] = root[k];
@@ -52,19 +53,23 @@ std::string info_json(const json& root) {
                 std::uint64_t n = 0;
                 if (attrs.contains("POSITION")) {
                     if (const auto i = validation::as_index(attrs["POSITION"])) {
-                        if (const json* a = validation::element(root, "accessors", *i)) n = validation::get_or(*a, "count", std::uint64_t{0});
+                        if (const json* a = validation::element(root, "accessors", *i))
+                            n = validation::get_or(*a, "count", std::uint64_t{0});
                     }
                 }
                 vertices += n;
                 std::uint64_t elements = n;
                 if (prim.contains("indices")) {
                     if (const auto i = validation::as_index(prim["indices"])) {
-                        if (const json* a = validation::element(root, "accessors", *i)) elements = validation::get_or(*a, "count", std::uint64_t{0});
+                        if (const json* a = validation::element(root, "accessors", *i))
+                            elements = validation::get_or(*a, "count", std::uint64_t{0});
                     }
                 }
                 const long mode = validation::get_or(prim, "mode", 4L);
-                if (mode == 4) triangles += elements / 3;
-                else if ((mode == 5 || mode == 6) && elements >= 3) triangles += elements - 2;
+                if (mode == 4)
+                    triangles += elements / 3;
+                else if ((mode == 5 || mode == 6) && elements >= 3)
+                    triangles += elements - 2;
             }
         }
     }

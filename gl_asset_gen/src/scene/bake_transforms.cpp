@@ -107,8 +107,7 @@ std::vector<Placement> scene_placements(const tinygltf::Model& model) {
         out.push_back(p);
         const auto& children = model.nodes[static_cast<std::size_t>(p.node)].children;
         for (auto it = children.rbegin(); it != children.rend(); ++it) {
-            stack.push_back(
-                {*it, multiply(p.world, local_matrix(model.nodes[static_cast<std::size_t>(*it)]))});
+            stack.push_back({*it, multiply(p.world, local_matrix(model.nodes[static_cast<std::size_t>(*it)]))});
         }
     }
     return out;
@@ -139,8 +138,7 @@ void bake(Geometry& g, const BakeTransform& t) {
     for (std::size_t v = 0; v < n; ++v) {
         float* p = &g.position[v * 3];
         const double x = p[0], y = p[1], z = p[2];
-        for (int r = 0; r < 3; ++r)
-            p[r] = static_cast<float>(m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r]);
+        for (int r = 0; r < 3; ++r) p[r] = static_cast<float>(m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r]);
     }
     const auto& k = t.normal;
     Vec3 world_n{0, 0, 1};
@@ -148,28 +146,24 @@ void bake(Geometry& g, const BakeTransform& t) {
         if (!g.normal.empty()) {
             float* q = &g.normal[v * 3];
             const double x = q[0], y = q[1], z = q[2];
-            Vec3 r{k[0] * x + k[3] * y + k[6] * z, k[1] * x + k[4] * y + k[7] * z,
-                   k[2] * x + k[5] * y + k[8] * z};
+            Vec3 r{k[0] * x + k[3] * y + k[6] * z, k[1] * x + k[4] * y + k[7] * z, k[2] * x + k[5] * y + k[8] * z};
             const double len = length(r);
-            world_n =
-                (len > 0 && std::isfinite(len)) ? Vec3{r[0] / len, r[1] / len, r[2] / len} : Vec3{0, 0, 1};
+            world_n = (len > 0 && std::isfinite(len)) ? Vec3{r[0] / len, r[1] / len, r[2] / len} : Vec3{0, 0, 1};
             for (int i = 0; i < 3; ++i) q[i] = static_cast<float>(world_n[i]);
         }
         if (!g.tangent.empty()) {
             float* q = &g.tangent[v * 4];
             const double x = q[0], y = q[1], z = q[2];
-            Vec3 r{m[0] * x + m[4] * y + m[8] * z, m[1] * x + m[5] * y + m[9] * z,
-                   m[2] * x + m[6] * y + m[10] * z};
+            Vec3 r{m[0] * x + m[4] * y + m[8] * z, m[1] * x + m[5] * y + m[9] * z, m[2] * x + m[6] * y + m[10] * z};
             const double len = length(r);
-            const Vec3 u = (len > 0 && std::isfinite(len)) ? Vec3{r[0] / len, r[1] / len, r[2] / len}
-                                                           : orthogonal(world_n);
+            const Vec3 u =
+                (len > 0 && std::isfinite(len)) ? Vec3{r[0] / len, r[1] / len, r[2] / len} : orthogonal(world_n);
             for (int i = 0; i < 3; ++i) q[i] = static_cast<float>(u[i]);
             q[3] = (q[3] < 0) != t.mirrored ? -1.0f : 1.0f;
         }
     }
     if (t.mirrored) {
-        for (std::size_t i = 0; i + 2 < g.indices.size(); i += 3)
-            std::swap(g.indices[i + 1], g.indices[i + 2]);
+        for (std::size_t i = 0; i + 2 < g.indices.size(); i += 3) std::swap(g.indices[i + 1], g.indices[i + 2]);
     }
 }
 

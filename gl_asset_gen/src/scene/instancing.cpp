@@ -67,17 +67,16 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
                               "is not an EXT_mesh_gpu_instancing attribute (TRANSLATION, ROTATION, SCALE)");
         }
         const tinygltf::Value& index = attributes.Get(key);
-        if (!index.IsNumber())
-            return make_error("BadInstanceAttribute", doc.file, here, "is not an accessor index");
+        if (!index.IsNumber()) return make_error("BadInstanceAttribute", doc.file, here, "is not an accessor index");
         const int accessor = index.GetNumberAsInt();
         auto data = read_accessor(doc, accessor, here);
         if (!data) return data.error();
         const auto& a = doc.model.accessors[static_cast<std::size_t>(accessor)];
         const bool rotation = want->components == 4;
         const bool float_ok = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-        const bool norm_ok = rotation && a.normalized &&
-                             (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
-                              a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
+        const bool norm_ok =
+            rotation && a.normalized &&
+            (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
         if (data->components != want->components || (!float_ok && !norm_ok) ||
             a.type != (rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3)) {
             return make_error("BadInstanceAttribute", doc.file, here,
@@ -107,8 +106,8 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
     return std::optional<std::vector<Mat4>>{std::move(out)};
 }
 
-Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vector<Placement>& placements,
-                                           bool flatten, InstancingStats& stats) {
+Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vector<Placement>& placements, bool flatten,
+                                           InstancingStats& stats) {
     struct Use {
         const Placement* placement;
         std::optional<std::vector<Mat4>> gpu;  // EXT_mesh_gpu_instancing local matrices
@@ -132,8 +131,8 @@ Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vecto
             groups[{n.mesh, weights_of(doc, n)}].push_back(u);
         }
         for (const auto& [key, members] : groups) {
-            const bool any_gpu = std::any_of(members.begin(), members.end(),
-                                             [&uses](std::size_t u) { return uses[u].gpu.has_value(); });
+            const bool any_gpu =
+                std::any_of(members.begin(), members.end(), [&uses](std::size_t u) { return uses[u].gpu.has_value(); });
             if (any_gpu || members.size() >= kMinSharedUses)
                 for (std::size_t u : members) group_of[u] = &members;
         }
@@ -152,7 +151,8 @@ Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vecto
                     plan.instances.push_back(make_instance(mp.world, mp.node));
                     continue;
                 }
-                for (const Mat4& local : *uses[m].gpu) plan.instances.push_back(make_instance(multiply(mp.world, local), mp.node));
+                for (const Mat4& local : *uses[m].gpu)
+                    plan.instances.push_back(make_instance(multiply(mp.world, local), mp.node));
             }
             ++stats.instanced_nodes;
             stats.instances += plan.instances.size();

@@ -61,15 +61,14 @@ std::optional<diag::Diagnostic> read_delta(const Document& doc, const std::map<s
                               " components, but a morph target's " + name + " is VEC3");
     }
     if (data->count != count) {
-        return make_error("MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file, here,
-                          "has " + std::to_string(data->count) + " elements, but POSITION has " +
-                              std::to_string(count));
+        return make_error(
+            "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file, here,
+            "has " + std::to_string(data->count) + " elements, but POSITION has " + std::to_string(count));
     }
     const std::uint64_t bad = zero_non_finite(*data);
     if (bad > 0) {
         reporter.warning("ACCESSOR_INVALID_FLOAT", doc.file, "/accessors/" + std::to_string(it->second),
-                         std::to_string(bad) + " non-finite values in a morph target's " + name +
-                             " replaced by 0");
+                         std::to_string(bad) + " non-finite values in a morph target's " + name + " replaced by 0");
     }
     // An all-zero delta (a common placeholder) is stored as the absent stream it is equivalent to.
     if (std::all_of(data->values.begin(), data->values.end(), [](float v) { return v == 0.0f; })) return std::nullopt;
@@ -80,8 +79,7 @@ std::optional<diag::Diagnostic> read_delta(const Document& doc, const std::map<s
 }  // namespace
 
 std::optional<diag::Diagnostic> read_morph_targets(const Document& doc, const tinygltf::Primitive& prim,
-                                                   const std::string& prim_ptr, Geometry& g,
-                                                   diag::Reporter& reporter) {
+                                                   const std::string& prim_ptr, Geometry& g, diag::Reporter& reporter) {
     g.targets.clear();
     g.targets.resize(prim.targets.size());
     bool warned = false;
@@ -92,8 +90,7 @@ std::optional<diag::Diagnostic> read_morph_targets(const Document& doc, const ti
             (void)accessor;
             if (name != "POSITION" && name != "NORMAL" && name != "TANGENT" && !warned) {
                 reporter.warning("MorphAttributeIgnored", doc.file, ptr + "/" + diag::pointer_token(name),
-                                 "vmesh morphs positions, normals and tangents only; " + name +
-                                     " deltas are ignored");
+                                 "vmesh morphs positions, normals and tangents only; " + name + " deltas are ignored");
                 warned = true;
             }
         }
@@ -153,7 +150,7 @@ void prune_morph_streams(Geometry& g) {
 }
 
 void bake_morph_targets(Geometry& g, const BakeTransform& xf) {
-    const double* m = xf.world.data();  // column-major 4x4: column c starts at m + 4c
+    const double* m = xf.world.data();   // column-major 4x4: column c starts at m + 4c
     const double* k = xf.normal.data();  // column-major 3x3
     for (auto& t : g.targets) {
         for (std::size_t v = 0; v < g.vertex_count; ++v) {
@@ -194,7 +191,7 @@ void morphed_bounds(const Geometry& g, vmesh::MorphEncoding encoding, std::array
 }
 
 Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc, int node_index,
-                                                              diag::Reporter& reporter) {
+                                                             diag::Reporter& reporter) {
     const auto& node = doc.model.nodes[static_cast<std::size_t>(node_index)];
     const auto& mesh = doc.model.meshes[static_cast<std::size_t>(node.mesh)];
     const std::string mptr = "/meshes/" + std::to_string(node.mesh);
@@ -225,16 +222,15 @@ Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc
         return std::nullopt;
     };
     if (auto e = weights_from(mesh.weights, mptr + "/weights", "MESH_INVALID_WEIGHTS_COUNT")) return *e;
-    if (auto e = weights_from(node.weights, "/nodes/" + std::to_string(node_index) + "/weights",
-                              "NODE_WEIGHTS_INVALID"))
+    if (auto e =
+            weights_from(node.weights, "/nodes/" + std::to_string(node_index) + "/weights", "NODE_WEIGHTS_INVALID"))
         return *e;
     if (mesh.extras.Has("targetNames")) {
         const auto& names = mesh.extras.Get("targetNames");
         bool ok = names.IsArray() && names.ArrayLen() == count;
         for (std::size_t t = 0; ok && t < count; ++t) ok = names.Get(static_cast<int>(t)).IsString();
         if (ok) {
-            for (std::size_t t = 0; t < count; ++t)
-                table[t].name = names.Get(static_cast<int>(t)).Get<std::string>();
+            for (std::size_t t = 0; t < count; ++t) table[t].name = names.Get(static_cast<int>(t)).Get<std::string>();
         } else {
             reporter.warning("MorphNamesIgnored", doc.file, mptr + "/extras/targetNames",
                              "is not an array of " + std::to_string(count) + " strings; the targets stay unnamed");
@@ -280,9 +276,9 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
                               std::to_string(vmesh::kMaxTextureSize) + " rows)");
     }
     if (height > 2048) {
-        reporter.warning("MorphAtlasBeyondWebGL2", file, "/meshes",
-                         "the morph atlas has " + std::to_string(height) +
-                             " rows; WebGL2 guarantees only 2048 (MAX_TEXTURE_SIZE)");
+        reporter.warning(
+            "MorphAtlasBeyondWebGL2", file, "/meshes",
+            "the morph atlas has " + std::to_string(height) + " rows; WebGL2 guarantees only 2048 (MAX_TEXTURE_SIZE)");
     }
     vmesh::MorphAtlas& atlas = mesh.morph;
     atlas.width = static_cast<std::uint32_t>(width);
@@ -406,7 +402,8 @@ void MorphAtlasBuilder::code_atlas(vmesh::Mesh& mesh, const std::string& file, d
                 float a[3], b[3];
                 std::memcpy(a, exact.data() + i * 16, 12);
                 std::memcpy(b, atlas.texels.data() + i * 16, 12);
-                const double e = std::sqrt((double{a[0]} - b[0]) * (double{a[0]} - b[0]) + (double{a[1]} - b[1]) * (double{a[1]} - b[1]) +
+                const double e = std::sqrt((double{a[0]} - b[0]) * (double{a[0]} - b[0]) +
+                                           (double{a[1]} - b[1]) * (double{a[1]} - b[1]) +
                                            (double{a[2]} - b[2]) * (double{a[2]} - b[2]));
                 double& worst = normal_error[s.morph_first_target + t];
                 worst = std::max(worst, e);

@@ -141,9 +141,9 @@ struct SkinBaker {
             }
             if (read->components != 16 || read->count < skin.joints.size()) {
                 error("InvalidInverseBindMatrices", ptr + "/inverseBindMatrices",
-                      "accessor " + std::to_string(skin.inverseBindMatrices) + " has " +
-                          std::to_string(read->count) + " elements of " + std::to_string(read->components) +
-                          " components, but the skin needs " + std::to_string(skin.joints.size()) + " MAT4");
+                      "accessor " + std::to_string(skin.inverseBindMatrices) + " has " + std::to_string(read->count) +
+                          " elements of " + std::to_string(read->components) + " components, but the skin needs " +
+                          std::to_string(skin.joints.size()) + " MAT4");
                 return nullptr;
             }
             for (float v : read->values) {
@@ -159,8 +159,8 @@ struct SkinBaker {
             const int node = skin.joints[k];
             if (node < 0 || static_cast<std::size_t>(node) >= in.model.nodes.size()) {
                 error("UNRESOLVED_REFERENCE", ptr + "/joints/" + std::to_string(k),
-                      "is " + std::to_string(node) + ", but the asset has " +
-                          std::to_string(in.model.nodes.size()) + " nodes");
+                      "is " + std::to_string(node) + ", but the asset has " + std::to_string(in.model.nodes.size()) +
+                          " nodes");
                 return nullptr;
             }
             Mat4 inv = kIdentity;
@@ -330,7 +330,8 @@ void report_ignored_animations(const Document& doc, const Options& options, diag
     for (std::size_t i = 0; i < doc.model.animations.size(); ++i) {
         const auto& a = doc.model.animations[i];
         const std::string what = "animation" + (a.name.empty() ? std::string() : " \"" + a.name + "\"") + " (" +
-                                 std::to_string(a.channels.size()) + " channels) is not compiled: vmesh stores "
+                                 std::to_string(a.channels.size()) +
+                                 " channels) is not compiled: vmesh stores "
                                  "no animation, the rest pose is kept";
         if (options.strict) {
             reporter.error("AnimationIgnored", doc.file, "/animations/" + std::to_string(i), what + " (--strict)");
@@ -348,7 +349,9 @@ std::optional<Document> bake_skins(const Document& doc, const Options& options, 
     }
     if (skinned.empty()) return std::nullopt;
     std::optional<Document> out = doc;
-    SkinBaker baker{doc, *out, options, reporter, world_matrices(doc.model), {}, static_cast<int>(doc.model.buffers.size()), {}, false};
+    SkinBaker baker{
+        doc, *out, options, reporter, world_matrices(doc.model), {}, static_cast<int>(doc.model.buffers.size()),
+        {},  false};
     std::map<std::pair<int, int>, int> baked;  // (mesh, skin) -> baked mesh
     const int scene = chosen_scene(doc.model);
     for (int node : skinned) {
@@ -360,8 +363,9 @@ std::optional<Document> bake_skins(const Document& doc, const Options& options, 
                             std::to_string(doc.model.skins.size()) + " skins");
             continue;
         }
-        const std::string what = "the skinned mesh is baked in its rest pose (joint world matrices x inverse "
-                                 "bind matrices); the node's own transform is ignored, as glTF specifies";
+        const std::string what =
+            "the skinned mesh is baked in its rest pose (joint world matrices x inverse "
+            "bind matrices); the node's own transform is ignored, as glTF specifies";
         if (options.strict) {
             reporter.error("SkinBaked", doc.file, ptr, what + " (--strict: vmesh has no skinning)");
             baker.failed = true;
@@ -369,7 +373,8 @@ std::optional<Document> bake_skins(const Document& doc, const Options& options, 
         }
         reporter.warning("SkinBaked", doc.file, ptr, what);
         auto it = baked.find({n.mesh, n.skin});
-        if (it == baked.end()) it = baked.emplace(std::make_pair(n.mesh, n.skin), baker.bake_mesh(n.mesh, n.skin)).first;
+        if (it == baked.end())
+            it = baked.emplace(std::make_pair(n.mesh, n.skin), baker.bake_mesh(n.mesh, n.skin)).first;
         if (it->second < 0) continue;
         tinygltf::Node placed = n;
         placed.matrix.clear();

@@ -103,8 +103,7 @@ std::optional<DirectImage> decode_png(const std::vector<std::uint8_t>& bytes) {
     image.width = big_endian(&bytes[16]);
     image.height = big_endian(&bytes[20]);
     const int depth = bytes[24];
-    if (depth > 8 || image.width == 0 || image.height == 0 || image.width > kMaxEdge ||
-        image.height > kMaxEdge)
+    if (depth > 8 || image.width == 0 || image.height == 0 || image.width > kMaxEdge || image.height > kMaxEdge)
         return std::nullopt;  // 16-bit: OpenImageIO keeps every bit for the mip filter
     auto rgba = vmesh::decode_level(vmesh::ImageFormat::Png, bytes, image.width, image.height);
     if (!rgba) {

@@ -17,8 +17,8 @@ struct VerveDecodedImage {
 
 // Decodes PNG or JPEG bytes (`is_png` selects the plugin). Returns 0 on success; otherwise writes
 // a NUL-terminated message of at most `error_size` bytes to `error`.
-using VerveDecodeImageFn = int (*)(const std::uint8_t* bytes, std::size_t size, int is_png,
-                                   VerveDecodedImage* out, char* error, std::size_t error_size);
+using VerveDecodeImageFn = int (*)(const std::uint8_t* bytes, std::size_t size, int is_png, VerveDecodedImage* out,
+                                   char* error, std::size_t error_size);
 using VerveFreeImageFn = void (*)(VerveDecodedImage* image);
 
 inline constexpr const char* kVerveDecodeImageSymbol = "verve_gl_asset_gen_decode_image";

@@ -23,9 +23,11 @@ int fail(char* error, std::size_t size, const std::string& message) {
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) int verve_gl_asset_gen_decode_image(
-    const std::uint8_t* bytes, std::size_t size, int is_png, VerveDecodedImage* out, char* error,
-    std::size_t error_size) {
+extern "C" __attribute__((visibility("default"))) int verve_gl_asset_gen_decode_image(const std::uint8_t* bytes,
+                                                                                      std::size_t size, int is_png,
+                                                                                      VerveDecodedImage* out,
+                                                                                      char* error,
+                                                                                      std::size_t error_size) {
     try {
         OIIO::Filesystem::IOMemReader reader(bytes, size);
         // glTF colours are straight (unassociated) alpha: ask OpenImageIO not to premultiply. With a
@@ -37,8 +39,7 @@ extern "C" __attribute__((visibility("default"))) int verve_gl_asset_gen_decode_
         auto in = OIIO::ImageInput::open(is_png ? "image.png" : "image.jpg", &config, &reader);
         if (!in) return fail(error, error_size, "OpenImageIO cannot open the image: " + OIIO::geterror());
         const OIIO::ImageSpec& spec = in->spec();
-        if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 ||
-            spec.height > 65536) {
+        if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.width > 65536 || spec.height > 65536) {
             return fail(error, error_size, "the image has an invalid size");
         }
         const auto w = static_cast<std::uint32_t>(spec.width), h = static_cast<std::uint32_t>(spec.height);
@@ -84,8 +85,7 @@ extern "C" __attribute__((visibility("default"))) int verve_gl_asset_gen_decode_
     }
 }
 
-extern "C" __attribute__((visibility("default"))) void verve_gl_asset_gen_free_image(
-    VerveDecodedImage* image) {
+extern "C" __attribute__((visibility("default"))) void verve_gl_asset_gen_free_image(VerveDecodedImage* image) {
     std::free(image->rgba);
     image->rgba = nullptr;
 }

@@ -38,8 +38,8 @@ void fill_slot(MaterialPlan& plan, TextureSlot slot, const SlotIn& in, const std
         const auto it = in.extensions->find("KHR_texture_transform");
         if (it != in.extensions->end()) {
             const auto& ext = it->second;
-            tt.matrix = texture_transform_matrix(
-                pair_or(ext, "offset", {0, 0}), number_or(ext, "rotation", 0), pair_or(ext, "scale", {1, 1}));
+            tt.matrix = texture_transform_matrix(pair_or(ext, "offset", {0, 0}), number_or(ext, "rotation", 0),
+                                                 pair_or(ext, "scale", {1, 1}));
             if (ext.IsObject() && ext.Has("texCoord") && ext.Get("texCoord").IsInt()) {
                 tt.texcoord = static_cast<std::uint32_t>(std::max(ext.Get("texCoord").GetNumberAsInt(), 0));
             }
@@ -95,8 +95,7 @@ MaterialPlan plan_material(const Document& doc, int index, diag::Reporter& repor
                          "is \"" + m.alphaMode + "\", treated as OPAQUE");
     }
     const auto es = m.extensions.find("KHR_materials_emissive_strength");
-    if (es != m.extensions.end())
-        out.emissive_strength = to_f(number_or(es->second, "emissiveStrength", 1.0));
+    if (es != m.extensions.end()) out.emissive_strength = to_f(number_or(es->second, "emissiveStrength", 1.0));
 
     fill_slot(plan, TextureSlot::Base,
               {pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord, &pbr.baseColorTexture.extensions},
@@ -105,8 +104,7 @@ MaterialPlan plan_material(const Document& doc, int index, diag::Reporter& repor
               {pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                &pbr.metallicRoughnessTexture.extensions},
               ptr + "/pbrMetallicRoughness/metallicRoughnessTexture");
-    fill_slot(plan, TextureSlot::Normal,
-              {m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions},
+    fill_slot(plan, TextureSlot::Normal, {m.normalTexture.index, m.normalTexture.texCoord, &m.normalTexture.extensions},
               ptr + "/normalTexture");
     fill_slot(plan, TextureSlot::Emissive,
               {m.emissiveTexture.index, m.emissiveTexture.texCoord, &m.emissiveTexture.extensions},

@@ -66,8 +66,7 @@ std::optional<tinygltf::TextureInfo> texture_info(const tinygltf::Value& ext, co
 }
 
 bool same_mapping(const tinygltf::TextureInfo& a, const tinygltf::TextureInfo& b) {
-    const auto ta = a.extensions.find("KHR_texture_transform"),
-               tb = b.extensions.find("KHR_texture_transform");
+    const auto ta = a.extensions.find("KHR_texture_transform"), tb = b.extensions.find("KHR_texture_transform");
     const bool ha = ta != a.extensions.end(), hb = tb != b.extensions.end();
     return a.texCoord == b.texCoord && ha == hb && (!ha || ta->second == tb->second);
 }
@@ -100,8 +99,7 @@ struct Converter {
     Expected<Image> decode(int texture, const std::string& pointer) {
         const int source = in.model.textures[static_cast<std::size_t>(texture)].source;
         if (source < 0 || static_cast<std::size_t>(source) >= in.image_bytes.size()) {
-            return make_error("UnsupportedImage", in.file, pointer,
-                              "the texture has no source image to convert");
+            return make_error("UnsupportedImage", in.file, pointer, "the texture has no source image to convert");
         }
         return decode_image(in.image_bytes[static_cast<std::size_t>(source)], in.file,
                             "/images/" + std::to_string(source));
@@ -194,9 +192,7 @@ struct Converter {
                 }
                 const MetalRoughValue r = to_metal_rough(t);
                 const std::size_t o = (static_cast<std::size_t>(y) * w + x) * 4;
-                auto byte = [](double c) {
-                    return static_cast<std::uint8_t>(std::lround(clamp01(c) * 255.0));
-                };
+                auto byte = [](double c) { return static_cast<std::uint8_t>(std::lround(clamp01(c) * 255.0)); };
                 for (std::size_t c = 0; c < 3; ++c) base[o + c] = byte(srgb_encode(r.base[c]));
                 base[o + 3] = byte(r.base[3]);
                 mr[o] = 255;

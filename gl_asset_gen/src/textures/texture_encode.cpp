@@ -36,8 +36,7 @@ fmt::Result<Candidate> try_webp(const std::vector<std::uint8_t>& level0, std::ui
                                 ColorRole role, bool lossless, int quality) {
     vmesh::WebpSettings settings;
     settings.lossless = lossless;
-    settings.quality =
-        lossless ? 70 : quality;  // lossless: libwebp's effort (its default is 75; 70 is faster)
+    settings.quality = lossless ? 70 : quality;  // lossless: libwebp's effort (its default is 75; 70 is faster)
     auto file = vmesh::encode_webp(level0, w, h, settings);
     if (!file) return file.error();
     Candidate c;
@@ -132,8 +131,8 @@ fmt::Result<vmesh::Texture> encode_texture(const std::vector<std::uint8_t>& leve
             }
         }
         report.reason = role == ColorRole::Srgb ? "colour map: lossy at the requested quality"
-                        : chosen ? "the lowest quality tried whose error is within the data-map budget"
-                                 : "lossy error over the data-map budget at every quality tried";
+                        : chosen                ? "the lowest quality tried whose error is within the data-map budget"
+                                                : "lossy error over the data-map budget at every quality tried";
         if (!chosen || std::uint64_t{width} * height <= kTryBothTexels) {
             auto lossless = try_webp(level0, width, height, role, true, 0);
             if (!lossless) return lossless.error();

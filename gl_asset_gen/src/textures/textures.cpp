@@ -6,15 +6,14 @@
 #include <cstring>
 #include <optional>
 
-
 #include <tbb/parallel_for.h>
 
 #include "image_decode_direct.h"
 #include "image_module.h"
 #include "module_loader.h"
-#include "verve/gl_asset_gen/textures/texture_encode.h"
 #include "verve/formats/texture_codec.h"
 #include "verve/formats/texture_mips.h"
+#include "verve/gl_asset_gen/textures/texture_encode.h"
 
 namespace verve::gl_asset_gen {
 namespace {
@@ -26,8 +25,8 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
 }
 
 // Working texels (4 floats) resampled from sw x sh to dw x dh, separably (rows, then columns).
-std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh,
-                            std::uint32_t dw, std::uint32_t dh) {
+std::vector<float> resample(const std::vector<float>& src, std::uint32_t sw, std::uint32_t sh, std::uint32_t dw,
+                            std::uint32_t dh) {
     const auto tx = vmesh::box_taps(sw, dw), ty = vmesh::box_taps(sh, dh);
     std::vector<float> rows(std::size_t{dw} * sh * 4, 0.0f);
     for (std::uint32_t y = 0; y < sh; ++y) {
@@ -68,7 +67,9 @@ std::vector<float> resample_image(const Image& image, ColorRole role, std::uint3
     for (int q = 0; q < 256; ++q) {
         const float c = static_cast<float>(q) / 255.0f;
         lut_alpha[q] = c;
-        lut_rgb[q] = role == ColorRole::Srgb ? vmesh::srgb_to_linear(c) : role == ColorRole::Normal ? c * 2.0f - 1.0f : c;
+        lut_rgb[q] = role == ColorRole::Srgb     ? vmesh::srgb_to_linear(c)
+                     : role == ColorRole::Normal ? c * 2.0f - 1.0f
+                                                 : c;
     }
     std::vector<float> src_row(std::size_t{sw} * 4), row(std::size_t{dw} * 4);
     std::vector<float> out(std::size_t{dw} * dh * 4, 0.0f);
@@ -81,8 +82,10 @@ std::vector<float> resample_image(const Image& image, ColorRole role, std::uint3
         } else {
             for (std::size_t i = 0; i < src_row.size(); ++i) {
                 const float c = image.rgba[base + i];
-                src_row[i] = i % 4 == 3 ? c : role == ColorRole::Srgb ? vmesh::srgb_to_linear(c)
-                                          : role == ColorRole::Normal ? c * 2.0f - 1.0f : c;
+                src_row[i] = i % 4 == 3                  ? c
+                             : role == ColorRole::Srgb   ? vmesh::srgb_to_linear(c)
+                             : role == ColorRole::Normal ? c * 2.0f - 1.0f
+                                                         : c;
             }
         }
         std::fill(row.begin(), row.end(), 0.0f);
@@ -156,12 +159,9 @@ int texture_image(const tinygltf::Model& model, const tinygltf::Texture& tex) {
 ColorRole role_of(vmesh::TextureSlot slot) {
     switch (slot) {
         case vmesh::TextureSlot::Base:
-        case vmesh::TextureSlot::Emissive:
-            return ColorRole::Srgb;
-        case vmesh::TextureSlot::Normal:
-            return ColorRole::Normal;
-        default:
-            return ColorRole::Linear;
+        case vmesh::TextureSlot::Emissive: return ColorRole::Srgb;
+        case vmesh::TextureSlot::Normal: return ColorRole::Normal;
+        default: return ColorRole::Linear;
     }
 }
 
@@ -183,9 +183,8 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
     if (!png && !jpeg) {
         return make_error(
             "UnsupportedImage", file, pointer,
-            bytes.empty()
-                ? std::string("the image could not be loaded (missing file or empty data)")
-                : std::string("the image is neither PNG, JPEG nor WebP; gl_asset_gen decodes only those"));
+            bytes.empty() ? std::string("the image could not be loaded (missing file or empty data)")
+                          : std::string("the image is neither PNG, JPEG nor WebP; gl_asset_gen decodes only those"));
     }
     if (auto direct = decode_direct(bytes, png)) {
         if (!direct->error.empty()) return make_error("ImageDecodeError", file, pointer, direct->error);
@@ -221,8 +220,8 @@ static bool downscaled_size(const Image& image, std::uint32_t max_size, std::uin
     return true;
 }
 
-std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size,
-                                     std::uint32_t& width, std::uint32_t& height) {
+std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size, std::uint32_t& width,
+                                     std::uint32_t& height) {
     if (downscaled_size(image, max_size, width, height))
         return encode(resample_image(image, role, width, height), role);
     if (!image.rgba8.empty()) return std::move(image.rgba8);  // level 0 keeps the source texels exactly
@@ -259,9 +258,8 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
         working = working.empty() ? resample_image(image, role, nw, nh) : resample(working, w, h, nw, nh);
         if (role == ColorRole::Normal) {  // renormalise the filtered vectors before the next level
             for (std::size_t i = 0; i < working.size(); i += 4) {
-                const double len =
-                    std::sqrt(double{working[i]} * working[i] + double{working[i + 1]} * working[i + 1] +
-                              double{working[i + 2]} * working[i + 2]);
+                const double len = std::sqrt(double{working[i]} * working[i] + double{working[i + 1]} * working[i + 1] +
+                                             double{working[i + 2]} * working[i + 2]);
                 if (len > 1e-12) {
                     for (int c = 0; c < 3; ++c) working[i + c] = static_cast<float>(working[i + c] / len);
                 }
@@ -294,8 +292,8 @@ std::int32_t TextureBaker::use(int texture, ColorRole role, const std::string& p
         hash = fnv1a(bytes);
         size = bytes.size();
     }
-    const auto key = std::make_tuple(hash, size, static_cast<int>(role), job.sampler.mag_filter,
-                                     job.sampler.min_filter, job.sampler.wrap_s, job.sampler.wrap_t);
+    const auto key = std::make_tuple(hash, size, static_cast<int>(role), job.sampler.mag_filter, job.sampler.min_filter,
+                                     job.sampler.wrap_s, job.sampler.wrap_t);
     const auto it = index_.find(key);
     if (it != index_.end()) {
         ++stats_.deduplicated;
@@ -325,7 +323,8 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
                 continue;
             }
             const auto& bytes = doc_.image_bytes[static_cast<std::size_t>(jobs_[i].image)];
-            const auto [it, added] = first.emplace(std::make_tuple(fnv1a(bytes), bytes.size(), static_cast<int>(jobs_[i].role)), i);
+            const auto [it, added] =
+                first.emplace(std::make_tuple(fnv1a(bytes), bytes.size(), static_cast<int>(jobs_[i].role)), i);
             owner[i] = it->second;
             if (added) owners.push_back(i);
         }
@@ -346,7 +345,9 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         }
         if (options_.texture_codec == TextureCodec::Raw) {
             textures_[i] = build_texture(*img, job.role, options_.max_texture_size);
-            reports[i].role = job.role == ColorRole::Srgb ? "srgb" : job.role == ColorRole::Normal ? "normal" : "linear";
+            reports[i].role = job.role == ColorRole::Srgb     ? "srgb"
+                              : job.role == ColorRole::Normal ? "normal"
+                                                              : "linear";
             reports[i].encoding = "rgba8";
             reports[i].width = textures_[i].width;
             reports[i].height = textures_[i].height;
@@ -406,8 +407,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
     }
     stats_.textures = static_cast<std::uint32_t>(jobs_.size());
     stats_.reports = std::move(reports);
-    stats_.images_unused =
-        static_cast<std::uint32_t>(std::count(image_used.begin(), image_used.end(), false));
+    stats_.images_unused = static_cast<std::uint32_t>(std::count(image_used.begin(), image_used.end(), false));
     return ok;
 }
 

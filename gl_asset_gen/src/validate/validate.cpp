@@ -25,9 +25,9 @@ struct Checker {
     void texture_ref(int index, const std::string& info_pointer) {
         const std::size_t n = doc.model.textures.size();
         if (index < 0 || static_cast<std::size_t>(index) >= n) {
-            error("BadTexIndex", info_pointer + "/index",
-                  "is " + std::to_string(index) + ", but the asset has " + idx(n) +
-                      (n == 1 ? " texture" : " textures"));
+            error(
+                "BadTexIndex", info_pointer + "/index",
+                "is " + std::to_string(index) + ", but the asset has " + idx(n) + (n == 1 ? " texture" : " textures"));
         }
     }
 
@@ -35,10 +35,8 @@ struct Checker {
         const auto& m = doc.model;
         for (std::size_t i = 0; i < m.images.size(); ++i) {
             const auto& im = m.images[i];
-            if (im.bufferView < 0 && !im.uri.empty() && im.uri.rfind("data:", 0) != 0 &&
-                doc.image_bytes[i].empty()) {
-                error("IoError", "/images/" + idx(i) + "/uri",
-                      "cannot read the image file \"" + im.uri + "\"");
+            if (im.bufferView < 0 && !im.uri.empty() && im.uri.rfind("data:", 0) != 0 && doc.image_bytes[i].empty()) {
+                error("IoError", "/images/" + idx(i) + "/uri", "cannot read the image file \"" + im.uri + "\"");
             }
         }
         for (std::size_t i = 0; i < m.textures.size(); ++i) {
@@ -46,13 +44,12 @@ struct Checker {
             const std::string p = "/textures/" + idx(i);
             if (t.source >= 0 && static_cast<std::size_t>(t.source) >= m.images.size()) {
                 error("BadTexIndex", p + "/source",
-                      "is " + std::to_string(t.source) + ", but the asset has " + idx(m.images.size()) +
-                          " images");
+                      "is " + std::to_string(t.source) + ", but the asset has " + idx(m.images.size()) + " images");
             }
             if (t.sampler >= 0 && static_cast<std::size_t>(t.sampler) >= m.samplers.size()) {
-                error("BadTexIndex", p + "/sampler",
-                      "is " + std::to_string(t.sampler) + ", but the asset has " + idx(m.samplers.size()) +
-                          " samplers");
+                error(
+                    "BadTexIndex", p + "/sampler",
+                    "is " + std::to_string(t.sampler) + ", but the asset has " + idx(m.samplers.size()) + " samplers");
             }
         }
     }
@@ -68,8 +65,7 @@ struct Checker {
                 std::string pointer;
             };
             const Info infos[] = {
-                {mat.pbrMetallicRoughness.baseColorTexture.index,
-                 mat.pbrMetallicRoughness.baseColorTexture.texCoord,
+                {mat.pbrMetallicRoughness.baseColorTexture.index, mat.pbrMetallicRoughness.baseColorTexture.texCoord,
                  p + "/pbrMetallicRoughness/baseColorTexture"},
                 {mat.pbrMetallicRoughness.metallicRoughnessTexture.index,
                  mat.pbrMetallicRoughness.metallicRoughnessTexture.texCoord,
@@ -85,8 +81,7 @@ struct Checker {
                 texture_ref(info.index, info.pointer);
                 if (info.texcoord > 1) {
                     error("UnsupportedTexCoord", info.pointer + "/texCoord",
-                          "is " + std::to_string(info.texcoord) +
-                              ", but vmesh stores TEXCOORD_0 and TEXCOORD_1 only");
+                          "is " + std::to_string(info.texcoord) + ", but vmesh stores TEXCOORD_0 and TEXCOORD_1 only");
                 }
             }
         }
@@ -97,15 +92,13 @@ struct Checker {
         for (std::size_t i = 0; i < m.extensionsRequired.size(); ++i) {
             if (!extension_supported(m.extensionsRequired[i])) {
                 error("UNSUPPORTED_EXTENSION", "/extensionsRequired/" + idx(i),
-                      m.extensionsRequired[i] +
-                          " is required by the asset, but gl_asset_gen does not support it yet");
+                      m.extensionsRequired[i] + " is required by the asset, but gl_asset_gen does not support it yet");
             }
         }
         for (std::size_t i = 0; i < m.extensionsUsed.size(); ++i) {
             if (!extension_supported(m.extensionsUsed[i])) {
-                r.warning(
-                    "UNSUPPORTED_EXTENSION", doc.file, "/extensionsUsed/" + idx(i),
-                    m.extensionsUsed[i] + " is not supported and is ignored (the asset renders without it)");
+                r.warning("UNSUPPORTED_EXTENSION", doc.file, "/extensionsUsed/" + idx(i),
+                          m.extensionsUsed[i] + " is not supported and is ignored (the asset renders without it)");
             }
         }
     }
@@ -125,24 +118,20 @@ struct Checker {
             const std::string p = "/nodes/" + idx(i);
             if (n.mesh >= 0 && static_cast<std::size_t>(n.mesh) >= m.meshes.size()) {
                 error("UNRESOLVED_REFERENCE", p + "/mesh",
-                      "is " + std::to_string(n.mesh) + ", but the asset has " + idx(m.meshes.size()) +
-                          " meshes");
+                      "is " + std::to_string(n.mesh) + ", but the asset has " + idx(m.meshes.size()) + " meshes");
             }
             if (!all_finite(n.matrix) || !all_finite(n.translation) || !all_finite(n.rotation) ||
                 !all_finite(n.scale)) {
                 error("NonFiniteTransform", p, "the node's transform holds NaN or infinity");
             }
-            if (n.matrix.size() == 16 &&
-                (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty())) {
-                r.warning("NODE_MATRIX_TRS", doc.file, p,
-                          "has both matrix and TRS properties; the matrix is used");
+            if (n.matrix.size() == 16 && (!n.translation.empty() || !n.rotation.empty() || !n.scale.empty())) {
+                r.warning("NODE_MATRIX_TRS", doc.file, p, "has both matrix and TRS properties; the matrix is used");
             }
             for (std::size_t k = 0; k < n.children.size(); ++k) {
                 const int c = n.children[k];
                 if (c < 0 || static_cast<std::size_t>(c) >= m.nodes.size()) {
-                    error(
-                        "UNRESOLVED_REFERENCE", p + "/children/" + idx(k),
-                        "is " + std::to_string(c) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                    error("UNRESOLVED_REFERENCE", p + "/children/" + idx(k),
+                          "is " + std::to_string(c) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
                 } else if (parent[static_cast<std::size_t>(c)] != -1) {
                     error("NODE_PARENT_OVERRIDE", p + "/children/" + idx(k),
                           "node " + std::to_string(c) + " already has parent " +
@@ -170,9 +159,8 @@ struct Checker {
                 const int n = m.scenes[s].nodes[k];
                 const std::string p = "/scenes/" + idx(s) + "/nodes/" + idx(k);
                 if (n < 0 || static_cast<std::size_t>(n) >= m.nodes.size()) {
-                    error(
-                        "UNRESOLVED_REFERENCE", p,
-                        "is " + std::to_string(n) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
+                    error("UNRESOLVED_REFERENCE", p,
+                          "is " + std::to_string(n) + ", but the asset has " + idx(m.nodes.size()) + " nodes");
                 } else if (parent[static_cast<std::size_t>(n)] != -1) {
                     error("SCENE_NON_ROOT_NODE", p, "node " + std::to_string(n) + " is not a root node");
                 }
@@ -180,8 +168,7 @@ struct Checker {
         }
         if (m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) >= m.scenes.size()) {
             error("UNRESOLVED_REFERENCE", "/scene",
-                  "is " + std::to_string(m.defaultScene) + ", but the asset has " + idx(m.scenes.size()) +
-                      " scenes");
+                  "is " + std::to_string(m.defaultScene) + ", but the asset has " + idx(m.scenes.size()) + " scenes");
         }
     }
 
@@ -193,8 +180,8 @@ struct Checker {
                 const std::string p = "/meshes/" + idx(i) + "/primitives/" + idx(k);
                 if (prim.material >= 0 && static_cast<std::size_t>(prim.material) >= m.materials.size()) {
                     error("UNRESOLVED_REFERENCE", p + "/material",
-                          "is " + std::to_string(prim.material) + ", but the asset has " +
-                              idx(m.materials.size()) + " materials");
+                          "is " + std::to_string(prim.material) + ", but the asset has " + idx(m.materials.size()) +
+                              " materials");
                     continue;
                 }
                 if (prim.material < 0) continue;
@@ -221,8 +208,8 @@ struct Checker {
 bool extension_supported(std::string_view name) {
     return name == "KHR_mesh_quantization" || name == "KHR_texture_transform" ||
            // converted to metallic-roughness before compilation (spec_gloss.h)
-           name == "KHR_materials_pbrSpecularGlossiness" ||
-           name == "KHR_materials_emissive_strength" || name == "EXT_mesh_gpu_instancing" ||
+           name == "KHR_materials_pbrSpecularGlossiness" || name == "KHR_materials_emissive_strength" ||
+           name == "EXT_mesh_gpu_instancing" ||
            name == "EXT_texture_webp" ||  // its WebP sources are decoded (textures.cpp)
            // decoded right after loading (decompress.h)
            name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" ||
@@ -241,23 +228,20 @@ bool preflight_parsed(const nlohmann::json& j, const std::string& file, diag::Re
     const auto images = j.find("images");
     const auto views = j.find("bufferViews");
     const auto buffers = j.find("buffers");
-    if (images != j.end() && images->is_array() && views != j.end() && views->is_array() &&
-        buffers != j.end() && buffers->is_array()) {
+    if (images != j.end() && images->is_array() && views != j.end() && views->is_array() && buffers != j.end() &&
+        buffers->is_array()) {
         for (const auto& image : *images) {
-            if (!image.is_object() || !image.contains("bufferView") ||
-                !image["bufferView"].is_number_unsigned())
+            if (!image.is_object() || !image.contains("bufferView") || !image["bufferView"].is_number_unsigned())
                 continue;
             const auto v = image["bufferView"].get<std::size_t>();
             if (v >= views->size() || !(*views)[v].is_object()) continue;  // tinygltf reports it
             const nlohmann::json& view = (*views)[v];
-            const std::uint64_t offset =
-                view.contains("byteOffset") && view["byteOffset"].is_number_unsigned()
-                    ? view["byteOffset"].get<std::uint64_t>()
-                    : 0;
-            const std::uint64_t length =
-                view.contains("byteLength") && view["byteLength"].is_number_unsigned()
-                    ? view["byteLength"].get<std::uint64_t>()
-                    : 0;
+            const std::uint64_t offset = view.contains("byteOffset") && view["byteOffset"].is_number_unsigned()
+                                             ? view["byteOffset"].get<std::uint64_t>()
+                                             : 0;
+            const std::uint64_t length = view.contains("byteLength") && view["byteLength"].is_number_unsigned()
+                                             ? view["byteLength"].get<std::uint64_t>()
+                                             : 0;
             const std::size_t b = view.contains("buffer") && view["buffer"].is_number_unsigned()
                                       ? view["buffer"].get<std::size_t>()
                                       : buffers->size();
@@ -268,9 +252,8 @@ bool preflight_parsed(const nlohmann::json& j, const std::string& file, diag::Re
             const auto size = (*buffers)[b]["byteLength"].get<std::uint64_t>();
             if (offset > size || length > size - offset) {
                 reporter.error("BUFFER_VIEW_TOO_LONG", file, "/bufferViews/" + idx(v),
-                               "byteOffset " + std::to_string(offset) + " + byteLength " +
-                                   std::to_string(length) + " exceeds buffer " + std::to_string(b) +
-                                   "'s byteLength " + std::to_string(size));
+                               "byteOffset " + std::to_string(offset) + " + byteLength " + std::to_string(length) +
+                                   " exceeds buffer " + std::to_string(b) + "'s byteLength " + std::to_string(size));
                 ok = false;
             }
         }
@@ -280,9 +263,9 @@ bool preflight_parsed(const nlohmann::json& j, const std::string& file, diag::Re
     for (std::size_t i = 0; i < it->size(); ++i) {
         const auto& name = (*it)[i];
         if (name.is_string() && !extension_supported(name.get<std::string>())) {
-            reporter.error("UNSUPPORTED_EXTENSION", file, "/extensionsRequired/" + idx(i),
-                           name.get<std::string>() +
-                               " is required by the asset, but gl_asset_gen does not support it yet");
+            reporter.error(
+                "UNSUPPORTED_EXTENSION", file, "/extensionsRequired/" + idx(i),
+                name.get<std::string>() + " is required by the asset, but gl_asset_gen does not support it yet");
             ok = false;
         }
     }

@@ -51,8 +51,10 @@ template <class T, std::uint32_t N>
 bool plain_extremes(const AccessorView& v, double* lo, double* hi) {
     T tlo[N], thi[N];
     for (std::uint32_t c = 0; c < N; ++c) {
-        tlo[c] = std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
-        thi[c] = std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::lowest();
+        tlo[c] =
+            std::numeric_limits<T>::has_infinity ? std::numeric_limits<T>::infinity() : std::numeric_limits<T>::max();
+        thi[c] = std::numeric_limits<T>::has_infinity ? -std::numeric_limits<T>::infinity()
+                                                      : std::numeric_limits<T>::lowest();
     }
     bool finite = true;
     for (std::uint64_t e = 0; e < v.count; ++e) {
@@ -145,24 +147,31 @@ void compare_bounds(const E& el, const std::vector<double>& lo, const std::vecto
             const double actual_n = which == 0 ? lo_v[c] : hi_v[c];
             if (same(d, actual, actual_n)) continue;
             const std::string p = v.pointer + (which == 0 ? "/min/" : "/max/") + std::to_string(c);
-            const bool outside = which == 0 ? (actual < d && !(v.normalized && actual_n >= d - 1e-6))
-                                            : (actual > d && !(v.normalized && actual_n <= d + 1e-6) &&
-                                               !(v.component_type == 5126 && static_cast<float>(actual) <= static_cast<float>(d)));
-            const bool inside_min = which == 0 && v.component_type == 5126 && static_cast<float>(actual) >= static_cast<float>(d);
+            const bool outside =
+                which == 0 ? (actual < d && !(v.normalized && actual_n >= d - 1e-6))
+                           : (actual > d && !(v.normalized && actual_n <= d + 1e-6) &&
+                              !(v.component_type == 5126 && static_cast<float>(actual) <= static_cast<float>(d)));
+            const bool inside_min =
+                which == 0 && v.component_type == 5126 && static_cast<float>(actual) >= static_cast<float>(d);
             if (which == 0 && !inside_min && outside) {
                 std::uint64_t k = 0;
-                for (std::uint64_t e = 0; e < v.count; ++e) k += el.at(e, c).raw < d && static_cast<float>(el.at(e, c).raw) < static_cast<float>(d);
+                for (std::uint64_t e = 0; e < v.count; ++e)
+                    k += el.at(e, c).raw < d && static_cast<float>(el.at(e, c).raw) < static_cast<float>(d);
                 issues.add("ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND", p,
-                           "Accessor contains " + std::to_string(k) + " element(s) less than declared minimum value " + num(d) + ".");
+                           "Accessor contains " + std::to_string(k) + " element(s) less than declared minimum value " +
+                               num(d) + ".");
             } else if (which == 1 && outside) {
                 std::uint64_t k = 0;
-                for (std::uint64_t e = 0; e < v.count; ++e) k += el.at(e, c).raw > d && static_cast<float>(el.at(e, c).raw) > static_cast<float>(d);
+                for (std::uint64_t e = 0; e < v.count; ++e)
+                    k += el.at(e, c).raw > d && static_cast<float>(el.at(e, c).raw) > static_cast<float>(d);
                 issues.add("ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND", p,
-                           "Accessor contains " + std::to_string(k) + " element(s) greater than declared maximum value " + num(d) + ".");
+                           "Accessor contains " + std::to_string(k) +
+                               " element(s) greater than declared maximum value " + num(d) + ".");
             }
             issues.add(which == 0 ? "ACCESSOR_MIN_MISMATCH" : "ACCESSOR_MAX_MISMATCH", p,
                        std::string("Declared ") + (which == 0 ? "minimum" : "maximum") + " value for this component (" +
-                           num(d) + ") does not match actual " + (which == 0 ? "minimum" : "maximum") + " (" + num(actual) + ").");
+                           num(d) + ") does not match actual " + (which == 0 ? "minimum" : "maximum") + " (" +
+                           num(actual) + ").");
         }
     }
 }
@@ -188,8 +197,9 @@ void use_checks(const E& el, const AccessorUse& u, Issues& issues) {
                 const double x = el.at(e, 0).raw;
                 if (x == restart) {
                     issues.add("ACCESSOR_INDEX_PRIMITIVE_RESTART", u.pointer,
-                               "Indices accessor contains primitive restart value (" + std::to_string(static_cast<std::uint64_t>(x)) +
-                                   ") at index " + std::to_string(e) + ".");
+                               "Indices accessor contains primitive restart value (" +
+                                   std::to_string(static_cast<std::uint64_t>(x)) + ") at index " + std::to_string(e) +
+                                   ".");
                 } else if (x >= static_cast<double>(u.vertex_count)) {
                     issues.add("ACCESSOR_INDEX_OOB", u.pointer,
                                "Indices accessor element at index " + std::to_string(e) + " has value " +
@@ -219,8 +229,8 @@ void use_checks(const E& el, const AccessorUse& u, Issues& issues) {
                 }
                 if (std::isfinite(len) && std::fabs(len - 1.0) > tol) {
                     issues.add("ACCESSOR_VECTOR3_NON_UNIT", u.pointer,
-                               "Vector3 at accessor indices " + std::to_string(first) + ".." + std::to_string(first + 2) +
-                                   " is not of unit length: " + num(len) + ".");
+                               "Vector3 at accessor indices " + std::to_string(first) + ".." +
+                                   std::to_string(first + 2) + " is not of unit length: " + num(len) + ".");
                 }
             }
             break;
@@ -247,7 +257,8 @@ void use_checks(const E& el, const AccessorUse& u, Issues& issues) {
                     if (x < 0) {
                         issues.add("ACCESSOR_WEIGHTS_NEGATIVE", u.pointer,
                                    "Weights accessor element at index " + std::to_string(e * v.components + c) +
-                                       " (component index " + std::to_string(c) + ") has negative value " + num(x) + ".");
+                                       " (component index " + std::to_string(c) + ") has negative value " + num(x) +
+                                       ".");
                     }
                 }
             }

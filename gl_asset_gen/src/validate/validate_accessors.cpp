@@ -108,8 +108,8 @@ void check_accessor_layout(Context& ctx) {
             const std::uint64_t stride = get_u(*view, "byteStride");
             if (view->contains("byteLength") && stride > length) {
                 ctx.issues.add("BUFFER_VIEW_TOO_BIG_BYTE_STRIDE", child(p, "byteStride"),
-                               "Buffer view's byteStride (" + std::to_string(stride) + ") is greater than byteLength (" +
-                                   std::to_string(length) + ").");
+                               "Buffer view's byteStride (" + std::to_string(stride) +
+                                   ") is greater than byteLength (" + std::to_string(length) + ").");
             }
             if (get_u(*view, "target") == 34963) {
                 ctx.issues.add("BUFFER_VIEW_INVALID_BYTE_STRIDE", child(p, "byteStride"),
@@ -124,7 +124,8 @@ void check_accessor_layout(Context& ctx) {
         const std::string p = "/accessors/" + std::to_string(a);
         const long ct = get_or(*acc, "componentType", 0L);
         const std::uint32_t comp = component_bytes(ct);
-        const std::string type = acc->contains("type") && (*acc)["type"].is_string() ? (*acc)["type"].get<std::string>() : "";
+        const std::string type =
+            acc->contains("type") && (*acc)["type"].is_string() ? (*acc)["type"].get<std::string>() : "";
         const bool normalized = get_or(*acc, "normalized", false);
         if (normalized && (ct == 5126 || ct == 5125)) {
             ctx.issues.add("ACCESSOR_NORMALIZED_INVALID", child(p, "normalized"),
@@ -179,7 +180,7 @@ void check_accessor_layout(Context& ctx) {
         const std::uint64_t stride = view_stride != 0 ? view_stride : layout.bytes;
         const std::uint64_t view_length = get_u(*view, "byteLength");
         // Saturating: a hostile count must not wrap around into a length that fits.
-        const std::uint64_t length = count == 0                          ? 0
+        const std::uint64_t length = count == 0                               ? 0
                                      : count - 1 > (UINT64_MAX >> 1) / stride ? UINT64_MAX >> 1
                                                                               : stride * (count - 1) + layout.last;
         if (view->contains("byteLength") && (offset > view_length || length > view_length - offset)) {
@@ -218,47 +219,47 @@ void check_accessor_layout(Context& ctx) {
         cur = u;
     };
     for_each_primitive(root, [&](const json& prim, const std::string& pp) {
-            auto vertex = [&](const json& attrs, const std::string& ap) {
-                if (!attrs.is_object()) return;
-                for (const auto& it : attributes_in_order(attrs)) {
-                    const auto [acc, vi] = view_of(it.value());
-                    if (!vi) continue;
-                    const std::string p = child(ap, it.key());
-                    const json& view = root["bufferViews"][*vi];
-                    const std::uint64_t total = get_u(view, "byteOffset") + get_u(*acc, "byteOffset");
-                    if (total % 4 != 0 || get_u(view, "byteStride") % 4 != 0) {
-                        ctx.issues.add("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", p,
-                                       "Vertex attribute data must be aligned to 4-byte boundaries.");
-                    }
-                    mark(*vi, Use::Vertex, p);
-                    const auto ai = *as_index(it.value());
-                    auto& first = vertex_users[*vi];
-                    if (first == 0) {
-                        first = ai + 1;
-                    } else if (first != ai + 1 && !view.contains("byteStride")) {
-                        ctx.issues.add("MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE", p,
-                                       "bufferView.byteStride must be defined when two or more accessors use the same "
-                                       "buffer view.");
-                    }
+        auto vertex = [&](const json& attrs, const std::string& ap) {
+            if (!attrs.is_object()) return;
+            for (const auto& it : attributes_in_order(attrs)) {
+                const auto [acc, vi] = view_of(it.value());
+                if (!vi) continue;
+                const std::string p = child(ap, it.key());
+                const json& view = root["bufferViews"][*vi];
+                const std::uint64_t total = get_u(view, "byteOffset") + get_u(*acc, "byteOffset");
+                if (total % 4 != 0 || get_u(view, "byteStride") % 4 != 0) {
+                    ctx.issues.add("MESH_PRIMITIVE_ACCESSOR_UNALIGNED", p,
+                                   "Vertex attribute data must be aligned to 4-byte boundaries.");
                 }
-            };
-            // glTF-Validator's order: attributes, indices, targets (the first use sets a view's target).
-            if (prim.contains("attributes")) vertex(prim["attributes"], child(pp, "attributes"));
-            if (prim.contains("indices")) {
-                const auto [acc, vi] = view_of(prim["indices"]);
-                if (vi) {
-                    const json& view = root["bufferViews"][*vi];
-                    if (view.contains("byteStride")) {
-                        ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", child(pp, "indices"),
-                                       "bufferView.byteStride must not be defined for indices accessor.");
-                    }
-                    mark(*vi, Use::Index, child(pp, "indices"));
+                mark(*vi, Use::Vertex, p);
+                const auto ai = *as_index(it.value());
+                auto& first = vertex_users[*vi];
+                if (first == 0) {
+                    first = ai + 1;
+                } else if (first != ai + 1 && !view.contains("byteStride")) {
+                    ctx.issues.add("MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE", p,
+                                   "bufferView.byteStride must be defined when two or more accessors use the same "
+                                   "buffer view.");
                 }
             }
-            if (prim.contains("targets") && prim["targets"].is_array()) {
-                for (std::size_t t = 0; t < prim["targets"].size(); ++t)
-                    vertex(prim["targets"][t], child(child(pp, "targets"), t));
+        };
+        // glTF-Validator's order: attributes, indices, targets (the first use sets a view's target).
+        if (prim.contains("attributes")) vertex(prim["attributes"], child(pp, "attributes"));
+        if (prim.contains("indices")) {
+            const auto [acc, vi] = view_of(prim["indices"]);
+            if (vi) {
+                const json& view = root["bufferViews"][*vi];
+                if (view.contains("byteStride")) {
+                    ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_WITH_BYTESTRIDE", child(pp, "indices"),
+                                   "bufferView.byteStride must not be defined for indices accessor.");
+                }
+                mark(*vi, Use::Index, child(pp, "indices"));
             }
+        }
+        if (prim.contains("targets") && prim["targets"].is_array()) {
+            for (std::size_t t = 0; t < prim["targets"].size(); ++t)
+                vertex(prim["targets"][t], child(child(pp, "targets"), t));
+        }
     });
     for_each_object(root, "skins", [&](const json& skin, const std::string& sp, std::size_t) {
         if (!skin.contains("inverseBindMatrices")) return;
@@ -270,20 +271,20 @@ void check_accessor_layout(Context& ctx) {
         }
     });
     for_each_sampler(root, [&](const json& sampler, const std::string& sp) {
-            for (const char* io : {"input", "output"}) {
-                if (!sampler.contains(io)) continue;
-                const auto [acc, vi] = view_of(sampler[io]);
-                const std::string p = child(sp, io);
-                if (vi && root["bufferViews"][*vi].contains("byteStride")) {
-                    ctx.issues.add("ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE", p,
-                                   "bufferView.byteStride must not be defined for buffer views used by animation "
-                                   "sampler accessors.");
-                }
-                if (acc && std::string_view(io) == "input" && (!acc->contains("min") || !acc->contains("max"))) {
-                    ctx.issues.add("ANIMATION_SAMPLER_INPUT_ACCESSOR_WITHOUT_BOUNDS", p,
-                                   "accessor.min and accessor.max must be defined for animation input accessor.");
-                }
+        for (const char* io : {"input", "output"}) {
+            if (!sampler.contains(io)) continue;
+            const auto [acc, vi] = view_of(sampler[io]);
+            const std::string p = child(sp, io);
+            if (vi && root["bufferViews"][*vi].contains("byteStride")) {
+                ctx.issues.add("ANIMATION_SAMPLER_ACCESSOR_WITH_BYTESTRIDE", p,
+                               "bufferView.byteStride must not be defined for buffer views used by animation "
+                               "sampler accessors.");
             }
+            if (acc && std::string_view(io) == "input" && (!acc->contains("min") || !acc->contains("max"))) {
+                ctx.issues.add("ANIMATION_SAMPLER_INPUT_ACCESSOR_WITHOUT_BOUNDS", p,
+                               "accessor.min and accessor.max must be defined for animation input accessor.");
+            }
+        }
     });
 }
 
@@ -311,7 +312,8 @@ std::vector<AccessorView> accessor_views(const Context& ctx, std::vector<std::si
         v.pointer = "/accessors/" + std::to_string(a);
         v.component_type = static_cast<int>(get_or(*acc, "componentType", 0L));
         const std::uint32_t comp = component_bytes(v.component_type);
-        const std::string type = acc->contains("type") && (*acc)["type"].is_string() ? (*acc)["type"].get<std::string>() : "";
+        const std::string type =
+            acc->contains("type") && (*acc)["type"].is_string() ? (*acc)["type"].get<std::string>() : "";
         v.components = type_components(type);
         v.normalized = get_or(*acc, "normalized", false) && v.component_type != 5126;
         if (!acc->contains("count") || !as_index((*acc)["count"])) continue;
@@ -377,20 +379,26 @@ std::vector<AccessorUse> accessor_uses(const json& root) {
         uses.push_back(AccessorUse{kind, *i, std::move(pointer), vertices, false});
     };
     for_each_primitive(root, [&](const json& prim, const std::string& pp) {
-            if (!prim.contains("attributes") || !prim["attributes"].is_object()) return;
-            const json& attrs = prim["attributes"];
-            std::uint64_t vertices = 0;
-            if (attrs.contains("POSITION")) vertices = count_of(attrs["POSITION"]);
-            else if (!attrs.empty()) vertices = count_of(attrs.begin().value());
-            if (prim.contains("indices")) add(AccessorUse::Kind::Indices, prim["indices"], child(pp, "indices"), vertices);
-            for (auto it = attrs.begin(); it != attrs.end(); ++it) {
-                const std::string p = child(child(pp, "attributes"), it.key());
-                const std::string& name = it.key();
-                if (name == "NORMAL") add(AccessorUse::Kind::Normal, it.value(), p);
-                else if (name == "TANGENT") add(AccessorUse::Kind::Tangent, it.value(), p);
-                else if (name.rfind("COLOR_", 0) == 0) add(AccessorUse::Kind::Color, it.value(), p);
-                else if (name.rfind("WEIGHTS_", 0) == 0) add(AccessorUse::Kind::Weights, it.value(), p);
-            }
+        if (!prim.contains("attributes") || !prim["attributes"].is_object()) return;
+        const json& attrs = prim["attributes"];
+        std::uint64_t vertices = 0;
+        if (attrs.contains("POSITION"))
+            vertices = count_of(attrs["POSITION"]);
+        else if (!attrs.empty())
+            vertices = count_of(attrs.begin().value());
+        if (prim.contains("indices")) add(AccessorUse::Kind::Indices, prim["indices"], child(pp, "indices"), vertices);
+        for (auto it = attrs.begin(); it != attrs.end(); ++it) {
+            const std::string p = child(child(pp, "attributes"), it.key());
+            const std::string& name = it.key();
+            if (name == "NORMAL")
+                add(AccessorUse::Kind::Normal, it.value(), p);
+            else if (name == "TANGENT")
+                add(AccessorUse::Kind::Tangent, it.value(), p);
+            else if (name.rfind("COLOR_", 0) == 0)
+                add(AccessorUse::Kind::Color, it.value(), p);
+            else if (name.rfind("WEIGHTS_", 0) == 0)
+                add(AccessorUse::Kind::Weights, it.value(), p);
+        }
     });
     for_each_object(root, "skins", [&](const json& skin, const std::string& sp, std::size_t) {
         if (skin.contains("inverseBindMatrices"))
@@ -420,9 +428,11 @@ std::vector<AccessorUse> accessor_uses(const json& root) {
             const json* target = ch.is_object() ? object_at(ch, "target") : nullptr;
             if (!target || get_or(*target, "path", std::string()) != "rotation" || !ch.contains("sampler")) continue;
             const auto si = as_index(ch["sampler"]);
-            if (!si || *si >= samplers->size() || !(*samplers)[*si].is_object() || !(*samplers)[*si].contains("output")) continue;
+            if (!si || *si >= samplers->size() || !(*samplers)[*si].is_object() || !(*samplers)[*si].contains("output"))
+                continue;
             const json& sampler = (*samplers)[*si];
-            add(AccessorUse::Kind::AnimationRotation, sampler["output"], child(child(child(ap, "channels"), c), "sampler"));
+            add(AccessorUse::Kind::AnimationRotation, sampler["output"],
+                child(child(child(ap, "channels"), c), "sampler"));
             if (!uses.empty() && uses.back().kind == AccessorUse::Kind::AnimationRotation)
                 uses.back().cubic = get_or(sampler, "interpolation", std::string()) == "CUBICSPLINE";
         }

@@ -58,11 +58,13 @@ void check_animations(Context& ctx) {
                                    "'. Must be one of ('{SCALAR, FLOAT}').");
             }
             const auto count = get_or(*input, "count", std::uint64_t{0});
-            if (get_or(sampler, "interpolation", std::string()) == "CUBICSPLINE" && input->contains("count") && count < 2) {
-                ctx.issues.add("ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", ip,
-                               "Animation sampler output accessor with 'CUBICSPLINE' interpolation must have at least 2 "
-                               "elements. Got " +
-                                   std::to_string(count) + ".");
+            if (get_or(sampler, "interpolation", std::string()) == "CUBICSPLINE" && input->contains("count") &&
+                count < 2) {
+                ctx.issues.add(
+                    "ANIMATION_SAMPLER_INPUT_ACCESSOR_TOO_FEW_ELEMENTS", ip,
+                    "Animation sampler output accessor with 'CUBICSPLINE' interpolation must have at least 2 "
+                    "elements. Got " +
+                        std::to_string(count) + ".");
             }
         }
         // (node, path) of each channel, for duplicate targets.

@@ -32,11 +32,16 @@ std::vector<validation::AccessorView> model_views(const tinygltf::Model& m, cons
         v.normalized = acc.normalized && acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT;
         v.count = acc.count;
         const std::uint32_t comp = component_size(acc.componentType);
-        if (comp == 0 || v.components == 0 || acc.sparse.isSparse || acc.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE) return;
+        if (comp == 0 || v.components == 0 || acc.sparse.isSparse ||
+            acc.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE)
+            return;
         if (acc.minValues.size() == v.components) v.min = acc.minValues;
         if (acc.maxValues.size() == v.components) v.max = acc.maxValues;
         std::uint32_t bytes = v.components * comp;
-        const int rows = acc.type == TINYGLTF_TYPE_MAT2 ? 2 : acc.type == TINYGLTF_TYPE_MAT3 ? 3 : acc.type == TINYGLTF_TYPE_MAT4 ? 4 : 0;
+        const int rows = acc.type == TINYGLTF_TYPE_MAT2   ? 2
+                         : acc.type == TINYGLTF_TYPE_MAT3 ? 3
+                         : acc.type == TINYGLTF_TYPE_MAT4 ? 4
+                                                          : 0;
         if (rows != 0) {
             v.rows = static_cast<std::uint32_t>(rows);
             v.column_stride = (v.rows * comp + 3) / 4 * 4;
@@ -50,7 +55,8 @@ std::vector<validation::AccessorView> model_views(const tinygltf::Model& m, cons
         if (stride < bytes || v.count == 0 || v.count > view.byteLength || acc.byteOffset > view.byteLength) return;
         const std::uint32_t last = rows != 0 ? v.column_stride * (v.rows - 1) + v.rows * comp : bytes;
         const std::uint64_t need = acc.byteOffset + stride * (v.count - 1) + last;
-        if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset || need > view.byteLength) return;
+        if (view.byteOffset > data.size() || view.byteLength > data.size() - view.byteOffset || need > view.byteLength)
+            return;
         v.data = data.data() + view.byteOffset + acc.byteOffset;
         v.stride = stride;
         out.push_back(std::move(v));
@@ -68,7 +74,8 @@ bool is_glb(const std::vector<std::uint8_t>& bytes, const std::string& name) {
     const auto dot = name.rfind('.');
     if (dot == std::string::npos) return false;
     std::string ext = name.substr(dot);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext == ".glb";
 }
 
@@ -83,8 +90,8 @@ json json_passes(const std::vector<std::uint8_t>& bytes, bool glb, validation::I
         text = parts.json;
         bin = std::move(parts.bin);
     }
-    if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xef && static_cast<unsigned char>(text[1]) == 0xbb &&
-        static_cast<unsigned char>(text[2]) == 0xbf) {
+    if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xef &&
+        static_cast<unsigned char>(text[1]) == 0xbb && static_cast<unsigned char>(text[2]) == 0xbf) {
         issues.add("INVALID_JSON", "", "Invalid JSON data. Parser output: BOM found at the beginning of UTF-8 stream.");
         return json();
     }
@@ -158,32 +165,42 @@ std::vector<validation::AccessorUse> model_uses(const tinygltf::Model& m) {
             const std::string pp = "/meshes/" + std::to_string(i) + "/primitives/" + std::to_string(k);
             std::uint64_t vertices = 0;
             const auto pos = prim.attributes.find("POSITION");
-            if (pos != prim.attributes.end() && pos->second >= 0 && static_cast<std::size_t>(pos->second) < m.accessors.size())
+            if (pos != prim.attributes.end() && pos->second >= 0 &&
+                static_cast<std::size_t>(pos->second) < m.accessors.size())
                 vertices = m.accessors[static_cast<std::size_t>(pos->second)].count;
             add(K::Indices, prim.indices, pp + "/indices", vertices);
             for (const auto& [name, a] : prim.attributes) {
                 const std::string p = pp + "/attributes/" + diag::pointer_token(name);
-                if (name == "NORMAL") add(K::Normal, a, p);
-                else if (name == "TANGENT") add(K::Tangent, a, p);
-                else if (name.rfind("COLOR_", 0) == 0) add(K::Color, a, p);
-                else if (name.rfind("WEIGHTS_", 0) == 0) add(K::Weights, a, p);
+                if (name == "NORMAL")
+                    add(K::Normal, a, p);
+                else if (name == "TANGENT")
+                    add(K::Tangent, a, p);
+                else if (name.rfind("COLOR_", 0) == 0)
+                    add(K::Color, a, p);
+                else if (name.rfind("WEIGHTS_", 0) == 0)
+                    add(K::Weights, a, p);
             }
         }
     }
     for (std::size_t a = 0; a < m.animations.size(); ++a) {
         const auto& anim = m.animations[a];
         for (std::size_t s = 0; s < anim.samplers.size(); ++s)
-            add(K::AnimationInput, anim.samplers[s].input, "/animations/" + std::to_string(a) + "/samplers/" + std::to_string(s) + "/input");
+            add(K::AnimationInput, anim.samplers[s].input,
+                "/animations/" + std::to_string(a) + "/samplers/" + std::to_string(s) + "/input");
         for (std::size_t c = 0; c < anim.channels.size(); ++c) {
             const auto& ch = anim.channels[c];
-            if (ch.target_path != "rotation" || ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= anim.samplers.size()) continue;
+            if (ch.target_path != "rotation" || ch.sampler < 0 ||
+                static_cast<std::size_t>(ch.sampler) >= anim.samplers.size())
+                continue;
             const auto& sm = anim.samplers[static_cast<std::size_t>(ch.sampler)];
-            add(K::AnimationRotation, sm.output, "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c) + "/sampler", 0,
+            add(K::AnimationRotation, sm.output,
+                "/animations/" + std::to_string(a) + "/channels/" + std::to_string(c) + "/sampler", 0,
                 sm.interpolation == "CUBICSPLINE");
         }
     }
     for (std::size_t s = 0; s < m.skins.size(); ++s)
-        add(K::InverseBindMatrices, m.skins[s].inverseBindMatrices, "/skins/" + std::to_string(s) + "/inverseBindMatrices");
+        add(K::InverseBindMatrices, m.skins[s].inverseBindMatrices,
+            "/skins/" + std::to_string(s) + "/inverseBindMatrices");
     for (std::size_t n = 0; n < m.nodes.size(); ++n) {
         const auto e = m.nodes[n].extensions.find("EXT_mesh_gpu_instancing");
         if (e == m.nodes[n].extensions.end() || !e->second.Has("attributes")) continue;

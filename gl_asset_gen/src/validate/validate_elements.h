@@ -22,7 +22,7 @@ struct Component {
 // read every value of the asset, and a per-value switch on the type cost more than the checks.
 template <class T>
 class Elements {
-public:
+  public:
     using Type = T;
     explicit Elements(const AccessorView& v) : v_(v) {}
     const AccessorView& view() const { return v_; }
@@ -45,7 +45,7 @@ public:
         return raw;  // 5125 and 5126 are never normalized
     }
 
-private:
+  private:
     const AccessorView& v_;
 };
 

@@ -87,15 +87,13 @@ void tangent_spaces(Context& ctx) {
             if (!needs || (attrs->contains("NORMAL") && attrs->contains("TANGENT"))) continue;
             const std::string p = child(child(child(mp, "primitives"), k), "material");
             if (normal_map) {
-                ctx.issues.add(
-                    "MESH_PRIMITIVE_GENERATED_TANGENT_SPACE", p,
-                    "Material requires a tangent space but the mesh primitive does not provide it. "
-                    "Runtime-generated tangent space may be non-portable across implementations.");
+                ctx.issues.add("MESH_PRIMITIVE_GENERATED_TANGENT_SPACE", p,
+                               "Material requires a tangent space but the mesh primitive does not provide it. "
+                               "Runtime-generated tangent space may be non-portable across implementations.");
             } else {
-                ctx.issues.add(
-                    "MESH_PRIMITIVE_NO_TANGENT_SPACE", p,
-                    "Material requires a tangent space but the mesh primitive does not provide it and "
-                    "the material does not contain a normal map to generate it.");
+                ctx.issues.add("MESH_PRIMITIVE_NO_TANGENT_SPACE", p,
+                               "Material requires a tangent space but the mesh primitive does not provide it and "
+                               "the material does not contain a normal map to generate it.");
             }
         }
     });
@@ -116,8 +114,8 @@ void spot_lights(Context& ctx) {
         const auto show_number = [](double d) { return show(json(d)); };
         ctx.issues.add("KHR_LIGHTS_PUNCTUAL_LIGHT_SPOT_ANGLES",
                        "/extensions/KHR_lights_punctual/lights/" + std::to_string(i) + "/spot/outerConeAngle",
-                       "outerConeAngle (" + show_number(outer) +
-                           ") is less than or equal to innerConeAngle (" + show_number(inner) + ").");
+                       "outerConeAngle (" + show_number(outer) + ") is less than or equal to innerConeAngle (" +
+                           show_number(inner) + ").");
     }
 }
 
@@ -135,8 +133,7 @@ void variant_mappings(Context& ctx) {
                 child(child(child(mp, "primitives"), k), "extensions") + "/KHR_materials_variants/mappings";
             std::set<std::size_t> seen;
             for (std::size_t m = 0; m < mappings->size(); ++m) {
-                const json* variants =
-                    (*mappings)[m].is_object() ? array_at((*mappings)[m], "variants") : nullptr;
+                const json* variants = (*mappings)[m].is_object() ? array_at((*mappings)[m], "variants") : nullptr;
                 if (!variants) continue;
                 for (std::size_t v = 0; v < variants->size(); ++v) {
                     const auto index = as_index((*variants)[v]);
@@ -160,18 +157,16 @@ void animation_pointers(Context& ctx) {
             const json* target = (*channels)[c].is_object() ? object_at((*channels)[c], "target") : nullptr;
             const json* ext = target ? object_at(*target, "extensions") : nullptr;
             if (!ext || !object_at(*ext, "KHR_animation_pointer")) continue;
-            const std::string p =
-                child(child(ap, "channels"), c) + "/target/extensions/KHR_animation_pointer";
+            const std::string p = child(child(ap, "channels"), c) + "/target/extensions/KHR_animation_pointer";
             if (target->contains("node")) {
                 ctx.issues.add("KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_NODE", p,
                                "This extension requires the animation channel target node to be undefined.");
             }
             const auto path = target->find("path");
             if (path != target->end() && path->is_string() && *path != "pointer") {
-                ctx.issues.add(
-                    "KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_PATH", p,
-                    "This extension requires the animation channel target path to be 'pointer'. Found '" +
-                        path->get<std::string>() + "' instead.");
+                ctx.issues.add("KHR_ANIMATION_POINTER_ANIMATION_CHANNEL_TARGET_PATH", p,
+                               "This extension requires the animation channel target path to be 'pointer'. Found '" +
+                                   path->get<std::string>() + "' instead.");
             }
         }
     });

@@ -35,7 +35,8 @@ void check_extensions(Context& ctx) {
     for (std::size_t i = 0; i < used.size(); ++i) {
         const std::string p = "/extensionsUsed/" + std::to_string(i);
         if (used[i].empty()) continue;
-        if (!well_formed(used[i])) ctx.issues.add("INVALID_EXTENSION_NAME_FORMAT", p, "Extension name has invalid format.");
+        if (!well_formed(used[i]))
+            ctx.issues.add("INVALID_EXTENSION_NAME_FORMAT", p, "Extension name has invalid format.");
         if (!known_extension(used[i])) {
             ctx.issues.add("UNSUPPORTED_EXTENSION", p,
                            "Cannot validate an extension as it is not supported by the validator: '" + used[i] + "'.");

@@ -70,9 +70,9 @@ GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues) {
                              "Length of " + hex(type) + " chunk is not aligned to 4-byte boundaries.");
         }
         if (pos + length > declared) {
-            issues.at_offset("GLB_CHUNK_TOO_BIG", start,
-                             "Chunk (" + hex(type) + ") length (" + std::to_string(length) +
-                                 ") does not fit total GLB length.");
+            issues.at_offset(
+                "GLB_CHUNK_TOO_BIG", start,
+                "Chunk (" + hex(type) + ") length (" + std::to_string(length) + ") does not fit total GLB length.");
         }
         if (pos + length > size) {
             issues.at_offset("GLB_UNEXPECTED_END_OF_CHUNK_DATA", size, "Unexpected end of chunk data.");
@@ -82,9 +82,11 @@ GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues) {
         const auto* data = bytes.data() + pos;
         if (type == kJson) {
             if (json_chunks > 0) {
-                issues.at_offset("GLB_DUPLICATE_CHUNK", start, "Chunk of type " + hex(type) + " has already been used.");
+                issues.at_offset("GLB_DUPLICATE_CHUNK", start,
+                                 "Chunk of type " + hex(type) + " has already been used.");
             }
-            if (length == 0) issues.at_offset("GLB_EMPTY_CHUNK", start, "Chunk (" + hex(type) + ") cannot have zero length.");
+            if (length == 0)
+                issues.at_offset("GLB_EMPTY_CHUNK", start, "Chunk (" + hex(type) + ") cannot have zero length.");
             if (chunk_index == 0 || json_chunks > 0) {
                 parts.json = std::string_view(reinterpret_cast<const char*>(data), length);
                 json_nonempty = json_nonempty || length > 0;
@@ -96,9 +98,11 @@ GlbParts check_glb(const std::vector<std::uint8_t>& bytes, Issues& issues) {
                                  "First chunk must be of JSON type. Found " + hex(type) + " instead.");
             }
             if (parts.bin) {
-                issues.at_offset("GLB_DUPLICATE_CHUNK", start, "Chunk of type " + hex(type) + " has already been used.");
+                issues.at_offset("GLB_DUPLICATE_CHUNK", start,
+                                 "Chunk of type " + hex(type) + " has already been used.");
             } else {
-                if (chunk_index > 1) issues.at_offset("GLB_UNEXPECTED_BIN_CHUNK", start, "BIN chunk must be the second chunk.");
+                if (chunk_index > 1)
+                    issues.at_offset("GLB_UNEXPECTED_BIN_CHUNK", start, "BIN chunk must be the second chunk.");
                 parts.bin = std::span<const std::uint8_t>(data, length);
             }
             if (length == 0) issues.at_offset("GLB_EMPTY_BIN_CHUNK", start, "Empty BIN chunk.");

@@ -7,11 +7,21 @@
 namespace verve::gl_asset_gen::validation {
 namespace {
 
-std::uint32_t be16(const std::uint8_t* p) { return static_cast<std::uint32_t>(p[0]) << 8 | p[1]; }
-std::uint32_t be32(const std::uint8_t* p) { return be16(p) << 16 | be16(p + 2); }
-std::uint32_t le16(const std::uint8_t* p) { return static_cast<std::uint32_t>(p[1]) << 8 | p[0]; }
-std::uint32_t le24(const std::uint8_t* p) { return static_cast<std::uint32_t>(p[2]) << 16 | le16(p); }
-std::uint32_t le32(const std::uint8_t* p) { return static_cast<std::uint32_t>(p[3]) << 24 | le24(p); }
+std::uint32_t be16(const std::uint8_t* p) {
+    return static_cast<std::uint32_t>(p[0]) << 8 | p[1];
+}
+std::uint32_t be32(const std::uint8_t* p) {
+    return be16(p) << 16 | be16(p + 2);
+}
+std::uint32_t le16(const std::uint8_t* p) {
+    return static_cast<std::uint32_t>(p[1]) << 8 | p[0];
+}
+std::uint32_t le24(const std::uint8_t* p) {
+    return static_cast<std::uint32_t>(p[2]) << 16 | le16(p);
+}
+std::uint32_t le32(const std::uint8_t* p) {
+    return static_cast<std::uint32_t>(p[3]) << 24 | le24(p);
+}
 
 struct Size {
     std::uint32_t width = 0, height = 0;
@@ -62,7 +72,9 @@ std::optional<Size> webp_size(const std::vector<std::uint8_t>& b) {
     return std::nullopt;
 }
 
-bool power_of_two(std::uint32_t x) { return x != 0 && (x & (x - 1)) == 0; }
+bool power_of_two(std::uint32_t x) {
+    return x != 0 && (x & (x - 1)) == 0;
+}
 
 }  // namespace
 

@@ -7,13 +7,13 @@
 
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <type_traits>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -35,7 +35,7 @@ diag::Severity severity_of(std::string_view code);
 // Collects issues with the catalogue's severity. Every check appends here; aggregation and
 // --ignore happen when the report is built.
 class Issues {
-public:
+  public:
     explicit Issues(std::string file) : file_(std::move(file)) {}
     void add(std::string_view code, std::string pointer, std::string message);
     void at_offset(std::string_view code, std::uint64_t offset, std::string message);
@@ -44,7 +44,7 @@ public:
     const std::vector<diag::Diagnostic>& list() const { return list_; }
     const std::string& file() const { return file_; }
 
-private:
+  private:
     std::string file_;
     std::vector<diag::Diagnostic> list_;
 };
@@ -80,13 +80,15 @@ T get_or(const json& o, std::string_view key, T fallback) {
         if (it->is_number_integer()) {
             const auto v = it->get<std::int64_t>();
             return v >= static_cast<std::int64_t>(std::numeric_limits<T>::min()) &&
-                           (v < 0 || static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
+                           (v < 0 ||
+                            static_cast<std::uint64_t>(v) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max()))
                        ? static_cast<T>(v)
                        : fallback;
         }
         if (it->is_number_float()) {
             const double d = it->get<double>();
-            return d >= -9e15 && d <= 9e15 && std::floor(d) == d && d >= static_cast<double>(std::numeric_limits<T>::min()) &&
+            return d >= -9e15 && d <= 9e15 && std::floor(d) == d &&
+                           d >= static_cast<double>(std::numeric_limits<T>::min()) &&
                            d <= static_cast<double>(std::numeric_limits<T>::max())
                        ? static_cast<T>(d)
                        : fallback;
@@ -150,8 +152,8 @@ struct Context {
     Issues& issues;
     bool glb = false;
     const std::span<const std::uint8_t>* bin = nullptr;  // the GLB BIN chunk (in the file's bytes)
-    std::filesystem::path base_dir;                    // for relative URIs
-    bool read_files = true;                            // external buffers and images are read
+    std::filesystem::path base_dir;                      // for relative URIs
+    bool read_files = true;                              // external buffers and images are read
     // Resolved bytes of buffer i (validate_uris.cpp); nullopt when unavailable.
     std::vector<std::optional<std::vector<std::uint8_t>>> buffers;
     // Buffer views whose bytes are not the data (EXT_meshopt_compression: a fallback).
@@ -217,10 +219,10 @@ struct AccessorView {
     std::uint32_t components = 0;  // per element
     bool normalized = false;
     std::uint64_t count = 0;
-    const std::uint8_t* data = nullptr;  // the first element; nullptr: all zeros (no bufferView)
-    std::uint64_t stride = 0;            // bytes between elements
-    std::uint32_t column_stride = 0;     // bytes between matrix columns (0: not a matrix)
-    std::uint32_t rows = 0;              // components per matrix column
+    const std::uint8_t* data = nullptr;           // the first element; nullptr: all zeros (no bufferView)
+    std::uint64_t stride = 0;                     // bytes between elements
+    std::uint32_t column_stride = 0;              // bytes between matrix columns (0: not a matrix)
+    std::uint32_t rows = 0;                       // components per matrix column
     std::optional<std::vector<double>> min, max;  // declared bounds
     // Sparse substitution (element index -> its values), applied before the checks.
     std::vector<std::pair<std::uint64_t, std::vector<double>>> sparse;
@@ -258,8 +260,7 @@ std::vector<AccessorUse> accessor_uses(const json& root);
 // The data checks over `views` (validate_accessor_data.cpp): min/max against the data, NaN/Inf,
 // index range and primitive restart, unit normals and tangents and their sign, colour range,
 // negative weights, animation inputs and quaternion outputs, instancing rotations.
-void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses,
-                         Issues& issues);
+void check_accessor_data(const std::vector<AccessorView>& views, const std::vector<AccessorUse>& uses, Issues& issues);
 
 // An inverse-bind-matrices accessor ({MAT4, FLOAT}; others are left to SKIN_IBM_INVALID_FORMAT):
 // the last row of every matrix must be (0, 0, 0, 1): ACCESSOR_INVALID_IBM (validate_skin_data.cpp).

@@ -230,7 +230,8 @@ std::string show(const json& v) {
 
 std::optional<std::size_t> as_index(const json& v) {
     if (v.is_number_unsigned()) return v.get<std::size_t>();
-    if (v.is_number_integer()) return v.get<std::int64_t>() >= 0 ? std::optional<std::size_t>(v.get<std::int64_t>()) : std::nullopt;
+    if (v.is_number_integer())
+        return v.get<std::int64_t>() >= 0 ? std::optional<std::size_t>(v.get<std::int64_t>()) : std::nullopt;
     if (v.is_number_float()) {
         const double d = v.get<double>();
         if (d >= 0 && d < 9e15 && std::floor(d) == d) return static_cast<std::size_t>(d);
@@ -274,7 +275,8 @@ std::string accessor_format(const json& a) {
                        : ct == 5125 ? "UNSIGNED_INT"
                        : ct == 5126 ? "FLOAT"
                                     : "?";
-    return "{" + get_or(a, "type", std::string("?")) + ", " + (get_or(a, "normalized", false) ? "normalized " : "") + name + "}";
+    return "{" + get_or(a, "type", std::string("?")) + ", " + (get_or(a, "normalized", false) ? "normalized " : "") +
+           name + "}";
 }
 
 std::vector<json::const_iterator> attributes_in_order(const json& attributes) {

@@ -53,7 +53,8 @@ struct Refs {
     static const json* arr(const json& o, const char* key) { return array_at(o, key); }
 
     // Every textureInfo of a material whose texture resolves: pointer, and the set it samples.
-    void texture_infos(const json& material, const std::string& p, std::vector<std::pair<std::string, std::size_t>>& out) {
+    void texture_infos(const json& material, const std::string& p,
+                       std::vector<std::pair<std::string, std::size_t>>& out) {
         for (const auto& b : texture_bindings(material, p)) {
             if (ref(*b.info, "index", b.pointer, "textures")) out.emplace_back(b.pointer, b.set);
         }
@@ -93,7 +94,8 @@ struct Refs {
                 if (const json* inst = obj(*ext, "EXT_mesh_gpu_instancing")) {
                     if (const json* a = obj(*inst, "attributes")) {
                         const std::string ap = child(child(ep, "EXT_mesh_gpu_instancing"), "attributes");
-                        for (auto it = a->begin(); it != a->end(); ++it) ref_value(it.value(), child(ap, it.key()), "accessors");
+                        for (auto it = a->begin(); it != a->end(); ++it)
+                            ref_value(it.value(), child(ap, it.key()), "accessors");
                     }
                 }
             }
@@ -153,11 +155,13 @@ struct Refs {
             ref(t, "source", p, "images");
             if (const json* ext = obj(t, "extensions")) {
                 for (const char* name : {"EXT_texture_webp", "KHR_texture_basisu", "EXT_texture_avif"}) {
-                    if (const json* e = obj(*ext, name)) ref(*e, "source", child(child(p, "extensions"), name), "images");
+                    if (const json* e = obj(*ext, name))
+                        ref(*e, "source", child(child(p, "extensions"), name), "images");
                 }
             }
         });
-        each("images", [&](const json& im, const std::string& p, std::size_t) { ref(im, "bufferView", p, "bufferViews"); });
+        each("images",
+             [&](const json& im, const std::string& p, std::size_t) { ref(im, "bufferView", p, "bufferViews"); });
         each("accessors", [&](const json& a, const std::string& p, std::size_t) {
             ref(a, "bufferView", p, "bufferViews");
             if (const json* s = obj(a, "sparse")) {
@@ -170,7 +174,8 @@ struct Refs {
             ref(v, "buffer", p, "buffers");
             if (const json* ext = obj(v, "extensions")) {
                 for (const char* name : {"EXT_meshopt_compression", "KHR_meshopt_compression"}) {
-                    if (const json* e = obj(*ext, name)) ref(*e, "buffer", child(child(p, "extensions"), name), "buffers");
+                    if (const json* e = obj(*ext, name))
+                        ref(*e, "buffer", child(child(p, "extensions"), name), "buffers");
                 }
             }
         });
@@ -267,7 +272,8 @@ struct Refs {
                         on_stack[w] = false;
                         component.push_back(w);
                     } while (w != done);
-                    const bool self = std::find(children[done].begin(), children[done].end(), done) != children[done].end();
+                    const bool self =
+                        std::find(children[done].begin(), children[done].end(), done) != children[done].end();
                     if (component.size() > 1 || self) {
                         for (std::size_t c : component) looped[c] = true;
                     }
@@ -303,7 +309,8 @@ struct Refs {
         if (m[3] != 0 || m[7] != 0 || m[11] != 0 || m[15] != 1) return false;
         double n[3][3];
         for (int c = 0; c < 3; ++c) {
-            const double len = std::sqrt(m[4 * c] * m[4 * c] + m[4 * c + 1] * m[4 * c + 1] + m[4 * c + 2] * m[4 * c + 2]);
+            const double len =
+                std::sqrt(m[4 * c] * m[4 * c] + m[4 * c + 1] * m[4 * c + 1] + m[4 * c + 2] * m[4 * c + 2]);
             if (!(len > 0)) return false;
             for (int r = 0; r < 3; ++r) n[c][r] = m[4 * c + r] / len;
         }
@@ -325,7 +332,8 @@ struct Refs {
             }
         });
         each("nodes", [&](const json& node, const std::string& p, std::size_t i) {
-            if (node.contains("matrix") && (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
+            if (node.contains("matrix") &&
+                (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
                 ctx.issues.add("NODE_MATRIX_TRS", child(p, "matrix"),
                                "A node can have either a matrix or any combination of translation/rotation/scale (TRS) "
                                "properties.");
@@ -339,7 +347,8 @@ struct Refs {
                 }
                 const double identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
                 if (finite && std::equal(a, a + 16, identity)) {
-                    ctx.issues.add("NODE_MATRIX_DEFAULT", child(p, "matrix"), "Do not specify default transform matrix.");
+                    ctx.issues.add("NODE_MATRIX_DEFAULT", child(p, "matrix"),
+                                   "Do not specify default transform matrix.");
                 } else if (finite && !trs_decomposable(a)) {
                     ctx.issues.add("NODE_MATRIX_NON_TRS", child(p, "matrix"), "Matrix must be decomposable to TRS.");
                 }
@@ -354,7 +363,8 @@ struct Refs {
             };
             const auto extras = node.find("extras");
             if (!joint[i] && !(children && !children->empty()) && !resolves("mesh", "meshes") &&
-                !resolves("camera", "cameras") && (!ext || ext->empty()) && (extras == node.end() || extras->is_null())) {
+                !resolves("camera", "cameras") && (!ext || ext->empty()) &&
+                (extras == node.end() || extras->is_null())) {
                 ctx.issues.add("NODE_EMPTY", p, "Empty node encountered.");
             }
             if (const json* r = arr(node, "rotation"); r && r->size() == 4) {
@@ -365,7 +375,8 @@ struct Refs {
                     if (c.is_number()) len2 += c.get<double>() * c.get<double>();
                 }
                 if (numbers && std::isfinite(len2) && std::fabs(std::sqrt(len2) - 1.0) > 5e-6) {
-                    ctx.issues.add("ROTATION_NON_UNIT", child(p, "rotation"), "Rotation quaternion must be normalized.");
+                    ctx.issues.add("ROTATION_NON_UNIT", child(p, "rotation"),
+                                   "Rotation quaternion must be normalized.");
                 }
             }
             const json* w = arr(node, "weights");
@@ -375,7 +386,8 @@ struct Refs {
                 if (w->size() != targets) {
                     ctx.issues.add("NODE_WEIGHTS_INVALID", child(p, "weights"),
                                    "The length of weights array (" + std::to_string(w->size()) +
-                                       ") does not match the number of morph targets (" + std::to_string(targets) + ").");
+                                       ") does not match the number of morph targets (" + std::to_string(targets) +
+                                       ").");
                 }
             }
         });
@@ -400,7 +412,8 @@ struct Refs {
     }
 
     // Whether `name` is a valid attribute semantic; indexed ones set `semantic` and `set`.
-    static bool valid_semantic(const std::string& name, bool target, std::string& semantic, std::optional<std::size_t>& set) {
+    static bool valid_semantic(const std::string& name, bool target, std::string& semantic,
+                               std::optional<std::size_t>& set) {
         if (!name.empty() && name[0] == '_') return true;
         if (name == "POSITION" || name == "NORMAL" || name == "TANGENT") return true;
         for (const char* s : {"TEXCOORD", "COLOR", "JOINTS", "WEIGHTS"}) {
@@ -467,10 +480,11 @@ struct Refs {
                         const long ct = get_or(*a, "componentType", 0L);
                         if (get_or(*a, "type", std::string()) != "SCALAR" || get_or(*a, "normalized", false) ||
                             (ct != 5121 && ct != 5123 && ct != 5125)) {
-                            ctx.issues.add("MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", child(pp, "indices"),
-                                           "Invalid indices accessor format '" + accessor_format(*a) +
-                                               "'. Must be one of ('{SCALAR, UNSIGNED_BYTE}', '{SCALAR, UNSIGNED_SHORT}', "
-                                               "'{SCALAR, UNSIGNED_INT}').");
+                            ctx.issues.add(
+                                "MESH_PRIMITIVE_INDICES_ACCESSOR_INVALID_FORMAT", child(pp, "indices"),
+                                "Invalid indices accessor format '" + accessor_format(*a) +
+                                    "'. Must be one of ('{SCALAR, UNSIGNED_BYTE}', '{SCALAR, UNSIGNED_SHORT}', "
+                                    "'{SCALAR, UNSIGNED_INT}').");
                         }
                     }
                 }
@@ -528,18 +542,20 @@ struct Refs {
                 ctx.issues.add("MESH_PRIMITIVE_INDEXED_SEMANTIC_CONTINUITY", ap,
                                "Indices for indexed attribute semantic '" + semantic +
                                    "' must start with 0 and be continuous. Total expected indices: " +
-                                   std::to_string(*s.rbegin() + 1) + ", total provided indices: " + std::to_string(s.size()) +
-                                   ".");
+                                   std::to_string(*s.rbegin() + 1) +
+                                   ", total provided indices: " + std::to_string(s.size()) + ".");
             }
         }
         if (sets["JOINTS"].size() != sets["WEIGHTS"].size()) {
             ctx.issues.add("MESH_PRIMITIVE_JOINTS_WEIGHTS_MISMATCH", ap,
                            "Number of JOINTS attribute semantics (" + std::to_string(sets["JOINTS"].size()) +
-                               ") does not match the number of WEIGHTS (" + std::to_string(sets["WEIGHTS"].size()) + ").");
+                               ") does not match the number of WEIGHTS (" + std::to_string(sets["WEIGHTS"].size()) +
+                               ").");
         }
         if (!position) ctx.issues.add("MESH_PRIMITIVE_NO_POSITION", ap, "No POSITION attribute found.");
         if (tangent && !normal) {
-            ctx.issues.add("MESH_PRIMITIVE_TANGENT_WITHOUT_NORMAL", child(ap, "TANGENT"), "TANGENT attribute without NORMAL found.");
+            ctx.issues.add("MESH_PRIMITIVE_TANGENT_WITHOUT_NORMAL", child(ap, "TANGENT"),
+                           "TANGENT attribute without NORMAL found.");
         }
     }
 
@@ -565,7 +581,8 @@ struct Refs {
                                    "accessor.min and accessor.max must be defined for POSITION attribute accessor.");
                 }
                 if (a && base && a->contains("count") && base->contains("count") && (*a)["count"] != (*base)["count"]) {
-                    ctx.issues.add("MESH_PRIMITIVE_MORPH_TARGET_INVALID_ATTRIBUTE_COUNT", p, "Base accessor has different count.");
+                    ctx.issues.add("MESH_PRIMITIVE_MORPH_TARGET_INVALID_ATTRIBUTE_COUNT", p,
+                                   "Base accessor has different count.");
                 }
             }
         }
@@ -583,8 +600,8 @@ struct Refs {
             const std::string attr = "TEXCOORD_" + std::to_string(b.set);
             if (!attrs.contains(attr)) {
                 ctx.issues.add("MESH_PRIMITIVE_TOO_FEW_TEXCOORDS", child(pp, "material"),
-                               "Material is incompatible with mesh primitive: Texture binding '" + b.pointer + "' needs '" +
-                                   attr + "' attribute.");
+                               "Material is incompatible with mesh primitive: Texture binding '" + b.pointer +
+                                   "' needs '" + attr + "' attribute.");
             }
         }
     }
@@ -598,7 +615,8 @@ struct Refs {
             if (!v.is_string()) return none;
             const std::string s = v.get<std::string>();
             const auto dot = s.find('.');
-            if (dot == std::string::npos || dot == 0 || dot + 1 == s.size() || dot > 6 || s.size() - dot > 7) return none;
+            if (dot == std::string::npos || dot == 0 || dot + 1 == s.size() || dot > 6 || s.size() - dot > 7)
+                return none;
             for (std::size_t i = 0; i < s.size(); ++i) {
                 if (i != dot && (s[i] < '0' || s[i] > '9')) return none;
             }
@@ -617,8 +635,8 @@ struct Refs {
         const auto min = asset->contains("minVersion") ? parse((*asset)["minVersion"]) : std::pair<long, long>{-1, -1};
         if (min.first >= 0 && version.first >= 0 && min > version) {
             ctx.issues.add("ASSET_MIN_VERSION_GREATER_THAN_VERSION", "/asset/minVersion",
-                           "Asset minVersion '" + (*asset)["minVersion"].get<std::string>() + "' is greater than version '" +
-                               (*asset)["version"].get<std::string>() + "'.");
+                           "Asset minVersion '" + (*asset)["minVersion"].get<std::string>() +
+                               "' is greater than version '" + (*asset)["version"].get<std::string>() + "'.");
         }
     }
 };

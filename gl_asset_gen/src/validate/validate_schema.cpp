@@ -26,8 +26,8 @@ struct Prop {
     T item = T::Any;            // element type of T::Arr, value type of T::Map
     double min = -kInf, max = kInf;
     bool exclusive_min = false;
-    std::size_t min_items = 0;  // arrays and maps
-    std::size_t length = 0;     // an exact array length (0: any)
+    std::size_t min_items = 0;                // arrays and maps
+    std::size_t length = 0;                   // an exact array length (0: any)
     std::vector<std::string_view> strings{};  // allowed string values (VALUE_NOT_IN_LIST)
     std::vector<long> ints{};                 // allowed integer values
     bool unique = false;
@@ -45,8 +45,9 @@ struct Spec {
 // ---- the core objects -------------------------------------------------------------------------
 const std::vector<std::string_view> kAccessorTypes{"SCALAR", "VEC2", "VEC3", "VEC4", "MAT2", "MAT3", "MAT4"};
 
-const Spec kTextureInfo{"textureInfo", {{.name = "index", .type = T::Int, .required = true, .min = 0},
-                                        {.name = "texCoord", .type = T::Int, .min = 0}}};
+const Spec kTextureInfo{
+    "textureInfo",
+    {{.name = "index", .type = T::Int, .required = true, .min = 0}, {.name = "texCoord", .type = T::Int, .min = 0}}};
 const Spec kNormalTextureInfo{"textureInfo",
                               {{.name = "index", .type = T::Int, .required = true, .min = 0},
                                {.name = "texCoord", .type = T::Int, .min = 0},
@@ -94,10 +95,10 @@ const Spec kAccessor{
      {.name = "min", .type = T::Arr, .item = T::Num, .min_items = 1},
      {.name = "sparse", .type = T::Obj, .obj = &kSparse},
      {.name = "name", .type = T::Str}}};
-const Spec kChannelTarget{"channelTarget",
-                          {{.name = "node", .type = T::Int, .min = 0},
-                           {.name = "path", .type = T::Str, .required = true,
-                            .strings = {"translation", "rotation", "scale", "weights"}}}};
+const Spec kChannelTarget{
+    "channelTarget",
+    {{.name = "node", .type = T::Int, .min = 0},
+     {.name = "path", .type = T::Str, .required = true, .strings = {"translation", "rotation", "scale", "weights"}}}};
 const Spec kChannel{"channel",
                     {{.name = "sampler", .type = T::Int, .required = true, .min = 0},
                      {.name = "target", .type = T::Obj, .required = true, .obj = &kChannelTarget}}};
@@ -105,11 +106,11 @@ const Spec kAnimationSampler{"animationSampler",
                              {{.name = "input", .type = T::Int, .required = true, .min = 0},
                               {.name = "interpolation", .type = T::Str, .strings = {"LINEAR", "STEP", "CUBICSPLINE"}},
                               {.name = "output", .type = T::Int, .required = true, .min = 0}}};
-const Spec kAnimation{"animation",
-                      {{.name = "channels", .type = T::Arr, .required = true, .obj = &kChannel, .item = T::Obj, .min_items = 1},
-                       {.name = "samplers", .type = T::Arr, .required = true, .obj = &kAnimationSampler, .item = T::Obj,
-                        .min_items = 1},
-                       {.name = "name", .type = T::Str}}};
+const Spec kAnimation{
+    "animation",
+    {{.name = "channels", .type = T::Arr, .required = true, .obj = &kChannel, .item = T::Obj, .min_items = 1},
+     {.name = "samplers", .type = T::Arr, .required = true, .obj = &kAnimationSampler, .item = T::Obj, .min_items = 1},
+     {.name = "name", .type = T::Str}}};
 const Spec kOrthographic{"orthographic",
                          {{.name = "xmag", .type = T::Num, .required = true},
                           {.name = "ymag", .type = T::Num, .required = true},
@@ -152,10 +153,11 @@ const Spec kPrimitive{"primitive",
                        {.name = "material", .type = T::Int, .min = 0},
                        {.name = "mode", .type = T::Int, .ints = {0, 1, 2, 3, 4, 5, 6}},
                        {.name = "targets", .type = T::Arr, .item = T::Map, .min_items = 1}}};
-const Spec kMesh{"mesh",
-                 {{.name = "primitives", .type = T::Arr, .required = true, .obj = &kPrimitive, .item = T::Obj, .min_items = 1},
-                  {.name = "weights", .type = T::Arr, .item = T::Num, .min_items = 1},
-                  {.name = "name", .type = T::Str}}};
+const Spec kMesh{
+    "mesh",
+    {{.name = "primitives", .type = T::Arr, .required = true, .obj = &kPrimitive, .item = T::Obj, .min_items = 1},
+     {.name = "weights", .type = T::Arr, .item = T::Num, .min_items = 1},
+     {.name = "name", .type = T::Str}}};
 const Spec kNode{"node",
                  {{.name = "camera", .type = T::Int, .min = 0},
                   {.name = "children", .type = T::Arr, .item = T::Int, .min = 0, .min_items = 1, .unique = true},
@@ -176,11 +178,12 @@ const Spec kSampler{"sampler",
 const Spec kScene{"scene",
                   {{.name = "nodes", .type = T::Arr, .item = T::Int, .min = 0, .min_items = 1, .unique = true},
                    {.name = "name", .type = T::Str}}};
-const Spec kSkin{"skin",
-                 {{.name = "inverseBindMatrices", .type = T::Int, .min = 0},
-                  {.name = "skeleton", .type = T::Int, .min = 0},
-                  {.name = "joints", .type = T::Arr, .required = true, .item = T::Int, .min = 0, .min_items = 1, .unique = true},
-                  {.name = "name", .type = T::Str}}};
+const Spec kSkin{
+    "skin",
+    {{.name = "inverseBindMatrices", .type = T::Int, .min = 0},
+     {.name = "skeleton", .type = T::Int, .min = 0},
+     {.name = "joints", .type = T::Arr, .required = true, .item = T::Int, .min = 0, .min_items = 1, .unique = true},
+     {.name = "name", .type = T::Str}}};
 const Spec kTexture{"texture",
                     {{.name = "sampler", .type = T::Int, .min = 0},
                      {.name = "source", .type = T::Int, .min = 0},
@@ -193,7 +196,11 @@ Prop collection(std::string_view name, const Spec* spec) {
 const Spec kRoot{"root",
                  {{.name = "asset", .type = T::Obj, .required = true, .obj = &kAsset},
                   {.name = "extensionsUsed", .type = T::Arr, .item = T::Str, .min_items = 1, .unique = true},
-                  {.name = "extensionsRequired", .type = T::Arr, .item = T::Str, .min_items = 1, .unique = true,
+                  {.name = "extensionsRequired",
+                   .type = T::Arr,
+                   .item = T::Str,
+                   .min_items = 1,
+                   .unique = true,
                    .depends = "extensionsUsed"},
                   collection("accessors", &kAccessor),
                   collection("animations", &kAnimation),
@@ -271,18 +278,18 @@ const Spec kLight{"light",
                    {.name = "type", .type = T::Str, .required = true, .strings = {"directional", "point", "spot"}},
                    {.name = "range", .type = T::Num, .min = 0, .exclusive_min = true},
                    {.name = "name", .type = T::Str}}};
-const Spec kLightsRoot{"", {{.name = "lights", .type = T::Arr, .required = true, .obj = &kLight, .item = T::Obj, .min_items = 1}}};
+const Spec kLightsRoot{
+    "", {{.name = "lights", .type = T::Arr, .required = true, .obj = &kLight, .item = T::Obj, .min_items = 1}}};
 const Spec kLightsNode{"", {{.name = "light", .type = T::Int, .required = true, .min = 0}}};
 const Spec kVariant{"variant", {{.name = "name", .type = T::Str, .required = true}}};
-const Spec kVariantsRoot{"",
-                         {{.name = "variants", .type = T::Arr, .required = true, .obj = &kVariant, .item = T::Obj, .min_items = 1}}};
+const Spec kVariantsRoot{
+    "", {{.name = "variants", .type = T::Arr, .required = true, .obj = &kVariant, .item = T::Obj, .min_items = 1}}};
 const Spec kMapping{"mapping",
                     {{.name = "variants", .type = T::Arr, .required = true, .item = T::Int, .min = 0, .min_items = 1},
                      {.name = "material", .type = T::Int, .required = true, .min = 0},
                      {.name = "name", .type = T::Str}}};
-const Spec kVariantsPrimitive{"",
-                              {{.name = "mappings", .type = T::Arr, .required = true, .obj = &kMapping, .item = T::Obj,
-                                .min_items = 1}}};
+const Spec kVariantsPrimitive{
+    "", {{.name = "mappings", .type = T::Arr, .required = true, .obj = &kMapping, .item = T::Obj, .min_items = 1}}};
 const Spec kTextureSource{"", {{.name = "source", .type = T::Int, .min = 0}}};
 const Spec kVisibility{"", {{.name = "visible", .type = T::Bool}}};
 const Spec kAnimationPointer{"", {{.name = "pointer", .type = T::Str, .required = true}}};
@@ -290,14 +297,15 @@ const Spec kInstancing{"", {{.name = "attributes", .type = T::Map, .required = t
 const Spec kDraco{"",
                   {{.name = "bufferView", .type = T::Int, .required = true, .min = 0},
                    {.name = "attributes", .type = T::Map, .required = true, .item = T::Int}}};
-const Spec kMeshoptView{"",
-                        {{.name = "buffer", .type = T::Int, .required = true, .min = 0},
-                         {.name = "byteOffset", .type = T::Int, .min = 0},
-                         {.name = "byteLength", .type = T::Int, .required = true, .min = 1},
-                         {.name = "byteStride", .type = T::Int, .required = true, .min = 1},
-                         {.name = "count", .type = T::Int, .required = true, .min = 1},
-                         {.name = "mode", .type = T::Str, .required = true, .strings = {"ATTRIBUTES", "TRIANGLES", "INDICES"}},
-                         {.name = "filter", .type = T::Str, .strings = {"NONE", "OCTAHEDRAL", "QUATERNION", "EXPONENTIAL", "COLOR"}}}};
+const Spec kMeshoptView{
+    "",
+    {{.name = "buffer", .type = T::Int, .required = true, .min = 0},
+     {.name = "byteOffset", .type = T::Int, .min = 0},
+     {.name = "byteLength", .type = T::Int, .required = true, .min = 1},
+     {.name = "byteStride", .type = T::Int, .required = true, .min = 1},
+     {.name = "count", .type = T::Int, .required = true, .min = 1},
+     {.name = "mode", .type = T::Str, .required = true, .strings = {"ATTRIBUTES", "TRIANGLES", "INDICES"}},
+     {.name = "filter", .type = T::Str, .strings = {"NONE", "OCTAHEDRAL", "QUATERNION", "EXPONENTIAL", "COLOR"}}}};
 const Spec kMeshoptBuffer{"", {{.name = "fallback", .type = T::Bool}}};
 const Spec kNoProperties{"", {}};
 
@@ -365,8 +373,9 @@ const char* type_name(T t) {
 bool is_type(const json& v, T t) {
     switch (t) {
         case T::Bool: return v.is_boolean();
-        case T::Int: return v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                                                      std::floor(v.get<double>()) == v.get<double>());
+        case T::Int:
+            return v.is_number_integer() || (v.is_number_float() && std::isfinite(v.get<double>()) &&
+                                             std::floor(v.get<double>()) == v.get<double>());
         case T::Num: return v.is_number();
         case T::Str: return v.is_string();
         case T::Obj:
@@ -434,8 +443,9 @@ struct Walker {
                 ctx.issues.add("VALUE_NOT_IN_RANGE", p, "Value " + number_text(d) + " is out of range.");
             }
             if (prop.multiple_of != 0 && std::fmod(d, static_cast<double>(prop.multiple_of)) != 0) {
-                ctx.issues.add("VALUE_MULTIPLE_OF", p,
-                               "Value " + number_text(d) + " is not a multiple of " + std::to_string(prop.multiple_of) + ".");
+                ctx.issues.add(
+                    "VALUE_MULTIPLE_OF", p,
+                    "Value " + number_text(d) + " is not a multiple of " + std::to_string(prop.multiple_of) + ".");
             }
         } else if (t == T::Str) {
             const std::string s = v.get<std::string>();
@@ -451,7 +461,8 @@ struct Walker {
                 if (!ok) {
                     std::string list;
                     for (auto a : prop.strings) list += (list.empty() ? "'" : ", '") + std::string(a) + "'";
-                    ctx.issues.add("VALUE_NOT_IN_LIST", p, "Invalid value '" + s + "'. Valid values are (" + list + ").");
+                    ctx.issues.add("VALUE_NOT_IN_LIST", p,
+                                   "Invalid value '" + s + "'. Valid values are (" + list + ").");
                 }
             }
             if (prop.version_pattern && !version_like(s)) {
@@ -557,7 +568,8 @@ struct Walker {
             if (it.key() == "KHR_materials_ior" && ext.contains("ior") && ext["ior"].is_number()) {
                 const double ior = ext["ior"].get<double>();
                 if (ior != 0 && ior < 1) {
-                    ctx.issues.add("VALUE_NOT_IN_RANGE", child(ep, "ior"), "Value " + number_text(ior) + " is out of range.");
+                    ctx.issues.add("VALUE_NOT_IN_RANGE", child(ep, "ior"),
+                                   "Value " + number_text(ior) + " is out of range.");
                 }
             }
             if (it.key() == "KHR_lights_punctual" && location == "root") lights(ep, ext);
@@ -589,7 +601,8 @@ struct Walker {
             const auto it = v.find(prop.name);
             if (it == v.end()) {
                 if (prop.required) {
-                    ctx.issues.add("UNDEFINED_PROPERTY", here, "Property '" + std::string(prop.name) + "' must be defined.");
+                    ctx.issues.add("UNDEFINED_PROPERTY", here,
+                                   "Property '" + std::string(prop.name) + "' must be defined.");
                 }
                 continue;
             }
@@ -624,7 +637,8 @@ struct Walker {
         if (&spec == &kImage) {
             const bool view = v.contains("bufferView"), uri = v.contains("uri");
             if (view == uri) {
-                ctx.issues.add("ONE_OF_MISMATCH", here, "Exactly one of ('bufferView', 'uri') properties must be defined.");
+                ctx.issues.add("ONE_OF_MISMATCH", here,
+                               "Exactly one of ('bufferView', 'uri') properties must be defined.");
             }
         } else if (&spec == &kCamera) {
             const bool o = v.contains("orthographic"), ps = v.contains("perspective");
@@ -664,7 +678,8 @@ struct Walker {
         if (ortho != v.end() && ortho->is_object()) {
             const auto zn = num(*ortho, "znear"), zf = num(*ortho, "zfar");
             if (zn && zf && *zf <= *zn) {
-                ctx.issues.add("CAMERA_ZFAR_LEQUAL_ZNEAR", child(p, "orthographic"), "zfar must be greater than znear.");
+                ctx.issues.add("CAMERA_ZFAR_LEQUAL_ZNEAR", child(p, "orthographic"),
+                               "zfar must be greater than znear.");
             }
             for (const char* k : {"xmag", "ymag"}) {
                 if (num(*ortho, k) == 0.0) {

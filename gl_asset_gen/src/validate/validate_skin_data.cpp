@@ -76,8 +76,9 @@ void check_one(const Influences& inf, const std::vector<const AccessorView*>& jo
                 if (weight == 0) {
                     if (joint != 0) {
                         issues.add("ACCESSOR_JOINTS_USED_ZERO_WEIGHT", inf.joints_pointer[i],
-                                   "Joints accessor element" + where() + " is used with zero weight but has non-zero value (" +
-                                       std::to_string(joint) + ").");
+                                   "Joints accessor element" + where() +
+                                       " is used with zero weight but has non-zero value (" + std::to_string(joint) +
+                                       ").");
                     }
                     continue;
                 }
@@ -100,8 +101,8 @@ void check_one(const Influences& inf, const std::vector<const AccessorView*>& jo
         if (std::fabs(static_cast<double>(sum) - 1.0) > threshold) {
             for (std::size_t i = 0; i < sets; ++i) {
                 issues.add("ACCESSOR_WEIGHTS_NON_NORMALIZED", inf.weights_pointer[i],
-                           "Weights accessor elements (at indices " + std::to_string(e * 4) + ".." + std::to_string(e * 4 + 3) +
-                               ") have non-normalized sum: " + num(sum) + ".");
+                           "Weights accessor elements (at indices " + std::to_string(e * 4) + ".." +
+                               std::to_string(e * 4 + 3) + ") have non-normalized sum: " + num(sum) + ".");
             }
         }
     }
@@ -147,8 +148,8 @@ void check_inverse_bind_matrices(const AccessorView& v, const AccessorUse& u, Is
             const double x = el.at(e, c).value;
             if (x == (c == 15 ? 1.0 : 0.0)) continue;
             issues.add("ACCESSOR_INVALID_IBM", u.pointer,
-                       "Matrix element at index " + std::to_string(e * 16 + c) + " (component index " + std::to_string(c) +
-                           ") contains invalid value: " + num(x) + ".");
+                       "Matrix element at index " + std::to_string(e * 16 + c) + " (component index " +
+                           std::to_string(c) + ") contains invalid value: " + num(x) + ".");
             ++reported;
         }
     }
@@ -196,7 +197,8 @@ std::vector<Influences> influences_of(const tinygltf::Model& m) {
             for (std::size_t n = 0;; ++n) {
                 const auto j = prims[k].attributes.find("JOINTS_" + std::to_string(n));
                 const auto w = prims[k].attributes.find("WEIGHTS_" + std::to_string(n));
-                if (j == prims[k].attributes.end() || w == prims[k].attributes.end() || j->second < 0 || w->second < 0) break;
+                if (j == prims[k].attributes.end() || w == prims[k].attributes.end() || j->second < 0 || w->second < 0)
+                    break;
                 sets.emplace_back(static_cast<std::size_t>(j->second), static_cast<std::size_t>(w->second));
             }
             add(by_primitive, mi, k, "/meshes/" + std::to_string(mi) + "/primitives/" + std::to_string(k), sets,
@@ -206,7 +208,8 @@ std::vector<Influences> influences_of(const tinygltf::Model& m) {
     return values(by_primitive);
 }
 
-void check_influences(const std::vector<AccessorView>& views, const std::vector<Influences>& influences, Issues& issues) {
+void check_influences(const std::vector<AccessorView>& views, const std::vector<Influences>& influences,
+                      Issues& issues) {
     if (influences.empty()) return;
     std::map<std::size_t, const AccessorView*> by_index;
     for (const auto& v : views) by_index[v.index] = &v;

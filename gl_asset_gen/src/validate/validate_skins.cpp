@@ -23,7 +23,7 @@ bool all_equal(const json& a, std::initializer_list<double> values) {
 // links loop (NODE_LOOP), in time linear in what it lists (a hostile file can hold long chains
 // and many joints).
 class Ancestors {
-public:
+  public:
     explicit Ancestors(const std::vector<std::optional<std::size_t>>& parent)
         : parent_(parent), walk_of_(parent.size(), SIZE_MAX) {}
 
@@ -37,7 +37,7 @@ public:
         return out_;
     }
 
-private:
+  private:
     const std::vector<std::optional<std::size_t>>& parent_;
     std::vector<std::size_t> walk_of_;  // the last walk that listed each node
     std::size_t walk_ = 0;
@@ -46,7 +46,8 @@ private:
 
 // The scenes that draw node i: those that list it or one of its ancestors. `listed[n]`: the
 // scenes whose `nodes` name node n.
-std::vector<std::size_t> scenes_drawing(std::size_t i, Ancestors& up, const std::vector<std::vector<std::size_t>>& listed) {
+std::vector<std::size_t> scenes_drawing(std::size_t i, Ancestors& up,
+                                        const std::vector<std::vector<std::size_t>>& listed) {
     std::vector<std::size_t> out;
     for (std::size_t a : up.of(i)) out.insert(out.end(), listed[a].begin(), listed[a].end());
     std::sort(out.begin(), out.end());
@@ -161,8 +162,9 @@ void check_skins(Context& ctx) {
         const std::string ip = child(p, "inverseBindMatrices");
         if (get_or(*acc, "type", std::string()) != "MAT4" || get_or(*acc, "componentType", 0L) != 5126 ||
             get_or(*acc, "normalized", false)) {
-            ctx.issues.add("SKIN_IBM_INVALID_FORMAT", ip,
-                           "Invalid IBM accessor format '" + accessor_format(*acc) + "'. Must be one of ('{MAT4, FLOAT}').");
+            ctx.issues.add(
+                "SKIN_IBM_INVALID_FORMAT", ip,
+                "Invalid IBM accessor format '" + accessor_format(*acc) + "'. Must be one of ('{MAT4, FLOAT}').");
         }
         const auto count = get_or(*acc, "count", std::uint64_t{0});
         if (joints && acc->contains("count") && count < joints->size()) {
@@ -178,7 +180,7 @@ void check_skins(Context& ctx) {
         sets_of_mesh[m] = joint_sets(mesh);
         any_sets = any_sets || sets_of_mesh[m] != 0;
     });
-    if (common_roots.empty() && !any_sets) return;  // no skin, no skinned mesh
+    if (common_roots.empty() && !any_sets) return;    // no skin, no skinned mesh
     std::vector<std::vector<std::size_t>> listed(n);  // node -> the scenes whose nodes name it
     for_each_object(root, "scenes", [&](const json& scene, const std::string&, std::size_t s) {
         if (const json* roots = array_at(scene, "nodes")) {
@@ -196,7 +198,8 @@ void check_skins(Context& ctx) {
         if (mesh && array_at(*mesh, "primitives")) {
             const std::size_t sets = sets_of_mesh[mi];
             if (skinned && sets == 0) {
-                ctx.issues.add("NODE_SKIN_WITH_NON_SKINNED_MESH", p, "Node has skin defined, but mesh has no joints data.");
+                ctx.issues.add("NODE_SKIN_WITH_NON_SKINNED_MESH", p,
+                               "Node has skin defined, but mesh has no joints data.");
             } else if (!node.contains("skin") && sets != 0) {
                 ctx.issues.add("NODE_SKINNED_MESH_WITHOUT_SKIN", p, "Node uses skinned mesh, but has no skin defined.");
             }
@@ -225,8 +228,9 @@ void check_skins(Context& ctx) {
         if (top == roots.end()) return;
         const auto mine = scenes_drawing(i, up, listed);
         const auto theirs = scenes_drawing(*top, up, listed);
-        const bool all = std::all_of(mine.begin(), mine.end(),
-                                     [&](std::size_t s) { return std::find(theirs.begin(), theirs.end(), s) != theirs.end(); });
+        const bool all = std::all_of(mine.begin(), mine.end(), [&](std::size_t s) {
+            return std::find(theirs.begin(), theirs.end(), s) != theirs.end();
+        });
         if (!all) {
             ctx.issues.add("NODE_SKIN_NO_SCENE", p,
                            "A node with a skinned mesh is used in a scene that does not contain joint nodes.");

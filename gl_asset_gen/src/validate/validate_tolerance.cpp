@@ -22,8 +22,7 @@ std::string_view token(std::string_view pointer, std::size_t k) {
     for (std::size_t i = 0; i <= k; ++i) {
         if (at >= pointer.size() || pointer[at] != '/') return {};
         const std::size_t next = pointer.find('/', at + 1);
-        const std::string_view t =
-            pointer.substr(at + 1, next == std::string_view::npos ? next : next - at - 1);
+        const std::string_view t = pointer.substr(at + 1, next == std::string_view::npos ? next : next - at - 1);
         if (i == k) return t;
         if (next == std::string_view::npos) return {};
         at = next;
@@ -64,8 +63,7 @@ const char* tolerated_everywhere(std::string_view code) {
     if (code == "UNUSED_EXTENSION_REQUIRED")
         return "a required extension is refused by name when unsupported, whether or not extensionsUsed "
                "lists it";
-    if (code == "ACCESSOR_WEIGHTS_NON_NORMALIZED")
-        return "skin baking divides each vertex's weights by their sum";
+    if (code == "ACCESSOR_WEIGHTS_NON_NORMALIZED") return "skin baking divides each vertex's weights by their sum";
     if (code == "NODE_MATRIX_NON_TRS") return "a node's matrix is baked as it is (a shear included)";
     if (code == "BUFFER_VIEW_TARGET_OVERRIDE")
         return "bufferView.target is never read: each accessor is read for its use";
@@ -100,8 +98,7 @@ std::string compile_code(const diag::Diagnostic& d) {
     const std::string& p = d.pointer;
     if (d.code == "UNRESOLVED_REFERENCE") {
         if (starts_with(p, "/materials/") && ends_with(p, "/index")) return "BadTexIndex";
-        if (starts_with(p, "/textures/") && (ends_with(p, "/source") || ends_with(p, "/sampler")))
-            return "BadTexIndex";
+        if (starts_with(p, "/textures/") && (ends_with(p, "/source") || ends_with(p, "/sampler"))) return "BadTexIndex";
     }
     if (d.code == "MESH_PRIMITIVE_TOO_FEW_TEXCOORDS") return "MissingTexCoord";
     if (d.code == "VALUE_NOT_IN_RANGE" && starts_with(p, "/nodes/") &&
@@ -118,8 +115,7 @@ const char* tolerance_reason(const diag::Diagnostic& d) {
     if (d.code == "EMPTY_ENTITY" && empty_means_none(p)) return "an empty array is read as none";
     // Whole parts of a glTF the compiler never reads. An unreadable one that tinygltf trips over
     // still fails the load (GltfParseError).
-    if (starts_with(p, "/cameras/") || p == "/cameras" ||
-        (starts_with(p, "/nodes/") && ends_with(p, "/camera")))
+    if (starts_with(p, "/cameras/") || p == "/cameras" || (starts_with(p, "/nodes/") && ends_with(p, "/camera")))
         return "cameras are not compiled (vmesh stores none)";
     if (starts_with(p, "/animations/") || p == "/animations")
         return "animations are not compiled (vmesh stores none; AnimationIgnored)";

@@ -14,7 +14,7 @@ namespace {
 // Collections inside root extensions: (extension, collection).
 constexpr std::pair<const char*, const char*> kNested[] = {{"KHR_lights_punctual", "lights"},
                                                            {"KHR_materials_variants", "variants"}};
-constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "cameras", "images", "materials",
+constexpr const char* kCollections[] = {"accessors", "buffers", "bufferViews", "cameras", "images",  "materials",
                                         "meshes",    "nodes",   "samplers",    "skins",   "textures"};
 
 const json* nested_list(const json& root, const char* extension, const char* collection) {
@@ -95,10 +95,12 @@ void mark_references(Usage& u, const json& root) {
             }
             const json* ext = object_at(prim, "extensions");
             if (!ext) continue;
-            if (const json* d = object_at(*ext, "KHR_draco_mesh_compression")) u.mark_key("bufferViews", *d, "bufferView");
+            if (const json* d = object_at(*ext, "KHR_draco_mesh_compression"))
+                u.mark_key("bufferViews", *d, "bufferView");
             // Variant mappings count only where the root declares the variants (UNSATISFIED_DEPENDENCY otherwise).
             const json* v = object_at(*ext, "KHR_materials_variants");
-            const json* maps = v && nested_list(root, "KHR_materials_variants", "variants") ? array_at(*v, "mappings") : nullptr;
+            const json* maps =
+                v && nested_list(root, "KHR_materials_variants", "variants") ? array_at(*v, "mappings") : nullptr;
             for (std::size_t i = 0; maps && i < maps->size(); ++i) {
                 if (!(*maps)[i].is_object()) continue;
                 u.mark_key("materials", (*maps)[i], "material");
@@ -122,7 +124,9 @@ void mark_references(Usage& u, const json& root) {
             }
         }
     });
-    for_each_object(root, "images", [&](const json& im, const std::string&, std::size_t) { u.mark_key("bufferViews", im, "bufferView"); });
+    for_each_object(root, "images", [&](const json& im, const std::string&, std::size_t) {
+        u.mark_key("bufferViews", im, "bufferView");
+    });
     for_each_object(root, "accessors", [&](const json& a, const std::string&, std::size_t) {
         u.mark_key("bufferViews", a, "bufferView");
         if (const json* s = object_at(a, "sparse")) {
@@ -190,7 +194,9 @@ void unused_texcoords(const json& root, Issues& issues) {
             }
             const std::string ap = child(child(child(p, "primitives"), k), "attributes");
             for (std::size_t s = 0; s < sets; ++s) {
-                if (!sampled[s]) issues.add("UNUSED_OBJECT", child(ap, "TEXCOORD_" + std::to_string(s)), "This object may be unused.");
+                if (!sampled[s])
+                    issues.add("UNUSED_OBJECT", child(ap, "TEXCOORD_" + std::to_string(s)),
+                               "This object may be unused.");
             }
         }
     });
@@ -207,14 +213,17 @@ void check_unused(Context& ctx) {
         const std::size_t n = collection_size(root, collection);
         for (std::size_t i = 0; i < n; ++i) {
             // Elements that are not objects are TYPE_MISMATCH, not objects that could be unused.
-            if (element(root, collection, i) && !u.is_used(collection, i)) ctx.issues.add("UNUSED_OBJECT", "/" + std::string(collection) + "/" + std::to_string(i), "This object may be unused.");
+            if (element(root, collection, i) && !u.is_used(collection, i))
+                ctx.issues.add("UNUSED_OBJECT", "/" + std::string(collection) + "/" + std::to_string(i),
+                               "This object may be unused.");
         }
     }
     for (const auto& [name, collection] : kNested) {
         const json* list = nested_list(root, name, collection);
         for (std::size_t i = 0; list && i < list->size(); ++i) {
             if (!u.is_used(collection, i)) {
-                ctx.issues.add("UNUSED_OBJECT", "/extensions/" + std::string(name) + "/" + collection + "/" + std::to_string(i),
+                ctx.issues.add("UNUSED_OBJECT",
+                               "/extensions/" + std::string(name) + "/" + collection + "/" + std::to_string(i),
                                "This object may be unused.");
             }
         }

@@ -156,8 +156,9 @@ void check_image_content(const ImageFacts& im, Issues& issues) {
                    "Invalid URI '" + im.uri.substr(0, 64) +
                        "'. Parser output: The declared mediatype does not match the embedded content.");
     } else if (!im.declared.empty() && im.declared != found) {
-        issues.add("IMAGE_MIME_TYPE_INVALID", im.uri.empty() ? p : p + "/uri",
-                   "Recognized image format '" + found + "' does not match declared image format '" + im.declared + "'.");
+        issues.add(
+            "IMAGE_MIME_TYPE_INVALID", im.uri.empty() ? p : p + "/uri",
+            "Recognized image format '" + found + "' does not match declared image format '" + im.declared + "'.");
     }
     if ((found == "image/webp" || im.declared == "image/webp") && !im.webp_enabled) {
         issues.add("IMAGE_NON_ENABLED_MIME_TYPE", p, "'image/webp' MIME type requires an extension.");
@@ -204,15 +205,18 @@ struct Uris {
             std::string error;
             auto data = parse_data_uri(uri, error);
             if (!data) {
-                ctx.issues.add("INVALID_URI", p, "Invalid URI '" + uri.substr(0, 64) + "'. Parser output: " + error + ".");
+                ctx.issues.add("INVALID_URI", p,
+                               "Invalid URI '" + uri.substr(0, 64) + "'. Parser output: " + error + ".");
                 return std::nullopt;
             }
             if (ctx.glb) ctx.issues.add("DATA_URI_GLB", p, "Data URI is used in GLB container.");
             if (media_type) *media_type = data->media_type;
-            if (!image && data->media_type != "application/octet-stream" && data->media_type != "application/gltf-buffer") {
-                ctx.issues.add("BUFFER_DATA_URI_MIME_TYPE_INVALID", p,
-                               "Data URI media type must be 'application/octet-stream' or 'application/gltf-buffer'. Found '" +
-                                   data->media_type + "' instead.");
+            if (!image && data->media_type != "application/octet-stream" &&
+                data->media_type != "application/gltf-buffer") {
+                ctx.issues.add(
+                    "BUFFER_DATA_URI_MIME_TYPE_INVALID", p,
+                    "Data URI media type must be 'application/octet-stream' or 'application/gltf-buffer'. Found '" +
+                        data->media_type + "' instead.");
             }
             return std::move(data->bytes);
         }

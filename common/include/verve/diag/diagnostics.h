@@ -27,9 +27,9 @@ std::string_view severity_name(Severity s);  // "error", "warning", "info", "hin
 struct Diagnostic {
     std::string code;
     Severity severity = Severity::Error;
-    std::string file;                    // as the user named it; never made absolute
-    std::string pointer;                 // JSON pointer ("" when the location is a byte offset)
-    std::optional<std::uint64_t> offset; // byte offset, when the location is in a binary file
+    std::string file;                     // as the user named it; never made absolute
+    std::string pointer;                  // JSON pointer ("" when the location is a byte offset)
+    std::optional<std::uint64_t> offset;  // byte offset, when the location is in a binary file
     std::string message;
 };
 
@@ -68,7 +68,7 @@ std::string pointer_token(std::string_view token);
 
 // Collects the diagnostics of one run. Not thread-safe: give each worker its own.
 class Reporter {
-public:
+  public:
     void add(Diagnostic d);
     void error(std::string code, std::string file, std::string pointer, std::string message);
     void warning(std::string code, std::string file, std::string pointer, std::string message);
@@ -80,7 +80,7 @@ public:
     // Prints every diagnostic, one per line, in the order they were added.
     void print(std::ostream& out) const;
 
-private:
+  private:
     std::vector<Diagnostic> diagnostics_;
 };
 

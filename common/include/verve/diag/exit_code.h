@@ -11,7 +11,9 @@ enum class ExitCode : int {
     Internal = 4,      // a bug in the tool: please report it
 };
 
-inline int to_int(ExitCode c) { return static_cast<int>(c); }
+inline int to_int(ExitCode c) {
+    return static_cast<int>(c);
+}
 
 // The table as printed at the end of every tool's --help.
 inline constexpr const char* kExitCodeHelp =

@@ -17,7 +17,7 @@
 namespace verve::fmt {
 
 class ByteWriter {
-public:
+  public:
     void u8(std::uint8_t v) { bytes_.push_back(v); }
     void u16(std::uint16_t v) { put_le(v); }
     void u32(std::uint32_t v) { put_le(v); }
@@ -56,7 +56,7 @@ public:
     const std::vector<std::uint8_t>& bytes() const { return bytes_; }
     std::vector<std::uint8_t> take() { return std::move(bytes_); }
 
-private:
+  private:
     template <class U>
     void put_le(U v) {
         std::uint8_t le[sizeof(U)];
@@ -71,7 +71,10 @@ private:
             if (!values.empty()) std::memcpy(bytes_.data() + at, values.data(), values.size_bytes());
         } else {
             for (T v : values) {
-                if constexpr (std::is_same_v<T, float>) f32(v); else u32(v);
+                if constexpr (std::is_same_v<T, float>)
+                    f32(v);
+                else
+                    u32(v);
             }
         }
     }
@@ -82,7 +85,7 @@ private:
 // before reading; reading past the end is a programming error caught by the `ok()` flag, which
 // makes every later read return 0 instead of touching memory outside the span.
 class ByteReader {
-public:
+  public:
     explicit ByteReader(std::span<const std::uint8_t> data) : data_(data) {}
 
     std::uint8_t u8() { return get_le<std::uint8_t>(); }
@@ -130,7 +133,7 @@ public:
     std::size_t remaining() const { return data_.size() - pos_; }
     bool ok() const { return ok_; }
 
-private:
+  private:
     template <class U>
     U get_le() {
         if (remaining() < sizeof(U)) {

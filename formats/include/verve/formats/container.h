@@ -27,7 +27,9 @@ inline constexpr std::uint32_t kMaxChunks = 64;
 
 // A four-character chunk or file tag, e.g. "NODE".
 using FourCC = std::array<char, 4>;
-constexpr FourCC fourcc(const char (&s)[5]) { return {s[0], s[1], s[2], s[3]}; }
+constexpr FourCC fourcc(const char (&s)[5]) {
+    return {s[0], s[1], s[2], s[3]};
+}
 std::string fourcc_string(const FourCC& tag);
 
 struct FormatVersion {
@@ -52,14 +54,14 @@ struct ParsedContainer {
 
 // Builds a container in memory. Chunks are written in the order they are added.
 class ContainerWriter {
-public:
+  public:
     ContainerWriter(FourCC magic, FormatVersion version) : magic_(magic), version_(version) {}
     // Adds a chunk; `type` must be unique within the file.
     void add(FourCC type, std::vector<std::uint8_t> payload);
     // The complete file.
     std::vector<std::uint8_t> finish() const;
 
-private:
+  private:
     FourCC magic_;
     FormatVersion version_;
     std::vector<std::pair<FourCC, std::vector<std::uint8_t>>> chunks_;
@@ -76,6 +78,8 @@ Result<ParsedContainer> parse_container(std::span<const std::uint8_t> file, Four
 std::uint64_t checksum(std::span<const std::uint8_t> data);
 
 // Rounds `n` up to the next multiple of 16.
-constexpr std::uint64_t align16(std::uint64_t n) { return (n + 15) & ~std::uint64_t{15}; }
+constexpr std::uint64_t align16(std::uint64_t n) {
+    return (n + 15) & ~std::uint64_t{15};
+}
 
 }  // namespace verve::fmt

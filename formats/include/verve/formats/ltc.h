@@ -30,15 +30,15 @@ enum class RoughnessAxis : std::uint32_t { PerceptualRoughness = 1 };  // r = a/
 enum class ThetaAxis : std::uint32_t { SqrtOneMinusCos = 1 };          // t/(N-1) = sqrt(1 - cos theta)
 enum class Ltc1Layout : std::uint32_t { InverseM00M20M02M22 = 1 };
 enum class Ltc2Layout : std::uint32_t { MagnitudeFresnelFormFactor = 1 };
-std::string_view roughness_axis_name(RoughnessAxis a);      // "perceptual_roughness"
-std::string_view theta_axis_name(ThetaAxis a);              // "sqrt_one_minus_cos_theta"
+std::string_view roughness_axis_name(RoughnessAxis a);             // "perceptual_roughness"
+std::string_view theta_axis_name(ThetaAxis a);                     // "sqrt_one_minus_cos_theta"
 std::array<std::string_view, 4> ltc1_channel_names(Ltc1Layout l);  // "m00", "m20", "m02", "m22"
 std::array<std::string_view, 4> ltc2_channel_names(Ltc2Layout l);  // "magnitude", "fresnel", "form_factor", "zero"
 
 // Fit quality of one cell, written by ltc_fit (optional).
 struct CellStats {
     float lobe_error_node = 0;  // relative L1 lobe error at the node
-    float lobe_error_mid = 0;   // the same at the cell midpoint (bilinear, as the GPU samples); 0 on the last row/column
+    float lobe_error_mid = 0;  // the same at the cell midpoint (bilinear, as the GPU samples); 0 on the last row/column
     float magnitude_error = 0;  // absolute relative error of the magnitude against a high-sample reference
     float horizon_energy = 0;   // fraction of the fitted lobe below the horizon
 };
@@ -50,11 +50,11 @@ struct Tables {
     ThetaAxis theta_axis = ThetaAxis::SqrtOneMinusCos;
     Ltc1Layout ltc1_layout = Ltc1Layout::InverseM00M20M02M22;
     Ltc2Layout ltc2_layout = Ltc2Layout::MagnitudeFresnelFormFactor;
-    float min_alpha = 0;          // the fit's clamp of GGX alpha (documented in ltc.md)
-    float max_theta_deg = 90.0f;  // the fit's clamp of the view angle
+    float min_alpha = 0;                     // the fit's clamp of GGX alpha (documented in ltc.md)
+    float max_theta_deg = 90.0f;             // the fit's clamp of the view angle
     std::vector<std::array<float, 4>> ltc1;  // N * N, index a + N * t
     std::vector<std::array<float, 4>> ltc2;
-    std::vector<CellStats> stats;            // N * N, or empty when not stored
+    std::vector<CellStats> stats;  // N * N, or empty when not stored
 };
 
 // With Encoding::Float16 the writer stores halves: values are rounded to the nearest half.

@@ -38,7 +38,7 @@ void encode_working_row(const float* working, std::size_t texels, MipFilter filt
 // Level l + 1 of an RGBA8 level l of `width` x `height` texels (at least 2 texels). Memory: one
 // output level plus a few rows of floats, whatever the size (a 16384^2 level needs no 4 GiB of
 // floats). Deterministic; single-threaded.
-std::vector<std::uint8_t> next_mip_level(std::span<const std::uint8_t> level, std::uint32_t width,
-                                         std::uint32_t height, MipFilter filter);
+std::vector<std::uint8_t> next_mip_level(std::span<const std::uint8_t> level, std::uint32_t width, std::uint32_t height,
+                                         MipFilter filter);
 
 }  // namespace verve::vmesh

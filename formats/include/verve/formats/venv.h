@@ -63,9 +63,9 @@ std::string_view sh_convention_name(ShConvention c);  // "lambert_radiance"
 inline constexpr std::size_t kFaceCount = 6;
 
 struct Level {
-    std::uint32_t size = 0;      // face width = height = max(1, face_size >> level)
-    float roughness = 0;         // perceptual roughness this level is filtered for
-    std::uint32_t samples = 0;   // samples per texel used by the prefilter (0: exact integration)
+    std::uint32_t size = 0;     // face width = height = max(1, face_size >> level)
+    float roughness = 0;        // perceptual roughness this level is filtered for
+    std::uint32_t samples = 0;  // samples per texel used by the prefilter (0: exact integration)
     // 6 faces * size * size * 4 half floats (RGBA, A = 1), faces in GL order.
     std::vector<std::uint16_t> texels;
 };
@@ -94,8 +94,8 @@ struct Environment {
     // Radiance = stored specular texel * radiance_scale (> 0, finite, and 65504 * radiance_scale
     // finite in float). 1 for 1.0 files. The SH coefficients and the DFG table are not scaled.
     float radiance_scale = 1;
-    std::uint16_t minor_version = kVersion.minor;  // read(): the file's (0, 1 or 2); write() writes kVersion
-    LevelTexels level_texels = LevelTexels::CentreValue;            // 1.0 / 1.1 files: FootprintMean
+    std::uint16_t minor_version = kVersion.minor;         // read(): the file's (0, 1 or 2); write() writes kVersion
+    LevelTexels level_texels = LevelTexels::CentreValue;  // 1.0 / 1.1 files: FootprintMean
     DfgGeometry dfg_geometry = DfgGeometry::HeightCorrelatedSmith;  // 1.0 / 1.1 files: SmithSchlick
     std::vector<Level> levels;
     ShConvention sh_convention = ShConvention::LambertRadiance;

@@ -21,8 +21,8 @@ namespace verve::vmesh {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
 // 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
-// texture encodings and the coded morph atlas (MorphEncoding::Int16Meshopt); 1.2 lets a texture record point at an earlier texture's data
-// (shared texture data) and a submesh use an earlier submesh's stored streams and indices under
+// texture encodings and the coded morph atlas (MorphEncoding::Int16Meshopt); 1.2 lets a texture record point at an
+// earlier texture's data (shared texture data) and a submesh use an earlier submesh's stored streams and indices under
 // its own position offset (shared geometry). read() reads 1.0 to 1.2; write() writes the lowest
 // minor that holds the model: 1.2 where something is shared, else 1.1 (kMinorShared, kMinorBase).
 inline constexpr fmt::FormatVersion kVersion{1, 2};
@@ -96,7 +96,7 @@ enum class IndexType : std::uint32_t { U16 = 2, U32 = 4 };
 enum class AlphaMode : std::uint32_t { Opaque = 0, Mask = 1, Blend = 2 };
 
 struct Node {
-    std::string name;  // for picking; may be empty
+    std::string name;                 // for picking; may be empty
     std::array<float, 3> aabb_min{};  // world space, after baking, over all instances
     std::array<float, 3> aabb_max{};
     std::uint32_t first_submesh = 0;
@@ -116,8 +116,7 @@ struct Submesh {
     IndexType index_type = IndexType::U32;
     std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
     // Texture index per slot into Mesh::textures, or kNoTexture.
-    std::array<std::int32_t, kTextureSlotCount> textures{kNoTexture, kNoTexture, kNoTexture, kNoTexture,
-                                                         kNoTexture};
+    std::array<std::int32_t, kTextureSlotCount> textures{kNoTexture, kNoTexture, kNoTexture, kNoTexture, kNoTexture};
     // Morph targets of this submesh: Mesh::morph.targets[first, first + count).
     std::uint32_t morph_first_target = 0;
     std::uint32_t morph_target_count = 0;
@@ -126,13 +125,13 @@ struct Submesh {
     //   morph_base_texel + (t * vertex_count + v) * morph_texels_per_vertex + k.
     std::uint32_t morph_base_texel = 0;
     std::uint32_t morph_texels_per_vertex = 0;  // 2 (position, normal) or 3 (+ tangent); 0 without morphs
-    GeometryEncoding geometry;  // how the streams are stored; the default is float32, uncoded
+    GeometryEncoding geometry;                  // how the streams are stored; the default is float32, uncoded
     // read(): the earlier submesh whose stored streams and indices this one uses (a 1.2 file,
     // "Shared geometry"), else -1. write() ignores it and shares whenever the stored bytes allow.
     std::int32_t geometry_source = -1;
 };
 
-struct TextureTransform {  // KHR_texture_transform kept per slot, as a 2x3 affine matrix
+struct TextureTransform {        // KHR_texture_transform kept per slot, as a 2x3 affine matrix
     std::uint32_t texcoord = 0;  // 0: uv0, 1: uv1
     // uv' = (m[0] m[2] m[4]; m[1] m[3] m[5]) * (u, v, 1): column-major like GLSL mat3x2.
     std::array<float, 6> matrix{1, 0, 0, 1, 0, 0};
@@ -160,7 +159,7 @@ enum class TextureEncoding : std::uint32_t { Rgba8 = 1, Png = 2, Webp = 3 };
 // "rgba8", "png", "webp".
 std::string_view texture_encoding_name(TextureEncoding e);
 
-struct Sampler {  // OpenGL ES enums, as WebGL2 takes them
+struct Sampler {                        // OpenGL ES enums, as WebGL2 takes them
     std::uint32_t mag_filter = 0x2601;  // GL_LINEAR
     std::uint32_t min_filter = 0x2703;  // GL_LINEAR_MIPMAP_LINEAR
     std::uint32_t wrap_s = 0x2901;      // GL_REPEAT
@@ -201,13 +200,13 @@ enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2, Int16Meshop
 std::string_view morph_encoding_name(MorphEncoding e);
 
 struct MorphTarget {
-    std::string name;           // mesh.extras.targetNames, or empty
-    float default_weight = 0;   // node.weights, else mesh.weights, else 0
-    float max_error = 0;        // largest quantisation error of this target's deltas (model units)
+    std::string name;          // mesh.extras.targetNames, or empty
+    float default_weight = 0;  // node.weights, else mesh.weights, else 0
+    float max_error = 0;       // largest quantisation error of this target's deltas (model units)
 };
 
 struct MorphAtlas {
-    std::uint32_t width = 0;   // texels; 0 when the mesh has no morph targets
+    std::uint32_t width = 0;  // texels; 0 when the mesh has no morph targets
     std::uint32_t height = 0;
     MorphEncoding encoding = MorphEncoding::Rgba16f;
     std::vector<MorphTarget> targets;
@@ -234,9 +233,9 @@ struct Instance {
 };
 
 struct Provenance {
-    std::string generator;          // e.g. "gl_asset_gen"
-    std::string generator_version;  // e.g. "0.1.0"
-    std::uint64_t options_hash = 0; // hash of the options that change the output
+    std::string generator;           // e.g. "gl_asset_gen"
+    std::string generator_version;   // e.g. "0.1.0"
+    std::uint64_t options_hash = 0;  // hash of the options that change the output
 };
 
 struct Mesh {
@@ -246,8 +245,8 @@ struct Mesh {
     std::vector<Submesh> submeshes;
     std::vector<Material> materials;
     std::vector<Texture> textures;
-    MorphAtlas morph;                // empty when no submesh has morph targets
-    std::vector<Instance> instances; // empty when nothing is instanced
+    MorphAtlas morph;                 // empty when no submesh has morph targets
+    std::vector<Instance> instances;  // empty when nothing is instanced
 };
 
 // Per texture, the first earlier texture whose stored data (size, mip count, encoding, content,

@@ -53,8 +53,7 @@ GeometryErrors quantize_geometry(Submesh& s, const QuantizeOptions& options, con
 // One stream of quantize_geometry: writes only that stream's fields of `s.geometry` (its format,
 // bits, packed bytes and, for positions and uvs, its transform), so that different streams of
 // one submesh may be quantized concurrently. An absent stream gives a default StreamError.
-StreamError quantize_stream(Submesh& s, Attribute a, const QuantizeOptions& options,
-                            const QuantizeContext& context);
+StreamError quantize_stream(Submesh& s, Attribute a, const QuantizeOptions& options, const QuantizeContext& context);
 
 // The inverse: fills s.attributes from s.geometry.packed for every non-Float32 stream (what
 // read() does). Positions and uvs as offset + scale * q / 65535, octahedral vectors decoded and

@@ -19,9 +19,9 @@ namespace verve::vmesh {
 
 // The largest error the coding may make on one delta, against its float32 value.
 struct MorphBudget {
-    double position = 0;           // Euclidean, in world units (gl_asset_gen: 1e-4 of the scene diagonal)
-    double normal_degrees = 1;     // angle between normalize(n + d) and normalize(n + stored d), n the base normal
-    double tangent_degrees = 2;    // the same with the base tangent's xyz
+    double position = 0;         // Euclidean, in world units (gl_asset_gen: 1e-4 of the scene diagonal)
+    double normal_degrees = 1;   // angle between normalize(n + d) and normalize(n + stored d), n the base normal
+    double tangent_degrees = 2;  // the same with the base tangent's xyz
     // Per target record, the largest factor by which the runtime stretches an atlas unit into
     // world units (the instance matrices' norm for instanced submeshes, whose deltas stay in mesh
     // space); the record's position budget is `position / scale`. Empty: 1 for every record.
@@ -33,7 +33,8 @@ struct MorphTargetError {
     double position = 0;        // largest Euclidean error of a position delta (world units)
     double normal_degrees = 0;  // largest angle error of a morphed normal at weight 1
     double tangent_degrees = 0;
-    std::array<std::uint32_t, 3> bits{};  // significant bits of the position, normal, tangent codes (sign included; 0: all zero)
+    std::array<std::uint32_t, 3>
+        bits{};  // significant bits of the position, normal, tangent codes (sign included; 0: all zero)
 };
 
 // Quantizes the Rgba32f atlas of `mesh` (the float deltas; the submeshes' float normal and tangent

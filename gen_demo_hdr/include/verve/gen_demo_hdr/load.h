@@ -1,10 +1,10 @@
 // Reading environment images: Radiance .hdr in the standard layout through our own decoder
 // (rgbe.h), OpenEXR with R, G, B (or one grey channel) through OpenEXR itself (exr.h: scanline or
 // tiled, half or float, any compression OpenEXR decodes, DWAA/DWAB included), everything else
-// through OpenImageIO: the files those two decline and anything else OpenImageIO reads. The first three channels (R, G, B when named so) are read as float; a
-// one- or two-channel image is grey (channel 0 replicated); alpha and other channels are ignored.
-// OpenImageIO lives in a module loaded with dlopen on first use (src/io_module.h says why);
-// a missing module is an Internal error.
+// through OpenImageIO: the files those two decline and anything else OpenImageIO reads. The first three channels (R, G,
+// B when named so) are read as float; a one- or two-channel image is grey (channel 0 replicated); alpha and other
+// channels are ignored. OpenImageIO lives in a module loaded with dlopen on first use (src/io_module.h says why); a
+// missing module is an Internal error.
 #pragma once
 
 #include <filesystem>

@@ -37,23 +37,23 @@ namespace verve::ibl {
 
 // Immutable options of one run.
 struct Options {
-    std::optional<std::filesystem::path> input;  // none: the built-in studio
-    std::string input_display;                   // the input path as the user typed it
-    std::uint32_t face_size = 256;               // level 0 face size, a power of two, 1..8192
+    std::optional<std::filesystem::path> input;         // none: the built-in studio
+    std::string input_display;                          // the input path as the user typed it
+    std::uint32_t face_size = 256;                      // level 0 face size, a power of two, 1..8192
     std::uint32_t min_face_size = kDefaultMinFaceSize;  // the chain's smallest face (prefilter.h)
-    bool fast = false;                           // the fast IBL sample counts
-    std::string input_colorspace;                // "" : from the file's metadata, else lin_rec709
-    float clamp_luminance = 0;                   // > 0: compress texels above this luminance
-    StudioOptions studio;                        // for the built-in studio
-    std::uint32_t studio_height = 512;           // studio equirect resolution (2h x h)
-    bool compare_reference = false;              // fill LevelReport's error fields (slow)
-    bool measure_energy = true;                  // fill the energy errors (LevelReport::energy_error,
-                                                 // Report::resample_energy_error): a pass over every
-                                                 // stored level, ~10% of a fast build; the command
-                                                 // line asks only with --report
-    std::uint32_t reference_texels = 1024;       // texels per level compared (see reference.h)
-    std::optional<Quality> quality;              // overrides full/fast (benchmarks)
-    bool keep_source = false;                    // keep the prefilter source in Built (benchmarks)
+    bool fast = false;                                  // the fast IBL sample counts
+    std::string input_colorspace;                       // "" : from the file's metadata, else lin_rec709
+    float clamp_luminance = 0;                          // > 0: compress texels above this luminance
+    StudioOptions studio;                               // for the built-in studio
+    std::uint32_t studio_height = 512;                  // studio equirect resolution (2h x h)
+    bool compare_reference = false;                     // fill LevelReport's error fields (slow)
+    bool measure_energy = true;                         // fill the energy errors (LevelReport::energy_error,
+                                                        // Report::resample_energy_error): a pass over every
+                                                        // stored level, ~10% of a fast build; the command
+                                                        // line asks only with --report
+    std::uint32_t reference_texels = 1024;              // texels per level compared (see reference.h)
+    std::optional<Quality> quality;                     // overrides full/fast (benchmarks)
+    bool keep_source = false;                           // keep the prefilter source in Built (benchmarks)
 };
 
 struct LevelReport {

@@ -98,8 +98,8 @@ std::uint32_t brute_source_for(float roughness, std::uint32_t source_size, const
 
 // The plan of every level for an output of `face_size` down to `min_face_size` (powers of two)
 // from a source cube of `source_size` (a power of two >= face_size).
-std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size,
-                                   std::uint32_t source_size, const Quality& q);
+std::vector<LevelPlan> plan_levels(std::uint32_t face_size, std::uint32_t min_face_size, std::uint32_t source_size,
+                                   const Quality& q);
 
 // Everything the methods read, built once from the full-resolution source cube.
 class PrefilterSource {

@@ -53,8 +53,7 @@ LevelReference make_reference(const PrefilterSource& source, std::uint32_t size,
                               std::uint32_t max_texels = 1024);
 
 // `output` is the level as stored (decoded from RGBA16F). `mean_source_luminance` sets e.
-LevelError compare_to_reference(const LevelReference& reference, const CubeMap& output,
-                                double mean_source_luminance);
+LevelError compare_to_reference(const LevelReference& reference, const CubeMap& output, double mean_source_luminance);
 
 // The source mip size the reference integrates over for `roughness`.
 inline constexpr double kReferenceTexelsPerFwhm = 16;
@@ -64,7 +63,6 @@ std::uint32_t reference_source_size(std::uint32_t source_size, float roughness);
 // The reference integral above in each unit direction, over every texel of `source` (any cube:
 // a source mip). Multi-threaded over directions; deterministic. Also what the benchmark compares
 // bilinear lookups between texel centres against.
-std::vector<Vec3> reference_values(const CubeMap& source, float roughness,
-                                   const std::vector<Vec3>& directions);
+std::vector<Vec3> reference_values(const CubeMap& source, float roughness, const std::vector<Vec3>& directions);
 
 }  // namespace verve::ibl

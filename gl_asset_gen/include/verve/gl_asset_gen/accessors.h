@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/document.h"
+#include "verve/gl_asset_gen/expected.h"
 
 namespace verve::gl_asset_gen {
 
@@ -43,7 +43,6 @@ std::uint64_t zero_non_finite(AccessorData& data);
 
 // Reads an index accessor (SCALAR, UNSIGNED_BYTE / SHORT / INT, not normalized) as u32.
 // Codes: as read_accessor, plus INVALID_INDEX_ACCESSOR for any other type.
-Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index,
-                                                  const std::string& reference);
+Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index, const std::string& reference);
 
 }  // namespace verve::gl_asset_gen

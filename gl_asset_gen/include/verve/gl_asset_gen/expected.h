@@ -16,8 +16,7 @@ template <class T>
 using Expected = verve::Expected<T, diag::Diagnostic>;
 
 // An error diagnostic (severity Error) for `file` at JSON pointer `pointer`.
-inline diag::Diagnostic make_error(std::string code, std::string file, std::string pointer,
-                                   std::string message) {
+inline diag::Diagnostic make_error(std::string code, std::string file, std::string pointer, std::string message) {
     diag::Diagnostic d;
     d.code = std::move(code);
     d.severity = diag::Severity::Error;

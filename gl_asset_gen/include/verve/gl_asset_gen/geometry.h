@@ -12,12 +12,12 @@ namespace verve::gl_asset_gen {
 // bake_transforms, world space after.
 struct Geometry {
     std::uint32_t vertex_count = 0;
-    std::vector<float> position;  // 3 per vertex, required
-    std::vector<float> normal;    // 3 per vertex, unit length
-    std::vector<float> tangent;   // 4 per vertex: xyz unit length, w = +-1 (bitangent = cross(n, t) * w)
-    std::vector<float> uv0;       // 2 per vertex
-    std::vector<float> uv1;       // 2 per vertex
-    std::vector<float> color;     // 4 per vertex (RGB inputs get alpha 1), linear
+    std::vector<float> position;         // 3 per vertex, required
+    std::vector<float> normal;           // 3 per vertex, unit length
+    std::vector<float> tangent;          // 4 per vertex: xyz unit length, w = +-1 (bitangent = cross(n, t) * w)
+    std::vector<float> uv0;              // 2 per vertex
+    std::vector<float> uv1;              // 2 per vertex
+    std::vector<float> color;            // 4 per vertex (RGB inputs get alpha 1), linear
     std::vector<std::uint32_t> indices;  // 3 per triangle, each < vertex_count
     // Morph targets (morph.h): per target, 3 floats per vertex for each of position, normal and
     // tangent xyz; an empty stream is a zero delta. They travel with their vertices through every

@@ -35,7 +35,6 @@ std::vector<CellQuality> evaluate_cells(std::span<const LtcParams> params, std::
 
 // Lobe error of `p` at the continuous table coordinate (x, y) in [0, 1]^2, with its own
 // reference magnitude. A p that is not a valid LTC has error 2, the metric's maximum.
-double lobe_error_at(const LtcParams& p, double x, double y, const TableSettings& table,
-                     const StatsSettings& settings);
+double lobe_error_at(const LtcParams& p, double x, double y, const TableSettings& table, const StatsSettings& settings);
 
 }  // namespace verve::ltc_fit

@@ -32,7 +32,7 @@ struct CellFit {
     LtcParams params;
     double magnitude = 0;
     double fresnel = 0;
-    double error = 0;       // the fit's own estimate of the lobe error (its objective)
+    double error = 0;  // the fit's own estimate of the lobe error (its objective)
     std::uint32_t evals = 0;
 };
 
@@ -51,7 +51,6 @@ LtcParams small_alpha_guess(double alpha, Vec3 v);
 // the best result is kept. With `isotropic` only m22 is optimised and m00 = 1, m02 = m20 = 0 are kept:
 // the exact symmetry of the lobe at normal incidence, which a 4-entry fit would break with
 // quadrature noise. Preconditions: alpha > 0, v unit with v.z > 0.
-CellFit fit_cell(double alpha, Vec3 v, std::span<const LtcParams> starts, bool isotropic,
-                 const FitSettings& settings);
+CellFit fit_cell(double alpha, Vec3 v, std::span<const LtcParams> starts, bool isotropic, const FitSettings& settings);
 
 }  // namespace verve::ltc_fit

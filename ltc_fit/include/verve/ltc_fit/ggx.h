@@ -31,7 +31,7 @@ double ggx_g2(double alpha, Vec3 v, Vec3 l);
 
 // One GGX lobe: the fixed (alpha, v) of a table cell with the view-dependent terms cached.
 class GgxLobe {
-public:
+  public:
     // Preconditions: alpha > 0; v unit with v.z > 0.
     GgxLobe(double alpha, Vec3 v);
 
@@ -58,11 +58,9 @@ public:
     // eval() and pdf() from D(h) already computed for h = normalize(v + l) (the lobe error's
     // inner loop evaluates both at the same point). eval_from_d requires l.z > 0.
     double pdf_from_d(double d) const { return g1_v_ * d / (4.0 * v_.z); }
-    double eval_from_d(double d, Vec3 l) const {
-        return d / ((1.0 + lambda_v_ + ggx_lambda(alpha_, l)) * 4.0 * v_.z);
-    }
+    double eval_from_d(double d, Vec3 l) const { return d / ((1.0 + lambda_v_ + ggx_lambda(alpha_, l)) * 4.0 * v_.z); }
 
-private:
+  private:
     double alpha_;
     Vec3 v_;
     double lambda_v_;

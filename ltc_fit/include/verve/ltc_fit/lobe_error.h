@@ -46,7 +46,7 @@ double horizon_energy(const LtcParams& p);
 // reuses them, so one object serves every iteration of a fit. Thread-compatible: const methods
 // may run concurrently.
 class LobeError {
-public:
+  public:
     // Preconditions: magnitude > 0 (integrate_moments of the same lobe), samples >= 1.
     // `shift` selects the point set's rotation (0 for the fit, other values for references
     // independent of the fit's points).
@@ -57,7 +57,7 @@ public:
 
     std::uint32_t samples() const { return n_; }
 
-private:
+  private:
     struct GgxSample {
         Vec3 l;
         double f_over_m;  // f(l) / m

@@ -26,7 +26,7 @@ struct LtcParams {
 };
 
 class Ltc {
-public:
+  public:
     // Precondition: det(p) = m00 m22 - m02 m20 > 0 (check with valid() first).
     explicit Ltc(const LtcParams& p);
 
@@ -54,10 +54,10 @@ public:
     Vec3 apply_inverse(Vec3 w) const;
     Vec3 apply(Vec3 w) const;
 
-private:
+  private:
     LtcParams p_;
-    double det_inv_;         // det(M^-1)
-    double a_, b_, c_, d_;   // the xz block of M = (M^-1)^-1: [[a, b], [c, d]]
+    double det_inv_;        // det(M^-1)
+    double a_, b_, c_, d_;  // the xz block of M = (M^-1)^-1: [[a, b], [c, d]]
 };
 
 // The cosine-weighted integral (1/pi) of max(0, w.z) over a spherical polygon already clipped

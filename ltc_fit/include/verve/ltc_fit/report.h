@@ -39,8 +39,8 @@ struct ReportInput {
     const StatsSettings* stats = nullptr;
     const TableFit* fit = nullptr;
     const ltc::Tables* tables = nullptr;
-    std::span<const CellQuality> quality;        // of the stored values
-    std::span<const CellQuality> quality_float;  // of the unrounded values, with --half only
+    std::span<const CellQuality> quality;                            // of the stored values
+    std::span<const CellQuality> quality_float;                      // of the unrounded values, with --half only
     double fit_seconds = 0, fit_cpu_seconds = 0, stats_seconds = 0;  // wall, process CPU, wall
 };
 

@@ -25,7 +25,6 @@ bool box_visible(const Frustum& frustum, Vec3 box_min, Vec3 box_max);
 
 // Per node of `mesh`: whether its box may be inside `frustum` (all true without `cull`);
 // `culled` receives how many are not. The main pass and every shadow pass cull by it.
-std::vector<bool> visible_nodes(const vmesh::Mesh& mesh, const Frustum& frustum, bool cull,
-                                std::uint32_t& culled);
+std::vector<bool> visible_nodes(const vmesh::Mesh& mesh, const Frustum& frustum, bool cull, std::uint32_t& culled);
 
 }  // namespace verve::runtime

@@ -45,28 +45,13 @@ inline Mat4 look_at(Vec3 eye, Vec3 target, Vec3 up) {
     const Vec3 f = normalize(target - eye);
     const Vec3 s = normalize(cross(f, up));
     const Vec3 u = cross(s, f);
-    return {s.x, u.x, -f.x, 0, s.y,          u.y,          -f.y,        0,
-            s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
+    return {s.x, u.x, -f.x, 0, s.y, u.y, -f.y, 0, s.z, u.z, -f.z, 0, -dot(s, eye), -dot(u, eye), dot(f, eye), 1};
 }
 
 // OpenGL clip space (z in [-1, 1]); fovy in radians.
 inline Mat4 perspective(float fovy, float aspect, float near, float far) {
     const float f = 1.0f / std::tan(fovy / 2);
-    return {f / aspect,
-            0,
-            0,
-            0,
-            0,
-            f,
-            0,
-            0,
-            0,
-            0,
-            (far + near) / (near - far),
-            -1,
-            0,
-            0,
-            2 * far * near / (near - far),
+    return {f / aspect, 0, 0, 0, 0, f, 0, 0, 0, 0, (far + near) / (near - far), -1, 0, 0, 2 * far * near / (near - far),
             0};
 }
 

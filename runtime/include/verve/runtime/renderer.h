@@ -36,9 +36,9 @@ struct FrameOptions {
     // Weight per morph target of Mesh::morph.targets (missing entries: the target's default
     // weight). Per draw the 8 largest |weight| of the submesh's targets are active.
     std::vector<float> morph_weights;
-    bool tonemap = true;     // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
-    float exposure = 1.0f;   // multiplies radiance before the tonemap
-    bool background = true;  // draw the environment behind the scene
+    bool tonemap = true;                   // ACES (Hill's RRT+ODT fit); false: linear radiance clamped to [0, 1]
+    float exposure = 1.0f;                 // multiplies radiance before the tonemap
+    bool background = true;                // draw the environment behind the scene
     std::uint32_t shadow_map_size = 1024;  // a depth atlas tile, 16..4096 (point tiles are 512)
     int max_cascades = kMaxCascades;       // 1..4: the directional light's cascades at most
     bool cull = true;                      // per-node frustum culling, of the main and of every shadow pass

@@ -57,8 +57,8 @@ struct ShadowPass {
     Vec3 eye{};                           // point, spot, rect: the light's position
     float near = 0, far = 0;              // the pass camera's clip planes; point: far normalises distances
     float split_near = 0, split_far = 0;  // cascade: the camera view depths it serves
-    float texel_world = 0;      // world size of one texel (orthographic; perspective: at distance 1)
-    std::vector<bool> visible;  // per node: drawn in this pass
+    float texel_world = 0;                // world size of one texel (orthographic; perspective: at distance 1)
+    std::vector<bool> visible;            // per node: drawn in this pass
     std::uint32_t culled_nodes = 0;
     std::uint32_t draws = 0;  // opaque and masked submeshes of the visible nodes
 };

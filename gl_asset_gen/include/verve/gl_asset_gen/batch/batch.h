@@ -36,8 +36,7 @@ struct BatchItem {
 // output: same-named .gltf and .glb, or files named from different directories; the message says
 // how to tell them apart).
 Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sources,
-                                            const std::filesystem::path& out_dir,
-                                            bool keep_extension = false);
+                                            const std::filesystem::path& out_dir, bool keep_extension = false);
 
 struct BatchResult {
     diag::ExitCode exit = diag::ExitCode::Ok;

@@ -20,14 +20,12 @@ namespace verve::gl_asset_gen {
 // one), balancing `weights` (one per item, e.g. the bytes an asset reads): heaviest item first
 // onto the lightest shard, ties to the lower index. Each shard lists its item indices in batch
 // order. Deterministic: the same weights give the same shards.
-std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights,
-                                                   std::size_t shards);
+std::vector<std::vector<std::size_t>> split_shards(const std::vector<std::uint64_t>& weights, std::size_t shards);
 
 // A shard list: one line "INPUT<TAB>OUTPUT" per item, paths exactly as the batch planned them
 // (relative ones resolve against the directory the job runs in). Error BatchShardUnrepresentable
 // for a path holding a tab, newline, carriage return or NUL.
-Expected<std::string> shard_list_text(const std::vector<BatchItem>& items,
-                                      const std::vector<std::size_t>& indices);
+Expected<std::string> shard_list_text(const std::vector<BatchItem>& items, const std::vector<std::size_t>& indices);
 
 // Reads a shard list. Errors: BatchShardList (unreadable, a line without exactly one tab, an
 // empty path, or no line at all; file:line in the message).

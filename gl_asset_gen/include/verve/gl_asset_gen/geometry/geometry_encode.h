@@ -18,11 +18,11 @@ namespace verve::gl_asset_gen {
 
 // One attribute over every submesh: the formats and bit range used and the largest error.
 struct StreamSummary {
-    std::uint32_t streams = 0;        // submeshes storing the attribute
-    std::uint32_t float_streams = 0;  // of which kept float32 (raw level, or a range the bits cannot hold)
+    std::uint32_t streams = 0;                 // submeshes storing the attribute
+    std::uint32_t float_streams = 0;           // of which kept float32 (raw level, or a range the bits cannot hold)
     std::uint32_t min_bits = 0, max_bits = 0;  // over quantized streams
     double max_error = 0;                      // units of vmesh::StreamError
-    double max_error_relative = 0;  // positions: / scene diagonal; uvs: in texels (0 where no texture)
+    double max_error_relative = 0;             // positions: / scene diagonal; uvs: in texels (0 where no texture)
 };
 
 struct GeometryStats {

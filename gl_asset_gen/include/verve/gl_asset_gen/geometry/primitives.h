@@ -17,9 +17,9 @@
 
 #include <optional>
 
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/geometry.h"
-#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 
@@ -36,8 +36,8 @@ struct PrimitiveStats {
 
 // Reads /meshes/<mesh>/primitives/<primitive>. Returns nullopt (inside a successful Expected)
 // when the primitive is skipped; warnings go to `reporter`.
-Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh, int primitive,
-                                                 diag::Reporter& reporter, PrimitiveStats& stats);
+Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh, int primitive, diag::Reporter& reporter,
+                                                 PrimitiveStats& stats);
 
 // Flat normals for `g` (unwelds it first). Exposed for tests.
 void generate_flat_normals(Geometry& g);

@@ -35,8 +35,8 @@ struct MergeKey {
 
 // The key of geometry `g` drawn with `material` (`blended`: its alpha mode is BLEND) and
 // `textures`, in a node that is `instanced` or not.
-MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended,
-                   const std::array<std::int32_t, 5>& textures, bool instanced);
+MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended, const std::array<std::int32_t, 5>& textures,
+                   bool instanced);
 
 // Groups parts (in order) into submeshes: each group lists part indices in increasing order, and
 // groups are ordered by their first part. A part joins the first earlier group with an equal,

@@ -24,9 +24,8 @@ namespace verve::gl_asset_gen {
 // Per-corner MikkTSpace tangents: 4 floats (xyz, w = +-1, glTF convention) for each entry of
 // `indices` (3 per triangle), in order. `position` and `normal` hold 3 floats per vertex, `uv` 2.
 // Contract: every index < vertex_count. No shared state: distinct calls may run concurrently.
-std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position,
-                                              const std::vector<float>& normal, const std::vector<float>& uv,
-                                              const std::vector<std::uint32_t>& indices);
+std::vector<float> mikktspace_corner_tangents(const std::vector<float>& position, const std::vector<float>& normal,
+                                              const std::vector<float>& uv, const std::vector<std::uint32_t>& indices);
 
 // Fills g.tangent from MikkTSpace on `uv` (g.uv0 or g.uv1, the set the normal map samples),
 // splitting vertices whose corners got different tangents. Contract: g.normal present.

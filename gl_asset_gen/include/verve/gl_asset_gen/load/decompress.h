@@ -51,7 +51,7 @@ namespace verve::gl_asset_gen {
 
 // What prepare_compressed changed, for decompress to undo.
 struct ParserFixups {
-    std::vector<std::uint8_t> bytes;  // the rewritten file to parse; empty when unchanged
+    std::vector<std::uint8_t> bytes;       // the rewritten file to parse; empty when unchanged
     std::vector<int> placeholder_buffers;  // buffers not loaded (meshopt fallbacks)
     std::vector<int> viewless_accessors;   // accessors given the temporary buffer view
     int temporary_view = -1;               // appended last to bufferViews, removed after parsing
@@ -59,8 +59,8 @@ struct ParserFixups {
 
 // Before parsing `file_bytes` (a .gltf or a .glb). Returns nullopt only after reporting an error;
 // JSON it cannot read is left unchanged for the parser to report.
-std::optional<ParserFixups> prepare_compressed(const std::vector<std::uint8_t>& file_bytes,
-                                               const std::string& file, diag::Reporter& reporter);
+std::optional<ParserFixups> prepare_compressed(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
+                                               diag::Reporter& reporter);
 
 // After parsing: undoes `fixups`, then decodes every compressed view and primitive of `doc`.
 // Returns false when it reported an error.

@@ -30,11 +30,10 @@ struct LoadFailure {
 // failure adds an error diagnostic to `reporter` and returns nullopt with `failure` set.
 // tinygltf's warnings become `GltfLoadWarning` warnings. Codes: IoError (input unreadable,
 // exit 3), GltfParseError (JSON or GLB structure, exit 1), the URI and memory codes above (exit 1).
-std::optional<Document> load(const std::filesystem::path& path, const Options& options,
-                             diag::Reporter& reporter, LoadFailure& failure);
-// The same with the default Options.
-std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter,
+std::optional<Document> load(const std::filesystem::path& path, const Options& options, diag::Reporter& reporter,
                              LoadFailure& failure);
+// The same with the default Options.
+std::optional<Document> load(const std::filesystem::path& path, diag::Reporter& reporter, LoadFailure& failure);
 
 // The external files (buffers and images) the asset at `path` names, as the loader would open
 // them, sorted, after the URI check and without reading them: for build graphs that declare every

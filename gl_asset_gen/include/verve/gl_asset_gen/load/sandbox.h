@@ -43,8 +43,8 @@ struct ResolvedUri {
 
 // Checks one URI of document `file` (diagnostics name `file` and `pointer`) whose relative
 // references resolve against `base_dir`; the codes are those of the file comment.
-Expected<ResolvedUri> resolve_uri(const std::string& uri, const std::filesystem::path& base_dir,
-                                  const Options& options, const std::string& file, const std::string& pointer);
+Expected<ResolvedUri> resolve_uri(const std::string& uri, const std::filesystem::path& base_dir, const Options& options,
+                                  const std::string& file, const std::string& pointer);
 
 // The file-system callbacks handed to tinygltf: they open only the paths `allow` was told about
 // (so tinygltf's fallback of trying each URI against the working directory too finds nothing),
@@ -67,8 +67,7 @@ class SandboxedFiles {
     static bool exists(const std::string& path, void* self);
     static std::string expand(const std::string& path, void* self);
     static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* self);
-    static bool write(std::string* err, const std::string& path, const std::vector<unsigned char>& bytes,
-                      void* self);
+    static bool write(std::string* err, const std::string& path, const std::vector<unsigned char>& bytes, void* self);
     bool still_inside(const std::string& path, std::string& why) const;
 
     std::vector<std::filesystem::path> canonical_roots_;

@@ -21,14 +21,14 @@
 
 #include "verve/diag/exit_code.h"
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/scene/instancing.h"
-#include "verve/gl_asset_gen/load/load.h"
-#include "verve/gl_asset_gen/scene/morph.h"
-#include "verve/gl_asset_gen/geometry/optimize.h"
-#include "verve/gl_asset_gen/options.h"
-#include "verve/gl_asset_gen/geometry/primitives.h"
-#include "verve/gl_asset_gen/textures/textures.h"
 #include "verve/gl_asset_gen/geometry/geometry_encode.h"
+#include "verve/gl_asset_gen/geometry/optimize.h"
+#include "verve/gl_asset_gen/geometry/primitives.h"
+#include "verve/gl_asset_gen/load/load.h"
+#include "verve/gl_asset_gen/options.h"
+#include "verve/gl_asset_gen/scene/instancing.h"
+#include "verve/gl_asset_gen/scene/morph.h"
+#include "verve/gl_asset_gen/textures/textures.h"
 
 namespace verve::gl_asset_gen {
 

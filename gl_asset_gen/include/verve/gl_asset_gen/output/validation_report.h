@@ -32,12 +32,12 @@ struct ReportedIssue {
 
 // What `gl_asset_gen validate` reports (glTF-Validator's report schema).
 struct ValidationReport {
-    std::string uri;        // the file name, no directories
-    std::string mime_type;  // model/gltf+json or model/gltf-binary
+    std::string uri;                                             // the file name, no directories
+    std::string mime_type;                                       // model/gltf+json or model/gltf-binary
     std::size_t errors = 0, warnings = 0, infos = 0, hints = 0;  // every issue, before aggregation
     bool truncated = false;
     std::vector<ReportedIssue> issues;
-    std::string info_json = "{}";  // the report's "info" object
+    std::string info_json = "{}";       // the report's "info" object
     std::size_t decoded_accessors = 0;  // accessors checked on their Draco / meshopt-decoded data
 };
 

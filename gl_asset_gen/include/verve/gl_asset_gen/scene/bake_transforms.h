@@ -16,9 +16,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/geometry.h"
-#include "verve/gl_asset_gen/document.h"
 
 namespace verve::gl_asset_gen {
 

@@ -22,9 +22,9 @@
 #include <vector>
 
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/scene/bake_transforms.h"
-#include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/document.h"
+#include "verve/gl_asset_gen/expected.h"
+#include "verve/gl_asset_gen/scene/bake_transforms.h"
 
 namespace verve::gl_asset_gen {
 
@@ -38,23 +38,23 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
 
 // One vmesh node to build.
 struct NodePlan {
-    int node = 0;              // the glTF node of the first use: mesh, skin, weights, name
-    Mat4 world = kIdentity;    // the baked placement when `instances` is empty
+    int node = 0;                            // the glTF node of the first use: mesh, skin, weights, name
+    Mat4 world = kIdentity;                  // the baked placement when `instances` is empty
     std::vector<vmesh::Instance> instances;  // non-empty: drawn instanced, vertices in mesh space
     std::size_t source_nodes = 1;            // glTF nodes folded into this vmesh node
 };
 
 struct InstancingStats {
-    std::uint32_t instanced_nodes = 0;     // vmesh nodes drawn instanced
-    std::uint64_t instances = 0;           // instance records
-    std::uint32_t mirrored_instances = 0;  // instance matrices with a negative determinant
+    std::uint32_t instanced_nodes = 0;       // vmesh nodes drawn instanced
+    std::uint64_t instances = 0;             // instance records
+    std::uint32_t mirrored_instances = 0;    // instance matrices with a negative determinant
     std::uint32_t gpu_instancing_nodes = 0;  // glTF nodes with EXT_mesh_gpu_instancing
 };
 
 // The vmesh nodes for the scene's placements (those with a mesh), in scene order of each
 // node's first use.
-Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vector<Placement>& placements,
-                                           bool flatten, InstancingStats& stats);
+Expected<std::vector<NodePlan>> plan_nodes(const Document& doc, const std::vector<Placement>& placements, bool flatten,
+                                           InstancingStats& stats);
 
 // The instance record of a world matrix (float32 columns, the mirrored flag from their determinant).
 vmesh::Instance make_instance(const Mat4& world, int source_node);

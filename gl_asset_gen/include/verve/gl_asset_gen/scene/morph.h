@@ -29,10 +29,10 @@
 #include <vector>
 
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/scene/bake_transforms.h"
+#include "verve/gl_asset_gen/document.h"
 #include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/geometry.h"
-#include "verve/gl_asset_gen/document.h"
+#include "verve/gl_asset_gen/scene/bake_transforms.h"
 
 namespace verve::gl_asset_gen {
 
@@ -40,8 +40,7 @@ namespace verve::gl_asset_gen {
 // for g's vertices as read (before any remap). Codes: accessor errors (accessors.h),
 // MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT, MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT.
 std::optional<diag::Diagnostic> read_morph_targets(const Document& doc, const tinygltf::Primitive& prim,
-                                                   const std::string& prim_ptr, Geometry& g,
-                                                   diag::Reporter& reporter);
+                                                   const std::string& prim_ptr, Geometry& g, diag::Reporter& reporter);
 
 // Normal deltas of generated flat normals. Contract: g unwelded by generate_flat_normals (vertex
 // i is corner i of the triangle list).
@@ -67,8 +66,7 @@ void morphed_bounds(const Geometry& g, vmesh::MorphEncoding encoding, std::array
 // MorphNamesIgnored warning when it is not an array of one string per target), default weights
 // node.weights, else mesh.weights, else 0. Empty when the mesh has no targets.
 // Codes: MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT, MESH_INVALID_WEIGHTS_COUNT, NODE_WEIGHTS_INVALID.
-Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc, int node,
-                                                              diag::Reporter& reporter);
+Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc, int node, diag::Reporter& reporter);
 
 // How a compilation stores its atlas.
 struct MorphAtlasOptions {
@@ -82,13 +80,13 @@ struct MorphAtlasOptions {
 };
 
 struct MorphStats {
-    std::string encoding;               // "rgba16f", "rgba32f" or "int16-meshopt"; empty without morph targets
-    std::uint32_t width = 0;            // atlas texels
+    std::string encoding;     // "rgba16f", "rgba32f" or "int16-meshopt"; empty without morph targets
+    std::uint32_t width = 0;  // atlas texels
     std::uint32_t height = 0;
     std::vector<vmesh::MorphTarget> table;  // the target records (names, weights, max_error)
     std::uint32_t morphed_submeshes = 0;
-    double max_position_error = 0;      // largest quantisation error of any position delta (model units)
-    double max_normal_error = 0;        // the same for normal deltas (unitless)
+    double max_position_error = 0;            // largest quantisation error of any position delta (model units)
+    double max_normal_error = 0;              // the same for normal deltas (unitless)
     std::vector<double> target_normal_error;  // per target record
     // int16-meshopt: per target record, the tangent error (degrees) and the code bits of its
     // position, normal, tangent deltas; the scene diagonal the position budget is a fraction of.
@@ -103,7 +101,7 @@ struct MorphStats {
 // to back from texel 0, each `texels_per_vertex` (2, or 3 with a tangent stream) texels per vertex
 // and target; rows of `max_width` texels (fewer when everything fits in one row).
 class MorphAtlasBuilder {
-public:
+  public:
     explicit MorphAtlasBuilder(MorphAtlasOptions options) : options_(options) {}
     // The encoding whose rounding bounds must allow for (a coded atlas is quantized from exact floats).
     vmesh::MorphEncoding encoding() const { return options_.coded ? vmesh::MorphEncoding::Rgba32f : options_.encoding; }
@@ -124,7 +122,7 @@ public:
     std::optional<diag::Diagnostic> finish(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter,
                                            MorphStats& stats, double scene_diagonal);
 
-private:
+  private:
     // Quantizes the finished RGBA32F atlas into int16-meshopt, or warns and keeps it.
     void code_atlas(vmesh::Mesh& mesh, const std::string& file, diag::Reporter& reporter, MorphStats& stats,
                     std::vector<double>& position_error, std::vector<double>& normal_error);

@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "verve/formats/vmesh.h"
-#include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/document.h"
+#include "verve/gl_asset_gen/expected.h"
 #include "verve/gl_asset_gen/options.h"
 
 namespace verve::gl_asset_gen {
@@ -67,8 +67,8 @@ vmesh::Texture build_texture(const Image& image, ColorRole role, std::uint32_t m
 
 // Level 0 of build_texture() alone (RGBA8, `width` x `height` set to its size), without the chain;
 // takes the image so that an 8-bit level 0 kept as is moves instead of being copied.
-std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size,
-                                     std::uint32_t& width, std::uint32_t& height);
+std::vector<std::uint8_t> base_level(Image image, ColorRole role, std::uint32_t max_size, std::uint32_t& width,
+                                     std::uint32_t& height);
 
 // One level's error against the raw baked level (build_texture).
 struct LevelError {
@@ -92,16 +92,16 @@ struct TextureReport {
     // Data maps under webp: the lossy try's level-0 error that decided (normal: RMS degrees; linear:
     // PSNR in dB); 0 otherwise.
     double lossy_error = 0;
-    std::string reason;               // why this encoding, in words
-    std::vector<LevelError> errors;   // per level, with Options::measure_textures only
+    std::string reason;              // why this encoding, in words
+    std::vector<LevelError> errors;  // per level, with Options::measure_textures only
 };
 
 struct TextureStats {
-    std::uint64_t source_bytes = 0;   // encoded bytes of the distinct images that are stored
-    std::uint64_t stored_bytes = 0;   // every mip level of every stored texture
-    std::uint32_t textures = 0;       // stored textures
-    std::uint32_t deduplicated = 0;   // uses served by a texture stored for an earlier use
-    std::uint32_t images_unused = 0;  // glTF images left out (no kept submesh samples them)
+    std::uint64_t source_bytes = 0;      // encoded bytes of the distinct images that are stored
+    std::uint64_t stored_bytes = 0;      // every mip level of every stored texture
+    std::uint32_t textures = 0;          // stored textures
+    std::uint32_t deduplicated = 0;      // uses served by a texture stored for an earlier use
+    std::uint32_t images_unused = 0;     // glTF images left out (no kept submesh samples them)
     std::vector<TextureReport> reports;  // per stored texture, in texture order
 };
 
@@ -130,8 +130,7 @@ class TextureBaker {
     };
     const Document& doc_;
     const Options& options_;
-    std::map<std::tuple<std::uint64_t, std::size_t, int, std::uint32_t, std::uint32_t, std::uint32_t,
-                        std::uint32_t>,
+    std::map<std::tuple<std::uint64_t, std::size_t, int, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>,
              std::int32_t>
         index_;
     std::vector<Job> jobs_;

@@ -50,8 +50,8 @@ bool extension_supported(std::string_view name);
 // images (BUFFER_VIEW_TOO_LONG), which tinygltf reads without a bounds check. Returns false when
 // it reported an error. Malformed JSON is left for the parser to report. `root` (optional)
 // receives the parsed JSON, so the loader reads it without parsing the text again.
-bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file,
-               diag::Reporter& reporter, nlohmann::json* root = nullptr, bool strict = false);
+bool preflight(const std::vector<std::uint8_t>& file_bytes, const std::string& file, diag::Reporter& reporter,
+               nlohmann::json* root = nullptr, bool strict = false);
 
 // Adds every problem of `doc` to `reporter` (validate_structure, then validate_model_data).
 void validate(const Document& doc, diag::Reporter& reporter, bool strict = false);
