@@ -110,6 +110,9 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
     app.add_flag("--keep-submeshes", flags.keep_submeshes,
                  "keep every primitive its own submesh instead of merging the primitives of a node that "
                  "draw with the same material, textures and streams (as gltfpack -km)");
+    app.add_flag("--keep-nodes", flags.keep_nodes,
+                 "merge submeshes only within a node: every node keeps its name and box (as gltfpack -kn); by "
+                 "default the nodes not drawn instanced also merge with each other");
     app.add_flag("--strict", flags.strict,
                  "make what vmesh cannot store an error instead of a warning: skinned meshes "
                  "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored); and "
@@ -133,6 +136,7 @@ void apply_compile_flags(const CompileFlags& flags, Options& options) {
     options.optimize = !flags.no_optimize;
     options.flatten_instances = flags.flatten;
     options.keep_submeshes = flags.keep_submeshes;
+    options.keep_nodes = flags.keep_nodes;
     options.strict = flags.strict;
     options.morph_precision = flags.morph_precision == "f32" ? MorphPrecision::F32 : MorphPrecision::F16;
     options.morph_atlas_width = flags.morph_atlas_width;
@@ -147,6 +151,7 @@ std::vector<std::string> compile_flag_words(const CompileFlags& flags) {
     if (flags.no_optimize) words.push_back("--no-optimize");
     if (flags.flatten) words.push_back("--flatten-instances");
     if (flags.keep_submeshes) words.push_back("--keep-submeshes");
+    if (flags.keep_nodes) words.push_back("--keep-nodes");
     if (flags.strict) words.push_back("--strict");
     if (flags.morph_precision != "f16") words.insert(words.end(), {"--morph-precision", flags.morph_precision});
     if (flags.morph_atlas_width != 2048)

@@ -19,6 +19,7 @@ struct CompileFlags {
     bool no_optimize = false;
     bool flatten = false;
     bool keep_submeshes = false;
+    bool keep_nodes = false;
     bool strict = false;
     std::string morph_precision = "f16";
     std::uint32_t morph_atlas_width = 2048;

@@ -108,8 +108,9 @@ TEST_CASE("a mesh used by two nodes becomes two instances, --flatten-instances b
     CHECK(c.mesh.nodes[0].aabb_max[0] == 6.0f);  // over both instances
     CHECK(c.stats.flattened_copies == 0);
     verve::diag::Reporter quiet;
-    const auto flat =
-        compile_json(j, quiet, with(true, true));
+    Options keep_nodes = with(true, true);
+    keep_nodes.keep_nodes = true;  // the copies' nodes are what this test is about
+    const auto flat = compile_json(j, quiet, keep_nodes);
     REQUIRE(flat.mesh.nodes.size() == 2);
     CHECK(flat.mesh.nodes[1].name == "b");
     CHECK(flat.mesh.nodes[1].aabb_min[0] == 5.0f);

@@ -56,9 +56,11 @@ TEST_CASE("every sample scene compiles", "[samples]") {
 }
 
 TEST_CASE("hierarchy sample: mirrored nodes keep front faces and flip the handedness", "[samples]") {
-    // The four nodes share one mesh: baked copies (--flatten-instances) are what this test is about.
+    // The four nodes share one mesh: baked copies (--flatten-instances) in their own nodes
+    // (--keep-nodes) are what this test is about.
     Options flat;
     flat.flatten_instances = true;
+    flat.keep_nodes = true;
     const auto mesh = compile_sample("hierarchy.glb", flat);
     REQUIRE(mesh.nodes.size() == 4);
     for (const auto& s : mesh.submeshes) {

@@ -1,15 +1,18 @@
 // Submesh merging (submesh_merge.h): the rules against brute-force expectations. A model
-// compiled with merging and with --keep-submeshes draws the same world-space triangles (every
-// corner's position, normal, uv and colour) per material and stream set; only the grouping differs.
+// compiled with merging (within nodes with --keep-nodes, across nodes by default) and with
+// --keep-submeshes draws the same world-space triangles (every corner's position, normal, uv and
+// colour) per material and stream set (and node, with --keep-nodes); only the grouping differs.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 
 #include "test_gltf.h"
 #include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
+#include "verve/gl_asset_gen/geometry/variants.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -72,29 +75,33 @@ nlohmann::json merge_document() {
     return j;
 }
 
-vm::Mesh compile_merge_document(bool keep) {
+enum class Merge { KeepSubmeshes, KeepNodes, Default };
+
+vm::Mesh compile_merge_document(Merge merge) {
     verve::diag::Reporter r;
     auto doc = test::load_json(merge_document(), r);
     REQUIRE(doc);
     Options o;
-    o.keep_submeshes = keep;
+    o.keep_submeshes = merge == Merge::KeepSubmeshes;
+    o.keep_nodes = merge == Merge::KeepNodes;
     o.geometry.level = GeometryLevel::Raw;  // float streams: the triangles compare exactly
     auto c = compile(*doc, o, r);
     if (!c) r.print(std::cerr);
     REQUIRE(c);
-    CHECK(c->stats.submeshes_merged == (keep ? 0u : 2u));
+    CHECK(c->stats.submeshes_merged == (merge == Merge::KeepSubmeshes ? 0u : merge == Merge::KeepNodes ? 2u : 3u));
     return std::move(c->mesh);
 }
 
-// Per (node, material, stream set): the sorted list of triangles, each its 3 corners' every value.
+// Per (node, material, stream set): the sorted list of triangles, each its 3 corners' every value;
+// `by_node` false: every node's under node 0 (world space, whatever node draws them).
 using Triangles = std::map<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>, std::vector<std::vector<float>>>;
-Triangles triangles_of(const vm::Mesh& m) {
+Triangles triangles_of(const vm::Mesh& m, bool by_node = true) {
     Triangles out;
     for (const vm::Submesh& s : m.submeshes) {
         std::uint32_t streams = 0;
         for (std::size_t a = 0; a < vm::kAttributeCount; ++a)
             if (!s.attributes[a].empty()) streams |= 1u << a;
-        auto& list = out[{s.node, s.material, streams}];
+        auto& list = out[{by_node ? s.node : 0u, s.material, streams}];
         for (std::size_t t = 0; t + 2 < s.indices.size(); t += 3) {
             std::vector<float> tri;
             for (std::size_t c = 0; c < 3; ++c) {
@@ -106,15 +113,42 @@ Triangles triangles_of(const vm::Mesh& m) {
             }
             list.push_back(tri);
         }
-        std::sort(list.begin(), list.end());
     }
+    for (auto& [key, list] : out) std::sort(list.begin(), list.end());
     return out;
+}
+
+// Brute force: every submesh's positions lie in its node's box, and (`exact`, for nodes without
+// morph targets) the box is the smallest that holds them.
+void check_node_boxes(const vm::Mesh& m) {
+    for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+        const vm::Node& node = m.nodes[n];
+        std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+        bool morphed = false;
+        for (std::uint32_t k = node.first_submesh; k < node.first_submesh + node.submesh_count; ++k) {
+            const vm::Submesh& s = m.submeshes[k];
+            CHECK(s.node == n);
+            morphed = morphed || s.morph_target_count > 0;
+            const auto& p = s.attributes[static_cast<std::size_t>(vm::Attribute::Position)];
+            for (std::size_t v = 0; v < p.size(); ++v) {
+                lo[v % 3] = std::min(lo[v % 3], p[v]);
+                hi[v % 3] = std::max(hi[v % 3], p[v]);
+            }
+        }
+        INFO("node " << n);
+        for (std::size_t a = 0; a < 3; ++a) {
+            CHECK(node.aabb_min[a] <= lo[a]);
+            CHECK(node.aabb_max[a] >= hi[a]);
+            if (!morphed) CHECK(node.aabb_min[a] == lo[a]);
+            if (!morphed) CHECK(node.aabb_max[a] == hi[a]);
+        }
+    }
 }
 
 }  // namespace
 
 TEST_CASE("merge: the merged submeshes draw exactly the union of the kept ones' world-space triangles", "[merge]") {
-    const vm::Mesh kept = compile_merge_document(true), merged = compile_merge_document(false);
+    const vm::Mesh kept = compile_merge_document(Merge::KeepSubmeshes), merged = compile_merge_document(Merge::KeepNodes);
     // Kept: 7 + 2 + 2 submeshes. Merged: node 0 has materials 0 (two parts), 1, 0 with colours,
     // none, and the two BLEND ones apart; node 1 one; node 2's morphed parts stay apart.
     CHECK(kept.submeshes.size() == 11);
@@ -137,6 +171,64 @@ TEST_CASE("merge: the merged submeshes draw exactly the union of the kept ones' 
     }
     CHECK(morphed == 2);
     CHECK(blended == 2);
+}
+
+TEST_CASE("merge: across nodes, the same world-space triangles; merged parts in one unnamed node", "[merge]") {
+    const vm::Mesh kept = compile_merge_document(Merge::KeepSubmeshes), merged = compile_merge_document(Merge::Default);
+    // Material 0's plain parts (n0's primitives 0 and 2, n1's two) are one submesh of the combined
+    // node, listed after n0; n1 has nothing left and is dropped; n0 keeps material 1, the coloured
+    // part, the default material and the two BLEND parts; n2's morphed parts stay in n2.
+    REQUIRE(merged.nodes.size() == 3);
+    CHECK(merged.nodes[0].name == "n0");
+    CHECK(merged.nodes[0].submesh_count == 5);
+    CHECK(merged.nodes[1].name.empty());
+    CHECK(merged.nodes[1].submesh_count == 1);
+    CHECK(merged.nodes[2].name == "n2");
+    CHECK(merged.nodes[2].submesh_count == 2);
+    CHECK(merged.submeshes[5].vertex_count == 16);
+    CHECK(triangles_of(merged, false) == triangles_of(kept, false));
+    check_node_boxes(merged);
+    check_node_boxes(kept);
+    // n2's box, with its morph targets, is the kept compile's.
+    CHECK(merged.nodes[2].aabb_min == kept.nodes[2].aabb_min);
+    CHECK(merged.nodes[2].aabb_max == kept.nodes[2].aabb_max);
+}
+
+TEST_CASE("merge: the node plan against hand-worked groupings", "[merge]") {
+    MergeKey a{true, 0, {0, -1, -1, -1, -1}, 0b11};
+    MergeKey b = a;
+    b.material = 1;
+    using Plan = std::vector<NodeGroups>;
+    const std::vector<std::uint32_t> four(6, 4);
+    // Nodes 0, 1, 2: a|b, a, b|a|b. Across nodes: {0, 2, 4} and {1, 3, 5} span nodes, combined after node 0.
+    const std::vector<MergeKey> keys{a, b, a, b, a, b};
+    const std::vector<std::size_t> nodes{0, 0, 1, 2, 2, 2};
+    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, false), 3) == Plan{{kCombinedNode, {{0, 2, 4}, {1, 3, 5}}}});
+    // Node 1 apart (instanced or --keep-nodes): its part stays; node 2's b parts merge only with node 0's.
+    CHECK(plan_nodes(keys, four, nodes, {false, false, true, false, false, false}, 3) ==
+          Plan{{kCombinedNode, {{0, 4}, {1, 3, 5}}}, {1, {{2}}}});
+    // Everything apart: per node, as --keep-nodes.
+    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, true), 3) ==
+          Plan{{0, {{0}, {1}}}, {1, {{2}}}, {2, {{3, 5}, {4}}}});
+    // A group within one node stays there, in the order of first parts; the combined node follows
+    // the node of its first group's first part (node 1 here), and node 0 keeps only its own.
+    const std::vector<MergeKey> keys2{b, a, a, a};
+    CHECK(plan_nodes(keys2, {4, 4, 4, 4}, {0, 1, 1, 2}, std::vector<bool>(4, false), 3) ==
+          Plan{{0, {{0}}}, {kCombinedNode, {{1, 2, 3}}}});
+    // The vertex limit holds across nodes too.
+    CHECK(plan_nodes({a, a}, {40000, 30000}, {0, 1}, {false, false}, 2) == Plan{{0, {{0}}}, {1, {{1}}}});
+}
+
+TEST_CASE("merge: an all-white colour stream is left out (both runtimes draw an absent one white)", "[merge]") {
+    Geometry g;
+    g.vertex_count = 2;
+    g.position = {0, 0, 0, 1, 0, 0};
+    g.color = {1, 1, 1, 1, 1, 1, 1, 1};
+    prune_streams(g, StreamNeeds{});
+    CHECK(g.color.empty());
+    g.color = {1, 1, 1, 1, 1, 1, 0.999f, 1};
+    prune_streams(g, StreamNeeds{});
+    CHECK(g.color.size() == 8);
 }
 
 TEST_CASE("merge: groups follow the key and the vertex limit, in order of their first part", "[merge]") {

@@ -1,6 +1,8 @@
 // Submesh merging (see submesh_merge.h).
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
 
+#include <algorithm>
+
 namespace verve::gl_asset_gen {
 
 MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended,
@@ -53,6 +55,44 @@ void append_geometry(Geometry& into, const Geometry& part) {
     into.indices.reserve(into.indices.size() + part.indices.size());
     for (std::uint32_t i : part.indices) into.indices.push_back(base + i);
     into.vertex_count += part.vertex_count;
+}
+
+std::vector<NodeGroups> plan_nodes(const std::vector<MergeKey>& keys, const std::vector<std::uint32_t>& vertex_counts,
+                                   const std::vector<std::size_t>& part_node, const std::vector<bool>& apart,
+                                   std::size_t node_count, std::uint32_t max_vertices) {
+    // Pools of parts that may group together: each node's apart parts, and all the others.
+    std::vector<std::vector<std::size_t>> pools(node_count + 1);
+    for (std::size_t i = 0; i < keys.size(); ++i) pools[apart[i] ? part_node[i] : node_count].push_back(i);
+    std::vector<std::vector<std::size_t>> groups;  // every group, part indices of the whole list
+    for (const auto& pool : pools) {
+        std::vector<MergeKey> k;
+        std::vector<std::uint32_t> counts;
+        for (std::size_t i : pool) {
+            k.push_back(keys[i]);
+            counts.push_back(vertex_counts[i]);
+        }
+        for (auto& group : merge_groups(k, counts, max_vertices)) {
+            for (std::size_t& i : group) i = pool[i];
+            groups.push_back(std::move(group));
+        }
+    }
+    std::sort(groups.begin(), groups.end());  // by first part: each group's parts are increasing
+    std::vector<NodeGroups> own(node_count);
+    NodeGroups combined;
+    std::size_t combined_after = 0;
+    for (auto& group : groups) {
+        const std::size_t n = part_node[group.front()];
+        const bool one_node = part_node[group.back()] == n;  // parts in order, nodes non-decreasing
+        if (!one_node && combined.groups.empty()) combined_after = n;
+        (one_node ? own[n] : combined).groups.push_back(std::move(group));
+    }
+    std::vector<NodeGroups> nodes;
+    for (std::size_t n = 0; n < own.size(); ++n) {
+        own[n].source = n;
+        if (!own[n].groups.empty()) nodes.push_back(std::move(own[n]));
+        if (n == combined_after && !combined.groups.empty()) nodes.push_back(std::move(combined));
+    }
+    return nodes;
 }
 
 }  // namespace verve::gl_asset_gen

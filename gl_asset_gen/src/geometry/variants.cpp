@@ -1,5 +1,7 @@
 #include "verve/gl_asset_gen/geometry/variants.h"
 
+#include <algorithm>
+
 namespace verve::gl_asset_gen {
 
 std::uint32_t variant_bits(const Slots& slots, bool instanced, bool morph) {
@@ -28,6 +30,9 @@ void prune_streams(Geometry& g, const StreamNeeds& needs) {
     if (!needs.tangent) g.tangent.clear();
     if (!needs.uv0) g.uv0.clear();
     if (!needs.uv1) g.uv1.clear();
+    // Both runtimes draw an absent colour stream as white (1, 1, 1, 1): an all-white one changes no
+    // pixel, and leaving it out lets the primitive merge with those without colours.
+    if (std::all_of(g.color.begin(), g.color.end(), [](float c) { return c == 1.0f; })) g.color.clear();
 }
 
 }  // namespace verve::gl_asset_gen

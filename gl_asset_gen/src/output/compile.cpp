@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -45,6 +46,18 @@ auto in_arena(unsigned jobs, Work&& work) {
 
 fmt::Flush flush_of(const Options& options) {
     return options.fsync ? fmt::Flush::ToDisk : fmt::Flush::None;
+}
+
+// The accessors a primitive reads (mode, indices, attributes, morph targets) as a key: primitives
+// of several meshes with equal keys draw the same data (submesh_merge.h, shared copies).
+std::string primitive_source(const tinygltf::Primitive& prim) {
+    std::string key = std::to_string(prim.mode) + ":" + std::to_string(prim.indices);
+    for (const auto& [name, accessor] : prim.attributes) key += " " + name + "=" + std::to_string(accessor);
+    for (const auto& target : prim.targets) {
+        key += " |";
+        for (const auto& [name, accessor] : target) key += " " + name + "=" + std::to_string(accessor);
+    }
+    return key;
 }
 
 // The float atlas --morph-precision names; at --geometry compressed a default (f16) atlas is
@@ -125,6 +138,7 @@ struct Builder {
         vmesh::Submesh s;      // material and texture slots
         int tangent_set = -1;  // generate tangents from uv0 (0) or uv1 (1); -1: none
         std::string pointer;
+        std::string source;  // the primitive's accessors: equal for primitives that read the same data
         OptimizeStats stats;
         std::size_t last_use = 0;  // the last placed copy, which takes the geometry instead of copying it
     };
@@ -198,6 +212,7 @@ struct Builder {
             const auto& prim =
                 doc.model.meshes[static_cast<std::size_t>(mesh)].primitives[static_cast<std::size_t>(p)];
             item.pointer = "/meshes/" + std::to_string(mesh) + "/primitives/" + std::to_string(p);
+            item.source = primitive_source(prim);
             const MaterialPlan& mp = plan(prim.material);
             if (mp.baked_transform) {
                 auto& uv = mp.baked_texcoord == 0 ? item.g.uv0 : item.g.uv1;
@@ -258,23 +273,24 @@ struct Builder {
         });
     }
 
-    // Phase 3: nodes and submeshes in order, with world AABBs; empty submeshes dropped.
+    // Phase 3: nodes and submeshes in order, with world AABBs; empty submeshes dropped. The
+    // submeshes that draw alike merge (submesh_merge.h has the rules, plan_nodes the grouping).
     void assemble() {
         for (const Local& l : locals) {
             out.stats.optimize.vertices_merged += l.stats.vertices_merged;
             out.stats.optimize.degenerate_triangles_dropped += l.stats.degenerate_triangles_dropped;
         }
         std::vector<bool> warned(locals.size(), false);
-        for (auto& pn : pending_nodes) {
-            vmesh::Node node = std::move(pn.node);
-            const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
-            node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
+        std::vector<std::size_t> parts, part_node;  // the placed items with triangles, in order
+        std::vector<MergeKey> keys;
+        std::vector<std::uint32_t> counts;
+        std::vector<bool> apart;
+        const auto placing = nodes_placing_each_source();
+        for (std::size_t n = 0; n < pending_nodes.size(); ++n) {
+            const PendingNode& pn = pending_nodes[n];
             const bool instanced = !pn.instances.empty();
-            std::optional<std::uint32_t> first_target;  // the node's target table, once it is used
-            std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-            std::vector<std::size_t> kept;  // the node's placed items with triangles, in order
             for (std::size_t i = pn.first; i < pn.first + pn.count; ++i) {
-                Placed& item = placed[i];
+                const Placed& item = placed[i];
                 if (item.g.indices.empty()) {
                     if (!warned[item.local]) {
                         reporter.warning("EmptyPrimitive", doc.file, locals[item.local].pointer,
@@ -283,78 +299,97 @@ struct Builder {
                     warned[item.local] = true;
                     continue;
                 }
-                for (std::size_t k = 0; k < 3; ++k) {
-                    lo[k] = std::min(lo[k], item.lo[k]);
-                    hi[k] = std::max(hi[k], item.hi[k]);
-                }
-                kept.push_back(i);
+                const Local& l = locals[item.local];
+                const bool blended = out.mesh.materials[l.s.material].alpha_mode == vmesh::AlphaMode::Blend;
+                keys.push_back(merge_key(item.g, l.s.material, blended, l.s.textures, instanced));
+                keys.back().mergeable = keys.back().mergeable && !options.keep_submeshes;
+                counts.push_back(item.g.vertex_count);
+                const auto placed_by = placing.find(l.source);  // absent for instanced nodes
+                const bool copy = placed_by != placing.end() && placed_by->second > 1;
+                const bool stays = item.g.vertex_count > (copy ? kSharedCopyVertices : kCrossNodeVertices);
+                apart.push_back(instanced || options.keep_nodes || stays);
+                parts.push_back(i);
+                part_node.push_back(n);
             }
-            for (const auto& group : node_submeshes(kept, instanced)) {
-                Placed& item = placed[group.front()];
-                Geometry& g = item.g;
-                for (std::size_t k = 1; k < group.size(); ++k) {
-                    append_geometry(g, placed[group[k]].g);
-                    placed[group[k]].g = Geometry{};
-                }
-                out.stats.submeshes_merged += static_cast<std::uint32_t>(group.size() - 1);
-                vmesh::Submesh s = locals[item.local].s;
-                s.node = index;
-                s.vertex_count = g.vertex_count;
-                s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
-                s.attributes[static_cast<std::size_t>(Attribute::Normal)] = std::move(g.normal);
-                s.attributes[static_cast<std::size_t>(Attribute::Tangent)] = std::move(g.tangent);
-                s.attributes[static_cast<std::size_t>(Attribute::Uv0)] = std::move(g.uv0);
-                s.attributes[static_cast<std::size_t>(Attribute::Uv1)] = std::move(g.uv1);
-                s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
-                s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
-                s.indices = std::move(g.indices);
-                const bool morphed = !g.targets.empty();
-                s.variant_bits = variant_bits(s.textures, instanced, morphed);
-                out.stats.triangles_out += s.indices.size() / 3;
-                out.stats.vertices_out += s.vertex_count;
-                out.mesh.submeshes.push_back(std::move(s));
-                if (morphed) {
-                    if (!first_target) first_target = atlas.add_targets(pn.morph_table);
-                    atlas.add_submesh(out.mesh.submeshes.back(), out.mesh.submeshes.size() - 1, *first_target,
-                                      std::move(g.targets));
-                }
-            }
-            node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
-            if (node.submesh_count == 0) continue;
-            if (instanced) {
-                instance_bounds(pn.instances, lo, hi);
-                node.first_instance = static_cast<std::uint32_t>(out.mesh.instances.size());
-                node.instance_count = static_cast<std::uint32_t>(pn.instances.size());
-                for (auto& inst : pn.instances) out.mesh.instances.push_back(inst);
-            }
-            node.aabb_min = lo;
-            node.aabb_max = hi;
-            out.mesh.nodes.push_back(std::move(node));
+        }
+        for (NodeGroups& planned : plan_nodes(keys, counts, part_node, apart, pending_nodes.size())) {
+            for (auto& group : planned.groups)
+                for (std::size_t& k : group) k = parts[k];
+            add_node(planned);
         }
         placed.clear();
         locals.clear();
     }
 
-    // The node's submeshes: groups of its placed items (submesh_merge.h has the rules), each
-    // item on its own with --keep-submeshes.
-    std::vector<std::vector<std::size_t>> node_submeshes(const std::vector<std::size_t>& items, bool instanced) const {
-        if (options.keep_submeshes) {
-            std::vector<std::vector<std::size_t>> each;
-            for (std::size_t i : items) each.push_back({i});
-            return each;
+    // Per source (Local::source), how many nodes not drawn instanced place it.
+    std::map<std::string, std::size_t> nodes_placing_each_source() const {
+        std::map<std::string, std::size_t> count;
+        for (const PendingNode& pn : pending_nodes) {
+            if (!pn.instances.empty()) continue;
+            std::set<std::string> sources;
+            for (std::size_t i = pn.first; i < pn.first + pn.count; ++i) sources.insert(locals[placed[i].local].source);
+            for (const std::string& source : sources) ++count[source];
         }
-        std::vector<MergeKey> keys;
-        std::vector<std::uint32_t> counts;
-        for (std::size_t i : items) {
-            const Local& l = locals[placed[i].local];
-            const bool blended = out.mesh.materials[l.s.material].alpha_mode == vmesh::AlphaMode::Blend;
-            keys.push_back(merge_key(placed[i].g, l.s.material, blended, l.s.textures, instanced));
-            counts.push_back(placed[i].g.vertex_count);
+        return count;
+    }
+
+    // One node of plan_nodes' plan: its submeshes (each group's parts appended to its first) and
+    // its box, the union of its parts' (under every instance matrix when instanced).
+    void add_node(const NodeGroups& planned) {
+        PendingNode* pn = planned.source == kCombinedNode ? nullptr : &pending_nodes[planned.source];
+        vmesh::Node node;
+        if (pn) node = std::move(pn->node);
+        const auto index = static_cast<std::uint32_t>(out.mesh.nodes.size());
+        node.first_submesh = static_cast<std::uint32_t>(out.mesh.submeshes.size());
+        const bool instanced = pn && !pn->instances.empty();
+        std::optional<std::uint32_t> first_target;  // the node's target table, once it is used
+        std::array<float, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+        for (const auto& group : planned.groups) {
+            for (std::size_t i : group) {
+                for (std::size_t k = 0; k < 3; ++k) {
+                    lo[k] = std::min(lo[k], placed[i].lo[k]);
+                    hi[k] = std::max(hi[k], placed[i].hi[k]);
+                }
+            }
+            Placed& item = placed[group.front()];
+            Geometry& g = item.g;
+            for (std::size_t k = 1; k < group.size(); ++k) {
+                append_geometry(g, placed[group[k]].g);
+                placed[group[k]].g = Geometry{};
+            }
+            out.stats.submeshes_merged += static_cast<std::uint32_t>(group.size() - 1);
+            vmesh::Submesh s = locals[item.local].s;
+            s.node = index;
+            s.vertex_count = g.vertex_count;
+            s.attributes[static_cast<std::size_t>(Attribute::Position)] = std::move(g.position);
+            s.attributes[static_cast<std::size_t>(Attribute::Normal)] = std::move(g.normal);
+            s.attributes[static_cast<std::size_t>(Attribute::Tangent)] = std::move(g.tangent);
+            s.attributes[static_cast<std::size_t>(Attribute::Uv0)] = std::move(g.uv0);
+            s.attributes[static_cast<std::size_t>(Attribute::Uv1)] = std::move(g.uv1);
+            s.attributes[static_cast<std::size_t>(Attribute::Color)] = std::move(g.color);
+            s.index_type = s.vertex_count <= 65535 ? vmesh::IndexType::U16 : vmesh::IndexType::U32;
+            s.indices = std::move(g.indices);
+            const bool morphed = !g.targets.empty();
+            s.variant_bits = variant_bits(s.textures, instanced, morphed);
+            out.stats.triangles_out += s.indices.size() / 3;
+            out.stats.vertices_out += s.vertex_count;
+            out.mesh.submeshes.push_back(std::move(s));
+            if (morphed) {  // never merged, so never in the combined node
+                if (!first_target) first_target = atlas.add_targets(pn->morph_table);
+                atlas.add_submesh(out.mesh.submeshes.back(), out.mesh.submeshes.size() - 1, *first_target,
+                                  std::move(g.targets));
+            }
         }
-        auto groups = merge_groups(keys, counts);
-        for (auto& group : groups)
-            for (std::size_t& k : group) k = items[k];
-        return groups;
+        node.submesh_count = static_cast<std::uint32_t>(out.mesh.submeshes.size()) - node.first_submesh;
+        if (instanced) {
+            instance_bounds(pn->instances, lo, hi);
+            node.first_instance = static_cast<std::uint32_t>(out.mesh.instances.size());
+            node.instance_count = static_cast<std::uint32_t>(pn->instances.size());
+            for (auto& inst : pn->instances) out.mesh.instances.push_back(inst);
+        }
+        node.aabb_min = lo;
+        node.aabb_max = hi;
+        out.mesh.nodes.push_back(std::move(node));
     }
 
     // The mesh's box [lo, hi] (model space) under every instance matrix: its 8 corners each.
@@ -429,6 +464,7 @@ std::uint64_t options_hash(const Options& o) {
     mix(o.optimize ? 1 : 0);
     mix(o.flatten_instances ? 1 : 0);
     if (o.keep_submeshes) mix(0x6b73);  // mixed only when set: default outputs keep their hash
+    if (o.keep_nodes) mix(0x6b6e);
     mix(o.morph_precision == MorphPrecision::F32 ? 1 : 0);
     mix(o.morph_atlas_width);
     mix(static_cast<std::uint64_t>(o.geometry.level));

@@ -31,9 +31,12 @@ struct Options {
     // Bake every use of a mesh into its own copy instead of GPU instances: a mesh used by several
     // nodes, and each instance of EXT_mesh_gpu_instancing (instancing.h has the rules).
     bool flatten_instances = false;
-    // Keep every primitive its own submesh (--keep-submeshes) instead of merging the primitives of
-    // a node that draw with the same state (submesh_merge.h has the rules).
+    // Keep every primitive its own submesh (--keep-submeshes) instead of merging the primitives
+    // that draw with the same state (submesh_merge.h has the rules).
     bool keep_submeshes = false;
+    // Merge only the primitives of one node (--keep-nodes, as gltfpack -kn): every node keeps its
+    // name and box; by default the nodes not drawn instanced also merge with each other.
+    bool keep_nodes = false;
     // Skinned meshes and animations, which vmesh cannot store, are errors (SkinBaked,
     // AnimationIgnored) instead of warnings (skin.h), and so are the validator Errors compilation
     // otherwise tolerates (validate.h, tolerance_reason). Changes no output byte: not in options_hash.

@@ -4,7 +4,8 @@
 //               | instanced | morph, read from the texture slots with -1 as the "missing map"
 // sentinel, exactly as vmesh::derive_variant reads them back. The streams follow the variant:
 // tangents only with a normal map, uv0 / uv1 only when a bound slot samples that set, colour
-// when the primitive has COLOR_0; position and normal always.
+// when the primitive has COLOR_0 and it is not white everywhere (an absent stream draws white);
+// position and normal always.
 #pragma once
 
 #include <array>
@@ -26,7 +27,7 @@ struct StreamNeeds {
 };
 StreamNeeds stream_needs(const Slots& slots, const vmesh::Material& material);
 
-// Drops the streams `needs` does not ask for.
+// Drops the streams `needs` does not ask for, and a colour stream that is (1, 1, 1, 1) everywhere.
 void prune_streams(Geometry& g, const StreamNeeds& needs);
 
 }  // namespace verve::gl_asset_gen
