@@ -108,11 +108,11 @@ void add_compile_flags(CLI::App& app, CompileFlags& flags) {
                  "bake one copy per use instead of GPU instances (a mesh used by several nodes, "
                  "each EXT_mesh_gpu_instancing instance)");
     app.add_flag("--keep-submeshes", flags.keep_submeshes,
-                 "keep every primitive its own submesh instead of merging the primitives of a node that "
-                 "draw with the same material, textures and streams (as gltfpack -km)");
+                 "keep every primitive its own submesh instead of merging the primitives that draw with "
+                 "the same material, textures and streams (as gltfpack -km)");
     app.add_flag("--keep-nodes", flags.keep_nodes,
-                 "merge submeshes only within a node: every node keeps its name and box (as gltfpack -kn); by "
-                 "default the nodes not drawn instanced also merge with each other");
+                 "merge primitives only within a node: every node keeps its name and box (as gltfpack -kn); by "
+                 "default small ones of the nodes not drawn instanced also merge across nodes");
     app.add_flag("--strict", flags.strict,
                  "make what vmesh cannot store an error instead of a warning: skinned meshes "
                  "(otherwise baked in the rest pose, SkinBaked) and animations (AnimationIgnored); and "

@@ -36,6 +36,7 @@ vm::Mesh compile_file(const std::filesystem::path& path) {
     Options o;
     o.optimize = false;
     o.flatten_instances = true;
+    o.keep_submeshes = true;  // one submesh per primitive, as the reference lists them (no merging)
     // Float32 streams: baking is checked at 1e-5 of the diagonal, corner by corner. Compact geometry
     // (1e-4 of the diagonal; meshopt's index codec rotates the corners of a triangle) is checked
     // in geometry_encode_test.cpp and tests/formats/vmesh_geometry_test.cpp.

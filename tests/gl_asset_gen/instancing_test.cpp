@@ -140,10 +140,16 @@ TEST_CASE("instancing: --flatten-instances bakes one node per EXT instance", "[i
     const fs::path path = write_gltf(gpu_instanced_quad(true), "quad_flat");
     Options o;
     o.flatten_instances = true;
+    o.keep_nodes = true;
     const vm::Mesh mesh = compile_path(path, "quad_flat", o);
     CHECK(mesh.nodes.size() == 5);
     CHECK(mesh.instances.empty());
     for (const auto& s : mesh.submeshes) CHECK((s.variant_bits & vm::kVariantInstanced) == 0);
+    // Without --keep-nodes the five baked quads (small copies) merge into one node's submesh.
+    o.keep_nodes = false;
+    const vm::Mesh merged = compile_path(path, "quad_flat_merged", o);
+    CHECK(merged.nodes.size() == 1);
+    CHECK(merged.submeshes.size() == 1);
 }
 
 TEST_CASE("instancing: the 16x16 sample is one node of 256 instances matching the glTF's nodes", "[instancing]") {
@@ -169,6 +175,7 @@ TEST_CASE("instancing: the 16x16 sample is one node of 256 instances matching th
     for (const auto& s : mesh.submeshes) CHECK((s.variant_bits & vm::kVariantInstanced) != 0);
     Options o;
     o.flatten_instances = true;
+    o.keep_nodes = true;
     CHECK(compile_path(path, "grid_flat", o).nodes.size() == 256);
 }
 
