@@ -67,7 +67,7 @@ if (process.env.VERVE_BIN) {
   for (const name of ['morph_cube', 'instanced_grid']) files.push(compile(t, sample(name), path.join(work, `${name}.vmesh`)));
   files.push(compile(t, sample('mixed_materials'), path.join(work, 'mixed_materials.raw.vmesh'), RAW_LAYOUT_FLAGS));
   // vmesh 1.2: its last texture shares the first's data (mutations.js damages the last TEXR record too).
-  files.push(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png']));
+  files.push(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png', '--keep-nodes']));
   files.push(venv, ltc);
 }
 

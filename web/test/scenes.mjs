@@ -39,7 +39,8 @@ export function sharedTextureSample(sourceDir, work) {
   gltf.textures.push({sampler: gltf.samplers.length - 1, source: gltf.textures[base.index].source});
   base.index = gltf.textures.length - 1;
   // Shared geometry: a copy of mesh 1 (same accessors and material, another mesh, so no instancing)
-  // on a node 2 units above node 1: the same codes under another position offset.
+  // on a node 2 units above node 1: the same codes under another position offset. Compile it with
+  // --keep-nodes: by default the small copy merges across nodes instead of being shared.
   gltf.meshes.push(structuredClone(gltf.meshes[1]));
   gltf.nodes.push({mesh: gltf.meshes.length - 1, name: 'BaseOnlyCubeAbove', translation: [0.8, 2, 0]});
   gltf.scenes[0].nodes.push(gltf.nodes.length - 1);

@@ -124,7 +124,7 @@ test('compact geometry and png levels read as C++ reads them: dequantised floats
 });
 
 test('a vmesh 1.2 file with shared texture data and geometry reads as C++ reads it; the shared levels decode once', async () => {
-  const mesh = await sameAsVinspect(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png']), 'compressed', 2);
+  const mesh = await sameAsVinspect(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png', '--keep-nodes']), 'compressed', 2);
   const sharing = mesh.textures.findIndex((x) => x.sharesDataOf >= 0);
   assert.ok(sharing > 0, 'one texture shares');
   const owner = mesh.textures[sharing].sharesDataOf;
