@@ -10,9 +10,9 @@
 #include <map>
 
 #include "test_gltf.h"
-#include "verve/gl_asset_gen/output/compile.h"
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
 #include "verve/gl_asset_gen/geometry/variants.h"
+#include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
 namespace vm = verve::vmesh;
@@ -148,7 +148,8 @@ void check_node_boxes(const vm::Mesh& m) {
 }  // namespace
 
 TEST_CASE("merge: the merged submeshes draw exactly the union of the kept ones' world-space triangles", "[merge]") {
-    const vm::Mesh kept = compile_merge_document(Merge::KeepSubmeshes), merged = compile_merge_document(Merge::KeepNodes);
+    const vm::Mesh kept = compile_merge_document(Merge::KeepSubmeshes),
+                   merged = compile_merge_document(Merge::KeepNodes);
     // Kept: 7 + 2 + 2 submeshes. Merged: node 0 has materials 0 (two parts), 1, 0 with colours,
     // none, and the two BLEND ones apart; node 1 one; node 2's morphed parts stay apart.
     CHECK(kept.submeshes.size() == 11);
@@ -203,7 +204,8 @@ TEST_CASE("merge: the node plan against hand-worked groupings", "[merge]") {
     // Nodes 0, 1, 2: a|b, a, b|a|b. Across nodes: {0, 2, 4} and {1, 3, 5} span nodes, combined after node 0.
     const std::vector<MergeKey> keys{a, b, a, b, a, b};
     const std::vector<std::size_t> nodes{0, 0, 1, 2, 2, 2};
-    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, false), 3) == Plan{{kCombinedNode, {{0, 2, 4}, {1, 3, 5}}}});
+    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, false), 3) ==
+          Plan{{kCombinedNode, {{0, 2, 4}, {1, 3, 5}}}});
     // Node 1 apart (instanced or --keep-nodes): its part stays; node 2's b parts merge only with node 0's.
     CHECK(plan_nodes(keys, four, nodes, {false, false, true, false, false, false}, 3) ==
           Plan{{kCombinedNode, {{0, 4}, {1, 3, 5}}}, {1, {{2}}}});
