@@ -176,7 +176,7 @@ TEST_CASE("merge: the merged submeshes draw exactly the union of the kept ones' 
     CHECK(blended == 2);
 }
 
-TEST_CASE("merge: across nodes, the same world-space triangles; merged parts in one unnamed node", "[merge]") {
+TEST_CASE("merge: across nodes, the same world-space triangles, merged parts in one unnamed node", "[merge]") {
     const vm::Mesh kept = compile_merge_document(Merge::KeepSubmeshes), merged = compile_merge_document(Merge::Default);
     // Material 0's plain parts (n0's primitives 0 and 2, n1's two) are one submesh of the combined
     // node, listed after n0; n1 has nothing left and is dropped; n0 keeps material 1, the coloured
