@@ -164,6 +164,26 @@ fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const 
                           ") neither continues TEXD nor is an earlier texture's");
 }
 
+// Bytes a texture's levels or a submesh's streams take once decoded (kMaxSharedDecodedBytes).
+std::uint64_t decoded_bytes(const Texture& t) {
+    std::uint64_t n = 0;
+    for (const auto& level : t.mips) n += level.size();
+    for (const auto& level : t.stored) n += level.size();
+    return n;
+}
+
+std::uint64_t decoded_bytes(const Submesh& s) {
+    std::uint64_t n = s.indices.size() * sizeof(std::uint32_t);
+    for (const auto& stream : s.attributes) n += stream.size() * sizeof(float);
+    return n;
+}
+
+fmt::FormatError shared_bytes_error(std::uint64_t offset, const std::string& what) {
+    return fmt::FormatError{ErrorCode::BadValue, offset,
+                            what + ": the shared data decoded again for sharing records exceed " +
+                                std::to_string(kMaxSharedDecodedBytes >> 30) + " GiB in all"};
+}
+
 }  // namespace
 
 #define VERVE_TRY(expr)                               \
@@ -195,6 +215,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     const fmt::ChunkView* inst_chunk = file.find(kInst);
 
     Mesh mesh;
+    std::uint64_t shared_bytes = 0;  // what sharing records materialise again (kMaxSharedDecodedBytes)
     mesh.minor_version = file.version.minor;
     StringCursor strings(strs_chunk);
 
@@ -381,6 +402,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                                indx_chunk.offset + off));
         if (s.geometry_source < 0) index_regions.push_back({off, off + size});
         dequantize_geometry(s);
+        if (s.geometry_source >= 0 && (shared_bytes += decoded_bytes(s)) > kMaxSharedDecodedBytes)
+            return shared_bytes_error(at + 88, "submesh " + std::to_string(i));
     }
     VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));
     VERVE_TRY(check_gaps_zero(indx_chunk, index_regions));
@@ -456,6 +479,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                 auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels, data_offset,
                                                  data_size, at);
                 if (!shared) return shared.error();
+                if ((shared_bytes += decoded_bytes(t)) > kMaxSharedDecodedBytes)
+                    return shared_bytes_error(at + 40, "texture " + std::to_string(i));
                 mesh.textures.push_back(std::move(t));
                 continue;
             }

@@ -71,6 +71,10 @@ std::optional<LoadedImage> decode_exr(const std::filesystem::path& path) {
     }
     for (const char* n : names)
         if (n && !readable_channel(*channels.findChannel(n))) return std::nullopt;
+    // A header alone can claim 2^28 texels: allocate (and zero) them only for a file whose line
+    // offset table is whole, so that a few hostile bytes do not cost gigabytes before readPixels
+    // finds them truncated. An incomplete file goes to OpenImageIO like any other decline.
+    if (!file.isComplete()) return std::nullopt;
 
     LoadedImage out;
     out.image = Image(std::uint32_t(w), std::uint32_t(h));

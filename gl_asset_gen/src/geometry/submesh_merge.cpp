@@ -54,7 +54,8 @@ void append_geometry(Geometry& into, const Geometry& part) {
     add(into.uv0, part.uv0);
     add(into.uv1, part.uv1);
     add(into.color, part.color);
-    into.indices.reserve(into.indices.size() + part.indices.size());
+    // No reserve of the exact new size: it would defeat the vector's doubling, so that merging
+    // thousands of small parts recopied the indices gathered so far on every append.
     for (std::uint32_t i : part.indices) into.indices.push_back(base + i);
     into.vertex_count += part.vertex_count;
 }

@@ -280,5 +280,10 @@ inline constexpr std::size_t kProvenanceRecordSize = 32;
 inline constexpr std::size_t kMorphHeaderSize = 16;
 inline constexpr std::size_t kGeometryRecordSize = 128;  // VENC, one per submesh
 inline constexpr std::uint32_t kMaxTextureSize = 16384;  // texture and atlas edge limit
+// What read() materialises again for 1.2 sharing records (a texture's copy of the levels it shares,
+// a submesh's decode of the streams it shares), all records together: a sharing record is 48 or
+// 256 bytes, the data it repeats up to a 16384^2 texture's levels, so without a bound a small
+// hostile file could ask for terabytes.
+inline constexpr std::uint64_t kMaxSharedDecodedBytes = std::uint64_t(4) << 30;
 
 }  // namespace verve::vmesh
