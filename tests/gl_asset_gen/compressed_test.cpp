@@ -496,21 +496,24 @@ DracoAsset draco_asset(const Grid& g, int bits, int method) {
 }  // namespace
 
 TEST_CASE("Draco: a stream of ours decodes to the encoded triangles within its quantisation", "[decompress][draco]") {
-    const Grid g = make_grid(9);
-    for (int method : {draco::MESH_SEQUENTIAL_ENCODING, draco::MESH_EDGEBREAKER_ENCODING}) {
-        INFO("method " << method);
-        const DracoAsset a = draco_asset(g, 14, method);
-        verve::diag::Reporter r;
-        auto doc = load_json(a.j, r);
-        INFO(first_error(r));
-        REQUIRE(doc);
-        const auto got = triangles_of(compile_unoptimized(*doc, r));
-        const auto ref = reference_triangles(g);
-        REQUIRE(got.size() == ref.size());
-        // 14 bits over the grid's 2-unit extent; normals 10 bits (octahedral).
-        const Match m = match_triangles(got, ref, 2.0 / (1 << 14) + 1e-6, 0.01);
-        CHECK(m.unmatched == 0);
-        CHECK(m.max_position_error <= 2.0 / (1 << 14));
+    // 100 x 100: 19,602 faces, more than one chunk of the face conversion (16,384 faces).
+    for (int n : {9, 100}) {
+        const Grid g = make_grid(n);
+        for (int method : {draco::MESH_SEQUENTIAL_ENCODING, draco::MESH_EDGEBREAKER_ENCODING}) {
+            INFO("grid " << n << ", method " << method);
+            const DracoAsset a = draco_asset(g, 14, method);
+            verve::diag::Reporter r;
+            auto doc = load_json(a.j, r);
+            INFO(first_error(r));
+            REQUIRE(doc);
+            const auto got = triangles_of(compile_unoptimized(*doc, r));
+            const auto ref = reference_triangles(g);
+            REQUIRE(got.size() == ref.size());
+            // 14 bits over the grid's 2-unit extent; normals 10 bits (octahedral).
+            const Match m = match_triangles(got, ref, 2.0 / (1 << 14) + 1e-6, 0.01);
+            CHECK(m.unmatched == 0);
+            CHECK(m.max_position_error <= 2.0 / (1 << 14));
+        }
     }
 }
 

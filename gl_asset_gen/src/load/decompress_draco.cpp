@@ -155,21 +155,27 @@ struct PrimitiveDecoder {
         const std::uint32_t csize = component_size(a.componentType);
         unsigned char* out = new_view(a, static_cast<std::size_t>(n) * csize);
         a.sparse.isSparse = false;
-        std::vector<std::uint32_t> decoded_faces(static_cast<std::size_t>(n));
-        mesh.api->faces(mesh.mesh, decoded_faces.data());
-        for (std::size_t k = 0; k < decoded_faces.size(); ++k) {
-            const std::uint32_t v = decoded_faces[k];
-            if (v > max)
-                return fail("DracoCountMismatch", ptr,
-                            "decoded index " + std::to_string(k) + " is " + std::to_string(v) +
-                                ", more than the componentType holds");
-            if (csize == 1) {
-                out[k] = static_cast<unsigned char>(v);
-            } else if (csize == 2) {
-                const auto s = static_cast<std::uint16_t>(v);
-                std::memcpy(out + k * 2, &s, 2);
-            } else {
-                std::memcpy(out + k * 4, &v, 4);
+        // Through a chunk of faces, not a second full-size copy (up to kMaxDecodedBytes).
+        constexpr std::uint32_t kChunkFaces = 16384;
+        std::vector<std::uint32_t> chunk(std::size_t{kChunkFaces} * 3);
+        for (std::uint32_t first = 0; first < faces; first += kChunkFaces) {
+            const std::uint32_t count = std::min(kChunkFaces, faces - first);
+            mesh.api->faces(mesh.mesh, first, count, chunk.data());
+            for (std::size_t i = 0; i < std::size_t{count} * 3; ++i) {
+                const std::size_t k = std::size_t{first} * 3 + i;
+                const std::uint32_t v = chunk[i];
+                if (v > max)
+                    return fail("DracoCountMismatch", ptr,
+                                "decoded index " + std::to_string(k) + " is " + std::to_string(v) +
+                                    ", more than the componentType holds");
+                if (csize == 1) {
+                    out[k] = static_cast<unsigned char>(v);
+                } else if (csize == 2) {
+                    const auto s = static_cast<std::uint16_t>(v);
+                    std::memcpy(out + k * 2, &s, 2);
+                } else {
+                    std::memcpy(out + k * 4, &v, 4);
+                }
             }
         }
         return true;

@@ -94,10 +94,10 @@ int convert_attribute(const VerveDracoMesh* m, std::uint32_t unique_id, int type
     }
 }
 
-void faces(const VerveDracoMesh* m, std::uint32_t* out) {
+void faces(const VerveDracoMesh* m, std::uint32_t first, std::uint32_t count, std::uint32_t* out) {
     const draco::Mesh& mesh = mesh_of(m);
     std::size_t k = 0;
-    for (draco::FaceIndex f(0); f < mesh.num_faces(); ++f) {
+    for (draco::FaceIndex f(first); f < first + count; ++f) {
         for (int c = 0; c < 3; ++c) out[k++] = mesh.face(f)[c].value();
     }
 }

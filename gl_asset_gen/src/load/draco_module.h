@@ -25,8 +25,10 @@ struct VerveDracoApi {
     // convert (or the type is not one of the six integer and float glTF types).
     int (*convert_attribute)(const VerveDracoMesh* mesh, std::uint32_t unique_id, int gltf_component_type,
                              std::uint32_t components, unsigned char* out);
-    // The faces' point indices, 3 a face, to `out` (num_faces * 3 values).
-    void (*faces)(const VerveDracoMesh* mesh, std::uint32_t* out);
+    // The point indices of faces [first, first + count), 3 a face, to `out` (count * 3 values);
+    // a range, so the caller converts to the index accessor's type through a small buffer
+    // instead of holding a second full-size copy of the faces.
+    void (*faces)(const VerveDracoMesh* mesh, std::uint32_t first, std::uint32_t count, std::uint32_t* out);
 };
 
 using VerveDracoApiFn = const VerveDracoApi* (*)();
