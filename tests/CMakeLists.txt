@@ -43,8 +43,17 @@ function(verve_add_catch_test name)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(${name} PRIVATE -O1)
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST}
+  catch_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}\\\\\\;${part}" COST ${ARG_COST}
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  # A second label names the part (tests/<part>/...), so `ctest -L gl_asset_gen` selects one tool's
+  # tests. Catch's discovery flattens a list given as PROPERTIES, so both labels are set again by
+  # an include file that ctest reads after the discovered list (<target>_TESTS).
+  file(RELATIVE_PATH part_dir ${PROJECT_SOURCE_DIR}/tests ${CMAKE_CURRENT_SOURCE_DIR})
+  string(REGEX REPLACE "/.*" "" part "${part_dir}")
+  set(label_file ${CMAKE_CURRENT_BINARY_DIR}/${name}_part_label.cmake)
+  file(WRITE ${label_file}
+       "foreach(t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${ARG_LABEL};${part}\")\nendforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${label_file})
 endfunction()
 
 add_subdirectory(common)
