@@ -92,6 +92,7 @@ ordered_json to_json(const rt::PreviewOptions& o) {
 }  // namespace
 
 rt::Result<int> run_webgl2_preview(const rt::PreviewOptions& options) {
+    if (auto refused = rt::check_contact_sheet(options)) return *refused;
     const std::string web = env_or("VERVE_WEB_DIR", VERVE_WEB_DIR);
     const std::string node = env_or("VERVE_NODE", "node");
     const std::string driver = web + "/tools/vpreview_webgl2.mjs";

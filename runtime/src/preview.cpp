@@ -72,6 +72,17 @@ Result<std::vector<float>> parse_floats(std::string_view text) {
     return *v;
 }
 
+std::optional<Error> check_contact_sheet(const PreviewOptions& o) {
+    if (o.turntable == 0) return std::nullopt;
+    const auto columns = static_cast<std::uint64_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
+    const std::uint64_t rows = (o.turntable + columns - 1) / columns;
+    const std::uint64_t sheet_w = columns * o.width, sheet_h = rows * o.height;
+    if (sheet_w <= 16384 && sheet_h <= 16384) return std::nullopt;
+    return bad("--turntable " + std::to_string(o.turntable) + " at " + std::to_string(o.width) + "x" +
+               std::to_string(o.height) + " makes a " + std::to_string(sheet_w) + "x" + std::to_string(sheet_h) +
+               " contact sheet; a PNG is written up to 16384 per side");
+}
+
 Result<PreviewReport> run_preview(const PreviewOptions& o) {
     Scene scene;
     auto mesh = load_mesh(o.model);
@@ -107,16 +118,7 @@ Result<PreviewReport> run_preview(const PreviewOptions& o) {
         if (!t) return t.error();
         scene.ltc = std::move(*t);
     }
-    if (o.turntable > 0) {
-        // Refused before any frame is rendered: the PNG writer takes at most 16384 per side.
-        const auto columns = static_cast<std::uint64_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
-        const std::uint64_t rows = (o.turntable + columns - 1) / columns;
-        const std::uint64_t sheet_w = columns * o.width, sheet_h = rows * o.height;
-        if (sheet_w > 16384 || sheet_h > 16384)
-            return bad("--turntable " + std::to_string(o.turntable) + " at " + std::to_string(o.width) + "x" +
-                       std::to_string(o.height) + " makes a " + std::to_string(sheet_w) + "x" +
-                       std::to_string(sheet_h) + " contact sheet; a PNG is written up to 16384 per side");
-    }
+    if (auto refused = check_contact_sheet(o)) return *refused;
     const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
     frame.camera = o.camera ? *o.camera : auto_camera(scene_bounds(scene.mesh), aspect);
     if (o.camera) {

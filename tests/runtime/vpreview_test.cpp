@@ -83,6 +83,17 @@ TEST_CASE("vpreview writes a PNG, a turntable sheet and picks nodes", "[vpreview
     REQUIRE(s.ok());
     CHECK(s->width == 64);
     CHECK(s->height == 64);
+    // A sheet over the PNG writer's 16384 a side is refused before any frame, by both backends
+    // (the WebGL2 one before it starts the browser).
+    for (const char* backend : {"egl", "webgl2"}) {
+        INFO(backend);
+        r = vpreview("\"" + m.string() + "\" --backend " + backend + " --size 8192x8192 --turntable 5 -o \"" +
+                     (dir() / "huge.png").string() + "\"");
+        CHECK(r.rc == 2);
+        CHECK(r.out.find("error[BadOption]: --turntable 5 at 8192x8192 makes a 24576x16384 contact sheet") !=
+              std::string::npos);
+        CHECK_FALSE(fs::exists(dir() / "huge.png"));
+    }
     // The auto camera frames the scene: the centre pixel is the cube, a corner is background.
     r = vpreview("\"" + m.string() + "\" --size 64x64 --pick 32,30");
     REQUIRE(r.rc == 0);

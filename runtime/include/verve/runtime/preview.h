@@ -45,6 +45,10 @@ struct PreviewReport {
 
 Result<PreviewReport> run_preview(const PreviewOptions& options);
 
+// BadOption when --turntable's contact sheet would exceed 16384 pixels a side (the PNG writer's
+// limit); both backends refuse it before rendering a frame.
+std::optional<Error> check_contact_sheet(const PreviewOptions& options);
+
 // Command-line values. Errors: BadOption with what was expected.
 //   "auto" -> nullopt; "YAW,PITCH,DISTANCE" in degrees, degrees, model units (distance > 0)
 Result<std::optional<Camera>> parse_camera(std::string_view text);
