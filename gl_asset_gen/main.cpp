@@ -16,10 +16,13 @@
 #include "verve/process_memory.h"
 
 int main(int argc, char** argv) {
-    // Freed heap memory stays in the heap for the next stage instead of being trimmed back to the
-    // kernel (docs/benchmarks.md). Setting it also fixes glibc's mmap threshold (no dynamic
-    // growth): 128 KiB unless set below, for a single compile.
+    // Freed heap memory stays in the heap for the next stage (or the next asset of a batch) instead
+    // of being trimmed back to the kernel, and blocks up to 32 MiB come from the heap instead of an
+    // mmap each (setting the trim threshold would otherwise fix glibc's mmap threshold at 128 KiB):
+    // a batch of the corpus models at --jobs 2, 158k -> 40k page faults, CPU 7.2 -> 5.3 s,
+    // peak RSS 213 -> 249 MB (docs/benchmarks.md). A single compile sets more below.
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
     using verve::diag::ExitCode;
     namespace gag = verve::gl_asset_gen;
     // Subcommands, each in its own file (cli/commands.h); without one, compile a single asset.
