@@ -3,7 +3,8 @@
 //                  [--camera auto|YAW,PITCH,DISTANCE] [--light L]... [--fog F] [--debug depth|normals]
 //                  [--shadow-map N] [--cascades N]   (values as vpreview's)
 // Prints one JSON object: the GL renderer, load, context + upload, first frame (shader
-// compilation included) and the median / min / max of the following frames, in milliseconds.
+// compilation included) and the median / min / max of the following frames, in milliseconds,
+// and the GPU bytes the scene upload holds (renderer.h: GpuBytes).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -124,6 +125,7 @@ int main(int argc, char** argv) {
     std::sort(times.begin(), times.end());
     std::sort(cpu.begin(), cpu.end());
     const rt::FrameStats stats = (*renderer)->last_stats();
+    const rt::GpuBytes gpu = (*renderer)->gpu_bytes();
     std::cout << "{\"renderer\": \"" << (*renderer)->gl_renderer() << "\", \"width\": " << frame.width
               << ", \"height\": " << frame.height << ", \"draws\": " << stats.draws
               << ", \"programs\": " << stats.programs << ", \"shadow_passes\": " << stats.shadow_passes
@@ -131,6 +133,8 @@ int main(int argc, char** argv) {
               << ", \"context_upload_ms\": " << upload_ms << ", \"first_frame_ms\": " << first_ms
               << ", \"median_ms\": " << times[times.size() / 2] << ", \"median_cpu_ms\": " << cpu[cpu.size() / 2]
               << ", \"min_ms\": " << times.front() << ", \"max_ms\": " << times.back() << ", \"frames\": " << frames
-              << "}\n";
+              << ", \"gpu_bytes\": {\"vertex\": " << gpu.vertex << ", \"index\": " << gpu.index
+              << ", \"textures\": " << gpu.textures << ", \"morph_atlas\": " << gpu.morph_atlas
+              << ", \"instances\": " << gpu.instances << ", \"total\": " << gpu.total() << "}}\n";
     return 0;
 }

@@ -50,17 +50,30 @@ vec4 decode_tangent() {
 #ifdef HAS_MORPH
 // Atlas addressing of docs/formats/vmesh.md: delta k of vertex v in target t is texel
 // base + (t * vertex_count + v) * texels_per_vertex + k, at (i % width, i / width).
-uniform highp sampler2D u_morph_atlas;
+// The atlas is an integer texture for every encoding (one sampler type, so no program per
+// encoding): u_morph_encoding 3 (int16-meshopt) holds the 16-bit codes (RGBA16I), each delta
+// component a code times its target's step ("Coded morph atlas"); 1 (rgba16f) the half bits
+// (RGBA16I) and 2 (rgba32f) the float bits (RGBA32I) of the stored texels, decoded exactly.
+uniform highp isampler2D u_morph_atlas;
+uniform int u_morph_encoding;
 uniform int u_morph_count;      // active influences, <= 8
 uniform int u_morph_target[8];  // target index within the submesh
 uniform float u_morph_weight[8];
+uniform vec3 u_morph_step[8];   // per influence: its position, normal, tangent steps (1 for raw texels)
 uniform int u_morph_base;
 uniform int u_morph_tpv;
 uniform int u_vertex_count;
 
-vec3 morph_delta(int i) {
+// The delta of texel i, a coded one scaled by `step`: float(code) * step as the readers decode it.
+vec3 morph_delta(int i, float step) {
     int w = textureSize(u_morph_atlas, 0).x;
-    return texelFetch(u_morph_atlas, ivec2(i % w, i / w), 0).xyz;
+    ivec3 t = texelFetch(u_morph_atlas, ivec2(i % w, i / w), 0).xyz;
+    if (u_morph_encoding == 2) return intBitsToFloat(t);
+    if (u_morph_encoding == 1) {
+        ivec3 h = t & 0xFFFF;  // the stored half bits (RGBA16I sign-extends them)
+        return vec3(unpackHalf2x16(uint(h.x)).x, unpackHalf2x16(uint(h.y)).x, unpackHalf2x16(uint(h.z)).x);
+    }
+    return vec3(t) * step;
 }
 #endif
 
@@ -85,10 +98,11 @@ void main() {
     for (int k = 0; k < 8; ++k) {
         if (k >= u_morph_count) break;
         int i = u_morph_base + (u_morph_target[k] * u_vertex_count + gl_VertexID) * u_morph_tpv;
-        position += u_morph_weight[k] * morph_delta(i);
-        normal += u_morph_weight[k] * morph_delta(i + 1);
+        vec3 step = u_morph_step[k];
+        position += u_morph_weight[k] * morph_delta(i, step.x);
+        normal += u_morph_weight[k] * morph_delta(i + 1, step.y);
 #ifdef HAS_NORMAL_MAP
-        if (u_morph_tpv == 3) tangent += u_morph_weight[k] * morph_delta(i + 2);
+        if (u_morph_tpv == 3) tangent += u_morph_weight[k] * morph_delta(i + 2, step.z);
 #endif
     }
 #endif

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <sstream>
 
 #include "verve/formats/dfg.h"
@@ -25,7 +26,7 @@ void set_sampling(GLenum target, GLint min_filter, GLint mag_filter, GLint wrap_
     glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap_t);
 }
 
-GLuint upload_texture(const vmesh::Texture& t) {
+GLuint upload_texture(const vmesh::Texture& t, std::size_t& bytes) {
     GLuint id = 0;
     glGenTextures(1, &id);
     glBindTexture(GL_TEXTURE_2D, id);
@@ -37,11 +38,74 @@ GLuint upload_texture(const vmesh::Texture& t) {
         const auto h = static_cast<GLsizei>(std::max(1u, t.height >> l));
         glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), static_cast<GLint>(internal), w, h, 0, GL_RGBA,
                      GL_UNSIGNED_BYTE, t.mips[l].data());
+        bytes += std::size_t{4} * static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
     }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(t.mips.size()) - 1);
     set_sampling(GL_TEXTURE_2D, static_cast<GLint>(t.sampler.min_filter), static_cast<GLint>(t.sampler.mag_filter),
                  static_cast<GLint>(t.sampler.wrap_s), static_cast<GLint>(t.sampler.wrap_t));
     return id;
+}
+
+GLuint make_sampler(const vmesh::Sampler& s) {
+    GLuint id = 0;
+    glGenSamplers(1, &id);
+    glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(s.min_filter));
+    glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(s.mag_filter));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_S, static_cast<GLint>(s.wrap_s));
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_T, static_cast<GLint>(s.wrap_t));
+    return id;
+}
+
+// The texture records' GL textures and samplers: a record that shares an earlier one's data
+// (vmesh 1.2, shares_data_of; the reader checks it is earlier) and its colour space gets that
+// record's texture instead of an upload of its own, and each distinct sampler is one object.
+void upload_textures(const vmesh::Mesh& mesh, GpuScene& gpu) {
+    std::map<std::array<std::uint32_t, 4>, GLuint> samplers;
+    for (std::size_t i = 0; i < mesh.textures.size(); ++i) {
+        const vmesh::Texture& t = mesh.textures[i];
+        const std::int32_t owner = t.shares_data_of;
+        if (owner >= 0 && static_cast<std::size_t>(owner) < i &&
+            mesh.textures[static_cast<std::size_t>(owner)].srgb == t.srgb) {
+            gpu.textures.push_back(gpu.textures[static_cast<std::size_t>(owner)]);
+        } else {
+            gpu.textures.push_back(upload_texture(t, gpu.bytes.textures));
+            gpu.owned_textures.push_back(gpu.textures.back());
+        }
+        const std::array<std::uint32_t, 4> key{t.sampler.min_filter, t.sampler.mag_filter, t.sampler.wrap_s,
+                                               t.sampler.wrap_t};
+        auto it = samplers.find(key);
+        if (it == samplers.end()) {
+            it = samplers.emplace(key, make_sampler(t.sampler)).first;
+            gpu.owned_samplers.push_back(it->second);
+        }
+        gpu.samplers.push_back(it->second);
+    }
+}
+
+// The morph atlas as an integer texture (gl_scene.h): the coded atlas's codes as RGBA16I (8 bytes
+// a texel against the decoded RGBA32F's 16), the raw encodings' texels as stored, reinterpreted.
+void upload_morph_atlas(const vmesh::MorphAtlas& morph, GpuScene& gpu) {
+    glGenTextures(1, &gpu.morph_atlas);
+    glBindTexture(GL_TEXTURE_2D, gpu.morph_atlas);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    const auto w = static_cast<GLsizei>(morph.width), h = static_cast<GLsizei>(morph.height);
+    const std::size_t texels = std::size_t{morph.width} * morph.height;
+    gpu.morph_encoding = morph.encoding;
+    if (morph.encoding == vmesh::MorphEncoding::Int16Meshopt) {
+        // The codes of the morphed submeshes' texels from texel 0 (x, y, z; A = 0), zero after.
+        std::vector<std::int16_t> rgba(texels * 4, 0);
+        for (std::size_t i = 0; i < morph.codes.size() / 3 && i < texels; ++i)
+            for (std::size_t c = 0; c < 3; ++c) rgba[4 * i + c] = morph.codes[3 * i + c];
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16I, w, h, 0, GL_RGBA_INTEGER, GL_SHORT, rgba.data());
+        gpu.bytes.morph_atlas = texels * 8;
+    } else {
+        const bool half_texels = morph.encoding == vmesh::MorphEncoding::Rgba16f;
+        glTexImage2D(GL_TEXTURE_2D, 0, half_texels ? GL_RGBA16I : GL_RGBA32I, w, h, 0, GL_RGBA_INTEGER,
+                     half_texels ? GL_SHORT : GL_INT, morph.texels.data());
+        gpu.bytes.morph_atlas = texels * (half_texels ? 8 : 16);
+    }
+    // Integer textures are only complete with NEAREST filters (texelFetch ignores them otherwise).
+    set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
 }
 
 GLuint upload_rgba16f(std::uint32_t width, std::uint32_t height, const std::vector<std::uint16_t>& texels,
@@ -100,7 +164,9 @@ AttributeLayout attribute_layout(vmesh::Attribute a, vmesh::StreamFormat f) {
     return {0, GL_FLOAT, GL_FALSE};
 }
 
-void upload_streams(const vmesh::Submesh& s, GpuSubmesh& g) {
+// The submesh's streams; with `source` (shared geometry, vmesh 1.2: the same stored bytes under
+// its own decode uniforms) the source's buffers instead of an upload, for every stream it has.
+void upload_streams(const vmesh::Submesh& s, const GpuSubmesh* source, GpuSubmesh& g) {
     for (std::size_t a = 0; a < vmesh::kAttributeCount; ++a) {
         const std::vector<float>& stream = s.attributes[a];
         const auto loc = static_cast<GLuint>(a);  // kLocPosition.. kLocColor follow vmesh's order
@@ -110,13 +176,18 @@ void upload_streams(const vmesh::Submesh& s, GpuSubmesh& g) {
         }
         const auto attribute = static_cast<vmesh::Attribute>(a);
         const vmesh::StreamFormat format = s.geometry.formats[a];
-        const bool packed = format != vmesh::StreamFormat::Float32;
-        const void* data = packed ? static_cast<const void*>(s.geometry.packed[a].data()) : stream.data();
-        const std::size_t bytes = packed ? s.geometry.packed[a].size() : stream.size() * sizeof(float);
-        glGenBuffers(1, &g.vbo[a]);
-        glBindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
-        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
-        g.vertex_bytes += bytes;
+        if (source && source->vbo[a]) {
+            g.vbo[a] = source->vbo[a];
+            glBindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
+        } else {
+            const bool packed = format != vmesh::StreamFormat::Float32;
+            const void* data = packed ? static_cast<const void*>(s.geometry.packed[a].data()) : stream.data();
+            const std::size_t bytes = packed ? s.geometry.packed[a].size() : stream.size() * sizeof(float);
+            glGenBuffers(1, &g.vbo[a]);
+            glBindBuffer(GL_ARRAY_BUFFER, g.vbo[a]);
+            glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes), data, GL_STATIC_DRAW);
+            g.vertex_bytes += bytes;
+        }
         const AttributeLayout layout = attribute_layout(attribute, format);
         glEnableVertexAttribArray(loc);
         glVertexAttribPointer(loc, layout.size, layout.type, layout.normalized,
@@ -124,10 +195,12 @@ void upload_streams(const vmesh::Submesh& s, GpuSubmesh& g) {
     }
 }
 
-void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, GpuSubmesh& g) {
+void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint instance_buffer, const GpuSubmesh* source,
+                    GpuSubmesh& g, GpuBytes& bytes) {
     glGenVertexArrays(1, &g.vao);
     glBindVertexArray(g.vao);
-    upload_streams(s, g);
+    upload_streams(s, source, g);
+    bytes.vertex += g.vertex_bytes;
     g.has_normals = !s.attributes[static_cast<std::size_t>(vmesh::Attribute::Normal)].empty();
     const vmesh::Node& node = mesh.nodes[s.node];
     if (node.instance_count > 0) {
@@ -140,16 +213,26 @@ void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint ins
             glVertexAttribDivisor(kLocInstance0 + c, 1);
         }
     }
+    if (source) {  // the source's indices (the reader checks that their count and size are equal)
+        g.owns_buffers = false;
+        g.ibo = source->ibo;
+        g.index_type = source->index_type;
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+        glBindVertexArray(0);
+        return;
+    }
     glGenBuffers(1, &g.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     if (s.index_type == vmesh::IndexType::U16) {
         std::vector<std::uint16_t> small(s.indices.begin(), s.indices.end());
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(small.size() * 2), small.data(), GL_STATIC_DRAW);
         g.index_type = GL_UNSIGNED_SHORT;
+        bytes.index += small.size() * 2;
     } else {
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(s.indices.size() * 4), s.indices.data(),
                      GL_STATIC_DRAW);
         g.index_type = GL_UNSIGNED_INT;
+        bytes.index += s.indices.size() * 4;
     }
     glBindVertexArray(0);
 }
@@ -170,11 +253,13 @@ Result<void> check_gl(const char* where) {
 GpuScene::~GpuScene() {
     for (GpuSubmesh& s : submeshes) {
         glDeleteVertexArrays(1, &s.vao);
+        if (!s.owns_buffers) continue;
         for (GLuint b : s.vbo)
             if (b) glDeleteBuffers(1, &b);
         glDeleteBuffers(1, &s.ibo);
     }
-    if (!textures.empty()) glDeleteTextures(static_cast<GLsizei>(textures.size()), textures.data());
+    if (!owned_textures.empty()) glDeleteTextures(static_cast<GLsizei>(owned_textures.size()), owned_textures.data());
+    if (!owned_samplers.empty()) glDeleteSamplers(static_cast<GLsizei>(owned_samplers.size()), owned_samplers.data());
     for (GLuint t : {white, morph_atlas, env_cube, dfg, ltc1, ltc2})
         if (t) glDeleteTextures(1, &t);
     if (instance_buffer) glDeleteBuffers(1, &instance_buffer);
@@ -194,12 +279,18 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         glGenBuffers(1, &gpu.instance_buffer);
         glBindBuffer(GL_ARRAY_BUFFER, gpu.instance_buffer);
         glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), GL_STATIC_DRAW);
+        gpu.bytes.instances = bytes.size();
     }
     gpu.submeshes.resize(mesh.submeshes.size());
-    for (std::size_t s = 0; s < mesh.submeshes.size(); ++s)
-        upload_submesh(mesh.submeshes[s], mesh, gpu.instance_buffer, gpu.submeshes[s]);
+    for (std::size_t s = 0; s < mesh.submeshes.size(); ++s) {
+        // Shared geometry (vmesh 1.2): the reader checks that the source is earlier and its own.
+        const std::int32_t from = mesh.submeshes[s].geometry_source;
+        const GpuSubmesh* source =
+            from >= 0 && static_cast<std::size_t>(from) < s ? &gpu.submeshes[static_cast<std::size_t>(from)] : nullptr;
+        upload_submesh(mesh.submeshes[s], mesh, gpu.instance_buffer, source, gpu.submeshes[s], gpu.bytes);
+    }
 
-    for (const vmesh::Texture& t : mesh.textures) gpu.textures.push_back(upload_texture(t));
+    upload_textures(mesh, gpu);
     {
         const std::uint8_t white[4] = {255, 255, 255, 255};
         glGenTextures(1, &gpu.white);
@@ -208,16 +299,7 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     }
 
-    if (mesh.morph.width > 0) {
-        glGenTextures(1, &gpu.morph_atlas);
-        glBindTexture(GL_TEXTURE_2D, gpu.morph_atlas);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        const bool half_texels = mesh.morph.encoding == vmesh::MorphEncoding::Rgba16f;
-        glTexImage2D(GL_TEXTURE_2D, 0, half_texels ? GL_RGBA16F : GL_RGBA32F, static_cast<GLsizei>(mesh.morph.width),
-                     static_cast<GLsizei>(mesh.morph.height), 0, GL_RGBA, half_texels ? GL_HALF_FLOAT : GL_FLOAT,
-                     mesh.morph.texels.data());
-        set_sampling(GL_TEXTURE_2D, GL_NEAREST, GL_NEAREST, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
-    }
+    if (mesh.morph.width > 0) upload_morph_atlas(mesh.morph, gpu);
 
     const venv::Environment& env = scene.environment;
     glGenTextures(1, &gpu.env_cube);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "verve/runtime/error.h"
+#include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
 
 namespace verve::runtime::detail {
@@ -16,20 +17,34 @@ namespace verve::runtime::detail {
 constexpr std::uint32_t kGeometryBits = vmesh::kVariantInstanced | vmesh::kVariantMorph;
 
 struct GpuSubmesh {
-    GLuint vao = 0;
+    GLuint vao = 0;  // its own (instance columns are the node's), over its own or a shared source's buffers
     std::array<GLuint, vmesh::kAttributeCount> vbo{};
     GLuint ibo = 0;
     GLenum index_type = GL_UNSIGNED_INT;
     bool has_normals = false;
-    std::size_t vertex_bytes = 0;  // GPU bytes of the vertex streams, as uploaded
+    // False for a 1.2 submesh that uses an earlier one's stored geometry (geometry_source): its
+    // vbo and ibo are that submesh's, uploaded once and deleted by their owner.
+    bool owns_buffers = true;
+    std::size_t vertex_bytes = 0;  // GPU bytes of the vertex streams this submesh uploaded (0 when shared)
 };
 
 struct GpuScene {
     std::vector<GpuSubmesh> submeshes;
-    std::vector<GLuint> textures;  // one per vmesh texture
-    GLuint white = 0;              // 1x1 white RGBA8: the map of an absent slot
+    // Per vmesh texture, the GL texture of its levels: textures sharing data (vmesh 1.2) hold
+    // their owner's, uploaded once. Each record samples through its own sampler object
+    // (samplers, one per distinct Sampler), so shared levels keep each record's filter and wrap.
+    std::vector<GLuint> textures;
+    std::vector<GLuint> samplers;        // per vmesh texture
+    std::vector<GLuint> owned_textures;  // each distinct GL texture of `textures` once (deleted here)
+    std::vector<GLuint> owned_samplers;
+    GLuint white = 0;  // 1x1 white RGBA8: the map of an absent slot
     GLuint instance_buffer = 0;
+    // An integer texture whatever the file's encoding (one sampler type for every program):
+    // int16-meshopt as RGBA16I codes (the steps are uniforms), rgba16f as RGBA16I holding the
+    // half bits, rgba32f as RGBA32I holding the float bits; vertex.vert.glsl's morph_delta.
     GLuint morph_atlas = 0;
+    vmesh::MorphEncoding morph_encoding = vmesh::MorphEncoding::Rgba16f;
+    GpuBytes bytes;  // what the scene's upload holds in GPU memory
     GLuint env_cube = 0;
     std::uint32_t env_levels = 0;
     GLuint dfg = 0;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <numeric>
 
@@ -150,13 +151,22 @@ struct Renderer::Impl {
         const std::vector<MorphInfluence> active = active_influences(scene->mesh, s, frame.morph_weights);
         GLint targets[kMaxMorphInfluences] = {};
         GLfloat weights[kMaxMorphInfluences] = {};
+        GLfloat steps[3 * kMaxMorphInfluences];  // the raw encodings' texels are the deltas: steps of 1
+        std::fill(std::begin(steps), std::end(steps), 1.0f);
+        const vmesh::MorphAtlas& atlas = scene->mesh.morph;
+        const bool coded = atlas.encoding == vmesh::MorphEncoding::Int16Meshopt;
         for (std::size_t k = 0; k < active.size(); ++k) {
             targets[k] = static_cast<GLint>(active[k].target);
             weights[k] = active[k].weight;
+            // The coded atlas holds codes: the step of each delta kind of the influence's record.
+            const std::size_t record = std::size_t{s.morph_first_target} + active[k].target;
+            if (coded && record < atlas.steps.size()) std::copy_n(atlas.steps[record].data(), 3, steps + 3 * k);
         }
         glUniform1i(p.uniform("u_morph_count"), static_cast<GLint>(active.size()));
         glUniform1iv(p.uniform("u_morph_target"), kMaxMorphInfluences, targets);
         glUniform1fv(p.uniform("u_morph_weight"), kMaxMorphInfluences, weights);
+        glUniform3fv(p.uniform("u_morph_step"), kMaxMorphInfluences, steps);
+        glUniform1i(p.uniform("u_morph_encoding"), static_cast<GLint>(gpu.morph_encoding));
         glUniform1i(p.uniform("u_morph_base"), static_cast<GLint>(s.morph_base_texel));
         glUniform1i(p.uniform("u_morph_tpv"), static_cast<GLint>(s.morph_texels_per_vertex));
         glUniform1i(p.uniform("u_vertex_count"), static_cast<GLint>(s.vertex_count));
@@ -202,9 +212,14 @@ struct Renderer::Impl {
         if (s.attributes[static_cast<int>(Attribute::Normal)].empty()) glVertexAttrib4f(kLocNormal, 0, 0, 1, 0);
     }
 
+    // A material map: the record's texture (shared data: the owner's) through the record's
+    // sampler object; the white texture through its own parameters (sampler 0). Units 0..4 hold
+    // material maps only, so their samplers never reach another texture.
     void bind_map(Program& p, const char* name, GLint unit, std::int32_t texture) {
         glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-        glBindTexture(GL_TEXTURE_2D, texture >= 0 ? gpu.textures[static_cast<std::size_t>(texture)] : gpu.white);
+        const auto t = static_cast<std::size_t>(texture);
+        glBindTexture(GL_TEXTURE_2D, texture >= 0 ? gpu.textures[t] : gpu.white);
+        glBindSampler(static_cast<GLuint>(unit), texture >= 0 ? gpu.samplers[t] : 0);
         glUniform1i(p.uniform(name), unit);
     }
 
@@ -544,6 +559,9 @@ Result<int> Renderer::pick(const FrameOptions& frame, std::uint32_t x, std::uint
 
 FrameStats Renderer::last_stats() const {
     return impl_->stats;
+}
+GpuBytes Renderer::gpu_bytes() const {
+    return impl_->gpu.bytes;
 }
 std::string Renderer::gl_renderer() const {
     return impl_->context->renderer();

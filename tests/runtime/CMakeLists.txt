@@ -19,7 +19,7 @@ verve_add_catch_test(runtime_unit_tests LABEL unit
   LIBS verve::runtime verve_runtime_test_scenes)
 
 verve_add_catch_test(runtime_render_tests LABEL unit
-  SOURCES render_test.cpp furnace_test.cpp area_light_test.cpp shadow_render_test.cpp
+  SOURCES render_test.cpp furnace_test.cpp area_light_test.cpp shadow_render_test.cpp gpu_memory_test.cpp
   LIBS verve::runtime verve_runtime_test_scenes)
 
 verve_add_catch_test(runtime_golden_tests LABEL golden

@@ -21,7 +21,7 @@ export function setSampling(gl, target, minFilter, magFilter, wrapS, wrapT) {
   gl.texParameteri(target, gl.TEXTURE_WRAP_T, wrapT);
 }
 
-function uploadTexture(gl, t, decoded) {
+function uploadTexture(gl, t, decoded, bytes) {
   const id = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, id);
   gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
@@ -30,10 +30,64 @@ function uploadTexture(gl, t, decoded) {
   decoded.mips.forEach((level, l) => {
     const w = Math.max(1, t.width >>> l), h = Math.max(1, t.height >>> l);
     gl.texImage2D(gl.TEXTURE_2D, l, internal, w, h, 0, gl.RGBA, gl.UNSIGNED_BYTE, level);
+    bytes.textures += 4 * w * h;
   });
   gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAX_LEVEL, decoded.mips.length - 1);
   setSampling(gl, gl.TEXTURE_2D, t.sampler.minFilter, t.sampler.magFilter, t.sampler.wrapS, t.sampler.wrapT);
   return id;
+}
+
+// The records' GL textures and samplers (gl_scene.cpp's upload_textures): a record sharing an
+// earlier one's data (vmesh 1.2, sharesDataOf) and its colour space gets that record's texture,
+// uploaded once; every record samples through the sampler object of its Sampler, one per distinct.
+function uploadTextures(gl, mesh, decoded, gpu) {
+  const samplers = new Map();
+  mesh.textures.forEach((t, i) => {
+    const owner = t.sharesDataOf;
+    if (owner >= 0 && owner < i && mesh.textures[owner].srgb === t.srgb) {
+      gpu.textures.push(gpu.textures[owner]);
+    } else {
+      gpu.textures.push(uploadTexture(gl, t, decoded[i], gpu.bytes));
+      gpu.ownedTextures.push(gpu.textures[i]);
+    }
+    const {minFilter, magFilter, wrapS, wrapT} = t.sampler, key = `${minFilter}/${magFilter}/${wrapS}/${wrapT}`;
+    if (!samplers.has(key)) {
+      const sampler = gl.createSampler();
+      gl.samplerParameteri(sampler, gl.TEXTURE_MIN_FILTER, minFilter);
+      gl.samplerParameteri(sampler, gl.TEXTURE_MAG_FILTER, magFilter);
+      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_S, wrapS);
+      gl.samplerParameteri(sampler, gl.TEXTURE_WRAP_T, wrapT);
+      samplers.set(key, sampler);
+    }
+    gpu.samplers.push(samplers.get(key));
+  });
+}
+
+// The morph atlas as an integer texture, one sampler type for every encoding (gl_scene.cpp's
+// upload_morph_atlas, vertex.vert.glsl's morph_delta): int16-meshopt's codes as RGBA16I (8 bytes
+// a texel, the decoded RGBA32F's half; the steps are uniforms), rgba16f's half bits as RGBA16I,
+// rgba32f's float bits as RGBA32I.
+function uploadMorphAtlas(gl, morph, gpu) {
+  const {width, height, encoding} = morph, texels = width * height;
+  gpu.morphAtlas = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, gpu.morphAtlas);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+  if (encoding === 3) {
+    // The morphed submeshes' codes from texel 0 (x, y, z; A = 0), zero after.
+    const rgba = new Int16Array(texels * 4), n = Math.min(morph.codes.length / 3, texels);
+    for (let i = 0; i < n; ++i)
+      for (let c = 0; c < 3; ++c) rgba[4 * i + c] = morph.codes[3 * i + c];
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA16I, width, height, 0, gl.RGBA_INTEGER, gl.SHORT, rgba);
+    gpu.bytes.morphAtlas = texels * 8;
+  } else {
+    const b = morph.texels, halfTexels = encoding === 1;
+    const data = halfTexels ? new Int16Array(b.buffer, b.byteOffset, b.length / 2) : new Int32Array(b.buffer, b.byteOffset, b.length / 4);
+    gl.texImage2D(gl.TEXTURE_2D, 0, halfTexels ? gl.RGBA16I : gl.RGBA32I, width, height, 0, gl.RGBA_INTEGER, halfTexels ? gl.SHORT : gl.INT, data);
+    gpu.bytes.morphAtlas = texels * (halfTexels ? 8 : 16);
+  }
+  gpu.morphEncoding = encoding;
+  // Integer textures are complete only with NEAREST filters.
+  setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
 }
 
 function uploadFloatTexture(gl, width, height, data, internal, type) {
@@ -45,21 +99,28 @@ function uploadFloatTexture(gl, width, height, data, internal, type) {
   return id;
 }
 
-function uploadSubmesh(gl, s, mesh, instanceBuffer) {
-  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0};
+// `source`: the GPU copy of the earlier submesh whose stored geometry this one uses (vmesh 1.2,
+// geometrySource), whose buffers it takes instead of uploading its own (gl_scene.cpp's
+// upload_submesh); its own vertex array holds its node's instance columns.
+function uploadSubmesh(gl, s, mesh, instanceBuffer, source, bytes) {
+  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0, ownsBuffers: !source};
   gl.bindVertexArray(g.vao);
   s.attributes.forEach((stream, a) => {
     if (!stream) {
       gl.disableVertexAttribArray(a);
       return;
     }
-    const b = gl.createBuffer();
-    g.vbo.push(b);
-    gl.bindBuffer(gl.ARRAY_BUFFER, b);
-    // Compact streams as stored (normalized integers the vertex shader decodes), as gl_scene.cpp.
     const format = s.geometry.formats[a], packed = s.geometry.packed[a];
-    gl.bufferData(gl.ARRAY_BUFFER, packed ?? stream, gl.STATIC_DRAW);
-    g.vertexBytes += (packed ?? stream).byteLength;
+    if (source?.vbo[a]) {
+      g.vbo[a] = source.vbo[a];
+      gl.bindBuffer(gl.ARRAY_BUFFER, g.vbo[a]);
+    } else {
+      g.vbo[a] = gl.createBuffer();
+      gl.bindBuffer(gl.ARRAY_BUFFER, g.vbo[a]);
+      // Compact streams as stored (normalized integers the vertex shader decodes), as gl_scene.cpp.
+      gl.bufferData(gl.ARRAY_BUFFER, packed ?? stream, gl.STATIC_DRAW);
+      g.vertexBytes += (packed ?? stream).byteLength;
+    }
     const layout = attributeLayout(gl, a, format);
     gl.enableVertexAttribArray(a);
     gl.vertexAttribPointer(a, layout.size, layout.type, layout.normalized, streamStride(a, format), 0);
@@ -73,10 +134,18 @@ function uploadSubmesh(gl, s, mesh, instanceBuffer) {
       gl.vertexAttribDivisor(LOC_INSTANCE0 + c, 1);
     }
   }
-  g.ibo = gl.createBuffer();
+  bytes.vertex += g.vertexBytes;
+  if (source) {  // the source's indices (the reader checks that their count and size are equal)
+    g.ibo = source.ibo;
+    g.indexType = source.indexType;
+  } else {
+    g.ibo = gl.createBuffer();
+    g.indexType = s.indexSize === 2 ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, g.ibo);
+    gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.indices, gl.STATIC_DRAW);
+    bytes.index += s.indices.byteLength;
+  }
   gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, g.ibo);
-  gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, s.indices, gl.STATIC_DRAW);
-  g.indexType = s.indexSize === 2 ? gl.UNSIGNED_SHORT : gl.UNSIGNED_INT;
   gl.bindVertexArray(null);
   return g;
 }
@@ -90,10 +159,15 @@ export function uploadScene(gl, scene, decoded) {
   const {mesh, environment: env} = scene;
   const gpu = {
     submeshes: [],
-    textures: [],
+    textures: [],  // per texture record: the GL texture of its levels (shared data: the owner's)
+    samplers: [],  // per texture record: its sampler object
+    ownedTextures: [],
     white: null,
     instanceBuffer: null,
     morphAtlas: null,
+    morphEncoding: 0,
+    // GPU bytes as uploaded, shared data once (renderer.h's GpuBytes): not the environment or tables.
+    bytes: {vertex: 0, index: 0, textures: 0, morphAtlas: 0, instances: 0},
     envCube: null,
     envLevels: 0,
     envMaxLod: 0,
@@ -106,26 +180,19 @@ export function uploadScene(gl, scene, decoded) {
     gpu.instanceBuffer = gl.createBuffer();
     gl.bindBuffer(gl.ARRAY_BUFFER, gpu.instanceBuffer);
     gl.bufferData(gl.ARRAY_BUFFER, mesh.instanceBytes, gl.STATIC_DRAW);
+    gpu.bytes.instances = mesh.instanceBytes.byteLength;
   }
-  gpu.submeshes = mesh.submeshes.map((s) => uploadSubmesh(gl, s, mesh, gpu.instanceBuffer));
-  gpu.textures = mesh.textures.map((t, i) => uploadTexture(gl, t, decoded[i]));
+  mesh.submeshes.forEach((s, i) => {
+    const from = s.geometrySource ?? -1, source = from >= 0 && from < i ? gpu.submeshes[from] : null;
+    gpu.submeshes.push(uploadSubmesh(gl, s, mesh, gpu.instanceBuffer, source, gpu.bytes));
+  });
+  uploadTextures(gl, mesh, decoded, gpu);
   gpu.white = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_2D, gpu.white);
   gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 1, 1, 0, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array([255, 255, 255, 255]));
   setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
 
-  if (mesh.morph.width > 0) {
-    const halfTexels = mesh.morph.encoding === 1;
-    gpu.morphAtlas = gl.createTexture();
-    gl.bindTexture(gl.TEXTURE_2D, gpu.morphAtlas);
-    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
-    const b = mesh.morph.texels;
-    const data = halfTexels ? new Uint16Array(b.buffer, b.byteOffset, b.length / 2) : new Float32Array(b.buffer, b.byteOffset, b.length / 4);
-    gl.texImage2D(
-        gl.TEXTURE_2D, 0, halfTexels ? gl.RGBA16F : gl.RGBA32F, mesh.morph.width, mesh.morph.height, 0, gl.RGBA,
-        halfTexels ? gl.HALF_FLOAT : gl.FLOAT, data);
-    setSampling(gl, gl.TEXTURE_2D, gl.NEAREST, gl.NEAREST, gl.CLAMP_TO_EDGE, gl.CLAMP_TO_EDGE);
-  }
+  if (mesh.morph.width > 0) uploadMorphAtlas(gl, mesh.morph, gpu);
 
   gpu.envCube = gl.createTexture();
   gl.bindTexture(gl.TEXTURE_CUBE_MAP, gpu.envCube);

@@ -128,6 +128,9 @@ async function runPreviewUnchecked(config, shaders) {
   Object.assign(timings, renderer.timings);
   // What the GPU holds of the geometry: packed streams of a compact file, float32 otherwise.
   timings.vertexBufferBytes = renderer.gpu.submeshes.reduce((n, g) => n + g.vertexBytes, 0);
+  // Everything the scene's upload holds (renderer.h's GpuBytes; shared vmesh 1.2 data once).
+  const b = renderer.gpu.bytes;
+  timings.gpuBytes = {...b, total: b.vertex + b.index + b.textures + b.morphAtlas + b.instances};
   const out = {timings};
   if (config.printStream) out.stream = dump(renderer.stream(frame), scene.mesh);
   if (config.pick) {

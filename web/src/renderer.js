@@ -129,13 +129,19 @@ export class Renderer {
     const gl = this.gl;
     const active = activeInfluences(this.scene.mesh, s, frame.morphWeights);
     const targets = new Int32Array(8), weights = new Float32Array(8);
+    const steps = new Float32Array(24).fill(1);  // the raw encodings' texels are the deltas: steps of 1
+    const atlas = this.scene.mesh.morph;
     active.forEach((a, k) => {
       targets[k] = a.target;
       weights[k] = a.weight;
+      // The coded atlas holds codes: the step of each delta kind of the influence's record.
+      if (atlas.encoding === 3) steps.set(atlas.steps[s.morphFirstTarget + a.target], 3 * k);
     });
     gl.uniform1i(p.uniform('u_morph_count'), active.length);
     gl.uniform1iv(p.uniform('u_morph_target'), targets);
     gl.uniform1fv(p.uniform('u_morph_weight'), weights);
+    gl.uniform3fv(p.uniform('u_morph_step'), steps);
+    gl.uniform1i(p.uniform('u_morph_encoding'), this.gpu.morphEncoding);
     gl.uniform1i(p.uniform('u_morph_base'), s.morphBaseTexel);
     gl.uniform1i(p.uniform('u_morph_tpv'), s.morphTexelsPerVertex);
     gl.uniform1i(p.uniform('u_vertex_count'), s.vertexCount);
@@ -175,10 +181,13 @@ export class Renderer {
     ++this.stats.draws;
   }
 
+  // A material map through its record's sampler object (shared data: the owner's texture); the
+  // white texture through its own parameters (renderer.cpp's bind_map). Units 0..4 hold maps only.
   bindMap(p, name, unit, texture) {
     const gl = this.gl;
     gl.activeTexture(gl.TEXTURE0 + unit);
     gl.bindTexture(gl.TEXTURE_2D, texture >= 0 ? this.gpu.textures[texture] : this.gpu.white);
+    gl.bindSampler(unit, texture >= 0 ? this.gpu.samplers[texture] : null);
     gl.uniform1i(p.uniform(name), unit);
   }
 

@@ -7,6 +7,7 @@
 // distance fog, sRGB texture formats, ACES tonemapping and an sRGB framebuffer.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -54,6 +55,19 @@ struct FrameStats {
     std::size_t shadow_draws = 0;
 };
 
+// GPU memory the uploaded scene holds, in bytes, as uploaded: vertex streams as stored
+// (quantized ones stay quantized), indices, texture levels, the morph atlas, instance records.
+// Data a vmesh 1.2 file shares (texture levels, geometry) counts once, as it is uploaded once.
+// Not counted: the environment, DFG and LTC tables, shadow atlases and framebuffers.
+struct GpuBytes {
+    std::size_t vertex = 0;
+    std::size_t index = 0;
+    std::size_t textures = 0;
+    std::size_t morph_atlas = 0;
+    std::size_t instances = 0;
+    std::size_t total() const { return vertex + index + textures + morph_atlas + instances; }
+};
+
 class Renderer {
   public:
     // Creates its own headless context and uploads the scene (buffers, textures, cube, SH, DFG
@@ -75,6 +89,7 @@ class Renderer {
     Result<int> pick(const FrameOptions& frame, std::uint32_t x, std::uint32_t y);
 
     FrameStats last_stats() const;
+    GpuBytes gpu_bytes() const;
     std::string gl_renderer() const;
 
     struct Impl;
