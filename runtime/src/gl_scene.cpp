@@ -214,7 +214,6 @@ void upload_submesh(const vmesh::Submesh& s, const vmesh::Mesh& mesh, GLuint ins
         }
     }
     if (source) {  // the source's indices (the reader checks that their count and size are equal)
-        g.owns_buffers = false;
         g.ibo = source->ibo;
         g.index_type = source->index_type;
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
@@ -253,10 +252,10 @@ Result<void> check_gl(const char* where) {
 GpuScene::~GpuScene() {
     for (GpuSubmesh& s : submeshes) {
         glDeleteVertexArrays(1, &s.vao);
-        if (!s.owns_buffers) continue;
-        for (GLuint b : s.vbo)
-            if (b) glDeleteBuffers(1, &b);
-        glDeleteBuffers(1, &s.ibo);
+        const GpuSubmesh* source = s.buffers_of >= 0 ? &submeshes[static_cast<std::size_t>(s.buffers_of)] : nullptr;
+        for (std::size_t a = 0; a < s.vbo.size(); ++a)
+            if (s.vbo[a] && (!source || source->vbo[a] != s.vbo[a])) glDeleteBuffers(1, &s.vbo[a]);
+        if (!source) glDeleteBuffers(1, &s.ibo);
     }
     if (!owned_textures.empty()) glDeleteTextures(static_cast<GLsizei>(owned_textures.size()), owned_textures.data());
     if (!owned_samplers.empty()) glDeleteSamplers(static_cast<GLsizei>(owned_samplers.size()), owned_samplers.data());
@@ -288,6 +287,7 @@ Result<void> upload_scene(const Scene& scene, GpuScene& gpu) {
         const GpuSubmesh* source =
             from >= 0 && static_cast<std::size_t>(from) < s ? &gpu.submeshes[static_cast<std::size_t>(from)] : nullptr;
         upload_submesh(mesh.submeshes[s], mesh, gpu.instance_buffer, source, gpu.submeshes[s], gpu.bytes);
+        if (source) gpu.submeshes[s].buffers_of = from;
     }
 
     upload_textures(mesh, gpu);

@@ -22,9 +22,9 @@ struct GpuSubmesh {
     GLuint ibo = 0;
     GLenum index_type = GL_UNSIGNED_INT;
     bool has_normals = false;
-    // False for a 1.2 submesh that uses an earlier one's stored geometry (geometry_source): its
-    // vbo and ibo are that submesh's, uploaded once and deleted by their owner.
-    bool owns_buffers = true;
+    // A 1.2 submesh that uses an earlier one's stored geometry (geometry_source): that submesh's
+    // index, whose vbo and ibo it holds, uploaded once and deleted by their owner; else -1.
+    std::int32_t buffers_of = -1;
     std::size_t vertex_bytes = 0;  // GPU bytes of the vertex streams this submesh uploaded (0 when shared)
 };
 

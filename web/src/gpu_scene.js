@@ -103,7 +103,7 @@ function uploadFloatTexture(gl, width, height, data, internal, type) {
 // geometrySource), whose buffers it takes instead of uploading its own (gl_scene.cpp's
 // upload_submesh); its own vertex array holds its node's instance columns.
 function uploadSubmesh(gl, s, mesh, instanceBuffer, source, bytes) {
-  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0, ownsBuffers: !source};
+  const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0};
   gl.bindVertexArray(g.vao);
   s.attributes.forEach((stream, a) => {
     if (!stream) {
