@@ -5,7 +5,9 @@
 //     agrees with the EGL one within PSNR_MIN dB (128x128; a few scenes have their own floor);
 //   - damaged .vmesh, .venv and ltc.bin files fail in the browser with vinspect --verify's codes
 //     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all);
-//   - a context loss forced with WEBGL_lose_context: the next frame equals the one before.
+//   - a context loss forced with WEBGL_lose_context: the next frame equals the one before;
+//   - the GPU bytes each upload holds (coded morph atlases as codes, 1.2 shared data once) against
+//     a count from vinspect --json's records.
 // Environment (ctest sets it): VERVE_BIN, VERVE_SOURCE_DIR, VERVE_CORPUS_DIR, VERVE_WORK_DIR,
 // VERVE_SHADERS; VERVE_WRITE_WEB_PNG=1 keeps the WebGL2 images beside the EGL ones.
 // scripts/bench/web renders the same models at 256x256 and times them.
@@ -21,7 +23,7 @@ import {psnr, readPng, writePng} from '../tools/png.mjs';
 import {startServer} from '../tools/server.mjs';
 
 import {chunksOf, mutations, rehash} from './mutations.js';
-import {compile, corpusModels, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
+import {compile, corpusModels, eglRender, ensureDir, expectedGpuBytes, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
 
 // Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 39..62 dB,
 // except the 256 small cubes of instanced_grid at a distance (33.5 dB: the two rasterisers' edge
@@ -87,6 +89,8 @@ for (const c of cases) {
     const out = await previewInPage(page, files, webglConfig(t, work, c.model, c.args, c.size));
     assert.equal(out.error, undefined, JSON.stringify(out.error));
     assert.equal(out.stream, egl.stream);
+    // The compact uploads: coded morph codes, vmesh 1.2 shared textures and geometry once.
+    assert.deepEqual(out.timings.gpuBytes, expectedGpuBytes(t, c.model));
     const db = psnr(out.image, readPng(egl.png));
     measured.push(`${c.name} ${db.toFixed(1)}`);
     if (process.env.VERVE_WRITE_WEB_PNG) writePng(path.join(work, `${c.name}.webgl2.png`), out.image);

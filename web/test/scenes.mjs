@@ -160,3 +160,21 @@ export function ensureDir(d) {
   mkdirSync(d, {recursive: true});
   return d;
 }
+
+/**
+ * The GPU bytes the renderers' upload holds (docs/runtime.md, "GPU memory"), counted from
+ * vinspect --json's records rather than from the upload: each texture and submesh that stores
+ * its own data (vmesh 1.2 sharing ones take their owner's), the morph atlas at 8 bytes a texel
+ * for rgba16f and the coded int16-meshopt (its codes), 16 for rgba32f.
+ */
+export function expectedGpuBytes(t, model) {
+  const j = JSON.parse(execFileSync(t.vinspect, ['--json', model], {encoding: 'utf8', maxBuffer: 1 << 26}));
+  const own = j.submeshes.filter((s) => s.geometry_source === null);
+  const vertex = own.reduce((n, s) => n + s.vertex_count * Object.values(s.geometry.streams).reduce((k, st) => k + st.stride, 0), 0);
+  const index = own.reduce((n, s) => n + s.index_count * (s.index_type === 'u16' ? 2 : 4), 0);
+  const textures = (j.textures ?? []).filter((x) => x.shares_data_of === null).reduce((n, x) => n + x.bytes, 0);
+  const m = j.morph;
+  const morphAtlas = m ? m.atlas_width * m.atlas_height * (m.encoding === 'rgba32f' ? 16 : 8) : 0;
+  const instances = j.gpu_bytes.instances;
+  return {vertex, index, textures, morphAtlas, instances, total: vertex + index + textures + morphAtlas + instances};
+}
