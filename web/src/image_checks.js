@@ -47,56 +47,85 @@ export function checkPngData(b, width, height) {
   return null;
 }
 
+// libwebp's MAX_CHUNK_PAYLOAD (~0u - 8 - 1) and MAX_IMAGE_AREA.
+const WEBP_MAX_CHUNK_PAYLOAD = 0xfffffff6;
+const WEBP_MAX_IMAGE_AREA = 2 ** 32;
+
+/** A VP8 key frame header at `p` (libwebp's VP8GetInfo): its size, or null. */
+function vp8FrameSize(b, p, chunkSize) {
+  if (b[p + 3] !== 0x9d || b[p + 4] !== 0x01 || b[p + 5] !== 0x2a) return null;
+  const bits = b[p] | (b[p + 1] << 8) | (b[p + 2] << 16);
+  // A key frame, a known profile, shown, its first partition shorter than the chunk.
+  if ((bits & 1) || ((bits >> 1) & 7) > 3 || !((bits >> 4) & 1) || (bits >>> 5) >= chunkSize) return null;
+  const width = (b[p + 6] | (b[p + 7] << 8)) & 0x3fff, height = (b[p + 8] | (b[p + 9] << 8)) & 0x3fff;
+  return width && height ? {width, height} : null;
+}
+
+/** VP8L's signature byte and zero version bits at `p` (VP8LCheckSignature; 5 bytes present). */
+const vp8lSignature = (b, p) => b.length - p >= 5 && b[p] === 0x2f && b[p + 4] >> 5 === 0;
+
 /**
- * The size and animation flag of a WebP file's header, with the checks libwebp's WebPGetFeatures
- * makes on the way (libwebp's ParseHeadersInternal: RIFF size, VP8X, the optional chunks before
- * the image, the VP8 / VP8L frame header), or null where it fails: C++ reports that at the
- * file's first byte. The later framing checks catch what GetFeatures does not read.
+ * The size and animation flag WebPGetFeatures reports for a WebP file, or null where it fails (C++
+ * reports that at the file's first byte). A port of libwebp's ParseHeadersInternal as
+ * WebPGetFeatures runs it: without "all data" (so the RIFF size and the VP8/VP8L chunk size are
+ * never held against the bytes present), and where the data end early after a VP8X chunk, success
+ * with the canvas size. Chunk sizes as libwebp checks them (the WebP container spec, RFC 9649,
+ * frames each chunk as tag, u32 payload size, payload, a pad byte after an odd size):
+ *   - RIFF: at least 12 ("WEBP" and one chunk header), at most MAX_CHUNK_PAYLOAD;
+ *   - VP8X: exactly 10, its 10 bytes present, the canvas under 2^32 texels; animated: done;
+ *   - each chunk after VP8X up to the first VP8/VP8L one (that one included): at most
+ *     MAX_CHUNK_PAYLOAD, and the padded chunks so far (a u32 sum from 22) inside the RIFF size;
+ *   - VP8/VP8L: at most the RIFF size - 12; VP8's first partition shorter than it; a VP8L chunk's
+ *     size is not checked at all (its 5 header bytes are read from the bytes present, even past
+ *     a declared size of 0), nor is its image data.
+ * Without VP8X, a first chunk that is neither VP8 nor VP8L is read as a raw bitstream.
  */
 function webpFeatures(b) {
+  // Without "RIFF" libwebp reads a raw bitstream, but C++'s framing check then fails at byte 0 too.
   if (b.length < 20 || tag(b, 0) !== 'RIFF' || tag(b, 8) !== 'WEBP') return null;
   const riffSize = le32(b, 4);  // counts from byte 8
-  if (riffSize < 12 || riffSize > 0xfffffff6) return null;
+  if (riffSize < 12 || riffSize > WEBP_MAX_CHUNK_PAYLOAD) return null;
   let at = 12, canvas = null;
-  if (at + 8 > b.length) return null;
   if (tag(b, at) === 'VP8X') {
     if (le32(b, at + 4) !== 10 || at + 18 > b.length) return null;
-    const animated = (b[20] & 0x02) !== 0;
-    canvas = {width: 1 + (b[24] | (b[25] << 8) | (b[26] << 16)), height: 1 + (b[27] | (b[28] << 8) | (b[29] << 16))};
-    if (canvas.width * canvas.height >= 2 ** 32) return null;
-    if (animated) return {...canvas, animated};
+    canvas = {width: 1 + (b[24] | (b[25] << 8) | (b[26] << 16)), height: 1 + (b[27] | (b[28] << 8) | (b[29] << 16)), animated: false};
+    if (canvas.width * canvas.height >= WEBP_MAX_IMAGE_AREA) return null;
+    if (b[20] & 0x02) return {...canvas, animated: true};
     at += 18;
-    // Chunks before the image (ALPH, ICCP, ...): each inside the RIFF size and the bytes present.
+    // The chunks before the image (ALPH, ICCP, ...); data ending early is success (the canvas).
     for (let total = 22;;) {
-      if (at + 8 > b.length) return null;
+      if (b.length - at < 8) return canvas;
+      const size = le32(b, at + 4);
+      if (size > WEBP_MAX_CHUNK_PAYLOAD) return null;
+      total = (total + 8 + size + (size & 1)) % 2 ** 32;
+      if (total > riffSize) return null;
       const t = tag(b, at);
       if (t === 'VP8 ' || t === 'VP8L') break;
-      const disk = 8 + le32(b, at + 4) + (le32(b, at + 4) & 1);
-      total += disk;
-      if (total > riffSize || b.length - at < disk) return null;
-      at += disk;
+      if (b.length - at < 8 + size + (size & 1)) return canvas;
+      at += 8 + size + (size & 1);
     }
   }
-  const chunk = tag(b, at), size = le32(b, at + 4), p = at + 8;
-  if (chunk !== 'VP8 ' && chunk !== 'VP8L') return null;
-  if (size > riffSize - 12) return null;
-  let width, height;
-  if (chunk === 'VP8 ') {
-    if (p + 10 > b.length || b[p + 3] !== 0x9d || b[p + 4] !== 0x01 || b[p + 5] !== 0x2a) return null;
-    const bits = b[p] | (b[p + 1] << 8) | (b[p + 2] << 16);
-    // A key frame, a known profile, shown, its first partition shorter than the chunk.
-    if ((bits & 1) || ((bits >> 1) & 7) > 3 || !((bits >> 4) & 1) || (bits >>> 5) >= size) return null;
-    width = (b[p + 6] | (b[p + 7] << 8)) & 0x3fff;
-    height = (b[p + 8] | (b[p + 9] << 8)) & 0x3fff;
-    if (!width || !height) return null;
+  const chunk = tag(b, at);
+  let p = at, chunkSize = b.length - at, lossless;
+  if (chunk === 'VP8 ' || chunk === 'VP8L') {
+    chunkSize = le32(b, at + 4);
+    if (chunkSize > riffSize - 12) return null;
+    p = at + 8;
+    lossless = chunk === 'VP8L';
   } else {
-    if (size < 5 || p + 5 > b.length || b[p] !== 0x2f || (b[p + 4] >> 5) !== 0) return null;
-    const bits = le32(b, p + 1);
-    width = (bits & 0x3fff) + 1;
-    height = ((bits >>> 14) & 0x3fff) + 1;
+    lossless = vp8lSignature(b, p);
   }
-  if (canvas && (canvas.width !== width || canvas.height !== height)) return null;
-  return {width, height, animated: false};
+  // The frame header's bytes missing: an error without VP8X, the canvas with it.
+  if (b.length - p < (lossless ? 5 : 10)) return canvas;
+  let size;
+  if (!lossless) {
+    size = vp8FrameSize(b, p, chunkSize);
+  } else if (vp8lSignature(b, p)) {
+    const bits = le32(b, p + 1);
+    size = {width: (bits & 0x3fff) + 1, height: ((bits >>> 14) & 0x3fff) + 1};
+  }
+  if (!size || (canvas && (canvas.width !== size.width || canvas.height !== size.height))) return null;
+  return {...size, animated: false};
 }
 
 /**

@@ -132,3 +132,81 @@ export function mutations(good) {
   }
   return out;
 }
+
+/**
+ * The WebP files of a .vmesh's TEXD, each the first of its chunk layout ("VP8 ", "VP8X ALPH VP8 ",
+ * "VP8L", ...): {offset (in the .vmesh), bytes, layout}. Stored files start at 16-byte boundaries.
+ */
+export function webpFilesByLayout(good) {
+  const texd = chunksOf(good).find((c) => c.type === 'TEXD'), seen = new Map();
+  if (!texd) return [];
+  const dv = new DataView(good.buffer, good.byteOffset, good.byteLength);
+  const tagAt = (at) => String.fromCharCode(...good.subarray(at, at + 4));
+  for (let at = texd.offset; at + 20 <= texd.offset + texd.size; at += 16) {
+    if (tagAt(at) !== 'RIFF' || tagAt(at + 8) !== 'WEBP') continue;
+    const end = at + 8 + dv.getUint32(at + 4, true);
+    if (end > texd.offset + texd.size) continue;
+    const tags = [];
+    for (let c = at + 12; c + 8 <= end; c += 8 + dv.getUint32(c + 4, true) + (dv.getUint32(c + 4, true) & 1)) tags.push(tagAt(c));
+    const layout = tags.join(' ');
+    if (!seen.has(layout)) seen.set(layout, {offset: at, bytes: good.subarray(at, end), layout});
+  }
+  return [...seen.values()];
+}
+
+/**
+ * Every chunk-header field of one WebP file of each layout in a .vmesh (webpFilesByLayout), set to
+ * the values at and around each bound libwebp's WebPGetFeatures and the C++ framing check test
+ * (image_checks.js lists them), behind recomputed checksums: the RIFF size; each chunk's tag and
+ * size; VP8X's flags and canvas size; a VP8 frame tag's key-frame, show and first-partition fields
+ * and its start code; a VP8L header's signature and version bits. Not sampled: each case is one
+ * rule's boundary. Each case names the file's offset (`webpAt`), where a decode failure is reported.
+ */
+export function webpHeaderMutations(good) {
+  const out = [];
+  for (const file of webpFilesByLayout(good)) {
+    const F = file.offset, dv = new DataView(good.buffer, good.byteOffset, good.byteLength);
+    const riffSize = dv.getUint32(F + 4, true), riffEnd = F + 8 + riffSize;
+    const add = (name, edit) => {
+      const b = good.slice();
+      edit(new DataView(b.buffer), b);
+      out.push({name: `webp ${file.layout} at ${F}: ${name} (rehashed)`, bytes: rehash(b), webpAt: F});
+    };
+    const sizes = (at, v, room) => {
+      const values = [0, 1, 4, 5, 9, 10, 11, 12, 13, v - 2, v - 1, v + 1, v + 2, room - 2, room - 1, room, room + 1, room + 2,
+        riffSize - 13, riffSize - 12, riffSize - 11, 0x7fffffff, 0x80000000, 0xfffffff5, 0xfffffff6, 0xfffffff7, 0xffffffff];
+      for (const x of new Set(values.filter((x) => x >= 0 && x <= 0xffffffff && x !== v)))
+        add(`u32 at +${at - F} = ${x} (was ${v})`, (d) => d.setUint32(at, x, true));
+    };
+    sizes(F + 4, riffSize, good.length - F - 8);
+    for (let c = F + 12; c + 8 <= riffEnd;) {
+      const size = dv.getUint32(c + 4, true), chunk = String.fromCharCode(...good.subarray(c, c + 4)), p = c + 8;
+      sizes(c + 4, size, riffEnd - p);
+      for (const other of ['VP8 ', 'VP8L', 'VP8X', 'ALPH', 'ZZZZ'])
+        if (other !== chunk) add(`tag at +${c - F} = '${other}' (was '${chunk}')`, (d, b) => b.set([...other].map((ch) => ch.charCodeAt(0)), c));
+      if (chunk === 'VP8X') {
+        for (const [bit, what] of [[0x02, 'animation'], [0x10, 'alpha']]) add(`VP8X ${what} flag toggled`, (d, b) => (b[p] ^= bit));
+        for (const [k, what] of [[4, 'width'], [7, 'height']])
+          for (const delta of [-1, 1, 0xffffff])
+            add(`VP8X canvas ${what} field + ${delta}`, (d, b) => {
+              const v = (b[p + k] | (b[p + k + 1] << 8) | (b[p + k + 2] << 16)) + delta;
+              b.set([v & 255, (v >> 8) & 255, (v >> 16) & 255], p + k);
+            });
+      }
+      if (chunk === 'VP8 ' && size >= 10) {
+        const frameTag = good[p] | (good[p + 1] << 8) | (good[p + 2] << 16);
+        const withPartition = (n) => (frameTag & 0x1f) | (n << 5);
+        for (const [what, value] of [['key-frame bit set', frameTag | 1], ['show bit cleared', frameTag & ~0x10], ['profile 4', (frameTag & ~0xe) | 8],
+          ...[0, size - 11, size - 10, size - 9, size - 1, size].map((n) => [`first partition ${n} bytes`, withPartition(n)])])
+          if (value !== frameTag && value >= 0 && value < 1 << 24) add(`VP8 frame tag: ${what}`, (d, b) => b.set([value & 255, (value >> 8) & 255, (value >> 16) & 255], p));
+        add('VP8 start code damaged', (d, b) => (b[p + 4] ^= 1));
+      }
+      if (chunk === 'VP8L' && size >= 5) {
+        add('VP8L signature damaged', (d, b) => (b[p] ^= 1));
+        add('VP8L version bits set', (d, b) => (b[p + 4] |= 0x20));
+      }
+      c = p + size + (size & 1);
+    }
+  }
+  return out;
+}

@@ -20,8 +20,8 @@ import {readAny} from '../src/read_any.js';
 import {xxh64} from '../src/xxh64.js';
 import {readPngBytes} from '../tools/png.mjs';
 
-import {chunksOf, mutations} from './mutations.js';
-import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, sharedTextureSample, tools} from './scenes.mjs';
+import {chunksOf, mutations, webpFilesByLayout, webpHeaderMutations} from './mutations.js';
+import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, sharedTextureSample, tools, verifyAllWithVinspect, webpLayoutsSample} from './scenes.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 
@@ -54,6 +54,7 @@ test('a tiny non-file fails with Truncated / BadMagic', () => {
 });
 
 let vinspect = process.env.VERVE_VINSPECT;
+let webpLayouts = null;  // a .vmesh with a WebP file of each chunk layout (webpLayoutsSample)
 const files = (process.env.VERVE_TEST_FILES ?? '').split(':').filter(Boolean);
 if (process.env.VERVE_BIN) {
   const t = tools(process.env.VERVE_BIN);
@@ -69,25 +70,38 @@ if (process.env.VERVE_BIN) {
   // vmesh 1.2: its last texture shares the first's data (mutations.js damages the last TEXR record too).
   files.push(compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png', '--keep-nodes']));
   files.push(venv, ltc);
+  webpLayouts = compile(t, webpLayoutsSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'webp_layouts.vmesh'));
 }
 
-// vinspect --verify on every case in one shell loop (one process start per case, not one node
-// child process each: that costs ~50 ms a case). Returns {code, offset} or {code: 'ok'} per case.
-function verifyAllWithVinspect(cases, dir, ext) {
-  const names = cases.map((c, i) => {
-    const file = path.join(dir, `case${i}${ext}`);
-    writeFileSync(file, c.bytes);
-    return file;
-  });
-  const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@$?"; done';
-  const out = execFileSync('sh', ['-c', script, vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26});
-  return out.split(/@@\d+\n/).slice(0, cases.length).map((text, i) => {
-    if (text.trim() === '') return {code: 'ok'};
-    const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
-    assert.ok(m, `vinspect printed no diagnostic for ${cases[i].name}: ${text}`);
-    return {code: m[1], offset: Number(m[2])};
-  });
-}
+// The sampled sweep above damages one field of the first WebP file; here every chunk-header field
+// of a file of each layout, at each bound (mutations.js, webpHeaderMutations). Node has no WebP
+// decoder: a case the header checks pass and libwebp's decode refuses (BadValue at the file's
+// first byte) is left to the browser suite, which decodes the same cases (browser.test.mjs).
+test('webp chunk headers: every field at each bound fails as vinspect --verify says', {skip: webpLayouts ? false : 'VERVE_BIN not set'}, () => {
+  const good = new Uint8Array(readFileSync(webpLayouts));
+  assert.deepEqual(webpFilesByLayout(good).map((f) => f.layout).sort(), ['VP8 ', 'VP8L', 'VP8X ALPH VP8 ']);
+  const cases = webpHeaderMutations(good);
+  const dir = mkdtempSync(path.join(tmpdir(), 'verve-webp-'));
+  let decodeOnly = 0;
+  try {
+    const expected = verifyAllWithVinspect(vinspect, cases, dir, '.vmesh');
+    cases.forEach((m, i) => {
+      let got = {code: 'ok'};
+      try {
+        readAny(m.bytes, 'webp_layouts.vmesh');
+      } catch (e) {
+        if (!(e instanceof FormatError)) throw e;
+        got = {code: e.code, offset: e.offset};
+      }
+      if (got.code === 'ok' && expected[i].code === 'BadValue' && expected[i].offset === m.webpAt) ++decodeOnly;
+      else assert.deepEqual(got, expected[i], m.name);
+    });
+  } finally {
+    rmSync(dir, {recursive: true, force: true});
+  }
+  assert.ok(cases.length > 200, `only ${cases.length} cases`);
+  assert.ok(decodeOnly < cases.length / 10, `${decodeOnly} of ${cases.length} cases left to the decoder`);
+});
 
 for (const file of files) {
   test(`${path.basename(file)}: stored checksums equal xxh64 of each chunk, the file reads`, () => {
@@ -102,7 +116,7 @@ for (const file of files) {
     let checked = 0;
     try {
       const cases = mutations(new Uint8Array(readFileSync(file)));
-      const expected = verifyAllWithVinspect(cases, dir, ext);
+      const expected = verifyAllWithVinspect(vinspect, cases, dir, ext);
       for (const [i, m] of cases.entries()) {
         const want = expected[i];
         let got = {code: 'ok'};

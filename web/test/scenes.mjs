@@ -6,6 +6,8 @@ import {execFileSync} from 'node:child_process';
 import {chmodSync, cpSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
 
+import {writePng} from '../tools/png.mjs';
+
 export function tools(bin) {
   const t = {};
   for (const name of ['gl_asset_gen', 'vinspect', 'vpreview', 'gen_demo_hdr', 'ltc_fit']) {
@@ -47,6 +49,59 @@ export function sharedTextureSample(sourceDir, work) {
   const file = path.join(dir, 'shared.gltf');
   writeFileSync(file, JSON.stringify(gltf));
   return file;
+}
+
+/**
+ * sample-inputs/mixed_materials.gltf with noisy base colour maps, so that its WebP files have each
+ * chunk layout libwebp writes: an opaque one (lossy: "VP8 "), one with varying alpha on a BLEND
+ * material (lossy with alpha: "VP8X ALPH VP8 "), and the sample's flat data maps (lossless:
+ * "VP8L"). Deterministic (an LCG); written into `work`/webp_layouts; returns the .gltf's path.
+ */
+export function webpLayoutsSample(sourceDir, work) {
+  const src = path.join(sourceDir, 'sample-inputs'), dir = ensureDir(path.join(work, 'webp_layouts'));
+  cpSync(path.join(src, 'textures'), path.join(dir, 'textures'), {recursive: true});
+  cpSync(path.join(src, 'mixed_materials.bin'), path.join(dir, 'mixed_materials.bin'));
+  let seed = 7;
+  const noise = (alpha) => {
+    const rgba = new Uint8Array(64 * 64 * 4);
+    for (let i = 0; i < rgba.length; ++i) {
+      seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
+      rgba[i] = i % 4 === 3 && !alpha ? 255 : seed >>> 24;
+    }
+    return {width: 64, height: 64, rgba};
+  };
+  writePng(path.join(dir, 'textures', 'noise_opaque.png'), noise(false));
+  writePng(path.join(dir, 'textures', 'noise_alpha.png'), noise(true));
+  const gltf = JSON.parse(readFileSync(path.join(src, 'mixed_materials.gltf'), 'utf8'));
+  gltf.images[0].uri = 'textures/noise_opaque.png';
+  gltf.images.push({uri: 'textures/noise_alpha.png'});
+  gltf.textures.push({sampler: 0, source: gltf.images.length - 1});
+  gltf.materials[1].pbrMetallicRoughness.baseColorTexture.index = gltf.textures.length - 1;
+  gltf.materials[1].alphaMode = 'BLEND';
+  const file = path.join(dir, 'webp_layouts.gltf');
+  writeFileSync(file, JSON.stringify(gltf));
+  return file;
+}
+
+/**
+ * `vinspect --verify` on every case ({name, bytes}, written into `dir` as case<i><ext>) in one
+ * shell loop (one process start per case, not one node child process each: that costs ~50 ms a
+ * case). Returns {code, offset} or {code: 'ok'} per case.
+ */
+export function verifyAllWithVinspect(vinspect, cases, dir, ext) {
+  const names = cases.map((c, i) => {
+    const file = path.join(dir, `case${i}${ext}`);
+    writeFileSync(file, c.bytes);
+    return file;
+  });
+  const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@$?"; done';
+  const out = execFileSync('sh', ['-c', script, vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26});
+  return out.split(/@@\d+\n/).slice(0, cases.length).map((text, i) => {
+    if (text.trim() === '') return {code: 'ok'};
+    const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
+    if (!m) throw new Error(`vinspect printed no diagnostic for ${cases[i].name}: ${text}`);
+    return {code: m[1], offset: Number(m[2])};
+  });
 }
 
 /** Compiles `src` to `out` with gl_asset_gen, its default encodings unless `flags` say (errors: its stderr). */
