@@ -14,7 +14,7 @@ import {loadMorphData} from './vmesh_morph.js';
 import {fail} from './errors.js';
 import {checkPngData, checkWebpLevel} from './image_checks.js';
 import {StringCursor} from './strings.js';
-import {ATTRIBUTES, GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
+import {ATTRIBUTES, COMPONENTS, GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, shareGeometry, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
 import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
@@ -159,6 +159,7 @@ export function readVmesh(input) {
     mesh.submeshes.push(s);
   }
   const geometry = readGeometryRecords(file, stored);
+  const sharedBytes = new SharedBytes();
   checkSharedGeometry(file, mesh, stored, submChunk);
   let vertexBytes = 0, indexBytes = 0;
   const layout = [];
@@ -189,17 +190,25 @@ export function readVmesh(input) {
       const off = stored[i].offsets[a];
       if (off !== layout[i].attributeOffsets[a])
         fail('BadLayout', at + 64 + 4 * a, `submesh ${i}: ${ATTRIBUTES[a]} stream offset is not the canonical one`);
-      if (off === ABSENT) continue;
+      // A sharing submesh's streams: its source's, decoded once (shareGeometry below).
+      if (off === ABSENT || s.geometrySource >= 0) continue;
       const n = storedStreamBytes(g, a, s.vertexCount);
       const {packed, floats} = loadStream(s, i, a, g, vtxd.payload.subarray(off, off + n), vtxd.offset + off);
       s.attributes[a] = floats;
       g.packed[a] = packed;
-      if (s.geometrySource < 0) vertexRegions.push([off, off + n]);
+      vertexRegions.push([off, off + n]);
     }
     if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
+    if (s.geometrySource >= 0) {
+      // Decoding the source's bytes again could fail nowhere the source did not: the same bytes,
+      // counts and record but position_offset. C++ does decode them again, and bounds that.
+      shareGeometry(s, mesh.submeshes[s.geometrySource]);
+      sharedBytes.add(decodedGeometryBytes(s, stored[i]), at + 88, `submesh ${i}`);
+      return;
+    }
     const off = layout[i].indexOffset, size = storedIndexBytes(g, stored[i].indexCount, s.indexSize);
     s.indices = loadIndices(s, i, g, stored[i].indexCount, indx.payload.subarray(off, off + size), indx.offset + off);
-    if (s.geometrySource < 0) indexRegions.push([off, off + size]);
+    indexRegions.push([off, off + size]);
   });
   checkGapsZero(vtxd, vertexRegions);
   checkGapsZero(indx, indexRegions);
@@ -261,6 +270,7 @@ export function readVmesh(input) {
       ranges.push([dataOffset, dataSize]);
       if (dataOffset !== align16(cursor) && file.minor >= MINOR_SHARED) {
         shareTextureData(mesh.textures, ranges, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
+        sharedBytes.add(decodedTextureBytes(t), fileAt + 40, `texture ${i}`);
         mesh.textures.push(t);
         continue;
       }
@@ -349,8 +359,38 @@ export function readVmesh(input) {
     instance: (i) => (inst ? inst.offset + i * INSTANCE_STRIDE : 0),
   };
   validateMesh(mesh, locate);
-  mesh.submeshes.forEach(narrowIndices);
+  // Narrowed once: a sharing submesh takes its (earlier) source's narrowed indices.
+  mesh.submeshes.forEach((s) => (s.geometrySource >= 0 ? (s.indices = mesh.submeshes[s.geometrySource].indices) : narrowIndices(s)));
   return mesh;
+}
+
+/** vmesh.h's kMaxSharedDecodedBytes: what sharing records may make a reader hold again, in all. */
+export const MAX_SHARED_DECODED_BYTES = 4 * 2 ** 30;
+
+/**
+ * The bytes C++ materialises again for 1.2 sharing records (vmesh_read.cpp's shared_bytes), over
+ * sharing submeshes, then sharing textures, in the reader's order: over the bound, BadValue at the
+ * record's geometry_source or data_size field, where C++ stops. This reader shares the decoded
+ * arrays instead (it holds each owner's once), but refuses the same files.
+ */
+class SharedBytes {
+  total = 0;
+  add(bytes, at, what) {
+    this.total += bytes;
+    if (this.total > MAX_SHARED_DECODED_BYTES)
+      fail('BadValue', at, `${what}: the shared data decoded again for sharing records exceed ${MAX_SHARED_DECODED_BYTES / 2 ** 30} GiB in all`);
+  }
+}
+
+/** C++'s decoded_bytes of a submesh (`st` its stored offsets and index count): u32 indices, float32 streams. */
+const decodedGeometryBytes = (s, st) =>
+    4 * st.indexCount + st.offsets.reduce((n, off, a) => n + (off === ABSENT ? 0 : 4 * s.vertexCount * COMPONENTS[a]), 0);
+
+/** C++'s decoded_bytes of a texture: every level's RGBA8 texels and the stored png/webp files. */
+function decodedTextureBytes(t) {
+  let n = 0;
+  for (let l = 0; l < t.mipCount; ++l) n += 4 * Math.max(1, t.width >>> l) * Math.max(1, t.height >>> l);
+  return n + (t.files ?? []).reduce((sum, f) => sum + f.bytes.length, 0);
 }
 
 /**

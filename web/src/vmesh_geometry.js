@@ -212,6 +212,51 @@ export function loadIndices(s, index, g, indexCount, stored, at) {
   return out;
 }
 
+/**
+ * A 1.2 sharing submesh `s` (vmesh.md, "Shared geometry") takes its source's decoded arrays, the
+ * same objects: the packed streams (`s.geometry.packed`), the indices and every float32 stream but
+ * unorm16 positions, which its own position_offset dequantises. Those are computed on the first
+ * read of `s.attributes[0]` and kept: reading a file of many sharing records costs one decode of
+ * each source, not one per record (the invariants need only their extremes, sharedPositionsFinite).
+ */
+export function shareGeometry(s, source) {
+  const g = s.geometry;
+  g.packed = source.geometry.packed.slice();
+  s.indices = source.indices;
+  s.attributes = source.attributes.slice();
+  if (g.formats[POSITION] !== 1) return;  // float32: the identity transform, the source's values
+  let positions = null;
+  Object.defineProperty(s.attributes, POSITION, {
+    enumerable: true,
+    get: () => (positions ??= dequantize(POSITION, g, g.packed[POSITION], s.vertexCount)),
+  });
+}
+
+// Per unorm16 position stream (its packed bytes): the least and greatest code of each component.
+const codeExtremes = new WeakMap();
+
+/**
+ * Whether a sharing submesh's positions (unorm16, its own transform over its source's codes) are
+ * all finite, as the invariants require, without computing them: offset + scale * q / 65535 grows
+ * with q (scale >= 0), so only each component's extreme codes can round to an infinite float32.
+ */
+export function sharedPositionsFinite(s) {
+  const g = s.geometry, packed = g.packed[POSITION];
+  let extremes = codeExtremes.get(packed);
+  if (!extremes) {
+    extremes = [[65535, 65535, 65535], [0, 0, 0]];
+    const dv = new DataView(packed.buffer, packed.byteOffset, packed.byteLength);
+    for (let v = 0; v < s.vertexCount; ++v)
+      for (let k = 0; k < 3; ++k) {
+        const q = dv.getUint16(8 * v + 2 * k, true);
+        extremes[0][k] = Math.min(extremes[0][k], q);
+        extremes[1][k] = Math.max(extremes[1][k], q);
+      }
+    codeExtremes.set(packed, extremes);
+  }
+  return extremes.every((codes) => codes.every((q, k) => Number.isFinite(Math.fround(g.positionOffset[k] + g.positionScale * (q / 65535)))));
+}
+
 /** A u16 submesh's decoded indices as Uint16Array (after validation: every index < 65535). */
 export function narrowIndices(s) {
   if (s.indexSize === 2 && s.indices instanceof Uint32Array) s.indices = Uint16Array.from(s.indices);

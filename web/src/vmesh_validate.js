@@ -2,6 +2,7 @@
 // formats/src/vmesh_model.cpp's validate(), each error located at the offending record.
 import {fail} from './errors.js';
 import {halfIsFinite} from './half.js';
+import {sharedPositionsFinite} from './vmesh_geometry.js';
 
 const KNOWN_VARIANT_BITS = 31;
 const allFinite = (values) => {
@@ -56,13 +57,20 @@ export function validateMesh(mesh, at) {
     if (i < node.firstSubmesh || i >= node.firstSubmesh + node.submeshCount) bad('BadReference', 'is not in the submesh range of its node');
     if (s.material >= mesh.materials.length) bad('BadReference', `material ${s.material} does not exist`);
     if (s.vertexCount === 0) bad('BadValue', 'has no vertices');
-    s.attributes.forEach((stream, a) => {
+    // A sharing submesh's arrays are its (earlier, checked) source's, of the same vertex count, so
+    // they pass again; but for its own unorm16 positions, checked without computing them.
+    const source = s.geometrySource >= 0 ? mesh.submeshes[s.geometrySource] : null;
+    (source ?? s).attributes.forEach((stream, a) => {
       if (!stream) return;
+      if (source) {
+        if (a === 0 && s.geometry.formats[0] === 1 && !sharedPositionsFinite(s)) bad('BadValue', `${ATTR[a]} stream holds NaN or Inf`);
+        return;
+      }
       if (stream.length !== s.vertexCount * COMP[a])
         bad('BadValue', `${ATTR[a]} stream has ${stream.length} floats, expected ${s.vertexCount} x ${COMP[a]}`);
       if (!allFinite(stream)) bad('BadValue', `${ATTR[a]} stream holds NaN or Inf`);
     });
-    if (!s.attributes[0]) bad('BadValue', 'has no position stream');
+    if (!(source ?? s).attributes[0]) bad('BadValue', 'has no position stream');
     if ((s.variantBits & ~KNOWN_VARIANT_BITS) !== 0) bad('BadValue', 'unknown variant bits set');
     const want = deriveVariant(mesh, s);
     if (s.variantBits !== want) bad('BadValue', `variant bits ${s.variantBits} do not match its textures, instances and morphs (${want})`);
@@ -72,7 +80,7 @@ export function validateMesh(mesh, at) {
     if (s.indexSize === 2 && s.vertexCount > 65535) bad('BadValue', 'u16 indices need at most 65535 vertices');
     if (s.indices.length === 0 || s.indices.length % 3 !== 0) bad('BadValue', `index count ${s.indices.length} is not a positive multiple of 3`);
     const ix = s.indices, vc = s.vertexCount;
-    for (let k = 0; k < ix.length; ++k)
+    for (let k = 0; !source && k < ix.length; ++k)
       if (ix[k] >= vc) bad('BadReference', `index ${k} is ${ix[k]}, but the submesh has ${vc} vertices`);
     s.textures.forEach((tex, t) => {
       if (tex === -1) return;

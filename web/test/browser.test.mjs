@@ -4,7 +4,10 @@
 //     stream the JavaScript builds is vpreview --stream's, byte for byte, and the WebGL2 frame
 //     agrees with the EGL one within PSNR_MIN dB (128x128; a few scenes have their own floor);
 //   - damaged .vmesh, .venv and ltc.bin files fail in the browser with vinspect --verify's codes
-//     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all);
+//     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all),
+//     and every WebP chunk-header field of a file of each layout at each bound, decoded here;
+//   - a file of ~1400 records sharing one submesh's geometry, one past the 4 GiB bound: refused
+//     as in C++ (kMaxSharedDecodedBytes) without decoding the shared geometry again;
 //   - a context loss forced with WEBGL_lose_context: the next frame equals the one before.
 // Environment (ctest sets it): VERVE_BIN, VERVE_SOURCE_DIR, VERVE_CORPUS_DIR, VERVE_WORK_DIR,
 // VERVE_SHADERS; VERVE_WRITE_WEB_PNG=1 keeps the WebGL2 images beside the EGL ones.
@@ -20,8 +23,10 @@ import {previewInPage} from '../tools/page_preview.mjs';
 import {psnr, readPng, writePng} from '../tools/png.mjs';
 import {startServer} from '../tools/server.mjs';
 
-import {chunksOf, mutations, rehash} from './mutations.js';
-import {compile, corpusModels, eglRender, ensureDir, lighting, sampleCases, tools, webglConfig} from './scenes.mjs';
+import {readAny} from '../src/read_any.js';
+
+import {chunksOf, mutations, rehash, repeatLastSharingSubmesh, sharingRecordsWithinBound, webpHeaderMutations} from './mutations.js';
+import {compile, corpusModels, eglRender, ensureDir, lighting, sampleCases, sharedGridSample, tools, verifyAllWithVinspect, webglConfig, webpLayoutsSample} from './scenes.mjs';
 
 // Measured on SwiftShader against Mesa llvmpipe, 128x128 (docs/web.md, "Agreement"): 39..62 dB,
 // except the 256 small cubes of instanced_grid at a distance (33.5 dB: the two rasterisers' edge
@@ -106,33 +111,48 @@ test('option errors found after loading: the same code, message and exit code as
   }
 });
 
+/** Reads (and decodes) each case ({bytes}) in the page: [{code, offset} or {code: 'ok'}]. */
+const readDamagedInPage = (cases) =>
+    page.evaluate(async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), cases.map((m) => Buffer.from(m.bytes).toString('base64')));
+
 test('damaged files fail in the browser with vinspect --verify codes and offsets', async () => {
   const dir = mkdtempSync(path.join(work, 'damaged-'));
   try {
     for (const file of [cases[0].model, lights.venv, lights.ltc, path.join(work, 'morph_cube.vmesh')]) {
       const every = mutations(new Uint8Array(readFileSync(file)));
       const all = every.filter((_, i) => i % Math.ceil(every.length / 60) === 0);
-      const names = all.map((m, i) => {
-        const p = path.join(dir, `case${i}${path.extname(file)}`);
-        writeFileSync(p, m.bytes);
-        return p;
-      });
-      const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@"; done';
-      const want = execFileSync('sh', ['-c', script, t.vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26})
-                       .split('@@\n')
-                       .slice(0, all.length)
-                       .map((text) => {
-                         const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
-                         return m ? {code: m[1], offset: Number(m[2])} : {code: 'ok'};
-                       });
-      const got = await page.evaluate(
-          async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), all.map((m) => Buffer.from(m.bytes).toString('base64')));
+      const want = verifyAllWithVinspect(t.vinspect, all, dir, path.extname(file));
+      const got = await readDamagedInPage(all);
       all.forEach((m, i) => assert.deepEqual(got[i], want[i], `${path.basename(file)}: ${m.name}`));
       assert.ok(all.length >= 40);
     }
   } finally {
     rmSync(dir, {recursive: true, force: true});
   }
+});
+
+// Node's readers test checks these cases up to the decode; here each is decoded too (Chromium's
+// libwebp), so a header the checks pass and the decoder refuses is compared as well.
+test('every WebP chunk-header field at each bound (not sampled) fails in the page as in vinspect --verify', async () => {
+  const good = new Uint8Array(readFileSync(compile(t, webpLayoutsSample(env('VERVE_SOURCE_DIR'), work), path.join(work, 'webp_layouts.vmesh'))));
+  const cases = webpHeaderMutations(good);
+  const dir = mkdtempSync(path.join(work, 'webp-headers-'));
+  try {
+    const want = verifyAllWithVinspect(t.vinspect, cases, dir, '.vmesh');
+    const got = await readDamagedInPage(cases);
+    cases.forEach((m, i) => assert.deepEqual(got[i], want[i], m.name));
+    assert.ok(cases.length > 200);
+  } finally {
+    rmSync(dir, {recursive: true, force: true});
+  }
+});
+
+test('a file of many records sharing one large submesh: the one past the 4 GiB bound fails in the page as in C++', async () => {
+  const good = new Uint8Array(readFileSync(compile(t, sharedGridSample(work), path.join(work, 'shared_grid.vmesh'), ['--keep-nodes'])));
+  const over = repeatLastSharingSubmesh(good, 1 + sharingRecordsWithinBound(readAny(good).model.submeshes[0]));
+  const subm = chunksOf(over).find((c) => c.type === 'SUBM');
+  const [got] = await readDamagedInPage([{bytes: over}]);
+  assert.deepEqual(got, {code: 'BadValue', offset: subm.offset + subm.size - 128 + 88});
 });
 
 test('webp levels decoded in the page equal those of the C++ decoder (vinspect --textures), mips regenerated', async () => {
@@ -172,8 +192,7 @@ test('a damaged webp level (behind valid checksums) fails in the page as in vins
   const v = spawnSync(t.vinspect, ['--verify', where], {encoding: 'utf8'});
   const m = /error\[(\w+)\]: byte (\d+)/.exec(v.stderr + v.stdout);
   assert.ok(m, v.stderr);
-  const got = await page.evaluate(
-      async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), [Buffer.from(bad).toString('base64')]);
+  const got = await readDamagedInPage([{bytes: bad}]);
   assert.deepEqual(got[0], {code: m[1], offset: Number(m[2])});
   assert.equal(got[0].offset, texd.offset + 16);
 });

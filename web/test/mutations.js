@@ -210,3 +210,56 @@ export function webpHeaderMutations(good) {
   }
   return out;
 }
+
+/** `good` with some chunk payloads replaced ({TYPE: bytes}), laid out and hashed as a writer does. */
+export function rebuildContainer(good, payloads) {
+  const chunks = chunksOf(good), tableEnd = 32 + 32 * chunks.length;
+  let end = align16(tableEnd);
+  const placed = chunks.map((c) => {
+    const bytes = payloads[c.type] ?? good.subarray(c.offset, c.offset + c.size), offset = end;
+    end = align16(offset + bytes.length);
+    return {c, bytes, offset};
+  });
+  const out = new Uint8Array(end), dv = new DataView(out.buffer);
+  out.set(good.subarray(0, tableEnd));
+  dv.setBigUint64(16, BigInt(end), true);
+  for (const {c, bytes, offset} of placed) {
+    out.set(bytes, offset);
+    dv.setBigUint64(c.entryAt + 8, BigInt(offset), true);
+    dv.setBigUint64(c.entryAt + 16, BigInt(bytes.length), true);
+  }
+  return rehash(out);
+}
+
+/**
+ * A vmesh 1.2 file whose last submesh shares geometry (and is its node's only one), with that
+ * SUBM record and its VENC record repeated to `copies` in all, the node's range grown to match:
+ * a few hundred bytes a copy, each asking a reader that decodes shared geometry again for the
+ * whole decoded source.
+ */
+export function repeatLastSharingSubmesh(good, copies) {
+  const chunks = Object.fromEntries(chunksOf(good).map((c) => [c.type, good.subarray(c.offset, c.offset + c.size)]));
+  const last = chunks.SUBM.length - 128, dv = (b) => new DataView(b.buffer, b.byteOffset, b.byteLength);
+  const node = dv(chunks.SUBM).getUint32(last, true);
+  if (dv(chunks.SUBM).getUint32(last + 88, true) === 0) throw new Error('the last submesh does not share geometry');
+  const repeat = (payload) => {
+    const out = new Uint8Array(payload.length + (copies - 1) * 128);
+    out.set(payload);
+    for (let k = 1; k < copies; ++k) out.set(payload.subarray(payload.length - 128), payload.length + (k - 1) * 128);
+    return out;
+  };
+  const nodes = chunks.NODE.slice();
+  if (dv(nodes).getUint32(node * 48 + 32, true) !== last / 128 || dv(nodes).getUint32(node * 48 + 36, true) !== 1)
+    throw new Error('the last submesh is not its node\'s only one');
+  dv(nodes).setUint32(node * 48 + 36, copies, true);
+  return rebuildContainer(good, {NODE: nodes, SUBM: repeat(chunks.SUBM), VENC: repeat(chunks.VENC)});
+}
+
+/**
+ * How many records may share `source`'s geometry before what C++ decodes again for them (u32
+ * indices and float32 streams each, vmesh.md "Invariants") exceeds 4 GiB; one more is refused.
+ */
+export function sharingRecordsWithinBound(source) {
+  const floats = [3, 3, 4, 2, 2, 4].reduce((n, c, a) => n + (source.attributes[a] ? c : 0), 0);
+  return Math.floor(2 ** 32 / (4 * (source.indices.length + source.vertexCount * floats)));
+}

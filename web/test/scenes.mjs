@@ -104,6 +104,53 @@ export function verifyAllWithVinspect(vinspect, cases, dir, ext) {
   });
 }
 
+/**
+ * A 255 x 255 vertex grid (positions, normals, uvs; u32 indices, 387096 of them) and a copy of it
+ * 1000 units higher, on nodes of their own: compiled with --keep-nodes, the copy shares the grid's
+ * geometry (integer positions: the translated copy quantises to the same codes). Each sharing
+ * record asks a reader that decodes shared geometry again for ~3.6 MB. Returns the .gltf's path.
+ */
+export function sharedGridSample(work) {
+  const n = 255, vertices = n * n, triangles = 2 * (n - 1) * (n - 1);
+  const positions = new Float32Array(3 * vertices), normals = new Float32Array(3 * vertices), uvs = new Float32Array(2 * vertices);
+  for (let j = 0; j < n; ++j)
+    for (let i = 0; i < n; ++i) {
+      const v = j * n + i;
+      positions.set([i, j, (i * j) % 7], 3 * v);
+      normals.set([0, 0, 1], 3 * v);
+      uvs.set([i / (n - 1), j / (n - 1)], 2 * v);
+    }
+  const indices = new Uint32Array(3 * triangles);
+  let k = 0;
+  for (let j = 0; j + 1 < n; ++j)
+    for (let i = 0; i + 1 < n; ++i) {
+      const v = j * n + i;
+      indices.set([v, v + 1, v + n, v + 1, v + n + 1, v + n], k);
+      k += 6;
+    }
+  const parts = [positions, normals, uvs, indices];
+  const buffer = Buffer.concat(parts.map((p) => Buffer.from(p.buffer)));
+  let offset = 0;
+  const views = parts.map((p) => ({buffer: 0, byteOffset: (offset += p.byteLength) - p.byteLength, byteLength: p.byteLength}));
+  const accessor = (view, count, type, componentType, extra = {}) => ({bufferView: view, count, type, componentType, ...extra});
+  const primitive = {attributes: {POSITION: 0, NORMAL: 1, TEXCOORD_0: 2}, indices: 3, material: 0};
+  const gltf = {
+    asset: {version: '2.0'},
+    buffers: [{byteLength: buffer.length, uri: `data:application/octet-stream;base64,${buffer.toString('base64')}`}],
+    bufferViews: views,
+    accessors: [accessor(0, vertices, 'VEC3', 5126, {min: [0, 0, 0], max: [n - 1, n - 1, 6]}), accessor(1, vertices, 'VEC3', 5126), accessor(2, vertices, 'VEC2', 5126),
+      accessor(3, 3 * triangles, 'SCALAR', 5125)],
+    materials: [{name: 'grid', pbrMetallicRoughness: {baseColorFactor: [0.8, 0.8, 0.8, 1]}}],
+    meshes: [{name: 'grid', primitives: [primitive]}, {name: 'gridCopy', primitives: [primitive]}],
+    nodes: [{name: 'grid', mesh: 0}, {name: 'gridAbove', mesh: 1, translation: [0, 0, 1000]}],
+    scenes: [{nodes: [0, 1]}],
+    scene: 0,
+  };
+  const file = path.join(ensureDir(path.join(work, 'shared_grid')), 'shared_grid.gltf');
+  writeFileSync(file, JSON.stringify(gltf));
+  return file;
+}
+
 /** Compiles `src` to `out` with gl_asset_gen, its default encodings unless `flags` say (errors: its stderr). */
 export function compile(t, src, out, flags = []) {
   execFileSync(t.gl_asset_gen, [src, '-o', out, ...flags], {stdio: 'pipe'});
