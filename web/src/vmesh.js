@@ -3,7 +3,9 @@
 // formats/src/vmesh_read.cpp and vmesh_model.cpp, so a bad file fails with the same code at the
 // same byte offset as `vinspect --verify`.
 //
-// vmesh 1.2 adds shared texture data (a TEXR record pointing at an earlier texture's data).
+// vmesh 1.2 adds shared texture data (a TEXR record pointing at an earlier texture's data) and
+// shared geometry (a SUBM record using an earlier submesh's streams): both decoded once here, the
+// sharing record given the owner's arrays, within C++'s bound on what sharing may repeat.
 // vmesh 1.1: the raw layout reads exactly as in C++; compact geometry (VENC: unorm16/oct
 // streams, meshopt coding) is decoded here by vmesh_geometry.js, with C++'s checks; png/webp
 // texture levels are checked here (directory, layout, PNG header) and decoded at upload

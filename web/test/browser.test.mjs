@@ -113,7 +113,8 @@ test('option errors found after loading: the same code, message and exit code as
 
 /** Reads (and decodes) each case ({bytes}) in the page: [{code, offset} or {code: 'ok'}]. */
 const readDamagedInPage = (cases) =>
-    page.evaluate(async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64), cases.map((m) => Buffer.from(m.bytes).toString('base64')));
+    page.evaluate(async (b64) => (await import('/test/browser_checks.js')).readDamaged(b64),
+                  cases.map((m) => Buffer.from(m.bytes).toString('base64')));
 
 test('damaged files fail in the browser with vinspect --verify codes and offsets', async () => {
   const dir = mkdtempSync(path.join(work, 'damaged-'));
@@ -131,8 +132,21 @@ test('damaged files fail in the browser with vinspect --verify codes and offsets
   }
 });
 
+// Whether a WebP file's chunks tile its RIFF exactly, as the container spec lays them out: the
+// RIFF ends where the file does, the padded chunks end where the RIFF does, one VP8X at most.
+function webpTilesExactly(b, at) {
+  const dv = new DataView(b.buffer, b.byteOffset, b.byteLength), end = at + 8 + dv.getUint32(at + 4, true);
+  let c = at + 12, vp8x = 0;
+  for (; c + 8 <= end; c += 8 + dv.getUint32(c + 4, true) + (dv.getUint32(c + 4, true) & 1))
+    vp8x += String.fromCharCode(...b.subarray(c, c + 4)) === 'VP8X';
+  return c === end && vp8x <= 1;
+}
+
 // Node's readers test checks these cases up to the decode; here each is decoded too (Chromium's
-// libwebp), so a header the checks pass and the decoder refuses is compared as well.
+// libwebp, through its demuxer), so a header the checks pass and the decoder refuses is compared
+// as well. Known difference (docs/web.md, "png and webp levels"): C++'s WebPDecode also decodes a
+// file whose chunks do not tile its RIFF exactly (a VP8/VP8L chunk or the RIFF a byte or two
+// short, a second VP8X); Chromium refuses those (BadValue at the file's first byte here).
 test('every WebP chunk-header field at each bound (not sampled) fails in the page as in vinspect --verify', async () => {
   const good = new Uint8Array(readFileSync(compile(t, webpLayoutsSample(env('VERVE_SOURCE_DIR'), work), path.join(work, 'webp_layouts.vmesh'))));
   const cases = webpHeaderMutations(good);
@@ -140,7 +154,11 @@ test('every WebP chunk-header field at each bound (not sampled) fails in the pag
   try {
     const want = verifyAllWithVinspect(t.vinspect, cases, dir, '.vmesh');
     const got = await readDamagedInPage(cases);
-    cases.forEach((m, i) => assert.deepEqual(got[i], want[i], m.name));
+    const stricter = (m, g, w) => w.code === 'ok' && g.code === 'BadValue' && g.offset === m.webpAt && !webpTilesExactly(m.bytes, m.webpAt);
+    const differ = cases.map((m, i) => [m, got[i], want[i]]).filter(([, g, w]) => JSON.stringify(g) !== JSON.stringify(w));
+    const unexplained = differ.filter((d) => !stricter(...d));
+    assert.deepEqual(unexplained.map(([m, g, w]) => `${m.name}: page ${JSON.stringify(g)}, vinspect ${JSON.stringify(w)}`), []);
+    measured.push(`webp header cases: ${cases.length}, ${differ.length} refused only by Chromium's stricter decoder`);
     assert.ok(cases.length > 200);
   } finally {
     rmSync(dir, {recursive: true, force: true});

@@ -196,9 +196,11 @@ export function webpHeaderMutations(good) {
       if (chunk === 'VP8 ' && size >= 10) {
         const frameTag = good[p] | (good[p + 1] << 8) | (good[p + 2] << 16);
         const withPartition = (n) => (frameTag & 0x1f) | (n << 5);
-        for (const [what, value] of [['key-frame bit set', frameTag | 1], ['show bit cleared', frameTag & ~0x10], ['profile 4', (frameTag & ~0xe) | 8],
-          ...[0, size - 11, size - 10, size - 9, size - 1, size].map((n) => [`first partition ${n} bytes`, withPartition(n)])])
-          if (value !== frameTag && value >= 0 && value < 1 << 24) add(`VP8 frame tag: ${what}`, (d, b) => b.set([value & 255, (value >> 8) & 255, (value >> 16) & 255], p));
+        const edits = [['key-frame bit set', frameTag | 1], ['show bit cleared', frameTag & ~0x10], ['profile 4', (frameTag & ~0xe) | 8],
+          ...[0, size - 11, size - 10, size - 9, size - 1, size].map((n) => [`first partition ${n} bytes`, withPartition(n)])];
+        for (const [what, value] of edits)
+          if (value !== frameTag && value >= 0 && value < 1 << 24)
+            add(`VP8 frame tag: ${what}`, (d, b) => b.set([value & 255, (value >> 8) & 255, (value >> 16) & 255], p));
         add('VP8 start code damaged', (d, b) => (b[p + 4] ^= 1));
       }
       if (chunk === 'VP8L' && size >= 5) {

@@ -138,8 +138,10 @@ export function sharedGridSample(work) {
     asset: {version: '2.0'},
     buffers: [{byteLength: buffer.length, uri: `data:application/octet-stream;base64,${buffer.toString('base64')}`}],
     bufferViews: views,
-    accessors: [accessor(0, vertices, 'VEC3', 5126, {min: [0, 0, 0], max: [n - 1, n - 1, 6]}), accessor(1, vertices, 'VEC3', 5126), accessor(2, vertices, 'VEC2', 5126),
-      accessor(3, 3 * triangles, 'SCALAR', 5125)],
+    accessors: [
+      accessor(0, vertices, 'VEC3', 5126, {min: [0, 0, 0], max: [n - 1, n - 1, 6]}), accessor(1, vertices, 'VEC3', 5126),
+      accessor(2, vertices, 'VEC2', 5126), accessor(3, 3 * triangles, 'SCALAR', 5125)
+    ],
     materials: [{name: 'grid', pbrMetallicRoughness: {baseColorFactor: [0.8, 0.8, 0.8, 1]}}],
     meshes: [{name: 'grid', primitives: [primitive]}, {name: 'gridCopy', primitives: [primitive]}],
     nodes: [{name: 'grid', mesh: 0}, {name: 'gridAbove', mesh: 1, translation: [0, 0, 1000]}],

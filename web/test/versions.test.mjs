@@ -172,7 +172,8 @@ test('many records sharing one large submesh read in bounded memory; the record 
   assert.ok(grown < 64 << 20, `reading grew array buffers by ${grown >> 20} MB`);
   // One more record: refused where C++ stops (the bound's code at the record's geometry_source).
   const over = repeatLastSharingSubmesh(good, allowed + 1), subm = chunksOf(over).find((c) => c.type === 'SUBM');
-  assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === subm.offset + 128 * (allowed + 1) + 88 && /4 GiB/.test(e.message));
+  const at = subm.offset + 128 * (allowed + 1) + 88;
+  assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === at && /4 GiB/.test(e.message));
 });
 
 test('the default compile (meshopt geometry, webp levels) reads; its webp files are kept for the browser', () => {
