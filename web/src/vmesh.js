@@ -244,7 +244,7 @@ export function readVmesh(input) {
     const count = recordCount(texr, TEXTURE_SIZE);
     if (count === 0) fail('BadLayout', texr.offset, 'TEXR is present but empty');
     let cursor = 0;
-    const regions = [], ranges = [];
+    const regions = [], ranges = [], owners = new Map();
     for (let i = 0; i < count; ++i) {
       const v = texr.view, at = i * TEXTURE_SIZE, fileAt = texr.offset + at;
       const content = v.getUint32(at + 16, true);
@@ -271,12 +271,13 @@ export function readVmesh(input) {
         fail('BadValue', fileAt, `texture ${i} has size ${t.width}x${t.height} with ${mipCount} mips`);
       ranges.push([dataOffset, dataSize]);
       if (dataOffset !== align16(cursor) && file.minor >= MINOR_SHARED) {
-        shareTextureData(mesh.textures, ranges, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
+        shareTextureData(mesh.textures, ranges, owners, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
         sharedBytes.add(decodedTextureBytes(t), fileAt + 40, `texture ${i}`);
         mesh.textures.push(t);
         continue;
       }
       t.sharesDataOf = -1;
+      if (!owners.has(dataOffset)) owners.set(dataOffset, i);
       cursor = align16(cursor);
       if (t.encoding !== 1) {
         if (file.minor === 0 || (t.encoding !== 2 && t.encoding !== 3))
@@ -426,12 +427,16 @@ function checkSharedGeometry(file, mesh, stored, submChunk) {
  * A 1.2 TEXR record whose data range is an earlier texture's (vmesh_read.cpp: share_texture_data,
  * same checks, codes and offsets): the first earlier texture with exactly this range, not itself
  * sharing, with equal size, mip count, encoding, content and stored levels. `t` takes its levels.
+ * `owners` maps each texture that stores its own data to its index by data offset: the first such
+ * texture with an offset is the only one (each starts past the previous one's data). A lookup, not
+ * C++'s scan of the earlier records, which is quadratic where many sharing records of one owner
+ * precede another owner's.
  */
-function shareTextureData(earlier, ranges, index, t, mipCount, storedLevels, dataOffset, dataSize, at) {
+function shareTextureData(earlier, ranges, owners, index, t, mipCount, storedLevels, dataOffset, dataSize, at) {
   const name = `texture ${index}`;
-  for (let j = 0; j < earlier.length; ++j) {
+  const j = owners.get(dataOffset);
+  if (j !== undefined) {
     const e = earlier[j];
-    if (e.sharesDataOf >= 0 || ranges[j][0] !== dataOffset) continue;
     const of = `${name} shares texture ${j}'s data`;
     if (ranges[j][1] !== dataSize) fail('BadLayout', at + 40, `${of} but not its data size`);
     if (e.width !== t.width || e.height !== t.height) fail('BadValue', at, `${of} but not its size`);

@@ -233,6 +233,20 @@ export function rebuildContainer(good, payloads) {
   return rehash(out);
 }
 
+/** A record chunk's payload with its last `size`-byte record repeated to `copies` in all. */
+function repeatLastRecord(payload, size, copies) {
+  const out = new Uint8Array(payload.length + (copies - 1) * size);
+  out.set(payload);
+  for (let k = 1; k < copies; ++k) out.set(payload.subarray(payload.length - size), payload.length + (k - 1) * size);
+  return out;
+}
+
+/** A vmesh 1.2 file whose last texture shares data, with that TEXR record repeated to `copies` in all. */
+export function repeatLastSharingTexture(good, copies) {
+  const texr = chunksOf(good).find((c) => c.type === 'TEXR');
+  return rebuildContainer(good, {TEXR: repeatLastRecord(good.subarray(texr.offset, texr.offset + texr.size), 48, copies)});
+}
+
 /**
  * A vmesh 1.2 file whose last submesh shares geometry (and is its node's only one), with that
  * SUBM record and its VENC record repeated to `copies` in all, the node's range grown to match:
@@ -244,12 +258,7 @@ export function repeatLastSharingSubmesh(good, copies) {
   const last = chunks.SUBM.length - 128, dv = (b) => new DataView(b.buffer, b.byteOffset, b.byteLength);
   const node = dv(chunks.SUBM).getUint32(last, true);
   if (dv(chunks.SUBM).getUint32(last + 88, true) === 0) throw new Error('the last submesh does not share geometry');
-  const repeat = (payload) => {
-    const out = new Uint8Array(payload.length + (copies - 1) * 128);
-    out.set(payload);
-    for (let k = 1; k < copies; ++k) out.set(payload.subarray(payload.length - 128), payload.length + (k - 1) * 128);
-    return out;
-  };
+  const repeat = (payload) => repeatLastRecord(payload, 128, copies);
   const nodes = chunks.NODE.slice();
   if (dv(nodes).getUint32(node * 48 + 32, true) !== last / 128 || dv(nodes).getUint32(node * 48 + 36, true) !== 1)
     throw new Error('the last submesh is not its node\'s only one');

@@ -6,8 +6,9 @@
 //     readVmesh / decodeTextures return, byte for byte;
 //   - a 1.2 .vmesh whose textures share data (one image, two samplers): the same, and the shared
 //     levels and geometry decoded once;
-//   - a hostile 1.2 .vmesh: ~1400 records sharing one 65025-vertex submesh, read in bounded
-//     memory, and one record more refused at the 4 GiB bound (kMaxSharedDecodedBytes) as in C++;
+//   - hostile 1.2 files: ~1400 records sharing one 65025-vertex submesh, read in bounded memory,
+//     and one record more refused at the 4 GiB bound (kMaxSharedDecodedBytes) as in C++; ~195000
+//     records sharing one texture's data, refused at the bound;
 //   - the default compile (webp levels) reads, its files kept for the browser's decoder;
 //   - a 1.2 .venv: ENVX read, the runtime's max lod and DFG choice, and the DFG table the renderer
 //     integrates equal to the one gen_demo_hdr stores (formats/dfg.cpp).
@@ -25,7 +26,7 @@ import {ATTRIBUTES, readVmesh} from '../src/vmesh.js';
 import {decodeTextures} from '../src/decoders.js';
 import {readPng, readPngBytes} from '../tools/png.mjs';
 
-import {chunksOf, repeatLastSharingSubmesh, sharingRecordsWithinBound} from './mutations.js';
+import {chunksOf, repeatLastSharingSubmesh, repeatLastSharingTexture, sharingRecordsWithinBound} from './mutations.js';
 import {compile, ensureDir, lighting, RAW_LAYOUT_FLAGS, sharedGridSample, sharedTextureSample, tools} from './scenes.mjs';
 
 const t = tools(process.env.VERVE_BIN);
@@ -173,6 +174,19 @@ test('many records sharing one large submesh read in bounded memory; the record 
   // One more record: refused where C++ stops (the bound's code at the record's geometry_source).
   const over = repeatLastSharingSubmesh(good, allowed + 1), subm = chunksOf(over).find((c) => c.type === 'SUBM');
   const at = subm.offset + 128 * (allowed + 1) + 88;
+  assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === at && /4 GiB/.test(e.message));
+});
+
+test('~195000 records sharing one texture\'s data: the one past the 4 GiB bound is BadValue at its data_size', () => {
+  const file = compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png', '--keep-nodes']);
+  const good = new Uint8Array(readFileSync(file)), textures = readVmesh(good).textures, last = textures[textures.length - 1];
+  assert.ok(textures.filter((x) => x.sharesDataOf >= 0).length === 1 && last.sharesDataOf >= 0);
+  // What C++ copies per sharing record: every level's RGBA8 texels and the stored files.
+  let perRecord = last.files.reduce((n, f) => n + f.bytes.length, 0);
+  for (let l = 0; l < last.mipCount; ++l) perRecord += 4 * Math.max(1, last.width >> l) * Math.max(1, last.height >> l);
+  const allowed = Math.floor(2 ** 32 / perRecord);
+  const over = repeatLastSharingTexture(good, allowed + 1), texr = chunksOf(over).find((c) => c.type === 'TEXR');
+  const at = texr.offset + 48 * (textures.length - 1 + allowed) + 40;
   assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === at && /4 GiB/.test(e.message));
 });
 
