@@ -6,6 +6,8 @@ import {execFileSync} from 'node:child_process';
 import {chmodSync, cpSync, existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync} from 'node:fs';
 import path from 'node:path';
 
+import {writePng} from '../tools/png.mjs';
+
 export function tools(bin) {
   const t = {};
   for (const name of ['gl_asset_gen', 'vinspect', 'vpreview', 'gen_demo_hdr', 'ltc_fit']) {
@@ -45,6 +47,108 @@ export function sharedTextureSample(sourceDir, work) {
   gltf.nodes.push({mesh: gltf.meshes.length - 1, name: 'BaseOnlyCubeAbove', translation: [0.8, 2, 0]});
   gltf.scenes[0].nodes.push(gltf.nodes.length - 1);
   const file = path.join(dir, 'shared.gltf');
+  writeFileSync(file, JSON.stringify(gltf));
+  return file;
+}
+
+/**
+ * sample-inputs/mixed_materials.gltf with noisy base colour maps, so that its WebP files have each
+ * chunk layout libwebp writes: an opaque one (lossy: "VP8 "), one with varying alpha on a BLEND
+ * material (lossy with alpha: "VP8X ALPH VP8 "), and the sample's flat data maps (lossless:
+ * "VP8L"). Deterministic (an LCG); written into `work`/webp_layouts; returns the .gltf's path.
+ */
+export function webpLayoutsSample(sourceDir, work) {
+  const src = path.join(sourceDir, 'sample-inputs'), dir = ensureDir(path.join(work, 'webp_layouts'));
+  cpSync(path.join(src, 'textures'), path.join(dir, 'textures'), {recursive: true});
+  cpSync(path.join(src, 'mixed_materials.bin'), path.join(dir, 'mixed_materials.bin'));
+  let seed = 7;
+  const noise = (alpha) => {
+    const rgba = new Uint8Array(64 * 64 * 4);
+    for (let i = 0; i < rgba.length; ++i) {
+      seed = (Math.imul(seed, 1103515245) + 12345) >>> 0;
+      rgba[i] = i % 4 === 3 && !alpha ? 255 : seed >>> 24;
+    }
+    return {width: 64, height: 64, rgba};
+  };
+  writePng(path.join(dir, 'textures', 'noise_opaque.png'), noise(false));
+  writePng(path.join(dir, 'textures', 'noise_alpha.png'), noise(true));
+  const gltf = JSON.parse(readFileSync(path.join(src, 'mixed_materials.gltf'), 'utf8'));
+  gltf.images[0].uri = 'textures/noise_opaque.png';
+  gltf.images.push({uri: 'textures/noise_alpha.png'});
+  gltf.textures.push({sampler: 0, source: gltf.images.length - 1});
+  gltf.materials[1].pbrMetallicRoughness.baseColorTexture.index = gltf.textures.length - 1;
+  gltf.materials[1].alphaMode = 'BLEND';
+  const file = path.join(dir, 'webp_layouts.gltf');
+  writeFileSync(file, JSON.stringify(gltf));
+  return file;
+}
+
+/**
+ * `vinspect --verify` on every case ({name, bytes}, written into `dir` as case<i><ext>) in one
+ * shell loop (one process start per case, not one node child process each: that costs ~50 ms a
+ * case). Returns {code, offset} or {code: 'ok'} per case.
+ */
+export function verifyAllWithVinspect(vinspect, cases, dir, ext) {
+  const names = cases.map((c, i) => {
+    const file = path.join(dir, `case${i}${ext}`);
+    writeFileSync(file, c.bytes);
+    return file;
+  });
+  const script = 'for f in "$@"; do "$0" --verify "$f" 2>&1 >/dev/null; echo "@@$?"; done';
+  const out = execFileSync('sh', ['-c', script, vinspect, ...names], {encoding: 'utf8', maxBuffer: 1 << 26});
+  return out.split(/@@\d+\n/).slice(0, cases.length).map((text, i) => {
+    if (text.trim() === '') return {code: 'ok'};
+    const m = /error\[(\w+)\]: byte (\d+)/.exec(text);
+    if (!m) throw new Error(`vinspect printed no diagnostic for ${cases[i].name}: ${text}`);
+    return {code: m[1], offset: Number(m[2])};
+  });
+}
+
+/**
+ * A 255 x 255 vertex grid (positions, normals, uvs; u32 indices, 387096 of them) and a copy of it
+ * 1000 units higher, on nodes of their own: compiled with --keep-nodes, the copy shares the grid's
+ * geometry (integer positions: the translated copy quantises to the same codes). Each sharing
+ * record asks a reader that decodes shared geometry again for ~3.6 MB. Returns the .gltf's path.
+ */
+export function sharedGridSample(work) {
+  const n = 255, vertices = n * n, triangles = 2 * (n - 1) * (n - 1);
+  const positions = new Float32Array(3 * vertices), normals = new Float32Array(3 * vertices), uvs = new Float32Array(2 * vertices);
+  for (let j = 0; j < n; ++j)
+    for (let i = 0; i < n; ++i) {
+      const v = j * n + i;
+      positions.set([i, j, (i * j) % 7], 3 * v);
+      normals.set([0, 0, 1], 3 * v);
+      uvs.set([i / (n - 1), j / (n - 1)], 2 * v);
+    }
+  const indices = new Uint32Array(3 * triangles);
+  let k = 0;
+  for (let j = 0; j + 1 < n; ++j)
+    for (let i = 0; i + 1 < n; ++i) {
+      const v = j * n + i;
+      indices.set([v, v + 1, v + n, v + 1, v + n + 1, v + n], k);
+      k += 6;
+    }
+  const parts = [positions, normals, uvs, indices];
+  const buffer = Buffer.concat(parts.map((p) => Buffer.from(p.buffer)));
+  let offset = 0;
+  const views = parts.map((p) => ({buffer: 0, byteOffset: (offset += p.byteLength) - p.byteLength, byteLength: p.byteLength}));
+  const accessor = (view, count, type, componentType, extra = {}) => ({bufferView: view, count, type, componentType, ...extra});
+  const primitive = {attributes: {POSITION: 0, NORMAL: 1, TEXCOORD_0: 2}, indices: 3, material: 0};
+  const gltf = {
+    asset: {version: '2.0'},
+    buffers: [{byteLength: buffer.length, uri: `data:application/octet-stream;base64,${buffer.toString('base64')}`}],
+    bufferViews: views,
+    accessors: [
+      accessor(0, vertices, 'VEC3', 5126, {min: [0, 0, 0], max: [n - 1, n - 1, 6]}), accessor(1, vertices, 'VEC3', 5126),
+      accessor(2, vertices, 'VEC2', 5126), accessor(3, 3 * triangles, 'SCALAR', 5125)
+    ],
+    materials: [{name: 'grid', pbrMetallicRoughness: {baseColorFactor: [0.8, 0.8, 0.8, 1]}}],
+    meshes: [{name: 'grid', primitives: [primitive]}, {name: 'gridCopy', primitives: [primitive]}],
+    nodes: [{name: 'grid', mesh: 0}, {name: 'gridAbove', mesh: 1, translation: [0, 0, 1000]}],
+    scenes: [{nodes: [0, 1]}],
+    scene: 0,
+  };
+  const file = path.join(ensureDir(path.join(work, 'shared_grid')), 'shared_grid.gltf');
   writeFileSync(file, JSON.stringify(gltf));
   return file;
 }
