@@ -105,13 +105,16 @@ function uploadFloatTexture(gl, width, height, data, internal, type) {
 function uploadSubmesh(gl, s, mesh, instanceBuffer, source, bytes) {
   const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0};
   gl.bindVertexArray(g.vao);
-  s.attributes.forEach((stream, a) => {
-    if (!stream) {
+  // A sharing submesh's streams are its source's, so presence is read from the source's buffers:
+  // reading s.attributes[0] would dequantise the sharer's positions (a getter; vmesh.js) for nothing.
+  for (let a = 0; a < s.attributes.length; ++a) {
+    const stream = source ? null : s.attributes[a];
+    if (source ? !source.vbo[a] : !stream) {
       gl.disableVertexAttribArray(a);
-      return;
+      continue;
     }
     const format = s.geometry.formats[a], packed = s.geometry.packed[a];
-    if (source?.vbo[a]) {
+    if (source) {
       g.vbo[a] = source.vbo[a];
       gl.bindBuffer(gl.ARRAY_BUFFER, g.vbo[a]);
     } else {
@@ -124,7 +127,7 @@ function uploadSubmesh(gl, s, mesh, instanceBuffer, source, bytes) {
     const layout = attributeLayout(gl, a, format);
     gl.enableVertexAttribArray(a);
     gl.vertexAttribPointer(a, layout.size, layout.type, layout.normalized, streamStride(a, format), 0);
-  });
+  }
   const node = mesh.nodes[s.node];
   if (node.instanceCount > 0) {
     gl.bindBuffer(gl.ARRAY_BUFFER, instanceBuffer);
