@@ -58,6 +58,7 @@ verve_add_library(verve_gl_asset_gen gl_asset_gen
     src/geometry/triangle_order.cpp
     src/scene/skin.cpp
     src/output/compile.cpp
+    src/output/provenance.cpp
     src/geometry/submesh_merge.cpp
     src/output/report.cpp
     src/output/validation_report.cpp

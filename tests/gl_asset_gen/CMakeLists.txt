@@ -3,7 +3,7 @@
 verve_require_config(meshoptimizer libmeshoptimizer-dev)  # triangle_order_test compares with it
 verve_add_catch_test(gl_asset_gen_unit_tests LABEL unit
   SOURCES accessors_test.cpp primitives_test.cpp bake_transforms_test.cpp tangents_test.cpp
-          materials_test.cpp validate_test.cpp validate_skins_test.cpp textures_test.cpp texture_encode_test.cpp compile_test.cpp submesh_merge_test.cpp samples_test.cpp
+          materials_test.cpp validate_test.cpp validate_skins_test.cpp textures_test.cpp texture_encode_test.cpp compile_test.cpp submesh_merge_test.cpp samples_test.cpp output_revision_test.cpp
           robustness_test.cpp triangle_order_test.cpp spec_gloss_test.cpp
   LIBS verve::gl_asset_gen nlohmann_json::nlohmann_json meshoptimizer::meshoptimizer)
 

@@ -2,7 +2,6 @@
 #include "verve/gl_asset_gen/output/compile.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -446,28 +445,6 @@ struct Builder {
 };
 
 }  // namespace
-
-std::uint64_t options_hash(const Options& o) {
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](std::uint64_t v) {
-        for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
-    };
-    mix(o.max_texture_size);
-    mix(static_cast<std::uint64_t>(o.texture_codec));
-    mix(static_cast<std::uint64_t>(o.texture_quality));
-    mix(o.optimize ? 1 : 0);
-    mix(o.flatten_instances ? 1 : 0);
-    if (o.keep_submeshes) mix(0x6b73);  // mixed only when set: default outputs keep their hash
-    if (o.keep_nodes) mix(0x6b6e);
-    mix(o.morph_precision == MorphPrecision::F32 ? 1 : 0);
-    mix(o.morph_atlas_width);
-    mix(static_cast<std::uint64_t>(o.geometry.level));
-    const vmesh::QuantizeOptions& q = o.geometry.quantize;
-    for (std::uint32_t bits : {q.position_bits, q.normal_bits, q.tangent_bits, q.uv_bits, q.color_bits}) mix(bits);
-    mix(std::bit_cast<std::uint64_t>(q.position_budget));
-    mix(std::bit_cast<std::uint64_t>(q.uv_budget_texels));
-    return h;
-}
 
 // The pipeline after the structural checks; `check_model` runs vmesh::validate at the end (run()
 // leaves that to vmesh::write, which runs the same checks). `data_checks_passed` waits for the

@@ -1,4 +1,5 @@
-// The options of one gl_asset_gen compilation: an immutable value passed down every stage.
+// The options of one gl_asset_gen compilation: an immutable value passed down every stage. Each
+// either changes output bytes (and is in options_hash, output/provenance.h) or says it does not.
 #pragma once
 
 #include <cstdint>
@@ -62,8 +63,5 @@ struct Options {
     // Longest data: URI accepted, in characters (--max-data-uri).
     std::uint64_t max_data_uri = std::uint64_t{256} << 20;
 };
-
-// A stable hash of the options that change the output bytes (stored as provenance).
-std::uint64_t options_hash(const Options& options);
 
 }  // namespace verve::gl_asset_gen

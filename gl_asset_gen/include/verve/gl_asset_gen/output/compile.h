@@ -26,14 +26,12 @@
 #include "verve/gl_asset_gen/geometry/primitives.h"
 #include "verve/gl_asset_gen/load/load.h"
 #include "verve/gl_asset_gen/options.h"
+#include "verve/gl_asset_gen/output/provenance.h"
 #include "verve/gl_asset_gen/scene/instancing.h"
 #include "verve/gl_asset_gen/scene/morph.h"
 #include "verve/gl_asset_gen/textures/textures.h"
 
 namespace verve::gl_asset_gen {
-
-inline constexpr const char* kGeneratorName = "gl_asset_gen";
-inline constexpr const char* kGeneratorVersion = "0.1.0";
 
 struct CompileStats {
     std::uint64_t source_bytes = 0;  // the .gltf/.glb plus external buffers and images
