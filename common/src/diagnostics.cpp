@@ -34,11 +34,12 @@ void print(std::ostream& out, const Diagnostic& d) {
 }
 
 Diagnostic error(std::string code, std::string file, std::string message) {
-    Diagnostic d;
-    d.code = std::move(code);
-    d.file = std::move(file);
-    d.message = std::move(message);
-    return d;
+    return error(std::move(code), std::move(file), std::string(), std::move(message));
+}
+
+Diagnostic error(std::string code, std::string file, std::string pointer, std::string message) {
+    return Diagnostic{std::move(code),    Severity::Error, std::move(file),
+                      std::move(pointer), std::nullopt,    std::move(message)};
 }
 
 Diagnostic to_diagnostic(const Error& e, std::string_view tool) {
@@ -65,13 +66,13 @@ void Reporter::add(Diagnostic d) {
 }
 
 void Reporter::error(std::string code, std::string file, std::string pointer, std::string message) {
-    add(Diagnostic{std::move(code), Severity::Error, std::move(file), std::move(pointer), std::nullopt,
-                   std::move(message)});
+    add(diag::error(std::move(code), std::move(file), std::move(pointer), std::move(message)));
 }
 
 void Reporter::warning(std::string code, std::string file, std::string pointer, std::string message) {
-    add(Diagnostic{std::move(code), Severity::Warning, std::move(file), std::move(pointer), std::nullopt,
-                   std::move(message)});
+    Diagnostic d = diag::error(std::move(code), std::move(file), std::move(pointer), std::move(message));
+    d.severity = Severity::Warning;
+    add(std::move(d));
 }
 
 std::size_t Reporter::count(Severity s) const {

@@ -24,13 +24,18 @@ std::string_view error_code_name(ErrorCode code) {
 namespace verve::diag {
 
 Diagnostic from_format_error(const fmt::FormatError& error, std::string file) {
-    Diagnostic d;
-    d.code = std::string(fmt::error_code_name(error.code));
-    d.severity = Severity::Error;
-    d.file = std::move(file);
+    Diagnostic d = diag::error(std::string(fmt::error_code_name(error.code)), std::move(file), error.message);
     if (error.code != fmt::ErrorCode::IoError) d.offset = error.offset;
-    d.message = error.message;
     return d;
+}
+
+Error to_error(const fmt::FormatError& error, std::string file) {
+    const bool io = error.code == fmt::ErrorCode::IoError;
+    Error e = make_error(std::string(fmt::error_code_name(error.code)), error.message,
+                         io ? ExitCode::Io : ExitCode::InvalidInput);
+    e.file = std::move(file);
+    if (!io) e.offset = error.offset;
+    return e;
 }
 
 }  // namespace verve::diag

@@ -4,6 +4,7 @@
 // libpng reports errors by longjmp. The functions that call setjmp hold only trivially
 // destructible locals, and every buffer they write is allocated by their caller, so a longjmp
 // skips no destructor and leaks nothing.
+#include <array>
 #include <csetjmp>
 #include <cstdlib>
 #include <cstring>
@@ -162,11 +163,22 @@ fmt::Result<bool> check_png_data(std::span<const std::uint8_t> bytes, std::uint3
     return true;
 }
 
+// The PNG signature and the IHDR chunk (at offset 8: its length and type, then width and height,
+// big-endian, at bytes 16 and 20) of `bytes`: the size it declares, or BadValue at 0.
+fmt::Result<std::array<std::uint32_t, 2>> png_header_size(std::span<const std::uint8_t> bytes) {
+    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() < 33 || std::memcmp(bytes.data(), kSignature, 8) != 0 ||
+        std::memcmp(bytes.data() + 12, "IHDR", 4) != 0)
+        return fmt::make_error(fmt::ErrorCode::BadValue, 0, "not a PNG file (signature or IHDR missing)");
+    return std::array<std::uint32_t, 2>{big_endian(bytes.data() + 16), big_endian(bytes.data() + 20)};
+}
+
 }  // namespace
 
 fmt::Result<std::vector<std::uint8_t>> encode_png(std::span<const std::uint8_t> rgba, std::uint32_t width,
                                                   std::uint32_t height) {
-    if (width == 0 || height == 0 || width > 16384 || height > 16384 || rgba.size() != std::size_t{width} * height * 4)
+    if (width == 0 || height == 0 || width > kMaxPngEdge || height > kMaxPngEdge ||
+        rgba.size() != std::size_t{width} * height * 4)
         return fmt::make_error(fmt::ErrorCode::BadValue, 0, "PNG level of an invalid size");
     bool alpha = false;
     for (std::size_t i = 3; i < rgba.size() && !alpha; i += 4) alpha = rgba[i] != 255;
@@ -188,11 +200,9 @@ fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uin
                                                         std::uint32_t height) {
     // The signature and IHDR are checked here, so that the output is sized from the level, never
     // from what a hostile file declares.
-    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (bytes.size() < 33 || std::memcmp(bytes.data(), kSignature, 8) != 0 ||
-        std::memcmp(bytes.data() + 12, "IHDR", 4) != 0)
-        return fmt::make_error(fmt::ErrorCode::BadValue, 0, "not a PNG file (signature or IHDR missing)");
-    if (big_endian(bytes.data() + 16) != width || big_endian(bytes.data() + 20) != height)
+    const auto size = png_header_size(bytes);
+    if (!size) return size.error();
+    if ((*size)[0] != width || (*size)[1] != height)
         return fmt::make_error(fmt::ErrorCode::BadValue, 16,
                                "the PNG is " + std::to_string(big_endian(bytes.data() + 16)) + "x" +
                                    std::to_string(big_endian(bytes.data() + 20)) + ", the level " +
@@ -207,6 +217,24 @@ fmt::Result<std::vector<std::uint8_t>> decode_png_level(std::span<const std::uin
     if (decode_rows(&source, width, height, rows.data(), &message, &at) != 0)
         return fmt::make_error(fmt::ErrorCode::BadValue, at, std::string("PNG data do not decode: ") + message.text);
     return out;
+}
+
+fmt::Result<DecodedImage> decode_png_file(std::span<const std::uint8_t> bytes) {
+    const auto size = png_header_size(bytes);
+    if (!size) return size.error();
+    DecodedImage image;
+    image.width = (*size)[0];
+    image.height = (*size)[1];
+    // The edge limit the writer has too: decode_png_level's own bound (enough compressed bytes for
+    // the image) would still let a 1 GiB file ask for a terabyte.
+    if (image.width == 0 || image.height == 0 || image.width > kMaxPngEdge || image.height > kMaxPngEdge)
+        return fmt::make_error(fmt::ErrorCode::BadValue, 16,
+                               "the PNG is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                   ", outside 1.." + std::to_string(kMaxPngEdge) + " per side");
+    auto rgba = decode_png_level(bytes, image.width, image.height);
+    if (!rgba) return rgba.error();
+    image.rgba = std::move(*rgba);
+    return image;
 }
 
 }  // namespace verve::vmesh

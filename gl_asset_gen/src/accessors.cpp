@@ -116,31 +116,31 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
                             const std::string& view_pointer) {
     const auto& m = doc.model;
     if (view_index < 0 || static_cast<std::size_t>(view_index) >= m.bufferViews.size()) {
-        return make_error("UNRESOLVED_REFERENCE", doc.file, view_pointer,
-                          "is " + std::to_string(view_index) + ", but the asset has " +
-                              std::to_string(m.bufferViews.size()) + " buffer views");
+        return diag::error("UNRESOLVED_REFERENCE", doc.file, view_pointer,
+                           "is " + std::to_string(view_index) + ", but the asset has " +
+                               std::to_string(m.bufferViews.size()) + " buffer views");
     }
     const auto& bv = m.bufferViews[static_cast<std::size_t>(view_index)];
     const std::string bv_ptr = "/bufferViews/" + std::to_string(view_index);
     if (bv.buffer < 0 || static_cast<std::size_t>(bv.buffer) >= m.buffers.size()) {
-        return make_error(
+        return diag::error(
             "UNRESOLVED_REFERENCE", doc.file, bv_ptr + "/buffer",
             "is " + std::to_string(bv.buffer) + ", but the asset has " + std::to_string(m.buffers.size()) + " buffers");
     }
     const auto& buffer = m.buffers[static_cast<std::size_t>(bv.buffer)];
     if (bv.byteOffset > buffer.data.size() || bv.byteLength > buffer.data.size() - bv.byteOffset) {
-        return make_error("BUFFER_VIEW_TOO_LONG", doc.file, bv_ptr,
-                          "byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
-                              std::to_string(bv.byteLength) + " exceeds the buffer's " +
-                              std::to_string(buffer.data.size()) + " loaded bytes");
+        return diag::error("BUFFER_VIEW_TOO_LONG", doc.file, bv_ptr,
+                           "byteOffset " + std::to_string(bv.byteOffset) + " + byteLength " +
+                               std::to_string(bv.byteLength) + " exceeds the buffer's " +
+                               std::to_string(buffer.data.size()) + " loaded bytes");
     }
     std::size_t stride = element_size;
     if (allow_stride && bv.byteStride != 0) {
         if (bv.byteStride < element_size || bv.byteStride > 252 || bv.byteStride % 4 != 0) {
-            return make_error("BadByteStride", doc.file, bv_ptr + "/byteStride",
-                              "is " + std::to_string(bv.byteStride) + ", but the element of " + owner + " is " +
-                                  std::to_string(element_size) +
-                                  " bytes (a stride is a multiple of 4 in [element size, 252])");
+            return diag::error("BadByteStride", doc.file, bv_ptr + "/byteStride",
+                               "is " + std::to_string(bv.byteStride) + ", but the element of " + owner + " is " +
+                                   std::to_string(element_size) +
+                                   " bytes (a stride is a multiple of 4 in [element size, 252])");
         }
         stride = bv.byteStride;
     }
@@ -150,11 +150,11 @@ Expected<View> resolve_view(const Document& doc, int view_index, std::size_t byt
         const bool fits = byte_offset <= len && element_size <= len - byte_offset &&
                           (count - 1) <= (len - byte_offset - element_size) / std::max<std::size_t>(stride, 1);
         if (!fits) {
-            return make_error("ACCESSOR_TOO_LONG", doc.file, owner,
-                              std::to_string(count) + " elements of " + std::to_string(element_size) +
-                                  " bytes (stride " + std::to_string(stride) + ") at byteOffset " +
-                                  std::to_string(byte_offset) + " do not fit in buffer view " +
-                                  std::to_string(view_index) + " (" + std::to_string(len) + " bytes)");
+            return diag::error("ACCESSOR_TOO_LONG", doc.file, owner,
+                               std::to_string(count) + " elements of " + std::to_string(element_size) +
+                                   " bytes (stride " + std::to_string(stride) + ") at byteOffset " +
+                                   std::to_string(byte_offset) + " do not fit in buffer view " +
+                                   std::to_string(view_index) + " (" + std::to_string(len) + " bytes)");
         }
     }
     return View{buffer.data.data() + bv.byteOffset + byte_offset, stride};
@@ -214,7 +214,7 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
                                     std::uint32_t& components_out) {
     const auto& m = doc.model;
     if (index < 0 || static_cast<std::size_t>(index) >= m.accessors.size()) {
-        return make_error(
+        return diag::error(
             "UNRESOLVED_REFERENCE", doc.file, reference,
             "is " + std::to_string(index) + ", but the asset has " + std::to_string(m.accessors.size()) + " accessors");
     }
@@ -222,15 +222,15 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
     const std::string ptr = acc_ptr(index);
     const std::uint32_t csize = component_size(a.componentType);
     if (csize == 0 || a.componentType == TINYGLTF_COMPONENT_TYPE_DOUBLE) {
-        return make_error("INVALID_COMPONENT_TYPE", doc.file, ptr + "/componentType",
-                          "is " + std::to_string(a.componentType) + ", not a glTF 2.0 component type");
+        return diag::error("INVALID_COMPONENT_TYPE", doc.file, ptr + "/componentType",
+                           "is " + std::to_string(a.componentType) + ", not a glTF 2.0 component type");
     }
     const std::uint32_t comps = type_components(a.type);
     if (comps == 0)
-        return make_error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type", "is not a glTF 2.0 accessor type");
+        return diag::error("INVALID_ACCESSOR_TYPE", doc.file, ptr + "/type", "is not a glTF 2.0 accessor type");
     if (a.count > std::numeric_limits<std::uint32_t>::max() / 16) {
-        return make_error("ACCESSOR_TOO_LONG", doc.file, ptr + "/count",
-                          "is " + std::to_string(a.count) + ", too many elements");
+        return diag::error("ACCESSOR_TOO_LONG", doc.file, ptr + "/count",
+                           "is " + std::to_string(a.count) + ", too many elements");
     }
     const Layout layout = layout_of(a.type, csize);
     components_out = comps;
@@ -259,15 +259,15 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
         const std::string sp = ptr + "/sparse";
         const auto scount = static_cast<std::size_t>(std::max(a.sparse.count, 0));
         if (a.sparse.count < 1 || scount > a.count) {
-            return make_error(
+            return diag::error(
                 "ACCESSOR_SPARSE_COUNT_OUT_OF_RANGE", doc.file, sp + "/count",
                 "is " + std::to_string(a.sparse.count) + ", outside [1, " + std::to_string(a.count) + "]");
         }
         const int ict = a.sparse.indices.componentType;
         if (ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             ict != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-            return make_error("INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
-                              "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
+            return diag::error("INVALID_COMPONENT_TYPE", doc.file, sp + "/indices/componentType",
+                               "is " + std::to_string(ict) + ", but sparse indices are unsigned byte, short or int");
         }
         const Layout ilayout = layout_of(TINYGLTF_TYPE_SCALAR, component_size(ict));
         auto iview = resolve_view(doc, a.sparse.indices.bufferView,
@@ -284,9 +284,9 @@ Expected<std::vector<T>> read_typed(const Document& doc, int index, const std::s
         read_elements(*vview, layout, a.componentType, a.normalized, scount, svals.data());
         for (std::size_t k = 0; k < scount; ++k) {
             if (sidx[k] >= a.count) {
-                return make_error("ACCESSOR_SPARSE_INDEX_OOB", doc.file, sp + "/indices",
-                                  "sparse index " + std::to_string(k) + " is " + std::to_string(sidx[k]) +
-                                      ", but the accessor has " + std::to_string(a.count) + " elements");
+                return diag::error("ACCESSOR_SPARSE_INDEX_OOB", doc.file, sp + "/indices",
+                                   "sparse index " + std::to_string(k) + " is " + std::to_string(sidx[k]) +
+                                       ", but the accessor has " + std::to_string(a.count) + " elements");
             }
             std::copy_n(svals.begin() + static_cast<std::ptrdiff_t>(k * comps), comps,
                         out.begin() + static_cast<std::ptrdiff_t>(std::size_t{sidx[k]} * comps));
@@ -343,8 +343,8 @@ Expected<std::vector<std::uint32_t>> read_indices(const Document& doc, int index
                              a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ||
                              a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
         if (!ok_type || a.type != TINYGLTF_TYPE_SCALAR || a.normalized) {
-            return make_error("INVALID_INDEX_ACCESSOR", doc.file, acc_ptr(index),
-                              "an index accessor must be SCALAR unsigned byte, short or int, not normalized");
+            return diag::error("INVALID_INDEX_ACCESSOR", doc.file, acc_ptr(index),
+                               "an index accessor must be SCALAR unsigned byte, short or int, not normalized");
         }
     }
     std::uint32_t comps = 0;

@@ -2,11 +2,13 @@
 #include "verve/ltc_fit/tool.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <ctime>
+#include <optional>
 #include <ostream>
 #include <span>
 #include <string>
@@ -51,20 +53,54 @@ float read_f32le(const std::uint8_t* p) {
     return f;
 }
 
+// A cell read by --measure, or the error that says why it cannot be fitted by an LTC (its inverse
+// matrix's determinant m00 m22 - m02 m20 is not positive), at `offset` where the file has one.
+std::optional<diag::Error> check_measured_cell(const std::filesystem::path& file, std::size_t i, const CellFit& c,
+                                               std::optional<std::uint64_t> offset) {
+    if (Ltc::valid(c.params)) return std::nullopt;
+    return invalid(
+        file, "BadDeterminant", offset,
+        "texel " + std::to_string(i) + ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
+}
+
+// --measure of an ltc.bin (ours, or any writer's): ltc::read's errors pass through with their code
+// and byte offset (Truncated, BadChecksum, ...).
+verve::Expected<TableFit, diag::Error> read_measured_ltc(const std::filesystem::path& file,
+                                                         std::span<const std::uint8_t> bytes, std::uint32_t n) {
+    auto tables = ltc::read(bytes);
+    if (!tables) return diag::to_error(tables.error(), file.string());
+    if (tables->size != n) {
+        return invalid(file, "BadTableSize", std::nullopt,
+                       "holds " + std::to_string(tables->size) + " x " + std::to_string(tables->size) +
+                           " tables; measure it with --size " + std::to_string(tables->size));
+    }
+    TableFit fit;
+    fit.size = n;
+    fit.cells.resize(tables->ltc1.size());
+    fit.cell_seconds.assign(tables->ltc1.size(), 0.0);
+    for (std::size_t i = 0; i < fit.cells.size(); ++i) {
+        CellFit& c = fit.cells[i];
+        const auto& t1 = tables->ltc1[i];
+        c.params = {t1[0], t1[1], t1[2], t1[3]};
+        c.magnitude = tables->ltc2[i][0];
+        c.fresnel = tables->ltc2[i][1];
+        if (auto bad = check_measured_cell(file, i, c, std::nullopt)) return *bad;
+    }
+    return fit;
+}
+
 // --measure: another program's tables as a TableFit (no fit statistics), or the error that says
-// why not.
+// why not: an ltc.bin (by its magic), else raw float32 tables.
 verve::Expected<TableFit, diag::Error> read_measured(const std::filesystem::path& file, std::uint32_t n) {
     auto bytes = fmt::read_file(file);
-    if (!bytes) {
-        diag::Error e = diag::make_error("IoError", bytes.error().message, diag::ExitCode::Io);
-        e.file = file.string();
-        return e;
-    }
+    if (!bytes) return diag::to_error(bytes.error(), file.string());
+    if (bytes->size() >= 4 && std::equal(ltc::kMagic.begin(), ltc::kMagic.end(), bytes->begin()))
+        return read_measured_ltc(file, *bytes, n);
     const std::size_t texels = std::size_t{n} * n, expected = 2 * texels * 4 * sizeof(float);
     if (bytes->size() != expected) {
         return invalid(file, "BadTableSize", std::nullopt,
                        "is " + std::to_string(bytes->size()) + " bytes; --size " + std::to_string(n) + " needs " +
-                           std::to_string(expected) + " (two tables of N x N x 4 float32)");
+                           std::to_string(expected) + " (two tables of N x N x 4 float32) or an ltc.bin");
     }
     TableFit fit;
     fit.size = n;
@@ -86,11 +122,7 @@ verve::Expected<TableFit, diag::Error> read_measured(const std::filesystem::path
                                "texel " + std::to_string(i) + " holds a value that is not finite");
             }
         }
-        if (!Ltc::valid(c.params)) {
-            return invalid(
-                file, "BadDeterminant", 16 * i,
-                "texel " + std::to_string(i) + ": the inverse matrix's determinant m00 m22 - m02 m20 is not positive");
-        }
+        if (auto bad = check_measured_cell(file, i, c, 16 * i)) return *bad;
     }
     return fit;
 }
@@ -203,8 +235,8 @@ int main_with_args(int argc, const char* const* argv, std::ostream& out, std::os
         ->capture_default_str();
     std::string measure;
     app.add_option("--measure", measure,
-                   "no fit: read the tables from this raw float32 file (table 1 then table 2, N x N x 4 each) "
-                   "and write and report them");
+                   "no fit: read the tables from this ltc.bin, or raw float32 file (table 1 then table 2, N x N x 4 "
+                   "each), and write and report them");
     if (const auto parsed = verve::cli::parse(
             app, argc, argv, [] {}, out, err))
         return *parsed;

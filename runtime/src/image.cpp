@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <limits>
 #include <string>
 
@@ -17,41 +16,22 @@ namespace verve::runtime {
 
 Result<void> write_png(const std::filesystem::path& path, const Image& image) {
     auto png = vmesh::encode_png(image.rgba, image.width, image.height);
-    if (!png) return make_error("IoError", path.string() + ": " + png.error().message, diag::ExitCode::Io);
-    if (auto w = fmt::write_file_atomic(path, *png); !w)
-        return make_error("IoError", path.string() + ": " + w.error().message, diag::ExitCode::Io);
+    if (!png) {
+        // The sizes were checked before rendering (the turntable's sheet too): a refused image is a bug.
+        diag::Error e = diag::to_error(png.error(), path.string());
+        e.exit = diag::ExitCode::Internal;
+        return e;
+    }
+    if (auto w = fmt::write_file_atomic(path, *png); !w) return diag::to_error(w.error(), path.string());
     return {};
 }
 
 Result<Image> read_png(const std::filesystem::path& path) {
     auto bytes = fmt::read_file(path, std::uint64_t{1} << 30);
-    if (!bytes) return make_error("IoError", path.string() + ": " + bytes.error().message, diag::ExitCode::Io);
-    // The size from the IHDR chunk (the PNG signature, then its length and type: bytes 16..23);
-    // decode_level checks it again against the whole header.
-    const std::vector<std::uint8_t>& b = *bytes;
-    static constexpr std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (b.size() < 24 || !std::equal(std::begin(kSignature), std::end(kSignature), b.begin()))
-        return make_error("IoError", path.string() + ": not a PNG file", diag::ExitCode::Io);
-    const auto be32 = [&](std::size_t at) {
-        return std::uint32_t{b[at]} << 24 | std::uint32_t{b[at + 1]} << 16 | std::uint32_t{b[at + 2]} << 8 | b[at + 3];
-    };
-    Image image;
-    image.width = be32(16);
-    image.height = be32(20);
-    // The edge limit the PNG writer has too: decode_level's own bound (enough compressed bytes for
-    // the image) would still let a 1 GiB file ask for a terabyte.
-    if (image.width == 0 || image.height == 0 || image.width > 16384 || image.height > 16384)
-        return make_error("IoError",
-                          path.string() + ": the PNG is " + std::to_string(image.width) + "x" +
-                              std::to_string(image.height) + ", outside 1..16384 per side",
-                          diag::ExitCode::Io);
-    auto rgba = vmesh::decode_level(vmesh::ImageFormat::Png, b, image.width, image.height);
-    if (!rgba)
-        return make_error("IoError",
-                          path.string() + ": byte " + std::to_string(rgba.error().offset) + ": " + rgba.error().message,
-                          diag::ExitCode::Io);
-    image.rgba = std::move(*rgba);
-    return image;
+    if (!bytes) return diag::to_error(bytes.error(), path.string());
+    auto decoded = vmesh::decode_png_file(*bytes);
+    if (!decoded) return diag::to_error(decoded.error(), path.string());
+    return Image{decoded->width, decoded->height, std::move(decoded->rgba)};
 }
 
 double psnr(const Image& a, const Image& b) {

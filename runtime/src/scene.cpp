@@ -7,17 +7,13 @@ namespace verve::runtime {
 
 namespace {
 
+// The format's own error (its stable code, the file and the byte offset) passes through as it is.
 template <class T, class ReadFn>
 Result<T> load(const std::filesystem::path& path, ReadFn read) {
     auto bytes = fmt::read_file(path);
-    if (!bytes) return make_error("IoError", path.string() + ": " + bytes.error().message, diag::ExitCode::Io);
+    if (!bytes) return diag::to_error(bytes.error(), path.string());
     auto model = read(*bytes);
-    if (!model) {
-        const fmt::FormatError& e = model.error();
-        return make_error(std::string(fmt::error_code_name(e.code)),
-                          path.string() + ": byte " + std::to_string(e.offset) + ": " + e.message,
-                          diag::ExitCode::InvalidInput);
-    }
+    if (!model) return diag::to_error(model.error(), path.string());
     return std::move(*model);
 }
 

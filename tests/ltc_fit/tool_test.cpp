@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "damaged_container.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/ltc.h"
 #include "verve/ltc_fit/tool.h"
@@ -150,10 +151,15 @@ TEST_CASE("ltc_fit --measure reports another program's tables like its own fit",
         CHECK(j2["cells"][i]["lobe_error_mid"] == j1["cells"][i]["lobe_error_mid"]);
         CHECK(j2["cells"][i]["magnitude_error"] == j1["cells"][i]["magnitude_error"]);
     }
-    auto measured = ltc::read(slurp(bin2));
-    REQUIRE(measured.ok());
-    CHECK(measured->ltc1 == fitted->ltc1);
-    CHECK(measured->ltc2 == fitted->ltc2);
+    // The fit's own ltc.bin, measured as it is, gives the same tables.
+    const fs::path bin3 = dir / "m_measured_bin.bin";
+    REQUIRE(run_tool({"--measure", bin.string(), "-o", bin3.string(), "--size", "6"}) == 0);
+    for (const fs::path& file : {bin2, bin3}) {
+        auto measured = ltc::read(slurp(file));
+        REQUIRE(measured.ok());
+        CHECK(measured->ltc1 == fitted->ltc1);
+        CHECK(measured->ltc2 == fitted->ltc2);
+    }
 
     // A file of the wrong size, a singular matrix, a missing file.
     std::string err;
@@ -167,5 +173,26 @@ TEST_CASE("ltc_fit --measure reports another program's tables like its own fit",
     CHECK(err.find("error[BadDeterminant]: byte 144") != std::string::npos);
     CHECK(run_tool({"--measure", (dir / "no_such.f32").string(), "-o", (dir / "never.bin").string(), "--size", "6"}) ==
           3);
+    CHECK(!fs::exists(dir / "never.bin"));
+}
+
+TEST_CASE("ltc_fit --measure reports a damaged ltc.bin with the format's code and byte offset", "[ltc_fit][tool]") {
+    const fs::path dir = scratch_dir();
+    const fs::path bin = dir / "mb_fit.bin";
+    REQUIRE(run_tool({"-o", bin.string(), "--size", "4"}) == 0);
+    std::string err;
+    CHECK(run_tool({"--measure", bin.string(), "-o", (dir / "never.bin").string(), "--size", "5"}, nullptr, &err) == 1);
+    CHECK(err.find("error[BadTableSize]") != std::string::npos);
+    for (const auto& damaged : test_support::damaged_copies(slurp(bin), "mb")) {
+        // The reader's own error, printed as vinspect prints it, is the reference.
+        const auto expected = ltc::read(damaged.bytes);
+        REQUIRE_FALSE(expected.ok());
+        CHECK(expected.error().code == damaged.code);
+        const fs::path file = dir / damaged.name;
+        REQUIRE(fmt::write_file_atomic(file, damaged.bytes).ok());
+        CHECK(run_tool({"--measure", file.string(), "-o", (dir / "never.bin").string(), "--size", "4"}, nullptr,
+                       &err) == 1);
+        CHECK(err == diag::format(diag::from_format_error(expected.error(), file.string())) + "\n");
+    }
     CHECK(!fs::exists(dir / "never.bin"));
 }

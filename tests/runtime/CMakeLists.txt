@@ -15,7 +15,7 @@ target_link_libraries(verve_runtime_test_scenes PUBLIC verve::formats)
 verve_target_defaults(verve_runtime_test_scenes)
 
 verve_add_catch_test(runtime_unit_tests LABEL unit
-  SOURCES stream_test.cpp shadow_plan_test.cpp shader_variant_test.cpp cull_test.cpp options_test.cpp dfg_test.cpp scene_test.cpp morph_test.cpp
+  SOURCES stream_test.cpp shadow_plan_test.cpp shader_variant_test.cpp cull_test.cpp options_test.cpp dfg_test.cpp scene_test.cpp image_test.cpp morph_test.cpp
   LIBS verve::runtime verve_runtime_test_scenes)
 
 verve_add_catch_test(runtime_render_tests LABEL unit

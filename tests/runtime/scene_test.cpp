@@ -47,6 +47,14 @@ TEST_CASE("loading reports I/O and format errors with codes and exit codes", "[s
     REQUIRE_FALSE(bad.ok());
     CHECK(bad.error().exit == diag::ExitCode::InvalidInput);
     CHECK(bad.error().code == "BadChecksum");
+    // The reader's own error, whole: its file and byte offset too, not folded into the message.
+    const auto expected = vmesh::read(*bytes);
+    REQUIRE_FALSE(expected.ok());
+    CHECK(bad.error().file == (dir / "bad.vmesh").string());
+    CHECK(bad.error().offset == expected.error().offset);
+    CHECK(bad.error().message == expected.error().message);
+    CHECK(missing.error().file == "/nonexistent/model.vmesh");
+    CHECK_FALSE(missing.error().offset.has_value());
     const auto not_venv = load_environment(dir / "ok.vmesh");
     REQUIRE_FALSE(not_venv.ok());
     CHECK(not_venv.error().code == "BadMagic");

@@ -7,9 +7,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "damaged_container.h"
 #include "process.h"
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
+#include "verve/formats/ltc.h"
 #include "verve/runtime/image.h"
 
 namespace fs = std::filesystem;
@@ -113,6 +115,24 @@ TEST_CASE("vpreview exit codes: command line 2, invalid input 1, I/O 3", "[vprev
         f << "not a vmesh";
     }
     CHECK(vpreview("\"" + bad.string() + "\" --stream").rc == 1);
+}
+
+TEST_CASE("vpreview reports a damaged ltc.bin with the format's code and byte offset", "[vpreview]") {
+    const fs::path m = write_mesh("floor_ltc", runtime::test::cube_on_floor());
+    auto bytes = ltc::write(runtime::test::cosine_ltc());
+    REQUIRE(bytes.ok());
+    for (const auto& damaged : test_support::damaged_copies(*bytes, "ltc")) {
+        // The reader's own error, printed as vinspect prints it, is the reference.
+        const auto expected = ltc::read(damaged.bytes);
+        REQUIRE_FALSE(expected.ok());
+        CHECK(expected.error().code == damaged.code);
+        const fs::path file = dir() / damaged.name;
+        REQUIRE(fmt::write_file_atomic(file, damaged.bytes).ok());
+        const Run r = vpreview("\"" + m.string() + "\" --ltc \"" + file.string() +
+                               "\" --light rect:0,2,0,0.5,0,0,0,0,0.5,4 --stream");
+        CHECK(r.rc == 1);
+        CHECK(r.out == diag::format(diag::from_format_error(expected.error(), file.string())) + "\n");
+    }
 }
 
 TEST_CASE("vpreview --morph changes the picture of the morph cube", "[vpreview][morph]") {

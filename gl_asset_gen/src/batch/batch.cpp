@@ -26,10 +26,6 @@ bool is_asset(const fs::path& p) {
     return ext == ".gltf" || ext == ".glb";
 }
 
-diag::Diagnostic command_error(const std::string& code, const std::string& file, const std::string& message) {
-    return make_error(code, file, "", message);
-}
-
 // `rel` (an asset's path) as its output's: the extension replaced by .vmesh, or kept before it.
 fs::path output_name(fs::path rel, bool keep_extension) {
     if (keep_extension) return rel += ".vmesh";
@@ -42,7 +38,7 @@ Expected<void> add_source(const std::string& source, const fs::path& out_dir, bo
     if (allow_list && !source.empty() && source[0] == '@') {
         const std::string list = source.substr(1);
         std::ifstream in(list);
-        if (!in) return command_error("BatchNoInput", list, "cannot read the list file");
+        if (!in) return diag::error("BatchNoInput", list, "cannot read the list file");
         std::string line;
         while (std::getline(in, line)) {
             while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
@@ -59,14 +55,14 @@ Expected<void> add_source(const std::string& source, const fs::path& out_dir, bo
              !ec && it != end; it.increment(ec)) {
             if (it->is_regular_file(ec) && is_asset(it->path())) found.push_back(it->path());
         }
-        if (ec) return command_error("BatchNoInput", source, "cannot list the directory: " + ec.message());
+        if (ec) return diag::error("BatchNoInput", source, "cannot list the directory: " + ec.message());
         std::sort(found.begin(), found.end());
         for (const auto& f : found) {
             items.push_back({f, out_dir / output_name(f.lexically_relative(path), keep_extension)});
         }
         return {};
     }
-    if (!fs::exists(path, ec)) return command_error("BatchNoInput", source, "no such file or directory");
+    if (!fs::exists(path, ec)) return diag::error("BatchNoInput", source, "no such file or directory");
     items.push_back({path, out_dir / output_name(path.filename(), keep_extension)});
     return {};
 }
@@ -101,8 +97,8 @@ Expected<std::string> ninja_escape(const std::string& s, bool path) {
     std::string out;
     for (const char c : s) {
         if (c == '\n' || c == '\r' || c == '\0') {
-            return make_error("NinjaUnrepresentable", s, "",
-                              "a Ninja file cannot name a path holding a newline or NUL");
+            return diag::error("NinjaUnrepresentable", s, "",
+                               "a Ninja file cannot name a path holding a newline or NUL");
         }
         if (c == '$' || (path && (c == ' ' || c == ':'))) out += '$';
         out += c;
@@ -129,20 +125,19 @@ Expected<std::vector<BatchItem>> plan_batch(const std::vector<std::string>& sour
     if (items.empty()) {
         // Named after what was searched, not where the outputs would have gone.
         if (sources.size() == 1)
-            return command_error("BatchNoInput", sources.front(), "no .gltf or .glb asset to compile");
-        return command_error("BatchNoInput", "batch",
-                             "no .gltf or .glb asset to compile in its " + std::to_string(sources.size()) + " inputs");
+            return diag::error("BatchNoInput", sources.front(), "no .gltf or .glb asset to compile");
+        return diag::error("BatchNoInput", "batch",
+                           "no .gltf or .glb asset to compile in its " + std::to_string(sources.size()) + " inputs");
     }
     std::map<std::string, std::size_t> by_output;
     for (std::size_t i = 0; i < items.size(); ++i) {
         const auto [it, fresh] = by_output.emplace(items[i].output.lexically_normal().string(), i);
         if (!fresh) {
-            return command_error("BatchOutputCollision", items[i].input.string(),
-                                 "would write " + items[i].output.string() + ", as " +
-                                     items[it->second].input.string() +
-                                     " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
-                                     "files from different directories: name their directory, outputs then keep "
-                                     "subdirectories)");
+            return diag::error("BatchOutputCollision", items[i].input.string(),
+                               "would write " + items[i].output.string() + ", as " + items[it->second].input.string() +
+                                   " does (--keep-extension names outputs NAME.gltf.vmesh and NAME.glb.vmesh; "
+                                   "files from different directories: name their directory, outputs then keep "
+                                   "subdirectories)");
         }
     }
     return items;

@@ -18,10 +18,6 @@ namespace verve::gl_asset_gen {
 namespace fs = std::filesystem;
 namespace {
 
-diag::Diagnostic error(const std::string& code, const std::string& file, const std::string& message) {
-    return make_error(code, file, "", message);
-}
-
 // A shard's file name without extension: its index, zero-padded to `width` digits.
 std::string shard_name(std::size_t index, int width) {
     std::string digits = std::to_string(index);
@@ -41,8 +37,8 @@ Expected<std::string> sbatch_path(const fs::path& p) {
     for (const char c : s) {
         if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0' || c == '%' || c == '\\' || c == '"' ||
             c == '\'') {
-            return error("BatchShardUnrepresentable", s,
-                         "an #SBATCH line cannot name a path holding whitespace, quotes, '%' or '\\'");
+            return diag::error("BatchShardUnrepresentable", s,
+                               "an #SBATCH line cannot name a path holding whitespace, quotes, '%' or '\\'");
         }
     }
     return s;
@@ -50,7 +46,8 @@ Expected<std::string> sbatch_path(const fs::path& p) {
 
 Expected<void> check_list_path(const std::string& s) {
     if (s.find_first_of(std::string("\t\n\r\0", 4)) != std::string::npos) {
-        return error("BatchShardUnrepresentable", s, "a shard list cannot name a path holding a tab, newline or NUL");
+        return diag::error("BatchShardUnrepresentable", s,
+                           "a shard list cannot name a path holding a tab, newline or NUL");
     }
     return {};
 }
@@ -72,7 +69,8 @@ std::uint64_t asset_weight(const BatchItem& item, const Options& options) {
 
 Expected<void> write_text(const fs::path& path, const std::string& text) {
     const std::vector<std::uint8_t> bytes(text.begin(), text.end());
-    if (auto w = fmt::write_file_atomic(path, bytes); !w) return error("IoError", path.string(), w.error().message);
+    if (auto w = fmt::write_file_atomic(path, bytes); !w)
+        return diag::error("IoError", path.string(), w.error().message);
     return {};
 }
 
@@ -81,9 +79,10 @@ Expected<void> remove_stale(const fs::path& dir, const std::string& extension) {
     std::error_code ec;
     for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
         if (it->is_regular_file(ec) && it->path().extension() == extension) fs::remove(it->path(), ec);
-        if (ec) return error("IoError", it->path().string(), "cannot remove a previous job's file: " + ec.message());
+        if (ec)
+            return diag::error("IoError", it->path().string(), "cannot remove a previous job's file: " + ec.message());
     }
-    if (ec) return error("IoError", dir.string(), "cannot list the directory: " + ec.message());
+    if (ec) return diag::error("IoError", dir.string(), "cannot list the directory: " + ec.message());
     return {};
 }
 
@@ -163,17 +162,17 @@ bool split_fields(const std::string& line, std::size_t fields, std::vector<std::
 Expected<std::vector<std::vector<std::string>>> read_fields(const fs::path& file, std::size_t fields,
                                                             const std::string& layout) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) return error("BatchShardList", file.string(), "cannot read the list");
+    if (!in) return diag::error("BatchShardList", file.string(), "cannot read the list");
     std::vector<std::vector<std::string>> rows;
     std::string line;
     std::vector<std::string> row;
     for (std::size_t number = 1; std::getline(in, line); ++number) {
         if (!split_fields(line, fields, row)) {
-            return error("BatchShardList", file.string() + ":" + std::to_string(number), "expected " + layout);
+            return diag::error("BatchShardList", file.string() + ":" + std::to_string(number), "expected " + layout);
         }
         rows.push_back(row);
     }
-    if (rows.empty()) return error("BatchShardList", file.string(), "the list names no asset");
+    if (rows.empty()) return diag::error("BatchShardList", file.string(), "the list names no asset");
     return rows;
 }
 
@@ -184,7 +183,8 @@ Expected<std::vector<PlannedItem>> read_plan(const fs::path& file) {
     for (std::size_t i = 0; i < rows->size(); ++i) {
         const auto& r = (*rows)[i];
         if (r[0].find_first_not_of("0123456789") != std::string::npos || r[0].size() > 9) {
-            return error("BatchShardList", file.string() + ":" + std::to_string(i + 1), "the shard is not a number");
+            return diag::error("BatchShardList", file.string() + ":" + std::to_string(i + 1),
+                               "the shard is not a number");
         }
         plan.push_back({std::stoul(r[0]), {r[1], r[2]}});
     }
@@ -249,7 +249,7 @@ Expected<SlurmJobSummary> write_slurm_job(const std::vector<BatchItem>& items, c
     std::error_code ec;
     for (const char* sub : {"shards", "reports", "logs"}) {
         fs::create_directories(dir / sub, ec);
-        if (ec) return error("IoError", (dir / sub).string(), "cannot create the directory: " + ec.message());
+        if (ec) return diag::error("IoError", (dir / sub).string(), "cannot create the directory: " + ec.message());
     }
     if (auto ok = remove_stale(dir / "shards", ".list"); !ok) return ok.error();
     if (auto ok = remove_stale(dir / "reports", ".json"); !ok) return ok.error();
@@ -291,21 +291,21 @@ Expected<MergedReport> merge_shard_reports(const fs::path& job_dir) {
     for (std::size_t s = 0; s < shards; ++s) {
         const fs::path report = job_dir / "reports" / (shard_name(s, width) + ".json");
         if (members[s].empty()) {
-            return error("BatchShardList", (job_dir / "assets.list").string(),
-                         "shard " + std::to_string(s) + " has no asset");
+            return diag::error("BatchShardList", (job_dir / "assets.list").string(),
+                               "shard " + std::to_string(s) + " has no asset");
         }
         std::error_code ec;
         if (!fs::exists(report, ec)) {
-            return error("BatchShardMissing", report.string(),
-                         "shard " + std::to_string(s) +
-                             " has no report: its task has not finished or failed (see logs/ and squeue)");
+            return diag::error("BatchShardMissing", report.string(),
+                               "shard " + std::to_string(s) +
+                                   " has no report: its task has not finished or failed (see logs/ and squeue)");
         }
         auto bytes = fmt::read_file(report, std::uint64_t{1} << 30);
-        if (!bytes) return error("IoError", report.string(), bytes.error().message);
+        if (!bytes) return diag::error("IoError", report.string(), bytes.error().message);
         nlohmann::ordered_json doc = nlohmann::ordered_json::parse(bytes->begin(), bytes->end(), nullptr, false);
         const auto mismatch = [&](const std::string& why) {
-            return error("BatchShardMismatch", report.string(),
-                         "not the report of shard " + std::to_string(s) + ": " + why);
+            return diag::error("BatchShardMismatch", report.string(),
+                               "not the report of shard " + std::to_string(s) + ": " + why);
         };
         if (doc.is_discarded() || !doc.is_object() || !doc.contains("results") || !doc["results"].is_array() ||
             !doc.contains("generator") || !doc["generator"].is_string() || !doc.contains("version") ||

@@ -24,9 +24,9 @@ std::optional<diag::Diagnostic> read_attribute(const Document& doc, const tinygl
     for (auto c : allowed) ok = ok || c == data->components;
     const auto& a = doc.model.accessors[static_cast<std::size_t>(it->second)];
     if (!ok || a.type == TINYGLTF_TYPE_MAT2) {
-        return make_error("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", doc.file, ptr,
-                          "accessor " + std::to_string(it->second) + " has " + std::to_string(data->components) +
-                              " components, which " + name + " does not allow");
+        return diag::error("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", doc.file, ptr,
+                           "accessor " + std::to_string(it->second) + " has " + std::to_string(data->components) +
+                               " components, which " + name + " does not allow");
     }
     const std::uint64_t bad = zero_non_finite(*data);
     if (bad > 0) {
@@ -95,8 +95,8 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
         return std::optional<Geometry>{};
     }
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        return make_error("INVALID_PRIMITIVE_MODE", doc.file, ptr + "/mode",
-                          "is " + std::to_string(mode) + ", not a glTF 2.0 primitive mode");
+        return diag::error("INVALID_PRIMITIVE_MODE", doc.file, ptr + "/mode",
+                           "is " + std::to_string(mode) + ", not a glTF 2.0 primitive mode");
     }
     if (prim.attributes.find("POSITION") == prim.attributes.end()) {
         reporter.warning("MESH_PRIMITIVE_NO_POSITION", doc.file, ptr + "/attributes",
@@ -115,7 +115,7 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
     for (const auto& w : wants) {
         if (auto err = read_attribute(doc, prim, ptr, w.name, w.comps, *w.out, reporter)) return *err;
         if (w.out != &pos && !w.out->values.empty() && w.out->count != pos.count) {
-            return make_error(
+            return diag::error(
                 "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file, ptr + "/attributes/" + std::string(w.name),
                 "has " + std::to_string(w.out->count) + " elements, but POSITION has " + std::to_string(pos.count));
         }
@@ -146,9 +146,9 @@ Expected<std::optional<Geometry>> read_primitive(const Document& doc, int mesh_i
         if (!idx) return idx.error();
         for (std::size_t i = 0; i < idx->size(); ++i) {
             if ((*idx)[i] >= g.vertex_count) {
-                return make_error("ACCESSOR_INDEX_OOB", doc.file, ptr + "/indices",
-                                  "index " + std::to_string(i) + " is " + std::to_string((*idx)[i]) +
-                                      ", but the primitive has " + std::to_string(g.vertex_count) + " vertices");
+                return diag::error("ACCESSOR_INDEX_OOB", doc.file, ptr + "/indices",
+                                   "index " + std::to_string(i) + " is " + std::to_string((*idx)[i]) +
+                                       ", but the primitive has " + std::to_string(g.vertex_count) + " vertices");
             }
         }
         list = std::move(*idx);

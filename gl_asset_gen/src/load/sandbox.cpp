@@ -103,37 +103,37 @@ Expected<ResolvedUri> resolve_uri(const std::string& uri, const fs::path& base_d
     ResolvedUri r;
     if (uri.rfind("data:", 0) == 0) {
         if (uri.size() > options.max_data_uri) {
-            return make_error("DataUriTooLong", file, pointer,
-                              "the data: URI is " + std::to_string(uri.size()) + " characters, over the limit of " +
-                                  std::to_string(options.max_data_uri) + " (--max-data-uri)");
+            return diag::error("DataUriTooLong", file, pointer,
+                               "the data: URI is " + std::to_string(uri.size()) + " characters, over the limit of " +
+                                   std::to_string(options.max_data_uri) + " (--max-data-uri)");
         }
         if (!tinygltf::IsDataURI(uri)) {
-            return make_error("UriScheme", file, pointer,
-                              "a data: URI must be base64 of application/octet-stream, application/gltf-buffer, "
-                              "image/png or image/jpeg (\"" +
-                                  uri.substr(0, std::min<std::size_t>(uri.size(), 40)) + "...\")");
+            return diag::error("UriScheme", file, pointer,
+                               "a data: URI must be base64 of application/octet-stream, application/gltf-buffer, "
+                               "image/png or image/jpeg (\"" +
+                                   uri.substr(0, std::min<std::size_t>(uri.size(), 40)) + "...\")");
         }
         r.data = true;
         return r;
     }
     if (has_scheme(uri)) {
-        return make_error("UriScheme", file, pointer,
-                          "\"" + uri.substr(0, uri.find(':') + 1) +
-                              "\" URIs are not read; only relative file references and data: URIs are");
+        return diag::error("UriScheme", file, pointer,
+                           "\"" + uri.substr(0, uri.find(':') + 1) +
+                               "\" URIs are not read; only relative file references and data: URIs are");
     }
     const std::string decoded = decode_uri_like_tinygltf(uri);
     if (decoded.find('\0') != std::string::npos) {
-        return make_error("UriInvalid", file, pointer, "the URI holds a NUL byte (%00)");
+        return diag::error("UriInvalid", file, pointer, "the URI holds a NUL byte (%00)");
     }
-    if (decoded.empty()) return make_error("UriInvalid", file, pointer, "the URI is empty");
+    if (decoded.empty()) return diag::error("UriInvalid", file, pointer, "the URI is empty");
     if (decoded.front() == '/' || uri.front() == '/') {
-        return make_error("UriAbsolute", file, pointer,
-                          "\"" + uri + "\" is an absolute path; an asset may only name files relative to itself");
+        return diag::error("UriAbsolute", file, pointer,
+                           "\"" + uri + "\" is an absolute path; an asset may only name files relative to itself");
     }
     const fs::path lexical = (absolute_normal(base_dir) / decoded).lexically_normal();
     if (!inside_any(lexical, roots_of(base_dir, options, false))) {
-        return make_error("UriEscapesRoot", file, pointer,
-                          "\"" + uri + "\" leaves the asset's directory (allow another directory with --allow-root)");
+        return diag::error("UriEscapesRoot", file, pointer,
+                           "\"" + uri + "\" leaves the asset's directory (allow another directory with --allow-root)");
     }
     r.open_path = join(base_dir.string(), decoded);
     std::error_code ec;
@@ -141,13 +141,13 @@ Expected<ResolvedUri> resolve_uri(const std::string& uri, const fs::path& base_d
     if (ec || !fs::exists(status)) return r;  // missing: the loader says so
     const fs::path real = fs::canonical(r.open_path, ec);
     if (ec || !inside_any(real, roots_of(base_dir, options, true))) {
-        return make_error("UriEscapesRoot", file, pointer,
-                          "\"" + uri +
-                              "\" resolves, through a symlink, outside the asset's directory "
-                              "(allow another directory with --allow-root)");
+        return diag::error("UriEscapesRoot", file, pointer,
+                           "\"" + uri +
+                               "\" resolves, through a symlink, outside the asset's directory "
+                               "(allow another directory with --allow-root)");
     }
     if (!fs::is_regular_file(status)) {
-        return make_error("UriNotAFile", file, pointer, "\"" + uri + "\" is " + describe(status.type()));
+        return diag::error("UriNotAFile", file, pointer, "\"" + uri + "\" is " + describe(status.type()));
     }
     r.file_bytes = fs::file_size(real, ec);
     if (ec) r.file_bytes = 0;

@@ -24,9 +24,9 @@ Expected<std::string> depfile_escape(const std::string& path) {
             case '\t':
             case '\\':
             case '\0':
-                return make_error("DepfileUnrepresentable", path, "",
-                                  "a depfile cannot name a path holding a newline, tab, carriage return, "
-                                  "backslash or NUL so that both Make and Ninja read it back");
+                return diag::error("DepfileUnrepresentable", path, "",
+                                   "a depfile cannot name a path holding a newline, tab, carriage return, "
+                                   "backslash or NUL so that both Make and Ninja read it back");
             default: out += c;
         }
     }
@@ -54,7 +54,7 @@ Expected<void> write_depfile(const std::filesystem::path& depfile, const std::st
     if (!text) return text.error();
     const std::vector<std::uint8_t> bytes(text->begin(), text->end());
     if (auto w = fmt::write_file_atomic(depfile, bytes, flush); !w) {
-        return make_error("IoError", depfile.string(), "", w.error().message);
+        return diag::error("IoError", depfile.string(), "", w.error().message);
     }
     return {};
 }

@@ -47,7 +47,7 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
     const std::string ptr = "/nodes/" + std::to_string(node_index) + "/extensions/" + kExtension + "/attributes";
     const tinygltf::Value& attributes = ext->second.Get("attributes");
     if (!attributes.IsObject() || attributes.Keys().empty())
-        return make_error("BadInstanceAttribute", doc.file, ptr, "names no instance attribute");
+        return diag::error("BadInstanceAttribute", doc.file, ptr, "names no instance attribute");
     struct Want {
         const char* name;
         std::uint32_t components;
@@ -63,11 +63,11 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
         if (!want) {
             // Custom attributes (_ID, ...) are the application's: a renderer without them draws the same.
             if (!key.empty() && key[0] == '_') continue;
-            return make_error("BadInstanceAttribute", doc.file, here,
-                              "is not an EXT_mesh_gpu_instancing attribute (TRANSLATION, ROTATION, SCALE)");
+            return diag::error("BadInstanceAttribute", doc.file, here,
+                               "is not an EXT_mesh_gpu_instancing attribute (TRANSLATION, ROTATION, SCALE)");
         }
         const tinygltf::Value& index = attributes.Get(key);
-        if (!index.IsNumber()) return make_error("BadInstanceAttribute", doc.file, here, "is not an accessor index");
+        if (!index.IsNumber()) return diag::error("BadInstanceAttribute", doc.file, here, "is not an accessor index");
         const int accessor = index.GetNumberAsInt();
         auto data = read_accessor(doc, accessor, here);
         if (!data) return data.error();
@@ -79,24 +79,24 @@ Expected<std::optional<std::vector<Mat4>>> read_gpu_instances(const Document& do
             (a.componentType == TINYGLTF_COMPONENT_TYPE_BYTE || a.componentType == TINYGLTF_COMPONENT_TYPE_SHORT);
         if (data->components != want->components || (!float_ok && !norm_ok) ||
             a.type != (rotation ? TINYGLTF_TYPE_VEC4 : TINYGLTF_TYPE_VEC3)) {
-            return make_error("BadInstanceAttribute", doc.file, here,
-                              "accessor " + std::to_string(accessor) + " must be " +
-                                  (rotation ? "a VEC4 of floats or normalized bytes or shorts" : "a VEC3 of floats"));
+            return diag::error("BadInstanceAttribute", doc.file, here,
+                               "accessor " + std::to_string(accessor) + " must be " +
+                                   (rotation ? "a VEC4 of floats or normalized bytes or shorts" : "a VEC3 of floats"));
         }
         for (float v : data->values) {
             if (!std::isfinite(v))
-                return make_error("NonFiniteTransform", doc.file, "/accessors/" + std::to_string(accessor),
-                                  "holds NaN or infinity (an instance " + key + ")");
+                return diag::error("NonFiniteTransform", doc.file, "/accessors/" + std::to_string(accessor),
+                                   "holds NaN or infinity (an instance " + key + ")");
         }
         if (count && *count != data->count) {
-            return make_error("InstanceCountMismatch", doc.file, here,
-                              "has " + std::to_string(data->count) + " elements, but another attribute has " +
-                                  std::to_string(*count));
+            return diag::error("InstanceCountMismatch", doc.file, here,
+                               "has " + std::to_string(data->count) + " elements, but another attribute has " +
+                                   std::to_string(*count));
         }
         count = data->count;
         want->data = std::move(*data);
     }
-    if (!count) return make_error("BadInstanceAttribute", doc.file, ptr, "names no instance attribute");
+    if (!count) return diag::error("BadInstanceAttribute", doc.file, ptr, "names no instance attribute");
     std::vector<Mat4> out;
     out.reserve(*count);
     for (std::size_t i = 0; i < *count; ++i) {

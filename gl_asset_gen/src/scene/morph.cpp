@@ -56,12 +56,12 @@ std::optional<diag::Diagnostic> read_delta(const Document& doc, const std::map<s
     auto data = read_accessor(doc, it->second, here);
     if (!data) return data.error();
     if (data->components != 3 || doc.model.accessors[static_cast<std::size_t>(it->second)].type != TINYGLTF_TYPE_VEC3) {
-        return make_error("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", doc.file, here,
-                          "accessor " + std::to_string(it->second) + " has " + std::to_string(data->components) +
-                              " components, but a morph target's " + name + " is VEC3");
+        return diag::error("MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT", doc.file, here,
+                           "accessor " + std::to_string(it->second) + " has " + std::to_string(data->components) +
+                               " components, but a morph target's " + name + " is VEC3");
     }
     if (data->count != count) {
-        return make_error(
+        return diag::error(
             "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT", doc.file, here,
             "has " + std::to_string(data->count) + " elements, but POSITION has " + std::to_string(count));
     }
@@ -198,10 +198,10 @@ Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc
     const std::size_t count = mesh.primitives.empty() ? 0 : mesh.primitives[0].targets.size();
     for (std::size_t p = 1; p < mesh.primitives.size(); ++p) {
         if (mesh.primitives[p].targets.size() != count) {
-            return make_error("MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT", doc.file,
-                              mptr + "/primitives/" + std::to_string(p) + "/targets",
-                              "has " + std::to_string(mesh.primitives[p].targets.size()) +
-                                  " morph targets, but primitive 0 has " + std::to_string(count));
+            return diag::error("MESH_PRIMITIVES_UNEQUAL_TARGETS_COUNT", doc.file,
+                               mptr + "/primitives/" + std::to_string(p) + "/targets",
+                               "has " + std::to_string(mesh.primitives[p].targets.size()) +
+                                   " morph targets, but primitive 0 has " + std::to_string(count));
         }
     }
     std::vector<vmesh::MorphTarget> table(count);
@@ -210,13 +210,13 @@ Expected<std::vector<vmesh::MorphTarget>> morph_target_table(const Document& doc
                             const char* code) -> std::optional<diag::Diagnostic> {
         if (w.empty()) return std::nullopt;
         if (w.size() != count) {
-            return make_error(code, doc.file, ptr,
-                              "has " + std::to_string(w.size()) + " entries, but the mesh has " +
-                                  std::to_string(count) + " morph targets");
+            return diag::error(code, doc.file, ptr,
+                               "has " + std::to_string(w.size()) + " entries, but the mesh has " +
+                                   std::to_string(count) + " morph targets");
         }
         for (std::size_t t = 0; t < count; ++t) {
             if (!std::isfinite(w[t]))
-                return make_error(code, doc.file, ptr + "/" + std::to_string(t), "is not a finite number");
+                return diag::error(code, doc.file, ptr + "/" + std::to_string(t), "is not a finite number");
             table[t].default_weight = static_cast<float>(w[t]);
         }
         return std::nullopt;
@@ -270,10 +270,10 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
     const std::uint64_t width = std::min<std::uint64_t>(options_.max_width, std::max<std::uint64_t>(texels, 1));
     const std::uint64_t height = (texels + width - 1) / width;
     if (height > vmesh::kMaxTextureSize || texels > 0xffffffffu) {
-        return make_error("MorphAtlasTooLarge", file, "/meshes",
-                          "the morph deltas need " + std::to_string(texels) + " texels, " + std::to_string(height) +
-                              " rows of " + std::to_string(width) + " (vmesh allows " +
-                              std::to_string(vmesh::kMaxTextureSize) + " rows)");
+        return diag::error("MorphAtlasTooLarge", file, "/meshes",
+                           "the morph deltas need " + std::to_string(texels) + " texels, " + std::to_string(height) +
+                               " rows of " + std::to_string(width) + " (vmesh allows " +
+                               std::to_string(vmesh::kMaxTextureSize) + " rows)");
     }
     if (height > 2048) {
         reporter.warning(
@@ -321,9 +321,9 @@ std::optional<diag::Diagnostic> MorphAtlasBuilder::finish(vmesh::Mesh& mesh, con
                     const std::size_t i = s.morph_base_texel + (t * s.vertex_count + v) * tpv + k;
                     const auto err = put(i, &(*streams[k])[v * 3]);
                     if (!err) {
-                        return make_error("MorphDeltaOutOfRange", file, "/meshes",
-                                          "a morph delta of target " + std::to_string(record) + " exceeds " +
-                                              "float16's range (65504) after baking; use --morph-precision f32");
+                        return diag::error("MorphDeltaOutOfRange", file, "/meshes",
+                                           "a morph delta of target " + std::to_string(record) + " exceeds " +
+                                               "float16's range (65504) after baking; use --morph-precision f32");
                     }
                     if (k == 2) continue;  // tangent errors are not reported separately
                     worst = std::max(worst, *err);

@@ -99,7 +99,7 @@ struct Converter {
     Expected<Image> decode(int texture, const std::string& pointer) {
         const int source = in.model.textures[static_cast<std::size_t>(texture)].source;
         if (source < 0 || static_cast<std::size_t>(source) >= in.image_bytes.size()) {
-            return make_error("UnsupportedImage", in.file, pointer, "the texture has no source image to convert");
+            return diag::error("UnsupportedImage", in.file, pointer, "the texture has no source image to convert");
         }
         return decode_image(in.image_bytes[static_cast<std::size_t>(source)], in.file,
                             "/images/" + std::to_string(source));

@@ -171,7 +171,7 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
                       std::memcmp(bytes.data() + 8, "WEBP", 4) == 0;
     if (webp) {  // EXT_texture_webp: libwebp, already linked for the vmesh WebP levels
         auto decoded = vmesh::decode_webp_file(bytes);
-        if (!decoded) return make_error("ImageDecodeError", file, pointer, decoded.error().message);
+        if (!decoded) return diag::error("ImageDecodeError", file, pointer, decoded.error().message);
         Image img;
         img.width = decoded->width;
         img.height = decoded->height;
@@ -181,13 +181,13 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
     const bool png = bytes.size() >= 8 && std::memcmp(bytes.data(), "\x89PNG\r\n\x1a\n", 8) == 0;
     const bool jpeg = bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
     if (!png && !jpeg) {
-        return make_error(
+        return diag::error(
             "UnsupportedImage", file, pointer,
             bytes.empty() ? std::string("the image could not be loaded (missing file or empty data)")
                           : std::string("the image is neither PNG, JPEG nor WebP; gl_asset_gen decodes only those"));
     }
     if (auto direct = decode_direct(bytes, png)) {
-        if (!direct->error.empty()) return make_error("ImageDecodeError", file, pointer, direct->error);
+        if (!direct->error.empty()) return diag::error("ImageDecodeError", file, pointer, direct->error);
         Image img;
         img.width = direct->width;
         img.height = direct->height;
@@ -195,11 +195,11 @@ Expected<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::
         return img;
     }
     const ImageModule& module = image_module();
-    if (module.decode == nullptr) return make_error("ImageDecodeError", file, pointer, module.error);
+    if (module.decode == nullptr) return diag::error("ImageDecodeError", file, pointer, module.error);
     VerveDecodedImage out{0, 0, nullptr};
     char error[512] = {0};
     if (module.decode(bytes.data(), bytes.size(), png ? 1 : 0, &out, error, sizeof error) != 0) {
-        return make_error("ImageDecodeError", file, pointer, error);
+        return diag::error("ImageDecodeError", file, pointer, error);
     }
     Image img;
     img.width = out.width;
@@ -333,8 +333,8 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
         const std::size_t i = owners[k];
         const Job& job = jobs_[i];
         if (job.image < 0) {
-            errors[i] = make_error("UnsupportedImage", doc_.file, job.pointer,
-                                   "the texture has no source image gl_asset_gen can decode");
+            errors[i] = diag::error("UnsupportedImage", doc_.file, job.pointer,
+                                    "the texture has no source image gl_asset_gen can decode");
             return;
         }
         const std::string image_pointer = "/images/" + std::to_string(job.image);
@@ -370,7 +370,7 @@ bool TextureBaker::bake(diag::Reporter& reporter) {
             img = Image{};  // the float image is the largest buffer: gone before encoding
             auto encoded = encode_texture(level0, w, h, job.role, options_, reports[i]);
             if (!encoded) {
-                errors[i] = make_error("TextureEncodeError", doc_.file, image_pointer, encoded.error().message);
+                errors[i] = diag::error("TextureEncodeError", doc_.file, image_pointer, encoded.error().message);
                 return;
             }
             if (raw) measure_levels(*encoded, *raw, reports[i]);

@@ -41,8 +41,11 @@ std::string format(const Diagnostic& d);
 void print(std::ostream& out, const Diagnostic& d);
 
 // A diagnostic of severity error for `file` (a tool's name where no file is at fault) with no
-// location.
+// location, or at JSON pointer `pointer` ("" for none). The one builder of error diagnostics:
+// every tool's library (gl_asset_gen's Expected errors, its batch commands, Reporter::error) makes
+// its errors here; format errors come through from_format_error (verve/formats/error.h).
 Diagnostic error(std::string code, std::string file, std::string message);
+Diagnostic error(std::string code, std::string file, std::string pointer, std::string message);
 
 // The error that ends a run of a tool's library, as a value: a diagnostic's code and message (and
 // its file and location where the library knows them) and the exit code the tool returns.

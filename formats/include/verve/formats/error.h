@@ -55,4 +55,9 @@ namespace verve::diag {
 // location, except for IoError, where the operating system's message says it all).
 Diagnostic from_format_error(const fmt::FormatError& error, std::string file);
 
+// The same, as the error that ends a tool's run (a library's Expected<T, diag::Error>): the
+// format's code and message, `file`, the byte offset (not for IoError), and exit 3 (I/O) for
+// IoError, else 1 (invalid input).
+Error to_error(const fmt::FormatError& error, std::string file);
+
 }  // namespace verve::diag

@@ -19,7 +19,7 @@ inline constexpr std::uint32_t kWebpMaxEdge = 16383;
 
 // A PNG file (ISO/IEC 15948) of the texels: bit depth 8, colour type RGB when every alpha is 255,
 // else RGBA; IHDR, IDAT and IEND only (no gAMA/sRGB/iCCP that would ask a decoder to convert).
-// zlib level 6 with libpng's adaptive filters. Fails (BadValue) only on a size outside 1..16384.
+// zlib level 6 with libpng's adaptive filters. Fails (BadValue) only on a size outside 1..kMaxPngEdge.
 fmt::Result<std::vector<std::uint8_t>> encode_png(std::span<const std::uint8_t> rgba, std::uint32_t width,
                                                   std::uint32_t height);
 
@@ -53,6 +53,12 @@ struct DecodedImage {
     std::vector<std::uint8_t> rgba;
 };
 fmt::Result<DecodedImage> decode_webp_file(std::span<const std::uint8_t> bytes);
+
+// A PNG file of any size up to kMaxPngEdge per side (a rendered preview, a golden image): its size,
+// from the IHDR chunk, and RGBA8 texels. Errors as decode_level's (BadValue at the IHDR's width
+// for a size outside 1..kMaxPngEdge, checked before anything is allocated).
+inline constexpr std::uint32_t kMaxPngEdge = 16384;
+fmt::Result<DecodedImage> decode_png_file(std::span<const std::uint8_t> bytes);
 
 // The size a WebP file's header declares (libwebp's WebPGetInfo); false when it is no WebP.
 bool webp_file_size(std::span<const std::uint8_t> bytes, std::uint32_t& width, std::uint32_t& height);

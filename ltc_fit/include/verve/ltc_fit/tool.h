@@ -2,11 +2,12 @@
 //
 //   ltc_fit -o ltc.bin [--size N] [--jobs N] [--report R.json] [--half]
 //           [--samples N] [--max-evals N] [--report-samples N] [--min-alpha A]
-//           [--measure TABLES.f32]
+//           [--measure ltc.bin|TABLES.f32]
 //
 // --measure skips the fit: it reads another program's tables (e.g. the published ones, for the
 // benchmark's comparison) and writes them as ltc.bin with the same report, so that both tables
-// are measured by the same reference integrals.
+// are measured by the same reference integrals. An ltc.bin's format errors are reported with
+// their own code and byte offset (Truncated, BadChecksum, ...).
 //
 // Exit codes (verve/diag/exit_code.h): 0 ok, 1 invalid input, 2 command line, 3 I/O error,
 // 4 internal error (a table that fails validation: a bug).
@@ -29,10 +30,11 @@ struct Options {
     bool half = false;
     TableSettings table;  // size, jobs, clamps, fit settings
     StatsSettings stats;  // the report's reference integrals (jobs is taken from table.jobs)
-    // Instead of fitting, read the tables from this file: raw little-endian float32, table 1 then
-    // table 2, N * N texels of 4 values each (index a + N * t), in ltc.bin's layouts (ltc1 =
-    // m00, m20, m02, m22 of M^-1 / m11; ltc2.x = magnitude, ltc2.y = Fresnel; ltc2.z and .w are
-    // ignored: the form factor channel is recomputed). Exactly 32 N^2 bytes.
+    // Instead of fitting, read the tables from this file: an ltc.bin (told by its magic, VLTC) of
+    // N x N tables, or raw little-endian float32, table 1 then table 2, N * N texels of 4 values
+    // each (index a + N * t), in ltc.bin's layouts (ltc1 = m00, m20, m02, m22 of M^-1 / m11;
+    // ltc2.x = magnitude, ltc2.y = Fresnel; ltc2.z and .w are ignored: the form factor channel is
+    // recomputed), exactly 32 N^2 bytes.
     std::optional<std::filesystem::path> measure;
 };
 

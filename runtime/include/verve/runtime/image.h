@@ -19,7 +19,10 @@ struct Image {
     }
 };
 
-// PNG through OpenImageIO (RGBA, 8 bits). Errors: IoError (exit 3).
+// PNG (RGBA, 8 bits) through formats/' codec (texture_codec.h). Errors carry formats/' code, the
+// file and, for an invalid PNG, the byte offset: IoError (exit 3) when the file cannot be read or
+// written, BadValue (exit 1) for a file that is no PNG or does not decode, BadValue (exit 4) for an
+// image write_png's encoder refuses (a size outside 1..16384: the callers check it first).
 Result<void> write_png(const std::filesystem::path& path, const Image& image);
 Result<Image> read_png(const std::filesystem::path& path);
 

@@ -19,8 +19,9 @@ struct Scene {
     std::optional<ltc::Tables> ltc;  // present only when loaded for an area light
 };
 
-// Reads and validates a file. Errors: IoError (exit 3) when unreadable, the format's code
-// (exit 1) when invalid; the message names the path as given.
+// Reads and validates a file. Errors: the format reader's own, with the path as given as their
+// file: IoError (exit 3) when unreadable, else the format's code (BadMagic, Truncated, ...) and
+// byte offset (exit 1).
 Result<vmesh::Mesh> load_mesh(const std::filesystem::path& path);
 Result<venv::Environment> load_environment(const std::filesystem::path& path);
 Result<ltc::Tables> load_ltc(const std::filesystem::path& path);
