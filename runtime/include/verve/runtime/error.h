@@ -11,7 +11,8 @@
 namespace verve::runtime {
 
 // Stable codes (they appear in diagnostics and tests; never rename one):
-//   format codes of verve::fmt (BadChecksum, ...) for files that fail to load,
+//   format codes of verve::fmt (BadChecksum, ...) for files that fail to load, with the reader's
+//   file and byte offset as they are (diag::to_error, verve/formats/error.h),
 //   "IoError" when a file cannot be read or written,
 //   "EglUnavailable", "GlContext" when no OpenGL ES 3.0 context can be made,
 //   "ShaderCompile", "ShaderLink", "GlError" for failures of the GL replay (internal),
