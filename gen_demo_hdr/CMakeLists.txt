@@ -23,6 +23,7 @@ verve_add_library(verve_gen_demo_hdr gen_demo_hdr
     src/colorspace.cpp
     src/rgbe.cpp
     src/exr.cpp
+    src/exr_layout.cpp
     src/io_loader.cpp
     src/load.cpp
     src/dfg.cpp

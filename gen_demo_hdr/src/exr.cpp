@@ -1,34 +1,92 @@
 // OpenEXR reading without OpenImageIO (see exr.h for what is accepted and why).
 #include "verve/gen_demo_hdr/exr.h"
 
+#include <Iex.h>
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
-#include <OpenEXR/ImfThreading.h>
-#include <tbb/task_arena.h>
+#include <OpenEXR/ImfTiledInputFile.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <exception>
-#include <fstream>
+#include <memory>
 #include <mutex>
 #include <string>
+
+#include "exr_layout.h"
+#include "verve/formats/file_io.h"
 
 namespace verve::ibl {
 namespace {
 
-constexpr std::uint64_t kMaxExrTexels = std::uint64_t(1) << 28;
-
-bool has_exr_magic(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::array<char, 4> magic{};
-    in.read(magic.data(), magic.size());
-    return in && std::uint8_t(magic[0]) == 0x76 && std::uint8_t(magic[1]) == 0x2f && std::uint8_t(magic[2]) == 0x31 &&
-           std::uint8_t(magic[3]) == 0x01;
+bool has_exr_magic(std::span<const std::uint8_t> b) {
+    return b.size() >= 4 && b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01;
 }
+
+// The file's bytes as OpenEXR's input stream; memory-mapped, so chunks are decoded in place.
+class MemoryStream final : public Imf::IStream {
+  public:
+    MemoryStream(std::span<const std::uint8_t> bytes, const std::string& name)
+        : Imf::IStream(name.c_str()), bytes_(bytes) {}
+    bool isMemoryMapped() const override { return true; }
+    bool read(char c[], int n) override {
+        std::memcpy(c, take(n), std::size_t(n));
+        return pos_ < bytes_.size();
+    }
+    char* readMemoryMapped(int n) override { return const_cast<char*>(take(n)); }  // OpenEXR only reads it
+    std::uint64_t tellg() override { return pos_; }
+    void seekg(std::uint64_t pos) override { pos_ = pos; }
+
+  private:
+    const char* take(int n) {
+        if (n < 0 || pos_ > bytes_.size() || std::uint64_t(n) > bytes_.size() - pos_)
+            throw Iex::InputExc("Unexpected end of file.");
+        const char* p = reinterpret_cast<const char*>(bytes_.data() + pos_);
+        pos_ += std::uint64_t(n);
+        return p;
+    }
+    std::span<const std::uint8_t> bytes_;
+    std::uint64_t pos_ = 0;
+};
+
+// One OpenEXR reader of the file (part 0, level 0), on its own stream: each thread decodes its
+// rows with its own, on the calling thread (no OpenEXR thread pool: see exr.h).
+struct Reader {
+    MemoryStream stream;
+    std::unique_ptr<Imf::InputFile> scanlines;
+    std::unique_ptr<Imf::TiledInputFile> tiles;
+
+    Reader(std::span<const std::uint8_t> bytes, const std::string& name, bool tiled) : stream(bytes, name) {
+        if (tiled) tiles = std::make_unique<Imf::TiledInputFile>(stream, 0);
+        else scanlines = std::make_unique<Imf::InputFile>(stream, 0);
+    }
+    const Imf::Header& header() const { return tiles ? tiles->header() : scanlines->header(); }
+    void set_frame_buffer(const Imf::FrameBuffer& fb) {
+        if (tiles) tiles->setFrameBuffer(fb);
+        else scanlines->setFrameBuffer(fb);
+    }
+    // Blocks [b0, b1] of level 0: rows of chunks, or rows of tiles.
+    void read_blocks(const ExrLayout& layout, std::int64_t b0, std::int64_t b1) {
+        if (tiles) {
+            tiles->readTiles(0, int(layout.level0_tiles_x) - 1, int(b0), int(b1), 0, 0);
+        } else {
+            const std::int64_t rows = layout.block_rows;
+            scanlines->readPixels(int(layout.min_y + b0 * rows),
+                                  int(std::min<std::int64_t>(layout.max_y, layout.min_y + (b1 + 1) * rows - 1)));
+        }
+    }
+};
 
 // OpenImageIO's names for the compression attribute (its OpenEXR reader's table).
 std::string compression_name(Imf::Compression c) {
@@ -51,42 +109,22 @@ bool readable_channel(const Imf::Channel& c) {
     return (c.type == Imf::HALF || c.type == Imf::FLOAT) && c.xSampling == 1 && c.ySampling == 1;
 }
 
-std::optional<LoadedImage> decode_exr(const std::filesystem::path& path) {
-    // OpenEXR's pool, once: the threads TBB may use (the affinity mask, a task_arena's limit).
-    static std::once_flag pool;
-    std::call_once(pool, [] { Imf::setGlobalThreadCount(tbb::this_task_arena::max_concurrency()); });
-    Imf::InputFile file(path.c_str(), Imf::globalThreadCount());
-    const Imf::Header& header = file.header();
-    const Imath::Box2i dw = header.dataWindow();
-    const std::int64_t w = std::int64_t(dw.max.x) - dw.min.x + 1, h = std::int64_t(dw.max.y) - dw.min.y + 1;
-    if (w <= 0 || h <= 0 || std::uint64_t(w) * std::uint64_t(h) > kMaxExrTexels) return std::nullopt;
-    const Imf::ChannelList& channels = header.channels();
+// The channels read as R, G, B (grey: one name); nullopt when declined (exr.h).
+std::optional<std::array<const char*, 3>> rgb_channels(const Imf::ChannelList& channels) {
     std::array<const char*, 3> names{"R", "G", "B"};
     const bool rgb = channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B");
     std::size_t count = 0;
     for (auto it = channels.begin(); it != channels.end(); ++it) ++count;
     if (!rgb) {
         if (count != 1) return std::nullopt;
-        names = {channels.begin().name(), nullptr, nullptr};  // grey: replicated below
+        names = {channels.begin().name(), nullptr, nullptr};  // grey: replicated after decoding
     }
     for (const char* n : names)
         if (n && !readable_channel(*channels.findChannel(n))) return std::nullopt;
-    // A header alone can claim 2^28 texels: allocate (and zero) them only for a file whose line
-    // offset table is whole, so that a few hostile bytes do not cost gigabytes before readPixels
-    // finds them truncated. An incomplete file goes to OpenImageIO like any other decline.
-    if (!file.isComplete()) return std::nullopt;
+    return names;
+}
 
-    LoadedImage out;
-    out.image = Image(std::uint32_t(w), std::uint32_t(h));
-    const std::size_t xs = 3 * sizeof(float), ys = xs * std::size_t(w);
-    Imf::FrameBuffer fb;
-    for (std::size_t c = 0; c < 3; ++c)
-        if (names[c]) fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, &out.image.rgb[c], dw, xs, ys));
-    file.setFrameBuffer(fb);
-    file.readPixels(dw.min.y, dw.max.y);
-    if (!rgb)
-        for (std::size_t i = 0; i < out.image.rgb.size(); i += 3)
-            out.image.rgb[i + 1] = out.image.rgb[i + 2] = out.image.rgb[i];
+void set_metadata(const Imf::Header& header, LoadedImage& out) {
     out.format = "openexr";
     out.compression = compression_name(header.compression());
     if (Imf::hasChromaticities(header)) {
@@ -100,18 +138,93 @@ std::optional<LoadedImage> decode_exr(const std::filesystem::path& path) {
         const auto* named = header.findTypedAttribute<Imf::StringAttribute>("oiio:ColorSpace");
         out.metadata_space = color_space_by_name(named ? named->value() : std::string("Linear"));
     }
-    return out;
+}
+
+// Decodes every block of level 0 into `fb` on the caller's TBB arena. The error, if any, is that
+// of the first block (in file order) OpenEXR cannot decode, whatever the thread count.
+std::optional<Error> decode_blocks(std::span<const std::uint8_t> file, const std::string& name,
+                                   const ExrLayout& layout, const Imf::FrameBuffer& fb) {
+    const std::int64_t h = std::int64_t(layout.max_y) - layout.min_y + 1;
+    const std::int64_t blocks = (h + layout.block_rows - 1) / layout.block_rows;
+    tbb::enumerable_thread_specific<std::unique_ptr<Reader>> readers;
+    std::mutex failure_mutex;
+    std::optional<std::pair<std::int64_t, std::string>> failure;
+    auto read = [&](std::int64_t b0, std::int64_t b1) -> std::optional<std::string> {
+        std::unique_ptr<Reader>& reader = readers.local();
+        try {
+            if (!reader) {
+                reader = std::make_unique<Reader>(file, name, layout.tiled);
+                reader->set_frame_buffer(fb);
+            }
+            reader->read_blocks(layout, b0, b1);
+            return std::nullopt;
+        } catch (const std::exception& e) {
+            reader.reset();  // a fresh one for the next range: OpenEXR's state after a throw is its own
+            return std::string(e.what());
+        }
+    };
+    tbb::parallel_for(tbb::blocked_range<std::int64_t>(0, blocks), [&](const tbb::blocked_range<std::int64_t>& r) {
+        if (!read(r.begin(), r.end() - 1)) return;
+        for (std::int64_t b = r.begin(); b < r.end(); ++b)  // which block: one at a time
+            if (auto what = read(b, b)) {
+                const std::lock_guard lock(failure_mutex);
+                if (!failure || b < failure->first) failure = std::make_pair(b, *what);
+                return;
+            }
+    });
+    if (!failure) return std::nullopt;
+    const std::size_t chunk = std::size_t(failure->first) * (layout.tiled ? layout.level0_tiles_x : 1);
+    Error e{diag::ExitCode::InvalidInput, "BadExrData",
+            std::string(layout.tiled ? "the tile row " : "the chunk ") + std::to_string(failure->first) +
+                " does not decode (OpenEXR: " + failure->second + ")"};
+    e.offset = layout.chunk_offsets[chunk];
+    return e;
 }
 
 }  // namespace
 
-std::optional<LoadedImage> read_exr(const std::filesystem::path& path) {
-    if (!has_exr_magic(path)) return std::nullopt;
+Result<std::optional<LoadedImage>> decode_exr(std::span<const std::uint8_t> file, const std::string& name) {
+    if (!has_exr_magic(file)) return std::optional<LoadedImage>();
+    Result<ExrLayout> layout = check_exr_layout(file);
+    if (!layout) return layout.error();
+    if (layout->deep) return std::optional<LoadedImage>();
+    LoadedImage out;
+    Imf::FrameBuffer fb;
+    std::array<const char*, 3> names{};
     try {
-        return decode_exr(path);
+        const Reader first(file, name, layout->tiled);  // the header, as OpenEXR reads it
+        const Imf::Header& header = first.header();
+        const auto channels = rgb_channels(header.channels());
+        if (!channels) return std::optional<LoadedImage>();
+        names = *channels;
+        const Imath::Box2i dw = header.dataWindow();
+        out.image = Image(std::uint32_t(dw.max.x - dw.min.x + 1), std::uint32_t(dw.max.y - dw.min.y + 1));
+        const std::size_t xs = 3 * sizeof(float), ys = xs * out.image.width;
+        for (std::size_t c = 0; c < 3; ++c)
+            if (names[c]) fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, &out.image.rgb[c], dw, xs, ys));
+        set_metadata(header, out);
     } catch (const std::exception&) {
-        return std::nullopt;  // malformed, truncated, unsupported: OpenImageIO decides (exr.h)
+        return std::optional<LoadedImage>();  // what OpenEXR will not open: OpenImageIO decides (exr.h)
     }
+    if (std::optional<Error> bad = decode_blocks(file, name, *layout, fb)) return *bad;
+    if (!names[1])
+        for (std::size_t i = 0; i < out.image.rgb.size(); i += 3)
+            out.image.rgb[i + 1] = out.image.rgb[i + 2] = out.image.rgb[i];
+    return std::optional<LoadedImage>(std::move(out));
+}
+
+Result<std::optional<LoadedImage>> read_exr(const std::filesystem::path& path) {
+    std::array<std::uint8_t, 4> magic{};
+    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
+        const std::size_t got = std::fread(magic.data(), 1, magic.size(), f);
+        std::fclose(f);
+        if (got != magic.size() || !has_exr_magic(magic)) return std::optional<LoadedImage>();
+    } else {
+        return std::optional<LoadedImage>();  // OpenImageIO reports what cannot be opened
+    }
+    auto bytes = fmt::read_file(path);
+    if (!bytes) return std::optional<LoadedImage>();
+    return decode_exr(*bytes, path.filename().string());
 }
 
 }  // namespace verve::ibl

@@ -19,8 +19,11 @@ Result<LoadedImage> load_image(const std::filesystem::path& path) {
         out.format = "hdr";
         return out;
     }
-    // OpenEXR through OpenEXR itself: no OpenImageIO start-up either (exr.h).
-    if (std::optional<LoadedImage> exr = read_exr(path)) return std::move(*exr);
+    // OpenEXR through OpenEXR itself: no OpenImageIO start-up either (exr.h). A refused file is
+    // not handed on: OpenImageIO would allocate whatever its header claims.
+    Result<std::optional<LoadedImage>> exr = read_exr(path);
+    if (!exr) return exr.error();
+    if (*exr) return std::move(**exr);
     return load_image_openimageio(path);
 }
 

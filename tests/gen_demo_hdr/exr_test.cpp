@@ -1,7 +1,7 @@
 // The OpenEXR reader (exr.h) against OpenImageIO, the oracle it replaces for speed: the same floats
 // bit for bit (NaN and Inf included) and the same metadata on the corpus and on files written here
 // with OpenEXR (half and float, scanline and tiled, an offset data window, one grey channel,
-// chromaticities), and what it must decline.
+// chromaticities), and what it must decline or refuse (hostile layouts: exr_layout_test.cpp).
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
@@ -35,7 +35,9 @@ fs::path exr_temp(const std::string& name) {
 // Ours and OpenImageIO's, field by field; the floats as bits (NaN == NaN here).
 void check_same_as_openimageio(const fs::path& p) {
     INFO(p.string());
-    const std::optional<LoadedImage> ours = read_exr(p);
+    const auto read = read_exr(p);
+    REQUIRE(read.ok());
+    const std::optional<LoadedImage>& ours = *read;
     REQUIRE(ours);
     auto theirs = load_image_openimageio(p);
     REQUIRE(theirs.ok());
@@ -127,9 +129,9 @@ TEST_CASE("exr: the same floats and metadata as OpenImageIO", "[exr]") {
     const fs::path saved = exr_temp("saved.exr");
     REQUIRE(save_image(saved, im).ok());
     check_same_as_openimageio(saved);
-    const std::optional<LoadedImage> back = read_exr(saved);
-    REQUIRE(back);
-    CHECK(back->image.rgb == im.rgb);
+    const auto back = read_exr(saved);
+    REQUIRE((back.ok() && *back));
+    CHECK((*back)->image.rgb == im.rgb);
 }
 
 TEST_CASE("exr: every corpus OpenEXR decodes as OpenImageIO decodes it", "[exr][corpus]") {
@@ -144,17 +146,23 @@ TEST_CASE("exr: every corpus OpenEXR decodes as OpenImageIO decodes it", "[exr][
     CHECK(checked > 0);
 }
 
-TEST_CASE("exr: declines what it leaves to OpenImageIO", "[exr]") {
+// Declined: read, no error, no image (OpenImageIO decides).
+bool declined(const fs::path& p) {
+    const auto r = read_exr(p);
+    return r.ok() && !*r;
+}
+
+TEST_CASE("exr: declines what it leaves to OpenImageIO, refuses what is broken", "[exr]") {
     // Neither R, G, B nor a single channel; a UINT channel; layer-named channels.
-    CHECK_FALSE(read_exr(write_test_exr("two_channels.exr", {.channels = {"R", "G"}})));
-    CHECK_FALSE(read_exr(write_test_exr("uint.exr", {.channels = {"R", "G", "B"}, .type = Imf::UINT})));
-    CHECK_FALSE(read_exr(write_test_exr("layers.exr", {.channels = {"diffuse.R", "diffuse.G", "diffuse.B"}})));
+    CHECK(declined(write_test_exr("two_channels.exr", {.channels = {"R", "G"}})));
+    CHECK(declined(write_test_exr("uint.exr", {.channels = {"R", "G", "B"}, .type = Imf::UINT})));
+    CHECK(declined(write_test_exr("layers.exr", {.channels = {"diffuse.R", "diffuse.G", "diffuse.B"}})));
     // Not OpenEXR at all; a missing file.
     const fs::path text = exr_temp("not_exr.exr");
     std::ofstream(text) << "#?RADIANCE\n";
-    CHECK_FALSE(read_exr(text));
-    CHECK_FALSE(read_exr(exr_temp("missing.exr")));
-    // Truncated and corrupted: declined, or else exactly what OpenImageIO makes of it; never a crash.
+    CHECK(declined(text));
+    CHECK(declined(exr_temp("missing.exr")));
+    // Truncated: refused (never handed to OpenImageIO); corrupted: decoded or refused, never a crash.
     const fs::path whole = write_test_exr("whole.exr", {}, 64, 64);
     std::vector<char> bytes(fs::file_size(whole));
     std::ifstream(whole, std::ios::binary).read(bytes.data(), std::streamsize(bytes.size()));
@@ -162,17 +170,16 @@ TEST_CASE("exr: declines what it leaves to OpenImageIO", "[exr]") {
         INFO("truncated to " << keep);
         const fs::path cut = exr_temp("cut.exr");
         std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(keep));
-        if (const auto ours = read_exr(cut)) {
-            auto theirs = load_image_openimageio(cut);
-            REQUIRE(theirs.ok());
-            CHECK(std::memcmp(ours->image.rgb.data(), theirs->image.rgb.data(), ours->image.rgb.size() * 4) == 0);
-        }
+        const auto ours = read_exr(cut);
+        REQUIRE_FALSE(ours.ok());
+        CHECK(ours.error().exit == verve::diag::ExitCode::InvalidInput);
+        CHECK(ours.error().offset.has_value());
     }
     for (std::size_t at = 300; at < bytes.size(); at += 97) {
         std::vector<char> bad = bytes;
         bad[at] = char(bad[at] ^ 0x5a);
         const fs::path p = exr_temp("flipped.exr");
         std::ofstream(p, std::ios::binary).write(bad.data(), std::streamsize(bad.size()));
-        (void)read_exr(p);  // must return (declined or decoded), not crash
+        (void)read_exr(p);  // must return (decoded, declined or refused), not crash
     }
 }

@@ -24,7 +24,8 @@ struct LoadedImage {
 };
 
 // Reads the whole first subimage. Error messages do not repeat the path (diagnostics add it).
-// Errors: Io (cannot open or read), InvalidInput (no pixels, zero size).
+// Errors: Io (cannot open or read), InvalidInput (no pixels, zero size, or an OpenEXR file exr.h
+// refuses: its codes and the byte offset at fault).
 Result<LoadedImage> load_image(const std::filesystem::path& path);
 
 // load_image without the RGBE and OpenEXR readers: always through OpenImageIO (their test oracle).
