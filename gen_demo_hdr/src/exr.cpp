@@ -13,6 +13,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -33,6 +37,38 @@ namespace {
 bool has_exr_magic(std::span<const std::uint8_t> b) {
     return b.size() >= 4 && b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01;
 }
+
+// A regular file mapped read-only: no copy of a 400 MB float EXR, and no page faults on a second
+// buffer of that size (docs/ibl.md measured what two copies cost). Empty when the file is not a
+// regular file or cannot be mapped (the caller then reads it). A file truncated by another process
+// while mapped would fault on access, as with any mapping of a file being rewritten underneath.
+class MappedFile {
+  public:
+    explicit MappedFile(const std::filesystem::path& path) {
+        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0) return;
+        struct stat st {};
+        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+            void* p = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
+            if (p != MAP_FAILED) {
+                data_ = p;
+                size_ = std::size_t(st.st_size);
+            }
+        }
+        ::close(fd);
+    }
+    ~MappedFile() {
+        if (data_) ::munmap(data_, size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    bool ok() const { return data_ != nullptr; }
+    std::span<const std::uint8_t> bytes() const { return {static_cast<const std::uint8_t*>(data_), size_}; }
+
+  private:
+    void* data_ = nullptr;
+    std::size_t size_ = 0;
+};
 
 // The file's bytes as OpenEXR's input stream; memory-mapped, so chunks are decoded in place.
 class MemoryStream final : public Imf::IStream {
@@ -222,9 +258,11 @@ Result<std::optional<LoadedImage>> read_exr(const std::filesystem::path& path) {
     } else {
         return std::optional<LoadedImage>();  // OpenImageIO reports what cannot be opened
     }
-    auto bytes = fmt::read_file(path);
+    const std::string name = path.filename().string();
+    if (const MappedFile mapped(path); mapped.ok()) return decode_exr(mapped.bytes(), name);
+    auto bytes = fmt::read_file(path);  // not a regular file, or not mappable
     if (!bytes) return std::optional<LoadedImage>();
-    return decode_exr(*bytes, path.filename().string());
+    return decode_exr(*bytes, name);
 }
 
 }  // namespace verve::ibl

@@ -23,6 +23,26 @@ target_include_directories(fuzz_rgbe PRIVATE ${PROJECT_SOURCE_DIR}/gen_demo_hdr/
 target_link_options(fuzz_rgbe PRIVATE -fsanitize=fuzzer)
 verve_target_defaults(fuzz_rgbe)
 
+# gen_demo_hdr's OpenEXR reader and its layout checks: their sources (and the two the reader's
+# metadata needs) built here like fuzz_rgbe's, without OpenImageIO. write_exr_seeds writes its
+# seeds with OpenEXR (scripts/fuzz), so no binary corpus is committed.
+if(NOT TARGET PkgConfig::OpenEXR)
+  verve_require_pkgconfig(OpenEXR OpenEXR libopenexr-dev)
+endif()
+if(NOT TARGET TBB::tbb)
+  verve_require_config(TBB libtbb-dev)
+endif()
+set(VERVE_GEN_DEMO_HDR_DIR ${PROJECT_SOURCE_DIR}/gen_demo_hdr)
+add_executable(fuzz_exr fuzz_exr.cpp ${VERVE_GEN_DEMO_HDR_DIR}/src/exr.cpp ${VERVE_GEN_DEMO_HDR_DIR}/src/exr_layout.cpp
+  ${VERVE_GEN_DEMO_HDR_DIR}/src/colorspace.cpp ${VERVE_GEN_DEMO_HDR_DIR}/src/io_loader.cpp)
+target_include_directories(fuzz_exr PRIVATE ${VERVE_GEN_DEMO_HDR_DIR}/include ${VERVE_GEN_DEMO_HDR_DIR}/src)
+target_link_libraries(fuzz_exr PRIVATE verve::formats PkgConfig::OpenEXR TBB::tbb ${CMAKE_DL_LIBS})
+target_link_options(fuzz_exr PRIVATE -fsanitize=fuzzer)
+verve_target_defaults(fuzz_exr)
+add_executable(write_exr_seeds write_exr_seeds.cpp)
+target_link_libraries(write_exr_seeds PRIVATE PkgConfig::OpenEXR)
+verve_target_defaults(write_exr_seeds)
+
 # gl_asset_gen's decoding path (Draco, meshopt), when gl_asset_gen is part of the build.
 if(TARGET verve_gl_asset_gen)
   find_package(meshoptimizer CONFIG REQUIRED)

@@ -5,7 +5,10 @@
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfMultiPartOutputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfOutputPart.h>
+#include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
 #include <catch2/catch.hpp>
@@ -69,6 +72,7 @@ struct ExrSpec {
     Imf::PixelType type = Imf::FLOAT;
     Imf::Compression compression = Imf::ZIP_COMPRESSION;
     bool tiled = false;
+    Imf::LevelMode levels = Imf::ONE_LEVEL;  // tiled: every level is written (level 0's pixels, cropped)
     int x0 = 0, y0 = 0;  // data window origin
     bool chromaticities = false;
 };
@@ -98,14 +102,47 @@ fs::path write_test_exr(const std::string& name, const ExrSpec& s, int w = 37, i
     for (std::size_t c = 0; c < nc; ++c)
         fb.insert(s.channels[c], Imf::Slice::Make(s.type, base + c * size, dw, nc * size, nc * size * std::size_t(w)));
     if (s.tiled) {
-        header.setTileDescription(Imf::TileDescription(16, 8, Imf::ONE_LEVEL));
+        header.setTileDescription(Imf::TileDescription(16, 8, s.levels, Imf::ROUND_UP));
         Imf::TiledOutputFile out(p.c_str(), header);
         out.setFrameBuffer(fb);
-        out.writeTiles(0, out.numXTiles() - 1, 0, out.numYTiles() - 1);
+        for (int ly = 0; ly < out.numYLevels(); ++ly)
+            for (int lx = 0; lx < out.numXLevels(); ++lx)
+                if (s.levels != Imf::MIPMAP_LEVELS || lx == ly)
+                    out.writeTiles(0, out.numXTiles(lx) - 1, 0, out.numYTiles(ly) - 1, lx, ly);
     } else {
         Imf::OutputFile out(p.c_str(), header);
         out.setFrameBuffer(fb);
         out.writePixels(h);
+    }
+    return p;
+}
+
+// Two scanline parts (half ZIP, then float PIZ): both read part 0.
+fs::path write_two_part_exr(const std::string& name, int w = 19, int h = 40) {
+    const fs::path p = exr_temp(name);
+    std::vector<Imf::Header> headers;
+    for (int part = 0; part < 2; ++part) {
+        Imf::Header header(w, h);
+        header.compression() = part == 0 ? Imf::ZIP_COMPRESSION : Imf::PIZ_COMPRESSION;
+        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(part == 0 ? Imf::HALF : Imf::FLOAT));
+        header.setName(part == 0 ? "beauty" : "second");
+        header.setType(Imf::SCANLINEIMAGE);
+        headers.push_back(header);
+    }
+    Imf::MultiPartOutputFile out(p.c_str(), headers.data(), 2);
+    std::vector<float> f(std::size_t(w) * h * 3);
+    std::vector<Imath::half> hv(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) hv[i] = Imath::half(f[i] = value_at(int(i / 3 % std::size_t(w)), int(i / 3 / std::size_t(w)), int(i % 3)));
+    for (int part = 0; part < 2; ++part) {
+        Imf::FrameBuffer fb;
+        const Imf::PixelType type = part == 0 ? Imf::HALF : Imf::FLOAT;
+        const std::size_t size = part == 0 ? 2 : 4;
+        char* base = part == 0 ? reinterpret_cast<char*>(hv.data()) : reinterpret_cast<char*>(f.data());
+        for (std::size_t c = 0; c < 3; ++c)
+            fb.insert(std::string(1, "RGB"[c]), Imf::Slice(type, base + c * size, 3 * size, 3 * size * std::size_t(w)));
+        Imf::OutputPart o(out, part);
+        o.setFrameBuffer(fb);
+        o.writePixels(h);
     }
     return p;
 }
@@ -119,10 +156,13 @@ TEST_CASE("exr: the same floats and metadata as OpenImageIO", "[exr]") {
         write_test_exr("rgba_half_dwab.exr",
                        {.channels = {"A", "B", "G", "R"}, .type = Imf::HALF, .compression = Imf::DWAB_COMPRESSION}));
     check_same_as_openimageio(write_test_exr("tiled_float.exr", {.tiled = true}));
+    check_same_as_openimageio(write_test_exr("tiled_mipmap.exr", {.tiled = true, .levels = Imf::MIPMAP_LEVELS}));
+    check_same_as_openimageio(write_test_exr("tiled_ripmap.exr", {.tiled = true, .levels = Imf::RIPMAP_LEVELS}));
     check_same_as_openimageio(
         write_test_exr("offset_window.exr", {.compression = Imf::NO_COMPRESSION, .x0 = -5, .y0 = 9}));
     check_same_as_openimageio(write_test_exr("grey_y.exr", {.channels = {"Y"}, .type = Imf::HALF}));
     check_same_as_openimageio(write_test_exr("chromaticities.exr", {.chromaticities = true}));
+    check_same_as_openimageio(write_two_part_exr("two_parts.exr"));
     // The stress table's synthetic inputs are written this way (save_image: float, zip).
     Image im(64, 32);
     for (std::size_t i = 0; i < im.rgb.size(); ++i) im.rgb[i] = float(i % 97) * 0.25f;

@@ -27,8 +27,8 @@
 // process-wide state (setGlobalThreadCount), shared with OpenImageIO's reader in the same process,
 // which sets it to its own count; while it has no threads (its default, and so in the tool, which
 // loads OpenImageIO only for files declined here) OpenEXR runs every chunk inline on the thread
-// that asks. The floats do not depend on the thread count. The whole file is held in memory while
-// it decodes (read once; OpenEXR decodes the chunks in place).
+// that asks. The floats do not depend on the thread count. A regular file is mapped read-only
+// while it decodes (OpenEXR decodes the chunks in place: no copy); anything else is read whole.
 #pragma once
 
 #include <cstdint>
