@@ -63,12 +63,52 @@ std::optional<std::string_view> read_name(std::span<const std::uint8_t> file, st
     return std::nullopt;
 }
 
-Result<std::vector<Channel>> parse_channels(std::span<const std::uint8_t> file, std::uint64_t at, std::uint64_t end) {
+// OpenEXR 3.1 reads these types by their layout, not by the attribute's size: any other size would
+// leave it reading the next attributes from the wrong place (and allocating what garbage claims).
+constexpr std::array<std::pair<std::string_view, std::int32_t>, 24> kFixedSizeTypes = {{
+    {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1}, {"double", 8},
+    {"envmap", 1}, {"float", 4},  {"int", 4},             {"keycode", 28},    {"lineOrder", 1},      {"m33f", 36},
+    {"m33d", 72},  {"m44f", 64},  {"m44d", 128},          {"rational", 8},    {"tiledesc", 9},       {"timecode", 8},
+    {"v2i", 8},    {"v2f", 8},    {"v2d", 16},            {"v3i", 12},        {"v3f", 12},           {"v3d", 24},
+}};
+
+// The attribute value at [at, end) of a type OpenEXR reads by its own layout (fixed sizes, a channel
+// list up to its empty name, a preview's w x h pixels, a string vector's lengths) fills exactly
+// its size; nullopt when it does (or when the type is read by its size).
+std::optional<std::string> value_misfit(std::span<const std::uint8_t> file, std::string_view type, std::uint64_t at,
+                                        std::uint64_t end) {
+    const std::uint64_t size = end - at;
+    for (const auto& [name, bytes] : kFixedSizeTypes)
+        if (type == name)
+            return size == std::uint64_t(bytes) ? std::nullopt
+                                                : std::optional<std::string>(" should be " + std::to_string(bytes) + " bytes");
+    if (type == "preview") {
+        if (size < 8) return " is shorter than a preview's size";
+        const std::uint64_t w = read_le(file, at, 4), h = read_le(file, at + 4, 4);
+        if ((size - 8) % 4 != 0 || w * h != (size - 8) / 4) return " does not hold the " + std::to_string(w) + " x " + std::to_string(h) + " preview it claims";
+    } else if (type == "stringvector") {
+        for (std::uint64_t pos = at; pos < end;) {
+            if (end - pos < 4) return " ends inside a string's length";
+            const std::int32_t n = read_i32(file, pos);
+            pos += 4;
+            if (n < 0 || std::uint64_t(n) > end - pos) return " has a string that runs past the attribute";
+            pos += std::uint64_t(n);
+        }
+    }
+    return std::nullopt;
+}
+
+// The channel list at [value, end) of the attribute starting at `at`.
+Result<std::vector<Channel>> parse_channels(std::span<const std::uint8_t> file, std::uint64_t at, std::uint64_t value,
+                                            std::uint64_t end) {
     std::vector<Channel> out;
-    std::uint64_t pos = at;
+    std::uint64_t pos = value;
     for (;;) {
         if (pos >= end) return refuse("BadExrHeader", at, "the channel list runs past its attribute");
-        if (file[pos] == 0) return out;
+        if (file[pos] == 0) {
+            if (pos + 1 != end) return refuse("BadExrHeader", at, "the channel list ends before its attribute does");
+            return out;
+        }
         const std::uint64_t entry = pos;
         const auto name = read_name(file.first(end), pos, 255);
         if (!name || end - pos < 16) return refuse("BadExrHeader", entry, "a channel runs past its attribute");
@@ -116,12 +156,14 @@ Result<PartHeader> parse_header(std::span<const std::uint8_t> file, std::uint64_
                           what + " should be " + std::string(t) +
                               (bytes < 0 ? std::string() : " of " + std::to_string(bytes) + " bytes"));
         };
+        if (auto misfit = value_misfit(file, *type, value, end)) return refuse("BadExrHeader", at, what + *misfit);
+        if (*type == "chlist") {  // every one, as OpenEXR parses every one
+            auto channels = parse_channels(file, at, value, end);
+            if (!channels) return channels.error();
+            if (*name == "channels") h.channels = std::move(*channels), h.channels_at = at;
+        }
         if (*name == "channels") {
             if (auto bad = expect("chlist", -1)) return *bad;
-            auto channels = parse_channels(file, value, end);
-            if (!channels) return channels.error();
-            h.channels = std::move(*channels);
-            h.channels_at = at;
         } else if (*name == "compression") {
             if (auto bad = expect("compression", 1)) return *bad;
             h.compression = file[value];

@@ -13,7 +13,9 @@
 //
 // What is checked, each refusal with its code and the byte offset of the field at fault:
 //  - BadExrHeader: a wrong version word, an attribute that runs past the end or whose size does
-//    not suit its type, a missing required attribute (channels, compression, dataWindow, tiles for
+//    not suit its type (OpenEXR 3.1 reads fixed-size types, channel lists, previews and string
+//    vectors by their own layout, so a misfit would have it read the rest from the wrong place:
+//    the fuzzer found such a header making it allocate ~2 GiB for an opaque attribute), a missing required attribute (channels, compression, dataWindow, tiles for
 //    tiled parts, type and chunkCount for multi-part files), an inverted data window or one with a
 //    coordinate beyond +-2^30, an unknown compression, a channel type or sampling OpenEXR has not.
 //  - ExrTooLarge: more than kMaxExrTexels texels; a data window whose pixels need more bytes than

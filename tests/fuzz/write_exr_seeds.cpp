@@ -97,14 +97,7 @@ void two_parts(const fs::path& path) {
     }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-    if (argc != 2) {
-        std::fprintf(stderr, "usage: write_exr_seeds DIR\n");
-        return 2;
-    }
-    const fs::path dir = argv[1];
+int write_seeds(const fs::path& dir) {
     try {
         fs::create_directories(dir);
         const char* names[] = {"none", "rle", "zips", "zip", "piz", "pxr24", "b44", "b44a", "dwaa", "dwab"};
@@ -123,4 +116,12 @@ int main(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc == 2) return write_seeds(argv[1]);
+    std::fprintf(stderr, "usage: write_exr_seeds DIR\n");
+    return 2;
 }

@@ -55,12 +55,14 @@ struct HandSpec {
     bool multipart = false;                                 // one part, with name, type, chunkCount
     std::optional<std::int64_t> chunk_count = std::nullopt;              // the attribute (multi-part: the true count)
     std::size_t padding = 0;                                // an opaque attribute of this many bytes
+    std::string extra_type = {};                             // an attribute "extra" of this type, when set
+    std::vector<std::uint8_t> extra_value = {};
     bool pixels = true;                                     // the offset table and the chunks (scanline)
 };
 
 struct HandFile {
     ExrBytes bytes;
-    std::size_t window_at = 0, tiles_at = 0, count_at = 0, table_at = 0;
+    std::size_t window_at = 0, tiles_at = 0, count_at = 0, table_at = 0, extra_at = 0;
     std::vector<std::size_t> chunk_at;
 };
 
@@ -132,6 +134,11 @@ HandFile build_exr(const HandSpec& s) {
         ExrBytes pad;
         pad.b.resize(s.padding);
         attr("padding", "verveOpaque", pad);  // a type OpenEXR does not know: kept as opaque bytes
+    }
+    if (!s.extra_type.empty()) {
+        ExrBytes extra;
+        extra.b = s.extra_value;
+        out.extra_at = attr("extra", s.extra_type, extra);
     }
     b.u8(0);
     if (s.multipart) b.u8(0);  // the empty header that ends the list
@@ -268,6 +275,26 @@ TEST_CASE("exr layout: chunk counts, offset tables and chunks are checked where 
     bad = whole.bytes;  // an attribute claiming more bytes than the file has
     bad.put_i32(8 + std::string_view("channels").size() + 1 + std::string_view("chlist").size() + 1, 1 << 30);
     CHECK(exr_refusal(bad) == ExrRefusal{"BadExrHeader", 8});
+}
+
+TEST_CASE("exr layout: attributes OpenEXR reads by their own layout must fill their size", "[exr]") {
+    // A channel list that ends early: OpenEXR would read the next attribute from inside it (the
+    // fuzzer's finding: a garbage size then made it allocate ~2 GiB for an opaque attribute).
+    HandFile f = build_exr({.extra_type = "chlist", .extra_value = {'Y', 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0,
+                                                                    0, 0, 0, 7, 7, 7}});
+    CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
+    // A preview claiming 65536 x 65536 pixels (16 GiB) in 8 bytes; a fixed-size type of another size;
+    // a string vector whose string runs past the attribute.
+    f = build_exr({.extra_type = "preview", .extra_value = {0, 0, 1, 0, 0, 0, 1, 0}});
+    CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
+    f = build_exr({.extra_type = "v2f", .extra_value = {0, 0, 0, 0}});
+    CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
+    f = build_exr({.extra_type = "stringvector", .extra_value = {2, 0, 0, 0, 'a', 'b', 0x40, 0, 0, 0, 'c'}});
+    CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
+    // The same types filling their sizes are read.
+    const HandFile good = build_exr({.extra_type = "stringvector", .extra_value = {2, 0, 0, 0, 'a', 'b', 1, 0, 0, 0, 'c'}});
+    const auto r = decode_exr(good.bytes.b, "hand.exr");
+    CHECK((r.ok() && *r));
 }
 
 TEST_CASE("exr layout: a refused file ends the command with exit 1 and no output", "[exr][tool]") {
