@@ -10,20 +10,21 @@
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfTiledInputFile.h>
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -38,24 +39,14 @@ bool has_exr_magic(std::span<const std::uint8_t> b) {
     return b.size() >= 4 && b[0] == 0x76 && b[1] == 0x2f && b[2] == 0x31 && b[3] == 0x01;
 }
 
-// A regular file mapped read-only: no copy of a 400 MB float EXR, and no page faults on a second
-// buffer of that size (docs/ibl.md measured what two copies cost). Empty when the file is not a
-// regular file or cannot be mapped (the caller then reads it). A file truncated by another process
-// while mapped would fault on access, as with any mapping of a file being rewritten underneath.
+// A regular file mapped read-only while its layout is checked (exr_layout.h reads headers, tables
+// and chunk headers: a few pages); unmapped before decoding, so the mapping never adds the file's
+// size to the process's resident memory (an 8k float EXR is 400 MB). Empty when it cannot be mapped.
 class MappedFile {
   public:
-    explicit MappedFile(const std::filesystem::path& path) {
-        const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-        if (fd < 0) return;
-        struct stat st {};
-        if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
-            void* p = ::mmap(nullptr, std::size_t(st.st_size), PROT_READ, MAP_PRIVATE, fd, 0);
-            if (p != MAP_FAILED) {
-                data_ = p;
-                size_ = std::size_t(st.st_size);
-            }
-        }
-        ::close(fd);
+    MappedFile(int fd, std::size_t size) {
+        void* p = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (p != MAP_FAILED) data_ = p, size_ = size;
     }
     ~MappedFile() {
         if (data_) ::munmap(data_, size_);
@@ -96,21 +87,54 @@ class MemoryStream final : public Imf::IStream {
     std::uint64_t pos_ = 0;
 };
 
+// A file as OpenEXR's input stream, read with pread (no shared position, so every thread's stream
+// shares one descriptor): OpenEXR copies each chunk into its own buffer, as when it opens a file.
+class FileStream final : public Imf::IStream {
+  public:
+    FileStream(int fd, std::uint64_t size, const std::string& name)
+        : Imf::IStream(name.c_str()), fd_(fd), size_(size) {}
+    bool read(char c[], int n) override {
+        if (n < 0 || pos_ > size_ || std::uint64_t(n) > size_ - pos_) throw Iex::InputExc("Unexpected end of file.");
+        for (std::size_t done = 0; done < std::size_t(n);) {
+            const ::ssize_t got = ::pread(fd_, c + done, std::size_t(n) - done, ::off_t(pos_ + done));
+            if (got < 0 && errno == EINTR) continue;
+            if (got <= 0) throw Iex::InputExc("Cannot read the file (changed while it was read?).");
+            done += std::size_t(got);
+        }
+        pos_ += std::uint64_t(n);
+        return pos_ < size_;
+    }
+    std::uint64_t tellg() override { return pos_; }
+    void seekg(std::uint64_t pos) override { pos_ = pos; }
+
+  private:
+    int fd_;
+    std::uint64_t size_;
+    std::uint64_t pos_ = 0;
+};
+
+// Opens a fresh stream on the file for one reader.
+using StreamSource = std::function<std::unique_ptr<Imf::IStream>()>;
+
 // One OpenEXR reader of the file (part 0, level 0), on its own stream: each thread decodes its
 // rows with its own, on the calling thread (no OpenEXR thread pool: see exr.h).
 struct Reader {
-    MemoryStream stream;
+    std::unique_ptr<Imf::IStream> stream;
     std::unique_ptr<Imf::InputFile> scanlines;
     std::unique_ptr<Imf::TiledInputFile> tiles;
 
-    Reader(std::span<const std::uint8_t> bytes, const std::string& name, bool tiled) : stream(bytes, name) {
-        if (tiled) tiles = std::make_unique<Imf::TiledInputFile>(stream, 0);
-        else scanlines = std::make_unique<Imf::InputFile>(stream, 0);
+    Reader(const StreamSource& open, bool tiled) : stream(open()) {
+        if (tiled)
+            tiles = std::make_unique<Imf::TiledInputFile>(*stream, 0);
+        else
+            scanlines = std::make_unique<Imf::InputFile>(*stream, 0);
     }
     const Imf::Header& header() const { return tiles ? tiles->header() : scanlines->header(); }
     void set_frame_buffer(const Imf::FrameBuffer& fb) {
-        if (tiles) tiles->setFrameBuffer(fb);
-        else scanlines->setFrameBuffer(fb);
+        if (tiles)
+            tiles->setFrameBuffer(fb);
+        else
+            scanlines->setFrameBuffer(fb);
     }
     // Blocks [b0, b1] of level 0: rows of chunks, or rows of tiles.
     void read_blocks(const ExrLayout& layout, std::int64_t b0, std::int64_t b1) {
@@ -178,8 +202,7 @@ void set_metadata(const Imf::Header& header, LoadedImage& out) {
 
 // Decodes every block of level 0 into `fb` on the caller's TBB arena. The error, if any, is that
 // of the first block (in file order) OpenEXR cannot decode, whatever the thread count.
-std::optional<Error> decode_blocks(std::span<const std::uint8_t> file, const std::string& name,
-                                   const ExrLayout& layout, const Imf::FrameBuffer& fb) {
+std::optional<Error> decode_blocks(const StreamSource& open, const ExrLayout& layout, const Imf::FrameBuffer& fb) {
     const std::int64_t h = std::int64_t(layout.max_y) - layout.min_y + 1;
     const std::int64_t blocks = (h + layout.block_rows - 1) / layout.block_rows;
     tbb::enumerable_thread_specific<std::unique_ptr<Reader>> readers;
@@ -189,7 +212,7 @@ std::optional<Error> decode_blocks(std::span<const std::uint8_t> file, const std
         std::unique_ptr<Reader>& reader = readers.local();
         try {
             if (!reader) {
-                reader = std::make_unique<Reader>(file, name, layout.tiled);
+                reader = std::make_unique<Reader>(open, layout.tiled);
                 reader->set_frame_buffer(fb);
             }
             reader->read_blocks(layout, b0, b1);
@@ -217,18 +240,14 @@ std::optional<Error> decode_blocks(std::span<const std::uint8_t> file, const std
     return e;
 }
 
-}  // namespace
-
-Result<std::optional<LoadedImage>> decode_exr(std::span<const std::uint8_t> file, const std::string& name) {
-    if (!has_exr_magic(file)) return std::optional<LoadedImage>();
-    Result<ExrLayout> layout = check_exr_layout(file);
-    if (!layout) return layout.error();
-    if (layout->deep) return std::optional<LoadedImage>();
+// Decodes a file whose layout passed check_exr_layout, each reader on a stream from `open`.
+Result<std::optional<LoadedImage>> decode_checked(const ExrLayout& layout, const StreamSource& open) {
+    if (layout.deep) return std::optional<LoadedImage>();
     LoadedImage out;
     Imf::FrameBuffer fb;
     std::array<const char*, 3> names{};
     try {
-        const Reader first(file, name, layout->tiled);  // the header, as OpenEXR reads it
+        const Reader first(open, layout.tiled);  // the header, as OpenEXR reads it
         const Imf::Header& header = first.header();
         const auto channels = rgb_channels(header.channels());
         if (!channels) return std::optional<LoadedImage>();
@@ -242,25 +261,46 @@ Result<std::optional<LoadedImage>> decode_exr(std::span<const std::uint8_t> file
     } catch (const std::exception&) {
         return std::optional<LoadedImage>();  // what OpenEXR will not open: OpenImageIO decides (exr.h)
     }
-    if (std::optional<Error> bad = decode_blocks(file, name, *layout, fb)) return *bad;
+    if (std::optional<Error> bad = decode_blocks(open, layout, fb)) return *bad;
     if (!names[1])
         for (std::size_t i = 0; i < out.image.rgb.size(); i += 3)
             out.image.rgb[i + 1] = out.image.rgb[i + 2] = out.image.rgb[i];
     return std::optional<LoadedImage>(std::move(out));
 }
 
+}  // namespace
+
+Result<std::optional<LoadedImage>> decode_exr(std::span<const std::uint8_t> file, const std::string& name) {
+    if (!has_exr_magic(file)) return std::optional<LoadedImage>();
+    Result<ExrLayout> layout = check_exr_layout(file);
+    if (!layout) return layout.error();
+    return decode_checked(*layout, [&] { return std::make_unique<MemoryStream>(file, name); });
+}
+
 Result<std::optional<LoadedImage>> read_exr(const std::filesystem::path& path) {
-    std::array<std::uint8_t, 4> magic{};
-    if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-        const std::size_t got = std::fread(magic.data(), 1, magic.size(), f);
-        std::fclose(f);
-        if (got != magic.size() || !has_exr_magic(magic)) return std::optional<LoadedImage>();
-    } else {
-        return std::optional<LoadedImage>();  // OpenImageIO reports what cannot be opened
-    }
     const std::string name = path.filename().string();
-    if (const MappedFile mapped(path); mapped.ok()) return decode_exr(mapped.bytes(), name);
-    auto bytes = fmt::read_file(path);  // not a regular file, or not mappable
+    struct Descriptor {
+        int fd;
+        ~Descriptor() {
+            if (fd >= 0) ::close(fd);
+        }
+    } const file{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+    const int fd = file.fd;
+    if (fd < 0) return std::optional<LoadedImage>();  // OpenImageIO reports what cannot be opened
+    std::array<std::uint8_t, 4> magic{};
+    struct stat st {};
+    if (::pread(fd, magic.data(), magic.size(), 0) != ::ssize_t(magic.size()) || !has_exr_magic(magic))
+        return std::optional<LoadedImage>();
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+        const auto size = std::uint64_t(st.st_size);
+        std::optional<Result<ExrLayout>> layout;
+        if (const MappedFile mapped(fd, std::size_t(size)); mapped.ok()) layout = check_exr_layout(mapped.bytes());
+        if (layout) {
+            if (!*layout) return layout->error();
+            return decode_checked(**layout, [&] { return std::make_unique<FileStream>(fd, size, name); });
+        }
+    }
+    auto bytes = fmt::read_file(path);  // not a regular file, or not mappable: read whole
     if (!bytes) return std::optional<LoadedImage>();
     return decode_exr(*bytes, name);
 }

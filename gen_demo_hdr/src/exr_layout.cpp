@@ -12,7 +12,7 @@ namespace verve::ibl {
 namespace {
 
 constexpr std::array<std::uint32_t, 10> kLinesPerChunk = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
-constexpr std::array<const char*, 10> kCompressionNames = {"none", "rle",  "zips", "zip",  "piz",
+constexpr std::array<const char*, 10> kCompressionNames = {"none",  "rle", "zips", "zip",  "piz",
                                                            "pxr24", "b44", "b44a", "dwaa", "dwab"};
 constexpr std::int64_t kMaxCoordinate = std::int64_t(1) << 30;  // OpenEXR's own data window limit
 constexpr std::uint32_t kTiledFlag = 0x200, kLongNamesFlag = 0x400, kDeepFlag = 0x800, kMultiPartFlag = 0x1000;
@@ -66,10 +66,30 @@ std::optional<std::string_view> read_name(std::span<const std::uint8_t> file, st
 // OpenEXR 3.1 reads these types by their layout, not by the attribute's size: any other size would
 // leave it reading the next attributes from the wrong place (and allocating what garbage claims).
 constexpr std::array<std::pair<std::string_view, std::int32_t>, 24> kFixedSizeTypes = {{
-    {"box2i", 16}, {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1}, {"double", 8},
-    {"envmap", 1}, {"float", 4},  {"int", 4},             {"keycode", 28},    {"lineOrder", 1},      {"m33f", 36},
-    {"m33d", 72},  {"m44f", 64},  {"m44d", 128},          {"rational", 8},    {"tiledesc", 9},       {"timecode", 8},
-    {"v2i", 8},    {"v2f", 8},    {"v2d", 16},            {"v3i", 12},        {"v3f", 12},           {"v3d", 24},
+    {"box2i", 16},
+    {"box2f", 16},
+    {"chromaticities", 32},
+    {"compression", 1},
+    {"deepImageState", 1},
+    {"double", 8},
+    {"envmap", 1},
+    {"float", 4},
+    {"int", 4},
+    {"keycode", 28},
+    {"lineOrder", 1},
+    {"m33f", 36},
+    {"m33d", 72},
+    {"m44f", 64},
+    {"m44d", 128},
+    {"rational", 8},
+    {"tiledesc", 9},
+    {"timecode", 8},
+    {"v2i", 8},
+    {"v2f", 8},
+    {"v2d", 16},
+    {"v3i", 12},
+    {"v3f", 12},
+    {"v3d", 24},
 }};
 
 // The attribute value at [at, end) of a type OpenEXR reads by its own layout (fixed sizes, a channel
@@ -80,12 +100,14 @@ std::optional<std::string> value_misfit(std::span<const std::uint8_t> file, std:
     const std::uint64_t size = end - at;
     for (const auto& [name, bytes] : kFixedSizeTypes)
         if (type == name)
-            return size == std::uint64_t(bytes) ? std::nullopt
-                                                : std::optional<std::string>(" should be " + std::to_string(bytes) + " bytes");
+            return size == std::uint64_t(bytes)
+                       ? std::nullopt
+                       : std::optional<std::string>(" should be " + std::to_string(bytes) + " bytes");
     if (type == "preview") {
         if (size < 8) return " is shorter than a preview's size";
         const std::uint64_t w = read_le(file, at, 4), h = read_le(file, at + 4, 4);
-        if ((size - 8) % 4 != 0 || w * h != (size - 8) / 4) return " does not hold the " + std::to_string(w) + " x " + std::to_string(h) + " preview it claims";
+        if ((size - 8) % 4 != 0 || w * h != (size - 8) / 4)
+            return " does not hold the " + std::to_string(w) + " x " + std::to_string(h) + " preview it claims";
     } else if (type == "stringvector") {
         for (std::uint64_t pos = at; pos < end;) {
             if (end - pos < 4) return " ends inside a string's length";
@@ -140,7 +162,8 @@ Result<PartHeader> parse_header(std::span<const std::uint8_t> file, std::uint64_
         const std::uint64_t at = pos;
         const auto name = read_name(file, pos, name_limit);
         const auto type = name ? read_name(file, pos, name_limit) : std::nullopt;
-        if (!type || file.size() - pos < 4) return refuse("BadExrHeader", at, "an attribute runs past the end of the file");
+        if (!type || file.size() - pos < 4)
+            return refuse("BadExrHeader", at, "an attribute runs past the end of the file");
         const std::int32_t size = read_i32(file, pos);
         pos += 4;
         const std::string what = "attribute '" + std::string(*name) + "' (" + std::string(*type) + ")";
@@ -191,12 +214,16 @@ Result<PartHeader> parse_header(std::span<const std::uint8_t> file, std::uint64_
     }
 }
 
-std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+    return a / b - ((a % b != 0) && ((a < 0) != (b < 0)));
+}
 // How many multiples of s lie in [lo, hi].
 std::uint64_t multiples(std::int64_t lo, std::int64_t hi, std::int64_t s) {
     return std::uint64_t(floor_div(hi, s) - floor_div(lo - 1, s));
 }
-std::uint64_t sample_bytes(int type) { return type == 1 ? 2 : 4; }
+std::uint64_t sample_bytes(int type) {
+    return type == 1 ? 2 : 4;
+}
 
 std::uint32_t level_count(std::uint64_t n, int rounding) {
     std::uint32_t floor_log = 0;
@@ -224,8 +251,9 @@ void for_each_tile(const PartHeader& p, std::uint64_t w, std::uint64_t h, F&& f)
             const std::uint64_t lw = level_size(w, lx, p.rounding), lh = level_size(h, ly, p.rounding);
             for (std::uint64_t y = 0; y < lh; y += p.tile_h)
                 for (std::uint64_t x = 0; x < lw; x += p.tile_w)
-                    if (!f(Tile{std::int32_t(x / p.tile_w), std::int32_t(y / p.tile_h), std::int32_t(lx), std::int32_t(ly),
-                                std::min<std::uint64_t>(p.tile_w, lw - x), std::min<std::uint64_t>(p.tile_h, lh - y)}))
+                    if (!f(Tile{std::int32_t(x / p.tile_w), std::int32_t(y / p.tile_h), std::int32_t(lx),
+                                std::int32_t(ly), std::min<std::uint64_t>(p.tile_w, lw - x),
+                                std::min<std::uint64_t>(p.tile_h, lh - y)}))
                         return;
         }
 }
@@ -235,8 +263,10 @@ Result<std::uint64_t> check_part(PartHeader& p, std::size_t index, bool multipar
                                  std::uint64_t file_size) {
     const std::string part = "part " + std::to_string(index);
     if (multipart) {
-        if (!p.type_at || !p.count_at) return refuse("BadExrHeader", p.at, part + " has no type or chunkCount attribute");
-        if (p.type == "tiledimage" || p.type == "deeptile") p.tiled = true;
+        if (!p.type_at || !p.count_at)
+            return refuse("BadExrHeader", p.at, part + " has no type or chunkCount attribute");
+        if (p.type == "tiledimage" || p.type == "deeptile")
+            p.tiled = true;
         else if (p.type != "scanlineimage" && p.type != "deepscanline")
             return refuse("BadExrHeader", *p.type_at, part + " has the unknown type '" + p.type + "'");
         p.deep = p.type.starts_with("deep");
@@ -245,9 +275,9 @@ Result<std::uint64_t> check_part(PartHeader& p, std::size_t index, bool multipar
         p.deep = (version & kDeepFlag) != 0;
     }
     if (!p.channels_at || !p.compression_at || !p.window_at || (p.tiled && !p.tiles_at))
-        return refuse("BadExrHeader", p.at,
-                      part + " lacks a required attribute (channels, compression, dataWindow" +
-                          (p.tiled ? ", tiles)" : ")"));
+        return refuse(
+            "BadExrHeader", p.at,
+            part + " lacks a required attribute (channels, compression, dataWindow" + (p.tiled ? ", tiles)" : ")"));
     if (p.compression >= int(kLinesPerChunk.size()))
         return refuse("BadExrHeader", *p.compression_at,
                       part + " has compression " + std::to_string(p.compression) + ", unknown to this OpenEXR");
@@ -266,7 +296,8 @@ Result<std::uint64_t> check_part(PartHeader& p, std::size_t index, bool multipar
     const char* method = kCompressionNames[std::size_t(p.compression)];
     std::uint64_t needed = 0, pixel_bytes = 0;
     for (const Channel& c : p.channels) {
-        needed += sample_bytes(c.type) * multiples(wnd[0], wnd[2], c.x_sampling) * multiples(wnd[1], wnd[3], c.y_sampling);
+        needed +=
+            sample_bytes(c.type) * multiples(wnd[0], wnd[2], c.x_sampling) * multiples(wnd[1], wnd[3], c.y_sampling);
         pixel_bytes += sample_bytes(c.type);
     }
     if (p.deep) needed = 4 * w * h;  // one sample count a pixel
@@ -295,9 +326,9 @@ Result<std::uint64_t> check_part(PartHeader& p, std::size_t index, bool multipar
     }
     // A count above file_size / 8 was not finished: the caller finds its table truncated.
     if (p.count_at && count <= file_size / 8 && std::uint64_t(std::int64_t(p.chunk_count)) != count)
-        return refuse("BadExrChunkCount", *p.count_at,
-                      part + " claims " + std::to_string(p.chunk_count) + " chunks; its geometry has " +
-                          std::to_string(count));
+        return refuse(
+            "BadExrChunkCount", *p.count_at,
+            part + " claims " + std::to_string(p.chunk_count) + " chunks; its geometry has " + std::to_string(count));
     return count;
 }
 
@@ -312,7 +343,8 @@ Result<ExrLayout> check_exr_layout(std::span<const std::uint8_t> file) {
     if (file.size() < 8 || read_le(file, 0, 4) != 0x01312f76u)
         return refuse("BadExrHeader", 0, "no OpenEXR magic number");
     const std::uint32_t version = std::uint32_t(read_le(file, 4, 4));
-    if ((version & 0xff) != 2 || (version & ~std::uint32_t(0xff | kTiledFlag | kLongNamesFlag | kDeepFlag | kMultiPartFlag)))
+    if ((version & 0xff) != 2 ||
+        (version & ~std::uint32_t(0xff | kTiledFlag | kLongNamesFlag | kDeepFlag | kMultiPartFlag)))
         return refuse("BadExrHeader", 4, "version word " + std::to_string(version) + " is not OpenEXR 2's");
     const bool multipart = (version & kMultiPartFlag) != 0;
     const std::size_t name_limit = (version & kLongNamesFlag) ? 255 : 31;
@@ -391,8 +423,8 @@ Result<ExrLayout> check_exr_layout(std::span<const std::uint8_t> file) {
         if (decoded > ratio * std::uint64_t(stored)) {
             failure = refuse("ExrTooLarge", at,
                              name + " decodes to " + std::to_string(decoded) + " bytes; its " + std::to_string(stored) +
-                                 " stored bytes hold at most " + std::to_string(ratio * std::uint64_t(stored)) + " with " +
-                                 kCompressionNames[std::size_t(p.compression)]);
+                                 " stored bytes hold at most " + std::to_string(ratio * std::uint64_t(stored)) +
+                                 " with " + kCompressionNames[std::size_t(p.compression)]);
             return false;
         }
         spans.emplace_back(at, q + std::uint64_t(stored));

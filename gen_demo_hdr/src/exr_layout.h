@@ -15,9 +15,10 @@
 //  - BadExrHeader: a wrong version word, an attribute that runs past the end or whose size does
 //    not suit its type (OpenEXR 3.1 reads fixed-size types, channel lists, previews and string
 //    vectors by their own layout, so a misfit would have it read the rest from the wrong place:
-//    the fuzzer found such a header making it allocate ~2 GiB for an opaque attribute), a missing required attribute (channels, compression, dataWindow, tiles for
-//    tiled parts, type and chunkCount for multi-part files), an inverted data window or one with a
-//    coordinate beyond +-2^30, an unknown compression, a channel type or sampling OpenEXR has not.
+//    the fuzzer found such a header making it allocate ~2 GiB for an opaque attribute), a missing required attribute
+//    (channels, compression, dataWindow, tiles for tiled parts, type and chunkCount for multi-part files), an inverted
+//    data window or one with a coordinate beyond +-2^30, an unknown compression, a channel type or sampling OpenEXR has
+//    not.
 //  - ExrTooLarge: more than kMaxExrTexels texels; a data window whose pixels need more bytes than
 //    the whole file could hold at its compression's largest ratio (exr_max_ratio); a tile above
 //    kExrTileAllowance bytes that the file could not hold either; a chunk whose rows or tile need

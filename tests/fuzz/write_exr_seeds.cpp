@@ -51,8 +51,7 @@ Imf::FrameBuffer frame_buffer(const std::vector<std::string>& channels, Imf::Pix
     return fb;
 }
 
-void scanline(const fs::path& path, const std::vector<std::string>& channels, Imf::PixelType type,
-              Imf::Compression c) {
+void scanline(const fs::path& path, const std::vector<std::string>& channels, Imf::PixelType type, Imf::Compression c) {
     Pixels p(channels.size());
     Imf::OutputFile out(path.c_str(), make_header(channels, type, c));
     out.setFrameBuffer(frame_buffer(channels, type, p));
@@ -71,7 +70,8 @@ void tiled(const fs::path& path, Imf::LevelMode mode, Imf::Compression c) {
             if (mode == Imf::MIPMAP_LEVELS && lx != ly) continue;
             // Every level from the level 0 pixels: what they hold does not matter to the fuzzer.
             Imf::FrameBuffer fb;
-            std::vector<Imath::half> level(std::size_t(out.levelWidth(lx)) * out.levelHeight(ly) * 3, Imath::half(0.5f));
+            std::vector<Imath::half> level(std::size_t(out.levelWidth(lx)) * out.levelHeight(ly) * 3,
+                                           Imath::half(0.5f));
             for (std::size_t ch = 0; ch < 3; ++ch)
                 fb.insert(channels[ch], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(level.data() + ch), 6,
                                                    6 * std::size_t(out.levelWidth(lx))));

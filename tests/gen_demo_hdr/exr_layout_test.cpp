@@ -48,16 +48,16 @@ struct ExrBytes {
 };
 
 struct HandSpec {
-    std::array<std::int64_t, 4> window{0, 0, 3, 2};        // min x, min y, max x, max y
-    int compression = 0;                                    // NONE: one row a chunk
-    std::vector<std::string> channels = {"B", "G", "R"};    // HALF, sampled 1 x 1, sorted
-    std::uint32_t tile_w = 0, tile_h = 0;                   // tiled when > 0 (header only)
-    bool multipart = false;                                 // one part, with name, type, chunkCount
-    std::optional<std::int64_t> chunk_count = std::nullopt;              // the attribute (multi-part: the true count)
-    std::size_t padding = 0;                                // an opaque attribute of this many bytes
+    std::array<std::int64_t, 4> window{0, 0, 3, 2};          // min x, min y, max x, max y
+    int compression = 0;                                     // NONE: one row a chunk
+    std::vector<std::string> channels = {"B", "G", "R"};     // HALF, sampled 1 x 1, sorted
+    std::uint32_t tile_w = 0, tile_h = 0;                    // tiled when > 0 (header only)
+    bool multipart = false;                                  // one part, with name, type, chunkCount
+    std::optional<std::int64_t> chunk_count = std::nullopt;  // the attribute (multi-part: the true count)
+    std::size_t padding = 0;                                 // an opaque attribute of this many bytes
     std::string extra_type = {};                             // an attribute "extra" of this type, when set
     std::vector<std::uint8_t> extra_value = {};
-    bool pixels = true;                                     // the offset table and the chunks (scanline)
+    bool pixels = true;  // the offset table and the chunks (scanline)
 };
 
 struct HandFile {
@@ -67,7 +67,9 @@ struct HandFile {
 };
 
 // The half written for channel c of pixel (x, row).
-float hand_pixel_value(std::int64_t x, std::int64_t row, std::size_t c) { return float(x) * 0.5f + float(row) + float(c) * 8; }
+float hand_pixel_value(std::int64_t x, std::int64_t row, std::size_t c) {
+    return float(x) * 0.5f + float(row) + float(c) * 8;
+}
 
 HandFile build_exr(const HandSpec& s) {
     HandFile out;
@@ -212,7 +214,8 @@ TEST_CASE("exr layout: hostile data windows are refused at the dataWindow attrib
     // 8 x 8 pixels fit it) or for 2^28 texels, and a tile width beyond int32.
     f = build_exr({.window = {0, 0, 16383, 16383}, .tile_w = 64, .tile_h = 64, .pixels = false});
     CHECK(exr_refusal(f.bytes) == ExrRefusal{"ExrTooLarge", f.window_at});
-    f = build_exr({.window = {0, 0, 7, 7}, .compression = 3, .tile_w = 4096, .tile_h = 4096, .pixels = false});  // 96 MiB a tile
+    f = build_exr(
+        {.window = {0, 0, 7, 7}, .compression = 3, .tile_w = 4096, .tile_h = 4096, .pixels = false});  // 96 MiB a tile
     CHECK(exr_refusal(f.bytes) == ExrRefusal{"ExrTooLarge", f.tiles_at});
     f = build_exr({.window = {0, 0, 7, 7}, .compression = 3, .tile_w = 1u << 15, .tile_h = 1u << 15, .pixels = false});
     CHECK(exr_refusal(f.bytes) == ExrRefusal{"ExrTooLarge", f.tiles_at});
@@ -280,8 +283,8 @@ TEST_CASE("exr layout: chunk counts, offset tables and chunks are checked where 
 TEST_CASE("exr layout: attributes OpenEXR reads by their own layout must fill their size", "[exr]") {
     // A channel list that ends early: OpenEXR would read the next attribute from inside it (the
     // fuzzer's finding: a garbage size then made it allocate ~2 GiB for an opaque attribute).
-    HandFile f = build_exr({.extra_type = "chlist", .extra_value = {'Y', 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0,
-                                                                    0, 0, 0, 7, 7, 7}});
+    HandFile f = build_exr(
+        {.extra_type = "chlist", .extra_value = {'Y', 0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 7, 7, 7}});
     CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
     // A preview claiming 65536 x 65536 pixels (16 GiB) in 8 bytes; a fixed-size type of another size;
     // a string vector whose string runs past the attribute.
@@ -292,7 +295,8 @@ TEST_CASE("exr layout: attributes OpenEXR reads by their own layout must fill th
     f = build_exr({.extra_type = "stringvector", .extra_value = {2, 0, 0, 0, 'a', 'b', 0x40, 0, 0, 0, 'c'}});
     CHECK(exr_refusal(f.bytes) == ExrRefusal{"BadExrHeader", f.extra_at});
     // The same types filling their sizes are read.
-    const HandFile good = build_exr({.extra_type = "stringvector", .extra_value = {2, 0, 0, 0, 'a', 'b', 1, 0, 0, 0, 'c'}});
+    const HandFile good =
+        build_exr({.extra_type = "stringvector", .extra_value = {2, 0, 0, 0, 'a', 'b', 1, 0, 0, 0, 'c'}});
     const auto r = decode_exr(good.bytes.b, "hand.exr");
     CHECK((r.ok() && *r));
 }
@@ -303,8 +307,8 @@ TEST_CASE("exr layout: a refused file ends the command with exit 1 and no output
     const fs::path in = dir / "huge.exr", out = dir / "huge.venv";
     fs::remove(out);
     const HandFile f = build_exr({.window = {0, 0, 16383, 16383}, .pixels = false});
-    std::ofstream(in, std::ios::binary).write(reinterpret_cast<const char*>(f.bytes.b.data()),
-                                               std::streamsize(f.bytes.b.size()));
+    std::ofstream(in, std::ios::binary)
+        .write(reinterpret_cast<const char*>(f.bytes.b.data()), std::streamsize(f.bytes.b.size()));
     const auto loaded = load_image(in);  // refused here, not handed to OpenImageIO
     REQUIRE_FALSE(loaded.ok());
     CHECK(loaded.error().code == "ExrTooLarge");

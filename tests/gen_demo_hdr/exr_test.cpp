@@ -73,7 +73,7 @@ struct ExrSpec {
     Imf::Compression compression = Imf::ZIP_COMPRESSION;
     bool tiled = false;
     Imf::LevelMode levels = Imf::ONE_LEVEL;  // tiled: every level is written (level 0's pixels, cropped)
-    int x0 = 0, y0 = 0;  // data window origin
+    int x0 = 0, y0 = 0;                      // data window origin
     bool chromaticities = false;
 };
 
@@ -124,7 +124,8 @@ fs::path write_two_part_exr(const std::string& name, int w = 19, int h = 40) {
     for (int part = 0; part < 2; ++part) {
         Imf::Header header(w, h);
         header.compression() = part == 0 ? Imf::ZIP_COMPRESSION : Imf::PIZ_COMPRESSION;
-        for (const char* c : {"R", "G", "B"}) header.channels().insert(c, Imf::Channel(part == 0 ? Imf::HALF : Imf::FLOAT));
+        for (const char* c : {"R", "G", "B"})
+            header.channels().insert(c, Imf::Channel(part == 0 ? Imf::HALF : Imf::FLOAT));
         header.setName(part == 0 ? "beauty" : "second");
         header.setType(Imf::SCANLINEIMAGE);
         headers.push_back(header);
@@ -132,7 +133,8 @@ fs::path write_two_part_exr(const std::string& name, int w = 19, int h = 40) {
     Imf::MultiPartOutputFile out(p.c_str(), headers.data(), 2);
     std::vector<float> f(std::size_t(w) * h * 3);
     std::vector<Imath::half> hv(f.size());
-    for (std::size_t i = 0; i < f.size(); ++i) hv[i] = Imath::half(f[i] = value_at(int(i / 3 % std::size_t(w)), int(i / 3 / std::size_t(w)), int(i % 3)));
+    for (std::size_t i = 0; i < f.size(); ++i)
+        hv[i] = Imath::half(f[i] = value_at(int(i / 3 % std::size_t(w)), int(i / 3 / std::size_t(w)), int(i % 3)));
     for (int part = 0; part < 2; ++part) {
         Imf::FrameBuffer fb;
         const Imf::PixelType type = part == 0 ? Imf::HALF : Imf::FLOAT;

@@ -28,7 +28,8 @@
 // which sets it to its own count; while it has no threads (its default, and so in the tool, which
 // loads OpenImageIO only for files declined here) OpenEXR runs every chunk inline on the thread
 // that asks. The floats do not depend on the thread count. A regular file is mapped read-only
-// while it decodes (OpenEXR decodes the chunks in place: no copy); anything else is read whole.
+// for the layout check only (a few pages touched), then decoded with pread, each chunk copied
+// into OpenEXR's buffers as when it opens a file itself; anything else is read whole first.
 #pragma once
 
 #include <cstdint>
