@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfPartType.h>
 #include <OpenEXR/ImfStandardAttributes.h>
 #include <OpenEXR/ImfTiledOutputFile.h>
+#include <tbb/task_arena.h>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -174,6 +175,22 @@ TEST_CASE("exr: the same floats and metadata as OpenImageIO", "[exr]") {
     const auto back = read_exr(saved);
     REQUIRE((back.ok() && *back));
     CHECK((*back)->image.rgb == im.rgb);
+}
+
+TEST_CASE("exr: the floats do not depend on the caller's thread limit", "[exr][determinism]") {
+    // 300 rows of 16-row ZIP chunks and of 8-row tiles: many blocks for the threads to share.
+    for (const bool tiled : {false, true}) {
+        const fs::path p = write_test_exr(tiled ? "threads_tiled.exr" : "threads.exr", {.tiled = tiled}, 40, 300);
+        std::vector<std::vector<float>> images;
+        for (const int threads : {1, 2, 5}) {
+            tbb::task_arena arena(threads);
+            const auto r = arena.execute([&] { return read_exr(p); });
+            REQUIRE((r.ok() && *r));
+            images.push_back((*r)->image.rgb);
+        }
+        for (const auto& im : images) CHECK(std::memcmp(im.data(), images[0].data(), im.size() * sizeof(float)) == 0);
+        check_same_as_openimageio(p);
+    }
 }
 
 TEST_CASE("exr: every corpus OpenEXR decodes as OpenImageIO decodes it", "[exr][corpus]") {
