@@ -186,7 +186,8 @@ TEST_CASE("exr: the floats do not depend on the caller's thread limit", "[exr][d
             tbb::task_arena arena(threads);
             const auto r = arena.execute([&] { return read_exr(p); });
             REQUIRE((r.ok() && *r));
-            images.push_back((*r)->image.rgb);
+            const auto& rgb = (*r)->image.rgb;
+            images.emplace_back(rgb.begin(), rgb.end());
         }
         for (const auto& im : images) CHECK(std::memcmp(im.data(), images[0].data(), im.size() * sizeof(float)) == 0);
         check_same_as_openimageio(p);
