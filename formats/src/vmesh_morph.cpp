@@ -6,6 +6,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "verve/formats/bytes.h"
 #include "verve/formats/half.h"
@@ -249,9 +250,10 @@ fmt::Result<void> load_morph_data(Mesh& mesh, const fmt::ChunkView& mrpd, std::u
         atlas.texels.assign(mrpd.payload.begin(), mrpd.payload.end());
         return {};
     }
-    if (mesh.minor_version == 0)
+    if (mesh.minor_version < kMinorCodedMorph)
         return make_error(ErrorCode::BadValue, mrph_offset + 8,
-                          "MRPH: the int16-meshopt encoding in a version 1.0 file");
+                          "MRPH: the int16-meshopt encoding in a version 1." + std::to_string(mesh.minor_version) +
+                              " file (it needs 1." + std::to_string(kMinorCodedMorph) + ")");
     std::uint64_t total = 0, morphed = 0;
     for (std::size_t i = 0; i < mesh.submeshes.size(); ++i) {
         const Submesh& s = mesh.submeshes[i];
@@ -355,7 +357,9 @@ std::string morph_coding_problem(const Mesh& mesh) {
     const MorphAtlas& atlas = mesh.morph;
     if (atlas.encoding != MorphEncoding::Int16Meshopt)
         return atlas.steps.empty() && atlas.codes.empty() ? "" : "steps and codes without the int16-meshopt encoding";
-    if (mesh.minor_version == 0) return "the int16-meshopt encoding in a version 1.0 model";
+    if (mesh.minor_version < kMinorCodedMorph)
+        return "the int16-meshopt encoding in a version 1." + std::to_string(mesh.minor_version) + " model (it needs 1." +
+               std::to_string(kMinorCodedMorph) + ")";
     if (atlas.steps.size() != atlas.targets.size()) return "one step triple per target record is required";
     for (const auto& step : atlas.steps)
         for (float v : step)

@@ -3,6 +3,7 @@
 // not depend on the compiler's float contraction or the thread that runs it.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstring>
 
 #include "verve/formats/vmesh_geometry.h"
@@ -174,7 +175,7 @@ GeometryErrors::value_type quantize_positions(Submesh& s, const QuantizeOptions&
     g.position_scale = axes[0].scale;
     for (std::size_t k = 0; k < 3; ++k) g.position_offset[k] = axes[k].offset;
     const float scale = g.position_scale;
-    std::vector<std::uint8_t>& out = g.packed[kP];
+    std::vector<std::uint8_t>& out = g.packed[kP].edit();
     out.clear();
     out.reserve(std::size_t{s.vertex_count} * 8);
     StreamError e{StreamFormat::Unorm16, bits, 0, true};
@@ -217,7 +218,7 @@ GeometryErrors::value_type quantize_uvs(Submesh& s, Attribute a, const QuantizeO
     g.formats[ai] = StreamFormat::Unorm16;
     g.bits[ai] = static_cast<std::uint8_t>(bits);
     g.uv_transform[set] = {axes[0].offset, axes[1].offset, axes[0].scale, axes[1].scale};
-    std::vector<std::uint8_t>& out = g.packed[ai];
+    std::vector<std::uint8_t>& out = g.packed[ai].edit();
     out.clear();
     out.reserve(std::size_t{s.vertex_count} * 4);
     StreamError e{StreamFormat::Unorm16, bits, 0, true};
@@ -294,7 +295,7 @@ GeometryErrors::value_type quantize_directions(Submesh& s, Attribute a, std::uin
     GeometryEncoding& g = s.geometry;
     g.formats[ai] = wide ? StreamFormat::Oct16 : StreamFormat::Oct8;
     g.bits[ai] = static_cast<std::uint8_t>(wide ? 16 : 8);
-    std::vector<std::uint8_t>& out = g.packed[ai];
+    std::vector<std::uint8_t>& out = g.packed[ai].edit();
     out.clear();
     out.reserve(std::size_t{s.vertex_count} * stream_stride(a, g.formats[ai]));
     StreamError e{g.formats[ai], g.bits[ai], 0, true};
@@ -338,7 +339,7 @@ GeometryErrors::value_type quantize_colors(Submesh& s, std::uint32_t bits) {
     GeometryEncoding& g = s.geometry;
     g.formats[kC] = wide ? StreamFormat::Unorm16 : StreamFormat::Unorm8;
     g.bits[kC] = static_cast<std::uint8_t>(wide ? 16 : 8);
-    std::vector<std::uint8_t>& out = g.packed[kC];
+    std::vector<std::uint8_t>& out = g.packed[kC].edit();
     out.clear();
     StreamError e{g.formats[kC], g.bits[kC], 0, true};
     for (float v : c) {
@@ -403,15 +404,19 @@ GeometryErrors quantize_geometry(Submesh& s, const QuantizeOptions& o, const Qua
 }
 
 void dequantize_geometry(Submesh& s) {
+    for (std::size_t a = 0; a < kAttributeCount; ++a) dequantize_stream(s, static_cast<Attribute>(a));
+}
+
+void dequantize_stream(Submesh& s, Attribute attribute) {
     const GeometryEncoding& g = s.geometry;
     const std::size_t count = s.vertex_count;
-    for (std::size_t a = 0; a < kAttributeCount; ++a) {
+    const auto a = static_cast<std::size_t>(attribute);
+    {
         const StreamFormat f = g.formats[a];
-        if (f == StreamFormat::Float32) continue;
-        const auto attribute = static_cast<Attribute>(a);
+        if (f == StreamFormat::Float32) return;
         const std::uint32_t stride = stream_stride(attribute, f);
-        const std::uint8_t* in = g.packed[a].data();
-        std::vector<float>& out = s.attributes[a];
+        const std::uint8_t* in = std::as_const(g.packed[a]).data();
+        std::vector<float>& out = s.attributes[a].edit();
         out.assign(count * kAttributeComponents[a], 0.0f);
         for (std::size_t v = 0; v < count; ++v) {
             const std::uint8_t* p = in + v * stride;

@@ -130,7 +130,7 @@ fmt::Result<std::uint64_t> read_encoded_levels(const fmt::ChunkView& texd, std::
 // A 1.2 texture record `t` (index `index`, record at file offset `at`) whose data range is an
 // earlier texture's (docs/formats/vmesh.md, "Shared texture data"): the first earlier texture with
 // exactly this range, which must not share itself, and equal size, mip count, encoding, content
-// and stored levels. `t` takes its levels; only the sampler differs.
+// and stored levels. `t` takes its levels (the same buffers, fmt::SharedVector); only the sampler differs.
 using DataRange = std::pair<std::uint32_t, std::uint32_t>;  // a TEXR record's (data_offset, data_size)
 fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const std::vector<DataRange>& ranges,
                                      std::size_t index, Texture& t, std::uint32_t mip_count,
@@ -164,23 +164,28 @@ fmt::Result<void> share_texture_data(const std::vector<Texture>& earlier, const 
                           ") neither continues TEXD nor is an earlier texture's");
 }
 
-// Bytes a texture's levels or a submesh's streams take once decoded (kMaxSharedDecodedBytes).
-std::uint64_t decoded_bytes(const Texture& t) {
-    std::uint64_t n = 0;
-    for (const auto& level : t.mips) n += level.size();
-    for (const auto& level : t.stored) n += level.size();
-    return n;
+// Whether a 1.2 submesh `s` that uses `src`'s stored geometry decodes positions of its own: unorm16
+// positions under another position offset (float32 ones have offset 0, the same as the source's).
+bool own_positions(const Submesh& s, const Submesh& src) {
+    return s.geometry.formats[static_cast<std::size_t>(Attribute::Position)] != StreamFormat::Float32 &&
+           s.geometry.position_offset != src.geometry.position_offset;
 }
 
-std::uint64_t decoded_bytes(const Submesh& s) {
-    std::uint64_t n = s.indices.size() * sizeof(std::uint32_t);
-    for (const auto& stream : s.attributes) n += stream.size() * sizeof(float);
-    return n;
+// `s` uses `src`'s stored geometry (checked to match, "Shared geometry"): it holds src's buffers
+// (packed bytes, indices, decoded streams), no copy, but for its own positions (own_positions),
+// decoded from the shared packed bytes.
+void share_geometry(Submesh& s, const Submesh& src) {
+    s.geometry.packed = src.geometry.packed;
+    s.indices = src.indices;
+    s.attributes = src.attributes;
+    if (!own_positions(s, src)) return;
+    s.attributes[static_cast<std::size_t>(Attribute::Position)].clear();
+    dequantize_stream(s, Attribute::Position);
 }
 
 fmt::FormatError shared_bytes_error(std::uint64_t offset, const std::string& what) {
     return fmt::FormatError{ErrorCode::BadValue, offset,
-                            what + ": the shared data decoded again for sharing records exceed " +
+                            what + ": the positions decoded again for submeshes that share geometry exceed " +
                                 std::to_string(kMaxSharedDecodedBytes >> 30) + " GiB in all"};
 }
 
@@ -215,7 +220,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
     const fmt::ChunkView* inst_chunk = file.find(kInst);
 
     Mesh mesh;
-    std::uint64_t shared_bytes = 0;  // what sharing records materialise again (kMaxSharedDecodedBytes)
+    std::uint64_t shared_bytes = 0;  // what sharing records decode again (kMaxSharedDecodedBytes)
     mesh.minor_version = file.version.minor;
     StringCursor strings(strs_chunk);
 
@@ -387,7 +392,7 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                 return make_error(ErrorCode::BadLayout, at + 64 + 4 * a,
                                   "submesh " + std::to_string(i) + ": " + std::string(attribute_name(Attribute(a))) +
                                       " stream offset is not the canonical one");
-            if (off == kAbsent) continue;
+            if (off == kAbsent || s.geometry_source >= 0) continue;
             const std::uint64_t n = shapes[i].stream_bytes[a];
             VERVE_TRY(load_stream(s, i, Attribute(a), geometry[i], vtxd_chunk.payload.subspan(off, n),
                                   vtxd_chunk.offset + off));
@@ -396,14 +401,20 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
         if (stored_index_offsets[i] != blobs.index_offsets[i])
             return make_error(ErrorCode::BadLayout, at + 24,
                               "submesh " + std::to_string(i) + ": index offset is not the canonical one");
+        if (s.geometry_source >= 0) {  // decoded once, with the source (its bytes are the source's)
+            const Submesh& src = mesh.submeshes[static_cast<std::size_t>(s.geometry_source)];
+            if (own_positions(s, src) && (shared_bytes += std::uint64_t{s.vertex_count} * 3 * sizeof(float)) >
+                                             kMaxSharedDecodedBytes)
+                return shared_bytes_error(at + 88, "submesh " + std::to_string(i));
+            share_geometry(s, src);
+            continue;
+        }
         const std::uint64_t off = blobs.index_offsets[i];
         const std::uint64_t size = shapes[i].index_bytes;
         VERVE_TRY(load_indices(s, i, geometry[i], index_counts[i], indx_chunk.payload.subspan(off, size),
                                indx_chunk.offset + off));
-        if (s.geometry_source < 0) index_regions.push_back({off, off + size});
+        index_regions.push_back({off, off + size});
         dequantize_geometry(s);
-        if (s.geometry_source >= 0 && (shared_bytes += decoded_bytes(s)) > kMaxSharedDecodedBytes)
-            return shared_bytes_error(at + 88, "submesh " + std::to_string(i));
     }
     VERVE_TRY(check_gaps_zero(vtxd_chunk, vertex_regions));
     VERVE_TRY(check_gaps_zero(indx_chunk, index_regions));
@@ -479,8 +490,6 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                 auto shared = share_texture_data(mesh.textures, ranges, i, t, mip_count, stored_levels, data_offset,
                                                  data_size, at);
                 if (!shared) return shared.error();
-                if ((shared_bytes += decoded_bytes(t)) > kMaxSharedDecodedBytes)
-                    return shared_bytes_error(at + 40, "texture " + std::to_string(i));
                 mesh.textures.push_back(std::move(t));
                 continue;
             }

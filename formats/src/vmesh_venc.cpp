@@ -235,9 +235,10 @@ fmt::Result<void> load_stream(Submesh& s, std::size_t index, Attribute a, const 
         plain.assign(stored.begin(), stored.end());
     }
     if (f == StreamFormat::Float32) {
-        s.attributes[ai].resize(std::size_t{s.vertex_count} * kAttributeComponents[ai]);
+        std::vector<float>& out = s.attributes[ai].edit();
+        out.resize(std::size_t{s.vertex_count} * kAttributeComponents[ai]);
         fmt::ByteReader r(plain);
-        r.f32_array(s.attributes[ai]);
+        r.f32_array(out);
         return {};
     }
     if (const std::string why = packed_problem(a, f, plain, s.vertex_count); !why.empty())
@@ -252,8 +253,9 @@ fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryReco
     const std::string who = "INDX offset " + std::to_string(at) + ": submesh " + std::to_string(index) + " indices";
     if (!g.encoding.meshopt) {
         fmt::ByteReader r(stored);
-        s.indices.resize(index_count);
-        for (auto& ix : s.indices) ix = s.index_type == IndexType::U16 ? r.u16() : r.u32();
+        std::vector<std::uint32_t>& out = s.indices.edit();
+        out.resize(index_count);
+        for (auto& ix : out) ix = s.index_type == IndexType::U16 ? r.u16() : r.u32();
         return {};
     }
     // The index codec writes one code byte per triangle, and takes whole triangles only.
@@ -262,7 +264,7 @@ fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryReco
                           who + ": " + std::to_string(stored.size()) + " coded bytes cannot hold " +
                               std::to_string(index_count) + " triangle-list indices");
     std::string why;
-    if (!decode_indices(stored, index_count, s.indices, why))
+    if (!decode_indices(stored, index_count, s.indices.edit(), why))
         return make_error(ErrorCode::BadValue, at,
                           who + " (meshopt, " + std::to_string(stored.size()) + " bytes): " + why);
     return {};

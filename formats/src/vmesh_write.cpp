@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
+#include <unordered_map>
 
 #include "string_table.h"
 #include "verve/formats/bytes.h"
@@ -34,31 +35,72 @@ std::vector<SubmeshShape> shapes_of(const std::vector<StoredSubmesh>& stored) {
     return shapes;
 }
 
+// A content hash of several byte ranges and numbers: one xxh64 per range, folded with its length.
+class ContentHash {
+  public:
+    ContentHash& add(std::uint64_t v) {
+        h_ = (h_ ^ v) * 0x100000001b3ull;
+        return *this;
+    }
+    ContentHash& add(std::span<const std::uint8_t> bytes) { return add(bytes.size()).add(fmt::checksum(bytes)); }
+    std::uint64_t value() const { return h_; }
+
+  private:
+    std::uint64_t h_ = 0xcbf29ce484222325ull;
+};
+
+// Per item, the first earlier item that is not itself sharing and whose data `same` says are equal,
+// else -1: a linear pass over a hash map of each hash's owners (`hash` of items with equal data
+// equal), each candidate then compared exactly. The same answer as comparing with every earlier
+// owner, in O(n) hashing plus the exact compares of the matches.
+template <class Hash, class Same>
+std::vector<std::int32_t> first_equal_owner(std::size_t n, Hash hash, Same same) {
+    std::vector<std::int32_t> sources(n, -1);
+    std::unordered_map<std::uint64_t, std::vector<std::size_t>> owners;
+    for (std::size_t i = 0; i < n; ++i) {
+        std::vector<std::size_t>& candidates = owners[hash(i)];
+        for (std::size_t j : candidates) {
+            if (!same(j, i)) continue;
+            sources[i] = static_cast<std::int32_t>(j);
+            break;
+        }
+        if (sources[i] < 0) candidates.push_back(i);
+    }
+    return sources;
+}
+
+// The bytes of a VENC record that a submesh sharing geometry must match: all but position_offset.
+std::array<std::span<const std::uint8_t>, 2> record_without_offset(const std::vector<std::uint8_t>& record) {
+    const std::span<const std::uint8_t> r(record);
+    return {r.first(kPositionOffsetField), r.subspan(kPositionOffsetField + 12)};
+}
+
 // Per submesh, the first earlier submesh (not itself sharing) with the same vertex and index
 // counts, index size, stored streams and indices, and VENC record but for the position offset:
 // the same codes under another translation (docs/formats/vmesh.md, "Shared geometry"); else -1.
 std::vector<std::int32_t> shared_geometry(const std::vector<Submesh>& submeshes,
                                           const std::vector<StoredSubmesh>& stored,
                                           const std::vector<std::vector<std::uint8_t>>& records) {
-    std::vector<std::int32_t> sources(submeshes.size(), -1);
-    const auto same_record = [&](std::size_t a, std::size_t b) {
-        for (std::size_t k = 0; k < records[a].size(); ++k)
-            if ((k < kPositionOffsetField || k >= kPositionOffsetField + 12) && records[a][k] != records[b][k])
-                return false;
-        return true;
+    const auto hash = [&](std::size_t i) {
+        const Submesh& s = submeshes[i];
+        ContentHash h;
+        h.add(s.vertex_count).add(static_cast<std::uint64_t>(s.index_type)).add(s.indices.size());
+        for (const auto part : record_without_offset(records[i])) h.add(part);
+        h.add(stored[i].indices);
+        for (const auto& stream : stored[i].streams) h.add(stream);
+        return h.value();
     };
-    for (std::size_t i = 0; i < submeshes.size(); ++i) {
-        for (std::size_t j = 0; j < i; ++j) {
-            const Submesh &a = submeshes[j], &b = submeshes[i];
-            if (sources[j] >= 0 || a.vertex_count != b.vertex_count || a.index_type != b.index_type ||
-                a.indices.size() != b.indices.size() || !same_record(j, i) || stored[j].indices != stored[i].indices ||
-                stored[j].streams != stored[i].streams)
-                continue;
-            sources[i] = static_cast<std::int32_t>(j);
-            break;
-        }
-    }
-    return sources;
+    const auto same = [&](std::size_t j, std::size_t i) {
+        const Submesh &a = submeshes[j], &b = submeshes[i];
+        const auto ra = record_without_offset(records[j]), rb = record_without_offset(records[i]);
+        const auto equal = [](std::span<const std::uint8_t> x, std::span<const std::uint8_t> y) {
+            return std::equal(x.begin(), x.end(), y.begin(), y.end());
+        };
+        return a.vertex_count == b.vertex_count && a.index_type == b.index_type &&
+               a.indices.size() == b.indices.size() && equal(ra[0], rb[0]) && equal(ra[1], rb[1]) &&
+               stored[j].indices == stored[i].indices && stored[j].streams == stored[i].streams;
+    };
+    return first_equal_owner(submeshes.size(), hash, same);
 }
 
 bool same_texture_data(const Texture& a, const Texture& b) {
@@ -71,16 +113,16 @@ bool same_texture_data(const Texture& a, const Texture& b) {
 }  // namespace
 
 std::vector<std::int32_t> shared_texture_data(const Mesh& mesh) {
-    std::vector<std::int32_t> shares(mesh.textures.size(), -1);
-    for (std::size_t i = 0; i < mesh.textures.size(); ++i) {
-        for (std::size_t j = 0; j < i; ++j) {
-            if (shares[j] < 0 && same_texture_data(mesh.textures[j], mesh.textures[i])) {
-                shares[i] = static_cast<std::int32_t>(j);
-                break;
-            }
-        }
-    }
-    return shares;
+    const auto hash = [&](std::size_t i) {
+        const Texture& t = mesh.textures[i];
+        ContentHash h;
+        h.add(t.width).add(t.height).add(static_cast<std::uint64_t>(t.encoding)).add(t.srgb).add(t.unit_vectors);
+        h.add(t.mip_count());
+        for (const auto& level : t.encoding == TextureEncoding::Rgba8 ? t.mips : t.stored) h.add(level);
+        return h.value();
+    };
+    const auto same = [&](std::size_t j, std::size_t i) { return same_texture_data(mesh.textures[j], mesh.textures[i]); };
+    return first_equal_owner(mesh.textures.size(), hash, same);
 }
 
 fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
@@ -106,13 +148,15 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     for (std::size_t i = 0; i < shapes.size(); ++i) shapes[i].geometry_source = sources[i];
 
     // Textures with equal stored data store it once (1.2), and so does shared geometry; a file
-    // with neither stays 1.1.
+    // with neither and without a coded morph atlas (1.2) stays 1.1.
     const std::vector<std::int32_t> shares = shared_texture_data(mesh);
     const auto is_shared = [](std::int32_t s) { return s >= 0; };
     const bool any_shared =
         std::any_of(shares.begin(), shares.end(), is_shared) || std::any_of(sources.begin(), sources.end(), is_shared);
+    const bool coded_morph = !mesh.morph.targets.empty() && mesh.morph.encoding == MorphEncoding::Int16Meshopt;
+    const std::uint16_t minor = std::max(any_shared ? kMinorShared : kMinorBase, coded_morph ? kMinorCodedMorph : kMinorBase);
     fmt::StringTableWriter strings;
-    fmt::ContainerWriter file(kMagic, {kVersion.major, any_shared ? kMinorShared : kMinorBase});
+    fmt::ContainerWriter file(kMagic, {kVersion.major, minor});
 
     fmt::ByteWriter prov;
     put_string(prov, strings, mesh.provenance.generator);

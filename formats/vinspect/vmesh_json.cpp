@@ -106,7 +106,7 @@ Json submesh_json(const Submesh& s, const Options& options) {
             const auto a = static_cast<std::size_t>(stream.attribute);
             j[stream.key] = s.attributes[a].empty() ? Json(nullptr) : tuples(s.attributes[a], kAttributeComponents[a]);
         }
-        j["indices"] = s.indices;
+        j["indices"] = s.indices.get();
     }
     return j;
 }

@@ -17,7 +17,7 @@ vmesh::Mesh sample_mesh();
 // (its colours are 16-bit, the others the defaults).
 vmesh::Mesh compact_sample_mesh(bool meshopt);
 
-// compact_sample_mesh(true) with its morph atlas coded (1.1, int16-meshopt, position budget 1e-3).
+// compact_sample_mesh(true) with its morph atlas coded (1.2, int16-meshopt, position budget 1e-3).
 vmesh::Mesh coded_morph_sample_mesh();
 // Turns an RGBA16F morph atlas into the RGBA32F one of the same values.
 void to_float_morph_atlas(vmesh::Mesh& m);

@@ -1,4 +1,4 @@
-// The coded morph atlas (vmesh 1.1, MRPH encoding 3 int16-meshopt; vmesh_morph.h): its error
+// The coded morph atlas (vmesh 1.2, MRPH encoding 3 int16-meshopt; vmesh_morph.h): its error
 // against the float deltas by brute force, the round trip, and damaged MRPD bytes.
 #include <catch2/catch.hpp>
 
@@ -128,18 +128,30 @@ TEST_CASE("coded morph: damaged MRPD bytes fail with their chunk and offset, or 
     CHECK(r2.error().offset == begin);
 }
 
-TEST_CASE("coded morph: a 1.0 file with the int16-meshopt encoding is rejected", "[vmesh][morph]") {
-    Mesh m = samples::sample_mesh();  // plain geometry: no VENC
+TEST_CASE("coded morph: written as 1.2, and a 1.0 or 1.1 file with the int16-meshopt encoding is rejected",
+          "[vmesh][morph]") {
+    Mesh m = samples::sample_mesh();  // plain geometry: no VENC, nothing shared
     samples::to_float_morph_atlas(m);
+    const auto floats = *write(m);
+    CHECK(floats[6] == kMinorBase);  // the float atlas needs no more than 1.1
     REQUIRE(quantize_morph_atlas(m, {1e-3, 1, 2, {}}));
-    auto bytes = *write(m);
+    const auto bytes = *write(m);
+    CHECK(bytes[6] == kMinorCodedMorph);  // the lowest minor every reader of the encoding accepts
     REQUIRE(read(bytes));
-    bytes[6] = 0;  // minor version 0
-    samples::repair_checksums(bytes);
-    auto r = read(bytes);
-    REQUIRE_FALSE(r);
-    CHECK(r.error().code == fmt::ErrorCode::BadValue);
-    CHECK(r.error().offset == chunk_range(bytes, "MRPH").first + 8);
+    for (int minor : {0, 1}) {
+        INFO("minor " << minor);
+        auto older = bytes;
+        older[6] = static_cast<std::uint8_t>(minor);
+        samples::repair_checksums(older);
+        auto r = read(older);
+        REQUIRE_FALSE(r);
+        CHECK(r.error().code == fmt::ErrorCode::BadValue);
+        CHECK(r.error().offset == chunk_range(older, "MRPH").first + 8);
+        CHECK_THAT(r.error().message, Catch::Contains("int16-meshopt") && Catch::Contains("needs 1.2"));
+    }
+    // A model that says it is 1.1 cannot hold the encoding either (write() validates it).
+    m.minor_version = kMinorBase;
+    CHECK_FALSE(write(m));
 }
 
 TEST_CASE("coded morph: deltas the budget cannot code in 16 bits are left to the float atlas", "[vmesh][morph]") {

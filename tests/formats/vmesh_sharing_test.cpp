@@ -3,6 +3,8 @@
 // a record that points anywhere else, or shares data it does not match, is an error at the field.
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include "repair_checksums.h"
 #include "samples.h"
 #include "verve/formats/bytes.h"
@@ -220,4 +222,139 @@ TEST_CASE("shared geometry: a damaged sharing submesh names its submesh and fiel
     r = vmesh::read(old);
     REQUIRE_FALSE(r);
     CHECK(r.error().offset == subm2 + 88);
+}
+
+namespace {
+
+// The decoded bytes a model holds, each buffer counted once however many records hold it (what
+// fmt::SharedVector shares), and the bytes it would hold with a copy per record (`naive`).
+struct HeldBytes {
+    std::uint64_t distinct = 0, naive = 0;
+};
+HeldBytes held_bytes(const vmesh::Mesh& m) {
+    HeldBytes held;
+    std::set<const void*> seen;
+    const auto count = [&](const void* buffer, std::uint64_t bytes) {
+        held.naive += bytes;
+        if (buffer != nullptr && seen.insert(buffer).second) held.distinct += bytes;
+    };
+    const auto levels = [](const fmt::SharedVector<std::vector<std::uint8_t>>& v) {
+        std::uint64_t n = 0;
+        for (const auto& level : v) n += level.size();
+        return n;
+    };
+    for (const vmesh::Texture& t : m.textures) {
+        count(t.mips.data(), levels(t.mips));
+        count(t.stored.data(), levels(t.stored));
+    }
+    for (const vmesh::Submesh& s : m.submeshes) {
+        for (const auto& stream : s.attributes) count(stream.data(), stream.size() * sizeof(float));
+        for (const auto& packed : s.geometry.packed) count(packed.data(), packed.size());
+        count(s.indices.data(), s.indices.size() * sizeof(std::uint32_t));
+    }
+    return held;
+}
+
+// shared_geometry_sample_mesh() plus `copies` copies of submesh 1 at its own place and `moved`
+// copies moved by +8 k in x (all in node 0), and `textures` copies of texture 0 with other
+// samplers: a file of many sharing records over the same distinct data.
+vmesh::Mesh many_sharing_records(std::size_t copies, std::size_t moved, std::size_t textures) {
+    vmesh::Mesh m = samples::shared_geometry_sample_mesh();
+    std::vector<vmesh::Submesh> extra;
+    for (std::size_t k = 0; k < copies + moved; ++k) {
+        vmesh::Submesh s = m.submeshes[1];
+        if (k >= copies) s.geometry.position_offset[0] += 8.0f * static_cast<float>(k - copies + 1);
+        extra.push_back(std::move(s));
+    }
+    m.submeshes.insert(m.submeshes.begin() + 3, extra.begin(), extra.end());
+    m.nodes[0].submesh_count += static_cast<std::uint32_t>(extra.size());
+    m.nodes[0].aabb_max[0] += 8.0f * static_cast<float>(moved);
+    m.nodes[1].first_submesh += static_cast<std::uint32_t>(extra.size());
+    for (std::size_t k = 0; k < textures; ++k) {
+        vmesh::Texture t = m.textures[0];
+        t.sampler.wrap_s = k % 2 ? 0x812F : 0x8370;
+        t.sampler.mag_filter = k % 3 ? 0x2600 : 0x2601;
+        m.textures.push_back(std::move(t));
+    }
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("sharing records: decoded memory follows the distinct data, not the records", "[geometry][textures]") {
+    auto base = vmesh::read(*vmesh::write(many_sharing_records(0, 0, 0)));
+    REQUIRE(base);
+    const HeldBytes alone = held_bytes(*base);
+    const std::size_t copies = 2500, moved = 2500, textures = 2000;
+    const auto bytes = vmesh::write(many_sharing_records(copies, moved, textures));
+    REQUIRE(bytes);
+    auto back = vmesh::read(*bytes);
+    REQUIRE(back);
+    REQUIRE(back->submeshes.size() == base->submeshes.size() + copies + moved);
+    const HeldBytes held = held_bytes(*back);
+    // Only the moved copies' positions are decoded again (their own position offset): 12 bytes a
+    // vertex each. Everything else is the distinct data of the file without the copies.
+    const std::uint64_t vertices = back->submeshes[1].vertex_count;
+    CHECK(held.distinct == alone.distinct + moved * vertices * 3 * sizeof(float));
+    CHECK(held.naive > 10 * held.distinct);  // what a copy per record would hold (11.8 times here)
+    // Every copy shares submesh 1's buffers; the texture copies texture 0's levels.
+    for (std::size_t i = 3; i < 3 + copies + moved; ++i) {
+        const vmesh::Submesh& s = back->submeshes[i];
+        CHECK(s.geometry_source == 1);
+        CHECK(s.indices.shares_buffer_with(back->submeshes[1].indices));
+        constexpr auto kNormal = static_cast<std::size_t>(vmesh::Attribute::Normal);
+        CHECK(s.attributes[kNormal].shares_buffer_with(back->submeshes[1].attributes[kNormal]));
+    }
+    for (std::size_t t = 2; t < back->textures.size(); ++t) {
+        CHECK(back->textures[t].shares_data_of == 0);
+        CHECK(back->textures[t].mips.shares_buffer_with(back->textures[0].mips));
+    }
+    // The moved copies decode to the source's positions moved by their offset.
+    const auto& p1 = back->submeshes[1].attributes[0];
+    const auto& last = back->submeshes[2 + copies + moved].attributes[0];
+    REQUIRE(last.size() == p1.size());
+    for (std::size_t k = 0; k < p1.size(); ++k)
+        CHECK(last[k] == Approx(k % 3 == 0 ? p1[k] + 8.0f * static_cast<float>(moved) : p1[k]).margin(1e-2));
+    // A change to one copy stays in that copy.
+    vmesh::Mesh changed = *back;
+    changed.submeshes[3].indices[0] = 1 - changed.submeshes[3].indices[0];
+    CHECK(changed.submeshes[1].indices[0] == back->submeshes[1].indices[0]);
+    CHECK(back->submeshes[3].indices == back->submeshes[1].indices);
+    // And the model writes the same bytes again.
+    auto again = vmesh::write(*back);
+    REQUIRE(again);
+    CHECK(*again == *bytes);
+}
+
+TEST_CASE("shared texture data: 5,000 textures share as the brute-force rule says", "[textures][scale]") {
+    // Copies of the sample's two textures with other samplers, some with one texel changed: each
+    // shares the first earlier owner with equal data (compared here with every earlier owner).
+    vmesh::Mesh m = samples::sample_mesh();
+    std::uint64_t state = 7;
+    const auto next = [&state](std::uint64_t n) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return (state >> 33) % n;
+    };
+    const std::size_t originals = m.textures.size();
+    for (std::size_t k = 0; m.textures.size() < 5000; ++k) {
+        vmesh::Texture t = m.textures[next(originals)];
+        t.sampler.wrap_t = next(2) ? 0x812F : 0x2901;
+        if (next(4) == 0) t.mips[0][next(t.mips[0].size())] ^= static_cast<std::uint8_t>(1 + next(3));
+        m.textures.push_back(std::move(t));
+    }
+    std::vector<std::int32_t> expected(m.textures.size(), -1);
+    std::vector<std::size_t> owners;
+    for (std::size_t i = 0; i < m.textures.size(); ++i) {
+        const vmesh::Texture& t = m.textures[i];
+        for (std::size_t j : owners) {
+            const vmesh::Texture& o = m.textures[j];
+            if (o.width == t.width && o.height == t.height && o.srgb == t.srgb && o.mips == t.mips) {
+                expected[i] = static_cast<std::int32_t>(j);
+                break;
+            }
+        }
+        if (expected[i] < 0) owners.push_back(i);
+    }
+    CHECK(owners.size() > originals);  // some changed texels made new owners
+    CHECK(vmesh::shared_texture_data(m) == expected);
 }

@@ -206,21 +206,21 @@ TEST_CASE("merge: the node plan against hand-worked groupings", "[merge]") {
     // Nodes 0, 1, 2: a|b, a, b|a|b. Across nodes: {0, 2, 4} and {1, 3, 5} span nodes, combined after node 0.
     const std::vector<MergeKey> keys{a, b, a, b, a, b};
     const std::vector<std::size_t> nodes{0, 0, 1, 2, 2, 2};
-    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, false), 3) ==
+    CHECK(plan_merged_nodes(keys, four, nodes, std::vector<bool>(6, false), 3) ==
           Plan{{kCombinedNode, {{0, 2, 4}, {1, 3, 5}}}});
     // Node 1 apart (instanced or --keep-nodes): its part stays; node 2's b parts merge only with node 0's.
-    CHECK(plan_nodes(keys, four, nodes, {false, false, true, false, false, false}, 3) ==
+    CHECK(plan_merged_nodes(keys, four, nodes, {false, false, true, false, false, false}, 3) ==
           Plan{{kCombinedNode, {{0, 4}, {1, 3, 5}}}, {1, {{2}}}});
     // Everything apart: per node, as --keep-nodes.
-    CHECK(plan_nodes(keys, four, nodes, std::vector<bool>(6, true), 3) ==
+    CHECK(plan_merged_nodes(keys, four, nodes, std::vector<bool>(6, true), 3) ==
           Plan{{0, {{0}, {1}}}, {1, {{2}}}, {2, {{3, 5}, {4}}}});
     // A group within one node stays there, in the order of first parts; the combined node follows
     // the node of its first group's first part (node 1 here), and node 0 keeps only its own.
     const std::vector<MergeKey> keys2{b, a, a, a};
-    CHECK(plan_nodes(keys2, {4, 4, 4, 4}, {0, 1, 1, 2}, std::vector<bool>(4, false), 3) ==
+    CHECK(plan_merged_nodes(keys2, {4, 4, 4, 4}, {0, 1, 1, 2}, std::vector<bool>(4, false), 3) ==
           Plan{{0, {{0}}}, {kCombinedNode, {{1, 2, 3}}}});
     // The vertex limit holds across nodes too.
-    CHECK(plan_nodes({a, a}, {40000, 30000}, {0, 1}, {false, false}, 2) == Plan{{0, {{0}}}, {1, {{1}}}});
+    CHECK(plan_merged_nodes({a, a}, {40000, 30000}, {0, 1}, {false, false}, 2) == Plan{{0, {{0}}}, {1, {{1}}}});
 }
 
 TEST_CASE("merge: an all-white colour stream is left out (both runtimes draw an absent one white)", "[merge]") {
@@ -251,13 +251,14 @@ TEST_CASE("merge: groups follow the key and the vertex limit, in order of their 
     g.vertex_count = 1;
     g.position = {0, 0, 0};
     g.normal = {0, 0, 1};
-    const std::array<std::int32_t, 5> none{-1, -1, -1, -1, -1};
-    CHECK(merge_key(g, 0, false, none, false).streams == 0b11);
-    CHECK(merge_key(g, 0, false, none, false).mergeable);
-    CHECK_FALSE(merge_key(g, 0, false, none, true).mergeable);
-    CHECK_FALSE(merge_key(g, 0, true, none, false).mergeable);
+    const Slots none{-1, -1, -1, -1, -1};
+    CHECK(merge_key(g, 0, none, {}).streams == 0b11);
+    CHECK(merge_key(g, 0, none, {}).mergeable);
+    CHECK_FALSE(merge_key(g, 0, none, {.instanced = true}).mergeable);
+    CHECK_FALSE(merge_key(g, 0, none, {.blended = true}).mergeable);
+    CHECK_FALSE(merge_key(g, 0, none, {.keep_submeshes = true}).mergeable);
     g.targets.emplace_back();
-    CHECK_FALSE(merge_key(g, 0, false, none, false).mergeable);
+    CHECK_FALSE(merge_key(g, 0, none, {}).mergeable);
 }
 
 TEST_CASE("merge: appended geometry keeps every vertex and offsets the indices", "[merge]") {
@@ -275,4 +276,58 @@ TEST_CASE("merge: appended geometry keeps every vertex and offsets the indices",
     CHECK(a.position.size() == 15);
     CHECK(a.uv0 == std::vector<float>{0, 0, 1, 0, 0, 1, 1, 1, 1, 0});
     CHECK(a.indices == std::vector<std::uint32_t>{0, 1, 1, 2, 3, 4});
+}
+
+namespace {
+
+// The rule of merge_groups written out as it reads: each part scans every earlier group (the
+// quadratic reference the hash map and first-fit tree must agree with).
+std::vector<std::vector<std::size_t>> brute_force_groups(const std::vector<MergeKey>& keys,
+                                                         const std::vector<std::uint32_t>& counts,
+                                                         std::uint32_t max_vertices) {
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<std::uint64_t> totals;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        std::size_t joined = groups.size();
+        for (std::size_t g = 0; keys[i].mergeable && g < groups.size(); ++g) {
+            if (keys[groups[g].front()] == keys[i] && totals[g] + counts[i] <= max_vertices) {
+                joined = g;
+                break;
+            }
+        }
+        if (joined == groups.size()) {
+            groups.emplace_back();
+            totals.push_back(0);
+        }
+        groups[joined].push_back(i);
+        totals[joined] += counts[i];
+    }
+    return groups;
+}
+
+}  // namespace
+
+TEST_CASE("merge: 5,000 parts group as the brute-force first fit does", "[merge][scale]") {
+    // Few keys, sizes from 1 to 40,000 vertices (groups fill and later small parts go back to
+    // earlier ones), some parts not mergeable: every path of the first-fit search.
+    std::uint64_t state = 12345;
+    const auto next = [&state](std::uint64_t n) {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return (state >> 33) % n;
+    };
+    std::vector<MergeKey> keys;
+    std::vector<std::uint32_t> counts;
+    for (std::size_t i = 0; i < 5000; ++i) {
+        MergeKey k{next(10) != 0, static_cast<std::uint32_t>(next(3)), {-1, -1, -1, -1, -1}, 1};
+        k.textures[0] = static_cast<std::int32_t>(next(2)) - 1;
+        keys.push_back(k);
+        counts.push_back(next(4) == 0 ? 1 + static_cast<std::uint32_t>(next(40000))
+                                      : 1 + static_cast<std::uint32_t>(next(300)));
+    }
+    for (std::uint32_t limit : {65535u, 1000u}) {
+        INFO("limit " << limit);
+        const auto groups = merge_groups(keys, counts, limit);
+        CHECK(groups == brute_force_groups(keys, counts, limit));
+        CHECK(groups.size() < keys.size());  // the case merges
+    }
 }

@@ -1,4 +1,4 @@
-// The coded morph atlas of vmesh 1.1 (docs/formats/vmesh.md, "Coded morph atlas", MRPH encoding 3
+// The coded morph atlas of vmesh 1.2 (docs/formats/vmesh.md, "Coded morph atlas", MRPH encoding 3
 // `int16-meshopt`): the steps, block sizes and meshopt-coded codes of MRPD, decoded to the
 // RGBA32F texels the renderer uploads (float32(code) * step: the product of a 16-bit integer and
 // a float32 is exact in double, so Math.fround gives the C++ reader's float32 product). A port
@@ -7,6 +7,8 @@ import {fail} from './errors.js';
 import {decodeFailure, MeshoptDecoder} from './vmesh_geometry.js';
 
 export const MORPH_INT16_MESHOPT = 3;
+/** The first minor that may code its morph atlas (vmesh.md, "Versions": 1.1 readers did not all know it). */
+const MINOR_CODED_MORPH = 2;
 
 // Bytes per coded element of a submesh: its texels' x, y, z codes, padded to 4 bytes.
 const elementStride = (tpv) => Math.floor((tpv * 6 + 3) / 4) * 4;
@@ -21,7 +23,7 @@ export function loadMorphData(mesh, mrpd, mrphOffset) {
     morph.texels = mrpd.payload;
     return;
   }
-  if (mesh.version.minor === 0) fail('BadValue', mrphOffset + 8, 'MRPH: the int16-meshopt encoding in a version 1.0 file');
+  if (mesh.version.minor < MINOR_CODED_MORPH) fail('BadValue', mrphOffset + 8, `MRPH: the int16-meshopt encoding in a version 1.${mesh.version.minor} file (it needs 1.${MINOR_CODED_MORPH})`);
   let total = 0, morphed = 0;
   mesh.submeshes.forEach((s, i) => {
     if (s.morphTargetCount === 0) return;

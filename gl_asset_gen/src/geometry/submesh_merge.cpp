@@ -2,13 +2,13 @@
 #include "verve/gl_asset_gen/geometry/submesh_merge.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace verve::gl_asset_gen {
 
-MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended, const std::array<std::int32_t, 5>& textures,
-                   bool instanced) {
+MergeKey merge_key(const Geometry& g, std::uint32_t material, const Slots& textures, const MergeBlockers& blockers) {
     MergeKey key;
-    key.mergeable = !instanced && !blended && g.targets.empty();
+    key.mergeable = !blockers.instanced && !blockers.blended && !blockers.keep_submeshes && g.targets.empty();
     key.material = material;
     key.textures = textures;
     const std::vector<float>* streams[] = {&g.position, &g.normal, &g.tangent, &g.uv0, &g.uv1, &g.color};
@@ -17,28 +17,86 @@ MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended, cons
     return key;
 }
 
+namespace {
+
+struct MergeKeyHash {
+    std::size_t operator()(const MergeKey& k) const {
+        std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the fields
+        const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
+        mix(k.mergeable);
+        mix(k.material);
+        for (std::int32_t t : k.textures) mix(static_cast<std::uint32_t>(t));
+        mix(k.streams);
+        return static_cast<std::size_t>(h);
+    }
+};
+
+// The groups of one key, in the order they were opened, with the vertices each has left: the
+// first group with room for a part in O(log groups) (a max tree over what each group has left;
+// unopened leaves -1, so they never have room).
+class FirstFitGroups {
+  public:
+    explicit FirstFitGroups(std::size_t capacity) {
+        while (leaves_ < capacity) leaves_ *= 2;
+        room_.assign(2 * leaves_, -1);
+    }
+    static constexpr std::size_t kNone = SIZE_MAX;
+    // The first opened group with at least `need` vertices of room, or kNone.
+    std::size_t first_with_room(std::int64_t need) const {
+        if (room_[1] < need) return kNone;
+        std::size_t k = 1;
+        while (k < leaves_) k = room_[2 * k] >= need ? 2 * k : 2 * k + 1;
+        return k - leaves_;
+    }
+    void set_room(std::size_t group, std::int64_t room) {
+        std::size_t k = group + leaves_;
+        room_[k] = room;
+        for (k /= 2; k >= 1; k /= 2) room_[k] = std::max(room_[2 * k], room_[2 * k + 1]);
+    }
+    std::vector<std::size_t> groups;  // the index in the whole list of each group of this key
+
+  private:
+    std::size_t leaves_ = 1;
+    std::vector<std::int64_t> room_;
+};
+
+}  // namespace
+
 std::vector<std::vector<std::size_t>> merge_groups(const std::vector<MergeKey>& keys,
                                                    const std::vector<std::uint32_t>& vertex_counts,
                                                    std::uint32_t max_vertices) {
-    std::vector<std::vector<std::size_t>> groups;
-    std::vector<std::uint64_t> totals;
+    // Each mergeable key's parts; a key's groups can be no more than its parts.
+    std::unordered_map<MergeKey, std::size_t, MergeKeyHash> key_index;
+    std::vector<std::size_t> key_of(keys.size(), FirstFitGroups::kNone), parts_of_key;
     for (std::size_t i = 0; i < keys.size(); ++i) {
+        if (!keys[i].mergeable) continue;
+        const auto [it, fresh] = key_index.try_emplace(keys[i], parts_of_key.size());
+        if (fresh) parts_of_key.push_back(0);
+        key_of[i] = it->second;
+        ++parts_of_key[it->second];
+    }
+    std::vector<FirstFitGroups> fits;
+    for (std::size_t n : parts_of_key) fits.emplace_back(n);
+
+    std::vector<std::vector<std::size_t>> groups;
+    std::vector<std::int64_t> room;  // of each group: max_vertices minus its vertices
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+        const std::int64_t need = vertex_counts[i];
         std::size_t joined = groups.size();
-        if (keys[i].mergeable) {
-            for (std::size_t g = 0; g < groups.size(); ++g) {
-                const MergeKey& first = keys[groups[g].front()];
-                if (first.mergeable && first == keys[i] && totals[g] + vertex_counts[i] <= max_vertices) {
-                    joined = g;
-                    break;
-                }
-            }
-        }
+        FirstFitGroups* fit = key_of[i] == FirstFitGroups::kNone ? nullptr : &fits[key_of[i]];
+        std::size_t slot = fit ? fit->first_with_room(need) : FirstFitGroups::kNone;
+        if (slot != FirstFitGroups::kNone) joined = fit->groups[slot];
         if (joined == groups.size()) {
             groups.emplace_back();
-            totals.push_back(0);
+            room.push_back(std::int64_t{max_vertices});
+            if (fit) {
+                slot = fit->groups.size();
+                fit->groups.push_back(joined);
+            }
         }
         groups[joined].push_back(i);
-        totals[joined] += vertex_counts[i];
+        room[joined] -= need;
+        if (fit) fit->set_room(slot, room[joined]);
     }
     return groups;
 }
@@ -60,9 +118,10 @@ void append_geometry(Geometry& into, const Geometry& part) {
     into.vertex_count += part.vertex_count;
 }
 
-std::vector<NodeGroups> plan_nodes(const std::vector<MergeKey>& keys, const std::vector<std::uint32_t>& vertex_counts,
-                                   const std::vector<std::size_t>& part_node, const std::vector<bool>& apart,
-                                   std::size_t node_count, std::uint32_t max_vertices) {
+std::vector<NodeGroups> plan_merged_nodes(const std::vector<MergeKey>& keys,
+                                          const std::vector<std::uint32_t>& vertex_counts,
+                                          const std::vector<std::size_t>& part_node, const std::vector<bool>& apart,
+                                          std::size_t node_count, std::uint32_t max_vertices) {
     // Pools of parts that may group together: each node's apart parts, and all the others.
     std::vector<std::vector<std::size_t>> pools(node_count + 1);
     for (std::size_t i = 0; i < keys.size(); ++i) pools[apart[i] ? part_node[i] : node_count].push_back(i);

@@ -297,8 +297,8 @@ struct Builder {
                 }
                 const Local& l = locals[item.local];
                 const bool blended = out.mesh.materials[l.s.material].alpha_mode == vmesh::AlphaMode::Blend;
-                keys.push_back(merge_key(item.g, l.s.material, blended, l.s.textures, instanced));
-                keys.back().mergeable = keys.back().mergeable && !options.keep_submeshes;
+                keys.push_back(merge_key(item.g, l.s.material, l.s.textures,
+                                         MergeBlockers{blended, instanced, options.keep_submeshes}));
                 counts.push_back(item.g.vertex_count);
                 const auto placed_by = placing.find(l.source);  // absent for instanced nodes
                 const bool copy = placed_by != placing.end() && placed_by->second > 1;
@@ -308,7 +308,7 @@ struct Builder {
                 part_node.push_back(n);
             }
         }
-        for (NodeGroups& planned : plan_nodes(keys, counts, part_node, apart, pending_nodes.size())) {
+        for (NodeGroups& planned : plan_merged_nodes(keys, counts, part_node, apart, pending_nodes.size())) {
             for (auto& group : planned.groups)
                 for (std::size_t& k : group) k = parts[k];
             add_node(planned);
@@ -329,7 +329,7 @@ struct Builder {
         return count;
     }
 
-    // One node of plan_nodes' plan: its submeshes (each group's parts appended to its first) and
+    // One node of plan_merged_nodes' plan: its submeshes (each group's parts appended to its first) and
     // its box, the union of its parts' (under every instance matrix when instanced).
     void add_node(const NodeGroups& planned) {
         PendingNode* pn = planned.source == kCombinedNode ? nullptr : &pending_nodes[planned.source];

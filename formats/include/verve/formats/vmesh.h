@@ -16,18 +16,22 @@
 
 #include "verve/formats/container.h"
 #include "verve/formats/error.h"
+#include "verve/formats/shared_vector.h"
 
 namespace verve::vmesh {
 
 inline constexpr fmt::FourCC kMagic = fmt::fourcc("VMSH");
 // 1.1 adds compact geometry (the VENC chunk: quantized, meshopt-coded streams) and compact
-// texture encodings and the coded morph atlas (MorphEncoding::Int16Meshopt); 1.2 lets a texture record point at an
-// earlier texture's data (shared texture data) and a submesh use an earlier submesh's stored streams and indices under
-// its own position offset (shared geometry). read() reads 1.0 to 1.2; write() writes the lowest
-// minor that holds the model: 1.2 where something is shared, else 1.1 (kMinorShared, kMinorBase).
+// texture encodings; 1.2 lets a texture record point at an earlier texture's data (shared texture
+// data) and a submesh use an earlier submesh's stored streams and indices under its own position
+// offset (shared geometry), and adds the coded morph atlas (MorphEncoding::Int16Meshopt; every
+// reader that takes 1.2 files knows it, 1.1 readers did not all: docs/formats/vmesh.md, "Versions").
+// read() reads 1.0 to 1.2; write() writes the lowest minor that holds the model: 1.2 where something
+// is shared or the morph atlas is coded, else 1.1 (kMinorShared, kMinorCodedMorph, kMinorBase).
 inline constexpr fmt::FormatVersion kVersion{1, 2};
 inline constexpr std::uint16_t kMinorBase = 1;
 inline constexpr std::uint16_t kMinorShared = 2;
+inline constexpr std::uint16_t kMinorCodedMorph = 2;
 
 // Shader-variant bits of a submesh (the seed's P9). `pbr` is always set; the others only where
 // the submesh needs them, so the runtime builds the leanest program per submesh.
@@ -81,7 +85,8 @@ struct GeometryEncoding {
     // The GPU bytes of each non-Float32 stream: vertex_count * stream_stride(a, format) bytes,
     // little-endian, exactly what the runtime uploads. Submesh::attributes then holds their
     // dequantised floats (read()) or the float source they were quantized from (the compiler).
-    std::array<std::vector<std::uint8_t>, kAttributeCount> packed;
+    // read() gives a submesh that shares another's geometry the same buffers (fmt::SharedVector).
+    std::array<fmt::SharedVector<std::uint8_t>, kAttributeCount> packed;
 
     bool is_plain() const;  // every stream Float32 and no coding: the 1.0 layout
 };
@@ -112,9 +117,11 @@ struct Submesh {
     std::uint32_t vertex_count = 0;
     // One stream per attribute, vertex_count * kAttributeComponents[a] floats; empty = absent.
     // Position is required; tangent is present exactly when the normal_map bit is set.
-    std::array<std::vector<float>, kAttributeCount> attributes;
+    // read(): a submesh that shares another's geometry (1.2) holds the same buffers as its source
+    // (fmt::SharedVector: copies share until changed), but for positions under its own offset.
+    std::array<fmt::SharedVector<float>, kAttributeCount> attributes;
     IndexType index_type = IndexType::U32;
-    std::vector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
+    fmt::SharedVector<std::uint32_t> indices;  // triangle list, counter-clockwise front faces
     // Texture index per slot into Mesh::textures, or kNoTexture.
     std::array<std::int32_t, kTextureSlotCount> textures{kNoTexture, kNoTexture, kNoTexture, kNoTexture, kNoTexture};
     // Morph targets of this submesh: Mesh::morph.targets[first, first + count).
@@ -177,9 +184,10 @@ struct Texture {
     // Level i is max(1, width >> i) x max(1, height >> i) texels, 4 bytes each, rows top first:
     // the decoded texels of every level (read() fills them for every encoding). A model written by
     // a compiler may leave them empty for Png/Webp, whose `stored` files are what write() stores.
-    std::vector<std::vector<std::uint8_t>> mips;
+    // read(): a texture that shares another's data (1.2) holds the very same levels (no copy).
+    fmt::SharedVector<std::vector<std::uint8_t>> mips;
     // Png/Webp: the encoded file of each stored level, levels [0, stored.size()); empty for Rgba8.
-    std::vector<std::vector<std::uint8_t>> stored;
+    fmt::SharedVector<std::vector<std::uint8_t>> stored;
     // Png/Webp: the number of levels (stored + regenerated), 1..max_mip_count; Rgba8: 0 (mips.size()).
     std::uint32_t level_count = 0;
     // read(): the earlier texture whose stored data this record shares (a 1.2 file), else -1.
@@ -192,7 +200,7 @@ struct Texture {
     }
 };
 
-// Rgba16f and Rgba32f store the atlas texels raw; Int16Meshopt (1.1 and later) stores each delta
+// Rgba16f and Rgba32f store the atlas texels raw; Int16Meshopt (1.2 and later) stores each delta
 // component as a 16-bit code times a step of its target (vmesh_morph.h), the codes of each
 // morphed submesh coded with meshoptimizer's vertex codec, and decodes to RGBA32F texels.
 enum class MorphEncoding : std::uint32_t { Rgba16f = 1, Rgba32f = 2, Int16Meshopt = 3 };
@@ -280,10 +288,10 @@ inline constexpr std::size_t kProvenanceRecordSize = 32;
 inline constexpr std::size_t kMorphHeaderSize = 16;
 inline constexpr std::size_t kGeometryRecordSize = 128;  // VENC, one per submesh
 inline constexpr std::uint32_t kMaxTextureSize = 16384;  // texture and atlas edge limit
-// What read() materialises again for 1.2 sharing records (a texture's copy of the levels it shares,
-// a submesh's decode of the streams it shares), all records together: a sharing record is 48 or
-// 256 bytes, the data it repeats up to a 16384^2 texture's levels, so without a bound a small
-// hostile file could ask for terabytes.
+// What read() decodes again for 1.2 sharing records, all records together. A sharing texture and a
+// sharing submesh hold their source's buffers (no copy), except the float positions of a submesh
+// under another position offset, which differ (12 bytes a vertex): a 256-byte record can ask for
+// that of up to a whole submesh, so without a bound a small hostile file could ask for terabytes.
 inline constexpr std::uint64_t kMaxSharedDecodedBytes = std::uint64_t(4) << 30;
 
 }  // namespace verve::vmesh

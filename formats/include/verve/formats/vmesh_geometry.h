@@ -59,6 +59,8 @@ StreamError quantize_stream(Submesh& s, Attribute a, const QuantizeOptions& opti
 // read() does). Positions and uvs as offset + scale * q / 65535, octahedral vectors decoded and
 // normalised, tangent w = +-1 from the sign component, colours q / (2^n - 1).
 void dequantize_geometry(Submesh& s);
+// The same for stream `a` only (nothing for a Float32 stream).
+void dequantize_stream(Submesh& s, Attribute a);
 
 // Octahedral map of a unit vector (Cigolle et al. 2014, "A Survey of Efficient Representations
 // for Independent Unit Vectors", JCGT 3(2)), quantized to snorm with `max_q` = 127 or 32767. The

@@ -23,30 +23,39 @@
 // world-space triangles, each with its own vertices. Quantisation (geometry_encode.h) then runs on
 // the merged submesh as on any other, over its whole range. --keep-submeshes
 // (Options::keep_submeshes) keeps every primitive its own submesh.
+//
+// Cost: linear in the parts but for a log factor (a hash map of the keys, and a first-fit search
+// tree over each key's groups), so that a scene of thousands of primitives plans in milliseconds.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "verve/gl_asset_gen/geometry.h"
+#include "verve/gl_asset_gen/geometry/variants.h"
 
 namespace verve::gl_asset_gen {
 
 // What decides whether a submesh may merge with another.
 struct MergeKey {
-    bool mergeable = false;  // false: morph targets, a blended material or an instanced node
+    bool mergeable = false;  // false: morph targets, a blended material, an instanced node, --keep-submeshes
     std::uint32_t material = 0;
-    std::array<std::int32_t, 5> textures{};
+    Slots textures{};
     std::uint32_t streams = 0;  // bit a: stream a (vmesh::Attribute order) present
     bool operator==(const MergeKey&) const = default;
 };
 
-// The key of geometry `g` drawn with `material` (`blended`: its alpha mode is BLEND) and
-// `textures`, in a node that is `instanced` or not.
-MergeKey merge_key(const Geometry& g, std::uint32_t material, bool blended, const std::array<std::int32_t, 5>& textures,
-                   bool instanced);
+// What besides its geometry keeps a part from merging with any other.
+struct MergeBlockers {
+    bool blended = false;         // its material's alpha mode is BLEND
+    bool instanced = false;       // its node is drawn instanced
+    bool keep_submeshes = false;  // --keep-submeshes (Options::keep_submeshes): no part merges
+};
+
+// The key of geometry `g` drawn with `material` and `textures`: mergeable unless it has morph
+// targets or one of `blockers` holds.
+MergeKey merge_key(const Geometry& g, std::uint32_t material, const Slots& textures, const MergeBlockers& blockers);
 
 // Groups parts (in order) into submeshes: each group lists part indices in increasing order, and
 // groups are ordered by their first part. A part joins the first earlier group with an equal,
@@ -78,8 +87,10 @@ struct NodeGroups {
 // groups that take parts of several nodes form the combined node, listed after the node of the
 // first such group's first part. Nodes keep their order; a node without a group of its own is
 // left out; each node's groups are in the order of their first part.
-std::vector<NodeGroups> plan_nodes(const std::vector<MergeKey>& keys, const std::vector<std::uint32_t>& vertex_counts,
-                                   const std::vector<std::size_t>& part_node, const std::vector<bool>& apart,
-                                   std::size_t node_count, std::uint32_t max_vertices = 65535);
+// (Not scene/instancing.h's plan_nodes, which decides the input nodes and their instances.)
+std::vector<NodeGroups> plan_merged_nodes(const std::vector<MergeKey>& keys,
+                                          const std::vector<std::uint32_t>& vertex_counts,
+                                          const std::vector<std::size_t>& part_node, const std::vector<bool>& apart,
+                                          std::size_t node_count, std::uint32_t max_vertices = 65535);
 
 }  // namespace verve::gl_asset_gen
