@@ -358,8 +358,8 @@ std::string morph_coding_problem(const Mesh& mesh) {
     if (atlas.encoding != MorphEncoding::Int16Meshopt)
         return atlas.steps.empty() && atlas.codes.empty() ? "" : "steps and codes without the int16-meshopt encoding";
     if (mesh.minor_version < kMinorCodedMorph)
-        return "the int16-meshopt encoding in a version 1." + std::to_string(mesh.minor_version) + " model (it needs 1." +
-               std::to_string(kMinorCodedMorph) + ")";
+        return "the int16-meshopt encoding in a version 1." + std::to_string(mesh.minor_version) +
+               " model (it needs 1." + std::to_string(kMinorCodedMorph) + ")";
     if (atlas.steps.size() != atlas.targets.size()) return "one step triple per target record is required";
     for (const auto& step : atlas.steps)
         for (float v : step)

@@ -3,8 +3,8 @@
 // not depend on the compiler's float contraction or the thread that runs it.
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <cstring>
+#include <utility>
 
 #include "verve/formats/vmesh_geometry.h"
 

@@ -403,8 +403,8 @@ fmt::Result<Mesh> read(std::span<const std::uint8_t> bytes) {
                               "submesh " + std::to_string(i) + ": index offset is not the canonical one");
         if (s.geometry_source >= 0) {  // decoded once, with the source (its bytes are the source's)
             const Submesh& src = mesh.submeshes[static_cast<std::size_t>(s.geometry_source)];
-            if (own_positions(s, src) && (shared_bytes += std::uint64_t{s.vertex_count} * 3 * sizeof(float)) >
-                                             kMaxSharedDecodedBytes)
+            if (own_positions(s, src) &&
+                (shared_bytes += std::uint64_t{s.vertex_count} * 3 * sizeof(float)) > kMaxSharedDecodedBytes)
                 return shared_bytes_error(at + 88, "submesh " + std::to_string(i));
             share_geometry(s, src);
             continue;

@@ -121,7 +121,9 @@ std::vector<std::int32_t> shared_texture_data(const Mesh& mesh) {
         for (const auto& level : t.encoding == TextureEncoding::Rgba8 ? t.mips : t.stored) h.add(level);
         return h.value();
     };
-    const auto same = [&](std::size_t j, std::size_t i) { return same_texture_data(mesh.textures[j], mesh.textures[i]); };
+    const auto same = [&](std::size_t j, std::size_t i) {
+        return same_texture_data(mesh.textures[j], mesh.textures[i]);
+    };
     return first_equal_owner(mesh.textures.size(), hash, same);
 }
 
@@ -154,7 +156,8 @@ fmt::Result<std::vector<std::uint8_t>> write(const Mesh& mesh) {
     const bool any_shared =
         std::any_of(shares.begin(), shares.end(), is_shared) || std::any_of(sources.begin(), sources.end(), is_shared);
     const bool coded_morph = !mesh.morph.targets.empty() && mesh.morph.encoding == MorphEncoding::Int16Meshopt;
-    const std::uint16_t minor = std::max(any_shared ? kMinorShared : kMinorBase, coded_morph ? kMinorCodedMorph : kMinorBase);
+    const std::uint16_t minor =
+        std::max(any_shared ? kMinorShared : kMinorBase, coded_morph ? kMinorCodedMorph : kMinorBase);
     fmt::StringTableWriter strings;
     fmt::ContainerWriter file(kMagic, {kVersion.major, minor});
 

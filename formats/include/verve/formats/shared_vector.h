@@ -31,8 +31,7 @@ class SharedVector {
 
     SharedVector() = default;
     // Implicit, like the conversion back: a SharedVector stands where a vector stood.
-    SharedVector(std::vector<T> v)
-        : data_(v.empty() ? nullptr : std::make_shared<std::vector<T>>(std::move(v))) {}
+    SharedVector(std::vector<T> v) : data_(v.empty() ? nullptr : std::make_shared<std::vector<T>>(std::move(v))) {}
     SharedVector(std::initializer_list<T> v) : SharedVector(std::vector<T>(v)) {}
 
     // Read access: never copies.
