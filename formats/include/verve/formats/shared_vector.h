@@ -69,10 +69,8 @@ class SharedVector {
         edit().resize(std::forward<A>(a)...);
     }
     void reserve(std::size_t n) { edit().reserve(n); }
-    template <class U>
-    void push_back(U&& v) {
-        edit().push_back(std::forward<U>(v));
-    }
+    void push_back(const T& v) { edit().push_back(v); }
+    void push_back(T&& v) { edit().push_back(std::move(v)); }
     template <class... A>
     T& emplace_back(A&&... a) {
         return edit().emplace_back(std::forward<A>(a)...);
