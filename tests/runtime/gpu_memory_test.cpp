@@ -133,8 +133,8 @@ TEST_CASE("gpu memory: shared geometry is uploaded once and drawn under each sub
         s->geometry.formats[kPos] = vmesh::StreamFormat::Unorm16;
         s->geometry.position_offset = {x0, 0.0f, -0.6f};
         s->geometry.position_scale = 1.2f;
-        std::vector<float>& p = s->attributes[kPos];
-        std::vector<std::uint8_t>& packed = s->geometry.packed[kPos];
+        std::vector<float>& p = s->attributes[kPos].edit();
+        std::vector<std::uint8_t>& packed = s->geometry.packed[kPos].edit();
         packed.assign(std::size_t{s->vertex_count} * 8, 0);
         for (std::size_t v = 0; v < s->vertex_count; ++v)
             for (std::size_t k = 0; k < 3; ++k) {

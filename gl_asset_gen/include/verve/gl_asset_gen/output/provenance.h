@@ -25,7 +25,7 @@ namespace verve::gl_asset_gen {
 inline constexpr const char* kGeneratorName = "gl_asset_gen";
 // Bump on any output byte change (the minor for a new feature or default, the patch for a fix),
 // then regenerate the record: VERVE_REGENERATE_GOLDENS=1 ctest -R output_revision.
-inline constexpr const char* kGeneratorVersion = "0.2.0";
+inline constexpr const char* kGeneratorVersion = "0.2.1";
 
 // A stable hash (FNV-1a over the values in a fixed order) of every option that changes the output
 // bytes; the same on every platform and run.
