@@ -135,7 +135,7 @@ namespace {
 
 // The level at the texel centres of an n x n face.
 CubeMap brute_at(const BruteTable& table, std::uint32_t n, float alpha2, float cos_near) {
-    CubeMap out(n);
+    CubeMap out(n, kUninitialised);  // every texel written below
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n * n, 8), [&](const auto& range) {
         std::vector<std::uint32_t> near_clusters;
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -169,7 +169,7 @@ CubeMap brute_level(const PrefilterSource& source, const LevelPlan& plan, const 
     // Half the resolution, read back with the seamless bilinear sampler at the level's texel centres.
     const CubeSampler half(std::vector<CubeMap>{brute_at(table, plan.size / 2, alpha2, cos_near)});
     const std::uint32_t n = plan.size;
-    CubeMap out(n);
+    CubeMap out(n, kUninitialised);  // every texel written below
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n * n, 256), [&](const auto& range) {
         for (std::size_t i = range.begin(); i != range.end(); ++i) {
             const int f = int(i / (std::size_t(n) * n));

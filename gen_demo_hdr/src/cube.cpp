@@ -130,7 +130,7 @@ CubeMap downsample(const CubeMap& cube) {
     const std::uint32_t n = cube.size;
     const std::uint32_t h = n / 2;
     const std::vector<float> omega = face_solid_angles(n);
-    CubeMap out(h);
+    CubeMap out(h, kUninitialised);  // every texel written below
     // Texels are independent: rows in parallel (small levels are not worth a task each).
     const auto body = [&](std::size_t row) {
         const int f = int(row / h);
@@ -173,7 +173,7 @@ CubeSampler::CubeSampler(const std::vector<CubeMap>& mips) {
     for (const CubeMap& m : mips) {
         const std::uint32_t n = m.size;
         const std::uint32_t b = n + 2;
-        std::vector<float> data(std::size_t(6) * b * b * 3);
+        FloatBuffer data(std::size_t(6) * b * b * 3);  // every element written below
         // Faces in parallel: each writes only its own bordered copy.
         tbb::parallel_for(0, kFaces, [&](int f) {
             for (std::uint32_t y = 0; y < b; ++y)

@@ -38,26 +38,37 @@ SanitizeCounts sanitize(Image& image) {
     const std::size_t texels = std::size_t(image.width) * image.height;
     // The common case first: nothing to change.
     if (count_suspicious(image) == 0) return counts;
-    for (std::size_t i = 0; i < texels; ++i) {
-        float* p = &image.rgb[i * 3];
-        bool nan = false, inf = false, neg = false;
-        for (int c = 0; c < 3; ++c) {
-            if (std::isnan(p[c])) {
-                nan = true;
-                p[c] = 0.0f;
-            } else if (std::isinf(p[c])) {
-                inf = true;
-                p[c] = 0.0f;
-            } else if (p[c] < 0.0f) {
-                neg = true;
-                p[c] = 0.0f;
+    // Texels are independent and the counts integer sums: in parallel, the same whatever the split.
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, texels, kTexelGrain), counts,
+        [&](const tbb::blocked_range<std::size_t>& r, SanitizeCounts n) {
+            for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                float* p = &image.rgb[i * 3];
+                bool nan = false, inf = false, neg = false;
+                for (int c = 0; c < 3; ++c) {
+                    if (std::isnan(p[c])) {
+                        nan = true;
+                        p[c] = 0.0f;
+                    } else if (std::isinf(p[c])) {
+                        inf = true;
+                        p[c] = 0.0f;
+                    } else if (p[c] < 0.0f) {
+                        neg = true;
+                        p[c] = 0.0f;
+                    }
+                }
+                n.nan += nan;
+                n.inf += inf;
+                n.negative += neg;
             }
-        }
-        counts.nan += nan;
-        counts.inf += inf;
-        counts.negative += neg;
-    }
-    return counts;
+            return n;
+        },
+        [](SanitizeCounts a, const SanitizeCounts& b) {
+            a.nan += b.nan;
+            a.inf += b.inf;
+            a.negative += b.negative;
+            return a;
+        });
 }
 
 std::uint64_t clamp_luminance(Image& image, float max_luminance) {

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <ctime>
 #include <numbers>
+#include <span>
 
 #include "verve/formats/half.h"
 #include "verve/gen_demo_hdr/colorspace.h"
@@ -43,6 +45,41 @@ double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// Wall and CPU time of work on one thread (a task beside others: the process's CPU clock would
+// count theirs too).
+struct StageTime {
+    double seconds = 0, cpu_seconds = 0;
+};
+
+double thread_cpu_now() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct ThreadMark {
+    Clock::time_point wall = Clock::now();
+    double cpu = thread_cpu_now();
+    StageTime elapsed() const {
+        return {std::chrono::duration<double>(Clock::now() - wall).count(), thread_cpu_now() - cpu};
+    }
+};
+
+// Tasks that run beside the stages of build_environment; waited for on every way out (a
+// task_group must not be destroyed with tasks still running).
+struct BackgroundTasks {
+    tbb::task_group group;
+    BackgroundTasks() = default;
+    BackgroundTasks(const BackgroundTasks&) = delete;
+    BackgroundTasks& operator=(const BackgroundTasks&) = delete;
+    ~BackgroundTasks() {
+        try {
+            group.wait();
+        } catch (...) {  // only on the way out of an error already being returned or thrown
+        }
+    }
+};
+
 double lum3(const std::array<double, 3>& e) {
     return 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
 }
@@ -57,7 +94,7 @@ bool is_pow2(std::uint32_t v) {
 CubeMap resample_cube(const CubeMap& in, std::uint32_t size) {
     const CubeSampler s(std::vector<CubeMap>{in});
     const int k = std::clamp(int(std::ceil(2.0 * in.size / size)), 2, 8);
-    CubeMap out(size);
+    CubeMap out(size, kUninitialised);  // every texel written below
     for (int f = 0; f < kFaces; ++f)
         for (std::uint32_t y = 0; y < size; ++y)
             for (std::uint32_t x = 0; x < size; ++x) {
@@ -169,7 +206,7 @@ std::array<double, 3> stored_integral(const venv::Level& level, float radiance_s
 // build_environment the running maximum lived on the stack (its address escapes into lambdas), a
 // store-to-load chain per texel that cost ~4 ms of a 0.1 s build. Four running maxima break the
 // dependency chain; max is exact, so the result is the same whatever the grouping.
-float max_value(const std::vector<float>& values) {
+float max_value_serial(std::span<const float> values) {
     float m[4] = {0, 0, 0, 0};
     std::size_t i = 0;
     for (; i + 4 <= values.size(); i += 4)
@@ -178,9 +215,20 @@ float max_value(const std::vector<float>& values) {
     return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
+// max_value_serial over chunks in parallel (it ran on the main thread alone between levels, ~6 M
+// instructions of a 1k fast build); exact, so the same whatever the split.
+float max_value(std::span<const float> values) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, values.size(), std::size_t(1) << 16), 0.0f,
+        [&](const tbb::blocked_range<std::size_t>& r, float m) {
+            return std::max(m, max_value_serial(values.subspan(r.begin(), r.size())));
+        },
+        [](float a, float b) { return std::max(a, b); });
+}
+
 // The largest luminance of RGB triples (0 for none), as max_value; in parallel (max is exact,
 // so the split does not change it): it lies between reading the file and resampling.
-float max_luminance(const std::vector<float>& rgb) {
+float max_luminance(std::span<const float> rgb) {
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, rgb.size() / 3, std::size_t(1) << 15), 0.0f,
         [&](const tbb::blocked_range<std::size_t>& r, float m) {
@@ -201,13 +249,16 @@ float radiance_scale_for(float max_channel) {
     return scale;
 }
 
-std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels) {
+std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels,
+                           std::optional<float> largest) {
     const float inv = 1.0f / radiance_scale;  // a power of two: exact
     const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
     // The usual case, nothing above the limit once scaled: converted from `input` as it is (a copy
     // of a 256^2 level, 4.7 MB, cost more than the conversion).
     // In parallel: a serial pass over every level (1.2 M floats for 256^2) sat in the critical path.
-    const bool over = tbb::parallel_reduce(
+    // Skipped when the caller's bound says no texel can exceed the limit (rounding is monotone:
+    // v <= largest gives v * inv <= largest * inv), which is always so inside the pipeline.
+    const bool over = !(largest && double(*largest * inv) <= limit) && tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
         [&](const tbb::blocked_range<std::size_t>& r, bool any) {
             for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
@@ -244,7 +295,7 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
 }
 
 CubeMap decode_level(const venv::Level& level, float radiance_scale) {
-    CubeMap out(level.size);
+    CubeMap out(level.size, kUninitialised);  // every texel written below
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.texel_count(), 4096), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i)
             for (int c = 0; c < 3; ++c)
@@ -277,6 +328,16 @@ Result<Built> build_environment(const Options& options) {
                          "--input-colorspace '" + options.input_colorspace +
                              "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
     }
+
+    // While the file is read (its first part serial: reading, finding the scanlines), a task
+    // computes the solid angles of the face sizes every build uses (the level sizes, all at or
+    // below --size, and the source mips down from there; cube.h caches them, ~16 M instructions of
+    // atan2 on the main thread before): it also starts TBB's worker threads before the first
+    // parallel pass needs them. Waited for on every return (the results are only a cache).
+    BackgroundTasks background;
+    background.group.run([size = options.face_size] {
+        for (std::uint32_t s = size; s >= 2; s /= 2) face_solid_angles_double(s);
+    });
 
     // Load.
     Mark t;
@@ -384,6 +445,16 @@ Result<Built> build_environment(const Options& options) {
     rep.fast = options.fast;
     // Every level first (float), then one radiance scale for all that fits the brightest texel
     // under 65504 / 2 (venv 1.1), then RGBA16F.
+    // The SH projection reads only the source's 64^2 mip: it runs beside the levels (it was ~8 M
+    // instructions on the main thread alone after them), the same computation on one thread.
+    WindowedSh sh;
+    StageTime sh_time;
+    BackgroundTasks beside_levels;  // after what the task uses: waited for before they go
+    beside_levels.group.run([&] {
+        const ThreadMark m;
+        sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
+        sh_time = m.elapsed();
+    });
     std::vector<CubeMap> filtered;
     float max_channel = 0;
     for (const LevelPlan& p : plan) {
@@ -413,8 +484,8 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow =
-            encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale, level.texels);
+        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i],
+                                        env.radiance_scale, level.texels, max_channel);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
@@ -445,14 +516,14 @@ Result<Built> build_environment(const Options& options) {
                  " prefiltered texels exceeded 65504 (the RGBA16F maximum); their excess was spread"
                  " onto their neighbours"});
 
-    t = Mark{};
-    // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2.
-    const WindowedSh sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
+    // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2 (the task above;
+    // its stage time is its own thread's).
+    beside_levels.group.wait();
     env.sh = sh.sh;
     env.sh_window = sh.strength;
     env.sh_convention = venv::ShConvention::LambertRadiance;
     rep.sh_window = sh.strength;
-    rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
+    rep.stages.push_back({"sh", sh_time.seconds, sh_time.cpu_seconds});
 
     t = Mark{};
     env.dfg.size = kDfgSize;

@@ -211,7 +211,8 @@ PrefilterSource::CentroidSums PrefilterSource::CentroidSums::halved() const {
     out.size = size / 2;
     out.lum.assign(std::size_t(6) * out.size * out.size * 3, 0.0);
     out.geo.assign(out.lum.size(), 0.0);
-    for (int f = 0; f < kFaces; ++f)
+    // Faces in parallel: each adds only into its own cells, in the same order as one thread.
+    tbb::parallel_for(0, kFaces, [&](int f) {
         for (std::uint32_t y = 0; y < size; ++y)
             for (std::uint32_t x = 0; x < size; ++x) {
                 const std::size_t s = ((std::size_t(f) * size + y) * size + x) * 3;
@@ -221,20 +222,24 @@ PrefilterSource::CentroidSums PrefilterSource::CentroidSums::halved() const {
                     out.geo[t + std::size_t(c)] += geo[s + std::size_t(c)];
                 }
             }
+    });
     return out;
 }
 
 std::vector<Vec3> PrefilterSource::CentroidSums::directions(bool geometric) const {
     std::vector<Vec3> out(std::size_t(6) * size * size);
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        const double* m = geometric ? &geo[i * 3] : &lum[i * 3];
-        double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
-        if (!(len > 1e-30)) {
-            m = &geo[i * 3];
-            len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    // Cells are independent: in parallel (serial on the main thread before, for every size).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 4096), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            const double* m = geometric ? &geo[i * 3] : &lum[i * 3];
+            double len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+            if (!(len > 1e-30)) {
+                m = &geo[i * 3];
+                len = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+            }
+            out[i] = {float(m[0] / len), float(m[1] / len), float(m[2] / len)};
         }
-        out[i] = {float(m[0] / len), float(m[1] / len), float(m[2] / len)};
-    }
+    });
     return out;
 }
 
@@ -283,7 +288,7 @@ CubeMap importance_level(const PrefilterSource& source, const LevelPlan& plan, c
     // log2 of the base texel's solid angle in unit direction l: (2 / n0)^2 |ma|^3, since the
     // area element of a face is dA / (1 + a^2 + b^2)^(3/2) and 1 + a^2 + b^2 = 1 / ma^2.
     const float log2_texel = 2.0f * std::log2(2.0f / float(sampler.base_size()));
-    CubeMap out(plan.size);
+    CubeMap out(plan.size, kUninitialised);  // every texel written below
     const std::uint32_t n = plan.size;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, std::size_t(6) * n), [&](const auto& range) {
         for (std::size_t row = range.begin(); row != range.end(); ++row) {

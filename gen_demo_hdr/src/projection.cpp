@@ -69,7 +69,7 @@ std::array<double, 3> equirect_integral(const Image& image) {
 
 Image halve_equirect(const Image& image) {
     const std::uint32_t w = image.width / 2, h = image.height / 2;
-    Image out(w, h);
+    Image out(w, h, kUninitialised);  // every texel written below
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, h, 16), [&](const auto& rows) {
         for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
             // Input rows 2y and 2y + 1: solid angles proportional to cos(theta0) - cos(theta1).
@@ -149,7 +149,7 @@ Tap row_tap(const Image& im, float v) {
 }  // namespace
 
 CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) {
-    CubeMap cube(size);
+    CubeMap cube(size, kUninitialised);  // every texel written below (each row y of each face)
     // Input texels per output texel along a face at its centre: (w / 2 pi) / (n / 2).
     const double ratio = double(image.width) / (std::numbers::pi * size);
     const int k = std::clamp(int(std::ceil(double(density) * ratio)), 1, 8);

@@ -1,13 +1,20 @@
 // Radiance RGBE decoding (see rgbe.h for the format and what is declined).
 #include "verve/gen_demo_hdr/rgbe.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace verve::ibl {
 namespace {
@@ -43,10 +50,11 @@ bool parse_resolution(std::string_view line, std::uint32_t& w, std::uint32_t& h)
     return true;
 }
 
-// One adaptive-RLE scanline of `width` pixels into `out` (4 planes of `width` bytes).
-bool decode_rle_scanline(std::span<const std::uint8_t> f, std::size_t& pos, std::uint32_t width, std::uint8_t* out) {
+// Skips one adaptive-RLE scanline of `width` pixels (4 planes) from `pos`, checking it as
+// decode_rle_scanline does, without decoding: a run costs one step, not one per pixel. The serial
+// part of decoding: it finds where every scanline starts, so that they decode in parallel.
+bool skip_rle_scanline(std::span<const std::uint8_t> f, std::size_t& pos, std::uint32_t width) {
     for (int c = 0; c < 4; ++c) {
-        std::uint8_t* plane = out + std::size_t(c) * width;
         std::uint32_t x = 0;
         while (x < width) {
             if (pos >= f.size()) return false;
@@ -54,15 +62,69 @@ bool decode_rle_scanline(std::span<const std::uint8_t> f, std::size_t& pos, std:
             if (count > 128) {
                 count -= 128;
                 if (count > width - x || pos >= f.size()) return false;
-                const std::uint8_t v = f[pos++];
-                for (std::uint32_t k = 0; k < count; ++k) plane[x++] = v;
+                ++pos;
             } else {
                 if (count == 0 || count > width - x || f.size() - pos < count) return false;
-                for (std::uint32_t k = 0; k < count; ++k) plane[x++] = f[pos++];
+                pos += count;
             }
+            x += count;
         }
     }
     return true;
+}
+
+// One adaptive-RLE scanline of `width` pixels at `pos` into `out` (4 planes of `width` bytes).
+// Its bounds were checked by skip_rle_scanline.
+void decode_rle_scanline(const std::uint8_t* p, std::uint32_t width, std::uint8_t* out) {
+    for (int c = 0; c < 4; ++c) {
+        std::uint8_t* plane = out + std::size_t(c) * width;
+        std::uint32_t x = 0;
+        while (x < width) {
+            std::uint32_t count = *p++;
+            if (count > 128) {
+                count -= 128;
+                std::memset(plane + x, *p++, count);
+            } else {
+                std::memcpy(plane + x, p, count);
+                p += count;
+            }
+            x += count;
+        }
+    }
+}
+
+// Where scanline y starts (`start`), and whether it is run-length encoded.
+struct Scanline {
+    std::size_t start;
+    bool rle;
+};
+
+// The scanlines of a w x h picture whose data starts at `pos`: nullopt when the data is malformed
+// or truncated (every check of the serial decoder this replaced, except the per-pixel one of flat
+// scanlines, which the decoding makes).
+std::optional<std::vector<Scanline>> find_scanlines(std::span<const std::uint8_t> f, std::size_t pos,
+                                                    std::uint32_t w, std::uint32_t h) {
+    std::vector<Scanline> lines(h);
+    const bool rle_possible = w >= 8 && w < 32768;
+    bool flat = false;  // once a scanline is flat, the rest of the file is (Ward's rule)
+    for (std::uint32_t y = 0; y < h; ++y) {
+        if (!flat && rle_possible) {
+            if (f.size() - pos < 4) return std::nullopt;
+            const std::uint8_t* p = f.data() + pos;
+            if (p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0) {
+                if ((std::uint32_t(p[2]) << 8 | p[3]) != w) return std::nullopt;
+                lines[y] = {pos + 4, true};
+                pos += 4;
+                if (!skip_rle_scanline(f, pos, w)) return std::nullopt;
+                continue;
+            }
+        }
+        flat = true;
+        if ((f.size() - pos) / 4 < w) return std::nullopt;
+        lines[y] = {pos, false};
+        pos += std::size_t(w) * 4;
+    }
+    return lines;
 }
 
 }  // namespace
@@ -95,25 +157,26 @@ std::optional<Image> decode_rgbe(std::span<const std::uint8_t> f) {
         (w >= 8 && w < 32768) ? 4 + 8 * ((std::uint64_t(w) + 126) / 127) : 4 * std::uint64_t(w);
     if (std::uint64_t(h) * std::min<std::uint64_t>(min_line, 4 * std::uint64_t(w)) > f.size() - pos)
         return std::nullopt;
+    const std::optional<std::vector<Scanline>> lines = find_scanlines(f, pos, w, h);
+    if (!lines) return std::nullopt;
 
     // m * 2^(e - 136) is exact in float for every m, e (m has 8 bits; 2^-136 * m is a float subnormal
     // at worst, on the 2^-149 grid), so a table of the 256 factors gives the exact products.
     std::array<float, 256> scale{};
     for (int e = 1; e < 256; ++e) scale[std::size_t(e)] = std::ldexp(1.0f, e - 136);
 
-    Image image(w, h);
-    std::vector<std::uint8_t> planes(std::size_t(w) * 4);
-    bool flat = false;  // once a scanline is flat, the rest of the file is (Ward's rule)
-    for (std::uint32_t y = 0; y < h; ++y) {
-        float* row = image.rgb.data() + std::size_t(y) * w * 3;
-        const bool rle_possible = w >= 8 && w < 32768;
-        if (!flat && rle_possible) {
-            if (f.size() - pos < 4) return std::nullopt;
-            const std::uint8_t* p = f.data() + pos;
-            if (p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0) {
-                if ((std::uint32_t(p[2]) << 8 | p[3]) != w) return std::nullopt;
-                pos += 4;
-                if (!decode_rle_scanline(f, pos, w, planes.data())) return std::nullopt;
+    // Every texel is written below (or the image is dropped): no zero-fill (float_buffer.h).
+    Image image(w, h, kUninitialised);
+    std::atomic<bool> old_style{false};
+    // Scanlines are independent once their starts are known: bands of them in parallel, each
+    // texel the same float whatever the split.
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, h, 8), [&](const tbb::blocked_range<std::uint32_t>& r) {
+        std::vector<std::uint8_t> planes(std::size_t(w) * 4);
+        for (std::uint32_t y = r.begin(); y != r.end(); ++y) {
+            float* row = image.rgb.data() + std::size_t(y) * w * 3;
+            const Scanline& line = (*lines)[y];
+            if (line.rle) {
+                decode_rle_scanline(f.data() + line.start, w, planes.data());
                 for (std::uint32_t x = 0; x < w; ++x) {
                     const float s = scale[planes[3 * std::size_t(w) + x]];
                     row[x * 3] = float(planes[x]) * s;
@@ -122,36 +185,41 @@ std::optional<Image> decode_rgbe(std::span<const std::uint8_t> f) {
                 }
                 continue;
             }
+            bool old = false;
+            for (std::uint32_t x = 0; x < w; ++x) {
+                const std::uint8_t* p = f.data() + line.start + std::size_t(x) * 4;
+                old |= p[0] == 1 && p[1] == 1 && p[2] == 1;  // old-style run: declined below
+                const float s = scale[p[3]];
+                row[x * 3] = float(p[0]) * s;
+                row[x * 3 + 1] = float(p[1]) * s;
+                row[x * 3 + 2] = float(p[2]) * s;
+            }
+            if (old) old_style.store(true, std::memory_order_relaxed);
         }
-        flat = true;
-        if ((f.size() - pos) / 4 < w) return std::nullopt;
-        for (std::uint32_t x = 0; x < w; ++x) {
-            const std::uint8_t* p = f.data() + pos + std::size_t(x) * 4;
-            if (p[0] == 1 && p[1] == 1 && p[2] == 1) return std::nullopt;  // old-style run: declined
-            const float s = scale[p[3]];
-            row[x * 3] = float(p[0]) * s;
-            row[x * 3 + 1] = float(p[1]) * s;
-            row[x * 3 + 2] = float(p[2]) * s;
-        }
-        pos += std::size_t(w) * 4;
-    }
+    });
+    if (old_style.load()) return std::nullopt;
     return image;
 }
 
 std::optional<Image> read_rgbe(const std::filesystem::path& path) {
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (file == nullptr) return std::nullopt;
-    std::vector<std::uint8_t> bytes(2);
+    // Uninitialised (float_buffer.h): fread writes what is kept.
+    std::vector<std::uint8_t, DefaultInitAllocator<std::uint8_t>> bytes(2);
     std::optional<Image> out;
     if (std::fread(bytes.data(), 1, 2, file) == 2 && bytes[0] == '#' && bytes[1] == '?') {
-        // Read the rest in large blocks (the size is not trusted from a seek: pipes and
-        // special files may not have one).
+        // The size is a hint only (pipes and special files have none, a file may grow): a first
+        // block one byte larger than the rest of a regular file, so that it is read in one call
+        // (fread returns less than asked only at the end or on an error), then 1 MB blocks.
+        struct stat st {};
+        const bool sized = ::fstat(::fileno(file), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 2;
         std::size_t have = 2;
-        for (;;) {
-            bytes.resize(have + (std::size_t(1) << 20));
-            const std::size_t got = std::fread(bytes.data() + have, 1, bytes.size() - have, file);
+        for (std::size_t block = sized ? std::size_t(st.st_size) - 1 : std::size_t(1) << 20;;
+             block = std::size_t(1) << 20) {
+            bytes.resize(have + block);
+            const std::size_t got = std::fread(bytes.data() + have, 1, block, file);
             have += got;
-            if (got == 0) break;
+            if (got < block) break;
         }
         bytes.resize(have);
         if (!std::ferror(file)) out = decode_rgbe(bytes);

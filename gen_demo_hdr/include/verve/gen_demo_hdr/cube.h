@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "verve/gen_demo_hdr/float_buffer.h"
+
 namespace verve::ibl {
 
 using Vec3 = std::array<float, 3>;
@@ -24,11 +26,14 @@ inline constexpr int kFaces = 6;
 // A cube map: 6 faces of size * size RGB float texels, face-major, rows top (t = 0) first.
 struct CubeMap {
     std::uint32_t size = 0;
-    std::vector<float> rgb;  // 6 * size * size * 3
+    FloatBuffer rgb;  // 6 * size * size * 3
 
     CubeMap() = default;
     explicit CubeMap(std::uint32_t face_size)
         : size(face_size), rgb(std::size_t{6} * face_size * face_size * 3, 0.0f) {}
+    // The texels uninitialised: for a stage that writes every one (float_buffer.h).
+    CubeMap(std::uint32_t face_size, Uninitialised)
+        : size(face_size), rgb(std::size_t{6} * face_size * face_size * 3) {}
 
     std::size_t texel_index(int face, std::uint32_t x, std::uint32_t y) const {
         return ((std::size_t(face) * size + y) * size + x) * 3;
@@ -97,7 +102,7 @@ class CubeSampler {
 
   private:
     std::vector<std::uint32_t> sizes_;
-    std::vector<std::vector<float>> bordered_;  // per level: 6 * (n + 2)^2 * 3
+    std::vector<FloatBuffer> bordered_;  // per level: 6 * (n + 2)^2 * 3
 };
 
 }  // namespace verve::ibl

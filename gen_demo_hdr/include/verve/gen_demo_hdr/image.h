@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "verve/gen_demo_hdr/float_buffer.h"
+
 namespace verve::ibl {
 
 // width * height RGB float texels, rows top first. Colour space: linear Rec.709 primaries (the
@@ -11,10 +13,12 @@ namespace verve::ibl {
 struct Image {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
-    std::vector<float> rgb;  // width * height * 3
+    FloatBuffer rgb;  // width * height * 3
 
     Image() = default;
     Image(std::uint32_t w, std::uint32_t h) : width(w), height(h), rgb(std::size_t(w) * h * 3, 0.0f) {}
+    // The texels uninitialised: for a decoder or stage that writes every one (float_buffer.h).
+    Image(std::uint32_t w, std::uint32_t h, Uninitialised) : width(w), height(h), rgb(std::size_t(w) * h * 3) {}
 };
 
 // Rec.709 / sRGB luminance weights (ITU-R BT.709-6, item 3.2).

@@ -125,7 +125,11 @@ float radiance_scale_for(float max_channel);
 // Float radiance -> RGBA16F texels (radiance / radiance_scale) of one level, never Inf (see the
 // file comment). Returns the count of texels that still exceeded 65504 after the scale (none
 // with radiance_scale_for's scale).
-std::uint64_t encode_level(const CubeMap& level, float radiance_scale, std::vector<std::uint16_t>& texels);
+// `largest`, when given, is an upper bound of the level's channels (the pipeline's max_value of
+// all levels): the scan for texels above the limit is skipped when even it stays below (the scan
+// cannot find one then; with radiance_scale_for's scale it never can).
+std::uint64_t encode_level(const CubeMap& level, float radiance_scale, std::vector<std::uint16_t>& texels,
+                           std::optional<float> largest = std::nullopt);
 // Stored texels -> radiance (times `radiance_scale`, the file's).
 CubeMap decode_level(const venv::Level& level, float radiance_scale);
 
