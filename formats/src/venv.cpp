@@ -3,7 +3,6 @@
 
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <string>
 
 #include "venv_layout.h"
@@ -77,10 +76,12 @@ fmt::Result<void> validate_at(const Environment& env, const Where& at) {
                 ErrorCode::BadValue, rec,
                 who + " holds " + std::to_string(level.texels.size()) + " halves, expected " + std::to_string(count));
         // Radiance is finite and non-negative (-0 is allowed: it is zero): exponent bits not all
-        // set, and no sign bit on a non-zero value. A branch-free count first (vectorised), the
-        // position only when there is one.
-        std::size_t bad = 0;
-        for (const std::uint16_t h : level.texels) bad += ((h & 0x7c00) == 0x7c00) | (h > 0x8000);
+        // set, and no sign bit on a non-zero value. A branch-free test first, the position only
+        // when there is one. The flag is 16 bits wide like the texels, so that the loop vectorises
+        // in 16-bit lanes (a size_t count took ~4 instructions a texel: 6.7 M for a 256^2 chain).
+        std::uint16_t bad = 0;
+        for (const std::uint16_t h : level.texels)
+            bad |= static_cast<std::uint16_t>(((h & 0x7c00) == 0x7c00) | (h > 0x8000));
         for (std::size_t k = 0; bad > 0 && k < level.texels.size(); ++k) {
             const std::uint16_t h = level.texels[k];
             if (!fmt::half_is_finite(h) || ((h & 0x8000) && (h & 0x7fff)))
@@ -179,19 +180,20 @@ fmt::Result<std::vector<std::uint8_t>> write(const Environment& env) {
         lv.u32(0);
         halves += level.texels.size();
     }
-    // SPEC: the halves little-endian, copied in bulk (most of the file).
-    std::vector<std::uint8_t> spec(halves * 2);
-    std::size_t at = 0;
+    // SPEC: the halves little-endian, copied in bulk (most of the file), appended to reserved
+    // space rather than into a zero-filled buffer (the zeroing was a serial pass as long as the copy).
+    std::vector<std::uint8_t> spec;
+    spec.reserve(halves * 2);
     for (const Level& level : env.levels) {
         if constexpr (std::endian::native == std::endian::little) {
-            if (!level.texels.empty()) std::memcpy(spec.data() + at, level.texels.data(), level.texels.size() * 2);
+            const auto* bytes = reinterpret_cast<const std::uint8_t*>(level.texels.data());
+            spec.insert(spec.end(), bytes, bytes + level.texels.size() * 2);
         } else {
-            for (std::size_t k = 0; k < level.texels.size(); ++k) {
-                spec[at + 2 * k] = static_cast<std::uint8_t>(level.texels[k]);
-                spec[at + 2 * k + 1] = static_cast<std::uint8_t>(level.texels[k] >> 8);
+            for (const std::uint16_t t : level.texels) {
+                spec.push_back(static_cast<std::uint8_t>(t));
+                spec.push_back(static_cast<std::uint8_t>(t >> 8));
             }
         }
-        at += level.texels.size() * 2;
     }
     file.add(kLvls, lv.take());
     file.add(kSpec, std::move(spec));

@@ -77,7 +77,9 @@ std::optional<LoadedImage> decode_exr(const std::filesystem::path& path) {
     if (!file.isComplete()) return std::nullopt;
 
     LoadedImage out;
-    out.image = Image(std::uint32_t(w), std::uint32_t(h));
+    // Not zero-filled (float_buffer.h): readPixels writes every texel of the data window (the grey
+    // case its first channel, replicated below), or throws and the image is dropped.
+    out.image = Image(std::uint32_t(w), std::uint32_t(h), kUninitialised);
     const std::size_t xs = 3 * sizeof(float), ys = xs * std::size_t(w);
     Imf::FrameBuffer fb;
     for (std::size_t c = 0; c < 3; ++c)
