@@ -413,13 +413,18 @@ Result<Built> build_environment(const Options& options) {
         // A large equirect is box-reduced first (energy kept, projection.h): the cube's lookups
         // then cost at most what they cost for a 4k input, whatever the input's size.
         if (options.measure_energy) exact_energy = lum3(equirect_integral(image));
-        const std::optional<Image> reduced = reduce_equirect_for(image, src);
+        std::optional<Image> reduced = reduce_equirect_for(image, src);
+        // Freed as soon as nothing reads it (Options::keep_image): the cube and every later
+        // buffer then reuse its memory (an 8k float equirect's is 400 MB) instead of fresh pages
+        // the kernel must zero.
+        if (reduced && !options.keep_image) image = Image{};
         cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);
     } else {
         cube = layout_to_cube(image, *layout);
         if (!is_pow2(cube.size) || cube.size < options.face_size) cube = resample_cube(cube, options.face_size);
         while (cube.size > 2 * options.face_size) cube = downsample(cube);
     }
+    if (!options.keep_image) image = Image{};
     rep.source_face_size = cube.size;
     rep.source_energy = lum3(cube_integral(cube));
     if (exact_energy > 0) rep.resample_energy_error = (rep.source_energy - exact_energy) / exact_energy;
@@ -530,8 +535,8 @@ Result<Built> build_environment(const Options& options) {
     env.dfg.texels = stored_dfg_texels();  // integrated at build time (dfg.h)
     rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
 
-    env.source.width = image.width;
-    env.source.height = image.height;
+    env.source.width = rep.width;
+    env.source.height = rep.height;
     env.source.nan_count = saturate32(rep.sanitized.nan);
     env.source.inf_count = saturate32(rep.sanitized.inf);
     env.source.negative_count = saturate32(rep.sanitized.negative);

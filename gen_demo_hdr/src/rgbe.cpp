@@ -1,8 +1,7 @@
 // Radiance RGBE decoding (see rgbe.h for the format and what is declined).
 #include "verve/gen_demo_hdr/rgbe.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <array>
 #include <atomic>
@@ -51,29 +50,28 @@ bool parse_resolution(std::string_view line, std::uint32_t& w, std::uint32_t& h)
 }
 
 // Skips one adaptive-RLE scanline of `width` pixels (4 planes) from `pos`, checking it as
-// decode_rle_scanline does, without decoding: a run costs one step, not one per pixel. The serial
-// part of decoding: it finds where every scanline starts, so that they decode in parallel.
+// decode_rle_scanline's bounds need, without decoding: one step a run, not one a pixel, and one
+// rarely taken branch a step (the run/literal choice by selects). The serial part of decoding:
+// it finds where every scanline starts, so that the scanlines decode in parallel.
 bool skip_rle_scanline(std::span<const std::uint8_t> f, std::size_t& pos, std::uint32_t width) {
     for (int c = 0; c < 4; ++c) {
         std::uint32_t x = 0;
         while (x < width) {
             if (pos >= f.size()) return false;
-            std::uint32_t count = f[pos++];
-            if (count > 128) {
-                count -= 128;
-                if (count > width - x || pos >= f.size()) return false;
-                ++pos;
-            } else {
-                if (count == 0 || count > width - x || f.size() - pos < count) return false;
-                pos += count;
-            }
+            const std::uint32_t code = f[pos];
+            const bool run = code > 128;
+            // A run: code - 128 copies of the next byte; else `code` literal bytes follow.
+            const std::uint32_t count = run ? code - 128 : code;
+            const std::size_t step = run ? 2 : 1 + std::size_t(code);
+            if (count == 0 || count > width - x || f.size() - pos < step) return false;
+            pos += step;
             x += count;
         }
     }
     return true;
 }
 
-// One adaptive-RLE scanline of `width` pixels at `pos` into `out` (4 planes of `width` bytes).
+// One adaptive-RLE scanline of `width` pixels at `p` into `out` (4 planes of `width` bytes).
 // Its bounds were checked by skip_rle_scanline.
 void decode_rle_scanline(const std::uint8_t* p, std::uint32_t width, std::uint8_t* out) {
     for (int c = 0; c < 4; ++c) {
@@ -93,39 +91,45 @@ void decode_rle_scanline(const std::uint8_t* p, std::uint32_t width, std::uint8_
     }
 }
 
-// Where scanline y starts (`start`), and whether it is run-length encoded.
+// Where scanline y starts, and whether it is run-length encoded.
 struct Scanline {
     std::size_t start;
     bool rle;
 };
 
-// The scanlines of a w x h picture whose data starts at `pos`: nullopt when the data is malformed
-// or truncated (every check of the serial decoder this replaced, except the per-pixel one of flat
-// scanlines, which the decoding makes).
-std::optional<std::vector<Scanline>> find_scanlines(std::span<const std::uint8_t> f, std::size_t pos,
-                                                    std::uint32_t w, std::uint32_t h) {
-    std::vector<Scanline> lines(h);
-    const bool rle_possible = w >= 8 && w < 32768;
-    bool flat = false;  // once a scanline is flat, the rest of the file is (Ward's rule)
-    for (std::uint32_t y = 0; y < h; ++y) {
-        if (!flat && rle_possible) {
-            if (f.size() - pos < 4) return std::nullopt;
-            const std::uint8_t* p = f.data() + pos;
-            if (p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0) {
-                if ((std::uint32_t(p[2]) << 8 | p[3]) != w) return std::nullopt;
-                lines[y] = {pos + 4, true};
-                pos += 4;
-                if (!skip_rle_scanline(f, pos, w)) return std::nullopt;
-                continue;
+// Scanlines [y0, y1) into their rows of `image`; false when a flat one holds an old-style run
+// (1, 1, 1, n), which is declined.
+bool decode_scanlines(std::span<const std::uint8_t> f, const std::vector<Scanline>& lines, std::uint32_t y0,
+                      std::uint32_t y1, const std::array<float, 256>& scale, Image& image) {
+    const std::uint32_t w = image.width;
+    std::vector<std::uint8_t> planes(std::size_t(w) * 4);
+    bool old = false;
+    for (std::uint32_t y = y0; y != y1; ++y) {
+        float* row = image.rgb.data() + std::size_t(y) * w * 3;
+        if (lines[y].rle) {
+            decode_rle_scanline(f.data() + lines[y].start, w, planes.data());
+            for (std::uint32_t x = 0; x < w; ++x) {
+                const float s = scale[planes[3 * std::size_t(w) + x]];
+                row[x * 3] = float(planes[x]) * s;
+                row[x * 3 + 1] = float(planes[std::size_t(w) + x]) * s;
+                row[x * 3 + 2] = float(planes[2 * std::size_t(w) + x]) * s;
             }
+            continue;
         }
-        flat = true;
-        if ((f.size() - pos) / 4 < w) return std::nullopt;
-        lines[y] = {pos, false};
-        pos += std::size_t(w) * 4;
+        for (std::uint32_t x = 0; x < w; ++x) {
+            const std::uint8_t* p = f.data() + lines[y].start + std::size_t(x) * 4;
+            old |= p[0] == 1 && p[1] == 1 && p[2] == 1;
+            const float s = scale[p[3]];
+            row[x * 3] = float(p[0]) * s;
+            row[x * 3 + 1] = float(p[1]) * s;
+            row[x * 3 + 2] = float(p[2]) * s;
+        }
     }
-    return lines;
+    return !old;
 }
+
+// Scanlines per decoding task: a 1k equirect's 512 in 32 tasks.
+constexpr std::uint32_t kBandLines = 16;
 
 }  // namespace
 
@@ -157,47 +161,63 @@ std::optional<Image> decode_rgbe(std::span<const std::uint8_t> f) {
         (w >= 8 && w < 32768) ? 4 + 8 * ((std::uint64_t(w) + 126) / 127) : 4 * std::uint64_t(w);
     if (std::uint64_t(h) * std::min<std::uint64_t>(min_line, 4 * std::uint64_t(w)) > f.size() - pos)
         return std::nullopt;
-    const std::optional<std::vector<Scanline>> lines = find_scanlines(f, pos, w, h);
-    if (!lines) return std::nullopt;
 
     // m * 2^(e - 136) is exact in float for every m, e (m has 8 bits; 2^-136 * m is a float subnormal
     // at worst, on the 2^-149 grid), so a table of the 256 factors gives the exact products.
     std::array<float, 256> scale{};
     for (int e = 1; e < 256; ++e) scale[std::size_t(e)] = std::ldexp(1.0f, e - 136);
 
-    // Every texel is written below (or the image is dropped): no zero-fill (float_buffer.h).
+    // Every texel is written below, or the image is dropped: no zero-fill (float_buffer.h).
     Image image(w, h, kUninitialised);
-    std::atomic<bool> old_style{false};
-    // Scanlines are independent once their starts are known: bands of them in parallel, each
-    // texel the same float whatever the split.
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, h, 8), [&](const tbb::blocked_range<std::uint32_t>& r) {
-        std::vector<std::uint8_t> planes(std::size_t(w) * 4);
-        for (std::uint32_t y = r.begin(); y != r.end(); ++y) {
-            float* row = image.rgb.data() + std::size_t(y) * w * 3;
-            const Scanline& line = (*lines)[y];
-            if (line.rle) {
-                decode_rle_scanline(f.data() + line.start, w, planes.data());
-                for (std::uint32_t x = 0; x < w; ++x) {
-                    const float s = scale[planes[3 * std::size_t(w) + x]];
-                    row[x * 3] = float(planes[x]) * s;
-                    row[x * 3 + 1] = float(planes[std::size_t(w) + x]) * s;
-                    row[x * 3 + 2] = float(planes[2 * std::size_t(w) + x]) * s;
-                }
-                continue;
+    // This thread finds where the scanlines start (a scanline's length is known only once parsed);
+    // every band of kBandLines found goes to a task that decodes it meanwhile. Each texel is the
+    // same float whatever the split, and the checks are those of a serial decoder: a structural
+    // error stops the scan, an old-style run fails its band; either declines the file.
+    std::vector<Scanline> lines(h);
+    std::atomic<bool> declined{false};
+    tbb::task_group bands;
+    const auto decode_band = [&](std::uint32_t y0, std::uint32_t y1) {
+        bands.run([&, y0, y1] {
+            if (!decode_scanlines(f, lines, y0, y1, scale, image)) declined.store(true, std::memory_order_relaxed);
+        });
+    };
+    const bool rle_possible = w >= 8 && w < 32768;
+    bool flat = false;  // once a scanline is flat, the rest of the file is (Ward's rule)
+    bool ok = true;
+    std::uint32_t band = 0;
+    for (std::uint32_t y = 0; y < h && ok; ++y) {
+        if (!flat && rle_possible) {
+            if (f.size() - pos < 4) {
+                ok = false;
+                break;
             }
-            bool old = false;
-            for (std::uint32_t x = 0; x < w; ++x) {
-                const std::uint8_t* p = f.data() + line.start + std::size_t(x) * 4;
-                old |= p[0] == 1 && p[1] == 1 && p[2] == 1;  // old-style run: declined below
-                const float s = scale[p[3]];
-                row[x * 3] = float(p[0]) * s;
-                row[x * 3 + 1] = float(p[1]) * s;
-                row[x * 3 + 2] = float(p[2]) * s;
+            const std::uint8_t* p = f.data() + pos;
+            if (p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0) {
+                lines[y] = {pos + 4, true};
+                pos += 4;
+                ok = (std::uint32_t(p[2]) << 8 | p[3]) == w && skip_rle_scanline(f, pos, w);
+            } else {
+                flat = true;
             }
-            if (old) old_style.store(true, std::memory_order_relaxed);
+        } else {
+            flat = true;
         }
-    });
-    if (old_style.load()) return std::nullopt;
+        if (ok && flat) {
+            if ((f.size() - pos) / 4 < w) {
+                ok = false;
+                break;
+            }
+            lines[y] = {pos, false};
+            pos += std::size_t(w) * 4;
+        }
+        if (ok && y + 1 - band == kBandLines) {
+            decode_band(band, y + 1);
+            band = y + 1;
+        }
+    }
+    if (ok && band < h) decode_band(band, h);
+    bands.wait();  // also on a decline: the tasks read `f` and `lines`
+    if (!ok || declined.load()) return std::nullopt;
     return image;
 }
 

@@ -20,7 +20,9 @@ void print_error(std::ostream& err, const std::string& file, const Error& e) {
 
 int run_tool(const ToolRequest& request, std::ostream& out, std::ostream& err) {
     const std::string in_name = request.options.input ? request.options.input_display : std::string("studio");
-    auto built = build_environment(request.options);
+    Options options = request.options;
+    options.keep_image = request.write_source.has_value();  // else freed once the cube is made
+    auto built = build_environment(options);
     if (!built) {
         print_error(err, in_name, built.error());
         return diag::to_int(built.error().exit);

@@ -54,6 +54,10 @@ struct Options {
     std::uint32_t reference_texels = 1024;              // texels per level compared (see reference.h)
     std::optional<Quality> quality;                     // overrides full/fast (benchmarks)
     bool keep_source = false;                           // keep the prefilter source in Built (benchmarks)
+    bool keep_image = true;                             // keep the sanitised image in Built::source; false
+                                                        // frees it once the cube is made, so that later
+                                                        // stages reuse its memory instead of fresh pages
+                                                        // (the command keeps it only for --write-source)
 };
 
 struct LevelReport {
@@ -105,6 +109,7 @@ struct Built {
     Report report;
     std::vector<diag::Diagnostic> diagnostics;                // warnings (sanitised texels, clamping, ...)
     Image source;                                             // the equirect or layout image after sanitising
+                                                              // (empty unless options.keep_image)
     std::shared_ptr<const PrefilterSource> prefilter_source;  // with options.keep_source
 };
 
