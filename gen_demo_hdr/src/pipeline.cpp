@@ -258,13 +258,15 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
     // In parallel: a serial pass over every level (1.2 M floats for 256^2) sat in the critical path.
     // Skipped when the caller's bound says no texel can exceed the limit (rounding is monotone:
     // v <= largest gives v * inv <= largest * inv), which is always so inside the pipeline.
-    const bool over = !(largest && double(*largest * inv) <= limit) && tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
-        [&](const tbb::blocked_range<std::size_t>& r, bool any) {
-            for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
-            return any;
-        },
-        [](bool a, bool b) { return a || b; });
+    bool over = false;
+    if (!largest || !(double(*largest * inv) <= limit))
+        over = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
+            [&](const tbb::blocked_range<std::size_t>& r, bool any) {
+                for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
+                return any;
+            },
+            [](bool a, bool b) { return a || b; });
     CubeMap spread;
     std::uint64_t overflowed = 0;
     if (over) {
@@ -489,8 +491,8 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i],
-                                        env.radiance_scale, level.texels, max_channel);
+        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale,
+                                        level.texels, max_channel);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);

@@ -124,6 +124,37 @@ TEST_CASE("rgbe: hand-encoded flat and run-length files decode to m * 2^(e - 136
     }
 }
 
+TEST_CASE("rgbe: scanlines decode in bands: run-length then flat, declines found in a late band", "[rgbe]") {
+    // 100 scanlines: several bands of the parallel decoder (rgbe.cpp), the first 37 run-length
+    // encoded, the rest flat (Ward's rule: once flat, flat to the end).
+    const std::uint32_t w = 40, h = 100, rle_rows = 37;
+    const auto px = pattern(w, h);
+    const std::vector<Pixel> top(px.begin(), px.begin() + std::ptrdiff_t(w * rle_rows));
+    const std::vector<Pixel> rest(px.begin() + std::ptrdiff_t(w * rle_rows), px.end());
+    const Bytes a = encode(top, w, rle_rows, true), b = encode(rest, w, h - rle_rows, false);
+    const std::string head = header(w, h);
+    Bytes mixed(head.begin(), head.end());
+    mixed.insert(mixed.end(), a.begin() + std::ptrdiff_t(header(w, rle_rows).size()), a.end());
+    const std::size_t flat_at = mixed.size();
+    mixed.insert(mixed.end(), b.begin() + std::ptrdiff_t(header(w, h - rle_rows).size()), b.end());
+    const auto img = decode_rgbe(mixed);
+    REQUIRE(img);
+    for (std::size_t i = 0; i < px.size(); ++i) {
+        const Pixel& p = px[i];
+        const double f = p.e == 0 ? 0.0 : std::ldexp(1.0, int(p.e) - 136);
+        REQUIRE(img->rgb[i * 3] == float(p.r * f));
+        REQUIRE(img->rgb[i * 3 + 1] == float(p.g * f));
+        REQUIRE(img->rgb[i * 3 + 2] == float(p.b * f));
+    }
+    // An old-style run in scanline 90 (a band decoded while the scan went on) declines the file.
+    Bytes old = mixed;
+    const std::size_t at = flat_at + std::size_t(90 - rle_rows) * w * 4 + 8;
+    old[at] = old[at + 1] = old[at + 2] = 1;
+    CHECK_FALSE(decode_rgbe(old));
+    // So does a file cut in its last scanline, after every earlier band was handed out.
+    CHECK_FALSE(decode_rgbe(Bytes(mixed.begin(), mixed.end() - 3)));
+}
+
 TEST_CASE("rgbe: the same floats as OpenImageIO", "[rgbe]") {
     const std::uint32_t w = 300, h = 7;
     const auto px = pattern(w, h);
