@@ -26,7 +26,9 @@
 namespace verve::ibl {
 
 // Decodes a whole RGBE file held in memory; nullopt when declined (see above). Never reads
-// outside `file`; allocates at most the image it returns (width * height <= 2^28).
+// outside `file`; allocates the image it returns (width * height <= 2^28, only once the data can
+// hold that many scanlines) and 16 bytes a scanline of where each starts. Scanlines decode in
+// parallel (TBB tasks) once their starts are known; the floats do not depend on the split.
 std::optional<Image> decode_rgbe(std::span<const std::uint8_t> file);
 
 // Reads `path` when it starts with "#?" and decodes it; nullopt when it cannot be opened, does not
