@@ -453,14 +453,21 @@ Result<Built> build_environment(const Options& options) {
     // Every level first (float), then one radiance scale for all that fits the brightest texel
     // under 65504 / 2 (venv 1.1), then RGBA16F.
     // The SH projection reads only the source's 64^2 mip: it runs beside the levels (it was ~8 M
-    // instructions on the main thread alone after them), the same computation on one thread.
+    // instructions on the main thread alone after them), the same computation on one thread. So
+    // does sizing every level's RGBA16F texels (std::vector zero-fills them: ~4 M instructions and
+    // the first touch of ~4 MB, serial inside encode_level before).
     WindowedSh sh;
     StageTime sh_time;
+    std::vector<std::vector<std::uint16_t>> texels(plan.size());
     BackgroundTasks beside_levels;  // after what the task uses: waited for before they go
     beside_levels.group.run([&] {
         const ThreadMark m;
         sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
         sh_time = m.elapsed();
+    });
+    beside_levels.group.run([&] {
+        for (std::size_t i = 0; i < plan.size(); ++i)
+            texels[i].resize(std::size_t(kFaces) * plan[i].size * plan[i].size * 4);
     });
     std::vector<CubeMap> filtered;
     float max_channel = 0;
@@ -482,6 +489,7 @@ Result<Built> build_environment(const Options& options) {
     }
     env.radiance_scale = radiance_scale_for(max_channel);
     rep.radiance_scale = env.radiance_scale;
+    beside_levels.group.wait();
     std::uint64_t compressed_total = 0;
     for (std::size_t i = 0; i < plan.size(); ++i) {
         const LevelPlan& p = plan[i];
@@ -491,6 +499,7 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
+        level.texels = std::move(texels[i]);  // sized above: encode_level's resize keeps it
         lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale,
                                         level.texels, max_channel);
         filtered[i] = CubeMap{};
@@ -524,8 +533,7 @@ Result<Built> build_environment(const Options& options) {
                  " onto their neighbours"});
 
     // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2 (the task above;
-    // its stage time is its own thread's).
-    beside_levels.group.wait();
+    // its stage time is its own thread's; waited for before the encoding).
     env.sh = sh.sh;
     env.sh_window = sh.strength;
     env.sh_convention = venv::ShConvention::LambertRadiance;
