@@ -18,8 +18,11 @@ endforeach()
 
 # gen_demo_hdr's RGBE (.hdr) reader: its one source file, built here whatever VERVE_TOOLS says, so
 # the fuzz build needs neither the rest of gen_demo_hdr nor OpenImageIO (CI's time budget).
+# TBB: the decoder's scanline bands run as tasks.
+verve_require_config(TBB libtbb-dev)
 add_executable(fuzz_rgbe fuzz_rgbe.cpp ${PROJECT_SOURCE_DIR}/gen_demo_hdr/src/rgbe.cpp)
 target_include_directories(fuzz_rgbe PRIVATE ${PROJECT_SOURCE_DIR}/gen_demo_hdr/include)
+target_link_libraries(fuzz_rgbe PRIVATE TBB::tbb)
 target_link_options(fuzz_rgbe PRIVATE -fsanitize=fuzzer)
 verve_target_defaults(fuzz_rgbe)
 
