@@ -253,7 +253,10 @@ Result<std::optional<LoadedImage>> decode_checked(const ExrLayout& layout, const
         if (!channels) return std::optional<LoadedImage>();
         names = *channels;
         const Imath::Box2i dw = header.dataWindow();
-        out.image = Image(std::uint32_t(dw.max.x - dw.min.x + 1), std::uint32_t(dw.max.y - dw.min.y + 1));
+        // Not zero-filled (float_buffer.h): decode_blocks writes every texel of the data window (the
+        // grey case its first channel, replicated below), or fails and the image is dropped.
+        out.image =
+            Image(std::uint32_t(dw.max.x - dw.min.x + 1), std::uint32_t(dw.max.y - dw.min.y + 1), kUninitialised);
         const std::size_t xs = 3 * sizeof(float), ys = xs * out.image.width;
         for (std::size_t c = 0; c < 3; ++c)
             if (names[c]) fb.insert(names[c], Imf::Slice::Make(Imf::FLOAT, &out.image.rgb[c], dw, xs, ys));

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <ctime>
 #include <numbers>
+#include <span>
 
 #include "verve/formats/half.h"
 #include "verve/gen_demo_hdr/colorspace.h"
@@ -43,6 +45,41 @@ double seconds_since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
+// Wall and CPU time of work on one thread (a task beside others: the process's CPU clock would
+// count theirs too).
+struct StageTime {
+    double seconds = 0, cpu_seconds = 0;
+};
+
+double thread_cpu_now() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+struct ThreadMark {
+    Clock::time_point wall = Clock::now();
+    double cpu = thread_cpu_now();
+    StageTime elapsed() const {
+        return {std::chrono::duration<double>(Clock::now() - wall).count(), thread_cpu_now() - cpu};
+    }
+};
+
+// Tasks that run beside the stages of build_environment; waited for on every way out (a
+// task_group must not be destroyed with tasks still running).
+struct BackgroundTasks {
+    tbb::task_group group;
+    BackgroundTasks() = default;
+    BackgroundTasks(const BackgroundTasks&) = delete;
+    BackgroundTasks& operator=(const BackgroundTasks&) = delete;
+    ~BackgroundTasks() {
+        try {
+            group.wait();
+        } catch (...) {  // only on the way out of an error already being returned or thrown
+        }
+    }
+};
+
 double lum3(const std::array<double, 3>& e) {
     return 0.2126 * e[0] + 0.7152 * e[1] + 0.0722 * e[2];
 }
@@ -57,7 +94,7 @@ bool is_pow2(std::uint32_t v) {
 CubeMap resample_cube(const CubeMap& in, std::uint32_t size) {
     const CubeSampler s(std::vector<CubeMap>{in});
     const int k = std::clamp(int(std::ceil(2.0 * in.size / size)), 2, 8);
-    CubeMap out(size);
+    CubeMap out(size, kUninitialised);  // every texel written below
     for (int f = 0; f < kFaces; ++f)
         for (std::uint32_t y = 0; y < size; ++y)
             for (std::uint32_t x = 0; x < size; ++x) {
@@ -169,7 +206,7 @@ std::array<double, 3> stored_integral(const venv::Level& level, float radiance_s
 // build_environment the running maximum lived on the stack (its address escapes into lambdas), a
 // store-to-load chain per texel that cost ~4 ms of a 0.1 s build. Four running maxima break the
 // dependency chain; max is exact, so the result is the same whatever the grouping.
-float max_value(const std::vector<float>& values) {
+float max_value_serial(std::span<const float> values) {
     float m[4] = {0, 0, 0, 0};
     std::size_t i = 0;
     for (; i + 4 <= values.size(); i += 4)
@@ -178,9 +215,20 @@ float max_value(const std::vector<float>& values) {
     return std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
+// max_value_serial over chunks in parallel (it ran on the main thread alone between levels, ~6 M
+// instructions of a 1k fast build); exact, so the same whatever the split.
+float max_value(std::span<const float> values) {
+    return tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, values.size(), std::size_t(1) << 16), 0.0f,
+        [&](const tbb::blocked_range<std::size_t>& r, float m) {
+            return std::max(m, max_value_serial(values.subspan(r.begin(), r.size())));
+        },
+        [](float a, float b) { return std::max(a, b); });
+}
+
 // The largest luminance of RGB triples (0 for none), as max_value; in parallel (max is exact,
 // so the split does not change it): it lies between reading the file and resampling.
-float max_luminance(const std::vector<float>& rgb) {
+float max_luminance(std::span<const float> rgb) {
     return tbb::parallel_reduce(
         tbb::blocked_range<std::size_t>(0, rgb.size() / 3, std::size_t(1) << 15), 0.0f,
         [&](const tbb::blocked_range<std::size_t>& r, float m) {
@@ -201,19 +249,24 @@ float radiance_scale_for(float max_channel) {
     return scale;
 }
 
-std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels) {
+std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vector<std::uint16_t>& texels,
+                           std::optional<float> largest) {
     const float inv = 1.0f / radiance_scale;  // a power of two: exact
     const double limit = double(fmt::kHalfMax) * (1.0 - 1e-6);
     // The usual case, nothing above the limit once scaled: converted from `input` as it is (a copy
     // of a 256^2 level, 4.7 MB, cost more than the conversion).
     // In parallel: a serial pass over every level (1.2 M floats for 256^2) sat in the critical path.
-    const bool over = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
-        [&](const tbb::blocked_range<std::size_t>& r, bool any) {
-            for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
-            return any;
-        },
-        [](bool a, bool b) { return a || b; });
+    // Skipped when the caller's bound says no texel can exceed the limit (rounding is monotone:
+    // v <= largest gives v * inv <= largest * inv), which is always so inside the pipeline.
+    bool over = false;
+    if (!largest || !(double(*largest * inv) <= limit))
+        over = tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, input.rgb.size(), std::size_t(1) << 16), false,
+            [&](const tbb::blocked_range<std::size_t>& r, bool any) {
+                for (std::size_t i = r.begin(); i != r.end() && !any; ++i) any = input.rgb[i] * inv > limit;
+                return any;
+            },
+            [](bool a, bool b) { return a || b; });
     CubeMap spread;
     std::uint64_t overflowed = 0;
     if (over) {
@@ -244,7 +297,7 @@ std::uint64_t encode_level(const CubeMap& input, float radiance_scale, std::vect
 }
 
 CubeMap decode_level(const venv::Level& level, float radiance_scale) {
-    CubeMap out(level.size);
+    CubeMap out(level.size, kUninitialised);  // every texel written below
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.texel_count(), 4096), [&](const auto& r) {
         for (std::size_t i = r.begin(); i != r.end(); ++i)
             for (int c = 0; c < 3; ++c)
@@ -277,6 +330,16 @@ Result<Built> build_environment(const Options& options) {
                          "--input-colorspace '" + options.input_colorspace +
                              "' is not one of lin_rec709, acescg, aces2065-1, lin_rec2020, lin_p3d65, srgb"};
     }
+
+    // While the file is read (its first part serial: reading, finding the scanlines), a task
+    // computes the solid angles of the face sizes every build uses (the level sizes, all at or
+    // below --size, and the source mips down from there; cube.h caches them, ~16 M instructions of
+    // atan2 on the main thread before): it also starts TBB's worker threads before the first
+    // parallel pass needs them. Waited for on every return (the results are only a cache).
+    BackgroundTasks background;
+    background.group.run([size = options.face_size] {
+        for (std::uint32_t s = size; s >= 2; s /= 2) face_solid_angles_double(s);
+    });
 
     // Load.
     Mark t;
@@ -352,13 +415,18 @@ Result<Built> build_environment(const Options& options) {
         // A large equirect is box-reduced first (energy kept, projection.h): the cube's lookups
         // then cost at most what they cost for a 4k input, whatever the input's size.
         if (options.measure_energy) exact_energy = lum3(equirect_integral(image));
-        const std::optional<Image> reduced = reduce_equirect_for(image, src);
+        std::optional<Image> reduced = reduce_equirect_for(image, src);
+        // Freed as soon as nothing reads it (Options::keep_image): the cube and every later
+        // buffer then reuse its memory (an 8k float equirect's is 400 MB) instead of fresh pages
+        // the kernel must zero.
+        if (reduced && !options.keep_image) image = Image{};
         cube = equirect_to_cube(reduced ? *reduced : image, src, quality.resample_density);
     } else {
         cube = layout_to_cube(image, *layout);
         if (!is_pow2(cube.size) || cube.size < options.face_size) cube = resample_cube(cube, options.face_size);
         while (cube.size > 2 * options.face_size) cube = downsample(cube);
     }
+    if (!options.keep_image) image = Image{};
     rep.source_face_size = cube.size;
     rep.source_energy = lum3(cube_integral(cube));
     if (exact_energy > 0) rep.resample_energy_error = (rep.source_energy - exact_energy) / exact_energy;
@@ -384,6 +452,23 @@ Result<Built> build_environment(const Options& options) {
     rep.fast = options.fast;
     // Every level first (float), then one radiance scale for all that fits the brightest texel
     // under 65504 / 2 (venv 1.1), then RGBA16F.
+    // The SH projection reads only the source's 64^2 mip: it runs beside the levels (it was ~8 M
+    // instructions on the main thread alone after them), the same computation on one thread. So
+    // does sizing every level's RGBA16F texels (std::vector zero-fills them: ~4 M instructions and
+    // the first touch of ~4 MB, serial inside encode_level before).
+    WindowedSh sh;
+    StageTime sh_time;
+    std::vector<std::vector<std::uint16_t>> texels(plan.size());
+    BackgroundTasks beside_levels;  // after what the task uses: waited for before they go
+    beside_levels.group.run([&] {
+        const ThreadMark m;
+        sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
+        sh_time = m.elapsed();
+    });
+    beside_levels.group.run([&] {
+        for (std::size_t i = 0; i < plan.size(); ++i)
+            texels[i].resize(std::size_t(kFaces) * plan[i].size * plan[i].size * 4);
+    });
     std::vector<CubeMap> filtered;
     float max_channel = 0;
     for (const LevelPlan& p : plan) {
@@ -404,6 +489,7 @@ Result<Built> build_environment(const Options& options) {
     }
     env.radiance_scale = radiance_scale_for(max_channel);
     rep.radiance_scale = env.radiance_scale;
+    beside_levels.group.wait();
     std::uint64_t compressed_total = 0;
     for (std::size_t i = 0; i < plan.size(); ++i) {
         const LevelPlan& p = plan[i];
@@ -413,8 +499,9 @@ Result<Built> build_environment(const Options& options) {
         level.size = p.size;
         level.roughness = p.roughness;
         level.samples = p.method == Method::Importance ? p.samples : 0;
-        lr.half_overflow =
-            encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale, level.texels);
+        level.texels = std::move(texels[i]);  // sized above: encode_level's resize keeps it
+        lr.half_overflow = encode_level(p.method == Method::Copy ? source.mip(p.size) : filtered[i], env.radiance_scale,
+                                        level.texels, max_channel);
         filtered[i] = CubeMap{};
         lr.seconds += seconds_since(t);
         lr.cpu_seconds += cpu_since(t);
@@ -445,22 +532,21 @@ Result<Built> build_environment(const Options& options) {
                  " prefiltered texels exceeded 65504 (the RGBA16F maximum); their excess was spread"
                  " onto their neighbours"});
 
-    t = Mark{};
-    // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2.
-    const WindowedSh sh = sh_irradiance(source.mip(std::min(64u, source.mips().front().size)));
+    // The solid-angle box mip keeps the integral exact; 64^2 is ample for band 2 (the task above;
+    // its stage time is its own thread's; waited for before the encoding).
     env.sh = sh.sh;
     env.sh_window = sh.strength;
     env.sh_convention = venv::ShConvention::LambertRadiance;
     rep.sh_window = sh.strength;
-    rep.stages.push_back({"sh", seconds_since(t), cpu_since(t)});
+    rep.stages.push_back({"sh", sh_time.seconds, sh_time.cpu_seconds});
 
     t = Mark{};
     env.dfg.size = kDfgSize;
     env.dfg.texels = stored_dfg_texels();  // integrated at build time (dfg.h)
     rep.stages.push_back({"dfg", seconds_since(t), cpu_since(t)});
 
-    env.source.width = image.width;
-    env.source.height = image.height;
+    env.source.width = rep.width;
+    env.source.height = rep.height;
     env.source.nan_count = saturate32(rep.sanitized.nan);
     env.source.inf_count = saturate32(rep.sanitized.inf);
     env.source.negative_count = saturate32(rep.sanitized.negative);

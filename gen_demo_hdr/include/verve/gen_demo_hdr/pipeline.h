@@ -54,6 +54,10 @@ struct Options {
     std::uint32_t reference_texels = 1024;              // texels per level compared (see reference.h)
     std::optional<Quality> quality;                     // overrides full/fast (benchmarks)
     bool keep_source = false;                           // keep the prefilter source in Built (benchmarks)
+    bool keep_image = true;                             // keep the sanitised image in Built::source; false
+                                                        // frees it once the cube is made, so that later
+                                                        // stages reuse its memory instead of fresh pages
+                                                        // (the command keeps it only for --write-source)
 };
 
 struct LevelReport {
@@ -105,6 +109,7 @@ struct Built {
     Report report;
     std::vector<diag::Diagnostic> diagnostics;                // warnings (sanitised texels, clamping, ...)
     Image source;                                             // the equirect or layout image after sanitising
+                                                              // (empty unless options.keep_image)
     std::shared_ptr<const PrefilterSource> prefilter_source;  // with options.keep_source
 };
 
@@ -125,7 +130,11 @@ float radiance_scale_for(float max_channel);
 // Float radiance -> RGBA16F texels (radiance / radiance_scale) of one level, never Inf (see the
 // file comment). Returns the count of texels that still exceeded 65504 after the scale (none
 // with radiance_scale_for's scale).
-std::uint64_t encode_level(const CubeMap& level, float radiance_scale, std::vector<std::uint16_t>& texels);
+// `largest`, when given, is an upper bound of the level's channels (the pipeline's max_value of
+// all levels): the scan for texels above the limit is skipped when even it stays below (the scan
+// cannot find one then; with radiance_scale_for's scale it never can).
+std::uint64_t encode_level(const CubeMap& level, float radiance_scale, std::vector<std::uint16_t>& texels,
+                           std::optional<float> largest = std::nullopt);
 // Stored texels -> radiance (times `radiance_scale`, the file's).
 CubeMap decode_level(const venv::Level& level, float radiance_scale);
 
