@@ -106,7 +106,8 @@ function uploadSubmesh(gl, s, mesh, instanceBuffer, source, bytes) {
   const g = {vao: gl.createVertexArray(), vbo: [], ibo: null, indexType: 0, vertexBytes: 0};
   gl.bindVertexArray(g.vao);
   // A sharing submesh's streams are its source's, so presence is read from the source's buffers:
-  // reading s.attributes[0] would dequantise the sharer's positions (a getter; vmesh.js) for nothing.
+  // reading s.attributes[0] of one with positions of its own would dequantise them (a getter:
+  // vmesh_geometry.js's shareGeometry) for nothing.
   for (let a = 0; a < s.attributes.length; ++a) {
     const stream = source ? null : s.attributes[a];
     if (source ? !source.vbo[a] : !stream) {

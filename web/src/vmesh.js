@@ -16,7 +16,7 @@ import {loadMorphData} from './vmesh_morph.js';
 import {fail} from './errors.js';
 import {checkPngData, checkWebpLevel} from './image_checks.js';
 import {StringCursor} from './strings.js';
-import {ATTRIBUTES, COMPONENTS, GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, plainGeometry, readGeometryRecord, shareGeometry, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
+import {ATTRIBUTES, GEOMETRY_RECORD_SIZE, isPlain, loadIndices, loadStream, narrowIndices, ownPositions, plainGeometry, readGeometryRecord, shareGeometry, storedIndexBytes, storedStreamBytes} from './vmesh_geometry.js';
 import {validateMesh} from './vmesh_validate.js';
 
 export const VMESH_VERSION = {
@@ -161,7 +161,7 @@ export function readVmesh(input) {
     mesh.submeshes.push(s);
   }
   const geometry = readGeometryRecords(file, stored);
-  const sharedBytes = new SharedBytes();
+  const sharedPositionBytes = new SharedPositionBytes();
   checkSharedGeometry(file, mesh, stored, submChunk);
   let vertexBytes = 0, indexBytes = 0;
   const layout = [];
@@ -203,9 +203,11 @@ export function readVmesh(input) {
     if (stored[i].indexOffset !== layout[i].indexOffset) fail('BadLayout', at + 24, `submesh ${i}: index offset is not the canonical one`);
     if (s.geometrySource >= 0) {
       // Decoding the source's bytes again could fail nowhere the source did not: the same bytes,
-      // counts and record but position_offset. C++ does decode them again, and bounds that.
-      shareGeometry(s, mesh.submeshes[s.geometrySource]);
-      sharedBytes.add(decodedGeometryBytes(s, stored[i]), at + 88, `submesh ${i}`);
+      // counts and record but position_offset. C++ decodes again only positions of its own, and
+      // bounds those (sharedPositionBytes); this reader computes them when first read.
+      const source = mesh.submeshes[s.geometrySource];
+      if (ownPositions(s, source)) sharedPositionBytes.add(12 * s.vertexCount, at + 88, `submesh ${i}`);
+      shareGeometry(s, source);
       return;
     }
     const off = layout[i].indexOffset, size = storedIndexBytes(g, stored[i].indexCount, s.indexSize);
@@ -272,7 +274,6 @@ export function readVmesh(input) {
       ranges.push([dataOffset, dataSize]);
       if (dataOffset !== align16(cursor) && file.minor >= MINOR_SHARED) {
         shareTextureData(mesh.textures, ranges, owners, i, t, mipCount, storedLevels, dataOffset, dataSize, fileAt);
-        sharedBytes.add(decodedTextureBytes(t), fileAt + 40, `texture ${i}`);
         mesh.textures.push(t);
         continue;
       }
@@ -367,33 +368,22 @@ export function readVmesh(input) {
   return mesh;
 }
 
-/** vmesh.h's kMaxSharedDecodedBytes: what sharing records may make a reader hold again, in all. */
+/** vmesh.h's kMaxSharedDecodedBytes: what sharing records may make a reader decode again, in all. */
 export const MAX_SHARED_DECODED_BYTES = 4 * 2 ** 30;
 
 /**
- * The bytes C++ materialises again for 1.2 sharing records (vmesh_read.cpp's shared_bytes), over
- * sharing submeshes, then sharing textures, in the reader's order: over the bound, BadValue at the
- * record's geometry_source or data_size field, where C++ stops. This reader shares the decoded
- * arrays instead (it holds each owner's once), but refuses the same files.
+ * What C++ decodes again for 1.2 sharing records (vmesh_read.cpp's shared_bytes): only the float
+ * positions of a sharing submesh that has its own (ownPositions), 12 bytes a vertex; everything
+ * else (streams, indices, texture levels) is its source's or owner's, held once, and counts
+ * nothing. Over the bound, BadValue at the submesh's geometry_source field, where C++ stops.
  */
-class SharedBytes {
+class SharedPositionBytes {
   total = 0;
   add(bytes, at, what) {
     this.total += bytes;
     if (this.total > MAX_SHARED_DECODED_BYTES)
-      fail('BadValue', at, `${what}: the shared data decoded again for sharing records exceed ${MAX_SHARED_DECODED_BYTES / 2 ** 30} GiB in all`);
+      fail('BadValue', at, `${what}: the positions decoded again for submeshes that share geometry exceed ${MAX_SHARED_DECODED_BYTES / 2 ** 30} GiB in all`);
   }
-}
-
-/** C++'s decoded_bytes of a submesh (`st` its stored offsets and index count): u32 indices, float32 streams. */
-const decodedGeometryBytes = (s, st) =>
-    4 * st.indexCount + st.offsets.reduce((n, off, a) => n + (off === ABSENT ? 0 : 4 * s.vertexCount * COMPONENTS[a]), 0);
-
-/** C++'s decoded_bytes of a texture: every level's RGBA8 texels and the stored png/webp files. */
-function decodedTextureBytes(t) {
-  let n = 0;
-  for (let l = 0; l < t.mipCount; ++l) n += 4 * Math.max(1, t.width >>> l) * Math.max(1, t.height >>> l);
-  return n + (t.files ?? []).reduce((sum, f) => sum + f.bytes.length, 0);
 }
 
 /**

@@ -213,18 +213,27 @@ export function loadIndices(s, index, g, indexCount, stored, at) {
 }
 
 /**
+ * Whether a 1.2 sharing submesh `s` has positions of its own (vmesh_read.cpp's own_positions):
+ * unorm16 positions under a position_offset other than its source's, compared componentwise as
+ * C++'s float == does (float32 positions have offset 0, the same as the source's).
+ */
+export const ownPositions = (s, source) =>
+  s.geometry.formats[POSITION] !== STREAM_FORMAT.float32 && s.geometry.positionOffset.some((x, k) => x !== source.geometry.positionOffset[k]);
+
+/**
  * A 1.2 sharing submesh `s` (vmesh.md, "Shared geometry") takes its source's decoded arrays, the
- * same objects: the packed streams (`s.geometry.packed`), the indices and every float32 stream but
- * unorm16 positions, which its own position_offset dequantises. Those are computed on the first
- * read of `s.attributes[0]` and kept: reading a file of many sharing records costs one decode of
- * each source, not one per record (the invariants need only their extremes, sharedPositionsFinite).
+ * same objects: the packed streams (`s.geometry.packed`), the indices and every float32 stream,
+ * positions included unless they are its own (ownPositions): those its own position_offset
+ * dequantises on the first read of `s.attributes[0]`, and keeps. Reading a file of many sharing
+ * records costs one decode of each source, not one per record (the invariants need only the
+ * extremes of its own positions, sharedPositionsFinite).
  */
 export function shareGeometry(s, source) {
   const g = s.geometry;
   g.packed = source.geometry.packed.slice();
   s.indices = source.indices;
   s.attributes = source.attributes.slice();
-  if (g.formats[POSITION] !== 1) return;  // float32: the identity transform, the source's values
+  if (!ownPositions(s, source)) return;  // the source's positions array itself
   let positions = null;
   Object.defineProperty(s.attributes, POSITION, {
     enumerable: true,

@@ -2,7 +2,7 @@
 // formats/src/vmesh_model.cpp's validate(), each error located at the offending record.
 import {fail} from './errors.js';
 import {halfIsFinite} from './half.js';
-import {sharedPositionsFinite} from './vmesh_geometry.js';
+import {ownPositions, sharedPositionsFinite} from './vmesh_geometry.js';
 
 const KNOWN_VARIANT_BITS = 31;
 const allFinite = (values) => {
@@ -58,12 +58,12 @@ export function validateMesh(mesh, at) {
     if (s.material >= mesh.materials.length) bad('BadReference', `material ${s.material} does not exist`);
     if (s.vertexCount === 0) bad('BadValue', 'has no vertices');
     // A sharing submesh's arrays are its (earlier, checked) source's, of the same vertex count, so
-    // they pass again; but for its own unorm16 positions, checked without computing them.
+    // they pass again; but for positions of its own (ownPositions), checked without computing them.
     const source = s.geometrySource >= 0 ? mesh.submeshes[s.geometrySource] : null;
     (source ?? s).attributes.forEach((stream, a) => {
       if (!stream) return;
       if (source) {
-        if (a === 0 && s.geometry.formats[0] === 1 && !sharedPositionsFinite(s)) bad('BadValue', `${ATTR[a]} stream holds NaN or Inf`);
+        if (a === 0 && ownPositions(s, source) && !sharedPositionsFinite(s)) bad('BadValue', `${ATTR[a]} stream holds NaN or Inf`);
         return;
       }
       if (stream.length !== s.vertexCount * COMP[a])

@@ -6,8 +6,9 @@
 //   - damaged .vmesh, .venv and ltc.bin files fail in the browser with vinspect --verify's codes
 //     (60 of each file's variants, spread over all kinds; node's readers.test.mjs checks them all),
 //     and every WebP chunk-header field of a file of each layout at each bound, decoded here;
-//   - a file of ~1400 records sharing one submesh's geometry, one past the 4 GiB bound: refused
-//     as in C++ (kMaxSharedDecodedBytes) without decoding the shared geometry again;
+//   - a file of ~5500 records sharing one submesh's geometry under another position offset, one
+//     past the 4 GiB bound on the positions C++ decodes again: refused as in C++
+//     (kMaxSharedDecodedBytes) without decoding the shared geometry again;
 //   - a context loss forced with WEBGL_lose_context: the next frame equals the one before;
 //   - the GPU bytes each upload holds (coded morph atlases as codes, 1.2 shared data once) against
 //     a count from vinspect --json's records.

@@ -251,26 +251,29 @@ export function repeatLastSharingTexture(good, copies) {
  * A vmesh 1.2 file whose last submesh shares geometry (and is its node's only one), with that
  * SUBM record and its VENC record repeated to `copies` in all, the node's range grown to match:
  * a few hundred bytes a copy, each asking a reader that decodes shared geometry again for the
- * whole decoded source.
+ * source's positions under its own offset. `sourceOffset`: the copies take the source's
+ * position_offset instead (VENC + 56..67), so they have no positions of their own.
  */
-export function repeatLastSharingSubmesh(good, copies) {
+export function repeatLastSharingSubmesh(good, copies, {sourceOffset = false} = {}) {
   const chunks = Object.fromEntries(chunksOf(good).map((c) => [c.type, good.subarray(c.offset, c.offset + c.size)]));
   const last = chunks.SUBM.length - 128, dv = (b) => new DataView(b.buffer, b.byteOffset, b.byteLength);
-  const node = dv(chunks.SUBM).getUint32(last, true);
-  if (dv(chunks.SUBM).getUint32(last + 88, true) === 0) throw new Error('the last submesh does not share geometry');
+  const node = dv(chunks.SUBM).getUint32(last, true), source = dv(chunks.SUBM).getUint32(last + 88, true) - 1;
+  if (source < 0) throw new Error('the last submesh does not share geometry');
   const repeat = (payload) => repeatLastRecord(payload, 128, copies);
   const nodes = chunks.NODE.slice();
   if (dv(nodes).getUint32(node * 48 + 32, true) !== last / 128 || dv(nodes).getUint32(node * 48 + 36, true) !== 1)
     throw new Error('the last submesh is not its node\'s only one');
   dv(nodes).setUint32(node * 48 + 36, copies, true);
-  return rebuildContainer(good, {NODE: nodes, SUBM: repeat(chunks.SUBM), VENC: repeat(chunks.VENC)});
+  const venc = chunks.VENC.slice();
+  if (sourceOffset) venc.copyWithin(last + 56, 128 * source + 56, 128 * source + 68);
+  return rebuildContainer(good, {NODE: nodes, SUBM: repeat(chunks.SUBM), VENC: repeat(venc)});
 }
 
 /**
- * How many records may share `source`'s geometry before what C++ decodes again for them (u32
- * indices and float32 streams each, vmesh.md "Invariants") exceeds 4 GiB; one more is refused.
+ * How many records may share `source`'s geometry under another position offset before the
+ * positions C++ decodes again for them (12 bytes a vertex each, vmesh.md "Invariants") exceed
+ * 4 GiB; one more is refused. Records under the source's own offset count nothing.
  */
 export function sharingRecordsWithinBound(source) {
-  const floats = [3, 3, 4, 2, 2, 4].reduce((n, c, a) => n + (source.attributes[a] ? c : 0), 0);
-  return Math.floor(2 ** 32 / (4 * (source.indices.length + source.vertexCount * floats)));
+  return Math.floor(2 ** 32 / (12 * source.vertexCount));
 }

@@ -107,8 +107,9 @@ export function verifyAllWithVinspect(vinspect, cases, dir, ext) {
 /**
  * A 255 x 255 vertex grid (positions, normals, uvs; u32 indices, 387096 of them) and a copy of it
  * 1000 units higher, on nodes of their own: compiled with --keep-nodes, the copy shares the grid's
- * geometry (integer positions: the translated copy quantises to the same codes). Each sharing
- * record asks a reader that decodes shared geometry again for ~3.6 MB. Returns the .gltf's path.
+ * geometry under another position offset (integer positions: the translated copy quantises to
+ * the same codes). Each such sharing record asks a reader for its own positions, 12 bytes a
+ * vertex (~0.8 MB; C++ decodes them, vmesh_read.cpp's own_positions). Returns the .gltf's path.
  */
 export function sharedGridSample(work) {
   const n = 255, vertices = n * n, triangles = 2 * (n - 1) * (n - 1);

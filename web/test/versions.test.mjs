@@ -6,9 +6,11 @@
 //     readVmesh / decodeTextures return, byte for byte;
 //   - a 1.2 .vmesh whose textures share data (one image, two samplers): the same, and the shared
 //     levels and geometry decoded once;
-//   - hostile 1.2 files: ~1400 records sharing one 65025-vertex submesh, read in bounded memory,
-//     and one record more refused at the 4 GiB bound (kMaxSharedDecodedBytes) as in C++; ~195000
-//     records sharing one texture's data, refused at the bound;
+//   - hostile 1.2 files: ~5500 records sharing one 65025-vertex submesh under another position
+//     offset, read in bounded memory, and one record more refused at the 4 GiB bound on the
+//     positions decoded again (kMaxSharedDecodedBytes) as in C++; as many under the source's
+//     offset, accepted; ~195000 records sharing one texture's data, accepted in bounded memory
+//     (and by vinspect --verify);
 //   - the default compile (webp levels) reads, its files kept for the browser's decoder;
 //   - a 1.2 .venv: ENVX read, the runtime's max lod and DFG choice, and the DFG table the renderer
 //     integrates equal to the one gen_demo_hdr stores (formats/dfg.cpp).
@@ -23,6 +25,7 @@ import {makeDfgTable} from '../src/dfg.js';
 import {floatToHalf} from '../src/half.js';
 import {maxLod, readVenv, usesStoredDfg} from '../src/venv.js';
 import {ATTRIBUTES, readVmesh} from '../src/vmesh.js';
+import {STREAM_FORMAT} from '../src/vmesh_geometry.js';
 import {decodeTextures} from '../src/decoders.js';
 import {readPng, readPngBytes} from '../tools/png.mjs';
 
@@ -155,8 +158,11 @@ test('many records sharing one large submesh read in bounded memory; the record 
   const good = new Uint8Array(readFileSync(compile(t, sharedGridSample(work), path.join(work, 'shared_grid.vmesh'), ['--keep-nodes'])));
   const [source, user] = readVmesh(good).submeshes;
   assert.equal(user.geometrySource, 0);
+  // The bound counts only positions of a sharer's own: unorm16 under another position offset.
+  assert.equal(user.geometry.formats[0], STREAM_FORMAT.unorm16);
+  assert.notDeepEqual(user.geometry.positionOffset, source.geometry.positionOffset);
   const allowed = sharingRecordsWithinBound(source);
-  assert.ok(allowed > 1000 && allowed < 2000, `${allowed} records`);
+  assert.ok(allowed > 5000 && allowed < 6000, `${allowed} records`);
   // A few copies: C++ reads them too; each copy's positions are its own (1000 units up).
   const few = repeatLastSharingSubmesh(good, 3), fewFile = path.join(work, 'shared_grid.3.vmesh');
   writeFileSync(fewFile, few);
@@ -175,19 +181,36 @@ test('many records sharing one large submesh read in bounded memory; the record 
   const over = repeatLastSharingSubmesh(good, allowed + 1), subm = chunksOf(over).find((c) => c.type === 'SUBM');
   const at = subm.offset + 128 * (allowed + 1) + 88;
   assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === at && /4 GiB/.test(e.message));
+  // The same records under the source's offset decode nothing again: accepted, each holding the
+  // source's positions array itself (C++ shares its buffer likewise, and reads a few of them).
+  const sameFile = path.join(work, 'shared_grid.same.3.vmesh');
+  writeFileSync(sameFile, repeatLastSharingSubmesh(good, 3, {sourceOffset: true}));
+  execFileSync(t.vinspect, ['--verify', sameFile], {stdio: 'pipe'});
+  const same = readVmesh(repeatLastSharingSubmesh(good, allowed + 1, {sourceOffset: true}));
+  assert.equal(same.submeshes.length, 2 + allowed);
+  assert.ok(same.submeshes.every((s) => s.attributes[0] === same.submeshes[0].attributes[0]));
 });
 
-test('~195000 records sharing one texture\'s data: the one past the 4 GiB bound is BadValue at its data_size', () => {
+test('~195000 records sharing one texture\'s data read in bounded memory (nothing is copied), as vinspect --verify reads them', () => {
   const file = compile(t, sharedTextureSample(process.env.VERVE_SOURCE_DIR, work), path.join(work, 'shared.png.vmesh'), ['--texture-encoding', 'png', '--keep-nodes']);
   const good = new Uint8Array(readFileSync(file)), textures = readVmesh(good).textures, last = textures[textures.length - 1];
   assert.ok(textures.filter((x) => x.sharesDataOf >= 0).length === 1 && last.sharesDataOf >= 0);
-  // What C++ copies per sharing record: every level's RGBA8 texels and the stored files.
+  // More records than a reader that copied every level's RGBA8 texels and stored files per
+  // sharing record could hold in 4 GiB: neither reader copies, so neither bounds textures.
   let perRecord = last.files.reduce((n, f) => n + f.bytes.length, 0);
   for (let l = 0; l < last.mipCount; ++l) perRecord += 4 * Math.max(1, last.width >> l) * Math.max(1, last.height >> l);
-  const allowed = Math.floor(2 ** 32 / perRecord);
-  const over = repeatLastSharingTexture(good, allowed + 1), texr = chunksOf(over).find((c) => c.type === 'TEXR');
-  const at = texr.offset + 48 * (textures.length - 1 + allowed) + 40;
-  assert.throws(() => readVmesh(over), (e) => e.code === 'BadValue' && e.offset === at && /4 GiB/.test(e.message));
+  const copies = Math.floor(2 ** 32 / perRecord) + 1;
+  assert.ok(copies > 100000, `${copies} records`);
+  const many = repeatLastSharingTexture(good, copies), manyFile = path.join(work, 'shared.many.vmesh');
+  writeFileSync(manyFile, many);
+  execFileSync(t.vinspect, ['--verify', manyFile], {stdio: 'pipe'});  // C++ reads it too (~0.2 s, ~40 MB)
+  const before = process.memoryUsage().arrayBuffers;
+  const mesh = readVmesh(many);
+  const grown = process.memoryUsage().arrayBuffers - before;
+  assert.equal(mesh.textures.length, textures.length - 1 + copies);
+  const owner = mesh.textures[last.sharesDataOf];
+  assert.ok(mesh.textures.slice(textures.length - 1).every((x) => x.sharesDataOf === last.sharesDataOf && x.files === owner.files));
+  assert.ok(grown < 64 << 20, `reading grew array buffers by ${grown >> 20} MB`);
 });
 
 test('the default compile (meshopt geometry, webp levels) reads; its webp files are kept for the browser', () => {
