@@ -13,12 +13,17 @@ import {Renderer} from './renderer.js';
 import {readVenv} from './venv.js';
 import {readVmesh} from './vmesh.js';
 
-/** An error with vpreview's code, message and exit code (0 ok, 1 input, 2 options, 3 I/O, 4 internal). */
+/**
+ * An error with vpreview's code, message and exit code (0 ok, 1 input, 2 options, 3 I/O, 4 internal).
+ * A damaged file's error also names the file, the byte and the reader's own message (`place`), so
+ * vpreview --backend webgl2 prints the line the EGL backend prints (`FILE: error[Code]: byte N: ...`).
+ */
 export class PreviewError extends Error {
-  constructor(code, message, exit) {
+  constructor(code, message, exit, place = null) {
     super(message);
     this.code = code;
     this.exit = exit;
+    this.place = place;
   }
 }
 
@@ -37,7 +42,8 @@ function parse(read, bytes, name) {
   try {
     return read(bytes);
   } catch (e) {
-    if (e instanceof FormatError) throw new PreviewError(e.code, `${name}: byte ${e.offset}: ${e.message}`, 1);
+    if (e instanceof FormatError)
+      throw new PreviewError(e.code, `${name}: byte ${e.offset}: ${e.message}`, 1, {file: name, offset: e.offset, message: e.message});
     throw e;
   }
 }

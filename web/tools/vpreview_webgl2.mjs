@@ -2,8 +2,8 @@
 // vpreview --backend webgl2's driver: vpreview writes its options as JSON
 // (runtime/webgl2_backend.cpp) and runs `node vpreview_webgl2.mjs CONFIG.json`; this serves the
 // files on 127.0.0.1, renders in headless Chromium through the web library, writes the PNG and
-// prints what vpreview prints (the stream, the pick line, diagnostics as
-// "vpreview: error[Code]: ..."), exiting with vpreview's codes.
+// prints what vpreview prints (the stream, the pick line, diagnostics as "FILE: error[Code]: byte
+// N: ..." for a damaged file and "vpreview: error[Code]: ..." otherwise), exiting with vpreview's codes.
 import {readFileSync} from 'node:fs';
 import {startServer} from './server.mjs';
 import {previewInPage} from './page_preview.mjs';
@@ -29,7 +29,8 @@ async function main() {
     const {page} = await openRenderPage(browser, server.url);
     const out = await previewInPage(page, files, config);
     if (out.error) {
-      process.stderr.write(`vpreview: error[${out.error.code}]: ${out.error.message}\n`);
+      const {code, message, place} = out.error;  // a damaged file's line names the file, as EGL's does
+      process.stderr.write(place ? `${place.file}: error[${code}]: byte ${place.offset}: ${place.message}\n` : `vpreview: error[${code}]: ${message}\n`);
       return out.error.exit;
     }
     if (config.printStream) process.stdout.write(out.stream);
