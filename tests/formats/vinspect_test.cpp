@@ -7,6 +7,7 @@
 
 #include "process.h"
 #include "samples.h"
+#include "scratch_dir.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/half.h"
 #include "verve/inspect/inspect.h"
@@ -36,8 +37,7 @@ int run(const std::string& args) {
 }
 
 fs::path write_sample(const char* name, const std::vector<std::uint8_t>& bytes) {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "test-scratch" / "vinspect";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("test-scratch/vinspect");
     const fs::path p = dir / name;
     REQUIRE(fmt::write_file_atomic(p, bytes).ok());
     return p;

@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "scratch_dir.h"
 #include "verve/gen_demo_hdr/exr.h"
 #include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/tool.h"
@@ -302,8 +303,7 @@ TEST_CASE("exr layout: attributes OpenEXR reads by their own layout must fill th
 }
 
 TEST_CASE("exr layout: a refused file ends the command with exit 1 and no output", "[exr][tool]") {
-    const fs::path dir = fs::temp_directory_path() / "verve_exr_layout_test";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gen_demo_hdr_exr_layout_test");
     const fs::path in = dir / "huge.exr", out = dir / "huge.venv";
     fs::remove(out);
     const HandFile f = build_exr({.window = {0, 0, 16383, 16383}, .pixels = false});

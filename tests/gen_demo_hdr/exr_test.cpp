@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.h"
 #include "verve/gen_demo_hdr/exr.h"
 #include "verve/gen_demo_hdr/load.h"
 
@@ -31,9 +32,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path exr_temp(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / "verve_exr_test";
-    fs::create_directories(dir);
-    return dir / name;
+    return verve::test_support::scratch_dir("gen_demo_hdr_exr_test") / name;
 }
 
 // Ours and OpenImageIO's, field by field; the floats as bits (NaN == NaN here).

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 
+#include "scratch_dir.h"
 #include "verve/gen_demo_hdr/load.h"
 #include "verve/gen_demo_hdr/rgbe.h"
 
@@ -89,8 +90,7 @@ Bytes encode(const std::vector<Pixel>& px, std::uint32_t w, std::uint32_t h, boo
 }
 
 fs::path write_temp(const std::string& name, const Bytes& bytes) {
-    const fs::path dir = fs::temp_directory_path() / "verve_rgbe_test";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gen_demo_hdr_rgbe_test");
     const fs::path p = dir / name;
     std::ofstream(p, std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));

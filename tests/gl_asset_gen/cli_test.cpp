@@ -5,6 +5,7 @@
 #include <string>
 
 #include "buildsys_support.h"
+#include "scratch_dir.h"
 #include "test_gltf.h"
 
 namespace fs = std::filesystem;
@@ -28,8 +29,7 @@ TEST_CASE("cli: --help documents the options and the exit codes", "[cli]") {
 }
 
 TEST_CASE("cli: exit codes", "[cli]") {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_tmp";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gl_asset_gen_cli_tmp");
     const fs::path good = dir / "quad.gltf";
     std::ofstream(good) << verve::gl_asset_gen::test::quad_document().dump();
     auto bad_json = verve::gl_asset_gen::test::quad_document({}, 0);
@@ -52,8 +52,7 @@ TEST_CASE("cli: exit codes", "[cli]") {
 }
 
 TEST_CASE("cli: a tolerated validator Error compiles with a warning, --strict refuses it", "[cli]") {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_cli_tmp";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gl_asset_gen_cli_tmp");
     // The only flaw: an empty children array (glTF-Validator's EMPTY_ENTITY, an Error).
     const fs::path input = dir / "empty_children.gltf";
     std::ofstream(input) << verve::gl_asset_gen::test::quad_document({{"children", nlohmann::json::array()}}).dump();

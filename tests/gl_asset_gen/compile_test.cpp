@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "scratch_dir.h"
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/output/compile.h"
@@ -39,9 +40,7 @@ nlohmann::json with_normal_map(nlohmann::json j) {
 }
 
 std::filesystem::path temp_dir() {
-    auto d = std::filesystem::path(VERVE_BINARY_DIR) / "gl_asset_gen_test_tmp";
-    std::filesystem::create_directories(d);
-    return d;
+    return verve::test_support::scratch_dir("gl_asset_gen_test_tmp");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "compressed_compare.h"
 #include "corpus.h"
 #include "process.h"
+#include "scratch_dir.h"
 #include "verve/gl_asset_gen/output/compile.h"
 
 using namespace verve::gl_asset_gen;
@@ -42,9 +43,7 @@ std::string gltf_transform() {
     }
 
 fs::path work_dir() {
-    const fs::path d = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_compressed";
-    fs::create_directories(d);
-    return d;
+    return verve::test_support::scratch_dir("gl_asset_gen_compressed");
 }
 
 void run_cli(const std::string& exe, const std::string& args) {

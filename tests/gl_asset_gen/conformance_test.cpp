@@ -12,6 +12,7 @@
 
 #include "corpus.h"
 #include "process.h"
+#include "scratch_dir.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/vmesh.h"
 #include "verve/gl_asset_gen/output/compile.h"
@@ -38,9 +39,7 @@ const std::map<std::string, Expected>& expected_failures() {
 }
 
 fs::path out_dir() {
-    const fs::path d = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_conformance";
-    fs::create_directories(d);
-    return d;
+    return verve::test_support::scratch_dir("gl_asset_gen_conformance");
 }
 
 std::string first_error(const verve::diag::Reporter& r) {

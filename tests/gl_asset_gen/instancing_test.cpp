@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "morph_reference.h"
+#include "scratch_dir.h"
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/output/compile.h"
@@ -42,8 +43,7 @@ double matrix_error(const vm::Instance& inst, const reference::M4& m) {
 }
 
 fs::path write_gltf(const nlohmann::json& j, const std::string& name) {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_instancing";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gl_asset_gen_instancing");
     std::ofstream(dir / (name + ".gltf")) << j.dump();
     return dir / (name + ".gltf");
 }

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "morph_check.h"
+#include "scratch_dir.h"
 #include "test_gltf.h"
 #include "verve/formats/file_io.h"
 #include "verve/gl_asset_gen/geometry/optimize.h"
@@ -161,8 +162,7 @@ Result compile_scene(const nlohmann::json& j, const std::string& name, Options o
     // Float32 streams: the deltas are matched to the reference's vertices by position, at 1e-5 of
     // the diagonal; compact geometry's own error is checked in geometry_encode_test.cpp.
     if (raw_geometry) o.geometry.level = GeometryLevel::Raw;
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "gl_asset_gen_morph";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("gl_asset_gen_morph");
     std::ofstream(dir / (name + ".gltf")) << j.dump();
     verve::diag::Reporter r;
     const auto result = run(dir / (name + ".gltf"), dir / (name + ".vmesh"), o, dir / (name + ".json"), r);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "damaged_container.h"
+#include "scratch_dir.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/ltc.h"
 #include "verve/ltc_fit/tool.h"
@@ -33,9 +34,7 @@ int run_tool(std::vector<std::string> args, std::string* out_text = nullptr, std
 }
 
 fs::path scratch_dir() {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "tests" / "ltc_fit_scratch";
-    fs::create_directories(dir);
-    return dir;
+    return verve::test_support::scratch_dir("tests/ltc_fit_scratch");
 }
 
 std::vector<std::uint8_t> slurp(const fs::path& p) {

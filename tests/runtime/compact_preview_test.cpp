@@ -12,6 +12,7 @@
 
 #include "compiled_samples.h"
 #include "process.h"
+#include "scratch_dir.h"
 #include "verve/runtime/camera.h"
 #include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
@@ -33,8 +34,7 @@ fs::path source_of(const std::string& name) {
 }
 
 fs::path compile(const fs::path& tool, const fs::path& source, const std::string& level) {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_compact";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("runtime_compact");
     const fs::path out = dir / (source.stem().string() + "." + level + "." + std::to_string(getpid()) + ".vmesh");
     using verve::test_support::quote;
     std::string log;

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "process.h"
+#include "scratch_dir.h"
 
 namespace verve::runtime::test {
 
@@ -47,8 +48,7 @@ inline std::filesystem::path compile_sample(const std::string& name) {
     if (!fs::exists(src)) src.replace_extension(".glb");
     if (!fs::exists(src)) FAIL("sample-inputs has no " << name << " (scripts/make-sample-inputs writes them)");
     const fs::path tool = gl_asset_gen_tool();
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_samples";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("runtime_samples");
     // Per process: ctest runs test cases in parallel and two may compile the same scene.
     const fs::path out = dir / (name + "." + std::to_string(getpid()) + ".vmesh");
     using verve::test_support::quote;

@@ -11,6 +11,7 @@
 
 #include "compiled_samples.h"
 #include "process.h"
+#include "scratch_dir.h"
 #include "verve/runtime/draw_stream.h"
 #include "verve/runtime/image.h"
 #include "verve/runtime/renderer.h"
@@ -26,8 +27,7 @@ void preview(const std::string& name) {
         return;
     }
     const fs::path tool = verve::runtime::test::gl_asset_gen_tool();
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_corpus";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("runtime_corpus");
     const fs::path vmesh = dir / (name + ".vmesh"), png = dir / (name + ".png");
     using verve::test_support::quote;
     std::string log;

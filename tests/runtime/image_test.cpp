@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "scratch_dir.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/texture_codec.h"
 #include "verve/runtime/image.h"
@@ -11,8 +12,7 @@ using namespace verve;
 namespace fs = std::filesystem;
 
 TEST_CASE("read_png reads what write_png wrote and reports a bad PNG with formats/' code and offset", "[image]") {
-    const fs::path dir = fs::path(VERVE_BINARY_DIR) / "runtime_image_test";
-    fs::create_directories(dir);
+    const fs::path dir = verve::test_support::scratch_dir("runtime_image_test");
     runtime::Image image{3, 2, std::vector<std::uint8_t>(3 * 2 * 4)};
     for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<std::uint8_t>(i * 7);
     REQUIRE(runtime::write_png(dir / "ok.png", image).ok());

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "scratch_dir.h"
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
 #include "verve/runtime/scene.h"
@@ -33,8 +34,7 @@ TEST_CASE("loading reports I/O and format errors with codes and exit codes", "[s
     CHECK(missing.error().code == "IoError");
     CHECK(missing.error().exit == diag::ExitCode::Io);
 
-    const auto dir = std::filesystem::temp_directory_path() / "verve_runtime_scene_test";
-    std::filesystem::create_directories(dir);
+    const auto dir = verve::test_support::scratch_dir("runtime_scene_test");
     auto bytes = vmesh::write(test::cube_on_floor());
     REQUIRE(bytes.ok());
     REQUIRE(fmt::write_file_atomic(dir / "ok.vmesh", *bytes).ok());

@@ -9,6 +9,7 @@
 
 #include "damaged_container.h"
 #include "process.h"
+#include "scratch_dir.h"
 #include "test_scenes.h"
 #include "verve/formats/file_io.h"
 #include "verve/formats/ltc.h"
@@ -25,11 +26,7 @@ struct Run {
 };
 
 const fs::path& dir() {
-    static const fs::path d = [] {
-        fs::path p = fs::path(VERVE_BINARY_DIR) / "runtime_vpreview_test";
-        fs::create_directories(p);
-        return p;
-    }();
+    static const fs::path d = verve::test_support::scratch_dir("runtime_vpreview_test");
     return d;
 }
 
