@@ -11,6 +11,8 @@
 #include <memory>
 #include <mutex>
 
+#include "sphere_integral.h"
+
 namespace verve::ibl {
 namespace {
 
@@ -108,21 +110,10 @@ std::vector<float> face_solid_angles(std::uint32_t n) {
 }
 
 std::array<double, 3> cube_integral(const CubeMap& cube) {
-    // One task per face, then the faces added in order: the same sum whatever the thread count.
-    const std::vector<double>& omega = cached_solid_angles(cube.size);
-    std::array<std::array<double, 3>, kFaces> faces{};
-    tbb::parallel_for(0, kFaces, [&](int f) {
-        std::array<double, 3> sum{0, 0, 0};
-        for (std::size_t i = 0; i < omega.size(); ++i) {
-            const float* p = &cube.rgb[(std::size_t(f) * omega.size() + i) * 3];
-            for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += double(p[c]) * omega[i];
-        }
-        faces[std::size_t(f)] = sum;
+    const std::size_t face_texels = std::size_t(cube.size) * cube.size;
+    return detail::sphere_integral(cube.size, [&](int f, std::size_t i, std::size_t c) {
+        return cube.rgb[(std::size_t(f) * face_texels + i) * 3 + c];
     });
-    std::array<double, 3> sum{0, 0, 0};
-    for (const auto& f : faces)
-        for (int c = 0; c < 3; ++c) sum[std::size_t(c)] += f[std::size_t(c)];
-    return sum;
 }
 
 CubeMap downsample(const CubeMap& cube) {

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <span>
 
+#include "sphere_integral.h"
 #include "verve/formats/half.h"
 #include "verve/gen_demo_hdr/colorspace.h"
 #include "verve/gen_demo_hdr/dfg.h"
@@ -183,23 +184,13 @@ std::uint64_t diffuse_overflow(CubeMap& level) {
     return touched;
 }
 
-// cube_integral(decode_level(level, scale)) without the decoded cube: the same float texels and
-// the same summation order (per face, then the faces in order), so the same doubles.
+// cube_integral(decode_level(level, scale)) without the decoded cube: the same float texels summed
+// by the same sphere_integral, so the same doubles.
 std::array<double, 3> stored_integral(const venv::Level& level, float radiance_scale) {
-    const std::vector<double>& omega = face_solid_angles_double(level.size);
-    std::array<std::array<double, 3>, kFaces> faces{};
-    tbb::parallel_for(0, kFaces, [&](int f) {
-        std::array<double, 3> sum{0, 0, 0};
-        const std::uint16_t* t = &level.texels[std::size_t(f) * omega.size() * 4];
-        for (std::size_t i = 0; i < omega.size(); ++i)
-            for (std::size_t c = 0; c < 3; ++c)
-                sum[c] += double(fmt::half_to_float(t[i * 4 + c]) * radiance_scale) * omega[i];
-        faces[std::size_t(f)] = sum;
+    const std::size_t face_texels = std::size_t(level.size) * level.size;
+    return detail::sphere_integral(level.size, [&](int f, std::size_t i, std::size_t c) {
+        return fmt::half_to_float(level.texels[(std::size_t(f) * face_texels + i) * 4 + c]) * radiance_scale;
     });
-    std::array<double, 3> sum{0, 0, 0};
-    for (const auto& f : faces)
-        for (std::size_t c = 0; c < 3; ++c) sum[c] += f[c];
-    return sum;
 }
 
 // The largest value (0 for none). In a function of its own, on locals: as a loop inside
