@@ -1,5 +1,5 @@
 # gl_asset_gen: glTF 2.0 -> .vmesh. The library holds the logic (a folder per stage: src/<stage>/,
-# include/verve/gl_asset_gen/<stage>/; docs/gl_asset_gen.md, "Layout"); the tool is a thin main
+# include/verve/gl_asset_gen/<stage>/; docs/gl_asset_gen-internals.md, "Layout"); the tool is a thin main
 # over verve::gl_asset_gen::run.
 verve_require_config(TinyGLTF libtinygltf-dev)
 verve_require_config(meshoptimizer libmeshoptimizer-dev)
