@@ -123,7 +123,7 @@ Tap column_tap(const Image& im, float u) {
     std::int64_t x0 = std::int64_t(fx0);
     if (x0 < 0 || x0 >= w) x0 = ((x0 % w) + w) % w;
     const std::int64_t x1 = x0 + 1 == w ? 0 : x0 + 1;
-    return {std::uint32_t(x0 * 3), std::uint32_t(x1 * 3), px - fx0};
+    return {std::uint32_t(x0), std::uint32_t(x1), px - fx0};
 }
 
 Tap row_tap(const Image& im, float v) {
@@ -134,16 +134,33 @@ Tap row_tap(const Image& im, float v) {
     return {y0, y1, py - fy0};
 }
 
-// `src`: the image's floats, `stride`: floats per row (3 x width).
-[[gnu::always_inline]] inline void equirect_bilinear(const float* src, std::size_t stride, const Tap& col,
-                                                     const Tap& row, float out[3]) {
-    const float* r0 = src + std::size_t(row.at0) * stride;
-    const float* r1 = src + std::size_t(row.at1) * stride;
-    for (std::uint32_t c = 0; c < 3; ++c) {
-        const float top = r0[col.at0 + c] + (r0[col.at1 + c] - r0[col.at0 + c]) * col.frac;
-        const float bot = r1[col.at0 + c] + (r1[col.at1 + c] - r1[col.at0 + c]) * col.frac;
-        out[c] = top + (bot - top) * row.frac;
-    }
+// One texel's three channels in the first lanes of a 4-float vector (the fourth 0): the bilinear
+// lookup and its double accumulation then run as a few vector operations instead of three scalar
+// chains, each lane the same IEEE operations in the same order as the scalar code (so the same bits).
+using Float4 = float __attribute__((vector_size(16)));
+using Double2 = double __attribute__((vector_size(16)));
+
+// The image as one Float4 per texel: a texel is then one aligned load instead of three scalar
+// loads and two shuffles (the resampling reads each texel ~12 times; the copy costs one pass).
+std::vector<Float4> padded_texels(const Image& im) {
+    std::vector<Float4> out(std::size_t(im.width) * im.height);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 1 << 14), [&](const auto& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i)
+            out[i] = Float4{im.rgb[3 * i], im.rgb[3 * i + 1], im.rgb[3 * i + 2], 0.0f};
+    });
+    return out;
+}
+
+// `src`: the padded texels, `stride`: texels per row (the width).
+[[gnu::always_inline]] inline Float4 equirect_bilinear(const Float4* src, std::size_t stride, const Tap& col,
+                                                       const Tap& row) {
+    const Float4* r0 = src + std::size_t(row.at0) * stride;
+    const Float4* r1 = src + std::size_t(row.at1) * stride;
+    const Float4 a0 = r0[col.at0], a1 = r0[col.at1];
+    const Float4 b0 = r1[col.at0], b1 = r1[col.at1];
+    const Float4 top = a0 + (a1 - a0) * col.frac;
+    const Float4 bot = b0 + (b1 - b0) * col.frac;
+    return top + (bot - top) * row.frac;
 }
 
 }  // namespace
@@ -205,6 +222,7 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
             }
     });
     constexpr float kPi = std::numbers::pi_v<float>;
+    const std::vector<Float4> texels = padded_texels(image);
     // One task per texel row y, for all six faces (the k sub-rows' tables live in the task).
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, size), [&](const auto& rows) {
         const std::size_t row_cells = std::size_t(k) * m;
@@ -213,6 +231,7 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
         // column and row taps of +Y and -Y.
         std::vector<Tap> v_side(row_cells), v_top(row_cells), v_bottom(row_cells), u_top(row_cells),
             u_bottom(row_cells);
+        std::vector<double> wsum(size);
         for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
             for (std::size_t j = 0; j < std::size_t(k); ++j) {
                 const std::size_t jb = std::size_t(y) * std::size_t(k) + j;
@@ -235,31 +254,42 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
             }
             // Hoisted out of the loops: the compiler cannot prove that the stores into the cube do
             // not alias the image or the tables.
-            const float* src = image.rgb.data();
-            const std::size_t stride = std::size_t(image.width) * 3;
+            const Float4* src = texels.data();
+            const std::size_t stride = image.width;
             float* dst = cube.rgb.data();
             const double* wt = weight.data();
+            // The weight sum of texel x is the same on every face (the weights depend on the
+            // sub-sample's place on the face only): summed once for the six.
+            for (std::uint32_t x = 0; x < size; ++x) {
+                double s = 0;
+                for (int j = 0; j < k; ++j)
+                    for (int i = 0; i < k; ++i)
+                        s += wt[std::size_t(j) * m + std::size_t(x) * std::size_t(k) + std::size_t(i)];
+                wsum[x] = s;
+            }
             for (int f = 0; f < kFaces; ++f) {
                 const bool side = f != 2 && f != 3;
                 // Side faces: the column tap per sub-sample column, the shared row taps; +Y and -Y
                 // their own of both.
                 const Tap* cols = side ? u_side[std::size_t(f)].data() : f == 2 ? u_top.data() : u_bottom.data();
+                const std::size_t col_row = side ? 0 : m;  // the column table's stride per sub-row
                 const Tap* taps = side ? v_side.data() : f == 2 ? v_top.data() : v_bottom.data();
                 for (std::uint32_t x = 0; x < size; ++x) {
-                    double acc[3] = {0, 0, 0};
-                    double wsum = 0;
-                    for (int j = 0; j < k; ++j)
+                    Double2 acc_rg{0, 0}, acc_b{0, 0};
+                    for (int j = 0; j < k; ++j) {
+                        const std::size_t t0 = std::size_t(j) * m + std::size_t(x) * std::size_t(k);
+                        const Tap* col = cols + std::size_t(j) * col_row + std::size_t(x) * std::size_t(k);
                         for (int i = 0; i < k; ++i) {
-                            const std::size_t ja = std::size_t(x) * std::size_t(k) + std::size_t(i);
-                            const std::size_t t = std::size_t(j) * m + ja;
-                            float rgb[3];
-                            equirect_bilinear(src, stride, cols[side ? ja : t], taps[t], rgb);
-                            const double w = wt[t];
-                            for (int c = 0; c < 3; ++c) acc[c] += w * rgb[c];
-                            wsum += w;
+                            const Float4 rgb = equirect_bilinear(src, stride, col[i], taps[t0 + std::size_t(i)]);
+                            const double w = wt[t0 + std::size_t(i)];
+                            acc_rg += w * Double2{double(rgb[0]), double(rgb[1])};
+                            acc_b += w * Double2{double(rgb[2]), 0.0};
                         }
+                    }
                     float* q = dst + cube.texel_index(f, x, y);
-                    for (int c = 0; c < 3; ++c) q[c] = float(acc[c] / wsum);
+                    q[0] = float(acc_rg[0] / wsum[x]);
+                    q[1] = float(acc_rg[1] / wsum[x]);
+                    q[2] = float(acc_b[0] / wsum[x]);
                 }
             }
         }
