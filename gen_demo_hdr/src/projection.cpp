@@ -237,19 +237,29 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                 const std::size_t jb = std::size_t(y) * std::size_t(k) + j;
                 const bool b_neg = jb < lower;
                 const std::size_t qb = quadrant(jb);
-                for (std::size_t ja = 0; ja < m; ++ja) {
-                    const std::size_t q = qb * half + quadrant(ja);
-                    const std::size_t t = j * m + ja;
-                    const bool a_neg = ja < lower;
-                    weight[t] = q_weight[q];
-                    v_top[t] = row_tap(image, q_v_top[q]);
-                    v_bottom[t] = row_tap(image, 1.0f - q_v_top[q]);
-                    v_side[t] = row_tap(image, b_neg ? 1.0f - q_v_side[q] : q_v_side[q]);
+                // Sub-samples ja and m - 1 - ja share their quadrant cell: the same weight and row
+                // taps (v depends on |a|), computed once for the pair; the column taps differ by the
+                // sign of a.
+                for (std::size_t qa = 0; qa < half; ++qa) {
+                    const std::size_t q = qb * half + qa;
+                    const std::size_t ja_pos = lower + qa, ja_neg = m - 1 - ja_pos;
+                    const std::size_t t_pos = j * m + ja_pos, t_neg = j * m + ja_neg;
+                    const Tap top_row = row_tap(image, q_v_top[q]);
+                    const Tap bottom_row = row_tap(image, 1.0f - q_v_top[q]);
+                    const Tap side_row = row_tap(image, b_neg ? 1.0f - q_v_side[q] : q_v_side[q]);
+                    weight[t_pos] = weight[t_neg] = q_weight[q];
+                    v_top[t_pos] = v_top[t_neg] = top_row;
+                    v_bottom[t_pos] = v_bottom[t_neg] = bottom_row;
+                    v_side[t_pos] = v_side[t_neg] = side_row;
                     // atan2(a, b) and atan2(a, -b) from atan2(|a|, |b|) in [0, pi/2].
                     const float near_b = q_angle[q], far_b = kPi - q_angle[q];
                     const float bottom = b_neg ? far_b : near_b, top = b_neg ? near_b : far_b;
-                    u_bottom[t] = column_tap(image, 0.5f + (a_neg ? -bottom : bottom) * kInv2Pi);  // -Y: (a, -1, -b)
-                    u_top[t] = column_tap(image, 0.5f + (a_neg ? -top : top) * kInv2Pi);           // +Y: (a, 1, b)
+                    u_bottom[t_pos] = column_tap(image, 0.5f + bottom * kInv2Pi);  // -Y: (a, -1, -b)
+                    u_top[t_pos] = column_tap(image, 0.5f + top * kInv2Pi);        // +Y: (a, 1, b)
+                    if (ja_neg != ja_pos) {
+                        u_bottom[t_neg] = column_tap(image, 0.5f + -bottom * kInv2Pi);
+                        u_top[t_neg] = column_tap(image, 0.5f + -top * kInv2Pi);
+                    }
                 }
             }
             // Hoisted out of the loops: the compiler cannot prove that the stores into the cube do
