@@ -223,42 +223,56 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
     });
     constexpr float kPi = std::numbers::pi_v<float>;
     const std::vector<Float4> texels = padded_texels(image);
-    // One task per texel row y, for all six faces (the k sub-rows' tables live in the task).
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, size), [&](const auto& rows) {
+    // One task per pair of texel rows y and size - 1 - y (mirrored in b), for all six faces (the
+    // sub-rows' tables live in the task). Sub-row j of y and sub-row k - 1 - j of size - 1 - y share
+    // their quadrant cells: the same weights and polar row taps, and the polar column taps swap
+    // between +Y and -Y (atan2(a, b) and atan2(a, -b)), so four sub-samples cost one cell's taps.
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, (size + 1) / 2), [&](const auto& pairs) {
         const std::size_t row_cells = std::size_t(k) * m;
-        std::vector<double> weight(row_cells);
-        // Per sub-sample of the row: the row tap of the side faces (shared by all four), and the
-        // column and row taps of +Y and -Y.
-        std::vector<Tap> v_side(row_cells), v_top(row_cells), v_bottom(row_cells), u_top(row_cells),
-            u_bottom(row_cells);
+        // Per sub-sample of the two rows (row r's sub-row j at (r k + j) m): the row tap of the
+        // side faces (shared by all four), and the column and row taps of +Y and -Y.
+        std::vector<double> weight(2 * row_cells);
+        std::vector<Tap> v_side(2 * row_cells), v_top(2 * row_cells), v_bottom(2 * row_cells),
+            u_top(2 * row_cells), u_bottom(2 * row_cells);
         std::vector<double> wsum(size);
-        for (std::uint32_t y = rows.begin(); y != rows.end(); ++y) {
+        for (std::uint32_t p = pairs.begin(); p != pairs.end(); ++p) {
+            const std::uint32_t ys[2] = {p, size - 1 - p};
+            const int rows = ys[0] == ys[1] ? 1 : 2;
             for (std::size_t j = 0; j < std::size_t(k); ++j) {
-                const std::size_t jb = std::size_t(y) * std::size_t(k) + j;
-                const bool b_neg = jb < lower;
+                const std::size_t jb = std::size_t(ys[0]) * std::size_t(k) + j;
+                // Row 1's sub-row k - 1 - j is jb's mirror m - 1 - jb (never the centre: it has
+                // the other sign of b).
+                const bool b_neg[2] = {jb < lower, !(jb < lower)};
+                const std::size_t base[2] = {j * m, (std::size_t(k) + std::size_t(k) - 1 - j) * m};
                 const std::size_t qb = quadrant(jb);
-                // Sub-samples ja and m - 1 - ja share their quadrant cell: the same weight and row
-                // taps (v depends on |a|), computed once for the pair; the column taps differ by the
-                // sign of a.
+                // Sub-samples ja and m - 1 - ja share their quadrant cell too: the same weight and
+                // row taps (v depends on |a|); the column taps differ by the sign of a.
                 for (std::size_t qa = 0; qa < half; ++qa) {
                     const std::size_t q = qb * half + qa;
                     const std::size_t ja_pos = lower + qa, ja_neg = m - 1 - ja_pos;
-                    const std::size_t t_pos = j * m + ja_pos, t_neg = j * m + ja_neg;
                     const Tap top_row = row_tap(image, q_v_top[q]);
                     const Tap bottom_row = row_tap(image, 1.0f - q_v_top[q]);
-                    const Tap side_row = row_tap(image, b_neg ? 1.0f - q_v_side[q] : q_v_side[q]);
-                    weight[t_pos] = weight[t_neg] = q_weight[q];
-                    v_top[t_pos] = v_top[t_neg] = top_row;
-                    v_bottom[t_pos] = v_bottom[t_neg] = bottom_row;
-                    v_side[t_pos] = v_side[t_neg] = side_row;
-                    // atan2(a, b) and atan2(a, -b) from atan2(|a|, |b|) in [0, pi/2].
+                    // atan2(a, b) and atan2(a, -b) from atan2(|a|, |b|) in [0, pi/2]: +Y (a, 1, b)
+                    // takes the near angle where b < 0, -Y (a, -1, -b) where b >= 0.
                     const float near_b = q_angle[q], far_b = kPi - q_angle[q];
-                    const float bottom = b_neg ? far_b : near_b, top = b_neg ? near_b : far_b;
-                    u_bottom[t_pos] = column_tap(image, 0.5f + bottom * kInv2Pi);  // -Y: (a, -1, -b)
-                    u_top[t_pos] = column_tap(image, 0.5f + top * kInv2Pi);        // +Y: (a, 1, b)
-                    if (ja_neg != ja_pos) {
-                        u_bottom[t_neg] = column_tap(image, 0.5f + -bottom * kInv2Pi);
-                        u_top[t_neg] = column_tap(image, 0.5f + -top * kInv2Pi);
+                    const Tap near_pos = column_tap(image, 0.5f + near_b * kInv2Pi);
+                    const Tap far_pos = column_tap(image, 0.5f + far_b * kInv2Pi);
+                    const Tap near_neg = column_tap(image, 0.5f + -near_b * kInv2Pi);
+                    const Tap far_neg = column_tap(image, 0.5f + -far_b * kInv2Pi);
+                    for (int r = 0; r < rows; ++r) {
+                        const std::size_t t_pos = base[r] + ja_pos, t_neg = base[r] + ja_neg;
+                        const bool bn = b_neg[r];
+                        const Tap side_row = row_tap(image, bn ? 1.0f - q_v_side[q] : q_v_side[q]);
+                        weight[t_pos] = weight[t_neg] = q_weight[q];
+                        v_top[t_pos] = v_top[t_neg] = top_row;
+                        v_bottom[t_pos] = v_bottom[t_neg] = bottom_row;
+                        v_side[t_pos] = v_side[t_neg] = side_row;
+                        u_bottom[t_pos] = bn ? far_pos : near_pos;
+                        u_top[t_pos] = bn ? near_pos : far_pos;
+                        if (ja_neg != ja_pos) {
+                            u_bottom[t_neg] = bn ? far_neg : near_neg;
+                            u_top[t_neg] = bn ? near_neg : far_neg;
+                        }
                     }
                 }
             }
@@ -267,39 +281,44 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
             const Float4* src = texels.data();
             const std::size_t stride = image.width;
             float* dst = cube.rgb.data();
-            const double* wt = weight.data();
-            // The weight sum of texel x is the same on every face (the weights depend on the
-            // sub-sample's place on the face only): summed once for the six.
-            for (std::uint32_t x = 0; x < size; ++x) {
-                double s = 0;
-                for (int j = 0; j < k; ++j)
-                    for (int i = 0; i < k; ++i)
-                        s += wt[std::size_t(j) * m + std::size_t(x) * std::size_t(k) + std::size_t(i)];
-                wsum[x] = s;
-            }
-            for (int f = 0; f < kFaces; ++f) {
-                const bool side = f != 2 && f != 3;
-                // Side faces: the column tap per sub-sample column, the shared row taps; +Y and -Y
-                // their own of both.
-                const Tap* cols = side ? u_side[std::size_t(f)].data() : f == 2 ? u_top.data() : u_bottom.data();
-                const std::size_t col_row = side ? 0 : m;  // the column table's stride per sub-row
-                const Tap* taps = side ? v_side.data() : f == 2 ? v_top.data() : v_bottom.data();
+            for (int r = 0; r < rows; ++r) {
+                const std::uint32_t y = ys[r];
+                const std::size_t off = std::size_t(r) * row_cells;
+                const double* wt = weight.data() + off;
+                // The weight sum of texel x is the same on every face (the weights depend on the
+                // sub-sample's place on the face only): summed once for the six.
                 for (std::uint32_t x = 0; x < size; ++x) {
-                    Double2 acc_rg{0, 0}, acc_b{0, 0};
-                    for (int j = 0; j < k; ++j) {
-                        const std::size_t t0 = std::size_t(j) * m + std::size_t(x) * std::size_t(k);
-                        const Tap* col = cols + std::size_t(j) * col_row + std::size_t(x) * std::size_t(k);
-                        for (int i = 0; i < k; ++i) {
-                            const Float4 rgb = equirect_bilinear(src, stride, col[i], taps[t0 + std::size_t(i)]);
-                            const double w = wt[t0 + std::size_t(i)];
-                            acc_rg += w * Double2{double(rgb[0]), double(rgb[1])};
-                            acc_b += w * Double2{double(rgb[2]), 0.0};
+                    double s = 0;
+                    for (int j = 0; j < k; ++j)
+                        for (int i = 0; i < k; ++i)
+                            s += wt[std::size_t(j) * m + std::size_t(x) * std::size_t(k) + std::size_t(i)];
+                    wsum[x] = s;
+                }
+                for (int f = 0; f < kFaces; ++f) {
+                    const bool side = f != 2 && f != 3;
+                    // Side faces: the column tap per sub-sample column, the shared row taps; +Y and
+                    // -Y their own of both.
+                    const Tap* cols = side ? u_side[std::size_t(f)].data()
+                                           : (f == 2 ? u_top.data() : u_bottom.data()) + off;
+                    const std::size_t col_row = side ? 0 : m;  // the column table's stride per sub-row
+                    const Tap* taps = (side ? v_side.data() : f == 2 ? v_top.data() : v_bottom.data()) + off;
+                    for (std::uint32_t x = 0; x < size; ++x) {
+                        Double2 acc_rg{0, 0}, acc_b{0, 0};
+                        for (int j = 0; j < k; ++j) {
+                            const std::size_t t0 = std::size_t(j) * m + std::size_t(x) * std::size_t(k);
+                            const Tap* col = cols + std::size_t(j) * col_row + std::size_t(x) * std::size_t(k);
+                            for (int i = 0; i < k; ++i) {
+                                const Float4 rgb = equirect_bilinear(src, stride, col[i], taps[t0 + std::size_t(i)]);
+                                const double w = wt[t0 + std::size_t(i)];
+                                acc_rg += w * Double2{double(rgb[0]), double(rgb[1])};
+                                acc_b += w * Double2{double(rgb[2]), 0.0};
+                            }
                         }
+                        float* q = dst + cube.texel_index(f, x, y);
+                        q[0] = float(acc_rg[0] / wsum[x]);
+                        q[1] = float(acc_rg[1] / wsum[x]);
+                        q[2] = float(acc_b[0] / wsum[x]);
                     }
-                    float* q = dst + cube.texel_index(f, x, y);
-                    q[0] = float(acc_rg[0] / wsum[x]);
-                    q[1] = float(acc_rg[1] / wsum[x]);
-                    q[2] = float(acc_b[0] / wsum[x]);
                 }
             }
         }
