@@ -4,10 +4,6 @@
 
 namespace verve::fmt {
 
-std::uint16_t float_to_half(float value) {
-    return Imath::half(value).bits();
-}
-
 float half_to_float(std::uint16_t bits) {
     Imath::half h;
     h.setBits(bits);
