@@ -189,17 +189,27 @@ PrefilterSource::CentroidSums PrefilterSource::centroid_sums(std::uint32_t size)
     out.geo.assign(out.lum.size(), 0.0);
     const std::vector<float> omega = face_solid_angles(n);
     // One task per face: a face's source texels only add to that face's cells, in a fixed order.
+    // A row's `ratio` consecutive texels of one cell add into registers (the same additions in the
+    // same order as into the cell's memory: no store-to-load chain per texel, no divisions).
     tbb::parallel_for(0, kFaces, [&](int f) {
         for (std::uint32_t y = 0; y < n; ++y)
-            for (std::uint32_t x = 0; x < n; ++x) {
-                const Vec3 d = texel_direction(f, n, x, y);
-                const float* p = &base.rgb[base.texel_index(f, x, y)];
-                const double o = omega[std::size_t(y) * n + x];
-                const double wy = double(luminance(p[0], p[1], p[2])) * o;
-                const std::size_t t = ((std::size_t(f) * size + y / ratio) * size + x / ratio) * 3;
-                for (int c = 0; c < 3; ++c) {
-                    out.lum[t + std::size_t(c)] += wy * d[std::size_t(c)];
-                    out.geo[t + std::size_t(c)] += o * d[std::size_t(c)];
+            for (std::uint32_t cx = 0; cx < size; ++cx) {
+                const std::size_t t = ((std::size_t(f) * size + y / ratio) * size + cx) * 3;
+                double lum[3] = {out.lum[t], out.lum[t + 1], out.lum[t + 2]};
+                double geo[3] = {out.geo[t], out.geo[t + 1], out.geo[t + 2]};
+                for (std::uint32_t x = cx * ratio; x != (cx + 1) * ratio; ++x) {
+                    const Vec3 d = texel_direction(f, n, x, y);
+                    const float* p = &base.rgb[base.texel_index(f, x, y)];
+                    const double o = omega[std::size_t(y) * n + x];
+                    const double wy = double(luminance(p[0], p[1], p[2])) * o;
+                    for (std::size_t c = 0; c < 3; ++c) {
+                        lum[c] += wy * d[c];
+                        geo[c] += o * d[c];
+                    }
+                }
+                for (std::size_t c = 0; c < 3; ++c) {
+                    out.lum[t + c] = lum[c];
+                    out.geo[t + c] = geo[c];
                 }
             }
     });
