@@ -14,33 +14,11 @@
 namespace verve::ibl {
 namespace {
 
-Vec3 normalize(const Vec3& v) {
-    const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    return {v[0] / len, v[1] / len, v[2] / len};
-}
-
 double corner_area(double a, double b) {
     return std::atan2(a * b, std::sqrt(a * a + b * b + 1.0));
 }
 
 }  // namespace
-
-Vec3 face_direction(int face, float a, float b) {
-    // The inverse of the table in cube.h: sc = a |ma|, tc = b |ma| with |ma| = 1.
-    switch (face) {
-        case 0: return normalize({1.0f, -b, -a});
-        case 1: return normalize({-1.0f, -b, a});
-        case 2: return normalize({a, 1.0f, b});
-        case 3: return normalize({a, -1.0f, -b});
-        case 4: return normalize({a, -b, 1.0f});
-        default: return normalize({-a, -b, -1.0f});
-    }
-}
-
-Vec3 texel_direction(int face, std::uint32_t n, std::uint32_t x, std::uint32_t y) {
-    const float inv = 2.0f / float(n);
-    return face_direction(face, (float(x) + 0.5f) * inv - 1.0f, (float(y) + 0.5f) * inv - 1.0f);
-}
 
 FaceCoord direction_to_face(const Vec3& d) {
     const float ax = std::fabs(d[0]);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,10 +44,31 @@ struct CubeMap {
 
 // The unit direction through face coordinates (a, b) in [-1, 1]^2, a = 2s - 1, b = 2t - 1.
 // Coordinates outside [-1, 1] extrapolate on the face's plane (used to build borders).
-Vec3 face_direction(int face, float a, float b);
+// Inline, with texel_direction: the per-texel passes (centroids, SH, mips, the brute force)
+// call them once per texel, and the call cost about as much as the arithmetic.
+namespace detail {
+inline Vec3 unit_vector(const Vec3& v) {
+    const float len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return {v[0] / len, v[1] / len, v[2] / len};
+}
+}  // namespace detail
+inline Vec3 face_direction(int face, float a, float b) {
+    // The inverse of the table above: sc = a |ma|, tc = b |ma| with |ma| = 1.
+    switch (face) {
+        case 0: return detail::unit_vector({1.0f, -b, -a});
+        case 1: return detail::unit_vector({-1.0f, -b, a});
+        case 2: return detail::unit_vector({a, 1.0f, b});
+        case 3: return detail::unit_vector({a, -1.0f, -b});
+        case 4: return detail::unit_vector({a, -b, 1.0f});
+        default: return detail::unit_vector({-a, -b, -1.0f});
+    }
+}
 
 // The unit direction through the centre of texel (x, y) of a face of size n.
-Vec3 texel_direction(int face, std::uint32_t n, std::uint32_t x, std::uint32_t y);
+inline Vec3 texel_direction(int face, std::uint32_t n, std::uint32_t x, std::uint32_t y) {
+    const float inv = 2.0f / float(n);
+    return face_direction(face, (float(x) + 0.5f) * inv - 1.0f, (float(y) + 0.5f) * inv - 1.0f);
+}
 
 // Where a (not necessarily unit, non-zero) direction meets the cube: face and (a, b) in [-1, 1].
 struct FaceCoord {
