@@ -232,8 +232,8 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
         // Per sub-sample of the two rows (row r's sub-row j at (r k + j) m): the row tap of the
         // side faces (shared by all four), and the column and row taps of +Y and -Y.
         std::vector<double> weight(2 * row_cells);
-        std::vector<Tap> v_side(2 * row_cells), v_top(2 * row_cells), v_bottom(2 * row_cells),
-            u_top(2 * row_cells), u_bottom(2 * row_cells);
+        std::vector<Tap> v_side(2 * row_cells), v_top(2 * row_cells), v_bottom(2 * row_cells), u_top(2 * row_cells),
+            u_bottom(2 * row_cells);
         std::vector<double> wsum(size);
         for (std::uint32_t p = pairs.begin(); p != pairs.end(); ++p) {
             const std::uint32_t ys[2] = {p, size - 1 - p};
@@ -298,8 +298,8 @@ CubeMap equirect_to_cube(const Image& image, std::uint32_t size, float density) 
                     const bool side = f != 2 && f != 3;
                     // Side faces: the column tap per sub-sample column, the shared row taps; +Y and
                     // -Y their own of both.
-                    const Tap* cols = side ? u_side[std::size_t(f)].data()
-                                           : (f == 2 ? u_top.data() : u_bottom.data()) + off;
+                    const Tap* cols =
+                        side ? u_side[std::size_t(f)].data() : (f == 2 ? u_top.data() : u_bottom.data()) + off;
                     const std::size_t col_row = side ? 0 : m;  // the column table's stride per sub-row
                     const Tap* taps = (side ? v_side.data() : f == 2 ? v_top.data() : v_bottom.data()) + off;
                     for (std::uint32_t x = 0; x < size; ++x) {

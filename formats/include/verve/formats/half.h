@@ -11,7 +11,9 @@ namespace verve::fmt {
 // stays NaN: callers that must not store Inf clamp first (see kHalfMax).
 // Inline: gen_demo_hdr converts ~1.6 M channels per environment, and the call cost as much as the
 // conversion (its software path is a few integer operations).
-inline std::uint16_t float_to_half(float value) { return Imath::half(value).bits(); }
+inline std::uint16_t float_to_half(float value) {
+    return Imath::half(value).bits();
+}
 float half_to_float(std::uint16_t bits);
 bool half_is_finite(std::uint16_t bits);
 
