@@ -26,7 +26,7 @@ verve_add_library(verve_formats formats
     src/venv.cpp
     src/dfg.cpp
     src/ltc.cpp
-  PUBLIC_LIBS verve::common
-  PRIVATE_LIBS PkgConfig::xxhash Imath::Imath meshoptimizer::meshoptimizer TBB::tbb PkgConfig::webp PkgConfig::png)
+  PUBLIC_LIBS verve::common Imath::Imath  # Imath: verve/formats/half.h inlines its float-to-half
+  PRIVATE_LIBS PkgConfig::xxhash meshoptimizer::meshoptimizer TBB::tbb PkgConfig::webp PkgConfig::png)
 
 add_subdirectory(vinspect)

@@ -43,7 +43,7 @@ function(verve_add_catch_test name)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     target_compile_options(${name} PRIVATE -O1)
   endif()
-  catch_discover_tests(${name} PROPERTIES LABELS "${ARG_LABEL}\\\\\\;${part}" COST ${ARG_COST}
+  catch_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST}
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   # A second label names the part (tests/<part>/...), so `ctest -L gl_asset_gen` selects one tool's
   # tests. Catch's discovery flattens a list given as PROPERTIES, so both labels are set again by

@@ -70,9 +70,8 @@ void Reporter::error(std::string code, std::string file, std::string pointer, st
 }
 
 void Reporter::warning(std::string code, std::string file, std::string pointer, std::string message) {
-    Diagnostic d = diag::error(std::move(code), std::move(file), std::move(pointer), std::move(message));
-    d.severity = Severity::Warning;
-    add(std::move(d));
+    add(Diagnostic{std::move(code), Severity::Warning, std::move(file), std::move(pointer), std::nullopt,
+                   std::move(message)});
 }
 
 std::size_t Reporter::count(Severity s) const {

@@ -128,10 +128,16 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         if (s.material >= mesh.materials.size())
             return bad(ErrorCode::BadReference, "material " + std::to_string(s.material) + " does not exist");
         if (s.vertex_count == 0) return bad(ErrorCode::BadValue, "has no vertices");
+        // A 1.2 sharing submesh read from a file holds its source's buffers (read() checked that
+        // their counts agree): checked once, with the source, not again per sharing record (a small
+        // file of many records would otherwise cost records x vertices).
+        const Submesh* source = s.geometry_source >= 0 && static_cast<std::size_t>(s.geometry_source) < i
+                                    ? &mesh.submeshes[static_cast<std::size_t>(s.geometry_source)]
+                                    : nullptr;
         for (std::size_t a = 0; a < kAttributeCount; ++a) {
             const auto& stream = s.attributes[a];
             const std::string name(attribute_name(static_cast<Attribute>(a)));
-            if (stream.empty()) continue;
+            if (stream.empty() || (source && stream.shares_buffer_with(source->attributes[a]))) continue;
             if (stream.size() != std::uint64_t{s.vertex_count} * kAttributeComponents[a])
                 return bad(ErrorCode::BadValue, name + " stream has " + std::to_string(stream.size()) +
                                                     " floats, expected " + std::to_string(s.vertex_count) + " x " +
@@ -140,7 +146,7 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         }
         if (s.attributes[static_cast<std::size_t>(Attribute::Position)].empty())
             return bad(ErrorCode::BadValue, "has no position stream");
-        if (const std::string why = geometry_problem(s); !why.empty()) return bad(ErrorCode::BadValue, why);
+        if (const std::string why = geometry_problem(s, source); !why.empty()) return bad(ErrorCode::BadValue, why);
         if ((s.variant_bits & ~kKnownVariantBits) != 0) return bad(ErrorCode::BadValue, "unknown variant bits set");
         const std::uint32_t want = derive_variant(mesh, s);
         if (s.variant_bits != want)
@@ -158,7 +164,8 @@ fmt::Result<void> validate(const Mesh& mesh, const Locator& at) {
         if (s.indices.empty() || s.indices.size() % 3 != 0)
             return bad(ErrorCode::BadValue,
                        "index count " + std::to_string(s.indices.size()) + " is not a positive multiple of 3");
-        for (std::size_t k = 0; k < s.indices.size(); ++k)
+        const bool indices_checked = source && s.indices.shares_buffer_with(source->indices);
+        for (std::size_t k = 0; !indices_checked && k < s.indices.size(); ++k)
             if (s.indices[k] >= s.vertex_count)
                 return bad(ErrorCode::BadReference, "index " + std::to_string(k) + " is " +
                                                         std::to_string(s.indices[k]) + ", but the submesh has " +

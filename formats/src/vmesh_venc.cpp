@@ -274,7 +274,7 @@ fmt::Result<void> load_indices(Submesh& s, std::size_t index, const GeometryReco
 
 namespace verve::vmesh {
 
-std::string geometry_problem(const Submesh& s) {
+std::string geometry_problem(const Submesh& s, const Submesh* source) {
     const GeometryEncoding& g = s.geometry;
     for (std::size_t a = 0; a < kAttributeCount; ++a) {
         const auto attribute = static_cast<Attribute>(a);
@@ -296,6 +296,7 @@ std::string geometry_problem(const Submesh& s) {
         if (g.packed[a].size() != std::uint64_t{s.vertex_count} * stride)
             return name + " stream has " + std::to_string(g.packed[a].size()) + " packed bytes, expected " +
                    std::to_string(s.vertex_count) + " x " + std::to_string(stride);
+        if (source && g.packed[a].shares_buffer_with(source->geometry.packed[a])) continue;  // checked with it
         if (const std::string why = packed_problem(attribute, f, g.packed[a], s.vertex_count); !why.empty())
             return name + " stream: " + why;
     }

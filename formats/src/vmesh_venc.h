@@ -64,6 +64,8 @@ namespace verve::vmesh {
 
 // What is wrong with the geometry encoding of `s` (formats the attributes take, packed sizes,
 // declared bits, canonical transforms), or empty. validate() reports it at the submesh.
-std::string geometry_problem(const Submesh& s);
+// `source`: the submesh whose stored geometry `s` shares (1.2), whose packed bytes, when they are
+// the same buffer, were checked with it; null: check every stream.
+std::string geometry_problem(const Submesh& s, const Submesh* source = nullptr);
 
 }  // namespace verve::vmesh

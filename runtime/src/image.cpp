@@ -20,6 +20,7 @@ Result<void> write_png(const std::filesystem::path& path, const Image& image) {
         // The sizes were checked before rendering (the turntable's sheet too): a refused image is a bug.
         diag::Error e = diag::to_error(png.error(), path.string());
         e.exit = diag::ExitCode::Internal;
+        e.offset.reset();  // an image in memory, not a byte of the file
         return e;
     }
     if (auto w = fmt::write_file_atomic(path, *png); !w) return diag::to_error(w.error(), path.string());

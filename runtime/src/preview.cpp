@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "parse_numbers.h"
+#include "verve/formats/texture_codec.h"
 #include "verve/runtime/morph.h"
 #include "verve/runtime/renderer.h"
 #include "verve/runtime/scene.h"
@@ -77,10 +78,10 @@ std::optional<Error> check_contact_sheet(const PreviewOptions& o) {
     const auto columns = static_cast<std::uint64_t>(std::ceil(std::sqrt(static_cast<double>(o.turntable))));
     const std::uint64_t rows = (o.turntable + columns - 1) / columns;
     const std::uint64_t sheet_w = columns * o.width, sheet_h = rows * o.height;
-    if (sheet_w <= 16384 && sheet_h <= 16384) return std::nullopt;
+    if (sheet_w <= vmesh::kMaxPngEdge && sheet_h <= vmesh::kMaxPngEdge) return std::nullopt;
     return bad("--turntable " + std::to_string(o.turntable) + " at " + std::to_string(o.width) + "x" +
                std::to_string(o.height) + " makes a " + std::to_string(sheet_w) + "x" + std::to_string(sheet_h) +
-               " contact sheet; a PNG is written up to 16384 per side");
+               " contact sheet; a PNG is written up to " + std::to_string(vmesh::kMaxPngEdge) + " per side");
 }
 
 Result<PreviewReport> run_preview(const PreviewOptions& o) {

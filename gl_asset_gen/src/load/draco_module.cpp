@@ -106,6 +106,6 @@ constexpr VerveDracoApi kApi{decode, release, num_points, num_faces, attribute_c
 
 }  // namespace
 
-extern "C" __attribute__((visibility("default"))) const VerveDracoApi* verve_gl_asset_gen_draco_api() {
+extern "C" __attribute__((visibility("default"))) const VerveDracoApi* verve_gl_asset_gen_draco_api_v2() {
     return &kApi;
 }

@@ -33,6 +33,8 @@ struct VerveDracoApi {
 
 using VerveDracoApiFn = const VerveDracoApi* (*)();
 
-inline constexpr const char* kVerveDracoApiSymbol = "verve_gl_asset_gen_draco_api";
+// Versioned with the struct above (v2: faces() takes a range), so a stale module fails to load
+// with MissingModule instead of being called through the wrong signature.
+inline constexpr const char* kVerveDracoApiSymbol = "verve_gl_asset_gen_draco_api_v2";
 inline constexpr const char* kVerveDracoModuleName = "libverve_gl_asset_gen_draco.so";
 }
